@@ -1,0 +1,499 @@
+//! Case files (`cases/**/*.toml`): what to check, on which surfaces, with which methods.
+//! Every key is documented in `cases/README.md`.
+
+use crate::affine::Affine;
+use crate::derivative::Method;
+use crate::implicit::Implicit;
+use crate::model::{Deformation, Model};
+use crate::parametric::{Curve, Parametric};
+use crate::procedural::Blend;
+use crate::reference::ClosedForm;
+use nalgebra::{Matrix4, Vector4};
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// Largest `samples` a case may ask for (keeps `make report` bounded).
+pub const MAX_SAMPLES: usize = 100_000;
+
+/// Every formula label a case may name.
+pub const FORMULAS: &[&str] = &[
+    "1.1", "1.2", "2.1", "2.2", "2.3", "2.3-tangent-rule", "2.3-w", "4.1a", "4.1b", "4.1-std", "4.2a", "4.2b", "4.2-std",
+    "4.3", "4.4", "S4.3", "agree",
+];
+
+/// Every surface kind a case may name.
+pub const KINDS: &[&str] = &[
+    "plane", "sphere", "cylinder", "cone", "torus", "ellipsoid", "quadric", "xyz-1", "heart", "blend",
+    "generalized-cylinder", "generalized-cone", "ruled", "bezier",
+];
+
+/// A case-file error: names the file, the field and what is accepted.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{file}: {msg}")]
+pub struct CaseError {
+    pub file: String,
+    pub msg: String,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CaseFile {
+    name: String,
+    #[serde(default)]
+    description: String,
+    #[serde(default = "default_samples")]
+    samples: usize,
+    #[serde(default)]
+    seed: u64,
+    #[serde(default = "default_methods")]
+    methods: Vec<String>,
+    #[serde(default)]
+    formulas: Vec<String>,
+    #[serde(default)]
+    expect_fail: Vec<String>,
+    #[serde(default = "default_bbox")]
+    sample_box: f64,
+    surface: Vec<SurfaceSpec>,
+}
+
+fn default_samples() -> usize {
+    32
+}
+fn default_methods() -> Vec<String> {
+    vec!["analytic".into(), "autodiff".into(), "fd-h1e-4".into()]
+}
+fn default_bbox() -> f64 {
+    2.0
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SurfaceSpec {
+    name: String,
+    kind: String,
+    radius: Option<f64>,
+    center: Option<[f64; 3]>,
+    major: Option<f64>,
+    minor: Option<f64>,
+    axes: Option<[f64; 3]>,
+    slope: Option<f64>,
+    normal: Option<[f64; 3]>,
+    offset: Option<f64>,
+    matrix: Option<[[f64; 4]; 4]>,
+    coeffs: Option<[f64; 10]>,
+    c1: Option<[f64; 3]>,
+    r1: Option<f64>,
+    c2: Option<[f64; 3]>,
+    r2: Option<f64>,
+    k: Option<f64>,
+    curve: Option<CurveSpec>,
+    curve2: Option<CurveSpec>,
+    v: Option<[f64; 3]>,
+    apex: Option<[f64; 3]>,
+    ctrl: Option<Vec<Vec<[f64; 3]>>>,
+    deform: Option<DeformSpec>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CurveSpec {
+    kind: String,
+    center: Option<[f64; 3]>,
+    a: Option<[f64; 3]>,
+    b: Option<[f64; 3]>,
+    coeffs: Option<Vec<[f64; 3]>>,
+    r: Option<f64>,
+    pitch: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DeformSpec {
+    matrix: Option<[[f64; 4]; 4]>,
+    steps: Option<Vec<StepSpec>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StepSpec {
+    scale: Option<[f64; 3]>,
+    rotate: Option<RotateSpec>,
+    shear: Option<ShearSpec>,
+    translate: Option<[f64; 3]>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RotateSpec {
+    axis: [f64; 3],
+    degrees: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ShearSpec {
+    from: String,
+    to: String,
+    k: f64,
+}
+
+/// A loaded, validated case.
+#[derive(Debug, Clone)]
+pub struct Case {
+    pub file: PathBuf,
+    pub name: String,
+    pub description: String,
+    pub samples: usize,
+    pub seed: u64,
+    pub methods: Vec<Method>,
+    /// Formula labels to check (all applicable when empty).
+    pub formulas: Vec<String>,
+    /// Declared expected failures: `label` (any surface) or `label@surface`.
+    pub expect_fail: Vec<String>,
+    pub sample_box: f64,
+    pub surfaces: Vec<Model>,
+}
+
+impl Case {
+    /// Is (formula, surface) declared as an expected failure?
+    pub fn expects_failure(&self, formula: &str, surface: &str) -> bool {
+        self.expect_fail.iter().any(|e| match e.split_once('@') {
+            Some((f, s)) => f == formula && s == surface,
+            None => e == formula,
+        })
+    }
+
+    /// Should `formula` be checked?
+    pub fn wants(&self, formula: &str) -> bool {
+        self.formulas.is_empty() || self.formulas.iter().any(|f| f == formula)
+    }
+}
+
+/// Load and validate one case file.
+pub fn load(path: &Path) -> Result<Case, CaseError> {
+    let file = path.display().to_string();
+    let err = |msg: String| CaseError { file: file.clone(), msg };
+    let text = std::fs::read_to_string(path).map_err(|e| err(format!("cannot read: {e}")))?;
+    parse(&text, path)
+}
+
+/// Parse and validate case text (`path` is used in messages).
+pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
+    let file = path.display().to_string();
+    let err = |msg: String| CaseError { file: file.clone(), msg };
+    let raw: CaseFile = toml::from_str(text).map_err(|e| err(e.to_string().trim_end().replace('\n', " | ")))?;
+    if raw.samples == 0 || raw.samples > MAX_SAMPLES {
+        return Err(err(format!("field `samples` = {}: accepted is 1 to {MAX_SAMPLES}", raw.samples)));
+    }
+    if !(raw.sample_box > 0.0 && raw.sample_box.is_finite()) {
+        return Err(err(format!("field `sample_box` = {}: accepted is a finite number > 0", raw.sample_box)));
+    }
+    let mut methods = vec![];
+    for m in &raw.methods {
+        methods.push(Method::parse(m).ok_or_else(|| {
+            err(format!("field `methods`: unknown method `{m}`; accepted: analytic, autodiff, fd-h<step> (e.g. fd-h1e-5)"))
+        })?);
+    }
+    for f in raw.formulas.iter().map(String::as_str).chain(raw.expect_fail.iter().map(|e| e.split('@').next().unwrap_or(""))) {
+        if !FORMULAS.contains(&f) {
+            return Err(err(format!("unknown formula `{f}` in `formulas`/`expect_fail`; accepted: {}", FORMULAS.join(", "))));
+        }
+    }
+    let mut surfaces = vec![];
+    for (i, s) in raw.surface.iter().enumerate() {
+        if surfaces.iter().any(|m: &Model| m.name == s.name) {
+            return Err(err(format!("[[surface]] #{}: duplicate surface name `{}`", i + 1, s.name)));
+        }
+        let m = build(s).map_err(|m| err(format!("[[surface]] `{}` (#{}): {m}", s.name, i + 1)))?;
+        surfaces.push(m);
+    }
+    if surfaces.is_empty() {
+        return Err(err("a case needs at least one [[surface]]".into()));
+    }
+    Ok(Case {
+        file: path.to_path_buf(),
+        name: raw.name,
+        description: raw.description,
+        samples: raw.samples,
+        seed: raw.seed,
+        methods,
+        formulas: raw.formulas,
+        expect_fail: raw.expect_fail,
+        sample_box: raw.sample_box,
+        surfaces,
+    })
+}
+
+fn need<T: Copy>(v: Option<T>, field: &str, kind: &str, what: &str) -> Result<T, String> {
+    v.ok_or_else(|| format!("kind `{kind}` requires field `{field}` ({what})"))
+}
+
+fn positive(x: f64, field: &str) -> Result<f64, String> {
+    if x > 0.0 && x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("field `{field}` = {x}: accepted is a finite number > 0"))
+    }
+}
+
+fn finite<const N: usize>(v: [f64; N], field: &str) -> Result<[f64; N], String> {
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(v)
+    } else {
+        Err(format!("field `{field}` has a non-finite entry: accepted are finite numbers"))
+    }
+}
+
+fn axis(s: &str) -> Result<usize, String> {
+    match s {
+        "x" => Ok(0),
+        "y" => Ok(1),
+        "z" => Ok(2),
+        _ => Err(format!("shear axis `{s}`: accepted are x, y, z")),
+    }
+}
+
+fn deformation(d: &DeformSpec) -> Result<Affine, String> {
+    let bad = |e: crate::affine::AffineError| format!("field `deform`: {e}");
+    match (&d.matrix, &d.steps) {
+        (Some(m), None) => Affine::new(Matrix4::from_fn(|i, j| m[i][j])).map_err(bad),
+        (None, Some(steps)) => {
+            let mut acc = Affine::identity();
+            for (i, st) in steps.iter().enumerate() {
+                let n = [st.scale.is_some(), st.rotate.is_some(), st.shear.is_some(), st.translate.is_some()]
+                    .iter()
+                    .filter(|x| **x)
+                    .count();
+                if n != 1 {
+                    return Err(format!("deform step #{}: give exactly one of scale, rotate, shear, translate", i + 1));
+                }
+                let step = if let Some(s) = st.scale {
+                    Affine::scale(finite(s, "deform.steps.scale")?)
+                } else if let Some(r) = &st.rotate {
+                    Affine::rotate(finite(r.axis, "deform.steps.rotate.axis")?, r.degrees.to_radians())
+                } else if let Some(sh) = &st.shear {
+                    let (f, t) = (axis(&sh.from)?, axis(&sh.to)?);
+                    if f == t {
+                        return Err("shear `from` and `to` must differ".into());
+                    }
+                    Affine::shear(f, t, sh.k)
+                } else {
+                    Affine::translate(finite(st.translate.unwrap_or_default(), "deform.steps.translate")?)
+                }
+                .map_err(|e| format!("deform step #{}: {e}", i + 1))?;
+                acc = acc.then(&step).map_err(bad)?;
+            }
+            Ok(acc)
+        }
+        _ => Err("field `deform`: give exactly one of `matrix` (4x4, row-vector convention) or `steps`".into()),
+    }
+}
+
+fn curve(c: &CurveSpec, field: &str) -> Result<Curve, String> {
+    let k = c.kind.as_str();
+    let ctx = |m: String| format!("`{field}`: {m}");
+    Ok(match k {
+        "ellipse" | "circle" => Curve::Ellipse {
+            center: finite(c.center.unwrap_or_default(), "center").map_err(ctx)?,
+            a: finite(need(c.a, "a", k, "first axis vector").map_err(ctx)?, "a").map_err(ctx)?,
+            b: finite(need(c.b, "b", k, "second axis vector").map_err(ctx)?, "b").map_err(ctx)?,
+        },
+        "poly" => {
+            let coeffs = c.coeffs.clone().ok_or_else(|| ctx("kind `poly` requires `coeffs`".into()))?;
+            if coeffs.len() < 2 || coeffs.iter().flatten().any(|x| !x.is_finite()) {
+                return Err(ctx("`coeffs` needs at least 2 finite 3-vectors".into()));
+            }
+            Curve::Poly { coeffs }
+        }
+        "helix" => Curve::Helix {
+            r: positive(need(c.r, "r", k, "radius").map_err(ctx)?, "r").map_err(ctx)?,
+            pitch: need(c.pitch, "pitch", k, "rise per radian").map_err(ctx)?,
+        },
+        _ => return Err(ctx(format!("unknown curve kind `{k}`; accepted: ellipse, circle, poly, helix"))),
+    })
+}
+
+fn build(s: &SurfaceSpec) -> Result<Model, String> {
+    let k = s.kind.as_str();
+    let mut m = Model {
+        name: s.name.clone(),
+        kind: k.to_string(),
+        implicit: None,
+        parametric: None,
+        closed: None,
+        closed_map: None,
+        deformation: None,
+        developable: false,
+        scale: 1.0,
+    };
+    match k {
+        "plane" => {
+            let n = finite(need(s.normal, "normal", k, "normal vector")?, "normal")?;
+            if n.iter().all(|x| *x == 0.0) {
+                return Err("field `normal` must not be the zero vector".into());
+            }
+            m.implicit = Some(Implicit::Plane { n, d: s.offset.unwrap_or(0.0) });
+            m.closed = Some(ClosedForm::Plane { n });
+        }
+        "sphere" => {
+            let r = positive(need(s.radius, "radius", k, "radius > 0")?, "radius")?;
+            let center = finite(s.center.unwrap_or_default(), "center")?;
+            m.implicit = Some(Implicit::Sphere { center, r });
+            let base = Parametric::RationalSphere { r };
+            m.parametric = Some(if center == [0.0; 3] {
+                base
+            } else {
+                Parametric::Deformed { base: Box::new(base), map: Affine::translate(center).map_err(|e| e.to_string())? }
+            });
+            m.closed = Some(ClosedForm::Sphere { center, r });
+            m.scale = r;
+        }
+        "cylinder" => {
+            let r = positive(need(s.radius, "radius", k, "radius > 0")?, "radius")?;
+            m.implicit = Some(Implicit::Cylinder { r });
+            m.parametric = Some(Parametric::Cylinder {
+                curve: Curve::Ellipse { center: [0.0; 3], a: [r, 0.0, 0.0], b: [0.0, r, 0.0] },
+                v: [0.0, 0.0, r],
+            });
+            m.closed = Some(ClosedForm::Cylinder { r });
+            m.developable = true;
+            m.scale = r;
+        }
+        "cone" => {
+            let kk = positive(need(s.slope, "slope", k, "tan of the half-angle, > 0")?, "slope")?;
+            m.implicit = Some(Implicit::Cone { k: kk });
+            m.parametric = Some(Parametric::Cone {
+                curve: Curve::Ellipse { center: [0.0, 0.0, 1.0], a: [kk, 0.0, 0.0], b: [0.0, kk, 0.0] },
+                apex: [0.0; 3],
+            });
+            m.closed = Some(ClosedForm::Cone { k: kk });
+            m.developable = true;
+        }
+        "torus" => {
+            let major = positive(need(s.major, "major", k, "major radius R > 0")?, "major")?;
+            let minor = positive(need(s.minor, "minor", k, "tube radius r > 0")?, "minor")?;
+            if minor >= major {
+                return Err(format!("torus needs minor < major (a ring torus); got minor = {minor}, major = {major}"));
+            }
+            m.implicit = Some(Implicit::Torus { major, minor });
+            m.parametric = Some(Parametric::Torus { major, minor });
+            m.closed = Some(ClosedForm::Torus { major, minor });
+            m.scale = minor;
+        }
+        "ellipsoid" => {
+            let [a, b, c] = need(s.axes, "axes", k, "semi-axes [a, b, c] > 0")?;
+            for (v, f) in [(a, "axes[0]"), (b, "axes[1]"), (c, "axes[2]")] {
+                positive(v, f)?;
+            }
+            // A deformed unit sphere (§1.3): M = diag(a, b, c).
+            let map = Affine::scale([a, b, c]).map_err(|e| format!("field `axes`: {e}"))?;
+            m.implicit = Some(Implicit::Deformed { base: Box::new(Implicit::Sphere { center: [0.0; 3], r: 1.0 }), map: map.clone() });
+            m.parametric = Some(Parametric::Deformed { base: Box::new(Parametric::RationalSphere { r: 1.0 }), map: map.clone() });
+            m.deformation = Some(Deformation {
+                map,
+                old_implicit: Some(Implicit::Sphere { center: [0.0; 3], r: 1.0 }),
+                old_parametric: Some(Parametric::RationalSphere { r: 1.0 }),
+            });
+            m.closed = Some(ClosedForm::Ellipsoid { a, b, c });
+            m.scale = a.min(b).min(c);
+        }
+        "quadric" => {
+            let q = match (s.matrix, s.coeffs) {
+                (Some(q), None) => {
+                    let q = Matrix4::from_fn(|i, j| q[i][j]);
+                    if q.iter().any(|x| !x.is_finite()) || (q - q.transpose()).norm() > 0.0 {
+                        return Err("field `matrix` must be a finite symmetric 4x4 matrix".into());
+                    }
+                    q
+                }
+                (None, Some(c)) => {
+                    // A x² + B y² + C z² + D xy + E yz + F xz + G x + H y + I z + J
+                    let c = finite(c, "coeffs")?;
+                    let mut q = Matrix4::from_diagonal(&Vector4::new(c[0], c[1], c[2], c[9]));
+                    let mut put = |i: usize, j: usize, v: f64| {
+                        q[(i, j)] = v / 2.0;
+                        q[(j, i)] = v / 2.0;
+                    };
+                    put(0, 1, c[3]);
+                    put(1, 2, c[4]);
+                    put(0, 2, c[5]);
+                    put(0, 3, c[6]);
+                    put(1, 3, c[7]);
+                    put(2, 3, c[8]);
+                    q
+                }
+                _ => return Err("kind `quadric` requires exactly one of `matrix` (symmetric 4x4) or `coeffs` (10 numbers)".into()),
+            };
+            if q.fixed_view::<3, 3>(0, 0).norm() == 0.0 {
+                return Err("quadric has no quadratic part (the upper 3x3 block is zero)".into());
+            }
+            m.implicit = Some(Implicit::Quadric { q });
+        }
+        "xyz-1" => {
+            m.implicit = Some(Implicit::CubicXyz);
+            m.closed = Some(ClosedForm::CubicXyz);
+        }
+        "heart" => m.implicit = Some(Implicit::Heart),
+        "blend" => {
+            let b = Blend::two_spheres(
+                finite(need(s.c1, "c1", k, "first centre")?, "c1")?,
+                positive(need(s.r1, "r1", k, "first radius")?, "r1")?,
+                finite(need(s.c2, "c2", k, "second centre")?, "c2")?,
+                positive(need(s.r2, "r2", k, "second radius")?, "r2")?,
+                positive(need(s.k, "k", k, "blend radius")?, "k")?,
+            );
+            m.scale = b.r1.min(b.r2);
+            m.implicit = Some(Implicit::Blend(b));
+        }
+        "generalized-cylinder" => {
+            let c = curve(s.curve.as_ref().ok_or("kind `generalized-cylinder` requires `curve`")?, "curve")?;
+            let v = finite(need(s.v, "v", k, "direction vector")?, "v")?;
+            m.parametric = Some(Parametric::Cylinder { curve: c, v });
+            m.developable = true;
+        }
+        "generalized-cone" => {
+            let c = curve(s.curve.as_ref().ok_or("kind `generalized-cone` requires `curve`")?, "curve")?;
+            let apex = finite(need(s.apex, "apex", k, "apex point")?, "apex")?;
+            m.parametric = Some(Parametric::Cone { curve: c, apex });
+            m.developable = true;
+        }
+        "ruled" => {
+            let u1 = curve(s.curve.as_ref().ok_or("kind `ruled` requires `curve` (U1) and `curve2` (U2)")?, "curve")?;
+            let u2 = curve(s.curve2.as_ref().ok_or("kind `ruled` requires `curve2` (U2)")?, "curve2")?;
+            m.parametric = Some(Parametric::Ruled { u1, u2 });
+        }
+        "bezier" => {
+            let c = s.ctrl.as_ref().ok_or("kind `bezier` requires `ctrl` (4 rows of 4 control points)")?;
+            if c.len() != 4 || c.iter().any(|r| r.len() != 4) || c.iter().flatten().flatten().any(|x| !x.is_finite()) {
+                return Err("field `ctrl`: accepted is 4 rows of 4 finite control points [x, y, z]".into());
+            }
+            let ctrl = std::array::from_fn(|i| std::array::from_fn(|j| c[i][j]));
+            m.parametric = Some(Parametric::Bezier { ctrl });
+        }
+        _ => return Err(format!("unknown surface kind `{k}`; accepted: {}", KINDS.join(", "))),
+    }
+    if let Some(d) = &s.deform {
+        let map = deformation(d)?;
+        apply_deformation(&mut m, map);
+    }
+    Ok(m)
+}
+
+/// Deform a model by `map` (1.1), (1.2): F_new(P) = F_old(P·M⁻¹), S_new = S_old·M.
+fn apply_deformation(m: &mut Model, map: Affine) {
+    let (old_i, old_p) = (m.implicit.take(), m.parametric.take());
+    m.implicit = old_i.clone().map(|b| Implicit::Deformed { base: Box::new(b), map: map.clone() });
+    m.parametric = old_p.clone().map(|b| Parametric::Deformed { base: Box::new(b), map: map.clone() });
+    // A closed form survives a conformal map (K/s², H/s); any other map drops it.
+    if m.closed.is_some() && m.closed_map.is_none() && map.is_conformal(1e-12) {
+        let s = map.mu().determinant().abs().cbrt();
+        m.closed_map = Some((map.clone(), s));
+        m.scale *= s;
+    } else {
+        m.closed = None;
+        m.closed_map = None;
+        let sv = map.mu().singular_values();
+        m.scale *= sv.min();
+    }
+    m.deformation = Some(Deformation { map, old_implicit: old_i, old_parametric: old_p });
+}

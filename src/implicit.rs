@@ -1,0 +1,282 @@
+//! Implicit surfaces F(P) = 0 (§1.1), each written once, generic over the number type.
+//!
+//! `eval` is generic over `D: DualNum<Primitive = f64> + Copy`, so automatic
+//! differentiation gives the exact gradient (2.1) and Hessian (§4.1). Hand-derived
+//! closed forms of ∇F and hess F sit beside it (`grad_analytic`, `hess_analytic`) and are
+//! tested against the autodiff result. Polynomial surfaces also carry their exact
+//! trivariate polynomial (`poly`).
+
+use crate::affine::{apply_point_generic, Affine};
+use crate::poly::Poly3;
+use crate::procedural::Blend;
+use nalgebra::{Matrix3, Matrix4, Vector3};
+use num_traits::Zero;
+use num_dual::DualNum;
+
+/// An implicit surface F(x, y, z) = 0 (§1.1). F < 0 is the inside for closed surfaces.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Implicit {
+    /// F = n·P − d.
+    Plane { n: [f64; 3], d: f64 },
+    /// F = |P − c|² − r².
+    Sphere { center: [f64; 3], r: f64 },
+    /// Infinite cylinder about the z axis: F = x² + y² − r².
+    Cylinder { r: f64 },
+    /// Double cone about the z axis with slope k = tan(half-angle): F = x² + y² − k² z².
+    Cone { k: f64 },
+    /// Torus about the z axis: F = (|P|² + R² − r²)² − 4R²(x² + y²).
+    Torus { major: f64, minor: f64 },
+    /// General quadric F = (P,1) Q (P,1)ᵀ with Q symmetric 4×4.
+    Quadric { q: Matrix4<f64> },
+    /// The cubic of exercise 5: F = xyz − 1.
+    CubicXyz,
+    /// A degree-6 algebraic surface (Taubin's heart):
+    /// F = (x² + 9/4 y² + z² − 1)³ − x² z³ − 9/80 y² z³.
+    Heart,
+    /// A deformed surface, F_new(P) = F_old(P·M⁻¹) (1.1).
+    Deformed { base: Box<Implicit>, map: Affine },
+    /// A procedural blend (§1.4), not polynomial.
+    Blend(Blend),
+}
+
+impl Implicit {
+    /// F(P), for any dual number type (§1.1; (1.1) for `Deformed`).
+    pub fn eval<D: DualNum<Primitive = f64> + Copy>(&self, p: [D; 3]) -> D {
+        let [x, y, z] = p;
+        match self {
+            Implicit::Plane { n, d } => x * n[0] + y * n[1] + z * n[2] - *d,
+            Implicit::Sphere { center: c, r } => {
+                let (dx, dy, dz) = (x - c[0], y - c[1], z - c[2]);
+                dx * dx + dy * dy + dz * dz - r * r
+            }
+            Implicit::Cylinder { r } => x * x + y * y - r * r,
+            Implicit::Cone { k } => x * x + y * y - z * z * (k * k),
+            Implicit::Torus { major, minor } => {
+                let s = x * x + y * y + z * z + (major * major - minor * minor);
+                s * s - (x * x + y * y) * (4.0 * major * major)
+            }
+            Implicit::Quadric { q } => {
+                let v = [x, y, z, D::from(1.0)];
+                let mut acc = D::from(0.0);
+                for i in 0..4 {
+                    for j in 0..4 {
+                        if q[(i, j)] != 0.0 {
+                            acc += v[i] * v[j] * q[(i, j)];
+                        }
+                    }
+                }
+                acc
+            }
+            Implicit::CubicXyz => x * y * z - 1.0,
+            Implicit::Heart => {
+                let a = x * x + y * y * 2.25 + z * z - 1.0;
+                let z3 = z * z * z;
+                a * a * a - x * x * z3 - y * y * z3 * (9.0 / 80.0)
+            }
+            Implicit::Deformed { base, map } => base.eval(apply_point_generic(&map.inv, p)),
+            Implicit::Blend(b) => b.eval(p),
+        }
+    }
+
+    /// F at an f64 point.
+    pub fn value(&self, p: &Vector3<f64>) -> f64 {
+        self.eval([p[0], p[1], p[2]])
+    }
+
+    /// The exact trivariate polynomial, for polynomial surfaces (None for the blend).
+    /// For `Deformed` it is the base polynomial composed with M⁻¹ (1.1), which is exact
+    /// when the coefficient ring is exact (see `poly::Poly3::compose_affine`).
+    pub fn poly(&self) -> Option<Poly3<f64>> {
+        let t = Poly3::<f64>::from_terms;
+        Some(match self {
+            Implicit::Plane { n, d } => t(&[(n[0], [1, 0, 0]), (n[1], [0, 1, 0]), (n[2], [0, 0, 1]), (-d, [0, 0, 0])]),
+            Implicit::Sphere { center: c, r } => {
+                let lin = |i: usize| Poly3::var(i) - Poly3::constant(c[i]);
+                lin(0).pow(2) + lin(1).pow(2) + lin(2).pow(2) - Poly3::constant(r * r)
+            }
+            Implicit::Cylinder { r } => t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0]), (-r * r, [0, 0, 0])]),
+            Implicit::Cone { k } => t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0]), (-k * k, [0, 0, 2])]),
+            Implicit::Torus { major, minor } => {
+                let s = t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0]), (1.0, [0, 0, 2]), (major * major - minor * minor, [0, 0, 0])]);
+                let rho2 = t(&[(4.0 * major * major, [2, 0, 0]), (4.0 * major * major, [0, 2, 0])]);
+                s.pow(2) - rho2
+            }
+            Implicit::Quadric { q } => {
+                let mut p = Poly3::zero();
+                let var = |i: usize| if i < 3 { Poly3::var(i) } else { Poly3::constant(1.0) };
+                for i in 0..4 {
+                    for j in 0..4 {
+                        if q[(i, j)] != 0.0 {
+                            p = p + (var(i) * var(j)).scale(&q[(i, j)]);
+                        }
+                    }
+                }
+                p
+            }
+            Implicit::CubicXyz => t(&[(1.0, [1, 1, 1]), (-1.0, [0, 0, 0])]),
+            Implicit::Heart => {
+                let a = t(&[(1.0, [2, 0, 0]), (2.25, [0, 2, 0]), (1.0, [0, 0, 2]), (-1.0, [0, 0, 0])]);
+                a.pow(3) - t(&[(1.0, [2, 0, 3]), (9.0 / 80.0, [0, 2, 3])])
+            }
+            Implicit::Deformed { base, map } => base.poly()?.compose_affine(&map.inv),
+            Implicit::Blend(_) => return None,
+        })
+    }
+
+    /// Hand-derived ∇F (2.1). For `Deformed`, the chain rule gives ∇F_new(P) = M_u⁻¹ ∇F_old(P·M⁻¹),
+    /// i.e. the row N_old·M_u⁻ᵀ of §2.3.
+    pub fn grad_analytic(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        let (x, y, z) = (p[0], p[1], p[2]);
+        match self {
+            Implicit::Plane { n, .. } => Vector3::from(*n),
+            Implicit::Sphere { center: c, .. } => 2.0 * (p - Vector3::from(*c)),
+            Implicit::Cylinder { .. } => Vector3::new(2.0 * x, 2.0 * y, 0.0),
+            Implicit::Cone { k } => Vector3::new(2.0 * x, 2.0 * y, -2.0 * k * k * z),
+            Implicit::Torus { major, minor } => {
+                let s = p.norm_squared() + major * major - minor * minor;
+                let r2 = 8.0 * major * major;
+                Vector3::new(4.0 * s * x - r2 * x, 4.0 * s * y - r2 * y, 4.0 * s * z)
+            }
+            Implicit::Quadric { q } => {
+                let q3: Matrix3<f64> = q.fixed_view::<3, 3>(0, 0).into_owned();
+                let b = Vector3::new(q[(0, 3)] + q[(3, 0)], q[(1, 3)] + q[(3, 1)], q[(2, 3)] + q[(3, 2)]);
+                (q3 + q3.transpose()) * p + b
+            }
+            Implicit::CubicXyz => Vector3::new(y * z, x * z, x * y),
+            Implicit::Heart => {
+                let a = x * x + 2.25 * y * y + z * z - 1.0;
+                let a2 = a * a;
+                Vector3::new(
+                    6.0 * a2 * x - 2.0 * x * z * z * z,
+                    13.5 * a2 * y - 0.225 * y * z * z * z,
+                    6.0 * a2 * z - 3.0 * x * x * z * z - 0.3375 * y * y * z * z,
+                )
+            }
+            Implicit::Deformed { base, map } => {
+                let g_old = base.grad_analytic(&map.point_inv(p));
+                map.normal(&g_old)
+            }
+            Implicit::Blend(b) => b.grad_analytic(p),
+        }
+    }
+
+    /// Hand-derived hess F (§4.1). For `Deformed`, hess F_new = M_u⁻¹ hess F_old M_u⁻ᵀ.
+    pub fn hess_analytic(&self, p: &Vector3<f64>) -> Matrix3<f64> {
+        let (x, y, z) = (p[0], p[1], p[2]);
+        match self {
+            Implicit::Plane { .. } => Matrix3::zeros(),
+            Implicit::Sphere { .. } => Matrix3::identity() * 2.0,
+            Implicit::Cylinder { .. } => Matrix3::from_diagonal(&Vector3::new(2.0, 2.0, 0.0)),
+            Implicit::Cone { k } => Matrix3::from_diagonal(&Vector3::new(2.0, 2.0, -2.0 * k * k)),
+            Implicit::Torus { major, minor } => {
+                let s = p.norm_squared() + major * major - minor * minor;
+                let r2 = 8.0 * major * major;
+                let mut h = 8.0 * p * p.transpose();
+                h += Matrix3::identity() * (4.0 * s);
+                h[(0, 0)] -= r2;
+                h[(1, 1)] -= r2;
+                h
+            }
+            Implicit::Quadric { q } => {
+                let q3: Matrix3<f64> = q.fixed_view::<3, 3>(0, 0).into_owned();
+                q3 + q3.transpose()
+            }
+            Implicit::CubicXyz => Matrix3::new(0.0, z, y, z, 0.0, x, y, x, 0.0),
+            Implicit::Heart => {
+                let a = x * x + 2.25 * y * y + z * z - 1.0;
+                let a2 = a * a;
+                let z2 = z * z;
+                let z3 = z2 * z;
+                let hxx = 6.0 * a2 + 24.0 * x * x * a - 2.0 * z3;
+                let hxy = 54.0 * x * y * a;
+                let hxz = 24.0 * x * z * a - 6.0 * x * z2;
+                let hyy = 13.5 * a2 + 121.5 * y * y * a - 0.225 * z3;
+                let hyz = 54.0 * y * z * a - 0.675 * y * z2;
+                let hzz = 6.0 * a2 + 24.0 * z2 * a - 6.0 * x * x * z - 0.675 * y * y * z;
+                Matrix3::new(hxx, hxy, hxz, hxy, hyy, hyz, hxz, hyz, hzz)
+            }
+            Implicit::Deformed { base, map } => {
+                let h_old = base.hess_analytic(&map.point_inv(p));
+                let a = map.mu_inv_t().transpose(); // M_u^{-1}
+                a * h_old * a.transpose()
+            }
+            Implicit::Blend(b) => b.hess_analytic(p),
+        }
+    }
+
+    /// A short name for tables.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Implicit::Plane { .. } => "plane",
+            Implicit::Sphere { .. } => "sphere",
+            Implicit::Cylinder { .. } => "cylinder",
+            Implicit::Cone { .. } => "cone",
+            Implicit::Torus { .. } => "torus",
+            Implicit::Quadric { .. } => "quadric",
+            Implicit::CubicXyz => "xyz-1",
+            Implicit::Heart => "heart-sextic",
+            Implicit::Deformed { .. } => "deformed",
+            Implicit::Blend(_) => "blend",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::derivative::implicit_autodiff;
+
+    fn all_surfaces() -> Vec<(Implicit, Vector3<f64>)> {
+        let m = Affine::scale([2.0, 0.5, 1.5])
+            .unwrap()
+            .then(&Affine::shear(0, 1, 0.3).unwrap())
+            .unwrap()
+            .then(&Affine::translate([0.2, -0.1, 0.4]).unwrap())
+            .unwrap();
+        let mut q = Matrix4::from_diagonal(&nalgebra::Vector4::new(1.0, 2.0, -0.5, -1.0));
+        q[(0, 1)] = 0.3;
+        q[(1, 0)] = 0.3;
+        q[(2, 3)] = 0.2;
+        q[(3, 2)] = 0.2;
+        let p = Vector3::new(0.31, -0.47, 0.83);
+        vec![
+            (Implicit::Plane { n: [1.0, -2.0, 0.5], d: 0.3 }, p),
+            (Implicit::Sphere { center: [0.1, 0.2, -0.3], r: 1.5 }, p),
+            (Implicit::Cylinder { r: 0.7 }, p),
+            (Implicit::Cone { k: 0.6 }, p),
+            (Implicit::Torus { major: 1.0, minor: 0.3 }, p),
+            (Implicit::Quadric { q }, p),
+            (Implicit::CubicXyz, p),
+            (Implicit::Heart, p),
+            (Implicit::Deformed { base: Box::new(Implicit::Torus { major: 1.0, minor: 0.3 }), map: m }, p),
+            (Implicit::Blend(Blend::two_spheres([-0.5, 0.0, 0.0], 0.6, [0.5, 0.1, 0.0], 0.5, 0.2)), p),
+        ]
+    }
+
+    #[test]
+    fn analytic_derivatives_match_autodiff() {
+        for (s, p) in all_surfaces() {
+            let (f, g, h) = implicit_autodiff(&s, &p);
+            assert!((f - s.value(&p)).abs() <= 1e-14 * (1.0 + f.abs()), "{}", s.kind());
+            let ga = s.grad_analytic(&p);
+            let ha = s.hess_analytic(&p);
+            assert!((ga - g).norm() <= 1e-13 * (1.0 + g.norm()), "{} grad {ga:?} vs {g:?}", s.kind());
+            assert!((ha - h).norm() <= 1e-12 * (1.0 + h.norm()), "{} hess {ha:?} vs {h:?}", s.kind());
+        }
+    }
+
+    #[test]
+    fn poly_matches_eval() {
+        for (s, p) in all_surfaces() {
+            if let Some(poly) = s.poly() {
+                let a = poly.eval([p[0], p[1], p[2]]);
+                let b = s.value(&p);
+                assert!((a - b).abs() <= 1e-13 * (1.0 + b.abs()), "{}: {a} vs {b}", s.kind());
+            } else {
+                assert_eq!(s.kind(), "blend");
+            }
+        }
+        assert_eq!(Implicit::Heart.poly().unwrap().degree(), 6);
+        assert_eq!(Implicit::Torus { major: 2.0, minor: 1.0 }.poly().unwrap().degree(), 4);
+    }
+}

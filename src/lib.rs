@@ -1,0 +1,30 @@
+//! surfbench: a numerical verification and benchmarking harness for the formulas of the
+//! lecture "Surfaces I — The General Theory" (implicit, parametric, deformed and
+//! procedural surfaces; their normals, intersections and curvatures).
+//!
+//! Module map, after the lecture's concepts:
+//! - [`implicit`] F(P) = 0 (§1.1), [`parametric`] P(s,t) (§1.2), [`affine`] and deformed
+//!   surfaces (§1.3), [`procedural`] blends (§1.4), [`poly`] exact polynomials;
+//! - [`derivative`] analytic / autodiff / finite differences, [`normal`] (§2), [`curvature`] (§4);
+//! - [`reference`] closed forms in double-double, [`tolerance`] the one tolerance table,
+//!   [`check`] rows and metrics, [`suite`] the checks, [`lecture`] verdicts and findings;
+//! - [`case`] case files, [`model`] what a case builds, [`sample`] seeded samples, [`report`] outputs.
+
+pub mod affine;
+pub mod case;
+pub mod check;
+pub mod curvature;
+pub mod dd;
+pub mod derivative;
+pub mod implicit;
+pub mod lecture;
+pub mod model;
+pub mod normal;
+pub mod parametric;
+pub mod poly;
+pub mod procedural;
+pub mod reference;
+pub mod report;
+pub mod sample;
+pub mod suite;
+pub mod tolerance;

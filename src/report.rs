@@ -1,0 +1,202 @@
+//! Running the cases and writing the report directory atomically: everything goes to a
+//! temporary sibling directory, which is renamed over the target only when complete, so
+//! an interrupted run leaves the previous report intact.
+
+use crate::case::Case;
+use crate::check::Check;
+use crate::lecture::{verdicts, Finding, Verdict};
+use crate::model::Model;
+use crate::suite::run_surface;
+use crate::tolerance;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// Everything one run produced.
+pub struct RunResult {
+    pub checks: Vec<Check>,
+    pub verdicts: Vec<Verdict>,
+    pub findings: Vec<Finding>,
+    /// (case, surface, formula) groups that fail and were not declared as expected failures.
+    pub unexpected_failures: Vec<(String, String, String)>,
+    /// Declared expected failures that now pass: reported, and they fail the run.
+    pub unexpected_passes: Vec<(String, String, String)>,
+    /// (case, surface, modelled representations).
+    pub modelled: Vec<(String, String, String)>,
+}
+
+impl RunResult {
+    /// 0 when every check passes or fails as declared, 1 otherwise.
+    pub fn exit_code(&self) -> i32 {
+        if self.unexpected_failures.is_empty() && self.unexpected_passes.is_empty() {
+            0
+        } else {
+            1
+        }
+    }
+}
+
+/// Run every case; a panic inside one surface becomes a failed row carrying the reason.
+pub fn run(cases: &[Case], seed: u64, log: &mut dyn FnMut(&str)) -> RunResult {
+    let mut checks = vec![];
+    let mut models: Vec<(String, Model)> = vec![];
+    let mut modelled = vec![];
+    for case in cases {
+        for m in &case.surfaces {
+            log(&format!("case {} / surface {}", case.name, m.name));
+            let rows = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_surface(case, m, seed)));
+            match rows {
+                Ok(r) => checks.extend(r),
+                Err(e) => {
+                    let why = e
+                        .downcast_ref::<&str>()
+                        .map(|s| s.to_string())
+                        .or_else(|| e.downcast_ref::<String>().cloned())
+                        .unwrap_or_else(|| "unknown panic".into());
+                    checks.push(Check {
+                        case: case.name.clone(),
+                        surface: m.name.clone(),
+                        formula: "run".into(),
+                        method: "-".into(),
+                        oracle: "-".into(),
+                        sample: 0,
+                        metric: "panic".into(),
+                        error: f64::INFINITY,
+                        tolerance: 0.0,
+                        pass: false,
+                        value: format!("panic: {why}"),
+                        reference: String::new(),
+                        input: String::new(),
+                    });
+                }
+            }
+            models.push((case.name.clone(), m.clone()));
+            modelled.push((case.name.clone(), m.name.clone(), m.modelled()));
+        }
+    }
+    let (verdicts, findings) = verdicts(&checks, &models);
+    let mut groups: BTreeMap<(String, String, String), bool> = BTreeMap::new();
+    for c in &checks {
+        let e = groups.entry((c.case.clone(), c.surface.clone(), c.formula.clone())).or_insert(true);
+        *e &= c.pass;
+    }
+    let mut unexpected_failures = vec![];
+    let mut unexpected_passes = vec![];
+    for ((case, surface, formula), all_pass) in groups {
+        let expected = cases.iter().find(|c| c.name == case).is_some_and(|c| c.expects_failure(&formula, &surface));
+        match (expected, all_pass) {
+            (true, true) => unexpected_passes.push((case, surface, formula)),
+            (false, false) => unexpected_failures.push((case, surface, formula)),
+            _ => {}
+        }
+    }
+    RunResult { checks, verdicts, findings, unexpected_failures, unexpected_passes, modelled }
+}
+
+fn write_csv<T: serde::Serialize>(path: &Path, rows: &[T], header: &[&str]) -> anyhow::Result<()> {
+    let mut w = csv::WriterBuilder::new().has_headers(!rows.is_empty()).from_path(path)?;
+    if rows.is_empty() {
+        w.write_record(header)?;
+    }
+    for r in rows {
+        w.serialize(r)?;
+    }
+    w.flush()?;
+    Ok(())
+}
+
+/// Write the report into `out`, atomically (temporary directory, then rename).
+pub fn write(out: &Path, r: &RunResult) -> anyhow::Result<()> {
+    let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    std::fs::create_dir_all(parent)?;
+    let tmp: PathBuf = parent.join(format!(".tmp-{}-{}", out.file_name().and_then(|s| s.to_str()).unwrap_or("out"), std::process::id()));
+    if tmp.exists() {
+        std::fs::remove_dir_all(&tmp)?;
+    }
+    std::fs::create_dir_all(&tmp)?;
+    let res = (|| -> anyhow::Result<()> {
+        write_csv(&tmp.join("checks.csv"), &r.checks, &crate::check::CHECK_COLUMNS)?;
+        write_csv(&tmp.join("lecture.csv"), &r.verdicts, &["label", "statement", "surface", "verdict", "max_err", "worst_input"])?;
+        write_csv(&tmp.join("findings.csv"), &r.findings, &["label", "surface", "point", "printed", "correct", "ratio"])?;
+        std::fs::write(tmp.join("report.md"), markdown(r))?;
+        Ok(())
+    })();
+    if let Err(e) = res {
+        let _ = std::fs::remove_dir_all(&tmp);
+        return Err(e);
+    }
+    let old = parent.join(format!(".old-{}", std::process::id()));
+    if out.exists() {
+        std::fs::rename(out, &old)?;
+    }
+    std::fs::rename(&tmp, out)?;
+    if old.exists() {
+        std::fs::remove_dir_all(&old)?;
+    }
+    Ok(())
+}
+
+/// The lecture verdict table as Markdown (also used in the README sample).
+pub fn verdict_table(v: &[Verdict]) -> String {
+    let mut s = String::from("| label | surface | verdict | max error |\n|---|---|---|---|\n");
+    for x in v {
+        let _ = writeln!(s, "| {} | {} | {} | {} |", x.label, x.surface, x.verdict, x.max_err);
+    }
+    s
+}
+
+fn markdown(r: &RunResult) -> String {
+    let mut s = String::from("# surfbench report\n\n");
+    let (pass, fail) = r.checks.iter().fold((0, 0), |(p, f), c| if c.pass { (p + 1, f) } else { (p, f + 1) });
+    let _ = writeln!(s, "{} checks: {pass} pass, {fail} fail.\n", r.checks.len());
+    s.push_str("## Findings: printed formulas that fail\n\n");
+    if r.findings.is_empty() {
+        s.push_str("None.\n\n");
+    } else {
+        s.push_str("| label | surface | point (hex) | printed value | correct value | printed/correct |\n|---|---|---|---|---|---|\n");
+        for f in &r.findings {
+            let _ = writeln!(s, "| {} | {} | `{}` | {} | {} | {} |", f.label, f.surface, f.point, f.printed, f.correct, f.ratio);
+        }
+        s.push('\n');
+    }
+    s.push_str("## Lecture verdicts\n\nVerdicts use exact (autodiff) derivatives. Orientation: implicit H is for n = −∇F/|∇F|, parametric H for n = P_s×P_t/|P_s×P_t|, with κ = x″·n (the sphere has H = +1/R for the inward normal).\n\n");
+    s.push_str(&verdict_table(&r.verdicts));
+    s.push_str("\n## Expected failures that now pass\n\n");
+    if r.unexpected_passes.is_empty() {
+        s.push_str("None.\n");
+    }
+    for (c, su, f) in &r.unexpected_passes {
+        let _ = writeln!(s, "- {c} / {su} / {f}: declared in `expect_fail` but every check passes");
+    }
+    s.push_str("\n## Unexpected failures\n\n");
+    if r.unexpected_failures.is_empty() {
+        s.push_str("None.\n");
+    }
+    for (c, su, f) in &r.unexpected_failures {
+        let _ = writeln!(s, "- {c} / {su} / {f}");
+    }
+    s.push_str("\n## Per formula and method\n\n| formula | method | n | pass | fail | max error |\n|---|---|---|---|---|---|\n");
+    let mut agg: BTreeMap<(String, String), (usize, usize, f64)> = BTreeMap::new();
+    for c in &r.checks {
+        let e = agg.entry((c.formula.clone(), format!("{} ({})", c.method, c.metric))).or_insert((0, 0, 0.0));
+        e.0 += 1;
+        if c.pass {
+            e.1 += 1;
+        }
+        if c.metric != "nonzero" {
+            e.2 = e.2.max(c.error);
+        }
+    }
+    for ((f, m), (n, p, mx)) in agg {
+        let _ = writeln!(s, "| {f} | {m} | {n} | {p} | {} | {mx:.3e} |", n - p);
+    }
+    s.push_str("\n## What each case modelled\n\n| case | surface | representations |\n|---|---|---|\n");
+    for (c, su, m) in &r.modelled {
+        let _ = writeln!(s, "| {c} | {su} | {m} |");
+    }
+    s.push_str("\n## Tolerances\n\n| name | value | reason |\n|---|---|---|\n");
+    for t in tolerance::TABLE {
+        let _ = writeln!(s, "| {} | {:e} | {} |", t.name, t.value, t.reason.split_whitespace().collect::<Vec<_>>().join(" "));
+    }
+    s
+}

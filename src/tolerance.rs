@@ -1,0 +1,114 @@
+//! The one table of tolerances, each with its reason. Every check in surfbench takes its
+//! tolerance from here (a case file may only tighten or override one explicitly, and the
+//! override is recorded in the check's `tolerance` column).
+//!
+//! The tolerances are set from the error analysis of the *correct* formula under each
+//! derivative method. A printed formula that fails does so by an O(1) factor (or a power
+//! of |∇F|), far past these, so no tolerance is near a printed formula's error.
+
+use crate::derivative::Method;
+
+/// One tolerance with its justification.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tolerance {
+    pub name: &'static str,
+    pub value: f64,
+    pub reason: &'static str,
+}
+
+/// Normal direction, exact derivatives (analytic, autodiff): angle in radians.
+pub const NORMAL_EXACT: Tolerance = Tolerance {
+    name: "normal-angle-exact",
+    value: 1e-13,
+    reason: "∇F or P_s×P_t from exact derivatives carries a few ulps per component, but the \
+             sample point itself is only within ~1 ulp of the surface and the sums in ∇F cancel \
+             (torus: 4S·x − 8R²x, cond ≈ R/r); the worst measured on the shipped cases is 1.2e-15 rad, \
+             and 1e-13 rad (≈ 450 ulps of angle) keeps a ~100× margin while a wrong formula is \
+             off by ≥ 1e-3 rad",
+};
+
+/// Normal direction from central differences: angle in radians.
+pub const NORMAL_FD: Tolerance = Tolerance {
+    name: "normal-angle-fd",
+    value: 1e-5,
+    reason: "central differences with step h (relative to L) have truncation error \
+             ~h²·|F‴|·L²/(6|∇F|) and rounding error ~ε·|F|/(h|∇F|); at the default h = 1e-4 the \
+             truncation term is ≤ 1e-8 × |F‴|L²/|∇F|, a factor that reaches ~1e3 at regular points \
+             of the degree-6 heart (measured worst: 1.8e-6 rad there, 1e-7 elsewhere), so 1e-5 \
+             flags a broken stencil, not the expected O(h²)",
+};
+
+/// Curvature (K, H) from exact derivatives: relative error.
+pub const CURVATURE_EXACT: Tolerance = Tolerance {
+    name: "curvature-rel-exact",
+    value: 1e-11,
+    reason: "the curvature formulas subtract O(|∇F|²|hess|) terms ((4.2)'s |∇F|²tr − ∇F·hess·∇Fᵀ) \
+             and divide by |∇F|³⁻⁴; with the shipped surfaces' condition (≤ 1e4 at the sampled \
+             points) the worst measured error is 4e-13, and 1e-11 keeps a 25× margin",
+};
+
+/// Curvature from central differences: relative error.
+pub const CURVATURE_FD: Tolerance = Tolerance {
+    name: "curvature-rel-fd",
+    value: 1e-4,
+    reason: "second differences have rounding error ~ε·|F|/(h²|∇F|) plus truncation ~h²; at the \
+             default h = 1e-4 (relative to the surface's length scale) that is ~1e-8 + 1e-8·|F⁗|, \
+             and 1e-4 leaves room for the larger fourth derivatives of the torus and the sextic",
+};
+
+/// Floor for relative curvature errors, as a fraction of the principal-curvature scale
+/// κ_max = max(|κ₁|, |κ₂|) of the reference (κ_max² for K, κ_max for H; 1/L when κ_max = 0).
+pub const CURVATURE_FLOOR: Tolerance = Tolerance {
+    name: "curvature-floor",
+    value: 1e-2,
+    reason: "K = κ₁κ₂ and H = (κ₁+κ₂)/2 can be 0 or tiny while κ_max is not (cylinders, cones, \
+             the torus's top circles), and a correct formula then has an absolute error ~c·ε·κ_max² \
+             (resp. κ_max); errors are divided by max(|ref|, 1e-2 × κ_max^p), so values below 1% \
+             of the curvature scale are measured against that scale rather than against 0",
+};
+
+/// Residual |F(P)| / (|∇F(P)|·L) for a point that should lie on the surface ((1.1), (1.2)).
+pub const RESIDUAL: Tolerance = Tolerance {
+    name: "residual",
+    value: 1e-12,
+    reason: "|F|/|∇F| is the first-order distance to the surface; mapping a point by M and back \
+             by M⁻¹ costs ~cond(M_u)·ε relative to L, and the shipped maps have cond ≤ 1e2, so \
+             1e-12 is 50× the worst expected value (1e2 · 2.2e-16)",
+};
+
+/// Threshold above which a claimed non-zero (the fourth coordinate of (N,0)·M⁻ᵀ) counts as non-zero.
+pub const NONZERO: Tolerance = Tolerance {
+    name: "nonzero",
+    value: 1e-12,
+    reason: "the fourth coordinate is −N·(w M_u⁻¹); relative to |N||w M_u⁻¹| rounding alone \
+             gives ≤ 3ε, so a value above 1e-12 is a genuine non-zero",
+};
+
+/// Distance in units in the last place, for values with a correctly rounded (double-double) reference.
+pub const ULP_STD: Tolerance = Tolerance {
+    name: "ulp-std",
+    value: 256.0,
+    reason: "the standard curvature forms take ~40 flops with cancellation of order the \
+             surface's local condition; the worst measured on the shipped closed-form cases is \
+             23 ulps, and 256 ulps (≈ 5.7e-14 relative) keeps a 10× margin",
+};
+
+/// Every entry, for the report and `surfbench tolerances`.
+pub const TABLE: &[Tolerance] =
+    &[NORMAL_EXACT, NORMAL_FD, CURVATURE_EXACT, CURVATURE_FD, CURVATURE_FLOOR, RESIDUAL, NONZERO, ULP_STD];
+
+/// The normal tolerance for a derivative method.
+pub fn normal(method: Method) -> Tolerance {
+    match method {
+        Method::Fd(_) => NORMAL_FD,
+        _ => NORMAL_EXACT,
+    }
+}
+
+/// The curvature tolerance for a derivative method.
+pub fn curvature(method: Method) -> Tolerance {
+    match method {
+        Method::Fd(_) => CURVATURE_FD,
+        _ => CURVATURE_EXACT,
+    }
+}
