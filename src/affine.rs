@@ -64,9 +64,16 @@ impl Affine {
             return Err(AffineError::Singular);
         }
         // smin can underflow to 0 in the SVD even when det ≠ 0: that is infinite condition.
-        let condition = if smin > 0.0 { smax / smin } else { f64::INFINITY };
+        let condition = if smin > 0.0 {
+            smax / smin
+        } else {
+            f64::INFINITY
+        };
         if !(condition <= MAX_CONDITION) {
-            return Err(AffineError::IllConditioned { cond: condition, limit: MAX_CONDITION });
+            return Err(AffineError::IllConditioned {
+                cond: condition,
+                limit: MAX_CONDITION,
+            });
         }
         let mu_inv = mu.try_inverse().ok_or(AffineError::Singular)?;
         let w = RowVector3::new(m[(3, 0)], m[(3, 1)], m[(3, 2)]);
@@ -110,7 +117,8 @@ impl Affine {
         // nalgebra's rotation acts on column vectors: p' = R p. For rows p' = p R^T.
         let r = nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(ax), angle);
         let mut m = Matrix4::identity();
-        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&r.matrix().transpose());
+        m.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&r.matrix().transpose());
         Affine::new(m)
     }
 
@@ -179,7 +187,10 @@ pub fn apply_point(a: &Matrix4<f64>, p: &Vector3<f64>) -> Vector3<f64> {
 }
 
 /// `(P, 1) * A` for any number type, used to compose F_old(P * M^{-1}) generically (1.1).
-pub fn apply_point_generic<D: DualNum<Primitive = f64> + Copy>(a: &Matrix4<f64>, p: [D; 3]) -> [D; 3] {
+pub fn apply_point_generic<D: DualNum<Primitive = f64> + Copy>(
+    a: &Matrix4<f64>,
+    p: [D; 3],
+) -> [D; 3] {
     let mut out = [D::from(0.0); 3];
     for (j, o) in out.iter_mut().enumerate() {
         *o = p[0] * a[(0, j)] + p[1] * a[(1, j)] + p[2] * a[(2, j)] + a[(3, j)];
@@ -215,13 +226,25 @@ mod tests {
 
     #[test]
     fn rejects_bad_matrices() {
-        assert!(matches!(Affine::scale([1.0, 1.0, 1e-300]), Err(AffineError::IllConditioned { .. })));
-        assert!(matches!(Affine::scale([1.0, 1.0, 1e-15]), Err(AffineError::IllConditioned { .. })));
+        assert!(matches!(
+            Affine::scale([1.0, 1.0, 1e-300]),
+            Err(AffineError::IllConditioned { .. })
+        ));
+        assert!(matches!(
+            Affine::scale([1.0, 1.0, 1e-15]),
+            Err(AffineError::IllConditioned { .. })
+        ));
         assert!(Affine::scale([1.0, 1.0, 1e-13]).is_ok());
-        assert!(matches!(Affine::scale([1.0, 1.0, 0.0]), Err(AffineError::Singular)));
+        assert!(matches!(
+            Affine::scale([1.0, 1.0, 0.0]),
+            Err(AffineError::Singular)
+        ));
         let mut m = Matrix4::identity();
         m[(1, 2)] = f64::NAN;
-        assert!(matches!(Affine::new(m), Err(AffineError::NonFinite { row: 1, col: 2 })));
+        assert!(matches!(
+            Affine::new(m),
+            Err(AffineError::NonFinite { row: 1, col: 2 })
+        ));
         let mut m = Matrix4::identity();
         m[(0, 3)] = 1.0;
         assert!(matches!(Affine::new(m), Err(AffineError::NotAffine { .. })));

@@ -17,14 +17,41 @@ pub const MAX_SAMPLES: usize = 100_000;
 
 /// Every formula label a case may name.
 pub const FORMULAS: &[&str] = &[
-    "1.1", "1.2", "2.1", "2.2", "2.3", "2.3-tangent-rule", "2.3-w", "4.1a", "4.1b", "4.1-std", "4.2a", "4.2b", "4.2-std",
-    "4.3", "4.4", "S4.3", "agree",
+    "1.1",
+    "1.2",
+    "2.1",
+    "2.2",
+    "2.3",
+    "2.3-tangent-rule",
+    "2.3-w",
+    "4.1a",
+    "4.1b",
+    "4.1-std",
+    "4.2a",
+    "4.2b",
+    "4.2-std",
+    "4.3",
+    "4.4",
+    "S4.3",
+    "agree",
 ];
 
 /// Every surface kind a case may name.
 pub const KINDS: &[&str] = &[
-    "plane", "sphere", "cylinder", "cone", "torus", "ellipsoid", "quadric", "xyz-1", "heart", "blend",
-    "generalized-cylinder", "generalized-cone", "ruled", "bezier",
+    "plane",
+    "sphere",
+    "cylinder",
+    "cone",
+    "torus",
+    "ellipsoid",
+    "quadric",
+    "xyz-1",
+    "heart",
+    "blend",
+    "generalized-cylinder",
+    "generalized-cone",
+    "ruled",
+    "bezier",
 ];
 
 /// A case-file error: names the file, the field and what is accepted.
@@ -172,7 +199,10 @@ impl Case {
 /// Load and validate one case file.
 pub fn load(path: &Path) -> Result<Case, CaseError> {
     let file = path.display().to_string();
-    let err = |msg: String| CaseError { file: file.clone(), msg };
+    let err = |msg: String| CaseError {
+        file: file.clone(),
+        msg,
+    };
     let text = std::fs::read_to_string(path).map_err(|e| err(format!("cannot read: {e}")))?;
     parse(&text, path)
 }
@@ -180,13 +210,23 @@ pub fn load(path: &Path) -> Result<Case, CaseError> {
 /// Parse and validate case text (`path` is used in messages).
 pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
     let file = path.display().to_string();
-    let err = |msg: String| CaseError { file: file.clone(), msg };
-    let raw: CaseFile = toml::from_str(text).map_err(|e| err(e.to_string().trim_end().replace('\n', " | ")))?;
+    let err = |msg: String| CaseError {
+        file: file.clone(),
+        msg,
+    };
+    let raw: CaseFile =
+        toml::from_str(text).map_err(|e| err(e.to_string().trim_end().replace('\n', " | ")))?;
     if raw.samples == 0 || raw.samples > MAX_SAMPLES {
-        return Err(err(format!("field `samples` = {}: accepted is 1 to {MAX_SAMPLES}", raw.samples)));
+        return Err(err(format!(
+            "field `samples` = {}: accepted is 1 to {MAX_SAMPLES}",
+            raw.samples
+        )));
     }
     if !(raw.sample_box > 0.0 && raw.sample_box.is_finite()) {
-        return Err(err(format!("field `sample_box` = {}: accepted is a finite number > 0", raw.sample_box)));
+        return Err(err(format!(
+            "field `sample_box` = {}: accepted is a finite number > 0",
+            raw.sample_box
+        )));
     }
     let mut methods = vec![];
     for m in &raw.methods {
@@ -194,15 +234,26 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
             err(format!("field `methods`: unknown method `{m}`; accepted: analytic, autodiff, fd-h<step> (e.g. fd-h1e-5)"))
         })?);
     }
-    for f in raw.formulas.iter().map(String::as_str).chain(raw.expect_fail.iter().map(|e| e.split('@').next().unwrap_or(""))) {
+    for f in raw.formulas.iter().map(String::as_str).chain(
+        raw.expect_fail
+            .iter()
+            .map(|e| e.split('@').next().unwrap_or("")),
+    ) {
         if !FORMULAS.contains(&f) {
-            return Err(err(format!("unknown formula `{f}` in `formulas`/`expect_fail`; accepted: {}", FORMULAS.join(", "))));
+            return Err(err(format!(
+                "unknown formula `{f}` in `formulas`/`expect_fail`; accepted: {}",
+                FORMULAS.join(", ")
+            )));
         }
     }
     let mut surfaces = vec![];
     for (i, s) in raw.surface.iter().enumerate() {
         if surfaces.iter().any(|m: &Model| m.name == s.name) {
-            return Err(err(format!("[[surface]] #{}: duplicate surface name `{}`", i + 1, s.name)));
+            return Err(err(format!(
+                "[[surface]] #{}: duplicate surface name `{}`",
+                i + 1,
+                s.name
+            )));
         }
         let m = build(s).map_err(|m| err(format!("[[surface]] `{}` (#{}): {m}", s.name, i + 1)))?;
         surfaces.push(m);
@@ -232,7 +283,9 @@ fn positive(x: f64, field: &str) -> Result<f64, String> {
     if x > 0.0 && x.is_finite() {
         Ok(x)
     } else {
-        Err(format!("field `{field}` = {x}: accepted is a finite number > 0"))
+        Err(format!(
+            "field `{field}` = {x}: accepted is a finite number > 0"
+        ))
     }
 }
 
@@ -240,7 +293,9 @@ fn finite<const N: usize>(v: [f64; N], field: &str) -> Result<[f64; N], String> 
     if v.iter().all(|x| x.is_finite()) {
         Ok(v)
     } else {
-        Err(format!("field `{field}` has a non-finite entry: accepted are finite numbers"))
+        Err(format!(
+            "field `{field}` has a non-finite entry: accepted are finite numbers"
+        ))
     }
 }
 
@@ -260,17 +315,28 @@ fn deformation(d: &DeformSpec) -> Result<Affine, String> {
         (None, Some(steps)) => {
             let mut acc = Affine::identity();
             for (i, st) in steps.iter().enumerate() {
-                let n = [st.scale.is_some(), st.rotate.is_some(), st.shear.is_some(), st.translate.is_some()]
-                    .iter()
-                    .filter(|x| **x)
-                    .count();
+                let n = [
+                    st.scale.is_some(),
+                    st.rotate.is_some(),
+                    st.shear.is_some(),
+                    st.translate.is_some(),
+                ]
+                .iter()
+                .filter(|x| **x)
+                .count();
                 if n != 1 {
-                    return Err(format!("deform step #{}: give exactly one of scale, rotate, shear, translate", i + 1));
+                    return Err(format!(
+                        "deform step #{}: give exactly one of scale, rotate, shear, translate",
+                        i + 1
+                    ));
                 }
                 let step = if let Some(s) = st.scale {
                     Affine::scale(finite(s, "deform.steps.scale")?)
                 } else if let Some(r) = &st.rotate {
-                    Affine::rotate(finite(r.axis, "deform.steps.rotate.axis")?, r.degrees.to_radians())
+                    Affine::rotate(
+                        finite(r.axis, "deform.steps.rotate.axis")?,
+                        r.degrees.to_radians(),
+                    )
                 } else if let Some(sh) = &st.shear {
                     let (f, t) = (axis(&sh.from)?, axis(&sh.to)?);
                     if f == t {
@@ -278,14 +344,20 @@ fn deformation(d: &DeformSpec) -> Result<Affine, String> {
                     }
                     Affine::shear(f, t, sh.k)
                 } else {
-                    Affine::translate(finite(st.translate.unwrap_or_default(), "deform.steps.translate")?)
+                    Affine::translate(finite(
+                        st.translate.unwrap_or_default(),
+                        "deform.steps.translate",
+                    )?)
                 }
                 .map_err(|e| format!("deform step #{}: {e}", i + 1))?;
                 acc = acc.then(&step).map_err(bad)?;
             }
             Ok(acc)
         }
-        _ => Err("field `deform`: give exactly one of `matrix` (4x4, row-vector convention) or `steps`".into()),
+        _ => Err(
+            "field `deform`: give exactly one of `matrix` (4x4, row-vector convention) or `steps`"
+                .into(),
+        ),
     }
 }
 
@@ -299,7 +371,10 @@ fn curve(c: &CurveSpec, field: &str) -> Result<Curve, String> {
             b: finite(need(c.b, "b", k, "second axis vector").map_err(ctx)?, "b").map_err(ctx)?,
         },
         "poly" => {
-            let coeffs = c.coeffs.clone().ok_or_else(|| ctx("kind `poly` requires `coeffs`".into()))?;
+            let coeffs = c
+                .coeffs
+                .clone()
+                .ok_or_else(|| ctx("kind `poly` requires `coeffs`".into()))?;
             if coeffs.len() < 2 || coeffs.iter().flatten().any(|x| !x.is_finite()) {
                 return Err(ctx("`coeffs` needs at least 2 finite 3-vectors".into()));
             }
@@ -309,7 +384,11 @@ fn curve(c: &CurveSpec, field: &str) -> Result<Curve, String> {
             r: positive(need(c.r, "r", k, "radius").map_err(ctx)?, "r").map_err(ctx)?,
             pitch: need(c.pitch, "pitch", k, "rise per radian").map_err(ctx)?,
         },
-        _ => return Err(ctx(format!("unknown curve kind `{k}`; accepted: ellipse, circle, poly, helix"))),
+        _ => {
+            return Err(ctx(format!(
+                "unknown curve kind `{k}`; accepted: ellipse, circle, poly, helix"
+            )))
+        }
     })
 }
 
@@ -332,7 +411,10 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
             if n.iter().all(|x| *x == 0.0) {
                 return Err("field `normal` must not be the zero vector".into());
             }
-            m.implicit = Some(Implicit::Plane { n, d: s.offset.unwrap_or(0.0) });
+            m.implicit = Some(Implicit::Plane {
+                n,
+                d: s.offset.unwrap_or(0.0),
+            });
             m.closed = Some(ClosedForm::Plane { n });
         }
         "sphere" => {
@@ -343,7 +425,10 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
             m.parametric = Some(if center == [0.0; 3] {
                 base
             } else {
-                Parametric::Deformed { base: Box::new(base), map: Affine::translate(center).map_err(|e| e.to_string())? }
+                Parametric::Deformed {
+                    base: Box::new(base),
+                    map: Affine::translate(center).map_err(|e| e.to_string())?,
+                }
             });
             m.closed = Some(ClosedForm::Sphere { center, r });
             m.scale = r;
@@ -352,7 +437,11 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
             let r = positive(need(s.radius, "radius", k, "radius > 0")?, "radius")?;
             m.implicit = Some(Implicit::Cylinder { r });
             m.parametric = Some(Parametric::Cylinder {
-                curve: Curve::Ellipse { center: [0.0; 3], a: [r, 0.0, 0.0], b: [0.0, r, 0.0] },
+                curve: Curve::Ellipse {
+                    center: [0.0; 3],
+                    a: [r, 0.0, 0.0],
+                    b: [0.0, r, 0.0],
+                },
                 v: [0.0, 0.0, r],
             });
             m.closed = Some(ClosedForm::Cylinder { r });
@@ -360,10 +449,17 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
             m.scale = r;
         }
         "cone" => {
-            let kk = positive(need(s.slope, "slope", k, "tan of the half-angle, > 0")?, "slope")?;
+            let kk = positive(
+                need(s.slope, "slope", k, "tan of the half-angle, > 0")?,
+                "slope",
+            )?;
             m.implicit = Some(Implicit::Cone { k: kk });
             m.parametric = Some(Parametric::Cone {
-                curve: Curve::Ellipse { center: [0.0, 0.0, 1.0], a: [kk, 0.0, 0.0], b: [0.0, kk, 0.0] },
+                curve: Curve::Ellipse {
+                    center: [0.0, 0.0, 1.0],
+                    a: [kk, 0.0, 0.0],
+                    b: [0.0, kk, 0.0],
+                },
                 apex: [0.0; 3],
             });
             m.closed = Some(ClosedForm::Cone { k: kk });
@@ -387,11 +483,23 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
             }
             // A deformed unit sphere (§1.3): M = diag(a, b, c).
             let map = Affine::scale([a, b, c]).map_err(|e| format!("field `axes`: {e}"))?;
-            m.implicit = Some(Implicit::Deformed { base: Box::new(Implicit::Sphere { center: [0.0; 3], r: 1.0 }), map: map.clone() });
-            m.parametric = Some(Parametric::Deformed { base: Box::new(Parametric::RationalSphere { r: 1.0 }), map: map.clone() });
+            m.implicit = Some(Implicit::Deformed {
+                base: Box::new(Implicit::Sphere {
+                    center: [0.0; 3],
+                    r: 1.0,
+                }),
+                map: map.clone(),
+            });
+            m.parametric = Some(Parametric::Deformed {
+                base: Box::new(Parametric::RationalSphere { r: 1.0 }),
+                map: map.clone(),
+            });
             m.deformation = Some(Deformation {
                 map,
-                old_implicit: Some(Implicit::Sphere { center: [0.0; 3], r: 1.0 }),
+                old_implicit: Some(Implicit::Sphere {
+                    center: [0.0; 3],
+                    r: 1.0,
+                }),
                 old_parametric: Some(Parametric::RationalSphere { r: 1.0 }),
             });
             m.closed = Some(ClosedForm::Ellipsoid { a, b, c });
@@ -446,31 +554,64 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
             m.implicit = Some(Implicit::Blend(b));
         }
         "generalized-cylinder" => {
-            let c = curve(s.curve.as_ref().ok_or("kind `generalized-cylinder` requires `curve`")?, "curve")?;
+            let c = curve(
+                s.curve
+                    .as_ref()
+                    .ok_or("kind `generalized-cylinder` requires `curve`")?,
+                "curve",
+            )?;
             let v = finite(need(s.v, "v", k, "direction vector")?, "v")?;
             m.parametric = Some(Parametric::Cylinder { curve: c, v });
             m.developable = true;
         }
         "generalized-cone" => {
-            let c = curve(s.curve.as_ref().ok_or("kind `generalized-cone` requires `curve`")?, "curve")?;
+            let c = curve(
+                s.curve
+                    .as_ref()
+                    .ok_or("kind `generalized-cone` requires `curve`")?,
+                "curve",
+            )?;
             let apex = finite(need(s.apex, "apex", k, "apex point")?, "apex")?;
             m.parametric = Some(Parametric::Cone { curve: c, apex });
             m.developable = true;
         }
         "ruled" => {
-            let u1 = curve(s.curve.as_ref().ok_or("kind `ruled` requires `curve` (U1) and `curve2` (U2)")?, "curve")?;
-            let u2 = curve(s.curve2.as_ref().ok_or("kind `ruled` requires `curve2` (U2)")?, "curve2")?;
+            let u1 = curve(
+                s.curve
+                    .as_ref()
+                    .ok_or("kind `ruled` requires `curve` (U1) and `curve2` (U2)")?,
+                "curve",
+            )?;
+            let u2 = curve(
+                s.curve2
+                    .as_ref()
+                    .ok_or("kind `ruled` requires `curve2` (U2)")?,
+                "curve2",
+            )?;
             m.parametric = Some(Parametric::Ruled { u1, u2 });
         }
         "bezier" => {
-            let c = s.ctrl.as_ref().ok_or("kind `bezier` requires `ctrl` (4 rows of 4 control points)")?;
-            if c.len() != 4 || c.iter().any(|r| r.len() != 4) || c.iter().flatten().flatten().any(|x| !x.is_finite()) {
-                return Err("field `ctrl`: accepted is 4 rows of 4 finite control points [x, y, z]".into());
+            let c = s
+                .ctrl
+                .as_ref()
+                .ok_or("kind `bezier` requires `ctrl` (4 rows of 4 control points)")?;
+            if c.len() != 4
+                || c.iter().any(|r| r.len() != 4)
+                || c.iter().flatten().flatten().any(|x| !x.is_finite())
+            {
+                return Err(
+                    "field `ctrl`: accepted is 4 rows of 4 finite control points [x, y, z]".into(),
+                );
             }
             let ctrl = std::array::from_fn(|i| std::array::from_fn(|j| c[i][j]));
             m.parametric = Some(Parametric::Bezier { ctrl });
         }
-        _ => return Err(format!("unknown surface kind `{k}`; accepted: {}", KINDS.join(", "))),
+        _ => {
+            return Err(format!(
+                "unknown surface kind `{k}`; accepted: {}",
+                KINDS.join(", ")
+            ))
+        }
     }
     if let Some(d) = &s.deform {
         let map = deformation(d)?;
@@ -482,8 +623,14 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
 /// Deform a model by `map` (1.1), (1.2): F_new(P) = F_old(P·M⁻¹), S_new = S_old·M.
 fn apply_deformation(m: &mut Model, map: Affine) {
     let (old_i, old_p) = (m.implicit.take(), m.parametric.take());
-    m.implicit = old_i.clone().map(|b| Implicit::Deformed { base: Box::new(b), map: map.clone() });
-    m.parametric = old_p.clone().map(|b| Parametric::Deformed { base: Box::new(b), map: map.clone() });
+    m.implicit = old_i.clone().map(|b| Implicit::Deformed {
+        base: Box::new(b),
+        map: map.clone(),
+    });
+    m.parametric = old_p.clone().map(|b| Parametric::Deformed {
+        base: Box::new(b),
+        map: map.clone(),
+    });
     // A closed form survives a conformal map (K/s², H/s); any other map drops it.
     if m.closed.is_some() && m.closed_map.is_none() && map.is_conformal(1e-12) {
         let s = map.mu().determinant().abs().cbrt();
@@ -495,5 +642,9 @@ fn apply_deformation(m: &mut Model, map: Affine) {
         let sv = map.mu().singular_values();
         m.scale *= sv.min();
     }
-    m.deformation = Some(Deformation { map, old_implicit: old_i, old_parametric: old_p });
+    m.deformation = Some(Deformation {
+        map,
+        old_implicit: old_i,
+        old_parametric: old_p,
+    });
 }

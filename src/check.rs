@@ -5,8 +5,21 @@ use nalgebra::Vector3;
 use serde::Serialize;
 
 /// The columns of `checks.csv`, in order.
-pub const CHECK_COLUMNS: [&str; 13] =
-    ["case", "surface", "formula", "method", "oracle", "sample", "metric", "error", "tolerance", "pass", "value", "reference", "input"];
+pub const CHECK_COLUMNS: [&str; 13] = [
+    "case",
+    "surface",
+    "formula",
+    "method",
+    "oracle",
+    "sample",
+    "metric",
+    "error",
+    "tolerance",
+    "pass",
+    "value",
+    "reference",
+    "input",
+];
 
 /// One row of `checks.csv`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -46,7 +59,11 @@ pub fn hex(x: f64) -> String {
     if exp == 0 && mant == 0 {
         return format!("{sign}0x0p+0");
     }
-    let (lead, e) = if exp == 0 { (0, -1022) } else { (1, exp - 1023) };
+    let (lead, e) = if exp == 0 {
+        (0, -1022)
+    } else {
+        (1, exp - 1023)
+    };
     let mut digits = format!("{mant:013x}");
     while digits.ends_with('0') {
         digits.pop();
@@ -119,9 +136,22 @@ mod tests {
 
     #[test]
     fn hex_round_trips() {
-        for &x in &[3.0, 0.1, -1e-300, 5e-324, 1e300, -0.0, 1.0, std::f64::consts::PI] {
+        for &x in &[
+            3.0,
+            0.1,
+            -1e-300,
+            5e-324,
+            1e300,
+            -0.0,
+            1.0,
+            std::f64::consts::PI,
+        ] {
             let h = hex(x);
-            assert_eq!(parse_hex(&h).map(f64::to_bits), Some(x.to_bits()), "{x} -> {h}");
+            assert_eq!(
+                parse_hex(&h).map(f64::to_bits),
+                Some(x.to_bits()),
+                "{x} -> {h}"
+            );
         }
         assert_eq!(hex(3.0), "0x1.8p+1");
         assert_eq!(hex(1.0), "0x1p+0");

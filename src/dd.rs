@@ -12,7 +12,14 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 use twofloat::TwoFloat;
 
 /// A number type the closed-form references are written over (f64 or [`Dd`]).
-pub trait Real: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> {
+pub trait Real:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
     fn of(x: f64) -> Self;
     fn sqrt(self) -> Self;
     fn to_f64(self) -> f64;
@@ -102,7 +109,11 @@ mod tests {
         let residual = (ours * Dd::of(9.0) - Dd::of(1.0)).to_f64().abs();
         assert!(residual < 1e-31, "{residual:e}");
         // Records the upstream defect; if twofloat fixes it, this assert tells us.
-        assert_eq!(upstream.lo(), 0.0, "twofloat's TwoFloat/TwoFloat division changed: re-check the repair");
+        assert_eq!(
+            upstream.lo(),
+            0.0,
+            "twofloat's TwoFloat/TwoFloat division changed: re-check the repair"
+        );
     }
 
     #[test]

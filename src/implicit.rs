@@ -7,11 +7,12 @@
 //! trivariate polynomial (`poly`).
 
 use crate::affine::{apply_point_generic, Affine};
-use crate::poly::Poly3;
+use crate::poly::{exact_affine_inverse, Poly1, Poly3};
 use crate::procedural::Blend;
 use nalgebra::{Matrix3, Matrix4, Vector3};
-use num_traits::Zero;
 use num_dual::DualNum;
+use num_rational::BigRational;
+use num_traits::Zero;
 
 /// An implicit surface F(x, y, z) = 0 (§1.1). F < 0 is the inside for closed surfaces.
 #[derive(Debug, Clone, PartialEq)]
@@ -89,21 +90,42 @@ impl Implicit {
     pub fn poly(&self) -> Option<Poly3<f64>> {
         let t = Poly3::<f64>::from_terms;
         Some(match self {
-            Implicit::Plane { n, d } => t(&[(n[0], [1, 0, 0]), (n[1], [0, 1, 0]), (n[2], [0, 0, 1]), (-d, [0, 0, 0])]),
+            Implicit::Plane { n, d } => t(&[
+                (n[0], [1, 0, 0]),
+                (n[1], [0, 1, 0]),
+                (n[2], [0, 0, 1]),
+                (-d, [0, 0, 0]),
+            ]),
             Implicit::Sphere { center: c, r } => {
                 let lin = |i: usize| Poly3::var(i) - Poly3::constant(c[i]);
                 lin(0).pow(2) + lin(1).pow(2) + lin(2).pow(2) - Poly3::constant(r * r)
             }
-            Implicit::Cylinder { r } => t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0]), (-r * r, [0, 0, 0])]),
+            Implicit::Cylinder { r } => {
+                t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0]), (-r * r, [0, 0, 0])])
+            }
             Implicit::Cone { k } => t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0]), (-k * k, [0, 0, 2])]),
             Implicit::Torus { major, minor } => {
-                let s = t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0]), (1.0, [0, 0, 2]), (major * major - minor * minor, [0, 0, 0])]);
-                let rho2 = t(&[(4.0 * major * major, [2, 0, 0]), (4.0 * major * major, [0, 2, 0])]);
+                let s = t(&[
+                    (1.0, [2, 0, 0]),
+                    (1.0, [0, 2, 0]),
+                    (1.0, [0, 0, 2]),
+                    (major * major - minor * minor, [0, 0, 0]),
+                ]);
+                let rho2 = t(&[
+                    (4.0 * major * major, [2, 0, 0]),
+                    (4.0 * major * major, [0, 2, 0]),
+                ]);
                 s.pow(2) - rho2
             }
             Implicit::Quadric { q } => {
                 let mut p = Poly3::zero();
-                let var = |i: usize| if i < 3 { Poly3::var(i) } else { Poly3::constant(1.0) };
+                let var = |i: usize| {
+                    if i < 3 {
+                        Poly3::var(i)
+                    } else {
+                        Poly3::constant(1.0)
+                    }
+                };
                 for i in 0..4 {
                     for j in 0..4 {
                         if q[(i, j)] != 0.0 {
@@ -115,12 +137,36 @@ impl Implicit {
             }
             Implicit::CubicXyz => t(&[(1.0, [1, 1, 1]), (-1.0, [0, 0, 0])]),
             Implicit::Heart => {
-                let a = t(&[(1.0, [2, 0, 0]), (2.25, [0, 2, 0]), (1.0, [0, 0, 2]), (-1.0, [0, 0, 0])]);
+                let a = t(&[
+                    (1.0, [2, 0, 0]),
+                    (2.25, [0, 2, 0]),
+                    (1.0, [0, 0, 2]),
+                    (-1.0, [0, 0, 0]),
+                ]);
                 a.pow(3) - t(&[(1.0, [2, 0, 3]), (9.0 / 80.0, [0, 2, 3])])
             }
             Implicit::Deformed { base, map } => base.poly()?.compose_affine(&map.inv),
             Implicit::Blend(_) => return None,
         })
+    }
+
+    /// The exact polynomial in rationals, for polynomial surfaces. For `Deformed` the base
+    /// is composed with the exact rational inverse of M (1.1), so nothing is rounded: the
+    /// zero set is exactly that of F_old(P·M⁻¹) for the given f64 matrix M.
+    pub fn poly_exact(&self) -> Option<Poly3<BigRational>> {
+        match self {
+            Implicit::Deformed { base, map } => Some(
+                base.poly_exact()?
+                    .compose_affine_with(&exact_affine_inverse(&map.m)?),
+            ),
+            other => Some(other.poly()?.to_rational()),
+        }
+    }
+
+    /// F(L(t)) for the line L(t) = P + t v, exactly, as a univariate polynomial in rationals
+    /// (§3.1, step 1). None for non-polynomial surfaces.
+    pub fn line_poly_exact(&self, p: [f64; 3], v: [f64; 3]) -> Option<Poly1<BigRational>> {
+        Some(self.poly_exact()?.compose_line(p, v))
     }
 
     /// Hand-derived ∇F (2.1). For `Deformed`, the chain rule gives ∇F_new(P) = M_u⁻¹ ∇F_old(P·M⁻¹),
@@ -139,7 +185,11 @@ impl Implicit {
             }
             Implicit::Quadric { q } => {
                 let q3: Matrix3<f64> = q.fixed_view::<3, 3>(0, 0).into_owned();
-                let b = Vector3::new(q[(0, 3)] + q[(3, 0)], q[(1, 3)] + q[(3, 1)], q[(2, 3)] + q[(3, 2)]);
+                let b = Vector3::new(
+                    q[(0, 3)] + q[(3, 0)],
+                    q[(1, 3)] + q[(3, 1)],
+                    q[(2, 3)] + q[(3, 2)],
+                );
                 (q3 + q3.transpose()) * p + b
             }
             Implicit::CubicXyz => Vector3::new(y * z, x * z, x * y),
@@ -226,6 +276,25 @@ mod tests {
     use super::*;
     use crate::derivative::implicit_autodiff;
 
+    #[test]
+    fn ellipsoid_line_quadratic_is_exact() {
+        // Ellipsoid x²/4 + y² + z² = 1 as the unit sphere under diag(2,1,1), along the
+        // x axis from (−3, 0, 0): F(L(t)) = (t − 3)²/4 − 1 → t = 1 and t = 5, exactly.
+        let e = Implicit::Deformed {
+            base: Box::new(Implicit::Sphere {
+                center: [0.0; 3],
+                r: 1.0,
+            }),
+            map: Affine::scale([2.0, 1.0, 1.0]).unwrap(),
+        };
+        let g = e
+            .line_poly_exact([-3.0, 0.0, 0.0], [1.0, 0.0, 0.0])
+            .unwrap();
+        let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+        assert_eq!(g.c, vec![q(5, 4), q(-3, 2), q(1, 4)]);
+        assert!(g.eval(&q(1, 1)) == q(0, 1) && g.eval(&q(5, 1)) == q(0, 1));
+    }
+
     fn all_surfaces() -> Vec<(Implicit, Vector3<f64>)> {
         let m = Affine::scale([2.0, 0.5, 1.5])
             .unwrap()
@@ -240,16 +309,52 @@ mod tests {
         q[(3, 2)] = 0.2;
         let p = Vector3::new(0.31, -0.47, 0.83);
         vec![
-            (Implicit::Plane { n: [1.0, -2.0, 0.5], d: 0.3 }, p),
-            (Implicit::Sphere { center: [0.1, 0.2, -0.3], r: 1.5 }, p),
+            (
+                Implicit::Plane {
+                    n: [1.0, -2.0, 0.5],
+                    d: 0.3,
+                },
+                p,
+            ),
+            (
+                Implicit::Sphere {
+                    center: [0.1, 0.2, -0.3],
+                    r: 1.5,
+                },
+                p,
+            ),
             (Implicit::Cylinder { r: 0.7 }, p),
             (Implicit::Cone { k: 0.6 }, p),
-            (Implicit::Torus { major: 1.0, minor: 0.3 }, p),
+            (
+                Implicit::Torus {
+                    major: 1.0,
+                    minor: 0.3,
+                },
+                p,
+            ),
             (Implicit::Quadric { q }, p),
             (Implicit::CubicXyz, p),
             (Implicit::Heart, p),
-            (Implicit::Deformed { base: Box::new(Implicit::Torus { major: 1.0, minor: 0.3 }), map: m }, p),
-            (Implicit::Blend(Blend::two_spheres([-0.5, 0.0, 0.0], 0.6, [0.5, 0.1, 0.0], 0.5, 0.2)), p),
+            (
+                Implicit::Deformed {
+                    base: Box::new(Implicit::Torus {
+                        major: 1.0,
+                        minor: 0.3,
+                    }),
+                    map: m,
+                },
+                p,
+            ),
+            (
+                Implicit::Blend(Blend::two_spheres(
+                    [-0.5, 0.0, 0.0],
+                    0.6,
+                    [0.5, 0.1, 0.0],
+                    0.5,
+                    0.2,
+                )),
+                p,
+            ),
         ]
     }
 
@@ -257,11 +362,23 @@ mod tests {
     fn analytic_derivatives_match_autodiff() {
         for (s, p) in all_surfaces() {
             let (f, g, h) = implicit_autodiff(&s, &p);
-            assert!((f - s.value(&p)).abs() <= 1e-14 * (1.0 + f.abs()), "{}", s.kind());
+            assert!(
+                (f - s.value(&p)).abs() <= 1e-14 * (1.0 + f.abs()),
+                "{}",
+                s.kind()
+            );
             let ga = s.grad_analytic(&p);
             let ha = s.hess_analytic(&p);
-            assert!((ga - g).norm() <= 1e-13 * (1.0 + g.norm()), "{} grad {ga:?} vs {g:?}", s.kind());
-            assert!((ha - h).norm() <= 1e-12 * (1.0 + h.norm()), "{} hess {ha:?} vs {h:?}", s.kind());
+            assert!(
+                (ga - g).norm() <= 1e-13 * (1.0 + g.norm()),
+                "{} grad {ga:?} vs {g:?}",
+                s.kind()
+            );
+            assert!(
+                (ha - h).norm() <= 1e-12 * (1.0 + h.norm()),
+                "{} hess {ha:?} vs {h:?}",
+                s.kind()
+            );
         }
     }
 
@@ -271,12 +388,42 @@ mod tests {
             if let Some(poly) = s.poly() {
                 let a = poly.eval([p[0], p[1], p[2]]);
                 let b = s.value(&p);
-                assert!((a - b).abs() <= 1e-13 * (1.0 + b.abs()), "{}: {a} vs {b}", s.kind());
+                assert!(
+                    (a - b).abs() <= 1e-13 * (1.0 + b.abs()),
+                    "{}: {a} vs {b}",
+                    s.kind()
+                );
             } else {
                 assert_eq!(s.kind(), "blend");
             }
         }
         assert_eq!(Implicit::Heart.poly().unwrap().degree(), 6);
-        assert_eq!(Implicit::Torus { major: 2.0, minor: 1.0 }.poly().unwrap().degree(), 4);
+        // The exact rational polynomial agrees with the f64 one at a point.
+        for (s, p) in all_surfaces() {
+            if let Some(e) = s.poly_exact() {
+                use num_traits::ToPrimitive;
+                let q = |x: f64| BigRational::from_float(x).unwrap();
+                let v = e
+                    .substitute(&[q(p[0]), q(p[1]), q(p[2])], |c| c.clone())
+                    .to_f64()
+                    .unwrap();
+                let b = s.value(&p);
+                assert!(
+                    (v - b).abs() <= 1e-12 * (1.0 + b.abs()),
+                    "{}: {v} vs {b}",
+                    s.kind()
+                );
+            }
+        }
+        assert_eq!(
+            Implicit::Torus {
+                major: 2.0,
+                minor: 1.0
+            }
+            .poly()
+            .unwrap()
+            .degree(),
+            4
+        );
     }
 }

@@ -13,16 +13,34 @@ pub const LABELS: &[(&str, &str)] = &[
     ("2.1", "N = grad F"),
     ("2.2", "N = P_s x P_t"),
     ("2.3", "N_new = N_old*M_u^-T"),
-    ("2.3-tangent-rule", "N_new = N_old*M_u holds for conformal M and fails for some non-conformal M"),
-    ("2.3-w", "(N,0)*M^-T has a non-zero fourth coordinate in general"),
+    (
+        "2.3-tangent-rule",
+        "N_new = N_old*M_u holds for conformal M and fails for some non-conformal M",
+    ),
+    (
+        "2.3-w",
+        "(N,0)*M^-T has a non-zero fourth coordinate in general",
+    ),
     ("4.1a", "K = grad F*hess*(F)*grad F^T / |grad F|^3"),
-    ("4.1b", "K = -Det[[hess F, grad F^T],[grad F, 0]] / |grad F|^4"),
-    ("4.2a", "H = (|grad F|^2 Trace(hess F) - grad F*hess F*grad F^T) / |grad F|^3"),
+    (
+        "4.1b",
+        "K = -Det[[hess F, grad F^T],[grad F, 0]] / |grad F|^4",
+    ),
+    (
+        "4.2a",
+        "H = (|grad F|^2 Trace(hess F) - grad F*hess F*grad F^T) / |grad F|^3",
+    ),
     ("4.2b", "H = div(grad F/|grad F|)"),
     ("4.3", "K = Det(II)/Det(I)"),
     ("4.4", "H = Trace(I*II^*) / (2 Det(I))"),
-    ("S4.3", "curvature of a deformed surface from F_new or S_new (section 4.3)"),
-    ("5.1-H", "H = Trace(I*II^*) / (2 Det(I)), printed under 5.1 for implicit surfaces"),
+    (
+        "S4.3",
+        "curvature of a deformed surface from F_new or S_new (section 4.3)",
+    ),
+    (
+        "5.1-H",
+        "H = Trace(I*II^*) / (2 Det(I)), printed under 5.1 for implicit surfaces",
+    ),
 ];
 
 /// Why 5.1-H cannot be evaluated on an implicit surface.
@@ -49,6 +67,19 @@ pub struct Finding {
     pub printed: String,
     pub correct: String,
     pub ratio: String,
+    /// The standard correct form, implemented beside the printed one, and the diagnosis.
+    pub correct_form: String,
+}
+
+/// The standard form surfbench implements beside a printed formula that can fail, with
+/// the diagnosis of the misprint. Checked numerically by the `*-std` rows and the tests.
+pub fn correct_form(label: &str) -> &'static str {
+    match label {
+        "4.1a" => "4.1-std: K = grad F*hess*(F)*grad F^T / |grad F|^4; the printed power 3 makes printed/correct = |grad F| (the formula is right only where |grad F| = 1)",
+        "4.2a" => "4.2-std: H = (|grad F|^2 Trace(hess F) - grad F*hess F*grad F^T) / (2|grad F|^3); the printed quotient is k1+k2 = 2H",
+        "4.2b" => "H = (1/2) div(grad F/|grad F|); the divergence of the unit normal is k1+k2 = 2H",
+        _ => "",
+    }
 }
 
 /// Rows that decide a label: exact derivatives only (autodiff, or `exact`/`generic`/
@@ -62,7 +93,10 @@ fn decisive(c: &Check) -> bool {
 pub fn verdicts(rows: &[Check], models: &[(String, Model)]) -> (Vec<Verdict>, Vec<Finding>) {
     let mut groups: BTreeMap<(&str, &str), Vec<&Check>> = BTreeMap::new();
     for c in rows.iter().filter(|c| decisive(c)) {
-        groups.entry((c.surface.as_str(), c.formula.as_str())).or_default().push(c);
+        groups
+            .entry((c.surface.as_str(), c.formula.as_str()))
+            .or_default()
+            .push(c);
     }
     let mut out = vec![];
     let mut findings = vec![];
@@ -81,8 +115,13 @@ pub fn verdicts(rows: &[Check], models: &[(String, Model)]) -> (Vec<Verdict>, Ve
                 }
                 continue;
             }
-            let Some(g) = groups.get(&(m.name.as_str(), *label)) else { continue };
-            let worst = g.iter().max_by(|a, b| a.error.total_cmp(&b.error)).expect("non-empty");
+            let Some(g) = groups.get(&(m.name.as_str(), *label)) else {
+                continue;
+            };
+            let worst = g
+                .iter()
+                .max_by(|a, b| a.error.total_cmp(&b.error))
+                .expect("non-empty");
             let all_pass = g.iter().all(|c| c.pass);
             let any_pass = g.iter().any(|c| c.pass);
             let holds = match *label {
@@ -98,7 +137,10 @@ pub fn verdicts(rows: &[Check], models: &[(String, Model)]) -> (Vec<Verdict>, Ve
                 _ => all_pass,
             };
             let (max_err, worst_input) = if *label == "2.3-w" {
-                let best = g.iter().max_by(|a, b| a.error.total_cmp(&b.error)).expect("non-empty");
+                let best = g
+                    .iter()
+                    .max_by(|a, b| a.error.total_cmp(&b.error))
+                    .expect("non-empty");
                 (format!("{:.3e}", best.error), best.input.clone())
             } else {
                 (format!("{:.3e}", worst.error), worst.input.clone())
@@ -127,6 +169,7 @@ pub fn verdicts(rows: &[Check], models: &[(String, Model)]) -> (Vec<Verdict>, Ve
                     printed: worst.value.clone(),
                     correct: worst.reference.clone(),
                     ratio,
+                    correct_form: correct_form(label).into(),
                 });
             }
         }

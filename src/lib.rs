@@ -10,6 +10,9 @@
 //!   [`check`] rows and metrics, [`suite`] the checks, [`lecture`] verdicts and findings;
 //! - [`case`] case files, [`model`] what a case builds, [`sample`] seeded samples, [`report`] outputs.
 
+// `!(x > 0.0)` is used on purpose: it is also true for NaN, which must be rejected.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod affine;
 pub mod case;
 pub mod check;
@@ -20,6 +23,8 @@ pub mod implicit;
 pub mod lecture;
 pub mod model;
 pub mod normal;
+#[cfg(feature = "embree")]
+pub mod oracle;
 pub mod parametric;
 pub mod poly;
 pub mod procedural;

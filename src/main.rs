@@ -7,7 +7,11 @@ use std::process::ExitCode;
 use surfbench::{case, report, tolerance};
 
 #[derive(Parser)]
-#[command(name = "surfbench", version, about = "Verify and benchmark the surface formulas of 'Surfaces I - The General Theory'")]
+#[command(
+    name = "surfbench",
+    version,
+    about = "Verify and benchmark the surface formulas of 'Surfaces I - The General Theory'"
+)]
 struct Cli {
     #[command(subcommand)]
     cmd: Cmd,
@@ -79,7 +83,12 @@ fn run(paths: &[PathBuf], out: &Path, seed: u64, quiet: bool) -> ExitCode {
         match case::load(f) {
             Ok(c) => {
                 if let Some(prev) = cases.iter().find(|p: &&case::Case| p.name == c.name) {
-                    eprintln!("error: {}: duplicate case name `{}` (also in {})", f.display(), c.name, prev.file.display());
+                    eprintln!(
+                        "error: {}: duplicate case name `{}` (also in {})",
+                        f.display(),
+                        c.name,
+                        prev.file.display()
+                    );
                     bad = true;
                 } else {
                     cases.push(c);
@@ -118,7 +127,13 @@ fn run(paths: &[PathBuf], out: &Path, seed: u64, quiet: bool) -> ExitCode {
         return ExitCode::from(2);
     }
     let fails = result.checks.iter().filter(|c| !c.pass).count();
-    println!("{} checks, {} fail; {} findings; report in {}", result.checks.len(), fails, result.findings.len(), out.display());
+    println!(
+        "{} checks, {} fail; {} findings; report in {}",
+        result.checks.len(),
+        fails,
+        result.findings.len(),
+        out.display()
+    );
     for (c, s, f) in &result.unexpected_failures {
         println!("FAIL {c} / {s} / {f}");
     }
@@ -138,10 +153,20 @@ fn main() -> ExitCode {
         }
     };
     match cli.cmd {
-        Cmd::Run { paths, out, seed, quiet } => run(&paths, &out, seed, quiet),
+        Cmd::Run {
+            paths,
+            out,
+            seed,
+            quiet,
+        } => run(&paths, &out, seed, quiet),
         Cmd::Tolerances => {
             for t in tolerance::TABLE {
-                println!("{}\t{:e}\t{}", t.name, t.value, t.reason.split_whitespace().collect::<Vec<_>>().join(" "));
+                println!(
+                    "{}\t{:e}\t{}",
+                    t.name,
+                    t.value,
+                    t.reason.split_whitespace().collect::<Vec<_>>().join(" ")
+                );
             }
             ExitCode::SUCCESS
         }

@@ -44,7 +44,11 @@ impl Model {
             None => Some(cf.reference(p)),
             Some((map, s)) => {
                 let r = cf.reference(&map.point_inv(p));
-                Some(Reference { k: r.k / (s * s), h: r.h / s, n: map.normal(&r.n).normalize() })
+                Some(Reference {
+                    k: r.k / (s * s),
+                    h: r.h / s,
+                    n: map.normal(&r.n).normalize(),
+                })
             }
         }
     }

@@ -63,7 +63,10 @@ mod tests {
 
     #[test]
     fn fourth_coordinate_is_minus_n_dot_w_mu_inv() {
-        let m = Affine::scale([2.0, 1.0, 3.0]).unwrap().then(&Affine::translate([1.0, 2.0, 3.0]).unwrap()).unwrap();
+        let m = Affine::scale([2.0, 1.0, 3.0])
+            .unwrap()
+            .then(&Affine::translate([1.0, 2.0, 3.0]).unwrap())
+            .unwrap();
         let n = Vector3::new(0.3, -0.4, 0.5);
         let row = normal_as_affine_vector(&m, &n);
         let first3 = deformed_normal(&m, &n);

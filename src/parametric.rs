@@ -12,7 +12,11 @@ use std::f64::consts::TAU;
 #[derive(Debug, Clone, PartialEq)]
 pub enum Curve {
     /// D(s) = c + a cos s + b sin s, s in [0, 2π]: a planar ellipse (a circle when a ⟂ b, |a| = |b|).
-    Ellipse { center: [f64; 3], a: [f64; 3], b: [f64; 3] },
+    Ellipse {
+        center: [f64; 3],
+        a: [f64; 3],
+        b: [f64; 3],
+    },
     /// D(s) = Σ c_k s^k, s in [−1, 1]. Planar when the c_k (k ≥ 1) span at most a plane.
     Poly { coeffs: Vec<[f64; 3]> },
     /// D(s) = (r cos s, r sin s, pitch·s), s in [0, 2π]: not planar.
@@ -43,7 +47,11 @@ impl Curve {
             Curve::Ellipse { center, a, b } => {
                 let (a, b) = (Vector3::from(*a), Vector3::from(*b));
                 let (c, sn) = (s.cos(), s.sin());
-                [Vector3::from(*center) + a * c + b * sn, -a * sn + b * c, -a * c - b * sn]
+                [
+                    Vector3::from(*center) + a * c + b * sn,
+                    -a * sn + b * c,
+                    -a * c - b * sn,
+                ]
             }
             Curve::Poly { coeffs } => {
                 let mut out = [Vector3::zeros(); 3];
@@ -107,7 +115,12 @@ fn bernstein_jet(u: f64) -> [[f64; 4]; 3] {
     let v = 1.0 - u;
     [
         [v * v * v, 3.0 * u * v * v, 3.0 * u * u * v, u * u * u],
-        [-3.0 * v * v, 3.0 * v * v - 6.0 * u * v, 6.0 * u * v - 3.0 * u * u, 3.0 * u * u],
+        [
+            -3.0 * v * v,
+            3.0 * v * v - 6.0 * u * v,
+            6.0 * u * v - 3.0 * u * u,
+            3.0 * u * u,
+        ],
         [6.0 * v, -12.0 * v + 6.0 * u, 6.0 * v - 12.0 * u, 6.0 * u],
     ]
 }
@@ -118,7 +131,11 @@ impl Parametric {
         match self {
             Parametric::RationalSphere { r } => {
                 let w = s * s + t * t + 1.0;
-                [s * (2.0 * r) / w, t * (2.0 * r) / w, (D::from(1.0) - s * s - t * t) * *r / w]
+                [
+                    s * (2.0 * r) / w,
+                    t * (2.0 * r) / w,
+                    (D::from(1.0) - s * s - t * t) * *r / w,
+                ]
             }
             Parametric::Torus { major, minor } => {
                 let rho = t.cos() * *minor + *major;
@@ -150,7 +167,12 @@ impl Parametric {
             }
             Parametric::Deformed { base, map } => {
                 let p = base.eval(s, t);
-                std::array::from_fn(|j| p[0] * map.m[(0, j)] + p[1] * map.m[(1, j)] + p[2] * map.m[(2, j)] + map.m[(3, j)])
+                std::array::from_fn(|j| {
+                    p[0] * map.m[(0, j)]
+                        + p[1] * map.m[(1, j)]
+                        + p[2] * map.m[(2, j)]
+                        + map.m[(3, j)]
+                })
             }
         }
     }
@@ -170,8 +192,16 @@ impl Parametric {
                 let k = 2.0 * r;
                 Jet2 {
                     p,
-                    ps: Vector3::new(k * (1.0 / w - 2.0 * s * s / w2), -2.0 * k * s * t / w2, -4.0 * r * s / w2),
-                    pt: Vector3::new(-2.0 * k * s * t / w2, k * (1.0 / w - 2.0 * t * t / w2), -4.0 * r * t / w2),
+                    ps: Vector3::new(
+                        k * (1.0 / w - 2.0 * s * s / w2),
+                        -2.0 * k * s * t / w2,
+                        -4.0 * r * s / w2,
+                    ),
+                    pt: Vector3::new(
+                        -2.0 * k * s * t / w2,
+                        k * (1.0 / w - 2.0 * t * t / w2),
+                        -4.0 * r * t / w2,
+                    ),
                     pss: Vector3::new(
                         k * (-6.0 * s / w2 + 8.0 * s * s * s / w3),
                         k * t * (-2.0 / w2 + 8.0 * s * s / w3),
@@ -203,11 +233,25 @@ impl Parametric {
             }
             Parametric::Cylinder { curve, v } => {
                 let [_, d1, d2] = curve.jet(s);
-                Jet2 { p, ps: d1, pt: Vector3::from(*v), pss: d2, pst: Vector3::zeros(), ptt: Vector3::zeros() }
+                Jet2 {
+                    p,
+                    ps: d1,
+                    pt: Vector3::from(*v),
+                    pss: d2,
+                    pst: Vector3::zeros(),
+                    ptt: Vector3::zeros(),
+                }
             }
             Parametric::Cone { curve, apex } => {
                 let [d0, d1, d2] = curve.jet(s);
-                Jet2 { p, ps: d1 * (1.0 - t), pt: Vector3::from(*apex) - d0, pss: d2 * (1.0 - t), pst: -d1, ptt: Vector3::zeros() }
+                Jet2 {
+                    p,
+                    ps: d1 * (1.0 - t),
+                    pt: Vector3::from(*apex) - d0,
+                    pss: d2 * (1.0 - t),
+                    pst: -d1,
+                    ptt: Vector3::zeros(),
+                }
             }
             Parametric::Ruled { u1, u2 } => {
                 let ([a0, a1, a2], [b0, b1, b2]) = (u1.jet(s), u2.jet(s));
@@ -231,7 +275,14 @@ impl Parametric {
                     }
                     acc
                 };
-                Jet2 { p, ps: sum(1, 0), pt: sum(0, 1), pss: sum(2, 0), pst: sum(1, 1), ptt: sum(0, 2) }
+                Jet2 {
+                    p,
+                    ps: sum(1, 0),
+                    pt: sum(0, 1),
+                    pss: sum(2, 0),
+                    pst: sum(1, 1),
+                    ptt: sum(0, 2),
+                }
             }
             Parametric::Deformed { base, map } => {
                 let j = base.jet_analytic(s, t);
@@ -279,23 +330,55 @@ mod tests {
     use crate::derivative::parametric_autodiff;
 
     pub(crate) fn samples() -> Vec<Parametric> {
-        let circle = Curve::Ellipse { center: [0.1, 0.0, 0.2], a: [1.0, 0.0, 0.0], b: [0.0, 0.7, 0.0] };
-        let poly = Curve::Poly { coeffs: vec![[0.0, 0.0, 1.0], [1.0, 0.5, 0.0], [0.2, -0.3, 0.4], [0.0, 0.1, 0.3]] };
+        let circle = Curve::Ellipse {
+            center: [0.1, 0.0, 0.2],
+            a: [1.0, 0.0, 0.0],
+            b: [0.0, 0.7, 0.0],
+        };
+        let poly = Curve::Poly {
+            coeffs: vec![
+                [0.0, 0.0, 1.0],
+                [1.0, 0.5, 0.0],
+                [0.2, -0.3, 0.4],
+                [0.0, 0.1, 0.3],
+            ],
+        };
         let mut ctrl = [[[0.0; 3]; 4]; 4];
         for (i, row) in ctrl.iter_mut().enumerate() {
             for (j, c) in row.iter_mut().enumerate() {
                 *c = [i as f64, j as f64, ((i * 3 + j * 5) % 4) as f64 * 0.3];
             }
         }
-        let m = Affine::scale([2.0, 1.0, 0.5]).unwrap().then(&Affine::shear(1, 2, 0.4).unwrap()).unwrap();
+        let m = Affine::scale([2.0, 1.0, 0.5])
+            .unwrap()
+            .then(&Affine::shear(1, 2, 0.4).unwrap())
+            .unwrap();
         vec![
             Parametric::RationalSphere { r: 1.7 },
-            Parametric::Torus { major: 2.0, minor: 0.5 },
-            Parametric::Cylinder { curve: circle.clone(), v: [0.1, 0.2, 1.0] },
-            Parametric::Cone { curve: circle.clone(), apex: [0.0, 0.3, 2.0] },
-            Parametric::Ruled { u1: poly, u2: Curve::Helix { r: 0.8, pitch: 0.3 } },
+            Parametric::Torus {
+                major: 2.0,
+                minor: 0.5,
+            },
+            Parametric::Cylinder {
+                curve: circle.clone(),
+                v: [0.1, 0.2, 1.0],
+            },
+            Parametric::Cone {
+                curve: circle.clone(),
+                apex: [0.0, 0.3, 2.0],
+            },
+            Parametric::Ruled {
+                u1: poly,
+                u2: Curve::Helix { r: 0.8, pitch: 0.3 },
+            },
             Parametric::Bezier { ctrl },
-            Parametric::Deformed { base: Box::new(Parametric::Torus { major: 2.0, minor: 0.5 }), map: m },
+            Parametric::Deformed {
+                base: Box::new(Parametric::Torus {
+                    major: 2.0,
+                    minor: 0.5,
+                }),
+                map: m,
+            },
         ]
     }
 
@@ -305,9 +388,20 @@ mod tests {
             for &(u, v) in &[(0.3, 0.4), (0.71, 0.12), (-0.5, 0.8)] {
                 let a = s.jet_analytic(u, v);
                 let d = parametric_autodiff(&s, [u, v]);
-                let pairs = [(a.p, d.p), (a.ps, d.ps), (a.pt, d.pt), (a.pss, d.pss), (a.pst, d.pst), (a.ptt, d.ptt)];
+                let pairs = [
+                    (a.p, d.p),
+                    (a.ps, d.ps),
+                    (a.pt, d.pt),
+                    (a.pss, d.pss),
+                    (a.pst, d.pst),
+                    (a.ptt, d.ptt),
+                ];
                 for (k, (x, y)) in pairs.iter().enumerate() {
-                    assert!((x - y).norm() <= 1e-13 * (1.0 + y.norm()), "{} part {k}: {x:?} vs {y:?}", s.kind());
+                    assert!(
+                        (x - y).norm() <= 1e-13 * (1.0 + y.norm()),
+                        "{} part {k}: {x:?} vs {y:?}",
+                        s.kind()
+                    );
                 }
             }
         }

@@ -44,7 +44,9 @@ pub fn run(cases: &[Case], seed: u64, log: &mut dyn FnMut(&str)) -> RunResult {
     for case in cases {
         for m in &case.surfaces {
             log(&format!("case {} / surface {}", case.name, m.name));
-            let rows = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_surface(case, m, seed)));
+            let rows = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                run_surface(case, m, seed)
+            }));
             match rows {
                 Ok(r) => checks.extend(r),
                 Err(e) => {
@@ -77,24 +79,38 @@ pub fn run(cases: &[Case], seed: u64, log: &mut dyn FnMut(&str)) -> RunResult {
     let (verdicts, findings) = verdicts(&checks, &models);
     let mut groups: BTreeMap<(String, String, String), bool> = BTreeMap::new();
     for c in &checks {
-        let e = groups.entry((c.case.clone(), c.surface.clone(), c.formula.clone())).or_insert(true);
+        let e = groups
+            .entry((c.case.clone(), c.surface.clone(), c.formula.clone()))
+            .or_insert(true);
         *e &= c.pass;
     }
     let mut unexpected_failures = vec![];
     let mut unexpected_passes = vec![];
     for ((case, surface, formula), all_pass) in groups {
-        let expected = cases.iter().find(|c| c.name == case).is_some_and(|c| c.expects_failure(&formula, &surface));
+        let expected = cases
+            .iter()
+            .find(|c| c.name == case)
+            .is_some_and(|c| c.expects_failure(&formula, &surface));
         match (expected, all_pass) {
             (true, true) => unexpected_passes.push((case, surface, formula)),
             (false, false) => unexpected_failures.push((case, surface, formula)),
             _ => {}
         }
     }
-    RunResult { checks, verdicts, findings, unexpected_failures, unexpected_passes, modelled }
+    RunResult {
+        checks,
+        verdicts,
+        findings,
+        unexpected_failures,
+        unexpected_passes,
+        modelled,
+    }
 }
 
 fn write_csv<T: serde::Serialize>(path: &Path, rows: &[T], header: &[&str]) -> anyhow::Result<()> {
-    let mut w = csv::WriterBuilder::new().has_headers(!rows.is_empty()).from_path(path)?;
+    let mut w = csv::WriterBuilder::new()
+        .has_headers(!rows.is_empty())
+        .from_path(path)?;
     if rows.is_empty() {
         w.write_record(header)?;
     }
@@ -107,17 +123,51 @@ fn write_csv<T: serde::Serialize>(path: &Path, rows: &[T], header: &[&str]) -> a
 
 /// Write the report into `out`, atomically (temporary directory, then rename).
 pub fn write(out: &Path, r: &RunResult) -> anyhow::Result<()> {
-    let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let parent = out
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
     std::fs::create_dir_all(parent)?;
-    let tmp: PathBuf = parent.join(format!(".tmp-{}-{}", out.file_name().and_then(|s| s.to_str()).unwrap_or("out"), std::process::id()));
+    let tmp: PathBuf = parent.join(format!(
+        ".tmp-{}-{}",
+        out.file_name().and_then(|s| s.to_str()).unwrap_or("out"),
+        std::process::id()
+    ));
     if tmp.exists() {
         std::fs::remove_dir_all(&tmp)?;
     }
     std::fs::create_dir_all(&tmp)?;
     let res = (|| -> anyhow::Result<()> {
-        write_csv(&tmp.join("checks.csv"), &r.checks, &crate::check::CHECK_COLUMNS)?;
-        write_csv(&tmp.join("lecture.csv"), &r.verdicts, &["label", "statement", "surface", "verdict", "max_err", "worst_input"])?;
-        write_csv(&tmp.join("findings.csv"), &r.findings, &["label", "surface", "point", "printed", "correct", "ratio"])?;
+        write_csv(
+            &tmp.join("checks.csv"),
+            &r.checks,
+            &crate::check::CHECK_COLUMNS,
+        )?;
+        write_csv(
+            &tmp.join("lecture.csv"),
+            &r.verdicts,
+            &[
+                "label",
+                "statement",
+                "surface",
+                "verdict",
+                "max_err",
+                "worst_input",
+            ],
+        )?;
+        write_csv(
+            &tmp.join("findings.csv"),
+            &r.findings,
+            &[
+                "label",
+                "surface",
+                "point",
+                "printed",
+                "correct",
+                "ratio",
+                "correct_form",
+            ],
+        )?;
         std::fs::write(tmp.join("report.md"), markdown(r))?;
         Ok(())
     })();
@@ -140,22 +190,40 @@ pub fn write(out: &Path, r: &RunResult) -> anyhow::Result<()> {
 pub fn verdict_table(v: &[Verdict]) -> String {
     let mut s = String::from("| label | surface | verdict | max error |\n|---|---|---|---|\n");
     for x in v {
-        let _ = writeln!(s, "| {} | {} | {} | {} |", x.label, x.surface, x.verdict, x.max_err);
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} |",
+            x.label, x.surface, x.verdict, x.max_err
+        );
     }
     s
 }
 
 fn markdown(r: &RunResult) -> String {
     let mut s = String::from("# surfbench report\n\n");
-    let (pass, fail) = r.checks.iter().fold((0, 0), |(p, f), c| if c.pass { (p + 1, f) } else { (p, f + 1) });
+    let (pass, fail) = r.checks.iter().fold(
+        (0, 0),
+        |(p, f), c| if c.pass { (p + 1, f) } else { (p, f + 1) },
+    );
     let _ = writeln!(s, "{} checks: {pass} pass, {fail} fail.\n", r.checks.len());
     s.push_str("## Findings: printed formulas that fail\n\n");
     if r.findings.is_empty() {
         s.push_str("None.\n\n");
     } else {
-        s.push_str("| label | surface | point (hex) | printed value | correct value | printed/correct |\n|---|---|---|---|---|---|\n");
+        s.push_str("Each row is the worst sample of a printed formula on one surface, with the value the independent reference gives there.\n\n");
+        let mut labels: Vec<&str> = r.findings.iter().map(|f| f.label.as_str()).collect();
+        labels.sort_unstable();
+        labels.dedup();
+        for l in labels {
+            let _ = writeln!(s, "- **({l})** → {}", crate::lecture::correct_form(l));
+        }
+        s.push_str("\n| label | surface | point (hex) | printed value | correct value | printed/correct |\n|---|---|---|---|---|---|\n");
         for f in &r.findings {
-            let _ = writeln!(s, "| {} | {} | `{}` | {} | {} | {} |", f.label, f.surface, f.point, f.printed, f.correct, f.ratio);
+            let _ = writeln!(
+                s,
+                "| {} | {} | `{}` | {} | {} | {} |",
+                f.label, f.surface, f.point, f.printed, f.correct, f.ratio
+            );
         }
         s.push('\n');
     }
@@ -166,7 +234,10 @@ fn markdown(r: &RunResult) -> String {
         s.push_str("None.\n");
     }
     for (c, su, f) in &r.unexpected_passes {
-        let _ = writeln!(s, "- {c} / {su} / {f}: declared in `expect_fail` but every check passes");
+        let _ = writeln!(
+            s,
+            "- {c} / {su} / {f}: declared in `expect_fail` but every check passes"
+        );
     }
     s.push_str("\n## Unexpected failures\n\n");
     if r.unexpected_failures.is_empty() {
@@ -178,7 +249,9 @@ fn markdown(r: &RunResult) -> String {
     s.push_str("\n## Per formula and method\n\n| formula | method | n | pass | fail | max error |\n|---|---|---|---|---|---|\n");
     let mut agg: BTreeMap<(String, String), (usize, usize, f64)> = BTreeMap::new();
     for c in &r.checks {
-        let e = agg.entry((c.formula.clone(), format!("{} ({})", c.method, c.metric))).or_insert((0, 0, 0.0));
+        let e = agg
+            .entry((c.formula.clone(), format!("{} ({})", c.method, c.metric)))
+            .or_insert((0, 0, 0.0));
         e.0 += 1;
         if c.pass {
             e.1 += 1;
@@ -190,13 +263,21 @@ fn markdown(r: &RunResult) -> String {
     for ((f, m), (n, p, mx)) in agg {
         let _ = writeln!(s, "| {f} | {m} | {n} | {p} | {} | {mx:.3e} |", n - p);
     }
-    s.push_str("\n## What each case modelled\n\n| case | surface | representations |\n|---|---|---|\n");
+    s.push_str(
+        "\n## What each case modelled\n\n| case | surface | representations |\n|---|---|---|\n",
+    );
     for (c, su, m) in &r.modelled {
         let _ = writeln!(s, "| {c} | {su} | {m} |");
     }
     s.push_str("\n## Tolerances\n\n| name | value | reason |\n|---|---|---|\n");
     for t in tolerance::TABLE {
-        let _ = writeln!(s, "| {} | {:e} | {} |", t.name, t.value, t.reason.split_whitespace().collect::<Vec<_>>().join(" "));
+        let _ = writeln!(
+            s,
+            "| {} | {:e} | {} |",
+            t.name,
+            t.value,
+            t.reason.split_whitespace().collect::<Vec<_>>().join(" ")
+        );
     }
     s
 }

@@ -37,7 +37,11 @@ pub fn fnv1a(parts: &[&[u8]]) -> u64 {
 
 /// The RNG for one (seed, case, surface).
 pub fn rng_for(seed: u64, case: &str, surface: &str) -> ChaCha8Rng {
-    ChaCha8Rng::seed_from_u64(fnv1a(&[&seed.to_le_bytes(), case.as_bytes(), surface.as_bytes()]))
+    ChaCha8Rng::seed_from_u64(fnv1a(&[
+        &seed.to_le_bytes(),
+        case.as_bytes(),
+        surface.as_bytes(),
+    ]))
 }
 
 /// `n` samples on `model`, reproducible from `rng`. `bbox` is the half-width of the
@@ -50,11 +54,16 @@ pub fn samples(model: &Model, n: usize, rng: &mut ChaCha8Rng, bbox: f64) -> Vec<
         while out.len() < n {
             let s = rng.gen_range(s0 + ms..s1 - ms);
             let t = rng.gen_range(t0 + mt..t1 - mt);
-            out.push(Sample { p: par.point(s, t), st: Some([s, t]) });
+            out.push(Sample {
+                p: par.point(s, t),
+                st: Some([s, t]),
+            });
         }
         return out;
     }
-    let Some(imp) = &model.implicit else { return out };
+    let Some(imp) = &model.implicit else {
+        return out;
+    };
     let mut attempts = 0;
     while out.len() < n && attempts < 200 * n.max(1) {
         attempts += 1;

@@ -93,9 +93,28 @@ pub const ULP_STD: Tolerance = Tolerance {
              23 ulps, and 256 ulps (≈ 5.7e-14 relative) keeps a 10× margin",
 };
 
+/// Relative error per unit condition number, for properties over random deformations.
+pub const PER_CONDITION: Tolerance = Tolerance {
+    name: "per-condition",
+    value: 1e-13,
+    reason:
+        "under a random map M the f64 error of P·M⁻¹, N·M_u⁻ᵀ and the curvature of F_new grows \
+             with cond(M_u); ~450 ulps per unit condition covers the ~40-flop formulas while an \
+             O(1) formula error stays visible for cond ≤ 1e6",
+};
+
 /// Every entry, for the report and `surfbench tolerances`.
-pub const TABLE: &[Tolerance] =
-    &[NORMAL_EXACT, NORMAL_FD, CURVATURE_EXACT, CURVATURE_FD, CURVATURE_FLOOR, RESIDUAL, NONZERO, ULP_STD];
+pub const TABLE: &[Tolerance] = &[
+    NORMAL_EXACT,
+    NORMAL_FD,
+    CURVATURE_EXACT,
+    CURVATURE_FD,
+    CURVATURE_FLOOR,
+    RESIDUAL,
+    NONZERO,
+    ULP_STD,
+    PER_CONDITION,
+];
 
 /// The normal tolerance for a derivative method.
 pub fn normal(method: Method) -> Tolerance {

@@ -1,0 +1,208 @@
+//! End-to-end tests of the `surfbench` binary: the report files, the lecture verdicts,
+//! determinism, the exit statuses and bad input.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_surfbench"))
+}
+
+fn tmpdir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("surfbench-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).arg("--quiet").output().expect("runs")
+}
+
+fn cases() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("cases/lecture")
+        .display()
+        .to_string()
+}
+
+fn lecture_rows(dir: &Path) -> Vec<csv::StringRecord> {
+    let mut r = csv::Reader::from_path(dir.join("lecture.csv")).unwrap();
+    r.records().map(|x| x.unwrap()).collect()
+}
+
+fn verdict(rows: &[csv::StringRecord], label: &str, surface: &str) -> String {
+    rows.iter()
+        .find(|r| &r[0] == label && &r[2] == surface)
+        .map(|r| r[3].to_string())
+        .unwrap_or_else(|| "missing".into())
+}
+
+#[test]
+fn shipped_cases_write_the_report_and_verdicts() {
+    let out = tmpdir("report").join("latest");
+    let o = run(&["run", &cases(), "--out", out.to_str().unwrap()]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let checks = std::fs::read_to_string(out.join("checks.csv")).unwrap();
+    assert_eq!(
+        checks.lines().next().unwrap(),
+        "case,surface,formula,method,oracle,sample,metric,error,tolerance,pass,value,reference,input"
+    );
+    let rows = lecture_rows(&out);
+    // The misprints: (4.1) first form and (4.2) both forms fail; the rest hold.
+    for s in [
+        "sphere-r2",
+        "torus",
+        "ellipsoid",
+        "torus-sheared",
+        "hyperboloid",
+    ] {
+        assert_eq!(verdict(&rows, "4.1a", s), "fails", "4.1a on {s}");
+        assert_eq!(verdict(&rows, "4.1b", s), "holds", "4.1b on {s}");
+        assert_eq!(verdict(&rows, "4.2a", s), "fails", "4.2a on {s}");
+        assert_eq!(verdict(&rows, "4.2b", s), "fails", "4.2b on {s}");
+        assert_eq!(verdict(&rows, "2.1", s), "holds", "2.1 on {s}");
+        assert_eq!(verdict(&rows, "5.1-H", s), "not-applicable", "5.1-H on {s}");
+    }
+    for s in ["sphere-r2", "torus", "ellipsoid", "torus-sheared"] {
+        assert_eq!(verdict(&rows, "4.3", s), "holds", "4.3 on {s}");
+        assert_eq!(verdict(&rows, "4.4", s), "holds", "4.4 on {s}");
+        assert_eq!(verdict(&rows, "2.2", s), "holds", "2.2 on {s}");
+    }
+    for s in ["ellipsoid", "torus-sheared", "elliptic-cone"] {
+        assert_eq!(verdict(&rows, "1.1", s), "holds");
+        assert_eq!(verdict(&rows, "1.2", s), "holds");
+        assert_eq!(verdict(&rows, "2.3", s), "holds");
+        assert_eq!(verdict(&rows, "2.3-tangent-rule", s), "holds");
+        assert_eq!(verdict(&rows, "S4.3", s), "holds");
+    }
+    assert_eq!(verdict(&rows, "2.3-w", "torus-sheared"), "holds");
+    assert_eq!(verdict(&rows, "2.3-tangent-rule", "sphere-moved"), "holds");
+    // Findings carry the printed/correct ratio: exactly 2 for (4.2).
+    let f = std::fs::read_to_string(out.join("findings.csv")).unwrap();
+    let l = f
+        .lines()
+        .find(|l| l.starts_with("4.2a,torus,"))
+        .expect("4.2a finding on the torus");
+    assert!(l.contains(",2.000000"), "{l}");
+    assert!(out.join("report.md").exists());
+}
+
+#[test]
+fn same_seed_gives_identical_outputs() {
+    let d = tmpdir("det");
+    let (a, b) = (d.join("a"), d.join("b"));
+    for o in [&a, &b] {
+        let r = run(&["run", &cases(), "--out", o.to_str().unwrap(), "--seed", "7"]);
+        assert_eq!(r.status.code(), Some(0));
+    }
+    for f in ["checks.csv", "lecture.csv", "findings.csv"] {
+        assert_eq!(
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+            "{f} differs"
+        );
+    }
+    let c = d.join("c");
+    run(&["run", &cases(), "--out", c.to_str().unwrap(), "--seed", "8"]);
+    assert_ne!(
+        std::fs::read(a.join("checks.csv")).unwrap(),
+        std::fs::read(c.join("checks.csv")).unwrap()
+    );
+}
+
+fn write_case(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
+#[test]
+fn exit_status_1_on_unexpected_failure_and_on_expected_failure_that_passes() {
+    let d = tmpdir("exit");
+    let failing = write_case(
+        &d,
+        "f.toml",
+        "name='f'\nsamples=4\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n",
+    );
+    let o = run(&["run", &failing, "--out", d.join("o1").to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("FAIL f / s / 4.1a"));
+    let passing = write_case(
+        &d,
+        "p.toml",
+        "name='p'\nsamples=4\nexpect_fail=['4.1a','4.2a','4.2b','4.1b']\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n",
+    );
+    let o = run(&["run", &passing, "--out", d.join("o2").to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("EXPECTED FAILURE NOW PASSES p / s / 4.1b"));
+    let ok = write_case(&d, "ok.toml", "name='ok'\nsamples=4\nexpect_fail=['4.1a','4.2a','4.2b']\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n");
+    assert_eq!(
+        run(&["run", &ok, "--out", d.join("o3").to_str().unwrap()])
+            .status
+            .code(),
+        Some(0)
+    );
+}
+
+#[test]
+fn bad_cases_exit_2_with_a_clear_message_and_no_report() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bad_cases");
+    let expect: &[(&str, &[&str])] = &[
+        (
+            "unknown_kind.toml",
+            &[
+                "unknown_kind.toml",
+                "unknown surface kind `spehre`",
+                "accepted:",
+                "sphere",
+            ],
+        ),
+        (
+            "negative_radius.toml",
+            &["negative_radius.toml", "radius", "> 0"],
+        ),
+        ("syntax.toml", &["syntax.toml", "line 2"]),
+        ("unknown_key.toml", &["unknown_key.toml", "sampels"]),
+        (
+            "singular_deform.toml",
+            &["singular_deform.toml", "deform", "condition number"],
+        ),
+        ("horn_torus.toml", &["horn_torus.toml", "minor < major"]),
+    ];
+    for (file, words) in expect {
+        let d = tmpdir(file);
+        let out = d.join("latest");
+        let good = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/lecture/sphere.toml");
+        let o = run(&[
+            "run",
+            good.to_str().unwrap(),
+            dir.join(file).to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{file}: {err}");
+        for w in *words {
+            assert!(err.contains(w), "{file}: message lacks `{w}`: {err}");
+        }
+        assert!(!out.exists(), "{file}: a report was written");
+    }
+}
+
+#[test]
+fn unknown_path_and_usage_errors_exit_2() {
+    assert_eq!(
+        run(&["run", "/nonexistent/case.toml"]).status.code(),
+        Some(2)
+    );
+    assert_eq!(
+        bin().args(["frobnicate"]).output().unwrap().status.code(),
+        Some(2)
+    );
+}
