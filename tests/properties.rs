@@ -175,6 +175,14 @@ proptest! {
         prop_assert!((hh1.abs() * sc - hh0.abs()).abs() <= tol * kmax, "seed {}: H {hh0} vs {hh1} at s = {sc}", seed());
     }
 
+    /// §1.4: the blend's gradient never exceeds its Lipschitz bound, so sphere tracing is safe.
+    #[test]
+    fn blend_gradient_respects_the_lipschitz_bound(p in prop::array::uniform3(-3.0f64..3.0), k in 0.01f64..1.0) {
+        let b = surfbench::procedural::Blend::two_spheres([-0.6, 0.0, 0.0], 0.7, [0.6, 0.1, 0.0], 0.5, k);
+        let g = b.grad_analytic(&Vector3::from(p));
+        prop_assert!(g.norm() <= surfbench::procedural::Blend::LIPSCHITZ * (1.0 + tolerance::NORMAL_EXACT.value), "seed {}: |grad| = {}", seed(), g.norm());
+    }
+
     /// §4.3: the ellipsoid's K and H through the deformed sphere (1.1) equal the closed form.
     #[test]
     fn ellipsoid_through_deformed_sphere_matches_closed_form(a in 0.2f64..5.0, b in 0.2f64..5.0, c in 0.2f64..5.0, s in -3.0f64..3.0, t in -3.0f64..3.0) {
