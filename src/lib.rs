@@ -15,6 +15,7 @@
 
 pub mod affine;
 pub mod case;
+pub mod certified;
 pub mod check;
 pub mod curvature;
 pub mod dd;
@@ -31,5 +32,6 @@ pub mod procedural;
 pub mod reference;
 pub mod report;
 pub mod sample;
+pub mod solver;
 pub mod suite;
 pub mod tolerance;

@@ -1,0 +1,83 @@
+//! Aberth–Ehrlich simultaneous iteration (any degree).
+
+use super::{Roots, Solver};
+use nalgebra::Complex;
+
+type C64 = Complex<f64>;
+
+/// All n roots at once: z_k ← z_k − w_k / (1 − w_k Σ_{j≠k} 1/(z_k − z_j)) with
+/// w_k = p(z_k)/p′(z_k), from starting points on a circle of radius given by Cauchy's
+/// bound (rotated off the real axis), until every correction is below 4ε|z_k| or 500
+/// sweeps. A root is reported real when |im z| ≤ 8ε·|z| (8 ulps), else complex.
+pub struct Aberth;
+
+fn eval(k: &[f64], z: C64) -> (C64, C64) {
+    let (mut p, mut d) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+    for &c in k.iter().rev() {
+        d = d * z + p;
+        p = p * z + c;
+    }
+    (p, d)
+}
+
+impl Solver for Aberth {
+    fn name(&self) -> &'static str {
+        "aberth"
+    }
+    fn supported(&self) -> &'static str {
+        "any degree ≥ 1"
+    }
+    fn supports(&self, n: usize) -> bool {
+        n >= 1
+    }
+    fn solve_exact_degree(&self, k: &[f64]) -> Roots {
+        let n = k.len() - 1;
+        // A radius that adapts to the roots' scale: the geometric mean |c0/cn|^(1/n), capped by Cauchy.
+        let cb = super::cauchy_bound(k);
+        let gm = if k[0] != 0.0 {
+            (k[0] / k[n]).abs().powf(1.0 / n as f64)
+        } else {
+            cb / 2.0
+        };
+        let r = gm.min(cb).max(f64::MIN_POSITIVE);
+        let mut z: Vec<C64> = (0..n)
+            .map(|j| C64::from_polar(r, 2.0 * std::f64::consts::PI * j as f64 / n as f64 + 0.4))
+            .collect();
+        for _ in 0..500 {
+            let mut converged = true;
+            for i in 0..n {
+                let (p, d) = eval(k, z[i]);
+                if p.norm() == 0.0 {
+                    continue;
+                }
+                let w = p / d;
+                let s: C64 = (0..n)
+                    .filter(|&j| j != i)
+                    .map(|j| C64::new(1.0, 0.0) / (z[i] - z[j]))
+                    .sum();
+                let step = w / (C64::new(1.0, 0.0) - w * s);
+                if !step.re.is_finite() || !step.im.is_finite() {
+                    continue;
+                }
+                z[i] -= step;
+                if step.norm() > 4.0 * f64::EPSILON * z[i].norm() {
+                    converged = false;
+                }
+            }
+            if converged {
+                break;
+            }
+        }
+        let mut real = vec![];
+        let mut complex = vec![];
+        for c in z {
+            if c.im.abs() <= 8.0 * f64::EPSILON * c.norm() {
+                real.push(c.re);
+            } else {
+                complex.push((c.re, c.im));
+            }
+        }
+        real.sort_by(f64::total_cmp);
+        Roots { real, complex }
+    }
+}

@@ -1,0 +1,178 @@
+//! Univariate polynomial root solvers for F(L(t)) = 0 (§3.1, step 1), behind one
+//! interface and one registry. The CLI, the runner, the benches and the tests all iterate
+//! [`registry`].
+//!
+//! Coefficients are passed lowest power first, `c[0] + c[1] t + … + c[n] tⁿ`; the CLI
+//! takes them highest first, as people write polynomials.
+
+mod aberth;
+mod companion;
+mod cubic;
+mod peers;
+mod quadratic;
+mod quartic;
+mod sturm;
+
+pub use aberth::Aberth;
+pub use companion::CompanionEigen;
+pub use cubic::{CubicBlinn, CubicCardano};
+pub use peers::{RootsCrate, RootsSturm};
+pub use quadratic::{QuadraticNaive, QuadraticStable};
+pub use quartic::{QuarticFerrari, QuarticOdm};
+pub use sturm::SturmBisect;
+
+/// The roots a solver found. Real roots are sorted ascending; complex roots are listed
+/// once per conjugate pair member (both members), where the method yields them.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Roots {
+    pub real: Vec<f64>,
+    /// (re, im) with im ≠ 0.
+    pub complex: Vec<(f64, f64)>,
+}
+
+impl Roots {
+    pub fn from_real(mut r: Vec<f64>) -> Roots {
+        r.sort_by(f64::total_cmp);
+        Roots {
+            real: r,
+            complex: vec![],
+        }
+    }
+
+    /// Split complex values into real (im == 0 exactly) and complex ones.
+    pub fn from_complex(z: &[(f64, f64)]) -> Roots {
+        let mut real = vec![];
+        let mut complex = vec![];
+        for &(re, im) in z {
+            if im == 0.0 {
+                real.push(re);
+            } else {
+                complex.push((re, im));
+            }
+        }
+        real.sort_by(f64::total_cmp);
+        Roots { real, complex }
+    }
+}
+
+/// Why a solver did not solve.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SolveError {
+    #[error("solver `{solver}` does not support degree {degree}; it supports {supported}")]
+    Degree {
+        solver: &'static str,
+        degree: usize,
+        supported: &'static str,
+    },
+    #[error("the polynomial is identically zero (all coefficients are 0)")]
+    Zero,
+    #[error("coefficient {index} is not finite ({value})")]
+    NonFinite { index: usize, value: f64 },
+}
+
+/// A root solver.
+pub trait Solver: Sync {
+    /// The CLI name, e.g. `quartic-odm`.
+    fn name(&self) -> &'static str;
+    /// Which degrees it accepts, as text for messages (e.g. `2`, `1 to 4`, `any degree ≥ 1`).
+    fn supported(&self) -> &'static str;
+    /// Does it accept degree `n`?
+    fn supports(&self, n: usize) -> bool;
+    /// Solve for a polynomial of exact degree `c.len() − 1` (leading coefficient ≠ 0).
+    fn solve_exact_degree(&self, c: &[f64]) -> Roots;
+
+    /// Validate, drop zero leading coefficients, check the degree, and solve.
+    fn solve(&self, c: &[f64]) -> Result<Roots, SolveError> {
+        let c = trim(c)?;
+        let n = c.len() - 1;
+        if n == 0 {
+            return Ok(Roots::default());
+        }
+        if !self.supports(n) {
+            return Err(SolveError::Degree {
+                solver: self.name(),
+                degree: n,
+                supported: self.supported(),
+            });
+        }
+        Ok(self.solve_exact_degree(c))
+    }
+}
+
+/// Validate coefficients and drop zero leading coefficients (the degree drops).
+pub fn trim(c: &[f64]) -> Result<&[f64], SolveError> {
+    for (index, &value) in c.iter().enumerate() {
+        if !value.is_finite() {
+            return Err(SolveError::NonFinite { index, value });
+        }
+    }
+    let n = c.iter().rposition(|x| *x != 0.0).ok_or(SolveError::Zero)?;
+    Ok(&c[..=n])
+}
+
+static QN: QuadraticNaive = QuadraticNaive;
+static QS: QuadraticStable = QuadraticStable;
+static CC: CubicCardano = CubicCardano;
+static CB: CubicBlinn = CubicBlinn;
+static QF: QuarticFerrari = QuarticFerrari;
+static QO: QuarticOdm = QuarticOdm;
+static RC: RootsCrate = RootsCrate;
+static RS: RootsSturm = RootsSturm;
+static CE: CompanionEigen = CompanionEigen;
+static SB: SturmBisect = SturmBisect;
+static AB: Aberth = Aberth;
+
+/// Every solver, once. The order is the order of every table.
+pub fn registry() -> &'static [&'static dyn Solver] {
+    static ALL: [&dyn Solver; 11] = [&QN, &QS, &CC, &CB, &QF, &QO, &RC, &RS, &CE, &SB, &AB];
+    &ALL
+}
+
+/// Look a solver up by its CLI name.
+pub fn by_name(name: &str) -> Option<&'static dyn Solver> {
+    registry().iter().copied().find(|s| s.name() == name)
+}
+
+/// p(x) by Horner, lowest-first coefficients.
+pub fn horner(c: &[f64], x: f64) -> f64 {
+    c.iter().rev().fold(0.0f64, |acc, &k| acc * x + k)
+}
+
+/// p(x) and p′(x) by Horner.
+pub fn horner_d(c: &[f64], x: f64) -> (f64, f64) {
+    let (mut p, mut d) = (0.0f64, 0.0f64);
+    for &k in c.iter().rev() {
+        d = d * x + p;
+        p = p * x + k;
+    }
+    (p, d)
+}
+
+/// Cauchy's bound: every root has |x| ≤ 1 + max |c_k / c_n|.
+pub fn cauchy_bound(c: &[f64]) -> f64 {
+    let n = c.len() - 1;
+    1.0 + c[..n].iter().map(|k| (k / c[n]).abs()).fold(0.0, f64::max)
+}
+
+/// Newton polish of a real root x of p, at most `iters` steps, keeping the best |p|.
+pub fn polish(c: &[f64], mut x: f64, iters: usize) -> f64 {
+    let (mut best, mut best_f) = (x, horner(c, x).abs());
+    for _ in 0..iters {
+        let (p, d) = horner_d(c, x);
+        if d == 0.0 || !p.is_finite() {
+            break;
+        }
+        x -= p / d;
+        let f = horner(c, x).abs();
+        if f < best_f {
+            best = x;
+            best_f = f;
+        } else {
+            break;
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,128 @@
+use super::*;
+
+fn from_roots(r: &[f64]) -> Vec<f64> {
+    // Expand Π (t − r_i), lowest first.
+    let mut c = vec![1.0];
+    for &x in r {
+        let mut n = vec![0.0; c.len() + 1];
+        for (i, a) in c.iter().enumerate() {
+            n[i + 1] += a;
+            n[i] -= a * x;
+        }
+        c = n;
+    }
+    c
+}
+
+#[test]
+fn every_solver_finds_well_separated_real_roots() {
+    for roots in [
+        vec![-1.5, 2.0],
+        vec![-2.0, 0.5, 3.0],
+        vec![-1.7, -0.3, 0.4, 2.5],
+        vec![-1.0, 0.25, 1.5, 2.0, 3.5],
+    ] {
+        let c = from_roots(&roots);
+        for s in registry().iter().filter(|s| s.name() != "roots-sturm") {
+            if !s.supports(roots.len()) {
+                assert!(
+                    matches!(s.solve(&c), Err(SolveError::Degree { .. })),
+                    "{}",
+                    s.name()
+                );
+                continue;
+            }
+            let got = s.solve(&c).unwrap();
+            assert_eq!(
+                got.real.len(),
+                roots.len(),
+                "{} on {roots:?}: {got:?}",
+                s.name()
+            );
+            for (g, r) in got.real.iter().zip(&roots) {
+                assert!((g - r).abs() < 1e-9, "{} on {roots:?}: {got:?}", s.name());
+            }
+        }
+    }
+}
+
+#[test]
+fn complex_roots_are_reported_where_the_method_yields_them() {
+    // t² + 1 and (t² + 1)(t − 2)(t + 3)
+    let r = QuadraticStable.solve(&[1.0, 0.0, 1.0]).unwrap();
+    assert!(r.real.is_empty() && r.complex.len() == 2);
+    let c = [-6.0, 1.0, -5.0, 1.0, 1.0];
+    for s in [
+        &QuarticOdm as &dyn Solver,
+        &QuarticFerrari,
+        &CompanionEigen,
+        &Aberth,
+    ] {
+        let r = s.solve(&c).unwrap();
+        assert_eq!(r.real.len(), 2, "{}: {r:?}", s.name());
+        assert_eq!(r.complex.len(), 2, "{}: {r:?}", s.name());
+        assert!(
+            r.complex
+                .iter()
+                .all(|(re, im)| re.abs() < 1e-9 && (im.abs() - 1.0).abs() < 1e-9),
+            "{}: {r:?}",
+            s.name()
+        );
+    }
+}
+
+#[test]
+fn input_validation() {
+    assert_eq!(
+        QuadraticNaive.solve(&[0.0, 0.0, 0.0]),
+        Err(SolveError::Zero)
+    );
+    assert!(matches!(
+        QuadraticNaive.solve(&[1.0, f64::NAN, 1.0]),
+        Err(SolveError::NonFinite { index: 1, .. })
+    ));
+    // A zero leading coefficient drops the degree: 2t − 4 is linear, which the quadratic refuses.
+    assert!(matches!(
+        QuadraticNaive.solve(&[-4.0, 2.0, 0.0]),
+        Err(SolveError::Degree { degree: 1, .. })
+    ));
+    assert_eq!(registry().len(), 11);
+    let names: Vec<&str> = registry().iter().map(|s| s.name()).collect();
+    let mut sorted = names.clone();
+    sorted.sort();
+    sorted.dedup();
+    assert_eq!(sorted.len(), names.len(), "names are unique");
+    assert!(by_name("quartic-odm").is_some() && by_name("nope").is_none());
+}
+
+#[test]
+fn stable_quadratic_beats_naive_on_cancellation() {
+    // t² − 1e8 t + 1: small root ≈ 1e-8.
+    let c = [1.0, -1e8, 1.0];
+    let small = 1e-8 + 1e-24;
+    let n = QuadraticNaive.solve(&c).unwrap().real[0];
+    let s = QuadraticStable.solve(&c).unwrap().real[0];
+    assert!(((s - small) / small).abs() < 1e-15, "{s}");
+    assert!(
+        ((n - small) / small).abs() > 1e-9,
+        "naive happened to be accurate: {n}"
+    );
+}
+
+#[test]
+fn roots_sturm_misses_the_largest_root() {
+    // A recorded defect of the peer: if this starts passing 4 roots, the peer was fixed.
+    let c = from_roots(&[-1.7, -0.3, 0.4, 2.5]);
+    let r = RootsSturm.solve(&c).unwrap();
+    assert_eq!(r.real.len(), 3, "roots-sturm's behaviour changed: {r:?}");
+    assert!(r.real.iter().all(|x| (x - 2.5).abs() > 0.1));
+    // It does find all roots of the quadratic and cubic cases.
+    assert_eq!(
+        RootsSturm
+            .solve(&from_roots(&[-1.5, 2.0]))
+            .unwrap()
+            .real
+            .len(),
+        2
+    );
+}
