@@ -39,6 +39,95 @@ enum Cmd {
     },
     /// Print the tolerance table with the reason for each entry.
     Tolerances,
+    /// Print the registered root solvers, one name per line.
+    Solvers,
+    /// Solve a polynomial: `surfbench solve --solver NAME -- c_n ... c_0` (highest power first).
+    ///
+    /// Prints CSV `solver,re,im` on stdout, one row per root found (im = 0 for real roots).
+    /// `--solver all` runs every solver that applies to the degree. Exit status 2 for a
+    /// non-numeric or non-finite coefficient, all-zero coefficients, a polynomial whose
+    /// degree drops to 0, an unknown solver, or a solver that does not support the degree.
+    Solve {
+        /// A name from `surfbench solvers`, or `all`.
+        #[arg(long)]
+        solver: String,
+        /// Coefficients c_n ... c_0, highest power first (after `--`).
+        #[arg(allow_hyphen_values = true, required = true, num_args = 1..)]
+        coeffs: Vec<String>,
+    },
+}
+
+fn solve_cmd(solver: &str, coeffs: &[String]) -> ExitCode {
+    use surfbench::solver::{by_name, registry, trim};
+    let mut c = vec![];
+    for (i, s) in coeffs.iter().enumerate() {
+        match s.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() => c.push(v),
+            Ok(v) => {
+                eprintln!("error: coefficient #{} (`{s}`) is not finite ({v}); accepted are finite numbers", i + 1);
+                return ExitCode::from(2);
+            }
+            Err(_) => {
+                eprintln!("error: coefficient #{} (`{s}`) is not a number; accepted are finite decimal numbers such as -1.5e3", i + 1);
+                return ExitCode::from(2);
+            }
+        }
+    }
+    c.reverse(); // lowest power first
+    let trimmed = match trim(&c) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    if trimmed.len() == 1 {
+        eprintln!("error: the leading coefficients are zero and the degree drops to 0 (a non-zero constant has no roots)");
+        return ExitCode::from(2);
+    }
+    let degree = trimmed.len() - 1;
+    let chosen: Vec<&dyn surfbench::solver::Solver> = if solver == "all" {
+        registry()
+            .iter()
+            .copied()
+            .filter(|s| s.supports(degree))
+            .collect()
+    } else {
+        match by_name(solver) {
+            Some(s) => vec![s],
+            None => {
+                let names: Vec<&str> = registry().iter().map(|s| s.name()).collect();
+                eprintln!(
+                    "error: unknown solver `{solver}`; accepted: all, {}",
+                    names.join(", ")
+                );
+                return ExitCode::from(2);
+            }
+        }
+    };
+    if chosen.is_empty() {
+        eprintln!("error: no registered solver supports degree {degree}");
+        return ExitCode::from(2);
+    }
+    let mut out = String::from("solver,re,im\n");
+    for s in chosen {
+        match s.solve(trimmed) {
+            Ok(r) => {
+                for x in &r.real {
+                    out.push_str(&format!("{},{x:e},0\n", s.name()));
+                }
+                for (re, im) in &r.complex {
+                    out.push_str(&format!("{},{re:e},{im:e}\n", s.name()));
+                }
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::from(2);
+            }
+        }
+    }
+    print!("{out}");
+    ExitCode::SUCCESS
 }
 
 fn collect(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
@@ -159,6 +248,13 @@ fn main() -> ExitCode {
             seed,
             quiet,
         } => run(&paths, &out, seed, quiet),
+        Cmd::Solvers => {
+            for s in surfbench::solver::registry() {
+                println!("{}", s.name());
+            }
+            ExitCode::SUCCESS
+        }
+        Cmd::Solve { solver, coeffs } => solve_cmd(&solver, &coeffs),
         Cmd::Tolerances => {
             for t in tolerance::TABLE {
                 println!(

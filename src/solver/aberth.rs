@@ -6,9 +6,10 @@ use nalgebra::Complex;
 type C64 = Complex<f64>;
 
 /// All n roots at once: z_k ← z_k − w_k / (1 − w_k Σ_{j≠k} 1/(z_k − z_j)) with
-/// w_k = p(z_k)/p′(z_k), from starting points on a circle of radius given by Cauchy's
-/// bound (rotated off the real axis), until every correction is below 4ε|z_k| or 500
-/// sweeps. A root is reported real when |im z| ≤ 8ε·|z| (8 ulps), else complex.
+/// w_k = p(z_k)/p′(z_k), from starting points on a circle (radius |c₀/cₙ|^{1/n}, capped
+/// by Cauchy's bound, rotated off the real axis). A root stops moving once |p(z_k)| is
+/// within the rounding error of evaluating p there (4ε Σ|c_i||z_k|^i, a backward-error
+/// test) or its correction is below 4ε|z_k|; at most 500 sweeps. A root is reported real when |im z| ≤ 8ε·|z| (8 ulps), else complex.
 pub struct Aberth;
 
 fn eval(k: &[f64], z: C64) -> (C64, C64) {
@@ -43,11 +44,20 @@ impl Solver for Aberth {
         let mut z: Vec<C64> = (0..n)
             .map(|j| C64::from_polar(r, 2.0 * std::f64::consts::PI * j as f64 / n as f64 + 0.4))
             .collect();
+        let mut done = vec![false; n];
+        let abs_k: Vec<f64> = k.iter().map(|c| c.abs()).collect();
         for _ in 0..500 {
             let mut converged = true;
             for i in 0..n {
+                if done[i] {
+                    continue;
+                }
                 let (p, d) = eval(k, z[i]);
-                if p.norm() == 0.0 {
+                let bound = 4.0
+                    * f64::EPSILON
+                    * abs_k.iter().rev().fold(0.0, |acc, c| acc * z[i].norm() + c);
+                if p.norm() <= bound {
+                    done[i] = true;
                     continue;
                 }
                 let w = p / d;
@@ -62,6 +72,8 @@ impl Solver for Aberth {
                 z[i] -= step;
                 if step.norm() > 4.0 * f64::EPSILON * z[i].norm() {
                     converged = false;
+                } else {
+                    done[i] = true;
                 }
             }
             if converged {
@@ -70,8 +82,11 @@ impl Solver for Aberth {
         }
         let mut real = vec![];
         let mut complex = vec![];
-        for c in z {
-            if c.im.abs() <= 8.0 * f64::EPSILON * c.norm() {
+        for (i, c) in z.iter().enumerate() {
+            let partner = (0..n)
+                .filter(|&j| j != i)
+                .any(|j| (z[j] - c.conj()).norm() < c.im.abs());
+            if c.im.abs() <= 8.0 * f64::EPSILON * c.norm() || !partner {
                 real.push(c.re);
             } else {
                 complex.push((c.re, c.im));

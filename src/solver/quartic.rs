@@ -2,7 +2,7 @@
 
 use super::quadratic::discriminant_fma;
 use super::{Roots, Solver};
-use nalgebra::{Complex, Matrix4, Vector4};
+use nalgebra::Complex;
 use std::f64::consts::PI;
 
 type C64 = Complex<f64>;
@@ -281,15 +281,7 @@ fn newton_factors(a: f64, b: f64, c: f64, d: f64, x0: [f64; 4]) -> [f64; 4] {
         return x;
     }
     for _ in 0..20 {
-        let j = Matrix4::new(
-            0.0, x[3], 0.0, x[1], //
-            x[3], x[2], x[1], x[0], //
-            x[2], 1.0, x[0], 1.0, //
-            1.0, 0.0, 1.0, 0.0,
-        );
-        let Some(dx) = j.lu().solve(&Vector4::from(f)) else {
-            break;
-        };
+        let Some(dx) = newton_step(&x, &f) else { break };
         for (xi, di) in x.iter_mut().zip(dx.iter()) {
             *xi -= di;
         }
@@ -305,6 +297,32 @@ fn newton_factors(a: f64, b: f64, c: f64, d: f64, x0: [f64; 4]) -> [f64; 4] {
         errf = e;
     }
     best
+}
+
+/// Solve J·dx = f for the Jacobian J of the factor equations at x = (α₁, β₁, α₂, β₂),
+/// eliminating dα₂ = f₃ − dα₁ and solving the remaining 3×3 system by Cramer's rule.
+fn newton_step(x: &[f64; 4], f: &[f64; 4]) -> Option<[f64; 4]> {
+    let [a1, b1, a2, b2] = *x;
+    let (g1, g2) = (f[1] - b1 * f[3], f[2] - a1 * f[3]);
+    // Rows: (dα₁, dβ₁, dβ₂) coefficients and right-hand side.
+    let m = [
+        [0.0, b2, b1, f[0]],
+        [b2 - b1, a2, a1, g1],
+        [a2 - a1, 1.0, 1.0, g2],
+    ];
+    let det3 = |c0: usize, c1: usize, c2: usize| {
+        m[0][c0] * (m[1][c1] * m[2][c2] - m[1][c2] * m[2][c1])
+            - m[0][c1] * (m[1][c0] * m[2][c2] - m[1][c2] * m[2][c0])
+            + m[0][c2] * (m[1][c0] * m[2][c1] - m[1][c1] * m[2][c0])
+    };
+    let det = det3(0, 1, 2);
+    if det == 0.0 || !det.is_finite() {
+        return None;
+    }
+    let da1 = det3(3, 1, 2) / det;
+    let db1 = det3(0, 3, 2) / det;
+    let db2 = det3(0, 1, 3) / det;
+    Some([da1, db1, f[3] - da1, db2])
 }
 
 /// Roots of x² + a x + b, stably (real coefficients).
