@@ -4,11 +4,12 @@
 use crate::affine::Affine;
 use crate::derivative::Method;
 use crate::implicit::Implicit;
+use crate::intersect::{Method as RayMethod, Ray};
 use crate::model::{Deformation, Model};
 use crate::parametric::{Curve, Parametric};
 use crate::procedural::Blend;
 use crate::reference::ClosedForm;
-use nalgebra::{Matrix4, Vector4};
+use nalgebra::{Matrix4, Vector3, Vector4};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
@@ -80,7 +81,44 @@ struct CaseFile {
     expect_fail: Vec<String>,
     #[serde(default = "default_bbox")]
     sample_box: f64,
+    rays: Option<RaysFile>,
     surface: Vec<SurfaceSpec>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RaysFile {
+    #[serde(default)]
+    random: usize,
+    #[serde(default)]
+    methods: Vec<String>,
+    #[serde(default)]
+    explicit: Vec<RayFile>,
+    t_min: Option<f64>,
+    t_max: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RayFile {
+    origin: [f64; 3],
+    dir: [f64; 3],
+    t_min: Option<f64>,
+    t_max: Option<f64>,
+}
+
+/// The `[rays]` section: which rays to trace and by which methods.
+#[derive(Debug, Clone)]
+pub struct RaySpec {
+    /// Seeded random rays aimed at each surface's bounding sphere.
+    pub random: usize,
+    /// Explicit rays.
+    pub explicit: Vec<Ray>,
+    /// Intersection methods (validated names); empty means the surface's defaults.
+    pub methods: Vec<String>,
+    /// t range of the random rays.
+    pub t_min: f64,
+    pub t_max: f64,
 }
 
 fn default_samples() -> usize {
@@ -178,6 +216,8 @@ pub struct Case {
     /// Declared expected failures: `label` (any surface) or `label@surface`.
     pub expect_fail: Vec<String>,
     pub sample_box: f64,
+    /// Ray sampling (§3), when the case asks for intersections.
+    pub rays: Option<RaySpec>,
     pub surfaces: Vec<Model>,
 }
 
@@ -246,6 +286,10 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
             )));
         }
     }
+    let rays = match &raw.rays {
+        None => None,
+        Some(r) => Some(rays(r).map_err(|m| err(format!("[rays]: {m}")))?),
+    };
     let mut surfaces = vec![];
     for (i, s) in raw.surface.iter().enumerate() {
         if surfaces.iter().any(|m: &Model| m.name == s.name) {
@@ -271,8 +315,37 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         formulas: raw.formulas,
         expect_fail: raw.expect_fail,
         sample_box: raw.sample_box,
+        rays,
         surfaces,
     })
+}
+
+fn rays(r: &RaysFile) -> Result<RaySpec, String> {
+    if r.random > MAX_SAMPLES {
+        return Err(format!("field `random` = {}: accepted is 0 to {MAX_SAMPLES}", r.random));
+    }
+    for m in &r.methods {
+        if RayMethod::parse(m).is_none() {
+            return Err(format!("field `methods`: unknown intersection method `{m}`; accepted: {}", RayMethod::accepted()));
+        }
+    }
+    let t_min = r.t_min.unwrap_or(0.0);
+    let t_max = r.t_max.unwrap_or(f64::INFINITY);
+    if t_min.is_nan() || t_max.is_nan() || t_min > t_max {
+        return Err(format!("t_min = {t_min} > t_max = {t_max}; accepted is t_min ≤ t_max"));
+    }
+    let mut explicit = vec![];
+    for (i, e) in r.explicit.iter().enumerate() {
+        let ray = Ray::new(
+            Vector3::from(e.origin),
+            Vector3::from(e.dir),
+            e.t_min.unwrap_or(0.0),
+            e.t_max.unwrap_or(f64::INFINITY),
+        )
+        .map_err(|er| format!("explicit ray #{}: {er}", i + 1))?;
+        explicit.push(ray);
+    }
+    Ok(RaySpec { random: r.random, explicit, methods: r.methods.clone(), t_min, t_max })
 }
 
 fn need<T: Copy>(v: Option<T>, field: &str, kind: &str, what: &str) -> Result<T, String> {
@@ -404,6 +477,7 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
         deformation: None,
         developable: false,
         scale: 1.0,
+        bound: ([0.0; 3], 2.0),
     };
     match k {
         "plane" => {
@@ -432,6 +506,7 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
             });
             m.closed = Some(ClosedForm::Sphere { center, r });
             m.scale = r;
+            m.bound = (center, r);
         }
         "cylinder" => {
             let r = positive(need(s.radius, "radius", k, "radius > 0")?, "radius")?;
@@ -447,6 +522,7 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
             m.closed = Some(ClosedForm::Cylinder { r });
             m.developable = true;
             m.scale = r;
+            m.bound = ([0.0; 3], 2.0 * r);
         }
         "cone" => {
             let kk = positive(
@@ -464,6 +540,7 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
             });
             m.closed = Some(ClosedForm::Cone { k: kk });
             m.developable = true;
+            m.bound = ([0.0, 0.0, 0.5], 0.5 + kk);
         }
         "torus" => {
             let major = positive(need(s.major, "major", k, "major radius R > 0")?, "major")?;
@@ -475,6 +552,7 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
             m.parametric = Some(Parametric::Torus { major, minor });
             m.closed = Some(ClosedForm::Torus { major, minor });
             m.scale = minor;
+            m.bound = ([0.0; 3], major + minor);
         }
         "ellipsoid" => {
             let [a, b, c] = need(s.axes, "axes", k, "semi-axes [a, b, c] > 0")?;
@@ -504,6 +582,7 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
             });
             m.closed = Some(ClosedForm::Ellipsoid { a, b, c });
             m.scale = a.min(b).min(c);
+            m.bound = ([0.0; 3], a.max(b).max(c));
         }
         "quadric" => {
             let q = match (s.matrix, s.coeffs) {
@@ -540,8 +619,12 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
         "xyz-1" => {
             m.implicit = Some(Implicit::CubicXyz);
             m.closed = Some(ClosedForm::CubicXyz);
+            m.bound = ([1.0, 1.0, 1.0], 1.0);
         }
-        "heart" => m.implicit = Some(Implicit::Heart),
+        "heart" => {
+            m.implicit = Some(Implicit::Heart);
+            m.bound = ([0.0; 3], 1.5);
+        }
         "blend" => {
             let b = Blend::two_spheres(
                 finite(need(s.c1, "c1", k, "first centre")?, "c1")?,
@@ -551,6 +634,9 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
                 positive(need(s.k, "k", k, "blend radius")?, "k")?,
             );
             m.scale = b.r1.min(b.r2);
+            let mid = [0.5 * (b.c1[0] + b.c2[0]), 0.5 * (b.c1[1] + b.c2[1]), 0.5 * (b.c1[2] + b.c2[2])];
+            let half = 0.5 * (Vector3::from(b.c1) - Vector3::from(b.c2)).norm();
+            m.bound = (mid, half + b.r1.max(b.r2) + b.k);
             m.implicit = Some(Implicit::Blend(b));
         }
         "generalized-cylinder" => {

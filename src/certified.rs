@@ -30,6 +30,25 @@ pub enum CertifyError {
     BadRange(f64, f64),
 }
 
+/// The positive rational multiple of p with coprime integer coefficients (same roots, same
+/// signs), which keeps Euclid's remainders small.
+pub fn primitive(p: &Poly1<Q>) -> Poly1<Q> {
+    use num_integer::Integer;
+    let mut l = BigInt::one();
+    for c in &p.c {
+        l = l.lcm(c.denom());
+    }
+    let ints: Vec<BigInt> = p.c.iter().map(|c| (c * Q::from_integer(l.clone())).to_integer()).collect();
+    let mut g = BigInt::zero();
+    for c in &ints {
+        g = g.gcd(c);
+    }
+    if g.is_zero() {
+        return p.clone();
+    }
+    Poly1::new(ints.into_iter().map(|c| Q::from_integer(c / &g)).collect())
+}
+
 fn monic(p: &Poly1<Q>) -> Poly1<Q> {
     let lead = p.c.last().cloned().unwrap_or_else(Q::one);
     Poly1::new(p.c.iter().map(|c| c / &lead).collect())
@@ -64,11 +83,11 @@ fn is_zero(p: &Poly1<Q>) -> bool {
 
 /// Monic gcd by Euclid's algorithm over Q.
 pub fn gcd(a: &Poly1<Q>, b: &Poly1<Q>) -> Poly1<Q> {
-    let (mut x, mut y) = (a.clone(), b.clone());
+    let (mut x, mut y) = (primitive(a), primitive(b));
     while !is_zero(&y) {
         let (_, r) = divrem(&x, &y);
         x = y;
-        y = r;
+        y = primitive(&r);
     }
     monic(&x)
 }
@@ -111,14 +130,15 @@ fn sign(x: &Q) -> i8 {
 }
 
 fn sturm(p: &Poly1<Q>) -> Vec<Poly1<Q>> {
-    let mut seq = vec![p.clone(), p.derivative()];
+    // Positive rescaling of each member does not change the sign variations.
+    let mut seq = vec![primitive(p), primitive(&p.derivative())];
     while seq.last().is_some_and(|q| q.degree() > 0) {
         let n = seq.len();
         let (_, r) = divrem(&seq[n - 2], &seq[n - 1]);
         if is_zero(&r) {
             break;
         }
-        seq.push(Poly1::new(r.c.iter().map(|x| -x).collect()));
+        seq.push(primitive(&Poly1::new(r.c.iter().map(|x| -x).collect())));
     }
     seq
 }

@@ -34,6 +34,8 @@ pub struct Model {
     pub developable: bool,
     /// Length scale L: FD steps, residuals and curvature floors are relative to it.
     pub scale: f64,
+    /// A bounding sphere (centre, radius) that random rays are aimed at.
+    pub bound: ([f64; 3], f64),
 }
 
 impl Model {

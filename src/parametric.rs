@@ -311,6 +311,18 @@ impl Parametric {
         }
     }
 
+    /// Whether s and t wrap around their domain (used by Newton in §3.2).
+    pub fn periodic(&self) -> [bool; 2] {
+        let closed = |c: &Curve| !matches!(c, Curve::Poly { .. } | Curve::Helix { .. });
+        match self {
+            Parametric::Torus { .. } => [true, true],
+            Parametric::Cylinder { curve, .. } | Parametric::Cone { curve, .. } => [closed(curve), false],
+            Parametric::Ruled { u1, u2 } => [closed(u1) && closed(u2), false],
+            Parametric::Deformed { base, .. } => base.periodic(),
+            _ => [false, false],
+        }
+    }
+
     pub fn kind(&self) -> &'static str {
         match self {
             Parametric::RationalSphere { .. } => "rational-sphere",

@@ -23,6 +23,8 @@ pub struct RunResult {
     pub unexpected_passes: Vec<(String, String, String)>,
     /// (case, surface, modelled representations).
     pub modelled: Vec<(String, String, String)>,
+    /// Intersection timings: (case, surface, method, mean ns per ray).
+    pub timings: Vec<crate::ray_suite::Timing>,
 }
 
 impl RunResult {
@@ -39,6 +41,7 @@ impl RunResult {
 /// Run every case; a panic inside one surface becomes a failed row carrying the reason.
 pub fn run(cases: &[Case], seed: u64, log: &mut dyn FnMut(&str)) -> RunResult {
     let mut checks = vec![];
+    let mut timings = vec![];
     let mut models: Vec<(String, Model)> = vec![];
     let mut modelled = vec![];
     for case in cases {
@@ -48,7 +51,10 @@ pub fn run(cases: &[Case], seed: u64, log: &mut dyn FnMut(&str)) -> RunResult {
                 run_surface(case, m, seed)
             }));
             match rows {
-                Ok(r) => checks.extend(r),
+                Ok((r, t)) => {
+                    checks.extend(r);
+                    timings.extend(t);
+                }
                 Err(e) => {
                     let why = e
                         .downcast_ref::<&str>()
@@ -104,6 +110,7 @@ pub fn run(cases: &[Case], seed: u64, log: &mut dyn FnMut(&str)) -> RunResult {
         unexpected_failures,
         unexpected_passes,
         modelled,
+        timings,
     }
 }
 

@@ -598,8 +598,21 @@ fn deformed_checks(o: &mut Out, i: usize, s: &Sample, input: &str) {
     }
 }
 
-/// Run every applicable check on one surface of a case.
-pub fn run_surface(case: &Case, model: &Model, seed: u64) -> Vec<Check> {
+/// Run every applicable check on one surface of a case: the formula checks, and the
+/// intersection checks when the case has `[rays]`. Returns the rows and the timings.
+pub fn run_surface(case: &Case, model: &Model, seed: u64) -> (Vec<Check>, Vec<crate::ray_suite::Timing>) {
+    let mut rows = formula_checks(case, model, seed);
+    let mut times = vec![];
+    if let Some(spec) = &case.rays {
+        let (r, t) = crate::ray_suite::run_rays(case, model, seed, spec);
+        rows.extend(r);
+        times = t;
+    }
+    (rows, times)
+}
+
+/// The formula checks (§1, §2, §4) on one surface of a case.
+pub fn formula_checks(case: &Case, model: &Model, seed: u64) -> Vec<Check> {
     let mut rng = rng_for(seed ^ case.seed, &case.name, &model.name);
     let pts = samples(model, case.samples, &mut rng, case.sample_box);
     let mut o = Out {

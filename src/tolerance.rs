@@ -103,6 +103,26 @@ pub const PER_CONDITION: Tolerance = Tolerance {
              O(1) formula error stays visible for cond ≤ 1e6",
 };
 
+/// Intersection t: tolerance = this × ε × cond(t), the first-order forward-error bound of a
+/// backward-stable root finder on the f64 polynomial F(L(t)) (at least 4ε).
+pub const INTERSECT_T: Tolerance = Tolerance {
+    name: "intersect-t",
+    value: 64.0,
+    reason: "a root finder with backward error ≤ k·ε·Σ|cᵢ||t|ⁱ moves a simple root by ≤ k·ε·cond(t), \
+             cond(t) = Σ|cᵢ||t|ⁱ/(|p′(t)|·max(|t|, L)); k = 64 covers the O(n) rounding of a degree-≤6 \
+             solve and the exact-then-rounded composition, and a multiple root (cond = ∞) is judged \
+             by classification only",
+};
+
+/// Intersection t against the dense-scan reference (non-polynomial surfaces).
+pub const DENSE_SCAN_T: Tolerance = Tolerance {
+    name: "dense-scan-t",
+    value: 1e-9,
+    reason: "the dense scan bisects each sign change of F to the last bit, and sphere tracing stops at \
+             |F| ≤ 1e-12·L and takes two Newton steps; with |∇F·v| ≥ ~1e-3 at non-grazing hits that is \
+             ≤ 1e-9 relative",
+};
+
 /// Every entry, for the report and `surfbench tolerances`.
 pub const TABLE: &[Tolerance] = &[
     NORMAL_EXACT,
