@@ -39,6 +39,8 @@ pub struct Affine {
     pub inv: Matrix4<f64>,
     /// The 2-norm condition number of `M_u`.
     pub condition: f64,
+    /// The exact inverse of `m` in rationals (for the exact F(L(t)) of (1.1), §3.1).
+    pub exact_inv: std::sync::Arc<[[num_rational::BigRational; 4]; 4]>,
 }
 
 impl Affine {
@@ -85,7 +87,15 @@ impl Affine {
         for j in 0..3 {
             inv[(3, j)] = winv[j];
         }
-        Ok(Affine { m, inv, condition })
+        let exact_inv = std::sync::Arc::new(
+            crate::poly::exact_affine_inverse(&m).ok_or(AffineError::Singular)?,
+        );
+        Ok(Affine {
+            m,
+            inv,
+            condition,
+            exact_inv,
+        })
     }
 
     /// The identity map.

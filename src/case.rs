@@ -35,6 +35,9 @@ pub const FORMULAS: &[&str] = &[
     "4.4",
     "S4.3",
     "agree",
+    "3.1",
+    "3.2",
+    "3.3",
 ];
 
 /// Every surface kind a case may name.
@@ -213,7 +216,8 @@ pub struct Case {
     pub methods: Vec<Method>,
     /// Formula labels to check (all applicable when empty).
     pub formulas: Vec<String>,
-    /// Declared expected failures: `label` (any surface) or `label@surface`.
+    /// Declared expected failures: `label` (any surface), `label@surface`, or
+    /// `label@surface#method` (one method only).
     pub expect_fail: Vec<String>,
     pub sample_box: f64,
     /// Ray sampling (§3), when the case asks for intersections.
@@ -222,11 +226,24 @@ pub struct Case {
 }
 
 impl Case {
-    /// Is (formula, surface) declared as an expected failure?
+    /// Is (formula, surface) declared as an expected failure for every method?
     pub fn expects_failure(&self, formula: &str, surface: &str) -> bool {
         self.expect_fail.iter().any(|e| match e.split_once('@') {
             Some((f, s)) => f == formula && s == surface,
             None => e == formula,
+        })
+    }
+
+    /// Is (formula, surface, method) declared as an expected failure of that method alone?
+    pub fn expects_method_failure(&self, formula: &str, surface: &str, method: &str) -> bool {
+        self.expect_fail.iter().any(|e| {
+            match e
+                .split_once('@')
+                .and_then(|(f, rest)| rest.split_once('#').map(|(s, m)| (f, s, m)))
+            {
+                Some((f, s, m)) => f == formula && s == surface && m == method,
+                None => false,
+            }
         })
     }
 
@@ -322,17 +339,25 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
 
 fn rays(r: &RaysFile) -> Result<RaySpec, String> {
     if r.random > MAX_SAMPLES {
-        return Err(format!("field `random` = {}: accepted is 0 to {MAX_SAMPLES}", r.random));
+        return Err(format!(
+            "field `random` = {}: accepted is 0 to {MAX_SAMPLES}",
+            r.random
+        ));
     }
     for m in &r.methods {
         if RayMethod::parse(m).is_none() {
-            return Err(format!("field `methods`: unknown intersection method `{m}`; accepted: {}", RayMethod::accepted()));
+            return Err(format!(
+                "field `methods`: unknown intersection method `{m}`; accepted: {}",
+                RayMethod::accepted()
+            ));
         }
     }
     let t_min = r.t_min.unwrap_or(0.0);
     let t_max = r.t_max.unwrap_or(f64::INFINITY);
     if t_min.is_nan() || t_max.is_nan() || t_min > t_max {
-        return Err(format!("t_min = {t_min} > t_max = {t_max}; accepted is t_min ≤ t_max"));
+        return Err(format!(
+            "t_min = {t_min} > t_max = {t_max}; accepted is t_min ≤ t_max"
+        ));
     }
     let mut explicit = vec![];
     for (i, e) in r.explicit.iter().enumerate() {
@@ -345,7 +370,13 @@ fn rays(r: &RaysFile) -> Result<RaySpec, String> {
         .map_err(|er| format!("explicit ray #{}: {er}", i + 1))?;
         explicit.push(ray);
     }
-    Ok(RaySpec { random: r.random, explicit, methods: r.methods.clone(), t_min, t_max })
+    Ok(RaySpec {
+        random: r.random,
+        explicit,
+        methods: r.methods.clone(),
+        t_min,
+        t_max,
+    })
 }
 
 fn need<T: Copy>(v: Option<T>, field: &str, kind: &str, what: &str) -> Result<T, String> {
@@ -634,7 +665,11 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
                 positive(need(s.k, "k", k, "blend radius")?, "k")?,
             );
             m.scale = b.r1.min(b.r2);
-            let mid = [0.5 * (b.c1[0] + b.c2[0]), 0.5 * (b.c1[1] + b.c2[1]), 0.5 * (b.c1[2] + b.c2[2])];
+            let mid = [
+                0.5 * (b.c1[0] + b.c2[0]),
+                0.5 * (b.c1[1] + b.c2[1]),
+                0.5 * (b.c1[2] + b.c2[2]),
+            ];
             let half = 0.5 * (Vector3::from(b.c1) - Vector3::from(b.c2)).norm();
             m.bound = (mid, half + b.r1.max(b.r2) + b.k);
             m.implicit = Some(Implicit::Blend(b));

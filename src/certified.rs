@@ -1,21 +1,23 @@
 //! The certified reference for F(L(t)) = 0 (§3.1): the f64 inputs are converted exactly to
-//! rationals, F(L(t)) is composed exactly, and its real roots in [t_min, t_max] are counted
-//! and isolated with Sturm sequences in exact arithmetic, then refined by bisection on exact
-//! signs until the isolating interval rounds to a single f64. The result is the correctly
-//! rounded value of every real root of the f64 problem, with its multiplicity.
+//! integers (every f64 is a dyadic rational), F(L(t)) is composed exactly, and its real
+//! roots in [t_min, t_max] are counted and isolated with Sturm sequences in exact integer
+//! arithmetic (primitive pseudo-remainder sequences), after a square-free decomposition
+//! (Yun) that gives each root's multiplicity. Each isolated root is refined until an
+//! interval whose two ends round to the same f64 is certified by exact signs: the result is
+//! the correctly rounded value of every real root of the f64 problem.
 
-use crate::poly::{Coeff, Poly1};
+use crate::exact::{
+    degree, derivative, exact_div, from_rational, gcd, prem, primitive, sign_at, Dyadic, IPoly,
+};
+use crate::poly::Poly1;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
-type Q = BigRational;
-
 /// A certified real root.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CertifiedRoot {
-    /// The root rounded to the nearest f64 (certified: the exact root lies in an interval
-    /// whose both ends round to this value).
+    /// The root rounded to the nearest f64.
     pub t: f64,
     /// Multiplicity as a root of F(L(t)).
     pub multiplicity: usize,
@@ -30,124 +32,61 @@ pub enum CertifyError {
     BadRange(f64, f64),
 }
 
-/// The positive rational multiple of p with coprime integer coefficients (same roots, same
-/// signs), which keeps Euclid's remainders small.
-pub fn primitive(p: &Poly1<Q>) -> Poly1<Q> {
-    use num_integer::Integer;
-    let mut l = BigInt::one();
-    for c in &p.c {
-        l = l.lcm(c.denom());
-    }
-    let ints: Vec<BigInt> = p.c.iter().map(|c| (c * Q::from_integer(l.clone())).to_integer()).collect();
-    let mut g = BigInt::zero();
-    for c in &ints {
-        g = g.gcd(c);
-    }
-    if g.is_zero() {
-        return p.clone();
-    }
-    Poly1::new(ints.into_iter().map(|c| Q::from_integer(c / &g)).collect())
+fn sub(a: &IPoly, b: &IPoly) -> IPoly {
+    let neg: IPoly = b.iter().map(|c| -c).collect();
+    crate::exact::add(a, &neg)
 }
 
-fn monic(p: &Poly1<Q>) -> Poly1<Q> {
-    let lead = p.c.last().cloned().unwrap_or_else(Q::one);
-    Poly1::new(p.c.iter().map(|c| c / &lead).collect())
-}
-
-/// Quotient and remainder of a / b.
-pub fn divrem(a: &Poly1<Q>, b: &Poly1<Q>) -> (Poly1<Q>, Poly1<Q>) {
-    let nb = b.degree();
-    let lead = b.c[nb].clone();
-    let mut r = a.c.clone();
-    if r.len() <= nb {
-        return (Poly1::new(vec![]), Poly1::new(r));
-    }
-    let mut q = vec![Q::zero(); r.len() - nb];
-    for k in (0..q.len()).rev() {
-        let f = &r[k + nb] / &lead;
-        if !f.is_zero() {
-            for i in 0..=nb {
-                let t = &f * &b.c[i];
-                r[k + i] -= t;
-            }
-        }
-        q[k] = f;
-    }
-    r.truncate(nb.max(1));
-    (Poly1::new(q), Poly1::new(r))
-}
-
-fn is_zero(p: &Poly1<Q>) -> bool {
-    p.c.iter().all(|c| c.is_zero())
-}
-
-/// Monic gcd by Euclid's algorithm over Q.
-pub fn gcd(a: &Poly1<Q>, b: &Poly1<Q>) -> Poly1<Q> {
-    let (mut x, mut y) = (primitive(a), primitive(b));
-    while !is_zero(&y) {
-        let (_, r) = divrem(&x, &y);
-        x = y;
-        y = primitive(&r);
-    }
-    monic(&x)
-}
-
-fn sub(a: &Poly1<Q>, b: &Poly1<Q>) -> Poly1<Q> {
-    let n = a.c.len().max(b.c.len());
-    let get = |p: &Poly1<Q>, k: usize| p.c.get(k).cloned().unwrap_or_else(Q::zero);
-    Poly1::new((0..n).map(|k| get(a, k) - get(b, k)).collect())
-}
-
-/// Yun's square-free decomposition: p = c · Π fᵢ^i, returning (i, fᵢ) for non-constant fᵢ.
-pub fn square_free(p: &Poly1<Q>) -> Vec<(usize, Poly1<Q>)> {
+/// Yun's square-free decomposition over the integers: p ∝ Π fᵢ^i, as (i, fᵢ) for non-constant fᵢ.
+pub fn square_free(p: &IPoly) -> Vec<(usize, IPoly)> {
     let mut out = vec![];
-    let a0 = gcd(p, &p.derivative());
-    let mut b = divrem(p, &a0).0;
-    let c = divrem(&p.derivative(), &a0).0;
-    let mut d = sub(&c, &b.derivative());
+    let dp = derivative(p);
+    let a0 = gcd(p, &dp);
+    let mut b = exact_div(p, &a0);
+    let c = exact_div(&dp, &a0);
+    let mut d = sub(&c, &derivative(&b));
     let mut i = 1;
-    while b.degree() > 0 && i <= 64 {
+    while degree(&b) > 0 && i <= 64 {
         let a = gcd(&b, &d);
-        if a.degree() > 0 {
+        if degree(&a) > 0 {
             out.push((i, a.clone()));
         }
-        b = divrem(&b, &a).0;
-        let c = divrem(&d, &a).0;
-        d = sub(&c, &b.derivative());
+        b = exact_div(&b, &a);
+        let c = exact_div(&d, &a);
+        d = sub(&c, &derivative(&b));
         i += 1;
     }
     out
 }
 
-fn sign(x: &Q) -> i8 {
-    if x.is_positive() {
-        1
-    } else if x.is_negative() {
-        -1
-    } else {
-        0
-    }
-}
-
-fn sturm(p: &Poly1<Q>) -> Vec<Poly1<Q>> {
-    // Positive rescaling of each member does not change the sign variations.
-    let mut seq = vec![primitive(p), primitive(&p.derivative())];
-    while seq.last().is_some_and(|q| q.degree() > 0) {
+/// The Sturm sequence of f, each member a positive multiple of the classical one.
+pub fn sturm(f: &IPoly) -> Vec<IPoly> {
+    let mut seq = vec![primitive(f), primitive(&derivative(f))];
+    while seq.last().is_some_and(|q| degree(q) > 0) {
         let n = seq.len();
-        let (_, r) = divrem(&seq[n - 2], &seq[n - 1]);
-        if is_zero(&r) {
+        let (a, b) = (&seq[n - 2], &seq[n - 1]);
+        let r = prem(a, b);
+        if r.is_empty() {
             break;
         }
-        seq.push(primitive(&Poly1::new(r.c.iter().map(|x| -x).collect())));
+        // prem = lc(b)^δ · rem; the Sturm member is −rem (up to a positive factor).
+        let delta = degree(a) - degree(b) + 1;
+        let flip = b[degree(b)].is_negative() && delta % 2 == 1;
+        let next: IPoly = if flip {
+            r
+        } else {
+            r.iter().map(|c| -c).collect()
+        };
+        seq.push(primitive(&next));
     }
     seq
 }
 
-fn variations(seq: &[Poly1<Q>], x: &Q) -> usize {
+fn variations(seq: &[IPoly], x: &Dyadic) -> usize {
     let mut last = 0i8;
     let mut n = 0;
     for p in seq {
-        let s = sign(&p.eval(x));
+        let s = sign_at(p, x);
         if s != 0 {
             if last != 0 && s != last {
                 n += 1;
@@ -158,49 +97,109 @@ fn variations(seq: &[Poly1<Q>], x: &Q) -> usize {
     n
 }
 
-fn q(x: f64) -> Q {
-    Q::from_f64(x)
-}
-
-/// A power of two ≥ every |root| (Cauchy's bound, rounded up).
-fn root_bound(p: &Poly1<Q>) -> Q {
-    let n = p.degree();
-    let lead = p.c[n].abs();
-    let m = p.c[..n]
-        .iter()
-        .map(|c| c.abs() / &lead)
-        .fold(Q::zero(), |a, b| if b > a { b } else { a });
-    let b = m + Q::one();
-    let mut pow = Q::one();
-    while pow < b {
-        pow *= Q::from_integer(BigInt::from(2));
+/// A power of two bounding every |root| (Cauchy), as a dyadic.
+fn root_bound(p: &IPoly) -> Dyadic {
+    let n = degree(p);
+    let lead = p[n].abs();
+    let mut m = BigInt::zero();
+    for c in &p[..n] {
+        // ⌈|c| / |lead|⌉
+        let q = (c.abs() + &lead - BigInt::one()) / &lead;
+        if q > m {
+            m = q;
+        }
     }
-    pow
+    let b = m + BigInt::one();
+    let bits = b.bits();
+    Dyadic {
+        m: BigInt::one() << (bits as usize),
+        k: 0,
+    }
 }
 
-/// Refine a simple root of the square-free `f` in (lo, hi) with f(lo)·f(hi) < 0, by
-/// bisection on exact signs, until both ends round to the same f64.
-fn refine(f: &Poly1<Q>, mut lo: Q, mut hi: Q) -> f64 {
-    let mut slo = sign(&f.eval(&lo));
-    let two = Q::from_integer(BigInt::from(2));
-    for _ in 0..4000 {
-        let (a, b) = (
-            lo.to_f64().unwrap_or(f64::NAN),
-            hi.to_f64().unwrap_or(f64::NAN),
-        );
+/// f64 approximation of f scaled so its coefficients stay in range (for Newton guesses).
+fn approx(f: &IPoly) -> Vec<f64> {
+    let top = f.iter().map(|c| c.bits()).max().unwrap_or(0);
+    let shift = top.saturating_sub(900);
+    f.iter()
+        .map(|c| {
+            BigRational::new(c.clone(), BigInt::one() << (shift as usize))
+                .to_f64()
+                .unwrap_or(0.0)
+        })
+        .collect()
+}
+
+fn next_up(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        return x;
+    }
+    if x == 0.0 {
+        return f64::from_bits(1);
+    }
+    let b = x.to_bits();
+    f64::from_bits(if x > 0.0 { b + 1 } else { b - 1 })
+}
+
+fn next_down(x: f64) -> f64 {
+    -next_up(-x)
+}
+
+/// Certify that the root of the square-free f nearest the f64 x rounds to x: f changes
+/// sign between the midpoints of x and its neighbours.
+fn certify_rounding(f: &IPoly, x: f64) -> bool {
+    if !x.is_finite() {
+        return false;
+    }
+    let (lo, hi) = (next_down(x), next_up(x));
+    if !lo.is_finite() || !hi.is_finite() {
+        return false;
+    }
+    let a = Dyadic::midpoint(&Dyadic::from_f64(lo), &Dyadic::from_f64(x));
+    let b = Dyadic::midpoint(&Dyadic::from_f64(x), &Dyadic::from_f64(hi));
+    let (sa, sb) = (sign_at(f, &a), sign_at(f, &b));
+    sa != 0 && sb != 0 && sa != sb
+}
+
+/// Refine the single simple root of f in (lo, hi), with f(lo)·f(hi) < 0.
+fn refine(f: &IPoly, mut lo: Dyadic, mut hi: Dyadic) -> f64 {
+    let fa = approx(f);
+    let mut slo = sign_at(f, &lo);
+    for _ in 0..3000 {
+        let (a, b) = (lo.to_f64(), hi.to_f64());
         if a == b {
             return a;
         }
-        // Bisect at an f64 point when the interval spans several f64s (cheap, dyadic), else exactly.
-        let mid_f = 0.5 * a + 0.5 * b;
-        let mid = if mid_f > a && mid_f < b && q(mid_f) > lo && q(mid_f) < hi {
-            q(mid_f)
-        } else {
-            (&lo + &hi) / &two
-        };
-        let s = sign(&f.eval(&mid));
+        if a.is_finite() && b.is_finite() && next_up(a) >= b {
+            // Two adjacent f64: the root rounds to one of them.
+            for x in [a, b] {
+                if certify_rounding(f, x) {
+                    return x;
+                }
+            }
+        }
+        // A Newton guess from the midpoint, certified in two exact evaluations.
+        if a.is_finite() && b.is_finite() {
+            let mut x = 0.5 * a + 0.5 * b;
+            for _ in 0..4 {
+                let (p, d) = crate::solver::horner_d(&fa, x);
+                if d == 0.0 || !p.is_finite() {
+                    break;
+                }
+                let nx = x - p / d;
+                if !(nx > a && nx < b) {
+                    break;
+                }
+                x = nx;
+            }
+            if x > a && x < b && certify_rounding(f, x) {
+                return x;
+            }
+        }
+        let mid = Dyadic::midpoint(&lo, &hi);
+        let s = sign_at(f, &mid);
         if s == 0 {
-            return mid.to_f64().unwrap_or(f64::NAN);
+            return mid.to_f64();
         }
         if s == slo {
             lo = mid;
@@ -209,84 +208,78 @@ fn refine(f: &Poly1<Q>, mut lo: Q, mut hi: Q) -> f64 {
             hi = mid;
         }
     }
-    (&lo + &hi).to_f64().unwrap_or(f64::NAN) / 2.0
+    Dyadic::midpoint(&lo, &hi).to_f64()
 }
 
-/// Every real root of `p` in [t_min, t_max] (infinite ends allowed), sorted, each once
-/// with its multiplicity.
-pub fn real_roots(
-    p: &Poly1<Q>,
+/// Every real root of the integer polynomial p in [t_min, t_max] (infinite ends allowed),
+/// sorted, each once with its multiplicity.
+pub fn real_roots_int(
+    p: &IPoly,
     t_min: f64,
     t_max: f64,
 ) -> Result<Vec<CertifiedRoot>, CertifyError> {
     if t_min.is_nan() || t_max.is_nan() || t_min > t_max {
         return Err(CertifyError::BadRange(t_min, t_max));
     }
-    if is_zero(p) {
+    if p.is_empty() {
         return Err(CertifyError::IdenticallyZero);
     }
-    if p.degree() == 0 {
+    if degree(p) == 0 {
         return Ok(vec![]);
     }
     let bound = root_bound(p);
     let lo0 = if t_min.is_finite() {
-        q(t_min)
+        Dyadic::from_f64(t_min)
     } else {
-        -bound.clone()
+        Dyadic {
+            m: -bound.m.clone(),
+            k: 0,
+        }
     };
     let hi0 = if t_max.is_finite() {
-        q(t_max)
+        Dyadic::from_f64(t_max)
     } else {
-        bound.clone()
+        bound
     };
     let mut out: Vec<CertifiedRoot> = vec![];
     for (mult, f) in square_free(p) {
         let seq = sturm(&f);
-        // Roots exactly at the ends.
-        for end in [&lo0, &hi0] {
-            if f.eval(end).is_zero()
-                && !out
-                    .iter()
-                    .any(|r| r.t == end.to_f64().unwrap_or(f64::NAN) && r.multiplicity == mult)
-            {
+        let push = |t: f64, out: &mut Vec<CertifiedRoot>| {
+            if !out.iter().any(|r| r.t == t && r.multiplicity == mult) {
                 out.push(CertifiedRoot {
-                    t: end.to_f64().unwrap_or(f64::NAN),
+                    t,
                     multiplicity: mult,
                 });
             }
+        };
+        for end in [&lo0, &hi0] {
+            if sign_at(&f, end) == 0 {
+                push(end.to_f64(), &mut out);
+            }
         }
-        // Sturm counts roots in (a, b]; exclude an exact root at b (handled above).
         let mut stack = vec![(lo0.clone(), hi0.clone())];
-        let two = Q::from_integer(BigInt::from(2));
         let mut guard = 0;
         while let Some((a, b)) = stack.pop() {
             guard += 1;
             if guard > 100_000 {
                 break;
             }
+            // Sturm counts roots in (a, b]; an exact root at b was pushed already.
             let mut count = variations(&seq, &a) as i64 - variations(&seq, &b) as i64;
-            if f.eval(&b).is_zero() {
+            let (fa, fb) = (sign_at(&f, &a), sign_at(&f, &b));
+            if fb == 0 {
                 count -= 1;
             }
             if count <= 0 {
                 continue;
             }
-            if count == 1 {
-                let (fa, fb) = (sign(&f.eval(&a)), sign(&f.eval(&b)));
-                if fa != 0 && fb != 0 && fa != fb {
-                    out.push(CertifiedRoot {
-                        t: refine(&f, a, b),
-                        multiplicity: mult,
-                    });
-                    continue;
-                }
+            if count == 1 && fa != 0 && fb != 0 && fa != fb {
+                push(refine(&f, a, b), &mut out);
+                continue;
             }
-            let m = (&a + &b) / &two;
-            if f.eval(&m).is_zero() {
-                out.push(CertifiedRoot {
-                    t: m.to_f64().unwrap_or(f64::NAN),
-                    multiplicity: mult,
-                });
+            let m = Dyadic::midpoint(&a, &b);
+            if sign_at(&f, &m) == 0 {
+                push(m.to_f64(), &mut out);
             }
             stack.push((m.clone(), b));
             stack.push((a, m));
@@ -294,6 +287,18 @@ pub fn real_roots(
     }
     out.sort_by(|x, y| x.t.total_cmp(&y.t));
     Ok(out)
+}
+
+/// The same for a rational polynomial (converted to a positive integer multiple).
+pub fn real_roots(
+    p: &Poly1<BigRational>,
+    t_min: f64,
+    t_max: f64,
+) -> Result<Vec<CertifiedRoot>, CertifyError> {
+    if p.c.iter().all(|c| c.is_zero()) {
+        return Err(CertifyError::IdenticallyZero);
+    }
+    real_roots_int(&from_rational(&p.c), t_min, t_max)
 }
 
 /// The real roots with multiplicity, expanded (a double root appears twice).
@@ -306,6 +311,8 @@ pub fn expanded(r: &[CertifiedRoot]) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    type Q = BigRational;
 
     fn qi(n: i64) -> Q {
         Q::from_integer(BigInt::from(n))
@@ -340,18 +347,25 @@ mod tests {
             1,
             "a root at the end counts"
         );
+        // Triple root.
+        let t3 = Poly1::new(vec![qi(-1), qi(3), qi(-3), qi(1)]);
+        assert_eq!(
+            real_roots(&t3, -5.0, 5.0).unwrap(),
+            vec![CertifiedRoot {
+                t: 1.0,
+                multiplicity: 3
+            }]
+        );
     }
 
     #[test]
     fn irrational_roots_are_correctly_rounded() {
-        // t² − 2: ±√2, correctly rounded.
         let p = Poly1::new(vec![qi(-2), qi(0), qi(1)]);
         let r = real_roots(&p, f64::NEG_INFINITY, f64::INFINITY).unwrap();
         assert_eq!(
             r.iter().map(|x| x.t).collect::<Vec<_>>(),
             vec![-std::f64::consts::SQRT_2, std::f64::consts::SQRT_2]
         );
-        // Close roots 1 and 1 + 2⁻⁴⁰ are separated.
         let e = Q::new(BigInt::from(1), BigInt::from(1u64 << 40));
         let a = qi(1) + e;
         let p = Poly1::new(vec![a.clone(), -(qi(1) + a), qi(1)]);
@@ -362,5 +376,8 @@ mod tests {
             real_roots(&Poly1::new(vec![qi(0)]), 0.0, 1.0),
             Err(CertifyError::IdenticallyZero)
         );
+        // 1/3 is not dyadic: the nearest f64.
+        let p = Poly1::new(vec![qi(-1), qi(3)]);
+        assert_eq!(real_roots(&p, 0.0, 1.0).unwrap()[0].t, 1.0 / 3.0);
     }
 }

@@ -93,8 +93,10 @@ pub fn generate(family: &str, n: usize, seed: u64) -> Vec<Problem> {
                     minor: 0.25,
                 };
                 let (o, d) = random_ray(&mut rng, 1.25);
-                let exact = t.line_poly_exact(o.into(), d.into()).expect("polynomial");
-                certify(exact.to_f64().c, None)
+                certify(
+                    t.line_poly_rounded(o.into(), d.into()).expect("polynomial"),
+                    None,
+                )
             }
             "sphere-rays" => {
                 let s = Implicit::Sphere {
@@ -102,8 +104,10 @@ pub fn generate(family: &str, n: usize, seed: u64) -> Vec<Problem> {
                     r: 1.0,
                 };
                 let (o, d) = random_ray(&mut rng, 1.0);
-                let exact = s.line_poly_exact(o.into(), d.into()).expect("polynomial");
-                certify(exact.to_f64().c, None)
+                certify(
+                    s.line_poly_rounded(o.into(), d.into()).expect("polynomial"),
+                    None,
+                )
             }
             "cubic-real-roots" => {
                 let r: Vec<f64> = (0..3).map(|_| rng.gen_range(-1.0..1.0)).collect();

@@ -163,10 +163,69 @@ impl Implicit {
         }
     }
 
-    /// F(L(t)) for the line L(t) = P + t v, exactly, as a univariate polynomial in rationals
-    /// (§3.1, step 1). None for non-polynomial surfaces.
+    /// F(L(t)) for the line L(t) = P + t v, exactly, as an integer polynomial P(t) and a
+    /// positive rational K with F(L(t)) = P(t)/K (§3.1, step 1). A deformed surface maps
+    /// the line exactly by M⁻¹ (in rationals) and composes the original F. None for
+    /// non-polynomial surfaces.
+    pub fn line_poly_int(
+        &self,
+        p: [f64; 3],
+        v: [f64; 3],
+    ) -> Option<(crate::exact::IPoly, BigRational)> {
+        use crate::poly::Coeff;
+        use num_integer::Integer;
+        let mut o: [BigRational; 3] = p.map(BigRational::from_f64);
+        let mut d: [BigRational; 3] = v.map(BigRational::from_f64);
+        let mut s = self;
+        while let Implicit::Deformed { base, map } = s {
+            let inv = &map.exact_inv;
+            let o2: [BigRational; 3] = std::array::from_fn(|j| {
+                (0..3).fold(inv[3][j].clone(), |acc, i| {
+                    acc + o[i].clone() * inv[i][j].clone()
+                })
+            });
+            let d2: [BigRational; 3] = std::array::from_fn(|j| {
+                (0..3).fold(BigRational::from_f64(0.0), |acc, i| {
+                    acc + d[i].clone() * inv[i][j].clone()
+                })
+            });
+            o = o2;
+            d = d2;
+            s = base;
+        }
+        let poly = s.poly()?;
+        let mut den = num_bigint::BigInt::from(1);
+        for x in o.iter().chain(d.iter()) {
+            den = den.lcm(x.denom());
+        }
+        let dq = BigRational::from_integer(den.clone());
+        let oi: [num_bigint::BigInt; 3] =
+            std::array::from_fn(|j| (o[j].clone() * dq.clone()).to_integer());
+        let vi: [num_bigint::BigInt; 3] =
+            std::array::from_fn(|j| (d[j].clone() * dq.clone()).to_integer());
+        Some(crate::exact::compose_line(&poly, &oi, &vi, &den))
+    }
+
+    /// F(L(t)) exactly, as a univariate polynomial in rationals (§3.1, step 1).
     pub fn line_poly_exact(&self, p: [f64; 3], v: [f64; 3]) -> Option<Poly1<BigRational>> {
-        Some(self.poly_exact()?.compose_line(p, v))
+        let (ip, k) = self.line_poly_int(p, v)?;
+        Some(Poly1::new(
+            ip.into_iter()
+                .map(|c| BigRational::from_integer(c) / k.clone())
+                .collect(),
+        ))
+    }
+
+    /// F(L(t)) composed exactly and rounded once to f64 (each coefficient correctly rounded).
+    pub fn line_poly_rounded(&self, p: [f64; 3], v: [f64; 3]) -> Option<Vec<f64>> {
+        let (ip, k) = self.line_poly_int(p, v)?;
+        let (kn, kd) = (k.numer().clone(), k.denom().clone());
+        // c / (kn/kd) = c·kd / kn, kn > 0.
+        Some(
+            ip.into_iter()
+                .map(|c| crate::exact::div_to_f64(&(c * &kd), &kn))
+                .collect(),
+        )
     }
 
     /// Hand-derived ∇F (2.1). For `Deformed`, the chain rule gives ∇F_new(P) = M_u⁻¹ ∇F_old(P·M⁻¹),

@@ -7,7 +7,7 @@
 mod parametric;
 
 use crate::affine::Affine;
-use crate::certified::{expanded, real_roots, CertifyError};
+use crate::certified::{expanded, CertifyError};
 use crate::implicit::Implicit;
 use crate::parametric::Parametric;
 use crate::solver::{by_name, registry, SolveError, Solver};
@@ -36,7 +36,12 @@ pub enum RayError {
 }
 
 impl Ray {
-    pub fn new(origin: Vector3<f64>, dir: Vector3<f64>, t_min: f64, t_max: f64) -> Result<Ray, RayError> {
+    pub fn new(
+        origin: Vector3<f64>,
+        dir: Vector3<f64>,
+        t_min: f64,
+        t_max: f64,
+    ) -> Result<Ray, RayError> {
         if !origin.iter().chain(dir.iter()).all(|x| x.is_finite()) {
             return Err(RayError::NonFinite);
         }
@@ -46,7 +51,12 @@ impl Ray {
         if t_min.is_nan() || t_max.is_nan() || t_min > t_max {
             return Err(RayError::Range(t_min, t_max));
         }
-        Ok(Ray { origin, dir, t_min, t_max })
+        Ok(Ray {
+            origin,
+            dir,
+            t_min,
+            t_max,
+        })
     }
 
     pub fn at(&self, t: f64) -> Vector3<f64> {
@@ -77,7 +87,7 @@ pub enum Method {
     TorusShifted(&'static dyn Solver),
     /// §3.3: intersect the ray L·M⁻¹ with the original surface by `inner`; t is preserved.
     Deformed(Box<Method>),
-    /// §3.2: (S(u,v) − P)·N₁ = (S(u,v) − P)·N₂ = 0 by 2-D Newton from a grid of seeds.
+    /// §3.2: (S(u,v) − P)·N₁ = (S(u,v) − P)·N₂ = 0 by 2-D Newton from an 8 × 8 grid of seeds.
     ParametricNewton,
     /// §3.2: recursive subdivision of the parameter domain with sampled bounds, then Newton.
     ParametricSubdivision,
@@ -145,7 +155,10 @@ pub enum IntersectError {
 }
 
 fn na(m: &Method, why: &'static str) -> IntersectError {
-    IntersectError::NotApplicable { method: m.name(), why }
+    IntersectError::NotApplicable {
+        method: m.name(),
+        why,
+    }
 }
 
 fn implicit_hits(s: &Implicit, ray: &Ray, ts: &[f64]) -> Vec<Hit> {
@@ -155,7 +168,11 @@ fn implicit_hits(s: &Implicit, ray: &Ray, ts: &[f64]) -> Vec<Hit> {
         .filter(|t| *t >= ray.t_min && *t <= ray.t_max)
         .map(|t| {
             let p = ray.at(t);
-            Hit { t, point: p, normal: s.grad_analytic(&p) }
+            Hit {
+                t,
+                point: p,
+                normal: s.grad_analytic(&p),
+            }
         })
         .collect();
     hits.sort_by(|a, b| a.t.total_cmp(&b.t));
@@ -174,7 +191,13 @@ pub fn torus_quartic(major: f64, minor: f64, o: &Vector3<f64>, d: &Vector3<f64>)
     let exy = o.x * d.x + o.y * d.y;
     let oxy = o.x * o.x + o.y * o.y;
     let r4 = 4.0 * major * major;
-    [f0 * f0 - r4 * oxy, 4.0 * e * f0 - 2.0 * r4 * exy, 4.0 * e * e + 2.0 * s * f0 - r4 * sxy, 4.0 * s * e, s * s]
+    [
+        f0 * f0 - r4 * oxy,
+        4.0 * e * f0 - 2.0 * r4 * exy,
+        4.0 * e * e + 2.0 * s * f0 - r4 * sxy,
+        4.0 * s * e,
+        s * s,
+    ]
 }
 
 /// The geometric (Hearn–Baker) sphere intersection.
@@ -210,19 +233,32 @@ pub struct Target<'a> {
 pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>, IntersectError> {
     match method {
         Method::Implicit(solver) => {
-            let s = target.implicit.ok_or_else(|| na(method, "needs an implicit form"))?;
-            let p = s.line_poly_exact(ray.origin.into(), ray.dir.into()).ok_or_else(|| na(method, "needs a polynomial F"))?;
-            let r = solver.solve(&p.to_f64().c)?;
+            let s = target
+                .implicit
+                .ok_or_else(|| na(method, "needs an implicit form"))?;
+            let c = s
+                .line_poly_rounded(ray.origin.into(), ray.dir.into())
+                .ok_or_else(|| na(method, "needs a polynomial F"))?;
+            let r = solver.solve(&c)?;
             Ok(implicit_hits(s, ray, &r.real))
         }
         Method::ImplicitF64(solver) => {
-            let s = target.implicit.ok_or_else(|| na(method, "needs an implicit form"))?;
-            let p = s.poly().ok_or_else(|| na(method, "needs a polynomial F"))?.compose_line(ray.origin.into(), ray.dir.into());
+            let s = target
+                .implicit
+                .ok_or_else(|| na(method, "needs an implicit form"))?;
+            let p = s
+                .poly()
+                .ok_or_else(|| na(method, "needs a polynomial F"))?
+                .compose_line(ray.origin.into(), ray.dir.into());
             let r = solver.solve(&p.c)?;
             Ok(implicit_hits(s, ray, &r.real))
         }
         Method::SphereGeometric => match target.implicit {
-            Some(s @ Implicit::Sphere { center, r }) => Ok(implicit_hits(s, ray, &sphere_geometric(&Vector3::from(*center), *r, ray))),
+            Some(s @ Implicit::Sphere { center, r }) => Ok(implicit_hits(
+                s,
+                ray,
+                &sphere_geometric(&Vector3::from(*center), *r, ray),
+            )),
             _ => Err(na(method, "needs a sphere")),
         },
         Method::TorusShifted(solver) => match target.implicit {
@@ -237,39 +273,65 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
             _ => Err(na(method, "needs a torus")),
         },
         Method::Deformed(inner) => {
-            let (map, base_i, base_p): (&Affine, Option<&Implicit>, Option<&Parametric>) = match (target.implicit, target.parametric) {
-                (Some(Implicit::Deformed { base, map }), p) => {
-                    let bp = match p {
-                        Some(Parametric::Deformed { base: b, .. }) => Some(b.as_ref()),
-                        _ => None,
-                    };
-                    (map, Some(base.as_ref()), bp)
-                }
-                (None, Some(Parametric::Deformed { base, map })) => (map, None, Some(base.as_ref())),
-                _ => return Err(na(method, "needs a deformed surface")),
-            };
+            let (map, base_i, base_p): (&Affine, Option<&Implicit>, Option<&Parametric>) =
+                match (target.implicit, target.parametric) {
+                    (Some(Implicit::Deformed { base, map }), p) => {
+                        let bp = match p {
+                            Some(Parametric::Deformed { base: b, .. }) => Some(b.as_ref()),
+                            _ => None,
+                        };
+                        (map, Some(base.as_ref()), bp)
+                    }
+                    (None, Some(Parametric::Deformed { base, map })) => {
+                        (map, None, Some(base.as_ref()))
+                    }
+                    _ => return Err(na(method, "needs a deformed surface")),
+                };
             // Step 1: L(t)·M⁻¹ = P·M⁻¹ + t (v·M_u⁻¹); step 2: intersect the original surface.
-            let local = Ray { origin: map.point_inv(&ray.origin), dir: map.tangent_inv(&ray.dir), ..*ray };
-            let inner_target = Target { implicit: base_i, parametric: base_p, scale: target.scale };
+            let local = Ray {
+                origin: map.point_inv(&ray.origin),
+                dir: map.tangent_inv(&ray.dir),
+                ..*ray
+            };
+            let inner_target = Target {
+                implicit: base_i,
+                parametric: base_p,
+                scale: target.scale,
+            };
             let hits = intersect(inner_target, &local, inner)?;
             // Step 3: R_i = L(t_i); normals by §2.3.
-            Ok(hits.into_iter().map(|h| Hit { t: h.t, point: ray.at(h.t), normal: map.normal(&h.normal) }).collect())
+            Ok(hits
+                .into_iter()
+                .map(|h| Hit {
+                    t: h.t,
+                    point: ray.at(h.t),
+                    normal: map.normal(&h.normal),
+                })
+                .collect())
         }
         Method::ParametricNewton => {
-            let p = target.parametric.ok_or_else(|| na(method, "needs a parametric form"))?;
-            Ok(newton_hits(p, ray, target.scale, 12))
+            let p = target
+                .parametric
+                .ok_or_else(|| na(method, "needs a parametric form"))?;
+            Ok(newton_hits(p, ray, target.scale, 8))
         }
         Method::ParametricSubdivision => {
-            let p = target.parametric.ok_or_else(|| na(method, "needs a parametric form"))?;
+            let p = target
+                .parametric
+                .ok_or_else(|| na(method, "needs a parametric form"))?;
             Ok(subdivision_hits(p, ray, target.scale))
         }
         Method::SphereTrace => {
-            let s = target.implicit.ok_or_else(|| na(method, "needs an implicit form"))?;
+            let s = target
+                .implicit
+                .ok_or_else(|| na(method, "needs an implicit form"))?;
             let lip = match s {
                 Implicit::Blend(_) => crate::procedural::Blend::LIPSCHITZ,
                 _ => return Err(na(method, "needs a Lipschitz bound (the blend)")),
             };
-            Ok(sphere_trace(s, lip, ray, target.scale).into_iter().collect())
+            Ok(sphere_trace(s, lip, ray, target.scale)
+                .into_iter()
+                .collect())
         }
     }
 }
@@ -278,7 +340,11 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
 /// Newton steps on t. Gives up past t_max, after 100 000 steps, or when F exceeds 1e6·scale.
 pub fn sphere_trace(s: &Implicit, lipschitz: f64, ray: &Ray, scale: f64) -> Option<Hit> {
     let speed = ray.dir.norm();
-    let mut t = if ray.t_min.is_finite() { ray.t_min } else { 0.0 };
+    let mut t = if ray.t_min.is_finite() {
+        ray.t_min
+    } else {
+        0.0
+    };
     for _ in 0..100_000 {
         if t > ray.t_max {
             return None;
@@ -294,7 +360,11 @@ pub fn sphere_trace(s: &Implicit, lipschitz: f64, ray: &Ray, scale: f64) -> Opti
                 }
             }
             let q = ray.at(t);
-            return (t >= ray.t_min && t <= ray.t_max).then(|| Hit { t, point: q, normal: s.grad_analytic(&q) });
+            return (t >= ray.t_min && t <= ray.t_max).then(|| Hit {
+                t,
+                point: q,
+                normal: s.grad_analytic(&q),
+            });
         }
         if f > 1e6 * scale || f < 0.0 {
             // Far away, or started inside: sphere tracing from outside only.
@@ -310,8 +380,12 @@ pub fn sphere_trace(s: &Implicit, lipschitz: f64, ray: &Ray, scale: f64) -> Opti
 
 /// The certified reference t values (with multiplicity) for a polynomial implicit surface.
 pub fn reference_roots(s: &Implicit, ray: &Ray) -> Result<Option<Vec<f64>>, CertifyError> {
-    let Some(p) = s.line_poly_exact(ray.origin.into(), ray.dir.into()) else { return Ok(None) };
-    Ok(Some(expanded(&real_roots(&p, ray.t_min, ray.t_max)?)))
+    let Some((p, _)) = s.line_poly_int(ray.origin.into(), ray.dir.into()) else {
+        return Ok(None);
+    };
+    Ok(Some(expanded(&crate::certified::real_roots_int(
+        &p, ray.t_min, ray.t_max,
+    )?)))
 }
 
 #[cfg(test)]

@@ -20,6 +20,7 @@ pub mod check;
 pub mod curvature;
 pub mod dd;
 pub mod derivative;
+pub mod exact;
 pub mod families;
 pub mod implicit;
 pub mod intersect;

@@ -316,7 +316,9 @@ impl Parametric {
         let closed = |c: &Curve| !matches!(c, Curve::Poly { .. } | Curve::Helix { .. });
         match self {
             Parametric::Torus { .. } => [true, true],
-            Parametric::Cylinder { curve, .. } | Parametric::Cone { curve, .. } => [closed(curve), false],
+            Parametric::Cylinder { curve, .. } | Parametric::Cone { curve, .. } => {
+                [closed(curve), false]
+            }
             Parametric::Ruled { u1, u2 } => [closed(u1) && closed(u2), false],
             Parametric::Deformed { base, .. } => base.periodic(),
             _ => [false, false],

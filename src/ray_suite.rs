@@ -2,7 +2,7 @@
 //! reference (polynomial surfaces) or a dense scan (the blend).
 
 use crate::case::{Case, RaySpec};
-use crate::certified::{expanded, real_roots};
+use crate::certified::{expanded, real_roots_int};
 use crate::check::{hex, hex3, num, Check};
 use crate::families::{compare, random_ray};
 use crate::implicit::Implicit;
@@ -14,8 +14,16 @@ use crate::tolerance;
 use nalgebra::Vector3;
 use std::time::Instant;
 
-/// One intersection timing sample: (case, surface, method, ns per ray).
-pub type Timing = (String, String, String, f64);
+/// Intersection timings of one method on one surface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Timing {
+    pub case: String,
+    pub surface: String,
+    pub formula: String,
+    pub method: String,
+    /// ns per intersect call, one entry per ray.
+    pub ns: Vec<f64>,
+}
 
 /// The lecture label of a method: 3.2 parametric, 3.3 deformed, 3.1 otherwise.
 pub fn label(m: &Method) -> &'static str {
@@ -28,15 +36,45 @@ pub fn label(m: &Method) -> &'static str {
 
 /// The methods run when a case does not list any, by what the surface is.
 pub fn default_methods(m: &Model) -> Vec<String> {
-    let deg = m.implicit.as_ref().and_then(|i| i.poly()).map(|p| p.degree());
+    let deg = m
+        .implicit
+        .as_ref()
+        .and_then(|i| i.poly())
+        .map(|p| p.degree());
     let mut v: Vec<String> = match deg {
-        Some(2) => ["quadratic-naive", "quadratic-stable", "roots-crate", "companion-eigen"].iter().map(|s| format!("implicit/{s}")).collect(),
-        Some(3) => ["cubic-cardano", "cubic-blinn", "roots-crate", "sturm-bisect"].iter().map(|s| format!("implicit/{s}")).collect(),
-        Some(4) => ["quartic-ferrari", "quartic-odm", "roots-crate", "companion-eigen", "sturm-bisect", "aberth"]
+        Some(2) => [
+            "quadratic-naive",
+            "quadratic-stable",
+            "roots-crate",
+            "companion-eigen",
+        ]
+        .iter()
+        .map(|s| format!("implicit/{s}"))
+        .collect(),
+        Some(3) => [
+            "cubic-cardano",
+            "cubic-blinn",
+            "roots-crate",
+            "sturm-bisect",
+        ]
+        .iter()
+        .map(|s| format!("implicit/{s}"))
+        .collect(),
+        Some(4) => [
+            "quartic-ferrari",
+            "quartic-odm",
+            "roots-crate",
+            "companion-eigen",
+            "sturm-bisect",
+            "aberth",
+        ]
+        .iter()
+        .map(|s| format!("implicit/{s}"))
+        .collect(),
+        Some(_) => ["sturm-bisect", "aberth", "companion-eigen"]
             .iter()
             .map(|s| format!("implicit/{s}"))
             .collect(),
-        Some(_) => ["sturm-bisect", "aberth", "companion-eigen"].iter().map(|s| format!("implicit/{s}")).collect(),
         None if m.implicit.is_some() => vec!["sphere-trace".into()],
         None => vec![],
     };
@@ -87,7 +125,11 @@ pub fn root_condition(c: &[f64], t: f64, scale: f64) -> f64 {
 /// Reference roots by a dense scan of F along the ray (non-polynomial F): 20 000 samples
 /// over [t_min, t_far], each sign change bisected to the last bit.
 pub fn dense_scan(s: &Implicit, ray: &Ray, t_far: f64) -> Vec<f64> {
-    let t0 = if ray.t_min.is_finite() { ray.t_min } else { 0.0 };
+    let t0 = if ray.t_min.is_finite() {
+        ray.t_min
+    } else {
+        0.0
+    };
     let t1 = ray.t_max.min(t_far);
     let n = 20_000;
     let f = |t: f64| s.value(&ray.at(t));
@@ -126,18 +168,38 @@ struct Reference {
 
 fn reference(m: &Model, ray: &Ray) -> Option<Result<Reference, String>> {
     let imp = m.implicit.as_ref()?;
-    if let Some(p) = imp.line_poly_exact(ray.origin.into(), ray.dir.into()) {
-        return Some(match real_roots(&p, ray.t_min, ray.t_max) {
-            Ok(r) => Ok(Reference { roots: expanded(&r), coeffs: Some(p.to_f64().c), oracle: "certified" }),
+    if let Some((p, k)) = imp.line_poly_int(ray.origin.into(), ray.dir.into()) {
+        let (kn, kd) = (k.numer().clone(), k.denom().clone());
+        let coeffs: Vec<f64> = p
+            .iter()
+            .map(|c| crate::exact::div_to_f64(&(c * &kd), &kn))
+            .collect();
+        return Some(match real_roots_int(&p, ray.t_min, ray.t_max) {
+            Ok(r) => Ok(Reference {
+                roots: expanded(&r),
+                coeffs: Some(coeffs),
+                oracle: "certified",
+            }),
             Err(e) => Err(e.to_string()),
         });
     }
-    let far = (Vector3::from(m.bound.0) - ray.origin).norm() / ray.dir.norm() + 2.0 * m.bound.1 / ray.dir.norm();
-    Some(Ok(Reference { roots: dense_scan(imp, ray, far), coeffs: None, oracle: "dense-scan" }))
+    let far = (Vector3::from(m.bound.0) - ray.origin).norm() / ray.dir.norm()
+        + 2.0 * m.bound.1 / ray.dir.norm();
+    Some(Ok(Reference {
+        roots: dense_scan(imp, ray, far),
+        coeffs: None,
+        oracle: "dense-scan",
+    }))
 }
 
 fn ray_input(r: &Ray) -> String {
-    format!("o={};d={};t={},{}", hex3(&r.origin), hex3(&r.dir), hex(r.t_min), hex(r.t_max))
+    format!(
+        "o={};d={};t={},{}",
+        hex3(&r.origin),
+        hex3(&r.dir),
+        hex(r.t_min),
+        hex(r.t_max)
+    )
 }
 
 fn ts_text(t: &[f64]) -> String {
@@ -151,20 +213,58 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
     let mut rays = spec.explicit.clone();
     for _ in 0..spec.random {
         let (o, d) = random_ray(&mut rng, m.bound.1);
-        rays.push(Ray { origin: o + center, dir: d, t_min: spec.t_min, t_max: spec.t_max });
+        rays.push(Ray {
+            origin: o + center,
+            dir: d,
+            t_min: spec.t_min,
+            t_max: spec.t_max,
+        });
     }
-    let names = if spec.methods.is_empty() { default_methods(m) } else { spec.methods.clone() };
+    let names = if spec.methods.is_empty() {
+        default_methods(m)
+    } else {
+        spec.methods.clone()
+    };
     let methods: Vec<Method> = names.iter().filter_map(|n| Method::parse(n)).collect();
-    let target = Target { implicit: m.implicit.as_ref(), parametric: m.parametric.as_ref(), scale: m.scale };
+    let target = Target {
+        implicit: m.implicit.as_ref(),
+        parametric: m.parametric.as_ref(),
+        scale: m.scale,
+    };
     let mut rows = vec![];
-    let mut times: Vec<(String, f64, usize)> = methods.iter().map(|x| (x.name(), 0.0, 0)).collect();
+    let mut times: Vec<Timing> = methods
+        .iter()
+        .map(|x| Timing {
+            case: case.name.clone(),
+            surface: m.name.clone(),
+            formula: label(x).into(),
+            method: x.name(),
+            ns: vec![],
+        })
+        .collect();
     for (i, ray) in rays.iter().enumerate() {
         let input = ray_input(ray);
-        let Some(reference) = reference(m, ray) else { continue };
+        let Some(reference) = reference(m, ray) else {
+            continue;
+        };
         let reference = match reference {
             Ok(r) => r,
             Err(why) => {
-                rows.push(row(case, m, "3.1", "-", "certified", i, "reference", f64::INFINITY, 0.0, false, why, String::new(), &input));
+                rows.push(row(
+                    case,
+                    m,
+                    "3.1",
+                    "-",
+                    "certified",
+                    i,
+                    "reference",
+                    f64::INFINITY,
+                    0.0,
+                    false,
+                    why,
+                    String::new(),
+                    &input,
+                ));
                 continue;
             }
         };
@@ -176,16 +276,31 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
                 Ok(h) => h,
                 Err(IntersectError::NotApplicable { .. }) => continue,
                 Err(e) => {
-                    rows.push(row(case, m, label(method), &method.name(), reference.oracle, i, "t-rel", f64::INFINITY, 0.0, false, format!("error: {e}"), ts_text(&reference.roots), &input));
+                    rows.push(row(
+                        case,
+                        m,
+                        label(method),
+                        &method.name(),
+                        reference.oracle,
+                        i,
+                        "t-rel",
+                        f64::INFINITY,
+                        0.0,
+                        false,
+                        format!("error: {e}"),
+                        ts_text(&reference.roots),
+                        &input,
+                    ));
                     continue;
                 }
             };
-            times[k].1 += dt;
-            times[k].2 += 1;
+            times[k].ns.push(dt);
             let found: Vec<f64> = hits.iter().map(|h| h.t).collect();
             // What this method can see: a parametric patch only its own domain, sphere tracing the nearest hit.
             let mut want: Vec<f64> = reference.roots.clone();
-            if let (Method::ParametricNewton | Method::ParametricSubdivision, Some(p)) = (method, &m.parametric) {
+            if let (Method::ParametricNewton | Method::ParametricSubdivision, Some(p)) =
+                (method, &m.parametric)
+            {
                 want.retain(|t| locate(p, &ray.at(*t), m.scale).is_some());
                 want.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * m.scale);
             }
@@ -194,30 +309,75 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
             }
             let cmp = compare(&found, &want, m.scale);
             let cond = match &reference.coeffs {
-                Some(c) => want.iter().map(|t| root_condition(c, *t, m.scale)).fold(0.0, f64::max),
+                Some(c) => want
+                    .iter()
+                    .map(|t| root_condition(c, *t, m.scale))
+                    .fold(0.0, f64::max),
                 None => 0.0,
             };
             let tol = match reference.coeffs {
-                Some(_) => (tolerance::INTERSECT_T.value * f64::EPSILON * cond).max(4.0 * f64::EPSILON),
+                Some(_) => {
+                    (tolerance::INTERSECT_T.value * f64::EPSILON * cond).max(4.0 * f64::EPSILON)
+                }
                 None => tolerance::DENSE_SCAN_T.value,
             };
             let name = method.name();
             let err = cmp.max_rel;
-            rows.push(row(case, m, label(method), &name, reference.oracle, i, "t-rel", err, tol, err <= tol, ts_text(&found), ts_text(&want), &input));
+            rows.push(row(
+                case,
+                m,
+                label(method),
+                &name,
+                reference.oracle,
+                i,
+                "t-rel",
+                err,
+                tol,
+                err <= tol,
+                ts_text(&found),
+                ts_text(&want),
+                &input,
+            ));
             let miscl = (cmp.missed + cmp.spurious) as f64;
-            rows.push(row(case, m, label(method), &name, reference.oracle, i, "misclassified", miscl, 0.0, miscl == 0.0, format!("missed {} spurious {}", cmp.missed, cmp.spurious), format!("{} hits", want.len()), &input));
+            rows.push(row(
+                case,
+                m,
+                label(method),
+                &name,
+                reference.oracle,
+                i,
+                "misclassified",
+                miscl,
+                0.0,
+                miscl == 0.0,
+                format!("missed {} spurious {}", cmp.missed, cmp.spurious),
+                format!("{} hits", want.len()),
+                &input,
+            ));
         }
     }
-    let timings = times
-        .into_iter()
-        .filter(|t| t.2 > 0)
-        .map(|(name, total, n)| (case.name.clone(), m.name.clone(), name, total / n as f64))
-        .collect();
-    (rows, timings)
+    (
+        rows,
+        times.into_iter().filter(|t| !t.ns.is_empty()).collect(),
+    )
 }
 
 #[allow(clippy::too_many_arguments)]
-fn row(case: &Case, m: &Model, formula: &str, method: &str, oracle: &str, sample: usize, metric: &str, error: f64, tol: f64, pass: bool, value: String, reference: String, input: &str) -> Check {
+fn row(
+    case: &Case,
+    m: &Model,
+    formula: &str,
+    method: &str,
+    oracle: &str,
+    sample: usize,
+    metric: &str,
+    error: f64,
+    tol: f64,
+    pass: bool,
+    value: String,
+    reference: String,
+    input: &str,
+) -> Check {
     Check {
         case: case.name.clone(),
         surface: m.name.clone(),

@@ -23,7 +23,7 @@ pub struct RunResult {
     pub unexpected_passes: Vec<(String, String, String)>,
     /// (case, surface, modelled representations).
     pub modelled: Vec<(String, String, String)>,
-    /// Intersection timings: (case, surface, method, mean ns per ray).
+    /// Intersection timings per (case, surface, method).
     pub timings: Vec<crate::ray_suite::Timing>,
 }
 
@@ -83,23 +83,39 @@ pub fn run(cases: &[Case], seed: u64, log: &mut dyn FnMut(&str)) -> RunResult {
         }
     }
     let (verdicts, findings) = verdicts(&checks, &models);
-    let mut groups: BTreeMap<(String, String, String), bool> = BTreeMap::new();
+    // Pass/fail per (case, surface, formula) and per (case, surface, formula, method).
+    let mut by_formula: BTreeMap<(String, String, String), bool> = BTreeMap::new();
+    let mut by_method: BTreeMap<(String, String, String, String), bool> = BTreeMap::new();
     for c in &checks {
-        let e = groups
+        *by_formula
             .entry((c.case.clone(), c.surface.clone(), c.formula.clone()))
-            .or_insert(true);
-        *e &= c.pass;
+            .or_insert(true) &= c.pass;
+        *by_method
+            .entry((
+                c.case.clone(),
+                c.surface.clone(),
+                c.formula.clone(),
+                c.method.clone(),
+            ))
+            .or_insert(true) &= c.pass;
     }
+    let case_of = |name: &str| cases.iter().find(|c| c.name == name);
     let mut unexpected_failures = vec![];
     let mut unexpected_passes = vec![];
-    for ((case, surface, formula), all_pass) in groups {
-        let expected = cases
-            .iter()
-            .find(|c| c.name == case)
-            .is_some_and(|c| c.expects_failure(&formula, &surface));
-        match (expected, all_pass) {
-            (true, true) => unexpected_passes.push((case, surface, formula)),
-            (false, false) => unexpected_failures.push((case, surface, formula)),
+    for ((case, surface, formula), all_pass) in &by_formula {
+        let expected = case_of(case).is_some_and(|c| c.expects_failure(formula, surface));
+        if expected && *all_pass {
+            unexpected_passes.push((case.clone(), surface.clone(), formula.clone()));
+        }
+    }
+    for ((case, surface, formula, method), all_pass) in &by_method {
+        let c = case_of(case);
+        let whole = c.is_some_and(|c| c.expects_failure(formula, surface));
+        let this = c.is_some_and(|c| c.expects_method_failure(formula, surface, method));
+        let label = format!("{formula} [{method}]");
+        match (whole || this, *all_pass) {
+            (false, false) => unexpected_failures.push((case.clone(), surface.clone(), label)),
+            (true, true) if this => unexpected_passes.push((case.clone(), surface.clone(), label)),
             _ => {}
         }
     }
@@ -123,6 +139,36 @@ fn write_csv<T: serde::Serialize>(path: &Path, rows: &[T], header: &[&str]) -> a
     }
     for r in rows {
         w.serialize(r)?;
+    }
+    w.flush()?;
+    Ok(())
+}
+
+/// `timings.csv`: case,formula,method,n,ns_median,ns_p10,ns_p90 (statrs quantiles, definition 8).
+/// The method column is `surface:method`, so each surface's methods stay apart.
+fn write_timings(path: &Path, t: &[crate::ray_suite::Timing]) -> anyhow::Result<()> {
+    use statrs::statistics::{Data, OrderStatistics};
+    let mut w = csv::Writer::from_path(path)?;
+    w.write_record([
+        "case",
+        "formula",
+        "method",
+        "n",
+        "ns_median",
+        "ns_p10",
+        "ns_p90",
+    ])?;
+    for x in t {
+        let mut d = Data::new(x.ns.clone());
+        w.write_record([
+            x.case.clone(),
+            x.formula.clone(),
+            format!("{}:{}", x.surface, x.method),
+            x.ns.len().to_string(),
+            format!("{:.1}", d.median()),
+            format!("{:.1}", d.quantile(0.1)),
+            format!("{:.1}", d.quantile(0.9)),
+        ])?;
     }
     w.flush()?;
     Ok(())
@@ -162,6 +208,7 @@ pub fn write(out: &Path, r: &RunResult) -> anyhow::Result<()> {
                 "worst_input",
             ],
         )?;
+        write_timings(&tmp.join("timings.csv"), &r.timings)?;
         write_csv(
             &tmp.join("findings.csv"),
             &r.findings,

@@ -600,7 +600,11 @@ fn deformed_checks(o: &mut Out, i: usize, s: &Sample, input: &str) {
 
 /// Run every applicable check on one surface of a case: the formula checks, and the
 /// intersection checks when the case has `[rays]`. Returns the rows and the timings.
-pub fn run_surface(case: &Case, model: &Model, seed: u64) -> (Vec<Check>, Vec<crate::ray_suite::Timing>) {
+pub fn run_surface(
+    case: &Case,
+    model: &Model,
+    seed: u64,
+) -> (Vec<Check>, Vec<crate::ray_suite::Timing>) {
     let mut rows = formula_checks(case, model, seed);
     let mut times = vec![];
     if let Some(spec) = &case.rays {

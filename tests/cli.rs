@@ -132,7 +132,7 @@ fn exit_status_1_on_unexpected_failure_and_on_expected_failure_that_passes() {
     );
     let o = run(&["run", &failing, "--out", d.join("o1").to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&o.stdout).contains("FAIL f / s / 4.1a"));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("FAIL f / s / 4.1a ["));
     let passing = write_case(
         &d,
         "p.toml",
