@@ -85,7 +85,29 @@ struct CaseFile {
     #[serde(default = "default_bbox")]
     sample_box: f64,
     rays: Option<RaysFile>,
+    solvers: Option<SolversFile>,
+    #[serde(default)]
     surface: Vec<SurfaceSpec>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SolversFile {
+    families: Vec<String>,
+    #[serde(default = "default_family_count")]
+    count: usize,
+}
+
+fn default_family_count() -> usize {
+    1000
+}
+
+/// The `[solvers]` section: the root-solver comparison on seeded families.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SolverSpec {
+    pub families: Vec<String>,
+    /// Polynomials per family.
+    pub count: usize,
 }
 
 #[derive(Debug, Deserialize)]
@@ -222,6 +244,8 @@ pub struct Case {
     pub sample_box: f64,
     /// Ray sampling (§3), when the case asks for intersections.
     pub rays: Option<RaySpec>,
+    /// The root-solver comparison, when the case asks for it.
+    pub solvers: Option<SolverSpec>,
     pub surfaces: Vec<Model>,
 }
 
@@ -319,8 +343,25 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         let m = build(s).map_err(|m| err(format!("[[surface]] `{}` (#{}): {m}", s.name, i + 1)))?;
         surfaces.push(m);
     }
-    if surfaces.is_empty() {
-        return Err(err("a case needs at least one [[surface]]".into()));
+    let solvers = match &raw.solvers {
+        None => None,
+        Some(sv) => {
+            for f in &sv.families {
+                if !crate::families::FAMILIES.contains(&f.as_str()) {
+                    return Err(err(format!(
+                        "[solvers]: unknown family `{f}`; accepted: {}",
+                        crate::families::FAMILIES.join(", ")
+                    )));
+                }
+            }
+            if sv.count == 0 || sv.count > MAX_SAMPLES {
+                return Err(err(format!("[solvers]: field `count` = {}: accepted is 1 to {MAX_SAMPLES}", sv.count)));
+            }
+            Some(SolverSpec { families: sv.families.clone(), count: sv.count })
+        }
+    };
+    if surfaces.is_empty() && solvers.is_none() {
+        return Err(err("a case needs at least one [[surface]] or a [solvers] section".into()));
     }
     Ok(Case {
         file: path.to_path_buf(),
@@ -333,6 +374,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         expect_fail: raw.expect_fail,
         sample_box: raw.sample_box,
         rays,
+        solvers,
         surfaces,
     })
 }

@@ -25,6 +25,8 @@ pub struct RunResult {
     pub modelled: Vec<(String, String, String)>,
     /// Intersection timings per (case, surface, method).
     pub timings: Vec<crate::ray_suite::Timing>,
+    /// The root-solver comparison rows (case, row).
+    pub solvers: Vec<(String, crate::solver_table::SolverRow)>,
 }
 
 impl RunResult {
@@ -82,6 +84,16 @@ pub fn run(cases: &[Case], seed: u64, log: &mut dyn FnMut(&str)) -> RunResult {
             modelled.push((case.name.clone(), m.name.clone(), m.modelled()));
         }
     }
+    let mut solvers = vec![];
+    for case in cases {
+        if let Some(spec) = &case.solvers {
+            log(&format!("case {} / solver families", case.name));
+            let fams: Vec<&str> = spec.families.iter().map(String::as_str).collect();
+            for row in crate::solver_table::table(&fams, spec.count, seed ^ case.seed) {
+                solvers.push((case.name.clone(), row));
+            }
+        }
+    }
     let (verdicts, findings) = verdicts(&checks, &models);
     // Pass/fail per (case, surface, formula) and per (case, surface, formula, method).
     let mut by_formula: BTreeMap<(String, String, String), bool> = BTreeMap::new();
@@ -127,6 +139,7 @@ pub fn run(cases: &[Case], seed: u64, log: &mut dyn FnMut(&str)) -> RunResult {
         unexpected_passes,
         modelled,
         timings,
+        solvers,
     }
 }
 
@@ -209,6 +222,8 @@ pub fn write(out: &Path, r: &RunResult) -> anyhow::Result<()> {
             ],
         )?;
         write_timings(&tmp.join("timings.csv"), &r.timings)?;
+        let rows: Vec<&crate::solver_table::SolverRow> = r.solvers.iter().map(|(_, x)| x).collect();
+        write_csv(&tmp.join("solvers.csv"), &rows, &crate::solver_table::COLUMNS)?;
         write_csv(
             &tmp.join("findings.csv"),
             &r.findings,
@@ -317,6 +332,7 @@ fn markdown(r: &RunResult) -> String {
     for ((f, m), (n, p, mx)) in agg {
         let _ = writeln!(s, "| {f} | {m} | {n} | {p} | {} | {mx:.3e} |", n - p);
     }
+    s.push_str(&solver_section(&r.solvers));
     s.push_str(
         "\n## What each case modelled\n\n| case | surface | representations |\n|---|---|---|\n",
     );
@@ -331,6 +347,52 @@ fn markdown(r: &RunResult) -> String {
             t.name,
             t.value,
             t.reason.split_whitespace().collect::<Vec<_>>().join(" ")
+        );
+    }
+    s
+}
+
+fn sci(x: f64) -> String {
+    if x.is_nan() {
+        "—".into()
+    } else {
+        format!("{x:.2e}")
+    }
+}
+
+/// The solver comparison tables (per family, Pareto front marked) and the measured targets.
+fn solver_section(rows: &[(String, crate::solver_table::SolverRow)]) -> String {
+    let mut s = String::new();
+    if rows.is_empty() {
+        return s;
+    }
+    s.push_str("\n## Root solvers\n\nEvery solver on the same seeded polynomials; errors are max relative root errors per polynomial against the certified roots of the f64 polynomial (∞ when the real-root count is wrong); p99 and median are statrs quantiles (Hyndman–Fan 8). ★ marks the Pareto front of median time against p99 error.\n");
+    let mut fams: Vec<&str> = rows.iter().map(|(_, r)| r.family.as_str()).collect();
+    fams.dedup();
+    for f in fams {
+        let _ = writeln!(s, "\n### {f}\n\n| solver | n | median ns | median err | p99 err | max err | wrong count | missed | spurious | max err vs nominal | front |\n|---|---|---|---|---|---|---|---|---|---|---|");
+        for (_, r) in rows.iter().filter(|(_, r)| r.family == f) {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {:.0} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                r.solver, r.n, r.ns_median, sci(r.err_median), sci(r.err_p99), sci(r.err_max), r.wrong_count, r.missed, r.spurious, sci(r.nominal_err_max), if r.pareto { "★" } else { "" }
+            );
+        }
+    }
+    let find = |f: &str, n: &str| rows.iter().map(|(_, r)| r).find(|r| r.family == f && r.solver == n);
+    if let (Some(o), Some(rc)) = (find("sample-b", "quartic-odm"), find("sample-b", "roots-crate")) {
+        let ratio = o.ns_median / rc.ns_median;
+        let _ = writeln!(
+            s,
+            "\n**Targets, measured in this run** (sample B): quartic-odm median relative error {:.2e} (target ≤ 1e-15: {}), wrong root counts {} (target 0: {}); median time {:.0} ns against roots-crate's {:.0} ns, ratio {:.2} (target ≤ 2.5: {}).",
+            o.err_median,
+            if o.err_median <= 1e-15 { "met" } else { "missed" },
+            o.wrong_count,
+            if o.wrong_count == 0 { "met" } else { "missed" },
+            o.ns_median,
+            rc.ns_median,
+            ratio,
+            if ratio <= 2.5 { "met" } else { "missed" }
         );
     }
     s

@@ -8,6 +8,11 @@ use serde::Serialize;
 use std::hint::black_box;
 use std::time::Instant;
 
+/// The columns of `solvers.csv`.
+pub const COLUMNS: [&str; 12] = [
+    "family", "solver", "n", "ns_median", "err_median", "err_p99", "err_max", "wrong_count", "missed", "spurious", "nominal_err_max", "pareto",
+];
+
 /// One (family, solver) row of `solvers.csv`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SolverRow {

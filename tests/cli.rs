@@ -91,6 +91,44 @@ fn shipped_cases_write_the_report_and_verdicts() {
         .expect("4.2a finding on the torus");
     assert!(l.contains(",2.000000"), "{l}");
     assert!(out.join("report.md").exists());
+    // Intersection rows (§3) against the certified reference.
+    let mut r = csv::Reader::from_path(out.join("checks.csv")).unwrap();
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    for (surface, formula, method) in [
+        ("torus", "3.1", "torus-shifted/quartic-odm"),
+        ("torus", "3.1", "implicit/quartic-odm"),
+        ("sphere", "3.1", "sphere-geometric"),
+        ("torus", "3.2", "parametric-subdivision"),
+        ("ellipsoid", "3.3", "deformed:sphere-geometric"),
+        ("torus-sheared", "3.3", "deformed:torus-shifted/quartic-odm"),
+        ("blend", "3.1", "sphere-trace"),
+    ] {
+        let mine: Vec<_> = rows.iter().filter(|x| &x[0] == "rays" && &x[1] == surface && &x[2] == formula && &x[3] == method).collect();
+        assert!(mine.len() >= 100, "{surface} {method}: {} rows", mine.len());
+        assert!(mine.iter().all(|x| &x[9] == "true"), "{surface} {method} has failures");
+    }
+    let t = std::fs::read_to_string(out.join("timings.csv")).unwrap();
+    assert_eq!(t.lines().next(), Some("case,formula,method,n,ns_median,ns_p10,ns_p90"));
+    assert!(t.contains("rays,3.1,torus:torus-shifted/quartic-odm,"));
+}
+
+#[test]
+fn solver_families_write_solvers_csv_with_every_solver() {
+    let d = tmpdir("solvers");
+    let case = write_case(&d, "s.toml", "name='s'\n[solvers]\nfamilies=['sample-b','sphere-rays']\ncount=40\n");
+    let out = d.join("o");
+    let o = run(&["run", &case, "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut r = csv::Reader::from_path(out.join("solvers.csv")).unwrap();
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    let quartic: Vec<&str> = rows.iter().filter(|x| &x[0] == "sample-b").map(|x| x.get(1).unwrap()).collect();
+    for n in ["quartic-ferrari", "quartic-odm", "roots-crate", "roots-sturm", "companion-eigen", "sturm-bisect", "aberth"] {
+        assert!(quartic.contains(&n), "{n} missing: {quartic:?}");
+    }
+    let odm = rows.iter().find(|x| &x[0] == "sample-b" && &x[1] == "quartic-odm").unwrap();
+    assert_eq!(&odm[7], "0", "quartic-odm wrong root counts on sample B");
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("## Root solvers") && md.contains("Targets, measured in this run"));
 }
 
 #[test]

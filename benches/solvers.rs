@@ -1,0 +1,35 @@
+//! Criterion benches of every registered root solver on every input family (§3.1): one
+//! group per family, `BenchmarkId(solver, family)`, throughput in polynomials. Before
+//! timing, each solver's accuracy on the family is checked against the certified reference
+//! and printed, so a fast wrong solver is visible next to its time.
+
+use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use surfbench::families::{compare, generate, FAMILIES};
+use surfbench::solver::registry;
+
+fn solvers(c: &mut Criterion) {
+    for family in FAMILIES {
+        let problems = generate(family, 256, 1);
+        let degree = problems[0].coeffs.len() - 1;
+        let mut g = c.benchmark_group(format!("solve/{family}"));
+        g.throughput(Throughput::Elements(problems.len() as u64));
+        for s in registry().iter().filter(|s| s.supports(degree)) {
+            let wrong = problems
+                .iter()
+                .filter(|p| !compare(&s.solve(&p.coeffs).map(|r| r.real).unwrap_or_default(), &p.reference, 0.0).count_ok)
+                .count();
+            eprintln!("{family}/{}: {wrong} of {} polynomials with a wrong real-root count", s.name(), problems.len());
+            g.bench_function(BenchmarkId::new(s.name(), family), |b| {
+                b.iter(|| {
+                    for p in &problems {
+                        black_box(s.solve(black_box(&p.coeffs)).ok());
+                    }
+                })
+            });
+        }
+        g.finish();
+    }
+}
+
+criterion_group!(benches, solvers);
+criterion_main!(benches);
