@@ -5,16 +5,31 @@ CARGO ?= cargo
 OUT ?= reports/latest
 SEED ?= 0
 
-.PHONY: all deps report test bench clean
+BASELINE ?= reports/baseline
+
+.PHONY: all deps report baseline test bench clean
 
 all: report
 
 deps:
 	@bash .ci/deps
 
-## Run every shipped case and write the report to $(OUT)/.
+## Run every shipped case, write the report to $(OUT)/, and compare it with $(BASELINE)/.
+## Fails (non-zero) when a check fails unexpectedly or the comparison finds a regression.
 report: deps
-	$(CARGO) run --release --quiet -- run cases --out $(OUT) --seed $(SEED)
+	@$(CARGO) build --release --quiet
+	@status=0; \
+	./target/release/surfbench run cases --out $(OUT) --seed $(SEED) || status=$$?; \
+	if [ $$status -le 1 ] && [ -f $(BASELINE)/summary.csv ]; then \
+	  ./target/release/surfbench compare $(BASELINE) $(OUT) > /dev/null || status=$$((status > 1 ? status : $$?)); \
+	  echo "comparison with $(BASELINE): $(OUT)/compare.md"; \
+	fi; \
+	exit $$status
+
+## Refresh the committed baseline from the last report (summary and timing files only).
+baseline:
+	mkdir -p $(BASELINE)
+	cp $(OUT)/summary.csv $(OUT)/timings.csv $(BASELINE)/
 
 ## Run every test: unit, property and integration tests, with and without the Embree feature.
 test: deps

@@ -252,29 +252,39 @@ pub struct Case {
 impl Case {
     /// Is (formula, surface) declared as an expected failure for every method?
     pub fn expects_failure(&self, formula: &str, surface: &str) -> bool {
-        self.expect_fail.iter().any(|e| match e.split_once('@') {
-            Some((f, s)) => f == formula && s == surface,
-            None => e == formula,
-        })
-    }
-
-    /// Is (formula, surface, method) declared as an expected failure of that method alone?
-    pub fn expects_method_failure(&self, formula: &str, surface: &str, method: &str) -> bool {
-        self.expect_fail.iter().any(|e| {
-            match e
-                .split_once('@')
-                .and_then(|(f, rest)| rest.split_once('#').map(|(s, m)| (f, s, m)))
-            {
-                Some((f, s, m)) => f == formula && s == surface && m == method,
-                None => false,
-            }
-        })
+        expects_failure(&self.expect_fail, formula, surface)
     }
 
     /// Should `formula` be checked?
     pub fn wants(&self, formula: &str) -> bool {
         self.formulas.is_empty() || self.formulas.iter().any(|f| f == formula)
     }
+}
+
+/// Is (formula, surface) declared in `expect_fail` for every method (`label`, `label@surface`)?
+pub fn expects_failure(expect_fail: &[String], formula: &str, surface: &str) -> bool {
+    expect_fail.iter().any(|e| match e.split_once('@') {
+        Some((f, s)) => f == formula && s == surface,
+        None => e == formula,
+    })
+}
+
+/// Is (formula, surface, method) declared for that method alone (`label@surface#method`)?
+pub fn expects_method_failure(
+    expect_fail: &[String],
+    formula: &str,
+    surface: &str,
+    method: &str,
+) -> bool {
+    expect_fail.iter().any(|e| {
+        match e
+            .split_once('@')
+            .and_then(|(f, rest)| rest.split_once('#').map(|(s, m)| (f, s, m)))
+        {
+            Some((f, s, m)) => f == formula && s == surface && m == method,
+            None => false,
+        }
+    })
 }
 
 /// Load and validate one case file.
@@ -355,13 +365,21 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
                 }
             }
             if sv.count == 0 || sv.count > MAX_SAMPLES {
-                return Err(err(format!("[solvers]: field `count` = {}: accepted is 1 to {MAX_SAMPLES}", sv.count)));
+                return Err(err(format!(
+                    "[solvers]: field `count` = {}: accepted is 1 to {MAX_SAMPLES}",
+                    sv.count
+                )));
             }
-            Some(SolverSpec { families: sv.families.clone(), count: sv.count })
+            Some(SolverSpec {
+                families: sv.families.clone(),
+                count: sv.count,
+            })
         }
     };
     if surfaces.is_empty() && solvers.is_none() {
-        return Err(err("a case needs at least one [[surface]] or a [solvers] section".into()));
+        return Err(err(
+            "a case needs at least one [[surface]] or a [solvers] section".into(),
+        ));
     }
     Ok(Case {
         file: path.to_path_buf(),

@@ -2,7 +2,7 @@
 //! hex-float encoding of inputs.
 
 use nalgebra::Vector3;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The columns of `checks.csv`, in order.
 pub const CHECK_COLUMNS: [&str; 13] = [
@@ -22,7 +22,7 @@ pub const CHECK_COLUMNS: [&str; 13] = [
 ];
 
 /// One row of `checks.csv`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Check {
     pub case: String,
     pub surface: String,

@@ -3,7 +3,7 @@
 
 use crate::check::Check;
 use crate::model::Model;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// (label, statement) for every lecture label surfbench verifies.
@@ -48,7 +48,7 @@ pub const NA_51H: &str = "not applicable: I and II are the parametric fundamenta
 F(x,y,z)=0 has no parameters (s,t); the formula is (4.4) copied under the implicit summary, where (4.2) belongs";
 
 /// One row of `lecture.csv`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Verdict {
     pub label: String,
     pub statement: String,
@@ -59,7 +59,7 @@ pub struct Verdict {
 }
 
 /// A printed formula that failed: formula, surface, point, printed and correct values.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Finding {
     pub label: String,
     pub surface: String,

@@ -19,10 +19,12 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Cmd {
-    /// Run case files and write checks.csv, lecture.csv, findings.csv and report.md.
+    /// Run case files and write checks.csv, summary.csv, lecture.csv, findings.csv,
+    /// timings.csv, solvers.csv, plots/, report.md and index.html into DIR.
     ///
     /// Exit status: 0 when every check passes (declared expected failures excepted),
-    /// 1 when a check fails or an expected failure starts passing, 2 for invalid input.
+    /// 1 when a check fails or an expected failure starts passing, 2 for invalid input
+    /// or usage (then nothing is written).
     Run {
         /// Case files or directories (searched recursively for *.toml).
         #[arg(default_value = "cases")]
@@ -33,9 +35,39 @@ enum Cmd {
         /// Seed mixed into every case's own seed.
         #[arg(long, default_value_t = 0)]
         seed: u64,
-        /// No progress lines on stderr.
+        /// Run a deterministic 1/N of the work items (K in 1..=N), e.g. 2/4.
+        #[arg(long)]
+        shard: Option<String>,
+        /// Run only work items whose `case/surface` matches this glob, e.g. 'torus/*'.
+        #[arg(long)]
+        filter: Option<String>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// No progress output on stderr.
         #[arg(long)]
         quiet: bool,
+    },
+    /// Join shard outputs (`run --shard K/N`) into one report, in the unsharded order.
+    Merge {
+        /// Shard output directories.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Compare a report with a baseline; write compare.md and compare.csv into NEW_DIR.
+    ///
+    /// Regressions: new failures, max errors grown past --error-factor, median
+    /// intersection times grown past --time-factor, and summary rows that disappeared.
+    /// Exit status 1 on any regression, 2 on unreadable input.
+    Compare {
+        base_dir: PathBuf,
+        new_dir: PathBuf,
+        #[arg(long, default_value_t = 10.0)]
+        error_factor: f64,
+        #[arg(long, default_value_t = 20.0)]
+        time_factor: f64,
     },
     /// Print the tolerance table with the reason for each entry.
     Tolerances,
@@ -158,20 +190,55 @@ fn collect(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
     Ok(out)
 }
 
-fn run(paths: &[PathBuf], out: &Path, seed: u64, quiet: bool) -> ExitCode {
+fn parse_shard(s: &str) -> Result<(usize, usize), String> {
+    let bad = || format!("--shard `{s}`: accepted is K/N with 1 ≤ K ≤ N, e.g. 1/4");
+    let (k, n) = s.split_once('/').ok_or_else(bad)?;
+    let (k, n): (usize, usize) = (
+        k.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if n == 0 || k == 0 || k > n {
+        return Err(bad());
+    }
+    Ok((k, n))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run(
+    paths: &[PathBuf],
+    out: &Path,
+    seed: u64,
+    shard: Option<String>,
+    filter: Option<String>,
+    threads: Option<usize>,
+    quiet: bool,
+) -> ExitCode {
+    let usage = |m: String| {
+        eprintln!("error: {m}");
+        ExitCode::from(2)
+    };
+    let shard = match shard.as_deref().map(parse_shard).transpose() {
+        Ok(s) => s,
+        Err(e) => return usage(e),
+    };
+    let filter = match filter.as_deref().map(glob::Pattern::new).transpose() {
+        Ok(f) => f,
+        Err(e) => return usage(format!("--filter: {e}")),
+    };
+    if threads == Some(0) {
+        return usage("--threads 0: accepted is 1 or more".into());
+    }
     let files = match collect(paths) {
         Ok(f) => f,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return ExitCode::from(2);
-        }
+        Err(e) => return usage(e),
     };
-    let mut cases = vec![];
+    let mut cases: Vec<case::Case> = vec![];
     let mut bad = false;
+    let mut surfaces: std::collections::BTreeMap<String, String> = Default::default();
     for f in &files {
         match case::load(f) {
             Ok(c) => {
-                if let Some(prev) = cases.iter().find(|p: &&case::Case| p.name == c.name) {
+                if let Some(prev) = cases.iter().find(|p| p.name == c.name) {
                     eprintln!(
                         "error: {}: duplicate case name `{}` (also in {})",
                         f.display(),
@@ -179,9 +246,15 @@ fn run(paths: &[PathBuf], out: &Path, seed: u64, quiet: bool) -> ExitCode {
                         prev.file.display()
                     );
                     bad = true;
-                } else {
-                    cases.push(c);
+                    continue;
                 }
+                for m in &c.surfaces {
+                    if let Some(other) = surfaces.insert(m.name.clone(), c.name.clone()) {
+                        eprintln!("error: {}: surface name `{}` is also used by case `{other}`; surface names key lecture.csv and must be unique in a run", f.display(), m.name);
+                        bad = true;
+                    }
+                }
+                cases.push(c);
             }
             Err(e) => {
                 eprintln!("error: {e}");
@@ -194,27 +267,55 @@ fn run(paths: &[PathBuf], out: &Path, seed: u64, quiet: bool) -> ExitCode {
         return ExitCode::from(2);
     }
     if cases.is_empty() {
-        eprintln!("error: no case files found in {paths:?}");
-        return ExitCode::from(2);
+        return usage(format!("no case files found in {paths:?}"));
     }
+    if let Some(n) = threads {
+        if rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+            .is_err()
+        {
+            return usage("could not start the worker threads".into());
+        }
+    }
+    let opt = surfbench::run::RunOptions {
+        seed,
+        shard,
+        filter,
+    };
     let tty = std::io::stderr().is_terminal();
-    let mut log = |msg: &str| {
-        if !quiet {
-            if tty {
-                eprint!("\r\x1b[2K{msg}");
-            } else {
-                eprintln!("{msg}");
-            }
+    let bar = (!quiet && tty).then(|| {
+        let b = indicatif::ProgressBar::new(0);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    });
+    let progress = |done: usize, total: usize, label: &str| {
+        if let Some(b) = &bar {
+            b.set_length(total as u64);
+            b.set_position(done as u64);
+            b.set_message(label.to_string());
+        } else if !quiet {
+            eprintln!("[{done}/{total}] {label}");
         }
     };
-    let result = report::run(&cases, seed, &mut log);
-    if tty && !quiet {
-        eprintln!();
+    let result = surfbench::run::run(&cases, &opt, &progress);
+    if let Some(b) = &bar {
+        b.finish_and_clear();
     }
-    if let Err(e) = report::write(out, &result) {
-        eprintln!("error: writing {}: {e}", out.display());
-        return ExitCode::from(2);
-    }
+    finish(out, &result)
+}
+
+fn finish(out: &Path, result: &surfbench::run::Report) -> ExitCode {
+    let outcome = match report::write(out, result) {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("error: writing {}: {e}", out.display());
+            return ExitCode::from(2);
+        }
+    };
     let fails = result.checks.iter().filter(|c| !c.pass).count();
     println!(
         "{} checks, {} fail; {} findings; report in {}",
@@ -223,13 +324,48 @@ fn run(paths: &[PathBuf], out: &Path, seed: u64, quiet: bool) -> ExitCode {
         result.findings.len(),
         out.display()
     );
-    for (c, s, f) in &result.unexpected_failures {
+    for (c, s, f) in &outcome.unexpected_failures {
         println!("FAIL {c} / {s} / {f}");
     }
-    for (c, s, f) in &result.unexpected_passes {
+    for (c, s, f) in &outcome.unexpected_passes {
         println!("EXPECTED FAILURE NOW PASSES {c} / {s} / {f}");
     }
-    ExitCode::from(result.exit_code() as u8)
+    ExitCode::from(outcome.exit_code() as u8)
+}
+
+fn compare_cmd(base: &Path, new: &Path, ef: f64, tf: f64) -> ExitCode {
+    if !(ef >= 1.0 && tf >= 1.0) {
+        eprintln!("error: --error-factor and --time-factor must be numbers ≥ 1");
+        return ExitCode::from(2);
+    }
+    let regs = match surfbench::compare::compare(base, new, ef, tf) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let md = surfbench::compare::markdown(base, new, &regs, ef, tf);
+    let write = || -> anyhow::Result<()> {
+        std::fs::write(new.join("compare.md"), &md)?;
+        let mut w = csv::Writer::from_path(new.join("compare.csv"))?;
+        w.write_record(["kind", "key", "base", "new"])?;
+        for r in &regs {
+            w.serialize(r)?;
+        }
+        w.flush()?;
+        Ok(())
+    };
+    if let Err(e) = write() {
+        eprintln!("error: writing into {}: {e}", new.display());
+        return ExitCode::from(2);
+    }
+    print!("{md}");
+    if regs.is_empty() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    }
 }
 
 fn main() -> ExitCode {
@@ -246,8 +382,24 @@ fn main() -> ExitCode {
             paths,
             out,
             seed,
+            shard,
+            filter,
+            threads,
             quiet,
-        } => run(&paths, &out, seed, quiet),
+        } => run(&paths, &out, seed, shard, filter, threads, quiet),
+        Cmd::Merge { dirs, out } => match report::merge(&dirs) {
+            Ok(r) => finish(&out, &r),
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::from(2)
+            }
+        },
+        Cmd::Compare {
+            base_dir,
+            new_dir,
+            error_factor,
+            time_factor,
+        } => compare_cmd(&base_dir, &new_dir, error_factor, time_factor),
         Cmd::Solvers => {
             for s in surfbench::solver::registry() {
                 println!("{}", s.name());

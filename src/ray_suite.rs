@@ -12,6 +12,7 @@ use crate::sample::rng_for;
 use crate::solver::horner_d;
 use crate::tolerance;
 use nalgebra::Vector3;
+use rayon::prelude::*;
 use std::time::Instant;
 
 /// Intersection timings of one method on one surface.
@@ -242,10 +243,12 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
             ns: vec![],
         })
         .collect();
-    for (i, ray) in rays.iter().enumerate() {
+    let per_ray = |(i, ray): (usize, &Ray)| -> (Vec<Check>, Vec<(usize, f64)>) {
+        let mut rows = vec![];
+        let mut times = vec![];
         let input = ray_input(ray);
         let Some(reference) = reference(m, ray) else {
-            continue;
+            return (rows, times);
         };
         let reference = match reference {
             Ok(r) => r,
@@ -265,7 +268,7 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
                     String::new(),
                     &input,
                 ));
-                continue;
+                return (rows, times);
             }
         };
         for (k, method) in methods.iter().enumerate() {
@@ -294,7 +297,7 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
                     continue;
                 }
             };
-            times[k].ns.push(dt);
+            times.push((k, dt));
             let found: Vec<f64> = hits.iter().map(|h| h.t).collect();
             // What this method can see: a parametric patch only its own domain, sphere tracing the nearest hit.
             let mut want: Vec<f64> = reference.roots.clone();
@@ -354,6 +357,16 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
                 format!("{} hits", want.len()),
                 &input,
             ));
+        }
+        (rows, times)
+    };
+    // Rays in parallel; results gathered in ray order, so the output is deterministic.
+    let results: Vec<(Vec<Check>, Vec<(usize, f64)>)> =
+        rays.par_iter().enumerate().map(per_ray).collect();
+    for (r, t) in results {
+        rows.extend(r);
+        for (k, dt) in t {
+            times[k].ns.push(dt);
         }
     }
     (

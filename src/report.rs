@@ -1,35 +1,32 @@
-//! Running the cases and writing the report directory atomically: everything goes to a
-//! temporary sibling directory, which is renamed over the target only when complete, so
-//! an interrupted run leaves the previous report intact.
+//! Writing (and reading back) a report directory. Everything is written to a temporary
+//! sibling directory, renamed over the target only when complete, so an interrupted run
+//! leaves the previous report intact.
 
-use crate::case::Case;
-use crate::check::Check;
-use crate::lecture::{verdicts, Finding, Verdict};
-use crate::model::Model;
-use crate::suite::run_surface;
+use crate::case::{expects_failure, expects_method_failure};
+use crate::check::{Check, CHECK_COLUMNS};
+use crate::lecture::{Finding, Verdict};
+use crate::run::{Report, TimingRow, WorkItem};
+use crate::solver_table::SolverRow;
+use crate::stats::summarize;
 use crate::tolerance;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-/// Everything one run produced.
-pub struct RunResult {
-    pub checks: Vec<Check>,
-    pub verdicts: Vec<Verdict>,
-    pub findings: Vec<Finding>,
-    /// (case, surface, formula) groups that fail and were not declared as expected failures.
-    pub unexpected_failures: Vec<(String, String, String)>,
-    /// Declared expected failures that now pass: reported, and they fail the run.
-    pub unexpected_passes: Vec<(String, String, String)>,
-    /// (case, surface, modelled representations).
-    pub modelled: Vec<(String, String, String)>,
-    /// Intersection timings per (case, surface, method).
-    pub timings: Vec<crate::ray_suite::Timing>,
-    /// The root-solver comparison rows (case, row).
-    pub solvers: Vec<(String, crate::solver_table::SolverRow)>,
+/// (case, surface, formula-or-"formula [method]").
+pub type GroupKey = (String, String, String);
+
+/// How the checks relate to the declared expectations.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Outcome {
+    /// Failing groups that were not declared as expected failures.
+    pub unexpected_failures: Vec<GroupKey>,
+    /// Declared expected failures whose checks all pass: reported, and they fail the run.
+    pub unexpected_passes: Vec<GroupKey>,
 }
 
-impl RunResult {
+impl Outcome {
     /// 0 when every check passes or fails as declared, 1 otherwise.
     pub fn exit_code(&self) -> i32 {
         if self.unexpected_failures.is_empty() && self.unexpected_passes.is_empty() {
@@ -40,65 +37,25 @@ impl RunResult {
     }
 }
 
-/// Run every case; a panic inside one surface becomes a failed row carrying the reason.
-pub fn run(cases: &[Case], seed: u64, log: &mut dyn FnMut(&str)) -> RunResult {
-    let mut checks = vec![];
-    let mut timings = vec![];
-    let mut models: Vec<(String, Model)> = vec![];
-    let mut modelled = vec![];
-    for case in cases {
-        for m in &case.surfaces {
-            log(&format!("case {} / surface {}", case.name, m.name));
-            let rows = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                run_surface(case, m, seed)
-            }));
-            match rows {
-                Ok((r, t)) => {
-                    checks.extend(r);
-                    timings.extend(t);
-                }
-                Err(e) => {
-                    let why = e
-                        .downcast_ref::<&str>()
-                        .map(|s| s.to_string())
-                        .or_else(|| e.downcast_ref::<String>().cloned())
-                        .unwrap_or_else(|| "unknown panic".into());
-                    checks.push(Check {
-                        case: case.name.clone(),
-                        surface: m.name.clone(),
-                        formula: "run".into(),
-                        method: "-".into(),
-                        oracle: "-".into(),
-                        sample: 0,
-                        metric: "panic".into(),
-                        error: f64::INFINITY,
-                        tolerance: 0.0,
-                        pass: false,
-                        value: format!("panic: {why}"),
-                        reference: String::new(),
-                        input: String::new(),
-                    });
-                }
-            }
-            models.push((case.name.clone(), m.clone()));
-            modelled.push((case.name.clone(), m.name.clone(), m.modelled()));
-        }
-    }
-    let mut solvers = vec![];
-    for case in cases {
-        if let Some(spec) = &case.solvers {
-            log(&format!("case {} / solver families", case.name));
-            let fams: Vec<&str> = spec.families.iter().map(String::as_str).collect();
-            for row in crate::solver_table::table(&fams, spec.count, seed ^ case.seed) {
-                solvers.push((case.name.clone(), row));
-            }
-        }
-    }
-    let (verdicts, findings) = verdicts(&checks, &models);
-    // Pass/fail per (case, surface, formula) and per (case, surface, formula, method).
+/// Compare the checks with each case's `expect_fail` (carried by the work items).
+pub fn outcome(r: &Report) -> Outcome {
+    let expect: BTreeMap<&str, Vec<String>> = r
+        .items
+        .iter()
+        .map(|i| {
+            (
+                i.case.as_str(),
+                i.expect_fail
+                    .split(';')
+                    .filter(|s| !s.is_empty())
+                    .map(String::from)
+                    .collect(),
+            )
+        })
+        .collect();
     let mut by_formula: BTreeMap<(String, String, String), bool> = BTreeMap::new();
     let mut by_method: BTreeMap<(String, String, String, String), bool> = BTreeMap::new();
-    for c in &checks {
+    for c in &r.checks {
         *by_formula
             .entry((c.case.clone(), c.surface.clone(), c.formula.clone()))
             .or_insert(true) &= c.pass;
@@ -111,39 +68,101 @@ pub fn run(cases: &[Case], seed: u64, log: &mut dyn FnMut(&str)) -> RunResult {
             ))
             .or_insert(true) &= c.pass;
     }
-    let case_of = |name: &str| cases.iter().find(|c| c.name == name);
-    let mut unexpected_failures = vec![];
-    let mut unexpected_passes = vec![];
+    let none = vec![];
+    let mut o = Outcome::default();
     for ((case, surface, formula), all_pass) in &by_formula {
-        let expected = case_of(case).is_some_and(|c| c.expects_failure(formula, surface));
-        if expected && *all_pass {
-            unexpected_passes.push((case.clone(), surface.clone(), formula.clone()));
+        if *all_pass
+            && expects_failure(expect.get(case.as_str()).unwrap_or(&none), formula, surface)
+        {
+            o.unexpected_passes
+                .push((case.clone(), surface.clone(), formula.clone()));
         }
     }
     for ((case, surface, formula, method), all_pass) in &by_method {
-        let c = case_of(case);
-        let whole = c.is_some_and(|c| c.expects_failure(formula, surface));
-        let this = c.is_some_and(|c| c.expects_method_failure(formula, surface, method));
+        let e = expect.get(case.as_str()).unwrap_or(&none);
+        let whole = expects_failure(e, formula, surface);
+        let this = expects_method_failure(e, formula, surface, method);
         let label = format!("{formula} [{method}]");
         match (whole || this, *all_pass) {
-            (false, false) => unexpected_failures.push((case.clone(), surface.clone(), label)),
-            (true, true) if this => unexpected_passes.push((case.clone(), surface.clone(), label)),
+            (false, false) => o
+                .unexpected_failures
+                .push((case.clone(), surface.clone(), label)),
+            (true, true) if this => {
+                o.unexpected_passes
+                    .push((case.clone(), surface.clone(), label))
+            }
             _ => {}
         }
     }
-    RunResult {
-        checks,
-        verdicts,
-        findings,
-        unexpected_failures,
-        unexpected_passes,
-        modelled,
-        timings,
-        solvers,
-    }
+    o
 }
 
-fn write_csv<T: serde::Serialize>(path: &Path, rows: &[T], header: &[&str]) -> anyhow::Result<()> {
+/// One row of `summary.csv`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SummaryRow {
+    pub case: String,
+    pub formula: String,
+    pub method: String,
+    pub oracle: String,
+    pub metric: String,
+    pub n: usize,
+    pub pass: usize,
+    pub fail: usize,
+    pub err_max: f64,
+    pub err_p99: f64,
+    pub err_median: f64,
+    pub worst_input: String,
+}
+
+/// Per (case, formula, method, oracle, metric): counts and error statistics (statrs
+/// quantiles, Hyndman–Fan definition 8), in first-appearance order.
+pub fn summary(checks: &[Check]) -> Vec<SummaryRow> {
+    let mut order: Vec<(String, String, String, String, String)> = vec![];
+    let mut groups: BTreeMap<(String, String, String, String, String), Vec<&Check>> =
+        BTreeMap::new();
+    for c in checks {
+        let k = (
+            c.case.clone(),
+            c.formula.clone(),
+            c.method.clone(),
+            c.oracle.clone(),
+            c.metric.clone(),
+        );
+        if !groups.contains_key(&k) {
+            order.push(k.clone());
+        }
+        groups.entry(k).or_default().push(c);
+    }
+    order
+        .into_iter()
+        .map(|k| {
+            let g = &groups[&k];
+            let errs: Vec<f64> = g.iter().map(|c| c.error).collect();
+            let s = summarize(&errs);
+            let worst = g
+                .iter()
+                .max_by(|a, b| a.error.total_cmp(&b.error))
+                .expect("non-empty");
+            let pass = g.iter().filter(|c| c.pass).count();
+            SummaryRow {
+                case: k.0,
+                formula: k.1,
+                method: k.2,
+                oracle: k.3,
+                metric: k.4,
+                n: g.len(),
+                pass,
+                fail: g.len() - pass,
+                err_max: s.max,
+                err_p99: s.p99,
+                err_median: s.median,
+                worst_input: worst.input.clone(),
+            }
+        })
+        .collect()
+}
+
+fn write_csv<T: Serialize>(path: &Path, rows: &[T], header: &[&str]) -> anyhow::Result<()> {
     let mut w = csv::WriterBuilder::new()
         .has_headers(!rows.is_empty())
         .from_path(path)?;
@@ -157,94 +176,113 @@ fn write_csv<T: serde::Serialize>(path: &Path, rows: &[T], header: &[&str]) -> a
     Ok(())
 }
 
-/// `timings.csv`: case,formula,method,n,ns_median,ns_p10,ns_p90 (statrs quantiles, definition 8).
-/// The method column is `surface:method`, so each surface's methods stay apart.
-fn write_timings(path: &Path, t: &[crate::ray_suite::Timing]) -> anyhow::Result<()> {
-    use statrs::statistics::{Data, OrderStatistics};
-    let mut w = csv::Writer::from_path(path)?;
-    w.write_record([
-        "case",
-        "formula",
-        "method",
-        "n",
-        "ns_median",
-        "ns_p10",
-        "ns_p90",
-    ])?;
-    for x in t {
-        let mut d = Data::new(x.ns.clone());
-        w.write_record([
-            x.case.clone(),
-            x.formula.clone(),
-            format!("{}:{}", x.surface, x.method),
-            x.ns.len().to_string(),
-            format!("{:.1}", d.median()),
-            format!("{:.1}", d.quantile(0.1)),
-            format!("{:.1}", d.quantile(0.9)),
-        ])?;
+fn read_csv<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<Vec<T>> {
+    let mut r =
+        csv::Reader::from_path(path).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    let mut out = vec![];
+    for (i, row) in r.deserialize().enumerate() {
+        out.push(row.map_err(|e| anyhow::anyhow!("{}: line {}: {e}", path.display(), i + 2))?);
     }
-    w.flush()?;
-    Ok(())
+    Ok(out)
+}
+
+pub const LECTURE_COLUMNS: [&str; 6] = [
+    "label",
+    "statement",
+    "surface",
+    "verdict",
+    "max_err",
+    "worst_input",
+];
+pub const FINDING_COLUMNS: [&str; 7] = [
+    "label",
+    "surface",
+    "point",
+    "printed",
+    "correct",
+    "ratio",
+    "correct_form",
+];
+pub const TIMING_COLUMNS: [&str; 7] = [
+    "case",
+    "formula",
+    "method",
+    "n",
+    "ns_median",
+    "ns_p10",
+    "ns_p90",
+];
+pub const SUMMARY_COLUMNS: [&str; 12] = [
+    "case",
+    "formula",
+    "method",
+    "oracle",
+    "metric",
+    "n",
+    "pass",
+    "fail",
+    "err_max",
+    "err_p99",
+    "err_median",
+    "worst_input",
+];
+pub const WORK_COLUMNS: [&str; 5] = ["index", "case", "surface", "modelled", "expect_fail"];
+
+/// Read a report directory back (for `surfbench merge`).
+pub fn read(dir: &Path) -> anyhow::Result<Report> {
+    Ok(Report {
+        items: read_csv::<WorkItem>(&dir.join("work.csv"))?,
+        checks: read_csv::<Check>(&dir.join("checks.csv"))?,
+        verdicts: read_csv::<Verdict>(&dir.join("lecture.csv"))?,
+        findings: read_csv::<Finding>(&dir.join("findings.csv"))?,
+        timings: read_csv::<TimingRow>(&dir.join("timings.csv"))?,
+        solvers: read_csv::<SolverRow>(&dir.join("solvers.csv"))?,
+    })
 }
 
 /// Write the report into `out`, atomically (temporary directory, then rename).
-pub fn write(out: &Path, r: &RunResult) -> anyhow::Result<()> {
+pub fn write(out: &Path, r: &Report) -> anyhow::Result<Outcome> {
+    let outcome = outcome(r);
     let parent = out
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
     std::fs::create_dir_all(parent)?;
-    let tmp: PathBuf = parent.join(format!(
-        ".tmp-{}-{}",
-        out.file_name().and_then(|s| s.to_str()).unwrap_or("out"),
-        std::process::id()
-    ));
+    let stem = out.file_name().and_then(|s| s.to_str()).unwrap_or("out");
+    let tmp: PathBuf = parent.join(format!(".tmp-{stem}-{}", std::process::id()));
     if tmp.exists() {
         std::fs::remove_dir_all(&tmp)?;
     }
     std::fs::create_dir_all(&tmp)?;
+    let summary = summary(&r.checks);
     let res = (|| -> anyhow::Result<()> {
+        write_csv(&tmp.join("checks.csv"), &r.checks, &CHECK_COLUMNS)?;
+        write_csv(&tmp.join("lecture.csv"), &r.verdicts, &LECTURE_COLUMNS)?;
+        write_csv(&tmp.join("findings.csv"), &r.findings, &FINDING_COLUMNS)?;
+        write_csv(&tmp.join("timings.csv"), &r.timings, &TIMING_COLUMNS)?;
         write_csv(
-            &tmp.join("checks.csv"),
-            &r.checks,
-            &crate::check::CHECK_COLUMNS,
+            &tmp.join("solvers.csv"),
+            &r.solvers,
+            &crate::solver_table::COLUMNS,
         )?;
-        write_csv(
-            &tmp.join("lecture.csv"),
-            &r.verdicts,
-            &[
-                "label",
-                "statement",
-                "surface",
-                "verdict",
-                "max_err",
-                "worst_input",
-            ],
+        write_csv(&tmp.join("summary.csv"), &summary, &SUMMARY_COLUMNS)?;
+        write_csv(&tmp.join("work.csv"), &r.items, &WORK_COLUMNS)?;
+        let plots = crate::plots::write_all(&tmp.join("plots"), r)?;
+        std::fs::write(
+            tmp.join("report.md"),
+            markdown(r, &outcome, &summary, &plots),
         )?;
-        write_timings(&tmp.join("timings.csv"), &r.timings)?;
-        let rows: Vec<&crate::solver_table::SolverRow> = r.solvers.iter().map(|(_, x)| x).collect();
-        write_csv(&tmp.join("solvers.csv"), &rows, &crate::solver_table::COLUMNS)?;
-        write_csv(
-            &tmp.join("findings.csv"),
-            &r.findings,
-            &[
-                "label",
-                "surface",
-                "point",
-                "printed",
-                "correct",
-                "ratio",
-                "correct_form",
-            ],
+        std::fs::write(
+            tmp.join("index.html"),
+            crate::html::page(r, &outcome, &summary, &plots),
         )?;
-        std::fs::write(tmp.join("report.md"), markdown(r))?;
         Ok(())
     })();
     if let Err(e) = res {
         let _ = std::fs::remove_dir_all(&tmp);
         return Err(e);
     }
-    let old = parent.join(format!(".old-{}", std::process::id()));
+    let old = parent.join(format!(".old-{stem}-{}", std::process::id()));
     if out.exists() {
         std::fs::rename(out, &old)?;
     }
@@ -252,7 +290,7 @@ pub fn write(out: &Path, r: &RunResult) -> anyhow::Result<()> {
     if old.exists() {
         std::fs::remove_dir_all(&old)?;
     }
-    Ok(())
+    Ok(outcome)
 }
 
 /// The lecture verdict table as Markdown (also used in the README sample).
@@ -268,13 +306,33 @@ pub fn verdict_table(v: &[Verdict]) -> String {
     s
 }
 
-fn markdown(r: &RunResult) -> String {
+fn sci(x: f64) -> String {
+    if x.is_nan() {
+        "—".into()
+    } else {
+        format!("{x:.2e}")
+    }
+}
+
+/// The Markdown report.
+pub fn markdown(
+    r: &Report,
+    o: &Outcome,
+    summary: &[SummaryRow],
+    plots: &[crate::plots::Plot],
+) -> String {
     let mut s = String::from("# surfbench report\n\n");
     let (pass, fail) = r.checks.iter().fold(
         (0, 0),
         |(p, f), c| if c.pass { (p + 1, f) } else { (p, f + 1) },
     );
-    let _ = writeln!(s, "{} checks: {pass} pass, {fail} fail.\n", r.checks.len());
+    let _ = writeln!(
+        s,
+        "{} checks: {pass} pass, {fail} fail; {} unexpected failures, {} expected failures that now pass.\n",
+        r.checks.len(),
+        o.unexpected_failures.len(),
+        o.unexpected_passes.len()
+    );
     s.push_str("## Findings: printed formulas that fail\n\n");
     if r.findings.is_empty() {
         s.push_str("None.\n\n");
@@ -299,45 +357,65 @@ fn markdown(r: &RunResult) -> String {
     s.push_str("## Lecture verdicts\n\nVerdicts use exact (autodiff) derivatives. Orientation: implicit H is for n = −∇F/|∇F|, parametric H for n = P_s×P_t/|P_s×P_t|, with κ = x″·n (the sphere has H = +1/R for the inward normal).\n\n");
     s.push_str(&verdict_table(&r.verdicts));
     s.push_str("\n## Expected failures that now pass\n\n");
-    if r.unexpected_passes.is_empty() {
+    if o.unexpected_passes.is_empty() {
         s.push_str("None.\n");
     }
-    for (c, su, f) in &r.unexpected_passes {
+    for (c, su, f) in &o.unexpected_passes {
         let _ = writeln!(
             s,
             "- {c} / {su} / {f}: declared in `expect_fail` but every check passes"
         );
     }
     s.push_str("\n## Unexpected failures\n\n");
-    if r.unexpected_failures.is_empty() {
+    if o.unexpected_failures.is_empty() {
         s.push_str("None.\n");
     }
-    for (c, su, f) in &r.unexpected_failures {
+    for (c, su, f) in &o.unexpected_failures {
         let _ = writeln!(s, "- {c} / {su} / {f}");
     }
-    s.push_str("\n## Per formula and method\n\n| formula | method | n | pass | fail | max error |\n|---|---|---|---|---|---|\n");
-    let mut agg: BTreeMap<(String, String), (usize, usize, f64)> = BTreeMap::new();
-    for c in &r.checks {
-        let e = agg
-            .entry((c.formula.clone(), format!("{} ({})", c.method, c.metric)))
-            .or_insert((0, 0, 0.0));
-        e.0 += 1;
-        if c.pass {
-            e.1 += 1;
-        }
-        if c.metric != "nonzero" {
-            e.2 = e.2.max(c.error);
-        }
-    }
-    for ((f, m), (n, p, mx)) in agg {
-        let _ = writeln!(s, "| {f} | {m} | {n} | {p} | {} | {mx:.3e} |", n - p);
+    s.push_str("\n## Summary per case, formula, method and oracle\n\n| case | formula | method | oracle | metric | n | fail | max | p99 | median |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    for x in summary {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            x.case,
+            x.formula,
+            x.method,
+            x.oracle,
+            x.metric,
+            x.n,
+            x.fail,
+            sci(x.err_max),
+            sci(x.err_p99),
+            sci(x.err_median)
+        );
     }
     s.push_str(&solver_section(&r.solvers));
+    if !r.timings.is_empty() {
+        s.push_str("\n## Intersection timings\n\nPer ray, one thread, from this run (timings vary between runs).\n\n| case | formula | surface:method | n | median ns | p10 | p90 |\n|---|---|---|---|---|---|---|\n");
+        for t in &r.timings {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {:.0} | {:.0} | {:.0} |",
+                t.case, t.formula, t.method, t.n, t.ns_median, t.ns_p10, t.ns_p90
+            );
+        }
+    }
+    if !plots.is_empty() {
+        s.push_str("\n## Plots\n\n");
+        for p in plots {
+            let _ = writeln!(
+                s,
+                "- [{}](plots/{}.png) ([SVG](plots/{}.svg))",
+                p.title, p.file, p.file
+            );
+        }
+    }
     s.push_str(
         "\n## What each case modelled\n\n| case | surface | representations |\n|---|---|---|\n",
     );
-    for (c, su, m) in &r.modelled {
-        let _ = writeln!(s, "| {c} | {su} | {m} |");
+    for i in &r.items {
+        let _ = writeln!(s, "| {} | {} | {} |", i.case, i.surface, i.modelled);
     }
     s.push_str("\n## Tolerances\n\n| name | value | reason |\n|---|---|---|\n");
     for t in tolerance::TABLE {
@@ -352,35 +430,40 @@ fn markdown(r: &RunResult) -> String {
     s
 }
 
-fn sci(x: f64) -> String {
-    if x.is_nan() {
-        "—".into()
-    } else {
-        format!("{x:.2e}")
-    }
-}
-
 /// The solver comparison tables (per family, Pareto front marked) and the measured targets.
-fn solver_section(rows: &[(String, crate::solver_table::SolverRow)]) -> String {
+pub fn solver_section(rows: &[SolverRow]) -> String {
     let mut s = String::new();
     if rows.is_empty() {
         return s;
     }
     s.push_str("\n## Root solvers\n\nEvery solver on the same seeded polynomials; errors are max relative root errors per polynomial against the certified roots of the f64 polynomial (∞ when the real-root count is wrong); p99 and median are statrs quantiles (Hyndman–Fan 8). ★ marks the Pareto front of median time against p99 error.\n");
-    let mut fams: Vec<&str> = rows.iter().map(|(_, r)| r.family.as_str()).collect();
+    let mut fams: Vec<&str> = rows.iter().map(|r| r.family.as_str()).collect();
     fams.dedup();
     for f in fams {
         let _ = writeln!(s, "\n### {f}\n\n| solver | n | median ns | median err | p99 err | max err | wrong count | missed | spurious | max err vs nominal | front |\n|---|---|---|---|---|---|---|---|---|---|---|");
-        for (_, r) in rows.iter().filter(|(_, r)| r.family == f) {
+        for r in rows.iter().filter(|r| r.family == f) {
             let _ = writeln!(
                 s,
                 "| {} | {} | {:.0} | {} | {} | {} | {} | {} | {} | {} | {} |",
-                r.solver, r.n, r.ns_median, sci(r.err_median), sci(r.err_p99), sci(r.err_max), r.wrong_count, r.missed, r.spurious, sci(r.nominal_err_max), if r.pareto { "★" } else { "" }
+                r.solver,
+                r.n,
+                r.ns_median,
+                sci(r.err_median),
+                sci(r.err_p99),
+                sci(r.err_max),
+                r.wrong_count,
+                r.missed,
+                r.spurious,
+                sci(r.nominal_err_max),
+                if r.pareto { "★" } else { "" }
             );
         }
     }
-    let find = |f: &str, n: &str| rows.iter().map(|(_, r)| r).find(|r| r.family == f && r.solver == n);
-    if let (Some(o), Some(rc)) = (find("sample-b", "quartic-odm"), find("sample-b", "roots-crate")) {
+    let find = |f: &str, n: &str| rows.iter().find(|r| r.family == f && r.solver == n);
+    if let (Some(o), Some(rc)) = (
+        find("sample-b", "quartic-odm"),
+        find("sample-b", "roots-crate"),
+    ) {
         let ratio = o.ns_median / rc.ns_median;
         let _ = writeln!(
             s,
@@ -396,4 +479,65 @@ fn solver_section(rows: &[(String, crate::solver_table::SolverRow)]) -> String {
         );
     }
     s
+}
+
+/// Merge shard report directories into one: rows in the unsharded order (by work index).
+pub fn merge(dirs: &[PathBuf]) -> anyhow::Result<Report> {
+    let mut parts = vec![];
+    for d in dirs {
+        parts.push(read(d)?);
+    }
+    let mut items: Vec<(WorkItem, usize)> = vec![];
+    for (p, r) in parts.iter().enumerate() {
+        for it in &r.items {
+            if items.iter().any(|(x, _)| x.index == it.index) {
+                anyhow::bail!(
+                    "work item {} ({} / {}) appears in more than one shard",
+                    it.index,
+                    it.case,
+                    it.surface
+                );
+            }
+            items.push((it.clone(), p));
+        }
+    }
+    items.sort_by_key(|(it, _)| it.index);
+    let mut out = Report::default();
+    for (it, p) in &items {
+        let r = &parts[*p];
+        let mine = |case: &str, surface: &str| case == it.case && surface == it.surface;
+        out.checks.extend(
+            r.checks
+                .iter()
+                .filter(|c| mine(&c.case, &c.surface))
+                .cloned(),
+        );
+        if it.surface == "[solvers]" {
+            // Solver rows carry no case: take them from the shard that ran this item.
+            out.solvers.extend(r.solvers.iter().cloned());
+        } else {
+            out.verdicts.extend(
+                r.verdicts
+                    .iter()
+                    .filter(|v| v.surface == it.surface)
+                    .cloned(),
+            );
+            out.findings.extend(
+                r.findings
+                    .iter()
+                    .filter(|f| f.surface == it.surface)
+                    .cloned(),
+            );
+            out.timings.extend(
+                r.timings
+                    .iter()
+                    .filter(|t| {
+                        t.case == it.case && t.method.starts_with(&format!("{}:", it.surface))
+                    })
+                    .cloned(),
+            );
+        }
+        out.items.push(it.clone());
+    }
+    Ok(out)
 }

@@ -4,17 +4,28 @@
 use crate::families::{compare, generate, Problem};
 use crate::solver::{registry, Solver};
 use crate::stats::summarize;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::hint::black_box;
 use std::time::Instant;
 
 /// The columns of `solvers.csv`.
 pub const COLUMNS: [&str; 12] = [
-    "family", "solver", "n", "ns_median", "err_median", "err_p99", "err_max", "wrong_count", "missed", "spurious", "nominal_err_max", "pareto",
+    "family",
+    "solver",
+    "n",
+    "ns_median",
+    "err_median",
+    "err_p99",
+    "err_max",
+    "wrong_count",
+    "missed",
+    "spurious",
+    "nominal_err_max",
+    "pareto",
 ];
 
 /// One (family, solver) row of `solvers.csv`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SolverRow {
     pub family: String,
     pub solver: String,

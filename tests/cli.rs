@@ -95,37 +95,74 @@ fn shipped_cases_write_the_report_and_verdicts() {
     let mut r = csv::Reader::from_path(out.join("checks.csv")).unwrap();
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
     for (surface, formula, method) in [
-        ("torus", "3.1", "torus-shifted/quartic-odm"),
-        ("torus", "3.1", "implicit/quartic-odm"),
-        ("sphere", "3.1", "sphere-geometric"),
-        ("torus", "3.2", "parametric-subdivision"),
-        ("ellipsoid", "3.3", "deformed:sphere-geometric"),
-        ("torus-sheared", "3.3", "deformed:torus-shifted/quartic-odm"),
-        ("blend", "3.1", "sphere-trace"),
+        ("ray-torus", "3.1", "torus-shifted/quartic-odm"),
+        ("ray-torus", "3.1", "implicit/quartic-odm"),
+        ("ray-sphere", "3.1", "sphere-geometric"),
+        ("ray-torus", "3.2", "parametric-subdivision"),
+        ("ray-ellipsoid", "3.3", "deformed:sphere-geometric"),
+        (
+            "ray-torus-sheared",
+            "3.3",
+            "deformed:torus-shifted/quartic-odm",
+        ),
+        ("ray-blend", "3.1", "sphere-trace"),
     ] {
-        let mine: Vec<_> = rows.iter().filter(|x| &x[0] == "rays" && &x[1] == surface && &x[2] == formula && &x[3] == method).collect();
+        let mine: Vec<_> = rows
+            .iter()
+            .filter(|x| &x[0] == "rays" && &x[1] == surface && &x[2] == formula && &x[3] == method)
+            .collect();
         assert!(mine.len() >= 100, "{surface} {method}: {} rows", mine.len());
-        assert!(mine.iter().all(|x| &x[9] == "true"), "{surface} {method} has failures");
+        assert!(
+            mine.iter().all(|x| &x[9] == "true"),
+            "{surface} {method} has failures"
+        );
     }
     let t = std::fs::read_to_string(out.join("timings.csv")).unwrap();
-    assert_eq!(t.lines().next(), Some("case,formula,method,n,ns_median,ns_p10,ns_p90"));
-    assert!(t.contains("rays,3.1,torus:torus-shifted/quartic-odm,"));
+    assert_eq!(
+        t.lines().next(),
+        Some("case,formula,method,n,ns_median,ns_p10,ns_p90")
+    );
+    assert!(t.contains("rays,3.1,ray-torus:torus-shifted/quartic-odm,"));
 }
 
 #[test]
 fn solver_families_write_solvers_csv_with_every_solver() {
     let d = tmpdir("solvers");
-    let case = write_case(&d, "s.toml", "name='s'\n[solvers]\nfamilies=['sample-b','sphere-rays']\ncount=40\n");
+    let case = write_case(
+        &d,
+        "s.toml",
+        "name='s'\n[solvers]\nfamilies=['sample-b','sphere-rays']\ncount=40\n",
+    );
     let out = d.join("o");
     let o = run(&["run", &case, "--out", out.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let mut r = csv::Reader::from_path(out.join("solvers.csv")).unwrap();
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
-    let quartic: Vec<&str> = rows.iter().filter(|x| &x[0] == "sample-b").map(|x| x.get(1).unwrap()).collect();
-    for n in ["quartic-ferrari", "quartic-odm", "roots-crate", "roots-sturm", "companion-eigen", "sturm-bisect", "aberth"] {
+    let quartic: Vec<&str> = rows
+        .iter()
+        .filter(|x| &x[0] == "sample-b")
+        .map(|x| x.get(1).unwrap())
+        .collect();
+    for n in [
+        "quartic-ferrari",
+        "quartic-odm",
+        "roots-crate",
+        "roots-sturm",
+        "companion-eigen",
+        "sturm-bisect",
+        "aberth",
+    ] {
         assert!(quartic.contains(&n), "{n} missing: {quartic:?}");
     }
-    let odm = rows.iter().find(|x| &x[0] == "sample-b" && &x[1] == "quartic-odm").unwrap();
+    let odm = rows
+        .iter()
+        .find(|x| &x[0] == "sample-b" && &x[1] == "quartic-odm")
+        .unwrap();
     assert_eq!(&odm[7], "0", "quartic-odm wrong root counts on sample B");
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(md.contains("## Root solvers") && md.contains("Targets, measured in this run"));
@@ -241,6 +278,134 @@ fn unknown_path_and_usage_errors_exit_2() {
     );
     assert_eq!(
         bin().args(["frobnicate"]).output().unwrap().status.code(),
+        Some(2)
+    );
+}
+
+#[test]
+fn shards_merge_to_the_unsharded_run() {
+    let d = tmpdir("shard");
+    let full = d.join("full");
+    assert_eq!(
+        run(&["run", &cases(), "--out", full.to_str().unwrap()])
+            .status
+            .code(),
+        Some(0)
+    );
+    let mut shards = vec![];
+    for k in 1..=3 {
+        let s = d.join(format!("s{k}"));
+        let o = run(&[
+            "run",
+            &cases(),
+            "--out",
+            s.to_str().unwrap(),
+            "--shard",
+            &format!("{k}/3"),
+        ]);
+        assert!(
+            matches!(o.status.code(), Some(0) | Some(1)),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        shards.push(s.to_str().unwrap().to_string());
+    }
+    let merged = d.join("merged");
+    let mut args = vec!["merge"];
+    args.extend(shards.iter().map(String::as_str));
+    args.extend(["--out", merged.to_str().unwrap()]);
+    let o = bin().args(&args).output().unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    for f in [
+        "checks.csv",
+        "summary.csv",
+        "lecture.csv",
+        "findings.csv",
+        "work.csv",
+    ] {
+        assert_eq!(
+            std::fs::read(full.join(f)).unwrap(),
+            std::fs::read(merged.join(f)).unwrap(),
+            "{f} differs after merge"
+        );
+    }
+    // A shard holds about a third of the work.
+    let n = |p: &Path| {
+        std::fs::read_to_string(p.join("checks.csv"))
+            .unwrap()
+            .lines()
+            .count()
+    };
+    assert!(n(Path::new(&shards[0])) < n(&full));
+    assert_eq!(
+        run(&["run", &cases(), "--shard", "4/3"]).status.code(),
+        Some(2)
+    );
+}
+
+#[test]
+fn compare_detects_an_injected_regression() {
+    let d = tmpdir("compare");
+    let base = d.join("base");
+    assert_eq!(
+        run(&["run", &cases(), "--out", base.to_str().unwrap()])
+            .status
+            .code(),
+        Some(0)
+    );
+    let same = d.join("same");
+    std::fs::create_dir_all(&same).unwrap();
+    std::fs::copy(base.join("summary.csv"), same.join("summary.csv")).unwrap();
+    let o = bin()
+        .args(["compare", base.to_str().unwrap(), same.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    assert!(same.join("compare.md").exists() && same.join("compare.csv").exists());
+    // Inject: one summary row's max error grows 1000× and one gains a failure.
+    let text = std::fs::read_to_string(base.join("summary.csv")).unwrap();
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let row = lines
+        .iter()
+        .position(|l| l.starts_with("torus,4.1b,autodiff,closed-form,rel,"))
+        .expect("a 4.1b row");
+    let mut f: Vec<String> = lines[row].split(',').map(String::from).collect();
+    let max: f64 = f[8].parse().unwrap();
+    f[8] = format!("{:e}", max.max(1e-16) * 1000.0);
+    f[7] = "1".into();
+    lines[row] = f.join(",");
+    let bad = d.join("bad");
+    std::fs::create_dir_all(&bad).unwrap();
+    std::fs::write(bad.join("summary.csv"), lines.join("\n") + "\n").unwrap();
+    let o = bin()
+        .args(["compare", base.to_str().unwrap(), bad.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(1), "{out}");
+    assert!(
+        out.contains("new-failure")
+            && out.contains("error-growth")
+            && out.contains("torus | 4.1b | autodiff"),
+        "{out}"
+    );
+    assert_eq!(
+        bin()
+            .args(["compare", "/nonexistent", bad.to_str().unwrap()])
+            .output()
+            .unwrap()
+            .status
+            .code(),
         Some(2)
     );
 }

@@ -1,0 +1,219 @@
+//! The runner: cases → work items (one per case surface, one per solver-family section),
+//! run in parallel with rayon in a deterministic order, optionally sharded.
+
+use crate::case::Case;
+use crate::check::Check;
+use crate::lecture::{verdicts, Finding, Verdict};
+use crate::ray_suite::Timing;
+use crate::solver_table::SolverRow;
+use crate::suite::run_surface;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// One unit of work, its outputs, and what the report needs to know of it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WorkItem {
+    /// Position in the unsharded order.
+    pub index: usize,
+    pub case: String,
+    /// The surface name, or `[solvers]` for a solver-family section.
+    pub surface: String,
+    /// Representations the case built for this surface ("model only what a case requires").
+    pub modelled: String,
+    /// The case's `expect_fail` entries, `;`-joined.
+    pub expect_fail: String,
+}
+
+/// A summarized timing row of `timings.csv`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TimingRow {
+    pub case: String,
+    pub formula: String,
+    pub method: String,
+    pub n: usize,
+    pub ns_median: f64,
+    pub ns_p10: f64,
+    pub ns_p90: f64,
+}
+
+impl TimingRow {
+    pub fn from_samples(t: &Timing) -> TimingRow {
+        use statrs::statistics::{Data, OrderStatistics};
+        let mut d = Data::new(t.ns.clone());
+        TimingRow {
+            case: t.case.clone(),
+            formula: t.formula.clone(),
+            method: format!("{}:{}", t.surface, t.method),
+            n: t.ns.len(),
+            ns_median: d.median(),
+            ns_p10: d.quantile(0.1),
+            ns_p90: d.quantile(0.9),
+        }
+    }
+}
+
+/// Everything a run (or a merge of shard runs) produced.
+#[derive(Debug, Clone, Default)]
+pub struct Report {
+    pub items: Vec<WorkItem>,
+    pub checks: Vec<Check>,
+    pub verdicts: Vec<Verdict>,
+    pub findings: Vec<Finding>,
+    pub timings: Vec<TimingRow>,
+    pub solvers: Vec<SolverRow>,
+}
+
+/// Options of `surfbench run`.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    pub seed: u64,
+    /// (K, N): run items with index % N == K − 1.
+    pub shard: Option<(usize, usize)>,
+    /// Glob on `case/surface` (e.g. `torus/*`, `*/ellipsoid*`).
+    pub filter: Option<glob::Pattern>,
+}
+
+struct Output {
+    item: WorkItem,
+    checks: Vec<Check>,
+    verdicts: Vec<Verdict>,
+    findings: Vec<Finding>,
+    timings: Vec<TimingRow>,
+    solvers: Vec<SolverRow>,
+}
+
+fn panic_text(e: Box<dyn std::any::Any + Send>) -> String {
+    e.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| e.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+fn failed_row(case: &str, surface: &str, why: String) -> Check {
+    Check {
+        case: case.into(),
+        surface: surface.into(),
+        formula: "run".into(),
+        method: "-".into(),
+        oracle: "-".into(),
+        sample: 0,
+        metric: "panic".into(),
+        error: f64::INFINITY,
+        tolerance: 0.0,
+        pass: false,
+        value: format!("panic: {why}"),
+        reference: String::new(),
+        input: String::new(),
+    }
+}
+
+enum Job<'a> {
+    Surface(&'a Case, &'a crate::model::Model),
+    Solvers(&'a Case, &'a crate::case::SolverSpec),
+}
+
+/// Run the cases. `progress` is called with (done, total, label) as items finish.
+pub fn run(
+    cases: &[Case],
+    opt: &RunOptions,
+    progress: &(dyn Fn(usize, usize, &str) + Sync),
+) -> Report {
+    let mut jobs: Vec<(WorkItem, Job)> = vec![];
+    for case in cases {
+        let expect = case.expect_fail.join(";");
+        for m in &case.surfaces {
+            let item = WorkItem {
+                index: 0,
+                case: case.name.clone(),
+                surface: m.name.clone(),
+                modelled: m.modelled(),
+                expect_fail: expect.clone(),
+            };
+            jobs.push((item, Job::Surface(case, m)));
+        }
+        if let Some(spec) = &case.solvers {
+            let item = WorkItem {
+                index: 0,
+                case: case.name.clone(),
+                surface: "[solvers]".into(),
+                modelled: "solver families".into(),
+                expect_fail: expect.clone(),
+            };
+            jobs.push((item, Job::Solvers(case, spec)));
+        }
+    }
+    for (i, (item, _)) in jobs.iter_mut().enumerate() {
+        item.index = i;
+    }
+    let jobs: Vec<(WorkItem, Job)> = jobs
+        .into_iter()
+        .filter(|(it, _)| opt.shard.is_none_or(|(k, n)| it.index % n == k - 1))
+        .filter(|(it, _)| {
+            opt.filter
+                .as_ref()
+                .is_none_or(|p| p.matches(&format!("{}/{}", it.case, it.surface)))
+        })
+        .collect();
+    let total = jobs.len();
+    let done = AtomicUsize::new(0);
+    let outs: Vec<Output> = jobs
+        .into_par_iter()
+        .map(|(item, job)| {
+            let out = match job {
+                Job::Surface(case, m) => {
+                    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                        run_surface(case, m, opt.seed)
+                    }));
+                    let (checks, times) = match r {
+                        Ok(x) => x,
+                        Err(e) => (vec![failed_row(&case.name, &m.name, panic_text(e))], vec![]),
+                    };
+                    let (v, f) = verdicts(&checks, &[(case.name.clone(), m.clone())]);
+                    Output {
+                        item,
+                        checks,
+                        verdicts: v,
+                        findings: f,
+                        timings: times.iter().map(TimingRow::from_samples).collect(),
+                        solvers: vec![],
+                    }
+                }
+                Job::Solvers(case, spec) => {
+                    let fams: Vec<&str> = spec.families.iter().map(String::as_str).collect();
+                    let r = std::panic::catch_unwind(|| {
+                        crate::solver_table::table(&fams, spec.count, opt.seed ^ case.seed)
+                    });
+                    let (solvers, checks) = match r {
+                        Ok(rows) => (rows, vec![]),
+                        Err(e) => (
+                            vec![],
+                            vec![failed_row(&case.name, "[solvers]", panic_text(e))],
+                        ),
+                    };
+                    Output {
+                        item,
+                        checks,
+                        verdicts: vec![],
+                        findings: vec![],
+                        timings: vec![],
+                        solvers,
+                    }
+                }
+            };
+            let n = done.fetch_add(1, Ordering::SeqCst) + 1;
+            progress(n, total, &format!("{}/{}", out.item.case, out.item.surface));
+            out
+        })
+        .collect();
+    let mut rep = Report::default();
+    for o in outs {
+        rep.items.push(o.item);
+        rep.checks.extend(o.checks);
+        rep.verdicts.extend(o.verdicts);
+        rep.findings.extend(o.findings);
+        rep.timings.extend(o.timings);
+        rep.solvers.extend(o.solvers);
+    }
+    rep
+}
