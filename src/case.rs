@@ -13,8 +13,10 @@ use nalgebra::{Matrix4, Vector3, Vector4};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
-/// Largest `samples` a case may ask for (keeps `make report` bounded).
+/// Largest `samples` (and `[solvers] count`) a case may ask for (keeps `make report` bounded).
 pub const MAX_SAMPLES: usize = 100_000;
+/// Largest `[rays] random` a case may ask for (a 10⁶-ray sweep takes ~2 minutes on 2 cores).
+pub const MAX_RAYS: usize = 1_000_000;
 
 /// Every formula label a case may name.
 pub const FORMULAS: &[&str] = &[
@@ -87,7 +89,21 @@ struct CaseFile {
     rays: Option<RaysFile>,
     solvers: Option<SolversFile>,
     #[serde(default)]
+    answer: Vec<AnswerSpec>,
+    #[serde(default)]
     surface: Vec<SurfaceSpec>,
+}
+
+/// One sample answer to a lecture exercise, with the verdict the checker must give.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AnswerSpec {
+    /// Exercise id (`surfbench exercise list`).
+    pub exercise: String,
+    /// The answer text (omit for 1b and 6).
+    pub answer: Option<String>,
+    /// `correct`, `incorrect`, `invalid` (exit 2), `holds` or `fails` (show-that exercises).
+    pub expect: String,
 }
 
 #[derive(Debug, Deserialize)]
@@ -246,6 +262,8 @@ pub struct Case {
     pub rays: Option<RaySpec>,
     /// The root-solver comparison, when the case asks for it.
     pub solvers: Option<SolverSpec>,
+    /// Sample answers for the exercise checker.
+    pub answers: Vec<AnswerSpec>,
     pub surfaces: Vec<Model>,
 }
 
@@ -376,9 +394,23 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
             })
         }
     };
-    if surfaces.is_empty() && solvers.is_none() {
+    for (i, a) in raw.answer.iter().enumerate() {
+        if !crate::exercise::EXERCISES.iter().any(|e| e.0 == a.exercise) {
+            let ids: Vec<&str> = crate::exercise::EXERCISES.iter().map(|e| e.0).collect();
+            return Err(err(format!(
+                "[[answer]] #{}: unknown exercise `{}`; accepted: {}",
+                i + 1,
+                a.exercise,
+                ids.join(", ")
+            )));
+        }
+        if !["correct", "incorrect", "invalid", "holds", "fails"].contains(&a.expect.as_str()) {
+            return Err(err(format!("[[answer]] #{}: field `expect` = `{}`; accepted: correct, incorrect, invalid, holds, fails", i + 1, a.expect)));
+        }
+    }
+    if surfaces.is_empty() && solvers.is_none() && raw.answer.is_empty() {
         return Err(err(
-            "a case needs at least one [[surface]] or a [solvers] section".into(),
+            "a case needs at least one [[surface]], a [solvers] section or an [[answer]]".into(),
         ));
     }
     Ok(Case {
@@ -393,6 +425,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         sample_box: raw.sample_box,
         rays,
         solvers,
+        answers: raw.answer,
         surfaces,
     })
 }

@@ -22,6 +22,7 @@ pub mod curvature;
 pub mod dd;
 pub mod derivative;
 pub mod exact;
+pub mod exercise;
 pub mod families;
 pub mod html;
 pub mod implicit;

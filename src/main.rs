@@ -69,6 +69,25 @@ enum Cmd {
         #[arg(long, default_value_t = 20.0)]
         time_factor: f64,
     },
+    /// Check a student's answer to one of the lecture's exercises (`exercise list` lists them).
+    ///
+    /// `surfbench exercise ID --answer 'EXPR'` prints `correct` (exit 0) or `incorrect`
+    /// with one counterexample (exit 1); an answer that cannot be parsed or uses an unknown
+    /// name exits 2 with the position and the allowed names. `--explain` prints the
+    /// reference, the equivalence and what is evaluated. For the "show that" exercises 1b
+    /// and 6 no answer is needed: the statement is tested as printed (exit 0 if it holds,
+    /// 1 if it fails). Expressions: + - * / ^, unary minus, parentheses, [a, b, c], cross,
+    /// dot, norm, sqrt, sin, cos, tan, exp, ln, pi; at most 2000 characters and 64 levels.
+    Exercise {
+        /// Exercise id, or `list`.
+        id: String,
+        #[arg(long, allow_hyphen_values = true)]
+        answer: Option<String>,
+        #[arg(long)]
+        explain: bool,
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+    },
     /// Print the tolerance table with the reason for each entry.
     Tolerances,
     /// Print the registered root solvers, one name per line.
@@ -333,6 +352,55 @@ fn finish(out: &Path, result: &surfbench::run::Report) -> ExitCode {
     ExitCode::from(outcome.exit_code() as u8)
 }
 
+fn exercise_cmd(id: &str, answer: Option<&str>, explain: bool, seed: u64) -> ExitCode {
+    use surfbench::exercise::{check, explain as explain_text, Verdict, EXERCISES};
+    if id == "list" {
+        for (i, s) in EXERCISES {
+            println!("{i}\t{s}");
+        }
+        return ExitCode::SUCCESS;
+    }
+    if explain {
+        return match explain_text(id) {
+            Some(t) => {
+                println!("{t}");
+                ExitCode::SUCCESS
+            }
+            None => {
+                eprintln!(
+                    "error: unknown exercise `{id}`; accepted: {}",
+                    EXERCISES.iter().map(|e| e.0).collect::<Vec<_>>().join(", ")
+                );
+                ExitCode::from(2)
+            }
+        };
+    }
+    match check(id, answer, seed) {
+        Ok(Verdict::Correct) => {
+            println!("correct");
+            ExitCode::SUCCESS
+        }
+        Ok(Verdict::Incorrect {
+            point,
+            expected,
+            got,
+        }) => {
+            println!(
+                "incorrect\ncounterexample: {point}\nexpected: {expected}\nstudent's value: {got}"
+            );
+            ExitCode::from(1)
+        }
+        Ok(Verdict::Statement { holds, report }) => {
+            println!("{}\n{report}", if holds { "holds" } else { "fails" });
+            ExitCode::from(if holds { 0 } else { 1 })
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
 fn compare_cmd(base: &Path, new: &Path, ef: f64, tf: f64) -> ExitCode {
     if !(ef >= 1.0 && tf >= 1.0) {
         eprintln!("error: --error-factor and --time-factor must be numbers ≥ 1");
@@ -400,6 +468,12 @@ fn main() -> ExitCode {
             error_factor,
             time_factor,
         } => compare_cmd(&base_dir, &new_dir, error_factor, time_factor),
+        Cmd::Exercise {
+            id,
+            answer,
+            explain,
+            seed,
+        } => exercise_cmd(&id, answer.as_deref(), explain, seed),
         Cmd::Solvers => {
             for s in surfbench::solver::registry() {
                 println!("{}", s.name());

@@ -391,6 +391,21 @@ pub fn markdown(
         );
     }
     s.push_str(&solver_section(&r.solvers));
+    let ex: Vec<&Check> = r.checks.iter().filter(|c| c.metric == "verdict").collect();
+    if !ex.is_empty() {
+        s.push_str("\n## Exercise checker\n\nSample answers from `cases/exercises/`, each with the verdict the checker must give.\n\n| exercise | answer | expected | checker says | ok |\n|---|---|---|---|---|\n");
+        for c in ex {
+            let _ = writeln!(
+                s,
+                "| {} | `{}` | {} | {} | {} |",
+                c.formula.trim_start_matches("ex-"),
+                c.input.replace('|', "\\|"),
+                c.reference,
+                c.value.replace('|', "\\|"),
+                if c.pass { "yes" } else { "**no**" }
+            );
+        }
+    }
     if !r.timings.is_empty() {
         s.push_str("\n## Intersection timings\n\nPer ray, one thread, from this run (timings vary between runs).\n\n| case | formula | surface:method | n | median ns | p10 | p90 |\n|---|---|---|---|---|---|---|\n");
         for t in &r.timings {

@@ -111,6 +111,7 @@ fn failed_row(case: &str, surface: &str, why: String) -> Check {
 enum Job<'a> {
     Surface(&'a Case, &'a crate::model::Model),
     Solvers(&'a Case, &'a crate::case::SolverSpec),
+    Exercises(&'a Case),
 }
 
 /// Run the cases. `progress` is called with (done, total, label) as items finish.
@@ -131,6 +132,16 @@ pub fn run(
                 expect_fail: expect.clone(),
             };
             jobs.push((item, Job::Surface(case, m)));
+        }
+        if !case.answers.is_empty() {
+            let item = WorkItem {
+                index: 0,
+                case: case.name.clone(),
+                surface: "[exercises]".into(),
+                modelled: "exercise checker".into(),
+                expect_fail: expect.clone(),
+            };
+            jobs.push((item, Job::Exercises(case)));
         }
         if let Some(spec) = &case.solvers {
             let item = WorkItem {
@@ -176,6 +187,21 @@ pub fn run(
                         verdicts: v,
                         findings: f,
                         timings: times.iter().map(TimingRow::from_samples).collect(),
+                        solvers: vec![],
+                    }
+                }
+                Job::Exercises(case) => {
+                    let r =
+                        std::panic::catch_unwind(|| crate::exercise::answer_checks(case, opt.seed));
+                    let checks = r.unwrap_or_else(|e| {
+                        vec![failed_row(&case.name, "[exercises]", panic_text(e))]
+                    });
+                    Output {
+                        item,
+                        checks,
+                        verdicts: vec![],
+                        findings: vec![],
+                        timings: vec![],
                         solvers: vec![],
                     }
                 }

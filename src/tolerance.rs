@@ -123,6 +123,25 @@ pub const DENSE_SCAN_T: Tolerance = Tolerance {
              ≤ 1e-9 relative",
 };
 
+/// Exercise checker: a student's vector is parallel to the reference when |a×b| ≤ this·|a||b|;
+/// an implicit equation vanishes on the surface when |G| ≤ this·max|G| off it.
+pub const EXERCISE_PARALLEL: Tolerance = Tolerance {
+    name: "exercise-parallel",
+    value: 1e-8,
+    reason: "the reference and a correct answer are both evaluated in f64 from the same instance \
+             (errors ~1e-15 relative); a wrong answer is off by O(1) at a generic point, so 1e-8 \
+             separates them by seven orders of magnitude and tolerates equivalent rearrangements",
+};
+
+/// Exercise checker: an answer smaller than this × the reference magnitude counts as zero.
+pub const EXERCISE_ZERO: Tolerance = Tolerance {
+    name: "exercise-zero",
+    value: 1e-10,
+    reason: "a normal or an implicit function that is ~0 at a generic point is degenerate \
+             (the zero vector is parallel to everything); below 1e-10 of the reference's size it \
+             can only come from cancellation to zero",
+};
+
 /// Every entry, for the report and `surfbench tolerances`.
 pub const TABLE: &[Tolerance] = &[
     NORMAL_EXACT,
@@ -134,6 +153,10 @@ pub const TABLE: &[Tolerance] = &[
     NONZERO,
     ULP_STD,
     PER_CONDITION,
+    INTERSECT_T,
+    DENSE_SCAN_T,
+    EXERCISE_PARALLEL,
+    EXERCISE_ZERO,
 ];
 
 /// The normal tolerance for a derivative method.
@@ -149,5 +172,27 @@ pub fn curvature(method: Method) -> Tolerance {
     match method {
         Method::Fd(_) => CURVATURE_FD,
         _ => CURVATURE_EXACT,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// Every `pub const …: Tolerance` in this file is in TABLE (so the report lists it).
+    #[test]
+    fn table_lists_every_tolerance() {
+        let src = include_str!("tolerance.rs");
+        let defined = src
+            .lines()
+            .filter(|l| l.starts_with("pub const ") && l.contains(": Tolerance ="))
+            .count();
+        assert_eq!(defined, super::TABLE.len());
+        let mut names: Vec<&str> = super::TABLE.iter().map(|t| t.name).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(
+            names.len(),
+            super::TABLE.len(),
+            "tolerance names are unique"
+        );
     }
 }
