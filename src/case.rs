@@ -431,9 +431,9 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
 }
 
 fn rays(r: &RaysFile) -> Result<RaySpec, String> {
-    if r.random > MAX_SAMPLES {
+    if r.random > MAX_RAYS {
         return Err(format!(
-            "field `random` = {}: accepted is 0 to {MAX_SAMPLES}",
+            "field `random` = {}: accepted is 0 to {MAX_RAYS}",
             r.random
         ));
     }
