@@ -91,6 +91,8 @@ struct CaseFile {
     #[serde(default)]
     answer: Vec<AnswerSpec>,
     #[serde(default)]
+    tolerances: std::collections::BTreeMap<String, f64>,
+    #[serde(default)]
     surface: Vec<SurfaceSpec>,
 }
 
@@ -137,6 +139,28 @@ struct RaysFile {
     explicit: Vec<RayFile>,
     t_min: Option<f64>,
     t_max: Option<f64>,
+    #[serde(default)]
+    sweep: Vec<SweepSpec>,
+}
+
+/// A sweep family of rays (`[[rays.sweep]]`), relative to the surface's bounding sphere
+/// (centre c, radius R) and a fixed unit direction u (with w ⟂ u).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSpec {
+    /// `distance`: origin c + R·10^k·u aimed at the centre (`target = "centre"`) or at the
+    /// edge c + R(1 − 10⁻³)·w (`target = "edge"`); `grazing`: origin c − 3R·u + b·w along u,
+    /// with impact parameter b = R(1 − 10^−k), plus the exactly tangent ray b = R and one
+    /// just outside, b = R(1 + 10⁻¹²).
+    pub kind: String,
+    /// The exponents k, from the first to the second, step 1.
+    pub exponents: [i32; 2],
+    #[serde(default = "default_target")]
+    pub target: String,
+}
+
+fn default_target() -> String {
+    "centre".into()
 }
 
 #[derive(Debug, Deserialize)]
@@ -160,6 +184,8 @@ pub struct RaySpec {
     /// t range of the random rays.
     pub t_min: f64,
     pub t_max: f64,
+    /// Sweep families.
+    pub sweeps: Vec<SweepSpec>,
 }
 
 fn default_samples() -> usize {
@@ -198,6 +224,8 @@ struct SurfaceSpec {
     apex: Option<[f64; 3]>,
     ctrl: Option<Vec<Vec<[f64; 3]>>>,
     deform: Option<DeformSpec>,
+    points: Option<Vec<[f64; 3]>>,
+    params: Option<Vec<[f64; 2]>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -264,6 +292,8 @@ pub struct Case {
     pub solvers: Option<SolverSpec>,
     /// Sample answers for the exercise checker.
     pub answers: Vec<AnswerSpec>,
+    /// Tolerance overrides by name (see `surfbench tolerances`); recorded in each row.
+    pub tolerances: std::collections::BTreeMap<String, f64>,
     pub surfaces: Vec<Model>,
 }
 
@@ -271,6 +301,14 @@ impl Case {
     /// Is (formula, surface) declared as an expected failure for every method?
     pub fn expects_failure(&self, formula: &str, surface: &str) -> bool {
         expects_failure(&self.expect_fail, formula, surface)
+    }
+
+    /// The tolerance to use: the case's override of `t`, if any, else `t` itself.
+    pub fn tol(&self, t: crate::tolerance::Tolerance) -> crate::tolerance::Tolerance {
+        match self.tolerances.get(t.name) {
+            Some(v) => crate::tolerance::Tolerance { value: *v, ..t },
+            None => t,
+        }
     }
 
     /// Should `formula` be checked?
@@ -394,6 +432,20 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
             })
         }
     };
+    for (name, v) in &raw.tolerances {
+        if !crate::tolerance::TABLE.iter().any(|t| t.name == name) {
+            let names: Vec<&str> = crate::tolerance::TABLE.iter().map(|t| t.name).collect();
+            return Err(err(format!(
+                "[tolerances]: unknown tolerance `{name}`; accepted: {}",
+                names.join(", ")
+            )));
+        }
+        if !(v.is_finite() && *v >= 0.0) {
+            return Err(err(format!(
+                "[tolerances]: `{name}` = {v}: accepted is a finite number ≥ 0"
+            )));
+        }
+    }
     for (i, a) in raw.answer.iter().enumerate() {
         if !crate::exercise::EXERCISES.iter().any(|e| e.0 == a.exercise) {
             let ids: Vec<&str> = crate::exercise::EXERCISES.iter().map(|e| e.0).collect();
@@ -426,6 +478,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         rays,
         solvers,
         answers: raw.answer,
+        tolerances: raw.tolerances,
         surfaces,
     })
 }
@@ -463,12 +516,33 @@ fn rays(r: &RaysFile) -> Result<RaySpec, String> {
         .map_err(|er| format!("explicit ray #{}: {er}", i + 1))?;
         explicit.push(ray);
     }
+    for (i, sw) in r.sweep.iter().enumerate() {
+        if !["distance", "grazing"].contains(&sw.kind.as_str()) {
+            return Err(format!(
+                "sweep #{}: field `kind` = `{}`; accepted: distance, grazing",
+                i + 1,
+                sw.kind
+            ));
+        }
+        if !["centre", "edge"].contains(&sw.target.as_str()) {
+            return Err(format!(
+                "sweep #{}: field `target` = `{}`; accepted: centre, edge",
+                i + 1,
+                sw.target
+            ));
+        }
+        let [a, b] = sw.exponents;
+        if a > b || a < -300 || b > 300 {
+            return Err(format!("sweep #{}: field `exponents` = [{a}, {b}]: accepted is an increasing range within [-300, 300]", i + 1));
+        }
+    }
     Ok(RaySpec {
         random: r.random,
         explicit,
         methods: r.methods.clone(),
         t_min,
         t_max,
+        sweeps: r.sweep.clone(),
     })
 }
 
@@ -602,6 +676,8 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
         developable: false,
         scale: 1.0,
         bound: ([0.0; 3], 2.0),
+        points: vec![],
+        params: vec![],
     };
     match k {
         "plane" => {
@@ -830,6 +906,23 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
     if let Some(d) = &s.deform {
         let map = deformation(d)?;
         apply_deformation(&mut m, map);
+    }
+    if let Some(p) = &s.points {
+        for (i, q) in p.iter().enumerate() {
+            finite(*q, &format!("points[{i}]"))?;
+        }
+        m.points = p.clone();
+    }
+    if let Some(p) = &s.params {
+        if m.parametric.is_none() {
+            return Err(format!(
+                "field `params`: kind `{k}` has no parametric form; give `points` instead"
+            ));
+        }
+        for (i, q) in p.iter().enumerate() {
+            finite(*q, &format!("params[{i}]"))?;
+        }
+        m.params = p.clone();
     }
     Ok(m)
 }

@@ -45,4 +45,5 @@ pub mod solver;
 pub mod solver_table;
 pub mod stats;
 pub mod suite;
+pub mod sweep;
 pub mod tolerance;

@@ -36,6 +36,10 @@ pub struct Model {
     pub scale: f64,
     /// A bounding sphere (centre, radius) that random rays are aimed at.
     pub bound: ([f64; 3], f64),
+    /// Explicit sample points (x, y, z), checked besides the random ones.
+    pub points: Vec<[f64; 3]>,
+    /// Explicit sample parameters (s, t) of the parametric form.
+    pub params: Vec<[f64; 2]>,
 }
 
 impl Model {

@@ -322,6 +322,62 @@ pub fn write_all(dir: &Path, r: &Report) -> anyhow::Result<Vec<Plot>> {
             true,
         )?);
     }
+    // Error against the sweep parameter, one line per method, per (surface, sweep).
+    let pts = crate::sweep::points(&r.checks);
+    let mut keys: Vec<(String, String)> = vec![];
+    for p in &pts {
+        let k = (p.surface.clone(), p.sweep.clone());
+        if !keys.contains(&k) {
+            keys.push(k);
+        }
+    }
+    for (surface, sweep) in keys {
+        let mut methods: Vec<String> = vec![];
+        for p in pts
+            .iter()
+            .filter(|p| p.surface == surface && p.sweep == sweep)
+        {
+            if !methods.contains(&p.method) {
+                methods.push(p.method.clone());
+            }
+        }
+        let series: Vec<Series> = methods
+            .iter()
+            .map(|m| Series {
+                name: m.clone(),
+                points: pts
+                    .iter()
+                    .filter(|p| {
+                        p.surface == surface
+                            && p.sweep == sweep
+                            && &p.method == m
+                            && p.k.is_finite()
+                    })
+                    .map(|p| {
+                        (
+                            p.k,
+                            if p.t_rel.is_finite() {
+                                p.t_rel.clamp(LOG_FLOOR, LOG_CAP)
+                            } else {
+                                LOG_CAP
+                            },
+                        )
+                    })
+                    .collect(),
+            })
+            .collect();
+        let file = format!("sweep-{surface}-{sweep}");
+        out.push(write_plot(
+            dir,
+            &file,
+            &format!("{surface}: {sweep} sweep (wrong hit count drawn at 1e3)"),
+            "k",
+            "relative t error",
+            &series[..series.len().min(10)],
+            false,
+            true,
+        )?);
+    }
     // Speed against accuracy per solver family.
     let mut fams: Vec<&str> = r.solvers.iter().map(|s| s.family.as_str()).collect();
     fams.dedup();

@@ -193,6 +193,60 @@ fn reference(m: &Model, ray: &Ray) -> Option<Result<Reference, String>> {
     }))
 }
 
+/// The rays of a sweep family, each with its tag `sweep=<kind>[-edge]:k=<k>`.
+pub fn sweep_rays(sw: &crate::case::SweepSpec, c: Vector3<f64>, r: f64) -> Vec<(Ray, String)> {
+    let u = Vector3::new(1.0, 0.3, 0.2).normalize();
+    let w = u.cross(&Vector3::z()).normalize();
+    let mut out = vec![];
+    let name = if sw.kind == "distance" && sw.target == "edge" {
+        "distance-edge".to_string()
+    } else {
+        sw.kind.clone()
+    };
+    for k in sw.exponents[0]..=sw.exponents[1] {
+        let ray = match sw.kind.as_str() {
+            "distance" => {
+                let o = c + u * (r * 10f64.powi(k));
+                let aim = if sw.target == "edge" {
+                    c + w * (r * (1.0 - 1e-3))
+                } else {
+                    c
+                };
+                Ray {
+                    origin: o,
+                    dir: (aim - o).normalize(),
+                    t_min: 0.0,
+                    t_max: f64::INFINITY,
+                }
+            }
+            _ => {
+                let b = r * (1.0 - 10f64.powi(-k));
+                Ray {
+                    origin: c - u * (3.0 * r) + w * b,
+                    dir: u,
+                    t_min: 0.0,
+                    t_max: f64::INFINITY,
+                }
+            }
+        };
+        out.push((ray, format!("sweep={name}:k={k}")));
+    }
+    if sw.kind == "grazing" {
+        for (label, b) in [("tangent", r), ("outside", r * (1.0 + 1e-12))] {
+            out.push((
+                Ray {
+                    origin: c - u * (3.0 * r) + w * b,
+                    dir: u,
+                    t_min: 0.0,
+                    t_max: f64::INFINITY,
+                },
+                format!("sweep=grazing:{label}"),
+            ));
+        }
+    }
+    out
+}
+
 fn ray_input(r: &Ray) -> String {
     format!(
         "o={};d={};t={},{}",
@@ -212,7 +266,15 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
     let mut rng = rng_for(seed ^ case.seed, &format!("{}/rays", case.name), &m.name);
     let center = Vector3::from(m.bound.0);
     let mut rays = spec.explicit.clone();
+    let mut tags: Vec<String> = vec![String::new(); rays.len()];
+    for sw in &spec.sweeps {
+        for (ray, tag) in sweep_rays(sw, center, m.bound.1) {
+            rays.push(ray);
+            tags.push(tag);
+        }
+    }
     for _ in 0..spec.random {
+        tags.push(String::new());
         let (o, d) = random_ray(&mut rng, m.bound.1);
         rays.push(Ray {
             origin: o + center,
@@ -246,7 +308,11 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
     let per_ray = |(i, ray): (usize, &Ray)| -> (Vec<Check>, Vec<(usize, f64)>) {
         let mut rows = vec![];
         let mut times = vec![];
-        let input = ray_input(ray);
+        let input = if tags[i].is_empty() {
+            ray_input(ray)
+        } else {
+            format!("{};{}", tags[i], ray_input(ray))
+        };
         let Some(reference) = reference(m, ray) else {
             return (rows, times);
         };
@@ -319,10 +385,9 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
                 None => 0.0,
             };
             let tol = match reference.coeffs {
-                Some(_) => {
-                    (tolerance::INTERSECT_T.value * f64::EPSILON * cond).max(4.0 * f64::EPSILON)
-                }
-                None => tolerance::DENSE_SCAN_T.value,
+                Some(_) => (case.tol(tolerance::INTERSECT_T).value * f64::EPSILON * cond)
+                    .max(4.0 * f64::EPSILON),
+                None => case.tol(tolerance::DENSE_SCAN_T).value,
             };
             let name = method.name();
             let err = cmp.max_rel;

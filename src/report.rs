@@ -267,6 +267,21 @@ pub fn write(out: &Path, r: &Report) -> anyhow::Result<Outcome> {
         )?;
         write_csv(&tmp.join("summary.csv"), &summary, &SUMMARY_COLUMNS)?;
         write_csv(&tmp.join("work.csv"), &r.items, &WORK_COLUMNS)?;
+        let sweeps = crate::sweep::points(&r.checks);
+        write_csv(
+            &tmp.join("sweeps.csv"),
+            &sweeps,
+            &[
+                "case",
+                "surface",
+                "sweep",
+                "method",
+                "k",
+                "label",
+                "t_rel",
+                "misclassified",
+            ],
+        )?;
         let plots = crate::plots::write_all(&tmp.join("plots"), r)?;
         std::fs::write(
             tmp.join("report.md"),
@@ -390,6 +405,9 @@ pub fn markdown(
             sci(x.err_median)
         );
     }
+    s.push_str(&sweep_section(&crate::sweep::breakdowns(
+        &crate::sweep::points(&r.checks),
+    )));
     s.push_str(&solver_section(&r.solvers));
     let ex: Vec<&Check> = r.checks.iter().filter(|c| c.metric == "verdict").collect();
     if !ex.is_empty() {
@@ -555,4 +573,28 @@ pub fn merge(dirs: &[PathBuf]) -> anyhow::Result<Report> {
         out.items.push(it.clone());
     }
     Ok(out)
+}
+
+/// The breakdown table of the sweep families.
+pub fn sweep_section(b: &[crate::sweep::Breakdown]) -> String {
+    let mut s = String::new();
+    if b.is_empty() {
+        return s;
+    }
+    s.push_str("\n## Sweeps: breakdown points\n\nThe first sweep parameter k at which a method's relative t error exceeds 1e-12 and 1e-6 (— : never within the sweep; a wrong hit count counts as an error), and its total missed plus spurious hits over the sweep (tangent and just-outside rays included). Distance: origin at R·10^k from the centre; grazing: impact parameter R(1 − 10^−k). Plots: `plots/sweep-*`.\n\n| case | surface | sweep | method | k at > 1e-12 | k at > 1e-6 | missed + spurious |\n|---|---|---|---|---|---|---|\n");
+    let f = |x: Option<f64>| x.map(|k| format!("{k}")).unwrap_or_else(|| "—".into());
+    for x in b {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} | {} |",
+            x.case,
+            x.surface,
+            x.sweep,
+            x.method,
+            f(x.first[0]),
+            f(x.first[1]),
+            x.missed_or_spurious
+        );
+    }
+    s
 }

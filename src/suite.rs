@@ -42,6 +42,10 @@ impl Out<'_> {
         if !self.case.wants(r.formula) {
             return;
         }
+        let r = Row {
+            tol: self.case.tol(r.tol),
+            ..r
+        };
         let pass = match r.metric {
             "nonzero" => r.error > r.tol.value,
             _ => r.error <= r.tol.value,
@@ -618,7 +622,28 @@ pub fn run_surface(
 /// The formula checks (§1, §2, §4) on one surface of a case.
 pub fn formula_checks(case: &Case, model: &Model, seed: u64) -> Vec<Check> {
     let mut rng = rng_for(seed ^ case.seed, &case.name, &model.name);
-    let pts = samples(model, case.samples, &mut rng, case.sample_box);
+    let mut pts: Vec<Sample> = model
+        .params
+        .iter()
+        .map(|st| Sample {
+            p: model
+                .parametric
+                .as_ref()
+                .expect("validated")
+                .point(st[0], st[1]),
+            st: Some(*st),
+        })
+        .collect();
+    for q in &model.points {
+        let p = nalgebra::Vector3::from(*q);
+        let st = model
+            .parametric
+            .as_ref()
+            .and_then(|par| crate::intersect::locate(par, &p, model.scale))
+            .map(|(a, b)| [a, b]);
+        pts.push(Sample { p, st });
+    }
+    pts.extend(samples(model, case.samples, &mut rng, case.sample_box));
     let mut o = Out {
         case,
         model,

@@ -142,6 +142,23 @@ pub const EXERCISE_ZERO: Tolerance = Tolerance {
              can only come from cancellation to zero",
 };
 
+/// Exercise checker: random instances per check (a count, not a tolerance).
+pub const EXERCISE_INSTANCES: Tolerance = Tolerance {
+    name: "exercise-instances",
+    value: 8.0,
+    reason: "each instance draws new curves (or a new surface point set); a wrong answer that agrees \
+             with the reference on one random instance by accident is vanishingly unlikely to do so \
+             on 8, and 8 × 6 evaluations keep a check under a millisecond",
+};
+
+/// Exercise checker: sample points per instance (a count).
+pub const EXERCISE_POINTS: Tolerance = Tolerance {
+    name: "exercise-points",
+    value: 6.0,
+    reason: "a normal that is right only at isolated (s, t) — e.g. one missing a factor that \
+             vanishes on a curve — is caught at one of 6 random points per instance",
+};
+
 /// Every entry, for the report and `surfbench tolerances`.
 pub const TABLE: &[Tolerance] = &[
     NORMAL_EXACT,
@@ -157,6 +174,8 @@ pub const TABLE: &[Tolerance] = &[
     DENSE_SCAN_T,
     EXERCISE_PARALLEL,
     EXERCISE_ZERO,
+    EXERCISE_INSTANCES,
+    EXERCISE_POINTS,
 ];
 
 /// The normal tolerance for a derivative method.

@@ -409,3 +409,37 @@ fn compare_detects_an_injected_regression() {
         Some(2)
     );
 }
+
+#[test]
+fn explicit_points_and_tolerance_overrides() {
+    let d = tmpdir("explicit");
+    let case = write_case(
+        &d,
+        "e.toml",
+        "name='e'\nsamples=1\nformulas=['4.1b']\nmethods=['autodiff']\n[tolerances]\ncurvature-rel-exact = 1e-9\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\npoints=[[0.0, 0.0, 2.0]]\n",
+    );
+    let out = d.join("o");
+    assert_eq!(
+        run(&["run", &case, "--out", out.to_str().unwrap()])
+            .status
+            .code(),
+        Some(0)
+    );
+    let mut r = csv::Reader::from_path(out.join("checks.csv")).unwrap();
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    assert_eq!(rows.len(), 2, "one explicit and one random sample");
+    assert!(
+        rows[0][12].starts_with("p=0x0p+0,0x0p+0,0x1p+1"),
+        "{}",
+        &rows[0][12]
+    );
+    assert!(
+        rows.iter().all(|x| &x[8] == "0.000000001"),
+        "override recorded: {}",
+        &rows[0][8]
+    );
+    let bad = write_case(&d, "b.toml", "name='b'\n[tolerances]\ncurvature-rel = 1e-9\n[[surface]]\nname='s2'\nkind='sphere'\nradius=2.0\n");
+    let o = run(&["run", &bad, "--out", d.join("o2").to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("unknown tolerance `curvature-rel`"));
+}

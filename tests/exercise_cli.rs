@@ -4,8 +4,15 @@ use std::process::Command;
 use std::time::{Duration, Instant};
 
 fn run(args: &[&str]) -> (Option<i32>, String, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_surfbench")).args(args).output().unwrap();
-    (o.status.code(), String::from_utf8_lossy(&o.stdout).into(), String::from_utf8_lossy(&o.stderr).into())
+    let o = Command::new(env!("CARGO_BIN_EXE_surfbench"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        o.status.code(),
+        String::from_utf8_lossy(&o.stdout).into(),
+        String::from_utf8_lossy(&o.stderr).into(),
+    )
 }
 
 #[test]
@@ -19,17 +26,41 @@ fn list_explain_and_verdicts() {
         assert_eq!(code, Some(0), "{id}");
         assert!(out.contains("reference"), "{id}: {out}");
     }
-    assert_eq!(run(&["exercise", "2", "--answer", "cross(dD(s), v)"]), (Some(0), "correct\n".into(), String::new()));
+    assert_eq!(
+        run(&["exercise", "2", "--answer", "cross(dD(s), v)"]),
+        (Some(0), "correct\n".into(), String::new())
+    );
     let (code, out, _) = run(&["exercise", "2", "--answer", "cross(D(s), v)", "--seed", "5"]);
     assert_eq!(code, Some(1));
-    assert!(out.starts_with("incorrect\ncounterexample: ") && out.contains("expected: a non-zero multiple of") && out.contains("student's value:"), "{out}");
+    assert!(
+        out.starts_with("incorrect\ncounterexample: ")
+            && out.contains("expected: a non-zero multiple of")
+            && out.contains("student's value:"),
+        "{out}"
+    );
     // Reproducible with --seed.
-    assert_eq!(run(&["exercise", "2", "--answer", "cross(D(s), v)", "--seed", "5"]).1, out);
+    assert_eq!(
+        run(&["exercise", "2", "--answer", "cross(D(s), v)", "--seed", "5"]).1,
+        out
+    );
     let (code, _, err) = run(&["exercise", "3", "--answer", "cross(dD(s), R)"]);
     assert_eq!(code, Some(2));
-    assert!(err.contains("at character 14") && err.contains("unknown name `R`") && err.contains("allowed names: s, t, Q, D(s), dD(s)"), "{err}");
-    assert_eq!(run(&["exercise", "1b"]).0, Some(1), "the printed identity fails");
-    assert_eq!(run(&["exercise", "6"]).0, Some(0), "H = 1/R, K = 1/R² holds");
+    assert!(
+        err.contains("at character 14")
+            && err.contains("unknown name `R`")
+            && err.contains("allowed names: s, t, Q, D(s), dD(s)"),
+        "{err}"
+    );
+    assert_eq!(
+        run(&["exercise", "1b"]).0,
+        Some(1),
+        "the printed identity fails"
+    );
+    assert_eq!(
+        run(&["exercise", "6"]).0,
+        Some(0),
+        "H = 1/R, K = 1/R² holds"
+    );
     assert_eq!(run(&["exercise", "7", "--answer", "1"]).0, Some(2));
     assert_eq!(run(&["exercise", "2"]).0, Some(2), "an answer is needed");
 }
@@ -38,13 +69,23 @@ fn list_explain_and_verdicts() {
 fn hostile_answers_exit_2_fast() {
     let corpus = include_str!("hostile/answers.txt");
     let mut n = 0;
-    for line in corpus.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()) {
+    for line in corpus
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+    {
         let (id, answer) = line.split_once('\t').expect("exercise<TAB>answer");
         let t0 = Instant::now();
         let (code, out, err) = run(&["exercise", id, "--answer", answer]);
         assert_eq!(code, Some(2), "{id} `{answer}`: {out}{err}");
-        assert!(err.starts_with("error: ") && err.contains("allowed names"), "{id} `{answer}`: {err}");
-        assert!(t0.elapsed() < Duration::from_secs(10), "{id} `{answer}` took {:?}", t0.elapsed());
+        assert!(
+            err.starts_with("error: ") && err.contains("allowed names"),
+            "{id} `{answer}`: {err}"
+        );
+        assert!(
+            t0.elapsed() < Duration::from_secs(10),
+            "{id} `{answer}` took {:?}",
+            t0.elapsed()
+        );
         n += 1;
     }
     // A very long answer.

@@ -20,10 +20,10 @@ use std::collections::BTreeMap;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
-/// Random instances per check.
-pub const INSTANCES: usize = 8;
-/// Sample points per instance.
-pub const POINTS: usize = 6;
+/// Random instances per check (see `tolerance::EXERCISE_INSTANCES`).
+pub const INSTANCES: usize = tolerance::EXERCISE_INSTANCES.value as usize;
+/// Sample points per instance (see `tolerance::EXERCISE_POINTS`).
+pub const POINTS: usize = tolerance::EXERCISE_POINTS.value as usize;
 
 /// (id, one-line summary).
 pub const EXERCISES: &[(&str, &str)] = &[
