@@ -434,7 +434,7 @@ fn explicit_points_and_tolerance_overrides() {
         &rows[0][12]
     );
     assert!(
-        rows.iter().all(|x| &x[8] == "0.000000001"),
+        rows.iter().all(|x| x[8].parse::<f64>().unwrap() == 1e-9),
         "override recorded: {}",
         &rows[0][8]
     );
