@@ -40,6 +40,7 @@ pub const FORMULAS: &[&str] = &[
     "3.1",
     "3.2",
     "3.3",
+    "oracle-embree",
 ];
 
 /// Every surface kind a case may name.
@@ -92,8 +93,24 @@ struct CaseFile {
     answer: Vec<AnswerSpec>,
     #[serde(default)]
     tolerances: std::collections::BTreeMap<String, f64>,
+    embree: Option<EmbreeSpec>,
     #[serde(default)]
     surface: Vec<SurfaceSpec>,
+}
+
+/// The `[embree]` section: the triangle-mesh oracle at the listed resolutions.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EmbreeSpec {
+    /// Grid resolutions n (n × n/2 quads on a sphere, n × n on a torus, n³ cells for an isosurface).
+    pub resolutions: Vec<usize>,
+    /// Seeded random rays per surface, aimed at its bounding sphere.
+    #[serde(default = "default_embree_rays")]
+    pub rays: usize,
+}
+
+fn default_embree_rays() -> usize {
+    2000
 }
 
 /// One sample answer to a lecture exercise, with the verdict the checker must give.
@@ -294,6 +311,8 @@ pub struct Case {
     pub answers: Vec<AnswerSpec>,
     /// Tolerance overrides by name (see `surfbench tolerances`); recorded in each row.
     pub tolerances: std::collections::BTreeMap<String, f64>,
+    /// The Embree mesh oracle, when the case asks for it ("model only what a case requires").
+    pub embree: Option<EmbreeSpec>,
     pub surfaces: Vec<Model>,
 }
 
@@ -432,6 +451,17 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
             })
         }
     };
+    if let Some(e) = &raw.embree {
+        if e.resolutions.is_empty() || e.resolutions.iter().any(|n| *n < 4 || *n > 512) {
+            return Err(err(format!("[embree]: field `resolutions` = {:?}: accepted is a non-empty list of integers from 4 to 512", e.resolutions)));
+        }
+        if e.rays == 0 || e.rays > MAX_SAMPLES {
+            return Err(err(format!(
+                "[embree]: field `rays` = {}: accepted is 1 to {MAX_SAMPLES}",
+                e.rays
+            )));
+        }
+    }
     for (name, v) in &raw.tolerances {
         if !crate::tolerance::TABLE.iter().any(|t| t.name == name) {
             let names: Vec<&str> = crate::tolerance::TABLE.iter().map(|t| t.name).collect();
@@ -479,6 +509,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         solvers,
         answers: raw.answer,
         tolerances: raw.tolerances,
+        embree: raw.embree,
         surfaces,
     })
 }

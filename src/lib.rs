@@ -21,6 +21,9 @@ pub mod compare;
 pub mod curvature;
 pub mod dd;
 pub mod derivative;
+#[cfg(feature = "embree")]
+pub mod embree_suite;
+pub mod embree_table;
 pub mod exact;
 pub mod exercise;
 pub mod families;

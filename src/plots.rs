@@ -378,6 +378,37 @@ pub fn write_all(dir: &Path, r: &Report) -> anyhow::Result<Vec<Plot>> {
             true,
         )?);
     }
+    // Embree convergence: max |Δt| against triangle count, one line per surface.
+    let mut surfaces: Vec<String> = vec![];
+    for e in &r.embree {
+        if !surfaces.contains(&e.surface) {
+            surfaces.push(e.surface.clone());
+        }
+    }
+    if !surfaces.is_empty() {
+        let series: Vec<Series> = surfaces
+            .iter()
+            .map(|s| Series {
+                name: s.clone(),
+                points: r
+                    .embree
+                    .iter()
+                    .filter(|e| &e.surface == s)
+                    .map(|e| (e.triangles as f64, e.t_err_p99.clamp(LOG_FLOOR, LOG_CAP)))
+                    .collect(),
+            })
+            .collect();
+        out.push(write_plot(
+            dir,
+            "embree-convergence",
+            "Embree mesh oracle: p99 |t_embree − t_ref| against triangles (O(h²) = O(1/triangles))",
+            "triangles",
+            "p99 |Δt| (non-grazing hits)",
+            &series,
+            true,
+            true,
+        )?);
+    }
     // Speed against accuracy per solver family.
     let mut fams: Vec<&str> = r.solvers.iter().map(|s| s.family.as_str()).collect();
     fams.dedup();

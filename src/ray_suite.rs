@@ -160,14 +160,16 @@ pub fn dense_scan(s: &Implicit, ray: &Ray, t_far: f64) -> Vec<f64> {
     out
 }
 
-struct Reference {
-    roots: Vec<f64>,
+/// The reference hits of one ray.
+pub struct Reference {
+    pub roots: Vec<f64>,
     /// f64 coefficients of F(L(t)) when polynomial, for the condition-number tolerance.
-    coeffs: Option<Vec<f64>>,
-    oracle: &'static str,
+    pub coeffs: Option<Vec<f64>>,
+    pub oracle: &'static str,
 }
 
-fn reference(m: &Model, ray: &Ray) -> Option<Result<Reference, String>> {
+/// The reference hits of `ray` on `m`: certified (polynomial F) or a dense scan; None without an implicit form.
+pub fn reference(m: &Model, ray: &Ray) -> Option<Result<Reference, String>> {
     let imp = m.implicit.as_ref()?;
     if let Some((p, k)) = imp.line_poly_int(ray.origin.into(), ray.dir.into()) {
         let (kn, kd) = (k.numer().clone(), k.denom().clone());

@@ -237,6 +237,7 @@ pub fn read(dir: &Path) -> anyhow::Result<Report> {
         findings: read_csv::<Finding>(&dir.join("findings.csv"))?,
         timings: read_csv::<TimingRow>(&dir.join("timings.csv"))?,
         solvers: read_csv::<SolverRow>(&dir.join("solvers.csv"))?,
+        embree: read_csv::<crate::embree_table::EmbreeRow>(&dir.join("embree.csv"))?,
     })
 }
 
@@ -267,6 +268,11 @@ pub fn write(out: &Path, r: &Report) -> anyhow::Result<Outcome> {
         )?;
         write_csv(&tmp.join("summary.csv"), &summary, &SUMMARY_COLUMNS)?;
         write_csv(&tmp.join("work.csv"), &r.items, &WORK_COLUMNS)?;
+        write_csv(
+            &tmp.join("embree.csv"),
+            &r.embree,
+            &crate::embree_table::COLUMNS,
+        )?;
         let sweeps = crate::sweep::points(&r.checks);
         write_csv(
             &tmp.join("sweeps.csv"),
@@ -408,6 +414,7 @@ pub fn markdown(
     s.push_str(&sweep_section(&crate::sweep::breakdowns(
         &crate::sweep::points(&r.checks),
     )));
+    s.push_str(&embree_section(&r.embree));
     s.push_str(&solver_section(&r.solvers));
     let ex: Vec<&Check> = r.checks.iter().filter(|c| c.metric == "verdict").collect();
     if !ex.is_empty() {
@@ -561,6 +568,12 @@ pub fn merge(dirs: &[PathBuf]) -> anyhow::Result<Report> {
                     .filter(|f| f.surface == it.surface)
                     .cloned(),
             );
+            out.embree.extend(
+                r.embree
+                    .iter()
+                    .filter(|e| e.case == it.case && e.surface == it.surface)
+                    .cloned(),
+            );
             out.timings.extend(
                 r.timings
                     .iter()
@@ -595,6 +608,38 @@ pub fn sweep_section(b: &[crate::sweep::Breakdown]) -> String {
             f(x.first[1]),
             x.missed_or_spurious
         );
+    }
+    s
+}
+
+/// The Embree oracle tables: agreement, disagreements, convergence and throughput.
+pub fn embree_section(rows: &[crate::embree_table::EmbreeRow]) -> String {
+    let mut s = String::new();
+    if rows.is_empty() {
+        return s;
+    }
+    s.push_str("\n## Embree mesh oracle\n\nEach surface tessellated (lat–long sphere, torus (s, t) grid, vertices transformed by M for deformed surfaces; marching tetrahedra otherwise) and traced by Embree 3 (ROBUST scene, f32). A hit agrees when |t_embree − t_ref| ≤ (κh²/4 + f32 rounding)/|cos θ| (the deviation of an inscribed triangle with longest edge h at the largest principal curvature κ, with a 1.5× margin; derivation in src/embree_suite.rs); hit/miss disagreements within |cos θ| ≤ hκ of the silhouette are expected; any other is genuine and fails. Times are ns per ray on this machine, from one run.\n\n| surface | n | triangles | h | agree | silhouette | genuine | max \\|Δt\\| | p99 \\|Δt\\| | Embree 1 thread | stream | all threads | analytic | analytic ns | t only | analytic max \\|Δt\\| |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for r in rows {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {:.2e} | {} | {} | {} | {} | {} | {:.0} | {:.0} | {:.0} | {} | {:.0} | {:.0} | {} |",
+            r.surface, r.resolution, r.triangles, r.max_edge, r.agree, r.silhouette, r.genuine, sci(r.t_err_max), sci(r.t_err_p99), r.embree_ns_single, r.embree_ns_stream, r.embree_ns_all_threads, r.analytic_method, r.analytic_ns, r.analytic_ns_t_only, sci(r.analytic_err_max)
+        );
+    }
+    // Targets, as ratios measured in this run.
+    let pick = |kind: &str, tris: usize| {
+        rows.iter()
+            .filter(|r| r.surface.contains(kind) && !r.surface.contains("sheared"))
+            .min_by_key(|r| (r.triangles as i64 - tris as i64).abs())
+    };
+    if let Some(sp) = pick("sphere", 20_000) {
+        let ratio = sp.embree_ns_single / sp.analytic_ns_t_only;
+        let _ = writeln!(s, "\n**Targets, measured in this run.** Sphere ({} triangles): analytic `{}` {:.0} ns/ray t only ({:.0} with hit records and normals) against Embree's {:.0} ns/ray on one thread: {:.1}× (target ≥ 20×: {}).", sp.triangles, sp.analytic_method, sp.analytic_ns_t_only, sp.analytic_ns, sp.embree_ns_single, ratio, if ratio >= 20.0 { "met" } else { "missed" });
+    }
+    if let Some(to) = pick("torus", 20_000) {
+        let ratio = to.embree_ns_single / to.analytic_ns_t_only;
+        let err_ratio = to.t_err_max / to.analytic_err_max.max(f64::MIN_POSITIVE);
+        let _ = writeln!(s, "Torus ({} triangles): analytic {:.0} ns/ray t only against Embree's {:.0}: {:.2}× (target ≥ 1×: {}); max error {:.2e} against Embree's {:.2e}, {:.1e}× smaller (target ≥ 1e6×: {}).", to.triangles, to.analytic_ns_t_only, to.embree_ns_single, ratio, if ratio >= 1.0 { "met" } else { "missed" }, to.analytic_err_max, to.t_err_max, err_ratio, if err_ratio >= 1e6 { "met" } else { "missed" });
     }
     s
 }

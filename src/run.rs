@@ -62,6 +62,7 @@ pub struct Report {
     pub findings: Vec<Finding>,
     pub timings: Vec<TimingRow>,
     pub solvers: Vec<SolverRow>,
+    pub embree: Vec<crate::embree_table::EmbreeRow>,
 }
 
 /// Options of `surfbench run`.
@@ -81,6 +82,35 @@ struct Output {
     findings: Vec<Finding>,
     timings: Vec<TimingRow>,
     solvers: Vec<SolverRow>,
+    embree: Vec<crate::embree_table::EmbreeRow>,
+}
+
+/// The Embree oracle for one surface (a failed row when built without the `embree` feature).
+fn embree_for(
+    case: &Case,
+    m: &crate::model::Model,
+    seed: u64,
+) -> (Vec<Check>, Vec<crate::embree_table::EmbreeRow>) {
+    let Some(spec) = &case.embree else {
+        return (vec![], vec![]);
+    };
+    #[cfg(feature = "embree")]
+    {
+        crate::embree_suite::run(case, m, spec, seed)
+    }
+    #[cfg(not(feature = "embree"))]
+    {
+        let _ = (spec, seed);
+        (
+            vec![failed_row(
+                &case.name,
+                &m.name,
+                "the case asks for [embree] but surfbench was built without the `embree` feature"
+                    .into(),
+            )],
+            vec![],
+        )
+    }
 }
 
 fn panic_text(e: Box<dyn std::any::Any + Send>) -> String {
@@ -174,11 +204,18 @@ pub fn run(
             let out = match job {
                 Job::Surface(case, m) => {
                     let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                        run_surface(case, m, opt.seed)
+                        let (mut checks, times) = run_surface(case, m, opt.seed);
+                        let (ec, er) = embree_for(case, m, opt.seed);
+                        checks.extend(ec);
+                        (checks, times, er)
                     }));
-                    let (checks, times) = match r {
+                    let (checks, times, embree) = match r {
                         Ok(x) => x,
-                        Err(e) => (vec![failed_row(&case.name, &m.name, panic_text(e))], vec![]),
+                        Err(e) => (
+                            vec![failed_row(&case.name, &m.name, panic_text(e))],
+                            vec![],
+                            vec![],
+                        ),
                     };
                     let (v, f) = verdicts(&checks, &[(case.name.clone(), m.clone())]);
                     Output {
@@ -188,6 +225,7 @@ pub fn run(
                         findings: f,
                         timings: times.iter().map(TimingRow::from_samples).collect(),
                         solvers: vec![],
+                        embree,
                     }
                 }
                 Job::Exercises(case) => {
@@ -203,6 +241,7 @@ pub fn run(
                         findings: vec![],
                         timings: vec![],
                         solvers: vec![],
+                        embree: vec![],
                     }
                 }
                 Job::Solvers(case, spec) => {
@@ -224,6 +263,7 @@ pub fn run(
                         findings: vec![],
                         timings: vec![],
                         solvers,
+                        embree: vec![],
                     }
                 }
             };
@@ -240,6 +280,7 @@ pub fn run(
         rep.findings.extend(o.findings);
         rep.timings.extend(o.timings);
         rep.solvers.extend(o.solvers);
+        rep.embree.extend(o.embree);
     }
     rep
 }

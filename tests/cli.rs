@@ -443,3 +443,43 @@ fn explicit_points_and_tolerance_overrides() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("unknown tolerance `curvature-rel`"));
 }
+
+#[cfg(feature = "embree")]
+#[test]
+fn embree_oracle_agrees_on_sphere_and_torus_meshes() {
+    let d = tmpdir("embree");
+    let case = write_case(
+        &d,
+        "e.toml",
+        "name='e'\nsamples=1\nformulas=['2.1']\nmethods=['autodiff']\n[embree]\nresolutions=[16, 64]\nrays=300\n[[surface]]\nname='es'\nkind='sphere'\nradius=1.0\n[[surface]]\nname='et'\nkind='torus'\nmajor=1.0\nminor=0.25\n",
+    );
+    let out = d.join("o");
+    let o = run(&["run", &case, "--out", out.to_str().unwrap()]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    let mut r = csv::Reader::from_path(out.join("embree.csv")).unwrap();
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    assert_eq!(rows.len(), 4);
+    for x in &rows {
+        assert_eq!(&x[8], "0", "genuine disagreements on {} n={}", &x[1], &x[2]);
+        assert!(
+            x[6].parse::<usize>().unwrap() >= 280,
+            "agreement on {} n={}: {}",
+            &x[1],
+            &x[2],
+            &x[6]
+        );
+    }
+    // Finer mesh, smaller error (O(h²)).
+    let err = |s: &str, n: &str| {
+        rows.iter().find(|x| &x[1] == s && &x[2] == n).unwrap()[10]
+            .parse::<f64>()
+            .unwrap()
+    };
+    assert!(err("es", "64") < err("es", "16") / 4.0);
+    assert!(out.join("plots/embree-convergence.png").exists());
+}

@@ -1,0 +1,50 @@
+//! The rows of `embree.csv` (always compiled, so reports merge and read without Embree).
+
+use serde::{Deserialize, Serialize};
+
+/// One row of `embree.csv`: one surface at one resolution.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EmbreeRow {
+    pub case: String,
+    pub surface: String,
+    pub resolution: usize,
+    pub triangles: usize,
+    pub max_edge: f64,
+    pub rays: usize,
+    pub agree: usize,
+    pub silhouette: usize,
+    pub genuine: usize,
+    /// |t_embree − t_ref| over rays both hit, max and p99.
+    pub t_err_max: f64,
+    pub t_err_p99: f64,
+    pub embree_ns_single: f64,
+    pub embree_ns_stream: f64,
+    pub embree_ns_all_threads: f64,
+    pub analytic_method: String,
+    pub analytic_ns: f64,
+    /// The same method returning t only (no hit records, normals or allocation of hits).
+    pub analytic_ns_t_only: f64,
+    /// Analytic hit error (max over the same rays) against the certified reference.
+    pub analytic_err_max: f64,
+}
+
+pub const COLUMNS: [&str; 18] = [
+    "case",
+    "surface",
+    "resolution",
+    "triangles",
+    "max_edge",
+    "rays",
+    "agree",
+    "silhouette",
+    "genuine",
+    "t_err_max",
+    "t_err_p99",
+    "embree_ns_single",
+    "embree_ns_stream",
+    "embree_ns_all_threads",
+    "analytic_method",
+    "analytic_ns",
+    "analytic_ns_t_only",
+    "analytic_err_max",
+];
