@@ -34,6 +34,7 @@ baseline:
 ## Run every test: unit, property and integration tests, with and without the Embree feature.
 test: deps
 	$(CARGO) test --all-targets --quiet
+	$(CARGO) test --features fault-injection --test faults --quiet
 	$(CARGO) build --no-default-features --quiet
 
 ## Criterion benchmarks.

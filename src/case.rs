@@ -362,6 +362,45 @@ pub fn expects_method_failure(
     })
 }
 
+/// Levenshtein distance, for "did you mean" suggestions.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = vec![i + 1];
+        for (j, cb) in b.iter().enumerate() {
+            cur.push(
+                (prev[j] + (ca != *cb) as usize)
+                    .min(prev[j + 1] + 1)
+                    .min(cur[j] + 1),
+            );
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+/// Add "did you mean `x`?" to serde's "unknown field `y`, expected one of `a`, `b`" messages.
+fn suggest(msg: &str) -> String {
+    // Say Rust's type names in plain words.
+    let msg = &msg
+        .replace("expected usize", "expected a non-negative integer")
+        .replace("expected u64", "expected a non-negative integer")
+        .replace("expected f64", "expected a number")
+        .replace("expected i32", "expected an integer");
+    let Some(rest) = msg.split("unknown field `").nth(1) else {
+        return msg.to_string();
+    };
+    let Some((field, tail)) = rest.split_once('`') else {
+        return msg.to_string();
+    };
+    let expected: Vec<&str> = tail.split('`').skip(1).step_by(2).collect();
+    match expected.iter().min_by_key(|e| edit_distance(field, e)) {
+        Some(best) if edit_distance(field, best) <= 3 => format!("{msg} | did you mean `{best}`?"),
+        _ => msg.to_string(),
+    }
+}
+
 /// Load and validate one case file.
 pub fn load(path: &Path) -> Result<Case, CaseError> {
     let file = path.display().to_string();
@@ -380,8 +419,8 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         file: file.clone(),
         msg,
     };
-    let raw: CaseFile =
-        toml::from_str(text).map_err(|e| err(e.to_string().trim_end().replace('\n', " | ")))?;
+    let raw: CaseFile = toml::from_str(text)
+        .map_err(|e| err(suggest(&e.to_string().trim_end().replace('\n', " | "))))?;
     if raw.samples == 0 || raw.samples > MAX_SAMPLES {
         return Err(err(format!(
             "field `samples` = {}: accepted is 1 to {MAX_SAMPLES}",

@@ -276,8 +276,12 @@ mod tests {
             assert_eq!(Dyadic::from_f64(x).to_f64(), x);
         }
         let p = ip(&[-2, 0, 1]); // t² − 2
-        assert_eq!(sign_at(&p, &Dyadic::from_f64(1.4142135623730951)), 1);
-        assert_eq!(sign_at(&p, &Dyadic::from_f64(1.414213562373095)), -1);
+        let r2 = std::f64::consts::SQRT_2;
+        assert_eq!(sign_at(&p, &Dyadic::from_f64(r2)), 1);
+        assert_eq!(
+            sign_at(&p, &Dyadic::from_f64(f64::from_bits(r2.to_bits() - 1))),
+            -1
+        );
         let m = Dyadic::midpoint(&Dyadic::from_f64(1.0), &Dyadic::from_f64(2.0));
         assert_eq!(m.to_f64(), 1.5);
     }

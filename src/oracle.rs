@@ -261,36 +261,7 @@ pub fn trace(mesh: &Mesh, rays: &[([f32; 3], [f32; 3])]) -> Traced {
 /// First-hit distance of each ray (origin, unit direction) against the mesh, from Embree
 /// with a ROBUST scene; `None` for a miss.
 pub fn first_hits(mesh: &Mesh, rays: &[([f32; 3], [f32; 3])]) -> Vec<Option<f32>> {
-    let device = Device::new();
-    let mut tm = TriangleMesh::unanimated(&device, mesh.triangles.len(), mesh.vertices.len());
-    {
-        let mut vb = tm.vertex_buffer.map();
-        for (i, v) in mesh.vertices.iter().enumerate() {
-            vb[i] = V4::new(v[0], v[1], v[2], 0.0);
-        }
-        let mut ib = tm.index_buffer.map();
-        for (i, t) in mesh.triangles.iter().enumerate() {
-            ib[i] = V3::new(t[0], t[1], t[2]);
-        }
-    }
-    let mut geom = Geometry::Triangle(tm);
-    geom.commit();
-    let mut scene = Scene::new(&device);
-    scene.attach_geometry(geom);
-    // SAFETY: the handle is the live scene's own, and flags are set before commit.
-    unsafe { embree::sys::rtcSetSceneFlags(scene.handle(), embree::sys::RTCSceneFlags::ROBUST) };
-    let committed = scene.commit();
-    let mut ctx = IntersectContext::coherent();
-    rays.iter()
-        .map(|(o, d)| {
-            let mut rh = RayHit::new(Ray::new(
-                V3::new(o[0], o[1], o[2]),
-                V3::new(d[0], d[1], d[2]),
-            ));
-            committed.intersect(&mut ctx, &mut rh);
-            rh.hit.hit().then_some(rh.ray.tfar)
-        })
-        .collect()
+    trace(mesh, rays).hits
 }
 
 #[cfg(test)]

@@ -169,6 +169,30 @@ fn solver_families_write_solvers_csv_with_every_solver() {
 }
 
 #[test]
+fn one_and_two_threads_give_identical_outputs() {
+    let d = tmpdir("threads");
+    let (a, b) = (d.join("t1"), d.join("t2"));
+    for (o, t) in [(&a, "1"), (&b, "2")] {
+        let r = run(&[
+            "run",
+            &cases(),
+            "--out",
+            o.to_str().unwrap(),
+            "--threads",
+            t,
+        ]);
+        assert_eq!(r.status.code(), Some(0));
+    }
+    for f in ["checks.csv", "summary.csv", "lecture.csv", "findings.csv"] {
+        assert_eq!(
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+            "{f} differs between 1 and 2 threads"
+        );
+    }
+}
+
+#[test]
 fn same_seed_gives_identical_outputs() {
     let d = tmpdir("det");
     let (a, b) = (d.join("a"), d.join("b"));
@@ -176,7 +200,7 @@ fn same_seed_gives_identical_outputs() {
         let r = run(&["run", &cases(), "--out", o.to_str().unwrap(), "--seed", "7"]);
         assert_eq!(r.status.code(), Some(0));
     }
-    for f in ["checks.csv", "lecture.csv", "findings.csv"] {
+    for f in ["checks.csv", "summary.csv", "lecture.csv", "findings.csv"] {
         assert_eq!(
             std::fs::read(a.join(f)).unwrap(),
             std::fs::read(b.join(f)).unwrap(),
@@ -243,12 +267,76 @@ fn bad_cases_exit_2_with_a_clear_message_and_no_report() {
             &["negative_radius.toml", "radius", "> 0"],
         ),
         ("syntax.toml", &["syntax.toml", "line 2"]),
-        ("unknown_key.toml", &["unknown_key.toml", "sampels"]),
+        (
+            "unknown_key.toml",
+            &["unknown_key.toml", "sampels", "did you mean `samples`?"],
+        ),
         (
             "singular_deform.toml",
             &["singular_deform.toml", "deform", "condition number"],
         ),
+        (
+            "ill_conditioned.toml",
+            &["ill_conditioned.toml", "deform", "condition number", "1e14"],
+        ),
         ("horn_torus.toml", &["horn_torus.toml", "minor < major"]),
+        (
+            "wrong_type.toml",
+            &[
+                "wrong_type.toml",
+                "line 2",
+                "samples",
+                "expected a non-negative integer",
+            ],
+        ),
+        (
+            "missing_field.toml",
+            &["missing_field.toml", "`minor`", "requires"],
+        ),
+        ("nan_value.toml", &["nan_value.toml", "radius", "finite"]),
+        ("inf_center.toml", &["inf_center.toml", "center", "finite"]),
+        (
+            "zero_direction.toml",
+            &["zero_direction.toml", "explicit ray #1", "zero vector"],
+        ),
+        ("t_range.toml", &["t_range.toml", "t_min", "t_max"]),
+        (
+            "reversed_sweep.toml",
+            &["reversed_sweep.toml", "exponents", "increasing"],
+        ),
+        (
+            "unknown_formula.toml",
+            &["unknown_formula.toml", "unknown formula `4.5`", "4.1a"],
+        ),
+        (
+            "unknown_method.toml",
+            &[
+                "unknown_method.toml",
+                "unknown method `symbolic`",
+                "autodiff",
+            ],
+        ),
+        (
+            "unknown_solver.toml",
+            &[
+                "unknown_solver.toml",
+                "implicit/quintic-magic",
+                "quartic-odm",
+            ],
+        ),
+        (
+            "unknown_family.toml",
+            &[
+                "unknown_family.toml",
+                "unknown family `sample-z`",
+                "sample-b",
+            ],
+        ),
+        ("sample_cap.toml", &["sample_cap.toml", "samples", "100000"]),
+        (
+            "duplicate_case.toml",
+            &["duplicate_case.toml", "duplicate case name `sphere`"],
+        ),
     ];
     for (file, words) in expect {
         let d = tmpdir(file);

@@ -124,8 +124,76 @@ static AB: Aberth = Aberth;
 
 /// Every solver, once. The order is the order of every table.
 pub fn registry() -> &'static [&'static dyn Solver] {
-    static ALL: [&dyn Solver; 11] = [&QN, &QS, &CC, &CB, &QF, &QO, &RC, &RS, &CE, &SB, &AB];
-    &ALL
+    #[cfg(feature = "fault-injection")]
+    {
+        static WITH_FAULTS: [&dyn Solver; 13] = [
+            &QN,
+            &QS,
+            &CC,
+            &CB,
+            &QF,
+            &QO,
+            &RC,
+            &RS,
+            &CE,
+            &SB,
+            &AB,
+            &faults::PANIC,
+            &faults::NAN,
+        ];
+        &WITH_FAULTS
+    }
+    #[cfg(not(feature = "fault-injection"))]
+    {
+        static ALL: [&dyn Solver; 11] = [&QN, &QS, &CC, &CB, &QF, &QO, &RC, &RS, &CE, &SB, &AB];
+        &ALL
+    }
+}
+
+/// Test-only solvers that fail on purpose (feature `fault-injection`).
+#[cfg(feature = "fault-injection")]
+pub mod faults {
+    use super::{Roots, Solver};
+
+    /// Panics on every polynomial.
+    pub struct FaultPanic;
+    /// Returns NaN roots.
+    pub struct FaultNan;
+    pub static PANIC: FaultPanic = FaultPanic;
+    pub static NAN: FaultNan = FaultNan;
+
+    impl Solver for FaultPanic {
+        fn name(&self) -> &'static str {
+            "fault-panic"
+        }
+        fn supported(&self) -> &'static str {
+            "any degree ≥ 1"
+        }
+        fn supports(&self, n: usize) -> bool {
+            n >= 1
+        }
+        fn solve_exact_degree(&self, _: &[f64]) -> Roots {
+            panic!("fault-panic: injected failure")
+        }
+    }
+
+    impl Solver for FaultNan {
+        fn name(&self) -> &'static str {
+            "fault-nan"
+        }
+        fn supported(&self) -> &'static str {
+            "any degree ≥ 1"
+        }
+        fn supports(&self, n: usize) -> bool {
+            n >= 1
+        }
+        fn solve_exact_degree(&self, c: &[f64]) -> Roots {
+            Roots {
+                real: vec![f64::NAN; c.len() - 1],
+                complex: vec![],
+            }
+        }
+    }
 }
 
 /// Look a solver up by its CLI name.

@@ -86,7 +86,14 @@ fn input_validation() {
         QuadraticNaive.solve(&[-4.0, 2.0, 0.0]),
         Err(SolveError::Degree { degree: 1, .. })
     ));
-    assert_eq!(registry().len(), 11);
+    assert_eq!(
+        registry().len(),
+        if cfg!(feature = "fault-injection") {
+            13
+        } else {
+            11
+        }
+    );
     let names: Vec<&str> = registry().iter().map(|s| s.name()).collect();
     let mut sorted = names.clone();
     sorted.sort();
