@@ -243,6 +243,16 @@ struct SurfaceSpec {
     deform: Option<DeformSpec>,
     points: Option<Vec<[f64; 3]>>,
     params: Option<Vec<[f64; 2]>>,
+    param_sweep: Option<ParamSweep>,
+}
+
+/// A sweep family of surface points: `n` parameter pairs evenly spaced from `from` to `to`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ParamSweep {
+    from: [f64; 2],
+    to: [f64; 2],
+    n: usize,
 }
 
 #[derive(Debug, Deserialize)]
@@ -983,6 +993,28 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
         }
         m.points = p.clone();
     }
+    if let Some(sw) = &s.param_sweep {
+        if m.parametric.is_none() {
+            return Err(format!(
+                "field `param_sweep`: kind `{k}` has no parametric form"
+            ));
+        }
+        finite(sw.from, "param_sweep.from")?;
+        finite(sw.to, "param_sweep.to")?;
+        if sw.n < 2 || sw.n > MAX_SAMPLES {
+            return Err(format!(
+                "field `param_sweep.n` = {}: accepted is 2 to {MAX_SAMPLES}",
+                sw.n
+            ));
+        }
+        for i in 0..sw.n {
+            let a = i as f64 / (sw.n - 1) as f64;
+            m.params.push([
+                sw.from[0] + a * (sw.to[0] - sw.from[0]),
+                sw.from[1] + a * (sw.to[1] - sw.from[1]),
+            ]);
+        }
+    }
     if let Some(p) = &s.params {
         if m.parametric.is_none() {
             return Err(format!(
@@ -992,7 +1024,7 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
         for (i, q) in p.iter().enumerate() {
             finite(*q, &format!("params[{i}]"))?;
         }
-        m.params = p.clone();
+        m.params.extend(p.iter().copied());
     }
     Ok(m)
 }

@@ -31,7 +31,7 @@ use nalgebra::Vector3;
 pub use crate::embree_table::{EmbreeRow, COLUMNS};
 
 /// A latitude–longitude sphere: n around, n/2 from pole to pole.
-fn uv_sphere(center: [f64; 3], r: f64, n: usize) -> Mesh {
+pub fn uv_sphere(center: [f64; 3], r: f64, n: usize) -> Mesh {
     let m = (n / 2).max(2);
     let mut vertices = vec![];
     for i in 0..=m {

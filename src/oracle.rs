@@ -189,9 +189,9 @@ pub struct Traced {
     pub ns_all_threads: f64,
 }
 
-/// Trace every ray against the mesh with Embree (ROBUST scene), timing the three ways.
-pub fn trace(mesh: &Mesh, rays: &[([f32; 3], [f32; 3])]) -> Traced {
-    use rayon::prelude::*;
+/// Build the Embree scene of `mesh` (f32 vertices in the 16-byte Vector4 stride, ROBUST flag
+/// set before commit) and hand the committed scene to `f`.
+pub fn with_scene<R>(mesh: &Mesh, f: impl FnOnce(&embree::CommittedScene) -> R) -> R {
     let device = Device::new();
     let mut tm = TriangleMesh::unanimated(&device, mesh.triangles.len(), mesh.vertices.len());
     {
@@ -211,6 +211,31 @@ pub fn trace(mesh: &Mesh, rays: &[([f32; 3], [f32; 3])]) -> Traced {
     // SAFETY: the handle is the live scene's own, and flags are set before commit.
     unsafe { embree::sys::rtcSetSceneFlags(scene.handle(), embree::sys::RTCSceneFlags::ROBUST) };
     let committed = scene.commit();
+    f(&committed)
+}
+
+/// First hit of one ray in a committed scene.
+pub fn first_hit(
+    scene: &embree::CommittedScene,
+    ctx: &mut IntersectContext,
+    o: [f32; 3],
+    d: [f32; 3],
+) -> Option<f32> {
+    let mut rh = RayHit::new(Ray::new(
+        V3::new(o[0], o[1], o[2]),
+        V3::new(d[0], d[1], d[2]),
+    ));
+    scene.intersect(ctx, &mut rh);
+    rh.hit.hit().then_some(rh.ray.tfar)
+}
+
+/// Trace every ray against the mesh with Embree (ROBUST scene), timing the three ways.
+pub fn trace(mesh: &Mesh, rays: &[([f32; 3], [f32; 3])]) -> Traced {
+    with_scene(mesh, |committed| trace_in(committed, rays))
+}
+
+fn trace_in(committed: &embree::CommittedScene, rays: &[([f32; 3], [f32; 3])]) -> Traced {
+    use rayon::prelude::*;
     let mk = |(o, d): &([f32; 3], [f32; 3])| {
         RayHit::new(Ray::new(
             V3::new(o[0], o[1], o[2]),

@@ -1,0 +1,120 @@
+//! Criterion benches of the Embree mesh oracle against the analytic intersection on the same
+//! rays: a 9 800-triangle sphere against the Hearn–Baker test, a 20 000-triangle torus against
+//! the origin-shifted quartic (`quartic-odm` and `roots-crate`).
+
+use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use nalgebra::Vector3;
+use rand::SeedableRng;
+use surfbench::families::random_ray;
+use surfbench::intersect::{sphere_geometric, torus_quartic, Ray};
+use surfbench::oracle::{first_hit, with_scene, Mesh};
+use surfbench::parametric::Parametric;
+use surfbench::solver::by_name;
+
+fn rays(n: usize, r: f64) -> Vec<Ray> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    (0..n)
+        .map(|_| {
+            let (o, d) = random_ray(&mut rng, r);
+            Ray {
+                origin: o,
+                dir: d,
+                t_min: 0.0,
+                t_max: f64::INFINITY,
+            }
+        })
+        .collect()
+}
+
+fn f32rays(r: &[Ray]) -> Vec<([f32; 3], [f32; 3])> {
+    r.iter()
+        .map(|x| {
+            (
+                x.origin.map(|v| v as f32).into(),
+                x.dir.map(|v| v as f32).into(),
+            )
+        })
+        .collect()
+}
+
+fn bench(c: &mut Criterion) {
+    let n = 4096;
+    let sphere_mesh = surfbench::embree_suite::uv_sphere([0.0; 3], 1.0, 100);
+    let torus_mesh = Mesh::grid(
+        &Parametric::Torus {
+            major: 1.0,
+            minor: 0.25,
+        },
+        100,
+        100,
+        true,
+        true,
+    );
+    let rs = rays(n, 1.0);
+    let rt = rays(n, 1.25);
+    let mut g = c.benchmark_group("embree-vs-analytic");
+    g.throughput(Throughput::Elements(n as u64));
+    with_scene(&sphere_mesh, |scene| {
+        let fr = f32rays(&rs);
+        g.bench_function(
+            BenchmarkId::new(
+                "embree-1-thread",
+                format!("sphere-{}tri", sphere_mesh.triangles.len()),
+            ),
+            |b| {
+                b.iter(|| {
+                    let mut ctx = embree::IntersectContext::coherent();
+                    fr.iter()
+                        .filter_map(|(o, d)| first_hit(scene, &mut ctx, *o, *d))
+                        .count()
+                })
+            },
+        );
+    });
+    g.bench_function(BenchmarkId::new("sphere-geometric", "sphere"), |b| {
+        b.iter(|| {
+            rs.iter()
+                .map(|r| sphere_geometric(&Vector3::zeros(), 1.0, black_box(r)).len())
+                .sum::<usize>()
+        })
+    });
+    with_scene(&torus_mesh, |scene| {
+        let fr = f32rays(&rt);
+        g.bench_function(
+            BenchmarkId::new(
+                "embree-1-thread",
+                format!("torus-{}tri", torus_mesh.triangles.len()),
+            ),
+            |b| {
+                b.iter(|| {
+                    let mut ctx = embree::IntersectContext::coherent();
+                    fr.iter()
+                        .filter_map(|(o, d)| first_hit(scene, &mut ctx, *o, *d))
+                        .count()
+                })
+            },
+        );
+    });
+    for name in ["quartic-odm", "roots-crate"] {
+        let s = by_name(name).expect("registered");
+        g.bench_function(
+            BenchmarkId::new(format!("torus-shifted/{name}"), "torus"),
+            |b| {
+                b.iter(|| {
+                    rt.iter()
+                        .map(|r| {
+                            let ts = -r.origin.dot(&r.dir) / r.dir.norm_squared();
+                            s.solve_exact_degree(&torus_quartic(1.0, 0.25, &r.at(ts), &r.dir))
+                                .real
+                                .len()
+                        })
+                        .sum::<usize>()
+                })
+            },
+        );
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
