@@ -1051,9 +1051,33 @@ fn apply_deformation(m: &mut Model, map: Affine) {
         let sv = map.mu().singular_values();
         m.scale *= sv.min();
     }
+    // The bounding sphere maps to a sphere of radius R·σ_max(M_u) about the mapped centre.
+    let c = map.point(&Vector3::from(m.bound.0));
+    m.bound = ([c[0], c[1], c[2]], m.bound.1 * map.mu().singular_values().max());
     m.deformation = Some(Deformation {
         map,
         old_implicit: old_i,
         old_parametric: old_p,
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn deformed_bound_encloses_the_surface() {
+        let text = "name='b'\n[[surface]]\nname='e'\nkind='ellipsoid'\naxes=[1.5, 1.0, 0.7]\ndeform = { steps = [ { shear = { from = 'x', to = 'y', k = 0.5 } }, { translate = [0.2, 0.0, -0.1] } ] }\n";
+        let c = parse(text, Path::new("b.toml")).unwrap();
+        let m = &c.surfaces[0];
+        let (center, r) = (Vector3::from(m.bound.0), m.bound.1);
+        assert!((center - Vector3::new(0.2, 0.0, -0.1)).norm() < 1e-15);
+        let p = m.parametric.as_ref().unwrap();
+        for i in 0..40 {
+            for j in 0..40 {
+                let q = p.point(-2.0 + 4.0 * i as f64 / 39.0, -2.0 + 4.0 * j as f64 / 39.0);
+                assert!((q - center).norm() <= r * (1.0 + 1e-12), "{q:?} outside the bound {r}");
+            }
+        }
+    }
 }
