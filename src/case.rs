@@ -1053,7 +1053,10 @@ fn apply_deformation(m: &mut Model, map: Affine) {
     }
     // The bounding sphere maps to a sphere of radius R·σ_max(M_u) about the mapped centre.
     let c = map.point(&Vector3::from(m.bound.0));
-    m.bound = ([c[0], c[1], c[2]], m.bound.1 * map.mu().singular_values().max());
+    m.bound = (
+        [c[0], c[1], c[2]],
+        m.bound.1 * map.mu().singular_values().max(),
+    );
     m.deformation = Some(Deformation {
         map,
         old_implicit: old_i,
@@ -1076,7 +1079,10 @@ mod tests {
         for i in 0..40 {
             for j in 0..40 {
                 let q = p.point(-2.0 + 4.0 * i as f64 / 39.0, -2.0 + 4.0 * j as f64 / 39.0);
-                assert!((q - center).norm() <= r * (1.0 + 1e-12), "{q:?} outside the bound {r}");
+                assert!(
+                    (q - center).norm() <= r * (1.0 + 1e-12),
+                    "{q:?} outside the bound {r}"
+                );
             }
         }
     }

@@ -72,6 +72,14 @@ fn bounds(series: &[Series], logx: bool) -> ((f64, f64), (f64, f64)) {
         y0 = LOG_FLOOR;
         y1 = 1.0;
     }
+    if logx {
+        // Whole decades, so a log axis always has labelled ticks.
+        x0 = 10f64.powf(x0.log10().floor());
+        x1 = 10f64.powf(x1.log10().ceil());
+        if x1 <= x0 {
+            x1 = x0 * 10.0;
+        }
+    }
     (
         (x0, x1),
         (
@@ -398,6 +406,27 @@ pub fn write_all(dir: &Path, r: &Report) -> anyhow::Result<Vec<Plot>> {
                     .collect(),
             })
             .collect();
+        for sname in &surfaces {
+            let mine: Vec<&crate::embree_table::EmbreeRow> =
+                r.embree.iter().filter(|e| &e.surface == sname).collect();
+            let mut series: Vec<Series> = mine
+                .iter()
+                .map(|e| Series {
+                    name: format!("Embree {} triangles", e.triangles),
+                    points: vec![(e.embree_ns_single, e.t_err_p99.clamp(LOG_FLOOR, LOG_CAP))],
+                })
+                .collect();
+            if let Some(e) = mine.first() {
+                series.push(Series {
+                    name: format!("analytic {}", e.analytic_method),
+                    points: vec![(
+                        e.analytic_ns_t_only.max(1e-3),
+                        e.analytic_err_max.clamp(LOG_FLOOR, LOG_CAP),
+                    )],
+                });
+            }
+            out.push(write_plot(dir, &format!("pareto-embree-{sname}"), &format!("{sname}: speed against accuracy, one point per mesh resolution and the analytic method"), "ns per ray (one thread)", "p99 |Δt| (analytic: max)", &series, true, false)?);
+        }
         out.push(write_plot(
             dir,
             "embree-convergence",
