@@ -544,6 +544,28 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
             "a case needs at least one [[surface]], a [solvers] section or an [[answer]]".into(),
         ));
     }
+    // Model only what the case requires: without a formula or ray method that uses it, the
+    // parametric form is not built (samples then come from Newton projection onto F = 0).
+    let param_formulas = ["1.2", "2.2", "4.3", "4.4", "S4.3", "agree", "3.2"];
+    let param_rays = rays.as_ref().is_some_and(|r| {
+        r.methods.is_empty() || r.methods.iter().any(|m| m.starts_with("parametric"))
+    });
+    let needs_param = raw.formulas.is_empty()
+        || raw
+            .formulas
+            .iter()
+            .any(|f| param_formulas.contains(&f.as_str()))
+        || (param_rays && raw.formulas.iter().any(|f| f == "3.2"));
+    if !needs_param {
+        for m in surfaces.iter_mut() {
+            if m.implicit.is_some() && m.params.is_empty() {
+                m.parametric = None;
+                if let Some(d) = m.deformation.as_mut() {
+                    d.old_parametric = None;
+                }
+            }
+        }
+    }
     Ok(Case {
         file: path.to_path_buf(),
         name: raw.name,
