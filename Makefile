@@ -7,7 +7,7 @@ SEED ?= 0
 
 BASELINE ?= reports/baseline
 
-.PHONY: all deps report baseline test bench clean
+.PHONY: all deps report baseline test bench fuzz clean
 
 all: report
 
@@ -36,10 +36,19 @@ test: deps
 	$(CARGO) test --all-targets --quiet
 	$(CARGO) test --features fault-injection --test faults --quiet
 	$(CARGO) build --no-default-features --quiet
+	$(CARGO) build --manifest-path fuzz/Cargo.toml --quiet
 
 ## Criterion benchmarks.
 bench: deps
 	$(CARGO) bench
+
+## Build the fuzz targets and run each for FUZZ_SECONDS (no coverage guidance on stable;
+## with a nightly toolchain and cargo-fuzz: `cargo +nightly fuzz run case_loader`).
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	$(CARGO) build --manifest-path fuzz/Cargo.toml --quiet
+	./fuzz/target/debug/case_loader -max_total_time=$(FUZZ_SECONDS)
+	./fuzz/target/debug/solve -max_total_time=$(FUZZ_SECONDS)
 
 clean:
 	$(CARGO) clean

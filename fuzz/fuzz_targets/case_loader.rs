@@ -1,0 +1,9 @@
+//! Fuzz the case loader: any bytes load or give an error; never a panic.
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    if let Ok(text) = std::str::from_utf8(data) {
+        let _ = surfbench::case::parse(text, std::path::Path::new("fuzz.toml"));
+    }
+});
