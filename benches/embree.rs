@@ -37,6 +37,32 @@ fn f32rays(r: &[Ray]) -> Vec<([f32; 3], [f32; 3])> {
         .collect()
 }
 
+/// Embree single-ray tracing of `rays` on one thread, as one benchmark.
+fn embree_bench(
+    g: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
+    name: &str,
+    mesh: &Mesh,
+    rays: &[Ray],
+) {
+    with_scene(mesh, |scene| {
+        let fr = f32rays(rays);
+        g.bench_function(
+            BenchmarkId::new(
+                "embree-1-thread",
+                format!("{name}-{}tri", mesh.triangles.len()),
+            ),
+            |b| {
+                b.iter(|| {
+                    let mut ctx = embree::IntersectContext::coherent();
+                    fr.iter()
+                        .filter_map(|(o, d)| first_hit(scene, &mut ctx, *o, *d))
+                        .count()
+                })
+            },
+        );
+    });
+}
+
 fn bench(c: &mut Criterion) {
     let n = 4096;
     let sphere_mesh = surfbench::embree_suite::uv_sphere([0.0; 3], 1.0, 100);
@@ -54,23 +80,7 @@ fn bench(c: &mut Criterion) {
     let rt = rays(n, 1.25);
     let mut g = c.benchmark_group("embree-vs-analytic");
     g.throughput(Throughput::Elements(n as u64));
-    with_scene(&sphere_mesh, |scene| {
-        let fr = f32rays(&rs);
-        g.bench_function(
-            BenchmarkId::new(
-                "embree-1-thread",
-                format!("sphere-{}tri", sphere_mesh.triangles.len()),
-            ),
-            |b| {
-                b.iter(|| {
-                    let mut ctx = embree::IntersectContext::coherent();
-                    fr.iter()
-                        .filter_map(|(o, d)| first_hit(scene, &mut ctx, *o, *d))
-                        .count()
-                })
-            },
-        );
-    });
+    embree_bench(&mut g, "sphere", &sphere_mesh, &rs);
     g.bench_function(BenchmarkId::new("sphere-geometric", "sphere"), |b| {
         b.iter(|| {
             rs.iter()
@@ -78,23 +88,7 @@ fn bench(c: &mut Criterion) {
                 .sum::<usize>()
         })
     });
-    with_scene(&torus_mesh, |scene| {
-        let fr = f32rays(&rt);
-        g.bench_function(
-            BenchmarkId::new(
-                "embree-1-thread",
-                format!("torus-{}tri", torus_mesh.triangles.len()),
-            ),
-            |b| {
-                b.iter(|| {
-                    let mut ctx = embree::IntersectContext::coherent();
-                    fr.iter()
-                        .filter_map(|(o, d)| first_hit(scene, &mut ctx, *o, *d))
-                        .count()
-                })
-            },
-        );
-    });
+    embree_bench(&mut g, "torus", &torus_mesh, &rt);
     for name in ["quartic-odm", "roots-crate"] {
         let s = by_name(name).expect("registered");
         g.bench_function(
