@@ -235,6 +235,17 @@ fn cdf(errors: &[f64]) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The distinct items, in first-appearance order.
+fn unique<T: PartialEq>(items: impl Iterator<Item = T>) -> Vec<T> {
+    let mut out = vec![];
+    for x in items {
+        if !out.contains(&x) {
+            out.push(x);
+        }
+    }
+    out
+}
+
 /// Every plot the report has data for.
 pub fn write_all(dir: &Path, r: &Report) -> anyhow::Result<Vec<Plot>> {
     let mut out = vec![];
@@ -270,14 +281,13 @@ pub fn write_all(dir: &Path, r: &Report) -> anyhow::Result<Vec<Plot>> {
         )?);
     }
     // Error distributions of the derivative methods on the standard forms.
-    let mut methods: Vec<String> = r
-        .checks
-        .iter()
-        .filter(|c| c.formula == "4.1-std" && c.metric == "rel")
-        .map(|c| c.method.clone())
-        .collect();
+    let mut methods = unique(
+        r.checks
+            .iter()
+            .filter(|c| c.formula == "4.1-std" && c.metric == "rel")
+            .map(|c| c.method.clone()),
+    );
     methods.sort();
-    methods.dedup();
     let series: Vec<Series> = methods
         .iter()
         .map(|m| Series {
@@ -298,14 +308,13 @@ pub fn write_all(dir: &Path, r: &Report) -> anyhow::Result<Vec<Plot>> {
         )?);
     }
     // Intersection error distributions per method (every surface).
-    let mut rmethods: Vec<String> = r
-        .checks
-        .iter()
-        .filter(|c| c.metric == "t-rel")
-        .map(|c| c.method.clone())
-        .collect();
+    let mut rmethods = unique(
+        r.checks
+            .iter()
+            .filter(|c| c.metric == "t-rel")
+            .map(|c| c.method.clone()),
+    );
     rmethods.sort();
-    rmethods.dedup();
     let series: Vec<Series> = rmethods
         .iter()
         .map(|m| Series {
@@ -332,23 +341,13 @@ pub fn write_all(dir: &Path, r: &Report) -> anyhow::Result<Vec<Plot>> {
     }
     // Error against the sweep parameter, one line per method, per (surface, sweep).
     let pts = crate::sweep::points(&r.checks);
-    let mut keys: Vec<(String, String)> = vec![];
-    for p in &pts {
-        let k = (p.surface.clone(), p.sweep.clone());
-        if !keys.contains(&k) {
-            keys.push(k);
-        }
-    }
+    let keys = unique(pts.iter().map(|p| (p.surface.clone(), p.sweep.clone())));
     for (surface, sweep) in keys {
-        let mut methods: Vec<String> = vec![];
-        for p in pts
-            .iter()
-            .filter(|p| p.surface == surface && p.sweep == sweep)
-        {
-            if !methods.contains(&p.method) {
-                methods.push(p.method.clone());
-            }
-        }
+        let methods = unique(
+            pts.iter()
+                .filter(|p| p.surface == surface && p.sweep == sweep)
+                .map(|p| p.method.clone()),
+        );
         let series: Vec<Series> = methods
             .iter()
             .map(|m| Series {
@@ -387,12 +386,7 @@ pub fn write_all(dir: &Path, r: &Report) -> anyhow::Result<Vec<Plot>> {
         )?);
     }
     // Embree convergence: max |Δt| against triangle count, one line per surface.
-    let mut surfaces: Vec<String> = vec![];
-    for e in &r.embree {
-        if !surfaces.contains(&e.surface) {
-            surfaces.push(e.surface.clone());
-        }
-    }
+    let surfaces = unique(r.embree.iter().map(|e| e.surface.clone()));
     if !surfaces.is_empty() {
         let series: Vec<Series> = surfaces
             .iter()

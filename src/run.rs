@@ -85,6 +85,21 @@ struct Output {
     embree: Vec<crate::embree_table::EmbreeRow>,
 }
 
+impl Output {
+    /// An output carrying only check rows (and optionally solver rows).
+    fn rows(item: WorkItem, checks: Vec<Check>, solvers: Vec<SolverRow>) -> Output {
+        Output {
+            item,
+            checks,
+            verdicts: vec![],
+            findings: vec![],
+            timings: vec![],
+            solvers,
+            embree: vec![],
+        }
+    }
+}
+
 /// The Embree oracle for one surface (a failed row when built without the `embree` feature).
 fn embree_for(
     case: &Case,
@@ -234,15 +249,7 @@ pub fn run(
                     let checks = r.unwrap_or_else(|e| {
                         vec![failed_row(&case.name, "[exercises]", panic_text(e))]
                     });
-                    Output {
-                        item,
-                        checks,
-                        verdicts: vec![],
-                        findings: vec![],
-                        timings: vec![],
-                        solvers: vec![],
-                        embree: vec![],
-                    }
+                    Output::rows(item, checks, vec![])
                 }
                 Job::Solvers(case, spec) => {
                     let fams: Vec<&str> = spec.families.iter().map(String::as_str).collect();
@@ -256,15 +263,7 @@ pub fn run(
                             vec![failed_row(&case.name, "[solvers]", panic_text(e))],
                         ),
                     };
-                    Output {
-                        item,
-                        checks,
-                        verdicts: vec![],
-                        findings: vec![],
-                        timings: vec![],
-                        solvers,
-                        embree: vec![],
-                    }
+                    Output::rows(item, checks, solvers)
                 }
             };
             let n = done.fetch_add(1, Ordering::SeqCst) + 1;
