@@ -60,9 +60,18 @@ impl Affine {
             return Err(AffineError::NotAffine { found: last });
         }
         let mu: Matrix3<f64> = m.fixed_view::<3, 3>(0, 0).into_owned();
-        let sv = mu.singular_values();
+        // SVD, determinant and inverse of M_u / 2^e with 2^e ≈ max |entry| (an exact
+        // scaling), so a well-conditioned map of any magnitude is accepted: diag(1e-120, …)
+        // has det 1e-360, and the SVD of diag(1e200, …) would overflow.
+        let amax = mu.amax();
+        if amax == 0.0 {
+            return Err(AffineError::Singular);
+        }
+        let p2 = 2f64.powi(amax.log2().round() as i32);
+        let mu_n = mu / p2;
+        let sv = mu_n.singular_values();
         let (smax, smin) = (sv.max(), sv.min());
-        if mu.determinant() == 0.0 || !smin.is_finite() {
+        if !(smax > 0.0 && smin.is_finite()) || mu_n.determinant() == 0.0 {
             return Err(AffineError::Singular);
         }
         // smin can underflow to 0 in the SVD even when det ≠ 0: that is infinite condition.
@@ -77,7 +86,7 @@ impl Affine {
                 limit: MAX_CONDITION,
             });
         }
-        let mu_inv = mu.try_inverse().ok_or(AffineError::Singular)?;
+        let mu_inv = mu_n.try_inverse().ok_or(AffineError::Singular)? / p2;
         let w = RowVector3::new(m[(3, 0)], m[(3, 1)], m[(3, 2)]);
         // M^{-1} = | M_u^{-1}        0 |
         //          | -w M_u^{-1}     1 |

@@ -215,7 +215,7 @@ fn default_bbox() -> f64 {
     2.0
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SurfaceSpec {
     name: String,
@@ -244,6 +244,101 @@ struct SurfaceSpec {
     points: Option<Vec<[f64; 3]>>,
     params: Option<Vec<[f64; 2]>>,
     param_sweep: Option<ParamSweep>,
+    vary: Option<VarySpec>,
+}
+
+/// A surface-parameter sweep (`vary`): one surface per exponent k (see [`crate::vary`]).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct VarySpec {
+    kind: String,
+    exponents: [f64; 2],
+    #[serde(default = "one")]
+    step: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// The surfaces a `[[surface]]` stands for: itself, or one per exponent of its `vary`.
+fn expand(s: &SurfaceSpec) -> Result<Vec<(SurfaceSpec, Option<crate::vary::Vary>)>, String> {
+    let Some(v) = &s.vary else {
+        return Ok(vec![(s.clone(), None)]);
+    };
+    let kind = v.kind.as_str();
+    if !crate::vary::KINDS.contains(&kind) {
+        return Err(format!(
+            "field `vary.kind` = `{kind}`; accepted: {}",
+            crate::vary::KINDS.join(", ")
+        ));
+    }
+    let kinds_ok: &[&str] = match kind {
+        "thin" => &["torus"],
+        "aspect" => &["ellipsoid"],
+        _ => &["sphere", "torus", "ellipsoid"],
+    };
+    if !kinds_ok.contains(&s.kind.as_str()) {
+        return Err(format!(
+            "field `vary.kind` = `{kind}` applies to surface kinds {}; this surface is `{}`",
+            kinds_ok.join(", "),
+            s.kind
+        ));
+    }
+    if s.deform.is_some() {
+        return Err("field `vary`: a varied surface cannot also have `deform`".into());
+    }
+    let mut out = vec![];
+    for k in crate::vary::exponents(v.exponents[0], v.exponents[1], v.step)? {
+        let l = 10f64.powf(k);
+        let mut g = s.clone();
+        g.vary = None;
+        g.name = format!("{}@k={k}", s.name);
+        match kind {
+            "scale-up" | "scale-down" => {
+                let f = if kind == "scale-up" { l } else { 1.0 / l };
+                g.radius = g.radius.map(|x| x * f);
+                g.major = g.major.map(|x| x * f);
+                g.minor = g.minor.map(|x| x * f);
+                g.axes = g.axes.map(|a| a.map(|x| x * f));
+                g.center = g.center.map(|a| a.map(|x| x * f));
+            }
+            "thin" => g.minor = g.major.map(|x| x / l),
+            "aspect" => g.axes = g.axes.map(|a| [a[0], a[1], a[0] / l]),
+            _ => {
+                let rot = |deg: f64| StepSpec {
+                    scale: None,
+                    rotate: Some(RotateSpec {
+                        axis: [1.0, 1.0, 1.0],
+                        degrees: deg,
+                    }),
+                    shear: None,
+                    translate: None,
+                };
+                g.deform = Some(DeformSpec {
+                    matrix: None,
+                    steps: Some(vec![
+                        rot(-30.0),
+                        StepSpec {
+                            scale: Some([1.0, 1.0 / l.sqrt(), 1.0 / l]),
+                            rotate: None,
+                            shear: None,
+                            translate: None,
+                        },
+                        rot(30.0),
+                    ]),
+                });
+            }
+        }
+        out.push((
+            g,
+            Some(crate::vary::Vary {
+                kind: kind.to_string(),
+                k,
+            }),
+        ));
+    }
+    Ok(out)
 }
 
 /// A sweep family of surface points: `n` parameter pairs evenly spaced from `from` to `to`.
@@ -255,7 +350,7 @@ struct ParamSweep {
     n: usize,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct CurveSpec {
     kind: String,
@@ -267,14 +362,14 @@ struct CurveSpec {
     pitch: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct DeformSpec {
     matrix: Option<[[f64; 4]; 4]>,
     steps: Option<Vec<StepSpec>>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct StepSpec {
     scale: Option<[f64; 3]>,
@@ -283,14 +378,14 @@ struct StepSpec {
     translate: Option<[f64; 3]>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RotateSpec {
     axis: [f64; 3],
     degrees: f64,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ShearSpec {
     from: String,
@@ -466,16 +561,26 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         Some(r) => Some(rays(r).map_err(|m| err(format!("[rays]: {m}")))?),
     };
     let mut surfaces = vec![];
-    for (i, s) in raw.surface.iter().enumerate() {
-        if surfaces.iter().any(|m: &Model| m.name == s.name) {
-            return Err(err(format!(
-                "[[surface]] #{}: duplicate surface name `{}`",
-                i + 1,
-                s.name
-            )));
+    for (i, spec) in raw.surface.iter().enumerate() {
+        let here = |m: String| err(format!("[[surface]] `{}` (#{}): {m}", spec.name, i + 1));
+        if spec.name.is_empty() || spec.name.contains(['@', '#', '/', ';']) {
+            return Err(here(
+                "field `name`: accepted is a non-empty name without `@`, `#`, `/` or `;` (they separate the parts of `expect_fail` entries, filters and sweep tags)".into(),
+            ));
         }
-        let m = build(s).map_err(|m| err(format!("[[surface]] `{}` (#{}): {m}", s.name, i + 1)))?;
-        surfaces.push(m);
+        for (s, vary) in expand(spec).map_err(here)? {
+            if surfaces.iter().any(|m: &Model| m.name == s.name) {
+                return Err(err(format!(
+                    "[[surface]] #{}: duplicate surface name `{}`",
+                    i + 1,
+                    s.name
+                )));
+            }
+            let mut m = build(&s)
+                .map_err(|m| err(format!("[[surface]] `{}` (#{}): {m}", s.name, i + 1)))?;
+            m.vary = vary;
+            surfaces.push(m);
+        }
     }
     let solvers = match &raw.solvers {
         None => None,
@@ -780,6 +885,7 @@ fn build(s: &SurfaceSpec) -> Result<Model, String> {
         bound: ([0.0; 3], 2.0),
         points: vec![],
         params: vec![],
+        vary: None,
     };
     match k {
         "plane" => {

@@ -19,10 +19,14 @@ pub trait Real:
     + Mul<Output = Self>
     + Div<Output = Self>
     + Neg<Output = Self>
+    + PartialOrd
 {
     fn of(x: f64) -> Self;
     fn sqrt(self) -> Self;
     fn to_f64(self) -> f64;
+    /// self·a + b: fused (one rounding) for f32 and f64; for [`Dd`] the double-double
+    /// product and sum (whose error is already far below one f64 rounding).
+    fn mul_add(self, a: Self, b: Self) -> Self;
 }
 
 impl Real for f64 {
@@ -34,6 +38,25 @@ impl Real for f64 {
     }
     fn to_f64(self) -> f64 {
         self
+    }
+    fn mul_add(self, a: f64, b: f64) -> f64 {
+        f64::mul_add(self, a, b)
+    }
+}
+
+/// f32: inputs are rounded to single precision by `of`, every operation is single.
+impl Real for f32 {
+    fn of(x: f64) -> Self {
+        x as f32
+    }
+    fn sqrt(self) -> Self {
+        f32::sqrt(self)
+    }
+    fn to_f64(self) -> f64 {
+        self as f64
+    }
+    fn mul_add(self, a: f32, b: f32) -> f32 {
+        f32::mul_add(self, a, b)
     }
 }
 
@@ -60,6 +83,9 @@ impl Real for Dd {
     /// Rounded to nearest: hi + lo in f64 (hi is already the rounded value of a normalized pair).
     fn to_f64(self) -> f64 {
         self.0.hi() + self.0.lo()
+    }
+    fn mul_add(self, a: Dd, b: Dd) -> Dd {
+        self * a + b
     }
 }
 

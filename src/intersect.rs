@@ -93,6 +93,8 @@ pub enum Method {
     ParametricSubdivision,
     /// Sphere tracing with the surface's Lipschitz bound (nearest hit only).
     SphereTrace,
+    /// The sphere quadratic (3.1) by one form in one number type (`sphere-<form>@<precision>`).
+    Precision(crate::precision::Form, crate::precision::Precision),
 }
 
 impl Method {
@@ -106,11 +108,15 @@ impl Method {
             Method::ParametricNewton => "parametric-newton".into(),
             Method::ParametricSubdivision => "parametric-subdivision".into(),
             Method::SphereTrace => "sphere-trace".into(),
+            Method::Precision(f, p) => format!("sphere-{}@{}", f.name(), p.name()),
         }
     }
 
     /// Parse a method name (see [`Method::name`]).
     pub fn parse(s: &str) -> Option<Method> {
+        if let Some((f, p)) = crate::precision::parse(s) {
+            return Some(Method::Precision(f, p));
+        }
         if let Some(inner) = s.strip_prefix("deformed:") {
             return Some(Method::Deformed(Box::new(Method::parse(inner)?)));
         }
@@ -137,7 +143,8 @@ impl Method {
         let solvers: Vec<&str> = registry().iter().map(|s| s.name()).collect();
         format!(
             "implicit/<solver>, implicit-f64/<solver>, torus-shifted/<solver>, sphere-geometric, deformed:<method>, \
-             parametric-newton, parametric-subdivision, sphere-trace; solvers: {}",
+             parametric-newton, parametric-subdivision, sphere-trace, \
+             sphere-<naive|stable|geometric>@<f32|f64|dd>; solvers: {}",
             solvers.join(", ")
         )
     }
@@ -258,6 +265,21 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
                 s,
                 ray,
                 &sphere_geometric(&Vector3::from(*center), *r, ray),
+            )),
+            _ => Err(na(method, "needs a sphere")),
+        },
+        Method::Precision(form, prec) => match target.implicit {
+            Some(s @ Implicit::Sphere { center, r }) => Ok(implicit_hits(
+                s,
+                ray,
+                &crate::precision::roots_at(
+                    *form,
+                    *prec,
+                    &Vector3::from(*center),
+                    *r,
+                    &ray.origin,
+                    &ray.dir,
+                ),
             )),
             _ => Err(na(method, "needs a sphere")),
         },

@@ -109,6 +109,18 @@ pub fn default_methods(m: &Model) -> Vec<String> {
     v
 }
 
+/// Does `m` apply to a surface whose F has total degree `degree` (None: not polynomial)?
+/// Solver-based methods need a degree their solver supports; other methods decide per ray.
+pub fn applies(m: &Method, degree: Option<usize>) -> bool {
+    match m {
+        Method::Implicit(s) | Method::ImplicitF64(s) | Method::TorusShifted(s) => {
+            degree.is_none_or(|d| s.supports(d))
+        }
+        Method::Deformed(inner) => applies(inner, degree),
+        _ => true,
+    }
+}
+
 /// First-order condition number of a root t of p, relative to max(|t|, L):
 /// Σ|cᵢ||t|ⁱ / (|p′(t)| · max(|t|, L)). +∞ at a multiple root.
 pub fn root_condition(c: &[f64], t: f64, scale: f64) -> f64 {
@@ -275,6 +287,10 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
             tags.push(tag);
         }
     }
+    for (ray, tag) in crate::vary::rays(m) {
+        rays.push(ray);
+        tags.push(tag);
+    }
     for _ in 0..spec.random {
         tags.push(String::new());
         let (o, d) = random_ray(&mut rng, m.bound.1);
@@ -290,7 +306,18 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
     } else {
         spec.methods.clone()
     };
-    let methods: Vec<Method> = names.iter().filter_map(|n| Method::parse(n)).collect();
+    // A case may list methods for several surface kinds: a solver method applies to the
+    // surfaces whose F has a degree the solver supports.
+    let degree = m
+        .implicit
+        .as_ref()
+        .and_then(|i| i.poly())
+        .map(|p| p.degree() as usize);
+    let methods: Vec<Method> = names
+        .iter()
+        .filter_map(|n| Method::parse(n))
+        .filter(|x| applies(x, degree))
+        .collect();
     let target = Target {
         implicit: m.implicit.as_ref(),
         parametric: m.parametric.as_ref(),

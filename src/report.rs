@@ -56,16 +56,14 @@ pub fn outcome(r: &Report) -> Outcome {
     let mut by_formula: BTreeMap<(String, String, String), bool> = BTreeMap::new();
     let mut by_method: BTreeMap<(String, String, String, String), bool> = BTreeMap::new();
     for c in &r.checks {
+        // The surfaces of one `vary` sweep (`name@k=…`) are one measurement: expectations
+        // are declared, and judged, for `name` as a whole.
+        let surface = c.surface.split('@').next().unwrap_or("").to_string();
         *by_formula
-            .entry((c.case.clone(), c.surface.clone(), c.formula.clone()))
+            .entry((c.case.clone(), surface.clone(), c.formula.clone()))
             .or_insert(true) &= c.pass;
         *by_method
-            .entry((
-                c.case.clone(),
-                c.surface.clone(),
-                c.formula.clone(),
-                c.method.clone(),
-            ))
+            .entry((c.case.clone(), surface, c.formula.clone(), c.method.clone()))
             .or_insert(true) &= c.pass;
     }
     let none = vec![];

@@ -25,7 +25,8 @@ pub struct SweepPoint {
 
 /// Sweep points from the checks (rays whose input starts with `sweep=`).
 pub fn points(checks: &[Check]) -> Vec<SweepPoint> {
-    let mut map: BTreeMap<(String, String, String, String, usize), SweepPoint> = BTreeMap::new();
+    type Key = (String, String, String, String, String, usize);
+    let mut map: BTreeMap<Key, SweepPoint> = BTreeMap::new();
     let mut order = vec![];
     for c in checks {
         let Some(rest) = c.input.strip_prefix("sweep=") else {
@@ -37,11 +38,14 @@ pub fn points(checks: &[Check]) -> Vec<SweepPoint> {
             .strip_prefix("k=")
             .and_then(|x| x.parse::<f64>().ok())
             .unwrap_or(f64::NAN);
+        // A `vary` sweep spreads one family over surfaces `name@k=…`: key it by `name`.
+        let surface = c.surface.split('@').next().unwrap_or("").to_string();
         let key = (
             c.case.clone(),
-            c.surface.clone(),
+            surface.clone(),
             sweep.to_string(),
             c.method.clone(),
+            label.to_string(),
             c.sample,
         );
         if !map.contains_key(&key) {
@@ -49,7 +53,7 @@ pub fn points(checks: &[Check]) -> Vec<SweepPoint> {
         }
         let p = map.entry(key).or_insert_with(|| SweepPoint {
             case: c.case.clone(),
-            surface: c.surface.clone(),
+            surface,
             sweep: sweep.to_string(),
             method: c.method.clone(),
             k,
