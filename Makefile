@@ -7,7 +7,7 @@ SEED ?= 0
 
 BASELINE ?= reports/baseline
 
-.PHONY: all deps report baseline test bench fuzz clean
+.PHONY: all deps report baseline test bench fuzz mutants clean
 
 all: report
 
@@ -49,6 +49,18 @@ fuzz: deps
 	$(CARGO) build --manifest-path fuzz/Cargo.toml --quiet
 	./fuzz/target/debug/case_loader -max_total_time=$(FUZZ_SECONDS)
 	./fuzz/target/debug/solve -max_total_time=$(FUZZ_SECONDS)
+
+## Mutation testing (cargo-mutants) of the formula, solver and intersection modules.
+## The full set is ~1800 mutants (hours on 2 cores); MUTANTS_SHARD=k/n runs every n-th
+## mutant (round-robin), a uniform sample. Results: $(MUTANTS_OUT)/mutants.out/.
+MUTANTS_FILES ?= src/curvature.rs src/normal.rs src/intersect.rs src/solver/quadratic.rs src/solver/cubic.rs src/solver/quartic.rs
+MUTANTS_SHARD ?= 1/1
+MUTANTS_OUT ?= reports/mutants
+mutants: deps
+	@command -v cargo-mutants > /dev/null || $(CARGO) install cargo-mutants --locked
+	$(CARGO) mutants $(foreach f,$(MUTANTS_FILES),-f $(f)) --shard $(MUTANTS_SHARD) --sharding round-robin \
+	  --profile mutants --timeout 300 --jobs 1 -o $(MUTANTS_OUT) \
+	  -- --lib --test cli --test properties --test solve_cli
 
 clean:
 	$(CARGO) clean

@@ -26,6 +26,7 @@ pub mod embree_suite;
 pub mod embree_table;
 pub mod exact;
 pub mod exercise;
+pub mod fd_step;
 pub mod families;
 pub mod html;
 pub mod implicit;

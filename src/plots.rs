@@ -385,6 +385,35 @@ pub fn write_all(dir: &Path, r: &Report) -> anyhow::Result<Vec<Plot>> {
             true,
         )?);
     }
+    // The FD step sweep: worst error against h, one line per formula, per (case, surface).
+    let fd = crate::fd_step::points(&r.checks);
+    for (case, surface) in unique(fd.iter().map(|p| (p.case.clone(), p.surface.clone()))) {
+        let mine: Vec<&crate::fd_step::FdPoint> = fd
+            .iter()
+            .filter(|p| p.case == case && p.surface == surface)
+            .collect();
+        let series: Vec<Series> = unique(mine.iter().map(|p| p.formula.clone()))
+            .into_iter()
+            .map(|f| Series {
+                points: mine
+                    .iter()
+                    .filter(|p| p.formula == f)
+                    .map(|p| (p.h, p.err_max.clamp(LOG_FLOOR, LOG_CAP)))
+                    .collect(),
+                name: f,
+            })
+            .collect();
+        out.push(write_plot(
+            dir,
+            &format!("fd-step-{case}-{surface}"),
+            &format!("{surface}: finite-difference step (worst error per h)"),
+            "step h (relative to the length scale)",
+            "worst error",
+            &series[..series.len().min(10)],
+            true,
+            true,
+        )?);
+    }
     // Embree convergence: max |Δt| against triangle count, one line per surface.
     let surfaces = unique(r.embree.iter().map(|e| e.surface.clone()));
     if !surfaces.is_empty() {

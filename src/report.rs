@@ -412,6 +412,9 @@ pub fn markdown(
     s.push_str(&sweep_section(&crate::sweep::breakdowns(
         &crate::sweep::points(&r.checks),
     )));
+    s.push_str(&fd_section(&crate::fd_step::optima(&crate::fd_step::points(
+        &r.checks,
+    ))));
     s.push_str(&embree_section(&r.embree));
     s.push_str(&solver_section(&r.solvers));
     let ex: Vec<&Check> = r.checks.iter().filter(|c| c.metric == "verdict").collect();
@@ -584,6 +587,29 @@ pub fn merge(dirs: &[PathBuf]) -> anyhow::Result<Report> {
         out.items.push(it.clone());
     }
     Ok(out)
+}
+
+/// The FD step table: the measured optimum h per (case, surface, formula).
+pub fn fd_section(o: &[crate::fd_step::FdOptimum]) -> String {
+    let mut s = String::new();
+    if o.is_empty() {
+        return s;
+    }
+    s.push_str("\n## Finite-difference step: the U-curve\n\nWorst error over the samples for each step h (relative to the surface's length scale): truncation O(h²) on the left arm, rounding O(ε/h) (normals) or O(ε/h²) (curvatures) on the right; theory puts the optimum near ε^(1/3) ≈ 6e-6 for normals and ε^(1/4) ≈ 1e-4 for curvatures. Plots: `plots/fd-step-*`.\n\n| case | surface | formula | best h | worst error at best h | at the largest h | at the smallest h |\n|---|---|---|---|---|---|---|\n");
+    for x in o {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {:e} | {} | {} | {} |",
+            x.case,
+            x.surface,
+            x.formula,
+            x.h_best,
+            sci(x.err_best),
+            sci(x.err_largest_h),
+            sci(x.err_smallest_h)
+        );
+    }
+    s
 }
 
 /// The breakdown table of the sweep families.
