@@ -128,7 +128,10 @@ pub struct AnswerSpec {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SolversFile {
+    #[serde(default)]
     families: Vec<String>,
+    #[serde(default)]
+    sweeps: Vec<String>,
     #[serde(default = "default_family_count")]
     count: usize,
 }
@@ -143,6 +146,8 @@ pub struct SolverSpec {
     pub families: Vec<String>,
     /// Polynomials per family.
     pub count: usize,
+    /// Root-cluster sweeps (see [`crate::cluster`]).
+    pub sweeps: Vec<String>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -593,6 +598,19 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
                     )));
                 }
             }
+            for f in &sv.sweeps {
+                if !crate::cluster::SWEEPS.contains(&f.as_str()) {
+                    return Err(err(format!(
+                        "[solvers]: unknown sweep `{f}` in `sweeps`; accepted: {}",
+                        crate::cluster::SWEEPS.join(", ")
+                    )));
+                }
+            }
+            if sv.families.is_empty() && sv.sweeps.is_empty() {
+                return Err(err(
+                    "[solvers]: give `families` or `sweeps` (or both)".into(),
+                ));
+            }
             if sv.count == 0 || sv.count > MAX_SAMPLES {
                 return Err(err(format!(
                     "[solvers]: field `count` = {}: accepted is 1 to {MAX_SAMPLES}",
@@ -602,6 +620,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
             Some(SolverSpec {
                 families: sv.families.clone(),
                 count: sv.count,
+                sweeps: sv.sweeps.clone(),
             })
         }
     };

@@ -17,6 +17,7 @@ pub mod affine;
 pub mod case;
 pub mod certified;
 pub mod check;
+pub mod cluster;
 pub mod compare;
 pub mod curvature;
 pub mod dd;

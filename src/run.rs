@@ -254,10 +254,16 @@ pub fn run(
                 Job::Solvers(case, spec) => {
                     let fams: Vec<&str> = spec.families.iter().map(String::as_str).collect();
                     let r = std::panic::catch_unwind(|| {
-                        crate::solver_table::table(&fams, spec.count, opt.seed ^ case.seed)
+                        let seed = opt.seed ^ case.seed;
+                        let checks: Vec<Check> = spec
+                            .sweeps
+                            .iter()
+                            .flat_map(|sw| crate::cluster::checks(case, sw, seed))
+                            .collect();
+                        (crate::solver_table::table(&fams, spec.count, seed), checks)
                     });
                     let (solvers, checks) = match r {
-                        Ok(rows) => (rows, vec![]),
+                        Ok(x) => x,
                         Err(e) => (
                             vec![],
                             vec![failed_row(&case.name, "[solvers]", panic_text(e))],
