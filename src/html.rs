@@ -11,6 +11,77 @@ fn esc(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
+/// A report section written as Markdown (headings, paragraphs, lists, pipe tables, `code`
+/// and **bold**) as HTML, so index.html and report.md show the same generated tables.
+pub fn from_markdown(md: &str) -> String {
+    let inline = |t: &str| {
+        let mut out = String::new();
+        let mut code = false;
+        for (i, part) in esc(t).split('`').enumerate() {
+            if i > 0 {
+                out.push_str(if code { "</code>" } else { "<code>" });
+                code = !code;
+            }
+            let mut bold = false;
+            for (j, b) in part.split("**").enumerate() {
+                if j > 0 {
+                    out.push_str(if bold { "</b>" } else { "<b>" });
+                    bold = !bold;
+                }
+                out.push_str(b);
+            }
+        }
+        out
+    };
+    let mut s = String::new();
+    let (mut table, mut list) = (false, false);
+    for line in md.lines() {
+        let l = line.trim();
+        let is_row = l.starts_with('|');
+        if table && !is_row {
+            s.push_str("</table>");
+            table = false;
+        }
+        if list && !l.starts_with("- ") {
+            s.push_str("</ul>");
+            list = false;
+        }
+        if is_row {
+            if l.starts_with("|---") {
+                continue;
+            }
+            let cells: Vec<&str> = l.trim_matches('|').split(" | ").collect();
+            let tag = if table { "td" } else { "th" };
+            if !table {
+                s.push_str("<table>");
+                table = true;
+            }
+            s.push_str("<tr>");
+            for c in cells {
+                let _ = write!(s, "<{tag}>{}</{tag}>", inline(c.trim()));
+            }
+            s.push_str("</tr>");
+        } else if let Some(h) = l.strip_prefix("## ") {
+            let _ = write!(s, "<h2>{}</h2>", inline(h));
+        } else if let Some(item) = l.strip_prefix("- ") {
+            if !list {
+                s.push_str("<ul>");
+                list = true;
+            }
+            let _ = write!(s, "<li>{}</li>", inline(item));
+        } else if !l.is_empty() {
+            let _ = write!(s, "<p>{}</p>", inline(l));
+        }
+    }
+    if table {
+        s.push_str("</table>");
+    }
+    if list {
+        s.push_str("</ul>");
+    }
+    s
+}
+
 /// The whole page.
 pub fn page(r: &Report, o: &Outcome, summary: &[SummaryRow], plots: &[Plot]) -> String {
     let mut s = String::from("<!doctype html><html><head><meta charset=\"utf-8\"><title>surfbench report</title><style>body{font-family:sans-serif;margin:2em;max-width:1200px}table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid #ccc;padding:3px 6px}th{background:#eee}.fails{color:#b00;font-weight:bold}.holds{color:#070}img{max-width:100%;border:1px solid #ddd;margin:0.5em 0}</style></head><body><h1>surfbench report</h1>");
@@ -40,7 +111,16 @@ pub fn page(r: &Report, o: &Outcome, summary: &[SummaryRow], plots: &[Plot]) -> 
             esc(&v.max_err)
         );
     }
-    s.push_str("</table><h2>Plots</h2>");
+    s.push_str("</table>");
+    let pareto = crate::pareto::tables(&r.checks, &r.timings);
+    s.push_str(&from_markdown(&crate::report::pareto_section(&pareto)));
+    s.push_str(&from_markdown(&crate::report::sweep_section(
+        &crate::sweep::breakdowns(&crate::sweep::points(&r.checks)),
+    )));
+    s.push_str(&from_markdown(&crate::report::fd_section(
+        &crate::fd_step::optima(&crate::fd_step::points(&r.checks)),
+    )));
+    s.push_str("<h2>Plots</h2>");
     for p in plots {
         let _ = write!(
             s,
@@ -109,4 +189,13 @@ pub fn page(r: &Report, o: &Outcome, summary: &[SummaryRow], plots: &[Plot]) -> 
     }
     s.push_str("</table></body></html>\n");
     s
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn markdown_tables_lists_and_inline() {
+        let h = super::from_markdown("## T\n\nsee `a<b` **now**\n\n| x | y |\n|---|---|\n| 1 | 2 |\n\n- one\n- two\n");
+        assert_eq!(h, "<h2>T</h2><p>see <code>a&lt;b</code> <b>now</b></p><table><tr><th>x</th><th>y</th></tr><tr><td>1</td><td>2</td></tr></table><ul><li>one</li><li>two</li></ul>");
+    }
 }

@@ -38,6 +38,7 @@ pub mod normal;
 #[cfg(feature = "embree")]
 pub mod oracle;
 pub mod parametric;
+pub mod pareto;
 pub mod plots;
 pub mod poly;
 pub mod precision;

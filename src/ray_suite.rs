@@ -22,8 +22,18 @@ pub struct Timing {
     pub surface: String,
     pub formula: String,
     pub method: String,
+    /// The problem family of the rays: a sweep name, or `random` (random and explicit rays).
+    pub family: String,
     /// ns per intersect call, one entry per ray.
     pub ns: Vec<f64>,
+}
+
+/// The problem family of a ray from its tag (`sweep=<family>:…`), `random` when untagged.
+pub fn family_of(tag: &str) -> &str {
+    match tag.strip_prefix("sweep=") {
+        Some(rest) => rest.split([':', ';']).next().unwrap_or(rest),
+        None => "random",
+    }
 }
 
 /// The lecture label of a method: 3.2 parametric, 3.3 deformed, 3.1 otherwise.
@@ -275,6 +285,16 @@ fn ts_text(t: &[f64]) -> String {
     t.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" ")
 }
 
+fn unique_in_order(items: impl Iterator<Item = String>) -> Vec<String> {
+    let mut v: Vec<String> = vec![];
+    for x in items {
+        if !v.contains(&x) {
+            v.push(x);
+        }
+    }
+    v
+}
+
 /// Every ray of `spec` through every method, on one surface; also the per-method times.
 pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check>, Vec<Timing>) {
     let mut rng = rng_for(seed ^ case.seed, &format!("{}/rays", case.name), &m.name);
@@ -324,14 +344,23 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
         scale: m.scale,
     };
     let mut rows = vec![];
+    let fams = unique_in_order(tags.iter().map(|t| family_of(t).to_string()));
+    let fam_index: Vec<usize> = tags
+        .iter()
+        .map(|t| fams.iter().position(|f| f == family_of(t)).unwrap_or(0))
+        .collect();
+    // One timing per (method, family): index k·|fams| + family.
     let mut times: Vec<Timing> = methods
         .iter()
-        .map(|x| Timing {
-            case: case.name.clone(),
-            surface: m.name.clone(),
-            formula: label(x).into(),
-            method: x.name(),
-            ns: vec![],
+        .flat_map(|x| {
+            fams.iter().map(|f| Timing {
+                case: case.name.clone(),
+                surface: m.name.clone(),
+                formula: label(x).into(),
+                method: x.name(),
+                family: f.clone(),
+                ns: vec![],
+            })
         })
         .collect();
     let per_ray = |(i, ray): (usize, &Ray)| -> (Vec<Check>, Vec<(usize, f64)>) {
@@ -392,7 +421,7 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
                     continue;
                 }
             };
-            times.push((k, dt));
+            times.push((k * fams.len() + fam_index[i], dt));
             let found: Vec<f64> = hits.iter().map(|h| h.t).collect();
             // What this method can see: a parametric patch only its own domain, sphere tracing the nearest hit.
             let mut want: Vec<f64> = reference.roots.clone();

@@ -201,7 +201,7 @@ pub const FINDING_COLUMNS: [&str; 7] = [
     "ratio",
     "correct_form",
 ];
-pub const TIMING_COLUMNS: [&str; 7] = [
+pub const TIMING_COLUMNS: [&str; 8] = [
     "case",
     "formula",
     "method",
@@ -209,6 +209,7 @@ pub const TIMING_COLUMNS: [&str; 7] = [
     "ns_median",
     "ns_p10",
     "ns_p90",
+    "family",
 ];
 pub const SUMMARY_COLUMNS: [&str; 12] = [
     "case",
@@ -270,6 +271,11 @@ pub fn write(out: &Path, r: &Report) -> anyhow::Result<Outcome> {
             &tmp.join("embree.csv"),
             &r.embree,
             &crate::embree_table::COLUMNS,
+        )?;
+        write_csv(
+            &tmp.join("pareto.csv"),
+            &crate::pareto::tables(&r.checks, &r.timings),
+            &crate::pareto::COLUMNS,
         )?;
         let sweeps = crate::sweep::points(&r.checks);
         write_csv(
@@ -412,6 +418,7 @@ pub fn markdown(
     s.push_str(&sweep_section(&crate::sweep::breakdowns(
         &crate::sweep::points(&r.checks),
     )));
+    s.push_str(&pareto_section(&crate::pareto::tables(&r.checks, &r.timings)));
     s.push_str(&fd_section(&crate::fd_step::optima(&crate::fd_step::points(
         &r.checks,
     ))));
@@ -589,6 +596,43 @@ pub fn merge(dirs: &[PathBuf]) -> anyhow::Result<Report> {
     Ok(out)
 }
 
+/// The intersection Pareto tables per problem family, and the generated recommendation.
+pub fn pareto_section(rows: &[crate::pareto::ParetoRow]) -> String {
+    let mut s = String::new();
+    if rows.is_empty() {
+        return s;
+    }
+    s.push_str("\n## Intersections: what to use for what accuracy\n\nGenerated from this run's tables below: per problem family, the fastest method whose max relative t error is within the need with no failed ray.\n\n");
+    for line in crate::pareto::recommendation(rows) {
+        let _ = writeln!(s, "- {line}");
+    }
+    s.push_str("\n## Intersections: speed–accuracy per problem family\n\nA family is a ray sweep of one case (over its surfaces) or the random and explicit rays of one surface. ns: median over the family's surfaces of the per-ray median time (rays run in parallel, so times are indicative; compare within one run). Errors: relative t error against the certified reference (∞: wrong hit count). ★: on the Pareto front of median ns against p99 error. Also in `pareto.csv`.\n");
+    let mut fams: Vec<&str> = vec![];
+    for r in rows {
+        if !fams.contains(&r.family.as_str()) {
+            fams.push(&r.family);
+        }
+    }
+    for f in fams {
+        let _ = writeln!(s, "\n**{f}**\n\n| method | rays | median ns | median err | p99 err | max err | failed rays | front |\n|---|---|---|---|---|---|---|---|");
+        for x in rows.iter().filter(|r| r.family == f) {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {:.0} | {} | {} | {} | {} | {} |",
+                x.method,
+                x.rays,
+                x.ns_median,
+                sci(x.err_median),
+                sci(x.err_p99),
+                sci(x.err_max),
+                x.failures,
+                if x.front { "★" } else { "" }
+            );
+        }
+    }
+    s
+}
+
 /// The FD step table: the measured optimum h per (case, surface, formula).
 pub fn fd_section(o: &[crate::fd_step::FdOptimum]) -> String {
     let mut s = String::new();
@@ -618,18 +662,20 @@ pub fn sweep_section(b: &[crate::sweep::Breakdown]) -> String {
     if b.is_empty() {
         return s;
     }
-    s.push_str("\n## Sweeps: breakdown points\n\nThe first sweep parameter k at which a method's relative t error exceeds 1e-12 and 1e-6 (— : never within the sweep; a wrong hit count counts as an error), and its total missed plus spurious hits over the sweep (tangent and just-outside rays included). Distance: origin at R·10^k from the centre; grazing: impact parameter R(1 − 10^−k). Plots: `plots/sweep-*`.\n\n| case | surface | sweep | method | k at > 1e-12 | k at > 1e-6 | missed + spurious |\n|---|---|---|---|---|---|---|\n");
+    s.push_str("\n## Sweeps: breakdown points\n\nThe first sweep parameter k at which a method's relative t error exceeds 1e-12 and 1e-6 (— : never within the sweep; a wrong hit count counts as an error), the k from which it stays above the threshold to the end of the sweep (sustained; — : it recovers), and the total missed plus spurious hits over the sweep (tangent and just-outside rays included). Larger k is always the more extreme end. Ray sweeps: distance (origin at R·10^k from the centre; k = 0 puts the origin on the sphere, an isolated early failure), grazing (impact parameter R(1 − 10^−k)); surface sweeps (`vary`): scale-up/-down (lengths × 10^±k), thin (r = R·10^−k), aspect (c = a·10^−k), condition (cond M = 10^k); solver sweeps: pair-gap (roots 10^−k apart), multiplicity (k-fold root). Plots: `plots/sweep-*`.\n\n| case | surface | sweep | method | first k > 1e-12 | first k > 1e-6 | sustained > 1e-12 | sustained > 1e-6 | missed + spurious |\n|---|---|---|---|---|---|---|---|---|\n");
     let f = |x: Option<f64>| x.map(|k| format!("{k}")).unwrap_or_else(|| "—".into());
     for x in b {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             x.case,
             x.surface,
             x.sweep,
             x.method,
             f(x.first[0]),
             f(x.first[1]),
+            f(x.sustained[0]),
+            f(x.sustained[1]),
             x.missed_or_spurious
         );
     }

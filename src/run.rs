@@ -35,6 +35,9 @@ pub struct TimingRow {
     pub ns_median: f64,
     pub ns_p10: f64,
     pub ns_p90: f64,
+    /// The problem family of the rays (a sweep name, or `random`); absent in old baselines.
+    #[serde(default)]
+    pub family: String,
 }
 
 impl TimingRow {
@@ -49,6 +52,7 @@ impl TimingRow {
             ns_median: d.median(),
             ns_p10: d.quantile(0.1),
             ns_p90: d.quantile(0.9),
+            family: t.family.clone(),
         }
     }
 }

@@ -82,12 +82,18 @@ pub struct Breakdown {
     pub method: String,
     /// First k with error > THRESHOLDS[i] (None: never within the sweep).
     pub first: [Option<f64>; 2],
+    /// Smallest k from which the error stays > THRESHOLDS[i] to the end of the sweep
+    /// (None: it recovers by the last k). Differs from `first` when an isolated point, such
+    /// as an origin on the surface, fails early.
+    pub sustained: [Option<f64>; 2],
     pub missed_or_spurious: f64,
 }
 
 /// Breakdown points from sweep points.
 pub fn breakdowns(p: &[SweepPoint]) -> Vec<Breakdown> {
     let mut out: Vec<Breakdown> = vec![];
+    // Per breakdown row: (k, bad at each threshold), for the sustained breakdown.
+    let mut seen: Vec<Vec<(f64, [bool; 2])>> = vec![];
     for x in p {
         let i = match out.iter().position(|b| {
             b.case == x.case && b.surface == x.surface && b.sweep == x.sweep && b.method == x.method
@@ -100,11 +106,16 @@ pub fn breakdowns(p: &[SweepPoint]) -> Vec<Breakdown> {
                     sweep: x.sweep.clone(),
                     method: x.method.clone(),
                     first: [None, None],
+                    sustained: [None, None],
                     missed_or_spurious: 0.0,
                 });
+                seen.push(vec![]);
                 out.len() - 1
             }
         };
+        if x.k.is_finite() {
+            seen[i].push((x.k, THRESHOLDS.map(|th| !(x.t_rel <= th))));
+        }
         let b = &mut out[i];
         if x.misclassified.is_finite() {
             b.missed_or_spurious += x.misclassified;
@@ -116,6 +127,20 @@ pub fn breakdowns(p: &[SweepPoint]) -> Vec<Breakdown> {
                     b.first[j] = Some(x.k);
                 }
             }
+        }
+    }
+    for (b, pts) in out.iter_mut().zip(seen.iter_mut()) {
+        pts.sort_by(|a, c| a.0.total_cmp(&c.0));
+        for j in 0..THRESHOLDS.len() {
+            // Walk back from the last k while the points stay bad.
+            let mut from = None;
+            for (k, bad) in pts.iter().rev() {
+                if !bad[j] {
+                    break;
+                }
+                from = Some(*k);
+            }
+            b.sustained[j] = from;
         }
     }
     out

@@ -120,7 +120,7 @@ fn shipped_cases_write_the_report_and_verdicts() {
     let t = std::fs::read_to_string(out.join("timings.csv")).unwrap();
     assert_eq!(
         t.lines().next(),
-        Some("case,formula,method,n,ns_median,ns_p10,ns_p90")
+        Some("case,formula,method,n,ns_median,ns_p10,ns_p90,family")
     );
     assert!(t.contains("rays,3.1,ray-torus:torus-shifted/quartic-odm,"));
 }
