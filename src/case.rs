@@ -94,6 +94,7 @@ struct CaseFile {
     #[serde(default)]
     tolerances: std::collections::BTreeMap<String, f64>,
     embree: Option<EmbreeSpec>,
+    image: Option<crate::image::ImageSpec>,
     #[serde(default)]
     surface: Vec<SurfaceSpec>,
 }
@@ -423,6 +424,8 @@ pub struct Case {
     pub tolerances: std::collections::BTreeMap<String, f64>,
     /// The Embree mesh oracle, when the case asks for it ("model only what a case requires").
     pub embree: Option<EmbreeSpec>,
+    /// Error images, when the case asks for them (see [`crate::image`]).
+    pub image: Option<crate::image::ImageSpec>,
     pub surfaces: Vec<Model>,
 }
 
@@ -608,7 +611,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
             }
             if sv.families.is_empty() && sv.sweeps.is_empty() {
                 return Err(err(
-                    "[solvers]: give `families` or `sweeps` (or both)".into(),
+                    "[solvers]: give `families` or `sweeps` (or both)".into()
                 ));
             }
             if sv.count == 0 || sv.count > MAX_SAMPLES {
@@ -634,6 +637,9 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
                 e.rays
             )));
         }
+    }
+    if let Some(im) = &raw.image {
+        im.validate().map_err(|m| err(format!("[image]: {m}")))?;
     }
     for (name, v) in &raw.tolerances {
         if !crate::tolerance::TABLE.iter().any(|t| t.name == name) {
@@ -705,6 +711,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         answers: raw.answer,
         tolerances: raw.tolerances,
         embree: raw.embree,
+        image: raw.image,
         surfaces,
     })
 }

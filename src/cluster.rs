@@ -64,7 +64,8 @@ pub fn checks(case: &Case, sweep: &str, seed: u64) -> Vec<Check> {
                         .map(|x| <num_rational::BigRational as crate::poly::Coeff>::from_f64(*x))
                         .collect(),
                 );
-                let r = crate::certified::real_roots(&exact, f64::NEG_INFINITY, f64::INFINITY).ok()?;
+                let r =
+                    crate::certified::real_roots(&exact, f64::NEG_INFINITY, f64::INFINITY).ok()?;
                 Some((c, crate::certified::expanded(&r)))
             })
             .collect();
@@ -80,7 +81,11 @@ pub fn checks(case: &Case, sweep: &str, seed: u64) -> Vec<Check> {
             for (c, reference) in &polys {
                 let found = s.solve(c).map(|r| r.real).unwrap_or_default();
                 let e = compare(&found, reference, 0.0);
-                worst = if e.max_rel.is_nan() { f64::INFINITY } else { worst.max(e.max_rel) };
+                worst = if e.max_rel.is_nan() {
+                    f64::INFINITY
+                } else {
+                    worst.max(e.max_rel)
+                };
                 miscl += e.missed + e.spurious;
                 let cond = reference
                     .iter()

@@ -101,9 +101,8 @@ pub fn compare(
     if base.join("timings.csv").exists() && new.join("timings.csv").exists() {
         let bt: Vec<TimingRow> = read(&base.join("timings.csv"))?;
         let nt: Vec<TimingRow> = read(&new.join("timings.csv"))?;
-        let tk = |t: &TimingRow| {
-            format!("{} | {} | {} | {}", t.case, t.formula, t.method, t.family)
-        };
+        let tk =
+            |t: &TimingRow| format!("{} | {} | {} | {}", t.case, t.formula, t.method, t.family);
         let bmap: BTreeMap<String, &TimingRow> = bt.iter().map(|t| (tk(t), t)).collect();
         for t in &nt {
             if let Some(b) = bmap.get(&tk(t)) {

@@ -120,6 +120,19 @@ pub fn page(r: &Report, o: &Outcome, summary: &[SummaryRow], plots: &[Plot]) -> 
     s.push_str(&from_markdown(&crate::report::fd_section(
         &crate::fd_step::optima(&crate::fd_step::points(&r.checks)),
     )));
+    if !r.images.is_empty() {
+        s.push_str("<h2>Error images</h2><p>Per pixel, log10 of the relative t error of the nearest hit against the certified reference: <img src=\"images/legend.png\" alt=\"colour scale\" style=\"vertical-align:middle;width:256px;height:16px\"> −17 (left) … 0 (right); <span style=\"background:#f0f\">&nbsp;magenta&nbsp;</span> missed hit, <span style=\"background:#000;color:#fff\">&nbsp;black&nbsp;</span> spurious hit, white: no hit.</p><div style=\"display:flex;flex-wrap:wrap;gap:8px\">");
+        for i in &r.images {
+            let _ = write!(
+                s,
+                "<figure style=\"width:260px;margin:0\"><img src=\"images/{}.png\" alt=\"{}\" style=\"width:256px;image-rendering:pixelated\"><figcaption style=\"font-size:11px\">{}</figcaption></figure>",
+                i.file,
+                esc(&i.title),
+                esc(&i.title)
+            );
+        }
+        s.push_str("</div>");
+    }
     s.push_str("<h2>Plots</h2>");
     for p in plots {
         let _ = write!(
@@ -195,7 +208,9 @@ pub fn page(r: &Report, o: &Outcome, summary: &[SummaryRow], plots: &[Plot]) -> 
 mod tests {
     #[test]
     fn markdown_tables_lists_and_inline() {
-        let h = super::from_markdown("## T\n\nsee `a<b` **now**\n\n| x | y |\n|---|---|\n| 1 | 2 |\n\n- one\n- two\n");
+        let h = super::from_markdown(
+            "## T\n\nsee `a<b` **now**\n\n| x | y |\n|---|---|\n| 1 | 2 |\n\n- one\n- two\n",
+        );
         assert_eq!(h, "<h2>T</h2><p>see <code>a&lt;b</code> <b>now</b></p><table><tr><th>x</th><th>y</th></tr><tr><td>1</td><td>2</td></tr></table><ul><li>one</li><li>two</li></ul>");
     }
 }

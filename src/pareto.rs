@@ -58,7 +58,11 @@ pub fn tables(checks: &[Check], timings: &[TimingRow]) -> Vec<ParetoRow> {
     // (family, method) → (errors, failed rays)
     let mut groups: Vec<(String, String, Vec<f64>, usize)> = vec![];
     let ray_rows = |c: &&Check| c.surface != "[solvers]" && c.formula.starts_with('3');
-    for c in checks.iter().filter(ray_rows).filter(|c| c.metric == "t-rel") {
+    for c in checks
+        .iter()
+        .filter(ray_rows)
+        .filter(|c| c.metric == "t-rel")
+    {
         let tag = c.input.split(';').next().unwrap_or("");
         let fam = key(&c.case, &c.surface, family_of(tag));
         let i = match groups.iter().position(|g| g.0 == fam && g.1 == c.method) {
@@ -75,12 +79,28 @@ pub fn tables(checks: &[Check], timings: &[TimingRow]) -> Vec<ParetoRow> {
     let t_failed: std::collections::HashSet<(&str, &str, &str, usize)> = checks
         .iter()
         .filter(|t| t.metric == "t-rel" && !t.pass)
-        .map(|t| (t.case.as_str(), t.surface.as_str(), t.method.as_str(), t.sample))
+        .map(|t| {
+            (
+                t.case.as_str(),
+                t.surface.as_str(),
+                t.method.as_str(),
+                t.sample,
+            )
+        })
         .collect();
-    for c in checks.iter().filter(ray_rows).filter(|c| c.metric == "misclassified" && !c.pass) {
+    for c in checks
+        .iter()
+        .filter(ray_rows)
+        .filter(|c| c.metric == "misclassified" && !c.pass)
+    {
         let tag = c.input.split(';').next().unwrap_or("");
         let fam = key(&c.case, &c.surface, family_of(tag));
-        let k = (c.case.as_str(), c.surface.as_str(), c.method.as_str(), c.sample);
+        let k = (
+            c.case.as_str(),
+            c.surface.as_str(),
+            c.method.as_str(),
+            c.sample,
+        );
         if !t_failed.contains(&k) {
             if let Some(g) = groups.iter_mut().find(|g| g.0 == fam && g.1 == c.method) {
                 g.3 += 1;
@@ -194,11 +214,21 @@ mod tests {
         mark_front(&mut rows);
         let front: Vec<bool> = rows.iter().map(|r| r.front).collect();
         assert_eq!(front, [true, true, false, false]);
-        assert_eq!(fastest_within(&rows, "f", 1e-12).map(|r| r.method.as_str()), Some("slow-exact"));
-        assert_eq!(fastest_within(&rows, "f", 1e-6).map(|r| r.method.as_str()), Some("fast-rough"));
+        assert_eq!(
+            fastest_within(&rows, "f", 1e-12).map(|r| r.method.as_str()),
+            Some("slow-exact")
+        );
+        assert_eq!(
+            fastest_within(&rows, "f", 1e-6).map(|r| r.method.as_str()),
+            Some("fast-rough")
+        );
         let rec = recommendation(&rows);
         assert_eq!(rec.len(), 1);
-        assert!(rec[0].contains("`slow-exact`") && rec[0].contains("`fast-rough`"), "{}", rec[0]);
+        assert!(
+            rec[0].contains("`slow-exact`") && rec[0].contains("`fast-rough`"),
+            "{}",
+            rec[0]
+        );
         rows[1].failures = 1;
         assert!(recommendation(&rows)[0].contains("≤ 1e-12: none"));
     }

@@ -237,7 +237,66 @@ pub fn read(dir: &Path) -> anyhow::Result<Report> {
         timings: read_csv::<TimingRow>(&dir.join("timings.csv"))?,
         solvers: read_csv::<SolverRow>(&dir.join("solvers.csv"))?,
         embree: read_csv::<crate::embree_table::EmbreeRow>(&dir.join("embree.csv"))?,
+        images: read_images(dir)?,
     })
+}
+
+/// A row of `images.csv` (the PNGs themselves are `images/<file>.png`).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct ImageRow {
+    case: String,
+    surface: String,
+    file: String,
+    title: String,
+}
+
+fn read_images(dir: &Path) -> anyhow::Result<Vec<crate::image::Image>> {
+    let index = dir.join("images.csv");
+    if !index.exists() {
+        return Ok(vec![]);
+    }
+    let mut out = vec![];
+    for r in read_csv::<ImageRow>(&index)? {
+        let path = dir.join("images").join(format!("{}.png", r.file));
+        let png = std::fs::read(&path).map_err(|e| {
+            anyhow::anyhow!("{}: {e} (listed in {})", path.display(), index.display())
+        })?;
+        out.push(crate::image::Image {
+            case: r.case,
+            surface: r.surface,
+            file: r.file,
+            title: r.title,
+            png,
+        });
+    }
+    Ok(out)
+}
+
+fn write_images(dir: &Path, images: &[crate::image::Image]) -> anyhow::Result<()> {
+    let rows: Vec<ImageRow> = images
+        .iter()
+        .map(|i| ImageRow {
+            case: i.case.clone(),
+            surface: i.surface.clone(),
+            file: i.file.clone(),
+            title: i.title.clone(),
+        })
+        .collect();
+    write_csv(
+        &dir.join("images.csv"),
+        &rows,
+        &["case", "surface", "file", "title"],
+    )?;
+    if images.is_empty() {
+        return Ok(());
+    }
+    let d = dir.join("images");
+    std::fs::create_dir_all(&d)?;
+    let legend = crate::image::legend().map_err(|e| anyhow::anyhow!(e))?;
+    for i in images.iter().chain([&legend]) {
+        std::fs::write(d.join(format!("{}.png", i.file)), &i.png)?;
+    }
+    Ok(())
 }
 
 /// Write the report into `out`, atomically (temporary directory, then rename).
@@ -277,6 +336,7 @@ pub fn write(out: &Path, r: &Report) -> anyhow::Result<Outcome> {
             &crate::pareto::tables(&r.checks, &r.timings),
             &crate::pareto::COLUMNS,
         )?;
+        write_images(&tmp, &r.images)?;
         let sweeps = crate::sweep::points(&r.checks);
         write_csv(
             &tmp.join("sweeps.csv"),
@@ -418,10 +478,12 @@ pub fn markdown(
     s.push_str(&sweep_section(&crate::sweep::breakdowns(
         &crate::sweep::points(&r.checks),
     )));
-    s.push_str(&pareto_section(&crate::pareto::tables(&r.checks, &r.timings)));
-    s.push_str(&fd_section(&crate::fd_step::optima(&crate::fd_step::points(
-        &r.checks,
-    ))));
+    s.push_str(&pareto_section(&crate::pareto::tables(
+        &r.checks, &r.timings,
+    )));
+    s.push_str(&fd_section(&crate::fd_step::optima(
+        &crate::fd_step::points(&r.checks),
+    )));
     s.push_str(&embree_section(&r.embree));
     s.push_str(&solver_section(&r.solvers));
     let ex: Vec<&Check> = r.checks.iter().filter(|c| c.metric == "verdict").collect();
@@ -447,6 +509,12 @@ pub fn markdown(
                 "| {} | {} | {} | {} | {:.0} | {:.0} | {:.0} |",
                 t.case, t.formula, t.method, t.n, t.ns_median, t.ns_p10, t.ns_p90
             );
+        }
+    }
+    if !r.images.is_empty() {
+        s.push_str("\n## Error images\n\nPer pixel, log10 of the relative t error of the nearest hit against the certified reference (scale: `images/legend.png`, −17 dark blue … 0 red); magenta: missed hit, black: spurious hit, white: no hit. Shown inline in `index.html`.\n\n");
+        for i in &r.images {
+            let _ = writeln!(s, "- [{}](images/{}.png)", i.title, i.file);
         }
     }
     if !plots.is_empty() {
@@ -574,6 +642,12 @@ pub fn merge(dirs: &[PathBuf]) -> anyhow::Result<Report> {
                 r.findings
                     .iter()
                     .filter(|f| f.surface == it.surface)
+                    .cloned(),
+            );
+            out.images.extend(
+                r.images
+                    .iter()
+                    .filter(|i| mine(&i.case, &i.surface))
                     .cloned(),
             );
             out.embree.extend(

@@ -67,6 +67,7 @@ pub struct Report {
     pub timings: Vec<TimingRow>,
     pub solvers: Vec<SolverRow>,
     pub embree: Vec<crate::embree_table::EmbreeRow>,
+    pub images: Vec<crate::image::Image>,
 }
 
 /// Options of `surfbench run`.
@@ -87,6 +88,7 @@ struct Output {
     timings: Vec<TimingRow>,
     solvers: Vec<SolverRow>,
     embree: Vec<crate::embree_table::EmbreeRow>,
+    images: Vec<crate::image::Image>,
 }
 
 impl Output {
@@ -100,6 +102,7 @@ impl Output {
             timings: vec![],
             solvers,
             embree: vec![],
+            images: vec![],
         }
     }
 }
@@ -137,6 +140,48 @@ fn panic_text(e: Box<dyn std::any::Any + Send>) -> String {
         .map(|s| s.to_string())
         .or_else(|| e.downcast_ref::<String>().cloned())
         .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// The error images of one surface, when the case has an `[image]` section: every ray
+/// method of the case (or the surface's defaults) that applies to it.
+fn images_for(case: &Case, m: &crate::model::Model) -> Result<Vec<crate::image::Image>, String> {
+    let Some(spec) = &case.image else {
+        return Ok(vec![]);
+    };
+    let names = match &case.rays {
+        Some(r) if !r.methods.is_empty() => r.methods.clone(),
+        _ => crate::ray_suite::default_methods(m),
+    };
+    let degree = m
+        .implicit
+        .as_ref()
+        .and_then(|i| i.poly())
+        .map(|p| p.degree() as usize);
+    let methods: Vec<crate::intersect::Method> = names
+        .iter()
+        .filter_map(|n| crate::intersect::Method::parse(n))
+        .filter(|x| crate::ray_suite::applies(x, degree))
+        .filter(|x| {
+            // Only methods that act on this surface (the first pixel decides nothing: ask
+            // the method on a trivial ray whether it applies at all).
+            let probe = crate::intersect::Ray {
+                origin: nalgebra::Vector3::new(0.0, 0.0, 1e3),
+                dir: -nalgebra::Vector3::z(),
+                t_min: 0.0,
+                t_max: f64::INFINITY,
+            };
+            let t = crate::intersect::Target {
+                implicit: m.implicit.as_ref(),
+                parametric: m.parametric.as_ref(),
+                scale: m.scale,
+            };
+            !matches!(
+                crate::intersect::intersect(t, &probe, x),
+                Err(crate::intersect::IntersectError::NotApplicable { .. })
+            )
+        })
+        .collect();
+    crate::image::render(&case.name, m, spec, &methods)
 }
 
 fn failed_row(case: &str, surface: &str, why: String) -> Check {
@@ -226,12 +271,24 @@ pub fn run(
                         let (mut checks, times) = run_surface(case, m, opt.seed);
                         let (ec, er) = embree_for(case, m, opt.seed);
                         checks.extend(ec);
-                        (checks, times, er)
+                        let images = match images_for(case, m) {
+                            Ok(im) => im,
+                            Err(why) => {
+                                checks.push(failed_row(
+                                    &case.name,
+                                    &m.name,
+                                    format!("image: {why}"),
+                                ));
+                                vec![]
+                            }
+                        };
+                        (checks, times, er, images)
                     }));
-                    let (checks, times, embree) = match r {
+                    let (checks, times, embree, images) = match r {
                         Ok(x) => x,
                         Err(e) => (
                             vec![failed_row(&case.name, &m.name, panic_text(e))],
+                            vec![],
                             vec![],
                             vec![],
                         ),
@@ -245,6 +302,7 @@ pub fn run(
                         timings: times.iter().map(TimingRow::from_samples).collect(),
                         solvers: vec![],
                         embree,
+                        images,
                     }
                 }
                 Job::Exercises(case) => {
@@ -290,6 +348,7 @@ pub fn run(
         rep.timings.extend(o.timings);
         rep.solvers.extend(o.solvers);
         rep.embree.extend(o.embree);
+        rep.images.extend(o.images);
     }
     rep
 }
