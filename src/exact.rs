@@ -318,9 +318,52 @@ pub fn compose_line(
     v: &[BigInt; 3],
     den: &BigInt,
 ) -> (IPoly, BigRational) {
-    let deg = f.degree() as usize;
     let coeffs: Vec<f64> = f.terms.values().copied().collect();
     let (ci, g) = common_dyadic(&coeffs);
+    let terms: Vec<([u32; 3], BigInt)> = f.terms.keys().copied().zip(ci).collect();
+    compose_line_int(
+        &terms,
+        BigRational::from_integer(BigInt::one() << (g as usize)),
+        o,
+        v,
+        den,
+    )
+}
+
+/// [`compose_line`] for a polynomial with rational coefficients (the exact F of a surface).
+pub fn compose_line_exact(
+    f: &crate::poly::Poly3<BigRational>,
+    o: &[BigInt; 3],
+    v: &[BigInt; 3],
+    den: &BigInt,
+) -> (IPoly, BigRational) {
+    let l = f
+        .terms
+        .values()
+        .fold(BigInt::one(), |acc, c| acc.lcm(c.denom()));
+    let terms: Vec<([u32; 3], BigInt)> = f
+        .terms
+        .iter()
+        .map(|(e, c)| (*e, (c * BigRational::from_integer(l.clone())).to_integer()))
+        .collect();
+    compose_line_int(&terms, BigRational::from_integer(l), o, v, den)
+}
+
+/// F(L(t)) for F = Σ cₑ xᵉ / k0 (integer cₑ, k0 > 0) and the line (O + tV)/D:
+/// (P, K) with F(L(t)) = P(t)/K.
+fn compose_line_int(
+    terms: &[([u32; 3], BigInt)],
+    k0: BigRational,
+    o: &[BigInt; 3],
+    v: &[BigInt; 3],
+    den: &BigInt,
+) -> (IPoly, BigRational) {
+    let deg = terms
+        .iter()
+        .filter(|(_, c)| !c.is_zero())
+        .map(|(e, _)| (e[0] + e[1] + e[2]) as usize)
+        .max()
+        .unwrap_or(0);
     // Powers of the linear forms and of D.
     let lin: Vec<IPoly> = (0..3)
         .map(|j| trim(vec![o[j].clone(), v[j].clone()]))
@@ -342,7 +385,7 @@ pub fn compose_line(
         dpow.push(next);
     }
     let mut acc: IPoly = vec![];
-    for ((e, _), c) in f.terms.iter().zip(ci.iter()) {
+    for (e, c) in terms {
         if c.is_zero() {
             continue;
         }
@@ -353,8 +396,8 @@ pub fn compose_line(
         );
         acc = add(&acc, &scale(&term, &(c * &dpow[deg - total])));
     }
-    // F(L) = acc / (2^g · D^deg)
-    let k = BigRational::from_integer((BigInt::one() << (g as usize)) * &dpow[deg]);
+    // F(L) = acc / (k0 · D^deg)
+    let k = k0 * BigRational::from_integer(dpow[deg].clone());
     (acc, k)
 }
 

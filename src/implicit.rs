@@ -84,11 +84,24 @@ impl Implicit {
         self.eval([p[0], p[1], p[2]])
     }
 
-    /// The exact trivariate polynomial, for polynomial surfaces (None for the blend).
-    /// For `Deformed` it is the base polynomial composed with M⁻¹ (1.1), which is exact
-    /// when the coefficient ring is exact (see `poly::Poly3::compose_affine`).
+    /// The trivariate polynomial in f64, for polynomial surfaces (None for the blend).
+    /// Its coefficients are rounded where the parameters' products are (e.g. |c|² − R² of a
+    /// sphere): it is the fast path's F. For `Deformed` it is the base polynomial composed
+    /// with the f64 M⁻¹ (1.1). The exact F is [`Implicit::poly_exact`].
     pub fn poly(&self) -> Option<Poly3<f64>> {
-        let t = Poly3::<f64>::from_terms;
+        match self {
+            Implicit::Deformed { base, map } => Some(base.poly()?.compose_affine(&map.inv)),
+            other => other.poly_in::<f64>(),
+        }
+    }
+
+    /// F as a polynomial with coefficients in T, built from the f64 parameters by T's own
+    /// arithmetic: exact for T = BigRational, rounded for f64. None for `Deformed` (composed
+    /// by the callers) and the blend. The heart's 9/80 is the f64 nearest 9/80, as in
+    /// [`Implicit::eval`]: the surface is the one F evaluates.
+    pub fn poly_in<T: crate::poly::Coeff>(&self) -> Option<Poly3<T>> {
+        let t = Poly3::<T>::from_terms;
+        let k = |x: f64| T::from_f64(x);
         Some(match self {
             Implicit::Plane { n, d } => t(&[
                 (n[0], [1, 0, 0]),
@@ -97,24 +110,22 @@ impl Implicit {
                 (-d, [0, 0, 0]),
             ]),
             Implicit::Sphere { center: c, r } => {
-                let lin = |i: usize| Poly3::var(i) - Poly3::constant(c[i]);
-                lin(0).pow(2) + lin(1).pow(2) + lin(2).pow(2) - Poly3::constant(r * r)
+                let lin = |i: usize| Poly3::var(i) - Poly3::constant(k(c[i]));
+                lin(0).pow(2) + lin(1).pow(2) + lin(2).pow(2) - Poly3::constant(k(*r) * k(*r))
             }
             Implicit::Cylinder { r } => {
-                t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0]), (-r * r, [0, 0, 0])])
+                t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0])]) - Poly3::constant(k(*r) * k(*r))
             }
-            Implicit::Cone { k } => t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0]), (-k * k, [0, 0, 2])]),
+            Implicit::Cone { k: kk } => {
+                t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0])])
+                    - t(&[(1.0, [0, 0, 2])]).scale(&(k(*kk) * k(*kk)))
+            }
             Implicit::Torus { major, minor } => {
-                let s = t(&[
-                    (1.0, [2, 0, 0]),
-                    (1.0, [0, 2, 0]),
-                    (1.0, [0, 0, 2]),
-                    (major * major - minor * minor, [0, 0, 0]),
-                ]);
-                let rho2 = t(&[
-                    (4.0 * major * major, [2, 0, 0]),
-                    (4.0 * major * major, [0, 2, 0]),
-                ]);
+                let (big, small) = (k(*major), k(*minor));
+                let s = t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0]), (1.0, [0, 0, 2])])
+                    + Poly3::constant(big.clone() * big.clone() - small.clone() * small);
+                let rho2 =
+                    t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0])]).scale(&(k(4.0) * big.clone() * big));
                 s.pow(2) - rho2
             }
             Implicit::Quadric { q } => {
@@ -123,13 +134,13 @@ impl Implicit {
                     if i < 3 {
                         Poly3::var(i)
                     } else {
-                        Poly3::constant(1.0)
+                        Poly3::constant(T::one())
                     }
                 };
                 for i in 0..4 {
                     for j in 0..4 {
                         if q[(i, j)] != 0.0 {
-                            p = p + (var(i) * var(j)).scale(&q[(i, j)]);
+                            p = p + (var(i) * var(j)).scale(&k(q[(i, j)]));
                         }
                     }
                 }
@@ -145,8 +156,7 @@ impl Implicit {
                 ]);
                 a.pow(3) - t(&[(1.0, [2, 0, 3]), (9.0 / 80.0, [0, 2, 3])])
             }
-            Implicit::Deformed { base, map } => base.poly()?.compose_affine(&map.inv),
-            Implicit::Blend(_) => return None,
+            Implicit::Deformed { .. } | Implicit::Blend(_) => return None,
         })
     }
 
@@ -159,7 +169,7 @@ impl Implicit {
                 base.poly_exact()?
                     .compose_affine_with(&exact_affine_inverse(&map.m)?),
             ),
-            other => Some(other.poly()?.to_rational()),
+            other => other.poly_in::<BigRational>(),
         }
     }
 
@@ -193,7 +203,7 @@ impl Implicit {
             d = d2;
             s = base;
         }
-        let poly = s.poly()?;
+        let poly = s.poly_in::<BigRational>()?;
         let mut den = num_bigint::BigInt::from(1);
         for x in o.iter().chain(d.iter()) {
             den = den.lcm(x.denom());
@@ -203,7 +213,7 @@ impl Implicit {
             std::array::from_fn(|j| (o[j].clone() * dq.clone()).to_integer());
         let vi: [num_bigint::BigInt; 3] =
             std::array::from_fn(|j| (d[j].clone() * dq.clone()).to_integer());
-        Some(crate::exact::compose_line(&poly, &oi, &vi, &den))
+        Some(crate::exact::compose_line_exact(&poly, &oi, &vi, &den))
     }
 
     /// F(L(t)) exactly, as a univariate polynomial in rationals (§3.1, step 1).
@@ -439,6 +449,32 @@ mod tests {
                 s.kind()
             );
         }
+    }
+
+    #[test]
+    fn line_poly_is_exact_for_offset_centres() {
+        // |c|² − R² rounds in f64 (ε|c|² ≫ R² here); the exact composition must not.
+        use crate::poly::Coeff;
+        let (c, r) = (
+            [0.0, 0.023584140361253645, 0.009530257318279528],
+            1.135223231027093e-6,
+        );
+        let s = Implicit::Sphere { center: c, r };
+        let o = [0.0, 0.023584140361253645, 0.009529122095048411];
+        let p = s.line_poly_exact(o, [0.0, 0.0, -1.0]).unwrap();
+        let q = |x: f64| BigRational::from_f64(x);
+        let exact = (0..3).fold(-(q(r) * q(r)), |acc, i| {
+            acc + (q(o[i]) - q(c[i])) * (q(o[i]) - q(c[i]))
+        });
+        assert_eq!(p.c[0], exact);
+        // The f64 polynomial's constant term differs: that rounding once made a spawned ray
+        // (property test `spawned_rays_do_not_self_hit`) "hit" its own sphere.
+        let rounded_poly = s.poly().unwrap().to_rational();
+        let pw = |x: f64, n: u32| (0..n).fold(q(1.0), |acc, _| acc * q(x));
+        let old = rounded_poly.terms.iter().fold(q(0.0), |acc, (e, k)| {
+            acc + k.clone() * pw(o[0], e[0]) * pw(o[1], e[1]) * pw(o[2], e[2])
+        });
+        assert_ne!(old, exact);
     }
 
     #[test]

@@ -159,6 +159,27 @@ pub const EXERCISE_POINTS: Tolerance = Tolerance {
              vanishes on a curve — is caught at one of 6 random points per instance",
 };
 
+/// Spawned-ray offset (property tests at the extremes): a hit point reprojected onto the
+/// sphere, c + R(p − c)/|p − c|, is within this many ε of the surface, times |c| + R.
+pub const SPAWN_OFFSET: Tolerance = Tolerance {
+    name: "spawn-offset",
+    value: 8.0,
+    reason:
+        "the reprojection costs a subtraction, a norm (4 roundings), a division, a product and \
+             an addition: ≤ 7 roundings of quantities bounded by |c| + R (pbrt-v4 uses γ₅|p| for a \
+             sphere at the origin); 8 ε·(|c| + R) bounds the distance to the surface",
+};
+
+/// Rigid-motion invariance of the nearest hit (property tests at the extremes).
+pub const RIGID_T: Tolerance = Tolerance {
+    name: "rigid-t",
+    value: 64.0,
+    reason: "moving the scene rounds every coordinate once more (rotation: 3 products and 2 sums per \
+             component, translation: 1 sum), an absolute change ≤ 6ε·S with S = |o| + |c| + |T| + R \
+             summed over both scenes; for rays aimed within R/2 of the centre, cos θ ≥ 0.86, so t \
+             moves by ≤ 7ε·S/cos θ plus the two solves' 4ε·t; 64 ε·(S + t) covers both with margin",
+};
+
 /// Every entry, for the report and `surfbench tolerances`.
 pub const TABLE: &[Tolerance] = &[
     NORMAL_EXACT,
@@ -176,6 +197,8 @@ pub const TABLE: &[Tolerance] = &[
     EXERCISE_ZERO,
     EXERCISE_INSTANCES,
     EXERCISE_POINTS,
+    SPAWN_OFFSET,
+    RIGID_T,
 ];
 
 /// The normal tolerance for a derivative method.
