@@ -201,6 +201,27 @@ mod tests {
     use crate::derivative::implicit_autodiff;
 
     #[test]
+    fn divergence_by_differences_matches_autodiff() {
+        // (4.2b) div(∇F/|∇F|) by central differences against the exact divergence.
+        let s = Implicit::Torus {
+            major: 1.0,
+            minor: 0.35,
+        };
+        for p in [
+            Vector3::new(1.2, 0.3, 0.2),
+            Vector3::new(-0.4, 0.7, -0.25),
+            Vector3::new(0.1, -1.1, 0.3),
+        ] {
+            let exact = h_42b_divergence_autodiff(&s, &p);
+            let fd = h_42b_divergence_fd(|q| s.grad_analytic(q), &p, 1e-5);
+            assert!(
+                (fd - exact).abs() <= 1e-6 * exact.abs().max(1.0),
+                "{p:?}: {fd} vs {exact}"
+            );
+        }
+    }
+
+    #[test]
     fn cofactor_matches_adjugate_transpose() {
         let m = Matrix3::new(2.0, -1.0, 0.5, 0.3, 4.0, 1.0, -2.0, 0.7, 3.0);
         let adj = m.try_inverse().unwrap() * m.determinant();

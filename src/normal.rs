@@ -39,18 +39,36 @@ pub fn normal_as_affine_vector(map: &Affine, n_old: &Vector3<f64>) -> [f64; 4] {
 /// The angle in radians between the lines spanned by `a` and `b` (normals are defined up
 /// to sign by (2.1) and (2.2)). Uses atan2(|a×b|, |a·b|), accurate near 0 and π/2.
 /// Returns NaN when either vector is zero or non-finite.
+///
+/// Each vector is divided by its largest |component| first, so |·|² cannot overflow or
+/// underflow (gradients of surfaces of size 1e±200 still compare).
 pub fn line_angle(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
-    let (na, nb) = (a.norm(), b.norm());
-    if !(na > 0.0 && nb > 0.0 && na.is_finite() && nb.is_finite()) {
+    let (ma, mb) = (a.amax(), b.amax());
+    if !(ma > 0.0 && mb > 0.0 && ma.is_finite() && mb.is_finite()) {
         return f64::NAN;
     }
-    let (ua, ub) = (a / na, b / nb);
+    let (ua, ub) = ((a / ma).normalize(), (b / mb).normalize());
     ua.cross(&ub).norm().atan2(ua.dot(&ub).abs())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn line_angle_is_nan_for_degenerate_vectors() {
+        let x = Vector3::new(1.0, 0.0, 0.0);
+        let z = Vector3::zeros();
+        let inf = Vector3::new(f64::INFINITY, 0.0, 0.0);
+        for (a, b) in [(x, z), (z, x), (x, inf), (inf, x), (z, z)] {
+            assert!(line_angle(&a, &b).is_nan(), "{a:?} {b:?}");
+        }
+        // Scale-invariant, including magnitudes whose squares overflow or underflow.
+        let y = Vector3::new(1.0, 1.0, 0.0);
+        let a = line_angle(&x, &y);
+        assert!((a - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+        assert!((line_angle(&(x * 1e200), &(y * 1e-200)) - a).abs() < 1e-15);
+    }
 
     #[test]
     fn line_angle_basics() {

@@ -196,3 +196,75 @@ fn methods_refuse_surfaces_they_do_not_apply_to() {
     }
     assert!(Method::parse("implicit/nope").is_none());
 }
+
+#[test]
+fn torus_shift_handles_unnormalised_directions() {
+    // t scales as 1/|v|: the shift −(o·v)/|v|² must use the squared norm.
+    let s = Implicit::Torus {
+        major: 1.0,
+        minor: 0.25,
+    };
+    let tgt = Target {
+        implicit: Some(&s),
+        parametric: None,
+        scale: 0.25,
+    };
+    let m = Method::TorusShifted(by_name("quartic-odm").unwrap());
+    let o = [-3.0, 0.2, 0.1];
+    let unit = ts(&intersect(tgt, &ray(o, [1.0, 0.0, 0.0]), &m).unwrap());
+    assert_eq!(unit.len(), 4);
+    for k in [0.25, 3.0, 1e3] {
+        let scaled = ts(&intersect(tgt, &ray(o, [k, 0.0, 0.0]), &m).unwrap());
+        assert_eq!(scaled.len(), 4, "k = {k}");
+        for (a, b) in unit.iter().zip(&scaled) {
+            assert!(
+                (a / k - b).abs() <= 1e-12 * a.abs() / k,
+                "k = {k}: {a} vs {b}"
+            );
+        }
+    }
+}
+
+#[test]
+fn sphere_trace_gives_up_inside_and_far_away() {
+    let b = Implicit::Blend(crate::procedural::Blend::two_spheres(
+        [-0.6, 0.0, 0.0],
+        0.7,
+        [0.6, 0.1, 0.0],
+        0.5,
+        1e-3,
+    ));
+    let tgt = Target {
+        implicit: Some(&b),
+        parametric: None,
+        scale: 0.5,
+    };
+    // Started inside (F < 0): sphere tracing works from outside only.
+    assert!(intersect(
+        tgt,
+        &ray([-0.6, 0.0, 0.0], [1.0, 0.0, 0.0]),
+        &Method::SphereTrace
+    )
+    .unwrap()
+    .is_empty());
+    // Started beyond F > 1e6·scale, it gives up (documented), even aimed at the blend.
+    assert!(intersect(
+        tgt,
+        &ray([-1e7, 0.0, 0.0], [1.0, 0.0, 0.0]),
+        &Method::SphereTrace
+    )
+    .unwrap()
+    .is_empty());
+    // Aimed away, no hit within the step budget.
+    assert!(intersect(
+        tgt,
+        &ray([-3.0, 0.0, 0.0], [-1.0, 0.0, 0.0]),
+        &Method::SphereTrace
+    )
+    .unwrap()
+    .is_empty());
+    // A hit beyond t_max is not reported.
+    let mut r = ray([-3.0, 0.0, 0.0], [1.0, 0.0, 0.0]);
+    r.t_max = 1.0;
+    assert!(intersect(tgt, &r, &Method::SphereTrace).unwrap().is_empty());
+}

@@ -67,50 +67,57 @@ impl Solver for CubicBlinn {
     fn supports(&self, n: usize) -> bool {
         n == 3
     }
+    /// Blinn's products (a·c − b², 4Δ₁Δ₃ − Δ₂²) underflow for roots ≲ 1e-50, so the roots
+    /// are first scaled to magnitude ~1 ([`super::with_root_scaling`]).
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
-        let (a, b, c, d) = (k[3], k[2] / 3.0, k[1] / 3.0, k[0]);
-        let d1 = a * c - b * b;
-        let d2 = a * d - b * c;
-        let d3 = b * d - c * c;
-        let disc = 4.0 * d1 * d3 - d2 * d2;
-        if disc < 0.0 {
-            // One real root.
-            let (t, s) = if b * b * b * d >= a * c * c * c {
-                let (cbar, dbar) = (d1, -2.0 * b * d1 + a * d2);
-                let x = blinn_one_real(a, cbar, dbar, disc);
-                (x - b, a)
-            } else {
-                let (cbar, dbar) = (d3, -d * d2 + 2.0 * c * d3);
-                let x = blinn_one_real(d, cbar, dbar, disc);
-                (-d, x + c)
-            };
-            return Roots::from_real(vec![t / s]);
-        }
-        // Three real roots (Δ ≥ 0).
-        let sq = disc.sqrt();
-        // Large root from the A end.
-        let (ca, da) = (d1, -2.0 * b * d1 + a * d2);
-        let tha = (a * sq).atan2(-da).abs() / 3.0;
-        let r = 2.0 * (-ca).max(0.0).sqrt();
-        let x1a = r * tha.cos();
-        let x3a = r * (-0.5 * tha.cos() - 3f64.sqrt() / 2.0 * tha.sin());
-        let xl = if x1a + x3a > 2.0 * b { x1a } else { x3a };
-        let (lt, ls) = (xl - b, a);
-        // Small root from the D end.
-        let (cd, ddd) = (d3, -d * d2 + 2.0 * c * d3);
-        let thd = (d * sq).atan2(-ddd).abs() / 3.0;
-        let r = 2.0 * (-cd).max(0.0).sqrt();
-        let x1d = r * thd.cos();
-        let x3d = r * (-0.5 * thd.cos() - 3f64.sqrt() / 2.0 * thd.sin());
-        let xs = if x1d + x3d < 2.0 * c { x1d } else { x3d };
-        let (st, ss) = (-d, xs + c);
-        // Middle root from the remaining factor.
-        let e = ls * ss;
-        let f = -lt * ss - ls * st;
-        let g = lt * st;
-        let (mt, ms) = (c * f - b * g, -b * f + c * e);
-        Roots::from_real(vec![lt / ls, mt / ms, st / ss])
+        super::with_root_scaling(k, blinn)
     }
+}
+
+/// Blinn's method proper, on k (lowest first, k[3] ≠ 0).
+fn blinn(k: &[f64]) -> Roots {
+    let (a, b, c, d) = (k[3], k[2] / 3.0, k[1] / 3.0, k[0]);
+    let d1 = a * c - b * b;
+    let d2 = a * d - b * c;
+    let d3 = b * d - c * c;
+    let disc = 4.0 * d1 * d3 - d2 * d2;
+    if disc < 0.0 {
+        // One real root.
+        let (t, s) = if b * b * b * d >= a * c * c * c {
+            let (cbar, dbar) = (d1, -2.0 * b * d1 + a * d2);
+            let x = blinn_one_real(a, cbar, dbar, disc);
+            (x - b, a)
+        } else {
+            let (cbar, dbar) = (d3, -d * d2 + 2.0 * c * d3);
+            let x = blinn_one_real(d, cbar, dbar, disc);
+            (-d, x + c)
+        };
+        return Roots::from_real(vec![t / s]);
+    }
+    // Three real roots (Δ ≥ 0).
+    let sq = disc.sqrt();
+    // Large root from the A end.
+    let (ca, da) = (d1, -2.0 * b * d1 + a * d2);
+    let tha = (a * sq).atan2(-da).abs() / 3.0;
+    let r = 2.0 * (-ca).max(0.0).sqrt();
+    let x1a = r * tha.cos();
+    let x3a = r * (-0.5 * tha.cos() - 3f64.sqrt() / 2.0 * tha.sin());
+    let xl = if x1a + x3a > 2.0 * b { x1a } else { x3a };
+    let (lt, ls) = (xl - b, a);
+    // Small root from the D end.
+    let (cd, ddd) = (d3, -d * d2 + 2.0 * c * d3);
+    let thd = (d * sq).atan2(-ddd).abs() / 3.0;
+    let r = 2.0 * (-cd).max(0.0).sqrt();
+    let x1d = r * thd.cos();
+    let x3d = r * (-0.5 * thd.cos() - 3f64.sqrt() / 2.0 * thd.sin());
+    let xs = if x1d + x3d < 2.0 * c { x1d } else { x3d };
+    let (st, ss) = (-d, xs + c);
+    // Middle root from the remaining factor.
+    let e = ls * ss;
+    let f = -lt * ss - ls * st;
+    let g = lt * st;
+    let (mt, ms) = (c * f - b * g, -b * f + c * e);
+    Roots::from_real(vec![lt / ls, mt / ms, st / ss])
 }
 
 /// Blinn's single-real-root step on a depressed cubic x³ + 3C̄x + D̄ (scaled by Ã).

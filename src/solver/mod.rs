@@ -99,6 +99,51 @@ pub trait Solver: Sync {
     }
 }
 
+/// Solve k (lowest first, exact degree n) by `inner` after scaling the roots by a power of
+/// two σ = 2^e ≈ max |kᵢ/kₙ|^(1/(n−i)) (a Fujiwara-type bound of the root magnitudes):
+/// u = t/σ has coefficients kᵢ/σ^(n−i), exact in binary unless they under- or overflow, in
+/// which case `inner` runs on k unscaled. Roots are scaled back by σ.
+pub fn with_root_scaling(k: &[f64], inner: fn(&[f64]) -> Roots) -> Roots {
+    let n = k.len() - 1;
+    let e = (0..n)
+        .filter(|&i| k[i] != 0.0)
+        .map(|i| (k[i] / k[n]).abs().log2() / (n - i) as f64)
+        .filter(|x| x.is_finite())
+        .fold(f64::NEG_INFINITY, f64::max);
+    if !e.is_finite() || e.round() == 0.0 {
+        return inner(k);
+    }
+    let e = e.round() as i32;
+    let scaled: Vec<f64> = (0..=n).map(|i| pow2(k[i], -e * (n - i) as i32)).collect();
+    if scaled
+        .iter()
+        .any(|x| !x.is_finite() || (*x != 0.0 && x.abs() < f64::MIN_POSITIVE))
+    {
+        return inner(k);
+    }
+    let r = inner(&scaled);
+    Roots {
+        real: r.real.iter().map(|x| pow2(*x, e)).collect(),
+        complex: r
+            .complex
+            .iter()
+            .map(|(re, im)| (pow2(*re, e), pow2(*im, e)))
+            .collect(),
+    }
+}
+
+/// x·2ⁿ in steps, so the power itself never overflows or underflows.
+pub fn pow2(x: f64, n: i32) -> f64 {
+    let mut v = x;
+    let mut left = n;
+    while left != 0 {
+        let step = left.clamp(-1000, 1000);
+        v *= 2f64.powi(step);
+        left -= step;
+    }
+    v
+}
+
 /// Validate coefficients and drop zero leading coefficients (the degree drops).
 pub fn trim(c: &[f64]) -> Result<&[f64], SolveError> {
     for (index, &value) in c.iter().enumerate() {
@@ -244,3 +289,5 @@ pub fn polish(c: &[f64], mut x: f64, iters: usize) -> f64 {
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_accuracy;

@@ -366,144 +366,151 @@ impl Solver for QuarticOdm {
     fn supports(&self, n: usize) -> bool {
         n == 4
     }
+    /// TOMS 1010 rescales only when its φ₀ overflows; tiny coefficients (roots ≲ 1e-50)
+    /// underflow inside it, so the roots are first scaled to magnitude ~1
+    /// ([`super::with_root_scaling`]).
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
-        let (mut a, mut b, mut c, mut d) = (k[3] / k[4], k[2] / k[4], k[1] / k[4], k[0] / k[4]);
-        let mut rfact = 1.0;
-        let mut p0 = phi0(a, b, c, d, false);
-        if !p0.is_finite() {
-            rfact = quartic_rescale();
-            a /= rfact;
-            b /= rfact * rfact;
-            c /= rfact * rfact * rfact;
-            d /= rfact * rfact * rfact * rfact;
-            p0 = phi0(a, b, c, d, true);
-        }
-        let l1 = a / 2.0;
-        let l3 = b / 6.0 + p0 / 2.0;
-        let del2 = c - a * l3;
-        let d2_0 = 2.0 * b / 3.0 - p0 - l1 * l1;
-        let d3_0 = d - l3 * l3;
-        // Candidate (d2, l2) pairs (eqs. 18–20); keep the one with the least backward error.
-        let mut cands: Vec<(f64, f64)> = vec![];
-        if d2_0 != 0.0 {
-            cands.push((d2_0, del2 / (2.0 * d2_0)));
-        }
-        if del2 != 0.0 {
-            let l2 = 2.0 * d3_0 / del2;
-            if l2 != 0.0 {
-                cands.push((del2 / (2.0 * l2), l2));
-            }
-            cands.push((d2_0, l2));
-        }
-        let (d2, l2) = cands
-            .iter()
-            .copied()
-            .min_by(|x, y| {
-                err_ldlt(b, c, d, x.0, l1, x.1, l3).total_cmp(&err_ldlt(b, c, d, y.0, l1, y.1, l3))
-            })
-            .unwrap_or((0.0, 0.0));
-
-        enum Fact {
-            Real([f64; 4], f64),
-            Complex([C64; 4]),
-            None,
-        }
-        let mut fact = if d2 < 0.0 {
-            // Case I: real factors.
-            let gam = (-d2).sqrt();
-            let (mut aq, mut bq, mut cq, mut dq) =
-                (l1 + gam, l3 + gam * l2, l1 - gam, l3 - gam * l2);
-            if dq.abs() < bq.abs() {
-                dq = d / bq;
-            } else if dq.abs() > bq.abs() {
-                bq = d / dq;
-            }
-            let pick = |vals: Vec<f64>, f: &dyn Fn(f64) -> [f64; 4]| {
-                vals.into_iter()
-                    .map(|v| (v, err_abc(a, b, c, f(v))))
-                    .min_by(|x, y| x.1.total_cmp(&y.1))
-                    .expect("at least one candidate")
-            };
-            let errmin;
-            if aq.abs() < cq.abs() {
-                let mut v = vec![];
-                if dq != 0.0 {
-                    v.push((c - bq * cq) / dq);
-                }
-                if cq != 0.0 {
-                    v.push((b - dq - bq) / cq);
-                }
-                v.push(a - cq);
-                let (best, e) = pick(v, &|x| [x, bq, cq, dq]);
-                aq = best;
-                errmin = e;
-            } else {
-                let mut v = vec![];
-                if bq != 0.0 {
-                    v.push((c - aq * dq) / bq);
-                }
-                if aq != 0.0 {
-                    v.push((b - bq - dq) / aq);
-                }
-                v.push(a - aq);
-                let (best, e) = pick(v, &|x| [aq, bq, x, dq]);
-                cq = best;
-                errmin = e;
-            }
-            Fact::Real([aq, bq, cq, dq], errmin)
-        } else if d2 > 0.0 {
-            // Case II: complex-conjugate factors.
-            let gam = d2.sqrt();
-            let (ac, bc) = (C64::new(l1, gam), C64::new(l3, gam * l2));
-            Fact::Complex([ac, bc, ac.conj(), bc.conj()])
-        } else {
-            Fact::None
-        };
-        // Case III: d2 ≈ 0, try the d2 = 0 factorization and keep the better one.
-        let near_zero = (d2).abs() <= EPS.sqrt() * ((2.0 * b / 3.0).abs() + p0.abs() + l1 * l1);
-        if matches!(fact, Fact::None) || near_zero {
-            let err0 = match &fact {
-                Fact::Real(x, errmin) => rel(x[1] * x[3], d) + errmin,
-                Fact::Complex(x) => err_abcd_complex(a, b, c, d, *x),
-                Fact::None => f64::INFINITY,
-            };
-            let d3 = d - l3 * l3;
-            let (alt, err1) = if d3 <= 0.0 {
-                let s = (-d3).sqrt();
-                let (mut bq1, mut dq1) = (l3 + s, l3 - s);
-                if dq1.abs() < bq1.abs() {
-                    dq1 = d / bq1;
-                } else if dq1.abs() > bq1.abs() {
-                    bq1 = d / dq1;
-                }
-                let x = [l1, bq1, l1, dq1];
-                (Fact::Real(x, 0.0), err_abcd(a, b, c, d, x))
-            } else {
-                let bc = C64::new(l3, d3.sqrt());
-                let x = [C64::new(l1, 0.0), bc, C64::new(l1, 0.0), bc.conj()];
-                (Fact::Complex(x), err_abcd_complex(a, b, c, d, x))
-            };
-            if matches!(fact, Fact::None) || err1 < err0 {
-                fact = alt;
-            }
-        }
-        let mut z: Vec<C64> = match fact {
-            Fact::Real(x, _) => {
-                let [aq, bq, cq, dq] = newton_factors(a, b, c, d, x);
-                let mut v = quadratic_stable(aq, bq).to_vec();
-                v.extend(quadratic_stable(cq, dq));
-                v
-            }
-            Fact::Complex([ac, bc, cc, dc]) => {
-                let mut v = quadratic_complex(ac, bc).to_vec();
-                v.extend(quadratic_complex(cc, dc));
-                v
-            }
-            Fact::None => unreachable!("case III always yields a factorization"),
-        };
-        for zi in z.iter_mut() {
-            *zi *= rfact;
-        }
-        to_roots(&z)
+        super::with_root_scaling(k, odm)
     }
+}
+
+/// The TOMS 1010 algorithm proper, on k (lowest first, k[4] ≠ 0).
+fn odm(k: &[f64]) -> Roots {
+    let (mut a, mut b, mut c, mut d) = (k[3] / k[4], k[2] / k[4], k[1] / k[4], k[0] / k[4]);
+    let mut rfact = 1.0;
+    let mut p0 = phi0(a, b, c, d, false);
+    if !p0.is_finite() {
+        rfact = quartic_rescale();
+        a /= rfact;
+        b /= rfact * rfact;
+        c /= rfact * rfact * rfact;
+        d /= rfact * rfact * rfact * rfact;
+        p0 = phi0(a, b, c, d, true);
+    }
+    let l1 = a / 2.0;
+    let l3 = b / 6.0 + p0 / 2.0;
+    let del2 = c - a * l3;
+    let d2_0 = 2.0 * b / 3.0 - p0 - l1 * l1;
+    let d3_0 = d - l3 * l3;
+    // Candidate (d2, l2) pairs (eqs. 18–20); keep the one with the least backward error.
+    let mut cands: Vec<(f64, f64)> = vec![];
+    if d2_0 != 0.0 {
+        cands.push((d2_0, del2 / (2.0 * d2_0)));
+    }
+    if del2 != 0.0 {
+        let l2 = 2.0 * d3_0 / del2;
+        if l2 != 0.0 {
+            cands.push((del2 / (2.0 * l2), l2));
+        }
+        cands.push((d2_0, l2));
+    }
+    let (d2, l2) = cands
+        .iter()
+        .copied()
+        .min_by(|x, y| {
+            err_ldlt(b, c, d, x.0, l1, x.1, l3).total_cmp(&err_ldlt(b, c, d, y.0, l1, y.1, l3))
+        })
+        .unwrap_or((0.0, 0.0));
+
+    enum Fact {
+        Real([f64; 4], f64),
+        Complex([C64; 4]),
+        None,
+    }
+    let mut fact = if d2 < 0.0 {
+        // Case I: real factors.
+        let gam = (-d2).sqrt();
+        let (mut aq, mut bq, mut cq, mut dq) = (l1 + gam, l3 + gam * l2, l1 - gam, l3 - gam * l2);
+        if dq.abs() < bq.abs() {
+            dq = d / bq;
+        } else if dq.abs() > bq.abs() {
+            bq = d / dq;
+        }
+        let pick = |vals: Vec<f64>, f: &dyn Fn(f64) -> [f64; 4]| {
+            vals.into_iter()
+                .map(|v| (v, err_abc(a, b, c, f(v))))
+                .min_by(|x, y| x.1.total_cmp(&y.1))
+                .expect("at least one candidate")
+        };
+        let errmin;
+        if aq.abs() < cq.abs() {
+            let mut v = vec![];
+            if dq != 0.0 {
+                v.push((c - bq * cq) / dq);
+            }
+            if cq != 0.0 {
+                v.push((b - dq - bq) / cq);
+            }
+            v.push(a - cq);
+            let (best, e) = pick(v, &|x| [x, bq, cq, dq]);
+            aq = best;
+            errmin = e;
+        } else {
+            let mut v = vec![];
+            if bq != 0.0 {
+                v.push((c - aq * dq) / bq);
+            }
+            if aq != 0.0 {
+                v.push((b - bq - dq) / aq);
+            }
+            v.push(a - aq);
+            let (best, e) = pick(v, &|x| [aq, bq, x, dq]);
+            cq = best;
+            errmin = e;
+        }
+        Fact::Real([aq, bq, cq, dq], errmin)
+    } else if d2 > 0.0 {
+        // Case II: complex-conjugate factors.
+        let gam = d2.sqrt();
+        let (ac, bc) = (C64::new(l1, gam), C64::new(l3, gam * l2));
+        Fact::Complex([ac, bc, ac.conj(), bc.conj()])
+    } else {
+        Fact::None
+    };
+    // Case III: d2 ≈ 0, try the d2 = 0 factorization and keep the better one.
+    let near_zero = (d2).abs() <= EPS.sqrt() * ((2.0 * b / 3.0).abs() + p0.abs() + l1 * l1);
+    if matches!(fact, Fact::None) || near_zero {
+        let err0 = match &fact {
+            Fact::Real(x, errmin) => rel(x[1] * x[3], d) + errmin,
+            Fact::Complex(x) => err_abcd_complex(a, b, c, d, *x),
+            Fact::None => f64::INFINITY,
+        };
+        let d3 = d - l3 * l3;
+        let (alt, err1) = if d3 <= 0.0 {
+            let s = (-d3).sqrt();
+            let (mut bq1, mut dq1) = (l3 + s, l3 - s);
+            if dq1.abs() < bq1.abs() {
+                dq1 = d / bq1;
+            } else if dq1.abs() > bq1.abs() {
+                bq1 = d / dq1;
+            }
+            let x = [l1, bq1, l1, dq1];
+            (Fact::Real(x, 0.0), err_abcd(a, b, c, d, x))
+        } else {
+            let bc = C64::new(l3, d3.sqrt());
+            let x = [C64::new(l1, 0.0), bc, C64::new(l1, 0.0), bc.conj()];
+            (Fact::Complex(x), err_abcd_complex(a, b, c, d, x))
+        };
+        if matches!(fact, Fact::None) || err1 < err0 {
+            fact = alt;
+        }
+    }
+    let mut z: Vec<C64> = match fact {
+        Fact::Real(x, _) => {
+            let [aq, bq, cq, dq] = newton_factors(a, b, c, d, x);
+            let mut v = quadratic_stable(aq, bq).to_vec();
+            v.extend(quadratic_stable(cq, dq));
+            v
+        }
+        Fact::Complex([ac, bc, cc, dc]) => {
+            let mut v = quadratic_complex(ac, bc).to_vec();
+            v.extend(quadratic_complex(cc, dc));
+            v
+        }
+        Fact::None => unreachable!("case III always yields a factorization"),
+    };
+    for zi in z.iter_mut() {
+        *zi *= rfact;
+    }
+    to_roots(&z)
 }

@@ -1,0 +1,165 @@
+//! Accuracy tests that pin the solvers' numbers, not only their root counts: complex root
+//! values, and the certified accuracy of the closed-form solvers across magnitudes (these
+//! were added where mutation testing showed the count-only tests let wrong values through).
+
+use super::*;
+use crate::certified::{expanded, real_roots};
+use crate::poly::{Coeff, Poly1};
+use num_rational::BigRational;
+
+/// The certified real roots of the f64 polynomial `c`.
+fn certified(c: &[f64]) -> Vec<f64> {
+    let p = Poly1::new(c.iter().map(|x| BigRational::from_f64(*x)).collect());
+    expanded(&real_roots(&p, f64::NEG_INFINITY, f64::INFINITY).expect("certifiable"))
+}
+
+fn sorted(mut v: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    v.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    v
+}
+
+fn close(got: &[(f64, f64)], want: &[(f64, f64)], tol: f64) -> bool {
+    got.len() == want.len()
+        && sorted(got.to_vec())
+            .iter()
+            .zip(sorted(want.to_vec()))
+            .all(|(g, w)| (g.0 - w.0).abs() <= tol && (g.1 - w.1).abs() <= tol)
+}
+
+#[test]
+fn complex_roots_have_the_right_values() {
+    // t² + 2t + 5 = 0: −1 ± 2i.
+    for s in [&QuadraticNaive as &dyn Solver, &QuadraticStable] {
+        let r = s.solve(&[5.0, 2.0, 1.0]).unwrap();
+        assert!(r.real.is_empty(), "{}", s.name());
+        assert!(
+            close(&r.complex, &[(-1.0, 2.0), (-1.0, -2.0)], 1e-15),
+            "{}: {r:?}",
+            s.name()
+        );
+    }
+    // (t − 1)(t² + 2t + 5) = t³ + t² + 3t − 5.
+    for s in [&CubicCardano as &dyn Solver, &CubicBlinn] {
+        let r = s.solve(&[-5.0, 3.0, 1.0, 1.0]).unwrap();
+        assert_eq!(r.real.len(), 1, "{}: {r:?}", s.name());
+        assert!((r.real[0] - 1.0).abs() < 1e-14, "{}: {r:?}", s.name());
+        if !r.complex.is_empty() {
+            assert!(
+                close(&r.complex, &[(-1.0, 2.0), (-1.0, -2.0)], 1e-13),
+                "{}: {r:?}",
+                s.name()
+            );
+        }
+    }
+    // (t² + 2t + 5)(t² − 4t + 13) = t⁴ − 2t³ + 10t² + 6t + 65: −1 ± 2i, 2 ± 3i.
+    let want = [(-1.0, 2.0), (-1.0, -2.0), (2.0, 3.0), (2.0, -3.0)];
+    for s in [
+        &QuarticOdm as &dyn Solver,
+        &QuarticFerrari,
+        &CompanionEigen,
+        &Aberth,
+    ] {
+        let r = s.solve(&[65.0, 6.0, 10.0, -2.0, 1.0]).unwrap();
+        assert!(r.real.is_empty(), "{}: {r:?}", s.name());
+        assert!(close(&r.complex, &want, 1e-12), "{}: {r:?}", s.name());
+    }
+}
+
+/// Max relative error of `got` against `want` (∞ on a count mismatch).
+fn max_rel(got: &[f64], want: &[f64]) -> f64 {
+    if got.len() != want.len() {
+        return f64::INFINITY;
+    }
+    got.iter()
+        .zip(want)
+        .map(|(g, w)| (g - w).abs() / w.abs().max(f64::MIN_POSITIVE))
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn closed_form_solvers_stay_accurate_across_magnitudes() {
+    // Roots scaled by 10^k: k = ±100 takes the quartic through TOMS 1010's rescaling and
+    // large-coefficient branches (the coefficients reach 1e±400 before scaling).
+    let shapes: [&[f64]; 3] = [
+        &[-3.1, -0.7, 0.4, 2.9],
+        &[-2.0, 1e-3, 5.0, 7.5],
+        &[0.5, 1.5, 2.5, 3.5],
+    ];
+    for k in (-100..=100).step_by(10) {
+        let s = 10f64.powi(k);
+        for shape in shapes {
+            let roots: Vec<f64> = shape.iter().map(|r| r * s).collect();
+            let c = crate::families::from_roots(&roots);
+            if c.iter()
+                .any(|x| !x.is_finite() || (*x != 0.0 && x.abs() < 1e-300))
+            {
+                continue;
+            }
+            let want = certified(&c);
+            let got = QuarticOdm.solve(&c).unwrap().real;
+            let e = max_rel(&got, &want);
+            assert!(
+                e <= 1e-12,
+                "quartic-odm, roots {roots:?}: {got:?} vs {want:?} ({e:e})"
+            );
+            // Cubic and quadratic parts of the same shapes.
+            let c3 = crate::families::from_roots(&roots[..3]);
+            let w3 = certified(&c3);
+            // Cardano is the textbook form, unscaled: it underflows below ~1e-50 (recorded in
+            // `cardano_underflows_for_tiny_roots`), so it is held to this range only.
+            let solvers: &[&dyn Solver] = if k >= -50 {
+                &[&CubicBlinn, &CubicCardano]
+            } else {
+                &[&CubicBlinn]
+            };
+            for solver in solvers {
+                let g3 = solver.solve(&c3).unwrap().real;
+                let e3 = max_rel(&g3, &w3);
+                assert!(
+                    e3 <= 1e-9,
+                    "{}, roots {:?}: {g3:?} vs {w3:?} ({e3:e})",
+                    solver.name(),
+                    &roots[..3]
+                );
+            }
+            let c2 = crate::families::from_roots(&roots[..2]);
+            let g2 = QuadraticStable.solve(&c2).unwrap().real;
+            let e2 = max_rel(&g2, &certified(&c2));
+            assert!(
+                e2 <= 4.0 * f64::EPSILON,
+                "quadratic-stable {:?}: {e2:e}",
+                &roots[..2]
+            );
+        }
+    }
+}
+
+#[test]
+fn quartic_odm_mixed_real_and_complex_at_scale() {
+    // (t − 2s)(t + 3s)(t² + 2s t + 5s²) = t⁴ + 3s t³ + s² t² − 7s³ t − 30s⁴: two real
+    // roots beside a complex pair, s = 10^k.
+    for k in [-60, -20, 0, 20, 60] {
+        let s = 10f64.powi(k);
+        let c = [-30.0 * s.powi(4), -7.0 * s.powi(3), s * s, 3.0 * s, 1.0];
+        let want = certified(&c);
+        let r = QuarticOdm.solve(&c).unwrap();
+        let e = max_rel(&r.real, &want);
+        assert!(e <= 1e-13, "s = {s:e}: {r:?} vs {want:?}");
+        assert!(
+            close(&r.complex, &[(-s, 2.0 * s), (-s, -2.0 * s)], 1e-12 * s),
+            "s = {s:e}: {r:?}"
+        );
+    }
+}
+
+#[test]
+fn cardano_underflows_for_tiny_roots() {
+    // An expected failure, recorded: if Cardano starts meeting 1e-9 at 1e-70, say so.
+    let roots = [-3.1e-70, -0.7e-70, 0.4e-70];
+    let c = crate::families::from_roots(&roots);
+    let e = max_rel(&CubicCardano.solve(&c).unwrap().real, &certified(&c));
+    assert!(e > 1e-9, "cubic-cardano now handles roots of 1e-70 ({e:e})");
+    // The root-scaled Blinn form does.
+    let eb = max_rel(&CubicBlinn.solve(&c).unwrap().real, &certified(&c));
+    assert!(eb <= 1e-14, "{eb:e}");
+}
