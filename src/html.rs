@@ -113,7 +113,9 @@ pub fn page(r: &Report, o: &Outcome, summary: &[SummaryRow], plots: &[Plot]) -> 
     }
     s.push_str("</table>");
     let pareto = crate::pareto::tables(&r.checks, &r.timings);
-    s.push_str(&from_markdown(&crate::report::pareto_section(&pareto)));
+    s.push_str(&from_markdown(&crate::report::pareto_section(
+        &pareto, &r.checks,
+    )));
     s.push_str(&from_markdown(&crate::report::sweep_section(
         &crate::sweep::breakdowns(&crate::sweep::points(&r.checks)),
     )));

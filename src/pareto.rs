@@ -162,8 +162,48 @@ pub fn fastest_within<'a>(rows: &'a [ParetoRow], family: &str, need: f64) -> Opt
         .min_by(|a, b| a.ns_median.total_cmp(&b.ns_median))
 }
 
+/// For a sweep family that no method meets over its whole range: the method whose
+/// sustained breakdown at `NEEDS[j]` (the k from which it stays above the need) comes
+/// latest, minimum over the family's surfaces, ties to the faster; with that k (None: on
+/// every surface it recovers, so its failures are isolated points such as k = 0).
+pub fn holds_furthest<'a>(
+    rows: &'a [ParetoRow],
+    breakdowns: &[crate::sweep::Breakdown],
+    family: &str,
+    j: usize,
+) -> Option<(&'a ParetoRow, Option<f64>)> {
+    let first = |m: &str| -> Option<Option<f64>> {
+        let mine: Vec<Option<f64>> = breakdowns
+            .iter()
+            .filter(|b| b.method == m && format!("{}/{}", b.case, b.sweep) == family)
+            .map(|b| b.sustained[j])
+            .collect();
+        if mine.is_empty() {
+            return None;
+        }
+        // The earliest breakdown over the surfaces (None = never).
+        Some(
+            mine.into_iter()
+                .fold(None, |acc: Option<f64>, k| match (acc, k) {
+                    (None, k) => k,
+                    (a, None) => a,
+                    (Some(a), Some(b)) => Some(a.min(b)),
+                }),
+        )
+    };
+    let key = |k: Option<f64>| k.unwrap_or(f64::INFINITY);
+    rows.iter()
+        .filter(|r| r.family == family)
+        .filter_map(|r| first(&r.method).map(|k| (r, k)))
+        .max_by(|a, b| {
+            key(a.1)
+                .total_cmp(&key(b.1))
+                .then(b.0.ns_median.total_cmp(&a.0.ns_median))
+        })
+}
+
 /// One generated line per family: what to use for each accuracy need.
-pub fn recommendation(rows: &[ParetoRow]) -> Vec<String> {
+pub fn recommendation(rows: &[ParetoRow], breakdowns: &[crate::sweep::Breakdown]) -> Vec<String> {
     let mut fams: Vec<&str> = vec![];
     for r in rows {
         if !fams.contains(&r.family.as_str()) {
@@ -175,9 +215,20 @@ pub fn recommendation(rows: &[ParetoRow]) -> Vec<String> {
         .map(|f| {
             let parts: Vec<String> = NEEDS
                 .iter()
-                .map(|need| match fastest_within(rows, f, *need) {
+                .enumerate()
+                .map(|(j, need)| match fastest_within(rows, f, *need) {
                     Some(r) => format!("≤ {need:e}: `{}` ({:.0} ns)", r.method, r.ns_median),
-                    None => format!("≤ {need:e}: none of the methods run here"),
+                    None => match holds_furthest(rows, breakdowns, f, j) {
+                        Some((r, Some(k))) => format!(
+                            "≤ {need:e}: no method over the whole sweep; `{}` holds it furthest (above it from k = {k} on)",
+                            r.method
+                        ),
+                        Some((r, None)) => format!(
+                            "≤ {need:e}: no method on every ray; `{}` fails it only at isolated points (no sustained breakdown)",
+                            r.method
+                        ),
+                        None => format!("≤ {need:e}: none of the methods run here"),
+                    },
                 })
                 .collect();
             format!("**{f}** — {}", parts.join("; "))
@@ -222,7 +273,7 @@ mod tests {
             fastest_within(&rows, "f", 1e-6).map(|r| r.method.as_str()),
             Some("fast-rough")
         );
-        let rec = recommendation(&rows);
+        let rec = recommendation(&rows, &[]);
         assert_eq!(rec.len(), 1);
         assert!(
             rec[0].contains("`slow-exact`") && rec[0].contains("`fast-rough`"),
@@ -230,6 +281,26 @@ mod tests {
             rec[0]
         );
         rows[1].failures = 1;
-        assert!(recommendation(&rows)[0].contains("≤ 1e-12: none"));
+        assert!(recommendation(&rows, &[])[0].contains("≤ 1e-12: none"));
+        // In a sweep family, the method that breaks latest is named.
+        let b = |m: &str, k: Option<f64>| crate::sweep::Breakdown {
+            case: "c".into(),
+            surface: "s".into(),
+            sweep: "sw".into(),
+            method: m.into(),
+            first: [k, k],
+            sustained: [k, k],
+            missed_or_spurious: 0.0,
+        };
+        for r in rows.iter_mut() {
+            r.family = "c/sw".into();
+        }
+        let bd = [
+            b("fast-rough", Some(3.0)),
+            b("slow-exact", Some(7.0)),
+            b("slow-rough", Some(5.0)),
+        ];
+        let (r, k) = holds_furthest(&rows, &bd, "c/sw", 0).unwrap();
+        assert_eq!((r.method.as_str(), k), ("slow-exact", Some(7.0)));
     }
 }

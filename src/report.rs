@@ -478,9 +478,10 @@ pub fn markdown(
     s.push_str(&sweep_section(&crate::sweep::breakdowns(
         &crate::sweep::points(&r.checks),
     )));
-    s.push_str(&pareto_section(&crate::pareto::tables(
-        &r.checks, &r.timings,
-    )));
+    s.push_str(&pareto_section(
+        &crate::pareto::tables(&r.checks, &r.timings),
+        &r.checks,
+    ));
     s.push_str(&fd_section(&crate::fd_step::optima(
         &crate::fd_step::points(&r.checks),
     )));
@@ -671,13 +672,14 @@ pub fn merge(dirs: &[PathBuf]) -> anyhow::Result<Report> {
 }
 
 /// The intersection Pareto tables per problem family, and the generated recommendation.
-pub fn pareto_section(rows: &[crate::pareto::ParetoRow]) -> String {
+pub fn pareto_section(rows: &[crate::pareto::ParetoRow], checks: &[Check]) -> String {
     let mut s = String::new();
     if rows.is_empty() {
         return s;
     }
     s.push_str("\n## Intersections: what to use for what accuracy\n\nGenerated from this run's tables below: per problem family, the fastest method whose max relative t error is within the need with no failed ray.\n\n");
-    for line in crate::pareto::recommendation(rows) {
+    let bd = crate::sweep::breakdowns(&crate::sweep::points(checks));
+    for line in crate::pareto::recommendation(rows, &bd) {
         let _ = writeln!(s, "- {line}");
     }
     s.push_str("\n## Intersections: speed–accuracy per problem family\n\nA family is a ray sweep of one case (over its surfaces) or the random and explicit rays of one surface. ns: median over the family's surfaces of the per-ray median time (rays run in parallel, so times are indicative; compare within one run). Errors: relative t error against the certified reference (∞: wrong hit count). ★: on the Pareto front of median ns against p99 error. Also in `pareto.csv`.\n");
