@@ -20,8 +20,8 @@ struct Cli {
 #[derive(Subcommand)]
 enum Cmd {
     /// Run case files and write checks.csv, summary.csv, lecture.csv, findings.csv,
-    /// timings.csv, solvers.csv, sweeps.csv, embree.csv, work.csv, plots/, report.md and
-    /// index.html into DIR.
+    /// timings.csv, solvers.csv, sweeps.csv, pareto.csv, embree.csv, images.csv, work.csv,
+    /// plots/, images/, report.md and index.html into DIR.
     ///
     /// Exit status: 0 when every check passes (declared expected failures excepted),
     /// 1 when a check fails or an expected failure starts passing, 2 for invalid input

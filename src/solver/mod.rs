@@ -103,17 +103,24 @@ pub trait Solver: Sync {
 /// two σ = 2^e ≈ max |kᵢ/kₙ|^(1/(n−i)) (a Fujiwara-type bound of the root magnitudes):
 /// u = t/σ has coefficients kᵢ/σ^(n−i), exact in binary unless they under- or overflow, in
 /// which case `inner` runs on k unscaled. Roots are scaled back by σ.
+///
+/// The bound is taken from the binary exponents alone (no division or logarithm), and roots
+/// within 2^±32 are solved unscaled, so the common case costs a few integer operations.
 pub fn with_root_scaling(k: &[f64], inner: fn(&[f64]) -> Roots) -> Roots {
     let n = k.len() - 1;
+    // Binary exponent of a finite non-zero (subnormals count as −1023).
+    let ex = |x: f64| ((x.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    let en = ex(k[n]);
     let e = (0..n)
         .filter(|&i| k[i] != 0.0)
-        .map(|i| (k[i] / k[n]).abs().log2() / (n - i) as f64)
-        .filter(|x| x.is_finite())
-        .fold(f64::NEG_INFINITY, f64::max);
-    if !e.is_finite() || e.round() == 0.0 {
+        .map(|i| (ex(k[i]) - en).div_euclid((n - i) as i32))
+        .max();
+    let Some(e) = e else {
+        return inner(k);
+    };
+    if e.abs() <= 32 {
         return inner(k);
     }
-    let e = e.round() as i32;
     let scaled: Vec<f64> = (0..=n).map(|i| pow2(k[i], -e * (n - i) as i32)).collect();
     if scaled
         .iter()
