@@ -337,6 +337,30 @@ fn bad_cases_exit_2_with_a_clear_message_and_no_report() {
             "duplicate_case.toml",
             &["duplicate_case.toml", "duplicate case name `sphere`"],
         ),
+        (
+            "vary_kind.toml",
+            &[
+                "vary_kind.toml",
+                "vary.kind",
+                "`thin` applies to surface kinds torus",
+            ],
+        ),
+        (
+            "image_fov.toml",
+            &["image_fov.toml", "[image]", "fov", "0 < fov < 180"],
+        ),
+        (
+            "surface_name.toml",
+            &["surface_name.toml", "field `name`", "without `@`"],
+        ),
+        (
+            "cluster_sweep.toml",
+            &[
+                "cluster_sweep.toml",
+                "unknown sweep `pair-gapp`",
+                "pair-gap, multiplicity",
+            ],
+        ),
     ];
     for (file, words) in expect {
         let d = tmpdir(file);
@@ -570,4 +594,60 @@ fn embree_oracle_agrees_on_sphere_and_torus_meshes() {
     };
     assert!(err("es", "64") < err("es", "16") / 4.0);
     assert!(out.join("plots/embree-convergence.png").exists());
+}
+
+#[test]
+fn extremes_write_surface_sweeps_pareto_tables_and_error_images() {
+    let d = tmpdir("extremes");
+    let case = write_case(
+        &d,
+        "x.toml",
+        "name='x'\nsamples=1\nformulas=['3.1']\nexpect_fail=['3.1']\n\
+         [rays]\nmethods=['implicit/quartic-odm','torus-shifted/quartic-odm','implicit/quartic-ferrari']\n\
+         [image]\nsize=12\ncameras=[{name='near', eye=[0.5,-4.0,2.0], look_at=[0.0,0.0,0.0], fov=40.0}]\n\
+         [[surface]]\nname='t'\nkind='torus'\nmajor=1.0\nminor=0.5\nvary={kind='thin', exponents=[1, 5], step=2}\n",
+    );
+    let out = d.join("o");
+    let o = run(&["run", &case, "--out", out.to_str().unwrap()]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    // One surface per exponent, rays tagged by family; expectations judged for `t` as a whole.
+    let sweeps = std::fs::read_to_string(out.join("sweeps.csv")).unwrap();
+    for k in ["1", "3", "5"] {
+        assert!(
+            sweeps.contains(&format!(
+                "x,t,thin-tube,torus-shifted/quartic-odm,{k}.0,k={k},"
+            )),
+            "{sweeps}"
+        );
+    }
+    // Pareto rows per family, with a front.
+    let pareto = std::fs::read_to_string(out.join("pareto.csv")).unwrap();
+    assert!(
+        pareto
+            .lines()
+            .any(|l| l.starts_with("x/thin-graze,torus-shifted/quartic-odm,3,")),
+        "{pareto}"
+    );
+    assert!(
+        pareto.lines().skip(1).any(|l| l.ends_with(",true")),
+        "{pareto}"
+    );
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("## Intersections: what to use for what accuracy"));
+    assert!(md.contains("**x/thin-graze** — ≤ 1e-12:"), "{md}");
+    // Error images: 3 surfaces × (3 methods + normal, K, H), each a 12 × 12 PNG, plus the legend.
+    let images = std::fs::read_to_string(out.join("images.csv")).unwrap();
+    assert_eq!(images.lines().count(), 1 + 3 * 6, "{images}");
+    let png = std::fs::read(out.join("images/t@k=3-near-torus-shifted_quartic-odm.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    assert_eq!(u32::from_be_bytes(png[16..20].try_into().unwrap()), 12);
+    assert!(out.join("images/legend.png").exists());
+    assert!(std::fs::read_to_string(out.join("index.html"))
+        .unwrap()
+        .contains("images/t@k=1-near-normal.png"));
 }
