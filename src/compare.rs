@@ -8,9 +8,10 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// Errors at or below this are treated as equal to it before taking ratios (a baseline
-/// error of exactly 0 must not make any new rounding error a regression).
-pub const ERROR_FLOOR: f64 = 1e-300;
+/// Errors at or below this are treated as equal to it before taking ratios: a baseline
+/// error of exactly 0 must not make a new rounding error a regression. 4ε, a few roundings
+/// of a relative error or an angle in radians (the metrics compared here).
+pub const ERROR_FLOOR: f64 = 4.0 * f64::EPSILON;
 
 /// One regression (a row of `compare.csv`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
