@@ -390,9 +390,6 @@ pub fn sphere_trace(s: &Implicit, lipschitz: f64, ray: &Ray, scale: f64) -> Opti
         }
         if f > 1e6 * scale || f < 0.0 {
             // Far away, or started inside: sphere tracing from outside only.
-            if f < 0.0 {
-                return None;
-            }
             return None;
         }
         t += f / (lipschitz * speed);

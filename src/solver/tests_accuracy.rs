@@ -163,3 +163,75 @@ fn cardano_underflows_for_tiny_roots() {
     let eb = max_rel(&CubicBlinn.solve(&c).unwrap().real, &certified(&c));
     assert!(eb <= 1e-14, "{eb:e}");
 }
+
+#[test]
+fn cubics_with_one_real_root_in_both_blinn_branches_and_non_monic() {
+    // (t − r)(t² + p t + q) with q > p²/4, scaled by a non-power-of-two leading coefficient,
+    // so that both of Blinn's one-real-root branches (b³d ≥ ac³ and its complement) and
+    // Cardano's normalisation by the leading coefficient are exercised.
+    for (r, p, q) in [
+        (5.0, 2.0, 5.0),
+        (-0.1, -4.0, 13.0),
+        (0.3, 0.1, 40.0),
+        (-7.0, 1.0, 0.5),
+    ] {
+        for lead in [1.0, 3.7, -0.29] {
+            let c: Vec<f64> = [-r * q, q - r * p, p - r, 1.0]
+                .iter()
+                .map(|x| x * lead)
+                .collect();
+            let want = certified(&c);
+            assert_eq!(want.len(), 1, "{c:?}");
+            for s in [&CubicBlinn as &dyn Solver, &CubicCardano] {
+                let got = s.solve(&c).unwrap().real;
+                let e = max_rel(&got, &want);
+                assert!(
+                    e <= 1e-13,
+                    "{} on r = {r}, p = {p}, q = {q}, lead {lead}: {got:?} vs {want:?}",
+                    s.name()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn fma_discriminant_is_nearly_exact() {
+    // Kahan: b² − 4ac with an error of at most ~2 ulp of the result, even when b² ≈ 4ac.
+    use super::quadratic::discriminant_fma;
+    let q = |x: f64| BigRational::from_f64(x);
+    for (a, b, c) in [
+        (1.0, 2.0 + 2f64.powi(-30), 1.0),
+        (0.1, 0.6324555320336759, 1.0),
+        (3.0, 1e8, 8.333333333333333e14),
+        (1.0 + f64::EPSILON, 2.0, 1.0 - f64::EPSILON),
+    ] {
+        let exact = q(b) * q(b) - q(4.0) * q(a) * q(c);
+        let d = discriminant_fma(a, b, c);
+        let diff = q(d) - exact.clone();
+        let err = if diff < q(0.0) { -diff } else { diff };
+        let ulp = f64::EPSILON
+            * crate::exact::div_to_f64(exact.numer(), exact.denom())
+                .abs()
+                .max(f64::MIN_POSITIVE);
+        assert!(err <= q(2.0 * ulp), "a = {a}, b = {b}, c = {c}: D = {d:e}");
+    }
+}
+
+#[test]
+fn a_zero_discriminant_gives_a_real_double_root() {
+    // (t − 1)² and (t + 0.5)²: D = 0 exactly.
+    for (c, r) in [([1.0, -2.0, 1.0], 1.0), ([0.25, 1.0, 1.0], -0.5)] {
+        for s in [&QuadraticNaive as &dyn Solver, &QuadraticStable] {
+            let got = s.solve(&c).unwrap();
+            assert_eq!(got.real, vec![r, r], "{}: {got:?}", s.name());
+            assert!(got.complex.is_empty());
+        }
+    }
+    // The degree message names what each solver supports.
+    let e = QuadraticNaive
+        .solve(&[1.0, 1.0, 1.0, 1.0])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("supports degree 2"), "{e}");
+}
