@@ -235,3 +235,24 @@ fn a_zero_discriminant_gives_a_real_double_root() {
         .to_string();
     assert!(e.contains("supports degree 2"), "{e}");
 }
+
+#[test]
+fn quartic_odm_meets_its_accuracy_target_on_sample_b() {
+    // TOMS 1010's own test set (4 real roots uniform in (−0.5, 0.5)): the target of the
+    // solver comparison is a median relative error ≤ 1e-15, with no wrong root count; p99 ≤
+    // 1e-12. Degrading the candidate selection (the backward-error estimates) or the
+    // refinement shows up here even when every root stays within 1e-9.
+    let problems = crate::families::generate("sample-b", 400, 7);
+    let mut errs: Vec<f64> = problems
+        .iter()
+        .map(|p| {
+            let got = QuarticOdm.solve(&p.coeffs).unwrap().real;
+            max_rel(&got, &p.reference)
+        })
+        .collect();
+    errs.sort_by(f64::total_cmp);
+    let (median, p99) = (errs[errs.len() / 2], errs[errs.len() * 99 / 100]);
+    assert!(errs.iter().all(|e| e.is_finite()), "a wrong root count");
+    assert!(median <= 1e-15, "median {median:e}");
+    assert!(p99 <= 1e-12, "p99 {p99:e}");
+}
