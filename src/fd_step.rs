@@ -26,7 +26,9 @@ pub const MIN_STEPS: usize = 4;
 /// FD curves from the checks, in first-appearance order, only for (case, surface, formula)
 /// groups with at least [`MIN_STEPS`] distinct steps.
 pub fn points(checks: &[Check]) -> Vec<FdPoint> {
-    let mut groups: Vec<((String, String, String), Vec<(f64, Vec<f64>)>)> = vec![];
+    // (case, surface, formula) → [(h, errors)]
+    type Group = ((String, String, String), Vec<(f64, Vec<f64>)>);
+    let mut groups: Vec<Group> = vec![];
     for c in checks {
         let Some(Method::Fd(h)) = Method::parse(&c.method) else {
             continue;
