@@ -256,3 +256,54 @@ fn quartic_odm_meets_its_accuracy_target_on_sample_b() {
     assert!(median <= 1e-15, "median {median:e}");
     assert!(p99 <= 1e-12, "p99 {p99:e}");
 }
+
+/// Monic coefficients (lowest first) of Π (t − root) over the real roots and complex pairs.
+fn expand_roots(r: &Roots) -> Vec<f64> {
+    let mut c = vec![1.0];
+    let mul = |c: &[f64], f: &[f64]| {
+        let mut out = vec![0.0; c.len() + f.len() - 1];
+        for (i, a) in c.iter().enumerate() {
+            for (j, b) in f.iter().enumerate() {
+                out[i + j] += a * b;
+            }
+        }
+        out
+    };
+    for x in &r.real {
+        c = mul(&c, &[-x, 1.0]);
+    }
+    for (re, im) in r.complex.iter().filter(|(_, im)| *im > 0.0) {
+        c = mul(&c, &[re * re + im * im, -2.0 * re, 1.0]);
+    }
+    c
+}
+
+#[test]
+fn quartic_odm_is_backward_stable() {
+    // TOMS 1010's claim: the roots are the exact roots of a quartic whose coefficients are
+    // within a few ε of the input's (relative to the largest monic coefficient). The chain —
+    // φ₀, the LDLᵀ candidates chosen by their backward errors, the Newton refinement — shows
+    // up here as a whole.
+    let mut worst = 0.0f64;
+    for fam in ["sample-b", "random-coeffs", "torus-rays"] {
+        for p in crate::families::generate(fam, 400, 3) {
+            let k = &p.coeffs;
+            let monic: Vec<f64> = k.iter().map(|x| x / k[4]).collect();
+            let r = QuarticOdm.solve(k).unwrap();
+            assert_eq!(r.real.len() + r.complex.len(), 4, "{fam}: {r:?}");
+            let back = expand_roots(&r);
+            let norm = monic.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let e = (0..4)
+                .map(|i| (back[i] - monic[i]).abs())
+                .fold(0.0, f64::max)
+                / norm;
+            worst = worst.max(e);
+        }
+    }
+    // Measured worst 1.04e-15 (4.7ε) over these 1200; expanding the roots back in f64 adds a
+    // few roundings more, so 16ε.
+    assert!(
+        worst <= 16.0 * f64::EPSILON,
+        "worst backward error {worst:e}"
+    );
+}
