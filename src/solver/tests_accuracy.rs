@@ -285,7 +285,7 @@ fn quartic_odm_is_backward_stable() {
     // φ₀, the LDLᵀ candidates chosen by their backward errors, the Newton refinement — shows
     // up here as a whole.
     let mut worst = 0.0f64;
-    for fam in ["sample-b", "random-coeffs", "torus-rays"] {
+    for fam in ["sample-b", "random-coeffs", "torus-rays", "clustered"] {
         for p in crate::families::generate(fam, 400, 3) {
             let k = &p.coeffs;
             let monic: Vec<f64> = k.iter().map(|x| x / k[4]).collect();
@@ -300,7 +300,7 @@ fn quartic_odm_is_backward_stable() {
             worst = worst.max(e);
         }
     }
-    // Measured worst 1.04e-15 (4.7ε) over these 1200; expanding the roots back in f64 adds a
+    // Measured worst 1.04e-15 (4.7ε) over these 1600; expanding the roots back in f64 adds a
     // few roundings more, so 16ε.
     assert!(
         worst <= 16.0 * f64::EPSILON,
