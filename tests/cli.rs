@@ -650,4 +650,44 @@ fn extremes_write_surface_sweeps_pareto_tables_and_error_images() {
     assert!(std::fs::read_to_string(out.join("index.html"))
         .unwrap()
         .contains("images/t@k=1-near-normal.png"));
+    // Sharded runs merge to the same images.
+    let mut shards = vec![];
+    for k in 1..=2 {
+        let sd = d.join(format!("s{k}"));
+        let o = run(&[
+            "run",
+            &case,
+            "--shard",
+            &format!("{k}/2"),
+            "--out",
+            sd.to_str().unwrap(),
+        ]);
+        assert!(o.status.code().is_some_and(|c| c <= 1));
+        shards.push(sd.to_str().unwrap().to_string());
+    }
+    let merged = d.join("merged");
+    let o = bin()
+        .args([
+            "merge",
+            &shards[0],
+            &shards[1],
+            "--out",
+            merged.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert_eq!(
+        std::fs::read_to_string(merged.join("images.csv")).unwrap(),
+        images
+    );
+    assert_eq!(
+        std::fs::read(merged.join("images/t@k=3-near-torus-shifted_quartic-odm.png")).unwrap(),
+        png
+    );
 }
