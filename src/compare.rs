@@ -13,6 +13,9 @@ use std::path::Path;
 /// of a relative error or an angle in radians (the metrics compared here).
 pub const ERROR_FLOOR: f64 = 4.0 * f64::EPSILON;
 
+/// Timing rows with fewer rays than this (in the baseline or the new run) are not compared.
+pub const MIN_TIMING_RAYS: usize = 16;
+
 /// One regression (a row of `compare.csv`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Regression {
@@ -107,6 +110,11 @@ pub fn compare(
         let bmap: BTreeMap<String, &TimingRow> = bt.iter().map(|t| (tk(t), t)).collect();
         for t in &nt {
             if let Some(b) = bmap.get(&tk(t)) {
+                // A median of a handful of rays (a sweep family has one ray per surface) is
+                // one preemption away from a 50× outlier: only rows with enough rays count.
+                if t.n < MIN_TIMING_RAYS || b.n < MIN_TIMING_RAYS {
+                    continue;
+                }
                 if t.ns_median > time_factor * b.ns_median {
                     out.push(Regression {
                         kind: "slowdown".into(),
