@@ -268,3 +268,33 @@ fn sphere_trace_gives_up_inside_and_far_away() {
     r.t_max = 1.0;
     assert!(intersect(tgt, &r, &Method::SphereTrace).unwrap().is_empty());
 }
+
+#[test]
+fn torus_shift_keeps_far_rays_accurate() {
+    // From 1e5 radii the unshifted quartic has lost every digit; moving the origin to the
+    // closest approach −(o·v)/|v|² (and not, say, to the mirror point) restores them.
+    let s = Implicit::Torus {
+        major: 1.0,
+        minor: 0.25,
+    };
+    let tgt = Target {
+        implicit: Some(&s),
+        parametric: None,
+        scale: 0.25,
+    };
+    let m = Method::TorusShifted(by_name("quartic-odm").unwrap());
+    let aim = Vector3::new(1.0, 0.05, 0.1);
+    let o = Vector3::new(-3.0e4, 8.0e4, 5.0e4);
+    let r = Ray {
+        origin: o,
+        dir: (aim - o).normalize(),
+        t_min: 0.0,
+        t_max: f64::INFINITY,
+    };
+    let want = reference_roots(&s, &r).unwrap().unwrap();
+    let got = ts(&intersect(tgt, &r, &m).unwrap());
+    assert_eq!(got.len(), want.len(), "{got:?} vs {want:?}");
+    for (g, w) in got.iter().zip(&want) {
+        assert!((g - w).abs() <= 1e-12 * w.abs(), "{got:?} vs {want:?}");
+    }
+}
