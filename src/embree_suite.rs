@@ -19,7 +19,7 @@ use crate::curvature::{h_implicit_std, k_implicit_std};
 use crate::derivative::implicit_autodiff;
 use crate::families::random_ray;
 use crate::implicit::Implicit;
-use crate::intersect::{intersect, Method, Ray, Target};
+use crate::intersect::{intersect, Method, Ray};
 use crate::model::Model;
 use crate::oracle::{trace, Mesh};
 use crate::parametric::Parametric;
@@ -155,11 +155,7 @@ pub fn run(case: &Case, m: &Model, spec: &EmbreeSpec, seed: u64) -> (Vec<Check>,
         .collect();
     // The analytic method on the same rays: time and error.
     let method = analytic_method(m);
-    let target = Target {
-        implicit: m.implicit.as_ref(),
-        parametric: m.parametric.as_ref(),
-        scale: m.scale,
-    };
+    let target = m.target();
     let t0 = std::time::Instant::now();
     let analytic: Vec<Option<f64>> = rays
         .iter()

@@ -83,7 +83,13 @@ pub fn from_markdown(md: &str) -> String {
 }
 
 /// The whole page.
-pub fn page(r: &Report, o: &Outcome, summary: &[SummaryRow], plots: &[Plot]) -> String {
+pub fn page(
+    r: &Report,
+    o: &Outcome,
+    summary: &[SummaryRow],
+    plots: &[Plot],
+    derived: &crate::report::Derived,
+) -> String {
     let mut s = String::from("<!doctype html><html><head><meta charset=\"utf-8\"><title>surfbench report</title><style>body{font-family:sans-serif;margin:2em;max-width:1200px}table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid #ccc;padding:3px 6px}th{background:#eee}.fails{color:#b00;font-weight:bold}.holds{color:#070}img{max-width:100%;border:1px solid #ddd;margin:0.5em 0}</style></head><body><h1>surfbench report</h1>");
     let fails = r.checks.iter().filter(|c| !c.pass).count();
     let _ = write!(
@@ -112,16 +118,7 @@ pub fn page(r: &Report, o: &Outcome, summary: &[SummaryRow], plots: &[Plot]) -> 
         );
     }
     s.push_str("</table>");
-    let pareto = crate::pareto::tables(&r.checks, &r.timings);
-    s.push_str(&from_markdown(&crate::report::pareto_section(
-        &pareto, &r.checks,
-    )));
-    s.push_str(&from_markdown(&crate::report::sweep_section(
-        &crate::sweep::breakdowns(&crate::sweep::points(&r.checks)),
-    )));
-    s.push_str(&from_markdown(&crate::report::fd_section(
-        &crate::fd_step::optima(&crate::fd_step::points(&r.checks)),
-    )));
+    s.push_str(&from_markdown(&derived.sections()));
     if !r.images.is_empty() {
         s.push_str("<h2>Error images</h2><p>Per pixel, log10 of the relative t error of the nearest hit against the certified reference: <img src=\"images/legend.png\" alt=\"colour scale\" style=\"vertical-align:middle;width:256px;height:16px\"> −17 (left) … 0 (right); <span style=\"background:#f0f\">&nbsp;magenta&nbsp;</span> missed hit, <span style=\"background:#000;color:#fff\">&nbsp;black&nbsp;</span> spurious hit, white: no hit.</p><div style=\"display:flex;flex-wrap:wrap;gap:8px\">");
         for i in &r.images {

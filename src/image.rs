@@ -5,7 +5,7 @@
 //! standard form) and H (4.4 implicit standard form).
 
 use crate::curvature::{h_implicit_std, k_implicit_std};
-use crate::intersect::{intersect, Method, Ray, Target};
+use crate::intersect::{intersect, Method, Ray};
 use crate::model::Model;
 use nalgebra::Vector3;
 use rayon::prelude::*;
@@ -188,11 +188,7 @@ pub fn render(
     let Some(imp) = m.implicit.as_ref() else {
         return Ok(vec![]);
     };
-    let target = Target {
-        implicit: m.implicit.as_ref(),
-        parametric: m.parametric.as_ref(),
-        scale: m.scale,
-    };
+    let target = m.target();
     let n = spec.size;
     let mut out = vec![];
     for cam in &spec.cameras {

@@ -61,6 +61,15 @@ impl Model {
         }
     }
 
+    /// What the intersection methods (§3) act on: this surface's forms and length scale.
+    pub fn target(&self) -> crate::intersect::Target<'_> {
+        crate::intersect::Target {
+            implicit: self.implicit.as_ref(),
+            parametric: self.parametric.as_ref(),
+            scale: self.scale,
+        }
+    }
+
     /// Which representations this model built, for the report ("model only what a case requires").
     pub fn modelled(&self) -> String {
         let mut parts = vec![];

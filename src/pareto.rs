@@ -204,12 +204,7 @@ pub fn holds_furthest<'a>(
 
 /// One generated line per family: what to use for each accuracy need.
 pub fn recommendation(rows: &[ParetoRow], breakdowns: &[crate::sweep::Breakdown]) -> Vec<String> {
-    let mut fams: Vec<&str> = vec![];
-    for r in rows {
-        if !fams.contains(&r.family.as_str()) {
-            fams.push(&r.family);
-        }
-    }
+    let fams = crate::unique(rows.iter().map(|r| r.family.as_str()));
     fams.iter()
         .filter(|f| rows.iter().filter(|r| &r.family == *f).count() > 1)
         .map(|f| {

@@ -2,6 +2,7 @@
 //! (`assets/DejaVuSans.ttf`, through plotters' `ab_glyph` feature), so no system font is needed.
 
 use crate::run::Report;
+use crate::unique;
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -235,19 +236,12 @@ fn cdf(errors: &[f64]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// The distinct items, in first-appearance order.
-fn unique<T: PartialEq>(items: impl Iterator<Item = T>) -> Vec<T> {
-    let mut out = vec![];
-    for x in items {
-        if !out.contains(&x) {
-            out.push(x);
-        }
-    }
-    out
-}
-
 /// Every plot the report has data for.
-pub fn write_all(dir: &Path, r: &Report) -> anyhow::Result<Vec<Plot>> {
+pub fn write_all(
+    dir: &Path,
+    r: &Report,
+    derived: &crate::report::Derived,
+) -> anyhow::Result<Vec<Plot>> {
     let mut out = vec![];
     let pick = |formula: &str, method: &str, metric: &str| -> Vec<f64> {
         r.checks
@@ -340,7 +334,7 @@ pub fn write_all(dir: &Path, r: &Report) -> anyhow::Result<Vec<Plot>> {
         )?);
     }
     // Error against the sweep parameter, one line per method, per (surface, sweep).
-    let pts = crate::sweep::points(&r.checks);
+    let pts = &derived.sweeps;
     let keys = unique(pts.iter().map(|p| (p.surface.clone(), p.sweep.clone())));
     for (surface, sweep) in keys {
         let methods = unique(
@@ -386,7 +380,7 @@ pub fn write_all(dir: &Path, r: &Report) -> anyhow::Result<Vec<Plot>> {
         )?);
     }
     // The FD step sweep: worst error against h, one line per formula, per (case, surface).
-    let fd = crate::fd_step::points(&r.checks);
+    let fd = &derived.fd;
     for (case, surface) in unique(fd.iter().map(|p| (p.case.clone(), p.surface.clone()))) {
         let mine: Vec<&crate::fd_step::FdPoint> = fd
             .iter()

@@ -103,10 +103,7 @@ pub fn roots<T: Real>(
         Form::Stable => {
             let b = two * dot(&v, &f);
             let c = dot(&f, &f) - r * r;
-            // Kahan: w = 4ac, e = fma(−4a, c, w), D = fma(b, b, −w) + e.
-            let w = T::of(4.0) * a * c;
-            let e = (-(T::of(4.0) * a)).mul_add(c, w);
-            let d = b.mul_add(b, -w) + e;
+            let d = crate::solver::discriminant_fma(a, b, c);
             if d < zero {
                 return vec![];
             }

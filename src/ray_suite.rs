@@ -6,7 +6,7 @@ use crate::certified::{expanded, real_roots_int};
 use crate::check::{hex, hex3, num, Check};
 use crate::families::{compare, random_ray};
 use crate::implicit::Implicit;
-use crate::intersect::{intersect, locate, Hit, IntersectError, Method, Ray, Target};
+use crate::intersect::{intersect, locate, Hit, IntersectError, Method, Ray};
 use crate::model::Model;
 use crate::sample::rng_for;
 use crate::solver::horner_d;
@@ -119,6 +119,28 @@ pub fn default_methods(m: &Model) -> Vec<String> {
     v
 }
 
+/// The intersection methods run on `m`: the case's `names` (the surface's defaults when
+/// empty), keeping those that apply to its degree. A case may list methods for several
+/// surface kinds: a solver method applies to the surfaces whose F has a degree the solver
+/// supports.
+pub fn methods_for(m: &Model, names: &[String]) -> Vec<Method> {
+    let names = if names.is_empty() {
+        default_methods(m)
+    } else {
+        names.to_vec()
+    };
+    let degree = m
+        .implicit
+        .as_ref()
+        .and_then(|i| i.poly())
+        .map(|p| p.degree() as usize);
+    names
+        .iter()
+        .filter_map(|n| Method::parse(n))
+        .filter(|x| applies(x, degree))
+        .collect()
+}
+
 /// Does `m` apply to a surface whose F has total degree `degree` (None: not polynomial)?
 /// Solver-based methods need a degree their solver supports; other methods decide per ray.
 pub fn applies(m: &Method, degree: Option<usize>) -> bool {
@@ -219,8 +241,7 @@ pub fn reference(m: &Model, ray: &Ray) -> Option<Result<Reference, String>> {
 
 /// The rays of a sweep family, each with its tag `sweep=<kind>[-edge]:k=<k>`.
 pub fn sweep_rays(sw: &crate::case::SweepSpec, c: Vector3<f64>, r: f64) -> Vec<(Ray, String)> {
-    let u = Vector3::new(1.0, 0.3, 0.2).normalize();
-    let w = u.cross(&Vector3::z()).normalize();
+    let (u, w) = crate::vary::frame();
     let mut out = vec![];
     let name = if sw.kind == "distance" && sw.target == "edge" {
         "distance-edge".to_string()
@@ -285,16 +306,6 @@ fn ts_text(t: &[f64]) -> String {
     t.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" ")
 }
 
-fn unique_in_order(items: impl Iterator<Item = String>) -> Vec<String> {
-    let mut v: Vec<String> = vec![];
-    for x in items {
-        if !v.contains(&x) {
-            v.push(x);
-        }
-    }
-    v
-}
-
 /// Every ray of `spec` through every method, on one surface; also the per-method times.
 pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check>, Vec<Timing>) {
     let mut rng = rng_for(seed ^ case.seed, &format!("{}/rays", case.name), &m.name);
@@ -321,30 +332,10 @@ pub fn run_rays(case: &Case, m: &Model, seed: u64, spec: &RaySpec) -> (Vec<Check
             t_max: spec.t_max,
         });
     }
-    let names = if spec.methods.is_empty() {
-        default_methods(m)
-    } else {
-        spec.methods.clone()
-    };
-    // A case may list methods for several surface kinds: a solver method applies to the
-    // surfaces whose F has a degree the solver supports.
-    let degree = m
-        .implicit
-        .as_ref()
-        .and_then(|i| i.poly())
-        .map(|p| p.degree() as usize);
-    let methods: Vec<Method> = names
-        .iter()
-        .filter_map(|n| Method::parse(n))
-        .filter(|x| applies(x, degree))
-        .collect();
-    let target = Target {
-        implicit: m.implicit.as_ref(),
-        parametric: m.parametric.as_ref(),
-        scale: m.scale,
-    };
+    let methods = methods_for(m, &spec.methods);
+    let target = m.target();
     let mut rows = vec![];
-    let fams = unique_in_order(tags.iter().map(|t| family_of(t).to_string()));
+    let fams = crate::unique(tags.iter().map(|t| family_of(t).to_string()));
     let fam_index: Vec<usize> = tags
         .iter()
         .map(|t| fams.iter().position(|f| f == family_of(t)).unwrap_or(0))

@@ -299,6 +299,39 @@ fn write_images(dir: &Path, images: &[crate::image::Image]) -> anyhow::Result<()
     Ok(())
 }
 
+/// The tables derived from the checks, computed once per write and shared by the CSV files,
+/// the plots, `report.md` and `index.html`.
+pub struct Derived {
+    pub sweeps: Vec<crate::sweep::SweepPoint>,
+    pub breakdowns: Vec<crate::sweep::Breakdown>,
+    pub pareto: Vec<crate::pareto::ParetoRow>,
+    pub fd: Vec<crate::fd_step::FdPoint>,
+    pub fd_optima: Vec<crate::fd_step::FdOptimum>,
+}
+
+impl Derived {
+    pub fn of(r: &Report) -> Derived {
+        let sweeps = crate::sweep::points(&r.checks);
+        let fd = crate::fd_step::points(&r.checks);
+        Derived {
+            breakdowns: crate::sweep::breakdowns(&sweeps),
+            pareto: crate::pareto::tables(&r.checks, &r.timings),
+            fd_optima: crate::fd_step::optima(&fd),
+            sweeps,
+            fd,
+        }
+    }
+
+    /// The generated sections (breakdowns, recommendation and Pareto tables, FD step) as
+    /// Markdown: in `report.md` as they are, in `index.html` converted.
+    pub fn sections(&self) -> String {
+        let mut s = sweep_section(&self.breakdowns);
+        s.push_str(&pareto_section(&self.pareto, &self.breakdowns));
+        s.push_str(&fd_section(&self.fd_optima));
+        s
+    }
+}
+
 /// Write the report into `out`, atomically (temporary directory, then rename).
 pub fn write(out: &Path, r: &Report) -> anyhow::Result<Outcome> {
     let outcome = outcome(r);
@@ -314,6 +347,7 @@ pub fn write(out: &Path, r: &Report) -> anyhow::Result<Outcome> {
     }
     std::fs::create_dir_all(&tmp)?;
     let summary = summary(&r.checks);
+    let derived = Derived::of(r);
     let res = (|| -> anyhow::Result<()> {
         write_csv(&tmp.join("checks.csv"), &r.checks, &CHECK_COLUMNS)?;
         write_csv(&tmp.join("lecture.csv"), &r.verdicts, &LECTURE_COLUMNS)?;
@@ -333,14 +367,13 @@ pub fn write(out: &Path, r: &Report) -> anyhow::Result<Outcome> {
         )?;
         write_csv(
             &tmp.join("pareto.csv"),
-            &crate::pareto::tables(&r.checks, &r.timings),
+            &derived.pareto,
             &crate::pareto::COLUMNS,
         )?;
         write_images(&tmp, &r.images)?;
-        let sweeps = crate::sweep::points(&r.checks);
         write_csv(
             &tmp.join("sweeps.csv"),
-            &sweeps,
+            &derived.sweeps,
             &[
                 "case",
                 "surface",
@@ -352,14 +385,14 @@ pub fn write(out: &Path, r: &Report) -> anyhow::Result<Outcome> {
                 "misclassified",
             ],
         )?;
-        let plots = crate::plots::write_all(&tmp.join("plots"), r)?;
+        let plots = crate::plots::write_all(&tmp.join("plots"), r, &derived)?;
         std::fs::write(
             tmp.join("report.md"),
-            markdown(r, &outcome, &summary, &plots),
+            markdown(r, &outcome, &summary, &plots, &derived),
         )?;
         std::fs::write(
             tmp.join("index.html"),
-            crate::html::page(r, &outcome, &summary, &plots),
+            crate::html::page(r, &outcome, &summary, &plots, &derived),
         )?;
         Ok(())
     })();
@@ -405,6 +438,7 @@ pub fn markdown(
     o: &Outcome,
     summary: &[SummaryRow],
     plots: &[crate::plots::Plot],
+    derived: &Derived,
 ) -> String {
     let mut s = String::from("# surfbench report\n\n");
     let (pass, fail) = r.checks.iter().fold(
@@ -475,16 +509,7 @@ pub fn markdown(
             sci(x.err_median)
         );
     }
-    s.push_str(&sweep_section(&crate::sweep::breakdowns(
-        &crate::sweep::points(&r.checks),
-    )));
-    s.push_str(&pareto_section(
-        &crate::pareto::tables(&r.checks, &r.timings),
-        &r.checks,
-    ));
-    s.push_str(&fd_section(&crate::fd_step::optima(
-        &crate::fd_step::points(&r.checks),
-    )));
+    s.push_str(&derived.sections());
     s.push_str(&embree_section(&r.embree));
     s.push_str(&solver_section(&r.solvers));
     let ex: Vec<&Check> = r.checks.iter().filter(|c| c.metric == "verdict").collect();
@@ -672,24 +697,20 @@ pub fn merge(dirs: &[PathBuf]) -> anyhow::Result<Report> {
 }
 
 /// The intersection Pareto tables per problem family, and the generated recommendation.
-pub fn pareto_section(rows: &[crate::pareto::ParetoRow], checks: &[Check]) -> String {
+pub fn pareto_section(
+    rows: &[crate::pareto::ParetoRow],
+    breakdowns: &[crate::sweep::Breakdown],
+) -> String {
     let mut s = String::new();
     if rows.is_empty() {
         return s;
     }
     s.push_str("\n## Intersections: what to use for what accuracy\n\nGenerated from this run's tables below: per problem family, the fastest method whose max relative t error is within the need with no failed ray.\n\n");
-    let bd = crate::sweep::breakdowns(&crate::sweep::points(checks));
-    for line in crate::pareto::recommendation(rows, &bd) {
+    for line in crate::pareto::recommendation(rows, breakdowns) {
         let _ = writeln!(s, "- {line}");
     }
     s.push_str("\n## Intersections: speed–accuracy per problem family\n\nA family is a ray sweep of one case (over its surfaces) or the random and explicit rays of one surface. ns: median over the family's surfaces of the per-ray median time (rays run in parallel, so times are indicative; compare within one run). Errors: relative t error against the certified reference (∞: wrong hit count). ★: on the Pareto front of median ns against p99 error. Also in `pareto.csv`.\n");
-    let mut fams: Vec<&str> = vec![];
-    for r in rows {
-        if !fams.contains(&r.family.as_str()) {
-            fams.push(&r.family);
-        }
-    }
-    for f in fams {
+    for f in crate::unique(rows.iter().map(|r| r.family.as_str())) {
         let _ = writeln!(s, "\n**{f}**\n\n| method | rays | median ns | median err | p99 err | max err | failed rays | front |\n|---|---|---|---|---|---|---|---|");
         for x in rows.iter().filter(|r| r.family == f) {
             let _ = writeln!(

@@ -148,19 +148,13 @@ fn images_for(case: &Case, m: &crate::model::Model) -> Result<Vec<crate::image::
     let Some(spec) = &case.image else {
         return Ok(vec![]);
     };
-    let names = match &case.rays {
-        Some(r) if !r.methods.is_empty() => r.methods.clone(),
-        _ => crate::ray_suite::default_methods(m),
-    };
-    let degree = m
-        .implicit
+    let names = case
+        .rays
         .as_ref()
-        .and_then(|i| i.poly())
-        .map(|p| p.degree() as usize);
-    let methods: Vec<crate::intersect::Method> = names
-        .iter()
-        .filter_map(|n| crate::intersect::Method::parse(n))
-        .filter(|x| crate::ray_suite::applies(x, degree))
+        .map(|r| r.methods.clone())
+        .unwrap_or_default();
+    let methods: Vec<crate::intersect::Method> = crate::ray_suite::methods_for(m, &names)
+        .into_iter()
         .filter(|x| {
             // Only methods that act on this surface (the first pixel decides nothing: ask
             // the method on a trivial ray whether it applies at all).
@@ -170,11 +164,7 @@ fn images_for(case: &Case, m: &crate::model::Model) -> Result<Vec<crate::image::
                 t_min: 0.0,
                 t_max: f64::INFINITY,
             };
-            let t = crate::intersect::Target {
-                implicit: m.implicit.as_ref(),
-                parametric: m.parametric.as_ref(),
-                scale: m.scale,
-            };
+            let t = m.target();
             !matches!(
                 crate::intersect::intersect(t, &probe, x),
                 Err(crate::intersect::IntersectError::NotApplicable { .. })

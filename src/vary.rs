@@ -47,8 +47,9 @@ pub fn exponents(a: f64, b: f64, step: f64) -> Result<Vec<f64>, String> {
         .collect())
 }
 
-/// The fixed direction of the generic rays and a unit vector ⟂ to it (as the ray sweeps use).
-fn frame() -> (Vector3<f64>, Vector3<f64>) {
+/// The fixed direction u of the generic rays and a unit vector w ⟂ u, shared with the ray
+/// sweeps (`[[rays.sweep]]`).
+pub fn frame() -> (Vector3<f64>, Vector3<f64>) {
     let u = Vector3::new(1.0, 0.3, 0.2).normalize();
     let w = u.cross(&Vector3::z()).normalize();
     (u, w)

@@ -17,7 +17,7 @@ pub use aberth::Aberth;
 pub use companion::CompanionEigen;
 pub use cubic::{CubicBlinn, CubicCardano};
 pub use peers::{RootsCrate, RootsSturm};
-pub use quadratic::{QuadraticNaive, QuadraticStable};
+pub use quadratic::{discriminant_fma, QuadraticNaive, QuadraticStable};
 pub use quartic::{QuarticFerrari, QuarticOdm};
 pub use sturm::SturmBisect;
 
