@@ -5,10 +5,10 @@
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use nalgebra::Vector3;
 use rand::SeedableRng;
-use surfbench::families::random_ray;
+use surfbench::inputs::families::random_ray;
 use surfbench::intersect::{sphere_geometric, torus_quartic, Ray};
-use surfbench::oracle::{first_hit, with_scene, Mesh};
-use surfbench::parametric::Parametric;
+use surfbench::checks::embree::oracle::{first_hit, with_scene, Mesh};
+use surfbench::geom::parametric::Parametric;
 use surfbench::solver::by_name;
 
 fn rays(n: usize, r: f64) -> Vec<Ray> {
@@ -65,7 +65,7 @@ fn embree_bench(
 
 fn bench(c: &mut Criterion) {
     let n = 4096;
-    let sphere_mesh = surfbench::embree_suite::uv_sphere([0.0; 3], 1.0, 100);
+    let sphere_mesh = surfbench::checks::embree::uv_sphere([0.0; 3], 1.0, 100);
     let torus_mesh = Mesh::grid(
         &Parametric::Torus {
             major: 1.0,

@@ -4,10 +4,10 @@
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use nalgebra::Vector3;
-use surfbench::curvature::{h_implicit_std, k_implicit_std};
-use surfbench::derivative::{implicit_derivs, parametric_derivs, Method};
-use surfbench::implicit::Implicit;
-use surfbench::parametric::Parametric;
+use surfbench::geom::curvature::{h_implicit_std, k_implicit_std};
+use surfbench::geom::derivative::{implicit_derivs, parametric_derivs, Method};
+use surfbench::geom::implicit::Implicit;
+use surfbench::geom::parametric::Parametric;
 
 fn implicit_curvature(c: &mut Criterion) {
     let surfaces = [

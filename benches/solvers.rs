@@ -4,7 +4,7 @@
 //! and printed, so a fast wrong solver is visible next to its time.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use surfbench::families::{compare, generate, FAMILIES};
+use surfbench::inputs::families::{compare, generate, FAMILIES};
 use surfbench::solver::registry;
 
 fn solvers(c: &mut Criterion) {

@@ -1,6 +1,6 @@
-use surfbench::oracle::{trace, Mesh};
+use surfbench::checks::embree::oracle::{trace, Mesh};
 fn main() {
-    let c = surfbench::case::load(std::path::Path::new("cases/embree/shapes.toml")).unwrap();
+    let c = surfbench::spec::load(std::path::Path::new("cases/embree/shapes.toml")).unwrap();
     let m = c
         .surfaces
         .iter()

@@ -1,5 +1,5 @@
 use std::time::Instant;
-use surfbench::implicit::Implicit;
+use surfbench::geom::implicit::Implicit;
 fn main() {
     let h = Implicit::Heart;
     let o = [0.3123, -2.71, 0.4411];
@@ -14,7 +14,7 @@ fn main() {
     let t0 = Instant::now();
     let mut r = vec![];
     for _ in 0..100 {
-        r = surfbench::certified::real_roots_int(&p, 0.0, f64::INFINITY).unwrap();
+        r = surfbench::numeric::certified::real_roots_int(&p, 0.0, f64::INFINITY).unwrap();
     }
     println!("roots {:?} {:?}", t0.elapsed() / 100, r);
 }

@@ -13,49 +13,19 @@
 // `!(x > 0.0)` is used on purpose: it is also true for NaN, which must be rejected.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-pub mod affine;
-pub mod case;
-pub mod certified;
-pub mod check;
-pub mod cluster;
-pub mod compare;
-pub mod curvature;
-pub mod dd;
-pub mod derivative;
-#[cfg(feature = "embree")]
-pub mod embree_suite;
-pub mod embree_table;
-pub mod exact;
+pub mod analysis;
+pub mod checks;
 pub mod exercise;
-pub mod families;
-pub mod fd_step;
-pub mod html;
-pub mod image;
-pub mod implicit;
+pub mod geom;
+pub mod inputs;
 pub mod intersect;
-pub mod lecture;
-pub mod model;
-pub mod normal;
-#[cfg(feature = "embree")]
-pub mod oracle;
-pub mod parametric;
-pub mod pareto;
-pub mod plots;
-pub mod poly;
-pub mod precision;
-pub mod procedural;
-pub mod ray_suite;
-pub mod reference;
+pub mod numeric;
 pub mod report;
+pub mod rows;
 pub mod run;
-pub mod sample;
 pub mod solver;
-pub mod solver_table;
-pub mod stats;
-pub mod suite;
-pub mod sweep;
+pub mod spec;
 pub mod tolerance;
-pub mod vary;
 
 /// The distinct items in first-appearance order (report tables and plots list families,
 /// methods and surfaces in the order the run produced them).

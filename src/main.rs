@@ -4,7 +4,7 @@ use clap::{Parser, Subcommand};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use surfbench::{case, report, tolerance};
+use surfbench::{spec as case, report, tolerance};
 
 #[derive(Parser)]
 #[command(
@@ -407,14 +407,14 @@ fn compare_cmd(base: &Path, new: &Path, ef: f64, tf: f64) -> ExitCode {
         eprintln!("error: --error-factor and --time-factor must be numbers ≥ 1");
         return ExitCode::from(2);
     }
-    let regs = match surfbench::compare::compare(base, new, ef, tf) {
+    let regs = match surfbench::analysis::compare::compare(base, new, ef, tf) {
         Ok(r) => r,
         Err(e) => {
             eprintln!("error: {e}");
             return ExitCode::from(2);
         }
     };
-    let md = surfbench::compare::markdown(base, new, &regs, ef, tf);
+    let md = surfbench::analysis::compare::markdown(base, new, &regs, ef, tf);
     let write = || -> anyhow::Result<()> {
         std::fs::write(new.join("compare.md"), &md)?;
         let mut w = csv::Writer::from_path(new.join("compare.csv"))?;

@@ -6,7 +6,7 @@
 //! derivative method. A printed formula that fails does so by an O(1) factor (or a power
 //! of |∇F|), far past these, so no tolerance is near a printed formula's error.
 
-use crate::derivative::Method;
+use crate::geom::derivative::Method;
 
 /// One tolerance with its justification.
 #[derive(Debug, Clone, Copy, PartialEq)]

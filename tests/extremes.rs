@@ -9,8 +9,8 @@
 use nalgebra::Vector3;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
-use surfbench::affine::Affine;
-use surfbench::implicit::Implicit;
+use surfbench::geom::affine::Affine;
+use surfbench::geom::implicit::Implicit;
 use surfbench::intersect::{intersect, Method, Ray, Target};
 use surfbench::tolerance::{RIGID_T, SPAWN_OFFSET};
 

@@ -44,7 +44,7 @@ proptest! {
             let end = (p + 1).min(s.len());
             if s.is_char_boundary(end) { s.replace_range(p..end, ins); }
         }
-        match surfbench::case::parse(&s, Path::new("fuzz.toml")) {
+        match surfbench::spec::parse(&s, Path::new("fuzz.toml")) {
             Ok(c) => prop_assert!(!c.name.is_empty() || c.surfaces.is_empty()),
             Err(e) => prop_assert!(e.to_string().starts_with("fuzz.toml: "), "{e}"),
         }
@@ -53,6 +53,6 @@ proptest! {
     #[test]
     fn random_numbers_in_fields_never_panic(major in prop::num::f64::ANY, minor in prop::num::f64::ANY, k in prop::num::f64::ANY, n in 0usize..200_000) {
         let text = format!("name='t'\nsamples={n}\n[[surface]]\nname='s'\nkind='torus'\nmajor={major:e}\nminor={minor:e}\ndeform = {{ steps = [ {{ shear = {{ from = 'x', to = 'z', k = {k:e} }} }} ] }}\n");
-        let _ = surfbench::case::parse(&text, Path::new("fuzz.toml"));
+        let _ = surfbench::spec::parse(&text, Path::new("fuzz.toml"));
     }
 }

@@ -4,12 +4,12 @@
 use nalgebra::{Matrix4, Vector3};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
-use surfbench::affine::Affine;
-use surfbench::curvature::{h_implicit_std, k_implicit_std};
-use surfbench::derivative::{implicit_autodiff, parametric_autodiff};
-use surfbench::implicit::Implicit;
-use surfbench::parametric::{Curve, Parametric};
-use surfbench::reference::ClosedForm;
+use surfbench::geom::affine::Affine;
+use surfbench::geom::curvature::{h_implicit_std, k_implicit_std};
+use surfbench::geom::derivative::{implicit_autodiff, parametric_autodiff};
+use surfbench::geom::implicit::Implicit;
+use surfbench::geom::parametric::{Curve, Parametric};
+use surfbench::geom::closed::ClosedForm;
 use surfbench::tolerance;
 
 fn seed() -> u64 {
@@ -178,9 +178,9 @@ proptest! {
     /// §1.4: the blend's gradient never exceeds its Lipschitz bound, so sphere tracing is safe.
     #[test]
     fn blend_gradient_respects_the_lipschitz_bound(p in prop::array::uniform3(-3.0f64..3.0), k in 0.01f64..1.0) {
-        let b = surfbench::procedural::Blend::two_spheres([-0.6, 0.0, 0.0], 0.7, [0.6, 0.1, 0.0], 0.5, k);
+        let b = surfbench::geom::procedural::Blend::two_spheres([-0.6, 0.0, 0.0], 0.7, [0.6, 0.1, 0.0], 0.5, k);
         let g = b.grad_analytic(&Vector3::from(p));
-        prop_assert!(g.norm() <= surfbench::procedural::Blend::LIPSCHITZ * (1.0 + tolerance::NORMAL_EXACT.value), "seed {}: |grad| = {}", seed(), g.norm());
+        prop_assert!(g.norm() <= surfbench::geom::procedural::Blend::LIPSCHITZ * (1.0 + tolerance::NORMAL_EXACT.value), "seed {}: |grad| = {}", seed(), g.norm());
     }
 
     /// §4.3: the ellipsoid's K and H through the deformed sphere (1.1) equal the closed form.
@@ -198,7 +198,7 @@ proptest! {
         // And through S_new (1.2) with (4.3), (4.4).
         let j = parametric_autodiff(&s_new, [s, t]);
         let n = j.ps.cross(&j.pt).normalize();
-        prop_assert!(rel(surfbench::curvature::k_43(&j), r.k) <= tol, "seed {}: K(4.3)", seed());
-        prop_assert!(rel(surfbench::curvature::h_44(&j), r.h_for(&n)) <= tol, "seed {}: H(4.4)", seed());
+        prop_assert!(rel(surfbench::geom::curvature::k_43(&j), r.k) <= tol, "seed {}: K(4.3)", seed());
+        prop_assert!(rel(surfbench::geom::curvature::h_44(&j), r.h_for(&n)) <= tol, "seed {}: H(4.4)", seed());
     }
 }

@@ -4,13 +4,13 @@
 
 pub mod expr;
 
-use crate::curvature::{
+use crate::geom::curvature::{
     h_42a_printed, h_42b_divergence_autodiff, h_44, h_implicit_std, k_41a_printed, k_41b_printed,
     k_43, k_implicit_std,
 };
-use crate::derivative::{implicit_autodiff, parametric_autodiff};
-use crate::implicit::Implicit;
-use crate::parametric::Parametric;
+use crate::geom::derivative::{implicit_autodiff, parametric_autodiff};
+use crate::geom::implicit::Implicit;
+use crate::geom::parametric::Parametric;
 use crate::tolerance;
 use expr::{eval, names, parse, parse_assignments, Env, ExprError, Node, Value};
 use nalgebra::{Matrix3, Vector3};
@@ -450,7 +450,7 @@ fn check_1a(text: &str) -> Result<Verdict, AnswerError> {
 }
 
 fn cof(m: &Matrix3<f64>) -> Matrix3<f64> {
-    crate::curvature::cofactor3(m)
+    crate::geom::curvature::cofactor3(m)
 }
 
 fn check_1b(seed: u64) -> Verdict {
@@ -738,7 +738,7 @@ pub fn verdict_word(r: &Result<Verdict, AnswerError>) -> &'static str {
 }
 
 /// Run a case's sample answers as check rows (formula `ex-<id>`, metric `verdict`).
-pub fn answer_checks(case: &crate::case::Case, seed: u64) -> Vec<crate::check::Check> {
+pub fn answer_checks(case: &crate::spec::Case, seed: u64) -> Vec<crate::rows::check::Check> {
     case.answers
         .iter()
         .enumerate()
@@ -754,7 +754,7 @@ pub fn answer_checks(case: &crate::case::Case, seed: u64) -> Vec<crate::check::C
                 Err(e) => format!(": {}", e.msg),
                 _ => String::new(),
             };
-            crate::check::Check {
+            crate::rows::check::Check {
                 case: case.name.clone(),
                 surface: "[exercises]".into(),
                 formula: format!("ex-{}", a.exercise),

@@ -2,7 +2,7 @@
 //! equations (S(u,v) − P)·N₁ = 0, (S(u,v) − P)·N₂ = 0, with N₁, N₂ ⟂ v.
 
 use super::{Hit, Ray};
-use crate::parametric::Parametric;
+use crate::geom::parametric::Parametric;
 use nalgebra::{Matrix2, Vector2, Vector3};
 
 /// Two unit vectors perpendicular to v and to each other.

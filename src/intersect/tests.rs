@@ -41,7 +41,7 @@ fn sphere_hits_in_closed_form() {
         );
         // The normal at the first hit points along the surface normal (up to sign).
         let n = h[0].normal.normalize();
-        assert!(crate::normal::line_angle(&n, &h[0].point) < 1e-9, "{m}");
+        assert!(crate::geom::normal::line_angle(&n, &h[0].point) < 1e-9, "{m}");
     }
     assert_eq!(reference_roots(&s, &r).unwrap().unwrap().len(), 2);
 }
@@ -49,7 +49,7 @@ fn sphere_hits_in_closed_form() {
 #[test]
 fn ellipsoid_direct_and_deformed_agree_with_closed_form() {
     // x²/4 + y² + z² = 1, ray along x from (−5, 0.5, 0): x = ±2√(0.75).
-    let m = crate::affine::Affine::scale([2.0, 1.0, 1.0]).unwrap();
+    let m = crate::geom::affine::Affine::scale([2.0, 1.0, 1.0]).unwrap();
     let e = Implicit::Deformed {
         base: Box::new(Implicit::Sphere {
             center: [0.0; 3],
@@ -130,7 +130,7 @@ fn torus_hits_match_the_certified_reference() {
 fn blend_sphere_trace_finds_the_nearest_hit() {
     // With a tiny blend radius the blend is the union of the spheres, offset by at most k·ln 2.
     let k = 1e-3;
-    let b = Implicit::Blend(crate::procedural::Blend::two_spheres(
+    let b = Implicit::Blend(crate::geom::procedural::Blend::two_spheres(
         [-0.6, 0.0, 0.0],
         0.7,
         [0.6, 0.1, 0.0],
@@ -227,7 +227,7 @@ fn torus_shift_handles_unnormalised_directions() {
 
 #[test]
 fn sphere_trace_gives_up_inside_and_far_away() {
-    let b = Implicit::Blend(crate::procedural::Blend::two_spheres(
+    let b = Implicit::Blend(crate::geom::procedural::Blend::two_spheres(
         [-0.6, 0.0, 0.0],
         0.7,
         [0.6, 0.1, 0.0],

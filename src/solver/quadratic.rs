@@ -38,9 +38,9 @@ pub struct QuadraticStable;
 
 /// b² − 4ac with one rounding error in the worst case (Kahan's algorithm via FMA):
 /// w = 4ac rounded, e = fma(−4a, c, w) its error, D = fma(b, b, −w) + e.
-/// Written over [`Real`](crate::dd::Real), so the precision family (`sphere-stable@<p>`)
+/// Written over [`Real`](crate::numeric::dd::Real), so the precision family (`sphere-stable@<p>`)
 /// runs the same steps in f32, f64 and double-double.
-pub fn discriminant_fma<T: crate::dd::Real>(a: T, b: T, c: T) -> T {
+pub fn discriminant_fma<T: crate::numeric::dd::Real>(a: T, b: T, c: T) -> T {
     let four = T::of(4.0);
     let w = four * a * c;
     let e = (-(four * a)).mul_add(c, w);

@@ -3,8 +3,8 @@
 //! were added where mutation testing showed the count-only tests let wrong values through).
 
 use super::*;
-use crate::certified::{expanded, real_roots};
-use crate::poly::{Coeff, Poly1};
+use crate::numeric::certified::{expanded, real_roots};
+use crate::numeric::poly::{Coeff, Poly1};
 use num_rational::BigRational;
 
 /// The certified real roots of the f64 polynomial `c`.
@@ -89,7 +89,7 @@ fn closed_form_solvers_stay_accurate_across_magnitudes() {
         let s = 10f64.powi(k);
         for shape in shapes {
             let roots: Vec<f64> = shape.iter().map(|r| r * s).collect();
-            let c = crate::families::from_roots(&roots);
+            let c = crate::inputs::families::from_roots(&roots);
             if c.iter()
                 .any(|x| !x.is_finite() || (*x != 0.0 && x.abs() < 1e-300))
             {
@@ -103,7 +103,7 @@ fn closed_form_solvers_stay_accurate_across_magnitudes() {
                 "quartic-odm, roots {roots:?}: {got:?} vs {want:?} ({e:e})"
             );
             // Cubic and quadratic parts of the same shapes.
-            let c3 = crate::families::from_roots(&roots[..3]);
+            let c3 = crate::inputs::families::from_roots(&roots[..3]);
             let w3 = certified(&c3);
             // Cardano is the textbook form, unscaled: it underflows below ~1e-50 (recorded in
             // `cardano_underflows_for_tiny_roots`), so it is held to this range only.
@@ -122,7 +122,7 @@ fn closed_form_solvers_stay_accurate_across_magnitudes() {
                     &roots[..3]
                 );
             }
-            let c2 = crate::families::from_roots(&roots[..2]);
+            let c2 = crate::inputs::families::from_roots(&roots[..2]);
             let g2 = QuadraticStable.solve(&c2).unwrap().real;
             let e2 = max_rel(&g2, &certified(&c2));
             assert!(
@@ -156,7 +156,7 @@ fn quartic_odm_mixed_real_and_complex_at_scale() {
 fn cardano_underflows_for_tiny_roots() {
     // An expected failure, recorded: if Cardano starts meeting 1e-9 at 1e-70, say so.
     let roots = [-3.1e-70, -0.7e-70, 0.4e-70];
-    let c = crate::families::from_roots(&roots);
+    let c = crate::inputs::families::from_roots(&roots);
     let e = max_rel(&CubicCardano.solve(&c).unwrap().real, &certified(&c));
     assert!(e > 1e-9, "cubic-cardano now handles roots of 1e-70 ({e:e})");
     // The root-scaled Blinn form does.
@@ -211,7 +211,7 @@ fn fma_discriminant_is_nearly_exact() {
         let diff = q(d) - exact.clone();
         let err = if diff < q(0.0) { -diff } else { diff };
         let ulp = f64::EPSILON
-            * crate::exact::div_to_f64(exact.numer(), exact.denom())
+            * crate::numeric::exact::div_to_f64(exact.numer(), exact.denom())
                 .abs()
                 .max(f64::MIN_POSITIVE);
         assert!(err <= q(2.0 * ulp), "a = {a}, b = {b}, c = {c}: D = {d:e}");
@@ -242,7 +242,7 @@ fn quartic_odm_meets_its_accuracy_target_on_sample_b() {
     // solver comparison is a median relative error ≤ 1e-15, with no wrong root count; p99 ≤
     // 1e-12. Degrading the candidate selection (the backward-error estimates) or the
     // refinement shows up here even when every root stays within 1e-9.
-    let problems = crate::families::generate("sample-b", 400, 7);
+    let problems = crate::inputs::families::generate("sample-b", 400, 7);
     let mut errs: Vec<f64> = problems
         .iter()
         .map(|p| {
@@ -286,7 +286,7 @@ fn quartic_odm_is_backward_stable() {
     // up here as a whole.
     let mut worst = 0.0f64;
     for fam in ["sample-b", "random-coeffs", "torus-rays", "clustered"] {
-        for p in crate::families::generate(fam, 400, 3) {
+        for p in crate::inputs::families::generate(fam, 400, 3) {
             let k = &p.coeffs;
             let monic: Vec<f64> = k.iter().map(|x| x / k[4]).collect();
             let r = QuarticOdm.solve(k).unwrap();

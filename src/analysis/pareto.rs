@@ -1,0 +1,301 @@
+//! Speed–accuracy tables of the intersection methods, one per problem family, and the
+//! recommendation generated from them.
+//!
+//! A problem family is a ray sweep of one case (`<case>/<sweep>`, over all its surfaces) or
+//! the random and explicit rays of one surface (`<case>/<surface>`). Per method: the median
+//! of its per-surface median ns, the median / p99 / max relative t error (statrs,
+//! Hyndman–Fan 8; ∞ for a wrong hit count), and the failed rays (t or classification).
+//! A method is on the front when no other method is both at least as fast and at least as
+//! accurate at p99, and strictly better in one.
+
+use crate::rows::check::Check;
+use crate::checks::rays::family_of;
+use crate::run::TimingRow;
+use crate::numeric::stats::summarize;
+use serde::{Deserialize, Serialize};
+
+/// One row of `pareto.csv`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ParetoRow {
+    pub family: String,
+    pub method: String,
+    pub rays: usize,
+    pub ns_median: f64,
+    pub err_median: f64,
+    pub err_p99: f64,
+    pub err_max: f64,
+    pub failures: usize,
+    pub front: bool,
+}
+
+pub const COLUMNS: [&str; 9] = [
+    "family",
+    "method",
+    "rays",
+    "ns_median",
+    "err_median",
+    "err_p99",
+    "err_max",
+    "failures",
+    "front",
+];
+
+fn base(surface: &str) -> &str {
+    surface.split('@').next().unwrap_or(surface)
+}
+
+/// The family key of a check or timing: sweep families span the case's surfaces.
+fn key(case: &str, surface: &str, fam: &str) -> String {
+    if fam == "random" {
+        format!("{case}/{}", base(surface))
+    } else {
+        format!("{case}/{fam}")
+    }
+}
+
+/// The tables, from intersection checks (§3) and their timings.
+pub fn tables(checks: &[Check], timings: &[TimingRow]) -> Vec<ParetoRow> {
+    // (family, method) → (errors, failed rays)
+    let mut groups: Vec<(String, String, Vec<f64>, usize)> = vec![];
+    let ray_rows = |c: &&Check| c.surface != "[solvers]" && c.formula.starts_with('3');
+    for c in checks
+        .iter()
+        .filter(ray_rows)
+        .filter(|c| c.metric == "t-rel")
+    {
+        let tag = c.input.split(';').next().unwrap_or("");
+        let fam = key(&c.case, &c.surface, family_of(tag));
+        let i = match groups.iter().position(|g| g.0 == fam && g.1 == c.method) {
+            Some(i) => i,
+            None => {
+                groups.push((fam, c.method.clone(), vec![], 0));
+                groups.len() - 1
+            }
+        };
+        groups[i].2.push(c.error);
+        groups[i].3 += (!c.pass) as usize;
+    }
+    // Classification failures count as failed rays too (one per ray at most).
+    let t_failed: std::collections::HashSet<(&str, &str, &str, usize)> = checks
+        .iter()
+        .filter(|t| t.metric == "t-rel" && !t.pass)
+        .map(|t| {
+            (
+                t.case.as_str(),
+                t.surface.as_str(),
+                t.method.as_str(),
+                t.sample,
+            )
+        })
+        .collect();
+    for c in checks
+        .iter()
+        .filter(ray_rows)
+        .filter(|c| c.metric == "misclassified" && !c.pass)
+    {
+        let tag = c.input.split(';').next().unwrap_or("");
+        let fam = key(&c.case, &c.surface, family_of(tag));
+        let k = (
+            c.case.as_str(),
+            c.surface.as_str(),
+            c.method.as_str(),
+            c.sample,
+        );
+        if !t_failed.contains(&k) {
+            if let Some(g) = groups.iter_mut().find(|g| g.0 == fam && g.1 == c.method) {
+                g.3 += 1;
+            }
+        }
+    }
+    let mut rows: Vec<ParetoRow> = groups
+        .into_iter()
+        .map(|(family, method, errs, failures)| {
+            let mut ns: Vec<f64> = timings
+                .iter()
+                .filter(|t| {
+                    let (surface, m) = t.method.split_once(':').unwrap_or(("", ""));
+                    m == method && key(&t.case, surface, &t.family) == family
+                })
+                .map(|t| t.ns_median)
+                .collect();
+            ns.sort_by(f64::total_cmp);
+            let sm = summarize(&errs);
+            ParetoRow {
+                family,
+                method,
+                rays: errs.len(),
+                ns_median: ns.get(ns.len() / 2).copied().unwrap_or(f64::NAN),
+                err_median: sm.median,
+                err_p99: sm.p99,
+                err_max: sm.max,
+                failures,
+                front: false,
+            }
+        })
+        .collect();
+    mark_front(&mut rows);
+    rows
+}
+
+/// Mark the front within each family (median ns against p99 error).
+pub fn mark_front(rows: &mut [ParetoRow]) {
+    for i in 0..rows.len() {
+        let dominated = (0..rows.len()).any(|j| {
+            j != i
+                && rows[j].family == rows[i].family
+                && rows[j].ns_median <= rows[i].ns_median
+                && rows[j].err_p99 <= rows[i].err_p99
+                && (rows[j].ns_median < rows[i].ns_median || rows[j].err_p99 < rows[i].err_p99)
+        });
+        rows[i].front = !dominated && rows[i].err_p99.is_finite() && rows[i].ns_median.is_finite();
+    }
+}
+
+/// The accuracy needs the recommendation answers (max relative t error, no failed ray).
+pub const NEEDS: [f64; 2] = [1e-12, 1e-6];
+
+/// The fastest method of `family` whose max error is ≤ `need` with no failed ray.
+pub fn fastest_within<'a>(rows: &'a [ParetoRow], family: &str, need: f64) -> Option<&'a ParetoRow> {
+    rows.iter()
+        .filter(|r| r.family == family && r.err_max <= need && r.failures == 0)
+        .filter(|r| r.ns_median.is_finite())
+        .min_by(|a, b| a.ns_median.total_cmp(&b.ns_median))
+}
+
+/// For a sweep family that no method meets over its whole range: the method whose
+/// sustained breakdown at `NEEDS[j]` (the k from which it stays above the need) comes
+/// latest, minimum over the family's surfaces, ties to the faster; with that k (None: on
+/// every surface it recovers, so its failures are isolated points such as k = 0).
+pub fn holds_furthest<'a>(
+    rows: &'a [ParetoRow],
+    breakdowns: &[crate::analysis::sweeps::Breakdown],
+    family: &str,
+    j: usize,
+) -> Option<(&'a ParetoRow, Option<f64>)> {
+    let first = |m: &str| -> Option<Option<f64>> {
+        let mine: Vec<Option<f64>> = breakdowns
+            .iter()
+            .filter(|b| b.method == m && format!("{}/{}", b.case, b.sweep) == family)
+            .map(|b| b.sustained[j])
+            .collect();
+        if mine.is_empty() {
+            return None;
+        }
+        // The earliest breakdown over the surfaces (None = never).
+        Some(
+            mine.into_iter()
+                .fold(None, |acc: Option<f64>, k| match (acc, k) {
+                    (None, k) => k,
+                    (a, None) => a,
+                    (Some(a), Some(b)) => Some(a.min(b)),
+                }),
+        )
+    };
+    let key = |k: Option<f64>| k.unwrap_or(f64::INFINITY);
+    rows.iter()
+        .filter(|r| r.family == family)
+        .filter_map(|r| first(&r.method).map(|k| (r, k)))
+        .max_by(|a, b| {
+            key(a.1)
+                .total_cmp(&key(b.1))
+                .then(b.0.ns_median.total_cmp(&a.0.ns_median))
+        })
+}
+
+/// One generated line per family: what to use for each accuracy need.
+pub fn recommendation(rows: &[ParetoRow], breakdowns: &[crate::analysis::sweeps::Breakdown]) -> Vec<String> {
+    let fams = crate::unique(rows.iter().map(|r| r.family.as_str()));
+    fams.iter()
+        .filter(|f| rows.iter().filter(|r| &r.family == *f).count() > 1)
+        .map(|f| {
+            let parts: Vec<String> = NEEDS
+                .iter()
+                .enumerate()
+                .map(|(j, need)| match fastest_within(rows, f, *need) {
+                    Some(r) => format!("≤ {need:e}: `{}` ({:.0} ns)", r.method, r.ns_median),
+                    None => match holds_furthest(rows, breakdowns, f, j) {
+                        Some((r, Some(k))) => format!(
+                            "≤ {need:e}: no method over the whole sweep; `{}` holds it furthest (above it from k = {k} on)",
+                            r.method
+                        ),
+                        Some((r, None)) => format!(
+                            "≤ {need:e}: no method on every ray; `{}` fails it only at isolated points (no sustained breakdown)",
+                            r.method
+                        ),
+                        None => format!("≤ {need:e}: none of the methods run here"),
+                    },
+                })
+                .collect();
+            format!("**{f}** — {}", parts.join("; "))
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(family: &str, method: &str, ns: f64, p99: f64, max: f64, failures: usize) -> ParetoRow {
+        ParetoRow {
+            family: family.into(),
+            method: method.into(),
+            rays: 10,
+            ns_median: ns,
+            err_median: p99 / 10.0,
+            err_p99: p99,
+            err_max: max,
+            failures,
+            front: false,
+        }
+    }
+
+    #[test]
+    fn front_and_recommendation() {
+        let mut rows = vec![
+            row("f", "fast-rough", 10.0, 1e-8, 1e-7, 0),
+            row("f", "slow-exact", 100.0, 1e-16, 1e-15, 0),
+            row("f", "slow-rough", 200.0, 1e-8, 1e-7, 0),
+            row("f", "fast-broken", 5.0, f64::INFINITY, f64::INFINITY, 3),
+        ];
+        mark_front(&mut rows);
+        let front: Vec<bool> = rows.iter().map(|r| r.front).collect();
+        assert_eq!(front, [true, true, false, false]);
+        assert_eq!(
+            fastest_within(&rows, "f", 1e-12).map(|r| r.method.as_str()),
+            Some("slow-exact")
+        );
+        assert_eq!(
+            fastest_within(&rows, "f", 1e-6).map(|r| r.method.as_str()),
+            Some("fast-rough")
+        );
+        let rec = recommendation(&rows, &[]);
+        assert_eq!(rec.len(), 1);
+        assert!(
+            rec[0].contains("`slow-exact`") && rec[0].contains("`fast-rough`"),
+            "{}",
+            rec[0]
+        );
+        rows[1].failures = 1;
+        assert!(recommendation(&rows, &[])[0].contains("≤ 1e-12: none"));
+        // In a sweep family, the method that breaks latest is named.
+        let b = |m: &str, k: Option<f64>| crate::analysis::sweeps::Breakdown {
+            case: "c".into(),
+            surface: "s".into(),
+            sweep: "sw".into(),
+            method: m.into(),
+            first: [k, k],
+            sustained: [k, k],
+            missed_or_spurious: 0.0,
+        };
+        for r in rows.iter_mut() {
+            r.family = "c/sw".into();
+        }
+        let bd = [
+            b("fast-rough", Some(3.0)),
+            b("slow-exact", Some(7.0)),
+            b("slow-rough", Some(5.0)),
+        ];
+        let (r, k) = holds_furthest(&rows, &bd, "c/sw", 0).unwrap();
+        assert_eq!((r.method.as_str(), k), ("slow-exact", Some(7.0)));
+    }
+}

@@ -1,0 +1,147 @@
+//! Sweep families (`[[rays.sweep]]`): the error of each intersection method against the
+//! sweep parameter k, and each method's breakdown point — the first k where its error
+//! exceeds 1e-12 and 1e-6 relative — plus its missed and spurious hits.
+
+use crate::rows::check::Check;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// The documented breakdown thresholds (relative t error).
+pub const THRESHOLDS: [f64; 2] = [1e-12, 1e-6];
+
+/// One point of a sweep (a row of `sweeps.csv`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SweepPoint {
+    pub case: String,
+    pub surface: String,
+    pub sweep: String,
+    pub method: String,
+    /// The sweep parameter k (NaN for the grazing family's `tangent` and `outside` rays).
+    pub k: f64,
+    pub label: String,
+    pub t_rel: f64,
+    pub misclassified: f64,
+}
+
+/// Sweep points from the checks (rays whose input starts with `sweep=`).
+pub fn points(checks: &[Check]) -> Vec<SweepPoint> {
+    type Key = (String, String, String, String, String, usize);
+    let mut map: BTreeMap<Key, SweepPoint> = BTreeMap::new();
+    let mut order = vec![];
+    for c in checks {
+        let Some(rest) = c.input.strip_prefix("sweep=") else {
+            continue;
+        };
+        let tag = rest.split(';').next().unwrap_or("");
+        let (sweep, label) = tag.split_once(':').unwrap_or((tag, ""));
+        let k = label
+            .strip_prefix("k=")
+            .and_then(|x| x.parse::<f64>().ok())
+            .unwrap_or(f64::NAN);
+        // A `vary` sweep spreads one family over surfaces `name@k=…`: key it by `name`.
+        let surface = c.surface.split('@').next().unwrap_or("").to_string();
+        let key = (
+            c.case.clone(),
+            surface.clone(),
+            sweep.to_string(),
+            c.method.clone(),
+            label.to_string(),
+            c.sample,
+        );
+        if !map.contains_key(&key) {
+            order.push(key.clone());
+        }
+        let p = map.entry(key).or_insert_with(|| SweepPoint {
+            case: c.case.clone(),
+            surface,
+            sweep: sweep.to_string(),
+            method: c.method.clone(),
+            k,
+            label: label.to_string(),
+            t_rel: f64::NAN,
+            misclassified: f64::NAN,
+        });
+        match c.metric.as_str() {
+            "t-rel" => p.t_rel = c.error,
+            "misclassified" => p.misclassified = c.error,
+            _ => {}
+        }
+    }
+    order
+        .into_iter()
+        .map(|k| map.remove(&k).expect("present"))
+        .collect()
+}
+
+/// One breakdown row: per (case, surface, sweep, method).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Breakdown {
+    pub case: String,
+    pub surface: String,
+    pub sweep: String,
+    pub method: String,
+    /// First k with error > THRESHOLDS[i] (None: never within the sweep).
+    pub first: [Option<f64>; 2],
+    /// Smallest k from which the error stays > THRESHOLDS[i] to the end of the sweep
+    /// (None: it recovers by the last k). Differs from `first` when an isolated point, such
+    /// as an origin on the surface, fails early.
+    pub sustained: [Option<f64>; 2],
+    pub missed_or_spurious: f64,
+}
+
+/// Breakdown points from sweep points.
+pub fn breakdowns(p: &[SweepPoint]) -> Vec<Breakdown> {
+    let mut out: Vec<Breakdown> = vec![];
+    // Per breakdown row: (k, bad at each threshold), for the sustained breakdown.
+    let mut seen: Vec<Vec<(f64, [bool; 2])>> = vec![];
+    for x in p {
+        let i = match out.iter().position(|b| {
+            b.case == x.case && b.surface == x.surface && b.sweep == x.sweep && b.method == x.method
+        }) {
+            Some(i) => i,
+            None => {
+                out.push(Breakdown {
+                    case: x.case.clone(),
+                    surface: x.surface.clone(),
+                    sweep: x.sweep.clone(),
+                    method: x.method.clone(),
+                    first: [None, None],
+                    sustained: [None, None],
+                    missed_or_spurious: 0.0,
+                });
+                seen.push(vec![]);
+                out.len() - 1
+            }
+        };
+        if x.k.is_finite() {
+            seen[i].push((x.k, THRESHOLDS.map(|th| !(x.t_rel <= th))));
+        }
+        let b = &mut out[i];
+        if x.misclassified.is_finite() {
+            b.missed_or_spurious += x.misclassified;
+        }
+        if x.k.is_finite() {
+            for (j, th) in THRESHOLDS.iter().enumerate() {
+                let bad = !(x.t_rel <= *th);
+                if bad && b.first[j].is_none_or(|f| x.k < f) {
+                    b.first[j] = Some(x.k);
+                }
+            }
+        }
+    }
+    for (b, pts) in out.iter_mut().zip(seen.iter_mut()) {
+        pts.sort_by(|a, c| a.0.total_cmp(&c.0));
+        for j in 0..THRESHOLDS.len() {
+            // Walk back from the last k while the points stay bad.
+            let mut from = None;
+            for (k, bad) in pts.iter().rev() {
+                if !bad[j] {
+                    break;
+                }
+                from = Some(*k);
+            }
+            b.sustained[j] = from;
+        }
+    }
+    out
+}

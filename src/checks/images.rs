@@ -1,0 +1,346 @@
+//! Error images (`[image]`): the intersection errors where a person sees them. One camera
+//! ray per pixel; per method, each pixel is coloured by log10 of the relative t error of the
+//! nearest hit against the certified reference (3.1), with missed and spurious hits in
+//! their own colours; plus the reference hit shaded by its normal (2.1) and by K (4.1b
+//! standard form) and H (4.4 implicit standard form).
+
+use crate::geom::curvature::{h_implicit_std, k_implicit_std};
+use crate::intersect::{intersect, Method, Ray};
+use crate::geom::surface::Model;
+use nalgebra::Vector3;
+use rayon::prelude::*;
+
+/// A pinhole camera: eye, the point it looks at, the up direction, full field of view (°).
+#[derive(Debug, Clone, PartialEq, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Camera {
+    pub name: String,
+    pub eye: [f64; 3],
+    pub look_at: [f64; 3],
+    #[serde(default = "up")]
+    pub up: [f64; 3],
+    pub fov: f64,
+}
+
+fn up() -> [f64; 3] {
+    [0.0, 0.0, 1.0]
+}
+
+/// The `[image]` section.
+#[derive(Debug, Clone, PartialEq, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ImageSpec {
+    #[serde(default = "default_size")]
+    pub size: usize,
+    pub cameras: Vec<Camera>,
+}
+
+fn default_size() -> usize {
+    256
+}
+
+/// Largest image side a case may ask for.
+pub const MAX_SIZE: usize = 1024;
+
+impl ImageSpec {
+    /// Check sizes and cameras; the message names the field and what is accepted.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.size < 8 || self.size > MAX_SIZE {
+            return Err(format!(
+                "field `size` = {}: accepted is 8 to {MAX_SIZE}",
+                self.size
+            ));
+        }
+        if self.cameras.is_empty() {
+            return Err("field `cameras`: give at least one camera".into());
+        }
+        for (i, c) in self.cameras.iter().enumerate() {
+            let all = c.eye.iter().chain(&c.look_at).chain(&c.up);
+            if !all.clone().all(|x| x.is_finite()) {
+                return Err(format!(
+                    "camera #{}: non-finite `eye`, `look_at` or `up`",
+                    i + 1
+                ));
+            }
+            if !(c.fov > 0.0 && c.fov < 180.0) {
+                return Err(format!(
+                    "camera #{}: field `fov` = {}: accepted is 0 < fov < 180 (degrees)",
+                    i + 1,
+                    c.fov
+                ));
+            }
+            let f = Vector3::from(c.look_at) - Vector3::from(c.eye);
+            if f.norm() == 0.0 || f.cross(&Vector3::from(c.up)).norm() == 0.0 {
+                return Err(format!("camera #{}: `look_at` must differ from `eye` and `up` must not be parallel to the view direction", i + 1));
+            }
+            if c.name.is_empty()
+                || !c
+                    .name
+                    .chars()
+                    .all(|ch| ch.is_ascii_alphanumeric() || ch == '-')
+            {
+                return Err(format!(
+                    "camera #{}: field `name` = `{}`: accepted are letters, digits and `-`",
+                    i + 1,
+                    c.name
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// One encoded image.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Image {
+    pub case: String,
+    pub surface: String,
+    /// File stem under `images/`.
+    pub file: String,
+    pub title: String,
+    pub png: Vec<u8>,
+}
+
+/// Colours of the error images.
+pub const MISSED: [u8; 3] = [255, 0, 255];
+pub const SPURIOUS: [u8; 3] = [0, 0, 0];
+pub const BACKGROUND: [u8; 3] = [255, 255, 255];
+/// The log10 error range of the colour scale.
+pub const LOG_RANGE: (f64, f64) = (-17.0, 0.0);
+
+/// Blue → cyan → green → yellow → red for x in [0, 1].
+pub fn ramp(x: f64) -> [u8; 3] {
+    let x = x.clamp(0.0, 1.0);
+    let stops = [
+        [0.0, 0.0, 140.0],
+        [0.0, 200.0, 255.0],
+        [40.0, 200.0, 40.0],
+        [255.0, 230.0, 0.0],
+        [220.0, 0.0, 0.0],
+    ];
+    let s = x * 4.0;
+    let i = (s.floor() as usize).min(3);
+    let f = s - i as f64;
+    let c = |k: usize| (stops[i][k] * (1.0 - f) + stops[i + 1][k] * f).round() as u8;
+    [c(0), c(1), c(2)]
+}
+
+/// The colour of a relative error.
+pub fn error_colour(e: f64) -> [u8; 3] {
+    let l = if e > 0.0 { e.log10() } else { LOG_RANGE.0 };
+    ramp((l - LOG_RANGE.0) / (LOG_RANGE.1 - LOG_RANGE.0))
+}
+
+/// Signed value → blue (negative), white (0), red (positive), by v/(1 + |v|).
+fn diverging(v: f64) -> [u8; 3] {
+    let c = v / (1.0 + v.abs());
+    let a = (255.0 * (1.0 - c.abs())).round() as u8;
+    if c >= 0.0 {
+        [255, a, a]
+    } else {
+        [a, a, 255]
+    }
+}
+
+/// The camera ray through the centre of pixel (i, j) of an n × n image.
+pub fn pixel_ray(c: &Camera, n: usize, i: usize, j: usize) -> Ray {
+    let eye = Vector3::from(c.eye);
+    let f = (Vector3::from(c.look_at) - eye).normalize();
+    let r = f.cross(&Vector3::from(c.up)).normalize();
+    let u = r.cross(&f);
+    let t = (c.fov.to_radians() / 2.0).tan();
+    let x = (2.0 * (i as f64 + 0.5) / n as f64 - 1.0) * t;
+    let y = (1.0 - 2.0 * (j as f64 + 0.5) / n as f64) * t;
+    Ray {
+        origin: eye,
+        dir: (f + r * x + u * y).normalize(),
+        t_min: 0.0,
+        t_max: f64::INFINITY,
+    }
+}
+
+/// What one pixel saw: the reference nearest hit (t, point) and each method's nearest t.
+struct Pixel {
+    reference: Option<f64>,
+    found: Vec<Option<f64>>,
+}
+
+fn encode(w: usize, h: usize, rgb: &[u8]) -> Result<Vec<u8>, String> {
+    let mut out = vec![];
+    {
+        let mut e = png::Encoder::new(&mut out, w as u32, h as u32);
+        e.set_color(png::ColorType::Rgb);
+        e.set_depth(png::BitDepth::Eight);
+        let mut w = e.write_header().map_err(|x| x.to_string())?;
+        w.write_image_data(rgb).map_err(|x| x.to_string())?;
+    }
+    Ok(out)
+}
+
+/// Every image of one surface: per camera, one error image per method plus the normal, K
+/// and H shadings. Also a count per method of missed and spurious pixels, for the titles.
+pub fn render(
+    case: &str,
+    m: &Model,
+    spec: &ImageSpec,
+    methods: &[Method],
+) -> Result<Vec<Image>, String> {
+    let Some(imp) = m.implicit.as_ref() else {
+        return Ok(vec![]);
+    };
+    let target = m.target();
+    let n = spec.size;
+    let mut out = vec![];
+    for cam in &spec.cameras {
+        let pixels: Vec<Pixel> = (0..n * n)
+            .into_par_iter()
+            .map(|ij| {
+                let ray = pixel_ray(cam, n, ij % n, ij / n);
+                // A ray that passes the bounding sphere (centre c, radius B) by more than
+                // 1e-6·B cannot hit the surface: skip the certified reference there.
+                let c = Vector3::from(m.bound.0);
+                let f = c - ray.origin;
+                let s = f.dot(&ray.dir).max(0.0) / ray.dir.norm_squared();
+                let miss = (ray.at(s) - c).norm() > m.bound.1 * (1.0 + 1e-6);
+                let reference = if miss {
+                    None
+                } else {
+                    match crate::checks::rays::reference(m, &ray) {
+                        Some(Ok(r)) => r.roots.first().copied(),
+                        _ => None,
+                    }
+                };
+                let found = methods
+                    .iter()
+                    .map(|x| {
+                        intersect(target, &ray, x)
+                            .ok()
+                            .and_then(|h| h.first().map(|h| h.t))
+                    })
+                    .collect();
+                Pixel { reference, found }
+            })
+            .collect();
+        let stem = format!("{}-{}", m.name, cam.name);
+        for (k, x) in methods.iter().enumerate() {
+            let (mut missed, mut spurious, mut worst) = (0, 0, 0.0f64);
+            let rgb: Vec<u8> = pixels
+                .iter()
+                .flat_map(|p| match (p.reference, p.found[k]) {
+                    (None, None) => BACKGROUND,
+                    (Some(_), None) => {
+                        missed += 1;
+                        MISSED
+                    }
+                    (None, Some(_)) => {
+                        spurious += 1;
+                        SPURIOUS
+                    }
+                    (Some(t0), Some(t)) => {
+                        let e = (t - t0).abs() / t0.abs().max(m.scale);
+                        worst = worst.max(e);
+                        error_colour(e)
+                    }
+                })
+                .collect();
+            out.push(Image {
+                case: case.into(),
+                surface: m.name.clone(),
+                file: format!("{stem}-{}", x.name().replace([':', '/', '@'], "_")),
+                title: format!(
+                    "{}, camera {}: {} — worst {worst:.1e}, {missed} missed, {spurious} spurious",
+                    m.name,
+                    cam.name,
+                    x.name()
+                ),
+                png: encode(n, n, &rgb)?,
+            });
+        }
+        // Shadings of the reference hit: normal (2.1), K and H (length-scaled).
+        let mut normal = vec![];
+        let mut kk = vec![];
+        let mut hh = vec![];
+        for (ij, p) in pixels.iter().enumerate() {
+            let Some(t) = p.reference else {
+                for b in [&mut normal, &mut kk, &mut hh] {
+                    b.extend(BACKGROUND);
+                }
+                continue;
+            };
+            let q = pixel_ray(cam, n, ij % n, ij / n).at(t);
+            let (_, g, h) = crate::geom::derivative::implicit_autodiff(imp, &q);
+            let nv = g.normalize();
+            normal.extend(nv.iter().map(|c| (127.5 * (c + 1.0)).round() as u8));
+            kk.extend(diverging(k_implicit_std(&g, &h) * m.scale * m.scale));
+            hh.extend(diverging(h_implicit_std(&g, &h) * m.scale));
+        }
+        for (what, buf, note) in [
+            ("normal", normal, "normal (2.1), RGB = (n + 1)/2"),
+            ("K", kk, "Gaussian curvature K·L², blue < 0 < red"),
+            ("H", hh, "mean curvature H·L, blue < 0 < red"),
+        ] {
+            out.push(Image {
+                case: case.into(),
+                surface: m.name.clone(),
+                file: format!("{stem}-{what}"),
+                title: format!("{}, camera {}: {note}", m.name, cam.name),
+                png: encode(n, n, &buf)?,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// The colour scale of the error images, as a 256 × 16 strip (log10 error −17 … 0).
+pub fn legend() -> Result<Image, String> {
+    let (w, h) = (256usize, 16usize);
+    let mut rgb = Vec::with_capacity(w * h * 3);
+    for _ in 0..h {
+        for i in 0..w {
+            rgb.extend(ramp(i as f64 / (w - 1) as f64));
+        }
+    }
+    let out = encode(w, h, &rgb)?;
+    Ok(Image {
+        case: String::new(),
+        surface: String::new(),
+        file: "legend".into(),
+        title: "log10 relative t error: −17 (left, dark blue) to 0 (right, red); magenta: missed hit; black: spurious hit; white: no hit".into(),
+        png: out,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn colours_are_distinct_and_monotone_at_the_ends() {
+        assert_eq!(ramp(0.0), [0, 0, 140]);
+        assert_eq!(ramp(1.0), [220, 0, 0]);
+        for i in 0..=100 {
+            let c = ramp(i as f64 / 100.0);
+            assert_ne!(c, MISSED);
+            assert_ne!(c, SPURIOUS);
+            assert_ne!(c, BACKGROUND);
+        }
+        assert_eq!(error_colour(0.0), ramp(0.0));
+        assert_eq!(error_colour(1.0), ramp(1.0));
+    }
+
+    #[test]
+    fn the_centre_pixel_looks_at_the_target() {
+        let c = Camera {
+            name: "c".into(),
+            eye: [0.0, -5.0, 0.0],
+            look_at: [0.0; 3],
+            up: [0.0, 0.0, 1.0],
+            fov: 30.0,
+        };
+        let r = pixel_ray(&c, 3, 1, 1);
+        assert!((r.dir - Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-15);
+        // Top-left pixel points up and left.
+        let tl = pixel_ray(&c, 3, 0, 0);
+        assert!(tl.dir.z > 0.0 && tl.dir.x < 0.0);
+    }
+}

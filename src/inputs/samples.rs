@@ -1,0 +1,98 @@
+//! Seeded, reproducible sample points on a surface.
+//!
+//! A parametric surface is sampled uniformly in its parameter domain (2% margin); an
+//! implicit-only surface by Newton projection P ← P − F∇F/|∇F|² of seeded random points
+//! in a box. The seed is mixed with the surface name by FNV-1a, so adding a surface never
+//! changes another surface's samples.
+
+use crate::geom::derivative::implicit_autodiff;
+use crate::geom::surface::Model;
+use nalgebra::Vector3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// Largest accepted |hess F|·L/|∇F| at an implicit-only sample point (see `samples`).
+pub const MAX_POINT_CONDITION: f64 = 100.0;
+
+/// One sample point: P on the surface, with its parameters when it came from P(s, t).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    pub p: Vector3<f64>,
+    pub st: Option<[f64; 2]>,
+}
+
+/// FNV-1a, a stable hash (std's hasher may change between Rust releases).
+pub fn fnv1a(parts: &[&[u8]]) -> u64 {
+    let mut h: u64 = 0xcbf29ce484222325;
+    for p in parts {
+        for b in *p {
+            h ^= *b as u64;
+            h = h.wrapping_mul(0x100000001b3);
+        }
+        h ^= 0xff;
+        h = h.wrapping_mul(0x100000001b3);
+    }
+    h
+}
+
+/// The RNG for one (seed, case, surface).
+pub fn rng_for(seed: u64, case: &str, surface: &str) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(fnv1a(&[
+        &seed.to_le_bytes(),
+        case.as_bytes(),
+        surface.as_bytes(),
+    ]))
+}
+
+/// `n` samples on `model`, reproducible from `rng`. `bbox` is the half-width of the
+/// start box for implicit-only surfaces (centred at the origin).
+pub fn samples(model: &Model, n: usize, rng: &mut ChaCha8Rng, bbox: f64) -> Vec<Sample> {
+    let mut out = Vec::with_capacity(n);
+    if let Some(par) = &model.parametric {
+        let [[s0, s1], [t0, t1]] = par.domain();
+        let (ms, mt) = (0.02 * (s1 - s0), 0.02 * (t1 - t0));
+        while out.len() < n {
+            let s = rng.gen_range(s0 + ms..s1 - ms);
+            let t = rng.gen_range(t0 + mt..t1 - mt);
+            out.push(Sample {
+                p: par.point(s, t),
+                st: Some([s, t]),
+            });
+        }
+        return out;
+    }
+    let Some(imp) = &model.implicit else {
+        return out;
+    };
+    let mut attempts = 0;
+    while out.len() < n && attempts < 200 * n.max(1) {
+        attempts += 1;
+        let mut p = Vector3::from_fn(|_, _| rng.gen_range(-bbox..bbox));
+        let mut ok = false;
+        for _ in 0..60 {
+            let (f, g, _) = implicit_autodiff(imp, &p);
+            let g2 = g.norm_squared();
+            if !(g2 > 0.0) || !g2.is_finite() {
+                break;
+            }
+            let step = g * (f / g2);
+            p -= step;
+            if step.norm() <= 1e-15 * (1.0 + p.norm()) {
+                ok = true;
+                break;
+            }
+        }
+        if !ok || !p.iter().all(|x| x.is_finite()) || p.norm() > 4.0 * bbox {
+            continue;
+        }
+        // Keep regular points only: reject where the local condition |hess F|·L/|∇F| exceeds
+        // MAX_POINT_CONDITION (near a singular point, where normals and curvatures are
+        // undefined or arbitrarily sensitive). The extremes are a separate sweep family.
+        let (_, g, h) = implicit_autodiff(imp, &p);
+        if !(g.norm() * MAX_POINT_CONDITION > h.norm() * model.scale) {
+            continue;
+        }
+        out.push(Sample { p, st: None });
+    }
+    out
+}

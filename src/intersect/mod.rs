@@ -1,0 +1,412 @@
+//! Ray–surface intersection (§3): implicit (3.1), parametric (3.2) and deformed (3.3)
+//! surfaces, plus sphere tracing for the procedural blend (§1.4).
+//!
+//! Every method returns the sorted hits in [t_min, t_max], each with t, the point and the
+//! normal ((2.1), (2.2) or §2.3).
+
+mod parametric;
+pub mod precision;
+
+use crate::geom::affine::Affine;
+use crate::numeric::certified::{expanded, CertifyError};
+use crate::geom::implicit::Implicit;
+use crate::geom::parametric::Parametric;
+use crate::solver::{by_name, registry, SolveError, Solver};
+use nalgebra::Vector3;
+
+pub use parametric::{locate, newton_hits, subdivision_hits};
+
+/// A ray L(t) = P + t v restricted to [t_min, t_max].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ray {
+    pub origin: Vector3<f64>,
+    pub dir: Vector3<f64>,
+    pub t_min: f64,
+    pub t_max: f64,
+}
+
+/// Why a ray is not accepted.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RayError {
+    #[error("ray direction is the zero vector; accepted is any non-zero finite vector")]
+    ZeroDirection,
+    #[error("ray origin or direction has a non-finite component")]
+    NonFinite,
+    #[error("t_min = {0} > t_max = {1}; accepted is t_min ≤ t_max")]
+    Range(f64, f64),
+}
+
+impl Ray {
+    pub fn new(
+        origin: Vector3<f64>,
+        dir: Vector3<f64>,
+        t_min: f64,
+        t_max: f64,
+    ) -> Result<Ray, RayError> {
+        if !origin.iter().chain(dir.iter()).all(|x| x.is_finite()) {
+            return Err(RayError::NonFinite);
+        }
+        if dir.iter().all(|x| *x == 0.0) {
+            return Err(RayError::ZeroDirection);
+        }
+        if t_min.is_nan() || t_max.is_nan() || t_min > t_max {
+            return Err(RayError::Range(t_min, t_max));
+        }
+        Ok(Ray {
+            origin,
+            dir,
+            t_min,
+            t_max,
+        })
+    }
+
+    pub fn at(&self, t: f64) -> Vector3<f64> {
+        self.origin + self.dir * t
+    }
+}
+
+/// One intersection.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hit {
+    pub t: f64,
+    pub point: Vector3<f64>,
+    pub normal: Vector3<f64>,
+}
+
+/// An intersection method.
+#[derive(Clone)]
+pub enum Method {
+    /// §3.1: F(L(t)) composed exactly in rationals, rounded once to f64, solved by a solver.
+    Implicit(&'static dyn Solver),
+    /// §3.1 with F(L(t)) composed in f64 arithmetic (the fast path).
+    ImplicitF64(&'static dyn Solver),
+    /// The geometric sphere test (Hearn & Baker; Ray Tracing Gems ch. 7): the discriminant
+    /// from the squared distance of the centre to the line, then q = b′ + sign(b′)√(aΔ).
+    SphereGeometric,
+    /// The torus quartic with the ray origin first moved to the point of closest approach
+    /// to the torus centre, and the roots shifted back (as POV-Ray does).
+    TorusShifted(&'static dyn Solver),
+    /// §3.3: intersect the ray L·M⁻¹ with the original surface by `inner`; t is preserved.
+    Deformed(Box<Method>),
+    /// §3.2: (S(u,v) − P)·N₁ = (S(u,v) − P)·N₂ = 0 by 2-D Newton from an 8 × 8 grid of seeds.
+    ParametricNewton,
+    /// §3.2: recursive subdivision of the parameter domain with sampled bounds, then Newton.
+    ParametricSubdivision,
+    /// Sphere tracing with the surface's Lipschitz bound (nearest hit only).
+    SphereTrace,
+    /// The sphere quadratic (3.1) by one form in one number type (`sphere-<form>@<precision>`).
+    Precision(crate::intersect::precision::Form, crate::intersect::precision::Precision),
+}
+
+impl Method {
+    pub fn name(&self) -> String {
+        match self {
+            Method::Implicit(s) => format!("implicit/{}", s.name()),
+            Method::ImplicitF64(s) => format!("implicit-f64/{}", s.name()),
+            Method::SphereGeometric => "sphere-geometric".into(),
+            Method::TorusShifted(s) => format!("torus-shifted/{}", s.name()),
+            Method::Deformed(m) => format!("deformed:{}", m.name()),
+            Method::ParametricNewton => "parametric-newton".into(),
+            Method::ParametricSubdivision => "parametric-subdivision".into(),
+            Method::SphereTrace => "sphere-trace".into(),
+            Method::Precision(f, p) => format!("sphere-{}@{}", f.name(), p.name()),
+        }
+    }
+
+    /// Parse a method name (see [`Method::name`]).
+    pub fn parse(s: &str) -> Option<Method> {
+        if let Some((f, p)) = crate::intersect::precision::parse(s) {
+            return Some(Method::Precision(f, p));
+        }
+        if let Some(inner) = s.strip_prefix("deformed:") {
+            return Some(Method::Deformed(Box::new(Method::parse(inner)?)));
+        }
+        if let Some((head, solver)) = s.split_once('/') {
+            let sv = by_name(solver)?;
+            return match head {
+                "implicit" => Some(Method::Implicit(sv)),
+                "implicit-f64" => Some(Method::ImplicitF64(sv)),
+                "torus-shifted" => Some(Method::TorusShifted(sv)),
+                _ => None,
+            };
+        }
+        match s {
+            "sphere-geometric" => Some(Method::SphereGeometric),
+            "parametric-newton" => Some(Method::ParametricNewton),
+            "parametric-subdivision" => Some(Method::ParametricSubdivision),
+            "sphere-trace" => Some(Method::SphereTrace),
+            _ => None,
+        }
+    }
+
+    /// Every method family name, for messages.
+    pub fn accepted() -> String {
+        let solvers: Vec<&str> = registry().iter().map(|s| s.name()).collect();
+        format!(
+            "implicit/<solver>, implicit-f64/<solver>, torus-shifted/<solver>, sphere-geometric, deformed:<method>, \
+             parametric-newton, parametric-subdivision, sphere-trace, \
+             sphere-<naive|stable|geometric>@<f32|f64|dd>; solvers: {}",
+            solvers.join(", ")
+        )
+    }
+}
+
+/// Why a method could not intersect.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum IntersectError {
+    #[error("method `{method}` does not apply to this surface ({why})")]
+    NotApplicable { method: String, why: &'static str },
+    #[error(transparent)]
+    Solve(#[from] SolveError),
+    #[error(transparent)]
+    Certify(#[from] CertifyError),
+}
+
+fn na(m: &Method, why: &'static str) -> IntersectError {
+    IntersectError::NotApplicable {
+        method: m.name(),
+        why,
+    }
+}
+
+fn implicit_hits(s: &Implicit, ray: &Ray, ts: &[f64]) -> Vec<Hit> {
+    let mut hits: Vec<Hit> = ts
+        .iter()
+        .copied()
+        .filter(|t| *t >= ray.t_min && *t <= ray.t_max)
+        .map(|t| {
+            let p = ray.at(t);
+            Hit {
+                t,
+                point: p,
+                normal: s.grad_analytic(&p),
+            }
+        })
+        .collect();
+    hits.sort_by(|a, b| a.t.total_cmp(&b.t));
+    hits
+}
+
+/// f64 coefficients of the torus quartic F(o + t d), lowest first, hand-derived:
+/// with s = |d|², e = o·d, f₀ = |o|² + R² − r², s_xy = d_x² + d_y², e_xy = o_x d_x + o_y d_y,
+/// o_xy = o_x² + o_y²: c₄ = s², c₃ = 4se, c₂ = 4e² + 2sf₀ − 4R²s_xy, c₁ = 4ef₀ − 8R²e_xy,
+/// c₀ = f₀² − 4R²o_xy.
+pub fn torus_quartic(major: f64, minor: f64, o: &Vector3<f64>, d: &Vector3<f64>) -> [f64; 5] {
+    let s = d.norm_squared();
+    let e = o.dot(d);
+    let f0 = o.norm_squared() + major * major - minor * minor;
+    let sxy = d.x * d.x + d.y * d.y;
+    let exy = o.x * d.x + o.y * d.y;
+    let oxy = o.x * o.x + o.y * o.y;
+    let r4 = 4.0 * major * major;
+    [
+        f0 * f0 - r4 * oxy,
+        4.0 * e * f0 - 2.0 * r4 * exy,
+        4.0 * e * e + 2.0 * s * f0 - r4 * sxy,
+        4.0 * s * e,
+        s * s,
+    ]
+}
+
+/// The geometric (Hearn–Baker) sphere intersection.
+pub fn sphere_geometric(center: &Vector3<f64>, r: f64, ray: &Ray) -> Vec<f64> {
+    let f = ray.origin - center;
+    let a = ray.dir.norm_squared();
+    let bp = -f.dot(&ray.dir);
+    let perp = f + ray.dir * (bp / a);
+    let disc = r * r - perp.norm_squared();
+    if disc < 0.0 {
+        return vec![];
+    }
+    let c = f.norm_squared() - r * r;
+    let q = bp + bp.signum() * (a * disc).sqrt();
+    if q == 0.0 {
+        return vec![0.0, 0.0];
+    }
+    let mut v = vec![c / q, q / a];
+    v.sort_by(f64::total_cmp);
+    v
+}
+
+/// The surfaces a method may act on: the implicit and/or parametric form of one surface.
+#[derive(Clone, Copy)]
+pub struct Target<'a> {
+    pub implicit: Option<&'a Implicit>,
+    pub parametric: Option<&'a Parametric>,
+    /// Length scale (for tolerances of iterative methods).
+    pub scale: f64,
+}
+
+/// Intersect `ray` with the target by `method`.
+pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>, IntersectError> {
+    match method {
+        Method::Implicit(solver) => {
+            let s = target
+                .implicit
+                .ok_or_else(|| na(method, "needs an implicit form"))?;
+            let c = s
+                .line_poly_rounded(ray.origin.into(), ray.dir.into())
+                .ok_or_else(|| na(method, "needs a polynomial F"))?;
+            let r = solver.solve(&c)?;
+            Ok(implicit_hits(s, ray, &r.real))
+        }
+        Method::ImplicitF64(solver) => {
+            let s = target
+                .implicit
+                .ok_or_else(|| na(method, "needs an implicit form"))?;
+            let p = s
+                .poly()
+                .ok_or_else(|| na(method, "needs a polynomial F"))?
+                .compose_line(ray.origin.into(), ray.dir.into());
+            let r = solver.solve(&p.c)?;
+            Ok(implicit_hits(s, ray, &r.real))
+        }
+        Method::SphereGeometric => match target.implicit {
+            Some(s @ Implicit::Sphere { center, r }) => Ok(implicit_hits(
+                s,
+                ray,
+                &sphere_geometric(&Vector3::from(*center), *r, ray),
+            )),
+            _ => Err(na(method, "needs a sphere")),
+        },
+        Method::Precision(form, prec) => match target.implicit {
+            Some(s @ Implicit::Sphere { center, r }) => Ok(implicit_hits(
+                s,
+                ray,
+                &crate::intersect::precision::roots_at(
+                    *form,
+                    *prec,
+                    &Vector3::from(*center),
+                    *r,
+                    &ray.origin,
+                    &ray.dir,
+                ),
+            )),
+            _ => Err(na(method, "needs a sphere")),
+        },
+        Method::TorusShifted(solver) => match target.implicit {
+            Some(s @ Implicit::Torus { major, minor }) => {
+                let ts = -ray.origin.dot(&ray.dir) / ray.dir.norm_squared();
+                let o = ray.at(ts);
+                let c = torus_quartic(*major, *minor, &o, &ray.dir);
+                let r = solver.solve(&c)?;
+                let shifted: Vec<f64> = r.real.iter().map(|t| t + ts).collect();
+                Ok(implicit_hits(s, ray, &shifted))
+            }
+            _ => Err(na(method, "needs a torus")),
+        },
+        Method::Deformed(inner) => {
+            let (map, base_i, base_p): (&Affine, Option<&Implicit>, Option<&Parametric>) =
+                match (target.implicit, target.parametric) {
+                    (Some(Implicit::Deformed { base, map }), p) => {
+                        let bp = match p {
+                            Some(Parametric::Deformed { base: b, .. }) => Some(b.as_ref()),
+                            _ => None,
+                        };
+                        (map, Some(base.as_ref()), bp)
+                    }
+                    (None, Some(Parametric::Deformed { base, map })) => {
+                        (map, None, Some(base.as_ref()))
+                    }
+                    _ => return Err(na(method, "needs a deformed surface")),
+                };
+            // Step 1: L(t)·M⁻¹ = P·M⁻¹ + t (v·M_u⁻¹); step 2: intersect the original surface.
+            let local = Ray {
+                origin: map.point_inv(&ray.origin),
+                dir: map.tangent_inv(&ray.dir),
+                ..*ray
+            };
+            let inner_target = Target {
+                implicit: base_i,
+                parametric: base_p,
+                scale: target.scale,
+            };
+            let hits = intersect(inner_target, &local, inner)?;
+            // Step 3: R_i = L(t_i); normals by §2.3.
+            Ok(hits
+                .into_iter()
+                .map(|h| Hit {
+                    t: h.t,
+                    point: ray.at(h.t),
+                    normal: map.normal(&h.normal),
+                })
+                .collect())
+        }
+        Method::ParametricNewton => {
+            let p = target
+                .parametric
+                .ok_or_else(|| na(method, "needs a parametric form"))?;
+            Ok(newton_hits(p, ray, target.scale, 8))
+        }
+        Method::ParametricSubdivision => {
+            let p = target
+                .parametric
+                .ok_or_else(|| na(method, "needs a parametric form"))?;
+            Ok(subdivision_hits(p, ray, target.scale))
+        }
+        Method::SphereTrace => {
+            let s = target
+                .implicit
+                .ok_or_else(|| na(method, "needs an implicit form"))?;
+            let lip = match s {
+                Implicit::Blend(_) => crate::geom::procedural::Blend::LIPSCHITZ,
+                _ => return Err(na(method, "needs a Lipschitz bound (the blend)")),
+            };
+            Ok(sphere_trace(s, lip, ray, target.scale)
+                .into_iter()
+                .collect())
+        }
+    }
+}
+
+/// Sphere tracing: step by F(P)/(L|v|) from t_min (or 0) until F ≤ 1e-12·scale, then two
+/// Newton steps on t. Gives up past t_max, after 100 000 steps, or when F exceeds 1e6·scale.
+pub fn sphere_trace(s: &Implicit, lipschitz: f64, ray: &Ray, scale: f64) -> Option<Hit> {
+    let speed = ray.dir.norm();
+    let mut t = if ray.t_min.is_finite() {
+        ray.t_min
+    } else {
+        0.0
+    };
+    for _ in 0..100_000 {
+        if t > ray.t_max {
+            return None;
+        }
+        let p = ray.at(t);
+        let f = s.value(&p);
+        if f.abs() <= 1e-12 * scale {
+            for _ in 0..2 {
+                let q = ray.at(t);
+                let g = s.grad_analytic(&q).dot(&ray.dir);
+                if g != 0.0 {
+                    t -= s.value(&q) / g;
+                }
+            }
+            let q = ray.at(t);
+            return (t >= ray.t_min && t <= ray.t_max).then(|| Hit {
+                t,
+                point: q,
+                normal: s.grad_analytic(&q),
+            });
+        }
+        if f > 1e6 * scale || f < 0.0 {
+            // Far away, or started inside: sphere tracing from outside only.
+            return None;
+        }
+        t += f / (lipschitz * speed);
+    }
+    None
+}
+
+/// The certified reference t values (with multiplicity) for a polynomial implicit surface.
+pub fn reference_roots(s: &Implicit, ray: &Ray) -> Result<Option<Vec<f64>>, CertifyError> {
+    let Some((p, _)) = s.line_poly_int(ray.origin.into(), ray.dir.into()) else {
+        return Ok(None);
+    };
+    Ok(Some(expanded(&crate::numeric::certified::real_roots_int(
+        &p, ray.t_min, ray.t_max,
+    )?)))
+}
+
+#[cfg(test)]
+mod tests;
