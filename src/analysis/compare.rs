@@ -1,8 +1,8 @@
 //! The nightly comparison: a new report against a baseline. New failures, errors that
 //! grew past a factor, and slowdowns past a (generous) factor are regressions.
 
-use crate::report::SummaryRow;
-use crate::run::TimingRow;
+use crate::rows::summary::SummaryRow;
+use crate::rows::TimingRow;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -81,7 +81,7 @@ pub fn compare(
                         || (y.is_nan() && !x.is_nan())
                 };
                 // "nonzero" rows measure a magnitude that should stay large, not an error.
-                if r.metric != "nonzero" && grew(bb.err_max, r.err_max) {
+                if r.metric.is_error() && grew(bb.err_max, r.err_max) {
                     out.push(Regression {
                         kind: "error-growth".into(),
                         key: k,
@@ -105,8 +105,7 @@ pub fn compare(
     if base.join("timings.csv").exists() && new.join("timings.csv").exists() {
         let bt: Vec<TimingRow> = read(&base.join("timings.csv"))?;
         let nt: Vec<TimingRow> = read(&new.join("timings.csv"))?;
-        let tk =
-            |t: &TimingRow| format!("{} | {} | {} | {}", t.case, t.formula, t.method, t.family);
+        let tk = |t: &TimingRow| format!("{} | {} | {}:{} | {}", t.case, t.formula, t.surface, t.method, t.family);
         let bmap: BTreeMap<String, &TimingRow> = bt.iter().map(|t| (tk(t), t)).collect();
         for t in &nt {
             if let Some(b) = bmap.get(&tk(t)) {

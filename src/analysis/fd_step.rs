@@ -6,8 +6,8 @@
 //! against h is U-shaped with its minimum near ε^(1/3) ≈ 6e-6 and ε^(1/4) ≈ 1e-4 (relative
 //! to the surface's length scale). The table reports where the minimum actually is.
 
-use crate::rows::check::Check;
 use crate::geom::derivative::Method;
+use crate::rows::{Check, MethodId};
 
 /// One point of an FD curve: the worst and median error of one step h.
 #[derive(Debug, Clone, PartialEq)]
@@ -30,10 +30,10 @@ pub fn points(checks: &[Check]) -> Vec<FdPoint> {
     type Group = ((String, String, String), Vec<(f64, Vec<f64>)>);
     let mut groups: Vec<Group> = vec![];
     for c in checks {
-        let Some(Method::Fd(h)) = Method::parse(&c.method) else {
+        let MethodId::Derivative(Method::Fd(h)) = c.method else {
             continue;
         };
-        let key = (c.case.clone(), c.surface.clone(), c.formula.clone());
+        let key = (c.case.clone(), c.subject.to_string(), c.label.to_string());
         let gi = match groups.iter().position(|g| g.0 == key) {
             Some(i) => i,
             None => {
@@ -125,20 +125,22 @@ mod tests {
     use super::*;
 
     fn chk(method: &str, error: f64) -> Check {
+        use crate::rows::*;
         Check {
             case: "c".into(),
-            surface: "s".into(),
-            formula: "2.1".into(),
-            method: method.into(),
-            oracle: "o".into(),
+            subject: Subject::Surface(crate::spec::names::SurfaceName::plain("s")),
+            label: Label::Formula(crate::geom::formula::Formula::ImplicitNormal),
+            method: MethodId::from(method),
+            oracle: Oracle::ClosedForm,
             sample: 0,
-            metric: "angle".into(),
+            metric: Metric::Angle,
             error,
             tolerance: 1.0,
             pass: true,
-            value: String::new(),
-            reference: String::new(),
-            input: String::new(),
+            value: Value::text(""),
+            reference: Value::text(""),
+            sweep: None,
+            input: Input::None,
         }
     }
 

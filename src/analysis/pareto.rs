@@ -8,10 +8,8 @@
 //! A method is on the front when no other method is both at least as fast and at least as
 //! accurate at p99, and strictly better in one.
 
-use crate::rows::check::Check;
-use crate::checks::rays::family_of;
-use crate::run::TimingRow;
 use crate::numeric::stats::summarize;
+use crate::rows::{Check, Metric, RayFamily, Subject, TimingRow};
 use serde::{Deserialize, Serialize};
 
 /// One row of `pareto.csv`.
@@ -40,35 +38,36 @@ pub const COLUMNS: [&str; 9] = [
     "front",
 ];
 
-fn base(surface: &str) -> &str {
-    surface.split('@').next().unwrap_or(surface)
+/// The family key of a row or timing: sweep families span the case's surfaces.
+fn key(case: &str, surface_base: &str, fam: RayFamily) -> String {
+    match fam {
+        RayFamily::Random => format!("{case}/{surface_base}"),
+        RayFamily::Sweep(s) => format!("{case}/{s}"),
+    }
 }
 
-/// The family key of a check or timing: sweep families span the case's surfaces.
-fn key(case: &str, surface: &str, fam: &str) -> String {
-    if fam == "random" {
-        format!("{case}/{}", base(surface))
-    } else {
-        format!("{case}/{fam}")
+fn family(c: &Check) -> RayFamily {
+    match c.sweep {
+        Some(t) => RayFamily::Sweep(t.sweep),
+        None => RayFamily::Random,
     }
+}
+
+fn ray_row(c: &Check) -> bool {
+    c.subject != Subject::Solvers && c.label.formula().is_some_and(|f| f.is_intersection())
 }
 
 /// The tables, from intersection checks (§3) and their timings.
 pub fn tables(checks: &[Check], timings: &[TimingRow]) -> Vec<ParetoRow> {
     // (family, method) → (errors, failed rays)
     let mut groups: Vec<(String, String, Vec<f64>, usize)> = vec![];
-    let ray_rows = |c: &&Check| c.surface != "[solvers]" && c.formula.starts_with('3');
-    for c in checks
-        .iter()
-        .filter(ray_rows)
-        .filter(|c| c.metric == "t-rel")
-    {
-        let tag = c.input.split(';').next().unwrap_or("");
-        let fam = key(&c.case, &c.surface, family_of(tag));
-        let i = match groups.iter().position(|g| g.0 == fam && g.1 == c.method) {
+    for c in checks.iter().filter(|c| ray_row(c) && c.metric == Metric::TRel) {
+        let fam = key(&c.case, &c.subject.base(), family(c));
+        let method = c.method.to_string();
+        let i = match groups.iter().position(|g| g.0 == fam && g.1 == method) {
             Some(i) => i,
             None => {
-                groups.push((fam, c.method.clone(), vec![], 0));
+                groups.push((fam, method, vec![], 0));
                 groups.len() - 1
             }
         };
@@ -76,33 +75,17 @@ pub fn tables(checks: &[Check], timings: &[TimingRow]) -> Vec<ParetoRow> {
         groups[i].3 += (!c.pass) as usize;
     }
     // Classification failures count as failed rays too (one per ray at most).
-    let t_failed: std::collections::HashSet<(&str, &str, &str, usize)> = checks
+    let t_failed: std::collections::HashSet<(&str, String, String, usize)> = checks
         .iter()
-        .filter(|t| t.metric == "t-rel" && !t.pass)
-        .map(|t| {
-            (
-                t.case.as_str(),
-                t.surface.as_str(),
-                t.method.as_str(),
-                t.sample,
-            )
-        })
+        .filter(|t| t.metric == Metric::TRel && !t.pass)
+        .map(|t| (t.case.as_str(), t.subject.to_string(), t.method.to_string(), t.sample))
         .collect();
-    for c in checks
-        .iter()
-        .filter(ray_rows)
-        .filter(|c| c.metric == "misclassified" && !c.pass)
-    {
-        let tag = c.input.split(';').next().unwrap_or("");
-        let fam = key(&c.case, &c.surface, family_of(tag));
-        let k = (
-            c.case.as_str(),
-            c.surface.as_str(),
-            c.method.as_str(),
-            c.sample,
-        );
+    for c in checks.iter().filter(|c| ray_row(c) && c.metric == Metric::Misclassified && !c.pass) {
+        let fam = key(&c.case, &c.subject.base(), family(c));
+        let k = (c.case.as_str(), c.subject.to_string(), c.method.to_string(), c.sample);
         if !t_failed.contains(&k) {
-            if let Some(g) = groups.iter_mut().find(|g| g.0 == fam && g.1 == c.method) {
+            let method = c.method.to_string();
+            if let Some(g) = groups.iter_mut().find(|g| g.0 == fam && g.1 == method) {
                 g.3 += 1;
             }
         }
@@ -112,10 +95,7 @@ pub fn tables(checks: &[Check], timings: &[TimingRow]) -> Vec<ParetoRow> {
         .map(|(family, method, errs, failures)| {
             let mut ns: Vec<f64> = timings
                 .iter()
-                .filter(|t| {
-                    let (surface, m) = t.method.split_once(':').unwrap_or(("", ""));
-                    m == method && key(&t.case, surface, &t.family) == family
-                })
+                .filter(|t| t.method == method && key(&t.case, &t.surface.base, t.family) == family)
                 .map(|t| t.ns_median)
                 .collect();
             ns.sort_by(f64::total_cmp);
@@ -202,8 +182,8 @@ pub fn holds_furthest<'a>(
         })
 }
 
-/// One generated line per family: what to use for each accuracy need.
-pub fn recommendation(rows: &[ParetoRow], breakdowns: &[crate::analysis::sweeps::Breakdown]) -> Vec<String> {
+/// One generated line per family (family, what to use for each accuracy need).
+pub fn recommendation(rows: &[ParetoRow], breakdowns: &[crate::analysis::sweeps::Breakdown]) -> Vec<(String, String)> {
     let fams = crate::unique(rows.iter().map(|r| r.family.as_str()));
     fams.iter()
         .filter(|f| rows.iter().filter(|r| &r.family == *f).count() > 1)
@@ -226,7 +206,7 @@ pub fn recommendation(rows: &[ParetoRow], breakdowns: &[crate::analysis::sweeps:
                     },
                 })
                 .collect();
-            format!("**{f}** — {}", parts.join("; "))
+            (f.to_string(), parts.join("; "))
         })
         .collect()
 }
@@ -271,31 +251,31 @@ mod tests {
         let rec = recommendation(&rows, &[]);
         assert_eq!(rec.len(), 1);
         assert!(
-            rec[0].contains("`slow-exact`") && rec[0].contains("`fast-rough`"),
-            "{}",
+            rec[0].1.contains("`slow-exact`") && rec[0].1.contains("`fast-rough`"),
+            "{:?}",
             rec[0]
         );
         rows[1].failures = 1;
-        assert!(recommendation(&rows, &[])[0].contains("≤ 1e-12: none"));
+        assert!(recommendation(&rows, &[])[0].1.contains("≤ 1e-12: none"));
         // In a sweep family, the method that breaks latest is named.
         let b = |m: &str, k: Option<f64>| crate::analysis::sweeps::Breakdown {
             case: "c".into(),
             surface: "s".into(),
-            sweep: "sw".into(),
+            sweep: "pair-gap".parse().unwrap(),
             method: m.into(),
             first: [k, k],
             sustained: [k, k],
             missed_or_spurious: 0.0,
         };
         for r in rows.iter_mut() {
-            r.family = "c/sw".into();
+            r.family = "c/pair-gap".into();
         }
         let bd = [
             b("fast-rough", Some(3.0)),
             b("slow-exact", Some(7.0)),
             b("slow-rough", Some(5.0)),
         ];
-        let (r, k) = holds_furthest(&rows, &bd, "c/sw", 0).unwrap();
+        let (r, k) = holds_furthest(&rows, &bd, "c/pair-gap", 0).unwrap();
         assert_eq!((r.method.as_str(), k), ("slow-exact", Some(7.0)));
     }
 }

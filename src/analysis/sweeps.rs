@@ -2,19 +2,22 @@
 //! sweep parameter k, and each method's breakdown point — the first k where its error
 //! exceeds 1e-12 and 1e-6 relative — plus its missed and spurious hits.
 
-use crate::rows::check::Check;
-use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
+use crate::rows::{Check, Metric};
+use crate::spec::names::Sweep;
+use serde::Serialize;
+use std::collections::HashMap;
 
 /// The documented breakdown thresholds (relative t error).
 pub const THRESHOLDS: [f64; 2] = [1e-12, 1e-6];
 
 /// One point of a sweep (a row of `sweeps.csv`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SweepPoint {
     pub case: String,
+    /// The surface (a `vary` family by its base name).
     pub surface: String,
-    pub sweep: String,
+    #[serde(serialize_with = "display")]
+    pub sweep: Sweep,
     pub method: String,
     /// The sweep parameter k (NaN for the grazing family's `tangent` and `outside` rays).
     pub k: f64,
@@ -23,54 +26,44 @@ pub struct SweepPoint {
     pub misclassified: f64,
 }
 
-/// Sweep points from the checks (rays whose input starts with `sweep=`).
+fn display<S: serde::Serializer>(x: &Sweep, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(&x.to_string())
+}
+
+pub const SWEEP_COLUMNS: [&str; 8] = ["case", "surface", "sweep", "method", "k", "label", "t_rel", "misclassified"];
+
+/// Sweep points from the rows of sweep inputs.
 pub fn points(checks: &[Check]) -> Vec<SweepPoint> {
     type Key = (String, String, String, String, String, usize);
-    let mut map: BTreeMap<Key, SweepPoint> = BTreeMap::new();
+    let mut map: HashMap<Key, SweepPoint> = HashMap::new();
     let mut order = vec![];
     for c in checks {
-        let Some(rest) = c.input.strip_prefix("sweep=") else {
+        let Some(tag) = c.sweep else {
             continue;
         };
-        let tag = rest.split(';').next().unwrap_or("");
-        let (sweep, label) = tag.split_once(':').unwrap_or((tag, ""));
-        let k = label
-            .strip_prefix("k=")
-            .and_then(|x| x.parse::<f64>().ok())
-            .unwrap_or(f64::NAN);
-        // A `vary` sweep spreads one family over surfaces `name@k=…`: key it by `name`.
-        let surface = c.surface.split('@').next().unwrap_or("").to_string();
-        let key = (
-            c.case.clone(),
-            surface.clone(),
-            sweep.to_string(),
-            c.method.clone(),
-            label.to_string(),
-            c.sample,
-        );
-        if !map.contains_key(&key) {
-            order.push(key.clone());
-        }
-        let p = map.entry(key).or_insert_with(|| SweepPoint {
-            case: c.case.clone(),
-            surface,
-            sweep: sweep.to_string(),
-            method: c.method.clone(),
-            k,
-            label: label.to_string(),
-            t_rel: f64::NAN,
-            misclassified: f64::NAN,
+        let surface = c.subject.base();
+        let label = tag.at.to_string();
+        let key = (c.case.clone(), surface.clone(), tag.sweep.to_string(), c.method.to_string(), label.clone(), c.sample);
+        let p = map.entry(key.clone()).or_insert_with(|| {
+            order.push(key);
+            SweepPoint {
+                case: c.case.clone(),
+                surface,
+                sweep: tag.sweep,
+                method: c.method.to_string(),
+                k: tag.at.k().unwrap_or(f64::NAN),
+                label,
+                t_rel: f64::NAN,
+                misclassified: f64::NAN,
+            }
         });
-        match c.metric.as_str() {
-            "t-rel" => p.t_rel = c.error,
-            "misclassified" => p.misclassified = c.error,
+        match c.metric {
+            Metric::TRel => p.t_rel = c.error,
+            Metric::Misclassified => p.misclassified = c.error,
             _ => {}
         }
     }
-    order
-        .into_iter()
-        .map(|k| map.remove(&k).expect("present"))
-        .collect()
+    order.into_iter().map(|k| map.remove(&k).expect("present")).collect()
 }
 
 /// One breakdown row: per (case, surface, sweep, method).
@@ -78,7 +71,7 @@ pub fn points(checks: &[Check]) -> Vec<SweepPoint> {
 pub struct Breakdown {
     pub case: String,
     pub surface: String,
-    pub sweep: String,
+    pub sweep: Sweep,
     pub method: String,
     /// First k with error > THRESHOLDS[i] (None: never within the sweep).
     pub first: [Option<f64>; 2],
@@ -103,7 +96,7 @@ pub fn breakdowns(p: &[SweepPoint]) -> Vec<Breakdown> {
                 out.push(Breakdown {
                     case: x.case.clone(),
                     surface: x.surface.clone(),
-                    sweep: x.sweep.clone(),
+                    sweep: x.sweep,
                     method: x.method.clone(),
                     first: [None, None],
                     sustained: [None, None],

@@ -5,101 +5,12 @@
 //! standard form) and H (4.4 implicit standard form).
 
 use crate::geom::curvature::{h_implicit_std, k_implicit_std};
-use crate::intersect::{intersect, Method, Ray};
 use crate::geom::surface::Model;
+use crate::intersect::{intersect, Method, Ray, Target};
+pub use crate::rows::image::Image;
+use crate::spec::{Camera, ImageSpec};
 use nalgebra::Vector3;
 use rayon::prelude::*;
-
-/// A pinhole camera: eye, the point it looks at, the up direction, full field of view (°).
-#[derive(Debug, Clone, PartialEq, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Camera {
-    pub name: String,
-    pub eye: [f64; 3],
-    pub look_at: [f64; 3],
-    #[serde(default = "up")]
-    pub up: [f64; 3],
-    pub fov: f64,
-}
-
-fn up() -> [f64; 3] {
-    [0.0, 0.0, 1.0]
-}
-
-/// The `[image]` section.
-#[derive(Debug, Clone, PartialEq, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ImageSpec {
-    #[serde(default = "default_size")]
-    pub size: usize,
-    pub cameras: Vec<Camera>,
-}
-
-fn default_size() -> usize {
-    256
-}
-
-/// Largest image side a case may ask for.
-pub const MAX_SIZE: usize = 1024;
-
-impl ImageSpec {
-    /// Check sizes and cameras; the message names the field and what is accepted.
-    pub fn validate(&self) -> Result<(), String> {
-        if self.size < 8 || self.size > MAX_SIZE {
-            return Err(format!(
-                "field `size` = {}: accepted is 8 to {MAX_SIZE}",
-                self.size
-            ));
-        }
-        if self.cameras.is_empty() {
-            return Err("field `cameras`: give at least one camera".into());
-        }
-        for (i, c) in self.cameras.iter().enumerate() {
-            let all = c.eye.iter().chain(&c.look_at).chain(&c.up);
-            if !all.clone().all(|x| x.is_finite()) {
-                return Err(format!(
-                    "camera #{}: non-finite `eye`, `look_at` or `up`",
-                    i + 1
-                ));
-            }
-            if !(c.fov > 0.0 && c.fov < 180.0) {
-                return Err(format!(
-                    "camera #{}: field `fov` = {}: accepted is 0 < fov < 180 (degrees)",
-                    i + 1,
-                    c.fov
-                ));
-            }
-            let f = Vector3::from(c.look_at) - Vector3::from(c.eye);
-            if f.norm() == 0.0 || f.cross(&Vector3::from(c.up)).norm() == 0.0 {
-                return Err(format!("camera #{}: `look_at` must differ from `eye` and `up` must not be parallel to the view direction", i + 1));
-            }
-            if c.name.is_empty()
-                || !c
-                    .name
-                    .chars()
-                    .all(|ch| ch.is_ascii_alphanumeric() || ch == '-')
-            {
-                return Err(format!(
-                    "camera #{}: field `name` = `{}`: accepted are letters, digits and `-`",
-                    i + 1,
-                    c.name
-                ));
-            }
-        }
-        Ok(())
-    }
-}
-
-/// One encoded image.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Image {
-    pub case: String,
-    pub surface: String,
-    /// File stem under `images/`.
-    pub file: String,
-    pub title: String,
-    pub png: Vec<u8>,
-}
 
 /// Colours of the error images.
 pub const MISSED: [u8; 3] = [255, 0, 255];
@@ -181,6 +92,7 @@ fn encode(w: usize, h: usize, rgb: &[u8]) -> Result<Vec<u8>, String> {
 /// and H shadings. Also a count per method of missed and spurious pixels, for the titles.
 pub fn render(
     case: &str,
+    surface: &str,
     m: &Model,
     spec: &ImageSpec,
     methods: &[Method],
@@ -188,7 +100,7 @@ pub fn render(
     let Some(imp) = m.implicit.as_ref() else {
         return Ok(vec![]);
     };
-    let target = m.target();
+    let target = Target::of(m);
     let n = spec.size;
     let mut out = vec![];
     for cam in &spec.cameras {
@@ -205,7 +117,7 @@ pub fn render(
                 let reference = if miss {
                     None
                 } else {
-                    match crate::checks::rays::reference(m, &ray) {
+                    match crate::checks::ray_reference::reference(m, &ray) {
                         Some(Ok(r)) => r.roots.first().copied(),
                         _ => None,
                     }
@@ -221,7 +133,7 @@ pub fn render(
                 Pixel { reference, found }
             })
             .collect();
-        let stem = format!("{}-{}", m.name, cam.name);
+        let stem = format!("{}-{}", surface, cam.name);
         for (k, x) in methods.iter().enumerate() {
             let (mut missed, mut spurious, mut worst) = (0, 0, 0.0f64);
             let rgb: Vec<u8> = pixels
@@ -245,11 +157,11 @@ pub fn render(
                 .collect();
             out.push(Image {
                 case: case.into(),
-                surface: m.name.clone(),
+                surface: surface.to_string(),
                 file: format!("{stem}-{}", x.name().replace([':', '/', '@'], "_")),
                 title: format!(
                     "{}, camera {}: {} — worst {worst:.1e}, {missed} missed, {spurious} spurious",
-                    m.name,
+                    surface,
                     cam.name,
                     x.name()
                 ),
@@ -281,9 +193,9 @@ pub fn render(
         ] {
             out.push(Image {
                 case: case.into(),
-                surface: m.name.clone(),
+                surface: surface.to_string(),
                 file: format!("{stem}-{what}"),
-                title: format!("{}, camera {}: {note}", m.name, cam.name),
+                title: format!("{}, camera {}: {note}", surface, cam.name),
                 png: encode(n, n, &buf)?,
             });
         }

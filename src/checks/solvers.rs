@@ -1,46 +1,14 @@
 //! The root-solver comparison: every registered solver on the same seeded families, the
 //! same error metric against the certified reference, and the time per solve.
 
-use crate::inputs::families::{compare, generate, Problem};
-use crate::solver::{registry, Solver};
+use crate::checks::roots::compare;
+use crate::inputs::families::{generate, Problem};
+pub use crate::rows::solver::{SolverRow, COLUMNS};
 use crate::numeric::stats::summarize;
-use serde::{Deserialize, Serialize};
+use crate::solver::{registry, Solver};
+use crate::spec::names::{Named, SolverFamily};
 use std::hint::black_box;
 use std::time::Instant;
-
-/// The columns of `solvers.csv`.
-pub const COLUMNS: [&str; 12] = [
-    "family",
-    "solver",
-    "n",
-    "ns_median",
-    "err_median",
-    "err_p99",
-    "err_max",
-    "wrong_count",
-    "missed",
-    "spurious",
-    "nominal_err_max",
-    "pareto",
-];
-
-/// One (family, solver) row of `solvers.csv`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SolverRow {
-    pub family: String,
-    pub solver: String,
-    pub n: usize,
-    pub ns_median: f64,
-    pub err_median: f64,
-    pub err_p99: f64,
-    pub err_max: f64,
-    pub wrong_count: usize,
-    pub missed: usize,
-    pub spurious: usize,
-    /// Max relative error against the nominal roots (families built from roots), else NaN.
-    pub nominal_err_max: f64,
-    pub pareto: bool,
-}
 
 /// Median time per solve in ns, from batches of 32 (median of batch means).
 pub fn time_solver(s: &dyn Solver, problems: &[Problem]) -> f64 {
@@ -61,7 +29,7 @@ pub fn time_solver(s: &dyn Solver, problems: &[Problem]) -> f64 {
 }
 
 /// Evaluate one solver on one family.
-pub fn evaluate(family: &str, s: &dyn Solver, problems: &[Problem]) -> Option<SolverRow> {
+pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem]) -> Option<SolverRow> {
     let degree = problems.first()?.coeffs.len() - 1;
     if !s.supports(degree) {
         return None;
@@ -82,7 +50,8 @@ pub fn evaluate(family: &str, s: &dyn Solver, problems: &[Problem]) -> Option<So
     }
     let sm = summarize(&errs);
     Some(SolverRow {
-        family: family.into(),
+        case: String::new(),
+        family: family.name().into(),
         solver: s.name().into(),
         n: problems.len(),
         ns_median: time_solver(s, problems),
@@ -117,9 +86,9 @@ pub fn mark_pareto(rows: &mut [SolverRow]) {
 }
 
 /// The whole table: every family × every applicable solver.
-pub fn table(families: &[&str], n: usize, seed: u64) -> Vec<SolverRow> {
+pub fn table(families: &[SolverFamily], n: usize, seed: u64) -> Vec<SolverRow> {
     let mut rows = vec![];
-    for f in families {
+    for &f in families {
         let problems = generate(f, n, seed);
         for s in registry() {
             if let Some(r) = evaluate(f, *s, &problems) {

@@ -278,4 +278,35 @@ mod tests {
         assert!(r.is_conformal(1e-12));
         assert!(!Affine::scale([1.0, 2.0, 1.0]).unwrap().is_conformal(1e-12));
     }
+
+    #[test]
+    fn affine_composition_matches_pointwise() {
+        let f: crate::numeric::poly::Poly3<f64> = crate::numeric::poly::Poly3::from_terms(&[(1.0, [1, 1, 1]), (-1.0, [0, 0, 0])]);
+        let a = Affine::rotate([0.0, 0.0, 1.0], 0.5)
+            .unwrap()
+            .then(&Affine::translate([1.0, 3.0, 2.0]).unwrap())
+            .unwrap();
+        let g = f.compose_affine(&a.inv);
+        let p = nalgebra::Vector3::new(0.7, -1.1, 2.3);
+        let q = a.point_inv(&p);
+        let direct = f.eval([q[0], q[1], q[2]]);
+        let composed = g.eval([p[0], p[1], p[2]]);
+        assert!((direct - composed).abs() < 1e-13, "{direct} vs {composed}");
+    }
+
+    #[test]
+    fn exact_inverse_composes_back_to_identity() {
+        let m = Affine::scale([3.0, 0.1, 7.0])
+            .unwrap()
+            .then(&Affine::shear(0, 2, 0.3).unwrap())
+            .unwrap()
+            .then(&Affine::translate([0.1, 2.0, -5.0]).unwrap())
+            .unwrap();
+        let inv = crate::numeric::poly::exact_affine_inverse(&m.m).unwrap();
+        // x∘(M⁻¹)∘M = x exactly: compose the coordinate x with M⁻¹, then with M.
+        let x: crate::numeric::poly::Poly3<num_rational::BigRational> = crate::numeric::poly::Poly3::var(0);
+        let back = x.compose_affine_with(&inv).compose_affine(&m.m);
+        assert_eq!(back, crate::numeric::poly::Poly3::var(0));
+    }
+
 }

@@ -136,7 +136,7 @@ pub fn first_form(ps: &Vector3<f64>, pt: &Vector3<f64>) -> Matrix2<f64> {
 
 /// The second fundamental form II = [[P_ss·N, P_st·N], [P_st·N, P_tt·N]], N the unit
 /// normal P_s × P_t / |P_s × P_t| (§4.2).
-pub fn second_form(j: &crate::geom::derivative::Jet2) -> Matrix2<f64> {
+pub fn second_form(j: &crate::geom::parametric::Jet2) -> Matrix2<f64> {
     let n = j.ps.cross(&j.pt).normalize();
     Matrix2::new(j.pss.dot(&n), j.pst.dot(&n), j.pst.dot(&n), j.ptt.dot(&n))
 }
@@ -147,12 +147,12 @@ pub fn adjugate2(m: &Matrix2<f64>) -> Matrix2<f64> {
 }
 
 /// (4.3) K = Det(II) / Det(I).
-pub fn k_43(j: &crate::geom::derivative::Jet2) -> f64 {
+pub fn k_43(j: &crate::geom::parametric::Jet2) -> f64 {
     second_form(j).determinant() / first_form(&j.ps, &j.pt).determinant()
 }
 
 /// (4.4) H = Trace(I·II*) / (2 Det(I)), II* the adjoint of II.
-pub fn h_44(j: &crate::geom::derivative::Jet2) -> f64 {
+pub fn h_44(j: &crate::geom::parametric::Jet2) -> f64 {
     let i = first_form(&j.ps, &j.pt);
     (i * adjugate2(&second_form(j))).trace() / (2.0 * i.determinant())
 }
@@ -160,7 +160,7 @@ pub fn h_44(j: &crate::geom::derivative::Jet2) -> f64 {
 /// Principal curvatures of a parametric surface for n = P_s × P_t/|P_s × P_t|: the
 /// eigenvalues of the Weingarten map I⁻¹·II, computed as the generalized symmetric
 /// eigenproblem through the Cholesky factor of I.
-pub fn parametric_principal(j: &crate::geom::derivative::Jet2) -> [f64; 2] {
+pub fn parametric_principal(j: &crate::geom::parametric::Jet2) -> [f64; 2] {
     let i = first_form(&j.ps, &j.pt);
     let ii = second_form(j);
     let l = match i.cholesky() {

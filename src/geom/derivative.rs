@@ -3,6 +3,7 @@
 //! (`fd`). They feed the normal formulas (2.1), (2.2), (2.3) and the curvature formulas (§4).
 
 use crate::geom::implicit::Implicit;
+pub use crate::geom::parametric::Jet2;
 use crate::geom::parametric::Parametric;
 use nalgebra::{Matrix3, SVector, Vector3};
 use num_dual::{hessian, Dual2SVec64};
@@ -87,17 +88,6 @@ pub fn implicit_derivs(
         }
         Method::Fd(h) => implicit_fd(s, p, h * scale),
     }
-}
-
-/// P and its partial derivatives: P_s, P_t, P_ss, P_st, P_tt.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Jet2 {
-    pub p: Vector3<f64>,
-    pub ps: Vector3<f64>,
-    pub pt: Vector3<f64>,
-    pub pss: Vector3<f64>,
-    pub pst: Vector3<f64>,
-    pub ptt: Vector3<f64>,
 }
 
 /// P(s,t) and its first and second partials by automatic differentiation, one Hessian

@@ -3,10 +3,20 @@
 //! tested against automatic differentiation.
 
 use crate::geom::affine::Affine;
-use crate::geom::derivative::Jet2;
 use nalgebra::Vector3;
 use num_dual::DualNum;
 use std::f64::consts::TAU;
+
+/// P and its partial derivatives: P_s, P_t, P_ss, P_st, P_tt.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Jet2 {
+    pub p: Vector3<f64>,
+    pub ps: Vector3<f64>,
+    pub pt: Vector3<f64>,
+    pub pss: Vector3<f64>,
+    pub pst: Vector3<f64>,
+    pub ptt: Vector3<f64>,
+}
 
 /// A space curve D(s), for the generalized cylinder, cone and ruled surface (exercises 2–4).
 #[derive(Debug, Clone, PartialEq)]

@@ -1,4 +1,7 @@
-//! What the checks are fed: seeded sample points, rays and polynomial families.
+//! What the checks are fed: seeded sample points, rays, polynomial families and clusters.
 
+pub mod clusters;
 pub mod families;
+pub mod rays;
 pub mod samples;
+pub mod seed;

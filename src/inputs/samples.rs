@@ -2,13 +2,12 @@
 //!
 //! A parametric surface is sampled uniformly in its parameter domain (2% margin); an
 //! implicit-only surface by Newton projection P ← P − F∇F/|∇F|² of seeded random points
-//! in a box. The seed is mixed with the surface name by FNV-1a, so adding a surface never
-//! changes another surface's samples.
+//! in a box. The RNG comes from [`crate::inputs::seed::rng_for`].
 
 use crate::geom::derivative::implicit_autodiff;
 use crate::geom::surface::Model;
 use nalgebra::Vector3;
-use rand::{Rng, SeedableRng};
+use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
 /// Largest accepted |hess F|·L/|∇F| at an implicit-only sample point (see `samples`).
@@ -19,29 +18,6 @@ pub const MAX_POINT_CONDITION: f64 = 100.0;
 pub struct Sample {
     pub p: Vector3<f64>,
     pub st: Option<[f64; 2]>,
-}
-
-/// FNV-1a, a stable hash (std's hasher may change between Rust releases).
-pub fn fnv1a(parts: &[&[u8]]) -> u64 {
-    let mut h: u64 = 0xcbf29ce484222325;
-    for p in parts {
-        for b in *p {
-            h ^= *b as u64;
-            h = h.wrapping_mul(0x100000001b3);
-        }
-        h ^= 0xff;
-        h = h.wrapping_mul(0x100000001b3);
-    }
-    h
-}
-
-/// The RNG for one (seed, case, surface).
-pub fn rng_for(seed: u64, case: &str, surface: &str) -> ChaCha8Rng {
-    ChaCha8Rng::seed_from_u64(fnv1a(&[
-        &seed.to_le_bytes(),
-        case.as_bytes(),
-        surface.as_bytes(),
-    ]))
 }
 
 /// `n` samples on `model`, reproducible from `rng`. `bbox` is the half-width of the

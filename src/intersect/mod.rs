@@ -9,7 +9,9 @@ pub mod precision;
 
 use crate::geom::affine::Affine;
 use crate::numeric::certified::{expanded, CertifyError};
+use crate::geom::formula::Formula;
 use crate::geom::implicit::Implicit;
+use crate::geom::surface::Model;
 use crate::geom::parametric::Parametric;
 use crate::solver::{by_name, registry, SolveError, Solver};
 use nalgebra::Vector3;
@@ -98,6 +100,12 @@ pub enum Method {
     Precision(crate::intersect::precision::Form, crate::intersect::precision::Precision),
 }
 
+impl std::fmt::Debug for Method {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(&self.name())
+    }
+}
+
 impl Method {
     pub fn name(&self) -> String {
         match self {
@@ -136,6 +144,15 @@ impl Method {
             "parametric-subdivision" => Some(Method::ParametricSubdivision),
             "sphere-trace" => Some(Method::SphereTrace),
             _ => None,
+        }
+    }
+
+    /// The lecture's label of the method: 3.2 parametric, 3.3 deformed, 3.1 otherwise.
+    pub fn formula(&self) -> Formula {
+        match self {
+            Method::ParametricNewton | Method::ParametricSubdivision => Formula::IntersectParametric,
+            Method::Deformed(_) => Formula::IntersectDeformed,
+            _ => Formula::IntersectImplicit,
         }
     }
 
@@ -235,6 +252,17 @@ pub struct Target<'a> {
     pub parametric: Option<&'a Parametric>,
     /// Length scale (for tolerances of iterative methods).
     pub scale: f64,
+}
+
+impl<'a> Target<'a> {
+    /// What the methods act on for a modelled surface: its forms and length scale.
+    pub fn of(m: &'a Model) -> Target<'a> {
+        Target {
+            implicit: m.implicit.as_ref(),
+            parametric: m.parametric.as_ref(),
+            scale: m.scale,
+        }
+    }
 }
 
 /// Intersect `ray` with the target by `method`.

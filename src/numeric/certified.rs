@@ -182,7 +182,7 @@ fn refine(f: &IPoly, mut lo: Dyadic, mut hi: Dyadic) -> f64 {
         if a.is_finite() && b.is_finite() {
             let mut x = 0.5 * a + 0.5 * b;
             for _ in 0..4 {
-                let (p, d) = crate::solver::horner_d(&fa, x);
+                let (p, d) = crate::numeric::poly::horner_d(&fa, x);
                 if d == 0.0 || !p.is_finite() {
                     break;
                 }

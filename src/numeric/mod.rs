@@ -4,5 +4,6 @@
 pub mod certified;
 pub mod dd;
 pub mod exact;
+pub mod hexfloat;
 pub mod poly;
 pub mod stats;

@@ -1,7 +1,10 @@
 //! Plots (plotters, PNG and SVG). Text is drawn with the vendored DejaVu Sans
 //! (`assets/DejaVuSans.ttf`, through plotters' `ab_glyph` feature), so no system font is needed.
 
-use crate::run::Report;
+use crate::analysis::Analysis;
+use crate::geom::formula::{Formula, Quantity};
+use crate::geom::derivative::Method;
+use crate::rows::{Label, Metric, MethodId, Results};
 use crate::unique;
 use plotters::prelude::*;
 use std::path::Path;
@@ -239,26 +242,25 @@ fn cdf(errors: &[f64]) -> Vec<(f64, f64)> {
 /// Every plot the report has data for.
 pub fn write_all(
     dir: &Path,
-    r: &Report,
-    derived: &crate::report::Derived,
+    r: &Results,
+    derived: &Analysis,
 ) -> anyhow::Result<Vec<Plot>> {
     let mut out = vec![];
-    let pick = |formula: &str, method: &str, metric: &str| -> Vec<f64> {
+    let pick = |formula: Formula, method: &MethodId, metric: Metric| -> Vec<f64> {
         r.checks
             .iter()
-            .filter(|c| c.formula == formula && c.method == method && c.metric == metric)
+            .filter(|c| c.label == Label::Formula(formula) && &c.method == method && c.metric == metric)
             .map(|c| c.error)
             .collect()
     };
     // Error distributions of the curvature formulas (exact derivatives).
-    let formulas = [
-        "4.1a", "4.1b", "4.1-std", "4.2a", "4.2b", "4.2-std", "4.3", "4.4",
-    ];
-    let series: Vec<Series> = formulas
-        .iter()
+    let autodiff = MethodId::Derivative(Method::Autodiff);
+    let series: Vec<Series> = Formula::ALL
+        .into_iter()
+        .filter(|f| matches!(f.quantity(), Some(Quantity::Gaussian | Quantity::Mean)))
         .map(|f| Series {
-            name: (*f).into(),
-            points: cdf(&pick(f, "autodiff", "rel")),
+            name: f.label().into(),
+            points: cdf(&pick(f, &autodiff, Metric::Rel)),
         })
         .filter(|s| !s.points.is_empty())
         .collect();
@@ -278,15 +280,15 @@ pub fn write_all(
     let mut methods = unique(
         r.checks
             .iter()
-            .filter(|c| c.formula == "4.1-std" && c.metric == "rel")
+            .filter(|c| c.label == Label::Formula(Formula::KImplicitStd) && c.metric == Metric::Rel)
             .map(|c| c.method.clone()),
     );
-    methods.sort();
+    methods.sort_by_key(|m| m.to_string());
     let series: Vec<Series> = methods
         .iter()
         .map(|m| Series {
-            name: m.clone(),
-            points: cdf(&pick("4.1-std", m, "rel")),
+            name: m.to_string(),
+            points: cdf(&pick(Formula::KImplicitStd, m, Metric::Rel)),
         })
         .collect();
     if !series.is_empty() {
@@ -305,8 +307,8 @@ pub fn write_all(
     let mut rmethods = unique(
         r.checks
             .iter()
-            .filter(|c| c.metric == "t-rel")
-            .map(|c| c.method.clone()),
+            .filter(|c| c.metric == Metric::TRel)
+            .map(|c| c.method.to_string()),
     );
     rmethods.sort();
     let series: Vec<Series> = rmethods
@@ -316,7 +318,7 @@ pub fn write_all(
             points: cdf(&r
                 .checks
                 .iter()
-                .filter(|c| c.metric == "t-rel" && &c.method == m)
+                .filter(|c| c.metric == Metric::TRel && &c.method.to_string() == m)
                 .map(|c| c.error)
                 .collect::<Vec<_>>()),
         })
@@ -335,7 +337,7 @@ pub fn write_all(
     }
     // Error against the sweep parameter, one line per method, per (surface, sweep).
     let pts = &derived.sweeps;
-    let keys = unique(pts.iter().map(|p| (p.surface.clone(), p.sweep.clone())));
+    let keys = unique(pts.iter().map(|p| (p.surface.clone(), p.sweep)));
     for (surface, sweep) in keys {
         let methods = unique(
             pts.iter()

@@ -1,8 +1,9 @@
-//! One verification check = one row of `checks.csv`, plus the error metrics and the exact
-//! hex-float encoding of inputs.
+//! One verification check = one row of `checks.csv`.
 
-use nalgebra::Vector3;
-use serde::{Deserialize, Serialize};
+use crate::rows::fields::{Input, Label, MethodId, Oracle, Subject, Value};
+use crate::rows::metric::Metric;
+use crate::spec::names::SweepTag;
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 /// The columns of `checks.csv`, in order.
 pub const CHECK_COLUMNS: [&str; 13] = [
@@ -22,92 +23,112 @@ pub const CHECK_COLUMNS: [&str; 13] = [
 ];
 
 /// One row of `checks.csv`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Check {
     pub case: String,
-    pub surface: String,
-    /// Lecture label, e.g. `4.1a`, or a standard form, e.g. `4.1-std`.
-    pub formula: String,
-    /// How the derivatives were obtained (`analytic`, `autodiff`, `fd-h1e-5`) or `exact`.
-    pub method: String,
-    /// What the value is compared with: `closed-form`, `implicit`, `parametric`, ...
-    pub oracle: String,
+    /// The `surface` column.
+    pub subject: Subject,
+    /// The `formula` column.
+    pub label: Label,
+    pub method: MethodId,
+    pub oracle: Oracle,
     pub sample: usize,
-    /// `rel`, `angle`, `residual`, `nonzero`, `ulp`.
-    pub metric: String,
+    pub metric: Metric,
     pub error: f64,
     pub tolerance: f64,
+    /// By the metric's rule ([`Metric::passes`]).
     pub pass: bool,
-    pub value: String,
-    pub reference: String,
-    /// The sample's exact inputs as hex floats.
-    pub input: String,
+    pub value: Value,
+    pub reference: Value,
+    /// The sweep the input belongs to (written before the input: `sweep=<tag>;…`).
+    pub sweep: Option<SweepTag>,
+    pub input: Input,
 }
 
-/// Exact hex-float text of an f64, e.g. `0x1.8p+1` for 3.0 (C99 `%a` style).
-pub fn hex(x: f64) -> String {
-    if x.is_nan() {
-        return "nan".into();
-    }
-    if x.is_infinite() {
-        return if x > 0.0 { "inf".into() } else { "-inf".into() };
-    }
-    let bits = x.to_bits();
-    let sign = if bits >> 63 == 1 { "-" } else { "" };
-    let exp = ((bits >> 52) & 0x7ff) as i64;
-    let mant = bits & ((1u64 << 52) - 1);
-    if exp == 0 && mant == 0 {
-        return format!("{sign}0x0p+0");
-    }
-    let (lead, e) = if exp == 0 {
-        (0, -1022)
-    } else {
-        (1, exp - 1023)
-    };
-    let mut digits = format!("{mant:013x}");
-    while digits.ends_with('0') {
-        digits.pop();
-    }
-    if digits.is_empty() {
-        format!("{sign}0x{lead}p{e:+}")
-    } else {
-        format!("{sign}0x{lead}.{digits}p{e:+}")
+impl Check {
+    /// The `input` column: the sweep tag, then the exact inputs.
+    pub fn input_text(&self) -> String {
+        match &self.sweep {
+            Some(t) => format!("sweep={t};{}", self.input),
+            None => self.input.to_string(),
+        }
     }
 }
 
-/// Parse the output of [`hex`] back to the exact f64.
-pub fn parse_hex(s: &str) -> Option<f64> {
-    let (neg, body) = match s.strip_prefix('-') {
-        Some(b) => (true, b),
-        None => (false, s),
-    };
-    let body = body.strip_prefix("0x")?;
-    let (m, e) = body.split_once('p')?;
-    let e: i32 = e.parse().ok()?;
-    let (lead, frac) = m.split_once('.').unwrap_or((m, ""));
-    let mut v = u64::from_str_radix(lead, 16).ok()? as f64;
-    let mut scale = 1.0 / 16.0;
-    for ch in frac.chars() {
-        v += ch.to_digit(16)? as f64 * scale;
-        scale /= 16.0;
+/// The row as written.
+#[derive(Serialize, Deserialize)]
+struct Raw {
+    case: String,
+    surface: String,
+    formula: String,
+    method: String,
+    oracle: String,
+    sample: usize,
+    metric: String,
+    error: f64,
+    tolerance: f64,
+    pass: bool,
+    value: String,
+    reference: String,
+    input: String,
+}
+
+impl Serialize for Check {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        Raw {
+            case: self.case.clone(),
+            surface: self.subject.to_string(),
+            formula: self.label.to_string(),
+            method: self.method.to_string(),
+            oracle: self.oracle.to_string(),
+            sample: self.sample,
+            metric: self.metric.to_string(),
+            error: self.error,
+            tolerance: self.tolerance,
+            pass: self.pass,
+            value: self.value.to_string(),
+            reference: self.reference.to_string(),
+            input: self.input_text(),
+        }
+        .serialize(s)
     }
-    let r = v * 2f64.powi(e);
-    Some(if neg { -r } else { r })
 }
 
-/// Hex text of a 3-vector: `x,y,z`.
-pub fn hex3(v: &Vector3<f64>) -> String {
-    format!("{},{},{}", hex(v[0]), hex(v[1]), hex(v[2]))
-}
-
-/// Decimal text for the value/reference columns (17 significant digits round-trip).
-pub fn num(x: f64) -> String {
-    format!("{x:.16e}")
-}
-
-/// Decimal text of a vector.
-pub fn num3(v: &Vector3<f64>) -> String {
-    format!("{} {} {}", num(v[0]), num(v[1]), num(v[2]))
+impl<'de> Deserialize<'de> for Check {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Check, D::Error> {
+        use serde::de::Error;
+        let r = Raw::deserialize(d)?;
+        let label: Label = r.formula.parse().map_err(D::Error::custom)?;
+        let (sweep, input) = match label {
+            Label::Exercise(_) if r.input.is_empty() => (None, Input::None),
+            Label::Exercise(_) => (None, Input::Text(r.input.clone())),
+            _ => match r.input.strip_prefix("sweep=").and_then(|x| x.split_once(';')) {
+                Some((tag, rest)) => match tag.parse::<SweepTag>() {
+                    Ok(t) if format!("sweep={t};{rest}") == r.input => (Some(t), Input::read(rest)),
+                    _ => (None, Input::Text(r.input.clone())),
+                },
+                None => (None, Input::read(&r.input)),
+            },
+        };
+        Ok(Check {
+            case: r.case,
+            subject: r.surface.parse().map_err(D::Error::custom)?,
+            label,
+            method: MethodId::from(r.method.as_str()),
+            oracle: Oracle::parse(&r.oracle)
+                .ok_or_else(|| D::Error::custom(format!("unknown oracle `{}`", r.oracle)))?,
+            sample: r.sample,
+            metric: Metric::parse(&r.metric)
+                .ok_or_else(|| D::Error::custom(format!("unknown metric `{}`", r.metric)))?,
+            error: r.error,
+            tolerance: r.tolerance,
+            pass: r.pass,
+            value: Value::from(r.value.as_str()),
+            reference: Value::from(r.reference.as_str()),
+            sweep,
+            input,
+        })
+    }
 }
 
 /// Relative error with an absolute floor: |v − r| / max(|r|, floor). NaN/Inf give +Inf.
@@ -135,32 +156,28 @@ mod tests {
     use super::*;
 
     #[test]
-    fn hex_round_trips() {
-        for &x in &[
-            3.0,
-            0.1,
-            -1e-300,
-            5e-324,
-            1e300,
-            -0.0,
-            1.0,
-            std::f64::consts::PI,
-        ] {
-            let h = hex(x);
-            assert_eq!(
-                parse_hex(&h).map(f64::to_bits),
-                Some(x.to_bits()),
-                "{x} -> {h}"
-            );
-        }
-        assert_eq!(hex(3.0), "0x1.8p+1");
-        assert_eq!(hex(1.0), "0x1p+0");
-    }
-
-    #[test]
     fn errors() {
         assert_eq!(rel_error(1.0, 0.0, 1e-3), 1000.0);
         assert_eq!(rel_error(f64::NAN, 1.0, 1e-3), f64::INFINITY);
         assert_eq!(ulp_error(1.0 + f64::EPSILON, 1.0), 1.0);
+    }
+
+    #[test]
+    fn rows_round_trip_through_csv() {
+        let text = "case,surface,formula,method,oracle,sample,metric,error,tolerance,pass,value,reference,input\n\
+            x,t@k=3,3.1,torus-shifted/quartic-odm,certified,2,t-rel,0.0,1e-13,true,1.0000000000000000e0,1.0000000000000000e0,sweep=thin-graze:k=3;o=0x1p+0,0x0p+0,0x1.8p+1;d=0x0p+0,0x0p+0,-0x1p+0;t=0x0p+0,inf\n\
+            x,[solvers],3.1,aberth,certified,15,t-rel,inf,1e-10,false,,8 polynomials,sweep=pair-gap:k=15;coeffs=0x1p+0\n\
+            x,[exercises],ex-2,answer #1,reference,0,verdict,0.0,0.0,true,correct,correct,\"cross(dD(s), v)\"\n";
+        let rows: Vec<Check> = csv::Reader::from_reader(text.as_bytes())
+            .deserialize()
+            .collect::<Result<_, _>>()
+            .unwrap();
+        assert_eq!(rows[0].sweep.map(|t| t.to_string()).as_deref(), Some("thin-graze:k=3"));
+        assert!(matches!(rows[1].subject, Subject::Solvers));
+        let mut w = csv::Writer::from_writer(vec![]);
+        for r in &rows {
+            w.serialize(r).unwrap();
+        }
+        assert_eq!(String::from_utf8(w.into_inner().unwrap()).unwrap(), text);
     }
 }

@@ -1,4 +1,34 @@
-//! The data contract: the rows of the report's CSV files (and of `merge`).
+//! The data contract: the rows of the report's CSV files, which `merge` reads back.
+//! [`Results`] is everything one run (or a merge of shard runs) produced.
 
 pub mod check;
 pub mod embree;
+pub mod fields;
+pub mod image;
+pub mod metric;
+pub mod solver;
+pub mod summary;
+pub mod timing;
+pub mod verdict;
+pub mod work;
+
+pub use check::{Check, CHECK_COLUMNS};
+pub use fields::{Input, Label, MethodId, Oracle, Subject, Tag, Value};
+pub use metric::Metric;
+pub use timing::{RayFamily, Timing, TimingRow};
+pub use work::{WorkItem, WorkKind};
+
+use crate::spec::Expectation;
+
+/// Everything a run (or a merge of shard runs) produced: the raw rows, before analysis.
+#[derive(Debug, Clone, Default)]
+pub struct Results {
+    pub items: Vec<WorkItem>,
+    /// The declared expected failures of the cases run.
+    pub expectations: Vec<Expectation>,
+    pub checks: Vec<Check>,
+    pub timings: Vec<TimingRow>,
+    pub solvers: Vec<solver::SolverRow>,
+    pub embree: Vec<embree::EmbreeRow>,
+    pub images: Vec<image::Image>,
+}

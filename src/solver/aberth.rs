@@ -1,6 +1,6 @@
 //! Aberth–Ehrlich simultaneous iteration (any degree).
 
-use super::{Roots, Solver};
+use super::{Degrees, Roots, Solver};
 use nalgebra::Complex;
 
 type C64 = Complex<f64>;
@@ -25,11 +25,8 @@ impl Solver for Aberth {
     fn name(&self) -> &'static str {
         "aberth"
     }
-    fn supported(&self) -> &'static str {
-        "any degree ≥ 1"
-    }
-    fn supports(&self, n: usize) -> bool {
-        n >= 1
+    fn degrees(&self) -> Degrees {
+        Degrees::AtLeast(1)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let n = k.len() - 1;

@@ -1,6 +1,6 @@
 //! Eigenvalues of the balanced companion matrix (any degree).
 
-use super::{Roots, Solver};
+use super::{Degrees, Roots, Solver};
 use nalgebra::DMatrix;
 
 /// The roots of a monic p are the eigenvalues of its companion matrix. The matrix is first
@@ -69,11 +69,8 @@ impl Solver for CompanionEigen {
     fn name(&self) -> &'static str {
         "companion-eigen"
     }
-    fn supported(&self) -> &'static str {
-        "any degree ≥ 1"
-    }
-    fn supports(&self, n: usize) -> bool {
-        n >= 1
+    fn degrees(&self) -> Degrees {
+        Degrees::AtLeast(1)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         if k.len() == 2 {

@@ -1,6 +1,6 @@
 //! Cubics a t³ + b t² + c t + d.
 
-use super::{Roots, Solver};
+use super::{Degrees, Roots, Solver};
 use std::f64::consts::PI;
 
 /// Cardano's formula on the depressed cubic y³ + p y + q (t = y − b/3a), with the
@@ -11,11 +11,8 @@ impl Solver for CubicCardano {
     fn name(&self) -> &'static str {
         "cubic-cardano"
     }
-    fn supported(&self) -> &'static str {
-        "degree 3"
-    }
-    fn supports(&self, n: usize) -> bool {
-        n == 3
+    fn degrees(&self) -> Degrees {
+        Degrees::Exactly(3)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let (bb, cc, dd) = (k[2] / k[3], k[1] / k[3], k[0] / k[3]);
@@ -61,11 +58,8 @@ impl Solver for CubicBlinn {
     fn name(&self) -> &'static str {
         "cubic-blinn"
     }
-    fn supported(&self) -> &'static str {
-        "degree 3"
-    }
-    fn supports(&self, n: usize) -> bool {
-        n == 3
+    fn degrees(&self) -> Degrees {
+        Degrees::Exactly(3)
     }
     /// Blinn's products (a·c − b², 4Δ₁Δ₃ − Δ₂²) underflow for roots ≲ 1e-50, so the roots
     /// are first scaled to magnitude ~1 ([`super::with_root_scaling`]).

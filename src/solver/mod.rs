@@ -55,6 +55,35 @@ impl Roots {
     }
 }
 
+/// The polynomial degrees a solver accepts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Degrees {
+    Exactly(usize),
+    /// From the first to the second, inclusive.
+    Range(usize, usize),
+    AtLeast(usize),
+}
+
+impl Degrees {
+    pub fn contains(self, n: usize) -> bool {
+        match self {
+            Degrees::Exactly(d) => n == d,
+            Degrees::Range(a, b) => (a..=b).contains(&n),
+            Degrees::AtLeast(a) => n >= a,
+        }
+    }
+}
+
+impl std::fmt::Display for Degrees {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self {
+            Degrees::Exactly(d) => write!(f, "degree {d}"),
+            Degrees::Range(a, b) => write!(f, "degrees {a} to {b}"),
+            Degrees::AtLeast(a) => write!(f, "any degree ≥ {a}"),
+        }
+    }
+}
+
 /// Why a solver did not solve.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SolveError {
@@ -62,7 +91,7 @@ pub enum SolveError {
     Degree {
         solver: &'static str,
         degree: usize,
-        supported: &'static str,
+        supported: Degrees,
     },
     #[error("the polynomial is identically zero (all coefficients are 0)")]
     Zero,
@@ -74,10 +103,16 @@ pub enum SolveError {
 pub trait Solver: Sync {
     /// The CLI name, e.g. `quartic-odm`.
     fn name(&self) -> &'static str;
-    /// Which degrees it accepts, as text for messages (e.g. `2`, `1 to 4`, `any degree ≥ 1`).
-    fn supported(&self) -> &'static str;
+    /// The degrees it accepts.
+    fn degrees(&self) -> Degrees;
+    /// Which degrees it accepts, as text for messages.
+    fn supported(&self) -> String {
+        self.degrees().to_string()
+    }
     /// Does it accept degree `n`?
-    fn supports(&self, n: usize) -> bool;
+    fn supports(&self, n: usize) -> bool {
+        self.degrees().contains(n)
+    }
     /// Solve for a polynomial of exact degree `c.len() − 1` (leading coefficient ≠ 0).
     fn solve_exact_degree(&self, c: &[f64]) -> Roots;
 
@@ -92,7 +127,7 @@ pub trait Solver: Sync {
             return Err(SolveError::Degree {
                 solver: self.name(),
                 degree: n,
-                supported: self.supported(),
+                supported: self.degrees(),
             });
         }
         Ok(self.solve_exact_degree(c))
@@ -205,7 +240,7 @@ pub fn registry() -> &'static [&'static dyn Solver] {
 /// Test-only solvers that fail on purpose (feature `fault-injection`).
 #[cfg(feature = "fault-injection")]
 pub mod faults {
-    use super::{Roots, Solver};
+    use super::{Degrees, Roots, Solver};
 
     /// Panics on every polynomial.
     pub struct FaultPanic;
@@ -218,11 +253,8 @@ pub mod faults {
         fn name(&self) -> &'static str {
             "fault-panic"
         }
-        fn supported(&self) -> &'static str {
-            "any degree ≥ 1"
-        }
-        fn supports(&self, n: usize) -> bool {
-            n >= 1
+        fn degrees(&self) -> Degrees {
+            Degrees::AtLeast(1)
         }
         fn solve_exact_degree(&self, _: &[f64]) -> Roots {
             panic!("fault-panic: injected failure")
@@ -233,11 +265,8 @@ pub mod faults {
         fn name(&self) -> &'static str {
             "fault-nan"
         }
-        fn supported(&self) -> &'static str {
-            "any degree ≥ 1"
-        }
-        fn supports(&self, n: usize) -> bool {
-            n >= 1
+        fn degrees(&self) -> Degrees {
+            Degrees::AtLeast(1)
         }
         fn solve_exact_degree(&self, c: &[f64]) -> Roots {
             Roots {
@@ -253,20 +282,7 @@ pub fn by_name(name: &str) -> Option<&'static dyn Solver> {
     registry().iter().copied().find(|s| s.name() == name)
 }
 
-/// p(x) by Horner, lowest-first coefficients.
-pub fn horner(c: &[f64], x: f64) -> f64 {
-    c.iter().rev().fold(0.0f64, |acc, &k| acc * x + k)
-}
-
-/// p(x) and p′(x) by Horner.
-pub fn horner_d(c: &[f64], x: f64) -> (f64, f64) {
-    let (mut p, mut d) = (0.0f64, 0.0f64);
-    for &k in c.iter().rev() {
-        d = d * x + p;
-        p = p * x + k;
-    }
-    (p, d)
-}
+pub use crate::numeric::poly::{horner, horner_d};
 
 /// Cauchy's bound: every root has |x| ≤ 1 + max |c_k / c_n|.
 pub fn cauchy_bound(c: &[f64]) -> f64 {

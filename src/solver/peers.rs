@@ -1,6 +1,6 @@
 //! The `roots` crate (0.0.8), a peer under test, not a trusted reference.
 
-use super::{Roots, Solver};
+use super::{Degrees, Roots, Solver};
 
 /// `roots::find_roots_quadratic/cubic/quartic`, chosen by degree (real roots only).
 pub struct RootsCrate;
@@ -9,11 +9,8 @@ impl Solver for RootsCrate {
     fn name(&self) -> &'static str {
         "roots-crate"
     }
-    fn supported(&self) -> &'static str {
-        "degrees 1 to 4"
-    }
-    fn supports(&self, n: usize) -> bool {
-        (1..=4).contains(&n)
+    fn degrees(&self) -> Degrees {
+        Degrees::Range(1, 4)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let r = match k.len() - 1 {
@@ -37,11 +34,8 @@ impl Solver for RootsSturm {
     fn name(&self) -> &'static str {
         "roots-sturm"
     }
-    fn supported(&self) -> &'static str {
-        "any degree ≥ 1"
-    }
-    fn supports(&self, n: usize) -> bool {
-        n >= 1
+    fn degrees(&self) -> Degrees {
+        Degrees::AtLeast(1)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let n = k.len() - 1;

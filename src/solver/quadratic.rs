@@ -1,6 +1,6 @@
 //! Quadratics a t² + b t + c.
 
-use super::{Roots, Solver};
+use super::{Degrees, Roots, Solver};
 
 /// The textbook formula t = (−b ± √(b² − 4ac)) / 2a. Cancels catastrophically when
 /// b² ≫ 4ac (one root loses all digits) and overflows b² for |b| > 1e154.
@@ -10,11 +10,8 @@ impl Solver for QuadraticNaive {
     fn name(&self) -> &'static str {
         "quadratic-naive"
     }
-    fn supported(&self) -> &'static str {
-        "degree 2"
-    }
-    fn supports(&self, n: usize) -> bool {
-        n == 2
+    fn degrees(&self) -> Degrees {
+        Degrees::Exactly(2)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let (c, b, a) = (k[0], k[1], k[2]);
@@ -62,11 +59,8 @@ impl Solver for QuadraticStable {
     fn name(&self) -> &'static str {
         "quadratic-stable"
     }
-    fn supported(&self) -> &'static str {
-        "degree 2"
-    }
-    fn supports(&self, n: usize) -> bool {
-        n == 2
+    fn degrees(&self) -> Degrees {
+        Degrees::Exactly(2)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let k = scale_pow2(k);

@@ -1,7 +1,7 @@
 //! Quartics a t⁴ + b t³ + c t² + d t + e.
 
 use super::quadratic::discriminant_fma;
-use super::{Roots, Solver};
+use super::{Degrees, Roots, Solver};
 use nalgebra::Complex;
 use std::f64::consts::PI;
 
@@ -40,11 +40,8 @@ impl Solver for QuarticFerrari {
     fn name(&self) -> &'static str {
         "quartic-ferrari"
     }
-    fn supported(&self) -> &'static str {
-        "degree 4"
-    }
-    fn supports(&self, n: usize) -> bool {
-        n == 4
+    fn degrees(&self) -> Degrees {
+        Degrees::Exactly(4)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let (a, b, c, d) = (k[3] / k[4], k[2] / k[4], k[1] / k[4], k[0] / k[4]);
@@ -360,11 +357,8 @@ impl Solver for QuarticOdm {
     fn name(&self) -> &'static str {
         "quartic-odm"
     }
-    fn supported(&self) -> &'static str {
-        "degree 4"
-    }
-    fn supports(&self, n: usize) -> bool {
-        n == 4
+    fn degrees(&self) -> Degrees {
+        Degrees::Exactly(4)
     }
     /// TOMS 1010 rescales only when its φ₀ overflows; tiny coefficients (roots ≲ 1e-50)
     /// underflow inside it, so the roots are first scaled to magnitude ~1

@@ -1,6 +1,6 @@
 //! Sturm-sequence isolation with bisection and Newton polish, in f64 (any degree).
 
-use super::{cauchy_bound, horner, polish, Roots, Solver};
+use super::{cauchy_bound, horner, polish, Degrees, Roots, Solver};
 
 /// Build the Sturm sequence p₀ = p, p₁ = p′, p_{k+1} = −rem(p_{k−1}, p_k) in f64, count
 /// real roots in an interval by sign changes, isolate them by bisection inside Cauchy's
@@ -74,11 +74,8 @@ impl Solver for SturmBisect {
     fn name(&self) -> &'static str {
         "sturm-bisect"
     }
-    fn supported(&self) -> &'static str {
-        "any degree ≥ 1"
-    }
-    fn supports(&self, n: usize) -> bool {
-        n >= 1
+    fn degrees(&self) -> Degrees {
+        Degrees::AtLeast(1)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let seq = sturm_sequence(k);

@@ -13,20 +13,21 @@
 //! where the ray passes within s of the outline) a hit/miss disagreement is expected; any
 //! other disagreement is genuine (a bug on one side) and fails, naming the ray in hex.
 
-use crate::spec::{Case, EmbreeSpec};
-use crate::rows::check::{hex3, Check};
+use crate::checks::ctx::{CheckCtx, Measured};
+use crate::geom::formula::Formula;
+use crate::rows::{Input, Label, Metric, MethodId, Oracle, Value};
+use crate::spec::EmbreeSpec;
 use crate::geom::curvature::{h_implicit_std, k_implicit_std};
 use crate::geom::derivative::implicit_autodiff;
-use crate::inputs::families::random_ray;
+use crate::inputs::rays::random_ray;
 use crate::geom::implicit::Implicit;
-use crate::intersect::{intersect, Method, Ray};
+use crate::intersect::{intersect, Method, Ray, Target};
 use crate::geom::surface::Model;
 pub mod oracle;
 pub use oracle::{first_hit, first_hits, with_scene};
 use oracle::{trace, Mesh};
 use crate::geom::parametric::Parametric;
-use crate::checks::rays::reference;
-use crate::inputs::samples::rng_for;
+use crate::checks::ray_reference::reference;
 use crate::numeric::stats::summarize;
 use nalgebra::Vector3;
 
@@ -124,8 +125,8 @@ fn analytic_method(m: &Model) -> Method {
 }
 
 /// Run the oracle on one surface; returns check rows and table rows.
-pub fn run(case: &Case, m: &Model, spec: &EmbreeSpec, seed: u64) -> (Vec<Check>, Vec<EmbreeRow>) {
-    let mut rng = rng_for(seed ^ case.seed, &format!("{}/embree", case.name), &m.name);
+pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
+    let mut rng = ctx.rng("embree");
     let center = Vector3::from(m.bound.0);
     let rays: Vec<Ray> = (0..spec.rays)
         .map(|_| {
@@ -139,7 +140,7 @@ pub fn run(case: &Case, m: &Model, spec: &EmbreeSpec, seed: u64) -> (Vec<Check>,
         })
         .collect();
     let Some(imp) = m.implicit.as_ref() else {
-        return (vec![], vec![]);
+        return vec![];
     };
     // Reference nearest hits (once per ray) and the geometry there.
     let refs: Vec<Option<(f64, f64, f64)>> = rays
@@ -157,7 +158,7 @@ pub fn run(case: &Case, m: &Model, spec: &EmbreeSpec, seed: u64) -> (Vec<Check>,
         .collect();
     // The analytic method on the same rays: time and error.
     let method = analytic_method(m);
-    let target = m.target();
+    let target = Target::of(m);
     let t0 = std::time::Instant::now();
     let analytic: Vec<Option<f64>> = rays
         .iter()
@@ -227,7 +228,6 @@ pub fn run(case: &Case, m: &Model, spec: &EmbreeSpec, seed: u64) -> (Vec<Check>,
             )
         })
         .collect();
-    let mut checks = vec![];
     let mut rows = vec![];
     for &n in &spec.resolutions {
         let Some(mesh) = tessellate(m, n) else {
@@ -289,30 +289,32 @@ pub fn run(case: &Case, m: &Model, spec: &EmbreeSpec, seed: u64) -> (Vec<Check>,
                 "silhouette" => sil += 1,
                 _ => gen += 1,
             }
-            checks.push(Check {
-                case: case.name.clone(),
-                surface: m.name.clone(),
-                formula: "oracle-embree".into(),
-                method: format!("embree-n{n}"),
-                oracle: "certified".into(),
+            ctx.push(Measured {
+                label: Label::Formula(Formula::OracleEmbree),
+                method: MethodId::Embree(n),
+                oracle: Oracle::Certified,
                 sample: i,
-                metric: "genuine-disagreement".into(),
+                metric: Metric::GenuineDisagreement,
                 error: if verdict == "genuine" { 1.0 } else { 0.0 },
                 tolerance: 0.0,
-                pass: verdict != "genuine",
-                value: format!(
+                value: Value::Text(format!(
                     "{verdict}: embree {} ref {} err {err:.3e} bound {bound:.3e}",
                     e.map(|t| format!("{t:e}")).unwrap_or("miss".into()),
                     r.map(|x| format!("{:e}", x.0)).unwrap_or("miss".into())
-                ),
-                reference: "agree or silhouette".into(),
-                input: format!("o={};d={}", hex3(&ray.origin), hex3(&ray.dir)),
+                )),
+                reference: Value::text("agree or silhouette"),
+                sweep: None,
+                input: Input::Ray {
+                    origin: ray.origin,
+                    dir: ray.dir,
+                    range: None,
+                },
             });
         }
         let s = summarize(&errs);
         rows.push(EmbreeRow {
-            case: case.name.clone(),
-            surface: m.name.clone(),
+            case: ctx.case.to_string(),
+            surface: ctx.subject.to_string(),
             resolution: n,
             triangles: mesh.triangles.len(),
             max_edge: h,
@@ -331,5 +333,5 @@ pub fn run(case: &Case, m: &Model, spec: &EmbreeSpec, seed: u64) -> (Vec<Check>,
             analytic_err_max,
         });
     }
-    (checks, rows)
+    rows
 }

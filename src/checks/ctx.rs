@@ -1,0 +1,126 @@
+//! [`CheckCtx`]: the context every check row is built in — the case, the subject (surface
+//! or section), the seed, the case's tolerance overrides and formula filter. Rows get their
+//! pass from their metric ([`Metric::passes`]).
+
+use crate::geom::formula::Formula;
+use crate::inputs::seed::rng_for;
+use crate::rows::{Check, Input, Label, Metric, MethodId, Oracle, Subject, Value};
+use crate::spec::names::SweepTag;
+use crate::spec::Case;
+use crate::tolerance::Tolerance;
+use rand_chacha::ChaCha8Rng;
+use std::collections::BTreeMap;
+
+/// One measured value, before it becomes a row.
+#[derive(Debug, Clone)]
+pub struct Measured {
+    pub label: Label,
+    pub method: MethodId,
+    pub oracle: Oracle,
+    pub sample: usize,
+    pub metric: Metric,
+    pub error: f64,
+    /// The tolerance used (after the case's override, see [`CheckCtx::tol`]).
+    pub tolerance: f64,
+    pub value: Value,
+    pub reference: Value,
+    pub sweep: Option<SweepTag>,
+    pub input: Input,
+}
+
+/// The context of the checks of one work item.
+pub struct CheckCtx<'a> {
+    pub case: &'a str,
+    pub subject: Subject,
+    /// The run seed mixed with the case's seed.
+    pub seed: u64,
+    overrides: &'a BTreeMap<String, f64>,
+    formulas: &'a [Formula],
+    rows: Vec<Check>,
+}
+
+impl<'a> CheckCtx<'a> {
+    pub fn new(case: &'a Case, subject: Subject, run_seed: u64) -> CheckCtx<'a> {
+        CheckCtx {
+            case: &case.name,
+            subject,
+            seed: run_seed ^ case.seed,
+            overrides: &case.tolerances,
+            formulas: &case.formulas,
+            rows: vec![],
+        }
+    }
+
+    /// The RNG of one input stream of this subject (`stream` is `""` for its samples).
+    pub fn rng(&self, stream: &str) -> ChaCha8Rng {
+        let case = if stream.is_empty() {
+            self.case.to_string()
+        } else {
+            format!("{}/{stream}", self.case)
+        };
+        rng_for(self.seed, &case, &self.subject.to_string())
+    }
+
+    /// The value of tolerance `t`, or the case's override of it.
+    pub fn tol(&self, t: Tolerance) -> f64 {
+        crate::spec::tol(self.overrides, t).value
+    }
+
+    /// Does the case check `f` (all formulas when it lists none)?
+    pub fn wants(&self, f: Formula) -> bool {
+        self.formulas.is_empty() || self.formulas.contains(&f)
+    }
+
+    /// Add a row; its pass follows its metric.
+    pub fn push(&mut self, m: Measured) {
+        self.rows.push(Check {
+            case: self.case.to_string(),
+            subject: self.subject.clone(),
+            label: m.label,
+            method: m.method,
+            oracle: m.oracle,
+            sample: m.sample,
+            metric: m.metric,
+            error: m.error,
+            tolerance: m.tolerance,
+            pass: m.metric.passes(m.error, m.tolerance),
+            value: m.value,
+            reference: m.reference,
+            sweep: m.sweep,
+            input: m.input,
+        });
+    }
+
+    /// A row saying this work item (or part of it) could not run, with the reason.
+    pub fn failed(&mut self, why: String) {
+        self.push(Measured {
+            label: Label::Run,
+            method: MethodId::None,
+            oracle: Oracle::None,
+            sample: 0,
+            metric: Metric::Panic,
+            error: f64::INFINITY,
+            tolerance: 0.0,
+            value: Value::Text(format!("panic: {why}")),
+            reference: Value::text(""),
+            sweep: None,
+            input: Input::None,
+        });
+    }
+
+    pub fn extend(&mut self, rows: Vec<Check>) {
+        self.rows.extend(rows);
+    }
+
+    pub fn rows(self) -> Vec<Check> {
+        self.rows
+    }
+
+    pub fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+}

@@ -1,0 +1,81 @@
+//! `surfbench solve` and `surfbench solvers`.
+
+pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
+    use surfbench::solver::{by_name, registry, trim};
+    let mut c = vec![];
+    for (i, s) in coeffs.iter().enumerate() {
+        match s.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() => c.push(v),
+            Ok(v) => {
+                eprintln!("error: coefficient #{} (`{s}`) is not finite ({v}); accepted are finite numbers", i + 1);
+                return 2;
+            }
+            Err(_) => {
+                eprintln!("error: coefficient #{} (`{s}`) is not a number; accepted are finite decimal numbers such as -1.5e3", i + 1);
+                return 2;
+            }
+        }
+    }
+    c.reverse(); // lowest power first
+    let trimmed = match trim(&c) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 2;
+        }
+    };
+    if trimmed.len() == 1 {
+        eprintln!("error: the leading coefficients are zero and the degree drops to 0 (a non-zero constant has no roots)");
+        return 2;
+    }
+    let degree = trimmed.len() - 1;
+    let chosen: Vec<&dyn surfbench::solver::Solver> = if solver == "all" {
+        registry()
+            .iter()
+            .copied()
+            .filter(|s| s.supports(degree))
+            .collect()
+    } else {
+        match by_name(solver) {
+            Some(s) => vec![s],
+            None => {
+                let names: Vec<&str> = registry().iter().map(|s| s.name()).collect();
+                eprintln!(
+                    "error: unknown solver `{solver}`; accepted: all, {}",
+                    names.join(", ")
+                );
+                return 2;
+            }
+        }
+    };
+    if chosen.is_empty() {
+        eprintln!("error: no registered solver supports degree {degree}");
+        return 2;
+    }
+    let mut out = String::from("solver,re,im\n");
+    for s in chosen {
+        match s.solve(trimmed) {
+            Ok(r) => {
+                for x in &r.real {
+                    out.push_str(&format!("{},{x:e},0\n", s.name()));
+                }
+                for (re, im) in &r.complex {
+                    out.push_str(&format!("{},{re:e},{im:e}\n", s.name()));
+                }
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                return 2;
+            }
+        }
+    }
+    print!("{out}");
+    0
+}
+
+pub fn list() -> u8 {
+    for s in surfbench::solver::registry() {
+        println!("{}", s.name());
+    }
+    0
+}

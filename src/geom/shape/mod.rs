@@ -1,0 +1,263 @@
+//! The surface kinds of the case files: each kind's keys (a serde struct) beside the
+//! factory that builds its [`Model`] (as pbrt-v4 keeps a shape's factory beside its
+//! geometry). A key that does not belong to the kind is refused when the case is read.
+//!
+//! Adding a kind: a variant of [`Kind`] and [`ShapeSpec`], its spec struct and `build` in
+//! one file of this folder, and — when its F is new — its variant in `implicit.rs`.
+
+mod algebraic;
+mod bezier;
+mod blend;
+mod deform;
+mod quadrics;
+mod swept;
+mod torus;
+
+pub use algebraic::{HeartSpec, XyzSpec};
+pub use bezier::BezierSpec;
+pub use blend::BlendSpec;
+pub use deform::{DeformSpec, RotateSpec, ShearSpec, StepSpec};
+pub use quadrics::{ConeSpec, CylinderSpec, EllipsoidSpec, PlaneSpec, QuadricSpec, SphereSpec};
+pub use swept::{CurveSpec, GenConeSpec, GenCylinderSpec, RuledSpec};
+pub use torus::TorusSpec;
+
+use crate::geom::surface::Model;
+use crate::numeric::hexfloat::Num;
+use serde::Deserialize;
+
+/// Every surface kind, by its case-file name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Kind {
+    Plane,
+    Sphere,
+    Cylinder,
+    Cone,
+    Torus,
+    Ellipsoid,
+    Quadric,
+    Xyz,
+    Heart,
+    Blend,
+    GeneralizedCylinder,
+    GeneralizedCone,
+    Ruled,
+    Bezier,
+}
+
+impl Kind {
+    pub const ALL: [Kind; 14] = [
+        Kind::Plane,
+        Kind::Sphere,
+        Kind::Cylinder,
+        Kind::Cone,
+        Kind::Torus,
+        Kind::Ellipsoid,
+        Kind::Quadric,
+        Kind::Xyz,
+        Kind::Heart,
+        Kind::Blend,
+        Kind::GeneralizedCylinder,
+        Kind::GeneralizedCone,
+        Kind::Ruled,
+        Kind::Bezier,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Plane => "plane",
+            Kind::Sphere => "sphere",
+            Kind::Cylinder => "cylinder",
+            Kind::Cone => "cone",
+            Kind::Torus => "torus",
+            Kind::Ellipsoid => "ellipsoid",
+            Kind::Quadric => "quadric",
+            Kind::Xyz => "xyz-1",
+            Kind::Heart => "heart",
+            Kind::Blend => "blend",
+            Kind::GeneralizedCylinder => "generalized-cylinder",
+            Kind::GeneralizedCone => "generalized-cone",
+            Kind::Ruled => "ruled",
+            Kind::Bezier => "bezier",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Kind> {
+        Kind::ALL.into_iter().find(|k| k.name() == s)
+    }
+
+    /// The kinds' names joined, for messages.
+    pub fn accepted() -> String {
+        Kind::ALL.map(Kind::name).join(", ")
+    }
+}
+
+impl std::fmt::Display for Kind {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A surface's kind-specific keys (read by [`ShapeSpec::deserialize_as`] once `kind` is known).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ShapeSpec {
+    Plane(PlaneSpec),
+    Sphere(SphereSpec),
+    Cylinder(CylinderSpec),
+    Cone(ConeSpec),
+    Torus(TorusSpec),
+    Ellipsoid(EllipsoidSpec),
+    Quadric(QuadricSpec),
+    Xyz(XyzSpec),
+    Heart(HeartSpec),
+    Blend(BlendSpec),
+    GeneralizedCylinder(GenCylinderSpec),
+    GeneralizedCone(GenConeSpec),
+    Ruled(RuledSpec),
+    Bezier(BezierSpec),
+}
+
+/// A refused field value: the field (a dotted path below the surface table) and why.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldError {
+    pub field: String,
+    pub msg: String,
+}
+
+impl std::fmt::Display for FieldError {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(&self.msg)
+    }
+}
+
+impl FieldError {
+    pub fn new(field: &str, msg: impl Into<String>) -> FieldError {
+        FieldError {
+            field: field.into(),
+            msg: msg.into(),
+        }
+    }
+}
+
+impl ShapeSpec {
+    /// Read the keys of `kind` (every other key is refused).
+    pub fn deserialize_as<'de, D: serde::Deserializer<'de>>(kind: Kind, d: D) -> Result<ShapeSpec, D::Error> {
+        Ok(match kind {
+            Kind::Plane => ShapeSpec::Plane(PlaneSpec::deserialize(d)?),
+            Kind::Sphere => ShapeSpec::Sphere(SphereSpec::deserialize(d)?),
+            Kind::Cylinder => ShapeSpec::Cylinder(CylinderSpec::deserialize(d)?),
+            Kind::Cone => ShapeSpec::Cone(ConeSpec::deserialize(d)?),
+            Kind::Torus => ShapeSpec::Torus(TorusSpec::deserialize(d)?),
+            Kind::Ellipsoid => ShapeSpec::Ellipsoid(EllipsoidSpec::deserialize(d)?),
+            Kind::Quadric => ShapeSpec::Quadric(QuadricSpec::deserialize(d)?),
+            Kind::Xyz => ShapeSpec::Xyz(XyzSpec::deserialize(d)?),
+            Kind::Heart => ShapeSpec::Heart(HeartSpec::deserialize(d)?),
+            Kind::Blend => ShapeSpec::Blend(BlendSpec::deserialize(d)?),
+            Kind::GeneralizedCylinder => ShapeSpec::GeneralizedCylinder(GenCylinderSpec::deserialize(d)?),
+            Kind::GeneralizedCone => ShapeSpec::GeneralizedCone(GenConeSpec::deserialize(d)?),
+            Kind::Ruled => ShapeSpec::Ruled(RuledSpec::deserialize(d)?),
+            Kind::Bezier => ShapeSpec::Bezier(BezierSpec::deserialize(d)?),
+        })
+    }
+
+    pub fn kind(&self) -> Kind {
+        match self {
+            ShapeSpec::Plane(_) => Kind::Plane,
+            ShapeSpec::Sphere(_) => Kind::Sphere,
+            ShapeSpec::Cylinder(_) => Kind::Cylinder,
+            ShapeSpec::Cone(_) => Kind::Cone,
+            ShapeSpec::Torus(_) => Kind::Torus,
+            ShapeSpec::Ellipsoid(_) => Kind::Ellipsoid,
+            ShapeSpec::Quadric(_) => Kind::Quadric,
+            ShapeSpec::Xyz(_) => Kind::Xyz,
+            ShapeSpec::Heart(_) => Kind::Heart,
+            ShapeSpec::Blend(_) => Kind::Blend,
+            ShapeSpec::GeneralizedCylinder(_) => Kind::GeneralizedCylinder,
+            ShapeSpec::GeneralizedCone(_) => Kind::GeneralizedCone,
+            ShapeSpec::Ruled(_) => Kind::Ruled,
+            ShapeSpec::Bezier(_) => Kind::Bezier,
+        }
+    }
+
+    /// Build the model (validating every value).
+    pub fn build(&self) -> Result<Model, FieldError> {
+        match self {
+            ShapeSpec::Plane(s) => s.build(),
+            ShapeSpec::Sphere(s) => s.build(),
+            ShapeSpec::Cylinder(s) => s.build(),
+            ShapeSpec::Cone(s) => s.build(),
+            ShapeSpec::Torus(s) => s.build(),
+            ShapeSpec::Ellipsoid(s) => s.build(),
+            ShapeSpec::Quadric(s) => s.build(),
+            ShapeSpec::Xyz(s) => s.build(),
+            ShapeSpec::Heart(s) => s.build(),
+            ShapeSpec::Blend(s) => s.build(),
+            ShapeSpec::GeneralizedCylinder(s) => s.build(),
+            ShapeSpec::GeneralizedCone(s) => s.build(),
+            ShapeSpec::Ruled(s) => s.build(),
+            ShapeSpec::Bezier(s) => s.build(),
+        }
+    }
+
+    /// Every length multiplied by `f` (the `scale-up`/`scale-down` sweeps), for the kinds
+    /// that support it (sphere, torus, ellipsoid); None otherwise.
+    pub fn scaled(&self, f: f64) -> Option<ShapeSpec> {
+        let m = |x: Option<Num>| x.map(|v| Num(v.0 * f));
+        let m3 = |x: Option<[Num; 3]>| x.map(|a| a.map(|v| Num(v.0 * f)));
+        Some(match self {
+            ShapeSpec::Sphere(s) => ShapeSpec::Sphere(SphereSpec {
+                radius: m(s.radius),
+                center: m3(s.center),
+            }),
+            ShapeSpec::Torus(s) => ShapeSpec::Torus(TorusSpec {
+                major: m(s.major),
+                minor: m(s.minor),
+            }),
+            ShapeSpec::Ellipsoid(s) => ShapeSpec::Ellipsoid(EllipsoidSpec { axes: m3(s.axes) }),
+            _ => return None,
+        })
+    }
+}
+
+/// A required field.
+pub(crate) fn need<T: Copy>(v: Option<T>, field: &str, kind: Kind, what: &str) -> Result<T, FieldError> {
+    v.ok_or_else(|| {
+        FieldError::new(field, format!("kind `{kind}` requires field `{field}` ({what})"))
+    })
+}
+
+/// A finite number > 0.
+pub(crate) fn positive(x: Num, field: &str) -> Result<f64, FieldError> {
+    let x = x.0;
+    if x > 0.0 && x.is_finite() {
+        Ok(x)
+    } else {
+        Err(FieldError::new(
+            field,
+            format!("field `{field}` = {x}: accepted is a finite number > 0"),
+        ))
+    }
+}
+
+/// A finite number.
+pub(crate) fn finite1(x: Num, field: &str) -> Result<f64, FieldError> {
+    if x.0.is_finite() {
+        Ok(x.0)
+    } else {
+        Err(FieldError::new(
+            field,
+            format!("field `{field}` = {}: accepted is a finite number", x.0),
+        ))
+    }
+}
+
+/// Finite numbers.
+pub(crate) fn finite<const N: usize>(v: [Num; N], field: &str) -> Result<[f64; N], FieldError> {
+    if v.iter().all(|x| x.0.is_finite()) {
+        Ok(v.map(Num::get))
+    } else {
+        Err(FieldError::new(
+            field,
+            format!("field `{field}` has a non-finite entry: accepted are finite numbers"),
+        ))
+    }
+}

@@ -1,0 +1,155 @@
+//! The report as one document: sections of paragraphs, lists, tables, plots and images,
+//! rendered to `report.md` ([`crate::report::markdown`]) and `index.html`
+//! ([`crate::report::html`]). Text is plain: each renderer escapes it for its format.
+
+/// How a piece of text is marked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tone {
+    Plain,
+    Good,
+    Bad,
+    Warn,
+}
+
+/// Inline text.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Inline {
+    Text(String),
+    Code(String),
+    Bold(String),
+    Link { text: String, href: String },
+    /// A status word, coloured in HTML and bold in Markdown when not plain.
+    Status(Tone, String),
+}
+
+/// A table cell: inline pieces.
+pub type Cell = Vec<Inline>;
+
+pub fn text(s: impl Into<String>) -> Inline {
+    Inline::Text(s.into())
+}
+
+pub fn code(s: impl Into<String>) -> Inline {
+    Inline::Code(s.into())
+}
+
+pub fn bold(s: impl Into<String>) -> Inline {
+    Inline::Bold(s.into())
+}
+
+/// A cell of plain text.
+pub fn cell(s: impl Into<String>) -> Cell {
+    vec![text(s)]
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    pub header: Vec<String>,
+    pub rows: Vec<Vec<Cell>>,
+}
+
+impl Table {
+    pub fn new(header: &[&str]) -> Table {
+        Table {
+            header: header.iter().map(|s| s.to_string()).collect(),
+            rows: vec![],
+        }
+    }
+
+    /// Add a row of plain-text cells.
+    pub fn row(&mut self, cells: Vec<String>) {
+        self.rows.push(cells.into_iter().map(cell).collect());
+    }
+
+    /// Add a row of inline cells.
+    pub fn row_cells(&mut self, cells: Vec<Cell>) {
+        self.rows.push(cells);
+    }
+}
+
+/// A picture: a written file relative to the report directory, and its title.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    pub src: String,
+    /// The SVG version, when there is one.
+    pub svg: Option<String>,
+    pub title: String,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Block {
+    Para(Vec<Inline>),
+    List(Vec<Vec<Inline>>),
+    Table(Table),
+    /// Full-width figures (plots).
+    Figures(Vec<Figure>),
+    /// Small figures side by side (error images).
+    Gallery(Vec<Figure>),
+    /// Content folded behind a summary line.
+    Details { summary: String, blocks: Vec<Block> },
+}
+
+/// A section: a heading with an anchor, its blocks, and subsections.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Section {
+    pub title: String,
+    pub id: String,
+    pub blocks: Vec<Block>,
+    pub subsections: Vec<Section>,
+}
+
+impl Section {
+    pub fn new(title: &str) -> Section {
+        Section {
+            title: title.into(),
+            id: anchor(title),
+            blocks: vec![],
+            subsections: vec![],
+        }
+    }
+
+    pub fn para(mut self, p: Vec<Inline>) -> Section {
+        self.blocks.push(Block::Para(p));
+        self
+    }
+
+    pub fn block(mut self, b: Block) -> Section {
+        self.blocks.push(b);
+        self
+    }
+
+    pub fn push(&mut self, b: Block) {
+        self.blocks.push(b);
+    }
+}
+
+/// The whole document.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Doc {
+    pub title: String,
+    /// Paragraphs before the first section.
+    pub lead: Vec<Block>,
+    pub sections: Vec<Section>,
+}
+
+/// An anchor id from a title: lowercase letters, digits and `-`.
+pub fn anchor(title: &str) -> String {
+    let mut out = String::new();
+    for ch in title.chars().flat_map(char::to_lowercase) {
+        if ch.is_ascii_alphanumeric() {
+            out.push(ch);
+        } else if !out.ends_with('-') && !out.is_empty() {
+            out.push('-');
+        }
+    }
+    out.trim_end_matches('-').to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn anchors() {
+        assert_eq!(super::anchor("Findings: printed formulas that fail"), "findings-printed-formulas-that-fail");
+        assert_eq!(super::anchor("Root solvers (§3.1)"), "root-solvers-3-1");
+    }
+}

@@ -1,0 +1,107 @@
+//! The document as Markdown (`report.md`). Every table cell is escaped (`|`, line breaks),
+//! so each row has as many cells as its header.
+
+use crate::report::doc::{Block, Doc, Inline, Section, Table, Tone};
+use std::fmt::Write as _;
+
+fn esc(s: &str) -> String {
+    s.replace('\\', "\\\\").replace('|', "\\|").replace(['\n', '\r'], " ")
+}
+
+fn inline(parts: &[Inline], in_table: bool) -> String {
+    let e = |s: &str| if in_table { esc(s) } else { s.replace(['\n', '\r'], " ") };
+    parts
+        .iter()
+        .map(|p| match p {
+            Inline::Text(t) => e(t),
+            Inline::Code(t) => {
+                let t = e(t);
+                let fence = if t.contains('`') { "`` " } else { "`" };
+                format!("{fence}{t}{}", fence.chars().rev().collect::<String>())
+            }
+            Inline::Bold(t) => format!("**{}**", e(t)),
+            Inline::Link { text, href } => format!("[{}]({})", e(text), href.replace(' ', "%20")),
+            Inline::Status(Tone::Plain, t) => e(t),
+            Inline::Status(_, t) => format!("**{}**", e(t)),
+        })
+        .collect()
+}
+
+fn table(s: &mut String, t: &Table) {
+    let _ = writeln!(s, "| {} |", t.header.iter().map(|h| esc(h)).collect::<Vec<_>>().join(" | "));
+    let _ = writeln!(s, "|{}", "---|".repeat(t.header.len()));
+    for r in &t.rows {
+        let cells: Vec<String> = (0..t.header.len()).map(|i| r.get(i).map(|c| inline(c, true)).unwrap_or_default()).collect();
+        let _ = writeln!(s, "| {} |", cells.join(" | "));
+    }
+}
+
+fn blocks(s: &mut String, bs: &[Block]) {
+    for b in bs {
+        match b {
+            Block::Para(p) => {
+                let _ = writeln!(s, "{}\n", inline(p, false));
+            }
+            Block::List(items) => {
+                for i in items {
+                    let _ = writeln!(s, "- {}", inline(i, false));
+                }
+                s.push('\n');
+            }
+            Block::Table(t) => {
+                table(s, t);
+                s.push('\n');
+            }
+            Block::Figures(f) | Block::Gallery(f) => {
+                for x in f {
+                    let svg = x.svg.as_ref().map(|v| format!(" ([SVG]({v}))")).unwrap_or_default();
+                    let _ = writeln!(s, "- [{}]({}){svg}", esc(&x.title), x.src);
+                }
+                s.push('\n');
+            }
+            Block::Details { summary, blocks: inner } => {
+                let _ = writeln!(s, "<details><summary>{}</summary>\n", summary.replace('<', "&lt;"));
+                blocks(s, inner);
+                s.push_str("</details>\n\n");
+            }
+        }
+    }
+}
+
+fn section(s: &mut String, x: &Section, level: usize) {
+    let _ = writeln!(s, "{} {}\n", "#".repeat(level), x.title);
+    blocks(s, &x.blocks);
+    for sub in &x.subsections {
+        section(s, sub, level + 1);
+    }
+}
+
+/// Render the document.
+pub fn render(d: &Doc) -> String {
+    let mut s = format!("# {}\n\n", d.title);
+    blocks(&mut s, &d.lead);
+    for x in &d.sections {
+        section(&mut s, x, 2);
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::report::doc::{cell, code, Block, Section};
+
+    #[test]
+    fn cells_are_escaped_so_rows_keep_their_width() {
+        let mut t = Table::new(&["a", "b"]);
+        t.row_cells(vec![vec![code("x | y")], cell("p|q\nr")]);
+        let d = Doc {
+            title: "t".into(),
+            lead: vec![],
+            sections: vec![Section::new("S").block(Block::Table(t))],
+        };
+        let md = render(&d);
+        let row = md.lines().find(|l| l.contains("x ")).unwrap();
+        assert_eq!(row, "| `x \\| y` | p\\|q r |");
+    }
+}

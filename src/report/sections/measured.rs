@@ -1,0 +1,164 @@
+//! The measured sections: the FD-step U-curve, the Embree oracle and its targets, the root
+//! solvers and their targets, the exercise checker's sample answers, what each case
+//! modelled, and the tolerance table.
+
+use super::sci;
+use crate::analysis::Analysis;
+use crate::report::doc::{bold, code, text, Block, Section, Table};
+use crate::rows::{Label, Metric, Results, WorkKind};
+
+pub fn fd(a: &Analysis) -> Option<Section> {
+    if a.fd_optima.is_empty() {
+        return None;
+    }
+    let mut t = Table::new(&["case", "surface", "formula", "best h", "worst error at best h", "at the largest h", "at the smallest h"]);
+    for x in &a.fd_optima {
+        t.row(vec![x.case.clone(), x.surface.clone(), x.formula.clone(), format!("{:e}", x.h_best), sci(x.err_best), sci(x.err_largest_h), sci(x.err_smallest_h)]);
+    }
+    Some(Section::new("Finite-difference step: the U-curve")
+        .para(vec![text("Worst error over the samples for each step h (relative to the surface's length scale): truncation O(h²) on the left arm, rounding O(ε/h) (normals) or O(ε/h²) (curvatures) on the right; theory puts the optimum near ε^(1/3) ≈ 6e-6 for normals and ε^(1/4) ≈ 1e-4 for curvatures. Plots: `plots/fd-step-*`.")])
+        .block(Block::Table(t)))
+}
+
+fn met(ok: bool) -> &'static str {
+    if ok {
+        "met"
+    } else {
+        "missed"
+    }
+}
+
+pub fn embree(r: &Results) -> Option<Section> {
+    let rows = &r.embree;
+    if rows.is_empty() {
+        return None;
+    }
+    let mut t = Table::new(&["surface", "n", "triangles", "h", "agree", "silhouette", "genuine", "max |Δt|", "p99 |Δt|", "Embree 1 thread", "stream", "all threads", "analytic", "analytic ns", "t only", "analytic max |Δt|"]);
+    for x in rows {
+        t.row(vec![
+            x.surface.clone(),
+            x.resolution.to_string(),
+            x.triangles.to_string(),
+            format!("{:.2e}", x.max_edge),
+            x.agree.to_string(),
+            x.silhouette.to_string(),
+            x.genuine.to_string(),
+            sci(x.t_err_max),
+            sci(x.t_err_p99),
+            format!("{:.0}", x.embree_ns_single),
+            format!("{:.0}", x.embree_ns_stream),
+            format!("{:.0}", x.embree_ns_all_threads),
+            x.analytic_method.clone(),
+            format!("{:.0}", x.analytic_ns),
+            format!("{:.0}", x.analytic_ns_t_only),
+            sci(x.analytic_err_max),
+        ]);
+    }
+    let mut s = Section::new("Embree mesh oracle")
+        .para(vec![text("Each surface tessellated (lat–long sphere, torus (s, t) grid, vertices transformed by M for deformed surfaces; marching tetrahedra otherwise) and traced by Embree 3 (ROBUST scene, f32). A hit agrees when |t_embree − t_ref| ≤ (κh²/4 + f32 rounding)/|cos θ| (the deviation of an inscribed triangle with longest edge h at the largest principal curvature κ, with a 1.5× margin; derivation in src/checks/embree/mod.rs); hit/miss disagreements within |cos θ| ≤ hκ of the silhouette are expected; any other is genuine and fails. Times are ns per ray on this machine, from one run.")])
+        .block(Block::Table(t));
+    // Targets, as ratios measured in this run.
+    let pick = |kind: &str, tris: usize| {
+        rows.iter()
+            .filter(|r| r.surface.contains(kind) && !r.surface.contains("sheared"))
+            .min_by_key(|r| (r.triangles as i64 - tris as i64).abs())
+    };
+    let mut targets = vec![];
+    if let Some(sp) = pick("sphere", 20_000) {
+        let ratio = sp.embree_ns_single / sp.analytic_ns_t_only;
+        targets.push(vec![text(format!("Sphere ({} triangles): analytic `{}` {:.0} ns/ray t only ({:.0} with hit records and normals) against Embree's {:.0} ns/ray on one thread: {:.1}× (target ≥ 20×: {}).", sp.triangles, sp.analytic_method, sp.analytic_ns_t_only, sp.analytic_ns, sp.embree_ns_single, ratio, met(ratio >= 20.0)))]);
+    }
+    if let Some(to) = pick("torus", 20_000) {
+        let ratio = to.embree_ns_single / to.analytic_ns_t_only;
+        let err_ratio = to.t_err_max / to.analytic_err_max.max(f64::MIN_POSITIVE);
+        targets.push(vec![text(format!("Torus ({} triangles): analytic {:.0} ns/ray t only against Embree's {:.0}: {:.2}× (target ≥ 1×: {}); max error {:.2e} against Embree's {:.2e}, {:.1e}× smaller (target ≥ 1e6×: {}).", to.triangles, to.analytic_ns_t_only, to.embree_ns_single, ratio, met(ratio >= 1.0), to.analytic_err_max, to.t_err_max, err_ratio, met(err_ratio >= 1e6)))]);
+    }
+    if !targets.is_empty() {
+        s.push(Block::Para(vec![bold("Targets, measured in this run.")]));
+        s.push(Block::List(targets));
+    }
+    Some(s)
+}
+
+pub fn solvers(r: &Results) -> Option<Section> {
+    let rows = &r.solvers;
+    if rows.is_empty() {
+        return None;
+    }
+    let mut s = Section::new("Root solvers").para(vec![text("Every solver on the same seeded polynomials; errors are max relative root errors per polynomial against the certified roots of the f64 polynomial (∞ when the real-root count is wrong); p99 and median are statrs quantiles (Hyndman–Fan 8). ★ marks the Pareto front of median time against p99 error.")]);
+    for f in crate::unique(rows.iter().map(|r| r.family.as_str())) {
+        let mut t = Table::new(&["solver", "n", "median ns", "median err", "p99 err", "max err", "wrong count", "missed", "spurious", "max err vs nominal", "front"]);
+        for x in rows.iter().filter(|r| r.family == f) {
+            t.row(vec![
+                x.solver.clone(),
+                x.n.to_string(),
+                format!("{:.0}", x.ns_median),
+                sci(x.err_median),
+                sci(x.err_p99),
+                sci(x.err_max),
+                x.wrong_count.to_string(),
+                x.missed.to_string(),
+                x.spurious.to_string(),
+                sci(x.nominal_err_max),
+                if x.pareto { "★".into() } else { String::new() },
+            ]);
+        }
+        let mut sub = Section::new(f);
+        sub.push(Block::Table(t));
+        s.subsections.push(sub);
+    }
+    let find = |f: &str, n: &str| rows.iter().find(|r| r.family == f && r.solver == n);
+    if let (Some(o), Some(rc)) = (find("sample-b", "quartic-odm"), find("sample-b", "roots-crate")) {
+        let ratio = o.ns_median / rc.ns_median;
+        s.push(Block::Para(vec![
+            bold("Targets, measured in this run"),
+            text(format!(" (sample B): quartic-odm median relative error {:.2e} (target ≤ 1e-15: {}), wrong root counts {} (target 0: {}); median time {:.0} ns against roots-crate's {:.0} ns, ratio {:.2} (target ≤ 2.5: {}).", o.err_median, met(o.err_median <= 1e-15), o.wrong_count, met(o.wrong_count == 0), o.ns_median, rc.ns_median, ratio, met(ratio <= 2.5))),
+        ]));
+    }
+    Some(s)
+}
+
+pub fn exercises(r: &Results) -> Option<Section> {
+    let ex: Vec<_> = r.checks.iter().filter(|c| c.metric == Metric::Verdict).collect();
+    if ex.is_empty() {
+        return None;
+    }
+    let mut t = Table::new(&["exercise", "answer", "expected", "checker says", "ok"]);
+    for c in ex {
+        let id = match c.label {
+            Label::Exercise(id) => id.to_string(),
+            l => l.to_string(),
+        };
+        t.row_cells(vec![
+            vec![text(id)],
+            vec![code(c.input_text())],
+            vec![text(c.reference.to_string())],
+            vec![text(c.value.to_string())],
+            vec![if c.pass { text("yes") } else { bold("no") }],
+        ]);
+    }
+    Some(Section::new("Exercise checker")
+        .para(vec![text("Sample answers from `cases/exercises/`, each with the verdict the checker must give.")])
+        .block(Block::Table(t)))
+}
+
+pub fn modelled(r: &Results) -> Section {
+    let mut t = Table::new(&["case", "surface", "representations"]);
+    for i in &r.items {
+        let what = match &i.kind {
+            WorkKind::Surface { modelled, .. } => modelled.to_string(),
+            WorkKind::Solvers => "solver families".into(),
+            WorkKind::Exercises => "exercise checker".into(),
+        };
+        t.row(vec![i.case.clone(), i.subject().to_string(), what]);
+    }
+    Section::new("What each case modelled").block(Block::Table(t))
+}
+
+pub fn tolerances() -> Section {
+    let mut t = Table::new(&["name", "value", "reason"]);
+    for x in crate::tolerance::TABLE {
+        t.row(vec![x.name.into(), format!("{:e}", x.value), x.reason.split_whitespace().collect::<Vec<_>>().join(" ")]);
+    }
+    Section::new("Tolerances").block(Block::Table(t))
+}

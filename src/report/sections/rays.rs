@@ -1,0 +1,103 @@
+//! The intersection sections: the breakdown points of the sweeps, the recommendation and
+//! the Pareto tables per problem family, the timings and the error images.
+
+use super::sci;
+use crate::analysis::Analysis;
+use crate::report::doc::{bold, text, Block, Figure, Section, Table};
+use crate::rows::Results;
+
+pub fn sweeps(a: &Analysis) -> Option<Section> {
+    if a.breakdowns.is_empty() {
+        return None;
+    }
+    let mut t = Table::new(&["case", "surface", "sweep", "method", "first k > 1e-12", "first k > 1e-6", "sustained > 1e-12", "sustained > 1e-6", "missed + spurious"]);
+    let f = |x: Option<f64>| x.map(|k| format!("{k}")).unwrap_or_else(|| "—".into());
+    for x in &a.breakdowns {
+        t.row(vec![
+            x.case.clone(),
+            x.surface.clone(),
+            x.sweep.to_string(),
+            x.method.clone(),
+            f(x.first[0]),
+            f(x.first[1]),
+            f(x.sustained[0]),
+            f(x.sustained[1]),
+            x.missed_or_spurious.to_string(),
+        ]);
+    }
+    Some(Section::new("Sweeps: breakdown points")
+        .para(vec![text("The first sweep parameter k at which a method's relative t error exceeds 1e-12 and 1e-6 (— : never within the sweep; a wrong hit count counts as an error), the k from which it stays above the threshold to the end of the sweep (sustained; — : it recovers), and the total missed plus spurious hits over the sweep (tangent and just-outside rays included). Larger k is always the more extreme end. Ray sweeps: distance (origin at R·10^k from the centre; k = 0 puts the origin on the sphere, an isolated early failure), grazing (impact parameter R(1 − 10^−k)); surface sweeps (`vary`): scale-up/-down (lengths × 10^±k), thin (r = R·10^−k), aspect (c = a·10^−k), condition (cond M = 10^k); solver sweeps: pair-gap (roots 10^−k apart), multiplicity (k-fold root). Plots: `plots/sweep-*`.")])
+        .block(Block::Table(t)))
+}
+
+pub fn pareto(a: &Analysis) -> Vec<Section> {
+    let rows = &a.pareto;
+    if rows.is_empty() {
+        return vec![];
+    }
+    let rec = crate::analysis::pareto::recommendation(rows, &a.breakdowns);
+    let first = Section::new("Intersections: what to use for what accuracy")
+        .para(vec![text("Generated from this run's tables below: per problem family, the fastest method whose max relative t error is within the need with no failed ray.")])
+        .block(Block::List(rec.into_iter().map(|(fam, line)| vec![bold(fam), text(format!(" — {line}"))]).collect()));
+    let mut second = Section::new("Intersections: speed–accuracy per problem family").para(vec![text("A family is a ray sweep of one case (over its surfaces) or the random and explicit rays of one surface. ns: median over the family's surfaces of the per-ray median time (rays run in parallel, so times are indicative; compare within one run). Errors: relative t error against the certified reference (∞: wrong hit count). ★: on the Pareto front of median ns against p99 error. Also in `pareto.csv`.")]);
+    for f in crate::unique(rows.iter().map(|r| r.family.as_str())) {
+        let mut t = Table::new(&["method", "rays", "median ns", "median err", "p99 err", "max err", "failed rays", "front"]);
+        for x in rows.iter().filter(|r| r.family == f) {
+            t.row(vec![
+                x.method.clone(),
+                x.rays.to_string(),
+                format!("{:.0}", x.ns_median),
+                sci(x.err_median),
+                sci(x.err_p99),
+                sci(x.err_max),
+                x.failures.to_string(),
+                if x.front { "★".into() } else { String::new() },
+            ]);
+        }
+        second.push(Block::Para(vec![bold(f)]));
+        second.push(Block::Table(t));
+    }
+    vec![first, second]
+}
+
+pub fn timings(r: &Results) -> Option<Section> {
+    if r.timings.is_empty() {
+        return None;
+    }
+    let mut t = Table::new(&["case", "formula", "surface:method", "n", "median ns", "p10", "p90"]);
+    for x in &r.timings {
+        t.row(vec![
+            x.case.clone(),
+            x.formula.label().into(),
+            format!("{}:{}", x.surface, x.method),
+            x.n.to_string(),
+            format!("{:.0}", x.ns_median),
+            format!("{:.0}", x.ns_p10),
+            format!("{:.0}", x.ns_p90),
+        ]);
+    }
+    Some(Section::new("Intersection timings").para(vec![text("Per ray, one thread, from this run (timings vary between runs).")]).block(Block::Table(t)))
+}
+
+pub fn images(r: &Results) -> Option<Section> {
+    if r.images.is_empty() {
+        return None;
+    }
+    let figs = r
+        .images
+        .iter()
+        .map(|i| Figure {
+            src: format!("images/{}.png", i.file),
+            svg: None,
+            title: i.title.clone(),
+        })
+        .collect();
+    Some(Section::new("Error images")
+        .para(vec![text("Per pixel, log10 of the relative t error of the nearest hit against the certified reference (scale: `images/legend.png`, −17 dark blue … 0 red); magenta: missed hit, black: spurious hit, white: no hit.")])
+        .block(Block::Figures(vec![Figure {
+            src: "images/legend.png".into(),
+            svg: None,
+            title: "colour scale: log10 relative t error, −17 (left) … 0 (right)".into(),
+        }]))
+        .block(Block::Gallery(figs)))
+}

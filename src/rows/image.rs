@@ -1,0 +1,36 @@
+//! Error images: the encoded PNGs and the rows of `images.csv`.
+
+use serde::{Deserialize, Serialize};
+
+/// One encoded image.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Image {
+    pub case: String,
+    pub surface: String,
+    /// File stem under `images/`.
+    pub file: String,
+    pub title: String,
+    pub png: Vec<u8>,
+}
+
+/// A row of `images.csv` (the PNGs themselves are `images/<file>.png`).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ImageRow {
+    pub case: String,
+    pub surface: String,
+    pub file: String,
+    pub title: String,
+}
+
+pub const IMAGE_COLUMNS: [&str; 4] = ["case", "surface", "file", "title"];
+
+impl From<&Image> for ImageRow {
+    fn from(i: &Image) -> ImageRow {
+        ImageRow {
+            case: i.case.clone(),
+            surface: i.surface.clone(),
+            file: i.file.clone(),
+            title: i.title.clone(),
+        }
+    }
+}

@@ -1,0 +1,102 @@
+//! The error metrics of the check rows. Each metric owns its pass rule.
+
+/// How a check's error is measured, and so how it passes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Metric {
+    /// |v − r| / max(|r|, floor).
+    Rel,
+    /// Angle in radians between two lines.
+    Angle,
+    /// |F(P)| / (|∇F(P)|·L), the first-order distance to the surface.
+    Residual,
+    /// A magnitude claimed to be non-zero: passes when it exceeds the tolerance.
+    Nonzero,
+    /// Units in the last place against a double-double reference.
+    Ulp,
+    /// Relative error of the hit parameters t (∞ for a wrong hit count).
+    TRel,
+    /// Missed plus spurious hits.
+    Misclassified,
+    /// The reference itself could not be computed: always a failure.
+    Reference,
+    /// The work item could not run (a panic, a missing feature): always a failure.
+    Panic,
+    /// An exercise checker's verdict against the declared one (0: same, 1: different).
+    Verdict,
+    /// An Embree hit that disagrees beyond its bound away from the silhouette (1) or not (0).
+    GenuineDisagreement,
+}
+
+impl Metric {
+    pub const ALL: [Metric; 11] = [
+        Metric::Rel,
+        Metric::Angle,
+        Metric::Residual,
+        Metric::Nonzero,
+        Metric::Ulp,
+        Metric::TRel,
+        Metric::Misclassified,
+        Metric::Reference,
+        Metric::Panic,
+        Metric::Verdict,
+        Metric::GenuineDisagreement,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Metric::Rel => "rel",
+            Metric::Angle => "angle",
+            Metric::Residual => "residual",
+            Metric::Nonzero => "nonzero",
+            Metric::Ulp => "ulp",
+            Metric::TRel => "t-rel",
+            Metric::Misclassified => "misclassified",
+            Metric::Reference => "reference",
+            Metric::Panic => "panic",
+            Metric::Verdict => "verdict",
+            Metric::GenuineDisagreement => "genuine-disagreement",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Metric> {
+        Metric::ALL.into_iter().find(|m| m.name() == s)
+    }
+
+    /// The pass rule: error ≤ tolerance, except `nonzero` (error > tolerance) and the
+    /// rows that report a failure to check (`reference`, `panic`), which never pass.
+    pub fn passes(self, error: f64, tolerance: f64) -> bool {
+        match self {
+            Metric::Nonzero => error > tolerance,
+            Metric::Reference | Metric::Panic => false,
+            _ => error <= tolerance,
+        }
+    }
+
+    /// Does a larger value mean a worse result (an error), so growth is a regression?
+    pub fn is_error(self) -> bool {
+        self != Metric::Nonzero
+    }
+}
+
+impl std::fmt::Display for Metric {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pass_rules() {
+        assert!(Metric::Rel.passes(1e-12, 1e-11));
+        assert!(!Metric::Rel.passes(f64::NAN, 1e-11));
+        assert!(Metric::Nonzero.passes(1e-3, 1e-12));
+        assert!(!Metric::Nonzero.passes(0.0, 1e-12));
+        assert!(!Metric::Panic.passes(0.0, 1.0));
+        for m in Metric::ALL {
+            assert_eq!(Metric::parse(m.name()), Some(m));
+        }
+    }
+}

@@ -1,0 +1,40 @@
+//! The rows of `solvers.csv`: one per (family, solver) of the root-solver comparison.
+
+use serde::{Deserialize, Serialize};
+
+/// The columns of `solvers.csv`.
+pub const COLUMNS: [&str; 13] = [
+    "case",
+    "family",
+    "solver",
+    "n",
+    "ns_median",
+    "err_median",
+    "err_p99",
+    "err_max",
+    "wrong_count",
+    "missed",
+    "spurious",
+    "nominal_err_max",
+    "pareto",
+];
+
+/// One (family, solver) row of `solvers.csv`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SolverRow {
+    /// The case whose `[solvers]` section ran it.
+    pub case: String,
+    pub family: String,
+    pub solver: String,
+    pub n: usize,
+    pub ns_median: f64,
+    pub err_median: f64,
+    pub err_p99: f64,
+    pub err_max: f64,
+    pub wrong_count: usize,
+    pub missed: usize,
+    pub spurious: usize,
+    /// Max relative error against the nominal roots (families built from roots), else NaN.
+    pub nominal_err_max: f64,
+    pub pareto: bool,
+}

@@ -1,0 +1,92 @@
+//! Executing work items: in parallel (rayon), each in `catch_unwind` (a panic becomes one
+//! failed row naming it), gathered back in the plan's order.
+
+use crate::checks::CheckCtx;
+use crate::rows::{Check, Results, Subject, TimingRow, WorkItem};
+use crate::run::plan::Job;
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// What one work item produced.
+#[derive(Default)]
+struct Output {
+    checks: Vec<Check>,
+    timings: Vec<TimingRow>,
+    solvers: Vec<crate::rows::solver::SolverRow>,
+    embree: Vec<crate::rows::embree::EmbreeRow>,
+    images: Vec<crate::rows::image::Image>,
+}
+
+fn panic_text(e: Box<dyn std::any::Any + Send>) -> String {
+    e.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| e.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Run one job; a panic anywhere in it leaves one failed row for the item.
+fn one(item: &WorkItem, job: Job, seed: u64) -> Output {
+    let (case, subject) = match &job {
+        Job::Surface(c, s) => (*c, Subject::Surface(s.name.clone())),
+        Job::Exercises(c) => (*c, Subject::Exercises),
+        Job::Solvers(c, _) => (*c, Subject::Solvers),
+    };
+    debug_assert_eq!(item.case, case.name);
+    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let mut ctx = CheckCtx::new(case, subject.clone(), seed);
+        let mut out = Output::default();
+        match job {
+            Job::Surface(case, s) => {
+                let o = crate::checks::surface::surface_checks(&mut ctx, case, s);
+                out.timings = o.timings.iter().map(TimingRow::from_samples).collect();
+                out.embree = o.embree;
+                out.images = o.images;
+            }
+            Job::Exercises(case) => crate::checks::answers::answer_checks(&mut ctx, &case.answers),
+            Job::Solvers(_, spec) => {
+                for &sw in &spec.sweeps {
+                    crate::checks::clusters::cluster_checks(&mut ctx, sw);
+                }
+                out.solvers = crate::checks::solvers::table(&spec.families, spec.count, ctx.seed);
+                for r in out.solvers.iter_mut() {
+                    r.case = case.name.clone();
+                }
+            }
+        }
+        out.checks = ctx.rows();
+        out
+    }));
+    r.unwrap_or_else(|e| {
+        let mut ctx = CheckCtx::new(case, subject, seed);
+        ctx.failed(panic_text(e));
+        Output {
+            checks: ctx.rows(),
+            ..Output::default()
+        }
+    })
+}
+
+/// Run the jobs in parallel; results in job order.
+pub fn execute(jobs: Vec<(WorkItem, Job)>, seed: u64, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Results {
+    let total = jobs.len();
+    let done = AtomicUsize::new(0);
+    let outs: Vec<(WorkItem, Output)> = jobs
+        .into_par_iter()
+        .map(|(item, job)| {
+            let out = one(&item, job, seed);
+            let n = done.fetch_add(1, Ordering::SeqCst) + 1;
+            progress(n, total, &item.label());
+            (item, out)
+        })
+        .collect();
+    let mut r = Results::default();
+    for (item, o) in outs {
+        r.items.push(item);
+        r.checks.extend(o.checks);
+        r.timings.extend(o.timings);
+        r.solvers.extend(o.solvers);
+        r.embree.extend(o.embree);
+        r.images.extend(o.images);
+    }
+    r
+}

@@ -1,0 +1,90 @@
+//! Judging the rows against the declared expectations (`expect_fail`): unexpected failures,
+//! and expected failures that now pass (both fail the run).
+
+use crate::rows::{Label, Results};
+use std::collections::BTreeMap;
+
+/// A group of rows the expectations speak of: (case, surface, formula), optionally one method.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
+pub struct Group {
+    pub case: String,
+    /// The surface; a `vary` sweep (`name@k=…`) is one measurement, named by `name`.
+    pub surface: String,
+    pub formula: String,
+    pub method: Option<String>,
+}
+
+impl std::fmt::Display for Group {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "{} / {} / {}", self.case, self.surface, self.formula)?;
+        if let Some(m) = &self.method {
+            write!(f, " [{m}]")?;
+        }
+        Ok(())
+    }
+}
+
+/// How the rows relate to the declared expectations.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Outcome {
+    /// Failing groups that were not declared as expected failures.
+    pub unexpected_failures: Vec<Group>,
+    /// Declared expected failures whose rows all pass: reported, and they fail the run.
+    pub unexpected_passes: Vec<Group>,
+}
+
+impl Outcome {
+    /// 0 when every check passes or fails as declared, 1 otherwise.
+    pub fn exit_code(&self) -> i32 {
+        if self.unexpected_failures.is_empty() && self.unexpected_passes.is_empty() {
+            0
+        } else {
+            1
+        }
+    }
+}
+
+/// Compare the rows with the expectations.
+pub fn outcome(r: &Results) -> Outcome {
+    let mut by_formula: BTreeMap<(String, String, String), (Label, bool)> = BTreeMap::new();
+    let mut by_method: BTreeMap<(String, String, String, String), (Label, bool)> = BTreeMap::new();
+    for c in &r.checks {
+        let surface = c.subject.base();
+        let f = c.label.to_string();
+        by_formula.entry((c.case.clone(), surface.clone(), f.clone())).or_insert((c.label, true)).1 &= c.pass;
+        by_method.entry((c.case.clone(), surface, f, c.method.to_string())).or_insert((c.label, true)).1 &= c.pass;
+    }
+    let declared = |case: &str, label: Label, surface: &str| {
+        label.formula().is_some_and(|f| r.expectations.iter().any(|e| e.case == case && e.covers(f, surface)))
+    };
+    let declared_method = |case: &str, label: Label, surface: &str, method: &str| {
+        label.formula().is_some_and(|f| r.expectations.iter().any(|e| e.case == case && e.covers_method(f, surface, method)))
+    };
+    let mut o = Outcome::default();
+    for ((case, surface, formula), (label, all_pass)) in &by_formula {
+        if *all_pass && declared(case, *label, surface) {
+            o.unexpected_passes.push(Group {
+                case: case.clone(),
+                surface: surface.clone(),
+                formula: formula.clone(),
+                method: None,
+            });
+        }
+    }
+    for ((case, surface, formula, method), (label, all_pass)) in &by_method {
+        let whole = declared(case, *label, surface);
+        let this = declared_method(case, *label, surface, method);
+        let g = || Group {
+            case: case.clone(),
+            surface: surface.clone(),
+            formula: formula.clone(),
+            method: Some(method.clone()),
+        };
+        match (whole || this, *all_pass) {
+            (false, false) => o.unexpected_failures.push(g()),
+            (true, true) if this => o.unexpected_passes.push(g()),
+            _ => {}
+        }
+    }
+    o
+}

@@ -1,0 +1,55 @@
+//! The plan of a run: cases → work items (one per case surface, one per `[[answer]]` list,
+//! one per `[solvers]` section), numbered in the unsharded order, then sharded and filtered.
+
+use crate::rows::{Subject, WorkItem, WorkKind};
+use crate::spec::{Case, CaseSurface, SolverSpec};
+
+/// What a work item runs.
+pub enum Job<'a> {
+    Surface(&'a Case, &'a CaseSurface),
+    Exercises(&'a Case),
+    Solvers(&'a Case, &'a SolverSpec),
+}
+
+/// Options of `surfbench run`.
+#[derive(Debug, Clone, Default)]
+pub struct RunOptions {
+    pub seed: u64,
+    /// (K, N): run items with index % N == K − 1.
+    pub shard: Option<(usize, usize)>,
+    /// Glob on `case/surface` (e.g. `torus/*`, `*/ellipsoid*`).
+    pub filter: Option<glob::Pattern>,
+}
+
+/// Every work item of the cases, in order.
+pub fn all(cases: &[Case]) -> Vec<(WorkItem, Job<'_>)> {
+    let mut jobs = vec![];
+    let mut add = |case: &Case, kind: WorkKind, job| {
+        let index = jobs.len();
+        jobs.push((WorkItem { index, case: case.name.clone(), kind }, job));
+    };
+    for case in cases {
+        for s in &case.surfaces {
+            let kind = WorkKind::Surface {
+                subject: Subject::Surface(s.name.clone()),
+                modelled: s.model.modelled(),
+            };
+            add(case, kind, Job::Surface(case, s));
+        }
+        if !case.answers.is_empty() {
+            add(case, WorkKind::Exercises, Job::Exercises(case));
+        }
+        if let Some(spec) = &case.solvers {
+            add(case, WorkKind::Solvers, Job::Solvers(case, spec));
+        }
+    }
+    jobs
+}
+
+/// The items this run executes: its shard, matching its filter.
+pub fn select<'a>(jobs: Vec<(WorkItem, Job<'a>)>, opt: &RunOptions) -> Vec<(WorkItem, Job<'a>)> {
+    jobs.into_iter()
+        .filter(|(it, _)| opt.shard.is_none_or(|(k, n)| it.index % n == k - 1))
+        .filter(|(it, _)| opt.filter.as_ref().is_none_or(|p| p.matches(&it.label())))
+        .collect()
+}

@@ -1,0 +1,373 @@
+//! The names of the case files, each an enum from one list ([`Named::ALL`]) that the parser,
+//! the messages, the docs (a test checks `cases/README.md`) and the checks all use; and the
+//! structured names the rows carry: a surface of a sweep, a sweep family and its parameter.
+
+use crate::geom::shape::Kind;
+
+/// A name enum: one list, its case-file spellings, a parser and the "accepted:" text.
+pub trait Named: Copy + PartialEq + 'static {
+    const ALL: &'static [Self];
+    fn name(self) -> &'static str;
+    fn parse(s: &str) -> Option<Self> {
+        Self::ALL.iter().copied().find(|x| x.name() == s)
+    }
+    /// Every name, comma-separated.
+    fn accepted() -> String {
+        Self::ALL.iter().map(|x| x.name()).collect::<Vec<_>>().join(", ")
+    }
+}
+
+/// A polynomial family of the solver comparison (`[solvers] families`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SolverFamily {
+    SampleB,
+    RandomCoeffs,
+    TorusRays,
+    SphereRays,
+    Clustered,
+    CubicRealRoots,
+    CubicRays,
+}
+
+impl Named for SolverFamily {
+    const ALL: &'static [SolverFamily] = &[
+        SolverFamily::SampleB,
+        SolverFamily::RandomCoeffs,
+        SolverFamily::TorusRays,
+        SolverFamily::SphereRays,
+        SolverFamily::Clustered,
+        SolverFamily::CubicRealRoots,
+        SolverFamily::CubicRays,
+    ];
+    fn name(self) -> &'static str {
+        match self {
+            SolverFamily::SampleB => "sample-b",
+            SolverFamily::RandomCoeffs => "random-coeffs",
+            SolverFamily::TorusRays => "torus-rays",
+            SolverFamily::SphereRays => "sphere-rays",
+            SolverFamily::Clustered => "clustered",
+            SolverFamily::CubicRealRoots => "cubic-real-roots",
+            SolverFamily::CubicRays => "cubic-rays",
+        }
+    }
+}
+
+/// A root-cluster sweep of the solver comparison (`[solvers] sweeps`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ClusterSweep {
+    /// Two roots 10^−k apart, k = 1..15.
+    PairGap,
+    /// A root of multiplicity k = 2, 3, 4.
+    Multiplicity,
+}
+
+impl Named for ClusterSweep {
+    const ALL: &'static [ClusterSweep] = &[ClusterSweep::PairGap, ClusterSweep::Multiplicity];
+    fn name(self) -> &'static str {
+        match self {
+            ClusterSweep::PairGap => "pair-gap",
+            ClusterSweep::Multiplicity => "multiplicity",
+        }
+    }
+}
+
+impl ClusterSweep {
+    /// The sweep parameters k.
+    pub fn exponents(self) -> std::ops::RangeInclusive<i32> {
+        match self {
+            ClusterSweep::PairGap => 1..=15,
+            ClusterSweep::Multiplicity => 2..=4,
+        }
+    }
+}
+
+/// A ray sweep family (`[[rays.sweep]] kind`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum RaySweep {
+    /// Origin at R·10^k from the centre.
+    Distance,
+    /// Impact parameter R(1 − 10^−k).
+    Grazing,
+}
+
+impl Named for RaySweep {
+    const ALL: &'static [RaySweep] = &[RaySweep::Distance, RaySweep::Grazing];
+    fn name(self) -> &'static str {
+        match self {
+            RaySweep::Distance => "distance",
+            RaySweep::Grazing => "grazing",
+        }
+    }
+}
+
+/// Where a distance sweep aims (`[[rays.sweep]] target`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SweepTarget {
+    Centre,
+    Edge,
+}
+
+impl Named for SweepTarget {
+    const ALL: &'static [SweepTarget] = &[SweepTarget::Centre, SweepTarget::Edge];
+    fn name(self) -> &'static str {
+        match self {
+            SweepTarget::Centre => "centre",
+            SweepTarget::Edge => "edge",
+        }
+    }
+}
+
+/// A surface-parameter sweep (`vary.kind`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VaryKind {
+    ScaleUp,
+    ScaleDown,
+    Thin,
+    Aspect,
+    Condition,
+}
+
+impl Named for VaryKind {
+    const ALL: &'static [VaryKind] = &[
+        VaryKind::ScaleUp,
+        VaryKind::ScaleDown,
+        VaryKind::Thin,
+        VaryKind::Aspect,
+        VaryKind::Condition,
+    ];
+    fn name(self) -> &'static str {
+        match self {
+            VaryKind::ScaleUp => "scale-up",
+            VaryKind::ScaleDown => "scale-down",
+            VaryKind::Thin => "thin",
+            VaryKind::Aspect => "aspect",
+            VaryKind::Condition => "condition",
+        }
+    }
+}
+
+impl VaryKind {
+    /// The surface kinds the sweep applies to.
+    pub fn kinds(self) -> &'static [Kind] {
+        match self {
+            VaryKind::Thin => &[Kind::Torus],
+            VaryKind::Aspect => &[Kind::Ellipsoid],
+            _ => &[Kind::Sphere, Kind::Torus, Kind::Ellipsoid],
+        }
+    }
+}
+
+/// One of the fixed rays of a surface sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VaryRay {
+    Centre,
+    Offset,
+    Face,
+    Hole,
+    Axis,
+    Tube,
+    Graze,
+}
+
+impl Named for VaryRay {
+    const ALL: &'static [VaryRay] = &[
+        VaryRay::Centre,
+        VaryRay::Offset,
+        VaryRay::Face,
+        VaryRay::Hole,
+        VaryRay::Axis,
+        VaryRay::Tube,
+        VaryRay::Graze,
+    ];
+    fn name(self) -> &'static str {
+        match self {
+            VaryRay::Centre => "centre",
+            VaryRay::Offset => "offset",
+            VaryRay::Face => "face",
+            VaryRay::Hole => "hole",
+            VaryRay::Axis => "axis",
+            VaryRay::Tube => "tube",
+            VaryRay::Graze => "graze",
+        }
+    }
+}
+
+/// A sweep family: what the breakdown tables and plots are keyed by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Sweep {
+    /// A ray sweep; `distance` aimed at the edge is its own family (`distance-edge`).
+    Ray(RaySweep, SweepTarget),
+    /// A surface sweep's ray, e.g. `thin-tube`.
+    Vary(VaryKind, VaryRay),
+    /// A root-cluster sweep of the solver comparison.
+    Cluster(ClusterSweep),
+}
+
+impl std::fmt::Display for Sweep {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self {
+            Sweep::Ray(RaySweep::Distance, SweepTarget::Edge) => f.write_str("distance-edge"),
+            Sweep::Ray(k, _) => f.write_str(k.name()),
+            Sweep::Vary(k, r) => write!(f, "{}-{}", k.name(), r.name()),
+            Sweep::Cluster(c) => f.write_str(c.name()),
+        }
+    }
+}
+
+impl std::str::FromStr for Sweep {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Sweep, String> {
+        if s == "distance-edge" {
+            return Ok(Sweep::Ray(RaySweep::Distance, SweepTarget::Edge));
+        }
+        if let Some(k) = RaySweep::parse(s) {
+            return Ok(Sweep::Ray(k, SweepTarget::Centre));
+        }
+        if let Some(c) = ClusterSweep::parse(s) {
+            return Ok(Sweep::Cluster(c));
+        }
+        for k in VaryKind::ALL {
+            if let Some(r) = s
+                .strip_prefix(k.name())
+                .and_then(|r| r.strip_prefix('-'))
+                .and_then(VaryRay::parse)
+            {
+                return Ok(Sweep::Vary(*k, r));
+            }
+        }
+        Err(format!("unknown sweep family `{s}`"))
+    }
+}
+
+/// Where on its sweep an input sits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SweepAt {
+    /// The sweep parameter k (larger is more extreme).
+    K(f64),
+    /// The grazing family's exactly tangent ray.
+    Tangent,
+    /// The grazing family's ray just outside.
+    Outside,
+}
+
+impl SweepAt {
+    pub fn k(self) -> Option<f64> {
+        match self {
+            SweepAt::K(k) => Some(k),
+            _ => None,
+        }
+    }
+}
+
+impl std::fmt::Display for SweepAt {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self {
+            SweepAt::K(k) => write!(f, "k={k}"),
+            SweepAt::Tangent => f.write_str("tangent"),
+            SweepAt::Outside => f.write_str("outside"),
+        }
+    }
+}
+
+/// The sweep membership of one input: its family and parameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SweepTag {
+    pub sweep: Sweep,
+    pub at: SweepAt,
+}
+
+impl std::fmt::Display for SweepTag {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "{}:{}", self.sweep, self.at)
+    }
+}
+
+impl std::str::FromStr for SweepTag {
+    type Err = String;
+    /// `<family>:k=<k>`, `<family>:tangent`, `<family>:outside`.
+    fn from_str(s: &str) -> Result<SweepTag, String> {
+        let (fam, at) = s.split_once(':').ok_or_else(|| format!("sweep tag `{s}` has no `:`"))?;
+        let at = match at {
+            "tangent" => SweepAt::Tangent,
+            "outside" => SweepAt::Outside,
+            _ => SweepAt::K(
+                at.strip_prefix("k=")
+                    .and_then(|k| k.parse().ok())
+                    .ok_or_else(|| format!("sweep tag `{s}`: bad parameter `{at}`"))?,
+            ),
+        };
+        Ok(SweepTag {
+            sweep: fam.parse()?,
+            at,
+        })
+    }
+}
+
+/// A surface's name in a run: the case file's `name`, with the sweep parameter k when the
+/// surface is one step of a `vary` sweep (written `name@k=<k>`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurfaceName {
+    pub base: String,
+    pub k: Option<f64>,
+}
+
+impl SurfaceName {
+    pub fn plain(base: &str) -> SurfaceName {
+        SurfaceName {
+            base: base.into(),
+            k: None,
+        }
+    }
+}
+
+impl std::fmt::Display for SurfaceName {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self.k {
+            None => f.write_str(&self.base),
+            Some(k) => write!(f, "{}@k={k}", self.base),
+        }
+    }
+}
+
+impl std::str::FromStr for SurfaceName {
+    type Err = String;
+    fn from_str(s: &str) -> Result<SurfaceName, String> {
+        match s.split_once("@k=") {
+            None => Ok(SurfaceName::plain(s)),
+            Some((b, k)) => Ok(SurfaceName {
+                base: b.into(),
+                k: Some(k.parse().map_err(|_| format!("surface `{s}`: bad sweep parameter"))?),
+            }),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sweep_tags_round_trip() {
+        for t in [
+            "distance:k=3",
+            "distance-edge:k=-1",
+            "grazing:tangent",
+            "grazing:outside",
+            "thin-tube:k=0.25",
+            "scale-down-centre:k=300",
+            "pair-gap:k=15",
+            "multiplicity:k=2",
+        ] {
+            let tag: SweepTag = t.parse().unwrap();
+            assert_eq!(tag.to_string(), t);
+        }
+        assert!("wobble:k=1".parse::<SweepTag>().is_err());
+    }
+
+    #[test]
+    fn surface_names_round_trip() {
+        for s in ["torus", "t@k=0.25", "scale-up-sphere@k=165"] {
+            assert_eq!(s.parse::<SurfaceName>().unwrap().to_string(), s);
+        }
+    }
+}

@@ -1,0 +1,100 @@
+//! `[rays]`: which rays to trace and by which methods (§3).
+
+use crate::intersect::{Method, Ray};
+use crate::numeric::hexfloat::Num;
+use crate::spec::names::{Named, RaySweep, SweepTarget};
+use crate::spec::schema::RaysFile;
+use nalgebra::Vector3;
+
+/// Largest `[rays] random` a case may ask for (a 10⁶-ray sweep takes ~2 minutes on 2 cores).
+pub const MAX_RAYS: usize = 1_000_000;
+
+/// A sweep family of rays (`[[rays.sweep]]`), relative to the surface's bounding sphere
+/// (centre c, radius R) and a fixed unit direction u (with w ⟂ u).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RaySweepSpec {
+    /// `distance`: origin c + R·10^k·u aimed at the centre (`Centre`) or at the edge
+    /// c + R(1 − 10⁻³)·w (`Edge`); `grazing`: origin c − 3R·u + b·w along u, with impact
+    /// parameter b = R(1 − 10^−k), plus the exactly tangent ray b = R and one just outside,
+    /// b = R(1 + 10⁻¹²).
+    pub kind: RaySweep,
+    pub target: SweepTarget,
+    /// The exponents k, from the first to the second, step 1.
+    pub exponents: [i32; 2],
+}
+
+/// The `[rays]` section.
+#[derive(Debug, Clone)]
+pub struct RaySpec {
+    /// Seeded random rays aimed at each surface's bounding sphere.
+    pub random: usize,
+    pub explicit: Vec<Ray>,
+    /// Intersection methods; empty means each surface's defaults.
+    pub methods: Vec<Method>,
+    /// t range of the random rays.
+    pub t_min: f64,
+    pub t_max: f64,
+    pub sweeps: Vec<RaySweepSpec>,
+}
+
+/// Validate `[rays]`; the error names the field (a path below `rays`) and what is accepted.
+pub fn rays(r: &RaysFile) -> Result<RaySpec, (String, String)> {
+    if r.random > MAX_RAYS {
+        return Err(("random".into(), format!("field `random` = {}: accepted is 0 to {MAX_RAYS}", r.random)));
+    }
+    let mut methods = vec![];
+    for (i, m) in r.methods.iter().enumerate() {
+        methods.push(Method::parse(m).ok_or_else(|| {
+            (
+                format!("methods[{i}]"),
+                format!("field `methods`: unknown intersection method `{m}`; accepted: {}", Method::accepted()),
+            )
+        })?);
+    }
+    let t_min = r.t_min.map_or(0.0, Num::get);
+    let t_max = r.t_max.map_or(f64::INFINITY, Num::get);
+    if t_min.is_nan() || t_max.is_nan() || t_min > t_max {
+        return Err(("t_min".into(), format!("t_min = {t_min} > t_max = {t_max}; accepted is t_min ≤ t_max")));
+    }
+    let mut explicit = vec![];
+    for (i, e) in r.explicit.iter().enumerate() {
+        let ray = Ray::new(
+            Vector3::from(e.origin.map(Num::get)),
+            Vector3::from(e.dir.map(Num::get)),
+            e.t_min.map_or(0.0, Num::get),
+            e.t_max.map_or(f64::INFINITY, Num::get),
+        )
+        .map_err(|er| (format!("explicit[{i}]"), format!("explicit ray #{}: {er}", i + 1)))?;
+        explicit.push(ray);
+    }
+    let mut sweeps = vec![];
+    for (i, sw) in r.sweep.iter().enumerate() {
+        let here = |f: &str| format!("sweep[{i}].{f}");
+        let kind = RaySweep::parse(&sw.kind).ok_or_else(|| {
+            (here("kind"), format!("sweep #{}: field `kind` = `{}`; accepted: {}", i + 1, sw.kind, RaySweep::accepted()))
+        })?;
+        let target = SweepTarget::parse(&sw.target).ok_or_else(|| {
+            (here("target"), format!("sweep #{}: field `target` = `{}`; accepted: {}", i + 1, sw.target, SweepTarget::accepted()))
+        })?;
+        let [a, b] = sw.exponents;
+        if a > b || a < -300 || b > 300 {
+            return Err((
+                here("exponents"),
+                format!("sweep #{}: field `exponents` = [{a}, {b}]: accepted is an increasing range within [-300, 300]", i + 1),
+            ));
+        }
+        sweeps.push(RaySweepSpec {
+            kind,
+            target,
+            exponents: sw.exponents,
+        });
+    }
+    Ok(RaySpec {
+        random: r.random,
+        explicit,
+        methods,
+        t_min,
+        t_max,
+        sweeps,
+    })
+}

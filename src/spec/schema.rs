@@ -1,0 +1,192 @@
+//! The case file as written: serde structs of its sections (every key is documented in
+//! `cases/README.md`). `[[surface]]` tables are read in two parts, the keys every surface
+//! has ([`SurfaceCommon`]) and the keys of its kind (`crate::geom::shape`).
+
+use crate::geom::shape::DeformSpec;
+use crate::numeric::hexfloat::Num;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+    #[serde(default = "default_samples")]
+    pub samples: usize,
+    #[serde(default)]
+    pub seed: u64,
+    #[serde(default = "default_methods")]
+    pub methods: Vec<String>,
+    #[serde(default)]
+    pub formulas: Vec<String>,
+    #[serde(default)]
+    pub expect_fail: Vec<String>,
+    #[serde(default = "default_bbox")]
+    pub sample_box: Num,
+    pub rays: Option<RaysFile>,
+    pub solvers: Option<SolversFile>,
+    #[serde(default)]
+    pub answer: Vec<AnswerFile>,
+    #[serde(default)]
+    pub tolerances: BTreeMap<String, Num>,
+    pub embree: Option<EmbreeFile>,
+    pub image: Option<ImageFile>,
+    #[serde(default)]
+    pub surface: Vec<toml::Table>,
+}
+
+fn default_samples() -> usize {
+    32
+}
+fn default_methods() -> Vec<String> {
+    vec!["analytic".into(), "autodiff".into(), "fd-h1e-4".into()]
+}
+fn default_bbox() -> Num {
+    Num(2.0)
+}
+
+/// `[rays]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RaysFile {
+    #[serde(default)]
+    pub random: usize,
+    #[serde(default)]
+    pub methods: Vec<String>,
+    #[serde(default)]
+    pub explicit: Vec<RayFile>,
+    pub t_min: Option<Num>,
+    pub t_max: Option<Num>,
+    #[serde(default)]
+    pub sweep: Vec<SweepFile>,
+}
+
+/// `[[rays.sweep]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepFile {
+    pub kind: String,
+    pub exponents: [i32; 2],
+    #[serde(default = "default_target")]
+    pub target: String,
+}
+
+fn default_target() -> String {
+    "centre".into()
+}
+
+/// An explicit ray.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RayFile {
+    pub origin: [Num; 3],
+    pub dir: [Num; 3],
+    pub t_min: Option<Num>,
+    pub t_max: Option<Num>,
+}
+
+/// `[solvers]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolversFile {
+    #[serde(default)]
+    pub families: Vec<String>,
+    #[serde(default)]
+    pub sweeps: Vec<String>,
+    #[serde(default = "default_family_count")]
+    pub count: usize,
+}
+
+fn default_family_count() -> usize {
+    1000
+}
+
+/// `[embree]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EmbreeFile {
+    pub resolutions: Vec<usize>,
+    #[serde(default = "default_embree_rays")]
+    pub rays: usize,
+}
+
+fn default_embree_rays() -> usize {
+    2000
+}
+
+/// `[image]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ImageFile {
+    #[serde(default = "default_size")]
+    pub size: usize,
+    pub cameras: Vec<CameraFile>,
+}
+
+fn default_size() -> usize {
+    256
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraFile {
+    pub name: String,
+    pub eye: [Num; 3],
+    pub look_at: [Num; 3],
+    #[serde(default = "up")]
+    pub up: [Num; 3],
+    pub fov: Num,
+}
+
+fn up() -> [Num; 3] {
+    [Num(0.0), Num(0.0), Num(1.0)]
+}
+
+/// `[[answer]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AnswerFile {
+    pub exercise: String,
+    pub answer: Option<String>,
+    pub expect: String,
+}
+
+/// The keys every `[[surface]]` has, besides `kind` and the keys of its kind.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SurfaceCommon {
+    pub name: String,
+    pub deform: Option<DeformSpec>,
+    pub points: Option<Vec<[Num; 3]>>,
+    pub params: Option<Vec<[Num; 2]>>,
+    pub param_sweep: Option<ParamSweepFile>,
+    pub vary: Option<VaryFile>,
+}
+
+/// The keys of [`SurfaceCommon`], and `kind`.
+pub const COMMON_KEYS: [&str; 7] = ["name", "kind", "deform", "points", "params", "param_sweep", "vary"];
+
+/// `param_sweep = { from, to, n }`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParamSweepFile {
+    pub from: [Num; 2],
+    pub to: [Num; 2],
+    pub n: usize,
+}
+
+/// `vary = { kind, exponents, step }`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VaryFile {
+    pub kind: String,
+    pub exponents: [Num; 2],
+    #[serde(default = "one")]
+    pub step: Num,
+}
+
+fn one() -> Num {
+    Num(1.0)
+}

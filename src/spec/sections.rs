@@ -1,0 +1,185 @@
+//! The optional sections of a case: `[solvers]`, `[embree]`, `[image]`, `[[answer]]` and
+//! `[tolerances]`, validated. Errors carry the path of the refused value.
+
+use crate::exercise::{Id, VerdictWord};
+use crate::numeric::hexfloat::Num;
+use crate::spec::names::{ClusterSweep, Named, SolverFamily};
+use crate::spec::schema::{AnswerFile, EmbreeFile, ImageFile, SolversFile};
+use crate::spec::surfaces::{Located, MAX_SAMPLES};
+use nalgebra::Vector3;
+use std::collections::BTreeMap;
+
+/// The `[solvers]` section: the root-solver comparison on seeded families.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SolverSpec {
+    pub families: Vec<SolverFamily>,
+    /// Polynomials per family.
+    pub count: usize,
+    /// Root-cluster sweeps.
+    pub sweeps: Vec<ClusterSweep>,
+}
+
+/// The `[embree]` section: the triangle-mesh oracle at the listed resolutions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EmbreeSpec {
+    /// Grid resolutions n (n × n/2 quads on a sphere, n × n on a torus, n³ cells for an isosurface).
+    pub resolutions: Vec<usize>,
+    /// Seeded random rays per surface, aimed at its bounding sphere.
+    pub rays: usize,
+}
+
+/// A pinhole camera: eye, the point it looks at, the up direction, full field of view (°).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Camera {
+    pub name: String,
+    pub eye: [f64; 3],
+    pub look_at: [f64; 3],
+    pub up: [f64; 3],
+    pub fov: f64,
+}
+
+/// The `[image]` section.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImageSpec {
+    pub size: usize,
+    pub cameras: Vec<Camera>,
+}
+
+/// Largest image side a case may ask for.
+pub const MAX_IMAGE: usize = 1024;
+
+/// One sample answer to a lecture exercise, with the verdict the checker must give.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnswerSpec {
+    pub exercise: Id,
+    /// The answer text (none for the show-that exercises 1b and 6).
+    pub answer: Option<String>,
+    pub expect: VerdictWord,
+}
+
+fn at(path: impl Into<String>, msg: String) -> Located {
+    Located { path: path.into(), msg }
+}
+
+pub fn solvers(sv: &SolversFile) -> Result<SolverSpec, Located> {
+    let mut families = vec![];
+    for (i, f) in sv.families.iter().enumerate() {
+        families.push(SolverFamily::parse(f).ok_or_else(|| {
+            at(format!("solvers.families[{i}]"), format!("[solvers]: unknown family `{f}`; accepted: {}", SolverFamily::accepted()))
+        })?);
+    }
+    let mut sweeps = vec![];
+    for (i, f) in sv.sweeps.iter().enumerate() {
+        sweeps.push(ClusterSweep::parse(f).ok_or_else(|| {
+            at(format!("solvers.sweeps[{i}]"), format!("[solvers]: unknown sweep `{f}` in `sweeps`; accepted: {}", ClusterSweep::accepted()))
+        })?);
+    }
+    if families.is_empty() && sweeps.is_empty() {
+        return Err(at("solvers", "[solvers]: give `families` or `sweeps` (or both)".into()));
+    }
+    if sv.count == 0 || sv.count > MAX_SAMPLES {
+        return Err(at("solvers.count", format!("[solvers]: field `count` = {}: accepted is 1 to {MAX_SAMPLES}", sv.count)));
+    }
+    Ok(SolverSpec {
+        families,
+        count: sv.count,
+        sweeps,
+    })
+}
+
+pub fn embree(e: &EmbreeFile) -> Result<EmbreeSpec, Located> {
+    if e.resolutions.is_empty() || e.resolutions.iter().any(|n| *n < 4 || *n > 512) {
+        return Err(at(
+            "embree.resolutions",
+            format!("[embree]: field `resolutions` = {:?}: accepted is a non-empty list of integers from 4 to 512", e.resolutions),
+        ));
+    }
+    if e.rays == 0 || e.rays > MAX_SAMPLES {
+        return Err(at("embree.rays", format!("[embree]: field `rays` = {}: accepted is 1 to {MAX_SAMPLES}", e.rays)));
+    }
+    Ok(EmbreeSpec {
+        resolutions: e.resolutions.clone(),
+        rays: e.rays,
+    })
+}
+
+pub fn image(im: &ImageFile) -> Result<ImageSpec, Located> {
+    let err = |p: String, m: String| at(p, format!("[image]: {m}"));
+    if im.size < 8 || im.size > MAX_IMAGE {
+        return Err(err("image.size".into(), format!("field `size` = {}: accepted is 8 to {MAX_IMAGE}", im.size)));
+    }
+    if im.cameras.is_empty() {
+        return Err(err("image.cameras".into(), "field `cameras`: give at least one camera".into()));
+    }
+    let mut cameras = vec![];
+    for (i, c) in im.cameras.iter().enumerate() {
+        let p = |f: &str| format!("image.cameras[{i}].{f}");
+        let (eye, look_at, up) = (c.eye.map(Num::get), c.look_at.map(Num::get), c.up.map(Num::get));
+        if !eye.iter().chain(&look_at).chain(&up).all(|x| x.is_finite()) {
+            return Err(err(p("eye"), format!("camera #{}: non-finite `eye`, `look_at` or `up`", i + 1)));
+        }
+        let fov = c.fov.0;
+        if !(fov > 0.0 && fov < 180.0) {
+            return Err(err(p("fov"), format!("camera #{}: field `fov` = {fov}: accepted is 0 < fov < 180 (degrees)", i + 1)));
+        }
+        let f = Vector3::from(look_at) - Vector3::from(eye);
+        if f.norm() == 0.0 || f.cross(&Vector3::from(up)).norm() == 0.0 {
+            return Err(err(
+                p("look_at"),
+                format!("camera #{}: `look_at` must differ from `eye` and `up` must not be parallel to the view direction", i + 1),
+            ));
+        }
+        if c.name.is_empty() || !c.name.chars().all(|ch| ch.is_ascii_alphanumeric() || ch == '-') {
+            return Err(err(p("name"), format!("camera #{}: field `name` = `{}`: accepted are letters, digits and `-`", i + 1, c.name)));
+        }
+        cameras.push(Camera {
+            name: c.name.clone(),
+            eye,
+            look_at,
+            up,
+            fov,
+        });
+    }
+    Ok(ImageSpec {
+        size: im.size,
+        cameras,
+    })
+}
+
+pub fn answers(list: &[AnswerFile]) -> Result<Vec<AnswerSpec>, Located> {
+    let mut out = vec![];
+    for (i, a) in list.iter().enumerate() {
+        let exercise = Id::parse(&a.exercise).ok_or_else(|| {
+            let ids: Vec<&str> = Id::ALL.iter().map(|e| e.as_str()).collect();
+            at(format!("answer[{i}].exercise"), format!("[[answer]] #{}: unknown exercise `{}`; accepted: {}", i + 1, a.exercise, ids.join(", ")))
+        })?;
+        let expect = VerdictWord::parse(&a.expect).ok_or_else(|| {
+            at(
+                format!("answer[{i}].expect"),
+                format!("[[answer]] #{}: field `expect` = `{}`; accepted: correct, incorrect, invalid, holds, fails", i + 1, a.expect),
+            )
+        })?;
+        out.push(AnswerSpec {
+            exercise,
+            answer: a.answer.clone(),
+            expect,
+        });
+    }
+    Ok(out)
+}
+
+pub fn tolerances(t: &BTreeMap<String, Num>) -> Result<BTreeMap<String, f64>, Located> {
+    let mut out = BTreeMap::new();
+    for (name, v) in t {
+        if !crate::tolerance::TABLE.iter().any(|t| t.name == name) {
+            let names: Vec<&str> = crate::tolerance::TABLE.iter().map(|t| t.name).collect();
+            return Err(at(format!("tolerances.{name}"), format!("[tolerances]: unknown tolerance `{name}`; accepted: {}", names.join(", "))));
+        }
+        let v = v.0;
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(at(format!("tolerances.{name}"), format!("[tolerances]: `{name}` = {v}: accepted is a finite number ≥ 0")));
+        }
+        out.insert(name.clone(), v);
+    }
+    Ok(out)
+}

@@ -1,0 +1,208 @@
+//! `[[surface]]` tables → the surfaces of a case: `kind` is read first, then the keys every
+//! surface has and the keys of its kind (a key of another kind is refused), the `vary`
+//! sweep is expanded, and each surface is built and validated.
+
+use crate::geom::shape::{Kind, ShapeSpec};
+use crate::geom::surface::Model;
+use crate::numeric::hexfloat::Num;
+use crate::spec::error::closest;
+use crate::spec::names::{Named, SurfaceName, VaryKind};
+use crate::spec::schema::{SurfaceCommon, COMMON_KEYS};
+use crate::spec::vary::{apply, exponents, Vary};
+
+/// Largest explicit sample list or `param_sweep.n`.
+pub const MAX_SAMPLES: usize = 100_000;
+
+/// One surface of a case.
+#[derive(Debug, Clone)]
+pub struct CaseSurface {
+    pub name: SurfaceName,
+    pub model: Model,
+    /// Explicit sample points (x, y, z), checked before the random ones.
+    pub points: Vec<[f64; 3]>,
+    /// Explicit sample parameters (s, t) of the parametric form.
+    pub params: Vec<[f64; 2]>,
+    /// The sweep parameter when this surface is one step of a `vary` sweep.
+    pub vary: Option<Vary>,
+}
+
+/// An error at a path below the case file's root, e.g. `surface[2].radius`.
+pub struct Located {
+    pub path: String,
+    pub msg: String,
+}
+
+fn at(path: String, msg: String) -> Located {
+    Located { path, msg }
+}
+
+/// A serde error from reading a table, with the path of the offending value.
+fn serde_err(base: &str, e: serde_path_to_error::Error<toml::de::Error>, kind: Option<Kind>) -> Located {
+    let path = e.path().to_string();
+    let inner = e.into_inner().to_string();
+    // toml appends "in `key`"; the path already says where.
+    let inner = inner.lines().filter(|l| !l.starts_with("in `")).collect::<Vec<_>>().join(" ");
+    let msg = match (kind, inner.split("unknown field `").nth(1).and_then(|r| r.split_once('`'))) {
+        (Some(k), Some((field, tail))) => {
+            let keys: Vec<&str> = tail.split('`').skip(1).step_by(2).collect();
+            let own = if keys.is_empty() { "none".to_string() } else { keys.join(", ") };
+            let hint = closest(field, keys.iter().copied().chain(COMMON_KEYS))
+                .map(|b| format!("; did you mean `{b}`?"))
+                .unwrap_or_default();
+            format!(
+                "field `{field}` does not apply to kind `{k}` (its keys: {own}; every surface also takes {}){hint}",
+                COMMON_KEYS.join(", ")
+            )
+        }
+        _ => crate::spec::error::suggest(&inner).replace('\n', "; "),
+    };
+    let full = if path.is_empty() || path == "." { base.to_string() } else { format!("{base}.{path}") };
+    at(full, msg)
+}
+
+/// Read and build the surfaces (in file order, `vary` expanded in place).
+pub fn surfaces(tables: &[toml::Table]) -> Result<Vec<CaseSurface>, Located> {
+    let mut out: Vec<CaseSurface> = vec![];
+    for (i, table) in tables.iter().enumerate() {
+        let base = format!("surface[{i}]");
+        let name = table.get("name").and_then(|v| v.as_str()).unwrap_or("").to_string();
+        let here = |m: String| format!("[[surface]] `{name}` (#{}): {m}", i + 1);
+        let kind_text = match table.get("kind") {
+            Some(toml::Value::String(s)) => s.clone(),
+            Some(_) => return Err(at(format!("{base}.kind"), here("field `kind` must be a string".into()))),
+            None => return Err(at(base, here(format!("missing field `kind`; accepted: {}", Kind::accepted())))),
+        };
+        let kind = Kind::parse(&kind_text).ok_or_else(|| {
+            let hint = closest(&kind_text, Kind::ALL.map(Kind::name))
+                .map(|b| format!(" (did you mean `{b}`?)"))
+                .unwrap_or_default();
+            at(
+                format!("{base}.kind"),
+                here(format!("unknown surface kind `{kind_text}`{hint}; accepted: {}", Kind::accepted())),
+            )
+        })?;
+        let (mut common, mut own) = (toml::Table::new(), toml::Table::new());
+        for (k, v) in table {
+            if k == "kind" {
+                continue;
+            }
+            if COMMON_KEYS.contains(&k.as_str()) { &mut common } else { &mut own }.insert(k.clone(), v.clone());
+        }
+        let c: SurfaceCommon = serde_path_to_error::deserialize(toml::Value::Table(common))
+            .map_err(|e| serde_err(&base, e, None))
+            .map_err(|l| at(l.path, here(l.msg)))?;
+        let mut track = serde_path_to_error::Track::new();
+        let shape = ShapeSpec::deserialize_as(
+            kind,
+            serde_path_to_error::Deserializer::new(toml::Value::Table(own), &mut track),
+        )
+        .map_err(|e| {
+            let l = serde_err(&base, serde_path_to_error::Error::new(track.path(), e), Some(kind));
+            at(l.path, here(l.msg))
+        })?;
+        if c.name.is_empty() || c.name.contains(['@', '#', '/', ';', ':']) {
+            return Err(at(
+                format!("{base}.name"),
+                here("field `name`: accepted is a non-empty name without `@`, `#`, `/`, `;` or `:` (they separate the parts of `expect_fail` entries, filters, sweep tags and timing keys)".into()),
+            ));
+        }
+        for s in expand(&c, shape, &base).map_err(|l| at(l.path, here(l.msg)))? {
+            if out.iter().any(|m| m.name == s.name) {
+                return Err(at(format!("{base}.name"), format!("[[surface]] #{}: duplicate surface name `{}`", i + 1, s.name)));
+            }
+            out.push(s);
+        }
+    }
+    Ok(out)
+}
+
+/// The surfaces one table stands for: itself, or one per exponent of its `vary`.
+fn expand(c: &SurfaceCommon, shape: ShapeSpec, base: &str) -> Result<Vec<CaseSurface>, Located> {
+    let Some(v) = &c.vary else {
+        return Ok(vec![build(c, &shape, c.deform.as_ref(), SurfaceName::plain(&c.name), None, base)?]);
+    };
+    let kind = VaryKind::parse(&v.kind).ok_or_else(|| {
+        at(format!("{base}.vary.kind"), format!("field `vary.kind` = `{}`; accepted: {}", v.kind, VaryKind::accepted()))
+    })?;
+    let steps = |m: String| at(format!("{base}.vary"), m);
+    if !kind.kinds().contains(&shape.kind()) {
+        return Err(steps(apply(kind, 0.0, &shape).err().unwrap_or_default()));
+    }
+    if c.deform.is_some() {
+        return Err(steps("field `vary`: a varied surface cannot also have `deform`".into()));
+    }
+    let mut out = vec![];
+    for k in exponents(v.exponents[0].0, v.exponents[1].0, v.step.0).map_err(steps)? {
+        let (s, deform) = apply(kind, k, &shape).map_err(steps)?;
+        let name = SurfaceName {
+            base: c.name.clone(),
+            k: Some(k),
+        };
+        out.push(build(c, &s, deform.as_ref(), name, Some(Vary { kind, k }), base)?);
+    }
+    Ok(out)
+}
+
+fn finite<const N: usize>(v: [Num; N], path: String, field: &str) -> Result<[f64; N], Located> {
+    if v.iter().all(|x| x.0.is_finite()) {
+        Ok(v.map(Num::get))
+    } else {
+        Err(at(path, format!("field `{field}` has a non-finite entry: accepted are finite numbers")))
+    }
+}
+
+fn build(
+    c: &SurfaceCommon,
+    shape: &ShapeSpec,
+    deform: Option<&crate::geom::shape::DeformSpec>,
+    name: SurfaceName,
+    vary: Option<Vary>,
+    base: &str,
+) -> Result<CaseSurface, Located> {
+    let field = |e: crate::geom::shape::FieldError| at(format!("{base}.{}", e.field), e.msg);
+    let mut m = shape.build().map_err(field)?;
+    if let Some(d) = deform {
+        m = m.deformed(d.build().map_err(field)?);
+    }
+    let mut points = vec![];
+    for (i, q) in c.points.iter().flatten().enumerate() {
+        points.push(finite(*q, format!("{base}.points[{i}]"), &format!("points[{i}]"))?);
+    }
+    let mut params = vec![];
+    let kind = m.kind;
+    if let Some(sw) = &c.param_sweep {
+        if m.parametric.is_none() {
+            return Err(at(format!("{base}.param_sweep"), format!("field `param_sweep`: kind `{kind}` has no parametric form")));
+        }
+        let from = finite(sw.from, format!("{base}.param_sweep.from"), "param_sweep.from")?;
+        let to = finite(sw.to, format!("{base}.param_sweep.to"), "param_sweep.to")?;
+        if sw.n < 2 || sw.n > MAX_SAMPLES {
+            return Err(at(
+                format!("{base}.param_sweep.n"),
+                format!("field `param_sweep.n` = {}: accepted is 2 to {MAX_SAMPLES}", sw.n),
+            ));
+        }
+        for i in 0..sw.n {
+            let a = i as f64 / (sw.n - 1) as f64;
+            params.push([from[0] + a * (to[0] - from[0]), from[1] + a * (to[1] - from[1])]);
+        }
+    }
+    if let Some(p) = &c.params {
+        if m.parametric.is_none() {
+            return Err(at(
+                format!("{base}.params"),
+                format!("field `params`: kind `{kind}` has no parametric form; give `points` instead"),
+            ));
+        }
+        for (i, q) in p.iter().enumerate() {
+            params.push(finite(*q, format!("{base}.params[{i}]"), &format!("params[{i}]"))?);
+        }
+    }
+    Ok(CaseSurface {
+        name,
+        model: m,
+        points,
+        params,
+        vary,
+    })
+}
