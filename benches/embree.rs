@@ -5,7 +5,7 @@
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use nalgebra::Vector3;
 use rand::SeedableRng;
-use surfbench::inputs::families::random_ray;
+use surfbench::inputs::rays::random_ray;
 use surfbench::intersect::{sphere_geometric, torus_quartic, Ray};
 use surfbench::checks::embree::oracle::{first_hit, with_scene, Mesh};
 use surfbench::geom::parametric::Parametric;

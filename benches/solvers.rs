@@ -4,12 +4,15 @@
 //! and printed, so a fast wrong solver is visible next to its time.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use surfbench::inputs::families::{compare, generate, FAMILIES};
+use surfbench::checks::roots::compare;
+use surfbench::inputs::families::generate;
 use surfbench::solver::registry;
+use surfbench::spec::names::{Named, SolverFamily};
 
 fn solvers(c: &mut Criterion) {
-    for family in FAMILIES {
-        let problems = generate(family, 256, 1);
+    for &fam in SolverFamily::ALL {
+        let family = fam.name();
+        let problems = generate(fam, 256, 1);
         let degree = problems[0].coeffs.len() - 1;
         let mut g = c.benchmark_group(format!("solve/{family}"));
         g.throughput(Throughput::Elements(problems.len() as u64));

@@ -145,8 +145,8 @@ fn solver_families_write_solvers_csv_with_every_solver() {
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
     let quartic: Vec<&str> = rows
         .iter()
-        .filter(|x| &x[0] == "sample-b")
-        .map(|x| x.get(1).unwrap())
+        .filter(|x| &x[1] == "sample-b")
+        .map(|x| x.get(2).unwrap())
         .collect();
     for n in [
         "quartic-ferrari",
@@ -161,9 +161,9 @@ fn solver_families_write_solvers_csv_with_every_solver() {
     }
     let odm = rows
         .iter()
-        .find(|x| &x[0] == "sample-b" && &x[1] == "quartic-odm")
+        .find(|x| &x[1] == "sample-b" && &x[2] == "quartic-odm")
         .unwrap();
-    assert_eq!(&odm[7], "0", "quartic-odm wrong root counts on sample B");
+    assert_eq!(&odm[8], "0", "quartic-odm wrong root counts on sample B");
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(md.contains("## Root solvers") && md.contains("Targets, measured in this run"));
 }

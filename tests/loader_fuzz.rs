@@ -46,7 +46,7 @@ proptest! {
         }
         match surfbench::spec::parse(&s, Path::new("fuzz.toml")) {
             Ok(c) => prop_assert!(!c.name.is_empty() || c.surfaces.is_empty()),
-            Err(e) => prop_assert!(e.to_string().starts_with("fuzz.toml: "), "{e}"),
+            Err(e) => prop_assert!(e.to_string().starts_with("fuzz.toml:"), "{e}"),
         }
     }
 

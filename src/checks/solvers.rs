@@ -99,3 +99,93 @@ pub fn table(families: &[SolverFamily], n: usize, seed: u64) -> Vec<SolverRow> {
     mark_pareto(&mut rows);
     rows
 }
+
+#[cfg(test)]
+mod tests {
+    //! Accuracy targets of the solvers measured on the families (above the solver layer).
+    use crate::inputs::families::generate;
+    use crate::solver::*;
+    use crate::spec::names::SolverFamily;
+
+    fn max_rel(got: &[f64], want: &[f64]) -> f64 {
+        if got.len() != want.len() {
+            return f64::INFINITY;
+        }
+        got.iter()
+            .zip(want)
+            .map(|(g, w)| (g - w).abs() / w.abs().max(f64::MIN_POSITIVE))
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn quartic_odm_meets_its_accuracy_target_on_sample_b() {
+        // TOMS 1010's own test set (4 real roots uniform in (−0.5, 0.5)): the target of the
+        // solver comparison is a median relative error ≤ 1e-15, with no wrong root count; p99 ≤
+        // 1e-12. Degrading the candidate selection (the backward-error estimates) or the
+        // refinement shows up here even when every root stays within 1e-9.
+        let problems = generate(SolverFamily::SampleB, 400, 7);
+        let mut errs: Vec<f64> = problems
+            .iter()
+            .map(|p| {
+                let got = QuarticOdm.solve(&p.coeffs).unwrap().real;
+                max_rel(&got, &p.reference)
+            })
+            .collect();
+        errs.sort_by(f64::total_cmp);
+        let (median, p99) = (errs[errs.len() / 2], errs[errs.len() * 99 / 100]);
+        assert!(errs.iter().all(|e| e.is_finite()), "a wrong root count");
+        assert!(median <= 1e-15, "median {median:e}");
+        assert!(p99 <= 1e-12, "p99 {p99:e}");
+    }
+
+    /// Monic coefficients (lowest first) of Π (t − root) over the real roots and complex pairs.
+    fn expand_roots(r: &Roots) -> Vec<f64> {
+        let mut c = vec![1.0];
+        let mul = |c: &[f64], f: &[f64]| {
+            let mut out = vec![0.0; c.len() + f.len() - 1];
+            for (i, a) in c.iter().enumerate() {
+                for (j, b) in f.iter().enumerate() {
+                    out[i + j] += a * b;
+                }
+            }
+            out
+        };
+        for x in &r.real {
+            c = mul(&c, &[-x, 1.0]);
+        }
+        for (re, im) in r.complex.iter().filter(|(_, im)| *im > 0.0) {
+            c = mul(&c, &[re * re + im * im, -2.0 * re, 1.0]);
+        }
+        c
+    }
+
+    #[test]
+    fn quartic_odm_is_backward_stable() {
+        // TOMS 1010's claim: the roots are the exact roots of a quartic whose coefficients are
+        // within a few ε of the input's (relative to the largest monic coefficient). The chain —
+        // φ₀, the LDLᵀ candidates chosen by their backward errors, the Newton refinement — shows
+        // up here as a whole.
+        let mut worst = 0.0f64;
+        for fam in [SolverFamily::SampleB, SolverFamily::RandomCoeffs, SolverFamily::TorusRays, SolverFamily::Clustered] {
+            for p in generate(fam, 400, 3) {
+                let k = &p.coeffs;
+                let monic: Vec<f64> = k.iter().map(|x| x / k[4]).collect();
+                let r = QuarticOdm.solve(k).unwrap();
+                assert_eq!(r.real.len() + r.complex.len(), 4, "{fam:?}: {r:?}");
+                let back = expand_roots(&r);
+                let norm = monic.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                let e = (0..4)
+                    .map(|i| (back[i] - monic[i]).abs())
+                    .fold(0.0, f64::max)
+                    / norm;
+                worst = worst.max(e);
+            }
+        }
+        // Measured worst 1.04e-15 (4.7ε) over these 1600; expanding the roots back in f64 adds a
+        // few roundings more, so 16ε.
+        assert!(
+            worst <= 16.0 * f64::EPSILON,
+            "worst backward error {worst:e}"
+        );
+    }
+}

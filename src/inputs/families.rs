@@ -21,15 +21,7 @@ pub struct Problem {
     pub nominal: Option<Vec<f64>>,
 }
 
-/// Expand Π (t − rᵢ) in exact rationals, then round each coefficient once to f64.
-pub fn from_roots(roots: &[f64]) -> Vec<f64> {
-    use crate::numeric::poly::Coeff;
-    let mut p = Poly1::new(vec![BigRational::from_f64(1.0)]);
-    for &r in roots {
-        p = p * Poly1::linear(-BigRational::from_f64(r), BigRational::from_f64(1.0));
-    }
-    p.to_f64().c
-}
+pub use crate::numeric::poly::from_roots;
 
 fn certify(coeffs: Vec<f64>, nominal: Option<Vec<f64>>) -> Option<Problem> {
     use crate::numeric::poly::Coeff;

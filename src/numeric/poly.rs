@@ -380,6 +380,15 @@ impl<T: Coeff> Mul for Poly3<T> {
     }
 }
 
+/// Expand Π (t − rᵢ) in exact rationals, then round each coefficient once to f64.
+pub fn from_roots(roots: &[f64]) -> Vec<f64> {
+    let mut p = Poly1::new(vec![<BigRational as Coeff>::from_f64(1.0)]);
+    for &r in roots {
+        p = p * Poly1::linear(-<BigRational as Coeff>::from_f64(r), <BigRational as Coeff>::from_f64(1.0));
+    }
+    p.to_f64().c
+}
+
 /// p(x) by Horner, lowest-first coefficients.
 pub fn horner(c: &[f64], x: f64) -> f64 {
     c.iter().rev().fold(0.0f64, |acc, &k| acc * x + k)

@@ -165,7 +165,7 @@ mod tests {
     #[test]
     fn rows_round_trip_through_csv() {
         let text = "case,surface,formula,method,oracle,sample,metric,error,tolerance,pass,value,reference,input\n\
-            x,t@k=3,3.1,torus-shifted/quartic-odm,certified,2,t-rel,0.0,1e-13,true,1.0000000000000000e0,1.0000000000000000e0,sweep=thin-graze:k=3;o=0x1p+0,0x0p+0,0x1.8p+1;d=0x0p+0,0x0p+0,-0x1p+0;t=0x0p+0,inf\n\
+            x,t@k=3,3.1,torus-shifted/quartic-odm,certified,2,t-rel,0.0,1e-13,true,1.0000000000000000e0,1.0000000000000000e0,\"sweep=thin-graze:k=3;o=0x1p+0,0x0p+0,0x1.8p+1;d=0x0p+0,0x0p+0,-0x1p+0;t=0x0p+0,inf\"\n\
             x,[solvers],3.1,aberth,certified,15,t-rel,inf,1e-10,false,,8 polynomials,sweep=pair-gap:k=15;coeffs=0x1p+0\n\
             x,[exercises],ex-2,answer #1,reference,0,verdict,0.0,0.0,true,correct,correct,\"cross(dD(s), v)\"\n";
         let rows: Vec<Check> = csv::Reader::from_reader(text.as_bytes())

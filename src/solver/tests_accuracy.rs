@@ -89,7 +89,7 @@ fn closed_form_solvers_stay_accurate_across_magnitudes() {
         let s = 10f64.powi(k);
         for shape in shapes {
             let roots: Vec<f64> = shape.iter().map(|r| r * s).collect();
-            let c = crate::inputs::families::from_roots(&roots);
+            let c = crate::numeric::poly::from_roots(&roots);
             if c.iter()
                 .any(|x| !x.is_finite() || (*x != 0.0 && x.abs() < 1e-300))
             {
@@ -103,7 +103,7 @@ fn closed_form_solvers_stay_accurate_across_magnitudes() {
                 "quartic-odm, roots {roots:?}: {got:?} vs {want:?} ({e:e})"
             );
             // Cubic and quadratic parts of the same shapes.
-            let c3 = crate::inputs::families::from_roots(&roots[..3]);
+            let c3 = crate::numeric::poly::from_roots(&roots[..3]);
             let w3 = certified(&c3);
             // Cardano is the textbook form, unscaled: it underflows below ~1e-50 (recorded in
             // `cardano_underflows_for_tiny_roots`), so it is held to this range only.
@@ -122,7 +122,7 @@ fn closed_form_solvers_stay_accurate_across_magnitudes() {
                     &roots[..3]
                 );
             }
-            let c2 = crate::inputs::families::from_roots(&roots[..2]);
+            let c2 = crate::numeric::poly::from_roots(&roots[..2]);
             let g2 = QuadraticStable.solve(&c2).unwrap().real;
             let e2 = max_rel(&g2, &certified(&c2));
             assert!(
@@ -156,7 +156,7 @@ fn quartic_odm_mixed_real_and_complex_at_scale() {
 fn cardano_underflows_for_tiny_roots() {
     // An expected failure, recorded: if Cardano starts meeting 1e-9 at 1e-70, say so.
     let roots = [-3.1e-70, -0.7e-70, 0.4e-70];
-    let c = crate::inputs::families::from_roots(&roots);
+    let c = crate::numeric::poly::from_roots(&roots);
     let e = max_rel(&CubicCardano.solve(&c).unwrap().real, &certified(&c));
     assert!(e > 1e-9, "cubic-cardano now handles roots of 1e-70 ({e:e})");
     // The root-scaled Blinn form does.
@@ -236,74 +236,3 @@ fn a_zero_discriminant_gives_a_real_double_root() {
     assert!(e.contains("supports degree 2"), "{e}");
 }
 
-#[test]
-fn quartic_odm_meets_its_accuracy_target_on_sample_b() {
-    // TOMS 1010's own test set (4 real roots uniform in (−0.5, 0.5)): the target of the
-    // solver comparison is a median relative error ≤ 1e-15, with no wrong root count; p99 ≤
-    // 1e-12. Degrading the candidate selection (the backward-error estimates) or the
-    // refinement shows up here even when every root stays within 1e-9.
-    let problems = crate::inputs::families::generate("sample-b", 400, 7);
-    let mut errs: Vec<f64> = problems
-        .iter()
-        .map(|p| {
-            let got = QuarticOdm.solve(&p.coeffs).unwrap().real;
-            max_rel(&got, &p.reference)
-        })
-        .collect();
-    errs.sort_by(f64::total_cmp);
-    let (median, p99) = (errs[errs.len() / 2], errs[errs.len() * 99 / 100]);
-    assert!(errs.iter().all(|e| e.is_finite()), "a wrong root count");
-    assert!(median <= 1e-15, "median {median:e}");
-    assert!(p99 <= 1e-12, "p99 {p99:e}");
-}
-
-/// Monic coefficients (lowest first) of Π (t − root) over the real roots and complex pairs.
-fn expand_roots(r: &Roots) -> Vec<f64> {
-    let mut c = vec![1.0];
-    let mul = |c: &[f64], f: &[f64]| {
-        let mut out = vec![0.0; c.len() + f.len() - 1];
-        for (i, a) in c.iter().enumerate() {
-            for (j, b) in f.iter().enumerate() {
-                out[i + j] += a * b;
-            }
-        }
-        out
-    };
-    for x in &r.real {
-        c = mul(&c, &[-x, 1.0]);
-    }
-    for (re, im) in r.complex.iter().filter(|(_, im)| *im > 0.0) {
-        c = mul(&c, &[re * re + im * im, -2.0 * re, 1.0]);
-    }
-    c
-}
-
-#[test]
-fn quartic_odm_is_backward_stable() {
-    // TOMS 1010's claim: the roots are the exact roots of a quartic whose coefficients are
-    // within a few ε of the input's (relative to the largest monic coefficient). The chain —
-    // φ₀, the LDLᵀ candidates chosen by their backward errors, the Newton refinement — shows
-    // up here as a whole.
-    let mut worst = 0.0f64;
-    for fam in ["sample-b", "random-coeffs", "torus-rays", "clustered"] {
-        for p in crate::inputs::families::generate(fam, 400, 3) {
-            let k = &p.coeffs;
-            let monic: Vec<f64> = k.iter().map(|x| x / k[4]).collect();
-            let r = QuarticOdm.solve(k).unwrap();
-            assert_eq!(r.real.len() + r.complex.len(), 4, "{fam}: {r:?}");
-            let back = expand_roots(&r);
-            let norm = monic.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            let e = (0..4)
-                .map(|i| (back[i] - monic[i]).abs())
-                .fold(0.0, f64::max)
-                / norm;
-            worst = worst.max(e);
-        }
-    }
-    // Measured worst 1.04e-15 (4.7ε) over these 1600; expanding the roots back in f64 adds a
-    // few roundings more, so 16ε.
-    assert!(
-        worst <= 16.0 * f64::EPSILON,
-        "worst backward error {worst:e}"
-    );
-}
