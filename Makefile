@@ -34,6 +34,7 @@ baseline:
 ## Run every test: unit, property and integration tests, with and without the Embree feature.
 test: deps
 	$(CARGO) test --all-targets --quiet
+	$(CARGO) test --doc --quiet
 	$(CARGO) test --features fault-injection --test faults --quiet
 	$(CARGO) build --no-default-features --quiet
 	$(CARGO) build --manifest-path fuzz/Cargo.toml --quiet
@@ -53,7 +54,7 @@ fuzz: deps
 ## Mutation testing (cargo-mutants) of the formula, solver and intersection modules.
 ## The full set is ~1800 mutants (hours on 2 cores); MUTANTS_SHARD=k/n runs every n-th
 ## mutant (round-robin), a uniform sample. Results: $(MUTANTS_OUT)/mutants.out/.
-MUTANTS_FILES ?= src/curvature.rs src/normal.rs src/intersect.rs src/solver/quadratic.rs src/solver/cubic.rs src/solver/quartic.rs
+MUTANTS_FILES ?= src/geom/curvature.rs src/geom/normal.rs src/intersect/mod.rs src/solver/quadratic.rs src/solver/cubic.rs src/solver/quartic.rs
 MUTANTS_SHARD ?= 1/1
 MUTANTS_OUT ?= reports/mutants
 mutants: deps

@@ -45,6 +45,7 @@ pub mod tolerance;
 
 pub use analysis::Analysis;
 pub use geom::formula::Formula;
+pub use numeric::unique;
 pub use geom::implicit::Implicit;
 pub use geom::parametric::Parametric;
 pub use geom::surface::Model;
@@ -146,16 +147,4 @@ pub fn run(cases: &[Case], opt: &RunOptions) -> Results {
 /// Write the report directory `dir` (replaced atomically) and judge the expectations.
 pub fn write_report(dir: &Path, results: &Results) -> Result<Outcome, Error> {
     report::write(dir, results).map_err(|e| Error::Report(format!("writing {}: {e}", dir.display())))
-}
-
-/// The distinct items in first-appearance order (report tables and plots list families,
-/// methods and surfaces in the order the run produced them).
-pub fn unique<T: PartialEq>(items: impl Iterator<Item = T>) -> Vec<T> {
-    let mut out = vec![];
-    for x in items {
-        if !out.contains(&x) {
-            out.push(x);
-        }
-    }
-    out
 }

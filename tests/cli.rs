@@ -1,23 +1,12 @@
 //! End-to-end tests of the `surfbench` binary: the report files, the lecture verdicts,
 //! determinism, the exit statuses and bad input.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
+use common::{bin, run_quiet as run, tmpdir, write_case};
+use std::path::Path;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_surfbench"))
-}
 
-fn tmpdir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("surfbench-test-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
-fn run(args: &[&str]) -> Output {
-    bin().args(args).arg("--quiet").output().expect("runs")
-}
 
 fn cases() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -215,11 +204,6 @@ fn same_seed_gives_identical_outputs() {
     );
 }
 
-fn write_case(dir: &Path, name: &str, text: &str) -> String {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p.display().to_string()
-}
 
 #[test]
 fn exit_status_1_on_unexpected_failure_and_on_expected_failure_that_passes() {

@@ -1,19 +1,10 @@
 //! The exercise checker from the CLI: exit statuses, messages, the hostile-answer corpus.
 
-use std::process::Command;
+mod common;
+use common::run;
+
 use std::time::{Duration, Instant};
 
-fn run(args: &[&str]) -> (Option<i32>, String, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_surfbench"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        o.status.code(),
-        String::from_utf8_lossy(&o.stdout).into(),
-        String::from_utf8_lossy(&o.stderr).into(),
-    )
-}
 
 #[test]
 fn list_explain_and_verdicts() {

@@ -8,21 +8,17 @@
 
 use nalgebra::Vector3;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed};
+mod common;
+use proptest::test_runner::Config;
+
+fn config(cases: u32) -> Config {
+    common::proptest_config(cases, 0x5eed_e7e7)
+}
 use surfbench::geom::affine::Affine;
 use surfbench::geom::implicit::Implicit;
 use surfbench::intersect::{intersect, Method, Ray, Target};
 use surfbench::tolerance::{RIGID_T, SPAWN_OFFSET};
 
-fn config(cases: u32) -> Config {
-    let env = |k: &str| std::env::var(k).ok().and_then(|s| s.parse::<u64>().ok());
-    Config {
-        cases: env("PROPTEST_CASES").map_or(cases, |n| n as u32),
-        rng_seed: RngSeed::Fixed(env("SURFBENCH_PROPTEST_SEED").unwrap_or(0x5eed_e7e7)),
-        failure_persistence: None,
-        ..Config::default()
-    }
-}
 
 /// 10^U(a, b).
 fn log_uniform(a: f64, b: f64) -> impl Strategy<Value = f64> {

@@ -2,13 +2,11 @@
 //! sample yields failed rows carrying the reason, and the run still completes.
 #![cfg(feature = "fault-injection")]
 
-use std::process::Command;
+mod common;
 
 #[test]
 fn panicking_and_nan_solvers_become_failed_rows() {
-    let d = std::env::temp_dir().join(format!("surfbench-faults-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
+    let d = common::tmpdir("faults");
     std::fs::write(
         d.join("a.toml"),
         "name='faulty'\nsamples=1\nformulas=['3.1']\n[rays]\nrandom=5\nmethods=['implicit/fault-nan', 'implicit/quadratic-stable']\n[[surface]]\nname='nan-sphere'\nkind='sphere'\nradius=1.0\n[[surface]]\nname='panic-sphere'\nkind='sphere'\nradius=2.0\n",
@@ -21,7 +19,7 @@ fn panicking_and_nan_solvers_become_failed_rows() {
     )
     .unwrap();
     let out = d.join("out");
-    let o = Command::new(env!("CARGO_BIN_EXE_surfbench"))
+    let o = common::bin()
         .args([
             "run",
             d.to_str().unwrap(),

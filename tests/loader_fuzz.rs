@@ -2,7 +2,12 @@
 //! or give an error that names the file.
 
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed};
+mod common;
+use proptest::test_runner::Config;
+
+fn config() -> Config {
+    common::proptest_config(400, 0x10ad)
+}
 use std::path::Path;
 
 const SEED_CASE: &str = r#"name = "torus"
@@ -19,18 +24,6 @@ minor = 0.35
 deform = { steps = [ { scale = [1.5, 0.8, 1.0] }, { shear = { from = "x", to = "z", k = 0.4 } } ] }
 "#;
 
-fn config() -> Config {
-    let seed = std::env::var("SURFBENCH_PROPTEST_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0x10ad);
-    Config {
-        cases: 400,
-        rng_seed: RngSeed::Fixed(seed),
-        failure_persistence: None,
-        ..Config::default()
-    }
-}
 
 proptest! {
     #![proptest_config(config())]

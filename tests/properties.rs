@@ -3,7 +3,16 @@
 
 use nalgebra::{Matrix4, Vector3};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed};
+mod common;
+use proptest::test_runner::Config;
+
+fn seed() -> u64 {
+    common::proptest_seed(0x5eed_2026)
+}
+
+fn config(cases: u32) -> Config {
+    common::proptest_config(cases, 0x5eed_2026)
+}
 use surfbench::geom::affine::Affine;
 use surfbench::geom::curvature::{h_implicit_std, k_implicit_std};
 use surfbench::geom::derivative::{implicit_autodiff, parametric_autodiff};
@@ -12,25 +21,7 @@ use surfbench::geom::parametric::{Curve, Parametric};
 use surfbench::geom::closed::ClosedForm;
 use surfbench::tolerance;
 
-fn seed() -> u64 {
-    std::env::var("SURFBENCH_PROPTEST_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0x5eed_2026)
-}
 
-fn config(cases: u32) -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(cases);
-    Config {
-        cases,
-        rng_seed: RngSeed::Fixed(seed()),
-        failure_persistence: None,
-        ..Config::default()
-    }
-}
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(f64::MIN_POSITIVE)

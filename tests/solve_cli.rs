@@ -1,18 +1,9 @@
 //! The `surfbench solvers` / `surfbench solve` contract that scripts depend on.
 
-use std::process::Command;
+mod common;
+use common::run;
 
-fn run(args: &[&str]) -> (Option<i32>, String, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_surfbench"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        o.status.code(),
-        String::from_utf8_lossy(&o.stdout).into(),
-        String::from_utf8_lossy(&o.stderr).into(),
-    )
-}
+
 
 #[test]
 fn solvers_lists_the_registry_one_per_line() {

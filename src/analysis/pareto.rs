@@ -184,7 +184,7 @@ pub fn holds_furthest<'a>(
 
 /// One generated line per family (family, what to use for each accuracy need).
 pub fn recommendation(rows: &[ParetoRow], breakdowns: &[crate::analysis::sweeps::Breakdown]) -> Vec<(String, String)> {
-    let fams = crate::unique(rows.iter().map(|r| r.family.as_str()));
+    let fams = crate::numeric::unique(rows.iter().map(|r| r.family.as_str()));
     fams.iter()
         .filter(|f| rows.iter().filter(|r| &r.family == *f).count() > 1)
         .map(|f| {

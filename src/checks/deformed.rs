@@ -3,7 +3,7 @@
 //! coordinate of (N, 0)·M⁻ᵀ, and the curvature through F_new and through S_new.
 
 use crate::checks::ctx::CheckCtx;
-use crate::checks::formulas::At;
+use crate::checks::measure::At;
 use crate::checks::references::{implicit_reference, parametric_reference};
 use crate::geom::curvature::{h_44, h_implicit_std, k_43, k_implicit_std};
 use crate::geom::derivative::{implicit_autodiff, parametric_autodiff};

@@ -3,85 +3,21 @@
 //! sample, against an independent reference ([`crate::checks::references`]); then the
 //! implicit–parametric agreement and the deformation checks ([`crate::checks::deformed`]).
 
-use crate::checks::ctx::{CheckCtx, Measured};
+use crate::checks::ctx::CheckCtx;
+use crate::checks::measure::{floor, At};
 use crate::checks::references::{implicit_reference, parametric_reference};
 use crate::geom::closed::Reference;
 use crate::geom::curvature::{h_44, h_implicit_std, k_43, k_implicit_std};
 use crate::geom::derivative::{implicit_autodiff, implicit_derivs, parametric_autodiff, parametric_derivs, Method};
 use crate::geom::formula::{Formula, FormulaValue, ImplicitPoint, Quantity};
 use crate::geom::implicit::Implicit;
-use crate::geom::normal::line_angle;
 use crate::geom::surface::Model;
 use crate::inputs::samples::{samples, Sample};
-use crate::rows::check::{rel_error, ulp_error};
-use crate::rows::{Input, Label, Metric, MethodId, Oracle, Tag, Value};
+use crate::rows::check::ulp_error;
+use crate::rows::{Input, Metric, MethodId, Oracle, Tag, Value};
 use crate::spec::{Case, CaseSurface};
-use crate::tolerance::{self, Tolerance};
+use crate::tolerance;
 use nalgebra::Vector3;
-
-/// What every row of one sample shares.
-pub struct At<'s> {
-    pub sample: usize,
-    pub input: &'s Input,
-    pub scale: f64,
-}
-
-impl CheckCtx<'_> {
-    /// A formula row, when the case checks the formula.
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn formula_row(
-        &mut self,
-        at: &At,
-        f: Formula,
-        method: MethodId,
-        oracle: Oracle,
-        metric: Metric,
-        error: f64,
-        tol: Tolerance,
-        value: Value,
-        reference: Value,
-    ) {
-        if !self.wants(f) {
-            return;
-        }
-        let tolerance = self.tol(tol);
-        self.push(Measured {
-            label: Label::Formula(f),
-            method,
-            oracle,
-            sample: at.sample,
-            metric,
-            error,
-            tolerance,
-            value,
-            reference,
-            sweep: None,
-            input: at.input.clone(),
-        });
-    }
-
-    /// A relative curvature row, the floor scaled to K (power 2) or H (power 1) by the
-    /// reference's principal-curvature scale `kmax` (see `tolerance::CURVATURE_FLOOR`).
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn curvature_row(&mut self, at: &At, f: Formula, method: MethodId, oracle: Oracle, v: f64, r: f64, kmax: f64, power: i32, tol: Tolerance) {
-        let error = rel_error(v, r, floor(kmax, power, at.scale));
-        self.formula_row(at, f, method, oracle, Metric::Rel, error, tol, Value::Num(v), Value::Num(r));
-    }
-
-    /// An angle row between two normal lines.
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn angle_row(&mut self, at: &At, f: Formula, method: MethodId, oracle: Oracle, v: &Vector3<f64>, r: &Vector3<f64>, tol: Tolerance) {
-        let a = line_angle(v, r);
-        let error = if a.is_finite() { a } else { f64::INFINITY };
-        self.formula_row(at, f, method, oracle, Metric::Angle, error, tol, Value::Vec3(*v), Value::Vec3(*r));
-    }
-}
-
-/// The relative-error floor of a curvature (see `tolerance::CURVATURE_FLOOR`).
-pub(crate) fn floor(kmax: f64, power: i32, scale: f64) -> f64 {
-    let s = if kmax > 0.0 { kmax } else { 1.0 / scale };
-    tolerance::CURVATURE_FLOOR.value * s.powi(power)
-}
 
 fn implicit_checks(ctx: &mut CheckCtx, methods: &[Method], m: &Model, imp: &Implicit, at: &At, s: &Sample) {
     let (r, n_ref, oracle) = implicit_reference(m, imp, s);

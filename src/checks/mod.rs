@@ -9,6 +9,7 @@ pub mod deformed;
 pub mod embree;
 pub mod formulas;
 pub mod images;
+pub mod measure;
 pub mod ray_reference;
 pub mod rays;
 pub mod references;

@@ -118,7 +118,7 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
     let rays = surface_rays(ctx, s, spec);
     let methods = methods_for(m, &spec.methods);
     let target = Target::of(m);
-    let fams = crate::unique(rays.iter().map(|(_, t)| family(t)));
+    let fams = crate::numeric::unique(rays.iter().map(|(_, t)| family(t)));
     let fam_index: Vec<usize> = rays.iter().map(|(_, t)| fams.iter().position(|f| *f == family(t)).unwrap_or(0)).collect();
     // One timing per (method, family): index k·|fams| + family.
     let mut times: Vec<Timing> = methods
@@ -216,7 +216,8 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
         (rows, times)
     };
     // Rays in parallel; results gathered in ray order, so the output is deterministic.
-    let results: Vec<(Vec<Measured>, Vec<(usize, f64)>)> = rays.par_iter().enumerate().map(per_ray).collect();
+    type PerRay = (Vec<Measured>, Vec<(usize, f64)>);
+    let results: Vec<PerRay> = rays.par_iter().enumerate().map(per_ray).collect();
     for (r, t) in results {
         for x in r {
             ctx.push(x);

@@ -102,7 +102,8 @@ pub fn parametric_autodiff(s: &Parametric, st: [f64; 2]) -> Jet2 {
     for (k, o) in out.iter_mut().enumerate() {
         *o = hessian(|v: SVector<Dual2SVec64<2>, 2>| s.eval(v[0], v[1])[k], &x);
     }
-    let col = |f: &dyn Fn(&(f64, SVector<f64, 2>, nalgebra::Matrix2<f64>)) -> f64| {
+    type Second = (f64, SVector<f64, 2>, nalgebra::Matrix2<f64>);
+    let col = |f: &dyn Fn(&Second) -> f64| {
         Vector3::new(f(&out[0]), f(&out[1]), f(&out[2]))
     };
     Jet2 {

@@ -7,8 +7,12 @@ pub mod curvature;
 pub mod derivative;
 pub mod formula;
 pub mod implicit;
+pub mod kind;
 pub mod normal;
 pub mod parametric;
 pub mod procedural;
 pub mod shape;
 pub mod surface;
+
+#[cfg(test)]
+mod tests;

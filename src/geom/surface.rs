@@ -6,7 +6,7 @@ use crate::geom::affine::Affine;
 use crate::geom::closed::{ClosedForm, Reference};
 use crate::geom::implicit::Implicit;
 use crate::geom::parametric::Parametric;
-use crate::geom::shape::Kind;
+use crate::geom::kind::Kind;
 use nalgebra::Vector3;
 
 /// The deformation of a deformed surface, with the original (old) surface's forms.

@@ -304,7 +304,7 @@ pub fn real_roots(
 /// The real roots with multiplicity, expanded (a double root appears twice).
 pub fn expanded(r: &[CertifiedRoot]) -> Vec<f64> {
     r.iter()
-        .flat_map(|x| std::iter::repeat(x.t).take(x.multiplicity))
+        .flat_map(|x| std::iter::repeat_n(x.t, x.multiplicity))
         .collect()
 }
 

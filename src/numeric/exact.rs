@@ -262,52 +262,6 @@ pub fn common_dyadic(values: &[f64]) -> (Vec<BigInt>, u64) {
     )
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn ip(v: &[i64]) -> IPoly {
-        v.iter().map(|x| BigInt::from(*x)).collect()
-    }
-
-    #[test]
-    fn dyadic_round_trip_and_signs() {
-        for x in [0.1, -3.5, 1e-300, 5e-324, 1e300] {
-            assert_eq!(Dyadic::from_f64(x).to_f64(), x);
-        }
-        let p = ip(&[-2, 0, 1]); // t² − 2
-        let r2 = std::f64::consts::SQRT_2;
-        assert_eq!(sign_at(&p, &Dyadic::from_f64(r2)), 1);
-        assert_eq!(
-            sign_at(&p, &Dyadic::from_f64(f64::from_bits(r2.to_bits() - 1))),
-            -1
-        );
-        let m = Dyadic::midpoint(&Dyadic::from_f64(1.0), &Dyadic::from_f64(2.0));
-        assert_eq!(m.to_f64(), 1.5);
-    }
-
-    #[test]
-    fn division_rounds_correctly() {
-        use num_traits::FromPrimitive;
-        assert_eq!(div_to_f64(&BigInt::from(1), &BigInt::from(3)), 1.0 / 3.0);
-        assert_eq!(div_to_f64(&BigInt::from(-2), &BigInt::from(7)), -2.0 / 7.0);
-        let big = BigInt::from_f64(1e300).unwrap();
-        assert_eq!(div_to_f64(&big, &(BigInt::from(3) * &big)), 1.0 / 3.0);
-        assert_eq!(
-            div_to_f64(&BigInt::from(1), &(BigInt::one() << 1100usize)),
-            0.0f64.max(2f64.powi(-1100))
-        );
-    }
-
-    #[test]
-    fn gcd_and_division() {
-        // (t − 1)²(t + 2) and its derivative share (t − 1).
-        let p = mul(&mul(&ip(&[-1, 1]), &ip(&[-1, 1])), &ip(&[2, 1]));
-        let g = gcd(&p, &derivative(&p));
-        assert_eq!(g, ip(&[-1, 1]));
-        assert_eq!(exact_div(&p, &g), mul(&ip(&[-1, 1]), &ip(&[2, 1])));
-    }
-}
 
 /// F(L(t)) for a trivariate polynomial with f64 coefficients and the line
 /// x_j(t) = (O_j + t V_j) / D (integers O, V, D > 0), exactly:
@@ -424,5 +378,52 @@ pub fn div_to_f64(n: &BigInt, d: &BigInt) -> f64 {
         -v
     } else {
         v
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ip(v: &[i64]) -> IPoly {
+        v.iter().map(|x| BigInt::from(*x)).collect()
+    }
+
+    #[test]
+    fn dyadic_round_trip_and_signs() {
+        for x in [0.1, -3.5, 1e-300, 5e-324, 1e300] {
+            assert_eq!(Dyadic::from_f64(x).to_f64(), x);
+        }
+        let p = ip(&[-2, 0, 1]); // t² − 2
+        let r2 = std::f64::consts::SQRT_2;
+        assert_eq!(sign_at(&p, &Dyadic::from_f64(r2)), 1);
+        assert_eq!(
+            sign_at(&p, &Dyadic::from_f64(f64::from_bits(r2.to_bits() - 1))),
+            -1
+        );
+        let m = Dyadic::midpoint(&Dyadic::from_f64(1.0), &Dyadic::from_f64(2.0));
+        assert_eq!(m.to_f64(), 1.5);
+    }
+
+    #[test]
+    fn division_rounds_correctly() {
+        use num_traits::FromPrimitive;
+        assert_eq!(div_to_f64(&BigInt::from(1), &BigInt::from(3)), 1.0 / 3.0);
+        assert_eq!(div_to_f64(&BigInt::from(-2), &BigInt::from(7)), -2.0 / 7.0);
+        let big = BigInt::from_f64(1e300).unwrap();
+        assert_eq!(div_to_f64(&big, &(BigInt::from(3) * &big)), 1.0 / 3.0);
+        assert_eq!(
+            div_to_f64(&BigInt::from(1), &(BigInt::one() << 1100usize)),
+            0.0f64.max(2f64.powi(-1100))
+        );
+    }
+
+    #[test]
+    fn gcd_and_division() {
+        // (t − 1)²(t + 2) and its derivative share (t − 1).
+        let p = mul(&mul(&ip(&[-1, 1]), &ip(&[-1, 1])), &ip(&[2, 1]));
+        let g = gcd(&p, &derivative(&p));
+        assert_eq!(g, ip(&[-1, 1]));
+        assert_eq!(exact_div(&p, &g), mul(&ip(&[-1, 1]), &ip(&[2, 1])));
     }
 }

@@ -5,7 +5,7 @@ use crate::analysis::Analysis;
 use crate::geom::formula::{Formula, Quantity};
 use crate::geom::derivative::Method;
 use crate::rows::{Label, Metric, MethodId, Results};
-use crate::unique;
+use crate::numeric::unique;
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -178,6 +178,7 @@ where
 }
 
 /// Write one plot as PNG and SVG.
+#[allow(clippy::too_many_arguments)]
 pub fn write_plot(
     dir: &Path,
     file: &str,

@@ -12,7 +12,7 @@ pub struct SturmBisect;
 fn rem(a: &[f64], b: &[f64]) -> Vec<f64> {
     let mut r = a.to_vec();
     let nb = b.len() - 1;
-    while r.len() > nb && r.len() > 0 {
+    while r.len() > nb && !r.is_empty() {
         let n = r.len() - 1;
         let q = r[n] / b[nb];
         for i in 0..=nb {

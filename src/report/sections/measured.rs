@@ -86,7 +86,7 @@ pub fn solvers(r: &Results) -> Option<Section> {
         return None;
     }
     let mut s = Section::new("Root solvers").para(vec![text("Every solver on the same seeded polynomials; errors are max relative root errors per polynomial against the certified roots of the f64 polynomial (∞ when the real-root count is wrong); p99 and median are statrs quantiles (Hyndman–Fan 8). ★ marks the Pareto front of median time against p99 error.")]);
-    for f in crate::unique(rows.iter().map(|r| r.family.as_str())) {
+    for f in crate::numeric::unique(rows.iter().map(|r| r.family.as_str())) {
         let mut t = Table::new(&["solver", "n", "median ns", "median err", "p99 err", "max err", "wrong count", "missed", "spurious", "max err vs nominal", "front"]);
         for x in rows.iter().filter(|r| r.family == f) {
             t.row(vec![

@@ -40,7 +40,7 @@ pub fn pareto(a: &Analysis) -> Vec<Section> {
         .para(vec![text("Generated from this run's tables below: per problem family, the fastest method whose max relative t error is within the need with no failed ray.")])
         .block(Block::List(rec.into_iter().map(|(fam, line)| vec![bold(fam), text(format!(" — {line}"))]).collect()));
     let mut second = Section::new("Intersections: speed–accuracy per problem family").para(vec![text("A family is a ray sweep of one case (over its surfaces) or the random and explicit rays of one surface. ns: median over the family's surfaces of the per-ray median time (rays run in parallel, so times are indicative; compare within one run). Errors: relative t error against the certified reference (∞: wrong hit count). ★: on the Pareto front of median ns against p99 error. Also in `pareto.csv`.")]);
-    for f in crate::unique(rows.iter().map(|r| r.family.as_str())) {
+    for f in crate::numeric::unique(rows.iter().map(|r| r.family.as_str())) {
         let mut t = Table::new(&["method", "rays", "median ns", "median err", "p99 err", "max err", "failed rays", "front"]);
         for x in rows.iter().filter(|r| r.family == f) {
             t.row(vec![

@@ -1,0 +1,59 @@
+//! Helpers shared by the integration tests: running the binary, temporary folders, case
+//! files, and the proptest configuration (fixed seed, overridable from the environment).
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The `surfbench` binary under test.
+pub fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_surfbench"))
+}
+
+/// Run it and return (exit status, stdout, stderr).
+pub fn run(args: &[&str]) -> (Option<i32>, String, String) {
+    let o = bin().args(args).output().expect("the binary runs");
+    (o.status.code(), String::from_utf8_lossy(&o.stdout).into(), String::from_utf8_lossy(&o.stderr).into())
+}
+
+/// Run it with `--quiet` appended (for `run`).
+pub fn run_quiet(args: &[&str]) -> Output {
+    bin().args(args).arg("--quiet").output().expect("the binary runs")
+}
+
+/// A fresh temporary folder for one test.
+pub fn tmpdir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("surfbench-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Write a case file into `dir` and return its path.
+pub fn write_case(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
+/// A path below the crate root.
+pub fn repo(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
+}
+
+/// The proptest configuration: `cases` cases from a fixed seed; SURFBENCH_PROPTEST_SEED
+/// and PROPTEST_CASES override them.
+pub fn proptest_config(cases: u32, seed: u64) -> proptest::test_runner::Config {
+    let env = |k: &str| std::env::var(k).ok().and_then(|s| s.parse::<u64>().ok());
+    proptest::test_runner::Config {
+        cases: env("PROPTEST_CASES").map_or(cases, |n| n as u32),
+        rng_seed: proptest::test_runner::RngSeed::Fixed(env("SURFBENCH_PROPTEST_SEED").unwrap_or(seed)),
+        failure_persistence: None,
+        ..proptest::test_runner::Config::default()
+    }
+}
+
+/// The seed proptest runs use (for messages).
+pub fn proptest_seed(default: u64) -> u64 {
+    std::env::var("SURFBENCH_PROPTEST_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(default)
+}
