@@ -14,16 +14,16 @@ all: report
 deps:
 	@bash .ci/deps
 
-## Run every shipped case, write the report to $(OUT)/, and compare it with $(BASELINE)/.
-## Fails (non-zero) when a check fails unexpectedly or the comparison finds a regression.
+## Run every shipped case, write the report to $(OUT)/ (open $(OUT)/index.html: the verdict
+## is at the top), compared with $(BASELINE)/ when it exists. Fails (non-zero) when a check
+## fails unexpectedly, an expected failure passes, or the comparison finds a regression;
+## then the comparison is printed.
 report: deps
 	@$(CARGO) build --release --quiet
 	@status=0; \
-	./target/release/surfbench run cases --out $(OUT) --seed $(SEED) || status=$$?; \
-	if [ $$status -le 1 ] && [ -f $(BASELINE)/summary.csv ]; then \
-	  ./target/release/surfbench compare $(BASELINE) $(OUT) > /dev/null || status=$$((status > 1 ? status : $$?)); \
-	  echo "comparison with $(BASELINE): $(OUT)/compare.md"; \
-	fi; \
+	./target/release/surfbench run cases --out $(OUT) --seed $(SEED) \
+	  $(if $(wildcard $(BASELINE)/summary.csv),--baseline $(BASELINE)) || status=$$?; \
+	if [ $$status -eq 1 ] && [ -f $(OUT)/compare.md ]; then cat $(OUT)/compare.md; fi; \
 	exit $$status
 
 ## Refresh the committed baseline from the last report (summary and timing files only).

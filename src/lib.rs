@@ -14,8 +14,8 @@
 //! for row in analysis.summary.iter().filter(|r| r.fail > 0) {
 //!     println!("{} {} {}: {} of {} fail", row.case, row.formula, row.method, row.fail, row.n);
 //! }
-//! let outcome = surfbench::write_report("reports/mine".as_ref(), &results)?;
-//! std::process::exit(outcome.exit_code());
+//! let written = surfbench::write_report("reports/mine".as_ref(), &results, None)?;
+//! std::process::exit(written.exit_code());
 //! # }
 //! ```
 //!
@@ -144,7 +144,9 @@ pub fn run(cases: &[Case], opt: &RunOptions) -> Results {
     run::run(cases, opt, &|_, _, _| {})
 }
 
-/// Write the report directory `dir` (replaced atomically) and judge the expectations.
-pub fn write_report(dir: &Path, results: &Results) -> Result<Outcome, Error> {
-    report::write(dir, results).map_err(|e| Error::Report(format!("writing {}: {e}", dir.display())))
+/// Write the report directory `dir` (replaced atomically): the rows, their analysis and,
+/// when a baseline is given, the comparison with it. The analysis says how the run went
+/// (`exit_code()`: 0 pass, 1 a failure or a regression).
+pub fn write_report(dir: &Path, results: &Results, baseline: Option<&analysis::compare::Comparison>) -> Result<Analysis, Error> {
+    report::write(dir, results, baseline).map_err(|e| Error::Report(format!("writing {}: {e}", dir.display())))
 }

@@ -3,7 +3,7 @@
 
 mod cli;
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -14,15 +14,52 @@ struct Cli {
     cmd: Cmd,
 }
 
+/// How `run` and `merge` judge and announce the report.
+#[derive(Args)]
+struct ReportOpts {
+    /// Compare with this baseline report (its summary.csv, timings.csv): regressions are in
+    /// the verdict at the top of the report, in compare.md and compare.csv, and exit 1.
+    #[arg(long, value_name = "DIR")]
+    baseline: Option<PathBuf>,
+    /// A max error grown more than this factor is a regression (with --baseline).
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
+    error_factor: f64,
+    /// A median intersection time grown more than this factor is a regression (rows of at
+    /// least 16 rays only).
+    #[arg(long, default_value_t = 20.0, allow_negative_numbers = true)]
+    time_factor: f64,
+    /// What to print on stdout: a summary line per finding (text), or summary.json (json).
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Format {
+    Text,
+    Json,
+}
+
+impl ReportOpts {
+    fn into_args(self) -> cli::run::ReportArgs {
+        cli::run::ReportArgs {
+            baseline: self.baseline,
+            error_factor: self.error_factor,
+            time_factor: self.time_factor,
+            json: self.format == Format::Json,
+        }
+    }
+}
+
 #[derive(Subcommand)]
 enum Cmd {
-    /// Run case files and write checks.csv, summary.csv, lecture.csv, findings.csv,
+    /// Run case files and write the report into DIR: index.html and report.md (the verdict
+    /// first), summary.json, junit.xml, checks.csv, summary.csv, lecture.csv, findings.csv,
     /// timings.csv, solvers.csv, sweeps.csv, pareto.csv, embree.csv, images.csv, work.csv,
-    /// expect.csv, plots/, images/, report.md and index.html into DIR.
+    /// expect.csv, run.json, plots/, images/, and with --baseline compare.md, compare.csv.
     ///
-    /// Exit status: 0 when every check passes (declared expected failures excepted),
-    /// 1 when a check fails or an expected failure starts passing, 2 for invalid input
-    /// or usage (then nothing is written).
+    /// Exit status: 0 when every check passes (declared expected failures excepted) and
+    /// nothing regressed, 1 when a check fails, an expected failure starts passing or a
+    /// baseline row regressed, 2 for invalid input or usage (then nothing is written).
     Run {
         /// Case files or directories (searched recursively for *.toml).
         #[arg(default_value = "cases")]
@@ -40,11 +77,13 @@ enum Cmd {
         #[arg(long)]
         filter: Option<String>,
         /// Worker threads (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
+        #[arg(long, allow_negative_numbers = true)]
+        threads: Option<i64>,
         /// No progress output on stderr.
         #[arg(long)]
         quiet: bool,
+        #[command(flatten)]
+        report: ReportOpts,
     },
     /// Join shard outputs (`run --shard K/N`) into one report, in the unsharded order.
     Merge {
@@ -53,6 +92,8 @@ enum Cmd {
         dirs: Vec<PathBuf>,
         #[arg(long)]
         out: PathBuf,
+        #[command(flatten)]
+        report: ReportOpts,
     },
     /// Compare a report with a baseline; write compare.md and compare.csv into NEW_DIR.
     ///
@@ -62,9 +103,9 @@ enum Cmd {
     Compare {
         base_dir: PathBuf,
         new_dir: PathBuf,
-        #[arg(long, default_value_t = 10.0)]
+        #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
         error_factor: f64,
-        #[arg(long, default_value_t = 20.0)]
+        #[arg(long, default_value_t = 20.0, allow_negative_numbers = true)]
         time_factor: f64,
     },
     /// Check a student's answer to one of the lecture's exercises (`exercise list` lists them).
@@ -116,8 +157,17 @@ fn main() -> ExitCode {
         }
     };
     let status = match cli.cmd {
-        Cmd::Run { paths, out, seed, shard, filter, threads, quiet } => cli::run::run(cli::run::RunArgs { paths, out, seed, shard, filter, threads, quiet }),
-        Cmd::Merge { dirs, out } => cli::run::merge(&dirs, &out),
+        Cmd::Run { paths, out, seed, shard, filter, threads, quiet, report } => cli::run::run(cli::run::RunArgs {
+            paths,
+            out,
+            seed,
+            shard,
+            filter,
+            threads,
+            quiet,
+            report: report.into_args(),
+        }),
+        Cmd::Merge { dirs, out, report } => cli::run::merge(&dirs, &out, report.into_args()),
         Cmd::Compare { base_dir, new_dir, error_factor, time_factor } => cli::compare::compare(&base_dir, &new_dir, error_factor, time_factor),
         Cmd::Exercise { id, answer, explain, seed } => cli::exercise::exercise(&id, answer.as_deref(), explain, seed),
         Cmd::Solvers => cli::solve::list(),

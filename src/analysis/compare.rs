@@ -1,11 +1,9 @@
-//! The nightly comparison: a new report against a baseline. New failures, errors that
-//! grew past a factor, and slowdowns past a (generous) factor are regressions.
+//! The nightly comparison: a report against a baseline. New failures, errors that grew past
+//! a factor, slowdowns past a (generous) factor, and rows that disappeared are regressions.
 
 use crate::rows::summary::SummaryRow;
 use crate::rows::TimingRow;
-use serde::Serialize;
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::Path;
 
 /// Errors at or below this are treated as equal to it before taking ratios: a baseline
@@ -16,132 +14,240 @@ pub const ERROR_FLOOR: f64 = 4.0 * f64::EPSILON;
 /// Timing rows with fewer rays than this (in the baseline or the new run) are not compared.
 pub const MIN_TIMING_RAYS: usize = 16;
 
+/// The kinds of regression.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Kind {
+    NewFailure,
+    ErrorGrowth,
+    Slowdown,
+    Missing,
+}
+
+impl Kind {
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::NewFailure => "new-failure",
+            Kind::ErrorGrowth => "error-growth",
+            Kind::Slowdown => "slowdown",
+            Kind::Missing => "missing",
+        }
+    }
+}
+
 /// One regression (a row of `compare.csv`).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Regression {
-    /// `new-failure`, `error-growth`, `slowdown`, `missing`.
-    pub kind: String,
+    pub kind: Kind,
+    /// `case | formula | method | oracle | metric`, or for timings `case | formula | surface:method | family`.
     pub key: String,
     pub base: String,
     pub new: String,
+    /// new / base: failures, max error (floored) or median time; NaN for a missing row.
+    pub ratio: f64,
+}
+
+pub const COLUMNS: [&str; 5] = ["kind", "key", "base", "new", "ratio"];
+
+/// The factors beyond which a change is a regression.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Factors {
+    pub error: f64,
+    pub time: f64,
+}
+
+impl Factors {
+    /// Finite and ≥ 1 (an infinite factor would turn a check off).
+    pub fn new(error: f64, time: f64) -> Result<Factors, String> {
+        for (name, v) in [("--error-factor", error), ("--time-factor", time)] {
+            if !(v.is_finite() && v >= 1.0) {
+                return Err(format!("{name} {v}: accepted is a finite number ≥ 1"));
+            }
+        }
+        Ok(Factors { error, time })
+    }
+}
+
+impl Default for Factors {
+    fn default() -> Factors {
+        Factors { error: 10.0, time: 20.0 }
+    }
+}
+
+/// A baseline: the summary and timing rows of a report directory.
+#[derive(Debug, Clone, Default)]
+pub struct Baseline {
+    pub dir: String,
+    pub summary: Vec<SummaryRow>,
+    pub timings: Vec<TimingRow>,
+}
+
+fn read<T: for<'de> serde::Deserialize<'de>>(p: &Path) -> Result<Vec<T>, String> {
+    let mut r = csv::Reader::from_path(p).map_err(|e| format!("{}: {e}", p.display()))?;
+    let mut out = vec![];
+    for (i, row) in r.deserialize().enumerate() {
+        out.push(row.map_err(|e| format!("{}: line {}: {e}", p.display(), i + 2))?);
+    }
+    Ok(out)
+}
+
+impl Baseline {
+    /// Read `summary.csv` (required) and `timings.csv` (optional) of `dir`; refuse error
+    /// statistics that are negative or NaN, naming the file and line.
+    pub fn read(dir: &Path) -> Result<Baseline, String> {
+        let path = dir.join("summary.csv");
+        let summary: Vec<SummaryRow> = read(&path)?;
+        for (i, r) in summary.iter().enumerate() {
+            for (f, v) in [("err_max", r.err_max), ("err_p99", r.err_p99), ("err_median", r.err_median)] {
+                if v.is_nan() || v < 0.0 {
+                    return Err(format!("{}: line {}: field `{f}` = {v}: accepted is a number ≥ 0 (or inf)", path.display(), i + 2));
+                }
+            }
+            if r.fail > r.n || r.pass + r.fail != r.n {
+                return Err(format!("{}: line {}: pass {} + fail {} ≠ n {}", path.display(), i + 2, r.pass, r.fail, r.n));
+            }
+        }
+        let tp = dir.join("timings.csv");
+        let timings = if tp.exists() { read(&tp)? } else { vec![] };
+        Ok(Baseline {
+            dir: dir.display().to_string(),
+            summary,
+            timings,
+        })
+    }
 }
 
 fn key(r: &SummaryRow) -> String {
-    format!(
-        "{} | {} | {} | {} | {}",
-        r.case, r.formula, r.method, r.oracle, r.metric
-    )
+    format!("{} | {} | {} | {} | {}", r.case, r.formula, r.method, r.oracle, r.metric)
 }
 
-fn read<T: for<'de> serde::Deserialize<'de>>(p: &Path) -> anyhow::Result<Vec<T>> {
-    let mut r = csv::Reader::from_path(p).map_err(|e| anyhow::anyhow!("{}: {e}", p.display()))?;
-    let mut out = vec![];
-    for (i, row) in r.deserialize().enumerate() {
-        out.push(row.map_err(|e| anyhow::anyhow!("{}: line {}: {e}", p.display(), i + 2))?);
-    }
-    Ok(out)
+fn tkey(t: &TimingRow) -> String {
+    format!("{} | {} | {}:{} | {}", t.case, t.formula, t.surface, t.method, t.family)
 }
 
-/// Compare NEW against BASE (directories with `summary.csv`, optionally `timings.csv`).
-pub fn compare(
-    base: &Path,
-    new: &Path,
-    error_factor: f64,
-    time_factor: f64,
-) -> anyhow::Result<Vec<Regression>> {
-    let b: Vec<SummaryRow> = read(&base.join("summary.csv"))?;
-    let n: Vec<SummaryRow> = read(&new.join("summary.csv"))?;
-    let bmap: BTreeMap<String, &SummaryRow> = b.iter().map(|r| (key(r), r)).collect();
-    let nmap: BTreeMap<String, &SummaryRow> = n.iter().map(|r| (key(r), r)).collect();
+/// The regressions of (summary, timings) against `base`.
+pub fn compare(base: &Baseline, summary: &[SummaryRow], timings: &[TimingRow], f: Factors) -> Vec<Regression> {
+    let bmap: BTreeMap<String, &SummaryRow> = base.summary.iter().map(|r| (key(r), r)).collect();
+    let nmap: BTreeMap<String, &SummaryRow> = summary.iter().map(|r| (key(r), r)).collect();
     let mut out = vec![];
-    for r in &n {
+    for r in summary {
         let k = key(r);
         match bmap.get(&k) {
-            None => {
-                if r.fail > 0 {
+            None if r.fail > 0 => out.push(Regression {
+                kind: Kind::NewFailure,
+                key: k,
+                base: "absent".into(),
+                new: format!("{} of {} fail", r.fail, r.n),
+                ratio: f64::INFINITY,
+            }),
+            None => {}
+            Some(b) => {
+                if r.fail > b.fail {
                     out.push(Regression {
-                        kind: "new-failure".into(),
-                        key: k,
-                        base: "absent".into(),
-                        new: format!("{} of {} fail", r.fail, r.n),
-                    });
-                }
-            }
-            Some(bb) => {
-                if r.fail > bb.fail {
-                    out.push(Regression {
-                        kind: "new-failure".into(),
+                        kind: Kind::NewFailure,
                         key: k.clone(),
-                        base: format!("{} of {} fail", bb.fail, bb.n),
+                        base: format!("{} of {} fail", b.fail, b.n),
                         new: format!("{} of {} fail", r.fail, r.n),
+                        ratio: r.fail as f64 / b.fail as f64,
                     });
                 }
-                let grew = |x: f64, y: f64| {
-                    y.max(ERROR_FLOOR) > error_factor * x.max(ERROR_FLOOR)
-                        || (y.is_nan() && !x.is_nan())
-                };
+                let (x, y) = (b.err_max.max(ERROR_FLOOR), r.err_max.max(ERROR_FLOOR));
+                let grew = y > f.error * x || (r.err_max.is_nan() && !b.err_max.is_nan());
                 // "nonzero" rows measure a magnitude that should stay large, not an error.
-                if r.metric.is_error() && grew(bb.err_max, r.err_max) {
+                if r.metric.is_error() && grew {
                     out.push(Regression {
-                        kind: "error-growth".into(),
+                        kind: Kind::ErrorGrowth,
                         key: k,
-                        base: format!("{:e}", bb.err_max),
+                        base: format!("{:e}", b.err_max),
                         new: format!("{:e}", r.err_max),
+                        ratio: y / x,
                     });
                 }
             }
         }
     }
-    for (k, bb) in &bmap {
+    for (k, b) in &bmap {
         if !nmap.contains_key(k) {
             out.push(Regression {
-                kind: "missing".into(),
+                kind: Kind::Missing,
                 key: k.clone(),
-                base: format!("{} checks", bb.n),
+                base: format!("{} checks", b.n),
                 new: "absent".into(),
+                ratio: f64::NAN,
             });
         }
     }
-    if base.join("timings.csv").exists() && new.join("timings.csv").exists() {
-        let bt: Vec<TimingRow> = read(&base.join("timings.csv"))?;
-        let nt: Vec<TimingRow> = read(&new.join("timings.csv"))?;
-        let tk = |t: &TimingRow| format!("{} | {} | {}:{} | {}", t.case, t.formula, t.surface, t.method, t.family);
-        let bmap: BTreeMap<String, &TimingRow> = bt.iter().map(|t| (tk(t), t)).collect();
-        for t in &nt {
-            if let Some(b) = bmap.get(&tk(t)) {
-                // A median of a handful of rays (a sweep family has one ray per surface) is
-                // one preemption away from a 50× outlier: only rows with enough rays count.
-                if t.n < MIN_TIMING_RAYS || b.n < MIN_TIMING_RAYS {
-                    continue;
-                }
-                if t.ns_median > time_factor * b.ns_median {
-                    out.push(Regression {
-                        kind: "slowdown".into(),
-                        key: tk(t),
-                        base: format!("{:.0} ns", b.ns_median),
-                        new: format!("{:.0} ns", t.ns_median),
-                    });
-                }
+    let tmap: BTreeMap<String, &TimingRow> = base.timings.iter().map(|t| (tkey(t), t)).collect();
+    for t in timings {
+        if let Some(b) = tmap.get(&tkey(t)) {
+            // A median of a handful of rays (a sweep family has one ray per surface) is
+            // one preemption away from a 50× outlier: only rows with enough rays count.
+            if t.n < MIN_TIMING_RAYS || b.n < MIN_TIMING_RAYS {
+                continue;
+            }
+            if t.ns_median > f.time * b.ns_median {
+                out.push(Regression {
+                    kind: Kind::Slowdown,
+                    key: tkey(t),
+                    base: format!("{:.0} ns", b.ns_median),
+                    new: format!("{:.0} ns", t.ns_median),
+                    ratio: t.ns_median / b.ns_median,
+                });
             }
         }
     }
-    Ok(out)
+    out
 }
 
-/// `compare.md`.
-pub fn markdown(base: &Path, new: &Path, regs: &[Regression], ef: f64, tf: f64) -> String {
-    let mut s = format!(
-        "# surfbench compare\n\nbase: `{}`, new: `{}`; error factor {ef}, time factor {tf}.\n\n",
-        base.display(),
-        new.display()
-    );
-    if regs.is_empty() {
-        s.push_str("No regressions.\n");
-        return s;
+/// A baseline and the factors to judge a run against it.
+#[derive(Debug, Clone)]
+pub struct Comparison {
+    pub baseline: Baseline,
+    pub factors: Factors,
+}
+
+/// Compare report directory `new` (its `summary.csv`, `timings.csv`) with `base`.
+pub fn compare_dirs(base: &Path, new: &Path, f: Factors) -> Result<Vec<Regression>, String> {
+    let b = Baseline::read(base)?;
+    let n = Baseline::read(new)?;
+    Ok(compare(&b, &n.summary, &n.timings, f))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rows::Metric;
+
+    fn row(fail: usize, err: f64) -> SummaryRow {
+        SummaryRow {
+            case: "c".into(),
+            formula: "4.1b".into(),
+            method: "autodiff".into(),
+            oracle: "closed-form".into(),
+            metric: Metric::Rel,
+            n: 10,
+            pass: 10 - fail,
+            fail,
+            err_max: err,
+            err_p99: err,
+            err_median: err,
+            worst_input: String::new(),
+        }
     }
-    let _ = writeln!(s, "{} regressions.\n\n| kind | case · formula · method · oracle · metric | base | new |\n|---|---|---|---|", regs.len());
-    for r in regs {
-        let _ = writeln!(s, "| {} | {} | {} | {} |", r.kind, r.key, r.base, r.new);
+
+    #[test]
+    fn regressions_and_their_ratios() {
+        let base = Baseline {
+            dir: "b".into(),
+            summary: vec![row(0, 1e-16)],
+            timings: vec![],
+        };
+        let f = Factors::default();
+        assert!(compare(&base, &[row(0, 3e-16)], &[], f).is_empty(), "below the 4ε floor");
+        let r = compare(&base, &[row(2, 1e-12)], &[], f);
+        assert_eq!(r.iter().map(|x| x.kind).collect::<Vec<_>>(), [Kind::NewFailure, Kind::ErrorGrowth]);
+        assert!((r[1].ratio - 1e-12 / ERROR_FLOOR).abs() < 1e-6 * r[1].ratio);
+        assert_eq!(compare(&base, &[], &[], f)[0].kind, Kind::Missing);
+        assert!(Factors::new(f64::INFINITY, 20.0).is_err() && Factors::new(0.5, 20.0).is_err());
     }
-    s
 }

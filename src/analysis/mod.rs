@@ -24,15 +24,25 @@ pub struct Analysis {
     pub fd: Vec<fd_step::FdPoint>,
     pub fd_optima: Vec<fd_step::FdOptimum>,
     pub outcome: crate::run::Outcome,
+    /// The comparison with a baseline, when one was given: (baseline directory, regressions).
+    pub regressions: Option<(String, Vec<compare::Regression>)>,
 }
 
 impl Analysis {
+    /// Everything derived from `r`, compared with a baseline when one is given.
     pub fn of(r: &Results) -> Analysis {
+        Analysis::with_baseline(r, None)
+    }
+
+    pub fn with_baseline(r: &Results, base: Option<&compare::Comparison>) -> Analysis {
         let sweeps = sweeps::points(&r.checks);
         let fd = fd_step::points(&r.checks);
         let (verdicts, findings) = verdicts::verdicts(&r.checks, &r.items);
+        let summary = summary::summary(&r.checks, r);
+        let regressions = base.map(|c| (c.baseline.dir.clone(), compare::compare(&c.baseline, &summary, &r.timings, c.factors)));
         Analysis {
-            summary: summary::summary(&r.checks),
+            summary,
+            regressions,
             verdicts,
             findings,
             breakdowns: sweeps::breakdowns(&sweeps),
@@ -42,5 +52,11 @@ impl Analysis {
             fd,
             outcome: crate::run::outcome(r),
         }
+    }
+
+    /// 0 when every check passes or fails as declared and nothing regressed, 1 otherwise.
+    pub fn exit_code(&self) -> i32 {
+        let regressed = self.regressions.as_ref().is_some_and(|(_, r)| !r.is_empty());
+        self.outcome.exit_code().max(regressed as i32)
     }
 }

@@ -6,7 +6,7 @@
 //! of its per-surface median ns, the median / p99 / max relative t error (statrs,
 //! Hyndman–Fan 8; ∞ for a wrong hit count), and the failed rays (t or classification).
 //! A method is on the front when no other method is both at least as fast and at least as
-//! accurate at p99, and strictly better in one.
+//! accurate in max error (a failed ray counts as ∞), and strictly better in one.
 
 use crate::numeric::stats::summarize;
 use crate::rows::{Check, Metric, RayFamily, Subject, TimingRow};
@@ -117,17 +117,25 @@ pub fn tables(checks: &[Check], timings: &[TimingRow]) -> Vec<ParetoRow> {
     rows
 }
 
-/// Mark the front within each family (median ns against p99 error).
+/// The error a method is ranked by on the front: its max relative t error, ∞ when a ray
+/// failed (a wrong hit count or a misclassified hit).
+pub fn front_error(r: &ParetoRow) -> f64 {
+    if r.failures > 0 {
+        f64::INFINITY
+    } else {
+        r.err_max
+    }
+}
+
+/// Mark the front within each family (median ns against the max error, see [`front_error`]).
 pub fn mark_front(rows: &mut [ParetoRow]) {
     for i in 0..rows.len() {
+        let (ei, ni) = (front_error(&rows[i]), rows[i].ns_median);
         let dominated = (0..rows.len()).any(|j| {
-            j != i
-                && rows[j].family == rows[i].family
-                && rows[j].ns_median <= rows[i].ns_median
-                && rows[j].err_p99 <= rows[i].err_p99
-                && (rows[j].ns_median < rows[i].ns_median || rows[j].err_p99 < rows[i].err_p99)
+            let (ej, nj) = (front_error(&rows[j]), rows[j].ns_median);
+            j != i && rows[j].family == rows[i].family && nj <= ni && ej <= ei && (nj < ni || ej < ei)
         });
-        rows[i].front = !dominated && rows[i].err_p99.is_finite() && rows[i].ns_median.is_finite();
+        rows[i].front = !dominated && ei.is_finite() && ni.is_finite();
     }
 }
 
@@ -182,31 +190,46 @@ pub fn holds_furthest<'a>(
         })
 }
 
-/// One generated line per family (family, what to use for each accuracy need).
-pub fn recommendation(rows: &[ParetoRow], breakdowns: &[crate::analysis::sweeps::Breakdown]) -> Vec<(String, String)> {
+/// What to use in one family for one accuracy need.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Choice {
+    /// The fastest method within the need on every ray, and its median ns.
+    Fastest(String, f64),
+    /// No method meets it on every ray of the sweep; this one holds it furthest (the k from
+    /// which it stays above; None: it fails only at isolated points).
+    HoldsFurthest(String, Option<f64>),
+    /// None of the methods run here meets it.
+    None,
+}
+
+/// The recommendation for one family: a choice per need of [`NEEDS`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Recommendation {
+    pub family: String,
+    pub choices: Vec<(f64, Choice)>,
+}
+
+/// One recommendation per family with more than one method.
+pub fn recommendation(rows: &[ParetoRow], breakdowns: &[crate::analysis::sweeps::Breakdown]) -> Vec<Recommendation> {
     let fams = crate::numeric::unique(rows.iter().map(|r| r.family.as_str()));
     fams.iter()
         .filter(|f| rows.iter().filter(|r| &r.family == *f).count() > 1)
-        .map(|f| {
-            let parts: Vec<String> = NEEDS
+        .map(|f| Recommendation {
+            family: f.to_string(),
+            choices: NEEDS
                 .iter()
                 .enumerate()
-                .map(|(j, need)| match fastest_within(rows, f, *need) {
-                    Some(r) => format!("≤ {need:e}: `{}` ({:.0} ns)", r.method, r.ns_median),
-                    None => match holds_furthest(rows, breakdowns, f, j) {
-                        Some((r, Some(k))) => format!(
-                            "≤ {need:e}: no method over the whole sweep; `{}` holds it furthest (above it from k = {k} on)",
-                            r.method
-                        ),
-                        Some((r, None)) => format!(
-                            "≤ {need:e}: no method on every ray; `{}` fails it only at isolated points (no sustained breakdown)",
-                            r.method
-                        ),
-                        None => format!("≤ {need:e}: none of the methods run here"),
-                    },
+                .map(|(j, need)| {
+                    let c = match fastest_within(rows, f, *need) {
+                        Some(r) => Choice::Fastest(r.method.clone(), r.ns_median),
+                        None => match holds_furthest(rows, breakdowns, f, j) {
+                            Some((r, k)) => Choice::HoldsFurthest(r.method.clone(), k),
+                            None => Choice::None,
+                        },
+                    };
+                    (*need, c)
                 })
-                .collect();
-            (f.to_string(), parts.join("; "))
+                .collect(),
         })
         .collect()
 }
@@ -250,13 +273,10 @@ mod tests {
         );
         let rec = recommendation(&rows, &[]);
         assert_eq!(rec.len(), 1);
-        assert!(
-            rec[0].1.contains("`slow-exact`") && rec[0].1.contains("`fast-rough`"),
-            "{:?}",
-            rec[0]
-        );
+        assert_eq!(rec[0].choices[0], (1e-12, Choice::Fastest("slow-exact".into(), 100.0)));
+        assert_eq!(rec[0].choices[1], (1e-6, Choice::Fastest("fast-rough".into(), 10.0)));
         rows[1].failures = 1;
-        assert!(recommendation(&rows, &[])[0].1.contains("≤ 1e-12: none"));
+        assert_eq!(recommendation(&rows, &[])[0].choices[0].1, Choice::None);
         // In a sweep family, the method that breaks latest is named.
         let b = |m: &str, k: Option<f64>| crate::analysis::sweeps::Breakdown {
             case: "c".into(),

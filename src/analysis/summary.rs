@@ -6,8 +6,23 @@ use crate::rows::summary::SummaryRow;
 use crate::rows::Check;
 use std::collections::HashMap;
 
-/// The summary rows of `checks`.
-pub fn summary(checks: &[Check]) -> Vec<SummaryRow> {
+/// Quote a word for a POSIX shell when it needs it.
+pub fn shell(s: &str) -> String {
+    if !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || "-_./=@:+,".contains(c)) {
+        s.to_string()
+    } else {
+        format!("'{}'", s.replace('\'', "'\\''"))
+    }
+}
+
+/// The command that reruns one work item (`case/surface`) of a case file with a seed.
+pub fn repro(file: &str, case: &str, subject: &str, seed: u64) -> String {
+    let filter = glob::Pattern::escape(&format!("{case}/{subject}"));
+    format!("surfbench run {} --filter {} --seed {seed} --out repro", shell(file), shell(&filter))
+}
+
+/// The summary rows of `checks` (failing rows get a repro command when the case file is known).
+pub fn summary(checks: &[Check], r: &crate::rows::Results) -> Vec<SummaryRow> {
     type Key = (String, String, String, String, crate::rows::Metric);
     let mut order: Vec<Key> = vec![];
     let mut groups: HashMap<Key, Vec<&Check>> = HashMap::new();
@@ -27,6 +42,10 @@ pub fn summary(checks: &[Check]) -> Vec<SummaryRow> {
             let s = summarize(&errs);
             let worst = g.iter().max_by(|a, b| a.error.total_cmp(&b.error)).expect("non-empty");
             let pass = g.iter().filter(|c| c.pass).count();
+            let repro = match r.cases.iter().find(|c| c.name == k.0) {
+                Some(c) if pass < g.len() => repro(&c.file, &k.0, &worst.subject.to_string(), r.env.seed),
+                _ => String::new(),
+            };
             SummaryRow {
                 case: k.0,
                 formula: k.1,
@@ -40,7 +59,21 @@ pub fn summary(checks: &[Check]) -> Vec<SummaryRow> {
                 err_p99: s.p99,
                 err_median: s.median,
                 worst_input: worst.input_text(),
+                worst_surface: worst.subject.to_string(),
+                repro,
             }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn repro_commands_quote_and_escape() {
+        assert_eq!(super::shell("cases/a.toml"), "cases/a.toml");
+        assert_eq!(super::shell("it's here"), "'it'\\''s here'");
+        let r = super::repro("cases/solvers/families.toml", "solver-families", "[solvers]", 3);
+        assert_eq!(r, "surfbench run cases/solvers/families.toml --filter 'solver-families/[[]solvers[]]' --seed 3 --out repro");
+        assert!(glob::Pattern::new("solver-families/[[]solvers[]]").unwrap().matches("solver-families/[solvers]"));
+    }
 }

@@ -158,6 +158,7 @@ pub fn render(
             out.push(Image {
                 case: case.into(),
                 surface: surface.to_string(),
+                camera: cam.name.clone(),
                 file: format!("{stem}-{}", x.name().replace([':', '/', '@'], "_")),
                 title: format!(
                     "{}, camera {}: {} — worst {worst:.1e}, {missed} missed, {spurious} spurious",
@@ -194,6 +195,7 @@ pub fn render(
             out.push(Image {
                 case: case.into(),
                 surface: surface.to_string(),
+                camera: cam.name.clone(),
                 file: format!("{stem}-{what}"),
                 title: format!("{}, camera {}: {note}", surface, cam.name),
                 png: encode(n, n, &buf)?,
@@ -201,25 +203,6 @@ pub fn render(
         }
     }
     Ok(out)
-}
-
-/// The colour scale of the error images, as a 256 × 16 strip (log10 error −17 … 0).
-pub fn legend() -> Result<Image, String> {
-    let (w, h) = (256usize, 16usize);
-    let mut rgb = Vec::with_capacity(w * h * 3);
-    for _ in 0..h {
-        for i in 0..w {
-            rgb.extend(ramp(i as f64 / (w - 1) as f64));
-        }
-    }
-    let out = encode(w, h, &rgb)?;
-    Ok(Image {
-        case: String::new(),
-        surface: String::new(),
-        file: "legend".into(),
-        title: "log10 relative t error: −17 (left, dark blue) to 0 (right, red); magenta: missed hit; black: spurious hit; white: no hit".into(),
-        png: out,
-    })
 }
 
 #[cfg(test)]

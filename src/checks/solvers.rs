@@ -70,7 +70,18 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem]) -> O
     })
 }
 
-/// Mark the Pareto front (minimal median time and minimal p99 error) within each family.
+/// The error a solver is ranked by on the front: its max relative error, ∞ when it got a
+/// real-root count wrong or missed or invented a root.
+pub fn front_error(r: &SolverRow) -> f64 {
+    if r.wrong_count > 0 || r.missed > 0 || r.spurious > 0 {
+        f64::INFINITY
+    } else {
+        r.err_max
+    }
+}
+
+/// Mark the Pareto front (minimal median time and minimal max error, a wrong, missed or
+/// spurious root counting as ∞) within each family.
 pub fn mark_pareto(rows: &mut [SolverRow]) {
     let fams: Vec<String> = rows.iter().map(|r| r.family.clone()).collect();
     for i in 0..rows.len() {
@@ -78,10 +89,10 @@ pub fn mark_pareto(rows: &mut [SolverRow]) {
             j != i
                 && fams[j] == fams[i]
                 && rows[j].ns_median <= rows[i].ns_median
-                && rows[j].err_p99 <= rows[i].err_p99
-                && (rows[j].ns_median < rows[i].ns_median || rows[j].err_p99 < rows[i].err_p99)
+                && front_error(&rows[j]) <= front_error(&rows[i])
+                && (rows[j].ns_median < rows[i].ns_median || front_error(&rows[j]) < front_error(&rows[i]))
         });
-        rows[i].pareto = !dominated && rows[i].err_p99.is_finite();
+        rows[i].pareto = !dominated && front_error(&rows[i]).is_finite();
     }
 }
 

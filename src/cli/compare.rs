@@ -1,35 +1,29 @@
 //! `surfbench compare`.
 
+use super::{out, usage};
 use std::path::Path;
+use surfbench::analysis::compare::{compare_dirs, Factors, COLUMNS};
 
 pub fn compare(base: &Path, new: &Path, ef: f64, tf: f64) -> u8 {
-    if !(ef >= 1.0 && tf >= 1.0) {
-        eprintln!("error: --error-factor and --time-factor must be numbers ≥ 1");
-        return 2;
-    }
-    let regs = match surfbench::analysis::compare::compare(base, new, ef, tf) {
-        Ok(r) => r,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return 2;
-        }
+    let f = match Factors::new(ef, tf) {
+        Ok(f) => f,
+        Err(e) => return usage(e),
     };
-    let md = surfbench::analysis::compare::markdown(base, new, &regs, ef, tf);
+    let regs = match compare_dirs(base, new, f) {
+        Ok(r) => r,
+        Err(e) => return usage(e),
+    };
+    let doc = surfbench::report::sections::compare_doc(&base.display().to_string(), &new.display().to_string(), &regs);
+    let md = surfbench::report::markdown::render(&doc);
     let write = || -> anyhow::Result<()> {
         std::fs::write(new.join("compare.md"), &md)?;
-        let mut w = csv::Writer::from_path(new.join("compare.csv"))?;
-        w.write_record(["kind", "key", "base", "new"])?;
-        for r in &regs {
-            w.serialize(r)?;
-        }
-        w.flush()?;
+        surfbench::report::dir::write_csv(&new.join("compare.csv"), &regs, &COLUMNS)?;
         Ok(())
     };
     if let Err(e) = write() {
-        eprintln!("error: writing into {}: {e}", new.display());
-        return 2;
+        return usage(format!("writing into {}: {e}", new.display()));
     }
-    print!("{md}");
+    out(&md);
     if regs.is_empty() {
         0
     } else {

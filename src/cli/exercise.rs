@@ -4,14 +4,14 @@ pub fn exercise(id: &str, answer: Option<&str>, explain: bool, seed: u64) -> u8 
     use surfbench::exercise::{check, explain as explain_text, Verdict, EXERCISES};
     if id == "list" {
         for (i, s) in EXERCISES {
-            println!("{i}\t{s}");
+            super::outln(format!("{i}\t{s}"));
         }
         return 0;
     }
     if explain {
         return match explain_text(id) {
             Some(t) => {
-                println!("{t}");
+                super::outln(format!("{t}"));
                 0
             }
             None => {
@@ -25,7 +25,7 @@ pub fn exercise(id: &str, answer: Option<&str>, explain: bool, seed: u64) -> u8 
     }
     match check(id, answer, seed) {
         Ok(Verdict::Correct) => {
-            println!("correct");
+            super::outln(format!("correct"));
             0
         }
         Ok(Verdict::Incorrect {
@@ -33,13 +33,13 @@ pub fn exercise(id: &str, answer: Option<&str>, explain: bool, seed: u64) -> u8 
             expected,
             got,
         }) => {
-            println!(
+            super::outln(format!(
                 "incorrect\ncounterexample: {point}\nexpected: {expected}\nstudent's value: {got}"
-            );
+            ));
             1
         }
         Ok(Verdict::Statement { holds, report }) => {
-            println!("{}\n{report}", if holds { "holds" } else { "fails" });
+            super::outln(format!("{}\n{report}", if holds { "holds" } else { "fails" }));
             if holds { 0 } else { 1 }
         }
         Err(e) => {

@@ -7,8 +7,28 @@ pub mod misc;
 pub mod run;
 pub mod solve;
 
+use std::io::Write;
+
 /// Report an error and return exit status 2.
 pub fn usage(msg: impl std::fmt::Display) -> u8 {
     eprintln!("error: {msg}");
     2
+}
+
+/// Write to stdout; a closed pipe (`surfbench … | head -1`) ends the process quietly with
+/// status 0, as a Unix filter does.
+pub fn out(text: &str) {
+    let mut o = std::io::stdout().lock();
+    if let Err(e) = o.write_all(text.as_bytes()).and_then(|_| o.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: writing to stdout: {e}");
+        std::process::exit(2);
+    }
+}
+
+/// [`out`] with a newline.
+pub fn outln(text: impl std::fmt::Display) {
+    out(&format!("{text}\n"));
 }

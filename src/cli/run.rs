@@ -1,6 +1,7 @@
 //! `surfbench run` and `surfbench merge`.
 
-use super::usage;
+use super::{out, outln, usage};
+use surfbench::analysis::compare::{Baseline, Comparison, Factors};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use surfbench::rows::Results;
@@ -11,8 +12,31 @@ pub struct RunArgs {
     pub seed: u64,
     pub shard: Option<String>,
     pub filter: Option<String>,
-    pub threads: Option<usize>,
+    pub threads: Option<i64>,
     pub quiet: bool,
+    pub report: ReportArgs,
+}
+
+/// How a report is judged and announced: against a baseline, in text or JSON.
+pub struct ReportArgs {
+    pub baseline: Option<PathBuf>,
+    pub error_factor: f64,
+    pub time_factor: f64,
+    pub json: bool,
+}
+
+impl ReportArgs {
+    /// The comparison to make, read before any work so a bad baseline costs nothing.
+    fn comparison(&self) -> Result<Option<Comparison>, String> {
+        let factors = Factors::new(self.error_factor, self.time_factor)?;
+        let Some(dir) = &self.baseline else {
+            return Ok(None);
+        };
+        Ok(Some(Comparison {
+            baseline: Baseline::read(dir).map_err(|e| format!("--baseline: {e}"))?,
+            factors,
+        }))
+    }
 }
 
 fn parse_shard(s: &str) -> Result<(usize, usize), String> {
@@ -34,9 +58,13 @@ pub fn run(a: RunArgs) -> u8 {
         Ok(f) => f,
         Err(e) => return usage(format!("--filter: {e}")),
     };
-    if a.threads == Some(0) {
-        return usage("--threads 0: accepted is 1 or more");
+    if let Some(n) = a.threads.filter(|n| *n < 1) {
+        return usage(format!("--threads {n}: accepted is 1 or more"));
     }
+    let base = match a.report.comparison() {
+        Ok(b) => b,
+        Err(e) => return usage(e),
+    };
     let cases = match surfbench::load_cases(&a.paths) {
         Ok(c) => c,
         Err(surfbench::Error::Cases(errors)) => {
@@ -48,8 +76,15 @@ pub fn run(a: RunArgs) -> u8 {
         }
         Err(e) => return usage(e),
     };
+    if let Some(pattern) = &filter {
+        let items = surfbench::run::plan::all(&cases);
+        if !items.iter().any(|(it, _)| pattern.matches(&it.label())) {
+            let some: Vec<String> = items.iter().take(3).map(|(it, _)| it.label()).collect();
+            return usage(format!("--filter `{pattern}` matches no work item; items are `case/surface`, e.g. {}", some.join(", ")));
+        }
+    }
     if let Some(n) = a.threads {
-        if rayon::ThreadPoolBuilder::new().num_threads(n).build_global().is_err() {
+        if rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global().is_err() {
             return usage("could not start the worker threads");
         }
     }
@@ -77,28 +112,53 @@ pub fn run(a: RunArgs) -> u8 {
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    finish(&a.out, &result)
+    finish(&a.out, &result, base.as_ref(), a.report.json)
 }
 
-pub fn merge(dirs: &[PathBuf], out: &Path) -> u8 {
+pub fn merge(dirs: &[PathBuf], out_dir: &Path, report: ReportArgs) -> u8 {
+    let base = match report.comparison() {
+        Ok(b) => b,
+        Err(e) => return usage(e),
+    };
     match surfbench::report::merge(dirs) {
-        Ok(r) => finish(out, &r),
+        Ok(r) => finish(out_dir, &r, base.as_ref(), report.json),
         Err(e) => usage(e),
     }
 }
 
-fn finish(out: &Path, result: &Results) -> u8 {
-    let outcome = match surfbench::write_report(out, result) {
-        Ok(o) => o,
+fn finish(dir: &Path, result: &Results, base: Option<&Comparison>, json: bool) -> u8 {
+    let a = match surfbench::write_report(dir, result, base) {
+        Ok(a) => a,
         Err(e) => return usage(e),
     };
+    if json {
+        out(&surfbench::report::machine::summary_json(result, &a));
+        return a.exit_code() as u8;
+    }
     let fails = result.checks.iter().filter(|c| !c.pass).count();
-    println!("{} checks, {} fail; report in {}", result.checks.len(), fails, out.display());
-    for g in &outcome.unexpected_failures {
-        println!("FAIL {g}");
+    let regressions = match &a.regressions {
+        Some((b, r)) => format!("; {} regressions against {b}", r.len()),
+        None => String::new(),
+    };
+    outln(format!(
+        "{}: {} checks, {} fail ({} as declared){regressions}; report in {} (open {}/index.html)",
+        if a.exit_code() == 0 { "PASS" } else { "FAIL" },
+        result.checks.len(),
+        fails,
+        result.checks.iter().filter(|c| !c.pass && surfbench::run::expect::expected(&result.expectations, c)).count(),
+        dir.display(),
+        dir.display()
+    ));
+    for g in &a.outcome.unexpected_failures {
+        outln(format!("FAIL {g}"));
     }
-    for g in &outcome.unexpected_passes {
-        println!("EXPECTED FAILURE NOW PASSES {g}");
+    for g in &a.outcome.unexpected_passes {
+        outln(format!("EXPECTED FAILURE NOW PASSES {g}"));
     }
-    outcome.exit_code() as u8
+    if let Some((_, regs)) = &a.regressions {
+        for r in regs {
+            outln(format!("REGRESSION {} {}: {} → {}", r.kind.name(), r.key, r.base, r.new));
+        }
+    }
+    a.exit_code() as u8
 }

@@ -69,13 +69,13 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
             }
         }
     }
-    print!("{out}");
+    super::out(&out);
     0
 }
 
 pub fn list() -> u8 {
     for s in surfbench::solver::registry() {
-        println!("{}", s.name());
+        super::outln(format!("{}", s.name()));
     }
     0
 }

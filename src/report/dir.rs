@@ -11,7 +11,6 @@ use crate::rows::timing::TIMING_COLUMNS;
 use crate::rows::verdict::{FINDING_COLUMNS, LECTURE_COLUMNS};
 use crate::rows::work::{EXPECT_COLUMNS, WORK_COLUMNS};
 use crate::rows::{Check, Results, TimingRow, WorkItem, CHECK_COLUMNS};
-use crate::run::Outcome;
 use crate::spec::Expectation;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -49,6 +48,7 @@ fn read_images(dir: &Path) -> anyhow::Result<Vec<Image>> {
         out.push(Image {
             case: r.case,
             surface: r.surface,
+            camera: r.camera,
             file: r.file,
             title: r.title,
             png,
@@ -65,11 +65,17 @@ fn write_images(dir: &Path, images: &[Image]) -> anyhow::Result<()> {
     }
     let d = dir.join("images");
     std::fs::create_dir_all(&d)?;
-    let legend = crate::checks::images::legend().map_err(|e| anyhow::anyhow!(e))?;
-    for i in images.iter().chain([&legend]) {
+    for i in images {
         std::fs::write(d.join(format!("{}.png", i.file)), &i.png)?;
     }
-    Ok(())
+    crate::report::plots::legend::write(&d.join("legend.png"))
+}
+
+/// `run.json`: the environment and the cases of a run.
+#[derive(Serialize, Deserialize)]
+struct RunFile {
+    env: crate::rows::env::Environment,
+    cases: Vec<crate::rows::CaseRef>,
 }
 
 /// Write every file of the report into `dir`.
@@ -82,6 +88,13 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis) -> anyhow::Result<()> {
     write_csv(&dir.join("summary.csv"), &a.summary, &SUMMARY_COLUMNS)?;
     write_csv(&dir.join("work.csv"), &r.items, &WORK_COLUMNS)?;
     write_csv(&dir.join("expect.csv"), &r.expectations, &EXPECT_COLUMNS)?;
+    std::fs::write(dir.join("run.json"), serde_json::to_string_pretty(&RunFile { env: r.env.clone(), cases: r.cases.clone() })?)?;
+    std::fs::write(dir.join("summary.json"), crate::report::machine::summary_json(r, a))?;
+    std::fs::write(dir.join("junit.xml"), crate::report::machine::junit(r, a))?;
+    if let Some((base, regs)) = &a.regressions {
+        write_csv(&dir.join("compare.csv"), regs, &crate::analysis::compare::COLUMNS)?;
+        std::fs::write(dir.join("compare.md"), crate::report::markdown::render(&crate::report::sections::compare_doc(base, &dir.display().to_string(), regs)))?;
+    }
     write_csv(&dir.join("embree.csv"), &r.embree, &EMBREE_COLUMNS)?;
     write_csv(&dir.join("pareto.csv"), &a.pareto, &crate::analysis::pareto::COLUMNS)?;
     write_csv(&dir.join("sweeps.csv"), &a.sweeps, &crate::analysis::sweeps::SWEEP_COLUMNS)?;
@@ -94,8 +107,8 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis) -> anyhow::Result<()> {
 }
 
 /// Write the report into `out`, atomically (temporary directory, then rename).
-pub fn write(out: &Path, r: &Results) -> anyhow::Result<Outcome> {
-    let a = Analysis::of(r);
+pub fn write(out: &Path, r: &Results, base: Option<&crate::analysis::compare::Comparison>) -> anyhow::Result<Analysis> {
+    let a = Analysis::with_baseline(r, base);
     let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     std::fs::create_dir_all(parent)?;
     let stem = out.file_name().and_then(|s| s.to_str()).unwrap_or("out");
@@ -116,13 +129,17 @@ pub fn write(out: &Path, r: &Results) -> anyhow::Result<Outcome> {
     if old.exists() {
         std::fs::remove_dir_all(&old)?;
     }
-    Ok(a.outcome)
+    Ok(a)
 }
 
 /// Read a report directory back (for `surfbench merge`).
 pub fn read(dir: &Path) -> anyhow::Result<Results> {
     let expect = dir.join("expect.csv");
+    let run: RunFile = serde_json::from_str(&std::fs::read_to_string(dir.join("run.json")).map_err(|e| anyhow::anyhow!("{}: {e}", dir.join("run.json").display()))?)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", dir.join("run.json").display()))?;
     Ok(Results {
+        env: run.env,
+        cases: run.cases,
         items: read_csv::<WorkItem>(&dir.join("work.csv"))?,
         expectations: if expect.exists() { read_csv::<Expectation>(&expect)? } else { vec![] },
         checks: read_csv::<Check>(&dir.join("checks.csv"))?,
@@ -150,6 +167,13 @@ pub fn merge(dirs: &[PathBuf]) -> anyhow::Result<Results> {
     }
     items.sort_by_key(|(it, _)| it.index);
     let mut out = Results::default();
+    // The merged environment: the first shard's, with the slowest shard's run time.
+    if let Some(first) = parts.first() {
+        out.env = first.env.clone();
+        out.env.run_seconds = parts.iter().map(|p| p.env.run_seconds).fold(0.0, f64::max);
+        out.env.shard = Some(format!("merged from {} shards", parts.len()));
+        out.cases = first.cases.clone();
+    }
     for r in &parts {
         for e in &r.expectations {
             if !out.expectations.contains(e) {

@@ -37,6 +37,15 @@ pub fn bold(s: impl Into<String>) -> Inline {
     Inline::Bold(s.into())
 }
 
+/// Prose with `code` spans marked by backticks, as inlines.
+pub fn prose(s: &str) -> Vec<Inline> {
+    s.split('`')
+        .enumerate()
+        .filter(|(_, p)| !p.is_empty())
+        .map(|(i, p)| if i % 2 == 1 { code(p) } else { text(p) })
+        .collect()
+}
+
 /// A cell of plain text.
 pub fn cell(s: impl Into<String>) -> Cell {
     vec![text(s)]
@@ -118,6 +127,12 @@ impl Section {
         self
     }
 
+    /// Add a block when there is one.
+    pub fn blocks_opt(mut self, b: Option<Block>) -> Section {
+        self.blocks.extend(b);
+        self
+    }
+
     pub fn push(&mut self, b: Block) {
         self.blocks.push(b);
     }
@@ -130,6 +145,8 @@ pub struct Doc {
     /// Paragraphs before the first section.
     pub lead: Vec<Block>,
     pub sections: Vec<Section>,
+    /// How many sections come before the table of contents.
+    pub toc_after: usize,
 }
 
 /// An anchor id from a title: lowercase letters, digits and `-`.

@@ -95,9 +95,11 @@ fn blocks(s: &mut String, bs: &[Block]) {
                 s.push_str("</tbody></table></div>");
             }
             Block::Figures(f) => {
+                s.push_str("<div class=\"figs\">");
                 for x in f {
                     figure(s, x, false);
                 }
+                s.push_str("</div>");
             }
             Block::Gallery(f) => {
                 s.push_str("<div class=\"gallery\">");
@@ -107,7 +109,7 @@ fn blocks(s: &mut String, bs: &[Block]) {
                 s.push_str("</div>");
             }
             Block::Details { summary, blocks: inner } => {
-                let _ = write!(s, "<details><summary>{}</summary>", esc(summary));
+                let _ = write!(s, "<details><summary>{}</summary>", inline(&crate::report::doc::prose(summary)));
                 blocks(s, inner);
                 s.push_str("</details>");
             }
@@ -126,7 +128,7 @@ fn section(s: &mut String, x: &Section, level: usize) {
 
 fn toc(s: &mut String, d: &Doc) {
     s.push_str("<nav class=\"toc\"><b>Contents</b><ol>");
-    for x in &d.sections {
+    for x in &d.sections[d.toc_after.min(d.sections.len())..] {
         let _ = write!(s, "<li><a href=\"#{}\">{}</a>", esc(&x.id), esc(&x.title));
         if !x.subsections.is_empty() {
             s.push_str("<ol>");
@@ -145,10 +147,10 @@ h1{margin-top:0}h2{border-bottom:1px solid #ddd;padding-bottom:.2em;margin-top:1
 .scroll{overflow-x:auto;max-width:100%;margin:.8em 0}table{border-collapse:collapse;font-size:13px}\
 td,th{border:1px solid #ccc;padding:3px 6px;text-align:left;vertical-align:top}th{background:#eee;position:sticky;top:0}\
 code{font-size:12px;word-break:break-all}.good{color:#070;font-weight:600}.bad{color:#b00;font-weight:700}.warn{color:#a60;font-weight:600}\
-figure{margin:.8em 0}figure img{max-width:100%;height:auto;border:1px solid #ddd}figcaption{font-size:12px;color:#555}\
+figure{margin:.4em 0}.figs{display:grid;grid-template-columns:repeat(auto-fill,minmax(min(440px,100%),1fr));gap:10px}figure img{max-width:100%;height:auto;border:1px solid #ddd}figcaption{font-size:12px;color:#555}\
 .gallery{display:flex;flex-wrap:wrap;gap:8px}.gallery figure.small{width:260px;margin:0}.gallery img{width:256px;image-rendering:pixelated}\
 .toc{background:#f6f6f6;border:1px solid #ddd;padding:.5em 1em;font-size:14px}.toc ol{margin:.2em 0;padding-left:1.4em}\
-details{margin:.6em 0}summary{cursor:pointer;font-weight:600}@media(max-width:600px){body{padding:.5em}td,th{font-size:12px}}";
+.pair{display:flex;flex-wrap:wrap;gap:0 2.5em}.pair>section{flex:1 1 360px}details{margin:.6em 0}summary{cursor:pointer;font-weight:600}@media(max-width:600px){body{padding:.5em}td,th{font-size:12px}}";
 
 /// Render the document as a page.
 pub fn render(d: &Doc) -> String {
@@ -158,8 +160,18 @@ pub fn render(d: &Doc) -> String {
         esc(&d.title)
     );
     blocks(&mut s, &d.lead);
-    toc(&mut s, d);
-    for x in &d.sections {
+    // The head's sections after the first (counts, environment) side by side when wide.
+    let pair = 1..d.toc_after.min(d.sections.len());
+    for (i, x) in d.sections.iter().enumerate() {
+        if pair.len() > 1 && i == pair.start {
+            s.push_str("<div class=\"pair\">");
+        }
+        if i == d.toc_after {
+            if pair.len() > 1 {
+                s.push_str("</div>");
+            }
+            toc(&mut s, d);
+        }
         section(&mut s, x, 2);
     }
     s.push_str("</body></html>\n");

@@ -60,7 +60,7 @@ fn blocks(s: &mut String, bs: &[Block]) {
                 s.push('\n');
             }
             Block::Details { summary, blocks: inner } => {
-                let _ = writeln!(s, "<details><summary>{}</summary>\n", summary.replace('<', "&lt;"));
+                let _ = writeln!(s, "<details><summary>{}</summary>\n", crate::report::html::esc(summary));
                 blocks(s, inner);
                 s.push_str("</details>\n\n");
             }
@@ -69,7 +69,7 @@ fn blocks(s: &mut String, bs: &[Block]) {
 }
 
 fn section(s: &mut String, x: &Section, level: usize) {
-    let _ = writeln!(s, "{} {}\n", "#".repeat(level), x.title);
+    let _ = writeln!(s, "<a id=\"{}\"></a>\n\n{} {}\n", x.id, "#".repeat(level), x.title);
     blocks(s, &x.blocks);
     for sub in &x.subsections {
         section(s, sub, level + 1);
@@ -80,7 +80,13 @@ fn section(s: &mut String, x: &Section, level: usize) {
 pub fn render(d: &Doc) -> String {
     let mut s = format!("# {}\n\n", d.title);
     blocks(&mut s, &d.lead);
-    for x in &d.sections {
+    for (i, x) in d.sections.iter().enumerate() {
+        if i == d.toc_after {
+            s.push_str("**Contents:** ");
+            let links: Vec<String> = d.sections[i..].iter().map(|x| format!("[{}](#{})", esc(&x.title), x.id)).collect();
+            s.push_str(&links.join(" · "));
+            s.push_str("\n\n");
+        }
         section(&mut s, x, 2);
     }
     s

@@ -4,6 +4,7 @@
 pub mod dir;
 pub mod doc;
 pub mod html;
+pub mod machine;
 pub mod markdown;
 pub mod plots;
 pub mod sections;

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 pub struct Image {
     pub case: String,
     pub surface: String,
+    pub camera: String,
     /// File stem under `images/`.
     pub file: String,
     pub title: String,
@@ -18,17 +19,19 @@ pub struct Image {
 pub struct ImageRow {
     pub case: String,
     pub surface: String,
+    pub camera: String,
     pub file: String,
     pub title: String,
 }
 
-pub const IMAGE_COLUMNS: [&str; 4] = ["case", "surface", "file", "title"];
+pub const IMAGE_COLUMNS: [&str; 5] = ["case", "surface", "camera", "file", "title"];
 
 impl From<&Image> for ImageRow {
     fn from(i: &Image) -> ImageRow {
         ImageRow {
             case: i.case.clone(),
             surface: i.surface.clone(),
+            camera: i.camera.clone(),
             file: i.file.clone(),
             title: i.title.clone(),
         }

@@ -3,6 +3,7 @@
 
 pub mod check;
 pub mod embree;
+pub mod env;
 pub mod fields;
 pub mod image;
 pub mod metric;
@@ -23,7 +24,11 @@ use crate::spec::Expectation;
 /// Everything a run (or a merge of shard runs) produced: the raw rows, before analysis.
 #[derive(Debug, Clone, Default)]
 pub struct Results {
+    /// Where and how the run happened.
+    pub env: env::Environment,
     pub items: Vec<WorkItem>,
+    /// The cases run: name and file (for the repro commands).
+    pub cases: Vec<CaseRef>,
     /// The declared expected failures of the cases run.
     pub expectations: Vec<Expectation>,
     pub checks: Vec<Check>,
@@ -31,4 +36,11 @@ pub struct Results {
     pub solvers: Vec<solver::SolverRow>,
     pub embree: Vec<embree::EmbreeRow>,
     pub images: Vec<image::Image>,
+}
+
+/// A case of a run, by name and file.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct CaseRef {
+    pub name: String,
+    pub file: String,
 }

@@ -20,9 +20,15 @@ pub struct SummaryRow {
     pub err_p99: f64,
     pub err_median: f64,
     pub worst_input: String,
+    /// The surface (or section) of the worst row (absent in old baselines).
+    #[serde(default)]
+    pub worst_surface: String,
+    /// A command that reruns the worst row's work item, for failing rows (else empty).
+    #[serde(default)]
+    pub repro: String,
 }
 
-pub const SUMMARY_COLUMNS: [&str; 12] = [
+pub const SUMMARY_COLUMNS: [&str; 14] = [
     "case",
     "formula",
     "method",
@@ -35,6 +41,8 @@ pub const SUMMARY_COLUMNS: [&str; 12] = [
     "err_p99",
     "err_median",
     "worst_input",
+    "worst_surface",
+    "repro",
 ];
 
 mod metric_name {

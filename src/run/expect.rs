@@ -44,6 +44,16 @@ impl Outcome {
     }
 }
 
+/// Is this failing row declared as an expected failure (for its formula, surface, method)?
+pub fn expected(exps: &[crate::spec::Expectation], c: &crate::rows::Check) -> bool {
+    let Some(f) = c.label.formula() else {
+        return false;
+    };
+    let surface = c.subject.base();
+    let method = c.method.to_string();
+    exps.iter().any(|e| e.case == c.case && (e.covers(f, &surface) || e.covers_method(f, &surface, &method)))
+}
+
 /// Compare the rows with the expectations.
 pub fn outcome(r: &Results) -> Outcome {
     let mut by_formula: BTreeMap<(String, String, String), (Label, bool)> = BTreeMap::new();

@@ -2,6 +2,7 @@
 //! order, each inside `catch_unwind` so one failing item never stops the others
 //! ([`execute`]); the rows are then judged against the expectations ([`expect`]).
 
+pub mod env;
 pub mod execute;
 pub mod expect;
 pub mod plan;
@@ -14,8 +15,21 @@ use crate::spec::Case;
 
 /// Run the cases. `progress` is called with (done, total, label) as items finish.
 pub fn run(cases: &[Case], opt: &RunOptions, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Results {
+    let start = std::time::Instant::now();
+    let env = env::capture(opt.seed, opt.shard);
     let jobs = plan::select(plan::all(cases), opt);
     let mut r = execute::execute(jobs, opt.seed, progress);
     r.expectations = cases.iter().flat_map(|c| c.expect_fail.iter().cloned()).collect();
+    r.cases = cases
+        .iter()
+        .map(|c| crate::rows::CaseRef {
+            name: c.name.clone(),
+            file: c.file.display().to_string(),
+        })
+        .collect();
+    r.env = crate::rows::env::Environment {
+        run_seconds: start.elapsed().as_secs_f64(),
+        ..env
+    };
     r
 }

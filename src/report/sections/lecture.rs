@@ -1,17 +1,18 @@
-//! The lecture's sections: the findings (printed formulas that fail), the verdict table,
-//! the expectations, and the per-formula summary.
+//! The lecture's sections: the findings (printed formulas that fail), the verdict grid,
+//! the failing checks with the command that reproduces each, and the per-formula summary.
 
 use super::sci;
 use crate::analysis::Analysis;
 use crate::geom::formula::Formula;
-use crate::report::doc::{bold, code, text, Block, Inline, Section, Table};
+use crate::report::doc::{prose, bold, cell, code, text, Block, Inline, Section, Table, Tone};
+use crate::rows::verdict::VerdictKind;
 
 pub fn findings(a: &Analysis) -> Section {
     let mut s = Section::new("Findings: printed formulas that fail");
     if a.findings.is_empty() {
         return s.para(vec![text("None.")]);
     }
-    s.push(Block::Para(vec![text("Each row is the worst sample of a printed formula on one surface, with the value the independent reference gives there.")]));
+    s.push(Block::Para(vec![text("Each row is the worst sample of a printed formula on one surface, with the value the independent reference gives there. The standard forms are implemented beside them:")]));
     let mut labels: Vec<&str> = a.findings.iter().map(|f| f.label.as_str()).collect();
     labels.sort_unstable();
     labels.dedup();
@@ -23,42 +24,103 @@ pub fn findings(a: &Analysis) -> Section {
         })
         .collect();
     s.push(Block::List(forms));
-    let mut t = Table::new(&["label", "surface", "point (hex)", "printed value", "correct value", "printed/correct"]);
+    let mut t = Table::new(&["label", "surface", "printed/correct", "printed value", "correct value", "point (hex)"]);
     for f in &a.findings {
-        t.row_cells(vec![
-            vec![text(&f.label)],
-            vec![text(&f.surface)],
-            vec![code(&f.point)],
-            vec![text(&f.printed)],
-            vec![text(&f.correct)],
-            vec![text(&f.ratio)],
-        ]);
+        t.row_cells(vec![cell(&f.label), cell(&f.surface), cell(&f.ratio), cell(&f.printed), cell(&f.correct), vec![code(&f.point)]]);
     }
-    s.block(Block::Table(t))
+    s.push(Block::Details {
+        summary: format!("The {} worst samples (also `findings.csv`)", a.findings.len()),
+        blocks: vec![Block::Table(t)],
+    });
+    s
 }
 
+/// The verdicts as a grid: one row per surface, one column per lecture label.
 pub fn verdicts(a: &Analysis) -> Section {
-    let mut t = Table::new(&["label", "surface", "verdict", "max error"]);
-    for x in &a.verdicts {
-        t.row(vec![x.label.clone(), x.surface.clone(), x.verdict.to_string(), x.max_err.clone()]);
+    let labels: Vec<Formula> = Formula::ALL.into_iter().filter(|f| f.statement().is_some()).collect();
+    let surfaces = crate::numeric::unique(a.verdicts.iter().map(|v| v.surface.as_str()));
+    let mut header = vec!["surface"];
+    header.extend(labels.iter().map(|f| f.label()));
+    let mut t = Table::new(&header);
+    let mut only_na = 0;
+    for s in &surfaces {
+        let mine: Vec<_> = a.verdicts.iter().filter(|v| v.surface == *s).collect();
+        if mine.iter().all(|v| v.verdict == VerdictKind::NotApplicable) {
+            only_na += 1;
+            continue;
+        }
+        let mut row = vec![cell(*s)];
+        for f in &labels {
+            row.push(match mine.iter().find(|v| v.label == f.label()) {
+                Some(v) => match v.verdict {
+                    VerdictKind::Holds => vec![Inline::Status(Tone::Good, "holds".into())],
+                    VerdictKind::Fails => vec![Inline::Status(Tone::Bad, "fails".into())],
+                    VerdictKind::NotApplicable => cell("n/a"),
+                },
+                None => cell("—"),
+            });
+        }
+        t.row_cells(row);
     }
-    Section::new("Lecture verdicts")
-        .para(vec![text("Verdicts use exact (autodiff) derivatives. Orientation: implicit H is for n = −∇F/|∇F|, parametric H for n = P_s×P_t/|P_s×P_t|, with κ = x″·n (the sphere has H = +1/R for the inward normal).")])
-        .block(Block::Table(t))
+    let mut legend = Table::new(&["label", "statement as printed"]);
+    for f in &labels {
+        legend.row_cells(vec![vec![bold(f.label())], cell(f.statement().unwrap_or(""))]);
+    }
+    let mut s = Section::new("Lecture verdicts")
+        .para(prose("Verdicts use exact (autodiff) derivatives; — : the label does not apply to the surface; 5.1-H is not applicable to any implicit surface (the parametric (4.4) copied under 5.1). Orientation: implicit H is for n = −∇F/|∇F|, parametric H for n = P_s×P_t/|P_s×P_t|, with κ = x″·n. Every row, with its worst error and input, is in `lecture.csv`."))
+        .block(Block::Table(t));
+    if only_na > 0 {
+        s.push(Block::Para(vec![text(format!("{only_na} surfaces of intersection-only cases have no formula verdict (only 5.1-H, not applicable) and are not listed."))]));
+    }
+    s.push(Block::Details {
+        summary: "The labels, as printed".into(),
+        blocks: vec![Block::Table(legend)],
+    });
+    s
 }
 
-pub fn expectations(a: &Analysis) -> Section {
-    let o = &a.outcome;
-    let list = |v: &[crate::run::Group], suffix: &str| -> Block {
-        if v.is_empty() {
-            Block::Para(vec![text("None.")])
-        } else {
-            Block::List(v.iter().map(|g| vec![text(format!("{g}{suffix}"))]).collect())
+/// The summary rows that fail: unexpected ones first, each with its worst input and a
+/// command that reruns its work item.
+pub fn failing(a: &Analysis, r: &crate::rows::Results) -> Section {
+    let unexpected: std::collections::BTreeSet<(String, String)> = r
+        .checks
+        .iter()
+        .filter(|c| !c.pass && !crate::run::expect::expected(&r.expectations, c))
+        .map(|c| (c.case.clone(), format!("{} | {} | {} | {}", c.label, c.method, c.oracle, c.metric)))
+        .collect();
+    let key = |x: &crate::rows::summary::SummaryRow| (x.case.clone(), format!("{} | {} | {} | {}", x.formula, x.method, x.oracle, x.metric));
+    let table = |rows: Vec<&crate::rows::summary::SummaryRow>| {
+        let mut t = Table::new(&["case", "formula", "method", "metric", "fail / n", "max error", "worst surface", "worst input (hex)", "reproduce"]);
+        for x in rows {
+            t.row_cells(vec![
+                cell(&x.case),
+                cell(&x.formula),
+                cell(&x.method),
+                cell(x.metric.to_string()),
+                cell(format!("{} / {}", x.fail, x.n)),
+                cell(sci(x.err_max)),
+                cell(&x.worst_surface),
+                vec![code(&x.worst_input)],
+                vec![code(&x.repro)],
+            ]);
         }
+        t
     };
-    let mut s = Section::new("Expectations");
-    s.subsections.push(Section::new("Expected failures that now pass").block(list(&o.unexpected_passes, ": declared in `expect_fail` but every check passes")));
-    s.subsections.push(Section::new("Unexpected failures").block(list(&o.unexpected_failures, "")));
+    let failing: Vec<_> = a.summary.iter().filter(|x| x.fail > 0).collect();
+    let (bad, expected): (Vec<_>, Vec<_>) = failing.into_iter().partition(|x| unexpected.contains(&key(x)));
+    let mut s = Section::new("Failing checks").para(prose("Summary rows with failing checks. The command reruns the work item of the worst row with the same seed (deterministic); every number of the worst input is an exact hex float, and case files accept hex floats (`radius = \"0x1.8p+0\"`)."));
+    if bad.is_empty() {
+        s.push(Block::Para(vec![Inline::Status(Tone::Good, "No unexpected failures.".into())]));
+    } else {
+        s.push(Block::Para(vec![Inline::Status(Tone::Bad, format!("{} summary rows fail unexpectedly:", bad.len()))]));
+        s.push(Block::Table(table(bad)));
+    }
+    if !expected.is_empty() {
+        s.push(Block::Details {
+            summary: format!("{} summary rows fail as declared in `expect_fail`", expected.len()),
+            blocks: vec![Block::Table(table(expected))],
+        });
+    }
     s
 }
 
@@ -78,6 +140,8 @@ pub fn summary(a: &Analysis) -> Section {
             sci(x.err_median),
         ]);
     }
-    let _: Vec<Inline> = vec![];
-    Section::new("Summary per case, formula, method and oracle").block(Block::Table(t))
+    Section::new("Summary per case, formula, method and oracle").block(Block::Details {
+        summary: format!("{} rows (also `summary.csv`, `summary.json`)", a.summary.len()),
+        blocks: vec![Block::Table(t)],
+    })
 }

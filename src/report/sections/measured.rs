@@ -4,10 +4,12 @@
 
 use super::sci;
 use crate::analysis::Analysis;
-use crate::report::doc::{bold, code, text, Block, Section, Table};
+use crate::report::doc::{prose, bold, code, text, Block, Section, Table};
+use crate::report::plots::{Group, Plot};
+use crate::report::sections::figures;
 use crate::rows::{Label, Metric, Results, WorkKind};
 
-pub fn fd(a: &Analysis) -> Option<Section> {
+pub fn fd(a: &Analysis, plots: &[Plot]) -> Option<Section> {
     if a.fd_optima.is_empty() {
         return None;
     }
@@ -16,8 +18,9 @@ pub fn fd(a: &Analysis) -> Option<Section> {
         t.row(vec![x.case.clone(), x.surface.clone(), x.formula.clone(), format!("{:e}", x.h_best), sci(x.err_best), sci(x.err_largest_h), sci(x.err_smallest_h)]);
     }
     Some(Section::new("Finite-difference step: the U-curve")
-        .para(vec![text("Worst error over the samples for each step h (relative to the surface's length scale): truncation O(h²) on the left arm, rounding O(ε/h) (normals) or O(ε/h²) (curvatures) on the right; theory puts the optimum near ε^(1/3) ≈ 6e-6 for normals and ε^(1/4) ≈ 1e-4 for curvatures. Plots: `plots/fd-step-*`.")])
-        .block(Block::Table(t)))
+        .para(vec![text("Worst error over the samples for each step h (relative to the surface's length scale): truncation O(h²) on the left arm, rounding O(ε/h) (normals) or O(ε/h²) (curvatures) on the right; theory puts the optimum near ε^(1/3) ≈ 6e-6 for normals and ε^(1/4) ≈ 1e-4 for curvatures. ")])
+        .block(Block::Table(t))
+        .blocks_opt(figures(plots, Group::FdStep, "FD-step")))
 }
 
 fn met(ok: bool) -> &'static str {
@@ -28,7 +31,7 @@ fn met(ok: bool) -> &'static str {
     }
 }
 
-pub fn embree(r: &Results) -> Option<Section> {
+pub fn embree(r: &Results, plots: &[Plot]) -> Option<Section> {
     let rows = &r.embree;
     if rows.is_empty() {
         return None;
@@ -66,7 +69,7 @@ pub fn embree(r: &Results) -> Option<Section> {
     let mut targets = vec![];
     if let Some(sp) = pick("sphere", 20_000) {
         let ratio = sp.embree_ns_single / sp.analytic_ns_t_only;
-        targets.push(vec![text(format!("Sphere ({} triangles): analytic `{}` {:.0} ns/ray t only ({:.0} with hit records and normals) against Embree's {:.0} ns/ray on one thread: {:.1}× (target ≥ 20×: {}).", sp.triangles, sp.analytic_method, sp.analytic_ns_t_only, sp.analytic_ns, sp.embree_ns_single, ratio, met(ratio >= 20.0)))]);
+        targets.push(prose(&format!("Sphere ({} triangles): analytic `{}` {:.0} ns/ray t only ({:.0} with hit records and normals) against Embree's {:.0} ns/ray on one thread: {:.1}× (target ≥ 20×: {}).", sp.triangles, sp.analytic_method, sp.analytic_ns_t_only, sp.analytic_ns, sp.embree_ns_single, ratio, met(ratio >= 20.0))));
     }
     if let Some(to) = pick("torus", 20_000) {
         let ratio = to.embree_ns_single / to.analytic_ns_t_only;
@@ -77,15 +80,15 @@ pub fn embree(r: &Results) -> Option<Section> {
         s.push(Block::Para(vec![bold("Targets, measured in this run.")]));
         s.push(Block::List(targets));
     }
-    Some(s)
+    Some(s.blocks_opt(figures(plots, Group::Embree, "Embree")))
 }
 
-pub fn solvers(r: &Results) -> Option<Section> {
+pub fn solvers(r: &Results, plots: &[Plot]) -> Option<Section> {
     let rows = &r.solvers;
     if rows.is_empty() {
         return None;
     }
-    let mut s = Section::new("Root solvers").para(vec![text("Every solver on the same seeded polynomials; errors are max relative root errors per polynomial against the certified roots of the f64 polynomial (∞ when the real-root count is wrong); p99 and median are statrs quantiles (Hyndman–Fan 8). ★ marks the Pareto front of median time against p99 error.")]);
+    let mut s = Section::new("Root solvers").para(vec![text("Every solver on the same seeded polynomials; errors are max relative root errors per polynomial against the certified roots of the f64 polynomial (∞ when the real-root count is wrong); p99 and median are statrs quantiles (Hyndman–Fan 8). ★ marks the Pareto front of median time against max error, a wrong, missed or spurious root counting as ∞ (the plots draw the front).")]);
     for f in crate::numeric::unique(rows.iter().map(|r| r.family.as_str())) {
         let mut t = Table::new(&["solver", "n", "median ns", "median err", "p99 err", "max err", "wrong count", "missed", "spurious", "max err vs nominal", "front"]);
         for x in rows.iter().filter(|r| r.family == f) {
@@ -103,9 +106,10 @@ pub fn solvers(r: &Results) -> Option<Section> {
                 if x.pareto { "★".into() } else { String::new() },
             ]);
         }
-        let mut sub = Section::new(f);
-        sub.push(Block::Table(t));
-        s.subsections.push(sub);
+        s.push(Block::Details {
+            summary: format!("{f} ({} solvers)", rows.iter().filter(|r| r.family == f).count()),
+            blocks: vec![Block::Table(t)],
+        });
     }
     let find = |f: &str, n: &str| rows.iter().find(|r| r.family == f && r.solver == n);
     if let (Some(o), Some(rc)) = (find("sample-b", "quartic-odm"), find("sample-b", "roots-crate")) {
@@ -115,7 +119,7 @@ pub fn solvers(r: &Results) -> Option<Section> {
             text(format!(" (sample B): quartic-odm median relative error {:.2e} (target ≤ 1e-15: {}), wrong root counts {} (target 0: {}); median time {:.0} ns against roots-crate's {:.0} ns, ratio {:.2} (target ≤ 2.5: {}).", o.err_median, met(o.err_median <= 1e-15), o.wrong_count, met(o.wrong_count == 0), o.ns_median, rc.ns_median, ratio, met(ratio <= 2.5))),
         ]));
     }
-    Some(s)
+    Some(s.blocks_opt(figures(plots, Group::Solvers, "solver")))
 }
 
 pub fn exercises(r: &Results) -> Option<Section> {
@@ -138,7 +142,7 @@ pub fn exercises(r: &Results) -> Option<Section> {
         ]);
     }
     Some(Section::new("Exercise checker")
-        .para(vec![text("Sample answers from `cases/exercises/`, each with the verdict the checker must give.")])
+        .para(prose("Sample answers from `cases/exercises/`, each with the verdict the checker must give."))
         .block(Block::Table(t)))
 }
 
@@ -152,7 +156,10 @@ pub fn modelled(r: &Results) -> Section {
         };
         t.row(vec![i.case.clone(), i.subject().to_string(), what]);
     }
-    Section::new("What each case modelled").block(Block::Table(t))
+    Section::new("What each case modelled").block(Block::Details {
+        summary: format!("{} work items (\"model only what a case requires\")", r.items.len()),
+        blocks: vec![Block::Table(t)],
+    })
 }
 
 pub fn tolerances() -> Section {
@@ -160,5 +167,8 @@ pub fn tolerances() -> Section {
     for x in crate::tolerance::TABLE {
         t.row(vec![x.name.into(), format!("{:e}", x.value), x.reason.split_whitespace().collect::<Vec<_>>().join(" ")]);
     }
-    Section::new("Tolerances").block(Block::Table(t))
+    Section::new("Tolerances").block(Block::Details {
+        summary: format!("{} entries, each with its reason (`surfbench tolerances`)", crate::tolerance::TABLE.len()),
+        blocks: vec![Block::Table(t)],
+    })
 }

@@ -1,58 +1,92 @@
 //! The report's sections, built once from a run's [`Results`] and their [`Analysis`] as a
-//! [`Doc`], rendered to both `report.md` and `index.html`.
+//! [`Doc`], rendered to both `report.md` and `index.html`. The top says how the run went
+//! (verdict, counts by area, environment), then the table of contents, then the details.
 
+mod head;
 mod lecture;
 mod measured;
 mod rays;
 
+pub use head::{area, regression_table};
+
 use crate::analysis::Analysis;
-use crate::report::doc::{text, Doc, Figure, Block};
-use crate::report::plots::Plot;
+use crate::report::doc::{prose, text, Block, Doc, Figure, Section};
+use crate::report::plots::{Group, Plot};
 use crate::rows::Results;
 
-/// `x` in two significant digits, `—` for NaN.
+/// `x` in two significant digits; ∞ for infinities, — for NaN (never 1e308).
 pub(crate) fn sci(x: f64) -> String {
     if x.is_nan() {
         "—".into()
+    } else if x.is_infinite() {
+        if x > 0.0 { "∞".into() } else { "−∞".into() }
     } else {
         format!("{x:.2e}")
     }
 }
 
+/// The plots of one group, as figures (folded when there are many).
+pub(crate) fn figures(plots: &[Plot], group: Group, what: &str) -> Option<Block> {
+    let figs: Vec<Figure> = plots
+        .iter()
+        .filter(|p| p.group == group)
+        .map(|p| Figure {
+            src: format!("plots/{}.png", p.file),
+            svg: Some(format!("plots/{}.svg", p.file)),
+            title: p.title.clone(),
+        })
+        .collect();
+    match figs.len() {
+        0 => None,
+        1..=2 => Some(Block::Figures(figs)),
+        n => Some(Block::Details {
+            summary: format!("{n} {what} plots (PNG and SVG in `plots/`)"),
+            blocks: vec![Block::Figures(figs)],
+        }),
+    }
+}
+
 /// The whole report.
 pub fn document(r: &Results, a: &Analysis, plots: &[Plot]) -> Doc {
-    let (pass, fail) = r.checks.iter().fold((0, 0), |(p, f), c| if c.pass { (p + 1, f) } else { (p, f + 1) });
-    let lead = vec![Block::Para(vec![text(format!(
-        "{} checks: {pass} pass, {fail} fail; {} unexpected failures, {} expected failures that now pass.",
-        r.checks.len(),
-        a.outcome.unexpected_failures.len(),
-        a.outcome.unexpected_passes.len()
-    ))])];
-    let mut sections = vec![lecture::findings(a), lecture::verdicts(a), lecture::expectations(a), lecture::summary(a)];
-    sections.extend(rays::sweeps(a));
+    let mut sections = vec![head::verdict(r, a), head::counts(r), head::environment(r)];
+    sections.push(lecture::findings(a));
+    sections.push(lecture::verdicts(a));
+    sections.push(lecture::failing(a, r));
     sections.extend(rays::pareto(a));
-    sections.extend(measured::fd(a));
-    sections.extend(measured::embree(r));
-    sections.extend(measured::solvers(r));
+    sections.extend(rays::sweeps(a, plots));
+    sections.extend(measured::fd(a, plots));
+    sections.extend(measured::embree(r, plots));
+    sections.extend(measured::solvers(r, plots));
     sections.extend(measured::exercises(r));
-    sections.extend(rays::timings(r));
-    sections.extend(rays::images(r));
-    if !plots.is_empty() {
-        let figs = plots
-            .iter()
-            .map(|p| Figure {
-                src: format!("plots/{}.png", p.file),
-                svg: Some(format!("plots/{}.svg", p.file)),
-                title: p.title.clone(),
-            })
-            .collect();
-        sections.push(crate::report::doc::Section::new("Plots").block(Block::Figures(figs)));
+    if let Some(b) = figures(plots, Group::Distributions, "distribution") {
+        sections.push(Section::new("Error distributions").para(vec![text("Empirical CDFs of the errors; methods beyond eight per plot are in further parts, so every method appears.")]).block(b));
     }
+    sections.extend(rays::images(r));
+    sections.extend(rays::timings(r));
+    sections.push(lecture::summary(a));
     sections.push(measured::modelled(r));
     sections.push(measured::tolerances());
     Doc {
         title: "surfbench report".into(),
-        lead,
+        lead: vec![],
         sections,
+        toc_after: 3,
+    }
+}
+
+/// `compare.md`: the regressions of a report against a baseline.
+pub fn compare_doc(base: &str, new: &str, regs: &[crate::analysis::compare::Regression]) -> Doc {
+    let mut s = Section::new("Regressions");
+    if regs.is_empty() {
+        s.push(Block::Para(vec![text("No regressions.")]));
+    } else {
+        s.push(Block::Para(vec![text(format!("{} regressions.", regs.len()))]));
+        s.push(Block::Table(regression_table(regs)));
+    }
+    Doc {
+        title: "surfbench compare".into(),
+        lead: vec![Block::Para(prose(&format!("base: `{base}`, new: `{new}`.")))],
+        sections: vec![s],
+        toc_after: usize::MAX,
     }
 }

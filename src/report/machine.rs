@@ -1,0 +1,175 @@
+//! Machine-readable outputs: `summary.json` (totals, verdict, environment, regressions, and
+//! per-formula and per-method figures; also `surfbench run --format json`) and `junit.xml`
+//! (one test case per summary row, for CI test reporters).
+//!
+//! JSON has no ∞: a non-finite number is written as the string `"inf"`, `"-inf"` or `"nan"`.
+
+use crate::analysis::Analysis;
+use crate::numeric::stats::summarize;
+use crate::rows::{Check, Results};
+use serde_json::{json, Value};
+
+/// A number for JSON: finite as a number, else `"inf"`, `"-inf"`, `"nan"`.
+pub fn jnum(x: f64) -> Value {
+    if x.is_finite() {
+        json!(x)
+    } else if x.is_nan() {
+        json!("nan")
+    } else if x > 0.0 {
+        json!("inf")
+    } else {
+        json!("-inf")
+    }
+}
+
+fn group(g: &crate::run::Group) -> Value {
+    json!({ "case": g.case, "surface": g.surface, "formula": g.formula, "method": g.method })
+}
+
+/// Statistics of rows grouped by a key, in first-appearance order.
+fn figures(checks: &[Check], key: impl Fn(&Check) -> (String, String), name: &str) -> Vec<Value> {
+    let mut order: Vec<(String, String)> = vec![];
+    let mut groups: std::collections::HashMap<(String, String), Vec<&Check>> = Default::default();
+    for c in checks {
+        let k = key(c);
+        let g = groups.entry(k.clone()).or_default();
+        if g.is_empty() {
+            order.push(k);
+        }
+        g.push(c);
+    }
+    order
+        .into_iter()
+        .map(|k| {
+            let g = &groups[&k];
+            let s = summarize(&g.iter().map(|c| c.error).collect::<Vec<_>>());
+            let fail = g.iter().filter(|c| !c.pass).count();
+            json!({ name: k.0, "metric": k.1, "n": g.len(), "fail": fail, "err_max": jnum(s.max), "err_p99": jnum(s.p99), "err_median": jnum(s.median) })
+        })
+        .collect()
+}
+
+/// `summary.json`.
+pub fn summary_json(r: &Results, a: &Analysis) -> String {
+    let fails = r.checks.iter().filter(|c| !c.pass).count();
+    let expected = r.checks.iter().filter(|c| !c.pass && crate::run::expect::expected(&r.expectations, c)).count();
+    let mut areas: Vec<Value> = vec![];
+    for name in crate::numeric::unique(r.checks.iter().map(crate::report::sections::area)) {
+        let mine: Vec<&Check> = r.checks.iter().filter(|c| crate::report::sections::area(c) == name).collect();
+        let ex = mine.iter().filter(|c| !c.pass && crate::run::expect::expected(&r.expectations, c)).count();
+        let f = mine.iter().filter(|c| !c.pass).count();
+        areas.push(json!({ "area": name, "checks": mine.len(), "pass": mine.len() - f, "fail_expected": ex, "fail_unexpected": f - ex }));
+    }
+    let regressions = a.regressions.as_ref().map(|(base, regs)| {
+        json!({
+            "baseline": base,
+            "rows": regs.iter().map(|x| json!({ "kind": x.kind.name(), "key": x.key, "base": x.base, "new": x.new, "ratio": jnum(x.ratio) })).collect::<Vec<_>>(),
+        })
+    });
+    let summary: Vec<Value> = a
+        .summary
+        .iter()
+        .map(|x| {
+            json!({
+                "case": x.case, "formula": x.formula, "method": x.method, "oracle": x.oracle, "metric": x.metric.name(),
+                "n": x.n, "pass": x.pass, "fail": x.fail,
+                "err_max": jnum(x.err_max), "err_p99": jnum(x.err_p99), "err_median": jnum(x.err_median),
+                "worst_input": x.worst_input, "worst_surface": x.worst_surface, "repro": x.repro,
+            })
+        })
+        .collect();
+    let v = json!({
+        "surfbench": env!("CARGO_PKG_VERSION"),
+        "status": if a.exit_code() == 0 { "pass" } else { "fail" },
+        "exit_code": a.exit_code(),
+        "environment": r.env,
+        "totals": {
+            "checks": r.checks.len(),
+            "pass": r.checks.len() - fails,
+            "fail": fails,
+            "fail_expected": expected,
+            "fail_unexpected": fails - expected,
+            "unexpected_failure_groups": a.outcome.unexpected_failures.len(),
+            "unexpected_passes": a.outcome.unexpected_passes.len(),
+            "regressions": a.regressions.as_ref().map(|(_, x)| x.len()),
+            "findings": a.findings.len(),
+        },
+        "areas": areas,
+        "unexpected_failures": a.outcome.unexpected_failures.iter().map(group).collect::<Vec<_>>(),
+        "unexpected_passes": a.outcome.unexpected_passes.iter().map(group).collect::<Vec<_>>(),
+        "regressions": regressions,
+        "formulas": figures(&r.checks, |c| (c.label.to_string(), c.metric.to_string()), "formula"),
+        "methods": figures(&r.checks, |c| (c.method.to_string(), c.metric.to_string()), "method"),
+        "summary": summary,
+    });
+    serde_json::to_string_pretty(&v).unwrap_or_else(|_| "{}".into()) + "\n"
+}
+
+/// Escape text for XML 1.0 content and attributes (characters XML cannot hold become U+FFFD).
+pub fn xml(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for ch in s.chars() {
+        match ch {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\t' | '\n' | '\r' => out.push(ch),
+            c if (c as u32) < 0x20 || c == '\u{FFFE}' || c == '\u{FFFF}' => out.push('\u{FFFD}'),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// `junit.xml`: a test suite per case, a test case per summary row (failing unexpectedly: a
+/// failure carrying the worst input and the repro command; failing as declared: skipped),
+/// plus the expected failures that now pass and the regressions, as failures.
+pub fn junit(r: &Results, a: &Analysis) -> String {
+    use std::fmt::Write as _;
+    let unexpected: std::collections::BTreeSet<(String, String)> = r
+        .checks
+        .iter()
+        .filter(|c| !c.pass && !crate::run::expect::expected(&r.expectations, c))
+        .map(|c| (c.case.clone(), format!("{}|{}|{}|{}", c.label, c.method, c.oracle, c.metric)))
+        .collect();
+    let mut suites = String::new();
+    let (mut tests, mut failures, mut skipped) = (0, 0, 0);
+    for case in crate::numeric::unique(a.summary.iter().map(|x| x.case.as_str())) {
+        let (mut body, mut t, mut f, mut s) = (String::new(), 0, 0, 0);
+        for x in a.summary.iter().filter(|x| x.case == case) {
+            t += 1;
+            let name = format!("{} [{}, {}]", x.method, x.oracle, x.metric);
+            let _ = write!(body, "<testcase classname=\"{}\" name=\"{}\">", xml(&format!("{}.{}", x.case, x.formula)), xml(&name));
+            let msg = format!("{} of {} fail; max error {:e}", x.fail, x.n, x.err_max);
+            if x.fail > 0 && unexpected.contains(&(x.case.clone(), format!("{}|{}|{}|{}", x.formula, x.method, x.oracle, x.metric))) {
+                f += 1;
+                let _ = write!(body, "<failure type=\"unexpected-failure\" message=\"{}\">worst surface: {}\nworst input: {}\nreproduce: {}</failure>", xml(&msg), xml(&x.worst_surface), xml(&x.worst_input), xml(&x.repro));
+            } else if x.fail > 0 {
+                s += 1;
+                let _ = write!(body, "<skipped message=\"{}\"/>", xml(&format!("expected failure (declared in expect_fail): {msg}")));
+            }
+            body.push_str("</testcase>");
+        }
+        let _ = write!(suites, "<testsuite name=\"{}\" tests=\"{t}\" failures=\"{f}\" skipped=\"{s}\" errors=\"0\">{body}</testsuite>", xml(case));
+        (tests, failures, skipped) = (tests + t, failures + f, skipped + s);
+    }
+    let mut extra = |suite: &str, cases: Vec<(String, String)>| {
+        if cases.is_empty() {
+            return;
+        }
+        let mut body = String::new();
+        for (name, msg) in &cases {
+            let _ = write!(body, "<testcase classname=\"{}\" name=\"{}\"><failure message=\"{}\"/></testcase>", xml(suite), xml(name), xml(msg));
+        }
+        let _ = write!(suites, "<testsuite name=\"{}\" tests=\"{n}\" failures=\"{n}\" skipped=\"0\" errors=\"0\">{body}</testsuite>", xml(suite), n = cases.len());
+        tests += cases.len();
+        failures += cases.len();
+    };
+    extra("expected-failures-that-now-pass", a.outcome.unexpected_passes.iter().map(|g| (g.to_string(), "declared in expect_fail, but every check passes".into())).collect());
+    if let Some((base, regs)) = &a.regressions {
+        extra("regressions", regs.iter().map(|x| (x.key.clone(), format!("{} against {base}: {} → {}", x.kind.name(), x.base, x.new))).collect());
+    }
+    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"surfbench\" tests=\"{tests}\" failures=\"{failures}\" skipped=\"{skipped}\" errors=\"0\">{suites}</testsuites>\n")
+}

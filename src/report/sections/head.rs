@@ -1,0 +1,146 @@
+//! The top of the report, in the order a nightly reader needs it: the verdict (regressions
+//! against the baseline, unexpected failures, expected failures that now pass), the counts
+//! by area, and the environment.
+
+use crate::analysis::Analysis;
+use crate::geom::formula::Formula;
+use crate::report::doc::{bold, cell, code, prose, text, Block, Cell, Inline, Section, Table, Tone};
+use crate::rows::{Check, Label, Results, Subject};
+
+/// The area a row belongs to, for the counts.
+pub fn area(c: &Check) -> &'static str {
+    match c.label {
+        Label::Run => "could not run",
+        Label::Exercise(_) => "exercise checker",
+        Label::Formula(Formula::OracleEmbree) => "Embree oracle",
+        Label::Formula(f) if f.is_intersection() && c.subject == Subject::Solvers => "root solvers",
+        Label::Formula(f) if f.is_intersection() => "intersections (§3)",
+        Label::Formula(_) => "formulas (§1, §2, §4)",
+    }
+}
+
+fn ratio(x: f64) -> String {
+    if x.is_nan() {
+        "—".into()
+    } else if x.is_infinite() {
+        "∞".into()
+    } else {
+        format!("{x:.3}×")
+    }
+}
+
+/// The regressions table (also `compare.md`).
+pub fn regression_table(regs: &[crate::analysis::compare::Regression]) -> Table {
+    let mut t = Table::new(&["kind", "case · formula · method · oracle · metric (or timing key)", "base", "new", "new/base"]);
+    for r in regs {
+        t.row_cells(vec![
+            vec![Inline::Status(Tone::Bad, r.kind.name().into())],
+            vec![code(&r.key)],
+            cell(&r.base),
+            cell(&r.new),
+            cell(ratio(r.ratio)),
+        ]);
+    }
+    t
+}
+
+pub fn verdict(r: &Results, a: &Analysis) -> Section {
+    let o = &a.outcome;
+    let fails = r.checks.iter().filter(|c| !c.pass).count();
+    let expected = r.checks.iter().filter(|c| !c.pass && crate::run::expect::expected(&r.expectations, c)).count();
+    let status = if a.exit_code() == 0 {
+        Inline::Status(Tone::Good, "PASS".into())
+    } else {
+        Inline::Status(Tone::Bad, "FAIL".into())
+    };
+    let mut s = Section::new("Verdict");
+    let mut lead = vec![status];
+    lead.extend(prose(&format!(" — {} checks, {fails} failing, {expected} of them declared in `expect_fail`.", r.checks.len())));
+    s.push(Block::Para(lead));
+    let count = |n: usize, bad: Tone| -> Cell {
+        if n == 0 {
+            vec![Inline::Status(Tone::Good, "none".into())]
+        } else {
+            vec![Inline::Status(bad, n.to_string())]
+        }
+    };
+    let mut t = Table::new(&["what", "result"]);
+    match &a.regressions {
+        Some((dir, x)) => t.row_cells(vec![prose(&format!("regressions against the baseline `{dir}`")), count(x.len(), Tone::Bad)]),
+        None => t.row_cells(vec![cell("regressions"), prose("no baseline given (`--baseline DIR`)")]),
+    }
+    t.row_cells(vec![cell("unexpected failures"), count(o.unexpected_failures.len(), Tone::Bad)]);
+    t.row_cells(vec![cell("expected failures that now pass"), count(o.unexpected_passes.len(), Tone::Warn)]);
+    s.push(Block::Table(t));
+    if let Some((dir, x)) = &a.regressions {
+        if !x.is_empty() {
+            s.push(Block::Para(prose(&format!("Regressions against `{dir}` (also `compare.md`, `compare.csv`):"))));
+            s.push(Block::Table(regression_table(x)));
+        }
+    }
+    if !o.unexpected_failures.is_empty() {
+        s.push(Block::Para(vec![Inline::Status(Tone::Bad, "Unexpected failures".into()), text(" (the worst rows and the command that reproduces each are in "), Inline::Link { text: "Failing checks".into(), href: "#failing-checks".into() }, text("):")]));
+        s.push(Block::List(o.unexpected_failures.iter().map(|g| vec![text(g.to_string())]).collect()));
+    }
+    if !o.unexpected_passes.is_empty() {
+        let mut p = vec![Inline::Status(Tone::Warn, "Expected failures that now pass".into())];
+        p.extend(prose(" (declared in `expect_fail`, yet every check passes: remove the declaration, or find what changed):"));
+        s.push(Block::Para(p));
+        s.push(Block::List(o.unexpected_passes.iter().map(|g| vec![text(g.to_string())]).collect()));
+    }
+    s
+}
+
+pub fn counts(r: &Results) -> Section {
+    let mut areas: Vec<(&str, [usize; 4])> = vec![];
+    for c in &r.checks {
+        let a = area(c);
+        let i = match areas.iter().position(|x| x.0 == a) {
+            Some(i) => i,
+            None => {
+                areas.push((a, [0; 4]));
+                areas.len() - 1
+            }
+        };
+        let e = &mut areas[i].1;
+        if c.pass {
+            e[0] += 1;
+        } else if crate::run::expect::expected(&r.expectations, c) {
+            e[1] += 1;
+        } else {
+            e[2] += 1;
+        }
+        e[3] += 1;
+    }
+    let mut t = Table::new(&["area", "checks", "pass", "fail, expected", "fail, unexpected"]);
+    let mut total = [0usize; 4];
+    for (a, e) in &areas {
+        for k in 0..4 {
+            total[k] += e[k];
+        }
+        let unexpected = if e[2] > 0 { vec![Inline::Status(Tone::Bad, e[2].to_string())] } else { cell("0") };
+        t.row_cells(vec![cell(*a), cell(e[3].to_string()), cell(e[0].to_string()), cell(e[1].to_string()), unexpected]);
+    }
+    t.row_cells(vec![vec![bold("all")], vec![bold(total[3].to_string())], vec![bold(total[0].to_string())], vec![bold(total[1].to_string())], vec![bold(total[2].to_string())]]);
+    Section::new("Counts").block(Block::Table(t))
+}
+
+pub fn environment(r: &Results) -> Section {
+    let e = &r.env;
+    let mut t = Table::new(&["what", "value"]);
+    for (k, v) in [
+        ("date (UTC)", e.date.clone()),
+        ("commit", e.commit.clone()),
+        ("branch", e.branch.clone()),
+        ("seed", e.seed.to_string()),
+        ("host", e.host.clone()),
+        ("surfbench", e.version.clone()),
+        ("threads", e.threads.to_string()),
+        ("run time", format!("{:.1} s", e.run_seconds)),
+        ("shard", e.shard.clone().unwrap_or_else(|| "— (unsharded)".into())),
+        ("cases", r.cases.len().to_string()),
+    ] {
+        t.row(vec![k.into(), v]);
+    }
+    Section::new("Environment").block(Block::Table(t))
+}

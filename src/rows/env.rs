@@ -1,0 +1,51 @@
+//! The environment of a run (`run.json`, the report's header, `summary.json`): when, where,
+//! from which commit, with which seed and threads, and how long it took.
+
+use serde::{Deserialize, Serialize};
+
+/// Where and how a run happened.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct Environment {
+    /// Start of the run, UTC, RFC 3339.
+    pub date: String,
+    /// The git commit of the working directory (or `$SURFBENCH_COMMIT`, `$GITHUB_SHA`), else `unknown`.
+    pub commit: String,
+    /// The git branch (or `$GITHUB_REF_NAME`), else `unknown`.
+    pub branch: String,
+    pub host: String,
+    /// surfbench's version.
+    pub version: String,
+    pub seed: u64,
+    pub threads: usize,
+    /// Wall-clock seconds of the run (of the slowest shard after a merge).
+    pub run_seconds: f64,
+    /// `K/N` for a shard; after a merge, the shards merged (`1..N/N`).
+    pub shard: Option<String>,
+}
+
+/// A UTC date-time from seconds since the Unix epoch (proleptic Gregorian calendar).
+pub fn rfc3339(secs: u64) -> String {
+    let days = (secs / 86_400) as i64;
+    let rem = secs % 86_400;
+    // Howard Hinnant's civil_from_days.
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + (m <= 2) as i64;
+    format!("{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z", rem / 3600, rem % 3600 / 60, rem % 60)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn dates() {
+        assert_eq!(super::rfc3339(0), "1970-01-01T00:00:00Z");
+        assert_eq!(super::rfc3339(951_782_400), "2000-02-29T00:00:00Z");
+        assert_eq!(super::rfc3339(1_797_375_599), "2026-12-15T22:59:59Z");
+    }
+}
