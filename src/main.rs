@@ -55,7 +55,8 @@ enum Cmd {
     /// Run case files and write the report into DIR: index.html and report.md (the verdict
     /// first), summary.json, junit.xml, checks.csv, summary.csv, lecture.csv, findings.csv,
     /// timings.csv, solvers.csv, sweeps.csv, pareto.csv, embree.csv, images.csv, work.csv,
-    /// expect.csv, run.json, plots/, images/, and with --baseline compare.md, compare.csv.
+    /// expect.csv, run.json, plots/ (indexed in plots.csv), images/, and with --baseline
+    /// compare.md, compare.csv.
     ///
     /// Exit status: 0 when every check passes (declared expected failures excepted) and
     /// nothing regressed, 1 when a check fails, an expected failure starts passing or a
@@ -147,12 +148,31 @@ enum Cmd {
     },
 }
 
+/// "Did you mean" for a mistyped subcommand that clap's own similarity misses (a swap of
+/// two letters, e.g. `rnu`): the subcommand within two edits.
+fn subcommand_tip(e: &clap::Error) -> Option<String> {
+    use clap::error::{ContextKind, ContextValue};
+    if e.kind() != clap::error::ErrorKind::InvalidSubcommand || e.get(ContextKind::SuggestedSubcommand).is_some() {
+        return None;
+    }
+    let Some(ContextValue::String(typed)) = e.get(ContextKind::InvalidSubcommand) else {
+        return None;
+    };
+    let cmd = <Cli as clap::CommandFactory>::command();
+    let names: Vec<String> = cmd.get_subcommands().map(|c| c.get_name().to_string()).collect();
+    let best = surfbench::spec::error::closest(typed, names.iter().map(String::as_str).filter(|n| n.len() > 2))?;
+    (surfbench::spec::error::edit_distance(typed, best) <= 2).then(|| format!("tip: did you mean `{best}`? (`surfbench {best} --help`)"))
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
             let code = if e.use_stderr() { 2 } else { 0 };
             let _ = e.print();
+            if let Some(tip) = subcommand_tip(&e) {
+                eprintln!("{tip}");
+            }
             return ExitCode::from(code);
         }
     };

@@ -71,6 +71,14 @@ fn write_images(dir: &Path, images: &[Image]) -> anyhow::Result<()> {
     crate::report::plots::legend::write(&d.join("legend.png"))
 }
 
+/// A row of `plots.csv`: which plot draws which series.
+#[derive(Serialize)]
+struct PlotRow {
+    file: String,
+    title: String,
+    series: String,
+}
+
 /// `run.json`: the environment and the cases of a run.
 #[derive(Serialize, Deserialize)]
 struct RunFile {
@@ -100,6 +108,11 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis) -> anyhow::Result<()> {
     write_csv(&dir.join("sweeps.csv"), &a.sweeps, &crate::analysis::sweeps::SWEEP_COLUMNS)?;
     write_images(dir, &r.images)?;
     let plots = crate::report::plots::write_all(&dir.join("plots"), r, a)?;
+    let index: Vec<PlotRow> = plots
+        .iter()
+        .flat_map(|p| p.series.iter().map(move |s| PlotRow { file: p.file.clone(), title: p.title.clone(), series: s.clone() }))
+        .collect();
+    write_csv(&dir.join("plots.csv"), &index, &["file", "title", "series"])?;
     let doc = crate::report::sections::document(r, a, &plots);
     std::fs::write(dir.join("report.md"), crate::report::markdown::render(&doc))?;
     std::fs::write(dir.join("index.html"), crate::report::html::render(&doc))?;

@@ -1,0 +1,192 @@
+//! The report for its readers: the verdict first, machine-readable outputs that parse,
+//! Markdown tables whose rows keep their width, every method drawn, honest statistics, and
+//! the CLI's manners.
+
+mod common;
+use common::{bin, repo, run, run_quiet, tmpdir, write_case};
+use std::io::Read;
+use std::process::Stdio;
+
+/// A small run with intersections (many methods), formulas and a failing expectation.
+fn small_report(name: &str) -> std::path::PathBuf {
+    let d = tmpdir(name);
+    let out = d.join("o");
+    let o = run_quiet(&["run", repo("cases/lecture/rays.toml").to_str().unwrap(), repo("cases/lecture/sphere.toml").to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    out
+}
+
+#[test]
+fn summary_json_and_junit_xml_parse_and_say_how_the_run_went() {
+    let out = small_report("machine");
+    let py = "import json,sys,xml.dom.minidom as m\nj=json.load(open(sys.argv[1]))\nassert j['status']=='pass' and j['exit_code']==0, j['status']\nassert j['totals']['checks']>1000 and j['environment']['seed']==0\nassert all(isinstance(r['err_max'],(int,float)) or r['err_max'] in ('inf','nan') for r in j['summary'])\nassert {'formulas','methods','areas','regressions'} <= set(j)\nx=m.parse(sys.argv[2])\nts=x.getElementsByTagName('testsuites')[0]\nassert int(ts.getAttribute('tests'))==len(j['summary']), (ts.getAttribute('tests'), len(j['summary']))\nassert int(ts.getAttribute('failures'))==0\nassert len(x.getElementsByTagName('testcase'))==len(j['summary'])\nprint('ok')\n";
+    let o = std::process::Command::new("python3").args(["-c", py, out.join("summary.json").to_str().unwrap(), out.join("junit.xml").to_str().unwrap()]).output().expect("python3 runs");
+    assert!(o.status.success(), "{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    // --format json prints the same document on stdout.
+    let d = tmpdir("json-stdout");
+    let (code, stdout, _) = run(&["run", repo("cases/lecture/sphere.toml").to_str().unwrap(), "--out", d.join("o").to_str().unwrap(), "--quiet", "--format", "json"]);
+    assert_eq!(code, Some(0));
+    let v: serde_json::Value = serde_json::from_str(&stdout).expect("stdout is JSON");
+    assert_eq!(v["status"], "pass");
+}
+
+/// Split a Markdown table row into cells at unescaped `|`.
+fn cells(line: &str) -> usize {
+    let (mut n, mut esc) = (0usize, false);
+    for ch in line.trim().chars() {
+        match (ch, esc) {
+            ('\\', false) => esc = true,
+            ('|', false) => n += 1,
+            _ => esc = false,
+        }
+    }
+    n.saturating_sub(1)
+}
+
+#[test]
+fn markdown_rows_have_as_many_cells_as_their_header_and_the_verdict_comes_first() {
+    let out = small_report("markdown");
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let lines: Vec<&str> = md.lines().collect();
+    let mut tables = 0;
+    let mut i = 0;
+    while i + 1 < lines.len() {
+        if lines[i].starts_with('|') && lines[i + 1].starts_with("|---") {
+            tables += 1;
+            let width = cells(lines[i]);
+            let mut j = i + 2;
+            while j < lines.len() && lines[j].starts_with('|') {
+                assert_eq!(cells(lines[j]), width, "line {}: {}", j + 1, lines[j]);
+                j += 1;
+            }
+            i = j;
+        } else {
+            i += 1;
+        }
+    }
+    assert!(tables > 10, "{tables} tables");
+    let order = ["## Verdict", "## Counts", "## Environment", "**Contents:**", "## Findings"];
+    let at: Vec<usize> = order.iter().map(|h| md.find(h).unwrap_or_else(|| panic!("{h} missing"))).collect();
+    assert!(at.windows(2).all(|w| w[0] < w[1]), "{at:?}");
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    let (v, t) = (html.find("id=\"verdict\"").unwrap(), html.find("class=\"toc\"").unwrap());
+    assert!(v < html.find("id=\"environment\"").unwrap() && html.find("id=\"environment\"").unwrap() < t);
+    assert!(html.contains("name=\"viewport\""));
+}
+
+#[test]
+fn every_intersection_method_appears_in_a_plot() {
+    let out = small_report("plots");
+    let mut methods = std::collections::BTreeSet::new();
+    for r in csv::Reader::from_path(out.join("checks.csv")).unwrap().records() {
+        let r = r.unwrap();
+        if &r[6] == "t-rel" {
+            methods.insert(r[3].to_string());
+        }
+    }
+    assert!(methods.len() > 8, "{methods:?}: more than a plot holds");
+    let drawn: std::collections::BTreeSet<String> = csv::Reader::from_path(out.join("plots.csv")).unwrap().records().map(|r| r.unwrap()[2].to_string()).collect();
+    let missing: Vec<_> = methods.iter().filter(|m| !drawn.contains(*m)).collect();
+    assert!(missing.is_empty(), "not in any plot: {missing:?}");
+    for r in csv::Reader::from_path(out.join("plots.csv")).unwrap().records() {
+        assert!(out.join("plots").join(format!("{}.png", &r.unwrap()[0])).exists());
+    }
+}
+
+#[test]
+fn no_statistic_is_an_interpolation_against_a_cap() {
+    // Rays at the heart's axes have triple roots that solvers split (wrong counts, ∞).
+    let out = small_report("stats");
+    let text = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    for r in csv::Reader::from_reader(text.as_bytes()).records() {
+        let r = r.unwrap();
+        for i in 8..=10 {
+            let v: f64 = r[i].parse().unwrap();
+            assert!(v.is_infinite() || v.is_nan() || v < 1e300, "{}: {v}", &r[i]);
+        }
+    }
+    assert!(text.contains(",inf,"), "some statistic is ∞");
+}
+
+#[test]
+fn a_baseline_regression_fails_the_run_and_heads_the_report() {
+    let d = tmpdir("baseline");
+    // FD derivatives: errors ~1e-9, well above the comparison's 4ε floor.
+    let case = write_case(&d, "c.toml", "name='c'\nsamples=4\nformulas=['4.1b']\nmethods=['fd-h1e-4']\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n");
+    let base = d.join("base");
+    assert_eq!(run_quiet(&["run", &case, "--out", base.to_str().unwrap()]).status.code(), Some(0));
+    // Pretend the baseline was 1000× more accurate.
+    let p = base.join("summary.csv");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let mut rows: Vec<csv::StringRecord> = csv::Reader::from_reader(text.as_bytes()).records().map(|r| r.unwrap()).collect();
+    let header = csv::Reader::from_reader(text.as_bytes()).headers().unwrap().clone();
+    for r in rows.iter_mut() {
+        let e: f64 = r[8].parse().unwrap();
+        let mut v: Vec<String> = r.iter().map(String::from).collect();
+        v[8] = format!("{:e}", e / 1000.0);
+        *r = csv::StringRecord::from(v);
+    }
+    let mut w = csv::Writer::from_path(&p).unwrap();
+    w.write_record(&header).unwrap();
+    for r in &rows {
+        w.write_record(r).unwrap();
+    }
+    w.flush().unwrap();
+    let out = d.join("new");
+    let o = run_quiet(&["run", &case, "--out", out.to_str().unwrap(), "--baseline", base.to_str().unwrap(), "--error-factor", "2"]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(1), "{stdout}");
+    assert!(stdout.starts_with("FAIL") && stdout.contains("REGRESSION error-growth"), "{stdout}");
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let verdict = &md[md.find("## Verdict").unwrap()..md.find("## Counts").unwrap()];
+    assert!(verdict.contains("**FAIL**") && verdict.contains("error-growth"), "{verdict}");
+    let csv_text = std::fs::read_to_string(out.join("compare.csv")).unwrap();
+    assert_eq!(csv_text.lines().filter(|l| l.starts_with("kind,")).count(), 1, "one header: {csv_text}");
+    assert!(csv_text.lines().next().unwrap().ends_with(",ratio"));
+    // An infinite factor would turn the check off: refused.
+    let (code, _, err) = run(&["compare", base.to_str().unwrap(), out.to_str().unwrap(), "--error-factor", "inf"]);
+    assert_eq!(code, Some(2), "{err}");
+}
+
+#[test]
+fn cli_manners() {
+    // A broken pipe ends quietly.
+    let mut child = bin().arg("tolerances").stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    let mut first = [0u8; 8];
+    child.stdout.as_mut().unwrap().read_exact(&mut first).unwrap();
+    drop(child.stdout.take());
+    let status = child.wait().unwrap();
+    let mut err = String::new();
+    child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+    assert!(!err.contains("panicked") && status.code() == Some(0), "{status:?} {err}");
+    // A mistyped subcommand gets a suggestion.
+    let (code, _, err) = run(&["rnu"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("did you mean `run`"), "{err}");
+    // Negative numbers reach our own messages.
+    let (code, _, err) = run(&["run", "--threads", "-1"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("--threads -1: accepted is 1 or more"), "{err}");
+    // A filter that matches nothing is an error, and nothing is written.
+    let d = tmpdir("filter");
+    let (code, _, err) = run(&["run", repo("cases/lecture/sphere.toml").to_str().unwrap(), "--filter", "nomatch*", "--out", d.join("o").to_str().unwrap()]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("matches no work item"), "{err}");
+    assert!(!d.join("o").exists());
+    // Long help lines wrap.
+    let (_, help, _) = run(&["run", "--help"]);
+    assert!(help.lines().all(|l| l.chars().count() <= 120), "{help}");
+}
+
+#[test]
+fn a_hex_float_radius_runs_and_the_worst_input_replays() {
+    let d = tmpdir("hex");
+    let case = write_case(&d, "h.toml", "name='h'\nsamples=1\nformulas=['4.1b']\nmethods=['autodiff']\n[[surface]]\nname='s'\nkind='sphere'\nradius=\"0x1.8p+0\"\npoints=[[\"0x1.8p+0\", 0, 0]]\n");
+    let out = d.join("o");
+    let o = run_quiet(&["run", &case, "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let checks = std::fs::read_to_string(out.join("checks.csv")).unwrap();
+    assert!(checks.contains("p=0x1.8p+0,0x0p+0,0x0p+0"), "{checks}");
+    // K = 1/R² = 4/9 exactly in the reference.
+    assert!(checks.contains("4.4444444444444442e-1"), "{checks}");
+}
