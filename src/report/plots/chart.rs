@@ -205,6 +205,14 @@ where
     for sep in [y.zero.map(|z| z.0), y.inf.map(|i| i.0)].into_iter().flatten() {
         chart.draw_series(DashedLineSeries::new(vec![(xa, sep), (xb, sep)], 2, 4, grey.stroke_width(1))).map_err(e)?;
     }
+    // Name the bands where they are (a log axis may put no tick in them).
+    let band_font = ("sans-serif", 12).into_font().color(&grey);
+    if let Some((_, at)) = y.inf {
+        chart.draw_series(std::iter::once(Text::new("∞", (xa, at), band_font.clone()))).map_err(e)?;
+    }
+    if let Some((_, at)) = y.zero {
+        chart.draw_series(std::iter::once(Text::new("0", (xa, at), band_font.clone()))).map_err(e)?;
+    }
     if y.zero.is_some() {
         legend.push((Glyph::Cross, grey, "0 band: exact zeros".into()));
     }

@@ -199,7 +199,12 @@ fn solvers(w: &mut Writer, r: &Results) -> anyhow::Result<()> {
         let err = |s: &crate::rows::solver::SolverRow| crate::checks::solvers::front_error(s);
         let series: Vec<Series> = mine.iter().map(|s| Series { name: s.solver.clone(), points: vec![(s.ns_median, err(s))] }).collect();
         let front: Vec<(f64, f64)> = mine.iter().filter(|s| s.pareto).map(|s| (s.ns_median, err(s))).collect();
-        let mut c = Chart::new(format!("Speed against accuracy: {f}"), "median ns per solve", "max relative error (∞: a wrong, missed or spurious root)", series);
+        let title = if front.is_empty() {
+            format!("Speed against accuracy: {f} (no front: every solver has a wrong, missed or spurious root)")
+        } else {
+            format!("Speed against accuracy: {f}")
+        };
+        let mut c = Chart::new(title, "median ns per solve", "max relative error (∞: a wrong, missed or spurious root)", series);
         c.log_x = true;
         c.mark = Mark::Points;
         c.label_points = true;
