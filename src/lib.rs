@@ -148,5 +148,7 @@ pub fn run(cases: &[Case], opt: &RunOptions) -> Results {
 /// when a baseline is given, the comparison with it. The analysis says how the run went
 /// (`exit_code()`: 0 pass, 1 a failure or a regression).
 pub fn write_report(dir: &Path, results: &Results, baseline: Option<&analysis::compare::Comparison>) -> Result<Analysis, Error> {
-    report::write(dir, results, baseline).map_err(|e| Error::Report(format!("writing {}: {e}", dir.display())))
+    let inputs: Vec<PathBuf> = results.cases.iter().map(|c| PathBuf::from(&c.file)).collect();
+    let out = report::OutDir::claim(dir, &inputs).map_err(Error::Usage)?;
+    report::write(&out, results, baseline).map_err(|e| Error::Report(format!("writing {}: {e}", dir.display())))
 }

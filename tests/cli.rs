@@ -479,6 +479,7 @@ fn compare_detects_an_injected_regression() {
     let max: f64 = f[8].parse().unwrap();
     f[8] = format!("{:e}", max.max(1e-16) * 1000.0);
     f[7] = "1".into();
+    f[6] = (f[6].parse::<usize>().unwrap() - 1).to_string();
     lines[row] = f.join(",");
     let bad = d.join("bad");
     std::fs::create_dir_all(&bad).unwrap();
@@ -492,7 +493,7 @@ fn compare_detects_an_injected_regression() {
     assert!(
         out.contains("new-failure")
             && out.contains("error-growth")
-            && out.contains("torus | 4.1b | autodiff"),
+            && out.contains("torus \\| 4.1b \\| autodiff"),
         "{out}"
     );
     assert_eq!(

@@ -159,7 +159,7 @@ pub fn render(
                 case: case.into(),
                 surface: surface.to_string(),
                 camera: cam.name.clone(),
-                file: format!("{stem}-{}", x.name().replace([':', '/', '@'], "_")),
+                file: crate::rows::image::file_stem(&format!("{stem}-{}", x.name().replace([':', '/', '@'], "_"))),
                 title: format!(
                     "{}, camera {}: {} — worst {worst:.1e}, {missed} missed, {spurious} spurious",
                     surface,
@@ -196,7 +196,7 @@ pub fn render(
                 case: case.into(),
                 surface: surface.to_string(),
                 camera: cam.name.clone(),
-                file: format!("{stem}-{what}"),
+                file: crate::rows::image::file_stem(&format!("{stem}-{what}")),
                 title: format!("{}, camera {}: {note}", surface, cam.name),
                 png: encode(n, n, &buf)?,
             });

@@ -1,6 +1,6 @@
 //! `surfbench run` and `surfbench merge`.
 
-use super::{out, outln, usage};
+use super::{outln, usage};
 use surfbench::analysis::compare::{Baseline, Comparison, Factors};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -83,6 +83,11 @@ pub fn run(a: RunArgs) -> u8 {
             return usage(format!("--filter `{pattern}` matches no work item; items are `case/surface`, e.g. {}", some.join(", ")));
         }
     }
+    let files: Vec<PathBuf> = cases.iter().map(|c| c.file.clone()).collect();
+    let out_dir = match surfbench::report::OutDir::claim(&a.out, &files) {
+        Ok(o) => o,
+        Err(e) => return usage(e),
+    };
     if let Some(n) = a.threads {
         if rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global().is_err() {
             return usage("could not start the worker threads");
@@ -112,7 +117,7 @@ pub fn run(a: RunArgs) -> u8 {
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    finish(&a.out, &result, base.as_ref(), a.report.json)
+    finish(&out_dir, &result, base.as_ref(), a.report.json)
 }
 
 pub fn merge(dirs: &[PathBuf], out_dir: &Path, report: ReportArgs) -> u8 {
@@ -120,19 +125,30 @@ pub fn merge(dirs: &[PathBuf], out_dir: &Path, report: ReportArgs) -> u8 {
         Ok(b) => b,
         Err(e) => return usage(e),
     };
+    if dirs.iter().any(|d| std::fs::canonicalize(d).ok() == std::fs::canonicalize(out_dir).ok()) {
+        return usage(format!("--out {} is one of the shards being merged; write the merge elsewhere", out_dir.display()));
+    }
+    let out = match surfbench::report::OutDir::claim(out_dir, dirs) {
+        Ok(o) => o,
+        Err(e) => return usage(e),
+    };
     match surfbench::report::merge(dirs) {
-        Ok(r) => finish(out_dir, &r, base.as_ref(), report.json),
-        Err(e) => usage(e),
+        Ok(r) => finish(&out, &r, base.as_ref(), report.json),
+        Err(e) => {
+            out.abandon(None);
+            usage(format!("merge refused: {e}"))
+        }
     }
 }
 
-fn finish(dir: &Path, result: &Results, base: Option<&Comparison>, json: bool) -> u8 {
-    let a = match surfbench::write_report(dir, result, base) {
+fn finish(out: &surfbench::report::OutDir, result: &Results, base: Option<&Comparison>, json: bool) -> u8 {
+    let dir = out.path.as_path();
+    let a = match surfbench::report::write(out, result, base) {
         Ok(a) => a,
-        Err(e) => return usage(e),
+        Err(e) => return usage(format!("writing {}: {e}", dir.display())),
     };
     if json {
-        out(&surfbench::report::machine::summary_json(result, &a));
+        super::out(&surfbench::report::machine::summary_json(result, &a));
         return a.exit_code() as u8;
     }
     let fails = result.checks.iter().filter(|c| !c.pass).count();

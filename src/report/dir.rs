@@ -13,7 +13,8 @@ use crate::rows::work::{EXPECT_COLUMNS, WORK_COLUMNS};
 use crate::rows::{Check, Results, TimingRow, WorkItem, CHECK_COLUMNS};
 use crate::spec::Expectation;
 use serde::{Deserialize, Serialize};
-use std::path::{Path, PathBuf};
+use crate::report::outdir::OutDir;
+use std::path::Path;
 
 pub fn write_csv<T: Serialize>(path: &Path, rows: &[T], header: &[&str]) -> anyhow::Result<()> {
     let mut w = csv::WriterBuilder::new().has_headers(!rows.is_empty()).from_path(path)?;
@@ -43,6 +44,9 @@ fn read_images(dir: &Path) -> anyhow::Result<Vec<Image>> {
     }
     let mut out = vec![];
     for r in read_csv::<ImageRow>(&index)? {
+        if !crate::report::manifest::safe_stem(&r.file) {
+            anyhow::bail!("{}: image file `{}` is not a plain file name (letters, digits, `._-@=`); refused", index.display(), r.file);
+        }
         let path = dir.join("images").join(format!("{}.png", r.file));
         let png = std::fs::read(&path).map_err(|e| anyhow::anyhow!("{}: {e} (listed in {})", path.display(), index.display()))?;
         out.push(Image {
@@ -79,11 +83,12 @@ struct PlotRow {
     series: String,
 }
 
-/// `run.json`: the environment and the cases of a run.
+/// `run.json`: the environment, the cases and the manifest of a report folder.
 #[derive(Serialize, Deserialize)]
-struct RunFile {
-    env: crate::rows::env::Environment,
-    cases: Vec<crate::rows::CaseRef>,
+pub struct RunFile {
+    pub env: crate::rows::env::Environment,
+    pub cases: Vec<crate::rows::CaseRef>,
+    pub manifest: crate::report::manifest::Manifest,
 }
 
 /// Write every file of the report into `dir`.
@@ -96,7 +101,6 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis) -> anyhow::Result<()> {
     write_csv(&dir.join("summary.csv"), &a.summary, &SUMMARY_COLUMNS)?;
     write_csv(&dir.join("work.csv"), &r.items, &WORK_COLUMNS)?;
     write_csv(&dir.join("expect.csv"), &r.expectations, &EXPECT_COLUMNS)?;
-    std::fs::write(dir.join("run.json"), serde_json::to_string_pretty(&RunFile { env: r.env.clone(), cases: r.cases.clone() })?)?;
     std::fs::write(dir.join("summary.json"), crate::report::machine::summary_json(r, a))?;
     std::fs::write(dir.join("junit.xml"), crate::report::machine::junit(r, a))?;
     if let Some((base, regs)) = &a.regressions {
@@ -116,43 +120,42 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis) -> anyhow::Result<()> {
     let doc = crate::report::sections::document(r, a, &plots);
     std::fs::write(dir.join("report.md"), crate::report::markdown::render(&doc))?;
     std::fs::write(dir.join("index.html"), crate::report::html::render(&doc))?;
+    let images: Vec<String> = r.images.iter().map(|i| i.file.clone()).collect();
+    let manifest = crate::report::manifest::make(dir, &r.cases_hash, r.env.seed, r.shard, r.items_total, &images).map_err(|e| anyhow::anyhow!(e))?;
+    std::fs::write(dir.join("run.json"), serde_json::to_string_pretty(&RunFile { env: r.env.clone(), cases: r.cases.clone(), manifest })?)?;
     Ok(())
 }
 
-/// Write the report into `out`, atomically (temporary directory, then rename).
-pub fn write(out: &Path, r: &Results, base: Option<&crate::analysis::compare::Comparison>) -> anyhow::Result<Analysis> {
+/// Write the report into the claimed folder `out`: into a temporary sibling, then swapped in.
+pub fn write(out: &OutDir, r: &Results, base: Option<&crate::analysis::compare::Comparison>) -> anyhow::Result<Analysis> {
     let a = Analysis::with_baseline(r, base);
-    let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent)?;
-    let stem = out.file_name().and_then(|s| s.to_str()).unwrap_or("out");
-    let tmp: PathBuf = parent.join(format!(".tmp-{stem}-{}", std::process::id()));
-    if tmp.exists() {
-        std::fs::remove_dir_all(&tmp)?;
-    }
-    std::fs::create_dir_all(&tmp)?;
-    if let Err(e) = write_files(&tmp, r, &a) {
-        let _ = std::fs::remove_dir_all(&tmp);
+    let tmp = out.temp().map_err(|e| anyhow::anyhow!(e))?;
+    if let Err(e) = write_files(&tmp, r, &a).and_then(|_| out.replace(&tmp).map_err(|e| anyhow::anyhow!(e))) {
+        out.abandon(Some(&tmp));
         return Err(e);
-    }
-    let old = parent.join(format!(".old-{stem}-{}", std::process::id()));
-    if out.exists() {
-        std::fs::rename(out, &old)?;
-    }
-    std::fs::rename(&tmp, out)?;
-    if old.exists() {
-        std::fs::remove_dir_all(&old)?;
     }
     Ok(a)
 }
 
+/// Read `run.json` of a report folder.
+pub fn read_run(dir: &Path) -> Result<RunFile, String> {
+    let p = dir.join("run.json");
+    let text = std::fs::read_to_string(&p).map_err(|e| format!("{}: {e} (is {} a surfbench report folder?)", p.display(), dir.display()))?;
+    serde_json::from_str(&text).map_err(|e| format!("{}: {e}", p.display()))
+}
+
 /// Read a report directory back (for `surfbench merge`).
+/// Every file is checked against the folder's manifest first.
 pub fn read(dir: &Path) -> anyhow::Result<Results> {
     let expect = dir.join("expect.csv");
-    let run: RunFile = serde_json::from_str(&std::fs::read_to_string(dir.join("run.json")).map_err(|e| anyhow::anyhow!("{}: {e}", dir.join("run.json").display()))?)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", dir.join("run.json").display()))?;
+    let run = read_run(dir).map_err(|e| anyhow::anyhow!(e))?;
+    crate::report::manifest::verify(dir, &run.manifest).map_err(|e| anyhow::anyhow!(e))?;
     Ok(Results {
         env: run.env,
         cases: run.cases,
+        cases_hash: run.manifest.cases_hash.clone(),
+        shard: run.manifest.shard,
+        items_total: run.manifest.items_total,
         items: read_csv::<WorkItem>(&dir.join("work.csv"))?,
         expectations: if expect.exists() { read_csv::<Expectation>(&expect)? } else { vec![] },
         checks: read_csv::<Check>(&dir.join("checks.csv"))?,
@@ -161,54 +164,4 @@ pub fn read(dir: &Path) -> anyhow::Result<Results> {
         embree: read_csv::<EmbreeRow>(&dir.join("embree.csv"))?,
         images: read_images(dir)?,
     })
-}
-
-/// Merge shard report directories into one: rows in the unsharded order (by work index).
-pub fn merge(dirs: &[PathBuf]) -> anyhow::Result<Results> {
-    let mut parts = vec![];
-    for d in dirs {
-        parts.push(read(d)?);
-    }
-    let mut items: Vec<(WorkItem, usize)> = vec![];
-    for (p, r) in parts.iter().enumerate() {
-        for it in &r.items {
-            if items.iter().any(|(x, _)| x.index == it.index) {
-                anyhow::bail!("work item {} ({}) appears in more than one shard", it.index, it.label());
-            }
-            items.push((it.clone(), p));
-        }
-    }
-    items.sort_by_key(|(it, _)| it.index);
-    let mut out = Results::default();
-    // The merged environment: the first shard's, with the slowest shard's run time.
-    if let Some(first) = parts.first() {
-        out.env = first.env.clone();
-        out.env.run_seconds = parts.iter().map(|p| p.env.run_seconds).fold(0.0, f64::max);
-        out.env.shard = Some(format!("merged from {} shards", parts.len()));
-        out.cases = first.cases.clone();
-    }
-    for r in &parts {
-        for e in &r.expectations {
-            if !out.expectations.contains(e) {
-                out.expectations.push(e.clone());
-            }
-        }
-    }
-    for (it, p) in &items {
-        let r = &parts[*p];
-        let subject = it.subject();
-        let (case, surface) = (it.case.as_str(), subject.to_string());
-        out.checks.extend(r.checks.iter().filter(|c| c.case == case && c.subject == subject).cloned());
-        match &it.kind {
-            crate::rows::WorkKind::Solvers => out.solvers.extend(r.solvers.iter().filter(|s| s.case == case).cloned()),
-            crate::rows::WorkKind::Exercises => {}
-            crate::rows::WorkKind::Surface { .. } => {
-                out.images.extend(r.images.iter().filter(|i| i.case == case && i.surface == surface).cloned());
-                out.embree.extend(r.embree.iter().filter(|e| e.case == case && e.surface == surface).cloned());
-                out.timings.extend(r.timings.iter().filter(|t| t.case == case && t.surface.to_string() == surface).cloned());
-            }
-        }
-        out.items.push(it.clone());
-    }
-    Ok(out)
 }

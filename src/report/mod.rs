@@ -5,8 +5,13 @@ pub mod dir;
 pub mod doc;
 pub mod html;
 pub mod machine;
+pub mod manifest;
 pub mod markdown;
+pub mod merge;
+pub mod outdir;
 pub mod plots;
 pub mod sections;
 
-pub use dir::{merge, read, write};
+pub use dir::{read, write};
+pub use merge::merge;
+pub use outdir::OutDir;

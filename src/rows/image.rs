@@ -37,3 +37,16 @@ impl From<&Image> for ImageRow {
         }
     }
 }
+
+/// A file stem from names: letters, digits and `._-@=` kept, anything else `_`, at most
+/// 150 characters (the names themselves stay as they are in the CSV files).
+pub fn file_stem(s: &str) -> String {
+    let mut out: String = s.chars().take(150).map(|c| if c.is_ascii_alphanumeric() || "._-@=".contains(c) { c } else { '_' }).collect();
+    while out.contains("..") {
+        out = out.replace("..", "_.");
+    }
+    if out.starts_with('.') || out.is_empty() {
+        out.insert(0, '_');
+    }
+    out
+}

@@ -27,6 +27,12 @@ pub struct Results {
     /// Where and how the run happened.
     pub env: env::Environment,
     pub items: Vec<WorkItem>,
+    /// SHA-256 of the cases run (names and file contents): shards of one run share it.
+    pub cases_hash: String,
+    /// (K, N) when this is one shard of a run.
+    pub shard: Option<(usize, usize)>,
+    /// Work items of the whole (unsharded) run.
+    pub items_total: usize,
     /// The cases run: name and file (for the repro commands).
     pub cases: Vec<CaseRef>,
     /// The declared expected failures of the cases run.

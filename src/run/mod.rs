@@ -17,9 +17,23 @@ use crate::spec::Case;
 pub fn run(cases: &[Case], opt: &RunOptions, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Results {
     let start = std::time::Instant::now();
     let env = env::capture(opt.seed, opt.shard);
-    let jobs = plan::select(plan::all(cases), opt);
+    let all = plan::all(cases);
+    let items_total = all.len();
+    let jobs = plan::select(all, opt);
     let mut r = execute::execute(jobs, opt.seed, progress);
     r.expectations = cases.iter().flat_map(|c| c.expect_fail.iter().cloned()).collect();
+    r.items_total = items_total;
+    r.shard = opt.shard;
+    r.cases_hash = {
+        use sha2::Digest;
+        let mut h = sha2::Sha256::new();
+        for c in cases {
+            h.update(c.name.as_bytes());
+            h.update([0]);
+            h.update(c.source_hash.as_bytes());
+        }
+        h.finalize().iter().map(|b| format!("{b:02x}")).collect()
+    };
     r.cases = cases
         .iter()
         .map(|c| crate::rows::CaseRef {

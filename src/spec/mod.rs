@@ -30,6 +30,8 @@ use surfaces::Located;
 #[derive(Debug, Clone)]
 pub struct Case {
     pub file: PathBuf,
+    /// SHA-256 of the file's text (shards of one run share their cases).
+    pub source_hash: String,
     pub name: String,
     pub description: String,
     pub samples: usize,
@@ -171,6 +173,10 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
     }
     Ok(Case {
         file: path.to_path_buf(),
+        source_hash: {
+            use sha2::Digest;
+            sha2::Sha256::digest(text.as_bytes()).iter().map(|b| format!("{b:02x}")).collect()
+        },
         name: raw.name,
         description: raw.description,
         samples: raw.samples,

@@ -35,13 +35,9 @@ pub struct Plot {
     pub series: Vec<String>,
 }
 
-/// A file-name-safe form of a name: letters, digits, `.`, `_`, `-` (others become `_`).
+/// A file-name-safe form of a name (see [`crate::rows::image::file_stem`]).
 pub fn file_name(s: &str) -> String {
-    let mut out: String = s.chars().take(120).map(|c| if c.is_ascii_alphanumeric() || "._-".contains(c) { c } else { '_' }).collect();
-    if out.starts_with('.') {
-        out.insert(0, '_');
-    }
-    out
+    crate::rows::image::file_stem(s)
 }
 
 struct Writer<'a> {
