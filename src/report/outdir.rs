@@ -22,8 +22,10 @@ pub struct OutDir {
     pub path: PathBuf,
     parent: PathBuf,
     stem: String,
-    /// The lock: an open handle of the folder, `flock`ed; released with it.
+    /// The locks: open handles of the folder and of the new report once it is swapped in,
+    /// `flock`ed; released with the process.
     _lock: File,
+    new_lock: std::cell::RefCell<Option<File>>,
     /// Whether this run created the (empty) folder, so a failed write removes it again.
     created: bool,
 }
@@ -124,6 +126,7 @@ impl OutDir {
             parent,
             stem,
             _lock: File::open("/dev/null").map_err(|e| e.to_string())?,
+            new_lock: std::cell::RefCell::new(None),
             created: false,
         };
         o.recover()?;
@@ -152,7 +155,7 @@ impl OutDir {
     fn recover(&self) -> Result<(), String> {
         for (kind, pid, p) in leftovers(&self.parent, &self.stem) {
             if pid_alive(pid) && pid != std::process::id() {
-                continue;
+                return Err(format!("--out {}: another surfbench run (pid {pid}) is replacing this report folder; wait for it, or use another --out", self.path.display()));
             }
             if !has_marker(&p) {
                 continue;
@@ -175,6 +178,8 @@ impl OutDir {
         }
         std::fs::create_dir(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
         std::fs::write(tmp.join(MARKER), marker_text()).map_err(|e| e.to_string())?;
+        // Held once it becomes the report, so no run can claim it while this one finishes.
+        *self.new_lock.borrow_mut() = Some(lock(&tmp)?);
         Ok(tmp)
     }
 

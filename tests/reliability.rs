@@ -1,0 +1,180 @@
+//! Nothing outside `--out` is lost, `--out` survives kills and concurrent runs, and `merge`
+//! refuses shards that are not whole.
+
+mod common;
+use common::{bin, run, tmpdir, write_case};
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+use std::process::Stdio;
+
+const CASE: &str = "name='tiny'\nsamples=2\nformulas=['4.1b']\nmethods=['autodiff']\n[[surface]]\nname='a'\nkind='sphere'\nradius=1.0\n[[surface]]\nname='b'\nkind='torus'\nmajor=1.0\nminor=0.3\n[[surface]]\nname='c'\nkind='ellipsoid'\naxes=[1.0, 2.0, 0.5]\n";
+
+fn tiny(d: &Path) -> String {
+    write_case(d, "tiny.toml", CASE)
+}
+
+fn go(args: &[&str]) -> (Option<i32>, String) {
+    let (code, _, err) = run(args);
+    (code, err)
+}
+
+#[test]
+fn out_never_replaces_what_is_not_a_report() {
+    let d = tmpdir("out-foreign");
+    let case = tiny(&d);
+    // A folder with someone's file.
+    let thesis = d.join("mine");
+    std::fs::create_dir(&thesis).unwrap();
+    std::fs::write(thesis.join("thesis.tex"), "precious").unwrap();
+    let (code, err) = go(&["run", &case, "--out", thesis.to_str().unwrap(), "--quiet"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("not a surfbench report"), "{err}");
+    assert_eq!(std::fs::read_to_string(thesis.join("thesis.tex")).unwrap(), "precious");
+    // The folder of the case files.
+    let (code, err) = go(&["run", &case, "--out", d.to_str().unwrap(), "--quiet"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("holds the case file"), "{err}");
+    assert!(Path::new(&case).exists());
+    // A regular file, a device, `.`, `..`.
+    let file = d.join("notes.txt");
+    std::fs::write(&file, "keep").unwrap();
+    for out in [file.to_str().unwrap(), "/dev/null", ".", "..", "/"] {
+        let (code, err) = go(&["run", &case, "--out", out, "--quiet"]);
+        assert_eq!(code, Some(2), "{out}: {err}");
+    }
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep");
+    assert!(Path::new("/dev/null").exists());
+    // A report folder is replaced, and only it.
+    let out = d.join("report");
+    assert_eq!(go(&["run", &case, "--out", out.to_str().unwrap(), "--quiet"]).0, Some(0));
+    assert!(out.join(".surfbench-report").exists());
+    assert_eq!(go(&["run", &case, "--out", out.to_str().unwrap(), "--quiet"]).0, Some(0));
+    let names: Vec<String> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().to_string()).collect();
+    assert!(names.iter().all(|n| !n.starts_with(".surfbench-")), "leftovers: {names:?}");
+}
+
+/// Start a run that pauses inside the replace; return it once it says so.
+fn paused_run(case: &str, out: &Path, exchange: bool) -> std::process::Child {
+    let mut cmd = bin();
+    cmd.args(["run", case, "--out", out.to_str().unwrap(), "--quiet"]).env("SURFBENCH_TEST_HOOK", "pause-in-replace").stderr(Stdio::piped()).stdout(Stdio::null());
+    if !exchange {
+        cmd.env("SURFBENCH_NO_RENAME_EXCHANGE", "1");
+    }
+    let mut child = cmd.spawn().unwrap();
+    let mut line = String::new();
+    BufReader::new(child.stderr.as_mut().unwrap()).read_line(&mut line).unwrap();
+    assert!(line.contains("paused"), "{line}");
+    child
+}
+
+#[test]
+fn a_kill_in_the_replace_loses_nothing_and_a_second_run_refuses_while_one_writes() {
+    for exchange in [true, false] {
+        let d = tmpdir(&format!("kill-{exchange}"));
+        let case = tiny(&d);
+        let out = d.join("latest");
+        assert_eq!(go(&["run", &case, "--out", out.to_str().unwrap(), "--quiet"]).0, Some(0));
+        let before = std::fs::read(out.join("checks.csv")).unwrap();
+        let mut child = paused_run(&case, &out, exchange);
+        // A second run into the same folder refuses while the first holds it.
+        let (code, err) = go(&["run", &case, "--out", out.to_str().unwrap(), "--quiet"]);
+        assert_eq!(code, Some(2), "{err}");
+        assert!(err.contains("another surfbench run"), "{err}");
+        child.kill().unwrap(); // SIGKILL
+        child.wait().unwrap();
+        if exchange {
+            assert!(out.join("checks.csv").exists(), "the exchange never leaves the folder missing");
+        }
+        // The next run restores or cleans up, and succeeds.
+        let (code, err) = go(&["run", &case, "--out", out.to_str().unwrap(), "--quiet"]);
+        assert_eq!(code, Some(0), "{err}");
+        assert_eq!(std::fs::read(out.join("checks.csv")).unwrap(), before, "same seed, same rows");
+        let names: Vec<String> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().to_string()).collect();
+        assert!(names.iter().all(|n| !n.starts_with(".surfbench-")), "leftovers: {names:?}");
+    }
+}
+
+#[test]
+fn a_killed_fallback_replace_is_restored_by_the_next_run() {
+    let d = tmpdir("restore");
+    let case = tiny(&d);
+    let out = d.join("latest");
+    assert_eq!(go(&["run", &case, "--out", out.to_str().unwrap(), "--quiet"]).0, Some(0));
+    let mut child = paused_run(&case, &out, false);
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(!out.exists(), "killed between the two renames");
+    // Even a command that fails later restores the previous report first.
+    let (_, err) = go(&["run", &case, "--out", out.to_str().unwrap(), "--quiet", "--filter", "nomatch"]);
+    assert!(err.contains("matches no work item"), "{err}");
+    let (code, err) = go(&["run", &case, "--out", out.to_str().unwrap(), "--quiet"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.join("checks.csv").exists());
+}
+
+fn shards(d: &Path, case: &str, n: usize, seed: &str) -> Vec<String> {
+    (1..=n)
+        .map(|k| {
+            let s = d.join(format!("s{k}-{seed}"));
+            let (code, err) = go(&["run", case, "--out", s.to_str().unwrap(), "--shard", &format!("{k}/{n}"), "--seed", seed, "--quiet"]);
+            assert!(code.is_some_and(|c| c <= 1), "{err}");
+            s.to_str().unwrap().to_string()
+        })
+        .collect()
+}
+
+#[test]
+fn merge_refuses_shards_that_are_not_whole() {
+    let d = tmpdir("merge");
+    let case = tiny(&d);
+    let s = shards(&d, &case, 3, "0");
+    let merged = d.join("merged");
+    let m = |dirs: &[&str]| {
+        let mut a = vec!["merge"];
+        a.extend(dirs);
+        a.extend(["--out", merged.to_str().unwrap()]);
+        go(&a)
+    };
+    assert_eq!(m(&[&s[0], &s[1], &s[2]]).0, Some(0));
+    let (code, err) = m(&[&s[0], &s[2]]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("shard 2/3 is missing"), "{err}");
+    let (code, err) = m(&[&s[0], &s[1], &s[1]]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("both shard 2/3"), "{err}");
+    let other = shards(&d, &case, 3, "5");
+    let (code, err) = m(&[&s[0], &other[1], &s[2]]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("seed"), "{err}");
+    // Truncated, emptied, cut to its header, replaced by a folder.
+    let checks = Path::new(&s[1]).join("checks.csv");
+    let text = std::fs::read_to_string(&checks).unwrap();
+    for bad in [&text[..text.len() / 2], "", text.lines().next().unwrap()] {
+        std::fs::write(&checks, bad).unwrap();
+        let (code, err) = m(&[&s[0], &s[1], &s[2]]);
+        assert_eq!(code, Some(2), "{err}");
+        assert!(err.contains("checks.csv"), "{err}");
+    }
+    std::fs::remove_file(&checks).unwrap();
+    std::fs::create_dir(&checks).unwrap();
+    let (code, err) = m(&[&s[0], &s[1], &s[2]]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("checks.csv"), "{err}");
+    assert!(merged.join("checks.csv").exists(), "the earlier merge is intact");
+}
+
+#[test]
+fn merge_reads_only_files_inside_its_shards() {
+    let d = tmpdir("merge-paths");
+    let case = write_case(&d, "img.toml", "name='img'\nsamples=1\nformulas=['3.1']\n[rays]\nmethods=['sphere-geometric']\n[image]\nsize=8\ncameras=[{name='c', eye=[0.0,-4.0,0.0], look_at=[0.0,0.0,0.0], fov=40.0}]\n[[surface]]\nname='s'\nkind='sphere'\nradius=1.0\n");
+    let s = d.join("s");
+    assert_eq!(go(&["run", &case, "--out", s.to_str().unwrap(), "--quiet"]).0, Some(0));
+    std::fs::write(d.join("secret.png"), "outside").unwrap();
+    let idx = s.join("images.csv");
+    let text = std::fs::read_to_string(&idx).unwrap();
+    let first_file = text.lines().nth(1).unwrap().split(',').nth(3).unwrap().to_string();
+    std::fs::write(&idx, text.replacen(&first_file, "../../secret", 1)).unwrap();
+    let (code, err) = go(&["merge", s.to_str().unwrap(), "--out", d.join("m").to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("images.csv"), "{err}");
+}
