@@ -84,3 +84,21 @@ fn hostile_answers_exit_2_fast() {
     assert_eq!(run(&["exercise", "2", "--answer", &long]).0, Some(2));
     assert!(n >= 15);
 }
+
+#[test]
+fn huge_and_tiny_answers_are_never_judged_correct() {
+    // Wrong answers that once read "correct": the parallelism test overflowed.
+    for (id, a) in [("2", "[1e200, 0, 0]"), ("5a", "[1e155,0,0]"), ("3", "1e160*[1,0,0]"), ("4", "exp(400)*[0,1,0]")] {
+        let (code, out, err) = run(&["exercise", id, "--answer", a]);
+        assert_eq!(code, Some(1), "{id} {a}: {out}{err}");
+        assert!(out.starts_with("incorrect"), "{id} {a}: {out}");
+    }
+    // A right answer of any size with its digits intact is correct.
+    for a in ["cross(v, dD(s))*1e300", "cross(v, dD(s))*1e-300", "-7*cross(v, dD(s))"] {
+        assert_eq!(run(&["exercise", "2", "--answer", a]).0, Some(0), "{a}");
+    }
+    // One whose digits were lost (subnormal) or overflowed cannot be judged: exit 2, not "incorrect".
+    let (code, _, err) = run(&["exercise", "2", "--answer", "cross(v, dD(s))*1e-320"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("cannot be checked"), "{err}");
+}

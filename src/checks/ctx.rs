@@ -108,6 +108,23 @@ impl<'a> CheckCtx<'a> {
         });
     }
 
+    /// A row saying a bounded search or iteration gave up, with why.
+    pub fn gave_up(&mut self, label: Label, why: String) {
+        self.push(Measured {
+            label,
+            method: MethodId::None,
+            oracle: Oracle::None,
+            sample: 0,
+            metric: Metric::GaveUp,
+            error: f64::INFINITY,
+            tolerance: 0.0,
+            value: Value::Text(format!("gave up: {why}")),
+            reference: Value::text(""),
+            sweep: None,
+            input: Input::None,
+        });
+    }
+
     pub fn extend(&mut self, rows: Vec<Check>) {
         self.rows.extend(rows);
     }

@@ -12,7 +12,7 @@ use crate::geom::derivative::{implicit_autodiff, implicit_derivs, parametric_aut
 use crate::geom::formula::{Formula, FormulaValue, ImplicitPoint, Quantity};
 use crate::geom::implicit::Implicit;
 use crate::geom::surface::Model;
-use crate::inputs::samples::{samples, Sample};
+use crate::inputs::samples::{samples_or_why, Sample};
 use crate::rows::check::ulp_error;
 use crate::rows::{Input, Metric, MethodId, Oracle, Tag, Value};
 use crate::spec::{Case, CaseSurface};
@@ -98,7 +98,7 @@ fn agreement_checks(ctx: &mut CheckCtx, m: &Model, imp: &Implicit, at: &At, s: &
 
 /// The samples of a surface: its explicit parameters, its explicit points (located in the
 /// parametric form when it has one), then `case.samples` seeded random ones.
-pub fn sample_points(ctx: &CheckCtx, case: &Case, s: &CaseSurface) -> Vec<Sample> {
+pub fn sample_points(ctx: &CheckCtx, case: &Case, s: &CaseSurface) -> (Vec<Sample>, Option<String>) {
     let m = &s.model;
     let mut pts: Vec<Sample> = s
         .params
@@ -118,14 +118,19 @@ pub fn sample_points(ctx: &CheckCtx, case: &Case, s: &CaseSurface) -> Vec<Sample
         pts.push(Sample { p, st });
     }
     let mut rng = ctx.rng("");
-    pts.extend(samples(m, case.samples, &mut rng, case.sample_box));
-    pts
+    let (found, why) = samples_or_why(m, case.samples, &mut rng, case.sample_box);
+    pts.extend(found);
+    (pts, why)
 }
 
 /// Every formula check (§1, §2, §4) on one surface.
 pub fn formula_checks(ctx: &mut CheckCtx, case: &Case, s: &CaseSurface) {
     let m = &s.model;
-    for (i, smp) in sample_points(ctx, case, s).iter().enumerate() {
+    let (points, why) = sample_points(ctx, case, s);
+    if let Some(why) = why {
+        ctx.gave_up(crate::rows::Label::Run, why);
+    }
+    for (i, smp) in points.iter().enumerate() {
         let input = Input::Point { p: smp.p, st: smp.st };
         let at = At { sample: i, input: &input, scale: m.scale };
         if let Some(imp) = &m.implicit {

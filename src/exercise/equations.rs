@@ -71,6 +71,14 @@ pub(super) fn check_5b(text: &str, seed: u64) -> Result<Verdict, AnswerError> {
     }
     let off_vals: Vec<f64> = off.iter().map(&g).collect::<Result<_, _>>()?;
     let scale = off_vals.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    // Values near the ends of the f64 range have lost their digits (a right answer times
+    // 1e-320 rounds to a few subnormal bits): such an answer cannot be judged.
+    if scale.is_finite() && scale != 0.0 && !(1e-280..=1e280).contains(&scale) {
+        return Err(AnswerError {
+            msg: format!("the answer's values off the surface are of size {scale:.1e}, too close to the ends of the f64 range to tell zero from non-zero; remove the constant factor"),
+            allowed: allowed_list("5b"),
+        });
+    }
     for (p, v) in off.iter().zip(&off_vals) {
         if !v.is_finite() || v.abs() <= tolerance::EXERCISE_ZERO.value * scale || scale == 0.0 {
             return Ok(Verdict::Incorrect {

@@ -63,10 +63,46 @@ pub(super) fn fmt3(v: &Vector3<f64>) -> String {
 
 /// Is `got` a non-zero multiple of `want` (within the parallelism tolerance)?
 pub(super) fn parallel(got: &Vector3<f64>, want: &Vector3<f64>) -> bool {
-    let (g, w) = (got.norm(), want.norm());
-    got.iter().all(|x| x.is_finite())
-        && g > tolerance::EXERCISE_ZERO.value * w
-        && got.cross(want).norm() <= tolerance::EXERCISE_PARALLEL.value * g * w
+    // Each vector is first scaled by the power of two that brings its largest component
+    // to [1, 2): exact, so the products below can neither overflow (an answer of size 1e200
+    // made |got × want| ≤ tol·|got||want| read ∞ ≤ ∞) nor underflow (a right answer times
+    // 1e-320 is still a non-zero multiple). Only an exact zero counts as zero.
+    let (Some(g), Some(w)) = (unit_scale(got), unit_scale(want)) else {
+        return false;
+    };
+    let (gn, wn) = (g.norm(), w.norm());
+    gn > 0.0 && wn > 0.0 && g.cross(&w).norm() <= tolerance::EXERCISE_PARALLEL.value * gn * wn
+}
+
+/// A vector answer whose digits survived its evaluation: no ∞ or NaN (an overflow), and not
+/// so deep in the subnormal range that its granularity 2^-1074 exceeds the parallelism
+/// tolerance (largest component below 2^-1040: `cross(v, dD(s))*1e-320` keeps ~9 bits). Such an answer cannot be
+/// judged either way; the student is told to drop the constant factor.
+pub(super) fn judgeable(id: &str, v: &Vector3<f64>) -> Result<(), AnswerError> {
+    let why = if !v.iter().all(|x| x.is_finite()) {
+        Some(format!("the answer evaluates to {}, which overflows f64", fmt3(v)))
+    } else if v.amax() != 0.0 && v.amax() < crate::numeric::pow2(1.0, -1040) {
+        Some(format!("the answer evaluates to {}, so small that its evaluation lost the digits of its direction", fmt3(v)))
+    } else {
+        None
+    };
+    match why {
+        Some(w) => Err(AnswerError { msg: format!("{w}; it cannot be checked: remove the constant factor"), allowed: allowed_list(id) }),
+        None => Ok(()),
+    }
+}
+
+/// `v` times the power of two that puts its largest |component| in [1, 2); None if not finite.
+pub(super) fn unit_scale(v: &Vector3<f64>) -> Option<Vector3<f64>> {
+    if !v.iter().all(|x| x.is_finite()) {
+        return None;
+    }
+    let m = v.amax();
+    if m == 0.0 {
+        return Some(*v);
+    }
+    let e = crate::numeric::exponent(m);
+    Some(v.map(|x| crate::numeric::pow2(x, -e)))
 }
 
 /// Check a normal-vector answer for exercises 2–4.
@@ -140,6 +176,7 @@ pub(super) fn check_normal(id: &str, text: &str, seed: u64) -> Result<Verdict, A
                 Value::S(x) => return Err(AnswerError { msg: format!("the answer is a number ({x}), but a normal vector is asked for; write a vector, e.g. cross(a, b) or [a, b, c]"), allowed: allowed_list(id) }),
                 Value::M(_) => return Err(AnswerError { msg: "the answer is a matrix, but a normal vector is asked for".into(), allowed: allowed_list(id) }),
             };
+            judgeable(id, &got)?;
             if !parallel(&got, &want) {
                 let inst_text = match id {
                     "2" => format!(
@@ -183,7 +220,11 @@ pub(super) fn check_5a(text: &str) -> Result<Verdict, AnswerError> {
         func_names: &[],
     };
     let want = Vector3::new(0.5, 1.0, 2.0); // ∇(xyz − 1) = (yz, xz, xy) at (2, 1, 0.5)
-    match eval(&node, &env).map_err(|e| answer_err("5a", e))? {
+    let value = eval(&node, &env).map_err(|e| answer_err("5a", e))?;
+    if let Value::V(v) = &value {
+        judgeable("5a", v)?;
+    }
+    match value {
         Value::V(v) if parallel(&v, &want) => Ok(Verdict::Correct),
         Value::V(v) => Ok(Verdict::Incorrect {
             point: "P = (2, 1, 0.5)".into(),

@@ -20,6 +20,8 @@ pub const MAX_CONDITION: f64 = 1e14;
 /// Why a matrix is not accepted as a deformation.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AffineError {
+    #[error("M_u⁻¹ has entries beyond the f64 range (the map shrinks by more than 1e-308); accepted are maps whose inverse is representable")]
+    InverseOverflows,
     #[error("matrix has a non-finite entry at row {row}, column {col}; every entry must be a finite number")]
     NonFinite { row: usize, col: usize },
     #[error("last column must be (0, 0, 0, 1) in the row-vector convention (translation in the bottom row); found {found:?}")]
@@ -67,8 +69,9 @@ impl Affine {
         if amax == 0.0 {
             return Err(AffineError::Singular);
         }
-        let p2 = 2f64.powi(amax.log2().round() as i32);
-        let mu_n = mu / p2;
+        // M_u / 2^e, computed in steps so neither the power nor the quotient leaves the range.
+        let e = crate::numeric::exponent(amax);
+        let mu_n = mu.map(|x| crate::numeric::pow2(x, -e));
         let sv = mu_n.singular_values();
         let (smax, smin) = (sv.max(), sv.min());
         if !(smax > 0.0 && smin.is_finite()) || mu_n.determinant() == 0.0 {
@@ -86,7 +89,10 @@ impl Affine {
                 limit: MAX_CONDITION,
             });
         }
-        let mu_inv = mu_n.try_inverse().ok_or(AffineError::Singular)? / p2;
+        let mu_inv = mu_n.try_inverse().ok_or(AffineError::Singular)?.map(|x| crate::numeric::pow2(x, -e));
+        if mu_inv.iter().any(|x| !x.is_finite()) {
+            return Err(AffineError::InverseOverflows);
+        }
         let w = RowVector3::new(m[(3, 0)], m[(3, 1)], m[(3, 2)]);
         // M^{-1} = | M_u^{-1}        0 |
         //          | -w M_u^{-1}     1 |

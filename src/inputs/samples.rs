@@ -22,6 +22,27 @@ pub struct Sample {
 
 /// `n` samples on `model`, reproducible from `rng`. `bbox` is the half-width of the
 /// start box for implicit-only surfaces (centred at the origin).
+/// Most start points tried for `n` samples on an implicit-only surface: 20 per sample plus
+/// 2000 (a surface the box barely meets gives up instead of searching for minutes).
+pub fn max_attempts(n: usize) -> usize {
+    20 * n + 2000
+}
+
+/// `n` samples, or why fewer were found (the search is bounded by [`max_attempts`], and
+/// gives up after 2000 fruitless starts).
+pub fn samples_or_why(model: &Model, n: usize, rng: &mut ChaCha8Rng, bbox: f64) -> (Vec<Sample>, Option<String>) {
+    let out = samples(model, n, rng, bbox);
+    if out.len() >= n || model.implicit.is_none() {
+        return (out, None);
+    }
+    let why = format!(
+        "the sample search found {} of {n} points on F = 0 (Newton projection from at most {} random starts in the box ±{bbox:e}, keeping regular points): the surface may not meet the box; give `points`, or another `sample_box`",
+        out.len(),
+        max_attempts(n)
+    );
+    (out, Some(why))
+}
+
 pub fn samples(model: &Model, n: usize, rng: &mut ChaCha8Rng, bbox: f64) -> Vec<Sample> {
     let mut out = Vec::with_capacity(n);
     if let Some(par) = &model.parametric {
@@ -41,7 +62,7 @@ pub fn samples(model: &Model, n: usize, rng: &mut ChaCha8Rng, bbox: f64) -> Vec<
         return out;
     };
     let mut attempts = 0;
-    while out.len() < n && attempts < 200 * n.max(1) {
+    while out.len() < n && attempts < max_attempts(n) && !(attempts >= 2000 && out.is_empty()) {
         attempts += 1;
         let mut p = Vector3::from_fn(|_, _| rng.gen_range(-bbox..bbox));
         let mut ok = false;

@@ -4,6 +4,7 @@
 //! Every method returns the sorted hits in [t_min, t_max], each with t, the point and the
 //! normal ((2.1), (2.2) or §2.3).
 
+pub mod defaults;
 mod parametric;
 pub mod precision;
 

@@ -19,3 +19,41 @@ pub fn unique<T: PartialEq>(items: impl Iterator<Item = T>) -> Vec<T> {
     }
     out
 }
+
+/// x·2ⁿ in steps, so the power itself never overflows or underflows.
+pub fn pow2(x: f64, n: i32) -> f64 {
+    let mut v = x;
+    let mut left = n;
+    while left != 0 {
+        let step = left.clamp(-1000, 1000);
+        v *= 2f64.powi(step);
+        left -= step;
+    }
+    v
+}
+
+/// The binary exponent e of a finite non-zero x, 2^e ≤ |x| < 2^(e+1) (subnormals included).
+pub fn exponent(x: f64) -> i32 {
+    let bits = x.abs().to_bits();
+    let e = ((bits >> 52) & 0x7ff) as i32;
+    if e == 0 {
+        // Subnormal: the position of the leading mantissa bit.
+        let m = bits & ((1u64 << 52) - 1);
+        -1074 + (63 - m.leading_zeros() as i32)
+    } else {
+        e - 1023
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn exponents_and_powers_of_two() {
+        assert_eq!(super::exponent(1.0), 0);
+        assert_eq!(super::exponent(1.5e308), 1023);
+        assert_eq!(super::exponent(5e-324), -1074);
+        assert_eq!(super::exponent(-3.0), 1);
+        assert_eq!(super::pow2(1.5e308, -1023), 1.5e308 / 2f64.powi(1023));
+        assert_eq!(super::pow2(5e-324, 1074), 1.0);
+    }
+}

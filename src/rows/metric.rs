@@ -21,6 +21,8 @@ pub enum Metric {
     Reference,
     /// The work item could not run (a panic, a missing feature): always a failure.
     Panic,
+    /// A bounded search or iteration gave up (no sample points, no convergence): always a failure.
+    GaveUp,
     /// An exercise checker's verdict against the declared one (0: same, 1: different).
     Verdict,
     /// An Embree hit that disagrees beyond its bound away from the silhouette (1) or not (0).
@@ -28,7 +30,7 @@ pub enum Metric {
 }
 
 impl Metric {
-    pub const ALL: [Metric; 11] = [
+    pub const ALL: [Metric; 12] = [
         Metric::Rel,
         Metric::Angle,
         Metric::Residual,
@@ -38,6 +40,7 @@ impl Metric {
         Metric::Misclassified,
         Metric::Reference,
         Metric::Panic,
+        Metric::GaveUp,
         Metric::Verdict,
         Metric::GenuineDisagreement,
     ];
@@ -53,6 +56,7 @@ impl Metric {
             Metric::Misclassified => "misclassified",
             Metric::Reference => "reference",
             Metric::Panic => "panic",
+            Metric::GaveUp => "gave-up",
             Metric::Verdict => "verdict",
             Metric::GenuineDisagreement => "genuine-disagreement",
         }
@@ -67,7 +71,7 @@ impl Metric {
     pub fn passes(self, error: f64, tolerance: f64) -> bool {
         match self {
             Metric::Nonzero => error > tolerance,
-            Metric::Reference | Metric::Panic => false,
+            Metric::Reference | Metric::Panic | Metric::GaveUp => false,
             _ => error <= tolerance,
         }
     }

@@ -42,15 +42,22 @@ pub fn balance(m: &mut DMatrix<f64>) {
             if c == 0.0 || r == 0.0 {
                 continue;
             }
+            if !(c.is_finite() && r.is_finite()) {
+                continue; // an overflowed row or column: nothing to balance against
+            }
             let (mut g, mut f, s) = (r / radix, 1.0, c + r);
-            while c < g {
+            // Each loop moves c by a factor 4 towards r; 1100 steps span the f64 range.
+            let mut steps = 0;
+            while c < g && steps < 1100 {
                 f *= radix;
                 c *= radix * radix;
+                steps += 1;
             }
             g = r * radix;
-            while c > g {
+            while c > g && steps < 2200 {
                 f /= radix;
                 c /= radix * radix;
+                steps += 1;
             }
             if (c + r) / f < 0.95 * s {
                 done = false;
@@ -73,13 +80,25 @@ impl Solver for CompanionEigen {
         Degrees::AtLeast(1)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
+        self.try_solve_exact_degree(k).unwrap_or_default()
+    }
+    /// nalgebra's Schur iteration has no cap of its own (x⁸ + x⁴ + 1 loops forever): at
+    /// most 100·n QR sweeps, else "did not converge".
+    fn try_solve_exact_degree(&self, k: &[f64]) -> Result<Roots, super::SolveError> {
         if k.len() == 2 {
-            return Roots::from_real(vec![-k[0] / k[1]]);
+            return Ok(Roots::from_real(vec![-k[0] / k[1]]));
         }
+        let n = k.len() - 1;
         let mut m = companion(k);
+        if m.iter().any(|x| !x.is_finite()) {
+            return Err(super::SolveError::NoConvergence { solver: self.name().into(), why: "the companion matrix has non-finite entries (coefficients ratios overflow)".into() });
+        }
         balance(&mut m);
-        let ev = m.complex_eigenvalues();
-        let z: Vec<(f64, f64)> = ev.iter().map(|c| (c.re, c.im)).collect();
-        Roots::from_complex(&z)
+        let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 100 * n).ok_or_else(|| super::SolveError::NoConvergence {
+            solver: self.name().into(),
+            why: format!("the Schur iteration of the {n}×{n} companion matrix did not converge in {} sweeps", 100 * n),
+        })?;
+        let z: Vec<(f64, f64)> = schur.complex_eigenvalues().iter().map(|c| (c.re, c.im)).collect();
+        Ok(Roots::from_complex(&z))
     }
 }

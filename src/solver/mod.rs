@@ -31,6 +31,14 @@ pub struct Roots {
 }
 
 impl Roots {
+    /// Every root times 2^e (exact unless it leaves the f64 range).
+    pub fn scaled(&self, e: i32) -> Roots {
+        Roots {
+            real: self.real.iter().map(|x| pow2(*x, e)).collect(),
+            complex: self.complex.iter().map(|(re, im)| (pow2(*re, e), pow2(*im, e))).collect(),
+        }
+    }
+
     pub fn from_real(mut r: Vec<f64>) -> Roots {
         r.sort_by(f64::total_cmp);
         Roots {
@@ -97,7 +105,16 @@ pub enum SolveError {
     Zero,
     #[error("coefficient {index} is not finite ({value})")]
     NonFinite { index: usize, value: f64 },
+    #[error("degree {degree} is past the limit of {max} (the cost of the general solvers grows as n² per sweep)")]
+    TooHigh { degree: usize, max: usize },
+    #[error("solver `{solver}` did not converge: {why}")]
+    NoConvergence { solver: String, why: String },
+    #[error("solver `{solver}` gave a root that is not finite ({value}): a root outside the f64 range, or a failure; no root is reported")]
+    NonFiniteRoot { solver: String, value: String },
 }
+
+/// Highest degree `solve` accepts.
+pub const MAX_DEGREE: usize = 100;
 
 /// A root solver.
 pub trait Solver: Sync {
@@ -116,12 +133,23 @@ pub trait Solver: Sync {
     /// Solve for a polynomial of exact degree `c.len() − 1` (leading coefficient ≠ 0).
     fn solve_exact_degree(&self, c: &[f64]) -> Roots;
 
-    /// Validate, drop zero leading coefficients, check the degree, and solve.
+    /// The same, for solvers that can fail (an iteration that does not converge): they
+    /// override this one.
+    fn try_solve_exact_degree(&self, c: &[f64]) -> Result<Roots, SolveError> {
+        Ok(self.solve_exact_degree(c))
+    }
+
+    /// Validate, drop zero leading coefficients, check the degree (at most [`MAX_DEGREE`]),
+    /// scale the polynomial exactly when its roots or coefficients lie far from 1
+    /// ([`scale_for_solving`]), solve, scale the roots back, and refuse non-finite roots.
     fn solve(&self, c: &[f64]) -> Result<Roots, SolveError> {
         let c = trim(c)?;
         let n = c.len() - 1;
         if n == 0 {
             return Ok(Roots::default());
+        }
+        if n > MAX_DEGREE {
+            return Err(SolveError::TooHigh { degree: n, max: MAX_DEGREE });
         }
         if !self.supports(n) {
             return Err(SolveError::Degree {
@@ -130,8 +158,39 @@ pub trait Solver: Sync {
                 supported: self.degrees(),
             });
         }
-        Ok(self.solve_exact_degree(c))
+        let (scaled, e) = scale_for_solving(c);
+        let r = self.try_solve_exact_degree(scaled.as_deref().unwrap_or(c))?;
+        let r = if e == 0 { r } else { r.scaled(e) };
+        if let Some(v) = r.real.iter().find(|x| !x.is_finite()).map(|x| x.to_string()).or_else(|| r.complex.iter().find(|z| !(z.0.is_finite() && z.1.is_finite())).map(|z| format!("{}{:+}i", z.0, z.1))) {
+            return Err(SolveError::NonFiniteRoot { solver: self.name().into(), value: v });
+        }
+        Ok(r)
     }
+}
+
+/// Exact power-of-two scaling for solving: when the roots' magnitude (a Fujiwara-type bound
+/// from the binary exponents) lies outside 2^±32, t = 2^e·u; then the coefficients of the
+/// polynomial in u are multiplied by one power of two so the largest is about 1, when it is
+/// outside 2^±64. Both scalings are exact, except that a coefficient smaller than 2^-1022
+/// of the largest becomes subnormal or 0 (a perturbation far below the solvers' own
+/// backward error). Returns the scaled coefficients (None: none needed) and e.
+pub fn scale_for_solving(k: &[f64]) -> (Option<Vec<f64>>, i32) {
+    use crate::numeric::exponent;
+    let n = k.len() - 1;
+    let en = exponent(k[n]);
+    let e = (0..n).filter(|&i| k[i] != 0.0).map(|i| (exponent(k[i]) - en).div_euclid((n - i) as i32)).max().unwrap_or(0);
+    let e = if e.abs() <= 32 { 0 } else { e };
+    // The exponent of each scaled coefficient, and the normalisation of the largest.
+    let top = (0..=n).filter(|&i| k[i] != 0.0).map(|i| exponent(k[i]) + i as i32 * e).max().unwrap_or(0);
+    let mu = if top.abs() <= 64 { 0 } else { -top };
+    if e == 0 && mu == 0 {
+        return (None, 0);
+    }
+    let scaled: Vec<f64> = (0..=n).map(|i| pow2(k[i], i as i32 * e + mu)).collect();
+    if scaled[n] == 0.0 || scaled.iter().any(|x| !x.is_finite()) {
+        return (None, 0);
+    }
+    (Some(scaled), e)
 }
 
 /// Solve k (lowest first, exact degree n) by `inner` after scaling the roots by a power of
@@ -174,17 +233,7 @@ pub fn with_root_scaling(k: &[f64], inner: fn(&[f64]) -> Roots) -> Roots {
     }
 }
 
-/// x·2ⁿ in steps, so the power itself never overflows or underflows.
-pub fn pow2(x: f64, n: i32) -> f64 {
-    let mut v = x;
-    let mut left = n;
-    while left != 0 {
-        let step = left.clamp(-1000, 1000);
-        v *= 2f64.powi(step);
-        left -= step;
-    }
-    v
-}
+pub use crate::numeric::pow2;
 
 /// Validate coefficients and drop zero leading coefficients (the degree drops).
 pub fn trim(c: &[f64]) -> Result<&[f64], SolveError> {

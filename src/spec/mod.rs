@@ -3,6 +3,7 @@
 //! ([`schema`]), each surface by its kind ([`crate::geom::shape`]), validated, and becomes
 //! a [`Case`]; every refusal names the file, the line, the field and what is accepted.
 
+pub mod budget;
 pub mod error;
 pub mod expect;
 pub mod names;
@@ -111,8 +112,11 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         return Err(here("samples", format!("field `samples` = {}: accepted is 1 to {MAX_SAMPLES}", raw.samples)));
     }
     let sample_box = raw.sample_box.0;
-    if !(sample_box > 0.0 && sample_box.is_finite()) {
-        return Err(here("sample_box", format!("field `sample_box` = {sample_box}: accepted is a finite number > 0")));
+    if !(sample_box > 0.0 && sample_box <= 1e300) {
+        return Err(here("sample_box", format!("field `sample_box` = {sample_box}: accepted is a number > 0 and at most 1e300 (the start box ±sample_box must have a finite width)")));
+    }
+    if let Err(m) = names::check_name(&raw.name) {
+        return Err(here("name", format!("field `name` = {m}")));
     }
     let mut methods = vec![];
     for (i, m) in raw.methods.iter().enumerate() {
@@ -171,7 +175,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
             }
         }
     }
-    Ok(Case {
+    let case = Case {
         file: path.to_path_buf(),
         source_hash: {
             use sha2::Digest;
@@ -192,7 +196,15 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         embree,
         image,
         surfaces,
-    })
+    };
+    budget::expectations(&case).map_err(err)?;
+    budget::budget(&case).map_err(err)?;
+    Ok(case)
+}
+
+/// The intersection methods a surface runs: the listed ones, or its defaults.
+pub fn default_ray_methods(m: &crate::geom::surface::Model, listed: &[crate::intersect::Method]) -> Vec<crate::intersect::Method> {
+    crate::intersect::defaults::methods_for(m, listed)
 }
 
 #[cfg(test)]

@@ -303,6 +303,30 @@ impl std::str::FromStr for SweepTag {
     }
 }
 
+/// Longest case or surface name.
+pub const MAX_NAME: usize = 100;
+
+/// Case and surface names: 1 to [`MAX_NAME`] characters, no control characters, none of the
+/// separators `@ # ; : / \ [ ] * ? |` (they part `expect_fail` entries, filters, sweep tags,
+/// timing keys and paths), not `..`. Other characters (HTML ones included) are kept as they
+/// are in the CSV files, escaped in HTML and reduced to `[A-Za-z0-9._-@=]` in file names.
+pub fn check_name(s: &str) -> Result<(), String> {
+    let shown: String = s.chars().flat_map(char::escape_debug).take(60).collect();
+    if s.is_empty() || s.chars().count() > MAX_NAME {
+        return Err(format!("`{shown}`: accepted is a name of 1 to {MAX_NAME} characters"));
+    }
+    if let Some(c) = s.chars().find(|c| c.is_control()) {
+        return Err(format!("`{shown}` holds the control character {:?}; accepted is a name without control characters", c));
+    }
+    if let Some(c) = s.chars().find(|c| "@#;:/\\[]*?|".contains(*c)) {
+        return Err(format!("`{shown}` holds `{c}`; accepted is a non-empty name without `@`, `#`, `;`, `:`, `/`, `\\`, `[`, `]`, `*`, `?` or `|` (they separate the parts of `expect_fail` entries, filters, sweep tags and timing keys)"));
+    }
+    if s.contains("..") || s.trim() != s {
+        return Err(format!("`{shown}`: accepted is a name without `..` and without leading or trailing spaces"));
+    }
+    Ok(())
+}
+
 /// A surface's name in a run: the case file's `name`, with the sweep parameter k when the
 /// surface is one step of a `vary` sweep (written `name@k=<k>`).
 #[derive(Debug, Clone, PartialEq)]

@@ -65,6 +65,9 @@ pub fn rays(r: &RaysFile) -> Result<RaySpec, (String, String)> {
             e.t_max.map_or(f64::INFINITY, Num::get),
         )
         .map_err(|er| (format!("explicit[{i}]"), format!("explicit ray #{}: {er}", i + 1)))?;
+        if ray.dir.amax() < f64::MIN_POSITIVE {
+            return Err((format!("explicit[{i}].dir"), format!("explicit ray #{}: field `dir` has only subnormal entries; accepted is a direction with a component of at least 2.2e-308 in magnitude", i + 1)));
+        }
         explicit.push(ray);
     }
     let mut sweeps = vec![];

@@ -88,10 +88,10 @@ pub fn solvers(sv: &SolversFile) -> Result<SolverSpec, Located> {
 }
 
 pub fn embree(e: &EmbreeFile) -> Result<EmbreeSpec, Located> {
-    if e.resolutions.is_empty() || e.resolutions.iter().any(|n| *n < 4 || *n > 512) {
+    if e.resolutions.is_empty() || e.resolutions.len() > crate::spec::budget::MAX_RESOLUTIONS || e.resolutions.iter().any(|n| *n < 4 || *n > 512) {
         return Err(at(
             "embree.resolutions",
-            format!("[embree]: field `resolutions` = {:?}: accepted is a non-empty list of integers from 4 to 512", e.resolutions),
+            format!("[embree]: field `resolutions` = {:?}: accepted is a list of 1 to {} integers from 4 to 512", e.resolutions, crate::spec::budget::MAX_RESOLUTIONS),
         ));
     }
     if e.rays == 0 || e.rays > MAX_SAMPLES {

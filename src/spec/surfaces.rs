@@ -100,11 +100,8 @@ pub fn surfaces(tables: &[toml::Table]) -> Result<Vec<CaseSurface>, Located> {
             let l = serde_err(&base, serde_path_to_error::Error::new(track.path(), e), Some(kind));
             at(l.path, here(l.msg))
         })?;
-        if c.name.is_empty() || c.name.contains(['@', '#', '/', ';', ':']) {
-            return Err(at(
-                format!("{base}.name"),
-                here("field `name`: accepted is a non-empty name without `@`, `#`, `/`, `;` or `:` (they separate the parts of `expect_fail` entries, filters, sweep tags and timing keys)".into()),
-            ));
+        if let Err(m) = crate::spec::names::check_name(&c.name) {
+            return Err(at(format!("{base}.name"), here(format!("field `name` = {m}"))));
         }
         for s in expand(&c, shape, &base).map_err(|l| at(l.path, here(l.msg)))? {
             if out.iter().any(|m| m.name == s.name) {

@@ -27,9 +27,9 @@ pub struct Vary {
 
 /// The exponents a..=b by `step` (validated: finite, a ≤ b, step > 0, at most MAX_STEPS).
 pub fn exponents(a: f64, b: f64, step: f64) -> Result<Vec<f64>, String> {
-    if !(a.is_finite() && b.is_finite() && a <= b && step > 0.0 && step.is_finite()) {
+    if !(a.is_finite() && b.is_finite() && a <= b && step > 0.0 && step.is_finite() && a >= -300.0 && b <= 300.0) {
         return Err(format!(
-            "field `vary`: exponents = [{a}, {b}], step = {step}: accepted is a finite increasing range and a step > 0"
+            "field `vary`: exponents = [{a}, {b}], step = {step}: accepted is an increasing range within [-300, 300] (10^k stays finite) and a step > 0"
         ));
     }
     let n = ((b - a) / step + 1e-9).floor() as usize + 1;

@@ -154,11 +154,13 @@ pub(crate) fn need<T: Copy>(v: Option<T>, field: &str, kind: Kind, what: &str) -
     })
 }
 
-/// A finite number > 0.
+/// A finite number > 0, not subnormal (a length whose square would vanish).
 pub(crate) fn positive(x: Num, field: &str) -> Result<f64, FieldError> {
     let x = x.0;
-    if x > 0.0 && x.is_finite() {
+    if x >= f64::MIN_POSITIVE && x.is_finite() {
         Ok(x)
+    } else if x > 0.0 && x.is_finite() {
+        Err(FieldError::new(field, format!("field `{field}` = {x:e} is subnormal: accepted is a finite number > 0 of at least 2.2e-308")))
     } else {
         Err(FieldError::new(
             field,

@@ -23,8 +23,8 @@ impl PlaneSpec {
     pub fn build(&self) -> Result<Model, FieldError> {
         let k = Kind::Plane;
         let n = finite(need(self.normal, "normal", k, "normal vector")?, "normal")?;
-        if n.iter().all(|x| *x == 0.0) {
-            return Err(FieldError::new("normal", "field `normal` must not be the zero vector"));
+        if n.iter().all(|x| x.abs() < f64::MIN_POSITIVE) {
+            return Err(FieldError::new("normal", "field `normal` must not be the zero vector (nor have only subnormal entries)"));
         }
         let d = match self.offset {
             Some(d) => finite1(d, "offset")?,
@@ -205,12 +205,16 @@ impl QuadricSpec {
         }
     }
 
+    /// F and λF have the same zero set: Q is scaled by an exact power of two so its largest
+    /// entry is about 1 (a subnormal or a 1e308 quadric is the same surface as a normal one).
     pub fn build(&self) -> Result<Model, FieldError> {
         let q = self.matrix()?;
-        if q.fixed_view::<3, 3>(0, 0).norm() == 0.0 {
-            let f = if self.matrix.is_some() { "matrix" } else { "coeffs" };
+        let f = if self.matrix.is_some() { "matrix" } else { "coeffs" };
+        if q.fixed_view::<3, 3>(0, 0).iter().all(|x| *x == 0.0) {
             return Err(FieldError::new(f, "quadric has no quadratic part (the upper 3x3 block is zero)"));
         }
+        let e = crate::numeric::exponent(q.amax());
+        let q = q.map(|x| crate::numeric::pow2(x, -e));
         let mut m = Model::new(Kind::Quadric);
         m.implicit = Some(Implicit::Quadric { q });
         Ok(m)

@@ -57,7 +57,7 @@ impl CurveSpec {
                 })?;
                 Curve::Helix {
                     r: positive(r, "r").map_err(ctx)?,
-                    pitch: pitch.0,
+                    pitch: super::finite1(pitch, "pitch").map_err(ctx)?,
                 }
             }
             _ => {
@@ -87,6 +87,9 @@ impl GenCylinderSpec {
             .ok_or_else(|| FieldError::new("curve", "kind `generalized-cylinder` requires `curve`"))?
             .build("curve")?;
         let v = finite(need(self.v, "v", k, "direction vector")?, "v")?;
+        if v.iter().all(|x| x.abs() < f64::MIN_POSITIVE) {
+            return Err(FieldError::new("v", "field `v` must not be the zero vector: the cylinder C(s,t) = D(s) + t·v would be the curve itself"));
+        }
         let mut m = Model::new(k);
         m.parametric = Some(Parametric::Cylinder { curve: c, v });
         m.developable = true;
