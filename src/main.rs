@@ -56,7 +56,8 @@ enum Cmd {
     /// first), summary.json, junit.xml, checks.csv, summary.csv, lecture.csv, findings.csv,
     /// timings.csv, solvers.csv, sweeps.csv, pareto.csv, embree.csv, images.csv, work.csv,
     /// expect.csv, run.json, plots/ (indexed in plots.csv), images/, and with --baseline
-    /// compare.md, compare.csv.
+    /// compare.md, compare.csv. An empty file .surfbench-report marks the folder as
+    /// surfbench's: --out refuses a non-empty folder without it.
     ///
     /// Exit status: 0 when every check passes (declared expected failures excepted) and
     /// nothing regressed, 1 when a check fails, an expected failure starts passing or a

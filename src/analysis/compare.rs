@@ -103,8 +103,8 @@ impl Baseline {
                     return Err(format!("{}: line {}: field `{f}` = {v}: accepted is a number ≥ 0 (or inf)", path.display(), i + 2));
                 }
             }
-            if r.fail > r.n || r.pass + r.fail != r.n {
-                return Err(format!("{}: line {}: pass {} + fail {} ≠ n {}", path.display(), i + 2, r.pass, r.fail, r.n));
+            if r.pass + r.fail + r.unconditioned != r.n {
+                return Err(format!("{}: line {}: pass {} + fail {} + unconditioned {} ≠ n {}", path.display(), i + 2, r.pass, r.fail, r.unconditioned, r.n));
             }
         }
         let tp = dir.join("timings.csv");
@@ -232,6 +232,9 @@ mod tests {
             err_p99: err,
             err_median: err,
             worst_input: String::new(),
+            worst_surface: String::new(),
+            repro: String::new(),
+            unconditioned: 0,
         }
     }
 

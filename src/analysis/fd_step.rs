@@ -136,7 +136,7 @@ mod tests {
             metric: Metric::Angle,
             error,
             tolerance: 1.0,
-            pass: true,
+            pass: crate::rows::Pass::Yes,
             value: Value::text(""),
             reference: Value::text(""),
             sweep: None,

@@ -72,15 +72,15 @@ pub fn tables(checks: &[Check], timings: &[TimingRow]) -> Vec<ParetoRow> {
             }
         };
         groups[i].2.push(c.error);
-        groups[i].3 += (!c.pass) as usize;
+        groups[i].3 += c.pass.failed() as usize;
     }
     // Classification failures count as failed rays too (one per ray at most).
     let t_failed: std::collections::HashSet<(&str, String, String, usize)> = checks
         .iter()
-        .filter(|t| t.metric == Metric::TRel && !t.pass)
+        .filter(|t| t.metric == Metric::TRel && t.pass.failed())
         .map(|t| (t.case.as_str(), t.subject.to_string(), t.method.to_string(), t.sample))
         .collect();
-    for c in checks.iter().filter(|c| ray_row(c) && c.metric == Metric::Misclassified && !c.pass) {
+    for c in checks.iter().filter(|c| ray_row(c) && c.metric == Metric::Misclassified && c.pass.failed()) {
         let fam = key(&c.case, &c.subject.base(), family(c));
         let k = (c.case.as_str(), c.subject.to_string(), c.method.to_string(), c.sample);
         if !t_failed.contains(&k) {

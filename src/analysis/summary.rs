@@ -41,9 +41,10 @@ pub fn summary(checks: &[Check], r: &crate::rows::Results) -> Vec<SummaryRow> {
             let errs: Vec<f64> = g.iter().map(|c| c.error).collect();
             let s = summarize(&errs);
             let worst = g.iter().max_by(|a, b| a.error.total_cmp(&b.error)).expect("non-empty");
-            let pass = g.iter().filter(|c| c.pass).count();
+            let pass = g.iter().filter(|c| c.pass.passed()).count();
+            let fail = g.iter().filter(|c| c.pass.failed()).count();
             let repro = match r.cases.iter().find(|c| c.name == k.0) {
-                Some(c) if pass < g.len() => repro(&c.file, &k.0, &worst.subject.to_string(), r.env.seed),
+                Some(c) if fail > 0 => repro(&c.file, &k.0, &worst.subject.to_string(), r.env.seed),
                 _ => String::new(),
             };
             SummaryRow {
@@ -54,7 +55,8 @@ pub fn summary(checks: &[Check], r: &crate::rows::Results) -> Vec<SummaryRow> {
                 metric: k.4,
                 n: g.len(),
                 pass,
-                fail: g.len() - pass,
+                fail,
+                unconditioned: g.len() - pass - fail,
                 err_max: s.max,
                 err_p99: s.p99,
                 err_median: s.median,

@@ -52,7 +52,8 @@ pub fn verdicts(rows: &[Check], items: &[WorkItem]) -> (Vec<Verdict>, Vec<Findin
                 continue;
             };
             let worst = g.iter().max_by(|a, b| a.error.total_cmp(&b.error)).expect("non-empty");
-            let all_pass = g.iter().all(|c| c.pass);
+            // Unconditioned rows (a non-finite tolerance) decide nothing.
+            let all_pass = !g.iter().any(|c| c.pass.failed());
             let holds = match f {
                 // The claim has two parts: conformal maps pass, some non-conformal map fails.
                 Formula::TangentRule => {
@@ -63,7 +64,7 @@ pub fn verdicts(rows: &[Check], items: &[WorkItem]) -> (Vec<Verdict>, Vec<Findin
                     }
                 }
                 // A non-zero exists: the largest magnitude speaks for the claim.
-                Formula::AffineW => g.iter().any(|c| c.pass),
+                Formula::AffineW => g.iter().any(|c| c.pass.passed()),
                 _ => all_pass,
             };
             let statement = match f {

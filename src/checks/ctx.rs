@@ -83,7 +83,7 @@ impl<'a> CheckCtx<'a> {
             metric: m.metric,
             error: m.error,
             tolerance: m.tolerance,
-            pass: m.metric.passes(m.error, m.tolerance),
+            pass: m.metric.judge(m.error, m.tolerance),
             value: m.value,
             reference: m.reference,
             sweep: m.sweep,

@@ -123,9 +123,13 @@ pub fn sample_points(ctx: &CheckCtx, case: &Case, s: &CaseSurface) -> (Vec<Sampl
     (pts, why)
 }
 
-/// Every formula check (§1, §2, §4) on one surface.
+/// Every formula check (§1, §2, §4) on one surface (none when the case lists only
+/// intersection or oracle labels: then no sample is searched for).
 pub fn formula_checks(ctx: &mut CheckCtx, case: &Case, s: &CaseSurface) {
     let m = &s.model;
+    if !case.formulas.is_empty() && case.formulas.iter().all(|f| f.is_intersection() || *f == crate::geom::formula::Formula::OracleEmbree) {
+        return;
+    }
     let (points, why) = sample_points(ctx, case, s);
     if let Some(why) = why {
         ctx.gave_up(crate::rows::Label::Run, why);

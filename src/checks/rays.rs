@@ -98,6 +98,8 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
         let Some(reference) = reference(m, ray) else {
             return (rows, times);
         };
+        // The surface's length scale L in units of t: L/|v| (t is a length only when |v| = 1).
+        let t_scale = m.scale / crate::numeric::norm3(&ray.dir);
         let reference = match reference {
             Ok(r) => r,
             Err(why) => {
@@ -126,15 +128,15 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
             let mut want: Vec<f64> = reference.roots.clone();
             if let (Method::ParametricNewton | Method::ParametricSubdivision, Some(p)) = (method, &m.parametric) {
                 want.retain(|t| locate(p, &ray.at(*t), m.scale).is_some());
-                want.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * m.scale);
+                want.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * t_scale);
             }
             if matches!(method, Method::SphereTrace) {
                 want.truncate(1);
             }
-            let cmp = compare(&found, &want, m.scale);
+            let cmp = compare(&found, &want, t_scale);
             let tol = match &reference.coeffs {
                 Some(c) => {
-                    let cond = want.iter().map(|t| root_condition(c, *t, m.scale)).fold(0.0, f64::max);
+                    let cond = want.iter().map(|t| root_condition(c, *t, t_scale)).fold(0.0, f64::max);
                     (t_int * f64::EPSILON * cond).max(4.0 * f64::EPSILON)
                 }
                 None => t_ref,

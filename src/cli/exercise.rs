@@ -43,7 +43,7 @@ pub fn exercise(id: &str, answer: Option<&str>, explain: bool, seed: u64) -> u8 
             if holds { 0 } else { 1 }
         }
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {}", super::safe(&e.to_string()));
             2
         }
     }

@@ -9,9 +9,21 @@ pub mod solve;
 
 use std::io::Write;
 
+/// Text for a terminal: control characters (ANSI escapes among them) shown escaped, so
+/// nothing from a case file or an answer can move the cursor or recolour the screen.
+pub fn safe(s: &str) -> String {
+    s.chars()
+        .flat_map(|c| match c {
+            '\n' | '\t' => vec![c],
+            c if c.is_control() => c.escape_unicode().collect(),
+            c => vec![c],
+        })
+        .collect()
+}
+
 /// Report an error and return exit status 2.
 pub fn usage(msg: impl std::fmt::Display) -> u8 {
-    eprintln!("error: {msg}");
+    eprintln!("error: {}", safe(&msg.to_string()));
     2
 }
 
@@ -19,7 +31,7 @@ pub fn usage(msg: impl std::fmt::Display) -> u8 {
 /// status 0, as a Unix filter does.
 pub fn out(text: &str) {
     let mut o = std::io::stdout().lock();
-    if let Err(e) = o.write_all(text.as_bytes()).and_then(|_| o.flush()) {
+    if let Err(e) = o.write_all(safe(text).as_bytes()).and_then(|_| o.flush()) {
         if e.kind() == std::io::ErrorKind::BrokenPipe {
             std::process::exit(0);
         }

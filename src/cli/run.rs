@@ -69,7 +69,7 @@ pub fn run(a: RunArgs) -> u8 {
         Ok(c) => c,
         Err(surfbench::Error::Cases(errors)) => {
             for e in errors {
-                eprintln!("error: {e}");
+                eprintln!("error: {}", super::safe(&e.to_string()));
             }
             eprintln!("no case was run and no report was written: fix the input above");
             return 2;
@@ -151,7 +151,7 @@ fn finish(out: &surfbench::report::OutDir, result: &Results, base: Option<&Compa
         super::out(&surfbench::report::machine::summary_json(result, &a));
         return a.exit_code() as u8;
     }
-    let fails = result.checks.iter().filter(|c| !c.pass).count();
+    let fails = result.checks.iter().filter(|c| c.pass.failed()).count();
     let regressions = match &a.regressions {
         Some((b, r)) => format!("; {} regressions against {b}", r.len()),
         None => String::new(),
@@ -161,7 +161,7 @@ fn finish(out: &surfbench::report::OutDir, result: &Results, base: Option<&Compa
         if a.exit_code() == 0 { "PASS" } else { "FAIL" },
         result.checks.len(),
         fails,
-        result.checks.iter().filter(|c| !c.pass && surfbench::run::expect::expected(&result.expectations, c)).count(),
+        result.checks.iter().filter(|c| c.pass.failed() && surfbench::run::expect::expected(&result.expectations, c)).count(),
         dir.display(),
         dir.display()
     ));

@@ -20,7 +20,7 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
     let trimmed = match trim(&c) {
         Ok(t) => t,
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {}", super::safe(&e.to_string()));
             return 2;
         }
     };
@@ -64,7 +64,7 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
                 }
             }
             Err(e) => {
-                eprintln!("error: {e}");
+                eprintln!("error: {}", super::safe(&e.to_string()));
                 return 2;
             }
         }

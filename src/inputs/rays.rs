@@ -92,7 +92,8 @@ fn aimed(c: Vector3<f64>, b: f64, from: Vector3<f64>, to: Vector3<f64>) -> Ray {
 /// `aspect` adds `face`, from 3B above the equator plane at c. `thin` (torus about z, major
 /// R, minor r): `hole` along x through the centre (four hits), `axis` down the z axis
 /// (none), `tube` parallel to z through the tube centre x = R (hits at z = ±r) and `graze`
-/// parallel to z at x = R + r(1 − 10⁻³) (two hits 0.09r apart).
+/// parallel to z at x = R + r(1 − 10⁻³) (two hits 0.09r apart). `scale-up`/`scale-down`
+/// add `stretched`: the `centre` ray with direction −3B·u, not of unit length.
 pub fn vary_rays(m: &Model, v: &Vary) -> Vec<(Ray, SweepTag)> {
     let (c, b) = (Vector3::from(m.bound.0), m.bound.1);
     let (u, w) = frame();
@@ -114,6 +115,10 @@ pub fn vary_rays(m: &Model, v: &Vary) -> Vec<(Ray, SweepTag)> {
         if v.kind == VaryKind::Aspect {
             let f = Vector3::new(0.2, 0.1, 1.0).normalize();
             out.push((VaryRay::Face, aimed(c, b, f * 3.0, zero)));
+        }
+        if matches!(v.kind, VaryKind::ScaleUp | VaryKind::ScaleDown) {
+            // |v| = 3B: |v|² leaves the f64 range from B ≈ 1e±154 (t stays ≈ 1).
+            out.push((VaryRay::Stretched, ray(c + u * (3.0 * b), u * (-3.0 * b))));
         }
     }
     out.into_iter()
@@ -137,11 +142,13 @@ mod tests {
         let case = crate::spec::parse(text, std::path::Path::new("v.toml")).unwrap();
         let s = &case.surfaces[0];
         let rays = vary_rays(&s.model, s.vary.as_ref().unwrap());
-        assert_eq!(rays.len(), 2);
+        assert_eq!(rays.len(), 3);
         for (r, tag) in rays {
             let ok = Ray::new(r.origin, r.dir, r.t_min, r.t_max);
             assert!(ok.is_ok(), "{tag}: {ok:?}");
-            assert!((r.dir.norm() - 1.0).abs() < 1e-15, "{tag}");
+            if tag.sweep != Sweep::Vary(VaryKind::ScaleUp, VaryRay::Stretched) {
+                assert!((r.dir.norm() - 1.0).abs() < 1e-15, "{tag}");
+            }
         }
     }
 }

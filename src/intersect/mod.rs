@@ -226,22 +226,32 @@ pub fn torus_quartic(major: f64, minor: f64, o: &Vector3<f64>, d: &Vector3<f64>)
     ]
 }
 
-/// The geometric (Hearn–Baker) sphere intersection.
+/// The geometric (Hearn–Baker) sphere intersection. Lengths (P − C, R) and the direction v
+/// are first scaled by separate powers of two, so |P − C|², R² and |v|² stay in range
+/// whatever the scene's scale and |v|; every step is homogeneous, so the result is the
+/// unscaled computation's, bit for bit, wherever that does not over- or underflow.
 pub fn sphere_geometric(center: &Vector3<f64>, r: f64, ray: &Ray) -> Vec<f64> {
-    let f = ray.origin - center;
-    let a = ray.dir.norm_squared();
-    let bp = -f.dot(&ray.dir);
-    let perp = f + ray.dir * (bp / a);
+    use crate::numeric::{exponent, pow2};
+    let f0 = ray.origin - center;
+    let p = exponent(f0.amax().max(r));
+    let dm = ray.dir.amax();
+    let q = if dm > 0.0 { exponent(dm) } else { 0 };
+    let f = f0.map(|x| pow2(x, -p));
+    let r = pow2(r, -p);
+    let d = ray.dir.map(|x| pow2(x, -q));
+    let a = d.norm_squared();
+    let bp = -f.dot(&d);
+    let perp = f + d * (bp / a);
     let disc = r * r - perp.norm_squared();
     if disc < 0.0 {
         return vec![];
     }
     let c = f.norm_squared() - r * r;
-    let q = bp + bp.signum() * (a * disc).sqrt();
-    if q == 0.0 {
+    let qq = bp + bp.signum() * (a * disc).sqrt();
+    if qq == 0.0 {
         return vec![0.0, 0.0];
     }
-    let mut v = vec![c / q, q / a];
+    let mut v = vec![pow2(c / qq, p - q), pow2(qq / a, p - q)];
     v.sort_by(f64::total_cmp);
     v
 }

@@ -32,6 +32,16 @@ pub fn pow2(x: f64, n: i32) -> f64 {
     v
 }
 
+/// |v| without overflow or underflow of |v|² (scaled by a power of two first).
+pub fn norm3(v: &nalgebra::Vector3<f64>) -> f64 {
+    let m = v.amax();
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    let e = exponent(m);
+    pow2(v.map(|x| pow2(x, -e)).norm(), e)
+}
+
 /// The binary exponent e of a finite non-zero x, 2^e ≤ |x| < 2^(e+1) (subnormals included).
 pub fn exponent(x: f64) -> i32 {
     let bits = x.abs().to_bits();

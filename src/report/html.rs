@@ -190,6 +190,7 @@ mod tests {
         let d = Doc {
             title: "a\"b".into(),
             lead: vec![],
+            toc_after: 0,
             sections: vec![Section::new("<s>").block(Block::Table(t)).block(Block::Figures(vec![Figure {
                 src: "plots/x\".png".into(),
                 svg: None,

@@ -43,7 +43,7 @@ fn figures(checks: &[Check], key: impl Fn(&Check) -> (String, String), name: &st
         .map(|k| {
             let g = &groups[&k];
             let s = summarize(&g.iter().map(|c| c.error).collect::<Vec<_>>());
-            let fail = g.iter().filter(|c| !c.pass).count();
+            let fail = g.iter().filter(|c| c.pass.failed()).count();
             json!({ name: k.0, "metric": k.1, "n": g.len(), "fail": fail, "err_max": jnum(s.max), "err_p99": jnum(s.p99), "err_median": jnum(s.median) })
         })
         .collect()
@@ -51,14 +51,15 @@ fn figures(checks: &[Check], key: impl Fn(&Check) -> (String, String), name: &st
 
 /// `summary.json`.
 pub fn summary_json(r: &Results, a: &Analysis) -> String {
-    let fails = r.checks.iter().filter(|c| !c.pass).count();
-    let expected = r.checks.iter().filter(|c| !c.pass && crate::run::expect::expected(&r.expectations, c)).count();
+    let fails = r.checks.iter().filter(|c| c.pass.failed()).count();
+    let expected = r.checks.iter().filter(|c| c.pass.failed() && crate::run::expect::expected(&r.expectations, c)).count();
     let mut areas: Vec<Value> = vec![];
     for name in crate::numeric::unique(r.checks.iter().map(crate::report::sections::area)) {
         let mine: Vec<&Check> = r.checks.iter().filter(|c| crate::report::sections::area(c) == name).collect();
-        let ex = mine.iter().filter(|c| !c.pass && crate::run::expect::expected(&r.expectations, c)).count();
-        let f = mine.iter().filter(|c| !c.pass).count();
-        areas.push(json!({ "area": name, "checks": mine.len(), "pass": mine.len() - f, "fail_expected": ex, "fail_unexpected": f - ex }));
+        let ex = mine.iter().filter(|c| c.pass.failed() && crate::run::expect::expected(&r.expectations, c)).count();
+        let f = mine.iter().filter(|c| c.pass.failed()).count();
+        let pass = mine.iter().filter(|c| c.pass.passed()).count();
+        areas.push(json!({ "area": name, "checks": mine.len(), "pass": pass, "fail_expected": ex, "fail_unexpected": f - ex, "unconditioned": mine.len() - pass - f }));
     }
     let regressions = a.regressions.as_ref().map(|(base, regs)| {
         json!({
@@ -72,7 +73,7 @@ pub fn summary_json(r: &Results, a: &Analysis) -> String {
         .map(|x| {
             json!({
                 "case": x.case, "formula": x.formula, "method": x.method, "oracle": x.oracle, "metric": x.metric.name(),
-                "n": x.n, "pass": x.pass, "fail": x.fail,
+                "n": x.n, "pass": x.pass, "fail": x.fail, "unconditioned": x.unconditioned,
                 "err_max": jnum(x.err_max), "err_p99": jnum(x.err_p99), "err_median": jnum(x.err_median),
                 "worst_input": x.worst_input, "worst_surface": x.worst_surface, "repro": x.repro,
             })
@@ -85,7 +86,8 @@ pub fn summary_json(r: &Results, a: &Analysis) -> String {
         "environment": r.env,
         "totals": {
             "checks": r.checks.len(),
-            "pass": r.checks.len() - fails,
+            "pass": r.checks.iter().filter(|c| c.pass.passed()).count(),
+            "unconditioned": r.checks.iter().filter(|c| c.pass == crate::rows::Pass::Unconditioned).count(),
             "fail": fails,
             "fail_expected": expected,
             "fail_unexpected": fails - expected,
@@ -131,7 +133,7 @@ pub fn junit(r: &Results, a: &Analysis) -> String {
     let unexpected: std::collections::BTreeSet<(String, String)> = r
         .checks
         .iter()
-        .filter(|c| !c.pass && !crate::run::expect::expected(&r.expectations, c))
+        .filter(|c| c.pass.failed() && !crate::run::expect::expected(&r.expectations, c))
         .map(|c| (c.case.clone(), format!("{}|{}|{}|{}", c.label, c.method, c.oracle, c.metric)))
         .collect();
     let mut suites = String::new();

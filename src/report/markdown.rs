@@ -104,6 +104,7 @@ mod tests {
         let d = Doc {
             title: "t".into(),
             lead: vec![],
+            toc_after: 0,
             sections: vec![Section::new("S").block(Block::Table(t))],
         };
         let md = render(&d);

@@ -1,7 +1,7 @@
 //! One verification check = one row of `checks.csv`.
 
 use crate::rows::fields::{Input, Label, MethodId, Oracle, Subject, Value};
-use crate::rows::metric::Metric;
+use crate::rows::metric::{Metric, Pass};
 use crate::spec::names::SweepTag;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
@@ -36,8 +36,8 @@ pub struct Check {
     pub metric: Metric,
     pub error: f64,
     pub tolerance: f64,
-    /// By the metric's rule ([`Metric::passes`]).
-    pub pass: bool,
+    /// By the metric's rule ([`Metric::judge`]).
+    pub pass: Pass,
     pub value: Value,
     pub reference: Value,
     /// The sweep the input belongs to (written before the input: `sweep=<tag>;…`).
@@ -67,7 +67,7 @@ struct Raw {
     metric: String,
     error: f64,
     tolerance: f64,
-    pass: bool,
+    pass: String,
     value: String,
     reference: String,
     input: String,
@@ -85,7 +85,7 @@ impl Serialize for Check {
             metric: self.metric.to_string(),
             error: self.error,
             tolerance: self.tolerance,
-            pass: self.pass,
+            pass: self.pass.name().into(),
             value: self.value.to_string(),
             reference: self.reference.to_string(),
             input: self.input_text(),
@@ -122,7 +122,7 @@ impl<'de> Deserialize<'de> for Check {
                 .ok_or_else(|| D::Error::custom(format!("unknown metric `{}`", r.metric)))?,
             error: r.error,
             tolerance: r.tolerance,
-            pass: r.pass,
+            pass: Pass::parse(&r.pass).ok_or_else(|| D::Error::custom(format!("pass `{}`: accepted are true, false, n/a", r.pass)))?,
             value: Value::from(r.value.as_str()),
             reference: Value::from(r.reference.as_str()),
             sweep,

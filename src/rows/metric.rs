@@ -29,7 +29,62 @@ pub enum Metric {
     GenuineDisagreement,
 }
 
+/// A row's judgement: pass, fail, or unconditioned — its tolerance is not finite (the
+/// condition number of a multiple root, or one that overflowed), so it cannot fail and is
+/// not counted as a pass either.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Pass {
+    Yes,
+    No,
+    Unconditioned,
+}
+
+impl Pass {
+    pub fn passed(self) -> bool {
+        self == Pass::Yes
+    }
+    pub fn failed(self) -> bool {
+        self == Pass::No
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Pass::Yes => "true",
+            Pass::No => "false",
+            Pass::Unconditioned => "n/a",
+        }
+    }
+    pub fn parse(s: &str) -> Option<Pass> {
+        match s {
+            "true" => Some(Pass::Yes),
+            "false" => Some(Pass::No),
+            "n/a" => Some(Pass::Unconditioned),
+            _ => None,
+        }
+    }
+}
+
+impl From<bool> for Pass {
+    fn from(b: bool) -> Pass {
+        if b {
+            Pass::Yes
+        } else {
+            Pass::No
+        }
+    }
+}
+
 impl Metric {
+    /// Judge a row: [`Metric::passes`], except that a non-finite tolerance of an error
+    /// metric leaves the row unconditioned.
+    pub fn judge(self, error: f64, tolerance: f64) -> Pass {
+        match self {
+            Metric::Reference | Metric::Panic | Metric::GaveUp => Pass::No,
+            Metric::Nonzero => Pass::from(self.passes(error, tolerance)),
+            _ if !tolerance.is_finite() => Pass::Unconditioned,
+            _ => Pass::from(self.passes(error, tolerance)),
+        }
+    }
+
     pub const ALL: [Metric; 12] = [
         Metric::Rel,
         Metric::Angle,

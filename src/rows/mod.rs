@@ -15,7 +15,7 @@ pub mod work;
 
 pub use check::{Check, CHECK_COLUMNS};
 pub use fields::{Input, Label, MethodId, Oracle, Subject, Tag, Value};
-pub use metric::Metric;
+pub use metric::{Metric, Pass};
 pub use timing::{RayFamily, Timing, TimingRow};
 pub use work::{WorkItem, WorkKind};
 

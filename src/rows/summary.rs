@@ -26,9 +26,12 @@ pub struct SummaryRow {
     /// A command that reruns the worst row's work item, for failing rows (else empty).
     #[serde(default)]
     pub repro: String,
+    /// Rows whose tolerance is not finite: neither pass nor fail (absent in old baselines).
+    #[serde(default)]
+    pub unconditioned: usize,
 }
 
-pub const SUMMARY_COLUMNS: [&str; 14] = [
+pub const SUMMARY_COLUMNS: [&str; 15] = [
     "case",
     "formula",
     "method",
@@ -43,6 +46,7 @@ pub const SUMMARY_COLUMNS: [&str; 14] = [
     "worst_input",
     "worst_surface",
     "repro",
+    "unconditioned",
 ];
 
 mod metric_name {

@@ -56,13 +56,16 @@ pub fn expected(exps: &[crate::spec::Expectation], c: &crate::rows::Check) -> bo
 
 /// Compare the rows with the expectations.
 pub fn outcome(r: &Results) -> Outcome {
+    // Per group: (label, every judged row passes); unconditioned rows are not judged, and a
+    // group with none judged is neither a failure nor a pass.
     let mut by_formula: BTreeMap<(String, String, String), (Label, bool)> = BTreeMap::new();
     let mut by_method: BTreeMap<(String, String, String, String), (Label, bool)> = BTreeMap::new();
-    for c in &r.checks {
+    for c in r.checks.iter().filter(|c| c.pass != crate::rows::Pass::Unconditioned) {
         let surface = c.subject.base();
         let f = c.label.to_string();
-        by_formula.entry((c.case.clone(), surface.clone(), f.clone())).or_insert((c.label, true)).1 &= c.pass;
-        by_method.entry((c.case.clone(), surface, f, c.method.to_string())).or_insert((c.label, true)).1 &= c.pass;
+        let ok = c.pass.passed();
+        by_formula.entry((c.case.clone(), surface.clone(), f.clone())).or_insert((c.label, true)).1 &= ok;
+        by_method.entry((c.case.clone(), surface, f, c.method.to_string())).or_insert((c.label, true)).1 &= ok;
     }
     let declared = |case: &str, label: Label, surface: &str| {
         label.formula().is_some_and(|f| r.expectations.iter().any(|e| e.case == case && e.covers(f, surface)))

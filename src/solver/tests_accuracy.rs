@@ -153,15 +153,20 @@ fn quartic_odm_mixed_real_and_complex_at_scale() {
 }
 
 #[test]
-fn cardano_underflows_for_tiny_roots() {
-    // An expected failure, recorded: if Cardano starts meeting 1e-9 at 1e-70, say so.
+fn cardano_underflows_for_tiny_roots_unless_scaled() {
+    // An expected failure, recorded: if Cardano's own algorithm (unscaled, as the lecture's
+    // references print it) starts meeting 1e-9 at 1e-70, say so.
     let roots = [-3.1e-70, -0.7e-70, 0.4e-70];
     let c = crate::numeric::poly::from_roots(&roots);
-    let e = max_rel(&CubicCardano.solve(&c).unwrap().real, &certified(&c));
-    assert!(e > 1e-9, "cubic-cardano now handles roots of 1e-70 ({e:e})");
-    // The root-scaled Blinn form does.
-    let eb = max_rel(&CubicBlinn.solve(&c).unwrap().real, &certified(&c));
+    let e = max_rel(&CubicCardano.solve_exact_degree(&c).real, &certified(&c));
+    assert!(e > 1e-9, "cubic-cardano now handles roots of 1e-70 unscaled ({e:e})");
+    // The root-scaled Blinn form does, by itself.
+    let eb = max_rel(&CubicBlinn.solve_exact_degree(&c).real, &certified(&c));
     assert!(eb <= 1e-14, "{eb:e}");
+    // And so does Cardano through the shared entry point, which scales the roots by an
+    // exact power of two before any solver sees them (scale_for_solving).
+    let es = max_rel(&CubicCardano.solve(&c).unwrap().real, &certified(&c));
+    assert!(es <= 1e-13, "scaled cubic-cardano: {es:e}");
 }
 
 #[test]

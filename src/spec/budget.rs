@@ -8,7 +8,7 @@
 //! evaluations (size² × cameras × (methods + 1) per surface), [`MAX_MESH_CELLS`] mesh cells
 //! (Σ n³ over resolutions and surfaces) and [`MAX_SOLVER_POLYNOMIALS`] solver polynomials.
 
-use crate::rows::Tag;
+use crate::spec::names::Tag;
 use crate::spec::surfaces::Located;
 use crate::spec::Case;
 

@@ -167,6 +167,8 @@ pub enum VaryRay {
     Axis,
     Tube,
     Graze,
+    /// The `centre` ray with its direction not of unit length but of the scene's size.
+    Stretched,
 }
 
 impl Named for VaryRay {
@@ -178,6 +180,7 @@ impl Named for VaryRay {
         VaryRay::Axis,
         VaryRay::Tube,
         VaryRay::Graze,
+        VaryRay::Stretched,
     ];
     fn name(self) -> &'static str {
         match self {
@@ -188,6 +191,7 @@ impl Named for VaryRay {
             VaryRay::Axis => "axis",
             VaryRay::Tube => "tube",
             VaryRay::Graze => "graze",
+            VaryRay::Stretched => "stretched",
         }
     }
 }
@@ -392,6 +396,56 @@ mod tests {
     fn surface_names_round_trip() {
         for s in ["torus", "t@k=0.25", "scale-up-sphere@k=165"] {
             assert_eq!(s.parse::<SurfaceName>().unwrap().to_string(), s);
+        }
+    }
+}
+
+/// A fixed variant name of the structural checks (§1.3, §2.3, §4.3, `agree`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Tag {
+    /// Through the generic (autodiff) F_new.
+    Generic,
+    /// Through the composed polynomial of F_new.
+    Poly,
+    Exact,
+    Conformal,
+    NonConformal,
+    KImplicitVsParametric,
+    HImplicitVsParametric,
+    FNewK,
+    FNewH,
+    SNewK,
+    SNewH,
+}
+
+impl Tag {
+    pub const ALL: [Tag; 11] = [
+        Tag::Generic,
+        Tag::Poly,
+        Tag::Exact,
+        Tag::Conformal,
+        Tag::NonConformal,
+        Tag::KImplicitVsParametric,
+        Tag::HImplicitVsParametric,
+        Tag::FNewK,
+        Tag::FNewH,
+        Tag::SNewK,
+        Tag::SNewH,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Tag::Generic => "generic",
+            Tag::Poly => "poly",
+            Tag::Exact => "exact",
+            Tag::Conformal => "conformal",
+            Tag::NonConformal => "non-conformal",
+            Tag::KImplicitVsParametric => "K:implicit-vs-parametric",
+            Tag::HImplicitVsParametric => "H:implicit-vs-parametric",
+            Tag::FNewK => "F_new:K",
+            Tag::FNewH => "F_new:H",
+            Tag::SNewK => "S_new:K",
+            Tag::SNewH => "S_new:H",
         }
     }
 }

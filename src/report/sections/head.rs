@@ -46,8 +46,8 @@ pub fn regression_table(regs: &[crate::analysis::compare::Regression]) -> Table 
 
 pub fn verdict(r: &Results, a: &Analysis) -> Section {
     let o = &a.outcome;
-    let fails = r.checks.iter().filter(|c| !c.pass).count();
-    let expected = r.checks.iter().filter(|c| !c.pass && crate::run::expect::expected(&r.expectations, c)).count();
+    let fails = r.checks.iter().filter(|c| c.pass.failed()).count();
+    let expected = r.checks.iter().filter(|c| c.pass.failed() && crate::run::expect::expected(&r.expectations, c)).count();
     let status = if a.exit_code() == 0 {
         Inline::Status(Tone::Good, "PASS".into())
     } else {
@@ -92,37 +92,38 @@ pub fn verdict(r: &Results, a: &Analysis) -> Section {
 }
 
 pub fn counts(r: &Results) -> Section {
-    let mut areas: Vec<(&str, [usize; 4])> = vec![];
+    let mut areas: Vec<(&str, [usize; 5])> = vec![];
     for c in &r.checks {
         let a = area(c);
         let i = match areas.iter().position(|x| x.0 == a) {
             Some(i) => i,
             None => {
-                areas.push((a, [0; 4]));
+                areas.push((a, [0; 5]));
                 areas.len() - 1
             }
         };
         let e = &mut areas[i].1;
-        if c.pass {
-            e[0] += 1;
-        } else if crate::run::expect::expected(&r.expectations, c) {
-            e[1] += 1;
-        } else {
-            e[2] += 1;
+        match c.pass {
+            crate::rows::Pass::Yes => e[0] += 1,
+            crate::rows::Pass::Unconditioned => e[4] += 1,
+            crate::rows::Pass::No if crate::run::expect::expected(&r.expectations, c) => e[1] += 1,
+            crate::rows::Pass::No => e[2] += 1,
         }
         e[3] += 1;
     }
-    let mut t = Table::new(&["area", "checks", "pass", "fail, expected", "fail, unexpected"]);
-    let mut total = [0usize; 4];
+    let mut t = Table::new(&["area", "checks", "pass", "fail, expected", "fail, unexpected", "unconditioned"]);
+    let mut total = [0usize; 5];
     for (a, e) in &areas {
-        for k in 0..4 {
+        for k in 0..5 {
             total[k] += e[k];
         }
         let unexpected = if e[2] > 0 { vec![Inline::Status(Tone::Bad, e[2].to_string())] } else { cell("0") };
-        t.row_cells(vec![cell(*a), cell(e[3].to_string()), cell(e[0].to_string()), cell(e[1].to_string()), unexpected]);
+        t.row_cells(vec![cell(*a), cell(e[3].to_string()), cell(e[0].to_string()), cell(e[1].to_string()), unexpected, cell(e[4].to_string())]);
     }
-    t.row_cells(vec![vec![bold("all")], vec![bold(total[3].to_string())], vec![bold(total[0].to_string())], vec![bold(total[1].to_string())], vec![bold(total[2].to_string())]]);
-    Section::new("Counts").block(Block::Table(t))
+    t.row_cells(vec![vec![bold("all")], vec![bold(total[3].to_string())], vec![bold(total[0].to_string())], vec![bold(total[1].to_string())], vec![bold(total[2].to_string())], vec![bold(total[4].to_string())]]);
+    Section::new("Counts")
+        .block(Block::Table(t))
+        .para(prose("Unconditioned: rows whose tolerance is not finite (the condition number of a multiple root, or one that overflowed), so they can neither pass nor fail; their errors are still in the tables."))
 }
 
 pub fn environment(r: &Results) -> Section {

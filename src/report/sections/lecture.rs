@@ -85,7 +85,7 @@ pub fn failing(a: &Analysis, r: &crate::rows::Results) -> Section {
     let unexpected: std::collections::BTreeSet<(String, String)> = r
         .checks
         .iter()
-        .filter(|c| !c.pass && !crate::run::expect::expected(&r.expectations, c))
+        .filter(|c| c.pass.failed() && !crate::run::expect::expected(&r.expectations, c))
         .map(|c| (c.case.clone(), format!("{} | {} | {} | {}", c.label, c.method, c.oracle, c.metric)))
         .collect();
     let key = |x: &crate::rows::summary::SummaryRow| (x.case.clone(), format!("{} | {} | {} | {}", x.formula, x.method, x.oracle, x.metric));

@@ -138,7 +138,7 @@ pub fn exercises(r: &Results) -> Option<Section> {
             vec![code(c.input_text())],
             vec![text(c.reference.to_string())],
             vec![text(c.value.to_string())],
-            vec![if c.pass { text("yes") } else { bold("no") }],
+            vec![if c.pass.passed() { text("yes") } else { bold("no") }],
         ]);
     }
     Some(Section::new("Exercise checker")
