@@ -138,7 +138,10 @@ enum Cmd {
     /// Prints CSV `solver,re,im` on stdout, one row per root found (im = 0 for real roots).
     /// `--solver all` runs every solver that applies to the degree. Exit status 2 for a
     /// non-numeric or non-finite coefficient, all-zero coefficients, a polynomial whose
-    /// degree drops to 0, an unknown solver, or a solver that does not support the degree.
+    /// degree drops to 0 or exceeds 100, an unknown solver, or a solver that does not
+    /// support the degree (nothing is printed); 1 when a solver gave up (it did not
+    /// converge, or a root lies outside the f64 range): its reason is on stderr and the
+    /// other solvers' roots are printed. A root is never printed as NaN or ±inf.
     Solve {
         /// A name from `surfbench solvers`, or `all`.
         #[arg(long)]
@@ -162,7 +165,7 @@ fn subcommand_tip(e: &clap::Error) -> Option<String> {
     let cmd = <Cli as clap::CommandFactory>::command();
     let names: Vec<String> = cmd.get_subcommands().map(|c| c.get_name().to_string()).collect();
     let best = surfbench::spec::error::closest(typed, names.iter().map(String::as_str).filter(|n| n.len() > 2))?;
-    (surfbench::spec::error::edit_distance(typed, best) <= 2).then(|| format!("tip: did you mean `{best}`? (`surfbench {best} --help`)"))
+    Some(format!("tip: did you mean `{best}`? (`surfbench {best} --help`)"))
 }
 
 fn main() -> ExitCode {

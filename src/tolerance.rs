@@ -180,6 +180,16 @@ pub const RIGID_T: Tolerance = Tolerance {
              moves by ≤ 7ε·S/cos θ plus the two solves' 4ε·t; 64 ε·(S + t) covers both with margin",
 };
 
+/// An explicit sample point (`points`) is on the surface (a validation at load, relative to L).
+pub const POINT_ON_SURFACE: Tolerance = Tolerance {
+    name: "point-on-surface",
+    value: 1e-9,
+    reason: "a point typed to 17 digits and rounded to f64 is within ~ε·L of the surface, and \
+             |F|/|∇F| evaluated in f64 adds ~cond·ε·L (cond ≤ 1e4 at the shipped points); a point \
+             farther than 1e-9·L is a typo, and the formulas checked there would be compared with \
+             the reference at another point",
+};
+
 /// Every entry, for the report and `surfbench tolerances`.
 pub const TABLE: &[Tolerance] = &[
     NORMAL_EXACT,
@@ -198,6 +208,7 @@ pub const TABLE: &[Tolerance] = &[
     EXERCISE_INSTANCES,
     EXERCISE_POINTS,
     SPAWN_OFFSET,
+    POINT_ON_SURFACE,
     RIGID_T,
 ];
 

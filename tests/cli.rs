@@ -235,133 +235,29 @@ fn exit_status_1_on_unexpected_failure_and_on_expected_failure_that_passes() {
 
 #[test]
 fn bad_cases_exit_2_with_a_clear_message_and_no_report() {
+    // Every file of the corpus is one kind of bad input; its `# expect:` lines (at the end,
+    // so line numbers stay) are the fragments the message must hold.
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bad_cases");
-    let expect: &[(&str, &[&str])] = &[
-        (
-            "unknown_kind.toml",
-            &[
-                "unknown_kind.toml",
-                "unknown surface kind `spehre`",
-                "accepted:",
-                "sphere",
-            ],
-        ),
-        (
-            "negative_radius.toml",
-            &["negative_radius.toml", "radius", "> 0"],
-        ),
-        ("syntax.toml", &["syntax.toml", "line 2"]),
-        (
-            "unknown_key.toml",
-            &["unknown_key.toml", "sampels", "did you mean `samples`?"],
-        ),
-        (
-            "singular_deform.toml",
-            &["singular_deform.toml", "deform", "condition number"],
-        ),
-        (
-            "ill_conditioned.toml",
-            &["ill_conditioned.toml", "deform", "condition number", "1e14"],
-        ),
-        ("horn_torus.toml", &["horn_torus.toml", "minor < major"]),
-        (
-            "wrong_type.toml",
-            &[
-                "wrong_type.toml",
-                "line 2",
-                "samples",
-                "expected a non-negative integer",
-            ],
-        ),
-        (
-            "missing_field.toml",
-            &["missing_field.toml", "`minor`", "requires"],
-        ),
-        ("nan_value.toml", &["nan_value.toml", "radius", "finite"]),
-        ("inf_center.toml", &["inf_center.toml", "center", "finite"]),
-        (
-            "zero_direction.toml",
-            &["zero_direction.toml", "explicit ray #1", "zero vector"],
-        ),
-        ("t_range.toml", &["t_range.toml", "t_min", "t_max"]),
-        (
-            "reversed_sweep.toml",
-            &["reversed_sweep.toml", "exponents", "increasing"],
-        ),
-        (
-            "unknown_formula.toml",
-            &["unknown_formula.toml", "unknown formula `4.5`", "4.1a"],
-        ),
-        (
-            "unknown_method.toml",
-            &[
-                "unknown_method.toml",
-                "unknown method `symbolic`",
-                "autodiff",
-            ],
-        ),
-        (
-            "unknown_solver.toml",
-            &[
-                "unknown_solver.toml",
-                "implicit/quintic-magic",
-                "quartic-odm",
-            ],
-        ),
-        (
-            "unknown_family.toml",
-            &[
-                "unknown_family.toml",
-                "unknown family `sample-z`",
-                "sample-b",
-            ],
-        ),
-        ("sample_cap.toml", &["sample_cap.toml", "samples", "100000"]),
-        (
-            "duplicate_case.toml",
-            &["duplicate_case.toml", "duplicate case name `sphere`"],
-        ),
-        (
-            "vary_kind.toml",
-            &[
-                "vary_kind.toml",
-                "vary.kind",
-                "`thin` applies to surface kinds torus",
-            ],
-        ),
-        (
-            "image_fov.toml",
-            &["image_fov.toml", "[image]", "fov", "0 < fov < 180"],
-        ),
-        (
-            "surface_name.toml",
-            &["surface_name.toml", "field `name`", "without `@`"],
-        ),
-        (
-            "cluster_sweep.toml",
-            &[
-                "cluster_sweep.toml",
-                "unknown sweep `pair-gapp`",
-                "pair-gap, multiplicity",
-            ],
-        ),
-    ];
-    for (file, words) in expect {
-        let d = tmpdir(file);
+    let mut files: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|e| e == "toml")).collect();
+    files.sort();
+    assert!(files.len() >= 40, "the corpus lost files: {}", files.len());
+    for path in &files {
+        let file = path.file_name().unwrap().to_string_lossy().to_string();
+        let text = std::fs::read_to_string(path).unwrap();
+        let words: Vec<&str> = text.lines().filter_map(|l| l.strip_prefix("# expect: ")).collect();
+        assert!(!words.is_empty(), "{file} has no `# expect:` lines");
+        let d = tmpdir(&file);
         let out = d.join("latest");
         let good = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/lecture/sphere.toml");
-        let o = run(&[
-            "run",
-            good.to_str().unwrap(),
-            dir.join(file).to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let o = run(&["run", good.to_str().unwrap(), path.to_str().unwrap(), "--out", out.to_str().unwrap()]);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{file}: {err}");
-        for w in *words {
+        assert!(err.contains(&file), "{file}: the message does not name the file: {err}");
+        for w in &words {
             assert!(err.contains(w), "{file}: message lacks `{w}`: {err}");
         }
+        assert!(!err.contains("panicked"), "{file}: {err}");
+        assert!(!err.chars().any(|c| c.is_control() && c != '\n'), "{file}: raw control characters reach the terminal: {err:?}");
         assert!(!out.exists(), "{file}: a report was written");
     }
 }

@@ -178,3 +178,81 @@ fn merge_reads_only_files_inside_its_shards() {
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("images.csv"), "{err}");
 }
+
+#[test]
+fn names_holding_html_are_shown_never_rendered() {
+    let d = tmpdir("html-names");
+    let case = write_case(
+        &d,
+        "h.toml",
+        "name = \"x<b onmouseover='alert(2)'>\\\"&amp\"\nsamples = 2\nformulas = [\"2.1\", \"3.1\"]\nmethods = [\"autodiff\"]\n[rays]\nrandom = 3\n[image]\nsize = 8\ncameras = [{ name = \"front\", eye = [0.0, -5.0, 0.0], look_at = [0.0, 0.0, 0.0], fov = 40.0 }]\n[[surface]]\nname = \"<img src=x onerror=alert(1)>\"\nkind = \"sphere\"\nradius = 1.0\n",
+    );
+    let out = d.join("o");
+    let (code, err) = go(&["run", &case, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains("&lt;img src=x onerror=alert(1)&gt;"), "the name is not shown");
+    // Parsed as a browser would: no element carries an event handler, and no <img> or <b>
+    // element comes from a name.
+    let py = "import sys,html.parser\nclass P(html.parser.HTMLParser):\n  def handle_starttag(s,t,a):\n    for k,v in a:\n      assert not k.startswith('on'), (t,k,v)\n    if t=='img': assert dict(a).get('src','').startswith(('images/','plots/')), a\nP().feed(open(sys.argv[1]).read())\nprint('ok')\n";
+    let o = std::process::Command::new("python3").args(["-c", py, out.join("index.html").to_str().unwrap()]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(!md.contains("<img") && !md.contains("<b "), "report.md renders a name as HTML");
+    assert!(md.contains("&lt;img src=x onerror=alert(1)&gt;"));
+    // The CSV keeps the name as written; file names are reduced to a fixed alphabet.
+    let checks = std::fs::read_to_string(out.join("checks.csv")).unwrap();
+    assert!(checks.contains("<img src=x onerror=alert(1)>"));
+    for sub in ["images", "plots"] {
+        for e in std::fs::read_dir(out.join(sub)).unwrap() {
+            let n = e.unwrap().file_name().to_string_lossy().to_string();
+            assert!(n.chars().all(|c| c.is_ascii_alphanumeric() || "._-=@".contains(c)), "{sub}/{n}");
+        }
+    }
+    let py = "import sys,glob,xml.dom.minidom as m\nfor f in glob.glob(sys.argv[1]+'/plots/*.svg')+[sys.argv[1]+'/junit.xml']: m.parse(f)\nprint('ok')\n";
+    let o = std::process::Command::new("python3").args(["-c", py, out.to_str().unwrap()]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+/// The legal inputs that once ran for minutes (issue #16): a ray from 1e200 (its F(L(t))
+/// coefficients overflow), a ray down the torus axis from its centre (companion-eigen's
+/// Schur loop), and an empty quadric (the sample search). Each ends quickly with failed rows
+/// that say what gave up, and the methods that can answer still do.
+#[test]
+fn inputs_that_once_ran_for_minutes_end_with_rows_that_say_what_gave_up() {
+    let d = tmpdir("once-slow");
+    let case = write_case(
+        &d,
+        "slow.toml",
+        "name = \"once-slow\"\nsamples = 4\nformulas = [\"2.1\", \"3.1\"]\nmethods = [\"autodiff\"]\n[rays]\nexplicit = [{ origin = [1e200, 0.0, 0.0], dir = [-1.0, 0.0, 0.0] }, { origin = [0.0, 0.0, 0.0], dir = [0.0, 0.0, 1.0] }]\n[[surface]]\nname = \"sphere\"\nkind = \"sphere\"\nradius = 1.0\n[[surface]]\nname = \"torus\"\nkind = \"torus\"\nmajor = 1.0\nminor = 0.5\n[[surface]]\nname = \"empty\"\nkind = \"quadric\"\ncoeffs = [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]\n",
+    );
+    let out = d.join("o");
+    let (code, _, err) = common::run_bounded(&["run", &case, "--out", out.to_str().unwrap(), "--quiet"], 120);
+    assert_eq!(code, Some(1), "{err}");
+    let mut rd = csv::Reader::from_path(out.join("checks.csv")).unwrap();
+    let h = rd.headers().unwrap().clone();
+    let col = |n: &str| h.iter().position(|x| x == n).unwrap();
+    let (s, m, k, met, pass, val, refv) = (col("surface"), col("method"), col("sample"), col("metric"), col("pass"), col("value"), col("reference"));
+    let rows: Vec<csv::StringRecord> = rd.records().map(Result::unwrap).collect();
+    let find = |surf: &str, method: &str, sample: &str, metric: &str| -> &csv::StringRecord {
+        rows.iter().find(|r| &r[s] == surf && &r[m] == method && &r[k] == sample && &r[met] == metric).unwrap_or_else(|| panic!("no row {surf} {method} {sample} {metric}"))
+    };
+    // The empty quadric: a failed row that gave up, not "0 checks, pass".
+    let g = find("empty", "-", "0", "gave-up");
+    assert_eq!(&g[pass], "false");
+    assert!(g[val].contains("found 0 of 4 points"), "{:?}", g);
+    // The far ray: its two hits (1e200 ± 1 round to one f64) are both in the reference, the
+    // scaled Hearn–Baker form finds both, and the f64 polynomial methods say why they cannot.
+    let hb = find("sphere", "sphere-geometric", "0", "misclassified");
+    assert_eq!(&hb[pass], "true", "{:?}", hb);
+    assert_eq!(&hb[refv], "2 hits");
+    let t = find("torus", "torus-shifted/quartic-odm", "0", "misclassified");
+    assert_eq!(&t[refv], "4 hits");
+    let f = find("sphere", "implicit/quadratic-stable", "0", "t-rel");
+    assert_eq!(&f[pass], "false");
+    assert!(f[val].contains("leaves the f64 range"), "{:?}", f);
+    // The torus axis ray misses; companion-eigen's Schur gives up within its cap, the others answer.
+    let c = find("torus", "implicit/companion-eigen", "1", "t-rel");
+    assert!(c[val].contains("did not converge"), "{:?}", c);
+    assert_eq!(&find("torus", "implicit/quartic-odm", "1", "misclassified")[pass], "true");
+}

@@ -146,6 +146,17 @@ fn a_baseline_regression_fails_the_run_and_heads_the_report() {
     // An infinite factor would turn the check off: refused.
     let (code, _, err) = run(&["compare", base.to_str().unwrap(), out.to_str().unwrap(), "--error-factor", "inf"]);
     assert_eq!(code, Some(2), "{err}");
+    // So would a baseline whose errors are negative (every new error is "smaller"): refused,
+    // naming the file, the line and the field.
+    let mut v: Vec<String> = rows[0].iter().map(String::from).collect();
+    v[8] = "-1e300".into();
+    let mut w = csv::Writer::from_path(&p).unwrap();
+    w.write_record(&header).unwrap();
+    w.write_record(&v).unwrap();
+    w.flush().unwrap();
+    let (code, _, err) = run(&["compare", base.to_str().unwrap(), out.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("summary.csv") && err.contains("line 2") && err.contains("err_max"), "{err}");
 }
 
 #[test]

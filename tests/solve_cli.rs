@@ -118,3 +118,59 @@ fn solve_bad_input_exits_2_with_one_line() {
         assert!(err.contains(word), "{a:?}: {err}");
     }
 }
+
+/// The hostile inputs of issue #16: each ends within the bound, prints no NaN or ±inf root,
+/// and either solves (exit 0), names the solver that gave up (exit 1, the others printed), or
+/// refuses the input (exit 2, nothing printed).
+#[test]
+fn hostile_polynomials_never_hang_and_never_print_a_non_finite_root() {
+    let mut big = vec!["1".to_string()];
+    big.extend(std::iter::repeat_n("0".to_string(), 99_999));
+    big.push("1".into());
+    let cases: Vec<(Vec<String>, &[i32])> = vec![
+        (words("1 0 0 0 1 0 0 0 1"), &[0, 1]),
+        (words("1 0 1 0 1"), &[0, 1]),
+        (words("1 0 1.875 0 0.87890625"), &[0, 1]),
+        (words("1e-300 0 1e300"), &[0]),
+        (words("1e-310 1 1 1"), &[0, 1]),
+        (words("5e-324 0 0 0 1"), &[0, 1]),
+        (big, &[2]),
+    ];
+    for (c, allowed) in &cases {
+        let label = if c.len() > 10 { format!("degree {}", c.len() - 1) } else { c.join(" ") };
+        let mut args = vec!["solve", "--solver", "all", "--"];
+        args.extend(c.iter().map(String::as_str));
+        let (code, out, err) = common::run_bounded(&args, 60);
+        let code = code.expect("exits normally, not by a signal");
+        assert!(allowed.contains(&code), "{label}: exit {code}: {err}");
+        assert!(!err.contains("panicked"), "{label}: {err}");
+        if code == 2 {
+            assert!(out.is_empty() && err.contains("error:"), "{label}: {out}{err}");
+            continue;
+        }
+        for l in out.lines().skip(1) {
+            let f: Vec<&str> = l.split(',').collect();
+            for v in &f[1..] {
+                let x: f64 = v.parse().unwrap_or_else(|_| panic!("{label}: `{l}`"));
+                assert!(x.is_finite(), "{label}: non-finite root printed: {l}");
+            }
+        }
+        if code == 1 {
+            assert!(err.contains("did not converge") || err.contains("not finite"), "{label}: {err}");
+        }
+    }
+    // The roots of 1e-300·t² + 1e300 are ±1e300·i: both quadratic forms find them (scaled).
+    let (code, out, _) = common::run_bounded(&["solve", "--solver", "quadratic-stable", "--", "1e-300", "0", "1e300"], 60);
+    assert_eq!(code, Some(0));
+    let im: Vec<f64> = out.lines().skip(1).map(|l| l.split(',').nth(2).unwrap().parse().unwrap()).collect();
+    assert_eq!(im.len(), 2, "{out}");
+    assert!(im.iter().all(|x| (x.abs() / 1e300 - 1.0).abs() < 1e-15), "{out}");
+    // 1e-310·t³ + t² + t + 1 has a root near −1e310, outside the f64 range: Cardano says so.
+    let (code, _, err) = common::run_bounded(&["solve", "--solver", "cubic-cardano", "--", "1e-310", "1", "1", "1"], 60);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("outside the f64 range"), "{err}");
+}
+
+fn words(s: &str) -> Vec<String> {
+    s.split_whitespace().map(String::from).collect()
+}

@@ -125,6 +125,23 @@ impl<'a> CheckCtx<'a> {
         });
     }
 
+    /// A row saying nothing the case asks for applies to this subject.
+    pub fn nothing_checked(&mut self, why: String) {
+        self.push(Measured {
+            label: Label::Run,
+            method: MethodId::None,
+            oracle: Oracle::None,
+            sample: 0,
+            metric: Metric::NothingChecked,
+            error: f64::INFINITY,
+            tolerance: 0.0,
+            value: Value::Text(why),
+            reference: Value::text(""),
+            sweep: None,
+            input: Input::None,
+        });
+    }
+
     pub fn extend(&mut self, rows: Vec<Check>) {
         self.rows.extend(rows);
     }

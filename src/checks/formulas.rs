@@ -118,7 +118,8 @@ pub fn sample_points(ctx: &CheckCtx, case: &Case, s: &CaseSurface) -> (Vec<Sampl
         pts.push(Sample { p, st });
     }
     let mut rng = ctx.rng("");
-    let (found, why) = samples_or_why(m, case.samples, &mut rng, case.sample_box);
+    let start = crate::inputs::samples::StartBox::for_model(m, case.sample_box);
+    let (found, why) = samples_or_why(m, case.samples, &mut rng, &start);
     pts.extend(found);
     (pts, why)
 }

@@ -32,6 +32,16 @@ pub fn surface_checks(ctx: &mut CheckCtx, case: &Case, s: &CaseSurface) -> Surfa
         Ok(im) => out.images = im,
         Err(why) => ctx.failed(format!("image: {why}")),
     }
+    if ctx.is_empty() && out.embree.is_empty() && out.images.is_empty() {
+        let f = s.model.modelled();
+        let labels: Vec<&str> = case.formulas.iter().map(|f| f.label()).collect();
+        ctx.nothing_checked(format!(
+            "nothing was checked on this surface: none of the case's formulas ({}) applies to it (implicit form: {}, parametric form: {}), and no [rays], [embree] or [image] acts on it",
+            if labels.is_empty() { "all".to_string() } else { labels.join(", ") },
+            if f.implicit { "yes" } else { "no" },
+            if f.parametric { "yes" } else { "no" },
+        ));
+    }
     out
 }
 

@@ -53,6 +53,7 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
         return 2;
     }
     let mut out = String::from("solver,re,im\n");
+    let mut gave_up = false;
     for s in chosen {
         match s.solve(trimmed) {
             Ok(r) => {
@@ -63,14 +64,22 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
                     out.push_str(&format!("{},{re:e},{im:e}\n", s.name()));
                 }
             }
-            Err(e) => {
+            Err(e) if e.is_input_error() => {
                 eprintln!("error: {}", super::safe(&e.to_string()));
                 return 2;
+            }
+            Err(e) => {
+                eprintln!("error: {}", super::safe(&e.to_string()));
+                gave_up = true;
             }
         }
     }
     super::out(&out);
-    0
+    if gave_up {
+        1
+    } else {
+        0
+    }
 }
 
 pub fn list() -> u8 {

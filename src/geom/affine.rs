@@ -26,9 +26,9 @@ pub enum AffineError {
     NonFinite { row: usize, col: usize },
     #[error("last column must be (0, 0, 0, 1) in the row-vector convention (translation in the bottom row); found {found:?}")]
     NotAffine { found: [f64; 4] },
-    #[error("upper 3x3 part M_u is singular (smallest singular value 0); a deformation must be nonsingular")]
+    #[error("upper 3x3 part M_u is singular (its exact determinant is 0); a deformation must be nonsingular")]
     Singular,
-    #[error("upper 3x3 part M_u has condition number {cond:e}, past the limit {limit:e}")]
+    #[error("upper 3x3 part M_u has condition number {}, past the limit {limit:e}", if cond.is_finite() { format!("{cond:e}") } else { "beyond 1.8e308 (its smallest singular value underflows)".into() })]
     IllConditioned { cond: f64, limit: f64 },
 }
 
@@ -41,6 +41,12 @@ pub struct Affine {
     pub inv: Matrix4<f64>,
     /// The 2-norm condition number of `M_u`.
     pub condition: f64,
+    /// σ_max(M_u) and |det M_u|^(1/3), computed from the power-of-two scaled M_u, so they
+    /// neither under- nor overflow where the map itself is representable (diag(1e-300, …)
+    /// has det 1e-900).
+    pub sigma_max: f64,
+    pub sigma_min: f64,
+    pub det_cbrt: f64,
     /// The exact inverse of `m` in rationals (for the exact F(L(t)) of (1.1), §3.1).
     pub exact_inv: std::sync::Arc<[[num_rational::BigRational; 4]; 4]>,
 }
@@ -69,19 +75,28 @@ impl Affine {
         if amax == 0.0 {
             return Err(AffineError::Singular);
         }
+        // Singular only when it is, in exact arithmetic: a floating determinant underflows
+        // for diag(1, 1e-200, 1e-200), which is merely ill-conditioned.
+        let exact_inv = std::sync::Arc::new(crate::numeric::poly::exact_affine_inverse(&m).ok_or(AffineError::Singular)?);
         // M_u / 2^e, computed in steps so neither the power nor the quotient leaves the range.
         let e = crate::numeric::exponent(amax);
         let mu_n = mu.map(|x| crate::numeric::pow2(x, -e));
+        // cond₂ = σ_max/σ_min of the power-of-two scaled M_u; where σ_min is subnormal or 0
+        // (diag(1, 1e-308, 1e-308): the SVD loses it), ‖A‖₂·‖A⁻¹‖₂ with each factor from the
+        // SVD of a scaled matrix; an inverse that overflows means a condition beyond f64.
         let sv = mu_n.singular_values();
         let (smax, smin) = (sv.max(), sv.min());
-        if !(smax > 0.0 && smin.is_finite()) || mu_n.determinant() == 0.0 {
-            return Err(AffineError::Singular);
-        }
-        // smin can underflow to 0 in the SVD even when det ≠ 0: that is infinite condition.
-        let condition = if smin > 0.0 {
+        let condition = if smin >= f64::MIN_POSITIVE {
             smax / smin
         } else {
-            f64::INFINITY
+            match mu_n.lu().try_inverse() {
+                Some(i) if i.iter().all(|x| x.is_finite()) => {
+                    let f = crate::numeric::exponent(i.amax());
+                    let s = i.map(|x| crate::numeric::pow2(x, -f)).singular_values().max();
+                    crate::numeric::pow2(smax * s, f)
+                }
+                _ => f64::INFINITY,
+            }
         };
         if !(condition <= MAX_CONDITION) {
             return Err(AffineError::IllConditioned {
@@ -89,7 +104,9 @@ impl Affine {
                 limit: MAX_CONDITION,
             });
         }
-        let mu_inv = mu_n.try_inverse().ok_or(AffineError::Singular)?.map(|x| crate::numeric::pow2(x, -e));
+        // nalgebra's cofactor inverse (bit for bit the earlier maps'), or LU where its
+        // determinant underflows.
+        let mu_inv = mu_n.try_inverse().or_else(|| mu_n.lu().try_inverse()).ok_or(AffineError::IllConditioned { cond: f64::INFINITY, limit: MAX_CONDITION })?.map(|x| crate::numeric::pow2(x, -e));
         if mu_inv.iter().any(|x| !x.is_finite()) {
             return Err(AffineError::InverseOverflows);
         }
@@ -102,13 +119,17 @@ impl Affine {
         for j in 0..3 {
             inv[(3, j)] = winv[j];
         }
-        let exact_inv = std::sync::Arc::new(
-            crate::numeric::poly::exact_affine_inverse(&m).ok_or(AffineError::Singular)?,
-        );
+        let sigma_max = crate::numeric::pow2(smax, e);
+        let det_cbrt = crate::numeric::pow2(mu_n.determinant().abs().cbrt(), e);
+        let smin = crate::numeric::pow2(smin, e);
+        let sigma_min = if smin > 0.0 { smin } else { sigma_max / condition };
         Ok(Affine {
             m,
             inv,
             condition,
+            sigma_max,
+            sigma_min,
+            det_cbrt,
             exact_inv,
         })
     }

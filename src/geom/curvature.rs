@@ -36,7 +36,19 @@ pub fn k_41b_printed(g: &Vector3<f64>, h: &Matrix3<f64>) -> f64 {
         b[(i, 3)] = g[i];
         b[(3, i)] = g[i];
     }
-    -b.determinant() / g.norm().powi(4)
+    -det4_laplace(&b) / g.norm().powi(4)
+}
+
+/// A 4×4 determinant by Laplace expansion along the last row (3×3 minors by the rule of
+/// Sarrus): no division, so a subnormal pivot cannot turn it into NaN as LU does (the
+/// bordered matrix of a quadric with a 5e-324 coefficient did).
+pub fn det4_laplace(b: &Matrix4<f64>) -> f64 {
+    let minor = |skip: usize| {
+        let c: Vec<usize> = (0..4).filter(|&j| j != skip).collect();
+        let m = |i: usize, j: usize| b[(i, c[j])];
+        m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) + m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0))
+    };
+    (0..4).map(|j| if (3 + j) % 2 == 0 { 1.0 } else { -1.0 } * b[(3, j)] * minor(j)).sum()
 }
 
 /// Standard Gaussian curvature of an implicit surface (Goldman 2005):
@@ -199,6 +211,18 @@ impl KH {
 mod tests {
     use super::*;
     use crate::geom::derivative::implicit_autodiff;
+
+    #[test]
+    fn laplace_determinant_is_lu_s_and_survives_subnormal_pivots() {
+        let b = Matrix4::new(2.0, -1.0, 0.5, 3.0, 0.25, 4.0, -2.0, 1.0, 1.5, 0.0, 3.0, -1.0, 3.0, 1.0, -1.0, 0.0);
+        let (l, d) = (det4_laplace(&b), b.determinant());
+        assert!((l - d).abs() <= 1e-13 * d.abs(), "{l} vs {d}");
+        // The bordered matrix of x²·5e-324 + y² + z² − 1 at (0, 0.6, 0.8): LU gives NaN.
+        let g = Vector3::new(0.0, 1.2, 1.6);
+        let h = Matrix3::from_diagonal(&Vector3::new(1e-323, 2.0, 2.0));
+        let k = k_41b_printed(&g, &h);
+        assert!(k.is_finite() && k.abs() < 1e-300, "{k}");
+    }
 
     #[test]
     fn divergence_by_differences_matches_autodiff() {

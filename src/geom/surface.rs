@@ -147,20 +147,19 @@ impl Model {
         });
         // A closed form survives a conformal map (K/s², H/s); any other map drops it.
         if self.closed.is_some() && self.closed_map.is_none() && map.is_conformal(1e-12) {
-            let s = map.mu().determinant().abs().cbrt();
+            let s = map.det_cbrt;
             self.closed_map = Some((map.clone(), s));
             self.scale *= s;
         } else {
             self.closed = None;
             self.closed_map = None;
-            let sv = map.mu().singular_values();
-            self.scale *= sv.min();
+            self.scale *= map.sigma_min;
         }
         // The bounding sphere maps to a sphere of radius R·σ_max(M_u) about the mapped centre.
         let c = map.point(&Vector3::from(self.bound.0));
         self.bound = (
             [c[0], c[1], c[2]],
-            self.bound.1 * map.mu().singular_values().max(),
+            self.bound.1 * map.sigma_max,
         );
         self.deformation = Some(Deformation {
             map,

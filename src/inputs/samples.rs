@@ -20,31 +20,92 @@ pub struct Sample {
     pub st: Option<[f64; 2]>,
 }
 
-/// `n` samples on `model`, reproducible from `rng`. `bbox` is the half-width of the
-/// start box for implicit-only surfaces (centred at the origin).
+/// Where the sample search of an implicit-only surface starts: uniform points in the cube
+/// `centre ± half`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StartBox {
+    pub centre: Vector3<f64>,
+    pub half: f64,
+}
+
+impl StartBox {
+    /// The case's `sample_box` (a cube about the origin), or else the surface's bounding
+    /// sphere doubled: the cube about its centre with half-width twice its radius (±2 for
+    /// the unit surfaces; a sphere of radius 10 is found without a `sample_box`).
+    pub fn for_model(model: &Model, sample_box: Option<f64>) -> StartBox {
+        match sample_box {
+            Some(half) => StartBox { centre: Vector3::zeros(), half },
+            None => StartBox { centre: Vector3::from(model.bound.0), half: 2.0 * model.bound.1 },
+        }
+    }
+}
+
+impl std::fmt::Display for StartBox {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        if self.centre == Vector3::zeros() {
+            write!(f, "±{:e}", self.half)
+        } else {
+            write!(f, "({:e}, {:e}, {:e}) ± {:e}", self.centre.x, self.centre.y, self.centre.z, self.half)
+        }
+    }
+}
+
 /// Most start points tried for `n` samples on an implicit-only surface: 20 per sample plus
 /// 2000 (a surface the box barely meets gives up instead of searching for minutes).
 pub fn max_attempts(n: usize) -> usize {
     20 * n + 2000
 }
 
+/// Why start points of the implicit sample search were dropped.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Dropped {
+    /// Newton did not converge in 60 steps (or ∇F vanished).
+    pub no_convergence: usize,
+    /// ∇F, F/|∇F| or hess F left the f64 range at the point.
+    pub out_of_range: usize,
+    /// Converged outside 4× the start box.
+    pub outside: usize,
+    /// |hess F|·L/|∇F| above [`MAX_POINT_CONDITION`] (near a singular point).
+    pub irregular: usize,
+}
+
 /// `n` samples, or why fewer were found (the search is bounded by [`max_attempts`], and
 /// gives up after 2000 fruitless starts).
-pub fn samples_or_why(model: &Model, n: usize, rng: &mut ChaCha8Rng, bbox: f64) -> (Vec<Sample>, Option<String>) {
-    let out = samples(model, n, rng, bbox);
+pub fn samples_or_why(model: &Model, n: usize, rng: &mut ChaCha8Rng, bbox: &StartBox) -> (Vec<Sample>, Option<String>) {
+    let (out, d) = samples_counted(model, n, rng, bbox);
     if out.len() >= n || model.implicit.is_none() {
         return (out, None);
     }
+    let hint = if d.out_of_range >= d.no_convergence.max(d.outside).max(d.irregular) {
+        "F's derivatives leave the f64 range at this scale; give `points` or a parametric form"
+    } else {
+        "the surface may not meet the box; give `points`, or another `sample_box`"
+    };
     let why = format!(
-        "the sample search found {} of {n} points on F = 0 (Newton projection from at most {} random starts in the box ±{bbox:e}, keeping regular points): the surface may not meet the box; give `points`, or another `sample_box`",
+        "the sample search found {} of {n} points on F = 0 (Newton projection from at most {} random starts in the box {bbox}, keeping regular points; dropped: {} did not converge, {} left the f64 range, {} ended outside the box, {} irregular): {hint}",
         out.len(),
-        max_attempts(n)
+        max_attempts(n),
+        d.no_convergence,
+        d.out_of_range,
+        d.outside,
+        d.irregular,
     );
     (out, Some(why))
 }
 
-pub fn samples(model: &Model, n: usize, rng: &mut ChaCha8Rng, bbox: f64) -> Vec<Sample> {
+/// `n` samples on `model`, reproducible from `rng` (implicit-only surfaces: from starts in
+/// `bbox`, at most [`max_attempts`]).
+pub fn samples(model: &Model, n: usize, rng: &mut ChaCha8Rng, bbox: &StartBox) -> Vec<Sample> {
+    samples_counted(model, n, rng, bbox).0
+}
+
+/// The same, with the count of dropped starts by reason. The Newton step is F/|∇F| along
+/// ∇F/|∇F| (|∇F| by a scaled norm), so a surface at 1e±300 does not overflow |∇F|²; it has
+/// converged when the step is below 1e-15·(|P| + L).
+pub fn samples_counted(model: &Model, n: usize, rng: &mut ChaCha8Rng, bbox: &StartBox) -> (Vec<Sample>, Dropped) {
+    use crate::numeric::norm3;
     let mut out = Vec::with_capacity(n);
+    let mut dropped = Dropped::default();
     if let Some(par) = &model.parametric {
         let [[s0, s1], [t0, t1]] = par.domain();
         let (ms, mt) = (0.02 * (s1 - s0), 0.02 * (t1 - t0));
@@ -56,40 +117,63 @@ pub fn samples(model: &Model, n: usize, rng: &mut ChaCha8Rng, bbox: f64) -> Vec<
                 st: Some([s, t]),
             });
         }
-        return out;
+        return (out, dropped);
     }
     let Some(imp) = &model.implicit else {
-        return out;
+        return (out, dropped);
     };
     let mut attempts = 0;
     while out.len() < n && attempts < max_attempts(n) && !(attempts >= 2000 && out.is_empty()) {
         attempts += 1;
-        let mut p = Vector3::from_fn(|_, _| rng.gen_range(-bbox..bbox));
+        let mut p = bbox.centre + Vector3::from_fn(|_, _| rng.gen_range(-bbox.half..bbox.half));
         let mut ok = false;
+        let mut range = true;
         for _ in 0..60 {
             let (f, g, _) = implicit_autodiff(imp, &p);
-            let g2 = g.norm_squared();
-            if !(g2 > 0.0) || !g2.is_finite() {
+            let gn = norm3(&g);
+            if !(gn > 0.0) || !gn.is_finite() || !f.is_finite() {
+                range = gn.is_finite() && f.is_finite();
                 break;
             }
-            let step = g * (f / g2);
+            let g2 = g.norm_squared();
+            // In range, the plain step (bit for bit the earlier one); else the scaled one.
+            let step = if g2.is_finite() && g2 > 1e-290 { g * (f / g2) } else { (g / gn) * (f / gn) };
+            if !step.iter().all(|x| x.is_finite()) {
+                range = false;
+                break;
+            }
             p -= step;
-            if step.norm() <= 1e-15 * (1.0 + p.norm()) {
+            if norm3(&step) <= 1e-15 * (norm3(&p) + model.scale) {
                 ok = true;
                 break;
             }
         }
-        if !ok || !p.iter().all(|x| x.is_finite()) || p.norm() > 4.0 * bbox {
+        if !ok {
+            if range {
+                dropped.no_convergence += 1;
+            } else {
+                dropped.out_of_range += 1;
+            }
+            continue;
+        }
+        if !p.iter().all(|x| x.is_finite()) || norm3(&(p - bbox.centre)) > 4.0 * bbox.half {
+            dropped.outside += 1;
             continue;
         }
         // Keep regular points only: reject where the local condition |hess F|·L/|∇F| exceeds
         // MAX_POINT_CONDITION (near a singular point, where normals and curvatures are
         // undefined or arbitrarily sensitive). The extremes are a separate sweep family.
         let (_, g, h) = implicit_autodiff(imp, &p);
-        if !(g.norm() * MAX_POINT_CONDITION > h.norm() * model.scale) {
+        let (gn, hn) = (norm3(&g), crate::numeric::norm_fro(&h));
+        if !(gn.is_finite() && hn.is_finite()) {
+            dropped.out_of_range += 1;
+            continue;
+        }
+        if !(gn * MAX_POINT_CONDITION > hn * model.scale) {
+            dropped.irregular += 1;
             continue;
         }
         out.push(Sample { p, st: None });
     }
-    out
+    (out, dropped)
 }

@@ -178,6 +178,16 @@ pub enum IntersectError {
     Solve(#[from] SolveError),
     #[error(transparent)]
     Certify(#[from] CertifyError),
+    #[error("F(L(t)) has the coefficient c{index} = {value} in f64: the polynomial itself leaves the f64 range (the ray or the surface is too far from scale 1 for this method)")]
+    Overflow { index: usize, value: f64 },
+}
+
+/// The ray's polynomial, refused when a coefficient left the f64 range.
+fn in_range(c: &[f64]) -> Result<&[f64], IntersectError> {
+    match c.iter().position(|x| !x.is_finite()) {
+        Some(index) => Err(IntersectError::Overflow { index, value: c[index] }),
+        None => Ok(c),
+    }
 }
 
 fn na(m: &Method, why: &'static str) -> IntersectError {
@@ -242,12 +252,17 @@ pub fn sphere_geometric(center: &Vector3<f64>, r: f64, ray: &Ray) -> Vec<f64> {
     let a = d.norm_squared();
     let bp = -f.dot(&d);
     let perp = f + d * (bp / a);
-    let disc = r * r - perp.norm_squared();
-    if disc < 0.0 {
+    // r² − |perp|² at a second power of two 2^s, that of max(r, |perp|): both can be far
+    // below |P − C| (a ray from 1e308 passing 5 from a unit sphere), and their squares
+    // would underflow to a false tangent. Exact, so unchanged wherever nothing underflows.
+    let s = exponent(perp.amax().max(r));
+    let (rs, ps) = (pow2(r, -s), perp.map(|x| pow2(x, -s)));
+    let disc_s = rs * rs - ps.norm_squared();
+    if disc_s < 0.0 {
         return vec![];
     }
     let c = f.norm_squared() - r * r;
-    let qq = bp + bp.signum() * (a * disc).sqrt();
+    let qq = bp + bp.signum() * pow2((a * disc_s).sqrt(), s);
     if qq == 0.0 {
         return vec![0.0, 0.0];
     }
@@ -286,7 +301,7 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
             let c = s
                 .line_poly_rounded(ray.origin.into(), ray.dir.into())
                 .ok_or_else(|| na(method, "needs a polynomial F"))?;
-            let r = solver.solve(&c)?;
+            let r = solver.solve(in_range(&c)?)?;
             Ok(implicit_hits(s, ray, &r.real))
         }
         Method::ImplicitF64(solver) => {
@@ -297,7 +312,7 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
                 .poly()
                 .ok_or_else(|| na(method, "needs a polynomial F"))?
                 .compose_line(ray.origin.into(), ray.dir.into());
-            let r = solver.solve(&p.c)?;
+            let r = solver.solve(in_range(&p.c)?)?;
             Ok(implicit_hits(s, ray, &r.real))
         }
         Method::SphereGeometric => match target.implicit {
@@ -328,7 +343,7 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
                 let ts = -ray.origin.dot(&ray.dir) / ray.dir.norm_squared();
                 let o = ray.at(ts);
                 let c = torus_quartic(*major, *minor, &o, &ray.dir);
-                let r = solver.solve(&c)?;
+                let r = solver.solve(in_range(&c)?)?;
                 let shifted: Vec<f64> = r.real.iter().map(|t| t + ts).collect();
                 Ok(implicit_hits(s, ray, &shifted))
             }

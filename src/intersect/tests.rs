@@ -298,3 +298,17 @@ fn torus_shift_keeps_far_rays_accurate() {
         assert!((g - w).abs() <= 1e-12 * w.abs(), "{got:?} vs {want:?}");
     }
 }
+
+#[test]
+fn hearn_baker_from_1e308_sees_misses_and_hits_beside_the_centre() {
+    // P − C ≈ 1e308 while r and the miss distance are ~1: scaled once by |P − C| their
+    // squares underflow to a false tangent (two spurious hits at 1e308, found by the
+    // edge-value corpus). The second scaling keeps them.
+    let (c, o) = (Vector3::zeros(), [1e308, 0.0, 5.0]);
+    assert_eq!(sphere_geometric(&c, 1.0, &ray(o, [-1.0, 0.0, 0.0])), Vec::<f64>::new());
+    let hits = sphere_geometric(&c, 1.0, &ray([1e308, 0.0, 0.5], [-1.0, 0.0, 0.0]));
+    assert_eq!(hits, vec![1e308, 1e308], "1e308 ∓ √0.75 round to 1e308");
+    // And a tangent ray just outside, at 1 + 2⁻⁵⁰, misses.
+    let z = 1.0 + 2f64.powi(-50);
+    assert_eq!(sphere_geometric(&c, 1.0, &ray([1e300, 0.0, z], [-1.0, 0.0, 0.0])), Vec::<f64>::new());
+}

@@ -30,7 +30,13 @@ pub enum CertifyError {
     IdenticallyZero,
     #[error("t range is empty or not a number: [{0}, {1}]")]
     BadRange(f64, f64),
+    #[error("the root isolation did not finish in {0} bisections")]
+    TooManySteps(usize),
 }
+
+/// Most bisection steps of one isolation (roots 2⁻¹⁰⁷⁴ apart at 2¹⁰²⁴ need ~2100 levels per
+/// root; degree ≤ 100 stays far below).
+const MAX_ISOLATION_STEPS: usize = 1_000_000;
 
 fn sub(a: &IPoly, b: &IPoly) -> IPoly {
     let neg: IPoly = b.iter().map(|c| -c).collect();
@@ -212,7 +218,8 @@ fn refine(f: &IPoly, mut lo: Dyadic, mut hi: Dyadic) -> f64 {
 }
 
 /// Every real root of the integer polynomial p in [t_min, t_max] (infinite ends allowed),
-/// sorted, each once with its multiplicity.
+/// sorted, each once with its multiplicity. Distinct roots that round to the same f64 (1e200
+/// ± 1) are distinct hits and are listed once each.
 pub fn real_roots_int(
     p: &IPoly,
     t_min: f64,
@@ -244,25 +251,26 @@ pub fn real_roots_int(
     let mut out: Vec<CertifiedRoot> = vec![];
     for (mult, f) in square_free(p) {
         let seq = sturm(&f);
+        // Each exact root is met once: at an end of the range, at a bisection midpoint, or
+        // isolated inside an interval (a, b] that excludes the roots already met.
         let push = |t: f64, out: &mut Vec<CertifiedRoot>| {
-            if !out.iter().any(|r| r.t == t && r.multiplicity == mult) {
-                out.push(CertifiedRoot {
-                    t,
-                    multiplicity: mult,
-                });
-            }
+            out.push(CertifiedRoot {
+                t,
+                multiplicity: mult,
+            });
         };
-        for end in [&lo0, &hi0] {
+        let single = lo0 == hi0;
+        for end in if single { vec![&lo0] } else { vec![&lo0, &hi0] } {
             if sign_at(&f, end) == 0 {
                 push(end.to_f64(), &mut out);
             }
         }
-        let mut stack = vec![(lo0.clone(), hi0.clone())];
-        let mut guard = 0;
+        let mut stack = if single { vec![] } else { vec![(lo0.clone(), hi0.clone())] };
+        let mut steps = 0;
         while let Some((a, b)) = stack.pop() {
-            guard += 1;
-            if guard > 100_000 {
-                break;
+            steps += 1;
+            if steps > MAX_ISOLATION_STEPS {
+                return Err(CertifyError::TooManySteps(MAX_ISOLATION_STEPS));
             }
             // Sturm counts roots in (a, b]; an exact root at b was pushed already.
             let mut count = variations(&seq, &a) as i64 - variations(&seq, &b) as i64;
@@ -347,6 +355,15 @@ mod tests {
             1,
             "a root at the end counts"
         );
+        // A root exactly at both ends of a one-point range counts once.
+        assert_eq!(expanded(&real_roots(&p, 1.0, 1.0).unwrap()), vec![1.0, 1.0]);
+        assert_eq!(real_roots(&p, 2.0, 2.0).unwrap(), vec![]);
+        // Two distinct roots that round to the same f64 are two hits: (t − o)² − 1 with
+        // o = 2^665 (a ray from ~1e200 through the unit sphere's centre).
+        let o = BigRational::from_float(2f64.powi(665)).unwrap();
+        let far = Poly1::new(vec![&o * &o - qi(1), -(qi(2) * &o), qi(1)]);
+        let r = real_roots(&far, 0.0, f64::INFINITY).unwrap();
+        assert_eq!(expanded(&r), vec![2f64.powi(665); 2]);
         // Triple root.
         let t3 = Poly1::new(vec![qi(-1), qi(3), qi(-3), qi(1)]);
         assert_eq!(

@@ -42,6 +42,17 @@ pub fn norm3(v: &nalgebra::Vector3<f64>) -> f64 {
     pow2(v.map(|x| pow2(x, -e)).norm(), e)
 }
 
+/// The Frobenius norm of a 3×3 matrix, scaled like [`norm3`] (bit for bit `m.norm()` where
+/// that neither over- nor underflows).
+pub fn norm_fro(m: &nalgebra::Matrix3<f64>) -> f64 {
+    let a = m.amax();
+    if a == 0.0 || !a.is_finite() {
+        return a;
+    }
+    let e = exponent(a);
+    pow2(m.map(|x| pow2(x, -e)).norm(), e)
+}
+
 /// The binary exponent e of a finite non-zero x, 2^e ≤ |x| < 2^(e+1) (subnormals included).
 pub fn exponent(x: f64) -> i32 {
     let bits = x.abs().to_bits();
@@ -52,6 +63,16 @@ pub fn exponent(x: f64) -> i32 {
         -1074 + (63 - m.leading_zeros() as i32)
     } else {
         e - 1023
+    }
+}
+
+/// A number as messages show it: plain between 1e-4 and 1e16, otherwise in exponent form
+/// (`1e308`, not 309 digits); NaN and ±inf as Rust writes them.
+pub fn shown(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e16).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
     }
 }
 

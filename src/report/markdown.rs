@@ -1,5 +1,6 @@
 //! The document as Markdown (`report.md`). Every table cell is escaped (`|`, line breaks),
-//! so each row has as many cells as its header.
+//! so each row has as many cells as its header; text outside code spans has `<`, `>` and
+//! `&` as entities, so a name holding HTML is shown, never rendered.
 
 use crate::report::doc::{Block, Doc, Inline, Section, Table, Tone};
 use std::fmt::Write as _;
@@ -8,14 +9,20 @@ fn esc(s: &str) -> String {
     s.replace('\\', "\\\\").replace('|', "\\|").replace(['\n', '\r'], " ")
 }
 
+/// Text outside code spans: HTML's three specials as entities, on one line.
+fn plain(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace(['\n', '\r'], " ")
+}
+
 fn inline(parts: &[Inline], in_table: bool) -> String {
-    let e = |s: &str| if in_table { esc(s) } else { s.replace(['\n', '\r'], " ") };
+    let code = |s: &str| if in_table { esc(s) } else { s.replace(['\n', '\r'], " ") };
+    let e = |s: &str| if in_table { esc(&plain(s)) } else { plain(s) };
     parts
         .iter()
         .map(|p| match p {
             Inline::Text(t) => e(t),
             Inline::Code(t) => {
-                let t = e(t);
+                let t = code(t);
                 let fence = if t.contains('`') { "`` " } else { "`" };
                 format!("{fence}{t}{}", fence.chars().rev().collect::<String>())
             }
@@ -28,7 +35,7 @@ fn inline(parts: &[Inline], in_table: bool) -> String {
 }
 
 fn table(s: &mut String, t: &Table) {
-    let _ = writeln!(s, "| {} |", t.header.iter().map(|h| esc(h)).collect::<Vec<_>>().join(" | "));
+    let _ = writeln!(s, "| {} |", t.header.iter().map(|h| esc(&plain(h))).collect::<Vec<_>>().join(" | "));
     let _ = writeln!(s, "|{}", "---|".repeat(t.header.len()));
     for r in &t.rows {
         let cells: Vec<String> = (0..t.header.len()).map(|i| r.get(i).map(|c| inline(c, true)).unwrap_or_default()).collect();
@@ -55,7 +62,7 @@ fn blocks(s: &mut String, bs: &[Block]) {
             Block::Figures(f) | Block::Gallery(f) => {
                 for x in f {
                     let svg = x.svg.as_ref().map(|v| format!(" ([SVG]({v}))")).unwrap_or_default();
-                    let _ = writeln!(s, "- [{}]({}){svg}", esc(&x.title), x.src);
+                    let _ = writeln!(s, "- [{}]({}){svg}", esc(&plain(&x.title)), x.src);
                 }
                 s.push('\n');
             }
@@ -69,7 +76,7 @@ fn blocks(s: &mut String, bs: &[Block]) {
 }
 
 fn section(s: &mut String, x: &Section, level: usize) {
-    let _ = writeln!(s, "<a id=\"{}\"></a>\n\n{} {}\n", x.id, "#".repeat(level), x.title);
+    let _ = writeln!(s, "<a id=\"{}\"></a>\n\n{} {}\n", x.id, "#".repeat(level), plain(&x.title));
     blocks(s, &x.blocks);
     for sub in &x.subsections {
         section(s, sub, level + 1);
@@ -78,12 +85,12 @@ fn section(s: &mut String, x: &Section, level: usize) {
 
 /// Render the document.
 pub fn render(d: &Doc) -> String {
-    let mut s = format!("# {}\n\n", d.title);
+    let mut s = format!("# {}\n\n", plain(&d.title));
     blocks(&mut s, &d.lead);
     for (i, x) in d.sections.iter().enumerate() {
         if i == d.toc_after {
             s.push_str("**Contents:** ");
-            let links: Vec<String> = d.sections[i..].iter().map(|x| format!("[{}](#{})", esc(&x.title), x.id)).collect();
+            let links: Vec<String> = d.sections[i..].iter().map(|x| format!("[{}](#{})", esc(&plain(&x.title)), x.id)).collect();
             s.push_str(&links.join(" · "));
             s.push_str("\n\n");
         }

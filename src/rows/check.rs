@@ -133,6 +133,10 @@ impl<'de> Deserialize<'de> for Check {
 
 /// Relative error with an absolute floor: |v − r| / max(|r|, floor). NaN/Inf give +Inf.
 pub fn rel_error(v: f64, r: f64, floor: f64) -> f64 {
+    // Exact agreement is no error, even where the scale is 0 (a floor that underflowed).
+    if v == r && v.is_finite() {
+        return 0.0;
+    }
     let e = (v - r).abs() / r.abs().max(floor);
     if e.is_finite() {
         e
@@ -159,6 +163,11 @@ mod tests {
     fn errors() {
         assert_eq!(rel_error(1.0, 0.0, 1e-3), 1000.0);
         assert_eq!(rel_error(f64::NAN, 1.0, 1e-3), f64::INFINITY);
+        // Exact agreement is 0 even when the floor underflowed to 0 (0/0 was ∞); two
+        // overflows are not an agreement.
+        assert_eq!(rel_error(-0.0, 0.0, 0.0), 0.0);
+        assert_eq!(rel_error(1e-300, 1e-300, 0.0), 0.0);
+        assert_eq!(rel_error(f64::INFINITY, f64::INFINITY, 1.0), f64::INFINITY);
         assert_eq!(ulp_error(1.0 + f64::EPSILON, 1.0), 1.0);
     }
 

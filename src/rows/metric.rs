@@ -23,6 +23,8 @@ pub enum Metric {
     Panic,
     /// A bounded search or iteration gave up (no sample points, no convergence): always a failure.
     GaveUp,
+    /// None of the case's checks applies to a surface: a failure, never "0 checks, pass".
+    NothingChecked,
     /// An exercise checker's verdict against the declared one (0: same, 1: different).
     Verdict,
     /// An Embree hit that disagrees beyond its bound away from the silhouette (1) or not (0).
@@ -78,14 +80,14 @@ impl Metric {
     /// metric leaves the row unconditioned.
     pub fn judge(self, error: f64, tolerance: f64) -> Pass {
         match self {
-            Metric::Reference | Metric::Panic | Metric::GaveUp => Pass::No,
+            Metric::Reference | Metric::Panic | Metric::GaveUp | Metric::NothingChecked => Pass::No,
             Metric::Nonzero => Pass::from(self.passes(error, tolerance)),
             _ if !tolerance.is_finite() => Pass::Unconditioned,
             _ => Pass::from(self.passes(error, tolerance)),
         }
     }
 
-    pub const ALL: [Metric; 12] = [
+    pub const ALL: [Metric; 13] = [
         Metric::Rel,
         Metric::Angle,
         Metric::Residual,
@@ -96,6 +98,7 @@ impl Metric {
         Metric::Reference,
         Metric::Panic,
         Metric::GaveUp,
+        Metric::NothingChecked,
         Metric::Verdict,
         Metric::GenuineDisagreement,
     ];
@@ -112,6 +115,7 @@ impl Metric {
             Metric::Reference => "reference",
             Metric::Panic => "panic",
             Metric::GaveUp => "gave-up",
+            Metric::NothingChecked => "nothing-checked",
             Metric::Verdict => "verdict",
             Metric::GenuineDisagreement => "genuine-disagreement",
         }
@@ -126,7 +130,7 @@ impl Metric {
     pub fn passes(self, error: f64, tolerance: f64) -> bool {
         match self {
             Metric::Nonzero => error > tolerance,
-            Metric::Reference | Metric::Panic | Metric::GaveUp => false,
+            Metric::Reference | Metric::Panic | Metric::GaveUp | Metric::NothingChecked => false,
             _ => error <= tolerance,
         }
     }

@@ -113,6 +113,14 @@ pub enum SolveError {
     NonFiniteRoot { solver: String, value: String },
 }
 
+impl SolveError {
+    /// The input is refused (degree, zero or non-finite coefficients): no solver would
+    /// solve it. Otherwise this solver gave up on an input others may solve.
+    pub fn is_input_error(&self) -> bool {
+        matches!(self, SolveError::Degree { .. } | SolveError::Zero | SolveError::NonFinite { .. } | SolveError::TooHigh { .. })
+    }
+}
+
 /// Highest degree `solve` accepts.
 pub const MAX_DEGREE: usize = 100;
 

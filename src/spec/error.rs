@@ -121,26 +121,40 @@ fn walk(node: Node, steps: &[Step], best: Option<Range<usize>>) -> Option<Range<
     walk(next, rest, span.or(best))
 }
 
-/// Levenshtein distance, for "did you mean" suggestions.
+/// Edit distance with adjacent transpositions (optimal string alignment), for "did you
+/// mean" suggestions: `sampels` is one edit from `samples`.
 pub fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
     let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut cur = vec![i + 1];
-        for (j, cb) in b.iter().enumerate() {
-            cur.push((prev[j] + (ca != *cb) as usize).min(prev[j + 1] + 1).min(cur[j] + 1));
-        }
-        prev = cur;
+    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = i;
     }
-    prev[b.len()]
+    for j in 0..=b.len() {
+        d[0][j] = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = (a[i - 1] != b[j - 1]) as usize;
+            let mut v = (d[i - 1][j] + 1).min(d[i][j - 1] + 1).min(d[i - 1][j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                v = v.min(d[i - 2][j - 2] + 1);
+            }
+            d[i][j] = v;
+        }
+    }
+    d[a.len()][b.len()]
 }
 
-/// The closest of `names` to `word`, when it is close (edit distance ≤ 3).
+/// The closest of `names` to `word`, when it is close: at most one edit per three
+/// characters of `word` (at least one, at most three), so `vary` suggests nothing rather
+/// than `name`.
 pub fn closest<'a>(word: &str, names: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    let limit = word.chars().count().div_ceil(3).clamp(1, 3);
     names
         .into_iter()
         .map(|n| (edit_distance(word, n), n))
-        .filter(|(d, _)| *d <= 3)
+        .filter(|(d, _)| *d <= limit)
         .min_by_key(|(d, _)| *d)
         .map(|(_, n)| n)
 }
@@ -158,8 +172,11 @@ pub fn suggest(msg: &str) -> String {
         let Some(rest) = msg.split(what).nth(1) else { continue };
         let Some((field, tail)) = rest.split_once('`') else { continue };
         let expected: Vec<&str> = tail.split('`').skip(1).step_by(2).collect();
-        if let Some(best) = closest(field, expected) {
+        if let Some(best) = closest(field, expected.iter().copied()) {
             return format!("{msg}\ndid you mean `{best}`?");
+        }
+        if what == "unknown field `" && crate::spec::schema::COMMON_KEYS.contains(&field) && !expected.contains(&field) {
+            return format!("{msg}\n`{field}` is a key of each [[surface]] table");
         }
     }
     msg

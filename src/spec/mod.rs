@@ -42,7 +42,9 @@ pub struct Case {
     pub formulas: Vec<Formula>,
     /// Declared expected failures.
     pub expect_fail: Vec<Expectation>,
-    pub sample_box: f64,
+    /// Half-width of the start box of the sample search (centred at the origin); None:
+    /// the surface's bounding sphere, doubled (see [`crate::inputs::samples::StartBox`]).
+    pub sample_box: Option<f64>,
     /// Ray sampling (§3), when the case asks for intersections.
     pub rays: Option<RaySpec>,
     /// The root-solver comparison, when the case asks for it.
@@ -111,9 +113,11 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
     if raw.samples == 0 || raw.samples > MAX_SAMPLES {
         return Err(here("samples", format!("field `samples` = {}: accepted is 1 to {MAX_SAMPLES}", raw.samples)));
     }
-    let sample_box = raw.sample_box.0;
-    if !(sample_box > 0.0 && sample_box <= 1e300) {
-        return Err(here("sample_box", format!("field `sample_box` = {sample_box}: accepted is a number > 0 and at most 1e300 (the start box ±sample_box must have a finite width)")));
+    let sample_box = raw.sample_box.map(crate::numeric::hexfloat::Num::get);
+    if let Some(b) = sample_box {
+        if !((f64::MIN_POSITIVE..=1e300).contains(&b)) {
+            return Err(here("sample_box", format!("field `sample_box` = {}: accepted is a number from 2.2e-308 to 1e300 (the start box ±sample_box must have a finite, non-subnormal width)", crate::numeric::shown(b))));
+        }
     }
     if let Err(m) = names::check_name(&raw.name) {
         return Err(here("name", format!("field `name` = {m}")));

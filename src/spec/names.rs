@@ -315,9 +315,10 @@ pub const MAX_NAME: usize = 100;
 /// timing keys and paths), not `..`. Other characters (HTML ones included) are kept as they
 /// are in the CSV files, escaped in HTML and reduced to `[A-Za-z0-9._-@=]` in file names.
 pub fn check_name(s: &str) -> Result<(), String> {
-    let shown: String = s.chars().flat_map(char::escape_debug).take(60).collect();
-    if s.is_empty() || s.chars().count() > MAX_NAME {
-        return Err(format!("`{shown}`: accepted is a name of 1 to {MAX_NAME} characters"));
+    let shown = shown_name(s);
+    let n = s.chars().count();
+    if s.is_empty() || n > MAX_NAME {
+        return Err(format!("`{shown}` ({n} characters): accepted is a name of 1 to {MAX_NAME} characters"));
     }
     if let Some(c) = s.chars().find(|c| c.is_control()) {
         return Err(format!("`{shown}` holds the control character {:?}; accepted is a name without control characters", c));
@@ -329,6 +330,15 @@ pub fn check_name(s: &str) -> Result<(), String> {
         return Err(format!("`{shown}`: accepted is a name without `..` and without leading or trailing spaces"));
     }
     Ok(())
+}
+
+/// A name as messages show it: control characters escaped, cut to 40 characters (`…`).
+pub fn shown_name(s: &str) -> String {
+    let mut out: String = s.chars().take(40).flat_map(char::escape_debug).collect();
+    if s.chars().count() > 40 {
+        out.push('…');
+    }
+    out
 }
 
 /// A surface's name in a run: the case file's `name`, with the sweep parameter k when the

@@ -2,6 +2,7 @@
 
 use crate::intersect::{Method, Ray};
 use crate::numeric::hexfloat::Num;
+use crate::numeric::shown;
 use crate::spec::names::{Named, RaySweep, SweepTarget};
 use crate::spec::schema::RaysFile;
 use nalgebra::Vector3;
@@ -54,10 +55,15 @@ pub fn rays(r: &RaysFile) -> Result<RaySpec, (String, String)> {
     let t_min = r.t_min.map_or(0.0, Num::get);
     let t_max = r.t_max.map_or(f64::INFINITY, Num::get);
     if t_min.is_nan() || t_max.is_nan() || t_min > t_max {
-        return Err(("t_min".into(), format!("t_min = {t_min} > t_max = {t_max}; accepted is t_min ≤ t_max")));
+        return Err(("t_min".into(), format!("t_min = {} > t_max = {}; accepted is t_min ≤ t_max", shown(t_min), shown(t_max))));
     }
     let mut explicit = vec![];
     for (i, e) in r.explicit.iter().enumerate() {
+        for (field, v) in [("origin", e.origin), ("dir", e.dir)] {
+            if let Some(x) = v.iter().map(|x| x.0).find(|x| !x.is_finite()) {
+                return Err((format!("explicit[{i}].{field}"), format!("explicit ray #{}: field `{field}` has the entry {x}: accepted are finite numbers", i + 1)));
+            }
+        }
         let ray = Ray::new(
             Vector3::from(e.origin.map(Num::get)),
             Vector3::from(e.dir.map(Num::get)),

@@ -23,8 +23,7 @@ pub struct CaseFile {
     pub formulas: Vec<String>,
     #[serde(default)]
     pub expect_fail: Vec<String>,
-    #[serde(default = "default_bbox")]
-    pub sample_box: Num,
+    pub sample_box: Option<Num>,
     pub rays: Option<RaysFile>,
     pub solvers: Option<SolversFile>,
     #[serde(default)]
@@ -42,9 +41,6 @@ fn default_samples() -> usize {
 }
 fn default_methods() -> Vec<String> {
     vec!["analytic".into(), "autodiff".into(), "fd-h1e-4".into()]
-}
-fn default_bbox() -> Num {
-    Num(2.0)
 }
 
 /// `[rays]`.

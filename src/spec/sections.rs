@@ -120,7 +120,7 @@ pub fn image(im: &ImageFile) -> Result<ImageSpec, Located> {
         }
         let fov = c.fov.0;
         if !(fov > 0.0 && fov < 180.0) {
-            return Err(err(p("fov"), format!("camera #{}: field `fov` = {fov}: accepted is 0 < fov < 180 (degrees)", i + 1)));
+            return Err(err(p("fov"), format!("camera #{}: field `fov` = {}: accepted is 0 < fov < 180 (degrees)", i + 1, crate::numeric::shown(fov))));
         }
         let f = Vector3::from(look_at) - Vector3::from(eye);
         if f.norm() == 0.0 || f.cross(&Vector3::from(up)).norm() == 0.0 {
@@ -177,7 +177,7 @@ pub fn tolerances(t: &BTreeMap<String, Num>) -> Result<BTreeMap<String, f64>, Lo
         }
         let v = v.0;
         if !(v.is_finite() && v >= 0.0) {
-            return Err(at(format!("tolerances.{name}"), format!("[tolerances]: `{name}` = {v}: accepted is a finite number ≥ 0")));
+            return Err(at(format!("tolerances.{name}"), format!("[tolerances]: `{name}` = {}: accepted is a finite number ≥ 0", crate::numeric::shown(v))));
         }
         out.insert(name.clone(), v);
     }

@@ -5,6 +5,7 @@
 use crate::geom::shape::{Kind, ShapeSpec};
 use crate::geom::surface::Model;
 use crate::numeric::hexfloat::Num;
+use crate::numeric::shown;
 use crate::spec::error::closest;
 use crate::spec::names::{Named, SurfaceName, VaryKind};
 use crate::spec::schema::{SurfaceCommon, COMMON_KEYS};
@@ -66,7 +67,8 @@ pub fn surfaces(tables: &[toml::Table]) -> Result<Vec<CaseSurface>, Located> {
     for (i, table) in tables.iter().enumerate() {
         let base = format!("surface[{i}]");
         let name = table.get("name").and_then(|v| v.as_str()).unwrap_or("").to_string();
-        let here = |m: String| format!("[[surface]] `{name}` (#{}): {m}", i + 1);
+        let shown = crate::spec::names::shown_name(&name);
+        let here = |m: String| format!("[[surface]] `{shown}` (#{}): {m}", i + 1);
         let kind_text = match table.get("kind") {
             Some(toml::Value::String(s)) => s.clone(),
             Some(_) => return Err(at(format!("{base}.kind"), here("field `kind` must be a string".into()))),
@@ -112,6 +114,31 @@ pub fn surfaces(tables: &[toml::Table]) -> Result<Vec<CaseSurface>, Located> {
     }
     Ok(out)
 }
+
+/// An explicit sample point must lie on the surface: |F|/|∇F| (the first-order distance to
+/// F = 0) at most `point-on-surface` × L, or, without an implicit form, a parameter pair the
+/// patch reaches.
+fn on_surface(m: &crate::geom::surface::Model, q: &[f64; 3]) -> Result<(), String> {
+    let p = nalgebra::Vector3::from(*q);
+    let tol = crate::tolerance::POINT_ON_SURFACE.value;
+    if let Some(imp) = &m.implicit {
+        let (f, g, _) = crate::geom::derivative::implicit_autodiff(imp, &p);
+        let gn = crate::numeric::norm3(&g);
+        let d = f.abs() / gn;
+        if !(d <= tol * m.scale) {
+            return Err(format!("is not on the surface: |F|/|∇F| = {} (F = {}, |∇F| = {}), accepted is at most {tol:e}·L = {} (`point-on-surface`)", shown(d), shown(f), shown(gn), shown(tol * m.scale)));
+        }
+        return Ok(());
+    }
+    match &m.parametric {
+        Some(par) if crate::intersect::locate(par, &p, m.scale).is_none() => Err("is not on the patch: no parameter pair (s, t) in its domain maps to it".into()),
+        _ => Ok(()),
+    }
+}
+
+/// How far from the origin a surface's bounding sphere may reach (its centre's distance plus
+/// its radius): rays start 3 radii out, the sample search accepts points 8 radii out.
+pub const MAX_EXTENT: f64 = 1e306;
 
 /// The surfaces one table stands for: itself, or one per exponent of its `vary`.
 fn expand(c: &SurfaceCommon, shape: ShapeSpec, base: &str) -> Result<Vec<CaseSurface>, Located> {
@@ -161,9 +188,16 @@ fn build(
     if let Some(d) = deform {
         m = m.deformed(d.build().map_err(field)?);
     }
+    let (centre, radius) = (crate::numeric::norm3(&nalgebra::Vector3::from(m.bound.0)), m.bound.1);
+    if !(centre + radius <= MAX_EXTENT) {
+        let at_field = if deform.is_some() { format!("{base}.deform") } else { base.to_string() };
+        return Err(at(at_field, format!("the surface's bounding sphere (centre at distance {} from the origin, radius {}) reaches past {MAX_EXTENT:e}: random rays start 3 bounding radii out and the sample search looks 8 radii out, which would leave the f64 range; accepted are surfaces within {MAX_EXTENT:e} of the origin", shown(centre), shown(radius))));
+    }
     let mut points = vec![];
     for (i, q) in c.points.iter().flatten().enumerate() {
-        points.push(finite(*q, format!("{base}.points[{i}]"), &format!("points[{i}]"))?);
+        let q = finite(*q, format!("{base}.points[{i}]"), &format!("points[{i}]"))?;
+        on_surface(&m, &q).map_err(|why| at(format!("{base}.points[{i}]"), format!("field `points[{i}]` = [{}, {}, {}] {why}", shown(q[0]), shown(q[1]), shown(q[2]))))?;
+        points.push(q);
     }
     let mut params = vec![];
     let kind = m.kind;

@@ -57,3 +57,35 @@ pub fn proptest_config(cases: u32, seed: u64) -> proptest::test_runner::Config {
 pub fn proptest_seed(default: u64) -> u64 {
     std::env::var("SURFBENCH_PROPTEST_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(default)
 }
+
+/// Run it, killing it after `secs` seconds: a hang is a failure (this bounds a loop, it does
+/// not time anything). Returns (exit status, stdout, stderr).
+pub fn run_bounded(args: &[&str], secs: u64) -> (Option<i32>, String, String) {
+    use std::io::Read;
+    use std::process::Stdio;
+    let mut child = bin().args(args).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("the binary runs");
+    let (mut so, mut se) = (child.stdout.take().unwrap(), child.stderr.take().unwrap());
+    let out = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = so.read_to_string(&mut s);
+        s
+    });
+    let err = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = se.read_to_string(&mut s);
+        s
+    });
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(secs);
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        if std::time::Instant::now() > deadline {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("`surfbench {}` ran past {secs} s", args.join(" ").chars().take(120).collect::<String>());
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    (status.code(), out.join().unwrap(), err.join().unwrap())
+}

@@ -30,6 +30,6 @@ impl BezierSpec {
         let ctrl = std::array::from_fn(|i| std::array::from_fn(|j| c[i][j].map(Num::get)));
         let mut m = Model::new(Kind::Bezier);
         m.parametric = Some(Parametric::Bezier { ctrl });
-        Ok(m)
+        super::with_patch_bound(m, "ctrl")
     }
 }

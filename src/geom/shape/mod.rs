@@ -154,6 +154,34 @@ pub(crate) fn need<T: Copy>(v: Option<T>, field: &str, kind: Kind, what: &str) -
     })
 }
 
+/// The bounding sphere of a parametric-only model, from its points on a 33 × 33 grid of
+/// its domain (centre of their box, radius half its diagonal, plus 10% for what lies
+/// between grid points); a point that leaves the f64 range is refused, naming `field`.
+pub(crate) fn with_patch_bound(mut m: Model, field: &str) -> Result<Model, FieldError> {
+    let Some(par) = &m.parametric else {
+        return Ok(m);
+    };
+    let [[s0, s1], [t0, t1]] = par.domain();
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for i in 0..=32 {
+        for j in 0..=32 {
+            let (s, t) = (s0 + (s1 - s0) * i as f64 / 32.0, t0 + (t1 - t0) * j as f64 / 32.0);
+            let p = par.point(s, t);
+            if !p.iter().all(|x| x.is_finite()) {
+                return Err(FieldError::new(field, format!("the surface leaves the f64 range: its point at (s, t) = ({s}, {t}) is ({}, {}, {}); accepted are curves and control points whose surface stays finite", p.x, p.y, p.z)));
+            }
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+    }
+    let centre = std::array::from_fn(|k| lo[k] / 2.0 + hi[k] / 2.0);
+    let half = nalgebra::Vector3::from(std::array::from_fn::<f64, 3, _>(|k| hi[k] / 2.0 - lo[k] / 2.0));
+    m.bound = (centre, 1.1 * crate::numeric::norm3(&half).max(f64::MIN_POSITIVE));
+    Ok(m)
+}
+
 /// A finite number > 0, not subnormal (a length whose square would vanish).
 pub(crate) fn positive(x: Num, field: &str) -> Result<f64, FieldError> {
     let x = x.0;
@@ -164,7 +192,7 @@ pub(crate) fn positive(x: Num, field: &str) -> Result<f64, FieldError> {
     } else {
         Err(FieldError::new(
             field,
-            format!("field `{field}` = {x}: accepted is a finite number > 0"),
+            format!("field `{field}` = {}: accepted is a finite number > 0", crate::numeric::shown(x)),
         ))
     }
 }
@@ -176,7 +204,7 @@ pub(crate) fn finite1(x: Num, field: &str) -> Result<f64, FieldError> {
     } else {
         Err(FieldError::new(
             field,
-            format!("field `{field}` = {}: accepted is a finite number", x.0),
+            format!("field `{field}` = {}: accepted is a finite number", crate::numeric::shown(x.0)),
         ))
     }
 }

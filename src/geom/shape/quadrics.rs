@@ -30,9 +30,16 @@ impl PlaneSpec {
             Some(d) => finite1(d, "offset")?,
             None => 0.0,
         };
+        // n·P = d and (n·P = d)/2^e are one plane: divide both by the power of two nearest
+        // max |nᵢ| (exact), so F and its coefficients along a ray stay in range for any |n|.
+        let e = crate::numeric::exponent(n.iter().fold(0.0f64, |a, x| a.max(x.abs())));
+        let (n, d) = (n.map(|x| crate::numeric::pow2(x, -e)), crate::numeric::pow2(d, -e));
         let mut m = Model::new(k);
         m.implicit = Some(Implicit::Plane { n, d });
         m.closed = Some(ClosedForm::Plane { n });
+        // Rays are aimed at the plane's point nearest the origin, n·d/|n|².
+        let nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+        m.bound = (n.map(|x| x * d / nn), m.bound.1);
         Ok(m)
     }
 }

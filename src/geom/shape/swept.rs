@@ -31,11 +31,28 @@ impl CurveSpec {
             v.ok_or_else(|| FieldError::new(f, format!("kind `{k}` requires field `{f}` ({what})")))
         };
         Ok(match k {
-            "ellipse" | "circle" => Curve::Ellipse {
-                center: finite(self.center.unwrap_or_default(), "center").map_err(ctx)?,
-                a: finite(need(self.a, "a", "first axis vector").map_err(ctx)?, "a").map_err(ctx)?,
-                b: finite(need(self.b, "b", "second axis vector").map_err(ctx)?, "b").map_err(ctx)?,
-            },
+            "ellipse" | "circle" => {
+                let a = finite(need(self.a, "a", "first axis vector").map_err(ctx)?, "a").map_err(ctx)?;
+                let b = finite(need(self.b, "b", "second axis vector").map_err(ctx)?, "b").map_err(ctx)?;
+                for (f, v) in [("a", a), ("b", b)] {
+                    if v.iter().all(|x| x.abs() < f64::MIN_POSITIVE) {
+                        return Err(ctx(FieldError::new(f, format!("field `{f}` has only zero or subnormal entries; accepted is an axis vector with a component of at least 2.2e-308"))));
+                    }
+                }
+                // a × b of the power-of-two scaled axes: 0 only when they are parallel.
+                let unit = |v: [f64; 3]| {
+                    let e = crate::numeric::exponent(v.iter().fold(0.0f64, |m, x| m.max(x.abs())));
+                    nalgebra::Vector3::from(v.map(|x| crate::numeric::pow2(x, -e)))
+                };
+                if unit(a).cross(&unit(b)) == nalgebra::Vector3::zeros() {
+                    return Err(ctx(FieldError::new("b", "fields `a` and `b` are parallel: the ellipse would be a segment; accepted are two axes spanning a plane")));
+                }
+                Curve::Ellipse {
+                    center: finite(self.center.unwrap_or_default(), "center").map_err(ctx)?,
+                    a,
+                    b,
+                }
+            }
             "poly" => {
                 let coeffs = self
                     .coeffs
@@ -93,7 +110,7 @@ impl GenCylinderSpec {
         let mut m = Model::new(k);
         m.parametric = Some(Parametric::Cylinder { curve: c, v });
         m.developable = true;
-        Ok(m)
+        super::with_patch_bound(m, "curve")
     }
 }
 
@@ -117,7 +134,7 @@ impl GenConeSpec {
         let mut m = Model::new(k);
         m.parametric = Some(Parametric::Cone { curve: c, apex });
         m.developable = true;
-        Ok(m)
+        super::with_patch_bound(m, "curve")
     }
 }
 
@@ -143,6 +160,6 @@ impl RuledSpec {
             .build("curve2")?;
         let mut m = Model::new(Kind::Ruled);
         m.parametric = Some(Parametric::Ruled { u1, u2 });
-        Ok(m)
+        super::with_patch_bound(m, "curve")
     }
 }

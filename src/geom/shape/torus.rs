@@ -25,7 +25,7 @@ impl TorusSpec {
         if minor >= major {
             return Err(FieldError::new(
                 "minor",
-                format!("torus needs minor < major (a ring torus); got minor = {minor}, major = {major}"),
+                format!("field `minor` = {}: a torus needs minor < major (a ring torus), and major = {}", crate::numeric::shown(minor), crate::numeric::shown(major)),
             ));
         }
         let mut m = Model::new(k);
