@@ -3,6 +3,7 @@
 
 pub mod certified;
 pub mod dd;
+pub mod eft;
 pub mod exact;
 pub mod hexfloat;
 pub mod poly;

@@ -37,11 +37,9 @@ impl Solver for CubicCardano {
             let r = 2.0 * (-p / 3.0).sqrt();
             let arg = (3.0 * q / (p * r)).clamp(-1.0, 1.0);
             let phi = arg.acos() / 3.0;
-            Roots::from_real(
-                (0..3)
-                    .map(|j| r * (phi - 2.0 * PI * j as f64 / 3.0).cos() - shift)
-                    .collect(),
-            )
+            // The three angles written out (a loop over j would make φ ± 2πj/3 the same set).
+            let third = 2.0 * PI / 3.0;
+            Roots::from_real([phi, phi - third, phi + third].iter().map(|a| r * a.cos() - shift).collect())
         }
     }
 }

@@ -8,6 +8,7 @@
 mod aberth;
 mod companion;
 mod cubic;
+mod interval;
 mod peers;
 mod quadratic;
 mod quartic;
@@ -16,6 +17,7 @@ mod sturm;
 pub use aberth::Aberth;
 pub use companion::CompanionEigen;
 pub use cubic::{CubicBlinn, CubicCardano};
+pub use interval::{real_roots_in, Interval, MAX_INTERVAL_DEGREE};
 pub use peers::{RootsCrate, RootsSturm};
 pub use quadratic::{discriminant_fma, QuadraticNaive, QuadraticStable};
 pub use quartic::{QuarticFerrari, QuarticOdm};
@@ -147,33 +149,56 @@ pub trait Solver: Sync {
         Ok(self.solve_exact_degree(c))
     }
 
+    /// The roots with their real ones restricted to [lo, hi]: solvers that can search a
+    /// range only (`interval`) override this; the others solve and drop the rest.
+    fn solve_in_exact_degree(&self, c: &[f64], lo: f64, hi: f64) -> Result<Roots, SolveError> {
+        let mut r = self.try_solve_exact_degree(c)?;
+        r.real.retain(|t| (lo..=hi).contains(t));
+        Ok(r)
+    }
+
+    /// [`Solver::solve`] for the real roots in [lo, hi] only (a ray's t range).
+    fn solve_in(&self, c: &[f64], lo: f64, hi: f64) -> Result<Roots, SolveError> {
+        solve_checked(self, c, Some((lo, hi)))
+    }
+
     /// Validate, drop zero leading coefficients, check the degree (at most [`MAX_DEGREE`]),
     /// scale the polynomial exactly when its roots or coefficients lie far from 1
     /// ([`scale_for_solving`]), solve, scale the roots back, and refuse non-finite roots.
     fn solve(&self, c: &[f64]) -> Result<Roots, SolveError> {
-        let c = trim(c)?;
-        let n = c.len() - 1;
-        if n == 0 {
-            return Ok(Roots::default());
-        }
-        if n > MAX_DEGREE {
-            return Err(SolveError::TooHigh { degree: n, max: MAX_DEGREE });
-        }
-        if !self.supports(n) {
-            return Err(SolveError::Degree {
-                solver: self.name(),
-                degree: n,
-                supported: self.degrees(),
-            });
-        }
-        let (scaled, e) = scale_for_solving(c);
-        let r = self.try_solve_exact_degree(scaled.as_deref().unwrap_or(c))?;
-        let r = if e == 0 { r } else { r.scaled(e) };
-        if let Some(v) = r.real.iter().find(|x| !x.is_finite()).map(|x| x.to_string()).or_else(|| r.complex.iter().find(|z| !(z.0.is_finite() && z.1.is_finite())).map(|z| format!("{}{:+}i", z.0, z.1))) {
-            return Err(SolveError::NonFiniteRoot { solver: self.name().into(), value: v });
-        }
-        Ok(r)
+        solve_checked(self, c, None)
     }
+}
+
+/// The checks and scaling of [`Solver::solve`], for the whole real line or a range.
+fn solve_checked<S: Solver + ?Sized>(s: &S, c: &[f64], range: Option<(f64, f64)>) -> Result<Roots, SolveError> {
+    let c = trim(c)?;
+    let n = c.len() - 1;
+    if n == 0 {
+        return Ok(Roots::default());
+    }
+    if n > MAX_DEGREE {
+        return Err(SolveError::TooHigh { degree: n, max: MAX_DEGREE });
+    }
+    if !s.supports(n) {
+        return Err(SolveError::Degree {
+            solver: s.name(),
+            degree: n,
+            supported: s.degrees(),
+        });
+    }
+    let (scaled, e) = scale_for_solving(c);
+    let k = scaled.as_deref().unwrap_or(c);
+    let r = match range {
+        None => s.try_solve_exact_degree(k)?,
+        // t = 2^e·u: the range in u is [lo, hi]/2^e (exact, or ±0/±∞ at the extremes).
+        Some((lo, hi)) => s.solve_in_exact_degree(k, pow2(lo, -e), pow2(hi, -e))?,
+    };
+    let r = if e == 0 { r } else { r.scaled(e) };
+    if let Some(v) = r.real.iter().find(|x| !x.is_finite()).map(|x| x.to_string()).or_else(|| r.complex.iter().find(|z| !(z.0.is_finite() && z.1.is_finite())).map(|z| format!("{}{:+}i", z.0, z.1))) {
+        return Err(SolveError::NonFiniteRoot { solver: s.name().into(), value: v });
+    }
+    Ok(r)
 }
 
 /// Exact power-of-two scaling for solving: when the roots' magnitude (a Fujiwara-type bound
@@ -265,12 +290,14 @@ static RS: RootsSturm = RootsSturm;
 static CE: CompanionEigen = CompanionEigen;
 static SB: SturmBisect = SturmBisect;
 static AB: Aberth = Aberth;
+static IV: Interval = Interval { fast: false };
+static IF: Interval = Interval { fast: true };
 
 /// Every solver, once. The order is the order of every table.
 pub fn registry() -> &'static [&'static dyn Solver] {
     #[cfg(feature = "fault-injection")]
     {
-        static WITH_FAULTS: [&dyn Solver; 13] = [
+        static WITH_FAULTS: [&dyn Solver; 15] = [
             &QN,
             &QS,
             &CC,
@@ -282,6 +309,8 @@ pub fn registry() -> &'static [&'static dyn Solver] {
             &CE,
             &SB,
             &AB,
+            &IV,
+            &IF,
             &faults::PANIC,
             &faults::NAN,
         ];
@@ -289,7 +318,7 @@ pub fn registry() -> &'static [&'static dyn Solver] {
     }
     #[cfg(not(feature = "fault-injection"))]
     {
-        static ALL: [&dyn Solver; 11] = [&QN, &QS, &CC, &CB, &QF, &QO, &RC, &RS, &CE, &SB, &AB];
+        static ALL: [&dyn Solver; 13] = [&QN, &QS, &CC, &CB, &QF, &QO, &RC, &RS, &CE, &SB, &AB, &IV, &IF];
         &ALL
     }
 }

@@ -233,6 +233,13 @@ fn a_zero_discriminant_gives_a_real_double_root() {
             assert!(got.complex.is_empty());
         }
     }
+    // Cardano's Δ = 0 branch: (t − 1)²(t + 2) = t³ − 3t + 2 has p = −3, q = 2 and
+    // Δ = q²/4 + p³/27 = 0 exactly; the double root is real, twice, and nothing is complex.
+    for c in [[2.0, -3.0, 0.0, 1.0], [-2.0, 3.0, 0.0, -1.0]] {
+        let got = CubicCardano.solve_exact_degree(&c);
+        assert_eq!(got.real, vec![-2.0, 1.0, 1.0], "{got:?}");
+        assert!(got.complex.is_empty(), "{got:?}");
+    }
     // The degree message names what each solver supports.
     let e = QuadraticNaive
         .solve(&[1.0, 1.0, 1.0, 1.0])
@@ -241,3 +248,18 @@ fn a_zero_discriminant_gives_a_real_double_root() {
     assert!(e.contains("supports degree 2"), "{e}");
 }
 
+
+#[test]
+fn blinn_picks_the_end_that_avoids_cancellation() {
+    // One real root r beside a complex pair u ± iv far larger or far smaller: the A-end
+    // depression is accurate for a root large against the pair, the D-end one for a small
+    // root; the wrong end cancels. (t − r)(t² − 2ut + u² + v²), coefficients rounded once.
+    for (r, u, v) in [(1e-6, 3.0, 1e3), (-2e-7, -1.0, 5e2), (1e6, 0.5, 1e-2), (-3e5, -2.0, 1e-3), (0.7, 1e4, 1e4), (1.3, -1e-4, 1e-4)] {
+        let (p, q) = (-2.0 * u, u * u + v * v);
+        let c = [-r * q, q - r * p, p - r, 1.0];
+        let want = certified(&c);
+        let got = CubicBlinn.solve_exact_degree(&c);
+        let e = max_rel(&got.real, &want);
+        assert!(e <= 1e-13, "r = {r}, u ± iv = {u} ± {v}i: {:?} vs {want:?} ({e:e})", got.real);
+    }
+}
