@@ -7,7 +7,7 @@ SEED ?= 0
 
 BASELINE ?= reports/baseline
 
-.PHONY: all deps report baseline test bench fuzz mutants clean
+.PHONY: all deps report baseline test bench fuzz mutants clean plugins
 
 all: report
 
@@ -18,7 +18,7 @@ deps:
 ## is at the top), compared with $(BASELINE)/ when it exists. Fails (non-zero) when a check
 ## fails unexpectedly, an expected failure passes, or the comparison finds a regression;
 ## then the comparison is printed.
-report: deps
+report: deps plugins
 	@$(CARGO) build --release --quiet
 	@status=0; \
 	./target/release/surfbench run cases --out $(OUT) --seed $(SEED) \
@@ -31,8 +31,22 @@ baseline:
 	mkdir -p $(BASELINE)
 	cp $(OUT)/summary.csv $(OUT)/timings.csv $(BASELINE)/
 
+## Build the plugins into build/plugins/: the peers (GSL, Boost.Math; numpy needs no build),
+## the example renderer-style intersectors, and the faulty ones the tests use.
+PLUGIN_DIR ?= build/plugins
+CFLAGS_PLUGIN ?= -O2 -fPIC -shared -Wall
+plugins: deps
+	@mkdir -p $(PLUGIN_DIR)
+	@cc $(CFLAGS_PLUGIN) -o $(PLUGIN_DIR)/libgsl_poly.so plugins/peers/gsl_poly.c -lgsl -lgslcblas -lm
+	@cc $(CFLAGS_PLUGIN) -o $(PLUGIN_DIR)/libgsl_complex.so plugins/peers/gsl_complex.c -lgsl -lgslcblas -lm
+	@c++ $(CFLAGS_PLUGIN) -std=c++17 -o $(PLUGIN_DIR)/libboost_roots.so plugins/peers/boost_roots.cpp
+	@cc $(CFLAGS_PLUGIN) -o $(PLUGIN_DIR)/libcareful.so plugins/examples/careful.c -lm
+	@cc $(CFLAGS_PLUGIN) -o $(PLUGIN_DIR)/libnaive.so plugins/examples/naive.c -lm
+	@cc $(CFLAGS_PLUGIN) -o $(PLUGIN_DIR)/libempty.so plugins/examples/empty.c
+	@for f in SEGV HANG ABI2 NOSYM; do cc $(CFLAGS_PLUGIN) -DFAULT_$$f -o $(PLUGIN_DIR)/libfault_$$f.so plugins/tests/faulty.c -lm; done
+
 ## Run every test: unit, property and integration tests, with and without the Embree feature.
-test: deps
+test: deps plugins
 	$(CARGO) test --all-targets --quiet
 	$(CARGO) test --doc --quiet
 	$(CARGO) test --features fault-injection --test faults --quiet

@@ -19,10 +19,18 @@
 //! # }
 //! ```
 //!
+//! # Your own solver or intersector
+//!
+//! Implement [`solver::Solver`] or [`intersect::external::Intersector`] and register it
+//! before loading the cases ([`solver::register`], [`intersect::external::register`]): it
+//! then runs in every case's solver families, cluster sweeps and ray methods, against the
+//! same certified references (`examples/own_solver.rs`). C, C++ or any language with a C
+//! ABI goes through `[[plugin]]` instead (`plugins/surfbench_plugin.h`).
+//!
 //! # Layers
 //!
 //! Folders depend only downward (a test checks it): [`numeric`] → [`geom`] → [`solver`] →
-//! [`intersect`] → [`tolerance`] → [`exercise`] → [`spec`] → [`inputs`] → [`rows`] →
+//! [`intersect`] → [`plugin`] → [`tolerance`] → [`exercise`] → [`spec`] → [`inputs`] → [`rows`] →
 //! [`checks`] → [`run`] → [`analysis`] → [`report`]. The exercise checker uses only the
 //! geometry and the tolerance table.
 
@@ -36,6 +44,7 @@ pub mod geom;
 pub mod inputs;
 pub mod intersect;
 pub mod numeric;
+pub mod plugin;
 pub mod report;
 pub mod rows;
 pub mod run;

@@ -84,6 +84,10 @@ enum Cmd {
         /// No progress output on stderr.
         #[arg(long)]
         quiet: bool,
+        /// Seconds a work item of a case with [[plugin]]s may take (each runs in a worker
+        /// process, killed past this and reported as a failed row).
+        #[arg(long, default_value_t = 60.0, value_name = "SECONDS", allow_negative_numbers = true)]
+        plugin_timeout: f64,
         #[command(flatten)]
         report: ReportOpts,
     },
@@ -169,6 +173,14 @@ fn subcommand_tip(e: &clap::Error) -> Option<String> {
 }
 
 fn main() -> ExitCode {
+    // The hidden subcommands of plugin isolation (`__worker`, `__probe`), not in --help.
+    let argv: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    if let Some(code) = cli::worker::hidden(&argv) {
+        return ExitCode::from(code);
+    }
+    if let Ok(exe) = std::env::current_exe() {
+        surfbench::plugin::set_worker(exe);
+    }
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
@@ -181,7 +193,8 @@ fn main() -> ExitCode {
         }
     };
     let status = match cli.cmd {
-        Cmd::Run { paths, out, seed, shard, filter, threads, quiet, report } => cli::run::run(cli::run::RunArgs {
+        Cmd::Run { paths, out, seed, shard, filter, threads, quiet, plugin_timeout, report } => cli::run::run(cli::run::RunArgs {
+            plugin_timeout,
             paths,
             out,
             seed,

@@ -10,7 +10,6 @@ use crate::checks::roots::compare;
 use crate::geom::formula::Formula;
 use crate::inputs::clusters::polynomials;
 use crate::rows::{Input, Label, Metric, MethodId, Oracle, Value};
-use crate::solver::registry;
 use crate::spec::names::{ClusterSweep, Sweep, SweepAt, SweepTag};
 use crate::tolerance;
 
@@ -24,10 +23,11 @@ pub fn cluster_checks(ctx: &mut CheckCtx, sweep: ClusterSweep) {
             at: SweepAt::K(k as f64),
         };
         let input = Input::Coeffs(polys.first().map(|p| p.coeffs.clone()).unwrap_or_default());
-        for s in registry().iter().filter(|s| s.supports(4)) {
+        let coeffs: Vec<&[f64]> = polys.iter().map(|p| p.coeffs.as_slice()).collect();
+        for s in crate::solver::for_case(ctx.plugins).iter().filter(|s| s.supports(4)) {
             let (mut worst, mut miscl, mut tol) = (0.0f64, 0usize, 0.0f64);
-            for p in &polys {
-                let found = s.solve(&p.coeffs).map(|r| r.real).unwrap_or_default();
+            for (p, r) in polys.iter().zip(s.solve_batch(&coeffs)) {
+                let found = r.map(|r| r.real).unwrap_or_default();
                 let e = compare(&found, &p.reference, 0.0);
                 worst = if e.max_rel.is_nan() { f64::INFINITY } else { worst.max(e.max_rel) };
                 miscl += e.missed + e.spurious;

@@ -36,6 +36,8 @@ pub struct CheckCtx<'a> {
     pub seed: u64,
     overrides: &'a BTreeMap<String, f64>,
     formulas: &'a [Formula],
+    /// The case's `[[plugin]]` names (their methods join the ray defaults).
+    pub plugins: &'a [String],
     rows: Vec<Check>,
 }
 
@@ -47,6 +49,7 @@ impl<'a> CheckCtx<'a> {
             seed: run_seed ^ case.seed,
             overrides: &case.tolerances,
             formulas: &case.formulas,
+            plugins: &case.plugin_names,
             rows: vec![],
         }
     }
@@ -93,6 +96,11 @@ impl<'a> CheckCtx<'a> {
 
     /// A row saying this work item (or part of it) could not run, with the reason.
     pub fn failed(&mut self, why: String) {
+        self.failed_with("panic", why)
+    }
+
+    /// A failed row for the whole item: `what` says what failed (`panic`, `worker`).
+    pub fn failed_with(&mut self, what: &str, why: String) {
         self.push(Measured {
             label: Label::Run,
             method: MethodId::None,
@@ -101,7 +109,7 @@ impl<'a> CheckCtx<'a> {
             metric: Metric::Panic,
             error: f64::INFINITY,
             tolerance: 0.0,
-            value: Value::Text(format!("panic: {why}")),
+            value: Value::Text(format!("{what}: {why}")),
             reference: Value::text(""),
             sweep: None,
             input: Input::None,

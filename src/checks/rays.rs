@@ -55,7 +55,7 @@ fn family(tag: &Option<SweepTag>) -> RayFamily {
 pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Timing> {
     let m = &s.model;
     let rays = surface_rays(ctx, s, spec);
-    let methods = methods_for(m, &spec.methods);
+    let methods = methods_for(m, &spec.methods, ctx.plugins);
     let target = Target::of(m);
     let fams = crate::numeric::unique(rays.iter().map(|(_, t)| family(t)));
     let fam_index: Vec<usize> = rays.iter().map(|(_, t)| fams.iter().position(|f| *f == family(t)).unwrap_or(0)).collect();

@@ -5,13 +5,20 @@ use crate::checks::roots::compare;
 use crate::inputs::families::{generate, Problem};
 pub use crate::rows::solver::{SolverRow, COLUMNS};
 use crate::numeric::stats::summarize;
-use crate::solver::{registry, Solver};
+use crate::solver::Solver;
 use crate::spec::names::{Named, SolverFamily};
 use std::hint::black_box;
 use std::time::Instant;
 
-/// Median time per solve in ns, from batches of 32 (median of batch means).
+/// Median time per solve in ns, from batches of 32 (median of batch means). A solver in
+/// another process (a batch peer) is timed by one batch call over every problem.
 pub fn time_solver(s: &dyn Solver, problems: &[Problem]) -> f64 {
+    if s.timing_note().is_some() {
+        let polys: Vec<&[f64]> = problems.iter().map(|p| p.coeffs.as_slice()).collect();
+        let t0 = Instant::now();
+        let _ = black_box(s.solve_batch(&polys));
+        return t0.elapsed().as_nanos() as f64 / problems.len().max(1) as f64;
+    }
     for p in problems.iter().take(64) {
         let _ = black_box(s.solve(black_box(&p.coeffs)));
     }
@@ -37,8 +44,10 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem]) -> O
     let mut errs = vec![];
     let mut nominal = vec![];
     let (mut wrong, mut missed, mut spurious) = (0, 0, 0);
-    for p in problems {
-        let found = s.solve(&p.coeffs).map(|r| r.real).unwrap_or_default();
+    let polys: Vec<&[f64]> = problems.iter().map(|p| p.coeffs.as_slice()).collect();
+    let solved = s.solve_batch(&polys);
+    for (p, r) in problems.iter().zip(solved) {
+        let found = r.map(|r| r.real).unwrap_or_default();
         let e = compare(&found, &p.reference, 0.0);
         errs.push(e.max_rel);
         wrong += (!e.count_ok) as usize;
@@ -67,6 +76,7 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem]) -> O
             summarize(&nominal).max
         },
         pareto: false,
+        timing: s.timing_note().unwrap_or("").into(),
     })
 }
 
@@ -88,20 +98,23 @@ pub fn mark_pareto(rows: &mut [SolverRow]) {
         let dominated = (0..rows.len()).any(|j| {
             j != i
                 && fams[j] == fams[i]
+                && rows[j].timing.is_empty()
                 && rows[j].ns_median <= rows[i].ns_median
                 && front_error(&rows[j]) <= front_error(&rows[i])
                 && (rows[j].ns_median < rows[i].ns_median || front_error(&rows[j]) < front_error(&rows[i]))
         });
-        rows[i].pareto = !dominated && front_error(&rows[i]).is_finite();
+        // A time that includes a process start-up is not comparable: never on the front.
+        rows[i].pareto = !dominated && front_error(&rows[i]).is_finite() && rows[i].timing.is_empty();
     }
 }
 
 /// The whole table: every family × every applicable solver.
-pub fn table(families: &[SolverFamily], n: usize, seed: u64) -> Vec<SolverRow> {
+/// `solvers` is the case's list ([`crate::solver::for_case`]).
+pub fn table(families: &[SolverFamily], n: usize, seed: u64, solvers: &[&'static dyn Solver]) -> Vec<SolverRow> {
     let mut rows = vec![];
     for &f in families {
         let problems = generate(f, n, seed);
-        for s in registry() {
+        for s in solvers {
             if let Some(r) = evaluate(f, *s, &problems) {
                 rows.push(r);
             }

@@ -67,7 +67,7 @@ fn images(case: &Case, s: &CaseSurface) -> Result<Vec<Image>, String> {
     };
     let listed = case.rays.as_ref().map(|r| r.methods.clone()).unwrap_or_default();
     let m = &s.model;
-    let methods: Vec<Method> = crate::checks::rays::methods_for(m, &listed)
+    let methods: Vec<Method> = crate::checks::rays::methods_for(m, &listed, &case.plugin_names)
         .into_iter()
         .filter(|x| {
             // Only methods that act on this surface: ask each on a trivial ray.

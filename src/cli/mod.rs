@@ -6,6 +6,7 @@ pub mod exercise;
 pub mod misc;
 pub mod run;
 pub mod solve;
+pub mod worker;
 
 use std::io::Write;
 

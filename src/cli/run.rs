@@ -14,6 +14,7 @@ pub struct RunArgs {
     pub filter: Option<String>,
     pub threads: Option<i64>,
     pub quiet: bool,
+    pub plugin_timeout: f64,
     pub report: ReportArgs,
 }
 
@@ -58,6 +59,9 @@ pub fn run(a: RunArgs) -> u8 {
         Ok(f) => f,
         Err(e) => return usage(format!("--filter: {e}")),
     };
+    if !(a.plugin_timeout.is_finite() && a.plugin_timeout > 0.0 && a.plugin_timeout <= 86400.0) {
+        return usage(format!("--plugin-timeout {}: accepted is a number of seconds above 0, at most 86400", a.plugin_timeout));
+    }
     if let Some(n) = a.threads.filter(|n| *n < 1) {
         return usage(format!("--threads {n}: accepted is 1 or more"));
     }
@@ -97,6 +101,7 @@ pub fn run(a: RunArgs) -> u8 {
         seed: a.seed,
         shard,
         filter,
+        plugin_timeout: Some(a.plugin_timeout),
     };
     let tty = std::io::stderr().is_terminal();
     let bar = (!a.quiet && tty).then(|| {

@@ -45,14 +45,50 @@ pub fn default_methods(m: &Model) -> Vec<Method> {
         v.push("parametric-newton".into());
         v.push("parametric-subdivision".into());
     }
-    v.iter().filter_map(|n| Method::parse(n)).collect()
+    let mut out: Vec<Method> = v.iter().filter_map(|n| Method::parse(n)).collect();
+    // A library user's registered solvers and intersectors (not the case plugins: those
+    // join only the cases that declare them, through `extra` of [`methods_for`]).
+    if deg.is_some() {
+        out.extend(crate::solver::extras().into_iter().filter(|s| !s.name().starts_with("plugin:")).map(Method::Implicit));
+    }
+    if m.implicit.is_some() {
+        out.extend(crate::intersect::external::extras().into_iter().filter(|x| !x.name().starts_with("plugin:")).map(Method::External));
+    }
+    out
+}
+
+/// The methods a case's plugins add to a surface's defaults: `plugin:NAME` for each
+/// intersector, `implicit/plugin:NAME` for each solver (a polynomial F only).
+pub fn plugin_methods(m: &Model, plugins: &[String]) -> Vec<Method> {
+    let mut v = vec![];
+    for p in plugins {
+        let name = format!("plugin:{p}");
+        if m.implicit.is_some() {
+            if let Some(x) = crate::intersect::external::by_name(&name) {
+                v.push(Method::External(x));
+            }
+        }
+        if m.implicit.as_ref().and_then(|i| i.poly()).is_some() {
+            if let Some(s) = crate::solver::by_name(&name).filter(|s| s.timing_note().is_none()) {
+                v.push(Method::Implicit(s));
+            }
+        }
+    }
+    v
 }
 
 /// The intersection methods run on `m`: the case's (the surface's defaults when none),
 /// keeping those that apply to its degree. A case may list methods for several surface
 /// kinds: a solver method applies to the surfaces whose F has a degree it supports.
-pub fn methods_for(m: &Model, listed: &[Method]) -> Vec<Method> {
-    let all = if listed.is_empty() { default_methods(m) } else { listed.to_vec() };
+/// `plugins` are the case's `[[plugin]]` names, added to the defaults.
+pub fn methods_for(m: &Model, listed: &[Method], plugins: &[String]) -> Vec<Method> {
+    let all = if listed.is_empty() {
+        let mut d = default_methods(m);
+        d.extend(plugin_methods(m, plugins));
+        d
+    } else {
+        listed.to_vec()
+    };
     let degree = m.implicit.as_ref().and_then(|i| i.poly()).map(|p| p.degree() as usize);
     all.into_iter().filter(|x| applies(x, degree)).collect()
 }

@@ -5,6 +5,7 @@
 //! normal ((2.1), (2.2) or §2.3).
 
 pub mod defaults;
+pub mod external;
 mod parametric;
 pub mod precision;
 
@@ -99,6 +100,8 @@ pub enum Method {
     SphereTrace,
     /// The sphere quadratic (3.1) by one form in one number type (`sphere-<form>@<precision>`).
     Precision(crate::intersect::precision::Form, crate::intersect::precision::Precision),
+    /// An intersector from outside: a plugin (`plugin:NAME`) or a registered Rust type.
+    External(&'static dyn external::Intersector),
 }
 
 impl std::fmt::Debug for Method {
@@ -119,6 +122,7 @@ impl Method {
             Method::ParametricSubdivision => "parametric-subdivision".into(),
             Method::SphereTrace => "sphere-trace".into(),
             Method::Precision(f, p) => format!("sphere-{}@{}", f.name(), p.name()),
+            Method::External(x) => x.name().into(),
         }
     }
 
@@ -144,7 +148,7 @@ impl Method {
             "parametric-newton" => Some(Method::ParametricNewton),
             "parametric-subdivision" => Some(Method::ParametricSubdivision),
             "sphere-trace" => Some(Method::SphereTrace),
-            _ => None,
+            _ => external::by_name(s).map(Method::External),
         }
     }
 
@@ -159,11 +163,14 @@ impl Method {
 
     /// Every method family name, for messages.
     pub fn accepted() -> String {
-        let solvers: Vec<&str> = registry().iter().map(|s| s.name()).collect();
+        let mut solvers: Vec<&str> = registry().iter().map(|s| s.name()).collect();
+        let extra = crate::solver::extras();
+        solvers.extend(extra.iter().map(|s| s.name()));
         format!(
             "implicit/<solver>, implicit-f64/<solver>, torus-shifted/<solver>, sphere-geometric, deformed:<method>, \
              parametric-newton, parametric-subdivision, sphere-trace, \
-             sphere-<naive|stable|geometric>@<f32|f64|dd>; solvers: {}",
+             sphere-<naive|stable|geometric>@<f32|f64|dd>, plugin:<name> (a [[plugin]] of the case){}; solvers: {}",
+            external::extras().iter().filter(|x| !x.name().starts_with("plugin:")).map(|x| format!(", {}", x.name())).collect::<String>(),
             solvers.join(", ")
         )
     }
@@ -180,6 +187,8 @@ pub enum IntersectError {
     Certify(#[from] CertifyError),
     #[error("F(L(t)) has the coefficient c{index} = {value} in f64: the polynomial itself leaves the f64 range (the ray or the surface is too far from scale 1 for this method)")]
     Overflow { index: usize, value: f64 },
+    #[error("`{method}` failed: {why}")]
+    External { method: String, why: String },
 }
 
 /// The ray's polynomial, refused when a coefficient left the f64 range.
@@ -397,6 +406,19 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
                 .parametric
                 .ok_or_else(|| na(method, "needs a parametric form"))?;
             Ok(subdivision_hits(p, ray, target.scale))
+        }
+        Method::External(x) => {
+            let s = target.implicit.ok_or_else(|| na(method, "needs an implicit form"))?;
+            match external::hits(*x, s, ray) {
+                None => Err(na(method, "its shapes do not include this surface")),
+                Some(Err(e)) => Err(IntersectError::External { method: x.name().into(), why: e.to_string() }),
+                Some(Ok(ts)) => {
+                    if let Some(t) = ts.iter().find(|t| !t.is_finite()) {
+                        return Err(IntersectError::External { method: x.name().into(), why: format!("returned t = {t}") });
+                    }
+                    Ok(implicit_hits(s, ray, &ts))
+                }
+            }
         }
         Method::SphereTrace => {
             let s = target

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 /// The columns of `solvers.csv`.
-pub const COLUMNS: [&str; 13] = [
+pub const COLUMNS: [&str; 14] = [
     "case",
     "family",
     "solver",
@@ -17,6 +17,7 @@ pub const COLUMNS: [&str; 13] = [
     "spurious",
     "nominal_err_max",
     "pareto",
+    "timing",
 ];
 
 /// One (family, solver) row of `solvers.csv`.
@@ -37,4 +38,8 @@ pub struct SolverRow {
     /// Max relative error against the nominal roots (families built from roots), else NaN.
     pub nominal_err_max: f64,
     pub pareto: bool,
+    /// Empty: timed in this process, in the loop of every solver; otherwise why the time
+    /// is not comparable ("process, not comparable" for a batch peer).
+    #[serde(default)]
+    pub timing: String,
 }

@@ -9,12 +9,12 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// What one work item produced.
 #[derive(Default)]
-struct Output {
-    checks: Vec<Check>,
-    timings: Vec<TimingRow>,
-    solvers: Vec<crate::rows::solver::SolverRow>,
-    embree: Vec<crate::rows::embree::EmbreeRow>,
-    images: Vec<crate::rows::image::Image>,
+pub struct Output {
+    pub checks: Vec<Check>,
+    pub timings: Vec<TimingRow>,
+    pub solvers: Vec<crate::rows::solver::SolverRow>,
+    pub embree: Vec<crate::rows::embree::EmbreeRow>,
+    pub images: Vec<crate::rows::image::Image>,
 }
 
 fn panic_text(e: Box<dyn std::any::Any + Send>) -> String {
@@ -24,8 +24,40 @@ fn panic_text(e: Box<dyn std::any::Any + Send>) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
+/// The position of a job among its case's work items (the order of [`crate::run::plan::all`]).
+fn local_index(job: &Job) -> usize {
+    match job {
+        Job::Surface(c, s) => c.surfaces.iter().position(|x| std::ptr::eq(x, *s)).unwrap_or(0),
+        Job::Exercises(c) => c.surfaces.len(),
+        Job::Solvers(c, _) => c.surfaces.len() + usize::from(!c.answers.is_empty()),
+    }
+}
+
+fn case_of<'a>(job: &Job<'a>) -> &'a crate::spec::Case {
+    match job {
+        Job::Surface(c, _) | Job::Exercises(c) | Job::Solvers(c, _) => c,
+    }
+}
+
+/// Run a job of a case with plugins in a worker process (when one is set); a worker that
+/// crashes or times out leaves one failed row naming what happened.
+fn isolated(item: &WorkItem, job: Job, seed: u64, timeout: std::time::Duration) -> Output {
+    let case = case_of(&job);
+    let Some(exe) = crate::plugin::worker().filter(|_| !case.plugins.is_empty()) else {
+        return one(item, job, seed);
+    };
+    match crate::run::worker::call(exe, &case.file, local_index(&job), seed, timeout) {
+        Ok(o) => o,
+        Err(why) => {
+            let mut ctx = CheckCtx::new(case, item.subject(), seed);
+            ctx.failed_with("worker", why);
+            Output { checks: ctx.rows(), ..Output::default() }
+        }
+    }
+}
+
 /// Run one job; a panic anywhere in it leaves one failed row for the item.
-fn one(item: &WorkItem, job: Job, seed: u64) -> Output {
+pub fn one(item: &WorkItem, job: Job, seed: u64) -> Output {
     let (case, subject) = match &job {
         Job::Surface(c, s) => (*c, Subject::Surface(s.name.clone())),
         Job::Exercises(c) => (*c, Subject::Exercises),
@@ -47,7 +79,7 @@ fn one(item: &WorkItem, job: Job, seed: u64) -> Output {
                 for &sw in &spec.sweeps {
                     crate::checks::clusters::cluster_checks(&mut ctx, sw);
                 }
-                out.solvers = crate::checks::solvers::table(&spec.families, spec.count, ctx.seed);
+                out.solvers = crate::checks::solvers::table(&spec.families, spec.count, ctx.seed, &crate::solver::for_case(&case.plugin_names));
                 for r in out.solvers.iter_mut() {
                     r.case = case.name.clone();
                 }
@@ -67,13 +99,13 @@ fn one(item: &WorkItem, job: Job, seed: u64) -> Output {
 }
 
 /// Run the jobs in parallel; results in job order.
-pub fn execute(jobs: Vec<(WorkItem, Job)>, seed: u64, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Results {
+pub fn execute(jobs: Vec<(WorkItem, Job)>, seed: u64, timeout: std::time::Duration, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Results {
     let total = jobs.len();
     let done = AtomicUsize::new(0);
     let outs: Vec<(WorkItem, Output)> = jobs
         .into_par_iter()
         .map(|(item, job)| {
-            let out = one(&item, job, seed);
+            let out = isolated(&item, job, seed, timeout);
             let n = done.fetch_add(1, Ordering::SeqCst) + 1;
             progress(n, total, &item.label());
             (item, out)

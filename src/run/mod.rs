@@ -6,6 +6,7 @@ pub mod env;
 pub mod execute;
 pub mod expect;
 pub mod plan;
+pub mod worker;
 
 pub use expect::{outcome, Group, Outcome};
 pub use plan::RunOptions;
@@ -20,7 +21,7 @@ pub fn run(cases: &[Case], opt: &RunOptions, progress: &(dyn Fn(usize, usize, &s
     let all = plan::all(cases);
     let items_total = all.len();
     let jobs = plan::select(all, opt);
-    let mut r = execute::execute(jobs, opt.seed, progress);
+    let mut r = execute::execute(jobs, opt.seed, opt.plugin_timeout(), progress);
     r.expectations = cases.iter().flat_map(|c| c.expect_fail.iter().cloned()).collect();
     r.items_total = items_total;
     r.shard = opt.shard;

@@ -19,6 +19,15 @@ pub struct RunOptions {
     pub shard: Option<(usize, usize)>,
     /// Glob on `case/surface` (e.g. `torus/*`, `*/ellipsoid*`).
     pub filter: Option<glob::Pattern>,
+    /// Seconds a work item with plugins may take in its worker (None: 60).
+    pub plugin_timeout: Option<f64>,
+}
+
+impl RunOptions {
+    /// The plugin timeout per work item (default 60 s).
+    pub fn plugin_timeout(&self) -> std::time::Duration {
+        std::time::Duration::from_secs_f64(self.plugin_timeout.unwrap_or(60.0))
+    }
 }
 
 /// Every work item of the cases, in order.

@@ -168,6 +168,18 @@ pub trait Solver: Sync {
     fn solve(&self, c: &[f64]) -> Result<Roots, SolveError> {
         solve_checked(self, c, None)
     }
+
+    /// [`Solver::solve`] for many polynomials at once. Solvers in another process (the batch
+    /// peers of `[[plugin]] command`) override it to pay their start-up once.
+    fn solve_batch(&self, polys: &[&[f64]]) -> Vec<Result<Roots, SolveError>> {
+        polys.iter().map(|c| self.solve(c)).collect()
+    }
+
+    /// How its time is measured: `None` in this process, in the same loop as every solver;
+    /// otherwise why it is not comparable (a batch peer's time includes its process).
+    fn timing_note(&self) -> Option<&'static str> {
+        None
+    }
 }
 
 /// The checks and scaling of [`Solver::solve`], for the whole real line or a range.
@@ -363,9 +375,45 @@ pub mod faults {
     }
 }
 
-/// Look a solver up by its CLI name.
+/// Solvers registered at run time: a library user's own (`surfbench::solver::register`,
+/// in every case) and the plugins of case files (`plugin:NAME`, in the cases that declare them).
+static EXTRA: std::sync::RwLock<Vec<&'static dyn Solver>> = std::sync::RwLock::new(Vec::new());
+
+/// Register a solver of your own before `run`: it joins every case's solver families,
+/// cluster sweeps and ray methods (`implicit/NAME`) like a built-in one. Its name must be
+/// new, and letters, digits, `-`, `_`, `:` only.
+pub fn register(s: &'static dyn Solver) -> Result<(), String> {
+    let name = s.name();
+    if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || "-_:".contains(c)) {
+        return Err(format!("solver name `{name}`: accepted are letters, digits, `-`, `_` and `:`"));
+    }
+    let mut v = EXTRA.write().unwrap_or_else(|e| e.into_inner());
+    if registry().iter().chain(v.iter()).any(|x| x.name() == name) {
+        return Err(format!("a solver named `{name}` is already registered"));
+    }
+    v.push(s);
+    Ok(())
+}
+
+/// The solvers registered at run time, in registration order.
+pub fn extras() -> Vec<&'static dyn Solver> {
+    EXTRA.read().unwrap_or_else(|e| e.into_inner()).clone()
+}
+
+/// The solvers of a case: the built-in ones, the registered ones that are not plugins, and
+/// the plugins named in `plugins` (`plugin:NAME`).
+pub fn for_case(plugins: &[String]) -> Vec<&'static dyn Solver> {
+    let mut v: Vec<&'static dyn Solver> = registry().to_vec();
+    v.extend(extras().into_iter().filter(|s| match s.name().strip_prefix("plugin:") {
+        Some(p) => plugins.iter().any(|x| x == p),
+        None => true,
+    }));
+    v
+}
+
+/// Look a solver up by its CLI name (built-in or registered).
 pub fn by_name(name: &str) -> Option<&'static dyn Solver> {
-    registry().iter().copied().find(|s| s.name() == name)
+    registry().iter().copied().find(|s| s.name() == name).or_else(|| extras().into_iter().find(|s| s.name() == name))
 }
 
 pub use crate::numeric::poly::{horner, horner_d};

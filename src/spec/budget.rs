@@ -29,10 +29,10 @@ fn methods(case: &Case) -> Vec<String> {
     v.extend(Tag::ALL.iter().map(|t| t.name().to_string()));
     for s in &case.surfaces {
         let listed = case.rays.as_ref().map(|r| r.methods.clone()).unwrap_or_default();
-        v.extend(crate::spec::default_ray_methods(&s.model, &listed).iter().map(|m| m.name()));
+        v.extend(crate::spec::default_ray_methods(&s.model, &listed, &case.plugin_names).iter().map(|m| m.name()));
     }
     if case.solvers.as_ref().is_some_and(|s| !s.sweeps.is_empty()) {
-        v.extend(crate::solver::registry().iter().map(|s| s.name().to_string()));
+        v.extend(crate::solver::for_case(&case.plugin_names).iter().map(|s| s.name().to_string()));
     }
     if let Some(e) = &case.embree {
         v.extend(e.resolutions.iter().map(|n| format!("embree-n{n}")));
@@ -72,7 +72,7 @@ pub fn budget(case: &Case) -> Result<(), Located> {
         let samples = case.samples + s.points.len() + s.params.len();
         checks = checks.saturating_add(samples.saturating_mul(case.methods.len()).saturating_mul(16));
         let listed = case.rays.as_ref().map(|r| r.methods.clone()).unwrap_or_default();
-        let n_methods = crate::spec::default_ray_methods(&s.model, &listed).len();
+        let n_methods = crate::spec::default_ray_methods(&s.model, &listed, &case.plugin_names).len();
         if let Some(r) = &case.rays {
             let sweeps: usize = r.sweeps.iter().map(|w| (w.exponents[1] - w.exponents[0] + 1) as usize + 2).sum();
             let rays = r.random + r.explicit.len() + sweeps + 4;

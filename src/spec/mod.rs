@@ -7,6 +7,7 @@ pub mod budget;
 pub mod error;
 pub mod expect;
 pub mod names;
+pub mod plugins;
 pub mod rays;
 pub mod schema;
 pub mod sections;
@@ -14,6 +15,7 @@ pub mod surfaces;
 pub mod vary;
 
 pub use error::CaseError;
+pub use crate::plugin::PluginSpec;
 pub use expect::Expectation;
 pub use rays::{RaySpec, RaySweepSpec, MAX_RAYS};
 pub use sections::{AnswerSpec, Camera, EmbreeSpec, ImageSpec, SolverSpec};
@@ -58,6 +60,10 @@ pub struct Case {
     /// Error images, when the case asks for them.
     pub image: Option<ImageSpec>,
     pub surfaces: Vec<CaseSurface>,
+    /// `[[plugin]]`: the plugins the case declares (registered when it was loaded).
+    pub plugins: Vec<PluginSpec>,
+    /// Their names (`NAME` of `plugin:NAME`).
+    pub plugin_names: Vec<String>,
 }
 
 impl Case {
@@ -122,6 +128,8 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
     if let Err(m) = names::check_name(&raw.name) {
         return Err(here("name", format!("field `name` = {m}")));
     }
+    let plugins = plugins::plugins(&raw.plugin, path).map_err(err)?;
+    let plugin_names: Vec<String> = plugins.iter().map(|p| p.name.clone()).collect();
     let mut methods = vec![];
     for (i, m) in raw.methods.iter().enumerate() {
         methods.push(Method::parse(m).ok_or_else(|| {
@@ -200,6 +208,8 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         embree,
         image,
         surfaces,
+        plugins,
+        plugin_names,
     };
     budget::expectations(&case).map_err(err)?;
     budget::budget(&case).map_err(err)?;
@@ -207,8 +217,8 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
 }
 
 /// The intersection methods a surface runs: the listed ones, or its defaults.
-pub fn default_ray_methods(m: &crate::geom::surface::Model, listed: &[crate::intersect::Method]) -> Vec<crate::intersect::Method> {
-    crate::intersect::defaults::methods_for(m, listed)
+pub fn default_ray_methods(m: &crate::geom::surface::Model, listed: &[crate::intersect::Method], plugins: &[String]) -> Vec<crate::intersect::Method> {
+    crate::intersect::defaults::methods_for(m, listed, plugins)
 }
 
 #[cfg(test)]

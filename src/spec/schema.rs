@@ -34,6 +34,17 @@ pub struct CaseFile {
     pub image: Option<ImageFile>,
     #[serde(default)]
     pub surface: Vec<toml::Table>,
+    #[serde(default)]
+    pub plugin: Vec<PluginFile>,
+}
+
+/// `[[plugin]]`: user code, a shared library (the C ABI) or a batch command.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PluginFile {
+    pub name: String,
+    pub library: Option<String>,
+    pub command: Option<Vec<String>>,
 }
 
 fn default_samples() -> usize {

@@ -88,14 +88,14 @@ pub fn solvers(r: &Results, plots: &[Plot]) -> Option<Section> {
     if rows.is_empty() {
         return None;
     }
-    let mut s = Section::new("Root solvers").para(vec![text("Every solver on the same seeded polynomials; errors are max relative root errors per polynomial against the certified roots of the f64 polynomial (∞ when the real-root count is wrong); p99 and median are statrs quantiles (Hyndman–Fan 8). ★ marks the Pareto front of median time against max error, a wrong, missed or spurious root counting as ∞ (the plots draw the front).")]);
+    let mut s = Section::new("Root solvers").para(vec![text("Every solver on the same seeded polynomials; errors are max relative root errors per polynomial against the certified roots of the f64 polynomial (∞ when the real-root count is wrong); p99 and median are statrs quantiles (Hyndman–Fan 8). ★ marks the Pareto front of median time against max error, a wrong, missed or spurious root counting as ∞ (the plots draw the front). `plugin:NAME` rows are the case's plugins (peers such as GSL, Boost.Math, numpy, or your own); a time marked \"process, not comparable\" includes a batch peer's process and is never on the front.")]);
     for f in crate::numeric::unique(rows.iter().map(|r| r.family.as_str())) {
         let mut t = Table::new(&["solver", "n", "median ns", "median err", "p99 err", "max err", "wrong count", "missed", "spurious", "max err vs nominal", "front"]);
         for x in rows.iter().filter(|r| r.family == f) {
             t.row(vec![
                 x.solver.clone(),
                 x.n.to_string(),
-                format!("{:.0}", x.ns_median),
+                if x.timing.is_empty() { format!("{:.0}", x.ns_median) } else { format!("{:.0} ({})", x.ns_median, x.timing) },
                 sci(x.err_median),
                 sci(x.err_p99),
                 sci(x.err_max),

@@ -1,0 +1,135 @@
+//! User code as plugins (`[[plugin]]` of a case): a shared library with the C ABI of
+//! `plugins/surfbench_plugin.h` becomes the solver and/or the intersector `plugin:NAME`,
+//! and a `command` becomes a batch peer solver (one process per batch, text protocol).
+//!
+//! A library is probed ([`probe`]) when its case is loaded: its ABI version, the degrees its
+//! `surfbench_solve` accepts and the kinds its `surfbench_intersect` accepts. With a worker
+//! executable set ([`set_worker`], the CLI sets its own binary), the probe and every work
+//! item of a case with plugins run in a child process, so a plugin that crashes or hangs
+//! costs only its own rows (see `run::worker`).
+
+mod abi;
+mod batch;
+
+pub use abi::{probe_here as abi_probe, Exports, Loaded, PluginIntersector, PluginSolver, ABI_VERSION};
+pub use batch::BatchPeer;
+
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+/// Where a plugin's code is.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Source {
+    /// A shared library (the C ABI), resolved against the case file's folder.
+    Library(PathBuf),
+    /// A batch peer: argv, run in the case file's folder.
+    Command { argv: Vec<String>, dir: PathBuf },
+}
+
+/// One `[[plugin]]` of a case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PluginSpec {
+    pub name: String,
+    pub source: Source,
+}
+
+static WORKER: OnceLock<PathBuf> = OnceLock::new();
+
+/// Run probes and plugin work items in child processes of this executable (the CLI passes
+/// its own path; it must understand the hidden `__worker` and `__probe` subcommands).
+pub fn set_worker(exe: PathBuf) {
+    let _ = WORKER.set(exe);
+}
+
+/// The worker executable, when one is set.
+pub fn worker() -> Option<&'static Path> {
+    WORKER.get().map(PathBuf::as_path)
+}
+
+/// The name of a signal, for rows and messages.
+pub fn signal_name(sig: i32) -> String {
+    let name = match sig {
+        4 => "SIGILL",
+        6 => "SIGABRT",
+        7 => "SIGBUS",
+        8 => "SIGFPE",
+        9 => "SIGKILL",
+        11 => "SIGSEGV",
+        13 => "SIGPIPE",
+        15 => "SIGTERM",
+        _ => "",
+    };
+    if name.is_empty() {
+        format!("signal {sig}")
+    } else {
+        format!("signal {sig} ({name})")
+    }
+}
+
+/// Probe a library: in a child process when a worker is set, else here.
+pub fn probe(lib: &Path) -> Result<Exports, String> {
+    let Some(exe) = worker() else {
+        return abi::probe_here(lib);
+    };
+    let out = std::process::Command::new(exe)
+        .arg("__probe")
+        .arg(lib)
+        .stdin(std::process::Stdio::null())
+        .output()
+        .map_err(|e| format!("cannot start the probe ({}): {e}", exe.display()))?;
+    if out.status.success() {
+        return serde_json::from_slice(&out.stdout).map_err(|e| format!("the probe's answer is not readable: {e}"));
+    }
+    use std::os::unix::process::ExitStatusExt;
+    if let Some(sig) = out.status.signal() {
+        return Err(format!("the library crashed while probed ({})", signal_name(sig)));
+    }
+    Err(String::from_utf8_lossy(&out.stderr).trim().to_string())
+}
+
+/// Register a case's plugin: probe it and add its solver and/or intersector under
+/// `plugin:NAME`. The same name declared again with the same source is the same plugin.
+pub fn declare(p: &PluginSpec) -> Result<(), String> {
+    let name = format!("plugin:{}", p.name);
+    static DECLARED: std::sync::Mutex<Vec<PluginSpec>> = std::sync::Mutex::new(Vec::new());
+    let mut declared = DECLARED.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(prev) = declared.iter().find(|x| x.name == p.name) {
+        if prev.source == p.source {
+            return Ok(());
+        }
+        return Err(format!("plugin `{}` is already declared with another source ({:?}); give each plugin its own name", p.name, prev.source));
+    }
+    let leak = |s: String| -> &'static str { Box::leak(s.into_boxed_str()) };
+    match &p.source {
+        Source::Library(lib) => {
+            if !lib.is_file() {
+                return Err(format!("library {}: no such file (build it first; the shipped peers and examples are built by `make plugins`)", lib.display()));
+            }
+            let ex = probe(lib).map_err(|e| format!("library {}: {e}", lib.display()))?;
+            if ex.abi != ABI_VERSION {
+                return Err(format!("library {}: ABI version {} (surfbench_abi_version returned {}); accepted is {ABI_VERSION}", lib.display(), ex.abi, ex.abi));
+            }
+            if !ex.solve && !ex.intersect {
+                return Err(format!("library {}: exports neither surfbench_solve nor surfbench_intersect; a plugin exports at least one", lib.display()));
+            }
+            let loaded: &'static OnceLock<Result<Loaded, String>> = Box::leak(Box::new(OnceLock::new()));
+            if ex.solve {
+                let s: &'static PluginSolver = Box::leak(Box::new(PluginSolver { name: leak(name.clone()), lib: lib.clone(), degrees: ex.degrees.clone(), loaded }));
+                crate::solver::register(s)?;
+            }
+            if ex.intersect {
+                let x: &'static PluginIntersector = Box::leak(Box::new(PluginIntersector { name: leak(name.clone()), lib: lib.clone(), kinds: ex.kinds.clone(), loaded }));
+                crate::intersect::external::register(x)?;
+            }
+        }
+        Source::Command { argv, dir } => {
+            let s: &'static BatchPeer = Box::leak(Box::new(BatchPeer { name: leak(name), argv: argv.clone(), dir: dir.clone() }));
+            crate::solver::register(s)?;
+        }
+    }
+    declared.push(p.clone());
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests;
