@@ -235,10 +235,14 @@ fn a_zero_discriminant_gives_a_real_double_root() {
     }
     // Cardano's Δ = 0 branch: (t − 1)²(t + 2) = t³ − 3t + 2 has p = −3, q = 2 and
     // Δ = q²/4 + p³/27 = 0 exactly; the double root is real, twice, and nothing is complex.
+    // Blinn's Δ = 4Δ₁Δ₃ − Δ₂² is 0 exactly too (Δ₁ = Δ₃ = −1, Δ₂ = 2): the three-real-root
+    // branch, not the one-real-root one.
     for c in [[2.0, -3.0, 0.0, 1.0], [-2.0, 3.0, 0.0, -1.0]] {
-        let got = CubicCardano.solve_exact_degree(&c);
-        assert_eq!(got.real, vec![-2.0, 1.0, 1.0], "{got:?}");
-        assert!(got.complex.is_empty(), "{got:?}");
+        for s in [&CubicCardano as &dyn Solver, &CubicBlinn] {
+            let got = s.solve_exact_degree(&c);
+            assert_eq!(got.real, vec![-2.0, 1.0, 1.0], "{}: {got:?}", s.name());
+            assert!(got.complex.is_empty(), "{got:?}");
+        }
     }
     // The degree message names what each solver supports.
     let e = QuadraticNaive
@@ -261,5 +265,30 @@ fn blinn_picks_the_end_that_avoids_cancellation() {
         let got = CubicBlinn.solve_exact_degree(&c);
         let e = max_rel(&got.real, &want);
         assert!(e <= 1e-13, "r = {r}, u ± iv = {u} ± {v}i: {:?} vs {want:?} ({e:e})", got.real);
+    }
+}
+
+#[test]
+fn blinn_three_real_roots_of_every_sign_pattern() {
+    // Blinn picks the large root from the A end (x₁ or x₃, by x₁ + x₃ > 2B) and the small one
+    // from the D end (by x₁ + x₃ < 2C), then the middle one from the remaining factor. A wrong
+    // pick returns a root twice and loses another; it shows only for some sign patterns of the
+    // roots (all negative, mixed, all positive), so each pattern is sampled, with the roots
+    // at least 0.1 apart (condition ≲ 10²).
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    let mut n = 0;
+    while n < 3000 {
+        let mut r: Vec<f64> = (0..3).map(|_| rng.gen_range(-3.0..3.0)).collect();
+        r.sort_by(f64::total_cmp);
+        if r[1] - r[0] < 0.1 || r[2] - r[1] < 0.1 {
+            continue;
+        }
+        n += 1;
+        let c = [-r[0] * r[1] * r[2], r[0] * r[1] + r[1] * r[2] + r[0] * r[2], -(r[0] + r[1] + r[2]), 1.0];
+        let want = certified(&c);
+        let got = CubicBlinn.solve_exact_degree(&c);
+        let e = max_rel(&got.real, &want);
+        assert!(e <= 1e-11, "roots {r:?}: {:?} vs {want:?} ({e:e})", got.real);
     }
 }
