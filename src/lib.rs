@@ -40,6 +40,7 @@
 pub mod analysis;
 pub mod checks;
 pub mod exercise;
+pub mod history;
 pub mod geom;
 pub mod inputs;
 pub mod intersect;

@@ -31,6 +31,10 @@ struct ReportOpts {
     /// What to print on stdout: a summary line per finding (text), or summary.json (json).
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
+    /// Record the run in this history database (SQLite; created when absent) and add a
+    /// History section to the report; `make report` uses reports/history.sqlite.
+    #[arg(long, value_name = "FILE")]
+    history: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -46,6 +50,7 @@ impl ReportOpts {
             error_factor: self.error_factor,
             time_factor: self.time_factor,
             json: self.format == Format::Json,
+            history: self.history,
         }
     }
 }
@@ -133,6 +138,14 @@ enum Cmd {
         #[arg(long, default_value_t = 0)]
         seed: u64,
     },
+    /// The run history: list, show, record, trend and steps over a history database.
+    History {
+        /// The history database.
+        #[arg(long, default_value = "reports/history.sqlite", value_name = "FILE", global = true)]
+        db: PathBuf,
+        #[command(subcommand)]
+        cmd: HistoryCmd,
+    },
     /// Print the tolerance table with the reason for each entry.
     Tolerances,
     /// Print the registered root solvers, one name per line.
@@ -153,6 +166,35 @@ enum Cmd {
         /// Coefficients c_n ... c_0, highest power first (after `--`).
         #[arg(allow_hyphen_values = true, required = true, num_args = 1..)]
         coeffs: Vec<String>,
+    },
+}
+
+#[derive(Subcommand)]
+enum HistoryCmd {
+    /// The recorded runs, newest first, with commit and totals.
+    List,
+    /// One run: its environment, totals and failing summary rows.
+    Show {
+        /// A run id from `history list`, or `latest`.
+        run: String,
+    },
+    /// Record a report folder (written by `run` or `merge`) as a run.
+    Record { dir: PathBuf },
+    /// Plots (PNG and SVG) of max error and median time against run, one per (formula,
+    /// method) and per timing key, with regressions (steps up) marked.
+    Trend {
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// Only series whose key (`case | formula | method | oracle | metric`, or `case |
+        /// formula | surface | method | family` for times) matches this glob, e.g. '*torus*'.
+        #[arg(long)]
+        filter: Option<String>,
+    },
+    /// Step changes in every series (asv-style piecewise-constant fit with a penalty), the
+    /// newest first, each with the first commit after it. Exit 1 when a step is up.
+    Steps {
+        #[arg(long)]
+        filter: Option<String>,
     },
 }
 
@@ -210,6 +252,13 @@ fn main() -> ExitCode {
         Cmd::Solvers => cli::solve::list(),
         Cmd::Solve { solver, coeffs } => cli::solve::solve(&solver, &coeffs),
         Cmd::Tolerances => cli::misc::tolerances(),
+        Cmd::History { db, cmd } => match cmd {
+            HistoryCmd::List => cli::history::list(&db),
+            HistoryCmd::Show { run } => cli::history::show(&db, &run),
+            HistoryCmd::Record { dir } => cli::history::record(&db, &dir),
+            HistoryCmd::Trend { out, filter } => cli::history::trend(&db, &out, filter.as_deref()),
+            HistoryCmd::Steps { filter } => cli::history::steps(&db, filter.as_deref()),
+        },
     };
     ExitCode::from(status)
 }

@@ -6,8 +6,8 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// The layers, lowest first (`lib.rs` and the CLI sit on top).
-const LAYERS: [&str; 14] = [
-    "numeric", "geom", "solver", "intersect", "plugin", "tolerance", "exercise", "spec", "inputs", "rows", "checks", "run", "analysis",
+const LAYERS: [&str; 15] = [
+    "numeric", "geom", "solver", "intersect", "plugin", "tolerance", "exercise", "spec", "inputs", "rows", "checks", "run", "analysis", "history",
     "report",
 ];
 

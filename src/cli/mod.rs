@@ -3,6 +3,7 @@
 
 pub mod compare;
 pub mod exercise;
+pub mod history;
 pub mod misc;
 pub mod run;
 pub mod solve;

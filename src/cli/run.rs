@@ -24,9 +24,21 @@ pub struct ReportArgs {
     pub error_factor: f64,
     pub time_factor: f64,
     pub json: bool,
+    pub history: Option<PathBuf>,
 }
 
 impl ReportArgs {
+    /// `--history` must not lie inside the report folder: the report replaces that folder.
+    fn check_history(&self, out: &Path) -> Result<(), String> {
+        let Some(h) = &self.history else { return Ok(()) };
+        let abs = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
+        let (h, o) = (abs(h), abs(out));
+        if h.starts_with(&o) {
+            return Err(format!("--history {} lies inside --out {}, which each report replaces; keep the database beside it (e.g. reports/history.sqlite)", h.display(), o.display()));
+        }
+        Ok(())
+    }
+
     /// The comparison to make, read before any work so a bad baseline costs nothing.
     fn comparison(&self) -> Result<Option<Comparison>, String> {
         let factors = Factors::new(self.error_factor, self.time_factor)?;
@@ -65,7 +77,7 @@ pub fn run(a: RunArgs) -> u8 {
     if let Some(n) = a.threads.filter(|n| *n < 1) {
         return usage(format!("--threads {n}: accepted is 1 or more"));
     }
-    let base = match a.report.comparison() {
+    let base = match a.report.comparison().and_then(|b| a.report.check_history(&a.out).map(|_| b)) {
         Ok(b) => b,
         Err(e) => return usage(e),
     };
@@ -122,11 +134,11 @@ pub fn run(a: RunArgs) -> u8 {
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    finish(&out_dir, &result, base.as_ref(), a.report.json)
+    finish(&out_dir, &result, base.as_ref(), &a.report)
 }
 
 pub fn merge(dirs: &[PathBuf], out_dir: &Path, report: ReportArgs) -> u8 {
-    let base = match report.comparison() {
+    let base = match report.comparison().and_then(|b| report.check_history(out_dir).map(|_| b)) {
         Ok(b) => b,
         Err(e) => return usage(e),
     };
@@ -138,7 +150,7 @@ pub fn merge(dirs: &[PathBuf], out_dir: &Path, report: ReportArgs) -> u8 {
         Err(e) => return usage(e),
     };
     match surfbench::report::merge(dirs) {
-        Ok(r) => finish(&out, &r, base.as_ref(), report.json),
+        Ok(r) => finish(&out, &r, base.as_ref(), &report),
         Err(e) => {
             out.abandon(None);
             usage(format!("merge refused: {e}"))
@@ -146,9 +158,10 @@ pub fn merge(dirs: &[PathBuf], out_dir: &Path, report: ReportArgs) -> u8 {
     }
 }
 
-fn finish(out: &surfbench::report::OutDir, result: &Results, base: Option<&Comparison>, json: bool) -> u8 {
+fn finish(out: &surfbench::report::OutDir, result: &Results, base: Option<&Comparison>, report: &ReportArgs) -> u8 {
+    let json = report.json;
     let dir = out.path.as_path();
-    let a = match surfbench::report::write(out, result, base) {
+    let a = match surfbench::report::dir::write_recorded(out, result, base, report.history.as_deref()) {
         Ok(a) => a,
         Err(e) => return usage(format!("writing {}: {e}", dir.display())),
     };

@@ -92,7 +92,7 @@ pub struct RunFile {
 }
 
 /// Write every file of the report into `dir`.
-fn write_files(dir: &Path, r: &Results, a: &Analysis) -> anyhow::Result<()> {
+fn write_files(dir: &Path, r: &Results, a: &Analysis, hist: Option<&crate::history::view::View>) -> anyhow::Result<()> {
     write_csv(&dir.join("checks.csv"), &r.checks, &CHECK_COLUMNS)?;
     write_csv(&dir.join("lecture.csv"), &a.verdicts, &LECTURE_COLUMNS)?;
     write_csv(&dir.join("findings.csv"), &a.findings, &FINDING_COLUMNS)?;
@@ -117,7 +117,7 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis) -> anyhow::Result<()> {
         .flat_map(|p| p.series.iter().map(move |s| PlotRow { file: p.file.clone(), title: p.title.clone(), series: s.clone() }))
         .collect();
     write_csv(&dir.join("plots.csv"), &index, &["file", "title", "series"])?;
-    let doc = crate::report::sections::document(r, a, &plots);
+    let doc = crate::report::sections::document(r, a, &plots, hist);
     std::fs::write(dir.join("report.md"), crate::report::markdown::render(&doc))?;
     std::fs::write(dir.join("index.html"), crate::report::html::render(&doc))?;
     let images: Vec<String> = r.images.iter().map(|i| i.file.clone()).collect();
@@ -128,14 +128,39 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis) -> anyhow::Result<()> {
 
 /// Write the report into the claimed folder `out`: into a temporary sibling, then swapped in.
 pub fn write(out: &OutDir, r: &Results, base: Option<&crate::analysis::compare::Comparison>) -> anyhow::Result<Analysis> {
+    write_recorded(out, r, base, None)
+}
+
+/// [`write`], and record the run in the history database `history` (when given): the run is
+/// inserted, the report (with its History section) is written and swapped in, and only then
+/// is the insertion committed. A failure or a kill anywhere before leaves the history as it was.
+pub fn write_recorded(out: &OutDir, r: &Results, base: Option<&crate::analysis::compare::Comparison>, history: Option<&Path>) -> anyhow::Result<Analysis> {
     let a = Analysis::with_baseline(r, base);
-    let tmp = out.temp().map_err(|e| anyhow::anyhow!(e))?;
-    if let Err(e) = write_files(&tmp, r, &a).and_then(|_| out.replace(&tmp).map_err(|e| anyhow::anyhow!(e))) {
-        out.abandon(Some(&tmp));
-        return Err(e);
+    let files = |hist: Option<&crate::history::view::View>| -> Result<(), String> {
+        let tmp = out.temp()?;
+        if let Err(e) = write_files(&tmp, r, &a, hist).and_then(|_| out.replace(&tmp).map_err(|e| anyhow::anyhow!(e))) {
+            out.abandon(Some(&tmp));
+            return Err(e.to_string());
+        }
+        Ok(())
+    };
+    match history {
+        None => files(None).map_err(|e| anyhow::anyhow!(e))?,
+        Some(db) => {
+            let mut store = crate::history::Store::open(db).map_err(|e| anyhow::anyhow!(e))?;
+            store
+                .record_then(r, &a, |s| {
+                    let v = crate::history::view::view(s, HISTORY_RUNS)?;
+                    files(Some(&v))
+                })
+                .map_err(|e| anyhow::anyhow!(e))?;
+        }
     }
     Ok(a)
 }
+
+/// Runs listed in the report's History section.
+pub const HISTORY_RUNS: usize = 20;
 
 /// Read `run.json` of a report folder.
 pub fn read_run(dir: &Path) -> Result<RunFile, String> {

@@ -66,6 +66,8 @@ pub struct Chart {
     pub front: Option<Vec<(f64, f64)>>,
     /// Write each series' name beside its points.
     pub label_points: bool,
+    /// Marked points (x, y, label), drawn as red triangles: the regressions of a trend.
+    pub marks: Vec<(f64, f64, String)>,
 }
 
 impl Chart {
@@ -81,6 +83,7 @@ impl Chart {
             reference: None,
             front: None,
             label_points: false,
+            marks: vec![],
         }
     }
 }
@@ -261,6 +264,13 @@ where
         if c.label_points {
             chart.draw_series(pts.iter().map(|&p| Text::new(s.name.clone(), p, ("sans-serif", 11).into_font().color(&BLACK)))).map_err(e)?;
         }
+    }
+    if !c.marks.is_empty() {
+        let red = RGBColor(210, 0, 0);
+        let pts: Vec<((f64, f64), &str)> = c.marks.iter().filter_map(|(x, v, l)| Some(((*x, y.at(*v)?), l.as_str()))).collect();
+        chart.draw_series(pts.iter().map(|&(p, _)| TriangleMarker::new(p, 8, red.filled()))).map_err(e)?;
+        chart.draw_series(pts.iter().map(|&(p, l)| Text::new(l.to_string(), p, ("sans-serif", 12).into_font().color(&red)))).map_err(e)?;
+        legend.push((Glyph::Triangle, red, "regression (a step up)".into()));
     }
     Ok(())
 }

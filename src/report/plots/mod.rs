@@ -3,6 +3,7 @@
 
 pub mod chart;
 pub mod legend;
+pub mod trend;
 
 use crate::analysis::Analysis;
 use crate::geom::derivative::Method;

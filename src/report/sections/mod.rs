@@ -3,6 +3,7 @@
 //! (verdict, counts by area, environment), then the table of contents, then the details.
 
 mod head;
+mod history;
 mod lecture;
 mod measured;
 mod rays;
@@ -47,8 +48,11 @@ pub(crate) fn figures(plots: &[Plot], group: Group, what: &str) -> Option<Block>
 }
 
 /// The whole report.
-pub fn document(r: &Results, a: &Analysis, plots: &[Plot]) -> Doc {
+pub fn document(r: &Results, a: &Analysis, plots: &[Plot], hist: Option<&crate::history::view::View>) -> Doc {
     let mut sections = vec![head::verdict(r, a), head::counts(r), head::environment(r)];
+    if let Some(v) = hist {
+        sections.push(history::history(v));
+    }
     sections.push(lecture::findings(a));
     sections.push(lecture::verdicts(a));
     sections.push(lecture::failing(a, r));

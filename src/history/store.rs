@@ -1,0 +1,216 @@
+//! The SQLite store: open (and migrate), record a run in one transaction, list and read.
+
+use super::schema::{MIGRATIONS, VERSION};
+use crate::analysis::Analysis;
+use crate::rows::Results;
+use rusqlite::{params, Connection, OptionalExtension};
+use std::path::Path;
+
+/// One recorded run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunInfo {
+    pub id: i64,
+    pub commit: String,
+    pub branch: String,
+    pub date: String,
+    pub host: String,
+    pub seed: u64,
+    pub threads: usize,
+    pub run_seconds: f64,
+    pub version: String,
+    pub shard: Option<String>,
+    pub checks: usize,
+    pub failed: usize,
+    /// Failing groups not declared (plus declared ones that passed).
+    pub unexpected: usize,
+    pub exit_code: i32,
+}
+
+/// What a series measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SeriesKind {
+    /// A summary row's max error, keyed `case | formula | method | oracle | metric`.
+    Error,
+    /// A timing row's median ns, keyed `case | formula | surface | method | family`.
+    Time,
+}
+
+/// One quantity across the runs that have it, oldest first.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    pub kind: SeriesKind,
+    pub key: String,
+    /// (run id, commit, value); for errors also the failing-row count.
+    pub points: Vec<(i64, String, f64, usize)>,
+}
+
+/// The history database.
+pub struct Store {
+    conn: Connection,
+}
+
+fn db_err(path: &Path) -> impl Fn(rusqlite::Error) -> String + '_ {
+    move |e| format!("{}: {e}", path.display())
+}
+
+impl Store {
+    /// Open the database at `path` (created when absent) and migrate it to [`VERSION`].
+    pub fn open(path: &Path) -> Result<Store, String> {
+        let err = db_err(path);
+        if path.is_dir() {
+            return Err(format!("{}: is a folder; --db takes a database file (e.g. reports/history.sqlite)", path.display()));
+        }
+        let mut conn = Connection::open(path).map_err(&err)?;
+        conn.busy_timeout(std::time::Duration::from_secs(10)).map_err(&err)?;
+        let version: i64 = conn
+            .query_row("PRAGMA user_version", [], |r| r.get(0))
+            .map_err(|e| format!("{}: not a surfbench history database ({e})", path.display()))?;
+        if version > VERSION {
+            return Err(format!("{}: schema version {version} is newer than this surfbench's {VERSION}; use a newer surfbench", path.display()));
+        }
+        let tx = conn.transaction().map_err(&err)?;
+        for (i, m) in MIGRATIONS.iter().enumerate().skip(version as usize) {
+            tx.execute_batch(m).map_err(|e| format!("{}: migration to schema version {}: {e}", path.display(), i + 1))?;
+        }
+        tx.pragma_update(None, "user_version", VERSION).map_err(&err)?;
+        tx.commit().map_err(&err)?;
+        conn.execute_batch("PRAGMA foreign_keys = ON").map_err(&err)?;
+        Ok(Store { conn })
+    }
+
+    /// Open a database for reading only: it must exist.
+    pub fn open_existing(path: &Path) -> Result<Store, String> {
+        if !path.is_file() {
+            return Err(format!("{}: no history database here (runs are recorded by `surfbench run --history FILE` and `make report`)", path.display()));
+        }
+        Store::open(path)
+    }
+
+    /// The schema version of the open database.
+    pub fn version(&self) -> i64 {
+        self.conn.query_row("PRAGMA user_version", [], |r| r.get(0)).unwrap_or(0)
+    }
+
+    /// Record one run with its summary and timing rows, in one transaction. Returns its id.
+    pub fn record(&mut self, r: &Results, a: &Analysis) -> Result<i64, String> {
+        self.record_then(r, a, |_| Ok(())).map(|(id, ())| id)
+    }
+
+    /// Record one run, then call `then` (which sees the new run) before the transaction
+    /// commits: an error from `then`, or a kill before it returns, records nothing.
+    pub fn record_then<T>(&mut self, r: &Results, a: &Analysis, then: impl FnOnce(&Store) -> Result<T, String>) -> Result<(i64, T), String> {
+        let e = |e: rusqlite::Error| format!("recording the run: {e}");
+        self.conn.execute_batch("BEGIN IMMEDIATE").map_err(e)?;
+        let id = match self.insert(r, a).and_then(|id| then(self).map(|t| (id, t))) {
+            Ok(x) => x,
+            Err(why) => {
+                let _ = self.conn.execute_batch("ROLLBACK");
+                return Err(why);
+            }
+        };
+        self.conn.execute_batch("COMMIT").map_err(e)?;
+        Ok(id)
+    }
+
+    fn insert(&self, r: &Results, a: &Analysis) -> Result<i64, String> {
+        let e = |e: rusqlite::Error| format!("recording the run: {e}");
+        let tx = &self.conn;
+        let env = &r.env;
+        let failed = r.checks.iter().filter(|c| c.pass.failed()).count();
+        let unexpected = a.outcome.unexpected_failures.len() + a.outcome.unexpected_passes.len();
+        tx.execute(
+            "INSERT INTO runs (commit_id, branch, date, host, seed, threads, run_seconds, version, shard, checks, failed, unexpected, exit_code)
+             VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)",
+            params![env.commit, env.branch, env.date, env.host, env.seed as i64, env.threads as i64, env.run_seconds, env.version, env.shard, r.checks.len() as i64, failed as i64, unexpected as i64, a.exit_code()],
+        )
+        .map_err(e)?;
+        let id = tx.last_insert_rowid();
+        {
+            let mut st = tx
+                .prepare("INSERT INTO summary (run, case_name, formula, method, oracle, metric, n, fail, err_max, err_p99, err_median) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)")
+                .map_err(e)?;
+            for s in &a.summary {
+                st.execute(params![id, s.case, s.formula, s.method, s.oracle, s.metric.name(), s.n as i64, s.fail as i64, s.err_max, s.err_p99, s.err_median]).map_err(e)?;
+            }
+            let mut st = tx
+                .prepare("INSERT INTO timings (run, case_name, formula, surface, method, family, n, ns_median, ns_p10, ns_p90) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)")
+                .map_err(e)?;
+            for t in &r.timings {
+                st.execute(params![id, t.case, t.formula.label(), t.surface.to_string(), t.method, t.family.to_string(), t.n as i64, t.ns_median, t.ns_p10, t.ns_p90]).map_err(e)?;
+            }
+        }
+        Ok(id)
+    }
+
+    fn info(r: &rusqlite::Row) -> rusqlite::Result<RunInfo> {
+        Ok(RunInfo {
+            id: r.get(0)?,
+            commit: r.get(1)?,
+            branch: r.get(2)?,
+            date: r.get(3)?,
+            host: r.get(4)?,
+            seed: r.get::<_, i64>(5)? as u64,
+            threads: r.get::<_, i64>(6)? as usize,
+            run_seconds: r.get(7)?,
+            version: r.get(8)?,
+            shard: r.get(9)?,
+            checks: r.get::<_, i64>(10)? as usize,
+            failed: r.get::<_, i64>(11)? as usize,
+            unexpected: r.get::<_, i64>(12)? as usize,
+            exit_code: r.get(13)?,
+        })
+    }
+
+    const COLUMNS: &'static str = "id, commit_id, branch, date, host, seed, threads, run_seconds, version, shard, checks, failed, unexpected, exit_code";
+
+    /// Every run, newest first.
+    pub fn list(&self) -> Result<Vec<RunInfo>, String> {
+        let mut st = self.conn.prepare(&format!("SELECT {} FROM runs ORDER BY id DESC", Store::COLUMNS)).map_err(|e| e.to_string())?;
+        let rows = st.query_map([], Store::info).map_err(|e| e.to_string())?;
+        rows.collect::<Result<Vec<_>, _>>().map_err(|e| e.to_string())
+    }
+
+    /// One run.
+    pub fn run(&self, id: i64) -> Result<Option<RunInfo>, String> {
+        self.conn
+            .query_row(&format!("SELECT {} FROM runs WHERE id = ?1", Store::COLUMNS), [id], Store::info)
+            .optional()
+            .map_err(|e| e.to_string())
+    }
+
+    /// The summary rows of a run with failing checks: (key, n, fail, err_max).
+    pub fn failing(&self, id: i64) -> Result<Vec<(String, usize, usize, f64)>, String> {
+        let mut st = self
+            .conn
+            .prepare("SELECT case_name || ' | ' || formula || ' | ' || method || ' | ' || oracle || ' | ' || metric, n, fail, err_max FROM summary WHERE run = ?1 AND fail > 0 ORDER BY case_name, formula, method")
+            .map_err(|e| e.to_string())?;
+        let rows = st
+            .query_map([id], |r| Ok((r.get(0)?, r.get::<_, i64>(1)? as usize, r.get::<_, i64>(2)? as usize, r.get::<_, Option<f64>>(3)?.unwrap_or(f64::NAN))))
+            .map_err(|e| e.to_string())?;
+        rows.collect::<Result<Vec<_>, _>>().map_err(|e| e.to_string())
+    }
+
+    /// Every series of one kind whose key matches `filter` (a glob on the key), oldest run first.
+    pub fn series(&self, kind: SeriesKind, filter: Option<&glob::Pattern>) -> Result<Vec<Series>, String> {
+        let sql = match kind {
+            SeriesKind::Error => "SELECT s.case_name || ' | ' || s.formula || ' | ' || s.method || ' | ' || s.oracle || ' | ' || s.metric, s.run, r.commit_id, s.err_max, s.fail FROM summary s JOIN runs r ON r.id = s.run ORDER BY 1, s.run",
+            SeriesKind::Time => "SELECT t.case_name || ' | ' || t.formula || ' | ' || t.surface || ' | ' || t.method || ' | ' || t.family, t.run, r.commit_id, t.ns_median, 0 FROM timings t JOIN runs r ON r.id = t.run ORDER BY 1, t.run",
+        };
+        let mut st = self.conn.prepare(sql).map_err(|e| e.to_string())?;
+        let rows = st
+            .query_map([], |r| Ok((r.get::<_, String>(0)?, r.get::<_, i64>(1)?, r.get::<_, String>(2)?, r.get::<_, Option<f64>>(3)?.unwrap_or(f64::NAN), r.get::<_, i64>(4)? as usize)))
+            .map_err(|e| e.to_string())?;
+        let mut out: Vec<Series> = vec![];
+        for row in rows {
+            let (key, run, commit, v, fail) = row.map_err(|e| e.to_string())?;
+            if filter.is_some_and(|p| !p.matches(&key)) {
+                continue;
+            }
+            match out.last_mut() {
+                Some(s) if s.key == key => s.points.push((run, commit, v, fail)),
+                _ => out.push(Series { kind, key, points: vec![(run, commit, v, fail)] }),
+            }
+        }
+        Ok(out)
+    }
+}

@@ -1,0 +1,62 @@
+//! The History section: the last runs, sparklines of the headline figures, and the step
+//! changes found in the recorded series (with the first commit after each).
+
+use crate::history::view::{sparkline, View};
+use crate::history::SeriesKind;
+use crate::report::doc::{code, prose, text, Block, Section, Table};
+
+fn short(commit: &str) -> String {
+    commit.chars().take(10).collect()
+}
+
+fn level(kind: SeriesKind, v: f64) -> String {
+    match kind {
+        SeriesKind::Error => format!("{v:.2e}"),
+        SeriesKind::Time => format!("{v:.0} ns"),
+    }
+}
+
+/// Steps shown in the report (all are in `surfbench history steps`).
+const SHOWN_STEPS: usize = 30;
+
+pub fn history(v: &View) -> Section {
+    let mut s = Section::new("History").para(prose(&format!(
+        "{} runs recorded in the history database (this one included); the last {} below, newest first. Step changes are found per series by a piecewise-constant fit with a penalty (asv-style; errors: a factor ≥ 2, times: ≥ 1.5). `surfbench history list`, `show`, `trend` and `steps` read the same database.",
+        v.total_runs,
+        v.runs.len()
+    )));
+    let oldest_first: Vec<_> = v.runs.iter().rev().collect();
+    let spark = |f: &dyn Fn(&crate::history::RunInfo) -> f64| sparkline(&oldest_first.iter().map(|r| f(r)).collect::<Vec<_>>());
+    let mut t = Table::new(&["figure", "trend (oldest → newest)", "now"]);
+    if let Some(now) = v.runs.first() {
+        t.row(vec!["unexpected failures".into(), spark(&|r| r.unexpected as f64), now.unexpected.to_string()]);
+        t.row(vec!["failing checks".into(), spark(&|r| r.failed as f64), now.failed.to_string()]);
+        t.row(vec!["checks".into(), spark(&|r| r.checks as f64), now.checks.to_string()]);
+        t.row(vec!["run time (s)".into(), spark(&|r| r.run_seconds), format!("{:.1}", now.run_seconds)]);
+    }
+    s.push(Block::Table(t));
+    let mut runs = Table::new(&["run", "date", "commit", "branch", "checks", "failing", "unexpected", "exit", "seconds"]);
+    for r in &v.runs {
+        runs.row(vec![r.id.to_string(), r.date.clone(), short(&r.commit), r.branch.clone(), r.checks.to_string(), r.failed.to_string(), r.unexpected.to_string(), r.exit_code.to_string(), format!("{:.1}", r.run_seconds)]);
+    }
+    s.push(Block::Details { summary: format!("the last {} runs", v.runs.len()), blocks: vec![Block::Table(runs)] });
+    if v.steps.is_empty() {
+        s.push(Block::Para(vec![text("No step changes in the recorded series.")]));
+    } else {
+        let ups = v.steps.iter().filter(|f| f.is_regression()).count();
+        s.push(Block::Para(vec![text(format!("{} step changes ({ups} up: regressions), the newest first:", v.steps.len()))]));
+        let mut t = Table::new(&["since run", "first commit after", "series", "before", "after", "factor"]);
+        for f in v.steps.iter().take(SHOWN_STEPS) {
+            t.row_cells(vec![
+                vec![text(f.run.to_string())],
+                vec![code(short(&f.commit))],
+                vec![code(&f.key)],
+                vec![text(level(f.kind, f.step.before))],
+                vec![text(level(f.kind, f.step.after))],
+                vec![text(format!("{:.2}×{}", f.step.factor(), if f.is_regression() { " ↑" } else { " ↓" }))],
+            ]);
+        }
+        s.push(Block::Table(t));
+    }
+    s
+}
