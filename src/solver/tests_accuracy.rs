@@ -292,3 +292,27 @@ fn blinn_three_real_roots_of_every_sign_pattern() {
         assert!(e <= 1e-11, "roots {r:?}: {:?} vs {want:?} ({e:e})", got.real);
     }
 }
+
+#[test]
+fn blinn_one_real_root_with_random_coefficients() {
+    // One real root beside a complex pair, from coefficients of random sign and magnitude
+    // (10^±3): both depressions (A and D end) with C̄ ≤ 0 and C̄ > 0 occur, so each of
+    // blinn_one_real's two forms must be right.
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+    let mut n = 0;
+    while n < 4000 {
+        let mut c = [0.0; 4];
+        for x in c.iter_mut() {
+            *x = if rng.gen_bool(0.5) { 1.0 } else { -1.0 } * 10f64.powf(rng.gen_range(-3.0..3.0));
+        }
+        let want = certified(&c);
+        if want.len() != 1 {
+            continue;
+        }
+        n += 1;
+        let got = CubicBlinn.solve_exact_degree(&c);
+        let e = max_rel(&got.real, &want);
+        assert!(e <= 1e-10, "{c:?}: {:?} vs {want:?} ({e:e})", got.real);
+    }
+}
