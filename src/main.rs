@@ -128,9 +128,20 @@ enum Cmd {
     /// and 6 no answer is needed: the statement is tested as printed (exit 0 if it holds,
     /// 1 if it fails). Expressions: + - * / ^, unary minus, parentheses, [a, b, c], cross,
     /// dot, norm, sqrt, sin, cos, tan, exp, ln, pi; at most 2000 characters and 64 levels.
+    ///
+    /// `surfbench exercise grade SUBMISSIONS.csv [--out DIR] [--seed N]` grades a class: the
+    /// CSV has columns student, exercise, answer; DIR (default `grades`) gets grades.csv
+    /// (student, exercise, verdict, score, feedback), gradescope/<student>.json (Gradescope's
+    /// results.json) and summary.md (per exercise, the counts and the wrong answers grouped
+    /// into classes with what each computes). A bad row is an `invalid` grade naming its line.
     Exercise {
-        /// Exercise id, or `list`.
+        /// Exercise id, `list`, or `grade`.
         id: String,
+        /// With `grade`: the submissions CSV.
+        file: Option<PathBuf>,
+        /// With `grade`: the output folder.
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
         #[arg(long, allow_hyphen_values = true)]
         answer: Option<String>,
         #[arg(long)]
@@ -248,7 +259,12 @@ fn main() -> ExitCode {
         }),
         Cmd::Merge { dirs, out, report } => cli::run::merge(&dirs, &out, report.into_args()),
         Cmd::Compare { base_dir, new_dir, error_factor, time_factor } => cli::compare::compare(&base_dir, &new_dir, error_factor, time_factor),
-        Cmd::Exercise { id, answer, explain, seed } => cli::exercise::exercise(&id, answer.as_deref(), explain, seed),
+        Cmd::Exercise { id, file, out, answer, explain, seed } => match (id.as_str(), file) {
+            ("grade", Some(f)) => cli::exercise::grade(&f, out.as_deref().unwrap_or(std::path::Path::new("grades")), seed),
+            ("grade", None) => cli::usage("exercise grade needs the submissions file: surfbench exercise grade SUBMISSIONS.csv [--out DIR]"),
+            (_, Some(f)) => cli::usage(format!("unexpected argument `{}`: only `exercise grade` takes a file (answers go in --answer)", f.display())),
+            _ => cli::exercise::exercise(&id, answer.as_deref(), explain, seed),
+        },
         Cmd::Solvers => cli::solve::list(),
         Cmd::Solve { solver, coeffs } => cli::solve::solve(&solver, &coeffs),
         Cmd::Tolerances => cli::misc::tolerances(),

@@ -2,7 +2,7 @@
 //! up to a non-zero factor (it must vanish on the moved surface and not off it).
 
 use super::expr::{eval, Env, Value};
-use super::{allowed_list, answer_err, parse_answer, AnswerError, Verdict, INSTANCES, POINTS};
+use super::{plain_err, answer_err, parse_answer, AnswerError, Verdict, INSTANCES, POINTS};
 use crate::tolerance;
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
@@ -28,6 +28,23 @@ fn map5b(q: &Vector3<f64>) -> Vector3<f64> {
     )
 }
 
+/// G(P) of a 5b answer.
+pub(super) fn eval_g(node: &super::expr::Node, p: &Vector3<f64>) -> Result<f64, AnswerError> {
+    let vars: BTreeMap<&str, Value> = [("x", Value::S(p[0])), ("y", Value::S(p[1])), ("z", Value::S(p[2]))].into_iter().collect();
+    let f = |_: &str, _: f64| None;
+    match eval(node, &Env { vars: &vars, funcs: &f, func_names: &[] }).map_err(|e| answer_err("5b", e))? {
+        Value::S(x) => Ok(x),
+        _ => Err(plain_err("5b", "the answer must be a scalar expression in x, y, z")),
+    }
+}
+
+/// Seeded points in the box [−3, 5]³ about the moved surface, where 5b answers are compared
+/// with each other (equal up to a constant factor).
+pub(super) fn box_points(seed: u64) -> Vec<Vector3<f64>> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5b);
+    (0..64).map(|_| Vector3::new(rng.gen_range(-3.0..5.0), rng.gen_range(-3.0..5.0), rng.gen_range(-3.0..5.0))).collect()
+}
+
 pub(super) fn check_5b(text: &str, seed: u64) -> Result<Verdict, AnswerError> {
     let node = parse_answer("5b", text)?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -51,10 +68,7 @@ pub(super) fn check_5b(text: &str, seed: u64) -> Result<Verdict, AnswerError> {
         .map_err(|e| answer_err("5b", e))?
         {
             Value::S(x) => Ok(x),
-            _ => Err(AnswerError {
-                msg: "the answer must be a scalar expression in x, y, z".into(),
-                allowed: allowed_list("5b"),
-            }),
+            _ => Err(plain_err("5b", "the answer must be a scalar expression in x, y, z")),
         }
     };
     let mut on = vec![];
@@ -74,10 +88,7 @@ pub(super) fn check_5b(text: &str, seed: u64) -> Result<Verdict, AnswerError> {
     // Values near the ends of the f64 range have lost their digits (a right answer times
     // 1e-320 rounds to a few subnormal bits): such an answer cannot be judged.
     if scale.is_finite() && scale != 0.0 && !(1e-280..=1e280).contains(&scale) {
-        return Err(AnswerError {
-            msg: format!("the answer's values off the surface are of size {scale:.1e}, too close to the ends of the f64 range to tell zero from non-zero; remove the constant factor"),
-            allowed: allowed_list("5b"),
-        });
+        return Err(plain_err("5b", format!("the answer's values off the surface are of size {scale:.1e}, too close to the ends of the f64 range to tell zero from non-zero; remove the constant factor")));
     }
     for (p, v) in off.iter().zip(&off_vals) {
         if !v.is_finite() || v.abs() <= tolerance::EXERCISE_ZERO.value * scale || scale == 0.0 {

@@ -130,10 +130,14 @@ impl Parser<'_> {
         loop {
             let pos = self.i;
             let op = match self.peek() {
-                Some(c @ ('*' | '/')) => c,
+                Some(c @ ('*' | '/')) => {
+                    self.i += 1;
+                    c
+                }
+                // Implicit multiplication by a number: `2cross(a, b)`, `2x`, `3(x + 1)`.
+                Some(c) if matches!(a, Node::Num(_)) && (c.is_ascii_alphabetic() || c == '(' || c == '[') => '*',
                 _ => break,
             };
-            self.i += 1;
             let b = self.unary()?;
             self.node()?;
             a = Node::Bin(op, Box::new(a), Box::new(b), pos);
@@ -241,9 +245,14 @@ impl Parser<'_> {
                 {
                     self.i += 1;
                 }
-                let name = std::str::from_utf8(&self.s[start..self.i])
+                let mut name = std::str::from_utf8(&self.s[start..self.i])
                     .unwrap_or("")
                     .to_string();
+                // A prime is the derivative: `D'(s)` is `dD(s)`.
+                if self.s.get(self.i) == Some(&b'\'') {
+                    self.i += 1;
+                    name = format!("d{name}");
+                }
                 if self.eat('(') {
                     self.enter()?;
                     let a = self.args(')')?;

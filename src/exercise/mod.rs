@@ -5,6 +5,8 @@
 pub mod expr;
 
 mod equations;
+pub mod grade;
+pub mod hints;
 mod normals;
 mod statements;
 
@@ -91,16 +93,20 @@ pub enum Verdict {
 pub struct AnswerError {
     pub msg: String,
     pub allowed: Vec<String>,
+    /// The answer and the byte position of the error in it, when the error has a place.
+    pub at: Option<(String, usize)>,
 }
 
 impl std::fmt::Display for AnswerError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "{}\nallowed names: {}",
-            self.msg,
-            self.allowed.join(", ")
-        )
+        write!(f, "{}", self.msg)?;
+        if let Some((text, pos)) = &self.at {
+            // The answer, and a caret under the spot (columns counted in characters).
+            let col = text.get(..*pos).map_or(0, |s| s.chars().count());
+            let shown: String = text.chars().map(|c| if c.is_control() { ' ' } else { c }).collect();
+            write!(f, "\n  {shown}\n  {}^", " ".repeat(col))?;
+        }
+        write!(f, "\nallowed names: {}", self.allowed.join(", "))
     }
 }
 
@@ -129,13 +135,52 @@ pub(crate) fn answer_err(id: &str, e: ExprError) -> AnswerError {
     AnswerError {
         msg: e.to_string(),
         allowed: allowed_list(id),
+        at: None,
+    }
+}
+
+/// A plain error about an answer (no position).
+pub(crate) fn plain_err(id: &str, msg: impl Into<String>) -> AnswerError {
+    AnswerError { msg: msg.into(), allowed: allowed_list(id), at: None }
+}
+
+/// Function names written without their argument (`dU1` as `exercise list` prints it) are
+/// calls at s: `dU1` is `dU1(s)`.
+fn call_bare(n: Node, funcs: &[&str]) -> Node {
+    let f = |n: Node| call_bare(n, funcs);
+    match n {
+        Node::Var(name, pos) if funcs.contains(&name.as_str()) => Node::Call(name, vec![Node::Var("s".into(), pos)], pos),
+        Node::Call(name, args, pos) => Node::Call(name, args.into_iter().map(f).collect(), pos),
+        Node::List(v, pos) => Node::List(v.into_iter().map(f).collect(), pos),
+        Node::Neg(a) => Node::Neg(Box::new(f(*a))),
+        Node::Bin(op, a, b, pos) => Node::Bin(op, Box::new(f(*a)), Box::new(f(*b)), pos),
+        other => other,
+    }
+}
+
+/// An implicit equation written as one (`lhs = rhs`, `… = 0`) becomes `(lhs) - (rhs)`
+/// (exercise 5b); the positions before `=` are unchanged.
+fn equation_text(id: &str, text: &str) -> String {
+    match (id, text.split_once('=')) {
+        ("5b", Some((lhs, rhs))) if !rhs.contains('=') => {
+            if rhs.trim() == "0" {
+                lhs.to_string()
+            } else {
+                format!("({lhs})-({rhs})")
+            }
+        }
+        _ => text.to_string(),
     }
 }
 
 /// Parse an answer and check that it names only allowed names (before any evaluation).
 pub(crate) fn parse_answer(id: &str, text: &str) -> Result<Node, AnswerError> {
-    let n = parse(text).map_err(|e| answer_err(id, e))?;
+    let placed = |e: ExprError| {
+        let pos = e.pos.min(text.len());
+        AnswerError { at: Some((text.to_string(), pos)), ..answer_err(id, e) }
+    };
     let (vars, funcs) = allowed(id);
+    let n = call_bare(parse(&equation_text(id, text)).map_err(placed)?, &funcs);
     let mut used = vec![];
     names(&n, &mut used);
     for (name, pos, call) in used {
@@ -145,13 +190,7 @@ pub(crate) fn parse_answer(id: &str, text: &str) -> Result<Node, AnswerError> {
             vars.contains(&name.as_str()) || name == "pi"
         };
         if !ok {
-            return Err(answer_err(
-                id,
-                ExprError {
-                    pos,
-                    msg: format!("unknown name `{name}`"),
-                },
-            ));
+            return Err(placed(ExprError { pos, msg: format!("unknown name `{name}`") }));
         }
     }
     Ok(n)
@@ -160,10 +199,10 @@ pub(crate) fn parse_answer(id: &str, text: &str) -> Result<Node, AnswerError> {
 /// Check `answer` for exercise `id` (answers are needed for all but 1b and 6).
 pub fn check(id: &str, answer: Option<&str>, seed: u64) -> Result<Verdict, AnswerError> {
     fn need<'a>(id: &str, a: Option<&'a str>) -> Result<&'a str, AnswerError> {
-        a.ok_or_else(|| AnswerError {
-            msg: format!("exercise {id} needs --answer 'EXPR'"),
-            allowed: allowed_list(id),
-        })
+        a.ok_or_else(|| plain_err(id, format!("exercise {id} needs --answer 'EXPR'")))
+    }
+    if Id::parse(id).is_some_and(Id::is_statement) && answer.is_some() {
+        return Err(plain_err(id, format!("exercise {id} is a \"show that\": it takes no answer (the statement itself is tested as printed); run it without --answer")));
     }
     match id {
         "1a" => statements::check_1a(need(id, answer)?),
@@ -175,6 +214,7 @@ pub fn check(id: &str, answer: Option<&str>, seed: u64) -> Result<Verdict, Answe
         _ => Err(AnswerError {
             msg: format!("unknown exercise `{id}`"),
             allowed: EXERCISES.iter().map(|e| e.0.to_string()).collect(),
+            at: None,
         }),
     }
 }

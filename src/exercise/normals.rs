@@ -2,7 +2,7 @@
 //! (the normal to xyz − 1 at a point): answers accepted up to a non-zero factor.
 
 use super::expr::{eval, Env, Value};
-use super::{allowed, allowed_list, answer_err, parse_answer, AnswerError, Verdict, INSTANCES, POINTS};
+use super::{plain_err, allowed, answer_err, parse_answer, AnswerError, Verdict, INSTANCES, POINTS};
 use crate::tolerance;
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
@@ -87,7 +87,7 @@ pub(super) fn judgeable(id: &str, v: &Vector3<f64>) -> Result<(), AnswerError> {
         None
     };
     match why {
-        Some(w) => Err(AnswerError { msg: format!("{w}; it cannot be checked: remove the constant factor"), allowed: allowed_list(id) }),
+        Some(w) => Err(plain_err(id, format!("{w}; it cannot be checked: remove the constant factor"))),
         None => Ok(()),
     }
 }
@@ -105,24 +105,70 @@ pub(super) fn unit_scale(v: &Vector3<f64>) -> Option<Vector3<f64>> {
     Some(v.map(|x| crate::numeric::pow2(x, -e)))
 }
 
-/// Check a normal-vector answer for exercises 2–4.
-pub(super) fn check_normal(id: &str, text: &str, seed: u64) -> Result<Verdict, AnswerError> {
-    let node = parse_answer(id, text)?;
+/// One sample point of exercises 2–4: an instance (random curves, v or Q), (s, t), the
+/// reference normal there, and the values of the answer's names.
+#[derive(Debug, Clone)]
+pub(super) struct Sample {
+    pub inst: usize,
+    pub s: f64,
+    pub t: f64,
+    pub want: Vector3<f64>,
+    pub vars: BTreeMap<&'static str, Value>,
+    d: Curve,
+    d2: Curve,
+    off: Vector3<f64>,
+}
+
+impl Sample {
+    /// The answer's names at this sample: the curves and their derivatives.
+    fn func(&self, name: &str, x: f64) -> Option<Vector3<f64>> {
+        match name {
+            "D" | "U1" => Some(self.d.at(x)),
+            "dD" | "dU1" => Some(self.d.d(x)),
+            "U2" => Some(self.d2.at(x)),
+            "dU2" => Some(self.d2.d(x)),
+            _ => None,
+        }
+    }
+
+    /// The instance, for a counterexample.
+    fn describe(&self, id: &str) -> String {
+        let (d, d2, s) = (&self.d, &self.d2, self.s);
+        let inst = match id {
+            "2" => format!("D(s) = {}, dD(s) = {}, v = {}", fmt3(&d.at(s)), fmt3(&d.d(s)), fmt3(&self.off)),
+            "3" => format!("D(s) = {}, dD(s) = {}, Q = {}", fmt3(&d.at(s)), fmt3(&d.d(s)), fmt3(&self.off)),
+            _ => format!("U1(s) = {}, dU1(s) = {}, U2(s) = {}, dU2(s) = {}", fmt3(&d.at(s)), fmt3(&d.d(s)), fmt3(&d2.at(s)), fmt3(&d2.d(s))),
+        };
+        format!("instance {}, s = {s:.6}, t = {:.6}; {inst}", self.inst, self.t)
+    }
+
+    /// The same sample at another t (the reference normal recomputed).
+    pub fn at_t(&self, id: &str, t: f64) -> Sample {
+        let mut x = self.clone();
+        x.t = t;
+        x.vars.insert("t", Value::S(t));
+        x.want = reference(id, &x.d, &x.d2, &x.off, x.s, t);
+        x
+    }
+}
+
+/// The reference normal C_s × C_t of exercises 2–4.
+fn reference(id: &str, d: &Curve, d2: &Curve, off: &Vector3<f64>, s: f64, t: f64) -> Vector3<f64> {
+    match id {
+        "2" => d.d(s).cross(off),
+        "3" => (d.d(s) * (1.0 - t)).cross(&(off - d.at(s))),
+        _ => (d.d(s) * (1.0 - t) + d2.d(s) * t).cross(&(d2.at(s) - d.at(s))),
+    }
+}
+
+/// The seeded sample points of exercises 2–4 (points where the reference is near zero are
+/// skipped).
+pub(super) fn samples(id: &str, seed: u64) -> Vec<Sample> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut out = vec![];
     for inst in 0..INSTANCES {
-        let e1 = Vector3::new(
-            rng.gen_range(-1.0..1.0),
-            rng.gen_range(-1.0..1.0),
-            rng.gen_range(-1.0..1.0),
-        )
-        .normalize();
-        let e2 = e1
-            .cross(&Vector3::new(
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-            ))
-            .normalize();
+        let e1 = Vector3::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0)).normalize();
+        let e2 = e1.cross(&Vector3::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0))).normalize();
         let planar = Some((e1, e2));
         let d = Curve::random(&mut rng, if id == "4" { None } else { planar });
         let d2 = Curve::random(&mut rng, None);
@@ -135,79 +181,60 @@ pub(super) fn check_normal(id: &str, text: &str, seed: u64) -> Result<Verdict, A
                 "4" => rng.gen_range(0.0..1.0),
                 _ => rng.gen_range(-1.0..1.0),
             };
-            let (want, vars): (Vector3<f64>, BTreeMap<&str, Value>) = match id {
-                "2" => (
-                    d.d(s).cross(&off),
-                    [("s", Value::S(s)), ("t", Value::S(t)), ("v", Value::V(off))]
-                        .into_iter()
-                        .collect(),
-                ),
-                "3" => (
-                    (d.d(s) * (1.0 - t)).cross(&(off - d.at(s))),
-                    [("s", Value::S(s)), ("t", Value::S(t)), ("Q", Value::V(off))]
-                        .into_iter()
-                        .collect(),
-                ),
-                _ => (
-                    (d.d(s) * (1.0 - t) + d2.d(s) * t).cross(&(d2.at(s) - d.at(s))),
-                    [("s", Value::S(s)), ("t", Value::S(t))]
-                        .into_iter()
-                        .collect(),
-                ),
-            };
+            let want = reference(id, &d, &d2, &off, s, t);
             if want.norm() < 1e-6 {
                 continue;
             }
-            let f = |name: &str, x: f64| match name {
-                "D" | "U1" => Some(d.at(x)),
-                "dD" | "dU1" => Some(d.d(x)),
-                "U2" => Some(d2.at(x)),
-                "dU2" => Some(d2.d(x)),
+            let mut vars: BTreeMap<&'static str, Value> = [("s", Value::S(s)), ("t", Value::S(t))].into_iter().collect();
+            match id {
+                "2" => vars.insert("v", Value::V(off)),
+                "3" => vars.insert("Q", Value::V(off)),
                 _ => None,
             };
-            let funcs = allowed(id).1;
-            let env = Env {
-                vars: &vars,
-                funcs: &f,
-                func_names: &funcs,
-            };
-            let got = match eval(&node, &env).map_err(|e| answer_err(id, e))? {
-                Value::V(v) => v,
-                Value::S(x) => return Err(AnswerError { msg: format!("the answer is a number ({x}), but a normal vector is asked for; write a vector, e.g. cross(a, b) or [a, b, c]"), allowed: allowed_list(id) }),
-                Value::M(_) => return Err(AnswerError { msg: "the answer is a matrix, but a normal vector is asked for".into(), allowed: allowed_list(id) }),
-            };
-            judgeable(id, &got)?;
-            if !parallel(&got, &want) {
-                let inst_text = match id {
-                    "2" => format!(
-                        "D(s) = {}, dD(s) = {}, v = {}",
-                        fmt3(&d.at(s)),
-                        fmt3(&d.d(s)),
-                        fmt3(&off)
-                    ),
-                    "3" => format!(
-                        "D(s) = {}, dD(s) = {}, Q = {}",
-                        fmt3(&d.at(s)),
-                        fmt3(&d.d(s)),
-                        fmt3(&off)
-                    ),
-                    _ => format!(
-                        "U1(s) = {}, dU1(s) = {}, U2(s) = {}, dU2(s) = {}",
-                        fmt3(&d.at(s)),
-                        fmt3(&d.d(s)),
-                        fmt3(&d2.at(s)),
-                        fmt3(&d2.d(s))
-                    ),
-                };
-                return Ok(Verdict::Incorrect {
-                    point: format!("instance {inst}, s = {s:.6}, t = {t:.6}; {inst_text}"),
-                    expected: format!("a non-zero multiple of {}", fmt3(&want)),
-                    got: fmt3(&got),
-                });
-            }
+            out.push(Sample { inst, s, t, want, vars, d: d.clone(), d2: d2.clone(), off });
+        }
+    }
+    out
+}
+
+/// The answer's vector at one sample.
+pub(super) fn eval_at(id: &str, node: &super::expr::Node, x: &Sample) -> Result<Vector3<f64>, AnswerError> {
+    let f = |name: &str, v: f64| x.func(name, v);
+    let funcs = allowed(id).1;
+    let env = Env { vars: &x.vars, funcs: &f, func_names: &funcs };
+    match eval(node, &env).map_err(|e| answer_err(id, e))? {
+        Value::V(v) => Ok(v),
+        Value::S(v) => Err(plain_err(id, format!("the answer is a number ({v}), but a normal vector is asked for; write a vector, e.g. cross(a, b) or [a, b, c]"))),
+        Value::M(_) => Err(plain_err(id, "the answer is a matrix, but a normal vector is asked for")),
+    }
+}
+
+/// Check a normal-vector answer for exercises 2–4.
+pub(super) fn check_normal(id: &str, text: &str, seed: u64) -> Result<Verdict, AnswerError> {
+    let node = parse_answer(id, text)?;
+    for x in samples(id, seed) {
+        let got = eval_at(id, &node, &x)?;
+        judgeable(id, &got)?;
+        if !parallel(&got, &x.want) {
+            return Ok(Verdict::Incorrect {
+                point: x.describe(id),
+                expected: format!("a non-zero multiple of {}", fmt3(&x.want)),
+                got: fmt3(&got),
+            });
         }
     }
     Ok(Verdict::Correct)
+}
+
+/// The vector of a 5a answer.
+pub(super) fn eval_5a(text: &str) -> Result<Vector3<f64>, AnswerError> {
+    let node = parse_answer("5a", text)?;
+    let vars = BTreeMap::new();
+    let f = |_: &str, _: f64| None;
+    match eval(&node, &Env { vars: &vars, funcs: &f, func_names: &[] }).map_err(|e| answer_err("5a", e))? {
+        Value::V(v) => Ok(v),
+        _ => Err(plain_err("5a", "the answer must be a vector [a, b, c]")),
+    }
 }
 
 pub(super) fn check_5a(text: &str) -> Result<Verdict, AnswerError> {
@@ -231,10 +258,7 @@ pub(super) fn check_5a(text: &str) -> Result<Verdict, AnswerError> {
             expected: format!("a non-zero multiple of {}", fmt3(&want)),
             got: fmt3(&v),
         }),
-        _ => Err(AnswerError {
-            msg: "the answer must be a vector [a, b, c]".into(),
-            allowed: allowed_list("5a"),
-        }),
+        _ => Err(plain_err("5a", "the answer must be a vector [a, b, c]")),
     }
 }
 

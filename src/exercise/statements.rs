@@ -2,7 +2,7 @@
 //! adjoint identity, tested as printed) and 6 (the sphere's curvatures by every formula).
 
 use super::expr::{eval, parse_assignments, Env, Value};
-use super::{allowed_list, answer_err, AnswerError, Verdict, INSTANCES, POINTS};
+use super::{plain_err, answer_err, AnswerError, Verdict, INSTANCES, POINTS};
 use crate::tolerance;
 use nalgebra::{Matrix3, Vector3};
 use rand::{Rng, SeedableRng};
@@ -32,10 +32,7 @@ pub(super) fn check_1a(text: &str) -> Result<Verdict, AnswerError> {
         func_names: &[],
     };
     let get = |n: &str| {
-        a.get(n).ok_or_else(|| AnswerError {
-            msg: format!("missing `{n} = ...`"),
-            allowed: allowed_list("1a"),
-        })
+        a.get(n).ok_or_else(|| plain_err("1a", format!("missing `{n} = ...`")))
     };
     let (u, v, m) = match (
         eval(get("u")?, &env),
@@ -45,10 +42,7 @@ pub(super) fn check_1a(text: &str) -> Result<Verdict, AnswerError> {
         (Ok(Value::V(u)), Ok(Value::V(v)), Ok(Value::M(m))) => (u, v, m),
         (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => return Err(answer_err("1a", e)),
         _ => {
-            return Err(AnswerError {
-                msg: "u and v must be vectors [a, b, c] and M a matrix [[..],[..],[..]]".into(),
-                allowed: allowed_list("1a"),
-            })
+            return Err(plain_err("1a", "u and v must be vectors [a, b, c] and M a matrix [[..],[..],[..]]"))
         }
     };
     let lhs = rowmul(&u.cross(&v), &m);
