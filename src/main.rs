@@ -157,6 +157,20 @@ enum Cmd {
         #[command(subcommand)]
         cmd: HistoryCmd,
     },
+    /// A web page where students check answers to the exercises, and its JSON API
+    /// (`POST /api/check` with {"exercise","answer","seed"}, returning
+    /// {"verdict","feedback","counterexample"}). Localhost only unless --bind says otherwise;
+    /// bodies over 64 KiB get 413; each check is capped at 10 s, 4 run at once.
+    Serve {
+        #[arg(long, default_value_t = 8080)]
+        port: u16,
+        #[arg(long, default_value = "127.0.0.1")]
+        bind: String,
+        /// Show each exercise's reference answer with every verdict (default: only after a
+        /// correct answer).
+        #[arg(long)]
+        reveal: bool,
+    },
     /// Print the tolerance table with the reason for each entry.
     Tolerances,
     /// Print the registered root solvers, one name per line.
@@ -268,6 +282,7 @@ fn main() -> ExitCode {
         Cmd::Solvers => cli::solve::list(),
         Cmd::Solve { solver, coeffs } => cli::solve::solve(&solver, &coeffs),
         Cmd::Tolerances => cli::misc::tolerances(),
+        Cmd::Serve { port, bind, reveal } => cli::serve::serve(&bind, port, reveal),
         Cmd::History { db, cmd } => match cmd {
             HistoryCmd::List => cli::history::list(&db),
             HistoryCmd::Show { run } => cli::history::show(&db, &run),

@@ -6,6 +6,7 @@ pub mod exercise;
 pub mod history;
 pub mod misc;
 pub mod run;
+pub mod serve;
 pub mod solve;
 pub mod worker;
 

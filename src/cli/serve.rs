@@ -1,0 +1,129 @@
+//! `surfbench serve`: a page where students check answers to the lecture's exercises, and
+//! its JSON API (`POST /api/check`). Bound to localhost by default; request bodies capped at
+//! 64 KiB (413 beyond); each check capped in time; at most a few checks at once; answers
+//! only ever go through the checker's bounded expression language.
+
+use axum::extract::{DefaultBodyLimit, State};
+use axum::http::StatusCode;
+use axum::response::{Html, IntoResponse, Response};
+use axum::routing::{get, post};
+use axum::{Json, Router};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+use std::time::Duration;
+use surfbench::exercise::{check, explain, hints, Id, Verdict};
+
+/// Largest request body.
+pub const MAX_BODY: usize = 64 * 1024;
+/// Longest a check may take.
+pub const CHECK_TIME: Duration = Duration::from_secs(10);
+/// Checks running at once (further requests wait for a slot, up to CHECK_TIME).
+pub const CONCURRENT: usize = 4;
+
+struct App {
+    reveal: bool,
+    slots: tokio::sync::Semaphore,
+}
+
+#[derive(Deserialize)]
+struct CheckRequest {
+    exercise: String,
+    answer: Option<String>,
+    #[serde(default)]
+    seed: u64,
+}
+
+#[derive(Serialize, Default)]
+struct CheckResponse {
+    /// correct, incorrect, invalid, holds or fails.
+    verdict: &'static str,
+    feedback: String,
+    counterexample: String,
+    /// The reference answer: after a correct answer, or always with --reveal.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reference: Option<String>,
+}
+
+fn reference(id: &str) -> Option<String> {
+    explain(id).and_then(|t| t.lines().next().map(|l| l.trim_start_matches("reference: ").to_string()))
+}
+
+fn judge(req: &CheckRequest, reveal: bool) -> CheckResponse {
+    let mut r = match check(&req.exercise, req.answer.as_deref(), req.seed) {
+        Ok(v) => {
+            let hint = req.answer.as_deref().and_then(|a| hints::hint(&req.exercise, a, &v, req.seed)).unwrap_or_default();
+            match v {
+                Verdict::Correct => CheckResponse { verdict: "correct", feedback: hint, ..Default::default() },
+                Verdict::Incorrect { point, expected, got } => CheckResponse { verdict: "incorrect", feedback: hint, counterexample: format!("at {point}: expected {expected}, got {got}"), ..Default::default() },
+                Verdict::Statement { holds, report } => CheckResponse { verdict: if holds { "holds" } else { "fails" }, feedback: report, ..Default::default() },
+            }
+        }
+        Err(e) => CheckResponse { verdict: "invalid", feedback: e.to_string(), ..Default::default() },
+    };
+    if reveal || r.verdict == "correct" {
+        r.reference = reference(&req.exercise);
+    }
+    r
+}
+
+async fn api_check(State(app): State<Arc<App>>, Json(req): Json<CheckRequest>) -> Response {
+    let busy = || (StatusCode::SERVICE_UNAVAILABLE, Json(CheckResponse { verdict: "invalid", feedback: "the server is busy; try again".into(), ..Default::default() })).into_response();
+    let Ok(Ok(permit)) = tokio::time::timeout(CHECK_TIME, app.slots.acquire()).await else {
+        return busy();
+    };
+    let reveal = app.reveal;
+    let work = tokio::task::spawn_blocking(move || judge(&req, reveal));
+    let r = tokio::time::timeout(CHECK_TIME, work).await;
+    drop(permit);
+    match r {
+        Ok(Ok(resp)) => Json(resp).into_response(),
+        Ok(Err(_)) => (StatusCode::INTERNAL_SERVER_ERROR, Json(CheckResponse { verdict: "invalid", feedback: "the check failed".into(), ..Default::default() })).into_response(),
+        Err(_) => (StatusCode::SERVICE_UNAVAILABLE, Json(CheckResponse { verdict: "invalid", feedback: format!("the check took longer than {} s and was abandoned", CHECK_TIME.as_secs()), ..Default::default() })).into_response(),
+    }
+}
+
+#[derive(Serialize)]
+struct ExerciseInfo {
+    id: &'static str,
+    statement: &'static str,
+    show_that: bool,
+}
+
+async fn exercises() -> Json<Vec<ExerciseInfo>> {
+    Json(Id::ALL.iter().map(|i| ExerciseInfo { id: i.as_str(), statement: i.summary(), show_that: i.is_statement() }).collect())
+}
+
+async fn page() -> Html<&'static str> {
+    Html(include_str!("serve.html"))
+}
+
+/// The router (also used by the tests through the binary).
+fn router(reveal: bool) -> Router {
+    let app = Arc::new(App { reveal, slots: tokio::sync::Semaphore::new(CONCURRENT) });
+    Router::new()
+        .route("/", get(page))
+        .route("/api/exercises", get(exercises))
+        .route("/api/check", post(api_check))
+        .layer(DefaultBodyLimit::max(MAX_BODY))
+        .with_state(app)
+}
+
+/// Serve until killed; prints the address it listens on.
+pub fn serve(bind: &str, port: u16, reveal: bool) -> u8 {
+    let rt = match tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build() {
+        Ok(r) => r,
+        Err(e) => return super::usage(format!("cannot start the server: {e}")),
+    };
+    rt.block_on(async {
+        let listener = match tokio::net::TcpListener::bind((bind, port)).await {
+            Ok(l) => l,
+            Err(e) => return super::usage(format!("--bind {bind} --port {port}: {e}")),
+        };
+        let addr = listener.local_addr().map(|a| a.to_string()).unwrap_or_default();
+        super::outln(format!("surfbench serve: http://{addr}/ (exercise page; POST /api/check){}", if reveal { "; references revealed" } else { "" }));
+        match axum::serve(listener, router(reveal)).await {
+            Ok(()) => 0,
+            Err(e) => super::usage(format!("server: {e}")),
+        }
+    })
+}
