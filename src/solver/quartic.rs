@@ -369,7 +369,7 @@ impl Solver for QuarticOdm {
 }
 
 /// The TOMS 1010 algorithm proper, on k (lowest first, k[4] ≠ 0).
-fn odm(k: &[f64]) -> Roots {
+pub(super) fn odm(k: &[f64]) -> Roots {
     let (mut a, mut b, mut c, mut d) = (k[3] / k[4], k[2] / k[4], k[1] / k[4], k[0] / k[4]);
     let mut rfact = 1.0;
     let mut p0 = phi0(a, b, c, d, false);

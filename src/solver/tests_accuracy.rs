@@ -316,3 +316,29 @@ fn blinn_one_real_root_with_random_coefficients() {
         assert!(e <= 1e-10, "{c:?}: {:?} vs {want:?} ({e:e})", got.real);
     }
 }
+
+#[test]
+fn toms_1010_rescales_when_its_resolvent_overflows() {
+    // Roots near 1e60–1e76 without the entry point's power-of-two scaling: φ₀'s resolvent
+    // cubic overflows, and TOMS 1010's own rescaling (by MAX^(1/4)/1.618) and its
+    // large-coefficient dominant root take over. The roots must still be accurate.
+    for r in [1e60, 1e66, 1e70, 1e76] {
+        for roots in [[1.0, 2.0, -3.0, -0.5], [1.0, 1.5, 2.5, 4.0], [-1.0, -2.0, 0.25, 3.0]] {
+            let x: Vec<f64> = roots.iter().map(|v| v * r).collect();
+            // Π (t − xᵢ), lowest first.
+            let mut c = vec![1.0];
+            for xi in &x {
+                let mut n = vec![0.0; c.len() + 1];
+                for (i, a) in c.iter().enumerate() {
+                    n[i] -= a * xi;
+                    n[i + 1] += a;
+                }
+                c = n;
+            }
+            let want = certified(&c);
+            let got = super::quartic::odm(&c);
+            let e = max_rel(&got.real, &want);
+            assert!(e <= 1e-12, "roots {x:?}: {:?} vs {want:?} ({e:e})", got.real);
+        }
+    }
+}
