@@ -4,8 +4,11 @@ use super::{outln, usage};
 use std::path::Path;
 use surfbench::history::{view, RunInfo, Store};
 
-fn glob(filter: Option<&str>) -> Result<Option<glob::Pattern>, u8> {
-    filter.map(glob::Pattern::new).transpose().map_err(|e| usage(format!("--filter: {e}")))
+/// The database (it must exist) and the `--filter` glob; Err: the exit status, reported.
+fn open_filtered(db: &Path, filter: Option<&str>) -> Result<(Store, Option<glob::Pattern>), u8> {
+    let pattern = filter.map(glob::Pattern::new).transpose().map_err(|e| usage(format!("--filter: {e}")))?;
+    let store = Store::open_existing(db).map_err(usage)?;
+    Ok((store, pattern))
 }
 
 fn line(r: &RunInfo) -> String {
@@ -96,13 +99,9 @@ pub fn record(db: &Path, dir: &Path) -> u8 {
 }
 
 pub fn trend(db: &Path, out: &Path, filter: Option<&str>) -> u8 {
-    let pattern = match glob(filter) {
-        Ok(p) => p,
+    let (store, pattern) = match open_filtered(db, filter) {
+        Ok(x) => x,
         Err(code) => return code,
-    };
-    let store = match Store::open_existing(db) {
-        Ok(s) => s,
-        Err(e) => return usage(e),
     };
     match surfbench::report::plots::trend::write(out, &store, pattern.as_ref()) {
         Ok(files) if files.is_empty() => usage(format!("no series{} in {}", filter.map(|f| format!(" match `{f}`")).unwrap_or_default(), db.display())),
@@ -115,13 +114,9 @@ pub fn trend(db: &Path, out: &Path, filter: Option<&str>) -> u8 {
 }
 
 pub fn steps(db: &Path, filter: Option<&str>) -> u8 {
-    let pattern = match glob(filter) {
-        Ok(p) => p,
+    let (store, pattern) = match open_filtered(db, filter) {
+        Ok(x) => x,
         Err(code) => return code,
-    };
-    let store = match Store::open_existing(db) {
-        Ok(s) => s,
-        Err(e) => return usage(e),
     };
     match view::steps(&store, pattern.as_ref()) {
         Ok(found) => {

@@ -21,8 +21,8 @@ const SHOWN_STEPS: usize = 30;
 
 pub fn history(v: &View) -> Section {
     let mut s = Section::new("History").para(prose(&format!(
-        "{} runs recorded in the history database (this one included); the last {} below, newest first. Step changes are found per series by a piecewise-constant fit with a penalty (asv-style; errors: a factor ≥ 2, times: ≥ 1.5). `surfbench history list`, `show`, `trend` and `steps` read the same database.",
-        v.total_runs,
+        "{} recorded in the history database (this one included); the last {} below, newest first. Step changes are found per series by a piecewise-constant fit with a penalty (asv-style; errors: a factor ≥ 2, times: ≥ 1.5). `surfbench history list`, `show`, `trend` and `steps` read the same database.",
+        if v.total_runs == 1 { "1 run".to_string() } else { format!("{} runs", v.total_runs) },
         v.runs.len()
     )));
     let oldest_first: Vec<_> = v.runs.iter().rev().collect();
