@@ -113,7 +113,7 @@ fn blinn(k: &[f64]) -> Roots {
 }
 
 /// Blinn's single-real-root step on a depressed cubic x³ + 3C̄x + D̄ (scaled by Ã).
-fn blinn_one_real(at: f64, cbar: f64, dbar: f64, disc: f64) -> f64 {
+pub(super) fn blinn_one_real(at: f64, cbar: f64, dbar: f64, disc: f64) -> f64 {
     let t0 = -dbar.signum() * at.abs() * (-disc).sqrt();
     let t1 = -dbar + t0;
     let p = (t1 / 2.0).cbrt();

@@ -342,3 +342,82 @@ fn toms_1010_rescales_when_its_resolvent_overflows() {
         }
     }
 }
+
+#[test]
+fn blinn_large_root_pick_with_the_roots_far_from_zero() {
+    // Three real roots c + {−1, 0.3, 1.2} with the centre c far from 0: B = −c·A is large,
+    // and the A-end pick x₁ + x₃ > 2B is decided by B's size as well as its sign.
+    for c in [-100.0, -20.0, -5.0, 5.0, 20.0, 100.0] {
+        let r = [c - 1.0, c + 0.3, c + 1.2];
+        let k = [-r[0] * r[1] * r[2], r[0] * r[1] + r[1] * r[2] + r[0] * r[2], -(r[0] + r[1] + r[2]), 1.0];
+        let want = certified(&k);
+        let got = CubicBlinn.solve_exact_degree(&k);
+        let e = max_rel(&got.real, &want);
+        // A wrong pick returns one root twice (an error of order 1); the roots' own
+        // condition grows as c², so at c = 100 Blinn's honest error is ~7e-11.
+        assert!(e <= 1e-8, "roots {r:?}: {:?} vs {want:?} ({e:e})", got.real);
+    }
+}
+
+#[test]
+fn blinn_one_real_root_uses_the_form_without_cancellation() {
+    // A small real root beside a large complex pair, at either end of the cubic (t and its
+    // reverse 1/t): with C̄ > 0 the sum p + q cancels to the size of the root, so Blinn
+    // uses −D̄/(p² + q² + C̄); with C̄ ≤ 0 the sum is safe.
+    for (r, v) in [(3e-5, 1e2), (-2e-4, 3e2), (1e-3, 1e3)] {
+        // (t − r)(t² + v²) and its reverse (r t − 1)(v² t² + 1)·(−1).
+        for k in [[-r * v * v, v * v, -r, 1.0], [1.0, -r, v * v, -r * v * v]] {
+            let want = certified(&k);
+            let got = CubicBlinn.solve_exact_degree(&k);
+            let e = max_rel(&got.real, &want);
+            assert!(e <= 4.0 * f64::EPSILON, "{k:?}: {:?} vs {want:?} ({e:e})", got.real);
+        }
+    }
+}
+
+#[test]
+fn blinn_one_real_step_avoids_cancellation_when_c_bar_is_positive() {
+    // The step itself on x³ + 3C̄x + D̄ (Ã = 1, Δ = −(D̄² + 4C̄³)): with C̄ = 10⁴, D̄ = 1 the
+    // root is ≈ −1/(3·10⁴) while p ≈ −q ≈ 100, so p + q would lose ~10 digits; Blinn's
+    // −D̄/(p² + q² + C̄) keeps them. With C̄ ≤ 0 (x³ − 3x + 10) the sum p + q is safe.
+    // (5, 0): D̄ = 0 makes t₁ = t₀, the branch q = −p; with C̄ > 0 the result −D̄/(…) = 0
+    // does not depend on q (and D̄ = 0 with C̄ ≤ 0 has Δ ≥ 0: three real roots, not this
+    // step), so the sign of that q is unobservable: the surviving mutant there is equivalent.
+    for (cbar, dbar) in [(1e4, 1.0), (1e6, -3.0), (-1.0, 10.0), (-4.0, -40.0), (5.0, 0.0)] {
+        let disc = -(dbar * dbar + 4.0 * cbar * cbar * cbar);
+        let x = super::cubic::blinn_one_real(1.0, cbar, dbar, disc);
+        if dbar == 0.0 {
+            assert_eq!(x, 0.0, "the root of x³ + 3C̄x is 0");
+            continue;
+        }
+        let want = certified(&[dbar, 3.0 * cbar, 0.0, 1.0]);
+        let e = max_rel(&[x], &want);
+        assert!(e <= 4.0 * f64::EPSILON, "C̄ = {cbar}, D̄ = {dbar}: {x} vs {want:?} ({e:e})");
+    }
+}
+
+#[test]
+fn ferrari_on_non_monic_and_biquadratic_quartics() {
+    // Ferrari divides by the leading coefficient first (a non-monic quartic shows it), and a
+    // biquadratic (q = 0) takes ±√z of each root z of the quadratic in t².
+    for (lead, roots) in [(2.0, [-3.0, -0.5, 1.0, 2.0]), (-0.25, [-2.0, -1.0, 0.5, 4.0]), (8.0, [-1.5, 0.25, 0.75, 3.0])] {
+        let mut c = vec![lead];
+        for r in roots {
+            let mut n = vec![0.0; c.len() + 1];
+            for (i, a) in c.iter().enumerate() {
+                n[i] -= a * r;
+                n[i + 1] += a;
+            }
+            c = n;
+        }
+        let got = QuarticFerrari.solve_exact_degree(&c);
+        let e = max_rel(&got.real, &certified(&c));
+        assert!(e <= 1e-9, "{lead}·Π(t − {roots:?}): {:?} ({e:e})", got.real);
+    }
+    // (t² − 1)(t² − 4) and (t² − 2)(t² + 3).
+    let got = QuarticFerrari.solve_exact_degree(&[4.0, 0.0, -5.0, 0.0, 1.0]);
+    assert!(max_rel(&got.real, &[-2.0, -1.0, 1.0, 2.0]) <= 1e-15, "{got:?}");
+    let got = QuarticFerrari.solve_exact_degree(&[-6.0, 0.0, 1.0, 0.0, 1.0]);
+    let s2 = 2f64.sqrt();
+    assert!(max_rel(&got.real, &[-s2, s2]) <= 1e-15 && got.complex.len() == 2, "{got:?}");
+}
