@@ -325,16 +325,7 @@ fn toms_1010_rescales_when_its_resolvent_overflows() {
     for r in [1e60, 1e66, 1e70, 1e76] {
         for roots in [[1.0, 2.0, -3.0, -0.5], [1.0, 1.5, 2.5, 4.0], [-1.0, -2.0, 0.25, 3.0]] {
             let x: Vec<f64> = roots.iter().map(|v| v * r).collect();
-            // Π (t − xᵢ), lowest first.
-            let mut c = vec![1.0];
-            for xi in &x {
-                let mut n = vec![0.0; c.len() + 1];
-                for (i, a) in c.iter().enumerate() {
-                    n[i] -= a * xi;
-                    n[i + 1] += a;
-                }
-                c = n;
-            }
+            let c = crate::numeric::poly::from_roots(&x);
             let want = certified(&c);
             let got = super::quartic::odm(&c);
             let e = max_rel(&got.real, &want);
@@ -401,15 +392,8 @@ fn ferrari_on_non_monic_and_biquadratic_quartics() {
     // Ferrari divides by the leading coefficient first (a non-monic quartic shows it), and a
     // biquadratic (q = 0) takes ±√z of each root z of the quadratic in t².
     for (lead, roots) in [(2.0, [-3.0, -0.5, 1.0, 2.0]), (-0.25, [-2.0, -1.0, 0.5, 4.0]), (8.0, [-1.5, 0.25, 0.75, 3.0])] {
-        let mut c = vec![lead];
-        for r in roots {
-            let mut n = vec![0.0; c.len() + 1];
-            for (i, a) in c.iter().enumerate() {
-                n[i] -= a * r;
-                n[i + 1] += a;
-            }
-            c = n;
-        }
+        // The leads are powers of two: the scaling is exact.
+        let c: Vec<f64> = crate::numeric::poly::from_roots(&roots).iter().map(|k| k * lead).collect();
         let got = QuarticFerrari.solve_exact_degree(&c);
         let e = max_rel(&got.real, &certified(&c));
         assert!(e <= 1e-9, "{lead}·Π(t − {roots:?}): {:?} ({e:e})", got.real);
