@@ -72,7 +72,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let cases = surfbench::load_cases(&[&case])?;
     let results = surfbench::run(&cases, &surfbench::RunOptions::default());
     for r in results.solvers.iter().filter(|r| r.solver == "newton2" || r.solver == "quadratic-stable") {
-        println!("{:>16}  {:>12}  median {:.1} ns  max rel. error {:.2e}  wrong counts {}", r.solver, r.family, r.ns_median, r.err_max, r.wrong_count);
+        println!(
+            "{:>16}  {:>12}  median {:.1} ns  max rel. error {:.2e}  wrong counts {}",
+            r.solver, r.family, r.ns_median, r.err_max, r.wrong_count
+        );
     }
     for m in ["my-sphere", "implicit/newton2", "sphere-geometric"] {
         let mine: Vec<_> = results.checks.iter().filter(|c| c.method.to_string() == m).collect();

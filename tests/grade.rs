@@ -24,7 +24,12 @@ fn each_common_mistake_gets_its_hint() {
         ("2", "cross(D(s), v)", false, "D in place of D′"),
         ("3", "cross(D(s), Q - D(s))", false, "D in place of D′"),
         ("5b", "((x-1)*cos(pi/6) - (y-3)*sin(pi/6))*((x-1)*sin(pi/6) + (y-3)*cos(pi/6))*(z-2) - 1", false, "rotation by −θ"),
-        ("5b", "((x*cos(pi/6) + y*sin(pi/6)) - 1)*((-x*sin(pi/6) + y*cos(pi/6)) - 3)*(z - 2) - 1", false, "translation applied before the rotation"),
+        (
+            "5b",
+            "((x*cos(pi/6) + y*sin(pi/6)) - 1)*((-x*sin(pi/6) + y*cos(pi/6)) - 3)*(z - 2) - 1",
+            false,
+            "translation applied before the rotation",
+        ),
     ];
     for (id, answer, correct, want) in cases {
         let (ok, h) = hint_of(id, answer);
@@ -88,9 +93,17 @@ fn a_hostile_csv_never_stops_the_batch() {
     let (code, stdout, err) = common::run_bounded(&["exercise", "grade", &file, "--out", out.to_str().unwrap()], 300);
     assert_eq!(code, Some(0), "{err}");
     assert!(stdout.contains("graded 100004 rows"), "{stdout}");
-    let rows: Vec<Vec<String>> = csv::Reader::from_path(out.join("grades.csv")).unwrap().records().map(|r| r.unwrap().iter().map(str::to_string).collect()).collect();
+    let rows: Vec<Vec<String>> = csv::Reader::from_path(out.join("grades.csv"))
+        .unwrap()
+        .records()
+        .map(|r| r.unwrap().iter().map(str::to_string).collect())
+        .collect();
     let row = |student: &str| rows.iter().find(|r| r[0] == student).unwrap_or_else(|| panic!("no row for {student}")).clone();
-    assert!(row("big")[2] == "invalid" && row("big")[4].starts_with("line 2: a field of 10485760 bytes"), "the 10 MB field: {:?}", &row("big")[..3]);
+    assert!(
+        row("big")[2] == "invalid" && row("big")[4].starts_with("line 2: a field of 10485760 bytes"),
+        "the 10 MB field: {:?}",
+        &row("big")[..3]
+    );
     assert_eq!(row("quote")[2], "invalid", "bad quoting");
     assert!(row("short")[4].starts_with("line 4: the row has 2 fields"), "{:?}", row("short"));
     assert_eq!((row("r0")[2].as_str(), row("r1")[2].as_str()), ("correct", "invalid"), "the rows after the bad ones");

@@ -31,7 +31,13 @@ fn two_runs_are_two_runs_and_a_killed_run_adds_none() {
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     assert!(html.contains("History") && html.contains("2 runs recorded"), "no History section");
     // Killed while the report is being swapped in: the run was inserted but not committed.
-    let mut child = bin().args(args).env("SURFBENCH_TEST_HOOK", "pause-in-replace").stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
+    let mut child = bin()
+        .args(args)
+        .env("SURFBENCH_TEST_HOOK", "pause-in-replace")
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
     let mut line = String::new();
     BufReader::new(child.stderr.as_mut().unwrap()).read_line(&mut line).unwrap();
     assert!(line.contains("paused"), "{line}");
@@ -39,8 +45,17 @@ fn two_runs_are_two_runs_and_a_killed_run_adds_none() {
     child.wait().unwrap();
     assert_eq!(runs(&db), 2, "a killed run was recorded");
     // Killed mid-run, before any report: nothing either; the next run is the third.
-    let slow = write_case(&d, "slow.toml", "name = 's'\nformulas = ['3.1']\n[rays]\nrandom = 200000\n[[surface]]\nname = 'big'\nkind = 'torus'\nmajor = 1.0\nminor = 0.3\n");
-    let mut child = bin().args(["run", &slow, "--out", out.to_str().unwrap(), "--quiet", "--history", db.to_str().unwrap()]).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+    let slow = write_case(
+        &d,
+        "slow.toml",
+        "name = 's'\nformulas = ['3.1']\n[rays]\nrandom = 200000\n[[surface]]\nname = 'big'\nkind = 'torus'\nmajor = 1.0\nminor = 0.3\n",
+    );
+    let mut child = bin()
+        .args(["run", &slow, "--out", out.to_str().unwrap(), "--quiet", "--history", db.to_str().unwrap()])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
     std::thread::sleep(std::time::Duration::from_millis(800));
     child.kill().unwrap();
     child.wait().unwrap();
@@ -96,7 +111,10 @@ fn history_steps_finds_an_injected_step_and_none_in_pure_noise() {
     synthetic(&quiet, |i| 1e-15 * n2[i]);
     let (code, out, err) = run(&["history", "steps", "--db", stepped.to_str().unwrap()]);
     assert_eq!(code, Some(1), "a step up exits 1: {out}{err}");
-    assert!(out.contains("since run 28") && out.contains("first commit after: c27") && out.contains("syn | 3.1 | implicit/quartic-odm"), "{out}");
+    assert!(
+        out.contains("since run 28") && out.contains("first commit after: c27") && out.contains("syn | 3.1 | implicit/quartic-odm"),
+        "{out}"
+    );
     assert_eq!(out.lines().count(), 1, "{out}");
     let (code, out, _) = run(&["history", "steps", "--db", quiet.to_str().unwrap()]);
     assert_eq!((code, out.trim()), (Some(0), "no step changes"));
@@ -155,7 +173,10 @@ fn nightly_local_with_two_shards_equals_the_unsharded_run_and_records_it() {
     args.extend(["--out".into(), single.display().to_string(), "--quiet".into()]);
     assert_eq!(run(&args.iter().map(String::as_str).collect::<Vec<_>>()).0, Some(0));
     for f in ["checks.csv", "summary.csv", "lecture.csv"] {
-        assert!(std::fs::read(out.join(f)).unwrap() == std::fs::read(single.join(f)).unwrap(), "{f} differs between the merged shards and the unsharded run");
+        assert!(
+            std::fs::read(out.join(f)).unwrap() == std::fs::read(single.join(f)).unwrap(),
+            "{f} differs between the merged shards and the unsharded run"
+        );
     }
     assert_eq!(runs(&db), 1);
 }

@@ -63,8 +63,15 @@ fn a_careful_sphere_fails_no_more_than_sphere_geometric_and_a_naive_one_is_flagg
     assert!(nai > 0, "the naive sphere is not flagged");
     // Its failures sit on the distance sweep.
     let h = header(&out, "checks.csv");
-    let (m, p, i) = (h.iter().position(|x| x == "method").unwrap(), h.iter().position(|x| x == "pass").unwrap(), h.iter().position(|x| x == "input").unwrap());
-    assert!(rows(&out, "checks.csv").iter().filter(|r| &r[m] == "plugin:naive" && &r[p] == "false").all(|r| r[i].starts_with("sweep=distance")));
+    let (m, p, i) = (
+        h.iter().position(|x| x == "method").unwrap(),
+        h.iter().position(|x| x == "pass").unwrap(),
+        h.iter().position(|x| x == "input").unwrap(),
+    );
+    assert!(rows(&out, "checks.csv")
+        .iter()
+        .filter(|r| &r[m] == "plugin:naive" && &r[p] == "false")
+        .all(|r| r[i].starts_with("sweep=distance")));
     assert_eq!(code, Some(1), "the naive failures are not declared: exit 1");
 }
 
@@ -75,8 +82,16 @@ fn a_segfaulting_or_hanging_plugin_yields_failed_rows_and_the_run_completes() {
     let hang = build(&d, "tests/faulty.c", "hang", &["-DFAULT_HANG"]);
     let surface = |n: &str| format!("[[surface]]\nname = '{n}'\nkind = 'sphere'\nradius = 1.0\n");
     const RAYS: &str = "formulas = ['3.1']\n[rays]\nrandom = 200\n";
-    let a = write_case(&d, "a.toml", &format!("name = 'a'\n{RAYS}[[plugin]]\nname = 'segv'\nlibrary = '{}'\n{}", segv.display(), surface("s-segv")));
-    let b = write_case(&d, "b.toml", &format!("name = 'b'\n{RAYS}[[plugin]]\nname = 'hang'\nlibrary = '{}'\n{}", hang.display(), surface("s-hang")));
+    let a = write_case(
+        &d,
+        "a.toml",
+        &format!("name = 'a'\n{RAYS}[[plugin]]\nname = 'segv'\nlibrary = '{}'\n{}", segv.display(), surface("s-segv")),
+    );
+    let b = write_case(
+        &d,
+        "b.toml",
+        &format!("name = 'b'\n{RAYS}[[plugin]]\nname = 'hang'\nlibrary = '{}'\n{}", hang.display(), surface("s-hang")),
+    );
     let c = write_case(&d, "c.toml", &format!("name = 'c'\n{RAYS}{}", surface("s-plain")));
     let out = d.join("out");
     let (code, stdout, err) = run_bounded(&["run", &a, &b, &c, "--out", out.to_str().unwrap(), "--quiet", "--plugin-timeout", "3"], 120);
@@ -105,7 +120,11 @@ fn bad_plugins_are_refused_before_anything_runs_naming_the_case_file() {
         ("bad name!", format!("library = '{}'", abi2.display()), "field `name`"),
     ];
     for (name, src, want) in cases {
-        let path = write_case(&d, "bad.toml", &format!("name = 'x'\n[[plugin]]\nname = '{name}'\n{src}\n[[surface]]\nname = 's'\nkind = 'sphere'\nradius = 1.0\n"));
+        let path = write_case(
+            &d,
+            "bad.toml",
+            &format!("name = 'x'\n[[plugin]]\nname = '{name}'\n{src}\n[[surface]]\nname = 's'\nkind = 'sphere'\nradius = 1.0\n"),
+        );
         let out = d.join(format!("out-{}", name.len()));
         let (code, _, err) = run_bounded(&["run", &path, "--out", out.to_str().unwrap(), "--quiet"], 60);
         assert_eq!(code, Some(2), "{name}: {err}");
@@ -124,7 +143,11 @@ fn a_batch_peer_is_judged_and_its_time_marked_not_comparable() {
         "import sys, cmath\nfor line in sys.stdin:\n    c = [float(x) for x in line.split()]\n    if len(c) != 3:\n        print('error')\n    else:\n        a, b, k = c\n        s = cmath.sqrt(b*b - 4*a*k)\n        for z in ((-b - s)/(2*a), (-b + s)/(2*a)):\n            print(f'{z.real!r},{z.imag!r}')\n    print()\n",
     )
     .unwrap();
-    let path = write_case(&d, "b.toml", "name = 'b'\n[[plugin]]\nname = 'pyquad'\ncommand = ['python3', 'peer.py']\n[solvers]\nfamilies = ['sphere-rays']\ncount = 200\n");
+    let path = write_case(
+        &d,
+        "b.toml",
+        "name = 'b'\n[[plugin]]\nname = 'pyquad'\ncommand = ['python3', 'peer.py']\n[solvers]\nfamilies = ['sphere-rays']\ncount = 200\n",
+    );
     let out = d.join("out");
     let (code, _, err) = run_bounded(&["run", &path, "--out", out.to_str().unwrap(), "--quiet"], 120);
     assert!(code == Some(0) || code == Some(1), "{err}");
@@ -193,7 +216,10 @@ mod rust_users {
             let Shape::Sphere { center, r } = *shape else {
                 return Err(ExternalError::Unsupported(shape.kind()));
             };
-            Ok(surfbench::intersect::sphere_geometric(&center.into(), r, ray).into_iter().filter(|t| (ray.t_min..=ray.t_max).contains(t)).collect())
+            Ok(surfbench::intersect::sphere_geometric(&center.into(), r, ray)
+                .into_iter()
+                .filter(|t| (ray.t_min..=ray.t_max).contains(t))
+                .collect())
         }
     }
     pub static HALVER: Halver = Halver;
@@ -206,7 +232,11 @@ fn a_registered_rust_solver_and_intersector_are_checked_like_built_in_ones() {
     surfbench::intersect::external::register(&rust_users::BALL).unwrap();
     assert!(surfbench::solver::register(&rust_users::HALVER).is_err(), "a name registered twice");
     let d = tmpdir("plugin-rust");
-    let path = write_case(&d, "r.toml", "name = 'r'\nformulas = ['3.1']\n[solvers]\nfamilies = ['sphere-rays']\ncount = 100\n[rays]\nrandom = 100\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\n");
+    let path = write_case(
+        &d,
+        "r.toml",
+        "name = 'r'\nformulas = ['3.1']\n[solvers]\nfamilies = ['sphere-rays']\ncount = 100\n[rays]\nrandom = 100\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\n",
+    );
     let cases = surfbench::load_cases(&[&path]).unwrap();
     let r = surfbench::run(&cases, &surfbench::RunOptions::default());
     let row = r.solvers.iter().find(|s| s.solver == "halver").expect("a families row");

@@ -66,7 +66,13 @@ pub fn show(db: &Path, run: &str) -> u8 {
         Err(e) => return usage(e),
     };
     outln(format!("run {}: {} on {} ({}), commit {}, branch {}", r.id, r.date, r.host, r.version, r.commit, r.branch));
-    outln(format!("seed {}, {} threads, {:.1} s{}", r.seed, r.threads, r.run_seconds, r.shard.as_ref().map(|s| format!(", {s}")).unwrap_or_default()));
+    outln(format!(
+        "seed {}, {} threads, {:.1} s{}",
+        r.seed,
+        r.threads,
+        r.run_seconds,
+        r.shard.as_ref().map(|s| format!(", {s}")).unwrap_or_default()
+    ));
     outln(format!("{} checks, {} failing, {} unexpected (exit {})", r.checks, r.failed, r.unexpected, r.exit_code));
     match store.failing(id) {
         Ok(rows) => {

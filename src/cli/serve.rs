@@ -53,12 +53,29 @@ fn judge(req: &CheckRequest, reveal: bool) -> CheckResponse {
         Ok(v) => {
             let hint = req.answer.as_deref().and_then(|a| hints::hint(&req.exercise, a, &v, req.seed)).unwrap_or_default();
             match v {
-                Verdict::Correct => CheckResponse { verdict: "correct", feedback: hint, ..Default::default() },
-                Verdict::Incorrect { point, expected, got } => CheckResponse { verdict: "incorrect", feedback: hint, counterexample: format!("at {point}: expected {expected}, got {got}"), ..Default::default() },
-                Verdict::Statement { holds, report } => CheckResponse { verdict: if holds { "holds" } else { "fails" }, feedback: report, ..Default::default() },
+                Verdict::Correct => CheckResponse {
+                    verdict: "correct",
+                    feedback: hint,
+                    ..Default::default()
+                },
+                Verdict::Incorrect { point, expected, got } => CheckResponse {
+                    verdict: "incorrect",
+                    feedback: hint,
+                    counterexample: format!("at {point}: expected {expected}, got {got}"),
+                    ..Default::default()
+                },
+                Verdict::Statement { holds, report } => CheckResponse {
+                    verdict: if holds { "holds" } else { "fails" },
+                    feedback: report,
+                    ..Default::default()
+                },
             }
         }
-        Err(e) => CheckResponse { verdict: "invalid", feedback: e.to_string(), ..Default::default() },
+        Err(e) => CheckResponse {
+            verdict: "invalid",
+            feedback: e.to_string(),
+            ..Default::default()
+        },
     };
     if reveal || r.verdict == "correct" {
         r.reference = reference(&req.exercise);
@@ -67,7 +84,17 @@ fn judge(req: &CheckRequest, reveal: bool) -> CheckResponse {
 }
 
 async fn api_check(State(app): State<Arc<App>>, Json(req): Json<CheckRequest>) -> Response {
-    let busy = || (StatusCode::SERVICE_UNAVAILABLE, Json(CheckResponse { verdict: "invalid", feedback: "the server is busy; try again".into(), ..Default::default() })).into_response();
+    let busy = || {
+        (
+            StatusCode::SERVICE_UNAVAILABLE,
+            Json(CheckResponse {
+                verdict: "invalid",
+                feedback: "the server is busy; try again".into(),
+                ..Default::default()
+            }),
+        )
+            .into_response()
+    };
     let Ok(Ok(permit)) = tokio::time::timeout(CHECK_TIME, app.slots.acquire()).await else {
         return busy();
     };
@@ -77,8 +104,24 @@ async fn api_check(State(app): State<Arc<App>>, Json(req): Json<CheckRequest>) -
     drop(permit);
     match r {
         Ok(Ok(resp)) => Json(resp).into_response(),
-        Ok(Err(_)) => (StatusCode::INTERNAL_SERVER_ERROR, Json(CheckResponse { verdict: "invalid", feedback: "the check failed".into(), ..Default::default() })).into_response(),
-        Err(_) => (StatusCode::SERVICE_UNAVAILABLE, Json(CheckResponse { verdict: "invalid", feedback: format!("the check took longer than {} s and was abandoned", CHECK_TIME.as_secs()), ..Default::default() })).into_response(),
+        Ok(Err(_)) => (
+            StatusCode::INTERNAL_SERVER_ERROR,
+            Json(CheckResponse {
+                verdict: "invalid",
+                feedback: "the check failed".into(),
+                ..Default::default()
+            }),
+        )
+            .into_response(),
+        Err(_) => (
+            StatusCode::SERVICE_UNAVAILABLE,
+            Json(CheckResponse {
+                verdict: "invalid",
+                feedback: format!("the check took longer than {} s and was abandoned", CHECK_TIME.as_secs()),
+                ..Default::default()
+            }),
+        )
+            .into_response(),
     }
 }
 
@@ -90,7 +133,16 @@ struct ExerciseInfo {
 }
 
 async fn exercises() -> Json<Vec<ExerciseInfo>> {
-    Json(Id::ALL.iter().map(|i| ExerciseInfo { id: i.as_str(), statement: i.summary(), show_that: i.is_statement() }).collect())
+    Json(
+        Id::ALL
+            .iter()
+            .map(|i| ExerciseInfo {
+                id: i.as_str(),
+                statement: i.summary(),
+                show_that: i.is_statement(),
+            })
+            .collect(),
+    )
 }
 
 async fn page() -> Html<&'static str> {
@@ -99,7 +151,10 @@ async fn page() -> Html<&'static str> {
 
 /// The router (also used by the tests through the binary).
 fn router(reveal: bool) -> Router {
-    let app = Arc::new(App { reveal, slots: tokio::sync::Semaphore::new(CONCURRENT) });
+    let app = Arc::new(App {
+        reveal,
+        slots: tokio::sync::Semaphore::new(CONCURRENT),
+    });
     Router::new()
         .route("/", get(page))
         .route("/api/exercises", get(exercises))
@@ -120,7 +175,10 @@ pub fn serve(bind: &str, port: u16, reveal: bool) -> u8 {
             Err(e) => return super::usage(format!("--bind {bind} --port {port}: {e}")),
         };
         let addr = listener.local_addr().map(|a| a.to_string()).unwrap_or_default();
-        super::outln(format!("surfbench serve: http://{addr}/ (exercise page; POST /api/check){}", if reveal { "; references revealed" } else { "" }));
+        super::outln(format!(
+            "surfbench serve: http://{addr}/ (exercise page; POST /api/check){}",
+            if reveal { "; references revealed" } else { "" }
+        ));
         match axum::serve(listener, router(reveal)).await {
             Ok(()) => 0,
             Err(e) => super::usage(format!("server: {e}")),

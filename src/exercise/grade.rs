@@ -45,7 +45,10 @@ pub fn read(path: &Path) -> Result<Vec<Submission>, String> {
     let header = r.headers().map_err(|e| format!("{shown}: line 1: {e}"))?.clone();
     let col = |name: &str| header.iter().position(|h| h.trim().eq_ignore_ascii_case(name));
     let (Some(cs), Some(ce), Some(ca)) = (col("student"), col("exercise"), col("answer")) else {
-        return Err(format!("{shown}: line 1: the header must name the columns student, exercise and answer (it has: {})", header.iter().map(|h| h.chars().take(40).collect::<String>()).collect::<Vec<_>>().join(", ")));
+        return Err(format!(
+            "{shown}: line 1: the header must name the columns student, exercise and answer (it has: {})",
+            header.iter().map(|h| h.chars().take(40).collect::<String>()).collect::<Vec<_>>().join(", ")
+        ));
     };
     let mut out = vec![];
     let mut rec = csv::ByteRecord::new();
@@ -56,7 +59,12 @@ pub fn read(path: &Path) -> Result<Vec<Submission>, String> {
             Ok(true) => {}
             Err(e) => {
                 // Reported as an invalid row; the reader goes on with the next record.
-                out.push(Submission { line, student: String::new(), exercise: String::new(), answer: Err(format!("line {line}: unreadable row ({e})")) });
+                out.push(Submission {
+                    line,
+                    student: String::new(),
+                    exercise: String::new(),
+                    answer: Err(format!("line {line}: unreadable row ({e})")),
+                });
                 continue;
             }
         }
@@ -81,7 +89,20 @@ pub fn read(path: &Path) -> Result<Vec<Submission>, String> {
 /// Grade one (exercise, answer); the verdict word, and the feedback.
 fn grade_one(exercise: &str, answer: &str, seed: u64) -> (&'static str, String) {
     match Id::parse(exercise) {
-        None => return ("invalid", format!("unknown exercise `{exercise}`; accepted: {}", super::EXERCISES.iter().filter(|e| !Id::parse(e.0).is_some_and(Id::is_statement)).map(|e| e.0).collect::<Vec<_>>().join(", "))),
+        None => {
+            return (
+                "invalid",
+                format!(
+                    "unknown exercise `{exercise}`; accepted: {}",
+                    super::EXERCISES
+                        .iter()
+                        .filter(|e| !Id::parse(e.0).is_some_and(Id::is_statement))
+                        .map(|e| e.0)
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            )
+        }
         Some(id) if id.is_statement() => return ("invalid", format!("exercise {exercise} is a \"show that\": there is no answer to grade")),
         Some(_) => {}
     }
@@ -119,7 +140,13 @@ pub fn grade(subs: &[Submission], seed: u64) -> Vec<Grade> {
                 Ok(a) => result[&(s.exercise.as_str(), a.as_str())].clone(),
                 Err(why) => ("invalid", why.clone()),
             };
-            Grade { student: s.student.clone(), exercise: s.exercise.clone(), verdict, score: u8::from(verdict == "correct"), feedback }
+            Grade {
+                student: s.student.clone(),
+                exercise: s.exercise.clone(),
+                verdict,
+                score: u8::from(verdict == "correct"),
+                feedback,
+            }
         })
         .collect()
 }
@@ -175,19 +202,34 @@ pub fn classes(subs: &[Submission], grades: &[Grade], exercise: &str, seed: u64)
 
 /// `summary.md`: per exercise, the counts and the classes of wrong answers.
 pub fn summary_md(subs: &[Submission], grades: &[Grade], seed: u64) -> String {
-    let mut s = format!("# Grades\n\n{} rows, {} students, seed {seed}.\n\n", grades.len(), grades.iter().map(|g| g.student.as_str()).collect::<std::collections::BTreeSet<_>>().len());
+    let mut s = format!(
+        "# Grades\n\n{} rows, {} students, seed {seed}.\n\n",
+        grades.len(),
+        grades.iter().map(|g| g.student.as_str()).collect::<std::collections::BTreeSet<_>>().len()
+    );
     let mut exercises: Vec<&str> = grades.iter().map(|g| g.exercise.as_str()).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
     exercises.sort_by_key(|e| Id::parse(e).map_or(usize::MAX, |i| i as usize));
     for e in exercises {
         let mine: Vec<&Grade> = grades.iter().filter(|g| g.exercise == e).collect();
         let count = |v: &str| mine.iter().filter(|g| g.verdict == v).count();
         let shown = if e.is_empty() { "(none given)".to_string() } else { md_escape(e) };
-        s += &format!("## Exercise {shown}\n\n{} answers: {} correct, {} incorrect, {} invalid.\n\n", mine.len(), count("correct"), count("incorrect"), count("invalid"));
+        s += &format!(
+            "## Exercise {shown}\n\n{} answers: {} correct, {} incorrect, {} invalid.\n\n",
+            mine.len(),
+            count("correct"),
+            count("incorrect"),
+            count("invalid")
+        );
         let cl = classes(subs, grades, e, seed);
         if !cl.is_empty() {
             s += "Wrong answers, grouped by what they compute (answers that agree at every sample point are one class):\n\n| students | a representative answer | what it computes instead |\n|---|---|---|\n";
             for c in &cl {
-                s += &format!("| {} | `{}` | {} |\n", c.size, md_escape(&c.representative.replace('`', "'")), c.computes.as_deref().map(md_escape).unwrap_or_else(|| "not a known mistake".into()));
+                s += &format!(
+                    "| {} | `{}` | {} |\n",
+                    c.size,
+                    md_escape(&c.representative.replace('`', "'")),
+                    c.computes.as_deref().map(md_escape).unwrap_or_else(|| "not a known mistake".into())
+                );
             }
             s += "\n";
         }
@@ -196,14 +238,17 @@ pub fn summary_md(subs: &[Submission], grades: &[Grade], seed: u64) -> String {
 }
 
 fn md_escape(t: &str) -> String {
-    t.chars().take(200).map(|c| match c {
-        '|' => "\\|".to_string(),
-        '<' => "&lt;".to_string(),
-        '>' => "&gt;".to_string(),
-        '&' => "&amp;".to_string(),
-        '\n' | '\r' => " ".to_string(),
-        c => c.to_string(),
-    }).collect()
+    t.chars()
+        .take(200)
+        .map(|c| match c {
+            '|' => "\\|".to_string(),
+            '<' => "&lt;".to_string(),
+            '>' => "&gt;".to_string(),
+            '&' => "&amp;".to_string(),
+            '\n' | '\r' => " ".to_string(),
+            c => c.to_string(),
+        })
+        .collect()
 }
 
 /// A file name for a student: letters, digits, `._-` kept, others `_`, at most 100.

@@ -85,8 +85,14 @@ pub fn mistakes(id: &str) -> &'static [(&'static str, &'static str)] {
         "5a" => &[("the point (x, y, z) itself, not the gradient (yz, xz, xy)", "[2, 1, 0.5]")],
         "5b" => &[
             ("a rotation by −θ instead of θ", "((x-1)*cos(pi/6) - (y-3)*sin(pi/6))*((x-1)*sin(pi/6) + (y-3)*cos(pi/6))*(z-2) - 1"),
-            ("the translation applied before the rotation", "((x*cos(pi/6) + y*sin(pi/6)) - 1)*((-x*sin(pi/6) + y*cos(pi/6)) - 3)*(z - 2) - 1"),
-            ("the translation with the wrong sign (P + v instead of P − v)", "((x+1)*cos(pi/6) + (y+3)*sin(pi/6))*(-(x+1)*sin(pi/6) + (y+3)*cos(pi/6))*(z+2) - 1"),
+            (
+                "the translation applied before the rotation",
+                "((x*cos(pi/6) + y*sin(pi/6)) - 1)*((-x*sin(pi/6) + y*cos(pi/6)) - 3)*(z - 2) - 1",
+            ),
+            (
+                "the translation with the wrong sign (P + v instead of P − v)",
+                "((x+1)*cos(pi/6) + (y+3)*sin(pi/6))*(-(x+1)*sin(pi/6) + (y+3)*cos(pi/6))*(z+2) - 1",
+            ),
             ("the surface not moved at all (F_old itself)", "x*y*z - 1"),
         ],
         _ => &[],
@@ -118,8 +124,9 @@ pub fn hint(id: &str, text: &str, verdict: &Verdict, seed: u64) -> Option<String
 /// the cone a normal without the factor (1 − t), which vanishes at the apex t = 1.
 fn correct_note(id: &str, text: &str, p: &Profile, seed: u64) -> Option<String> {
     let Profile::Vectors(got) = p else { return None };
+    let pts = if id == "5a" { vec![] } else { samples(id, seed) };
     let want: Vec<Vector3<f64>> = match id {
-        "2" | "3" | "4" => samples(id, seed).into_iter().map(|x| x.want).collect(),
+        "2" | "3" | "4" => pts.iter().map(|x| x.want).collect(),
         "5a" => vec![Vector3::new(0.5, 1.0, 2.0)],
         _ => return None,
     };
@@ -129,7 +136,7 @@ fn correct_note(id: &str, text: &str, p: &Profile, seed: u64) -> Option<String> 
     }
     if id == "3" {
         let node = parse_answer(id, text).ok()?;
-        let x = samples(id, seed).into_iter().next()?.at_t(id, 1.0);
+        let x = pts.first()?.at_t(id, 1.0);
         if eval_at(id, &node, &x).is_ok_and(|v| v.amax() > 0.0) {
             notes.push("your normal omits the factor (1 − t), which vanishes at the apex t = 1: there C_s = 0 and the cone has no normal, but yours is not zero".into());
         }

@@ -90,7 +90,11 @@ pub fn detect(values: &[f64], d: Detector) -> Vec<Step> {
     for w in cuts.windows(3) {
         let (a, b) = (mean(w[0], w[1]), mean(w[1], w[2]));
         if (b - a).abs() >= d.min_factor.log10() {
-            steps.push(Step { at: idx[w[1]], before: 10f64.powf(a), after: 10f64.powf(b) });
+            steps.push(Step {
+                at: idx[w[1]],
+                before: 10f64.powf(a),
+                after: 10f64.powf(b),
+            });
         }
     }
     steps

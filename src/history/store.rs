@@ -81,7 +81,10 @@ impl Store {
     /// Open a database for reading only: it must exist.
     pub fn open_existing(path: &Path) -> Result<Store, String> {
         if !path.is_file() {
-            return Err(format!("{}: no history database here (runs are recorded by `surfbench run --history FILE` and `make report`)", path.display()));
+            return Err(format!(
+                "{}: no history database here (runs are recorded by `surfbench run --history FILE` and `make report`)",
+                path.display()
+            ));
         }
         Store::open(path)
     }
@@ -121,7 +124,21 @@ impl Store {
         tx.execute(
             "INSERT INTO runs (commit_id, branch, date, host, seed, threads, run_seconds, version, shard, checks, failed, unexpected, exit_code)
              VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)",
-            params![env.commit, env.branch, env.date, env.host, env.seed as i64, env.threads as i64, env.run_seconds, env.version, env.shard, r.checks.len() as i64, failed as i64, unexpected as i64, a.exit_code()],
+            params![
+                env.commit,
+                env.branch,
+                env.date,
+                env.host,
+                env.seed as i64,
+                env.threads as i64,
+                env.run_seconds,
+                env.version,
+                env.shard,
+                r.checks.len() as i64,
+                failed as i64,
+                unexpected as i64,
+                a.exit_code()
+            ],
         )
         .map_err(e)?;
         let id = tx.last_insert_rowid();
@@ -130,13 +147,38 @@ impl Store {
                 .prepare("INSERT INTO summary (run, case_name, formula, method, oracle, metric, n, fail, err_max, err_p99, err_median) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)")
                 .map_err(e)?;
             for s in &a.summary {
-                st.execute(params![id, s.case, s.formula, s.method, s.oracle, s.metric.name(), s.n as i64, s.fail as i64, s.err_max, s.err_p99, s.err_median]).map_err(e)?;
+                st.execute(params![
+                    id,
+                    s.case,
+                    s.formula,
+                    s.method,
+                    s.oracle,
+                    s.metric.name(),
+                    s.n as i64,
+                    s.fail as i64,
+                    s.err_max,
+                    s.err_p99,
+                    s.err_median
+                ])
+                .map_err(e)?;
             }
             let mut st = tx
                 .prepare("INSERT INTO timings (run, case_name, formula, surface, method, family, n, ns_median, ns_p10, ns_p90) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)")
                 .map_err(e)?;
             for t in &r.timings {
-                st.execute(params![id, t.case, t.formula.label(), t.surface.to_string(), t.method, t.family.to_string(), t.n as i64, t.ns_median, t.ns_p10, t.ns_p90]).map_err(e)?;
+                st.execute(params![
+                    id,
+                    t.case,
+                    t.formula.label(),
+                    t.surface.to_string(),
+                    t.method,
+                    t.family.to_string(),
+                    t.n as i64,
+                    t.ns_median,
+                    t.ns_p10,
+                    t.ns_p90
+                ])
+                .map_err(e)?;
             }
         }
         Ok(id)
@@ -185,7 +227,9 @@ impl Store {
             .prepare("SELECT case_name || ' | ' || formula || ' | ' || method || ' | ' || oracle || ' | ' || metric, n, fail, err_max FROM summary WHERE run = ?1 AND fail > 0 ORDER BY case_name, formula, method")
             .map_err(|e| e.to_string())?;
         let rows = st
-            .query_map([id], |r| Ok((r.get(0)?, r.get::<_, i64>(1)? as usize, r.get::<_, i64>(2)? as usize, r.get::<_, Option<f64>>(3)?.unwrap_or(f64::NAN))))
+            .query_map([id], |r| {
+                Ok((r.get(0)?, r.get::<_, i64>(1)? as usize, r.get::<_, i64>(2)? as usize, r.get::<_, Option<f64>>(3)?.unwrap_or(f64::NAN)))
+            })
             .map_err(|e| e.to_string())?;
         rows.collect::<Result<Vec<_>, _>>().map_err(|e| e.to_string())
     }
@@ -198,7 +242,15 @@ impl Store {
         };
         let mut st = self.conn.prepare(sql).map_err(|e| e.to_string())?;
         let rows = st
-            .query_map([], |r| Ok((r.get::<_, String>(0)?, r.get::<_, i64>(1)?, r.get::<_, String>(2)?, r.get::<_, Option<f64>>(3)?.unwrap_or(f64::NAN), r.get::<_, i64>(4)? as usize)))
+            .query_map([], |r| {
+                Ok((
+                    r.get::<_, String>(0)?,
+                    r.get::<_, i64>(1)?,
+                    r.get::<_, String>(2)?,
+                    r.get::<_, Option<f64>>(3)?.unwrap_or(f64::NAN),
+                    r.get::<_, i64>(4)? as usize,
+                ))
+            })
             .map_err(|e| e.to_string())?;
         let mut out: Vec<Series> = vec![];
         for row in rows {
@@ -208,7 +260,11 @@ impl Store {
             }
             match out.last_mut() {
                 Some(s) if s.key == key => s.points.push((run, commit, v, fail)),
-                _ => out.push(Series { kind, key, points: vec![(run, commit, v, fail)] }),
+                _ => out.push(Series {
+                    kind,
+                    key,
+                    points: vec![(run, commit, v, fail)],
+                }),
             }
         }
         Ok(out)

@@ -48,7 +48,13 @@ pub fn steps(store: &Store, filter: Option<&glob::Pattern>) -> Result<Vec<Found>
             let values: Vec<f64> = pts.iter().map(|p| p.2).collect();
             for step in detect(&values, d) {
                 let (run, commit) = (pts[step.at].0, pts[step.at].1.clone());
-                found.push(Found { kind, key: s.key.clone(), step, run, commit });
+                found.push(Found {
+                    kind,
+                    key: s.key.clone(),
+                    step,
+                    run,
+                    commit,
+                });
             }
         }
     }
@@ -59,7 +65,11 @@ pub fn steps(store: &Store, filter: Option<&glob::Pattern>) -> Result<Vec<Found>
 /// The view of the last `last` runs.
 pub fn view(store: &Store, last: usize) -> Result<View, String> {
     let all = store.list()?;
-    Ok(View { total_runs: all.len(), runs: all.into_iter().take(last).collect(), steps: steps(store, None)? })
+    Ok(View {
+        total_runs: all.len(),
+        runs: all.into_iter().take(last).collect(),
+        steps: steps(store, None)?,
+    })
 }
 
 /// A sparkline of values (oldest first): ▁▂▃▄▅▆▇█, scaled to their range.

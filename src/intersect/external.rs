@@ -49,12 +49,25 @@ impl Shape {
                 let (c, r2) = (center, r * r);
                 vec![
                     Shape::Sphere { center: *center, r: *r },
-                    Shape::Quadric { k: [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, -2.0 * c[0], -2.0 * c[1], -2.0 * c[2], c[0] * c[0] + c[1] * c[1] + c[2] * c[2] - r2] },
+                    Shape::Quadric {
+                        k: [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, -2.0 * c[0], -2.0 * c[1], -2.0 * c[2], c[0] * c[0] + c[1] * c[1] + c[2] * c[2] - r2],
+                    },
                 ]
             }
             Implicit::Torus { major, minor } => vec![Shape::Torus { major: *major, minor: *minor }],
             Implicit::Quadric { q } => vec![Shape::Quadric {
-                k: [q[(0, 0)], q[(1, 1)], q[(2, 2)], 2.0 * q[(0, 1)], 2.0 * q[(1, 2)], 2.0 * q[(0, 2)], 2.0 * q[(0, 3)], 2.0 * q[(1, 3)], 2.0 * q[(2, 3)], q[(3, 3)]],
+                k: [
+                    q[(0, 0)],
+                    q[(1, 1)],
+                    q[(2, 2)],
+                    2.0 * q[(0, 1)],
+                    2.0 * q[(1, 2)],
+                    2.0 * q[(0, 2)],
+                    2.0 * q[(0, 3)],
+                    2.0 * q[(1, 3)],
+                    2.0 * q[(2, 3)],
+                    q[(3, 3)],
+                ],
             }],
             Implicit::Deformed { base, map } => {
                 // The ellipsoid kind: the unit sphere at the origin under diag(a, b, c).
@@ -65,7 +78,9 @@ impl Shape {
                         let (a, b, c) = (m[(0, 0)].abs(), m[(1, 1)].abs(), m[(2, 2)].abs());
                         vec![
                             Shape::Ellipsoid { a, b, c },
-                            Shape::Quadric { k: [1.0 / (a * a), 1.0 / (b * b), 1.0 / (c * c), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0] },
+                            Shape::Quadric {
+                                k: [1.0 / (a * a), 1.0 / (b * b), 1.0 / (c * c), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0],
+                            },
                         ]
                     }
                     _ => vec![],

@@ -43,7 +43,9 @@ impl Loaded {
         let lib = unsafe { libloading::Library::new(path) }.map_err(|e| format!("cannot load: {e}"))?;
         // SAFETY: the symbol types are those of the header, ABI version 1.
         unsafe {
-            let abi = *lib.get::<AbiFn>(b"surfbench_abi_version\0").map_err(|_| "the symbol `surfbench_abi_version` is missing; every plugin exports it".to_string())?;
+            let abi = *lib
+                .get::<AbiFn>(b"surfbench_abi_version\0")
+                .map_err(|_| "the symbol `surfbench_abi_version` is missing; every plugin exports it".to_string())?;
             let solve = lib.get::<SolveFn>(b"surfbench_solve\0").ok().map(|s| *s);
             let intersect = lib.get::<IntersectFn>(b"surfbench_intersect\0").ok().map(|s| *s);
             Ok(Loaded { _lib: lib, solve, intersect, abi })
@@ -82,7 +84,13 @@ pub fn probe_here(path: &Path) -> Result<Exports, String> {
     let l = Loaded::open(path)?;
     // SAFETY: the ABI function takes nothing and returns an int.
     let abi = unsafe { (l.abi)() };
-    let mut ex = Exports { abi, solve: l.solve.is_some(), intersect: l.intersect.is_some(), degrees: vec![], kinds: vec![] };
+    let mut ex = Exports {
+        abi,
+        solve: l.solve.is_some(),
+        intersect: l.intersect.is_some(),
+        degrees: vec![],
+        kinds: vec![],
+    };
     if abi != super::ABI_VERSION {
         return Ok(ex);
     }
@@ -106,7 +114,9 @@ pub fn probe_here(path: &Path) -> Result<Exports, String> {
         Shape::Sphere { center: [0.0; 3], r: 1.0 },
         Shape::Torus { major: 1.0, minor: 0.25 },
         Shape::Ellipsoid { a: 1.0, b: 1.0, c: 1.0 },
-        Shape::Quadric { k: [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0] },
+        Shape::Quadric {
+            k: [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0],
+        },
     ];
     for s in shapes {
         if let Some(Ok(_)) = l.intersect(s.kind(), &s.params(), [0.0, 0.0, 5.0], [0.0, 0.0, -1.0], 0.0, f64::INFINITY, 16) {

@@ -29,10 +29,7 @@ impl BatchPeer {
             .spawn()
             .map_err(|e| format!("cannot start `{}`: {e}", self.argv.join(" ")))?;
         let mut stdin = child.stdin.take().ok_or("no stdin")?;
-        let text: String = polys
-            .iter()
-            .map(|c| c.iter().rev().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(" ") + "\n")
-            .collect();
+        let text: String = polys.iter().map(|c| c.iter().rev().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(" ") + "\n").collect();
         // Write from a thread: the peer may answer before it has read everything.
         let writer = std::thread::spawn(move || stdin.write_all(text.as_bytes()));
         let out = child.wait_with_output().map_err(|e| e.to_string())?;
@@ -67,7 +64,12 @@ impl BatchPeer {
             }
         }
         if results.len() != polys.len() {
-            return Err(format!("`{}` answered {} polynomials of {} (one blank line ends each answer)", self.argv.join(" "), results.len(), polys.len()));
+            return Err(format!(
+                "`{}` answered {} polynomials of {} (one blank line ends each answer)",
+                self.argv.join(" "),
+                results.len(),
+                polys.len()
+            ));
         }
         Ok(results)
     }
@@ -92,7 +94,17 @@ impl Solver for BatchPeer {
         let ok: Vec<&[f64]> = trimmed.iter().filter_map(|r| r.as_ref().ok().copied()).collect();
         let mut answers = match self.run(&ok) {
             Ok(a) => a.into_iter(),
-            Err(why) => return polys.iter().map(|_| Err(SolveError::NoConvergence { solver: self.name.into(), why: why.clone() })).collect(),
+            Err(why) => {
+                return polys
+                    .iter()
+                    .map(|_| {
+                        Err(SolveError::NoConvergence {
+                            solver: self.name.into(),
+                            why: why.clone(),
+                        })
+                    })
+                    .collect()
+            }
         };
         trimmed.into_iter().map(|r| r.and_then(|_| answers.next().unwrap_or(Err(SolveError::Zero)))).collect()
     }

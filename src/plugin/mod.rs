@@ -97,33 +97,61 @@ pub fn declare(p: &PluginSpec) -> Result<(), String> {
         if prev.source == p.source {
             return Ok(());
         }
-        return Err(format!("plugin `{}` is already declared with another source ({:?}); give each plugin its own name", p.name, prev.source));
+        return Err(format!(
+            "plugin `{}` is already declared with another source ({:?}); give each plugin its own name",
+            p.name, prev.source
+        ));
     }
     let leak = |s: String| -> &'static str { Box::leak(s.into_boxed_str()) };
     match &p.source {
         Source::Library(lib) => {
             if !lib.is_file() {
-                return Err(format!("library {}: no such file (build it first; the shipped peers and examples are built by `make plugins`)", lib.display()));
+                return Err(format!(
+                    "library {}: no such file (build it first; the shipped peers and examples are built by `make plugins`)",
+                    lib.display()
+                ));
             }
             let ex = probe(lib).map_err(|e| format!("library {}: {e}", lib.display()))?;
             if ex.abi != ABI_VERSION {
-                return Err(format!("library {}: ABI version {} (surfbench_abi_version returned {}); accepted is {ABI_VERSION}", lib.display(), ex.abi, ex.abi));
+                return Err(format!(
+                    "library {}: ABI version {} (surfbench_abi_version returned {}); accepted is {ABI_VERSION}",
+                    lib.display(),
+                    ex.abi,
+                    ex.abi
+                ));
             }
             if !ex.solve && !ex.intersect {
-                return Err(format!("library {}: exports neither surfbench_solve nor surfbench_intersect; a plugin exports at least one", lib.display()));
+                return Err(format!(
+                    "library {}: exports neither surfbench_solve nor surfbench_intersect; a plugin exports at least one",
+                    lib.display()
+                ));
             }
             let loaded: &'static OnceLock<Result<Loaded, String>> = Box::leak(Box::new(OnceLock::new()));
             if ex.solve {
-                let s: &'static PluginSolver = Box::leak(Box::new(PluginSolver { name: leak(name.clone()), lib: lib.clone(), degrees: ex.degrees.clone(), loaded }));
+                let s: &'static PluginSolver = Box::leak(Box::new(PluginSolver {
+                    name: leak(name.clone()),
+                    lib: lib.clone(),
+                    degrees: ex.degrees.clone(),
+                    loaded,
+                }));
                 crate::solver::register(s)?;
             }
             if ex.intersect {
-                let x: &'static PluginIntersector = Box::leak(Box::new(PluginIntersector { name: leak(name.clone()), lib: lib.clone(), kinds: ex.kinds.clone(), loaded }));
+                let x: &'static PluginIntersector = Box::leak(Box::new(PluginIntersector {
+                    name: leak(name.clone()),
+                    lib: lib.clone(),
+                    kinds: ex.kinds.clone(),
+                    loaded,
+                }));
                 crate::intersect::external::register(x)?;
             }
         }
         Source::Command { argv, dir } => {
-            let s: &'static BatchPeer = Box::leak(Box::new(BatchPeer { name: leak(name), argv: argv.clone(), dir: dir.clone() }));
+            let s: &'static BatchPeer = Box::leak(Box::new(BatchPeer {
+                name: leak(name),
+                argv: argv.clone(),
+                dir: dir.clone(),
+            }));
             crate::solver::register(s)?;
         }
     }

@@ -38,7 +38,9 @@ fn hex(b: &[u8]) -> String {
 }
 
 fn unhex(s: &str) -> Result<Vec<u8>, String> {
-    (0..s.len() / 2).map(|i| u8::from_str_radix(s.get(2 * i..2 * i + 2).ok_or("odd hex")?, 16).map_err(|e| e.to_string())).collect()
+    (0..s.len() / 2)
+        .map(|i| u8::from_str_radix(s.get(2 * i..2 * i + 2).ok_or("odd hex")?, 16).map_err(|e| e.to_string()))
+        .collect()
 }
 
 impl Wire {
@@ -55,7 +57,14 @@ impl Wire {
     pub fn unpack(self) -> Result<super::execute::Output, String> {
         let mut images = vec![];
         for (r, png) in self.images {
-            images.push(Image { case: r.case, surface: r.surface, camera: r.camera, file: r.file, title: r.title, png: unhex(&png)? });
+            images.push(Image {
+                case: r.case,
+                surface: r.surface,
+                camera: r.camera,
+                file: r.file,
+                title: r.title,
+                png: unhex(&png)?,
+            });
         }
         Ok(super::execute::Output {
             checks: csv_rows(&self.checks)?,

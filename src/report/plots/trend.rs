@@ -33,7 +33,11 @@ pub fn write(dir: &Path, store: &Store, filter: Option<&glob::Pattern>) -> Resul
             };
             let parts: Vec<&[crate::history::Series]> = series.chunks(FACET).collect();
             for (i, part) in parts.iter().enumerate() {
-                let stem = file_stem(&if parts.len() == 1 { format!("{what}-{formula}-{method}") } else { format!("{what}-{formula}-{method}-{}", i + 1) });
+                let stem = file_stem(&if parts.len() == 1 {
+                    format!("{what}-{formula}-{method}")
+                } else {
+                    format!("{what}-{formula}-{method}-{}", i + 1)
+                });
                 let name = |key: &str| {
                     let p: Vec<&str> = key.split(" | ").collect();
                     match kind {
@@ -41,15 +45,26 @@ pub fn write(dir: &Path, store: &Store, filter: Option<&glob::Pattern>) -> Resul
                         SeriesKind::Time => format!("{} {} {}", p[0], p.get(2).unwrap_or(&""), p.get(4).unwrap_or(&"")),
                     }
                 };
-                let chart_series: Vec<Series> = part.iter().map(|s| Series { name: name(&s.key), points: s.points.iter().map(|p| (p.0 as f64, p.2)).collect() }).collect();
+                let chart_series: Vec<Series> = part
+                    .iter()
+                    .map(|s| Series {
+                        name: name(&s.key),
+                        points: s.points.iter().map(|p| (p.0 as f64, p.2)).collect(),
+                    })
+                    .collect();
                 let mut c = Chart::new(
-                    format!("{} of {method} ({formula}) against run{}", if kind == SeriesKind::Error { "max error" } else { "median time" }, if parts.len() > 1 { format!(", part {} of {}", i + 1, parts.len()) } else { String::new() }),
+                    format!(
+                        "{} of {method} ({formula}) against run{}",
+                        if kind == SeriesKind::Error { "max error" } else { "median time" },
+                        if parts.len() > 1 { format!(", part {} of {}", i + 1, parts.len()) } else { String::new() }
+                    ),
                     "run",
                     if kind == SeriesKind::Error { "max error" } else { "median ns per ray" },
                     chart_series,
                 );
                 for f in found.iter().filter(|f| f.kind == kind && f.is_regression() && part.iter().any(|s| s.key == f.key)) {
-                    c.marks.push((f.run as f64, f.step.after, format!("×{:.1} at {}", f.step.factor(), f.commit.chars().take(8).collect::<String>())));
+                    c.marks
+                        .push((f.run as f64, f.step.after, format!("×{:.1} at {}", f.step.factor(), f.commit.chars().take(8).collect::<String>())));
                 }
                 chart::write(dir, &stem, &c).map_err(|e| e.to_string())?;
                 files.push(stem);

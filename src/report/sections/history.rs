@@ -37,9 +37,22 @@ pub fn history(v: &View) -> Section {
     s.push(Block::Table(t));
     let mut runs = Table::new(&["run", "date", "commit", "branch", "checks", "failing", "unexpected", "exit", "seconds"]);
     for r in &v.runs {
-        runs.row(vec![r.id.to_string(), r.date.clone(), short(&r.commit), r.branch.clone(), r.checks.to_string(), r.failed.to_string(), r.unexpected.to_string(), r.exit_code.to_string(), format!("{:.1}", r.run_seconds)]);
+        runs.row(vec![
+            r.id.to_string(),
+            r.date.clone(),
+            short(&r.commit),
+            r.branch.clone(),
+            r.checks.to_string(),
+            r.failed.to_string(),
+            r.unexpected.to_string(),
+            r.exit_code.to_string(),
+            format!("{:.1}", r.run_seconds),
+        ]);
     }
-    s.push(Block::Details { summary: format!("the last {} runs", v.runs.len()), blocks: vec![Block::Table(runs)] });
+    s.push(Block::Details {
+        summary: format!("the last {} runs", v.runs.len()),
+        blocks: vec![Block::Table(runs)],
+    });
     if v.steps.is_empty() {
         s.push(Block::Para(vec![text("No step changes in the recorded series.")]));
     } else {
