@@ -188,7 +188,12 @@ fn phi0(a: f64, b: f64, c: f64, d: f64, scaled: bool) -> f64 {
             return x;
         }
     }
-    // Newton refinement of x³ + g x + h.
+    refine_cubic_root(g, h, x)
+}
+
+/// Newton on x³ + g x + h from x, run only when the residual exceeds ε times the size of
+/// its terms; a step that does not reduce |residual| is undone (TOMS 1010 §2.2).
+fn refine_cubic_root(g: f64, h: f64, mut x: f64) -> f64 {
     let mut f = x * (x * x + g) + h;
     let scale = (x * x * x).abs().max((g * x).abs()).max(h.abs());
     if f.abs() > EPS * scale {
@@ -353,6 +358,68 @@ fn quadratic_complex(a: C64, b: C64) -> [C64; 2] {
     [zmax, zmin]
 }
 
+/// The candidate (d₂, l₂) pairs of the LDLᵀ factorization (TOMS 1010 eqs. 18–20): in exact
+/// arithmetic, with φ₀ a root of the resolvent (δ₂² = 4 d₂ d₃), all are equal.
+fn ldlt_candidates(d2_0: f64, del2: f64, d3_0: f64) -> Vec<(f64, f64)> {
+    let mut cands = vec![];
+    if d2_0 != 0.0 {
+        cands.push((d2_0, del2 / (2.0 * d2_0)));
+    }
+    if del2 != 0.0 {
+        let l2 = 2.0 * d3_0 / del2;
+        if l2 != 0.0 {
+            cands.push((del2 / (2.0 * l2), l2));
+        }
+        cands.push((d2_0, l2));
+    }
+    cands
+}
+
+/// The expressions for α₁ of (x² + α₁x + β₁)(x² + α₂x + β₂) = x⁴ + ax³ + bx² + cx + d from
+/// the coefficients of c, b and a (TOMS 1010 eq. 40); in exact arithmetic all are equal.
+fn alpha1_candidates(a: f64, b: f64, c: f64, b1: f64, a2: f64, b2: f64) -> Vec<f64> {
+    let mut v = vec![];
+    if b2 != 0.0 {
+        v.push((c - b1 * a2) / b2);
+    }
+    if a2 != 0.0 {
+        v.push((b - b2 - b1) / a2);
+    }
+    v.push(a - a2);
+    v
+}
+
+/// The same for α₂, given α₁.
+fn alpha2_candidates(a: f64, b: f64, c: f64, a1: f64, b1: f64, b2: f64) -> Vec<f64> {
+    let mut v = vec![];
+    if b1 != 0.0 {
+        v.push((c - a1 * b2) / b1);
+    }
+    if a1 != 0.0 {
+        v.push((b - b1 - b2) / a1);
+    }
+    v.push(a - a1);
+    v
+}
+
+/// β₁β₂ = d: recompute the smaller |β| from the larger, which the sum/difference
+/// l₃ ± … gave without cancellation (TOMS 1010 §2.4).
+fn balance_betas(b1: f64, b2: f64, d: f64) -> (f64, f64) {
+    if b2.abs() < b1.abs() {
+        (b1, d / b1)
+    } else if b2.abs() > b1.abs() {
+        (d / b2, b2)
+    } else {
+        (b1, b2)
+    }
+}
+
+/// Case III of TOMS 1010: d₂ is zero to √ε relative to the terms it was computed from,
+/// so the d₂ = 0 factorization is tried as well.
+fn d2_near_zero(d2: f64, b: f64, p0: f64, l1: f64) -> bool {
+    d2.abs() <= EPS.sqrt() * ((2.0 * b / 3.0).abs() + p0.abs() + l1 * l1)
+}
+
 impl Solver for QuarticOdm {
     fn name(&self) -> &'static str {
         "quartic-odm"
@@ -386,18 +453,7 @@ pub(super) fn odm(k: &[f64]) -> Roots {
     let del2 = c - a * l3;
     let d2_0 = 2.0 * b / 3.0 - p0 - l1 * l1;
     let d3_0 = d - l3 * l3;
-    // Candidate (d2, l2) pairs (eqs. 18–20); keep the one with the least backward error.
-    let mut cands: Vec<(f64, f64)> = vec![];
-    if d2_0 != 0.0 {
-        cands.push((d2_0, del2 / (2.0 * d2_0)));
-    }
-    if del2 != 0.0 {
-        let l2 = 2.0 * d3_0 / del2;
-        if l2 != 0.0 {
-            cands.push((del2 / (2.0 * l2), l2));
-        }
-        cands.push((d2_0, l2));
-    }
+    let cands = ldlt_candidates(d2_0, del2, d3_0);
     let (d2, l2) = cands
         .iter()
         .copied()
@@ -414,12 +470,8 @@ pub(super) fn odm(k: &[f64]) -> Roots {
     let mut fact = if d2 < 0.0 {
         // Case I: real factors.
         let gam = (-d2).sqrt();
-        let (mut aq, mut bq, mut cq, mut dq) = (l1 + gam, l3 + gam * l2, l1 - gam, l3 - gam * l2);
-        if dq.abs() < bq.abs() {
-            dq = d / bq;
-        } else if dq.abs() > bq.abs() {
-            bq = d / dq;
-        }
+        let (mut aq, mut cq) = (l1 + gam, l1 - gam);
+        let (bq, dq) = balance_betas(l3 + gam * l2, l3 - gam * l2, d);
         let pick = |vals: Vec<f64>, f: &dyn Fn(f64) -> [f64; 4]| {
             vals.into_iter()
                 .map(|v| (v, err_abc(a, b, c, f(v))))
@@ -428,27 +480,11 @@ pub(super) fn odm(k: &[f64]) -> Roots {
         };
         let errmin;
         if aq.abs() < cq.abs() {
-            let mut v = vec![];
-            if dq != 0.0 {
-                v.push((c - bq * cq) / dq);
-            }
-            if cq != 0.0 {
-                v.push((b - dq - bq) / cq);
-            }
-            v.push(a - cq);
-            let (best, e) = pick(v, &|x| [x, bq, cq, dq]);
+            let (best, e) = pick(alpha1_candidates(a, b, c, bq, cq, dq), &|x| [x, bq, cq, dq]);
             aq = best;
             errmin = e;
         } else {
-            let mut v = vec![];
-            if bq != 0.0 {
-                v.push((c - aq * dq) / bq);
-            }
-            if aq != 0.0 {
-                v.push((b - bq - dq) / aq);
-            }
-            v.push(a - aq);
-            let (best, e) = pick(v, &|x| [aq, bq, x, dq]);
+            let (best, e) = pick(alpha2_candidates(a, b, c, aq, bq, dq), &|x| [aq, bq, x, dq]);
             cq = best;
             errmin = e;
         }
@@ -462,8 +498,7 @@ pub(super) fn odm(k: &[f64]) -> Roots {
         Fact::None
     };
     // Case III: d2 ≈ 0, try the d2 = 0 factorization and keep the better one.
-    let near_zero = (d2).abs() <= EPS.sqrt() * ((2.0 * b / 3.0).abs() + p0.abs() + l1 * l1);
-    if matches!(fact, Fact::None) || near_zero {
+    if matches!(fact, Fact::None) || d2_near_zero(d2, b, p0, l1) {
         let err0 = match &fact {
             Fact::Real(x, errmin) => rel(x[1] * x[3], d) + errmin,
             Fact::Complex(x) => err_abcd_complex(a, b, c, d, *x),
@@ -472,12 +507,7 @@ pub(super) fn odm(k: &[f64]) -> Roots {
         let d3 = d - l3 * l3;
         let (alt, err1) = if d3 <= 0.0 {
             let s = (-d3).sqrt();
-            let (mut bq1, mut dq1) = (l3 + s, l3 - s);
-            if dq1.abs() < bq1.abs() {
-                dq1 = d / bq1;
-            } else if dq1.abs() > bq1.abs() {
-                bq1 = d / dq1;
-            }
+            let (bq1, dq1) = balance_betas(l3 + s, l3 - s, d);
             let x = [l1, bq1, l1, dq1];
             (Fact::Real(x, 0.0), err_abcd(a, b, c, d, x))
         } else {
@@ -508,3 +538,7 @@ pub(super) fn odm(k: &[f64]) -> Roots {
     }
     to_roots(&z)
 }
+
+#[cfg(test)]
+#[path = "quartic_parts.rs"]
+mod parts;
