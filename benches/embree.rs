@@ -1,11 +1,13 @@
 //! Criterion benches of the Embree mesh oracle against the analytic intersection on the same
 //! rays: a 9 800-triangle sphere against the Hearn–Baker test, a 20 000-triangle torus against
-//! the origin-shifted quartic (`quartic-odm` and `roots-crate`).
+//! the origin-shifted quartic (`quartic-odm`, `roots-crate`, `interval`), with and without
+//! the bounding slab and cylinder cull.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use nalgebra::Vector3;
 use rand::SeedableRng;
 use surfbench::inputs::rays::random_ray;
+use surfbench::intersect::torus::{bounding_range, culled_roots};
 use surfbench::intersect::{sphere_geometric, torus_quartic, Ray};
 use surfbench::checks::embree::oracle::{first_hit, with_scene, Mesh};
 use surfbench::geom::parametric::Parametric;
@@ -89,7 +91,9 @@ fn bench(c: &mut Criterion) {
         })
     });
     embree_bench(&mut g, "torus", &torus_mesh, &rt);
-    for name in ["quartic-odm", "roots-crate"] {
+    // The torus fast path step by step: the shifted quartic alone, the cull alone (no
+    // solve), and cull + solve in the culled range, per solver.
+    for name in ["quartic-odm", "roots-crate", "interval"] {
         let s = by_name(name).expect("registered");
         g.bench_function(
             BenchmarkId::new(format!("torus-shifted/{name}"), "torus"),
@@ -98,15 +102,29 @@ fn bench(c: &mut Criterion) {
                     rt.iter()
                         .map(|r| {
                             let ts = -r.origin.dot(&r.dir) / r.dir.norm_squared();
-                            s.solve_exact_degree(&torus_quartic(1.0, 0.25, &r.at(ts), &r.dir))
-                                .real
-                                .len()
+                            // Checked, as the method and the culled path solve.
+                            s.solve(&torus_quartic(1.0, 0.25, &r.at(ts), &r.dir))
+                                .map_or(0, |x| x.real.len())
                         })
                         .sum::<usize>()
                 })
             },
         );
+        g.bench_function(BenchmarkId::new(format!("torus-culled/{name}"), "torus"), |b| {
+            b.iter(|| {
+                rt.iter()
+                    .map(|r| culled_roots(1.0, 0.25, black_box(r), s).map_or(0, |t| t.len()))
+                    .sum::<usize>()
+            })
+        });
     }
+    g.bench_function(BenchmarkId::new("torus-cull-only", "torus"), |b| {
+        b.iter(|| {
+            rt.iter()
+                .filter(|r| bounding_range(1.0, 0.25, black_box(r)).is_some())
+                .count()
+        })
+    });
     g.finish();
 }
 

@@ -56,7 +56,9 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
     let m = &s.model;
     let rays = surface_rays(ctx, s, spec);
     let methods = methods_for(m, &spec.methods, ctx.plugins);
-    let target = Target::of(m);
+    // F's f64 polynomial once per surface, not per ray (implicit-f64 composes it with each ray).
+    let poly = m.implicit.as_ref().and_then(|i| i.poly());
+    let target = Target::of(m).with_poly(poly.as_ref());
     let fams = crate::numeric::unique(rays.iter().map(|(_, t)| family(t)));
     let fam_index: Vec<usize> = rays.iter().map(|(_, t)| fams.iter().position(|f| *f == family(t)).unwrap_or(0)).collect();
     // One timing per (method, family): index k·|fams| + family.

@@ -97,7 +97,7 @@ pub fn methods_for(m: &Model, listed: &[Method], plugins: &[String]) -> Vec<Meth
 /// Solver-based methods need a degree their solver supports; other methods decide per ray.
 pub fn applies(m: &Method, degree: Option<usize>) -> bool {
     match m {
-        Method::Implicit(s) | Method::ImplicitF64(s) | Method::TorusShifted(s) => degree.is_none_or(|d| s.supports(d)),
+        Method::Implicit(s) | Method::ImplicitF64(s) | Method::TorusShifted(s) | Method::TorusCulled(s) => degree.is_none_or(|d| s.supports(d)),
         Method::Deformed(inner) => applies(inner, degree),
         _ => true,
     }

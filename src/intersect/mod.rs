@@ -8,6 +8,7 @@ pub mod defaults;
 pub mod external;
 mod parametric;
 pub mod precision;
+pub mod torus;
 
 use crate::geom::affine::Affine;
 use crate::numeric::certified::{expanded, CertifyError};
@@ -16,6 +17,7 @@ use crate::geom::implicit::Implicit;
 use crate::geom::surface::Model;
 use crate::geom::parametric::Parametric;
 use crate::solver::{by_name, registry, SolveError, Solver};
+use crate::numeric::poly::Poly3;
 use nalgebra::Vector3;
 
 pub use parametric::{locate, newton_hits, subdivision_hits};
@@ -90,6 +92,9 @@ pub enum Method {
     /// The torus quartic with the ray origin first moved to the point of closest approach
     /// to the torus centre, and the roots shifted back (as POV-Ray does).
     TorusShifted(&'static dyn Solver),
+    /// The same after a cull against the torus's bounding slab and cylinder, keeping the
+    /// roots inside them ([`torus::culled_roots`]).
+    TorusCulled(&'static dyn Solver),
     /// §3.3: intersect the ray L·M⁻¹ with the original surface by `inner`; t is preserved.
     Deformed(Box<Method>),
     /// §3.2: (S(u,v) − P)·N₁ = (S(u,v) − P)·N₂ = 0 by 2-D Newton from an 8 × 8 grid of seeds.
@@ -117,6 +122,7 @@ impl Method {
             Method::ImplicitF64(s) => format!("implicit-f64/{}", s.name()),
             Method::SphereGeometric => "sphere-geometric".into(),
             Method::TorusShifted(s) => format!("torus-shifted/{}", s.name()),
+            Method::TorusCulled(s) => format!("torus-culled/{}", s.name()),
             Method::Deformed(m) => format!("deformed:{}", m.name()),
             Method::ParametricNewton => "parametric-newton".into(),
             Method::ParametricSubdivision => "parametric-subdivision".into(),
@@ -140,6 +146,7 @@ impl Method {
                 "implicit" => Some(Method::Implicit(sv)),
                 "implicit-f64" => Some(Method::ImplicitF64(sv)),
                 "torus-shifted" => Some(Method::TorusShifted(sv)),
+                "torus-culled" => Some(Method::TorusCulled(sv)),
                 _ => None,
             };
         }
@@ -167,7 +174,7 @@ impl Method {
         let extra = crate::solver::extras();
         solvers.extend(extra.iter().map(|s| s.name()));
         format!(
-            "implicit/<solver>, implicit-f64/<solver>, torus-shifted/<solver>, sphere-geometric, deformed:<method>, \
+            "implicit/<solver>, implicit-f64/<solver>, torus-shifted/<solver>, torus-culled/<solver>, sphere-geometric, deformed:<method>, \
              parametric-newton, parametric-subdivision, sphere-trace, \
              sphere-<naive|stable|geometric>@<f32|f64|dd>, plugin:<name> (a [[plugin]] of the case){}; solvers: {}",
             external::extras().iter().filter(|x| !x.name().starts_with("plugin:")).map(|x| format!(", {}", x.name())).collect::<String>(),
@@ -287,6 +294,9 @@ pub struct Target<'a> {
     pub parametric: Option<&'a Parametric>,
     /// Length scale (for tolerances of iterative methods).
     pub scale: f64,
+    /// F of `implicit` as an f64 polynomial, built once by the caller for many rays
+    /// ([`Target::with_poly`]); None: `implicit-f64` builds it per ray.
+    pub poly: Option<&'a Poly3<f64>>,
 }
 
 impl<'a> Target<'a> {
@@ -296,7 +306,13 @@ impl<'a> Target<'a> {
             implicit: m.implicit.as_ref(),
             parametric: m.parametric.as_ref(),
             scale: m.scale,
+            poly: None,
         }
+    }
+
+    /// The same with F's f64 polynomial cached (from `Implicit::poly` of the same surface).
+    pub fn with_poly(self, poly: Option<&'a Poly3<f64>>) -> Target<'a> {
+        Target { poly, ..self }
     }
 }
 
@@ -317,10 +333,15 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
             let s = target
                 .implicit
                 .ok_or_else(|| na(method, "needs an implicit form"))?;
-            let p = s
-                .poly()
-                .ok_or_else(|| na(method, "needs a polynomial F"))?
-                .compose_line(ray.origin.into(), ray.dir.into());
+            let built;
+            let f = match target.poly {
+                Some(f) => f,
+                None => {
+                    built = s.poly().ok_or_else(|| na(method, "needs a polynomial F"))?;
+                    &built
+                }
+            };
+            let p = f.compose_line(ray.origin.into(), ray.dir.into());
             let r = solver.solve(in_range(&p.c)?)?;
             Ok(implicit_hits(s, ray, &r.real))
         }
@@ -358,6 +379,12 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
             }
             _ => Err(na(method, "needs a torus")),
         },
+        Method::TorusCulled(solver) => match target.implicit {
+            Some(s @ Implicit::Torus { major, minor }) => {
+                Ok(implicit_hits(s, ray, &torus::culled_roots(*major, *minor, ray, *solver)?))
+            }
+            _ => Err(na(method, "needs a torus")),
+        },
         Method::Deformed(inner) => {
             let (map, base_i, base_p): (&Affine, Option<&Implicit>, Option<&Parametric>) =
                 match (target.implicit, target.parametric) {
@@ -383,6 +410,7 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
                 implicit: base_i,
                 parametric: base_p,
                 scale: target.scale,
+                poly: None,
             };
             let hits = intersect(inner_target, &local, inner)?;
             // Step 3: R_i = L(t_i); normals by §2.3.

@@ -23,6 +23,7 @@ fn sphere_hits_in_closed_form() {
         implicit: Some(&s),
         parametric: Some(&p),
         scale: 1.0,
+        poly: None,
     };
     for m in [
         "implicit/quadratic-stable",
@@ -67,6 +68,7 @@ fn ellipsoid_direct_and_deformed_agree_with_closed_form() {
         implicit: Some(&e),
         parametric: Some(&ep),
         scale: 1.0,
+        poly: None,
     };
     for name in [
         "implicit/quadratic-stable",
@@ -96,6 +98,7 @@ fn torus_hits_match_the_certified_reference() {
         implicit: Some(&t),
         parametric: Some(&tp),
         scale: 0.25,
+        poly: None,
     };
     let r = ray([-3.0, 0.1, 0.05], [1.0, 0.0, 0.0]);
     let reference = reference_roots(&t, &r).unwrap().unwrap();
@@ -141,6 +144,7 @@ fn blend_sphere_trace_finds_the_nearest_hit() {
         implicit: Some(&b),
         parametric: None,
         scale: 0.5,
+        poly: None,
     };
     let r = ray([-3.0, 0.0, 0.0], [1.0, 0.0, 0.0]);
     let h = intersect(tgt, &r, &Method::SphereTrace).unwrap();
@@ -160,6 +164,7 @@ fn methods_refuse_surfaces_they_do_not_apply_to() {
         implicit: Some(&t),
         parametric: None,
         scale: 1.0,
+        poly: None,
     };
     let r = ray([-3.0, 0.0, 0.0], [1.0, 0.0, 0.0]);
     assert!(matches!(
@@ -208,6 +213,7 @@ fn torus_shift_handles_unnormalised_directions() {
         implicit: Some(&s),
         parametric: None,
         scale: 0.25,
+        poly: None,
     };
     let m = Method::TorusShifted(by_name("quartic-odm").unwrap());
     let o = [-3.0, 0.2, 0.1];
@@ -238,6 +244,7 @@ fn sphere_trace_gives_up_inside_and_far_away() {
         implicit: Some(&b),
         parametric: None,
         scale: 0.5,
+        poly: None,
     };
     // Started inside (F < 0): sphere tracing works from outside only.
     assert!(intersect(
@@ -281,6 +288,7 @@ fn torus_shift_keeps_far_rays_accurate() {
         implicit: Some(&s),
         parametric: None,
         scale: 0.25,
+        poly: None,
     };
     let m = Method::TorusShifted(by_name("quartic-odm").unwrap());
     let aim = Vector3::new(1.0, 0.05, 0.1);
@@ -311,4 +319,23 @@ fn hearn_baker_from_1e308_sees_misses_and_hits_beside_the_centre() {
     // And a tangent ray just outside, at 1 + 2⁻⁵⁰, misses.
     let z = 1.0 + 2f64.powi(-50);
     assert_eq!(sphere_geometric(&c, 1.0, &ray([1e300, 0.0, z], [-1.0, 0.0, 0.0])), Vec::<f64>::new());
+}
+
+#[test]
+fn a_cached_polynomial_gives_the_same_hits_bit_for_bit() {
+    // implicit-f64 with F's polynomial built once (Target::with_poly) against building it per ray.
+    let s = Implicit::Torus { major: 1.0, minor: 0.25 };
+    let poly = s.poly();
+    let plain = Target { implicit: Some(&s), parametric: None, scale: 1.0, poly: None };
+    let cached = plain.with_poly(poly.as_ref());
+    let m = Method::parse("implicit-f64/quartic-odm").unwrap();
+    let mut hits = 0;
+    for k in 0..200 {
+        let a = k as f64 * 0.031;
+        let r = ray([-3.0, a.sin() * 0.9, a.cos() * 0.2], [1.0, 0.01 * a, -0.02]);
+        let (x, y) = (intersect(plain, &r, &m).unwrap(), intersect(cached, &r, &m).unwrap());
+        assert_eq!(x.iter().map(|h| h.t.to_bits()).collect::<Vec<_>>(), y.iter().map(|h| h.t.to_bits()).collect::<Vec<_>>());
+        hits += x.len();
+    }
+    assert!(hits > 100, "{hits}");
 }

@@ -118,7 +118,7 @@ fn analytic_method(m: &Model) -> Method {
         (_, Some(Implicit::Sphere { .. })) => "deformed:sphere-geometric",
         (_, Some(Implicit::Torus { .. })) => "deformed:torus-shifted/quartic-odm",
         (Some(Implicit::Sphere { .. }), _) => "sphere-geometric",
-        (Some(Implicit::Torus { .. }), _) => "torus-shifted/quartic-odm",
+        (Some(Implicit::Torus { .. }), _) => "torus-culled/quartic-odm",
         _ => "implicit-f64/sturm-bisect",
     };
     Method::parse(name).expect("valid method name")
@@ -190,14 +190,8 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
         (Implicit::Torus { major, minor }, None) => {
             let solver = crate::solver::by_name("quartic-odm").expect("registered");
             for ray in &rays {
-                let ts = -ray.origin.dot(&ray.dir) / ray.dir.norm_squared();
-                let c = crate::intersect::torus_quartic(*major, *minor, &ray.at(ts), &ray.dir);
-                sink += solver
-                    .solve_exact_degree(&c)
-                    .real
-                    .first()
-                    .copied()
-                    .unwrap_or(0.0);
+                let ts = crate::intersect::torus::culled_roots(*major, *minor, ray, solver);
+                sink += ts.ok().and_then(|t| t.first().copied()).unwrap_or(0.0);
             }
         }
         _ => {

@@ -1,0 +1,169 @@
+//! The torus ray's fast path (§3.1 on the torus (x² + y² + z² + R² − r²)² = 4R²(x² + y²)):
+//! cull against the bounding slab |z| ≤ r and the cylinder x² + y² ≤ (R + r)² before the
+//! quartic is composed, then solve the origin-shifted quartic and keep the roots in the
+//! range the cull left.
+//!
+//! Every point of the torus lies in the slab and in the cylinder, so the cull loses no hit
+//! when its range is computed exactly; it is computed with the cylinder's radius and the
+//! slab's half-height enlarged by [`PAD`] (relative) and the cylinder's chord by the
+//! cancellation-free distance of the axis to the line (as the Hearn–Baker sphere test), so
+//! rounding does not cut a grazing hit off either.
+
+use super::{torus_quartic, Ray};
+use crate::solver::Solver;
+use nalgebra::Vector3;
+
+/// Relative enlargement of the bounding slab and cylinder: 1e-9, far above the few ulps of
+/// rounding in the range computation, far below anything that would change what is culled.
+pub const PAD: f64 = 1e-9;
+
+/// The part [lo, hi] of the ray's [t_min, t_max] inside the torus's slab and cylinder, or
+/// None when the ray misses them. Lengths and the direction are first scaled by powers of
+/// two (exact), and the chord's discriminant by a second one, as in
+/// [`super::sphere_geometric`], so no square over- or underflows at any scene scale.
+pub fn bounding_range(major: f64, minor: f64, ray: &Ray) -> Option<(f64, f64)> {
+    use crate::numeric::{exponent, pow2};
+    let (size, dm) = (ray.origin.amax().max(major + minor), ray.dir.amax());
+    // Between 1e±90 nothing squared here leaves the range: no scaling (the common case).
+    let safe = |x: f64| (1e-90..=1e90).contains(&x);
+    let (p, q) = if safe(size) && safe(dm) && safe(major + minor) {
+        (0, 0)
+    } else {
+        (exponent(size), if dm > 0.0 { exponent(dm) } else { 0 })
+    };
+    let o = ray.origin.map(|x| pow2(x, -p));
+    let d = ray.dir.map(|x| pow2(x, -q));
+    // In the scaled units the ray is o + τ d with τ = t·2^(q−p).
+    let (mut lo, mut hi) = (pow2(ray.t_min, q - p), pow2(ray.t_max, q - p));
+    // Slab |z| ≤ r.
+    let h = pow2(minor, -p) * (1.0 + PAD);
+    if d.z == 0.0 {
+        if o.z.abs() > h {
+            return None;
+        }
+    } else {
+        let (a, b) = ((-h - o.z) / d.z, (h - o.z) / d.z);
+        lo = lo.max(a.min(b));
+        hi = hi.min(a.max(b));
+    }
+    // Cylinder x² + y² ≤ ρ², ρ = (R + r)(1 + PAD): with a = |d_xy|², b′ = −o_xy·d_xy, the
+    // chord is b′/a ± √((ρ² − |perp|²)/a), perp = o_xy + d_xy b′/a (no cancellation).
+    let rho = pow2(major + minor, -p) * (1.0 + PAD);
+    let a = d.x * d.x + d.y * d.y;
+    if a == 0.0 {
+        let s = exponent(o.x.abs().max(o.y.abs()).max(rho));
+        let (x, y, r) = (pow2(o.x, -s), pow2(o.y, -s), pow2(rho, -s));
+        if x * x + y * y > r * r {
+            return None;
+        }
+    } else {
+        let bp = -(o.x * d.x + o.y * d.y);
+        let (px, py) = (o.x + d.x * (bp / a), o.y + d.y * (bp / a));
+        let s = if p == 0 && q == 0 { 0 } else { exponent(px.abs().max(py.abs()).max(rho)) };
+        let (x, y, r) = (pow2(px, -s), pow2(py, -s), pow2(rho, -s));
+        let disc = r * r - (x * x + y * y);
+        if disc < 0.0 {
+            return None;
+        }
+        let half = pow2((disc / a).sqrt(), s);
+        let mid = bp / a;
+        lo = lo.max(mid - half);
+        hi = hi.min(mid + half);
+    }
+    (lo <= hi).then(|| (pow2(lo, p - q), pow2(hi, p - q)))
+}
+
+/// The hits' t values in the ray's range, ascending: cull, shift the origin to the point of
+/// closest approach to the torus centre, compose the quartic, solve in the culled range,
+/// shift back.
+pub fn culled_roots(major: f64, minor: f64, ray: &Ray, solver: &dyn Solver) -> Result<Vec<f64>, super::IntersectError> {
+    let Some((lo, hi)) = bounding_range(major, minor, ray) else {
+        return Ok(vec![]);
+    };
+    let ts = -ray.origin.dot(&ray.dir) / ray.dir.norm_squared();
+    let o: Vector3<f64> = ray.at(ts);
+    let c = torus_quartic(major, minor, &o, &ray.dir);
+    // Solve for the roots in the shifted range only (the interval solver searches just
+    // there; the others solve and drop the rest), widened by an ulp of the shift so the
+    // subtraction's rounding cannot drop a root at an end; the exact filter follows.
+    let slack = f64::EPSILON * ts.abs();
+    let r = solver.solve_in(super::in_range(&c)?, lo - ts - slack, hi - ts + slack)?;
+    Ok(r.real.iter().map(|t| t + ts).filter(|t| *t >= lo && *t <= hi).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solver::by_name;
+    use rand::{Rng, SeedableRng};
+
+    fn ray(o: [f64; 3], d: [f64; 3]) -> Ray {
+        Ray { origin: o.into(), dir: d.into(), t_min: 0.0, t_max: f64::INFINITY }
+    }
+
+    #[test]
+    fn the_cull_loses_no_hit_of_the_unculled_path() {
+        // Random rays through the torus's bounding sphere, and rays grazing its top (z = r,
+        // tangent to the circle of radius R there) and its outer equator: every root the
+        // shifted quartic finds in [0, ∞) is found after the cull too, bit for bit.
+        let odm = by_name("quartic-odm").unwrap();
+        let (big, small) = (1.0, 0.25);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut rays: Vec<Ray> = (0..4000)
+            .map(|_| {
+                let (o, d) = crate::inputs::rays::random_ray(&mut rng, 1.25);
+                Ray { origin: o, dir: d, t_min: 0.0, t_max: f64::INFINITY }
+            })
+            .collect();
+        for k in 0..200 {
+            let x: f64 = rng.gen_range(-1.2..1.2);
+            rays.push(ray([x, -3.0, small], [0.0, 1.0, 0.0]));
+            rays.push(ray([-3.0, 0.0, (k as f64 / 200.0 - 0.5) * 0.5], [1.0, 0.0, 0.0]));
+            rays.push(ray([big + small, -3.0, 0.0], [0.0, 1.0, 1e-3 * (k as f64 - 100.0)]));
+        }
+        let mut hits = 0;
+        for r in &rays {
+            let ts = -r.origin.dot(&r.dir) / r.dir.norm_squared();
+            let c = torus_quartic(big, small, &r.at(ts), &r.dir);
+            let want: Vec<f64> = odm.solve(&c).unwrap().real.iter().map(|t| t + ts).filter(|t| *t >= 0.0).collect();
+            let got = culled_roots(big, small, r, odm).unwrap();
+            assert_eq!(got, want, "ray {:?} + t {:?}", r.origin, r.dir);
+            hits += usize::from(!got.is_empty());
+        }
+        assert!(hits > 1000, "the rays must hit: {hits}");
+    }
+
+    #[test]
+    fn rays_outside_the_slab_or_the_cylinder_are_culled() {
+        assert_eq!(bounding_range(1.0, 0.25, &ray([0.0, 0.0, 0.3], [1.0, 0.0, 0.0])), None);
+        assert_eq!(bounding_range(1.0, 0.25, &ray([1.3, 0.0, 0.0], [0.0, 0.0, 1.0])), None);
+        assert_eq!(bounding_range(1.0, 0.25, &ray([-3.0, 1.3, 0.0], [1.0, 0.0, 0.0])), None);
+        // Behind the origin: the range ends before t_min.
+        assert_eq!(bounding_range(1.0, 0.25, &ray([3.0, 0.0, 0.0], [1.0, 0.0, 0.0])), None);
+        // Through the hole along the axis: in the cylinder, in the slab for |t − 3| ≤ r.
+        let (lo, hi) = bounding_range(1.0, 0.25, &ray([0.0, 0.0, 3.0], [0.0, 0.0, -1.0])).unwrap();
+        assert!((lo - 2.75).abs() < 1e-8 && (hi - 3.25).abs() < 1e-8, "{lo} {hi}");
+    }
+
+    #[test]
+    fn the_cull_scales_with_the_scene() {
+        // The same rays at scales 2^±k (exact): the range scales with them, at 1e±300 too,
+        // and with directions of length 1e±150.
+        let base = ray([-3.0, 0.4, 0.1], [1.0, 0.05, -0.02]);
+        let (lo, hi) = bounding_range(1.0, 0.25, &base).unwrap();
+        for k in [-1000, -500, -200, 200, 500, 1000] {
+            for dk in [-500, 0, 500] {
+                let r = Ray {
+                    origin: base.origin.map(|x| crate::numeric::pow2(x, k)),
+                    dir: base.dir.map(|x| crate::numeric::pow2(x, dk)),
+                    t_min: 0.0,
+                    t_max: f64::INFINITY,
+                };
+                let (big, small) = (crate::numeric::pow2(1.0, k), crate::numeric::pow2(0.25, k));
+                let got = bounding_range(big, small, &r).unwrap_or_else(|| panic!("2^{k}, |d| 2^{dk}: culled"));
+                let want = (crate::numeric::pow2(lo, k - dk), crate::numeric::pow2(hi, k - dk));
+                assert_eq!(got, want, "2^{k}, |d| 2^{dk}");
+            }
+        }
+    }
+}
