@@ -1,7 +1,6 @@
 //! The torus ray's fast path (§3.1 on the torus (x² + y² + z² + R² − r²)² = 4R²(x² + y²)):
 //! cull against the bounding slab |z| ≤ r and the cylinder x² + y² ≤ (R + r)² before the
-//! quartic is composed, then solve the origin-shifted quartic and keep the roots in the
-//! range the cull left.
+//! quartic is composed, then solve the origin-shifted quartic near the range the cull left.
 //!
 //! Every point of the torus lies in the slab and in the cylinder, so the cull loses no hit
 //! when its range is computed exactly; it is computed with the cylinder's radius and the
@@ -74,7 +73,7 @@ pub fn bounding_range(major: f64, minor: f64, ray: &Ray) -> Option<(f64, f64)> {
 }
 
 /// The hits' t values in the ray's range, ascending: cull, shift the origin to the point of
-/// closest approach to the torus centre, compose the quartic, solve in the culled range,
+/// closest approach to the torus centre, compose the quartic, solve near the culled range,
 /// shift back.
 pub fn culled_roots(major: f64, minor: f64, ray: &Ray, solver: &dyn Solver) -> Result<Vec<f64>, super::IntersectError> {
     let Some((lo, hi)) = bounding_range(major, minor, ray) else {
@@ -83,12 +82,15 @@ pub fn culled_roots(major: f64, minor: f64, ray: &Ray, solver: &dyn Solver) -> R
     let ts = -ray.origin.dot(&ray.dir) / ray.dir.norm_squared();
     let o: Vector3<f64> = ray.at(ts);
     let c = torus_quartic(major, minor, &o, &ray.dir);
-    // Solve for the roots in the shifted range only (the interval solver searches just
-    // there; the others solve and drop the rest), widened by an ulp of the shift so the
-    // subtraction's rounding cannot drop a root at an end; the exact filter follows.
-    let slack = f64::EPSILON * ts.abs();
-    let r = solver.solve_in(super::in_range(&c)?, lo - ts - slack, hi - ts + slack)?;
-    Ok(r.real.iter().map(|t| t + ts).filter(|t| *t >= lo && *t <= hi).collect())
+    // Solve for the roots near the culled range only (the interval solver searches just
+    // there; the others solve and drop the rest). The cull decides only whether the ray can
+    // hit: a root is kept wherever the solver puts it in [t_min, t_max], since a computed
+    // root may lie outside the exact range by the solver's own error (seen on a tube of
+    // radius 1e-5, whose roots ±r came back a few 1e-9 outside ±r(1 + PAD)). The search range
+    // is the culled one widened by its own width on each side, plus an ulp of the shift.
+    let w = (hi - lo) + f64::EPSILON * ts.abs();
+    let r = solver.solve_in(super::in_range(&c)?, lo - ts - w, hi - ts + w)?;
+    Ok(r.real.iter().map(|t| t + ts).filter(|t| *t >= ray.t_min && *t <= ray.t_max).collect())
 }
 
 #[cfg(test)]
@@ -143,6 +145,21 @@ mod tests {
         // Through the hole along the axis: in the cylinder, in the slab for |t − 3| ≤ r.
         let (lo, hi) = bounding_range(1.0, 0.25, &ray([0.0, 0.0, 3.0], [0.0, 0.0, -1.0])).unwrap();
         assert!((lo - 2.75).abs() < 1e-8 && (hi - 3.25).abs() < 1e-8, "{lo} {hi}");
+    }
+
+    #[test]
+    fn a_thin_tube_keeps_roots_the_solver_puts_just_outside_the_slab() {
+        // Down the tube centre of a torus with r = R·1e-5: the hits z = ±r are found with
+        // an error far above PAD·r; the unculled path keeps them, so must the culled one.
+        let odm = by_name("quartic-odm").unwrap();
+        for (big, small, z0) in [(1.0, 1e-5, 3.0000948), (1.0, 10f64.powf(-4.5), 3.0001)] {
+            let r = ray([big, 0.0, z0], [0.0, 0.0, -1.0]);
+            let ts = -r.origin.dot(&r.dir) / r.dir.norm_squared();
+            let c = torus_quartic(big, small, &r.at(ts), &r.dir);
+            let want: Vec<f64> = odm.solve(&c).unwrap().real.iter().map(|t| t + ts).filter(|t| *t >= 0.0).collect();
+            assert_eq!(want.len(), 2, "{want:?}");
+            assert_eq!(culled_roots(big, small, &r, odm).unwrap(), want);
+        }
     }
 
     #[test]
