@@ -191,7 +191,20 @@ pub const POINT_ON_SURFACE: Tolerance = Tolerance {
 };
 
 /// Every entry, for the report and `surfbench tolerances`.
+/// A solver is at the conditioning floor on a polynomial when each root is within this
+/// many floors (plus as many ulps) of the certified one ([`crate::checks::roots::floors`]).
+pub const SOLVER_FLOOR: Tolerance = Tolerance {
+    name: "solver-floor",
+    value: 16.0,
+    reason: "the floor is the forward error that a backward error of one rounding per \
+             coefficient allows (ε·cond(t), or (m!·ε·Σ|cᵢ||t|ⁱ/|p⁽ᵐ⁾(t)|)^(1/m) for a root of \
+             multiplicity m); a backward-stable solver's backward error is a small multiple of \
+             n·ε, so 16 floors + 16 ulps admits degrees up to ~16 at that constant while an \
+             iteration that stops early (a fixed x-tolerance of 1e-12) is off by 1e3 or more",
+};
+
 pub const TABLE: &[Tolerance] = &[
+    SOLVER_FLOOR,
     NORMAL_EXACT,
     NORMAL_FD,
     CURVATURE_EXACT,

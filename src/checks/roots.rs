@@ -58,6 +58,68 @@ pub fn compare(found: &[f64], reference: &[f64], scale: f64) -> RootErrors {
     }
 }
 
+/// The conditioning floor of each reference root: the relative forward error that a
+/// backward error of ε·Σ|cᵢ||t|ⁱ (one rounding of each coefficient) allows. For a root of
+/// multiplicity m (m equal entries of `reference`), (m!·ε·Σ|cᵢ||t|ⁱ / |p⁽ᵐ⁾(t)|)^(1/m) / |t|;
+/// for m = 1 that is ε·cond(t). ∞ where the derivative vanishes in f64.
+pub fn floors(c: &[f64], reference: &[f64]) -> Vec<f64> {
+    use crate::numeric::poly::horner_d;
+    let mut out = Vec::with_capacity(reference.len());
+    let mut i = 0;
+    while i < reference.len() {
+        let t = reference[i];
+        let m = reference[i..].iter().take_while(|x| **x == t).count();
+        // The m-th derivative's coefficients, divided by m! (binomial weights, exact in f64
+        // for the degrees solved here).
+        let dm: Vec<f64> = (m..c.len())
+            .map(|k| {
+                c[k] * (0..m)
+                    .map(|j| (k - j) as f64 / (m - j) as f64)
+                    .product::<f64>()
+            })
+            .collect();
+        let abs: Vec<f64> = c.iter().map(|x| x.abs()).collect();
+        let (mag, _) = horner_d(&abs, t.abs());
+        let (pm, _) = horner_d(&dm, t);
+        let f =
+            (f64::EPSILON * mag / pm.abs()).powf(1.0 / m as f64) / t.abs().max(f64::MIN_POSITIVE);
+        out.extend(std::iter::repeat_n(
+            if f.is_nan() { f64::INFINITY } else { f },
+            m,
+        ));
+        i += m;
+    }
+    out
+}
+
+/// Whether `found` is at the conditioning floor: every reference root has its own found
+/// root (real, or a complex one: a rounded multiple root may come out as a pair) within
+/// [`crate::tolerance::SOLVER_FLOOR`] floors plus as many ulps, and no found real root is
+/// left over.
+pub fn at_floor(found: &crate::solver::Roots, c: &[f64], reference: &[f64]) -> bool {
+    let k = crate::tolerance::SOLVER_FLOOR.value;
+    let fl = floors(c, reference);
+    let cands: Vec<(f64, f64, bool)> = found
+        .real
+        .iter()
+        .map(|x| (*x, 0.0, true))
+        .chain(found.complex.iter().map(|z| (z.0, z.1, false)))
+        .collect();
+    let mut used = vec![false; cands.len()];
+    for (r, f) in reference.iter().zip(&fl) {
+        let tol = (k * f + k * f64::EPSILON) * r.abs().max(f64::MIN_POSITIVE);
+        let dist = |z: &(f64, f64, bool)| (z.0 - r).hypot(z.1);
+        let best = (0..cands.len())
+            .filter(|i| !used[*i])
+            .min_by(|a, b| dist(&cands[*a]).total_cmp(&dist(&cands[*b])));
+        match best {
+            Some(i) if dist(&cands[i]) <= tol => used[i] = true,
+            _ => return false,
+        }
+    }
+    cands.iter().zip(&used).all(|(z, u)| *u || !z.2)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -70,5 +132,59 @@ mod tests {
         assert!(!e.count_ok && e.missed == 1 && e.max_rel.is_infinite());
         let e = compare(&[1.0, 5.0], &[1.0], 0.0);
         assert_eq!((e.missed, e.spurious), (0, 1));
+    }
+
+    #[test]
+    fn floors_of_simple_and_multiple_roots() {
+        use crate::solver::Roots;
+        // (t − 1)(t − 2) = t² − 3t + 2: cond(1) = (1 + 3 + 2)/(|p′(1)|·1) = 6, cond(2) = (4 + 6 + 2)/(1·2) = 6.
+        let c = [2.0, -3.0, 1.0];
+        let f = floors(&c, &[1.0, 2.0]);
+        assert!(
+            (f[0] - 6.0 * f64::EPSILON).abs() < 1e-30 && (f[1] - 6.0 * f64::EPSILON).abs() < 1e-30,
+            "{f:?}"
+        );
+        // (t − 1)² = t² − 2t + 1: m = 2, p″/2! = 1, Σ|c| = 4: floor √(4ε).
+        let f = floors(&[1.0, -2.0, 1.0], &[1.0, 1.0]);
+        assert!(
+            (f[0] - (4.0 * f64::EPSILON).sqrt()).abs() < 1e-20 && f[0] == f[1],
+            "{f:?}"
+        );
+        // A double root found as a complex pair within the floor is at the floor; a far one is not.
+        let pair = Roots {
+            real: vec![],
+            complex: vec![(1.0, 1e-9), (1.0, -1e-9)],
+        };
+        assert!(at_floor(&pair, &[1.0, -2.0, 1.0], &[1.0, 1.0]));
+        let far = Roots {
+            real: vec![1.0 + 1e-6, 1.0 - 1e-6],
+            complex: vec![],
+        };
+        assert!(!at_floor(&far, &[1.0, -2.0, 1.0], &[1.0, 1.0]));
+        // A simple root off by 100 floors is not; a leftover real root is not.
+        assert!(at_floor(
+            &Roots {
+                real: vec![1.0, 2.0],
+                complex: vec![]
+            },
+            &c,
+            &[1.0, 2.0]
+        ));
+        assert!(!at_floor(
+            &Roots {
+                real: vec![1.0 + 600.0 * f64::EPSILON, 2.0],
+                complex: vec![]
+            },
+            &c,
+            &[1.0, 2.0]
+        ));
+        assert!(!at_floor(
+            &Roots {
+                real: vec![1.0, 2.0, 3.0],
+                complex: vec![]
+            },
+            &c,
+            &[1.0, 2.0]
+        ));
     }
 }

@@ -46,8 +46,11 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem]) -> O
     let (mut wrong, mut missed, mut spurious) = (0, 0, 0);
     let polys: Vec<&[f64]> = problems.iter().map(|p| p.coeffs.as_slice()).collect();
     let solved = s.solve_batch(&polys);
+    let mut off_floor = 0;
     for (p, r) in problems.iter().zip(solved) {
-        let found = r.map(|r| r.real).unwrap_or_default();
+        let roots = r.unwrap_or_default();
+        off_floor += usize::from(!crate::checks::roots::at_floor(&roots, &p.coeffs, &p.reference));
+        let found = roots.real;
         let e = compare(&found, &p.reference, 0.0);
         errs.push(e.max_rel);
         wrong += (!e.count_ok) as usize;
@@ -70,6 +73,7 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem]) -> O
         wrong_count: wrong,
         missed,
         spurious,
+        off_floor,
         nominal_err_max: if nominal.is_empty() {
             f64::NAN
         } else {

@@ -113,6 +113,73 @@ pub fn generate(family: SolverFamily, n: usize, seed: u64) -> Vec<Problem> {
                 s.sort_by(f64::total_cmp);
                 certify(from_roots(&r), Some(s))
             }
+            SolverFamily::Wilkinson10 | SolverFamily::Wilkinson20 => {
+                let n = if family == SolverFamily::Wilkinson10 {
+                    10
+                } else {
+                    20
+                };
+                // Scaled by 2^j (exact) and mirrored at random: the same conditioning at
+                // every scale and sign.
+                let s =
+                    2f64.powi(rng.gen_range(-8..=8)) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
+                let r: Vec<f64> = (1..=n).map(|k| k as f64 * s).collect();
+                let mut sorted = r.clone();
+                sorted.sort_by(f64::total_cmp);
+                certify(from_roots(&r), Some(sorted))
+            }
+            SolverFamily::Mignotte => {
+                let n = rng.gen_range(5..=10usize);
+                let a = rng.gen_range(3..=20) as f64;
+                // tⁿ − 2(a t − 1)² = tⁿ − 2a²t² + 4a t − 2.
+                let mut c = vec![0.0; n + 1];
+                c[n] = 1.0;
+                c[2] -= 2.0 * a * a;
+                c[1] += 4.0 * a;
+                c[0] -= 2.0;
+                certify(c, None)
+            }
+            SolverFamily::WideRange => {
+                let (m, span) = if rng.gen_bool(0.5) { (3, 100) } else { (4, 75) };
+                let mut ks: Vec<i32> = vec![];
+                while ks.len() < m {
+                    let k = rng.gen_range(-span..=span);
+                    if !ks.contains(&k) {
+                        ks.push(k);
+                    }
+                }
+                let r: Vec<f64> = ks
+                    .iter()
+                    .map(|k| 10f64.powi(*k) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 })
+                    .collect();
+                certify(from_roots(&r), None)
+            }
+            SolverFamily::Repeated => {
+                let a = rng.gen_range(-16..=16) as f64 / 8.0;
+                let b = loop {
+                    let b = rng.gen_range(-16..=16) as f64 / 8.0;
+                    if b != a {
+                        break b;
+                    }
+                };
+                let (m, k) = (rng.gen_range(2..=4), rng.gen_range(1..=3));
+                let r: Vec<f64> = std::iter::repeat_n(a, m)
+                    .chain(std::iter::repeat_n(b, k))
+                    .collect();
+                let mut sorted = r.clone();
+                sorted.sort_by(f64::total_cmp);
+                certify(from_roots(&r), Some(sorted))
+            }
+            SolverFamily::Kahan => {
+                // a (t − r₁)(t − r₂), r = 1 + δ, δ ~ 1e-8, a ~ 1e8 (Kahan's 94906265.625 t² −
+                // 189812534 t + 94906268.375 is one such): b² − 4ac cancels to ~1e-16 of b².
+                let a = (rng.gen_range(1e7..1e8f64) * 8.0).round() / 8.0;
+                let (r1, r2) = (
+                    1.0 + rng.gen_range(-1e-8..1e-8),
+                    1.0 + rng.gen_range(-1e-8..1e-8),
+                );
+                certify(vec![a * r1 * r2, -a * (r1 + r2), a], None)
+            }
         };
         if let Some(p) = p {
             out.push(p);

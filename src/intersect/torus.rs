@@ -58,7 +58,11 @@ pub fn bounding_range(major: f64, minor: f64, ray: &Ray) -> Option<(f64, f64)> {
     } else {
         let bp = -(o.x * d.x + o.y * d.y);
         let (px, py) = (o.x + d.x * (bp / a), o.y + d.y * (bp / a));
-        let s = if p == 0 && q == 0 { 0 } else { exponent(px.abs().max(py.abs()).max(rho)) };
+        let s = if p == 0 && q == 0 {
+            0
+        } else {
+            exponent(px.abs().max(py.abs()).max(rho))
+        };
         let (x, y, r) = (pow2(px, -s), pow2(py, -s), pow2(rho, -s));
         let disc = r * r - (x * x + y * y);
         if disc < 0.0 {
@@ -75,7 +79,12 @@ pub fn bounding_range(major: f64, minor: f64, ray: &Ray) -> Option<(f64, f64)> {
 /// The hits' t values in the ray's range, ascending: cull, shift the origin to the point of
 /// closest approach to the torus centre, compose the quartic, solve near the culled range,
 /// shift back.
-pub fn culled_roots(major: f64, minor: f64, ray: &Ray, solver: &dyn Solver) -> Result<Vec<f64>, super::IntersectError> {
+pub fn culled_roots(
+    major: f64,
+    minor: f64,
+    ray: &Ray,
+    solver: &dyn Solver,
+) -> Result<Vec<f64>, super::IntersectError> {
     let Some((lo, hi)) = bounding_range(major, minor, ray) else {
         return Ok(vec![]);
     };
@@ -90,7 +99,11 @@ pub fn culled_roots(major: f64, minor: f64, ray: &Ray, solver: &dyn Solver) -> R
     // is the culled one widened by its own width on each side, plus an ulp of the shift.
     let w = (hi - lo) + f64::EPSILON * ts.abs();
     let r = solver.solve_in(super::in_range(&c)?, lo - ts - w, hi - ts + w)?;
-    Ok(r.real.iter().map(|t| t + ts).filter(|t| *t >= ray.t_min && *t <= ray.t_max).collect())
+    Ok(r.real
+        .iter()
+        .map(|t| t + ts)
+        .filter(|t| *t >= ray.t_min && *t <= ray.t_max)
+        .collect())
 }
 
 #[cfg(test)]
@@ -100,7 +113,12 @@ mod tests {
     use rand::{Rng, SeedableRng};
 
     fn ray(o: [f64; 3], d: [f64; 3]) -> Ray {
-        Ray { origin: o.into(), dir: d.into(), t_min: 0.0, t_max: f64::INFINITY }
+        Ray {
+            origin: o.into(),
+            dir: d.into(),
+            t_min: 0.0,
+            t_max: f64::INFINITY,
+        }
     }
 
     #[test]
@@ -114,20 +132,38 @@ mod tests {
         let mut rays: Vec<Ray> = (0..4000)
             .map(|_| {
                 let (o, d) = crate::inputs::rays::random_ray(&mut rng, 1.25);
-                Ray { origin: o, dir: d, t_min: 0.0, t_max: f64::INFINITY }
+                Ray {
+                    origin: o,
+                    dir: d,
+                    t_min: 0.0,
+                    t_max: f64::INFINITY,
+                }
             })
             .collect();
         for k in 0..200 {
             let x: f64 = rng.gen_range(-1.2..1.2);
             rays.push(ray([x, -3.0, small], [0.0, 1.0, 0.0]));
-            rays.push(ray([-3.0, 0.0, (k as f64 / 200.0 - 0.5) * 0.5], [1.0, 0.0, 0.0]));
-            rays.push(ray([big + small, -3.0, 0.0], [0.0, 1.0, 1e-3 * (k as f64 - 100.0)]));
+            rays.push(ray(
+                [-3.0, 0.0, (k as f64 / 200.0 - 0.5) * 0.5],
+                [1.0, 0.0, 0.0],
+            ));
+            rays.push(ray(
+                [big + small, -3.0, 0.0],
+                [0.0, 1.0, 1e-3 * (k as f64 - 100.0)],
+            ));
         }
         let mut hits = 0;
         for r in &rays {
             let ts = -r.origin.dot(&r.dir) / r.dir.norm_squared();
             let c = torus_quartic(big, small, &r.at(ts), &r.dir);
-            let want: Vec<f64> = odm.solve(&c).unwrap().real.iter().map(|t| t + ts).filter(|t| *t >= 0.0).collect();
+            let want: Vec<f64> = odm
+                .solve(&c)
+                .unwrap()
+                .real
+                .iter()
+                .map(|t| t + ts)
+                .filter(|t| *t >= 0.0)
+                .collect();
             let got = culled_roots(big, small, r, odm).unwrap();
             assert_eq!(got, want, "ray {:?} + t {:?}", r.origin, r.dir);
             hits += usize::from(!got.is_empty());
@@ -137,14 +173,29 @@ mod tests {
 
     #[test]
     fn rays_outside_the_slab_or_the_cylinder_are_culled() {
-        assert_eq!(bounding_range(1.0, 0.25, &ray([0.0, 0.0, 0.3], [1.0, 0.0, 0.0])), None);
-        assert_eq!(bounding_range(1.0, 0.25, &ray([1.3, 0.0, 0.0], [0.0, 0.0, 1.0])), None);
-        assert_eq!(bounding_range(1.0, 0.25, &ray([-3.0, 1.3, 0.0], [1.0, 0.0, 0.0])), None);
+        assert_eq!(
+            bounding_range(1.0, 0.25, &ray([0.0, 0.0, 0.3], [1.0, 0.0, 0.0])),
+            None
+        );
+        assert_eq!(
+            bounding_range(1.0, 0.25, &ray([1.3, 0.0, 0.0], [0.0, 0.0, 1.0])),
+            None
+        );
+        assert_eq!(
+            bounding_range(1.0, 0.25, &ray([-3.0, 1.3, 0.0], [1.0, 0.0, 0.0])),
+            None
+        );
         // Behind the origin: the range ends before t_min.
-        assert_eq!(bounding_range(1.0, 0.25, &ray([3.0, 0.0, 0.0], [1.0, 0.0, 0.0])), None);
+        assert_eq!(
+            bounding_range(1.0, 0.25, &ray([3.0, 0.0, 0.0], [1.0, 0.0, 0.0])),
+            None
+        );
         // Through the hole along the axis: in the cylinder, in the slab for |t − 3| ≤ r.
         let (lo, hi) = bounding_range(1.0, 0.25, &ray([0.0, 0.0, 3.0], [0.0, 0.0, -1.0])).unwrap();
-        assert!((lo - 2.75).abs() < 1e-8 && (hi - 3.25).abs() < 1e-8, "{lo} {hi}");
+        assert!(
+            (lo - 2.75).abs() < 1e-8 && (hi - 3.25).abs() < 1e-8,
+            "{lo} {hi}"
+        );
     }
 
     #[test]
@@ -156,7 +207,14 @@ mod tests {
             let r = ray([big, 0.0, z0], [0.0, 0.0, -1.0]);
             let ts = -r.origin.dot(&r.dir) / r.dir.norm_squared();
             let c = torus_quartic(big, small, &r.at(ts), &r.dir);
-            let want: Vec<f64> = odm.solve(&c).unwrap().real.iter().map(|t| t + ts).filter(|t| *t >= 0.0).collect();
+            let want: Vec<f64> = odm
+                .solve(&c)
+                .unwrap()
+                .real
+                .iter()
+                .map(|t| t + ts)
+                .filter(|t| *t >= 0.0)
+                .collect();
             assert_eq!(want.len(), 2, "{want:?}");
             assert_eq!(culled_roots(big, small, &r, odm).unwrap(), want);
         }
@@ -177,8 +235,12 @@ mod tests {
                     t_max: f64::INFINITY,
                 };
                 let (big, small) = (crate::numeric::pow2(1.0, k), crate::numeric::pow2(0.25, k));
-                let got = bounding_range(big, small, &r).unwrap_or_else(|| panic!("2^{k}, |d| 2^{dk}: culled"));
-                let want = (crate::numeric::pow2(lo, k - dk), crate::numeric::pow2(hi, k - dk));
+                let got = bounding_range(big, small, &r)
+                    .unwrap_or_else(|| panic!("2^{k}, |d| 2^{dk}: culled"));
+                let want = (
+                    crate::numeric::pow2(lo, k - dk),
+                    crate::numeric::pow2(hi, k - dk),
+                );
                 assert_eq!(got, want, "2^{k}, |d| 2^{dk}");
             }
         }

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 /// The columns of `solvers.csv`.
-pub const COLUMNS: [&str; 14] = [
+pub const COLUMNS: [&str; 15] = [
     "case",
     "family",
     "solver",
@@ -15,6 +15,7 @@ pub const COLUMNS: [&str; 14] = [
     "wrong_count",
     "missed",
     "spurious",
+    "off_floor",
     "nominal_err_max",
     "pareto",
     "timing",
@@ -35,6 +36,10 @@ pub struct SolverRow {
     pub wrong_count: usize,
     pub missed: usize,
     pub spurious: usize,
+    /// Polynomials on which the solver is not at the conditioning floor
+    /// ([`crate::checks::roots::at_floor`]).
+    #[serde(default)]
+    pub off_floor: usize,
     /// Max relative error against the nominal roots (families built from roots), else NaN.
     pub nominal_err_max: f64,
     pub pareto: bool,

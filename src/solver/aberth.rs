@@ -6,10 +6,14 @@ use nalgebra::Complex;
 type C64 = Complex<f64>;
 
 /// All n roots at once: z_k ← z_k − w_k / (1 − w_k Σ_{j≠k} 1/(z_k − z_j)) with
-/// w_k = p(z_k)/p′(z_k), from starting points on a circle (radius |c₀/cₙ|^{1/n}, capped
-/// by Cauchy's bound, rotated off the real axis). A root stops moving once |p(z_k)| is
+/// w_k = p(z_k)/p′(z_k), from starting points on circles whose radii come from the Newton
+/// polygon of the coefficients (Bini 1996: the upper convex hull of (i, log|cᵢ|); an edge
+/// from i to j puts j − i points on the circle of radius |cᵢ/cⱼ|^{1/(j−i)}), so roots
+/// spread over 1e±100 each start near their own magnitude. A root stops moving once |p(z_k)| is
 /// within the rounding error of evaluating p there (4ε Σ|c_i||z_k|^i, a backward-error
-/// test) or its correction is below 4ε|z_k|; at most 500 sweeps. A root is reported real when |im z| ≤ 8ε·|z| (8 ulps), else complex.
+/// test) or its correction is below 4ε|z_k|; at most 500 sweeps. A root is reported real when |im z| ≤ 8ε·|z| (8 ulps), else complex;
+/// a real root is then polished by Newton steps evaluated in compensated Horner (Graillat's
+/// EFT, [`crate::numeric::eft`]), kept while they lower |p|.
 pub struct Aberth;
 
 fn eval(k: &[f64], z: C64) -> (C64, C64) {
@@ -21,6 +25,81 @@ fn eval(k: &[f64], z: C64) -> (C64, C64) {
     (p, d)
 }
 
+/// Starting points from the Newton polygon: for each edge (i, j) of the upper convex hull of
+/// (i, log₂|cᵢ|), j − i points on the circle of radius (|cᵢ|/|cⱼ|)^{1/(j−i)}, spread in angle
+/// and rotated off the real axis. A zero c₀ gives a hull starting at the first nonzero one.
+fn newton_polygon_start(k: &[f64]) -> Vec<C64> {
+    let n = k.len() - 1;
+    let pts: Vec<(usize, f64)> = (0..=n)
+        .filter(|&i| k[i] != 0.0)
+        .map(|i| (i, k[i].abs().log2()))
+        .collect();
+    // Upper hull (Andrew's monotone chain on increasing i).
+    let mut hull: Vec<(usize, f64)> = vec![];
+    for &p in &pts {
+        while hull.len() >= 2 {
+            let (a, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
+            let cross =
+                (b.0 as f64 - a.0 as f64) * (p.1 - a.1) - (b.1 - a.1) * (p.0 as f64 - a.0 as f64);
+            if cross >= 0.0 {
+                hull.pop();
+            } else {
+                break;
+            }
+        }
+        hull.push(p);
+    }
+    let mut z = Vec::with_capacity(n);
+    // Roots at 0 (c₀ = … = c_{i0−1} = 0): start them at a tiny radius.
+    let i0 = pts.first().map_or(0, |p| p.0);
+    for j in 0..i0 {
+        z.push(C64::from_polar(f64::MIN_POSITIVE.sqrt(), 0.4 + j as f64));
+    }
+    for w in hull.windows(2) {
+        let ((i, li), (j, lj)) = (w[0], w[1]);
+        let m = j - i;
+        let r = ((li - lj) / m as f64)
+            .exp2()
+            .clamp(f64::MIN_POSITIVE, f64::MAX.sqrt());
+        for q in 0..m {
+            z.push(C64::from_polar(
+                r,
+                2.0 * std::f64::consts::PI * (q as f64 + 0.5) / m as f64 + 0.4 + i as f64,
+            ));
+        }
+    }
+    z
+}
+
+/// Newton on a real root with p and p′ from compensated Horner: up to 4 steps, each kept
+/// only when it lowers |p(x)| and stays within `reach` of the start.
+fn polish_real(k: &[f64], x0: f64, reach: f64) -> f64 {
+    let mut x = x0;
+    use crate::numeric::eft::comp_horner;
+    let d: Vec<f64> = (1..k.len()).map(|i| k[i] * i as f64).collect();
+    let mut px = comp_horner(k, x);
+    for _ in 0..4 {
+        if px == 0.0 || d.is_empty() {
+            break;
+        }
+        let dp = comp_horner(&d, x);
+        let step = px / dp;
+        if !step.is_finite() {
+            break;
+        }
+        let y = x - step;
+        if (y - x0).abs() > reach {
+            break;
+        }
+        let py = comp_horner(k, y);
+        if py.abs() >= px.abs() {
+            break;
+        }
+        (x, px) = (y, py);
+    }
+    x
+}
+
 impl Solver for Aberth {
     fn name(&self) -> &'static str {
         "aberth"
@@ -30,17 +109,7 @@ impl Solver for Aberth {
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let n = k.len() - 1;
-        // A radius that adapts to the roots' scale: the geometric mean |c0/cn|^(1/n), capped by Cauchy.
-        let cb = super::cauchy_bound(k);
-        let gm = if k[0] != 0.0 {
-            (k[0] / k[n]).abs().powf(1.0 / n as f64)
-        } else {
-            cb / 2.0
-        };
-        let r = gm.min(cb).max(f64::MIN_POSITIVE);
-        let mut z: Vec<C64> = (0..n)
-            .map(|j| C64::from_polar(r, 2.0 * std::f64::consts::PI * j as f64 / n as f64 + 0.4))
-            .collect();
+        let mut z = newton_polygon_start(k);
         let mut done = vec![false; n];
         let abs_k: Vec<f64> = k.iter().map(|c| c.abs()).collect();
         for _ in 0..500 {
@@ -88,6 +157,17 @@ impl Solver for Aberth {
             } else {
                 complex.push((c.re, c.im));
             }
+        }
+        // Polish each real root, never further than a quarter of the way to its nearest
+        // neighbour among all the roots (two roots of a cluster must not merge).
+        let all: Vec<C64> = z.clone();
+        for x in real.iter_mut() {
+            let gap = all
+                .iter()
+                .map(|w| (w - *x).norm())
+                .filter(|d| *d > 0.0)
+                .fold(f64::INFINITY, f64::min);
+            *x = polish_real(k, *x, 0.25 * gap);
         }
         real.sort_by(f64::total_cmp);
         Roots { real, complex }

@@ -18,12 +18,22 @@ fn sorted(mut v: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     v
 }
 
+/// Each wanted root matched to its own found one within `tol` (by nearest unused: sorting
+/// both lists would pair 2 + 3i with 2.0000000000000004 − 3i).
 fn close(got: &[(f64, f64)], want: &[(f64, f64)], tol: f64) -> bool {
+    let mut used = vec![false; got.len()];
     got.len() == want.len()
-        && sorted(got.to_vec())
-            .iter()
-            .zip(sorted(want.to_vec()))
-            .all(|(g, w)| (g.0 - w.0).abs() <= tol && (g.1 - w.1).abs() <= tol)
+        && want.iter().all(|w| {
+            let d = |g: &(f64, f64)| (g.0 - w.0).abs().max((g.1 - w.1).abs());
+            let best = (0..got.len()).filter(|i| !used[*i]).min_by(|a, b| d(&got[*a]).total_cmp(&d(&got[*b])));
+            match best {
+                Some(i) if d(&got[i]) <= tol => {
+                    used[i] = true;
+                    true
+                }
+                _ => false,
+            }
+        })
 }
 
 #[test]

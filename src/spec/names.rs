@@ -27,6 +27,18 @@ pub enum SolverFamily {
     Clustered,
     CubicRealRoots,
     CubicRays,
+    /// Wilkinson's Π(t − k), k = 1..10 (exact integer coefficients), scaled by 2^j.
+    Wilkinson10,
+    /// The same to k = 20: the coefficients round (20! > 2⁵³), the classic ill-conditioned case.
+    Wilkinson20,
+    /// Mignotte-like tⁿ − 2(a t − 1)²: two real roots within ~a^−(n+2)/2 of 1/a.
+    Mignotte,
+    /// Three or four real roots of magnitudes 10^k, k spread over ±100 (±75 for four).
+    WideRange,
+    /// (t − a)^m (t − b)^k with dyadic a, b: exactly repeated roots, m, k ≤ 4.
+    Repeated,
+    /// Kahan's quadratics a t² + b t + c with b² ≈ 4ac: two roots 1e-8 apart near 1.
+    Kahan,
 }
 
 impl Named for SolverFamily {
@@ -38,6 +50,12 @@ impl Named for SolverFamily {
         SolverFamily::Clustered,
         SolverFamily::CubicRealRoots,
         SolverFamily::CubicRays,
+        SolverFamily::Wilkinson10,
+        SolverFamily::Wilkinson20,
+        SolverFamily::Mignotte,
+        SolverFamily::WideRange,
+        SolverFamily::Repeated,
+        SolverFamily::Kahan,
     ];
     fn name(self) -> &'static str {
         match self {
@@ -48,6 +66,12 @@ impl Named for SolverFamily {
             SolverFamily::Clustered => "clustered",
             SolverFamily::CubicRealRoots => "cubic-real-roots",
             SolverFamily::CubicRays => "cubic-rays",
+            SolverFamily::Wilkinson10 => "wilkinson-10",
+            SolverFamily::Wilkinson20 => "wilkinson-20",
+            SolverFamily::Mignotte => "mignotte",
+            SolverFamily::WideRange => "wide-range",
+            SolverFamily::Repeated => "repeated",
+            SolverFamily::Kahan => "kahan",
         }
     }
 }

@@ -90,7 +90,7 @@ pub fn solvers(r: &Results, plots: &[Plot]) -> Option<Section> {
     }
     let mut s = Section::new("Root solvers").para(vec![text("Every solver on the same seeded polynomials; errors are max relative root errors per polynomial against the certified roots of the f64 polynomial (∞ when the real-root count is wrong); p99 and median are statrs quantiles (Hyndman–Fan 8). ★ marks the Pareto front of median time against max error, a wrong, missed or spurious root counting as ∞ (the plots draw the front). `plugin:NAME` rows are the case's plugins (peers such as GSL, Boost.Math, numpy, or your own); a time marked \"process, not comparable\" includes a batch peer's process and is never on the front.")]);
     for f in crate::numeric::unique(rows.iter().map(|r| r.family.as_str())) {
-        let mut t = Table::new(&["solver", "n", "median ns", "median err", "p99 err", "max err", "wrong count", "missed", "spurious", "max err vs nominal", "front"]);
+        let mut t = Table::new(&["solver", "n", "median ns", "median err", "p99 err", "max err", "wrong count", "missed", "spurious", "off floor", "max err vs nominal", "front"]);
         for x in rows.iter().filter(|r| r.family == f) {
             t.row(vec![
                 x.solver.clone(),
@@ -102,6 +102,7 @@ pub fn solvers(r: &Results, plots: &[Plot]) -> Option<Section> {
                 x.wrong_count.to_string(),
                 x.missed.to_string(),
                 x.spurious.to_string(),
+                x.off_floor.to_string(),
                 sci(x.nominal_err_max),
                 if x.pareto { "★".into() } else { String::new() },
             ]);
@@ -119,8 +120,56 @@ pub fn solvers(r: &Results, plots: &[Plot]) -> Option<Section> {
             text(format!(" (sample B): quartic-odm median relative error {:.2e} (target ≤ 1e-15: {}), wrong root counts {} (target 0: {}); median time {:.0} ns against roots-crate's {:.0} ns, ratio {:.2} (target ≤ 2.5: {}).", o.err_median, met(o.err_median <= 1e-15), o.wrong_count, met(o.wrong_count == 0), o.ns_median, rc.ns_median, ratio, met(ratio <= 2.5))),
         ]));
     }
+    s.push(Block::Para(vec![bold("General-degree solvers at the floor"), text(format!(" (target: one solver of any degree at the conditioning floor on every polynomial of every family, {} floors + ulps): {}.", crate::tolerance::SOLVER_FLOOR.value, general_at_floor(rows)))]));
     Some(s.blocks_opt(figures(plots, Group::Solvers, "solver")))
 }
+
+/// For each solver of any degree (the registry's, and plugins' that say so), the polynomials
+/// off the floor over all families, and whether one is at the floor everywhere.
+fn general_at_floor(rows: &[crate::rows::solver::SolverRow]) -> String {
+    let general = |name: &str| {
+        crate::solver::by_name(name)
+            .is_some_and(|s| matches!(s.degrees(), crate::solver::Degrees::AtLeast(1)))
+    };
+    let names = crate::numeric::unique(
+        rows.iter()
+            .filter(|r| general(&r.solver))
+            .map(|r| r.solver.as_str()),
+    );
+    let fams = crate::numeric::unique(rows.iter().map(|r| r.family.as_str()));
+    let per: Vec<(String, usize, usize)> = names
+        .iter()
+        .map(|n| {
+            let mine: Vec<_> = rows.iter().filter(|r| r.solver == *n).collect();
+            (
+                n.to_string(),
+                mine.iter().map(|r| r.off_floor).sum(),
+                mine.iter().map(|r| r.n).sum(),
+            )
+        })
+        .collect();
+    let winners: Vec<&str> = per
+        .iter()
+        .filter(|(n, off, _)| {
+            *off == 0 && rows.iter().filter(|r| r.solver == *n).count() == fams.len()
+        })
+        .map(|(n, _, _)| n.as_str())
+        .collect();
+    let list = per
+        .iter()
+        .map(|(n, off, tot)| format!("{n} off the floor on {off} of {tot}"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    format!(
+        "{list}; {}",
+        if winners.is_empty() {
+            "**missed**: none is at the floor everywhere".to_string()
+        } else {
+            format!("met by {}", winners.join(", "))
+        }
+    )
+}
+
 
 pub fn exercises(r: &Results) -> Option<Section> {
     let ex: Vec<_> = r.checks.iter().filter(|c| c.metric == Metric::Verdict).collect();

@@ -1,0 +1,93 @@
+//! No solver hangs on any input: every registered solver on every polynomial family (the
+//! hard ones of the literature included) and on the inputs that once hung (x⁸ + x⁴ + 1 for
+//! companion-eigen), each under a deadline, in a thread that is abandoned when it expires.
+//! A solver may fail (an error, or roots off the floor); it may not run unbounded.
+
+use std::sync::mpsc;
+use std::time::Duration;
+use surfbench::inputs::families::generate;
+use surfbench::spec::names::{Named, SolverFamily};
+
+/// Per (solver, family) of 20 polynomials: far above the slowest measured (companion-eigen
+/// on Wilkinson-20, ~10 ms per polynomial in a debug build), far below "hangs".
+const DEADLINE: Duration = Duration::from_secs(60);
+
+#[test]
+fn every_solver_finishes_on_every_family_and_the_inputs_that_hung() {
+    let mut polys: Vec<(String, Vec<Vec<f64>>)> = SolverFamily::ALL
+        .iter()
+        .map(|f| {
+            (
+                f.name().to_string(),
+                generate(*f, 20, 5).into_iter().map(|p| p.coeffs).collect(),
+            )
+        })
+        .collect();
+    polys.push((
+        "once-hung".into(),
+        vec![
+            vec![1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+            vec![1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+            vec![1e-300, 0.0, 0.0, 0.0, 1e300],
+        ],
+    ));
+    for s in surfbench::solver::registry() {
+        for (fam, ps) in &polys {
+            let ps = ps.clone();
+            let (tx, rx) = mpsc::channel();
+            let solver = *s;
+            std::thread::spawn(move || {
+                for c in &ps {
+                    let _ = solver.solve(c);
+                }
+                let _ = tx.send(());
+            });
+            assert!(
+                rx.recv_timeout(DEADLINE).is_ok(),
+                "{} did not finish {fam} within {DEADLINE:?}",
+                s.name()
+            );
+        }
+    }
+}
+
+#[test]
+fn hard_families_are_certified_and_of_their_degree() {
+    for (f, degrees) in [
+        (SolverFamily::Wilkinson10, 10..=10),
+        (SolverFamily::Wilkinson20, 20..=20),
+        (SolverFamily::Mignotte, 5..=10),
+        (SolverFamily::WideRange, 3..=4),
+        (SolverFamily::Repeated, 3..=7),
+        (SolverFamily::Kahan, 2..=2),
+    ] {
+        let ps = generate(f, 30, 1);
+        assert_eq!(ps.len(), 30, "{f:?}");
+        for p in &ps {
+            assert!(
+                degrees.contains(&(p.coeffs.len() - 1)),
+                "{f:?}: degree {}",
+                p.coeffs.len() - 1
+            );
+        }
+    }
+    // Wilkinson-10's coefficients are exact: its certified roots are 1..10 times 2^j.
+    for p in generate(SolverFamily::Wilkinson10, 10, 2) {
+        let nominal = p.nominal.as_ref().unwrap();
+        assert_eq!(&p.reference, nominal);
+    }
+    // Repeated roots come back with their multiplicity.
+    for p in generate(SolverFamily::Repeated, 10, 3) {
+        assert_eq!(&p.reference, p.nominal.as_ref().unwrap());
+    }
+    // Mignotte: two real roots near 1/a (within 5%: their gap is ~a^−(n+2)/2 ≤ 3^−3.5), the pair being the hard part.
+    for p in generate(SolverFamily::Mignotte, 10, 4) {
+        let a = p.coeffs[1] / 4.0;
+        let near = p
+            .reference
+            .iter()
+            .filter(|t| ((**t * a) - 1.0).abs() < 0.05)
+            .count();
+        assert_eq!(near, 2, "{:?}: {:?}", p.coeffs, p.reference);
+    }
+}
