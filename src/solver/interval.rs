@@ -12,8 +12,9 @@
 //! which is as accurate as Horner in twice the precision; `interval-fast` stops at a
 //! relative step of 2⁻³⁰ and does not polish.
 //!
-//! Roots at a critical point (|p| within its bound where p′ = 0: a double root, a tangent
-//! ray) are reported twice. Only real roots are found.
+//! Roots at a critical point (|p| within its bound where p′ = 0: a multiple root, a tangent
+//! ray) are reported with multiplicity j + 1 when p′ has that point j times. Only real roots
+//! are found.
 
 use super::{Degrees, Roots, Solver, SolveError};
 use crate::numeric::eft::{comp_horner, horner_with_bound};
@@ -135,14 +136,20 @@ fn roots_rec(c: &[f64; N], n: usize, lo: f64, hi: f64, fast: bool, out: &mut Fou
             roots_rec(&d, n - 1, lo, hi, true, &mut crit);
             let crit = crit.sorted();
             // The ends of the monotonic intervals and p there ("zero" within Horner's bound).
+            // mult[i]: how often p′ has ends[i] as a root (a root of p′ of multiplicity j
+            // is reported j times, so a zero of p there is a root of multiplicity j + 1).
             let mut ends = [0.0; N + 1];
+            let mut mult = [0usize; N + 1];
             let mut m = 0;
             ends[m] = lo;
             m += 1;
             for &x in crit {
-                if x > lo && x < hi && x != ends[m - 1] {
-                    ends[m] = x;
-                    m += 1;
+                if x > lo && x < hi {
+                    if x != ends[m - 1] {
+                        ends[m] = x;
+                        m += 1;
+                    }
+                    mult[m - 1] += 1;
                 }
             }
             ends[m] = hi;
@@ -152,9 +159,10 @@ fn roots_rec(c: &[f64; N], n: usize, lo: f64, hi: f64, fast: bool, out: &mut Fou
                 let (p, _, b) = horner_with_bound(k, ends[i]);
                 vals[i] = (p, p.abs() <= b);
                 if vals[i].1 {
-                    // A root at an end of the range counts once, at a critical point twice.
-                    out.push(ends[i]);
-                    if i > 0 && i + 1 < m {
+                    // A root at an end of the range counts once, at a critical point of
+                    // multiplicity j (as a root of p′) j + 1 times.
+                    let times = if i > 0 && i + 1 < m { mult[i] + 1 } else { 1 };
+                    for _ in 0..times {
                         out.push(ends[i]);
                     }
                 }

@@ -13,10 +13,6 @@ fn certified(c: &[f64]) -> Vec<f64> {
     expanded(&real_roots(&p, f64::NEG_INFINITY, f64::INFINITY).expect("certifiable"))
 }
 
-fn sorted(mut v: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
-    v.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-    v
-}
 
 /// Each wanted root matched to its own found one within `tol` (by nearest unused: sorting
 /// both lists would pair 2 + 3i with 2.0000000000000004 − 3i).
@@ -414,4 +410,19 @@ fn ferrari_on_non_monic_and_biquadratic_quartics() {
     let got = QuarticFerrari.solve_exact_degree(&[-6.0, 0.0, 1.0, 0.0, 1.0]);
     let s2 = 2f64.sqrt();
     assert!(max_rel(&got.real, &[-s2, s2]) <= 1e-15 && got.complex.len() == 2, "{got:?}");
+}
+
+#[test]
+fn interval_reports_multiple_roots_with_their_multiplicity() {
+    // (t − 1)³(t + 0.5), (t − 0.5)⁴(t − 2), (t − 1.25)²(t + 0.75)³: exact dyadic coefficients.
+    // p′ has the root j times, so p's zero there counts j + 1 (it used to count 2 always).
+    for roots in [&[1.0, 1.0, 1.0, -0.5][..], &[0.5, 0.5, 0.5, 0.5, 2.0], &[1.25, 1.25, -0.75, -0.75, -0.75]] {
+        let c = crate::numeric::poly::from_roots(roots);
+        let mut want = roots.to_vec();
+        want.sort_by(f64::total_cmp);
+        assert_eq!(super::Interval { fast: false }.solve(&c).unwrap().real, want);
+        // The fast variant stops at a relative step of 2⁻³⁰: the count is the point here.
+        let got = super::Interval { fast: true }.solve(&c).unwrap().real;
+        assert!(got.len() == want.len() && max_rel(&got, &want) <= 1e-9, "{got:?}");
+    }
 }
