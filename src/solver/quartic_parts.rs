@@ -49,8 +49,10 @@ fn thresholds_and_rescale_factors_sit_just_below_overflow() {
 /// Cubics whose every branch of the two dominant-root formulas is taken: three real roots
 /// with θ below and above π/2, |q| below and above |r|, one real root, r = 0, and the tie
 /// r² = q³ (a double root), where both branches give the same root.
-const CUBICS_THREE_REAL: [[f64; 3]; 7] = [
+const CUBICS_THREE_REAL: [[f64; 3]; 8] = [
     [3.0, -1.0, -2.0],
+    // r/q^{3/2} ≈ 0.34: θ ≈ 1.23, between π mod 2 and π/2.
+    [-1.0, 0.125, 0.875],
     [-3.0, 1.0, 2.0],
     [0.25, -0.125, -0.125],
     [0.375, -0.125, -0.25],
