@@ -94,8 +94,9 @@ pub fn floors(c: &[f64], reference: &[f64]) -> Vec<f64> {
 
 /// Whether `found` is at the conditioning floor: every reference root has its own found
 /// root (real, or a complex one: a rounded multiple root may come out as a pair) within
-/// [`crate::tolerance::SOLVER_FLOOR`] floors plus as many ulps, and no found real root is
-/// left over.
+/// [`crate::tolerance::SOLVER_FLOOR`] floors plus as many ulps, and every found real root
+/// left over has a backward error within as many ulps (a complex pair of the reference
+/// closer to the axis than its floor, found as two real roots).
 pub fn at_floor(found: &crate::solver::Roots, c: &[f64], reference: &[f64]) -> bool {
     let k = crate::tolerance::SOLVER_FLOOR.value;
     let fl = floors(c, reference);
@@ -117,7 +118,16 @@ pub fn at_floor(found: &crate::solver::Roots, c: &[f64], reference: &[f64]) -> b
             _ => return false,
         }
     }
-    cands.iter().zip(&used).all(|(z, u)| *u || !z.2)
+    // A real root left over is at the floor only as a root of a polynomial within the
+    // same backward error: |p(x)| (compensated Horner, accurate) ≤ k·ε·Σ|cᵢ||x|ⁱ. That is
+    // a complex pair of the reference with an imaginary part below its floor, found as real
+    // (b² ≈ 4ac one rounding away from a double root).
+    let abs: Vec<f64> = c.iter().map(|x| x.abs()).collect();
+    let backward_ok = |x: f64| {
+        let (mag, _) = crate::numeric::poly::horner_d(&abs, x.abs());
+        crate::numeric::eft::comp_horner(c, x).abs() <= k * f64::EPSILON * mag
+    };
+    cands.iter().zip(&used).all(|(z, u)| *u || !z.2 || backward_ok(z.0))
 }
 
 #[cfg(test)]
@@ -136,6 +146,13 @@ mod tests {
 
     #[test]
     fn floors_of_simple_and_multiple_roots() {
+        // Kahan's case: the f64 quadratic has a complex pair 1e-8 off the axis (no real
+        // reference root); two real roots with backward error below 16ε are at the floor,
+        // a real root with a large residual is not.
+        let kahan = [23108445.075967792, -46216889.82596779, 23108444.75];
+        let two = crate::solver::Roots { real: vec![0.9999999896012272, 1.0000000448076705], complex: vec![] };
+        assert!(at_floor(&two, &kahan, &[]));
+        assert!(!at_floor(&crate::solver::Roots { real: vec![0.999], complex: vec![] }, &kahan, &[]));
         use crate::solver::Roots;
         // (t − 1)(t − 2) = t² − 3t + 2: cond(1) = (1 + 3 + 2)/(|p′(1)|·1) = 6, cond(2) = (4 + 6 + 2)/(1·2) = 6.
         let c = [2.0, -3.0, 1.0];
