@@ -443,3 +443,15 @@ fn dominant_root_hands_over_when_only_q_cubed_would_overflow() {
     let (g, h) = (-3.0 * q, 0.1 * q.powf(1.5));
     assert!(close(dominant_root(g, h), dominant_root_large(g, h), TIGHT));
 }
+
+#[test]
+fn phi0_shift_at_the_tie_of_its_discriminant() {
+    // 9a² = 24b (a = 4, b = 6): both forms of the shift give s = −2b/(3a) = −a/4 = −1, so
+    // taking the tie into either branch (the > versus ≥ mutant) is not observable. Roots
+    // −1 ± 1/2 and −1 ± i/2 keep a = 4, b = 6; the resolvent's one real root is
+    // r₁r₂ + |z|² − b/3 = 0.75 + 1.25 − 2 = 0.
+    let k = monic_from(&[-1.5, -0.5], &[(-1.0, 0.5)]);
+    assert_eq!((k[3], k[2]), (4.0, 6.0));
+    let got = phi0(k[3], k[2], k[1], k[0], false);
+    assert!(got.abs() <= 1e-14, "φ₀ = {got:e}");
+}
