@@ -216,8 +216,10 @@ enum HistoryCmd {
         filter: Option<String>,
     },
     /// Step changes in every series (asv-style piecewise-constant fit with a penalty), the
-    /// newest first, each with the first commit after it. Exit 1 when a step is up.
+    /// newest first, each with the first commit after it. Exit 1 when a step is up. A time
+    /// must hold its new level for two runs (one slow run is a spike); an error, one.
     Steps {
+        /// Only series whose key matches this glob (as for `trend`), e.g. '*torus*'.
         #[arg(long)]
         filter: Option<String>,
     },

@@ -5,7 +5,8 @@
 //! The fit minimises Σ (yᵢ − μ_segment)² + β·(number of segments) by optimal partitioning
 //! (dynamic programming, O(n²)), with β = 3σ² ln n: σ is a robust estimate of the noise,
 //! median |yᵢ₊₁ − yᵢ| / (0.6745·√2), floored at `floor`. A change of level smaller than
-//! `min_factor` is not a step. Pure noise of the same size gives none (tested).
+//! `min_factor` is not a step, and for times a new level must hold for two runs (one slow
+//! run is a spike). Pure noise of the same size gives none (tested).
 
 /// One step: the level changes between run `at − 1` and run `at` (indices into the series).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,13 +31,17 @@ pub struct Detector {
     pub floor: f64,
     /// Smallest change of level that is a step, as a factor.
     pub min_factor: f64,
+    /// Fewest runs on the new level: 1 for errors (deterministic: the first run that changes
+    /// is the step), 2 for times, where one slow run is a spike (a timing of one ray
+    /// interrupted by the scheduler), not a step.
+    pub min_runs: usize,
 }
 
 impl Detector {
     /// Errors: deterministic to the last bit for a seed; a step is a factor of 2 or more.
-    pub const ERROR: Detector = Detector { floor: 0.01, min_factor: 2.0 };
+    pub const ERROR: Detector = Detector { floor: 0.01, min_factor: 2.0, min_runs: 1 };
     /// Times: noisy; a step is a factor of 1.5 or more.
-    pub const TIME: Detector = Detector { floor: 0.02, min_factor: 1.5 };
+    pub const TIME: Detector = Detector { floor: 0.02, min_factor: 1.5, min_runs: 2 };
 }
 
 /// log10 of a value, with 0 and ∞ held at the ends of the f64 range; NaN stays NaN.
@@ -89,7 +94,9 @@ pub fn detect(values: &[f64], d: Detector) -> Vec<Step> {
     let mut steps = vec![];
     for w in cuts.windows(3) {
         let (a, b) = (mean(w[0], w[1]), mean(w[1], w[2]));
-        if (b - a).abs() >= d.min_factor.log10() {
+        // A level held for fewer than `min_runs` runs on either side is a spike.
+        let held = w[1] - w[0] >= d.min_runs && w[2] - w[1] >= d.min_runs;
+        if held && (b - a).abs() >= d.min_factor.log10() {
             steps.push(Step {
                 at: idx[w[1]],
                 before: 10f64.powf(a),
@@ -135,6 +142,25 @@ mod tests {
             assert_eq!(s[0].at, 25, "seed {seed}: {s:?}");
             assert!((s[0].factor() - 3.0).abs() < 0.5, "seed {seed}: {s:?}");
         }
+    }
+
+    #[test]
+    fn one_slow_run_is_a_spike_not_a_step_two_are_a_step() {
+        // The newest timing 20× the others (one ray's timing interrupted): no step; the
+        // same rise held for two runs: a step at the first of them. An error that rises in
+        // the newest run is a step at once (errors are deterministic).
+        let mut t = vec![1.0e5, 1.02e5, 0.99e5, 1.01e5];
+        t.push(2.0e6);
+        assert!(detect(&t, Detector::TIME).is_empty(), "{:?}", detect(&t, Detector::TIME));
+        t.push(2.1e6);
+        let s = detect(&t, Detector::TIME);
+        // (and a spike in the middle of a series is none either)
+        let mid = [1.0e5, 1.01e5, 3.0e6, 0.99e5, 1.0e5, 1.02e5];
+        assert!(detect(&mid, Detector::TIME).is_empty());
+        assert_eq!(s.len(), 1, "{s:?}");
+        assert_eq!(s[0].at, 4);
+        let e = [1e-15, 1e-15, 1e-15, 1e-15, 1e-12];
+        assert_eq!(detect(&e, Detector::ERROR).iter().map(|s| s.at).collect::<Vec<_>>(), vec![4]);
     }
 
     #[test]
