@@ -233,6 +233,31 @@ fn phi0_rescales_its_cubic_when_the_resolvent_overflows() {
     }
 }
 
+#[test]
+fn phi0_rescaled_branch_in_the_flow_of_odm() {
+    // As odm calls it: the quartic first divided by rf = MAX^(1/4)/1.618 (t = rf·u), then
+    // φ₀ with `scaled`. Roots 1e300, −1e-5, 1e-6, 1 still overflow the resolvent after that,
+    // so the cubic is rescaled as well; φ₀ scales like b (by rf²).
+    let r = [1e300, -1e-5, 1e-6, 1.0];
+    let k = monic_from(&r, &[]);
+    let sums = [
+        r[0] * r[1] + r[2] * r[3],
+        r[0] * r[2] + r[1] * r[3],
+        r[0] * r[3] + r[1] * r[2],
+    ];
+    let want = dominant_of(sums.map(|y| y - k[2] / 3.0));
+    let rf = quartic_rescale();
+    let got = phi0(
+        k[3] / rf,
+        k[2] / (rf * rf),
+        k[1] / (rf * rf * rf),
+        k[0] / (rf * rf * rf * rf),
+        true,
+    ) * rf
+        * rf;
+    assert!(close(got, want, 1e-13), "φ₀ = {got:e} vs {want:e}");
+}
+
 fn check_phi0(k: &[f64; 5], sums: [f64; 3], what: &str) {
     let b = k[2];
     let phis = sums.map(|y| y - b / 3.0);
