@@ -112,6 +112,14 @@ mod tests {
     use crate::solver::by_name;
     use rand::{Rng, SeedableRng};
 
+    /// The roots in [0, ∞) of the shifted quartic without the cull (`torus-shifted`).
+    fn unculled(big: f64, small: f64, r: &Ray, solver: &dyn Solver) -> Vec<f64> {
+        let ts = -r.origin.dot(&r.dir) / r.dir.norm_squared();
+        let c = torus_quartic(big, small, &r.at(ts), &r.dir);
+        let roots = solver.solve(&c).unwrap().real;
+        roots.iter().map(|t| t + ts).filter(|t| *t >= 0.0).collect()
+    }
+
     fn ray(o: [f64; 3], d: [f64; 3]) -> Ray {
         Ray {
             origin: o.into(),
@@ -154,16 +162,7 @@ mod tests {
         }
         let mut hits = 0;
         for r in &rays {
-            let ts = -r.origin.dot(&r.dir) / r.dir.norm_squared();
-            let c = torus_quartic(big, small, &r.at(ts), &r.dir);
-            let want: Vec<f64> = odm
-                .solve(&c)
-                .unwrap()
-                .real
-                .iter()
-                .map(|t| t + ts)
-                .filter(|t| *t >= 0.0)
-                .collect();
+            let want = unculled(big, small, r, odm);
             let got = culled_roots(big, small, r, odm).unwrap();
             assert_eq!(got, want, "ray {:?} + t {:?}", r.origin, r.dir);
             hits += usize::from(!got.is_empty());
@@ -205,16 +204,7 @@ mod tests {
         let odm = by_name("quartic-odm").unwrap();
         for (big, small, z0) in [(1.0, 1e-5, 3.0000948), (1.0, 10f64.powf(-4.5), 3.0001)] {
             let r = ray([big, 0.0, z0], [0.0, 0.0, -1.0]);
-            let ts = -r.origin.dot(&r.dir) / r.dir.norm_squared();
-            let c = torus_quartic(big, small, &r.at(ts), &r.dir);
-            let want: Vec<f64> = odm
-                .solve(&c)
-                .unwrap()
-                .real
-                .iter()
-                .map(|t| t + ts)
-                .filter(|t| *t >= 0.0)
-                .collect();
+            let want = unculled(big, small, &r, odm);
             assert_eq!(want.len(), 2, "{want:?}");
             assert_eq!(culled_roots(big, small, &r, odm).unwrap(), want);
         }

@@ -377,6 +377,7 @@ fn ldlt_candidates(d2_0: f64, del2: f64, d3_0: f64) -> Vec<(f64, f64)> {
 
 /// The expressions for α₁ of (x² + α₁x + β₁)(x² + α₂x + β₂) = x⁴ + ax³ + bx² + cx + d from
 /// the coefficients of c, b and a (TOMS 1010 eq. 40); in exact arithmetic all are equal.
+/// By the symmetry of the two factors, α₂'s are the same with (β₂, α₁, β₁) for (β₁, α₂, β₂).
 fn alpha1_candidates(a: f64, b: f64, c: f64, b1: f64, a2: f64, b2: f64) -> Vec<f64> {
     let mut v = vec![];
     if b2 != 0.0 {
@@ -386,19 +387,6 @@ fn alpha1_candidates(a: f64, b: f64, c: f64, b1: f64, a2: f64, b2: f64) -> Vec<f
         v.push((b - b2 - b1) / a2);
     }
     v.push(a - a2);
-    v
-}
-
-/// The same for α₂, given α₁.
-fn alpha2_candidates(a: f64, b: f64, c: f64, a1: f64, b1: f64, b2: f64) -> Vec<f64> {
-    let mut v = vec![];
-    if b1 != 0.0 {
-        v.push((c - a1 * b2) / b1);
-    }
-    if a1 != 0.0 {
-        v.push((b - b1 - b2) / a1);
-    }
-    v.push(a - a1);
     v
 }
 
@@ -484,7 +472,7 @@ pub(super) fn odm(k: &[f64]) -> Roots {
             aq = best;
             errmin = e;
         } else {
-            let (best, e) = pick(alpha2_candidates(a, b, c, aq, bq, dq), &|x| [aq, bq, x, dq]);
+            let (best, e) = pick(alpha1_candidates(a, b, c, dq, aq, bq), &|x| [aq, bq, x, dq]);
             cq = best;
             errmin = e;
         }

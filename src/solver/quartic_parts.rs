@@ -326,7 +326,7 @@ fn candidate_expressions_agree_on_exact_factors() {
         c1.iter().all(|&v| close(v, a1, TIGHT)),
         "α₁ candidates {c1:?}"
     );
-    let c2 = alpha2_candidates(A, B, C, a1, b1, b2);
+    let c2 = alpha1_candidates(A, B, C, b2, a1, b1);
     assert_eq!(c2.len(), 3);
     assert!(
         c2.iter().all(|&v| close(v, a2, TIGHT)),
@@ -334,7 +334,7 @@ fn candidate_expressions_agree_on_exact_factors() {
     );
     // A zero divisor drops that expression.
     assert_eq!(alpha1_candidates(A, B, C, b1, 0.0, 0.0).len(), 1);
-    assert_eq!(alpha2_candidates(A, B, C, 0.0, 0.0, b2).len(), 1);
+    assert_eq!(alpha1_candidates(A, B, C, 0.0, 0.0, b2).len(), 2, "β₂ ≠ 0 keeps the first");
     // LDLᵀ: d₂ = 2, l₂ = 3 give δ₂ = 2 d₂ l₂ = 12 and d₃ = d₂ l₂² = 18.
     assert_eq!(ldlt_candidates(2.0, 12.0, 18.0), vec![(2.0, 3.0); 3]);
     assert_eq!(ldlt_candidates(0.0, 12.0, 18.0).len(), 2);
