@@ -91,3 +91,18 @@ fn hard_families_are_certified_and_of_their_degree() {
         assert_eq!(near, 2, "{:?}: {:?}", p.coeffs, p.reference);
     }
 }
+
+#[test]
+fn aberth_is_at_the_floor_on_the_wilkinson_and_mignotte_families() {
+    // Wilkinson-20's pseudo-zero components around 192 and 208 (×2^j) merge: Aberth once
+    // froze three approximations in one of them and lost the root at 160 (40 of 200 off the
+    // floor); Mignotte's pair near 1/a is 1e-5 apart.
+    use surfbench::checks::roots::at_floor;
+    let aberth = surfbench::solver::by_name("aberth").unwrap();
+    for f in [SolverFamily::Wilkinson10, SolverFamily::Wilkinson20, SolverFamily::Mignotte] {
+        for p in generate(f, 40, 7) {
+            let r = aberth.solve(&p.coeffs).unwrap();
+            assert!(at_floor(&r, &p.coeffs, &p.reference), "{f:?} {:?}: {r:?} vs {:?}", p.coeffs, p.reference);
+        }
+    }
+}

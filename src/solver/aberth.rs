@@ -11,7 +11,8 @@ type C64 = Complex<f64>;
 /// from i to j puts j − i points on the circle of radius |cᵢ/cⱼ|^{1/(j−i)}), so roots
 /// spread over 1e±100 each start near their own magnitude. A root stops moving once |p(z_k)| is
 /// within the rounding error of evaluating p there (4ε Σ|c_i||z_k|^i, a backward-error
-/// test) or its correction is below 4ε|z_k|; at most 500 sweeps. A root is reported real when |im z| ≤ 8ε·|z| (8 ulps), else complex;
+/// test, while its correction is under a tenth of the distance to its nearest neighbour)
+/// or its correction is below 4ε|z_k|; at most 500 sweeps. A root is reported real when |im z| ≤ 8ε·|z| (8 ulps), else complex;
 /// a real root is then polished by Newton steps evaluated in compensated Horner (Graillat's
 /// EFT, [`crate::numeric::eft`]), kept while they lower |p|.
 pub struct Aberth;
@@ -122,16 +123,24 @@ impl Solver for Aberth {
                 let bound = 4.0
                     * f64::EPSILON
                     * abs_k.iter().rev().fold(0.0, |acc, c| acc * z[i].norm() + c);
-                if p.norm() <= bound {
-                    done[i] = true;
-                    continue;
-                }
                 let w = p / d;
                 let s: C64 = (0..n)
                     .filter(|&j| j != i)
                     .map(|j| C64::new(1.0, 0.0) / (z[i] - z[j]))
                     .sum();
                 let step = w / (C64::new(1.0, 0.0) - w * s);
+                // At the backward-error floor a root stops, unless its correction is still
+                // more than a tenth of the way to its nearest neighbour: then more
+                // approximations than roots share one pseudo-zero component (seen on
+                // Wilkinson-20, whose components around 192 and 208 merge), and the
+                // iteration must push them apart.
+                if p.norm() <= bound {
+                    let near = (0..n).filter(|&j| j != i).map(|j| (z[i] - z[j]).norm()).fold(f64::INFINITY, f64::min);
+                    if !(step.norm() > 0.1 * near) {
+                        done[i] = true;
+                        continue;
+                    }
+                }
                 if !step.re.is_finite() || !step.im.is_finite() {
                     continue;
                 }
