@@ -339,3 +339,27 @@ fn a_cached_polynomial_gives_the_same_hits_bit_for_bit() {
     }
     assert!(hits > 100, "{hits}");
 }
+
+#[test]
+fn aberth_keeps_a_grazing_rays_two_close_hits_on_a_thin_tube() {
+    // The thin-torus sweep's grazing ray at r = R·10^-5.75: two real hits 1.6e-7 apart,
+    // inside the polynomial's double-root floor. Aberth converged to a conjugate pair with
+    // im ~1e-7 there and the ray lost both hits; such a pair is now two real roots.
+    let hx = |s: &str| crate::numeric::hexfloat::parse_hex(s).unwrap();
+    let s = Implicit::Torus { major: 1.0, minor: 10f64.powf(-5.75) };
+    let r = Ray::new(
+        Vector3::new(hx("0x1.00001dce03a66p+0"), 0.0, hx("0x1.80002cc07a554p+1")),
+        Vector3::new(0.0, 0.0, -1.0),
+        0.0,
+        f64::INFINITY,
+    )
+    .unwrap();
+    let want = reference_roots(&s, &r).unwrap().unwrap();
+    assert_eq!(want.len(), 2, "{want:?}");
+    let tgt = Target { implicit: Some(&s), parametric: None, scale: 1.0, poly: None };
+    let got = intersect(tgt, &r, &Method::parse("implicit/aberth").unwrap()).unwrap();
+    assert_eq!(got.len(), 2, "{:?} vs {want:?}", ts(&got));
+    for (g, w) in ts(&got).iter().zip(&want) {
+        assert!((g - w).abs() <= 1e-6 * w, "{g} vs {w}");
+    }
+}

@@ -72,6 +72,25 @@ fn newton_polygon_start(k: &[f64]) -> Vec<C64> {
     z
 }
 
+/// Whether a conjugate pair z, z̄ is as close to the real axis as the polynomial determines:
+/// |im z| within the radius √(2·4ε·Σ|cᵢ||x|ⁱ / |p″(x)|) at x = re z, inside which a real
+/// double root (or two real roots) is a root of a polynomial within the same backward error
+/// as the stop. Such a pair is reported as two real roots at re z (a grazing ray's two close
+/// hits, which a tiny imaginary part would otherwise lose).
+fn within_double_root_floor(k: &[f64], z: &C64) -> bool {
+    let x = z.re;
+    let n = k.len() - 1;
+    if n < 2 {
+        return false;
+    }
+    let d2: Vec<f64> = (2..=n).map(|i| k[i] * (i * (i - 1)) as f64).collect();
+    let (p2, _) = crate::numeric::poly::horner_d(&d2, x);
+    let abs: Vec<f64> = k.iter().map(|c| c.abs()).collect();
+    let (mag, _) = crate::numeric::poly::horner_d(&abs, x.abs());
+    let radius = (2.0 * 4.0 * f64::EPSILON * mag / p2.abs()).sqrt();
+    z.im.abs() <= radius
+}
+
 /// Newton on a real root with p and p′ from compensated Horner: up to 4 steps, each kept
 /// only when it lowers |p(x)| and stays within `reach` of the start.
 fn polish_real(k: &[f64], x0: f64, reach: f64) -> f64 {
@@ -161,7 +180,7 @@ impl Solver for Aberth {
             let partner = (0..n)
                 .filter(|&j| j != i)
                 .any(|j| (z[j] - c.conj()).norm() < c.im.abs());
-            if c.im.abs() <= 8.0 * f64::EPSILON * c.norm() || !partner {
+            if c.im.abs() <= 8.0 * f64::EPSILON * c.norm() || !partner || within_double_root_floor(k, c) {
                 real.push(c.re);
             } else {
                 complex.push((c.re, c.im));
