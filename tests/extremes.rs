@@ -83,6 +83,7 @@ fn hits(s: &Implicit, ray: &Ray, m: &Method, scale: f64) -> Vec<surfbench::inter
         implicit: Some(s),
         parametric: None,
         scale,
+        poly: None,
     };
     intersect(t, ray, m).expect("the method applies")
 }
