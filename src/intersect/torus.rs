@@ -139,10 +139,17 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
         let mut rays: Vec<Ray> = (0..4000)
             .map(|_| {
-                let (o, d) = crate::inputs::rays::random_ray(&mut rng, 1.25);
+                // From a box of half-width 3.75 around the torus towards a point of its
+                // bounding box (inputs::rays sits above this layer).
+                let o = Vector3::from_fn(|_, _| rng.gen_range(-3.75..3.75));
+                let aim = Vector3::new(
+                    rng.gen_range(-1.25..1.25),
+                    rng.gen_range(-1.25..1.25),
+                    rng.gen_range(-0.3..0.3),
+                );
                 Ray {
                     origin: o,
-                    dir: d,
+                    dir: (aim - o).normalize(),
                     t_min: 0.0,
                     t_max: f64::INFINITY,
                 }
