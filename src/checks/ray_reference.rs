@@ -13,8 +13,7 @@ use nalgebra::Vector3;
 /// First-order condition number of a root t of p, relative to max(|t|, L):
 /// Σ|cᵢ||t|ⁱ / (|p′(t)| · max(|t|, L)). +∞ at a multiple root.
 pub fn root_condition(c: &[f64], t: f64, scale: f64) -> f64 {
-    let abs: Vec<f64> = c.iter().map(|x| x.abs()).collect();
-    let (mag, _) = horner_d(&abs, t.abs());
+    let mag = crate::numeric::poly::abs_horner(c, t);
     let (_, d) = horner_d(c, t);
     let k = mag / (d.abs() * t.abs().max(scale));
     if k.is_nan() {

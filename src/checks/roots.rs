@@ -78,8 +78,7 @@ pub fn floors(c: &[f64], reference: &[f64]) -> Vec<f64> {
                     .product::<f64>()
             })
             .collect();
-        let abs: Vec<f64> = c.iter().map(|x| x.abs()).collect();
-        let (mag, _) = horner_d(&abs, t.abs());
+        let mag = crate::numeric::poly::abs_horner(c, t);
         let (pm, _) = horner_d(&dm, t);
         let f =
             (f64::EPSILON * mag / pm.abs()).powf(1.0 / m as f64) / t.abs().max(f64::MIN_POSITIVE);
@@ -122,10 +121,9 @@ pub fn at_floor(found: &crate::solver::Roots, c: &[f64], reference: &[f64]) -> b
     // same backward error: |p(x)| (compensated Horner, accurate) ≤ k·ε·Σ|cᵢ||x|ⁱ. That is
     // a complex pair of the reference with an imaginary part below its floor, found as real
     // (b² ≈ 4ac one rounding away from a double root).
-    let abs: Vec<f64> = c.iter().map(|x| x.abs()).collect();
     let backward_ok = |x: f64| {
-        let (mag, _) = crate::numeric::poly::horner_d(&abs, x.abs());
-        crate::numeric::eft::comp_horner(c, x).abs() <= k * f64::EPSILON * mag
+        crate::numeric::eft::comp_horner(c, x).abs()
+            <= k * f64::EPSILON * crate::numeric::poly::abs_horner(c, x)
     };
     cands.iter().zip(&used).all(|(z, u)| *u || !z.2 || backward_ok(z.0))
 }

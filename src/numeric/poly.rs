@@ -394,6 +394,13 @@ pub fn horner(c: &[f64], x: f64) -> f64 {
     c.iter().rev().fold(0.0f64, |acc, &k| acc * x + k)
 }
 
+/// Σ|cᵢ||x|ⁱ by Horner (the scale of p's rounding error at x, and of its backward error):
+/// the same operations as `horner_d(|c|, |x|).0`, without building |c|.
+pub fn abs_horner(c: &[f64], x: f64) -> f64 {
+    let ax = x.abs();
+    c.iter().rev().fold(0.0, |acc, k| acc * ax + k.abs())
+}
+
 /// p(x) and p′(x) by Horner, lowest-first coefficients.
 pub fn horner_d(c: &[f64], x: f64) -> (f64, f64) {
     let (mut p, mut d) = (0.0f64, 0.0f64);

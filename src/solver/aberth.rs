@@ -85,8 +85,7 @@ fn within_double_root_floor(k: &[f64], z: &C64) -> bool {
     }
     let d2: Vec<f64> = (2..=n).map(|i| k[i] * (i * (i - 1)) as f64).collect();
     let (p2, _) = crate::numeric::poly::horner_d(&d2, x);
-    let abs: Vec<f64> = k.iter().map(|c| c.abs()).collect();
-    let (mag, _) = crate::numeric::poly::horner_d(&abs, x.abs());
+    let mag = crate::numeric::poly::abs_horner(k, x);
     let radius = (2.0 * 4.0 * f64::EPSILON * mag / p2.abs()).sqrt();
     z.im.abs() <= radius
 }

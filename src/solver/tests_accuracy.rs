@@ -291,7 +291,7 @@ fn blinn_three_real_roots_of_every_sign_pattern() {
             continue;
         }
         n += 1;
-        let c = [-r[0] * r[1] * r[2], r[0] * r[1] + r[1] * r[2] + r[0] * r[2], -(r[0] + r[1] + r[2]), 1.0];
+        let c = crate::numeric::poly::from_roots(&r);
         let want = certified(&c);
         let got = CubicBlinn.solve_exact_degree(&c);
         let e = max_rel(&got.real, &want);
@@ -346,7 +346,7 @@ fn blinn_large_root_pick_with_the_roots_far_from_zero() {
     // and the A-end pick x₁ + x₃ > 2B is decided by B's size as well as its sign.
     for c in [-100.0, -20.0, -5.0, 5.0, 20.0, 100.0] {
         let r = [c - 1.0, c + 0.3, c + 1.2];
-        let k = [-r[0] * r[1] * r[2], r[0] * r[1] + r[1] * r[2] + r[0] * r[2], -(r[0] + r[1] + r[2]), 1.0];
+        let k = crate::numeric::poly::from_roots(&r);
         let want = certified(&k);
         let got = CubicBlinn.solve_exact_degree(&k);
         let e = max_rel(&got.real, &want);
