@@ -11,7 +11,7 @@ CASES ?= cases
 HISTORY ?= reports/history.sqlite
 SHARDS ?= 2
 
-.PHONY: all deps report baseline test bench fuzz mutants clean plugins nightly-local actionlint
+.PHONY: all deps report baseline test bench bench-memory fuzz mutants clean plugins nightly-local actionlint
 
 all: report
 
@@ -73,6 +73,10 @@ test: deps plugins actionlint
 ## Criterion benchmarks.
 bench: deps
 	$(CARGO) bench
+
+## The memory target: peak RSS of runs of 10³, 2·10⁵ and 10⁶ sphere rays (about 4 minutes).
+bench-memory: deps
+	$(CARGO) bench --bench memory
 
 ## Build the fuzz targets and run each for FUZZ_SECONDS (no coverage guidance on stable;
 ## with a nightly toolchain and cargo-fuzz: `cargo +nightly fuzz run case_loader`).

@@ -78,9 +78,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     for m in ["my-sphere", "implicit/newton2", "sphere-geometric"] {
-        let mine: Vec<_> = results.checks.iter().filter(|c| c.method.to_string() == m).collect();
-        let failed = mine.iter().filter(|c| c.pass.failed()).count();
-        println!("{m:>20}: {} ray checks, {failed} fail", mine.len());
+        // The per-group digests of the rows (counts, errors, worst row).
+        let mine: Vec<_> = results.checks.groups().iter().filter(|g| g.method.to_string() == m).collect();
+        let n: usize = mine.iter().map(|g| g.n).sum();
+        let failed: usize = mine.iter().map(|g| g.fail).sum();
+        println!("{m:>20}: {n} ray checks, {failed} fail");
     }
     Ok(())
 }

@@ -241,7 +241,8 @@ fn a_registered_rust_solver_and_intersector_are_checked_like_built_in_ones() {
     let r = surfbench::run(&cases, &surfbench::RunOptions::default());
     let row = r.solvers.iter().find(|s| s.solver == "halver").expect("a families row");
     assert!(row.err_max >= 0.5, "the halved roots are caught: {}", row.err_max);
-    let rows = |m: &str| r.checks.iter().filter(|c| c.method.to_string() == m).collect::<Vec<_>>();
+    let all = r.checks.all().expect("a library run keeps its rows in memory");
+    let rows = |m: &str| all.iter().filter(|c| c.method.to_string() == m).collect::<Vec<_>>();
     let (good, bad) = (rows("ball-x"), rows("implicit/halver"));
     assert!(good.len() >= 200 && good.iter().all(|c| !c.pass.failed()), "ball-x: {} rows", good.len());
     assert!(!bad.is_empty() && bad.iter().any(|c| c.pass.failed()), "implicit/halver: {} rows", bad.len());

@@ -35,8 +35,9 @@ impl Analysis {
     }
 
     pub fn with_baseline(r: &Results, base: Option<&compare::Comparison>) -> Analysis {
-        let sweeps = sweeps::points(&r.checks);
-        let fd = fd_step::points(&r.checks);
+        // Sweep and finite-difference rows are kept whole (`rows::table::kept`).
+        let sweeps = sweeps::points(r.checks.kept());
+        let fd = fd_step::points(r.checks.kept());
         let (verdicts, findings) = verdicts::verdicts(&r.checks, &r.items);
         let summary = summary::summary(&r.checks, r);
         let regressions = base.map(|c| (c.baseline.dir.clone(), compare::compare(&c.baseline, &summary, &r.timings, c.factors)));

@@ -9,7 +9,8 @@
 //! accurate in max error (a failed ray counts as ∞), and strictly better in one.
 
 use crate::numeric::stats::summarize;
-use crate::rows::{Check, Metric, RayFamily, Subject, TimingRow};
+use crate::rows::{CheckTable, Label, Metric, RayFamily, Subject, TimingRow};
+use crate::spec::names::Sweep;
 use serde::{Deserialize, Serialize};
 
 /// One row of `pareto.csv`.
@@ -46,23 +47,24 @@ fn key(case: &str, surface_base: &str, fam: RayFamily) -> String {
     }
 }
 
-fn family(c: &Check) -> RayFamily {
-    match c.sweep {
-        Some(t) => RayFamily::Sweep(t.sweep),
+fn family(sweep: Option<Sweep>) -> RayFamily {
+    match sweep {
+        Some(s) => RayFamily::Sweep(s),
         None => RayFamily::Random,
     }
 }
 
-fn ray_row(c: &Check) -> bool {
-    c.subject != Subject::Solvers && c.label.formula().is_some_and(|f| f.is_intersection())
+fn ray_row(subject: &Subject, label: Label) -> bool {
+    *subject != Subject::Solvers && label.formula().is_some_and(|f| f.is_intersection())
 }
 
-/// The tables, from intersection checks (§3) and their timings.
-pub fn tables(checks: &[Check], timings: &[TimingRow]) -> Vec<ParetoRow> {
+/// The tables, from intersection checks (§3: their group digests, and the failing rows kept
+/// whole) and their timings.
+pub fn tables(checks: &CheckTable, timings: &[TimingRow]) -> Vec<ParetoRow> {
     // (family, method) → (errors, failed rays)
     let mut groups: Vec<(String, String, Vec<f64>, usize)> = vec![];
-    for c in checks.iter().filter(|c| ray_row(c) && c.metric == Metric::TRel) {
-        let fam = key(&c.case, &c.subject.base(), family(c));
+    for c in checks.groups().iter().filter(|c| ray_row(&c.subject, c.label) && c.metric == Metric::TRel) {
+        let fam = key(&c.case, &c.subject.base(), family(c.sweep));
         let method = c.method.to_string();
         let i = match groups.iter().position(|g| g.0 == fam && g.1 == method) {
             Some(i) => i,
@@ -71,17 +73,18 @@ pub fn tables(checks: &[Check], timings: &[TimingRow]) -> Vec<ParetoRow> {
                 groups.len() - 1
             }
         };
-        groups[i].2.push(c.error);
-        groups[i].3 += c.pass.failed() as usize;
+        groups[i].2.extend_from_slice(&c.errors);
+        groups[i].3 += c.fail;
     }
     // Classification failures count as failed rays too (one per ray at most).
     let t_failed: std::collections::HashSet<(&str, String, String, usize)> = checks
+        .kept()
         .iter()
         .filter(|t| t.metric == Metric::TRel && t.pass.failed())
         .map(|t| (t.case.as_str(), t.subject.to_string(), t.method.to_string(), t.sample))
         .collect();
-    for c in checks.iter().filter(|c| ray_row(c) && c.metric == Metric::Misclassified && c.pass.failed()) {
-        let fam = key(&c.case, &c.subject.base(), family(c));
+    for c in checks.kept().iter().filter(|c| ray_row(&c.subject, c.label) && c.metric == Metric::Misclassified && c.pass.failed()) {
+        let fam = key(&c.case, &c.subject.base(), family(c.sweep.map(|t| t.sweep)));
         let k = (c.case.as_str(), c.subject.to_string(), c.method.to_string(), c.sample);
         if !t_failed.contains(&k) {
             let method = c.method.to_string();

@@ -3,7 +3,8 @@
 
 use crate::numeric::stats::summarize;
 use crate::rows::summary::SummaryRow;
-use crate::rows::Check;
+use crate::rows::table::Group;
+use crate::rows::CheckTable;
 use std::collections::HashMap;
 
 /// Quote a word for a POSIX shell when it needs it.
@@ -21,28 +22,32 @@ pub fn repro(file: &str, case: &str, subject: &str, seed: u64) -> String {
     format!("surfbench run {} --filter {} --seed {seed} --out repro", shell(file), shell(&filter))
 }
 
-/// The summary rows of `checks` (failing rows get a repro command when the case file is known).
-pub fn summary(checks: &[Check], r: &crate::rows::Results) -> Vec<SummaryRow> {
+/// The summary rows of `checks` (failing rows get a repro command when the case file is
+/// known), from its group digests: a summary group is the digests of one (case, formula,
+/// method, oracle, metric) over its surfaces, ordered by first row; its worst row is the
+/// last of the largest errors, as over the rows themselves.
+pub fn summary(checks: &CheckTable, r: &crate::rows::Results) -> Vec<SummaryRow> {
     type Key = (String, String, String, String, crate::rows::Metric);
     let mut order: Vec<Key> = vec![];
-    let mut groups: HashMap<Key, Vec<&Check>> = HashMap::new();
-    for c in checks {
-        let k = (c.case.clone(), c.label.to_string(), c.method.to_string(), c.oracle.to_string(), c.metric);
-        let g = groups.entry(k.clone()).or_default();
-        if g.is_empty() {
+    let mut groups: HashMap<Key, Vec<&Group>> = HashMap::new();
+    for g in checks.groups() {
+        let k = (g.case.clone(), g.label.to_string(), g.method.to_string(), g.oracle.to_string(), g.metric);
+        let v = groups.entry(k.clone()).or_default();
+        if v.is_empty() {
             order.push(k);
         }
-        g.push(c);
+        v.push(g);
     }
     order
         .into_iter()
         .map(|k| {
             let g = &groups[&k];
-            let errs: Vec<f64> = g.iter().map(|c| c.error).collect();
+            let errs: Vec<f64> = g.iter().flat_map(|x| x.errors.iter().copied()).collect();
             let s = summarize(&errs);
-            let worst = g.iter().max_by(|a, b| a.error.total_cmp(&b.error)).expect("non-empty");
-            let pass = g.iter().filter(|c| c.pass.passed()).count();
-            let fail = g.iter().filter(|c| c.pass.failed()).count();
+            let worst = Group::worst_of(g.iter().copied()).expect("non-empty");
+            let n: usize = g.iter().map(|x| x.n).sum();
+            let pass: usize = g.iter().map(|x| x.pass).sum();
+            let fail: usize = g.iter().map(|x| x.fail).sum();
             let repro = match r.cases.iter().find(|c| c.name == k.0) {
                 Some(c) if fail > 0 => repro(&c.file, &k.0, &worst.subject.to_string(), r.env.seed),
                 _ => String::new(),
@@ -53,10 +58,10 @@ pub fn summary(checks: &[Check], r: &crate::rows::Results) -> Vec<SummaryRow> {
                 method: k.2,
                 oracle: k.3,
                 metric: k.4,
-                n: g.len(),
+                n,
                 pass,
                 fail,
-                unconditioned: g.len() - pass - fail,
+                unconditioned: n - pass - fail,
                 err_max: s.max,
                 err_p99: s.p99,
                 err_median: s.median,

@@ -5,7 +5,8 @@
 use crate::geom::derivative::Method;
 use crate::geom::formula::Formula;
 use crate::rows::verdict::{Finding, Verdict, VerdictKind};
-use crate::rows::{Check, Label, Metric, MethodId, WorkItem, WorkKind};
+use crate::rows::table::Group;
+use crate::rows::{CheckTable, Label, Metric, MethodId, WorkItem, WorkKind};
 use std::collections::HashMap;
 
 /// Why 5.1-H cannot be evaluated on an implicit surface.
@@ -14,14 +15,16 @@ F(x,y,z)=0 has no parameters (s,t); the formula is (4.4) copied under the implic
 
 /// Rows that decide a label: exact derivatives only (autodiff, or rows that have no
 /// derivative method), so a verdict speaks of the formula and not of a finite-difference step.
-fn decisive(c: &Check) -> bool {
-    !matches!(c.method, MethodId::Derivative(Method::Fd(_) | Method::Analytic)) && c.metric != Metric::Ulp
+fn decisive(g: &Group) -> bool {
+    !matches!(g.method, MethodId::Derivative(Method::Fd(_) | Method::Analytic)) && g.metric != Metric::Ulp
 }
 
-/// The verdicts and findings of every surface item, in item order.
-pub fn verdicts(rows: &[Check], items: &[WorkItem]) -> (Vec<Verdict>, Vec<Finding>) {
-    let mut groups: HashMap<(String, Formula), Vec<&Check>> = HashMap::new();
-    for c in rows.iter().filter(|c| decisive(c)) {
+/// The verdicts and findings of every surface item, in item order (from the group digests:
+/// a label's rows on a surface are the decisive groups of it, the first group's method is
+/// its first row's).
+pub fn verdicts(rows: &CheckTable, items: &[WorkItem]) -> (Vec<Verdict>, Vec<Finding>) {
+    let mut groups: HashMap<(String, Formula), Vec<&Group>> = HashMap::new();
+    for c in rows.groups().iter().filter(|c| decisive(c)) {
         if let Label::Formula(f) = c.label {
             groups.entry((c.subject.to_string(), f)).or_default().push(c);
         }
@@ -51,9 +54,9 @@ pub fn verdicts(rows: &[Check], items: &[WorkItem]) -> (Vec<Verdict>, Vec<Findin
             let Some(g) = groups.get(&(surface.clone(), f)) else {
                 continue;
             };
-            let worst = g.iter().max_by(|a, b| a.error.total_cmp(&b.error)).expect("non-empty");
+            let worst = Group::worst_of(g.iter().copied()).expect("non-empty");
             // Unconditioned rows (a non-finite tolerance) decide nothing.
-            let all_pass = !g.iter().any(|c| c.pass.failed());
+            let all_pass = !g.iter().any(|c| c.fail > 0);
             let holds = match f {
                 // The claim has two parts: conformal maps pass, some non-conformal map fails.
                 Formula::TangentRule => {
@@ -64,7 +67,7 @@ pub fn verdicts(rows: &[Check], items: &[WorkItem]) -> (Vec<Verdict>, Vec<Findin
                     }
                 }
                 // A non-zero exists: the largest magnitude speaks for the claim.
-                Formula::AffineW => g.iter().any(|c| c.pass.passed()),
+                Formula::AffineW => g.iter().any(|c| c.pass > 0),
                 _ => all_pass,
             };
             let statement = match f {

@@ -4,7 +4,7 @@
 
 use crate::geom::formula::Formula;
 use crate::inputs::seed::rng_for;
-use crate::rows::{Check, Input, Label, Metric, MethodId, Oracle, Subject, Value};
+use crate::rows::{Check, CheckTable, Input, Label, Metric, MethodId, Oracle, Subject, Value};
 use crate::spec::names::SweepTag;
 use crate::spec::Case;
 use crate::tolerance::Tolerance;
@@ -38,7 +38,8 @@ pub struct CheckCtx<'a> {
     formulas: &'a [Formula],
     /// The case's `[[plugin]]` names (their methods join the ray defaults).
     pub plugins: &'a [String],
-    rows: Vec<Check>,
+    /// Where the rows go: memory, or the work item's spool part ([`CheckCtx::spool_to`]).
+    rows: CheckTable,
 }
 
 impl<'a> CheckCtx<'a> {
@@ -50,8 +51,14 @@ impl<'a> CheckCtx<'a> {
             overrides: &case.tolerances,
             formulas: &case.formulas,
             plugins: &case.plugin_names,
-            rows: vec![],
+            rows: CheckTable::in_memory(),
         }
+    }
+
+    /// Send this item's rows to the spool part `path` as they are made, instead of memory.
+    pub fn spool_to(mut self, path: &std::path::Path) -> CheckCtx<'a> {
+        self.rows = CheckTable::spooled(path);
+        self
     }
 
     /// The RNG of one input stream of this subject (`stream` is `""` for its samples).
@@ -151,10 +158,10 @@ impl<'a> CheckCtx<'a> {
     }
 
     pub fn extend(&mut self, rows: Vec<Check>) {
-        self.rows.extend(rows);
+        rows.into_iter().for_each(|c| self.rows.push(c));
     }
 
-    pub fn rows(self) -> Vec<Check> {
+    pub fn rows(self) -> CheckTable {
         self.rows
     }
 

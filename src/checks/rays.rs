@@ -17,32 +17,66 @@ use std::time::Instant;
 
 pub use crate::intersect::defaults::{applies, default_methods, methods_for};
 
-/// The rays of one surface, in order: explicit, sweeps, `vary` rays, random.
-pub fn surface_rays(ctx: &CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<(Ray, Option<SweepTag>)> {
-    let m = &s.model;
-    let center = Vector3::from(m.bound.0);
-    let mut rays: Vec<(Ray, Option<SweepTag>)> = spec.explicit.iter().map(|r| (*r, None)).collect();
-    for sw in &spec.sweeps {
-        rays.extend(sweep_rays(sw, center, m.bound.1).into_iter().map(|(r, t)| (r, Some(t))));
-    }
-    if let Some(v) = &s.vary {
-        rays.extend(vary_rays(m, v).into_iter().map(|(r, t)| (r, Some(t))));
-    }
-    let mut rng = ctx.rng("rays");
-    for _ in 0..spec.random {
-        let (o, d) = random_ray(&mut rng, m.bound.1);
-        rays.push((
-            Ray {
-                origin: o + center,
-                dir: d,
-                t_min: spec.t_min,
-                t_max: spec.t_max,
-            },
-            None,
-        ));
-    }
-    rays
+/// The rays of one surface, in order: explicit, sweeps, `vary` rays, random. The random
+/// rays are drawn a chunk at a time (from the one stream, so the rays do not depend on the
+/// chunk size), so memory does not grow with their number.
+pub struct SurfaceRays {
+    fixed: std::vec::IntoIter<(Ray, Option<SweepTag>)>,
+    rng: rand_chacha::ChaCha8Rng,
+    random_left: usize,
+    center: Vector3<f64>,
+    radius: f64,
+    range: (f64, f64),
+    /// The families of the rays, in first-appearance order.
+    pub families: Vec<RayFamily>,
 }
+
+impl SurfaceRays {
+    pub fn new(ctx: &CheckCtx, s: &CaseSurface, spec: &RaySpec) -> SurfaceRays {
+        let m = &s.model;
+        let center = Vector3::from(m.bound.0);
+        let mut rays: Vec<(Ray, Option<SweepTag>)> = spec.explicit.iter().map(|r| (*r, None)).collect();
+        for sw in &spec.sweeps {
+            rays.extend(sweep_rays(sw, center, m.bound.1).into_iter().map(|(r, t)| (r, Some(t))));
+        }
+        if let Some(v) = &s.vary {
+            rays.extend(vary_rays(m, v).into_iter().map(|(r, t)| (r, Some(t))));
+        }
+        let mut families = crate::numeric::unique(rays.iter().map(|(_, t)| family(t)));
+        if spec.random > 0 && !families.contains(&RayFamily::Random) {
+            families.push(RayFamily::Random);
+        }
+        SurfaceRays {
+            fixed: rays.into_iter(),
+            rng: ctx.rng("rays"),
+            random_left: spec.random,
+            center,
+            radius: m.bound.1,
+            range: (spec.t_min, spec.t_max),
+            families,
+        }
+    }
+
+    /// The next rays, at most `n` (none at the end).
+    pub fn chunk(&mut self, n: usize) -> Vec<(Ray, Option<SweepTag>)> {
+        let mut out: Vec<(Ray, Option<SweepTag>)> = self.fixed.by_ref().take(n).collect();
+        while out.len() < n && self.random_left > 0 {
+            self.random_left -= 1;
+            let (o, d) = random_ray(&mut self.rng, self.radius);
+            let ray = Ray {
+                origin: o + self.center,
+                dir: d,
+                t_min: self.range.0,
+                t_max: self.range.1,
+            };
+            out.push((ray, None));
+        }
+        out
+    }
+}
+
+/// Rays checked at a time: their rows are made in parallel, then handed to the context.
+pub const RAY_CHUNK: usize = 4096;
 
 fn family(tag: &Option<SweepTag>) -> RayFamily {
     match tag {
@@ -54,13 +88,13 @@ fn family(tag: &Option<SweepTag>) -> RayFamily {
 /// Every ray of `spec` through every method, on one surface; returns the timings.
 pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Timing> {
     let m = &s.model;
-    let rays = surface_rays(ctx, s, spec);
+    let mut rays = SurfaceRays::new(ctx, s, spec);
     let methods = methods_for(m, &spec.methods, ctx.plugins);
     // F's f64 polynomial once per surface, not per ray (implicit-f64 composes it with each ray).
     let poly = m.implicit.as_ref().and_then(|i| i.poly());
     let target = Target::of(m).with_poly(poly.as_ref());
-    let fams = crate::numeric::unique(rays.iter().map(|(_, t)| family(t)));
-    let fam_index: Vec<usize> = rays.iter().map(|(_, t)| fams.iter().position(|f| *f == family(t)).unwrap_or(0)).collect();
+    let fams = rays.families.clone();
+    let fam_index = |t: &Option<SweepTag>| fams.iter().position(|f| *f == family(t)).unwrap_or(0);
     // One timing per (method, family): index k·|fams| + family.
     let mut times: Vec<Timing> = methods
         .iter()
@@ -124,7 +158,7 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
                     continue;
                 }
             };
-            times.push((k * fams.len() + fam_index[i], dt));
+            times.push((k * fams.len() + fam_index(tag), dt));
             let found: Vec<f64> = hits.iter().map(|h| h.t).collect();
             // What this method can see: a parametric patch only its own domain, sphere tracing the nearest hit.
             let mut want: Vec<f64> = reference.roots.clone();
@@ -158,15 +192,24 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
         }
         (rows, times)
     };
-    // Rays in parallel; results gathered in ray order, so the output is deterministic.
+    // Rays in parallel, a chunk at a time; results gathered in ray order, so the output is
+    // deterministic.
     type PerRay = (Vec<Measured>, Vec<(usize, f64)>);
-    let results: Vec<PerRay> = rays.par_iter().enumerate().map(per_ray).collect();
-    for (r, t) in results {
-        for x in r {
-            ctx.push(x);
+    let mut first = 0;
+    loop {
+        let chunk = rays.chunk(RAY_CHUNK);
+        if chunk.is_empty() {
+            break;
         }
-        for (k, dt) in t {
-            times[k].ns.push(dt);
+        let results: Vec<PerRay> = chunk.par_iter().enumerate().map(|(i, r)| per_ray((first + i, r))).collect();
+        first += chunk.len();
+        for (r, t) in results {
+            for x in r {
+                ctx.push(x);
+            }
+            for (k, dt) in t {
+                times[k].ns.push(dt);
+            }
         }
     }
     times.into_iter().filter(|t| !t.ns.is_empty()).collect()

@@ -109,11 +109,17 @@ pub fn run(a: RunArgs) -> u8 {
             return usage("could not start the worker threads");
         }
     }
+    // The check rows stream into the new report as work items make them.
+    let spool = match out_dir.spool(surfbench::report::dir::SPOOL) {
+        Ok(s) => s,
+        Err(e) => return usage(format!("--out {}: {e}", a.out.display())),
+    };
     let opt = surfbench::RunOptions {
         seed: a.seed,
         shard,
         filter,
         plugin_timeout: Some(a.plugin_timeout),
+        spool: Some(spool),
     };
     let tty = std::io::stderr().is_terminal();
     let bar = (!a.quiet && tty).then(|| {
@@ -169,7 +175,7 @@ fn finish(out: &surfbench::report::OutDir, result: &Results, base: Option<&Compa
         super::out(&surfbench::report::machine::summary_json(result, &a));
         return a.exit_code() as u8;
     }
-    let fails = result.checks.iter().filter(|c| c.pass.failed()).count();
+    let fails = result.checks.failed();
     let regressions = match &a.regressions {
         Some((b, r)) => format!("; {} regressions against {b}", r.len()),
         None => String::new(),
@@ -179,7 +185,7 @@ fn finish(out: &surfbench::report::OutDir, result: &Results, base: Option<&Compa
         if a.exit_code() == 0 { "PASS" } else { "FAIL" },
         result.checks.len(),
         fails,
-        result.checks.iter().filter(|c| c.pass.failed() && surfbench::run::expect::expected(&result.expectations, c)).count(),
+        surfbench::run::expect::failing_as_declared(result),
         dir.display(),
         dir.display()
     ));

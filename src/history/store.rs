@@ -119,7 +119,7 @@ impl Store {
         let e = |e: rusqlite::Error| format!("recording the run: {e}");
         let tx = &self.conn;
         let env = &r.env;
-        let failed = r.checks.iter().filter(|c| c.pass.failed()).count();
+        let failed = r.checks.failed();
         let unexpected = a.outcome.unexpected_failures.len() + a.outcome.unexpected_passes.len();
         tx.execute(
             "INSERT INTO runs (commit_id, branch, date, host, seed, threads, run_seconds, version, shard, checks, failed, unexpected, exit_code)

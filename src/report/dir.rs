@@ -10,7 +10,7 @@ use crate::rows::summary::SUMMARY_COLUMNS;
 use crate::rows::timing::TIMING_COLUMNS;
 use crate::rows::verdict::{FINDING_COLUMNS, LECTURE_COLUMNS};
 use crate::rows::work::{EXPECT_COLUMNS, WORK_COLUMNS};
-use crate::rows::{Check, Results, TimingRow, WorkItem, CHECK_COLUMNS};
+use crate::rows::{Check, Results, TimingRow, WorkItem};
 use crate::spec::Expectation;
 use serde::{Deserialize, Serialize};
 use crate::report::outdir::OutDir;
@@ -91,9 +91,17 @@ pub struct RunFile {
     pub manifest: crate::report::manifest::Manifest,
 }
 
+/// The folder inside the new report where `surfbench run` spools the check rows of each work
+/// item ([`crate::RunOptions::spool`]); gone once `checks.csv` is written.
+pub const SPOOL: &str = ".rows";
+
 /// Write every file of the report into `dir`.
 fn write_files(dir: &Path, r: &Results, a: &Analysis, hist: Option<&crate::history::view::View>) -> anyhow::Result<()> {
-    write_csv(&dir.join("checks.csv"), &r.checks, &CHECK_COLUMNS)?;
+    r.checks.write_csv(&dir.join("checks.csv")).map_err(|e| anyhow::anyhow!(e))?;
+    // The spooled parts are in checks.csv now.
+    if dir.join(SPOOL).exists() {
+        std::fs::remove_dir_all(dir.join(SPOOL))?;
+    }
     write_csv(&dir.join("lecture.csv"), &a.verdicts, &LECTURE_COLUMNS)?;
     write_csv(&dir.join("findings.csv"), &a.findings, &FINDING_COLUMNS)?;
     write_csv(&dir.join("timings.csv"), &r.timings, &TIMING_COLUMNS)?;
@@ -183,7 +191,7 @@ pub fn read(dir: &Path) -> anyhow::Result<Results> {
         items_total: run.manifest.items_total,
         items: read_csv::<WorkItem>(&dir.join("work.csv"))?,
         expectations: if expect.exists() { read_csv::<Expectation>(&expect)? } else { vec![] },
-        checks: read_csv::<Check>(&dir.join("checks.csv"))?,
+        checks: crate::rows::CheckTable::of(read_csv::<Check>(&dir.join("checks.csv"))?),
         timings: read_csv::<TimingRow>(&dir.join("timings.csv"))?,
         solvers: read_csv::<SolverRow>(&dir.join("solvers.csv"))?,
         embree: read_csv::<EmbreeRow>(&dir.join("embree.csv"))?,

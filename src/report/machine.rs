@@ -6,7 +6,8 @@
 
 use crate::analysis::Analysis;
 use crate::numeric::stats::summarize;
-use crate::rows::{Check, Results};
+use crate::rows::table::Group;
+use crate::rows::{CheckTable, Results};
 use serde_json::{json, Value};
 
 /// A number for JSON: finite as a number, else `"inf"`, `"-inf"`, `"nan"`.
@@ -26,11 +27,11 @@ fn group(g: &crate::run::Group) -> Value {
     json!({ "case": g.case, "surface": g.surface, "formula": g.formula, "method": g.method })
 }
 
-/// Statistics of rows grouped by a key, in first-appearance order.
-fn figures(checks: &[Check], key: impl Fn(&Check) -> (String, String), name: &str) -> Vec<Value> {
+/// Statistics of rows grouped by a key, in first-appearance order (from the group digests).
+fn figures(checks: &CheckTable, key: impl Fn(&Group) -> (String, String), name: &str) -> Vec<Value> {
     let mut order: Vec<(String, String)> = vec![];
-    let mut groups: std::collections::HashMap<(String, String), Vec<&Check>> = Default::default();
-    for c in checks {
+    let mut groups: std::collections::HashMap<(String, String), Vec<&Group>> = Default::default();
+    for c in checks.groups() {
         let k = key(c);
         let g = groups.entry(k.clone()).or_default();
         if g.is_empty() {
@@ -42,24 +43,26 @@ fn figures(checks: &[Check], key: impl Fn(&Check) -> (String, String), name: &st
         .into_iter()
         .map(|k| {
             let g = &groups[&k];
-            let s = summarize(&g.iter().map(|c| c.error).collect::<Vec<_>>());
-            let fail = g.iter().filter(|c| c.pass.failed()).count();
-            json!({ name: k.0, "metric": k.1, "n": g.len(), "fail": fail, "err_max": jnum(s.max), "err_p99": jnum(s.p99), "err_median": jnum(s.median) })
+            let s = summarize(&g.iter().flat_map(|c| c.errors.iter().copied()).collect::<Vec<_>>());
+            let fail: usize = g.iter().map(|c| c.fail).sum();
+            let n: usize = g.iter().map(|c| c.n).sum();
+            json!({ name: k.0, "metric": k.1, "n": n, "fail": fail, "err_max": jnum(s.max), "err_p99": jnum(s.p99), "err_median": jnum(s.median) })
         })
         .collect()
 }
 
 /// `summary.json`.
 pub fn summary_json(r: &Results, a: &Analysis) -> String {
-    let fails = r.checks.iter().filter(|c| c.pass.failed()).count();
-    let expected = r.checks.iter().filter(|c| c.pass.failed() && crate::run::expect::expected(&r.expectations, c)).count();
+    let fails = r.checks.failed();
+    let expected = crate::run::expect::failing_as_declared(r);
     let mut areas: Vec<Value> = vec![];
-    for name in crate::numeric::unique(r.checks.iter().map(crate::report::sections::area)) {
-        let mine: Vec<&Check> = r.checks.iter().filter(|c| crate::report::sections::area(c) == name).collect();
-        let ex = mine.iter().filter(|c| c.pass.failed() && crate::run::expect::expected(&r.expectations, c)).count();
-        let f = mine.iter().filter(|c| c.pass.failed()).count();
-        let pass = mine.iter().filter(|c| c.pass.passed()).count();
-        areas.push(json!({ "area": name, "checks": mine.len(), "pass": pass, "fail_expected": ex, "fail_unexpected": f - ex, "unconditioned": mine.len() - pass - f }));
+    for name in crate::numeric::unique(r.checks.groups().iter().map(crate::report::sections::area)) {
+        let mine: Vec<&Group> = r.checks.groups().iter().filter(|c| crate::report::sections::area(c) == name).collect();
+        let ex: usize = mine.iter().filter(|c| crate::run::expect::expected_group(&r.expectations, c)).map(|c| c.fail).sum();
+        let f: usize = mine.iter().map(|c| c.fail).sum();
+        let pass: usize = mine.iter().map(|c| c.pass).sum();
+        let n: usize = mine.iter().map(|c| c.n).sum();
+        areas.push(json!({ "area": name, "checks": n, "pass": pass, "fail_expected": ex, "fail_unexpected": f - ex, "unconditioned": n - pass - f }));
     }
     let regressions = a.regressions.as_ref().map(|(base, regs)| {
         json!({
@@ -86,8 +89,8 @@ pub fn summary_json(r: &Results, a: &Analysis) -> String {
         "environment": r.env,
         "totals": {
             "checks": r.checks.len(),
-            "pass": r.checks.iter().filter(|c| c.pass.passed()).count(),
-            "unconditioned": r.checks.iter().filter(|c| c.pass == crate::rows::Pass::Unconditioned).count(),
+            "pass": r.checks.passed(),
+            "unconditioned": r.checks.unconditioned(),
             "fail": fails,
             "fail_expected": expected,
             "fail_unexpected": fails - expected,
@@ -130,12 +133,7 @@ pub fn xml(s: &str) -> String {
 /// plus the expected failures that now pass and the regressions, as failures.
 pub fn junit(r: &Results, a: &Analysis) -> String {
     use std::fmt::Write as _;
-    let unexpected: std::collections::BTreeSet<(String, String)> = r
-        .checks
-        .iter()
-        .filter(|c| c.pass.failed() && !crate::run::expect::expected(&r.expectations, c))
-        .map(|c| (c.case.clone(), format!("{}|{}|{}|{}", c.label, c.method, c.oracle, c.metric)))
-        .collect();
+    let unexpected = crate::run::expect::failing_unexpectedly(r, "|");
     let mut suites = String::new();
     let (mut tests, mut failures, mut skipped) = (0, 0, 0);
     for case in crate::numeric::unique(a.summary.iter().map(|x| x.case.as_str())) {

@@ -32,21 +32,37 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
     Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
 }
 
+/// A reader that hashes what passes through it.
+struct Hashing<R> {
+    inner: R,
+    hash: Sha256,
+}
+
+impl<R: std::io::Read> std::io::Read for Hashing<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.hash.update(&buf[..n]);
+        Ok(n)
+    }
+}
+
+/// A file's row count (CSV) and hash, read as a stream (a report's checks.csv can be GBs).
 fn sum(dir: &Path, name: &str) -> Result<FileSum, String> {
     let p = dir.join(name);
-    let bytes = std::fs::read(&p).map_err(|e| format!("{}: {e}", p.display()))?;
-    let rows = if name.ends_with(".csv") {
-        let mut r = csv::Reader::from_reader(bytes.as_slice());
-        let mut n = 0;
-        for rec in r.records() {
-            rec.map_err(|e| format!("{}: {e}", p.display()))?;
-            n += 1;
+    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", p.display());
+    let f = std::fs::File::open(&p).map_err(|e| err(&e))?;
+    let mut r = Hashing { inner: std::io::BufReader::new(f), hash: Sha256::new() };
+    let mut rows = 0;
+    if name.ends_with(".csv") {
+        let mut c = csv::Reader::from_reader(&mut r);
+        for rec in c.records() {
+            rec.map_err(|e| err(&e))?;
+            rows += 1;
         }
-        n
-    } else {
-        0
-    };
-    Ok(FileSum { name: name.into(), rows, sha256: sha256_hex(&bytes) })
+    }
+    std::io::copy(&mut r, &mut std::io::sink()).map_err(|e| err(&e))?;
+    let sha256 = r.hash.finalize().iter().map(|b| format!("{b:02x}")).collect();
+    Ok(FileSum { name: name.into(), rows, sha256 })
 }
 
 /// The files a manifest covers: the merge inputs and every image.

@@ -84,7 +84,8 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Results, String> {
         let r = &parts[*p];
         let subject = it.subject();
         let (case, surface) = (it.case.as_str(), subject.to_string());
-        out.checks.extend(r.checks.iter().filter(|c| c.case == case && c.subject == subject).cloned());
+        let rows = r.checks.all().ok_or("shard rows are read into memory")?;
+        rows.iter().filter(|c| c.case == case && c.subject == subject).for_each(|c| out.checks.push(c.clone()));
         match &it.kind {
             WorkKind::Solvers => out.solvers.extend(r.solvers.iter().filter(|s| s.case == case).cloned()),
             WorkKind::Exercises => {}

@@ -26,6 +26,9 @@ pub struct OutDir {
     /// `flock`ed; released with the process.
     _lock: File,
     new_lock: std::cell::RefCell<Option<File>>,
+    /// The temporary folder this run made (made once: the check rows spool into it while the
+    /// run goes, the rest of the report joins them).
+    tmp: std::cell::RefCell<Option<PathBuf>>,
     /// Whether this run created the (empty) folder, so a failed write removes it again.
     created: bool,
 }
@@ -127,6 +130,7 @@ impl OutDir {
             stem,
             _lock: File::open("/dev/null").map_err(|e| e.to_string())?,
             new_lock: std::cell::RefCell::new(None),
+            tmp: std::cell::RefCell::new(None),
             created: false,
         };
         o.recover()?;
@@ -170,8 +174,12 @@ impl OutDir {
         Ok(())
     }
 
-    /// A fresh temporary folder beside the report, holding the marker.
+    /// The temporary folder beside the report, holding the marker: fresh on the first call,
+    /// the same one after.
     pub fn temp(&self) -> Result<PathBuf, String> {
+        if let Some(t) = self.tmp.borrow().clone().filter(|t| t.is_dir()) {
+            return Ok(t);
+        }
         let tmp = sibling(&self.parent, "tmp", &self.stem, std::process::id());
         if tmp.exists() {
             std::fs::remove_dir_all(&tmp).map_err(|e| e.to_string())?;
@@ -180,7 +188,15 @@ impl OutDir {
         std::fs::write(tmp.join(MARKER), marker_text()).map_err(|e| e.to_string())?;
         // Held once it becomes the report, so no run can claim it while this one finishes.
         *self.new_lock.borrow_mut() = Some(lock(&tmp)?);
+        *self.tmp.borrow_mut() = Some(tmp.clone());
         Ok(tmp)
+    }
+
+    /// The folder the run spools its check rows into: `spool` inside the temporary folder.
+    pub fn spool(&self, spool: &str) -> Result<PathBuf, String> {
+        let d = self.temp()?.join(spool);
+        std::fs::create_dir_all(&d).map_err(|e| format!("{}: {e}", d.display()))?;
+        Ok(d)
     }
 
     /// Put the finished report `tmp` in place of the folder.

@@ -9,11 +9,13 @@ pub mod image;
 pub mod metric;
 pub mod solver;
 pub mod summary;
+pub mod table;
 pub mod timing;
 pub mod verdict;
 pub mod work;
 
 pub use check::{Check, CHECK_COLUMNS};
+pub use table::CheckTable;
 pub use fields::{Input, Label, MethodId, Oracle, Subject, Tag, Value};
 pub use metric::{Metric, Pass};
 pub use timing::{RayFamily, Timing, TimingRow};
@@ -37,7 +39,8 @@ pub struct Results {
     pub cases: Vec<CaseRef>,
     /// The declared expected failures of the cases run.
     pub expectations: Vec<Expectation>,
-    pub checks: Vec<Check>,
+    /// The check rows: group digests, the rows kept whole, and the rows (memory or spool).
+    pub checks: CheckTable,
     pub timings: Vec<TimingRow>,
     pub solvers: Vec<solver::SolverRow>,
     pub embree: Vec<embree::EmbreeRow>,

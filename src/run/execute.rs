@@ -1,8 +1,11 @@
 //! Executing work items: in parallel (rayon), each in `catch_unwind` (a panic becomes one
-//! failed row naming it), gathered back in the plan's order.
+//! failed row naming it), gathered back in the plan's order. With a spool folder each item
+//! writes its check rows to its own part file as it makes them (memory stays flat in the
+//! number of rays); only the digests come back ([`crate::rows::CheckTable`]).
 
 use crate::checks::CheckCtx;
-use crate::rows::{Check, Results, Subject, TimingRow, WorkItem};
+use crate::rows::{CheckTable, Results, Subject, TimingRow, WorkItem};
+use std::path::{Path, PathBuf};
 use crate::run::plan::Job;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -10,7 +13,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 /// What one work item produced.
 #[derive(Default)]
 pub struct Output {
-    pub checks: Vec<Check>,
+    pub checks: CheckTable,
     pub timings: Vec<TimingRow>,
     pub solvers: Vec<crate::rows::solver::SolverRow>,
     pub embree: Vec<crate::rows::embree::EmbreeRow>,
@@ -39,25 +42,44 @@ fn case_of<'a>(job: &Job<'a>) -> &'a crate::spec::Case {
     }
 }
 
+/// The spool part of work item `item` in the spool folder.
+fn part(spool: &Path, item: &WorkItem) -> PathBuf {
+    spool.join(format!("{}.csv", item.index))
+}
+
+/// A context for `item`'s rows: in memory, or writing to its spool part.
+fn context<'a>(case: &'a crate::spec::Case, subject: Subject, seed: u64, spool: Option<&Path>, item: &WorkItem) -> CheckCtx<'a> {
+    let ctx = CheckCtx::new(case, subject, seed);
+    match spool {
+        Some(dir) => ctx.spool_to(&part(dir, item)),
+        None => ctx,
+    }
+}
+
 /// Run a job of a case with plugins in a worker process (when one is set); a worker that
 /// crashes or times out leaves one failed row naming what happened.
-fn isolated(item: &WorkItem, job: Job, seed: u64, timeout: std::time::Duration) -> Output {
+fn isolated(item: &WorkItem, job: Job, seed: u64, timeout: std::time::Duration, spool: Option<&Path>) -> Output {
     let case = case_of(&job);
     let Some(exe) = crate::plugin::worker().filter(|_| !case.plugins.is_empty()) else {
-        return one(item, job, seed);
+        return one(item, job, seed, spool);
     };
+    let mut ctx = context(case, item.subject(), seed, spool, item);
     match crate::run::worker::call(exe, &case.file, local_index(&job), seed, timeout) {
-        Ok(o) => o,
+        Ok((rows, mut o)) => {
+            ctx.extend(rows);
+            o.checks = ctx.rows();
+            o
+        }
         Err(why) => {
-            let mut ctx = CheckCtx::new(case, item.subject(), seed);
             ctx.failed_with("worker", why);
             Output { checks: ctx.rows(), ..Output::default() }
         }
     }
 }
 
-/// Run one job; a panic anywhere in it leaves one failed row for the item.
-pub fn one(item: &WorkItem, job: Job, seed: u64) -> Output {
+/// Run one job; a panic anywhere in it leaves one failed row for the item. With `spool`, the
+/// rows go to the item's part file there.
+pub fn one(item: &WorkItem, job: Job, seed: u64, spool: Option<&Path>) -> Output {
     let (case, subject) = match &job {
         Job::Surface(c, s) => (*c, Subject::Surface(s.name.clone())),
         Job::Exercises(c) => (*c, Subject::Exercises),
@@ -65,7 +87,7 @@ pub fn one(item: &WorkItem, job: Job, seed: u64) -> Output {
     };
     debug_assert_eq!(item.case, case.name);
     let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        let mut ctx = CheckCtx::new(case, subject.clone(), seed);
+        let mut ctx = context(case, subject.clone(), seed, spool, item);
         let mut out = Output::default();
         match job {
             Job::Surface(case, s) => {
@@ -88,8 +110,9 @@ pub fn one(item: &WorkItem, job: Job, seed: u64) -> Output {
         out.checks = ctx.rows();
         out
     }));
+    // The panicking context is dropped by now: a new one empties the item's part.
     r.unwrap_or_else(|e| {
-        let mut ctx = CheckCtx::new(case, subject, seed);
+        let mut ctx = context(case, subject, seed, spool, item);
         ctx.failed(panic_text(e));
         Output {
             checks: ctx.rows(),
@@ -98,14 +121,14 @@ pub fn one(item: &WorkItem, job: Job, seed: u64) -> Output {
     })
 }
 
-/// Run the jobs in parallel; results in job order.
-pub fn execute(jobs: Vec<(WorkItem, Job)>, seed: u64, timeout: std::time::Duration, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Results {
+/// Run the jobs in parallel; results in job order (check rows spooled to `spool` when given).
+pub fn execute(jobs: Vec<(WorkItem, Job)>, seed: u64, timeout: std::time::Duration, spool: Option<&Path>, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Results {
     let total = jobs.len();
     let done = AtomicUsize::new(0);
     let outs: Vec<(WorkItem, Output)> = jobs
         .into_par_iter()
         .map(|(item, job)| {
-            let out = isolated(&item, job, seed, timeout);
+            let out = isolated(&item, job, seed, timeout, spool);
             let n = done.fetch_add(1, Ordering::SeqCst) + 1;
             progress(n, total, &item.label());
             (item, out)
@@ -114,7 +137,7 @@ pub fn execute(jobs: Vec<(WorkItem, Job)>, seed: u64, timeout: std::time::Durati
     let mut r = Results::default();
     for (item, o) in outs {
         r.items.push(item);
-        r.checks.extend(o.checks);
+        r.checks.append(o.checks);
         r.timings.extend(o.timings);
         r.solvers.extend(o.solvers);
         r.embree.extend(o.embree);

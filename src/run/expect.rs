@@ -46,12 +46,37 @@ impl Outcome {
 
 /// Is this failing row declared as an expected failure (for its formula, surface, method)?
 pub fn expected(exps: &[crate::spec::Expectation], c: &crate::rows::Check) -> bool {
-    let Some(f) = c.label.formula() else {
+    declared(exps, &c.case, c.label, &c.subject, &c.method)
+}
+
+/// Are the failing rows of a group declared as expected failures?
+pub fn expected_group(exps: &[crate::spec::Expectation], g: &crate::rows::table::Group) -> bool {
+    declared(exps, &g.case, g.label, &g.subject, &g.method)
+}
+
+fn declared(exps: &[crate::spec::Expectation], case: &str, label: Label, subject: &crate::rows::Subject, method: &crate::rows::MethodId) -> bool {
+    let Some(f) = label.formula() else {
         return false;
     };
-    let surface = c.subject.base();
-    let method = c.method.to_string();
-    exps.iter().any(|e| e.case == c.case && (e.covers(f, &surface) || e.covers_method(f, &surface, &method)))
+    let surface = subject.base();
+    let method = method.to_string();
+    exps.iter().any(|e| e.case == case && (e.covers(f, &surface) || e.covers_method(f, &surface, &method)))
+}
+
+/// The failing rows declared as expected failures.
+pub fn failing_as_declared(r: &Results) -> usize {
+    r.checks.groups().iter().filter(|g| g.fail > 0 && expected_group(&r.expectations, g)).map(|g| g.fail).sum()
+}
+
+/// The (case, `formula | method | oracle | metric`) of the groups with undeclared failing
+/// rows (joined with `sep`), as the summary rows are keyed.
+pub fn failing_unexpectedly(r: &Results, sep: &str) -> std::collections::BTreeSet<(String, String)> {
+    r.checks
+        .groups()
+        .iter()
+        .filter(|g| g.fail > 0 && !expected_group(&r.expectations, g))
+        .map(|g| (g.case.clone(), [g.label.to_string(), g.method.to_string(), g.oracle.to_string(), g.metric.to_string()].join(sep)))
+        .collect()
 }
 
 /// Compare the rows with the expectations.
@@ -60,10 +85,10 @@ pub fn outcome(r: &Results) -> Outcome {
     // group with none judged is neither a failure nor a pass.
     let mut by_formula: BTreeMap<(String, String, String), (Label, bool)> = BTreeMap::new();
     let mut by_method: BTreeMap<(String, String, String, String), (Label, bool)> = BTreeMap::new();
-    for c in r.checks.iter().filter(|c| c.pass != crate::rows::Pass::Unconditioned) {
+    for c in r.checks.groups().iter().filter(|g| g.pass + g.fail > 0) {
         let surface = c.subject.base();
         let f = c.label.to_string();
-        let ok = c.pass.passed();
+        let ok = c.fail == 0;
         by_formula.entry((c.case.clone(), surface.clone(), f.clone())).or_insert((c.label, true)).1 &= ok;
         by_method.entry((c.case.clone(), surface, f, c.method.to_string())).or_insert((c.label, true)).1 &= ok;
     }

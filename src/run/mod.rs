@@ -21,7 +21,7 @@ pub fn run(cases: &[Case], opt: &RunOptions, progress: &(dyn Fn(usize, usize, &s
     let all = plan::all(cases);
     let items_total = all.len();
     let jobs = plan::select(all, opt);
-    let mut r = execute::execute(jobs, opt.seed, opt.plugin_timeout(), progress);
+    let mut r = execute::execute(jobs, opt.seed, opt.plugin_timeout(), opt.spool.as_deref(), progress);
     r.expectations = cases.iter().flat_map(|c| c.expect_fail.iter().cloned()).collect();
     r.items_total = items_total;
     r.shard = opt.shard;

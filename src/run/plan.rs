@@ -21,6 +21,9 @@ pub struct RunOptions {
     pub filter: Option<glob::Pattern>,
     /// Seconds a work item with plugins may take in its worker (None: 60).
     pub plugin_timeout: Option<f64>,
+    /// A folder for the check rows of each work item as they are made (None: memory). The
+    /// report concatenates them into `checks.csv`; `surfbench run` puts it in the new report.
+    pub spool: Option<std::path::PathBuf>,
 }
 
 impl RunOptions {

@@ -46,7 +46,7 @@ fn unhex(s: &str) -> Result<Vec<u8>, String> {
 impl Wire {
     pub fn pack(o: &super::execute::Output) -> Result<Wire, String> {
         Ok(Wire {
-            checks: csv_text(&o.checks)?,
+            checks: csv_text(o.checks.all().ok_or("a worker keeps its rows in memory")?)?,
             timings: csv_text(&o.timings)?,
             solvers: csv_text(&o.solvers)?,
             embree: csv_text(&o.embree)?,
@@ -54,7 +54,8 @@ impl Wire {
         })
     }
 
-    pub fn unpack(self) -> Result<super::execute::Output, String> {
+    /// The item's check rows, and the rest of its output (its `checks` left empty).
+    pub fn unpack(self) -> Result<(Vec<crate::rows::Check>, super::execute::Output), String> {
         let mut images = vec![];
         for (r, png) in self.images {
             images.push(Image {
@@ -66,13 +67,14 @@ impl Wire {
                 png: unhex(&png)?,
             });
         }
-        Ok(super::execute::Output {
-            checks: csv_rows(&self.checks)?,
+        let checks = csv_rows(&self.checks)?;
+        Ok((checks, super::execute::Output {
+            checks: Default::default(),
             timings: csv_rows(&self.timings)?,
             solvers: csv_rows(&self.solvers)?,
             embree: csv_rows(&self.embree)?,
             images,
-        })
+        }))
     }
 }
 
@@ -81,12 +83,13 @@ pub fn serve(case_file: &Path, k: usize, seed: u64) -> Result<String, String> {
     let case = crate::spec::load(case_file).map_err(|e| e.to_string())?;
     let cases = [case];
     let (item, job) = super::plan::all(&cases).into_iter().nth(k).ok_or_else(|| format!("{} has no work item {k}", case_file.display()))?;
-    let out = super::execute::one(&item, job, seed);
+    let out = super::execute::one(&item, job, seed, None);
     serde_json::to_string(&Wire::pack(&out)?).map_err(|e| e.to_string())
 }
 
-/// The parent's side: run item K of `case_file` in a worker; Err says why it gave no rows.
-pub fn call(exe: &Path, case_file: &Path, k: usize, seed: u64, timeout: Duration) -> Result<super::execute::Output, String> {
+/// The parent's side: run item K of `case_file` in a worker; its check rows and the rest of
+/// its output, or Err saying why it gave none.
+pub fn call(exe: &Path, case_file: &Path, k: usize, seed: u64, timeout: Duration) -> Result<(Vec<crate::rows::Check>, super::execute::Output), String> {
     use std::os::unix::process::ExitStatusExt;
     let mut child = std::process::Command::new(exe)
         .arg("__worker")

@@ -12,7 +12,7 @@ use crate::spec::names::Tag;
 use crate::spec::surfaces::Located;
 use crate::spec::Case;
 
-pub const MAX_CASE_CHECKS: usize = 2_000_000;
+pub const MAX_CASE_CHECKS: usize = 10_000_000;
 pub const MAX_CASE_PIXELS: usize = 16_000_000;
 pub const MAX_MESH_CELLS: usize = 300_000_000;
 pub const MAX_SOLVER_POLYNOMIALS: usize = 200_000;

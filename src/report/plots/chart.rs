@@ -190,7 +190,7 @@ where
     let e = |x: DrawingAreaErrorKind<DB::ErrorType>| x.to_string();
     let log_x = c.log_x;
     // Few distinct x values (a short sweep): one tick per value.
-    let xs = crate::numeric::unique(c.series.iter().flat_map(|s| s.points.iter().map(|p| p.0.to_bits())));
+    let xs: std::collections::HashSet<u64> = c.series.iter().flat_map(|s| s.points.iter().map(|p| p.0.to_bits())).collect();
     let ticks = if !log_x && xs.len() <= 12 { xs.len().max(2) } else { 10 };
     chart
         .configure_mesh()

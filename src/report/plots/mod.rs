@@ -74,9 +74,18 @@ impl Writer<'_> {
 fn cdf(errors: &[f64]) -> Vec<(f64, f64)> {
     let mut e: Vec<f64> = errors.iter().map(|x| if x.is_nan() { f64::INFINITY } else { *x }).collect();
     e.sort_by(f64::total_cmp);
-    let n = e.len() as f64;
-    e.iter().enumerate().map(|(i, x)| ((i + 1) as f64 / n, *x)).collect()
+    let n = e.len();
+    let point = |i: usize| ((i + 1) as f64 / n as f64, e[i]);
+    if n <= CDF_POINTS {
+        return (0..n).map(point).collect();
+    }
+    // Evenly spaced ranks, the first and the last (the max error) among them.
+    (0..CDF_POINTS).map(|k| point(k * (n - 1) / (CDF_POINTS - 1))).collect()
 }
+
+/// Most points an error CDF is drawn with (a chart is 1000 pixels wide; 10⁶ rays would make
+/// a 100 MB SVG).
+pub const CDF_POINTS: usize = 2000;
 
 /// Every plot the report has data for.
 pub fn write_all(dir: &Path, r: &Results, a: &Analysis) -> anyhow::Result<Vec<Plot>> {
@@ -91,7 +100,7 @@ pub fn write_all(dir: &Path, r: &Results, a: &Analysis) -> anyhow::Result<Vec<Pl
 
 fn distributions(w: &mut Writer, r: &Results) -> anyhow::Result<()> {
     let pick = |f: Formula, m: &MethodId, metric: Metric| -> Vec<f64> {
-        r.checks.iter().filter(|c| c.label == Label::Formula(f) && &c.method == m && c.metric == metric).map(|c| c.error).collect()
+        r.checks.groups().iter().filter(|c| c.label == Label::Formula(f) && &c.method == m && c.metric == metric).flat_map(|c| c.errors.iter().copied()).collect()
     };
     let autodiff = MethodId::Derivative(Method::Autodiff);
     let series: Vec<Series> = Formula::ALL
@@ -103,19 +112,19 @@ fn distributions(w: &mut Writer, r: &Results) -> anyhow::Result<()> {
     if !series.is_empty() {
         w.write("cdf-curvature-formulas", Group::Distributions, Chart::new("Error CDF of the curvature formulas (autodiff derivatives)", "fraction of samples", "relative error", series))?;
     }
-    let mut methods = unique(r.checks.iter().filter(|c| c.label == Label::Formula(Formula::KImplicitStd) && c.metric == Metric::Rel).map(|c| c.method.clone()));
+    let mut methods = unique(r.checks.groups().iter().filter(|c| c.label == Label::Formula(Formula::KImplicitStd) && c.metric == Metric::Rel).map(|c| c.method.clone()));
     methods.sort_by_key(|m| m.to_string());
     let series: Vec<Series> = methods.iter().map(|m| Series { name: m.to_string(), points: cdf(&pick(Formula::KImplicitStd, m, Metric::Rel)) }).collect();
     if !series.is_empty() {
         w.write("cdf-derivative-methods", Group::Distributions, Chart::new("Error CDF of K (4.1-std) by derivative method", "fraction of samples", "relative error", series))?;
     }
-    let mut rmethods = unique(r.checks.iter().filter(|c| c.metric == Metric::TRel).map(|c| c.method.to_string()));
+    let mut rmethods = unique(r.checks.groups().iter().filter(|c| c.metric == Metric::TRel).map(|c| c.method.to_string()));
     rmethods.sort();
     let series: Vec<Series> = rmethods
         .iter()
         .map(|m| Series {
             name: m.clone(),
-            points: cdf(&r.checks.iter().filter(|c| c.metric == Metric::TRel && &c.method.to_string() == m).map(|c| c.error).collect::<Vec<_>>()),
+            points: cdf(&r.checks.groups().iter().filter(|c| c.metric == Metric::TRel && &c.method.to_string() == m).flat_map(|c| c.errors.iter().copied()).collect::<Vec<_>>()),
         })
         .collect();
     if !series.is_empty() {
@@ -210,4 +219,19 @@ fn solvers(w: &mut Writer, r: &Results) -> anyhow::Result<()> {
         w.write(&format!("pareto-{f}"), Group::Solvers, c)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_long_cdf_is_thinned_to_ranks_that_keep_both_ends() {
+        let e: Vec<f64> = (0..100_000).rev().map(|i| i as f64).collect();
+        let c = super::cdf(&e);
+        assert_eq!(c.len(), super::CDF_POINTS);
+        assert_eq!(c[0], (1e-5, 0.0));
+        assert_eq!(*c.last().unwrap(), (1.0, 99_999.0));
+        assert!(c.windows(2).all(|w| w[0].0 < w[1].0 && w[0].1 <= w[1].1));
+        // Short ones are drawn whole; NaN counts as ∞.
+        assert_eq!(super::cdf(&[2.0, f64::NAN, 1.0]), vec![(1.0 / 3.0, 1.0), (2.0 / 3.0, 2.0), (1.0, f64::INFINITY)]);
+    }
 }

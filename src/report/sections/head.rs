@@ -5,10 +5,11 @@
 use crate::analysis::Analysis;
 use crate::geom::formula::Formula;
 use crate::report::doc::{bold, cell, code, prose, text, Block, Cell, Inline, Section, Table, Tone};
-use crate::rows::{Check, Label, Results, Subject};
+use crate::rows::table::Group;
+use crate::rows::{Label, Results, Subject};
 
 /// The area a row belongs to, for the counts.
-pub fn area(c: &Check) -> &'static str {
+pub fn area(c: &Group) -> &'static str {
     match c.label {
         Label::Run => "could not run",
         Label::Exercise(_) => "exercise checker",
@@ -46,8 +47,8 @@ pub fn regression_table(regs: &[crate::analysis::compare::Regression]) -> Table 
 
 pub fn verdict(r: &Results, a: &Analysis) -> Section {
     let o = &a.outcome;
-    let fails = r.checks.iter().filter(|c| c.pass.failed()).count();
-    let expected = r.checks.iter().filter(|c| c.pass.failed() && crate::run::expect::expected(&r.expectations, c)).count();
+    let fails = r.checks.failed();
+    let expected = crate::run::expect::failing_as_declared(r);
     let status = if a.exit_code() == 0 {
         Inline::Status(Tone::Good, "PASS".into())
     } else {
@@ -93,7 +94,7 @@ pub fn verdict(r: &Results, a: &Analysis) -> Section {
 
 pub fn counts(r: &Results) -> Section {
     let mut areas: Vec<(&str, [usize; 5])> = vec![];
-    for c in &r.checks {
+    for c in r.checks.groups() {
         let a = area(c);
         let i = match areas.iter().position(|x| x.0 == a) {
             Some(i) => i,
@@ -103,13 +104,14 @@ pub fn counts(r: &Results) -> Section {
             }
         };
         let e = &mut areas[i].1;
-        match c.pass {
-            crate::rows::Pass::Yes => e[0] += 1,
-            crate::rows::Pass::Unconditioned => e[4] += 1,
-            crate::rows::Pass::No if crate::run::expect::expected(&r.expectations, c) => e[1] += 1,
-            crate::rows::Pass::No => e[2] += 1,
+        e[0] += c.pass;
+        e[4] += c.unconditioned();
+        if crate::run::expect::expected_group(&r.expectations, c) {
+            e[1] += c.fail;
+        } else {
+            e[2] += c.fail;
         }
-        e[3] += 1;
+        e[3] += c.n;
     }
     let mut t = Table::new(&["area", "checks", "pass", "fail, expected", "fail, unexpected", "unconditioned"]);
     let mut total = [0usize; 5];

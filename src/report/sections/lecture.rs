@@ -82,12 +82,7 @@ pub fn verdicts(a: &Analysis) -> Section {
 /// The summary rows that fail: unexpected ones first, each with its worst input and a
 /// command that reruns its work item.
 pub fn failing(a: &Analysis, r: &crate::rows::Results) -> Section {
-    let unexpected: std::collections::BTreeSet<(String, String)> = r
-        .checks
-        .iter()
-        .filter(|c| c.pass.failed() && !crate::run::expect::expected(&r.expectations, c))
-        .map(|c| (c.case.clone(), format!("{} | {} | {} | {}", c.label, c.method, c.oracle, c.metric)))
-        .collect();
+    let unexpected = crate::run::expect::failing_unexpectedly(r, " | ");
     let key = |x: &crate::rows::summary::SummaryRow| (x.case.clone(), format!("{} | {} | {} | {}", x.formula, x.method, x.oracle, x.metric));
     let table = |rows: Vec<&crate::rows::summary::SummaryRow>| {
         let mut t = Table::new(&["case", "formula", "method", "metric", "fail / n", "max error", "worst surface", "worst input (hex)", "reproduce"]);

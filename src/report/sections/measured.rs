@@ -172,7 +172,8 @@ fn general_at_floor(rows: &[crate::rows::solver::SolverRow]) -> String {
 
 
 pub fn exercises(r: &Results) -> Option<Section> {
-    let ex: Vec<_> = r.checks.iter().filter(|c| c.metric == Metric::Verdict).collect();
+    // Verdict rows are kept whole (`rows::table::kept`).
+    let ex: Vec<_> = r.checks.kept().iter().filter(|c| c.metric == Metric::Verdict).collect();
     if ex.is_empty() {
         return None;
     }
