@@ -256,3 +256,37 @@ fn inputs_that_once_ran_for_minutes_end_with_rows_that_say_what_gave_up() {
     assert!(c[val].contains("did not converge"), "{:?}", c);
     assert_eq!(&find("torus", "implicit/quartic-odm", "1", "misclassified")[pass], "true");
 }
+
+#[test]
+fn merge_refuses_rows_out_of_work_item_order() {
+    // A report whose manifest is consistent but whose checks.csv holds the items' rows in
+    // another order: the streaming merge reads each shard once, so it must say so, not drop rows.
+    use sha2::Digest;
+    let d = tmpdir("merge-order");
+    let case = tiny(&d);
+    let s = d.join("s");
+    assert_eq!(go(&["run", &case, "--out", s.to_str().unwrap(), "--quiet"]).0, Some(0));
+    let merged = d.join("m");
+    assert_eq!(go(&["merge", s.to_str().unwrap(), "--out", merged.to_str().unwrap()]).0, Some(0), "a whole run merges alone");
+    let checks = s.join("checks.csv");
+    let text = std::fs::read_to_string(&checks).unwrap();
+    let mut lines: Vec<&str> = text.lines().collect();
+    lines[1..].reverse();
+    let bad = lines.join("\n") + "\n";
+    std::fs::write(&checks, &bad).unwrap();
+    let run_json = s.join("run.json");
+    let mut run: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&run_json).unwrap()).unwrap();
+    let sum: String = sha2::Sha256::digest(bad.as_bytes()).iter().map(|b| format!("{b:02x}")).collect();
+    for f in run["manifest"]["files"].as_array_mut().unwrap() {
+        if f["name"] == "checks.csv" {
+            f["sha256"] = serde_json::Value::String(sum.clone());
+        }
+    }
+    std::fs::write(&run_json, serde_json::to_string_pretty(&run).unwrap()).unwrap();
+    let (code, err) = go(&["merge", s.to_str().unwrap(), "--out", merged.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("checks.csv: line ") && err.contains("work-item order"), "{err}");
+    assert!(merged.join("checks.csv").exists(), "the earlier merge is intact");
+    let names: Vec<String> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().to_string()).collect();
+    assert!(names.iter().all(|n| !n.starts_with(".surfbench-")), "leftovers: {names:?}");
+}

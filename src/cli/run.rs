@@ -155,10 +155,14 @@ pub fn merge(dirs: &[PathBuf], out_dir: &Path, report: ReportArgs) -> u8 {
         Ok(o) => o,
         Err(e) => return usage(e),
     };
-    match surfbench::report::merge(dirs) {
+    let spool = match out.spool(surfbench::report::dir::SPOOL) {
+        Ok(s) => s,
+        Err(e) => return usage(format!("--out {}: {e}", out_dir.display())),
+    };
+    match surfbench::report::merge(dirs, Some(&spool)) {
         Ok(r) => finish(&out, &r, base.as_ref(), &report),
         Err(e) => {
-            out.abandon(None);
+            out.abandon(spool.parent());
             usage(format!("merge refused: {e}"))
         }
     }

@@ -28,6 +28,13 @@ pub fn write_csv<T: Serialize>(path: &Path, rows: &[T], header: &[&str]) -> anyh
     Ok(())
 }
 
+/// The rows of a report's `checks.csv`, one at a time: (line, row or what is wrong with it).
+pub fn check_rows(dir: &Path) -> anyhow::Result<impl Iterator<Item = (usize, Result<Check, String>)>> {
+    let path = dir.join("checks.csv");
+    let r = csv::Reader::from_path(&path).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    Ok(r.into_deserialize::<Check>().enumerate().map(move |(i, row)| (i + 2, row.map_err(|e| format!("{}: line {}: {e}", path.display(), i + 2)))))
+}
+
 pub fn read_csv<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<Vec<T>> {
     let mut r = csv::Reader::from_path(path).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let mut out = vec![];
@@ -177,8 +184,8 @@ pub fn read_run(dir: &Path) -> Result<RunFile, String> {
     serde_json::from_str(&text).map_err(|e| format!("{}: {e}", p.display()))
 }
 
-/// Read a report directory back (for `surfbench merge`).
-/// Every file is checked against the folder's manifest first.
+/// Read a report directory back (for `surfbench merge`), all but its check rows, which
+/// [`check_rows`] reads as a stream. Every file is checked against the folder's manifest first.
 pub fn read(dir: &Path) -> anyhow::Result<Results> {
     let expect = dir.join("expect.csv");
     let run = read_run(dir).map_err(|e| anyhow::anyhow!(e))?;
@@ -191,7 +198,7 @@ pub fn read(dir: &Path) -> anyhow::Result<Results> {
         items_total: run.manifest.items_total,
         items: read_csv::<WorkItem>(&dir.join("work.csv"))?,
         expectations: if expect.exists() { read_csv::<Expectation>(&expect)? } else { vec![] },
-        checks: crate::rows::CheckTable::of(read_csv::<Check>(&dir.join("checks.csv"))?),
+        checks: Default::default(),
         timings: read_csv::<TimingRow>(&dir.join("timings.csv"))?,
         solvers: read_csv::<SolverRow>(&dir.join("solvers.csv"))?,
         embree: read_csv::<EmbreeRow>(&dir.join("embree.csv"))?,

@@ -2,12 +2,13 @@
 //! against its manifest, and the shards against each other: the same case set and seed,
 //! shards 1..N of one N, each exactly once, covering every work item.
 
-use crate::report::dir::{read, read_run};
+use crate::report::dir::{check_rows, read, read_run};
 use crate::rows::{Results, WorkItem, WorkKind};
 use std::path::PathBuf;
 
-/// Verify the shards, then merge them.
-pub fn merge(dirs: &[PathBuf]) -> Result<Results, String> {
+/// Verify the shards, then merge them. The check rows stream from the shards' checks.csv into
+/// `spool` (a folder; None: memory), each shard read once in its own item order.
+pub fn merge(dirs: &[PathBuf], spool: Option<&std::path::Path>) -> Result<Results, String> {
     let mut runs = vec![];
     for d in dirs {
         let r = read_run(d)?;
@@ -47,8 +48,10 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Results, String> {
         }
     }
     let mut parts = vec![];
+    let mut rows = vec![];
     for d in dirs {
         parts.push(read(d).map_err(|e| e.to_string())?);
+        rows.push(check_rows(d).map_err(|e| e.to_string())?.peekable());
     }
     let mut items: Vec<(WorkItem, usize)> = vec![];
     for (p, r) in parts.iter().enumerate() {
@@ -71,6 +74,9 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Results, String> {
         items_total: first.items_total,
         ..Results::default()
     };
+    if let Some(dir) = spool {
+        out.checks = crate::rows::CheckTable::spooled(&dir.join("merged.csv"));
+    }
     out.env.run_seconds = parts.iter().map(|p| p.env.run_seconds).fold(0.0, f64::max);
     out.env.shard = (parts.len() > 1).then(|| format!("merged from {} shards", parts.len()));
     for r in &parts {
@@ -84,8 +90,10 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Results, String> {
         let r = &parts[*p];
         let subject = it.subject();
         let (case, surface) = (it.case.as_str(), subject.to_string());
-        let rows = r.checks.all().ok_or("shard rows are read into memory")?;
-        rows.iter().filter(|c| c.case == case && c.subject == subject).for_each(|c| out.checks.push(c.clone()));
+        // A shard holds its items' rows item after item, in item order.
+        while let Some((_, row)) = rows[*p].next_if(|(_, row)| row.as_ref().map_or(true, |c| c.case == case && c.subject == subject)) {
+            out.checks.push(row?);
+        }
         match &it.kind {
             WorkKind::Solvers => out.solvers.extend(r.solvers.iter().filter(|s| s.case == case).cloned()),
             WorkKind::Exercises => {}
@@ -97,5 +105,12 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Results, String> {
         }
         out.items.push(it.clone());
     }
+    for (d, r) in dirs.iter().zip(rows.iter_mut()) {
+        if let Some((line, row)) = r.next() {
+            let what = row.map(|c| format!("{}/{}", c.case, c.subject)).unwrap_or_else(|e| e);
+            return Err(format!("{}: line {line}: a row of {what} that is not where its work item's rows are (checks.csv is out of work-item order, or names an item the shard does not have)", d.join("checks.csv").display()));
+        }
+    }
+    out.checks.finish();
     Ok(out)
 }
