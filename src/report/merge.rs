@@ -78,6 +78,7 @@ pub fn merge(dirs: &[PathBuf], spool: Option<&std::path::Path>) -> Result<Result
         out.checks = crate::rows::CheckTable::spooled(&dir.join("merged.csv"));
     }
     out.env.run_seconds = parts.iter().map(|p| p.env.run_seconds).fold(0.0, f64::max);
+    out.env.peak_rss_mb = parts.iter().map(|p| p.env.peak_rss_mb).fold(0.0, f64::max);
     out.env.shard = (parts.len() > 1).then(|| format!("merged from {} shards", parts.len()));
     for r in &parts {
         for e in &r.expectations {

@@ -21,6 +21,10 @@ pub struct Environment {
     pub run_seconds: f64,
     /// `K/N` for a shard; after a merge, the shards merged (`1..N/N`).
     pub shard: Option<String>,
+    /// Peak resident memory of the run's process, MB (of the largest shard after a merge;
+    /// 0 in reports written before it was recorded).
+    #[serde(default)]
+    pub peak_rss_mb: f64,
 }
 
 /// A UTC date-time from seconds since the Unix epoch (proleptic Gregorian calendar).

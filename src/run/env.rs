@@ -22,6 +22,17 @@ fn host() -> String {
         .unwrap_or_else(|| "unknown".into())
 }
 
+/// The peak resident set of this process so far, MB (`getrusage`).
+pub fn peak_rss_mb() -> f64 {
+    // SAFETY: a zeroed rusage is a valid value, which getrusage fills for this process.
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    // SAFETY: a pointer to our own local.
+    if unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut u) } != 0 {
+        return f64::NAN;
+    }
+    u.ru_maxrss as f64 / 1024.0
+}
+
 /// The environment at the start of a run.
 pub fn capture(seed: u64, shard: Option<(usize, usize)>) -> Environment {
     let now = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0);
@@ -35,5 +46,6 @@ pub fn capture(seed: u64, shard: Option<(usize, usize)>) -> Environment {
         threads: rayon::current_num_threads(),
         run_seconds: 0.0,
         shard: shard.map(|(k, n)| format!("{k}/{n}")),
+        peak_rss_mb: 0.0,
     }
 }

@@ -44,6 +44,7 @@ pub fn run(cases: &[Case], opt: &RunOptions, progress: &(dyn Fn(usize, usize, &s
         .collect();
     r.env = crate::rows::env::Environment {
         run_seconds: start.elapsed().as_secs_f64(),
+        peak_rss_mb: env::peak_rss_mb(),
         ..env
     };
     r

@@ -140,6 +140,7 @@ pub fn environment(r: &Results) -> Section {
         ("surfbench", e.version.clone()),
         ("threads", e.threads.to_string()),
         ("run time", format!("{:.1} s", e.run_seconds)),
+        ("peak memory (RSS, the run)", if e.peak_rss_mb > 0.0 { format!("{:.0} MB for {} check rows", e.peak_rss_mb, r.checks.len()) } else { "— (not recorded)".into() }),
         ("shard", e.shard.clone().unwrap_or_else(|| "— (unsharded)".into())),
         ("cases", r.cases.len().to_string()),
     ] {
