@@ -93,14 +93,18 @@ fn hard_families_are_certified_and_of_their_degree() {
 }
 
 #[test]
-fn aberth_is_at_the_floor_on_the_wilkinson_and_mignotte_families() {
+fn aberth_is_at_the_floor_on_every_hard_family() {
     // Wilkinson-20's pseudo-zero components around 192 and 208 (×2^j) merge: Aberth once
     // froze three approximations in one of them and lost the root at 160 (40 of 200 off the
-    // floor); Mignotte's pair near 1/a is 1e-5 apart.
+    // floor); Mignotte's pair near 1/a is 1e-5 apart. Wide-range: after root scaling p′ at a
+    // root 1e-93 is ~1e-157, whose square the textbook complex division underflowed (46 of
+    // 200 off; Smith's division), and top-normalised coefficients went subnormal (9 more;
+    // centred exponents). Repeated: zero roots sat about 1e-154 (deflated exactly).
     use surfbench::checks::roots::at_floor;
     let aberth = surfbench::solver::by_name("aberth").unwrap();
-    for f in [SolverFamily::Wilkinson10, SolverFamily::Wilkinson20, SolverFamily::Mignotte] {
-        for p in generate(f, 40, 7) {
+    for f in [SolverFamily::Wilkinson10, SolverFamily::Wilkinson20, SolverFamily::Mignotte, SolverFamily::WideRange, SolverFamily::Repeated, SolverFamily::Clustered] {
+        let n = if f == SolverFamily::Wilkinson20 { 40 } else { 300 };
+        for p in generate(f, n, 7) {
             let r = aberth.solve(&p.coeffs).unwrap();
             assert!(at_floor(&r, &p.coeffs, &p.reference), "{f:?} {:?}: {r:?} vs {:?}", p.coeffs, p.reference);
         }

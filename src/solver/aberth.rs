@@ -14,8 +14,25 @@ type C64 = Complex<f64>;
 /// test, while its correction is under a tenth of the distance to its nearest neighbour)
 /// or its correction is below 4ε|z_k|; at most 500 sweeps. A root is reported real when |im z| ≤ 8ε·|z| (8 ulps), else complex;
 /// a real root is then polished by Newton steps evaluated in compensated Horner (Graillat's
-/// EFT, [`crate::numeric::eft`]), kept while they lower |p|.
+/// EFT, [`crate::numeric::eft`]), kept while they lower |p|. Zero roots (c₀ = … = 0) are
+/// deflated exactly first; every complex division is Smith's ([`div`]).
 pub struct Aberth;
+
+/// a / b by Smith's algorithm (1962): scaled by the larger part of b, so it neither
+/// underflows nor overflows where the quotient is representable. The textbook form divides by
+/// |b|², which is subnormal once |b| < 1e-154: after root scaling, p′ at a root 1e-93 of a
+/// wide-range polynomial is ~1e-157, and the textbook quotient is noise.
+fn div(a: C64, b: C64) -> C64 {
+    if b.re.abs() >= b.im.abs() {
+        let r = b.im / b.re;
+        let den = b.re + b.im * r;
+        C64::new((a.re + a.im * r) / den, (a.im - a.re * r) / den)
+    } else {
+        let r = b.re / b.im;
+        let den = b.re * r + b.im;
+        C64::new((a.re * r + a.im) / den, (a.im * r - a.re) / den)
+    }
+}
 
 fn eval(k: &[f64], z: C64) -> (C64, C64) {
     let (mut p, mut d) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
@@ -127,6 +144,15 @@ impl Solver for Aberth {
         Degrees::AtLeast(1)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
+        // c₀ = … = c_{m−1} = 0: x = 0 is a root of multiplicity m, exactly; iterating on it
+        // would leave m approximations scattered about 1e-154 (the repeated family).
+        let m = k.iter().take_while(|c| **c == 0.0).count();
+        if m > 0 {
+            let mut r = if k.len() - m > 1 { self.solve_exact_degree(&k[m..]) } else { Roots::default() };
+            r.real.extend(std::iter::repeat(0.0).take(m));
+            r.real.sort_by(f64::total_cmp);
+            return r;
+        }
         let n = k.len() - 1;
         let mut z = newton_polygon_start(k);
         let mut done = vec![false; n];
@@ -141,12 +167,10 @@ impl Solver for Aberth {
                 let bound = 4.0
                     * f64::EPSILON
                     * abs_k.iter().rev().fold(0.0, |acc, c| acc * z[i].norm() + c);
-                let w = p / d;
-                let s: C64 = (0..n)
-                    .filter(|&j| j != i)
-                    .map(|j| C64::new(1.0, 0.0) / (z[i] - z[j]))
-                    .sum();
-                let step = w / (C64::new(1.0, 0.0) - w * s);
+                let one = C64::new(1.0, 0.0);
+                let w = div(p, d);
+                let s: C64 = (0..n).filter(|&j| j != i).map(|j| div(one, z[i] - z[j])).sum();
+                let step = div(w, one - w * s);
                 // At the backward-error floor a root stops, unless its correction is still
                 // more than a tenth of the way to its nearest neighbour: then more
                 // approximations than roots share one pseudo-zero component (seen on
@@ -198,5 +222,34 @@ impl Solver for Aberth {
         }
         real.sort_by(f64::total_cmp);
         Roots { real, complex }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{div, C64};
+
+    #[test]
+    fn smith_division_survives_where_the_textbook_one_underflows() {
+        // |b|² = 1e-314 is subnormal: the textbook quotient loses its digits.
+        let (a, b) = (C64::new(3e-250, -1e-250), C64::new(1e-157, 2e-158));
+        let q = div(a, b);
+        let exact = (3e-250 / 1e-157) * C64::new(1.0, -1.0 / 3.0) / C64::new(1.0, 0.2);
+        assert!((q - exact).norm() <= 4.0 * f64::EPSILON * exact.norm(), "{q} vs {exact}");
+        let textbook = a / b;
+        assert!((textbook - exact).norm() > 1e-6 * exact.norm(), "the textbook form is accurate here after all: {textbook}");
+        // Both branches (|re b| ≥ |im b| and not) on ordinary values.
+        for (a, b) in [(C64::new(1.0, 2.0), C64::new(3.0, -4.0)), (C64::new(-2.0, 0.5), C64::new(0.25, 8.0))] {
+            assert!((div(a, b) - a / b).norm() <= 4.0 * f64::EPSILON * (a / b).norm());
+        }
+    }
+
+    #[test]
+    fn zero_roots_are_deflated_exactly() {
+        use crate::solver::Solver;
+        let r = super::Aberth.solve(&[0.0, 0.0, 0.0, 0.375, 1.0]).unwrap();
+        assert_eq!(r.real, vec![-0.375, 0.0, 0.0, 0.0]);
+        let r = super::Aberth.solve(&[0.0, 0.0, 1.0]).unwrap();
+        assert_eq!(r.real, vec![0.0, 0.0]);
     }
 }

@@ -213,12 +213,17 @@ fn solve_checked<S: Solver + ?Sized>(s: &S, c: &[f64], range: Option<(f64, f64)>
     Ok(r)
 }
 
+/// Binary orders of magnitude between the largest and smallest scaled coefficient beyond
+/// which normalising the largest to 1 would put the smallest near the subnormal range.
+const SUBNORMAL_RISK: i32 = 960;
+
 /// Exact power-of-two scaling for solving: when the roots' magnitude (a Fujiwara-type bound
 /// from the binary exponents) lies outside 2^±32, t = 2^e·u; then the coefficients of the
 /// polynomial in u are multiplied by one power of two so the largest is about 1, when it is
-/// outside 2^±64. Both scalings are exact, except that a coefficient smaller than 2^-1022
-/// of the largest becomes subnormal or 0 (a perturbation far below the solvers' own
-/// backward error). Returns the scaled coefficients (None: none needed) and e.
+/// outside 2^±64 — or, when the coefficients span more than 2^960, so that their exponents
+/// are centred on 0 (the smallest stays normal as long as they span less than 2^1920).
+/// Both scalings are exact, except that a coefficient smaller than 2^-1022 becomes
+/// subnormal or 0. Returns the scaled coefficients (None: none needed) and e.
 pub fn scale_for_solving(k: &[f64]) -> (Option<Vec<f64>>, i32) {
     use crate::numeric::exponent;
     let n = k.len() - 1;
@@ -226,8 +231,22 @@ pub fn scale_for_solving(k: &[f64]) -> (Option<Vec<f64>>, i32) {
     let e = (0..n).filter(|&i| k[i] != 0.0).map(|i| (exponent(k[i]) - en).div_euclid((n - i) as i32)).max().unwrap_or(0);
     let e = if e.abs() <= 32 { 0 } else { e };
     // The exponent of each scaled coefficient, and the normalisation of the largest.
-    let top = (0..=n).filter(|&i| k[i] != 0.0).map(|i| exponent(k[i]) + i as i32 * e).max().unwrap_or(0);
-    let mu = if top.abs() <= 64 { 0 } else { -top };
+    let exps = || (0..=n).filter(|&i| k[i] != 0.0).map(|i| exponent(k[i]) + i as i32 * e);
+    let (top, bot) = (exps().max().unwrap_or(0), exps().min().unwrap_or(0));
+    let mu = if bot - top < -SUBNORMAL_RISK {
+        // Normalising the largest to 1 would make the smallest subnormal (roots spread over
+        // 1e±90: the smallest root lost its digits). Centre the exponents instead, while
+        // the largest stays far enough below overflow for evaluations at |u| ≤ 1.
+        if (top - bot) / 2 <= SUBNORMAL_RISK {
+            -(top + bot).div_euclid(2)
+        } else {
+            -top
+        }
+    } else if top.abs() <= 64 {
+        0
+    } else {
+        -top
+    };
     if e == 0 && mu == 0 {
         return (None, 0);
     }

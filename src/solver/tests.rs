@@ -144,3 +144,24 @@ fn roots_sturm_misses_the_largest_root() {
         2
     );
 }
+
+#[test]
+fn scaling_keeps_the_smallest_coefficient_normal_when_they_span_far() {
+    // Roots 1e44, -1e-38, 1e-74, 1e-73 (wide-range): σ ≈ 1e44 puts the scaled roots at or below
+    // 1 and, with the largest coefficient normalised to 1, c₀ ≈ 1e-317: subnormal. Centred
+    // exponents keep every coefficient normal, and every coefficient is still the exact
+    // power-of-two multiple of the original.
+    let k = crate::numeric::poly::from_roots(&[-1e44, -1e-38, 1e-74, 1e-73]);
+    let (s, e) = super::scale_for_solving(&k);
+    let s = s.expect("scaled");
+    assert!(s.iter().filter(|c| **c != 0.0).all(|c| c.abs() >= f64::MIN_POSITIVE), "{s:?}");
+    assert!(s.iter().all(|c| c.abs() < 2f64.powi(1000)), "{s:?}");
+    let mu = (s[4] / k[4]).log2().round() as i32 - 4 * e;
+    for i in 0..=4 {
+        assert_eq!(s[i], crate::numeric::pow2(k[i], i as i32 * e + mu), "coefficient {i}");
+    }
+    // Coefficients spanning less than 2^960 keep the old rule: the largest about 1.
+    let (s, _) = super::scale_for_solving(&crate::numeric::poly::from_roots(&[1e30, 1e20, 1e10]));
+    let top = s.unwrap().iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    assert!((0.5..=2.0).contains(&top), "{top}");
+}
