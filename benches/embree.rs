@@ -1,6 +1,6 @@
 //! Criterion benches of the Embree mesh oracle against the analytic intersection on the same
 //! rays: a 9 800-triangle sphere against the Hearn–Baker test, a 20 000-triangle torus against
-//! the origin-shifted quartic (`quartic-odm`, `roots-crate`, `interval`), with and without
+//! the origin-shifted quartic (`quartic-odm`, `quartic-fast`, `roots-crate`, `interval`), with and without
 //! the bounding slab and cylinder cull.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
@@ -93,7 +93,7 @@ fn bench(c: &mut Criterion) {
     embree_bench(&mut g, "torus", &torus_mesh, &rt);
     // The torus fast path step by step: the shifted quartic alone, the cull alone (no
     // solve), and cull + solve in the culled range, per solver.
-    for name in ["quartic-odm", "roots-crate", "interval"] {
+    for name in ["quartic-odm", "quartic-fast", "roots-crate", "interval"] {
         let s = by_name(name).expect("registered");
         g.bench_function(
             BenchmarkId::new(format!("torus-shifted/{name}"), "torus"),

@@ -12,6 +12,7 @@ mod interval;
 mod peers;
 mod quadratic;
 mod quartic;
+mod quartic_fast;
 mod sturm;
 
 pub use aberth::Aberth;
@@ -21,6 +22,7 @@ pub use interval::{real_roots_in, Interval, MAX_INTERVAL_DEGREE};
 pub use peers::{RootsCrate, RootsSturm};
 pub use quadratic::{discriminant_fma, QuadraticNaive, QuadraticStable};
 pub use quartic::{QuarticFerrari, QuarticOdm};
+pub use quartic_fast::QuarticFast;
 pub use sturm::SturmBisect;
 
 /// The roots a solver found. Real roots are sorted ascending; complex roots are listed
@@ -316,6 +318,7 @@ static CC: CubicCardano = CubicCardano;
 static CB: CubicBlinn = CubicBlinn;
 static QF: QuarticFerrari = QuarticFerrari;
 static QO: QuarticOdm = QuarticOdm;
+static QX: QuarticFast = QuarticFast;
 static RC: RootsCrate = RootsCrate;
 static RS: RootsSturm = RootsSturm;
 static CE: CompanionEigen = CompanionEigen;
@@ -328,13 +331,14 @@ static IF: Interval = Interval { fast: true };
 pub fn registry() -> &'static [&'static dyn Solver] {
     #[cfg(feature = "fault-injection")]
     {
-        static WITH_FAULTS: [&dyn Solver; 15] = [
+        static WITH_FAULTS: [&dyn Solver; 16] = [
             &QN,
             &QS,
             &CC,
             &CB,
             &QF,
             &QO,
+            &QX,
             &RC,
             &RS,
             &CE,
@@ -349,7 +353,7 @@ pub fn registry() -> &'static [&'static dyn Solver] {
     }
     #[cfg(not(feature = "fault-injection"))]
     {
-        static ALL: [&dyn Solver; 13] = [&QN, &QS, &CC, &CB, &QF, &QO, &RC, &RS, &CE, &SB, &AB, &IV, &IF];
+        static ALL: [&dyn Solver; 14] = [&QN, &QS, &CC, &CB, &QF, &QO, &QX, &RC, &RS, &CE, &SB, &AB, &IV, &IF];
         &ALL
     }
 }

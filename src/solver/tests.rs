@@ -89,9 +89,9 @@ fn input_validation() {
     assert_eq!(
         registry().len(),
         if cfg!(feature = "fault-injection") {
-            15
+            16
         } else {
-            13
+            14
         }
     );
     let names: Vec<&str> = registry().iter().map(|s| s.name()).collect();
@@ -101,14 +101,14 @@ fn input_validation() {
     assert_eq!(sorted.len(), names.len(), "names are unique");
     // The names are an interface (case files, the CLI, the report): pinned.
     assert_eq!(
-        &names[..13],
-        ["quadratic-naive", "quadratic-stable", "cubic-cardano", "cubic-blinn", "quartic-ferrari", "quartic-odm", "roots-crate", "roots-sturm", "companion-eigen", "sturm-bisect", "aberth", "interval", "interval-fast"]
+        &names[..14],
+        ["quadratic-naive", "quadratic-stable", "cubic-cardano", "cubic-blinn", "quartic-ferrari", "quartic-odm", "quartic-fast", "roots-crate", "roots-sturm", "companion-eigen", "sturm-bisect", "aberth", "interval", "interval-fast"]
     );
     // And so is what each accepts, with its text for messages.
-    let degrees: Vec<String> = registry().iter().take(13).map(|s| s.supported()).collect();
+    let degrees: Vec<String> = registry().iter().take(14).map(|s| s.supported()).collect();
     assert_eq!(
         degrees,
-        ["degree 2", "degree 2", "degree 3", "degree 3", "degree 4", "degree 4", "degrees 1 to 4", "any degree ≥ 1", "any degree ≥ 1", "any degree ≥ 1", "any degree ≥ 1", "degrees 1 to 10", "degrees 1 to 10"]
+        ["degree 2", "degree 2", "degree 3", "degree 3", "degree 4", "degree 4", "degree 4", "degrees 1 to 4", "any degree ≥ 1", "any degree ≥ 1", "any degree ≥ 1", "any degree ≥ 1", "degrees 1 to 10", "degrees 1 to 10"]
     );
     assert!(by_name("quartic-odm").is_some() && by_name("nope").is_none());
 }

@@ -118,7 +118,7 @@ fn analytic_method(m: &Model) -> Method {
         (_, Some(Implicit::Sphere { .. })) => "deformed:sphere-geometric",
         (_, Some(Implicit::Torus { .. })) => "deformed:torus-shifted/quartic-odm",
         (Some(Implicit::Sphere { .. }), _) => "sphere-geometric",
-        (Some(Implicit::Torus { .. }), _) => "torus-culled/quartic-odm",
+        (Some(Implicit::Torus { .. }), _) => "torus-shifted/quartic-fast",
         _ => "implicit-f64/sturm-bisect",
     };
     Method::parse(name).expect("valid method name")

@@ -74,7 +74,7 @@ pub fn embree(r: &Results, plots: &[Plot]) -> Option<Section> {
     if let Some(to) = pick("torus", 20_000) {
         let ratio = to.embree_ns_single / to.analytic_ns_t_only;
         let err_ratio = to.t_err_max / to.analytic_err_max.max(f64::MIN_POSITIVE);
-        targets.push(vec![text(format!("Torus ({} triangles): analytic `{}` {:.0} ns/ray t only (cull, shifted quartic, solve in range) against Embree's {:.0}: {:.2}× (target ≥ 1.5×: {}); max error {:.2e} (target ≤ 1e-13: {}) against Embree's {:.2e}, {:.1e}× smaller.", to.triangles, to.analytic_method, to.analytic_ns_t_only, to.embree_ns_single, ratio, met(ratio >= 1.5), to.analytic_err_max, met(to.analytic_err_max <= 1e-13), to.t_err_max, err_ratio))]);
+        targets.push(vec![text(format!("Torus ({} triangles): analytic `{}` {:.0} ns/ray t only (the origin-shifted quartic) against Embree's {:.0}: {:.2}× (target ≥ 1.5×: {}); max error {:.2e} (target ≤ 1e-13: {}) against Embree's {:.2e}, {:.1e}× smaller.", to.triangles, to.analytic_method, to.analytic_ns_t_only, to.embree_ns_single, ratio, met(ratio >= 1.5), to.analytic_err_max, met(to.analytic_err_max <= 1e-13), to.t_err_max, err_ratio))]);
     }
     if !targets.is_empty() {
         s.push(Block::Para(vec![bold("Targets, measured in this run.")]));
@@ -119,6 +119,22 @@ pub fn solvers(r: &Results, plots: &[Plot]) -> Option<Section> {
             bold("Targets, measured in this run"),
             text(format!(" (sample B): quartic-odm median relative error {:.2e} (target ≤ 1e-15: {}), wrong root counts {} (target 0: {}); median time {:.0} ns against roots-crate's {:.0} ns, ratio {:.2} (target ≤ 2.5: {}).", o.err_median, met(o.err_median <= 1e-15), o.wrong_count, met(o.wrong_count == 0), o.ns_median, rc.ns_median, ratio, met(ratio <= 2.5))),
         ]));
+    }
+    if let Some(rc) = find("torus-rays", "roots-crate") {
+        // The fastest solver (of this process: a batch peer's time is not comparable) that is
+        // accurate on every torus ray.
+        let accurate = rows
+            .iter()
+            .filter(|r| r.family == "torus-rays" && r.timing.is_empty() && r.err_max <= 1e-12 && r.wrong_count == 0)
+            .min_by(|a, b| a.ns_median.total_cmp(&b.ns_median));
+        let line = match accurate {
+            Some(f) => {
+                let ratio = f.ns_median / rc.ns_median;
+                format!(" (torus-rays): the fastest solver with max relative error ≤ 1e-12 and no wrong root count is {} at {:.0} ns (max error {:.2e}) against roots-crate's {:.0} ns (max error {:.2e}): {:.2}× (target ≤ 1.0×: {}).", f.solver, f.ns_median, f.err_max, rc.ns_median, rc.err_max, ratio, met(ratio <= 1.0))
+            }
+            None => " (torus-rays): no solver has max relative error ≤ 1e-12 and no wrong root count (target: one as fast as roots-crate: missed).".into(),
+        };
+        s.push(Block::Para(vec![bold("Fast and accurate"), text(line)]));
     }
     s.push(Block::Para(vec![bold("General-degree solvers at the floor"), text(format!(" (target: one solver of any degree at the conditioning floor on every polynomial of every family, {} floors + ulps): {}.", crate::tolerance::SOLVER_FLOOR.value, general_at_floor(rows)))]));
     Some(s.blocks_opt(figures(plots, Group::Solvers, "solver")))
