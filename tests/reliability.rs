@@ -139,6 +139,12 @@ fn merge_refuses_shards_that_are_not_whole() {
     let (code, err) = m(&[&s[0], &s[2]]);
     assert_eq!(code, Some(2));
     assert!(err.contains("shard 2/3 is missing"), "{err}");
+    // A shard folder that does not exist is named as such (two missing paths once looked
+    // like the same folder, and the merge said --out was one of its shards).
+    let gone = d.join("no-such-shard");
+    let (code, err) = go(&["merge", &s[0], gone.to_str().unwrap(), "--out", d.join("new-merge").to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("no-such-shard") && !err.contains("one of the shards being merged"), "{err}");
     let (code, err) = m(&[&s[0], &s[1], &s[1]]);
     assert_eq!(code, Some(2));
     assert!(err.contains("both shard 2/3"), "{err}");

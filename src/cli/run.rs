@@ -148,7 +148,9 @@ pub fn merge(dirs: &[PathBuf], out_dir: &Path, report: ReportArgs) -> u8 {
         Ok(b) => b,
         Err(e) => return usage(e),
     };
-    if dirs.iter().any(|d| std::fs::canonicalize(d).ok() == std::fs::canonicalize(out_dir).ok()) {
+    // (Two paths that do not exist are not the same folder: both canonicalize to an error.)
+    let same = |a: &Path, b: &Path| matches!((std::fs::canonicalize(a), std::fs::canonicalize(b)), (Ok(x), Ok(y)) if x == y);
+    if dirs.iter().any(|d| same(d, out_dir)) {
         return usage(format!("--out {} is one of the shards being merged; write the merge elsewhere", out_dir.display()));
     }
     let out = match surfbench::report::OutDir::claim(out_dir, dirs) {
