@@ -46,8 +46,14 @@ fn measure(exe: &str, case: &Path, out: &Path) -> (f64, f64, usize) {
         case.display()
     );
     let secs = t0.elapsed().as_secs_f64();
-    let rows = std::fs::read_to_string(out.join("checks.csv"))
-        .map(|t| t.lines().count().saturating_sub(1))
+    // Counted as a stream: this process stays small, so a child it forks next does not start
+    // with (and count in its peak RSS) a copy of a big buffer here.
+    let rows = std::fs::File::open(out.join("checks.csv"))
+        .map(|f| {
+            std::io::BufRead::lines(std::io::BufReader::new(f))
+                .count()
+                .saturating_sub(1)
+        })
         .unwrap_or(0);
     (usage.ru_maxrss as f64 / 1024.0, secs, rows)
 }
