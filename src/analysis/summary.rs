@@ -5,7 +5,6 @@ use crate::numeric::stats::summarize;
 use crate::rows::summary::SummaryRow;
 use crate::rows::table::Group;
 use crate::rows::CheckTable;
-use std::collections::HashMap;
 
 /// Quote a word for a POSIX shell when it needs it.
 pub fn shell(s: &str) -> String {
@@ -27,21 +26,10 @@ pub fn repro(file: &str, case: &str, subject: &str, seed: u64) -> String {
 /// method, oracle, metric) over its surfaces, ordered by first row; its worst row is the
 /// last of the largest errors, as over the rows themselves.
 pub fn summary(checks: &CheckTable, r: &crate::rows::Results) -> Vec<SummaryRow> {
-    type Key = (String, String, String, String, crate::rows::Metric);
-    let mut order: Vec<Key> = vec![];
-    let mut groups: HashMap<Key, Vec<&Group>> = HashMap::new();
-    for g in checks.groups() {
-        let k = (g.case.clone(), g.label.to_string(), g.method.to_string(), g.oracle.to_string(), g.metric);
-        let v = groups.entry(k.clone()).or_default();
-        if v.is_empty() {
-            order.push(k);
-        }
-        v.push(g);
-    }
-    order
+    checks
+        .gathered(|g| (g.case.clone(), g.label.to_string(), g.method.to_string(), g.oracle.to_string(), g.metric))
         .into_iter()
-        .map(|k| {
-            let g = &groups[&k];
+        .map(|(k, g)| {
             let errs: Vec<f64> = g.iter().flat_map(|x| x.errors.iter().copied()).collect();
             let s = summarize(&errs);
             let worst = Group::worst_of(g.iter().copied()).expect("non-empty");

@@ -110,7 +110,7 @@ pub fn run(a: RunArgs) -> u8 {
         }
     }
     // The check rows stream into the new report as work items make them.
-    let spool = match out_dir.spool(surfbench::report::dir::SPOOL) {
+    let spool = match out_dir.spool() {
         Ok(s) => s,
         Err(e) => return usage(format!("--out {}: {e}", a.out.display())),
     };
@@ -157,7 +157,7 @@ pub fn merge(dirs: &[PathBuf], out_dir: &Path, report: ReportArgs) -> u8 {
         Ok(o) => o,
         Err(e) => return usage(e),
     };
-    let spool = match out.spool(surfbench::report::dir::SPOOL) {
+    let spool = match out.spool() {
         Ok(s) => s,
         Err(e) => return usage(format!("--out {}: {e}", out_dir.display())),
     };

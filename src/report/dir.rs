@@ -98,9 +98,7 @@ pub struct RunFile {
     pub manifest: crate::report::manifest::Manifest,
 }
 
-/// The folder inside the new report where `surfbench run` spools the check rows of each work
-/// item ([`crate::RunOptions::spool`]); gone once `checks.csv` is written.
-pub const SPOOL: &str = ".rows";
+pub use crate::report::outdir::SPOOL;
 
 /// Write every file of the report into `dir`.
 fn write_files(dir: &Path, r: &Results, a: &Analysis, hist: Option<&crate::history::view::View>) -> anyhow::Result<()> {

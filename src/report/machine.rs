@@ -29,20 +29,10 @@ fn group(g: &crate::run::Group) -> Value {
 
 /// Statistics of rows grouped by a key, in first-appearance order (from the group digests).
 fn figures(checks: &CheckTable, key: impl Fn(&Group) -> (String, String), name: &str) -> Vec<Value> {
-    let mut order: Vec<(String, String)> = vec![];
-    let mut groups: std::collections::HashMap<(String, String), Vec<&Group>> = Default::default();
-    for c in checks.groups() {
-        let k = key(c);
-        let g = groups.entry(k.clone()).or_default();
-        if g.is_empty() {
-            order.push(k);
-        }
-        g.push(c);
-    }
-    order
+    checks
+        .gathered(key)
         .into_iter()
-        .map(|k| {
-            let g = &groups[&k];
+        .map(|(k, g)| {
             let s = summarize(&g.iter().flat_map(|c| c.errors.iter().copied()).collect::<Vec<_>>());
             let fail: usize = g.iter().map(|c| c.fail).sum();
             let n: usize = g.iter().map(|c| c.n).sum();

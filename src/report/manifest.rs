@@ -28,8 +28,9 @@ pub struct Manifest {
     pub files: Vec<FileSum>,
 }
 
-pub fn sha256_hex(bytes: &[u8]) -> String {
-    Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
+/// Lower-case hex of a digest.
+fn hex(digest: &[u8]) -> String {
+    digest.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 /// A reader that hashes what passes through it.
@@ -61,7 +62,7 @@ fn sum(dir: &Path, name: &str) -> Result<FileSum, String> {
         }
     }
     std::io::copy(&mut r, &mut std::io::sink()).map_err(|e| err(&e))?;
-    let sha256 = r.hash.finalize().iter().map(|b| format!("{b:02x}")).collect();
+    let sha256 = hex(&r.hash.finalize());
     Ok(FileSum { name: name.into(), rows, sha256 })
 }
 

@@ -14,6 +14,10 @@
 use std::fs::File;
 use std::path::{Path, PathBuf};
 
+/// The folder inside the new report where `surfbench run` spools the check rows of each work
+/// item ([`crate::RunOptions::spool`]); gone once `checks.csv` is written.
+pub const SPOOL: &str = ".rows";
+
 /// The marker every report folder holds.
 pub const MARKER: &str = ".surfbench-report";
 
@@ -192,9 +196,10 @@ impl OutDir {
         Ok(tmp)
     }
 
-    /// The folder the run spools its check rows into: `spool` inside the temporary folder.
-    pub fn spool(&self, spool: &str) -> Result<PathBuf, String> {
-        let d = self.temp()?.join(spool);
+    /// The folder the run spools its check rows into, inside the temporary folder
+    /// ([`SPOOL`]).
+    pub fn spool(&self) -> Result<PathBuf, String> {
+        let d = self.temp()?.join(SPOOL);
         std::fs::create_dir_all(&d).map_err(|e| format!("{}: {e}", d.display()))?;
         Ok(d)
     }

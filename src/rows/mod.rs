@@ -24,7 +24,7 @@ pub use work::{WorkItem, WorkKind};
 use crate::spec::Expectation;
 
 /// Everything a run (or a merge of shard runs) produced: the raw rows, before analysis.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Default)]
 pub struct Results {
     /// Where and how the run happened.
     pub env: env::Environment,

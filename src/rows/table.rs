@@ -81,6 +81,30 @@ impl Group {
         }
     }
 
+    /// Count the row `c` (at position `seq`) in this group.
+    fn add(&mut self, c: &Check, seq: u64) {
+        self.n += 1;
+        self.pass += c.pass.passed() as usize;
+        self.fail += c.pass.failed() as usize;
+        self.errors.push(c.error);
+        if Group::worse(c.error, seq, self.worst.error, self.worst_seq) {
+            self.worst = c.clone();
+            self.worst_seq = seq;
+        }
+    }
+
+    /// Count the rows of `g`, a later digest of the same group, in this one.
+    fn absorb(&mut self, g: Group) {
+        self.n += g.n;
+        self.pass += g.pass;
+        self.fail += g.fail;
+        self.errors.extend(g.errors);
+        if Group::worse(g.worst.error, g.worst_seq, self.worst.error, self.worst_seq) {
+            self.worst = g.worst;
+            self.worst_seq = g.worst_seq;
+        }
+    }
+
     /// The worst row of several groups: as `max_by` over all their rows would find it.
     pub fn worst_of<'a>(groups: impl IntoIterator<Item = &'a Group>) -> Option<&'a Check> {
         groups
@@ -141,25 +165,6 @@ impl Default for CheckTable {
     }
 }
 
-impl Clone for CheckTable {
-    /// A copy of an in-memory table (a spooled one's copy holds its digest and kept rows,
-    /// and no rows to write).
-    fn clone(&self) -> CheckTable {
-        let mut t = CheckTable::in_memory();
-        match &self.store {
-            Store::Memory(all) => all.iter().cloned().for_each(|c| t.push(c)),
-            Store::Spool { .. } => {
-                t.groups = self.groups.clone();
-                t.by_label = self.by_label.clone();
-                t.kept = self.kept.clone();
-                t.rows = self.rows;
-                t.error = Some("a copy of a spooled table holds no rows".into());
-            }
-        }
-        t
-    }
-}
-
 impl CheckTable {
     /// A table holding every row in memory.
     pub fn in_memory() -> CheckTable {
@@ -201,28 +206,34 @@ impl CheckTable {
         t
     }
 
+    /// The group holding rows like `c`, if there is one.
+    fn find(&self, c: &Check) -> Option<usize> {
+        self.by_label
+            .get(&(c.label, c.metric))?
+            .iter()
+            .copied()
+            .find(|&i| self.groups[i].holds(c))
+    }
+
+    /// A new group, after the others.
+    fn insert(&mut self, g: Group) -> usize {
+        self.by_label
+            .entry((g.label, g.metric))
+            .or_default()
+            .push(self.groups.len());
+        self.groups.push(g);
+        self.groups.len() - 1
+    }
+
     /// Add a row.
     pub fn push(&mut self, c: Check) {
         let seq = self.rows;
         self.rows += 1;
-        let cands = self.by_label.entry((c.label, c.metric)).or_default();
-        let gi = match cands.iter().copied().find(|&i| self.groups[i].holds(&c)) {
+        let gi = match self.find(&c) {
             Some(i) => i,
-            None => {
-                cands.push(self.groups.len());
-                self.groups.push(Group::new(&c, seq));
-                self.groups.len() - 1
-            }
+            None => self.insert(Group::new(&c, seq)),
         };
-        let g = &mut self.groups[gi];
-        g.n += 1;
-        g.pass += c.pass.passed() as usize;
-        g.fail += c.pass.failed() as usize;
-        g.errors.push(c.error);
-        if Group::worse(c.error, seq, g.worst.error, g.worst_seq) {
-            g.worst = c.clone();
-            g.worst_seq = seq;
-        }
+        self.groups[gi].add(&c, seq);
         if kept(&c) {
             self.kept.push(c.clone());
         }
@@ -259,26 +270,10 @@ impl CheckTable {
         for mut g in other.groups {
             g.worst_seq += offset;
             g.first_seq += offset;
-            let cands = self.by_label.entry((g.label, g.metric)).or_default();
-            match cands
-                .iter()
-                .copied()
-                .find(|&i| self.groups[i].holds(&g.worst))
-            {
-                Some(i) => {
-                    let mine = &mut self.groups[i];
-                    mine.n += g.n;
-                    mine.pass += g.pass;
-                    mine.fail += g.fail;
-                    mine.errors.extend(g.errors);
-                    if Group::worse(g.worst.error, g.worst_seq, mine.worst.error, mine.worst_seq) {
-                        mine.worst = g.worst;
-                        mine.worst_seq = g.worst_seq;
-                    }
-                }
+            match self.find(&g.worst) {
+                Some(i) => self.groups[i].absorb(g),
                 None => {
-                    cands.push(self.groups.len());
-                    self.groups.push(g);
+                    self.insert(g);
                 }
             }
         }
@@ -344,6 +339,25 @@ impl CheckTable {
     /// The group digests, in the order of their first rows.
     pub fn groups(&self) -> &[Group] {
         &self.groups
+    }
+
+    /// The groups gathered by `key` (a summary over surfaces, say), each key in the order of
+    /// its first row.
+    pub fn gathered<K: Eq + std::hash::Hash + Clone>(
+        &self,
+        key: impl Fn(&Group) -> K,
+    ) -> Vec<(K, Vec<&Group>)> {
+        let mut out: Vec<(K, Vec<&Group>)> = vec![];
+        let mut index: std::collections::HashMap<K, usize> = Default::default();
+        for g in &self.groups {
+            let k = key(g);
+            let i = *index.entry(k.clone()).or_insert_with(|| {
+                out.push((k, vec![]));
+                out.len() - 1
+            });
+            out[i].1.push(g);
+        }
+        out
     }
 
     /// The rows kept whole ([`kept`]), in row order.

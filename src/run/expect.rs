@@ -44,23 +44,15 @@ impl Outcome {
     }
 }
 
-/// Is this failing row declared as an expected failure (for its formula, surface, method)?
-pub fn expected(exps: &[crate::spec::Expectation], c: &crate::rows::Check) -> bool {
-    declared(exps, &c.case, c.label, &c.subject, &c.method)
-}
-
-/// Are the failing rows of a group declared as expected failures?
+/// Are the failing rows of a group declared as expected failures (for its formula, surface,
+/// method)?
 pub fn expected_group(exps: &[crate::spec::Expectation], g: &crate::rows::table::Group) -> bool {
-    declared(exps, &g.case, g.label, &g.subject, &g.method)
-}
-
-fn declared(exps: &[crate::spec::Expectation], case: &str, label: Label, subject: &crate::rows::Subject, method: &crate::rows::MethodId) -> bool {
-    let Some(f) = label.formula() else {
+    let Some(f) = g.label.formula() else {
         return false;
     };
-    let surface = subject.base();
-    let method = method.to_string();
-    exps.iter().any(|e| e.case == case && (e.covers(f, &surface) || e.covers_method(f, &surface, &method)))
+    let surface = g.subject.base();
+    let method = g.method.to_string();
+    exps.iter().any(|e| e.case == g.case && (e.covers(f, &surface) || e.covers_method(f, &surface, &method)))
 }
 
 /// The failing rows declared as expected failures.

@@ -31,6 +31,16 @@ fn largest_real_cubic_root(a2: f64, a1: f64, a0: f64) -> f64 {
     r.real.iter().copied().fold(f64::NEG_INFINITY, f64::max)
 }
 
+/// The quartic k (lowest first, degree 4) made monic and shifted, x = y − a/4, to
+/// y⁴ + py² + qy + r: (a/4, p, q, r).
+pub(super) fn depressed(k: &[f64]) -> (f64, f64, f64, f64) {
+    let (a, b, c, d) = (k[3] / k[4], k[2] / k[4], k[1] / k[4], k[0] / k[4]);
+    let p = b - 3.0 * a * a / 8.0;
+    let q = c - a * b / 2.0 + a * a * a / 8.0;
+    let r = d - a * c / 4.0 + a * a * b / 16.0 - 3.0 * a * a * a * a / 256.0;
+    (a / 4.0, p, q, r)
+}
+
 fn to_roots(z: &[C64]) -> Roots {
     let v: Vec<(f64, f64)> = z.iter().map(|c| (c.re, c.im)).collect();
     Roots::from_complex(&v)
@@ -44,11 +54,7 @@ impl Solver for QuarticFerrari {
         Degrees::Exactly(4)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
-        let (a, b, c, d) = (k[3] / k[4], k[2] / k[4], k[1] / k[4], k[0] / k[4]);
-        let shift = a / 4.0;
-        let p = b - 3.0 * a * a / 8.0;
-        let q = c - a * b / 2.0 + a * a * a / 8.0;
-        let r = d - a * c / 4.0 + a * a * b / 16.0 - 3.0 * a * a * a * a / 256.0;
+        let (shift, p, q, r) = depressed(k);
         let ys: Vec<C64> = if q == 0.0 {
             // Biquadratic: y² = z, z² + p z + r = 0.
             quadratic_textbook(p, r)

@@ -64,14 +64,10 @@ fn quadratic(b: f64, c: f64, out: &mut [(f64, f64); 4], at: usize) {
     }
 }
 
-/// Newton on x with p, p′ by Horner on k (degree 4): at most two steps, each kept only when
-/// it lowers |p|.
+/// Newton on x with p, p′ by Horner on k: at most two steps, each kept only when it lowers
+/// |p|.
 fn polish(k: &[f64], mut x: f64) -> f64 {
-    let eval = |x: f64| {
-        let p = (((k[4] * x + k[3]) * x + k[2]) * x + k[1]) * x + k[0];
-        let d = ((4.0 * k[4] * x + 3.0 * k[3]) * x + 2.0 * k[2]) * x + k[1];
-        (p, d)
-    };
+    let eval = |x: f64| crate::numeric::poly::horner_d(k, x);
     let (mut p, mut d) = eval(x);
     for _ in 0..2 {
         if p == 0.0 || d == 0.0 {
@@ -95,12 +91,7 @@ impl Solver for QuarticFast {
         Degrees::Exactly(4)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
-        let (a, b, c, d) = (k[3] / k[4], k[2] / k[4], k[1] / k[4], k[0] / k[4]);
-        let shift = 0.25 * a;
-        let a2 = a * a;
-        let p = b - 0.375 * a2;
-        let q = c - 0.5 * a * b + 0.125 * a2 * a;
-        let r = d - 0.25 * a * c + a2 * b / 16.0 - 3.0 * a2 * a2 / 256.0;
+        let (shift, p, q, r) = super::quartic::depressed(k);
         let mut z = [(0.0, 0.0); 4];
         let m = resolvent_root(p, 0.25 * p * p - r, -0.125 * q * q);
         let s = (2.0 * m).sqrt();
