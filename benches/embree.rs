@@ -1,13 +1,13 @@
 //! Criterion benches of the Embree mesh oracle against the analytic intersection on the same
 //! rays: a 9 800-triangle sphere against the Hearn–Baker test, a 20 000-triangle torus against
 //! the origin-shifted quartic (`quartic-odm`, `quartic-fast`, `roots-crate`, `interval`), with and without
-//! the bounding slab and cylinder cull.
+//! the bounding slab and cylinder cull, and the culled first hit alone (the report's "t only").
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use nalgebra::Vector3;
 use rand::SeedableRng;
 use surfbench::inputs::rays::random_ray;
-use surfbench::intersect::torus::{bounding_range, culled_roots};
+use surfbench::intersect::torus::{bounding_range, culled_roots, first_culled_root};
 use surfbench::intersect::{sphere_geometric, torus_quartic, Ray};
 use surfbench::checks::embree::oracle::{first_hit, with_scene, Mesh};
 use surfbench::geom::parametric::Parametric;
@@ -92,7 +92,7 @@ fn bench(c: &mut Criterion) {
     });
     embree_bench(&mut g, "torus", &torus_mesh, &rt);
     // The torus fast path step by step: the shifted quartic alone, the cull alone (no
-    // solve), and cull + solve in the culled range, per solver.
+    // solve), cull + solve in the culled range, and its first hit only, per solver.
     for name in ["quartic-odm", "quartic-fast", "roots-crate", "interval"] {
         let s = by_name(name).expect("registered");
         g.bench_function(
@@ -115,6 +115,14 @@ fn bench(c: &mut Criterion) {
                 rt.iter()
                     .map(|r| culled_roots(1.0, 0.25, black_box(r), s).map_or(0, |t| t.len()))
                     .sum::<usize>()
+            })
+        });
+        // The report's "t only": the first hit, on the stack where the solver can.
+        g.bench_function(BenchmarkId::new(format!("torus-first-hit/{name}"), "torus"), |b| {
+            b.iter(|| {
+                rt.iter()
+                    .filter_map(|r| first_culled_root(1.0, 0.25, black_box(r), s).ok().flatten())
+                    .sum::<f64>()
             })
         });
     }

@@ -110,3 +110,27 @@ fn aberth_is_at_the_floor_on_every_hard_family() {
         }
     }
 }
+
+#[test]
+fn the_fast_quartics_early_out_holds_only_without_real_roots() {
+    // quartic-fast returns no root, without solving, when its discriminant test says all
+    // four are complex. On every quartic of every family with a certified real root it must
+    // not say so, and it must say so on nearly all of the torus rays and random quartics
+    // without one (else it buys nothing). Clustered roots (Δ near 0) are in doubt: Ferrari
+    // decides them.
+    for &fam in SolverFamily::ALL {
+        let (mut none, mut fired) = (0, 0);
+        for seed in [5, 6] {
+            for p in generate(fam, 400, seed) {
+                let Ok(k) = <&[f64; 5]>::try_from(p.coeffs.as_slice()) else { continue };
+                let out = surfbench::solver::quartic_certainly_complex(k);
+                assert!(!out || p.reference.is_empty(), "{}: {k:?} has the real roots {:?}", fam.name(), p.reference);
+                none += usize::from(p.reference.is_empty());
+                fired += usize::from(out);
+            }
+        }
+        if matches!(fam, SolverFamily::TorusRays | SolverFamily::RandomCoeffs) {
+            assert!(none > 100 && fired * 100 >= none * 99, "{}: fired on {fired} of {none} without a real root", fam.name());
+        }
+    }
+}

@@ -85,25 +85,82 @@ pub fn culled_roots(
     ray: &Ray,
     solver: &dyn Solver,
 ) -> Result<Vec<f64>, super::IntersectError> {
+    Ok(match culled(major, minor, ray, solver)? {
+        None => vec![],
+        Some(c) => c.roots().collect(),
+    })
+}
+
+/// The first hit's t in the ray's range: [`culled_roots`]'s first, without a heap
+/// allocation when the solver solves quartics on the stack
+/// ([`Solver::quartic_real_roots`]) and the quartic's coefficients are plain.
+pub fn first_culled_root(
+    major: f64,
+    minor: f64,
+    ray: &Ray,
+    solver: &dyn Solver,
+) -> Result<Option<f64>, super::IntersectError> {
+    Ok(culled(major, minor, ray, solver)?.and_then(|c| c.roots().next()))
+}
+
+/// The roots a culled ray's quartic gave, before the shift back and the ray's range.
+struct Culled<'a> {
+    found: Found,
+    /// The search range in the shifted parameter u = t − ts.
+    lo: f64,
+    hi: f64,
+    ts: f64,
+    ray: &'a Ray,
+}
+
+enum Found {
+    Stack(crate::solver::RealRoots4),
+    Heap(Vec<f64>),
+}
+
+impl Culled<'_> {
+    /// t = u + ts for each root u in the search range, then in [t_min, t_max], ascending.
+    fn roots(&self) -> impl Iterator<Item = f64> + '_ {
+        let u = match &self.found {
+            Found::Stack(r) => r.as_slice(),
+            Found::Heap(v) => v.as_slice(),
+        };
+        u.iter()
+            .filter(|u| (self.lo..=self.hi).contains(*u))
+            .map(|u| u + self.ts)
+            .filter(|t| *t >= self.ray.t_min && *t <= self.ray.t_max)
+    }
+}
+
+/// Cull, shift, compose and solve (None: culled). Solve for the roots near the culled range
+/// only (the interval solver searches just there; the others solve and drop the rest). The
+/// cull decides only whether the ray can hit: a root is kept wherever the solver puts it in
+/// [t_min, t_max], since a computed root may lie outside the exact range by the solver's own
+/// error (seen on a tube of radius 1e-5, whose roots ±r came back a few 1e-9 outside
+/// ±r(1 + PAD)). The search range is the culled one widened by its own width on each side,
+/// plus an ulp of the shift.
+fn culled<'a>(
+    major: f64,
+    minor: f64,
+    ray: &'a Ray,
+    solver: &dyn Solver,
+) -> Result<Option<Culled<'a>>, super::IntersectError> {
     let Some((lo, hi)) = bounding_range(major, minor, ray) else {
-        return Ok(vec![]);
+        return Ok(None);
     };
     let ts = -ray.origin.dot(&ray.dir) / ray.dir.norm_squared();
     let o: Vector3<f64> = ray.at(ts);
     let c = torus_quartic(major, minor, &o, &ray.dir);
-    // Solve for the roots near the culled range only (the interval solver searches just
-    // there; the others solve and drop the rest). The cull decides only whether the ray can
-    // hit: a root is kept wherever the solver puts it in [t_min, t_max], since a computed
-    // root may lie outside the exact range by the solver's own error (seen on a tube of
-    // radius 1e-5, whose roots ±r came back a few 1e-9 outside ±r(1 + PAD)). The search range
-    // is the culled one widened by its own width on each side, plus an ulp of the shift.
     let w = (hi - lo) + f64::EPSILON * ts.abs();
-    let r = solver.solve_in(super::in_range(&c)?, lo - ts - w, hi - ts + w)?;
-    Ok(r.real
-        .iter()
-        .map(|t| t + ts)
-        .filter(|t| *t >= ray.t_min && *t <= ray.t_max)
-        .collect())
+    let (lo, hi) = (lo - ts - w, hi - ts + w);
+    // The stack path gives what `solve_in` would: plain coefficients are not scaled, and
+    // `solve_in` keeps the roots in [lo, hi] as `roots` does.
+    let stack = if crate::solver::plain(&c) { solver.quartic_real_roots(&c) } else { None };
+    let found = match stack {
+        Some(r) => Found::Stack(r),
+        None => Found::Heap(solver.solve_in(super::in_range(&c)?, lo, hi)?.real),
+    };
+    Ok(Some(Culled { found, lo, hi, ts, ray }))
 }
 
 #[cfg(test)]
@@ -175,6 +232,42 @@ mod tests {
             hits += usize::from(!got.is_empty());
         }
         assert!(hits > 1000, "the rays must hit: {hits}");
+    }
+
+    #[test]
+    fn the_stack_path_gives_what_solve_in_gives() {
+        // quartic-fast solves the culled quartic on the stack; the roots, and the first
+        // hit, must be solve_in's (the path of every other solver) bit for bit.
+        let fast = by_name("quartic-fast").unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12);
+        let (mut stacked, mut culled, mut hits) = (0, 0, 0);
+        for _ in 0..4000 {
+            let o = Vector3::from_fn(|_, _| rng.gen_range(-3.0..3.0));
+            let aim = Vector3::from_fn(|_, _| rng.gen_range(-1.2..1.2));
+            let r = Ray {
+                origin: o,
+                dir: (aim - o) * rng.gen_range(0.1..10.0),
+                t_min: rng.gen_range(0.0..0.5),
+                t_max: f64::INFINITY,
+            };
+            let want: Vec<f64> = match bounding_range(1.0, 0.25, &r) {
+                None => vec![],
+                Some((lo, hi)) => {
+                    let ts = -r.origin.dot(&r.dir) / r.dir.norm_squared();
+                    let c = torus_quartic(1.0, 0.25, &r.at(ts), &r.dir);
+                    stacked += usize::from(crate::solver::plain(&c));
+                    culled += 1;
+                    let w = (hi - lo) + f64::EPSILON * ts.abs();
+                    let u = fast.solve_in(&c, lo - ts - w, hi - ts + w).unwrap().real;
+                    u.iter().map(|u| u + ts).filter(|t| *t >= r.t_min && *t <= r.t_max).collect()
+                }
+            };
+            assert_eq!(culled_roots(1.0, 0.25, &r, fast).unwrap(), want, "{r:?}");
+            assert_eq!(first_culled_root(1.0, 0.25, &r, fast).unwrap(), want.first().copied(), "{r:?}");
+            hits += usize::from(!want.is_empty());
+        }
+        // Most culled rays take the stack path, with directions of lengths 0.1 to 10.
+        assert!(stacked * 10 > culled * 9 && hits > 500, "{stacked} of {culled} on the stack, {hits} hits");
     }
 
     #[test]

@@ -24,7 +24,8 @@ pub struct EmbreeRow {
     pub analytic_ns: f64,
     /// The same method returning t only (no hit records, normals or allocation of hits).
     pub analytic_ns_t_only: f64,
-    /// Analytic hit error (max over the same rays) against the certified reference.
+    /// Analytic hit error (max over the same rays, with hit records and t only) against the
+    /// certified reference.
     pub analytic_err_max: f64,
 }
 

@@ -22,7 +22,7 @@ pub use interval::{real_roots_in, Interval, MAX_INTERVAL_DEGREE};
 pub use peers::{RootsCrate, RootsSturm};
 pub use quadratic::{discriminant_fma, QuadraticNaive, QuadraticStable};
 pub use quartic::{QuarticFerrari, QuarticOdm};
-pub use quartic_fast::QuarticFast;
+pub use quartic_fast::{certainly_no_real_root as quartic_certainly_complex, real_roots as quartic_real_roots, QuarticFast, RealRoots4};
 pub use sturm::SturmBisect;
 
 /// The roots a solver found. Real roots are sorted ascending; complex roots are listed
@@ -171,6 +171,15 @@ pub trait Solver: Sync {
         solve_checked(self, c, None)
     }
 
+    /// The real roots of a quartic whose coefficients are [`plain`], ascending and without a
+    /// heap allocation, for solvers that have such a path (`quartic-fast`); `None` for the
+    /// others. Where it answers, it equals [`Solver::solve`]'s real roots bit for bit (plain
+    /// coefficients are neither trimmed nor scaled). The torus's first hit uses it
+    /// ([`crate::intersect::torus::first_culled_root`]).
+    fn quartic_real_roots(&self, _k: &[f64; 5]) -> Option<RealRoots4> {
+        None
+    }
+
     /// [`Solver::solve`] for many polynomials at once. Solvers in another process (the batch
     /// peers of `[[plugin]] command`) override it to pay their start-up once.
     fn solve_batch(&self, polys: &[&[f64]]) -> Vec<Result<Roots, SolveError>> {
@@ -186,7 +195,8 @@ pub trait Solver: Sync {
 
 /// The checks and scaling of [`Solver::solve`], for the whole real line or a range.
 fn solve_checked<S: Solver + ?Sized>(s: &S, c: &[f64], range: Option<(f64, f64)>) -> Result<Roots, SolveError> {
-    let c = trim(c)?;
+    let plain = plain(c);
+    let c = if plain { c } else { trim(c)? };
     let n = c.len() - 1;
     if n == 0 {
         return Ok(Roots::default());
@@ -201,7 +211,7 @@ fn solve_checked<S: Solver + ?Sized>(s: &S, c: &[f64], range: Option<(f64, f64)>
             supported: s.degrees(),
         });
     }
-    let (scaled, e) = scale_for_solving(c);
+    let (scaled, e) = if plain { (None, 0) } else { scale_for_solving(c) };
     let k = scaled.as_deref().unwrap_or(c);
     let r = match range {
         None => s.try_solve_exact_degree(k)?,
@@ -213,6 +223,34 @@ fn solve_checked<S: Solver + ?Sized>(s: &S, c: &[f64], range: Option<(f64, f64)>
         return Err(SolveError::NonFiniteRoot { solver: s.name().into(), value: v });
     }
     Ok(r)
+}
+
+/// The common case, decided in a few integer comparisons of binary exponents: degree ≥ 1,
+/// the leading coefficient's exponent eₙ in [−64, 33], every other coefficient 0 or of an
+/// exponent in [eₙ − 928, eₙ + 31] (so finite and normal), and at least one of them within
+/// [eₙ − 32, eₙ + 31]. Then [`trim`] changes nothing, and [`scale_for_solving`] scales
+/// nothing: the root bound e is at most 31 (no exponent difference above 31) and at least
+/// −32 (the one within 32), hence 0; the largest exponent lies in [eₙ, eₙ + 31] ⊂ [−64, 64]
+/// and the smallest at most 959 below it (no normalisation). Small coefficients are common
+/// — the shifted torus quartic's t³ term is a rounding of 0 — and need no scaling. Test:
+/// `plain_polynomials_need_no_scaling`.
+pub fn plain(c: &[f64]) -> bool {
+    // The biased binary exponent: 0 for 0 and subnormals, 2047 for infinities and NaN.
+    let biased = |x: f64| ((x.to_bits() >> 52) & 0x7ff) as i32;
+    let Some((&lead, low)) = c.split_last() else {
+        return false;
+    };
+    let en = biased(lead) - 1023;
+    if !(-64..=33).contains(&en) {
+        return false;
+    }
+    // Without a branch per coefficient (`&` and `|`, not `&&`): this runs before every solve.
+    let (inside, near) = low.iter().fold((true, false), |(ok, near), &x| {
+        let d = biased(x) - 1023 - en;
+        let nonzero = x != 0.0;
+        (ok & (!nonzero | ((d >= -928) & (d <= 31))), near | (nonzero & (d >= -32) & (d <= 31)))
+    });
+    inside & near
 }
 
 /// Binary orders of magnitude between the largest and smallest scaled coefficient beyond

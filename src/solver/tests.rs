@@ -165,3 +165,47 @@ fn scaling_keeps_the_smallest_coefficient_normal_when_they_span_far() {
     let top = s.unwrap().iter().fold(0.0f64, |m, c| m.max(c.abs()));
     assert!((0.5..=2.0).contains(&top), "{top}");
 }
+
+#[test]
+fn plain_polynomials_need_no_scaling() {
+    // `plain` lets solve skip trim and scale_for_solving: wherever it holds, neither may
+    // change anything. Random degrees 1–10, exponents in [−18, 18] (some outside the plain
+    // range, to exercise both answers; and down to 2^-1030, subnormal), random signs and
+    // zeros, and the range's edges.
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let top = 2f64.powi(32) * (1.0 - f64::EPSILON / 2.0);
+    let mut cases: Vec<Vec<f64>> = vec![
+        vec![1.0, top],
+        vec![top, 0.0, 0.0, 2f64.powi(-31)],
+        vec![-top, 2f64.powi(-930), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -2f64.powi(-31)],
+    ];
+    for _ in 0..50_000 {
+        let n = rng.gen_range(1..=10);
+        cases.push(
+            (0..=n)
+                .map(|_| match rng.gen_range(0..6) {
+                    0 => 0.0,
+                    1 => rng.gen_range(1.0..2.0) * 2f64.powi(rng.gen_range(-1030..=18)),
+                    2 => rng.gen_range(1.0..2.0) * 2f64.powi(rng.gen_range(-100..=100)),
+                    _ => rng.gen_range(1.0..2.0) * 2f64.powi(rng.gen_range(-18..=18)) * if rng.gen() { 1.0 } else { -1.0 },
+                })
+                .collect(),
+        );
+    }
+    let mut plain_seen = 0;
+    for c in &cases {
+        if super::plain(c) {
+            plain_seen += 1;
+            assert_eq!(super::scale_for_solving(c), (None, 0), "{c:?}");
+            assert_eq!(super::trim(c).unwrap(), c.as_slice(), "{c:?}");
+        }
+    }
+    assert!(plain_seen > 1000 && plain_seen < cases.len(), "{plain_seen}");
+    assert!(!super::plain(&[1.0, 2f64.powi(33)]) && !super::plain(&[1.0, 0.0]) && !super::plain(&[f64::NAN, 1.0]) && !super::plain(&[2.0]));
+    // A tiny coefficient beside ones in range (the shifted torus quartic's t³ term), and
+    // the edges of the leading exponent's range.
+    assert!(super::plain(&[0.5, 3.0, 2.0, 1e-17, 1.0]) && !super::plain(&[1e-300, 1.0]));
+    assert!(super::plain(&[2f64.powi(33), 2f64.powi(33)]) && !super::plain(&[2f64.powi(34), 2f64.powi(34)]));
+    assert!(super::plain(&[2f64.powi(-64), 2f64.powi(-64)]) && !super::plain(&[2f64.powi(-65), 2f64.powi(-65)]));
+}

@@ -118,7 +118,7 @@ fn analytic_method(m: &Model) -> Method {
         (_, Some(Implicit::Sphere { .. })) => "deformed:sphere-geometric",
         (_, Some(Implicit::Torus { .. })) => "deformed:torus-shifted/quartic-odm",
         (Some(Implicit::Sphere { .. }), _) => "sphere-geometric",
-        (Some(Implicit::Torus { .. }), _) => "torus-shifted/quartic-fast",
+        (Some(Implicit::Torus { .. }), _) => "torus-culled/quartic-fast",
         _ => "implicit-f64/sturm-bisect",
     };
     Method::parse(name).expect("valid method name")
@@ -169,11 +169,12 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
         })
         .collect();
     let analytic_ns = t0.elapsed().as_nanos() as f64 / rays.len() as f64;
-    // t only: the bare closed form / quartic, without hit records.
+    // t only: the bare closed form / quartic, without hit records. The first t of each ray
+    // is kept (a store per ray) so that its error is measured with the rest.
+    let mut t_only: Vec<Option<f64>> = Vec::with_capacity(rays.len());
     let t0 = std::time::Instant::now();
-    let mut sink = 0.0;
-    match (imp, m.deformation.as_ref()) {
-        (Implicit::Sphere { center, r }, None) => {
+    match (imp, m.deformation.as_ref(), &method) {
+        (Implicit::Sphere { center, r }, None, _) => {
             let c = Vector3::from(*center);
             for ray in &rays {
                 let f = ray.origin - c;
@@ -181,33 +182,31 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
                 let bp = -f.dot(&ray.dir);
                 let perp = f + ray.dir * (bp / a);
                 let disc = r * r - perp.norm_squared();
-                if disc >= 0.0 {
+                t_only.push((disc >= 0.0).then(|| {
                     let q = bp + bp.signum() * (a * disc).sqrt();
-                    sink += (f.norm_squared() - r * r) / q;
-                }
+                    (f.norm_squared() - r * r) / q
+                }));
             }
         }
-        (Implicit::Torus { major, minor }, None) => {
-            let solver = crate::solver::by_name("quartic-odm").expect("registered");
+        (Implicit::Torus { major, minor }, None, Method::TorusCulled(solver)) => {
+            // The analytic method's own path, first hit only: on quartic-fast, on the stack.
             for ray in &rays {
-                let ts = crate::intersect::torus::culled_roots(*major, *minor, ray, solver);
-                sink += ts.ok().and_then(|t| t.first().copied()).unwrap_or(0.0);
+                let t = crate::intersect::torus::first_culled_root(*major, *minor, ray, *solver);
+                t_only.push(t.ok().flatten());
             }
         }
         _ => {
             for ray in &rays {
-                sink += intersect(target, ray, &method)
-                    .ok()
-                    .and_then(|h| h.first().map(|x| x.t))
-                    .unwrap_or(0.0);
+                t_only.push(intersect(target, ray, &method).ok().and_then(|h| h.first().map(|x| x.t)));
             }
         }
     }
-    std::hint::black_box(sink);
     let analytic_ns_t_only = t0.elapsed().as_nanos() as f64 / rays.len() as f64;
+    std::hint::black_box(&t_only);
     let analytic_err_max = analytic
         .iter()
-        .zip(&refs)
+        .chain(&t_only)
+        .zip(refs.iter().chain(&refs))
         .filter_map(|(a, r)| match (a, r) {
             (Some(a), Some((t, _, _))) => Some((a - t).abs()),
             _ => None,
