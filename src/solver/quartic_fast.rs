@@ -33,16 +33,15 @@ impl RealRoots4 {
     }
 }
 
-/// y⁴ + py² + qy + r, the monic quartic shifted by x = y − shift, with the magnitudes of the
-/// terms each of p, q, r sums (their rounding errors are a few ε times these).
+/// y⁴ + py² + qy + r, the monic quartic shifted by x = y − shift, and the monic coefficients
+/// it came from (the magnitudes of the terms each of p, q, r sums bound their rounding).
 struct Depressed {
     shift: f64,
     p: f64,
     q: f64,
     r: f64,
-    p_mag: f64,
-    q_mag: f64,
-    r_mag: f64,
+    /// The monic coefficients of x³, x², x, 1, for the magnitudes ([`Depressed::mags`]).
+    monic: [f64; 4],
 }
 
 impl Depressed {
@@ -56,10 +55,21 @@ impl Depressed {
             p: b - 0.375 * aa,
             q: c - 0.5 * a * b + 0.125 * aa * a,
             r: d - 0.25 * a * c + 0.0625 * aa * b - (3.0 / 256.0) * aa * aa,
-            p_mag: b.abs() + 0.375 * aa,
-            q_mag: c.abs() + (0.5 * a * b).abs() + 0.125 * aa * a.abs(),
-            r_mag: d.abs() + (0.25 * a * c).abs() + 0.0625 * aa * b.abs() + (3.0 / 256.0) * aa * aa,
+            monic: [a, b, c, d],
         }
+    }
+
+    /// The magnitudes of the terms each of p, q, r sums (computed only when the early out
+    /// needs them).
+    #[inline]
+    fn mags(&self) -> (f64, f64, f64) {
+        let [a, b, c, d] = self.monic;
+        let aa = a * a;
+        (
+            b.abs() + 0.375 * aa,
+            c.abs() + (0.5 * a * b).abs() + 0.125 * aa * a.abs(),
+            d.abs() + (0.25 * a * c).abs() + 0.0625 * aa * b.abs() + (3.0 / 256.0) * aa * aa,
+        )
     }
 
     /// All four roots are complex: Δ = 256r³ − 128p²r² + 144pq²r − 27q⁴ + 16p⁴r − 4p³q² > 0
@@ -83,7 +93,8 @@ impl Depressed {
             return false;
         }
         let eps = f64::EPSILON;
-        let (dp, dq, dr) = (4.0 * eps * self.p_mag, 8.0 * eps * self.q_mag, 10.0 * eps * self.r_mag);
+        let (p_mag, q_mag, r_mag) = self.mags();
+        let (dp, dq, dr) = (4.0 * eps * p_mag, 8.0 * eps * q_mag, 10.0 * eps * r_mag);
         let (ap, aq, ar) = (p.abs(), q.abs(), r.abs());
         let gp = 256.0 * ap * rr + 144.0 * qq * ar + 64.0 * pp * ap * ar + 12.0 * pp * qq;
         let gq = aq * (288.0 * ap * ar + 108.0 * qq + 8.0 * pp * ap);
@@ -224,7 +235,10 @@ pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
     let m = resolvent_root(p, 0.25 * p * p - r, -0.125 * q * q);
     let s = (2.0 * m).sqrt();
     // q² ≤ ε²(|p|³ + |r|^{3/2}): q below rounding against p and r (no powf).
-    let negligible = q * q <= f64::EPSILON * f64::EPSILON * (p * p * p.abs() + r.abs() * r.abs().sqrt());
+    // The first test is a cheaper sufficient one for "not negligible" (|r|^{3/2} ≤ |r| + r²),
+    // so the square root is taken only when it fails; the answer is the second test's.
+    let (e2, p3, ar) = (f64::EPSILON * f64::EPSILON, p * p * p.abs(), r.abs());
+    let negligible = !(q * q > e2 * (p3 + ar + ar * ar)) && q * q <= e2 * (p3 + ar * ar.sqrt());
     if negligible || !(s > 0.0) || !s.is_finite() {
         // Biquadratic: y² = w, w² + pw + r = 0; the real roots ±√w of each w ≥ 0.
         let mut w = RealRoots4::default();
