@@ -169,40 +169,45 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
         })
         .collect();
     let analytic_ns = t0.elapsed().as_nanos() as f64 / rays.len() as f64;
-    // t only: the bare closed form / quartic, without hit records. The first t of each ray
-    // is kept (a store per ray) so that its error is measured with the rest.
-    let mut t_only: Vec<Option<f64>> = Vec::with_capacity(rays.len());
+    // t only: the bare closed form / quartic, without hit records. Each ray's first t is
+    // stored (NaN: no hit) in a slot allocated before the clock starts, so that its error is
+    // measured with the rest at the cost of one store.
+    let mut t_only = vec![f64::NAN; rays.len()];
     let t0 = std::time::Instant::now();
     match (imp, m.deformation.as_ref(), &method) {
         (Implicit::Sphere { center, r }, None, _) => {
             let c = Vector3::from(*center);
-            for ray in &rays {
+            for (ray, slot) in rays.iter().zip(t_only.iter_mut()) {
                 let f = ray.origin - c;
                 let a = ray.dir.norm_squared();
                 let bp = -f.dot(&ray.dir);
                 let perp = f + ray.dir * (bp / a);
                 let disc = r * r - perp.norm_squared();
-                t_only.push((disc >= 0.0).then(|| {
+                if disc >= 0.0 {
                     let q = bp + bp.signum() * (a * disc).sqrt();
-                    (f.norm_squared() - r * r) / q
-                }));
+                    *slot = (f.norm_squared() - r * r) / q;
+                }
             }
         }
         (Implicit::Torus { major, minor }, None, Method::TorusCulled(solver)) => {
             // The analytic method's own path, first hit only: on quartic-fast, on the stack.
-            for ray in &rays {
-                let t = crate::intersect::torus::first_culled_root(*major, *minor, ray, *solver);
-                t_only.push(t.ok().flatten());
+            for (ray, slot) in rays.iter().zip(t_only.iter_mut()) {
+                if let Ok(Some(t)) = crate::intersect::torus::first_culled_root(*major, *minor, ray, *solver) {
+                    *slot = t;
+                }
             }
         }
         _ => {
-            for ray in &rays {
-                t_only.push(intersect(target, ray, &method).ok().and_then(|h| h.first().map(|x| x.t)));
+            for (ray, slot) in rays.iter().zip(t_only.iter_mut()) {
+                if let Some(h) = intersect(target, ray, &method).ok().and_then(|h| h.first().map(|x| x.t)) {
+                    *slot = h;
+                }
             }
         }
     }
     let analytic_ns_t_only = t0.elapsed().as_nanos() as f64 / rays.len() as f64;
     std::hint::black_box(&t_only);
+    let t_only: Vec<Option<f64>> = t_only.into_iter().map(|t| (!t.is_nan()).then_some(t)).collect();
     let analytic_err_max = analytic
         .iter()
         .chain(&t_only)
