@@ -119,6 +119,10 @@ fn the_fast_quartics_early_out_holds_only_without_real_roots() {
     // without one (else it buys nothing). Clustered roots (Δ near 0) are in doubt: Ferrari
     // decides them.
     for &fam in SolverFamily::ALL {
+        // Quartic families only (one problem tells; certifying the others costs seconds).
+        if generate(fam, 1, 5).first().is_none_or(|p| p.coeffs.len() != 5) {
+            continue;
+        }
         let (mut none, mut fired) = (0, 0);
         for seed in [5, 6] {
             for p in generate(fam, 400, seed) {
