@@ -153,10 +153,9 @@ fn culled<'a>(
     let c = torus_quartic(major, minor, &o, &ray.dir);
     let w = (hi - lo) + f64::EPSILON * ts.abs();
     let (lo, hi) = (lo - ts - w, hi - ts + w);
-    // The stack path gives what `solve_in` would: plain coefficients are not scaled, and
-    // `solve_in` keeps the roots in [lo, hi] as `roots` does.
-    let stack = if crate::solver::plain(&c) { solver.quartic_real_roots(&c) } else { None };
-    let found = match stack {
+    // The stack path gives what `solve_in` would (it answers only for plain coefficients,
+    // which are not scaled), and `solve_in` keeps the roots in [lo, hi] as `roots` does.
+    let found = match solver.quartic_real_roots(&c) {
         Some(r) => Found::Stack(r),
         None => Found::Heap(solver.solve_in(super::in_range(&c)?, lo, hi)?.real),
     };

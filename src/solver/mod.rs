@@ -171,8 +171,8 @@ pub trait Solver: Sync {
         solve_checked(self, c, None)
     }
 
-    /// The real roots of a quartic whose coefficients are [`plain`], ascending and without a
-    /// heap allocation, for solvers that have such a path (`quartic-fast`); `None` for the
+    /// The real roots of a quartic, ascending and without a heap allocation, for solvers that
+    /// have such a path (`quartic-fast`) and coefficients that are [`plain`]; `None` for the
     /// others. Where it answers, it equals [`Solver::solve`]'s real roots bit for bit (plain
     /// coefficients are neither trimmed nor scaled). The torus's first hit uses it
     /// ([`crate::intersect::torus::first_culled_root`]).

@@ -185,21 +185,10 @@ fn quadratic(b: f64, c: f64, out: &mut RealRoots4) {
     }
 }
 
-/// p(x) and p′(x) by Horner.
-#[inline]
-fn horner_d(k: &[f64; 5], x: f64) -> (f64, f64) {
-    let (mut p, mut d) = (k[4], 0.0);
-    for &c in k[..4].iter().rev() {
-        d = d * x + p;
-        p = p * x + c;
-    }
-    (p, d)
-}
-
 /// One Newton step on x, checked when it is large.
 #[inline]
 fn polish(k: &[f64; 5], x: f64) -> f64 {
-    let (p, d) = horner_d(k, x);
+    let (p, d) = crate::numeric::poly::horner_d(k, x);
     if p == 0.0 || d == 0.0 {
         return x;
     }
@@ -208,7 +197,7 @@ fn polish(k: &[f64; 5], x: f64) -> f64 {
     // A step below 2^-20·|x| moves x by less than the root's error unless the first
     // digits are right: kept unchecked (a Newton step from six correct digits of a simple
     // root lands at the floor). A larger one is kept only when it lowers |p|.
-    if step.abs() <= x.abs() * (1.0 / 1048576.0) || horner_d(k, y).0.abs() < p.abs() {
+    if step.abs() <= x.abs() * (1.0 / 1048576.0) || crate::numeric::poly::horner_d(k, y).0.abs() < p.abs() {
         y
     } else {
         x
@@ -289,7 +278,7 @@ impl Solver for QuarticFast {
         }
     }
     fn quartic_real_roots(&self, k: &[f64; 5]) -> Option<RealRoots4> {
-        Some(real_roots(k))
+        super::plain(k).then(|| real_roots(k))
     }
 }
 
