@@ -10,33 +10,54 @@ use crate::spec::names::{Named, SolverFamily};
 use std::hint::black_box;
 use std::time::Instant;
 
-/// Median time per solve in ns, from batches of 32 (median of batch means). A solver in
+/// Rounds of [`time_solvers`]: in each, every solver solves every problem once.
+const ROUNDS: usize = 6;
+
+/// Median time per solve in ns of each solver on the same problems, from chunks of 32
+/// (median of the chunk means). The solvers take turns, a whole pass over the problems
+/// each, in an order that rotates from round to round, so a drift of the machine's speed
+/// (frequency, the other core's load) reaches them alike and their ratios are measured in
+/// the same run; within its pass a solver runs warm, as when timed alone. A solver in
 /// another process (a batch peer) is timed by one batch call over every problem.
-pub fn time_solver(s: &dyn Solver, problems: &[Problem]) -> f64 {
-    if s.timing_note().is_some() {
-        let polys: Vec<&[f64]> = problems.iter().map(|p| p.coeffs.as_slice()).collect();
-        let t0 = Instant::now();
-        let _ = black_box(s.solve_batch(&polys));
-        return t0.elapsed().as_nanos() as f64 / problems.len().max(1) as f64;
-    }
-    for p in problems.iter().take(64) {
-        let _ = black_box(s.solve(black_box(&p.coeffs)));
-    }
-    let mut per: Vec<f64> = vec![];
-    for _round in 0..3 {
-        for chunk in problems.chunks(32) {
+pub fn time_solvers(solvers: &[&dyn Solver], problems: &[Problem]) -> Vec<f64> {
+    let mut ns = vec![f64::NAN; solvers.len()];
+    let mut timed = vec![];
+    for (i, s) in solvers.iter().enumerate() {
+        if s.timing_note().is_some() {
+            let polys: Vec<&[f64]> = problems.iter().map(|p| p.coeffs.as_slice()).collect();
             let t0 = Instant::now();
-            for p in chunk {
-                let _ = black_box(s.solve(black_box(&p.coeffs)));
-            }
-            per.push(t0.elapsed().as_nanos() as f64 / chunk.len() as f64);
+            let _ = black_box(s.solve_batch(&polys));
+            ns[i] = t0.elapsed().as_nanos() as f64 / problems.len().max(1) as f64;
+        } else {
+            timed.push(i);
         }
     }
-    summarize(&per).median
+    for &i in &timed {
+        for p in problems.iter().take(64) {
+            let _ = black_box(solvers[i].solve(black_box(&p.coeffs)));
+        }
+    }
+    let mut per: Vec<Vec<f64>> = vec![vec![]; solvers.len()];
+    for round in 0..ROUNDS {
+        for j in 0..timed.len() {
+            let i = timed[(j + round) % timed.len()];
+            for chunk in problems.chunks(32) {
+                let t0 = Instant::now();
+                for p in chunk {
+                    let _ = black_box(solvers[i].solve(black_box(&p.coeffs)));
+                }
+                per[i].push(t0.elapsed().as_nanos() as f64 / chunk.len() as f64);
+            }
+        }
+    }
+    for &i in &timed {
+        ns[i] = summarize(&per[i]).median;
+    }
+    ns
 }
 
-/// Evaluate one solver on one family.
-pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem]) -> Option<SolverRow> {
+/// Evaluate one solver on one family; `ns_median` is its time ([`time_solvers`]).
+pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_median: f64) -> Option<SolverRow> {
     let degree = problems.first()?.coeffs.len() - 1;
     if !s.supports(degree) {
         return None;
@@ -66,7 +87,7 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem]) -> O
         family: family.name().into(),
         solver: s.name().into(),
         n: problems.len(),
-        ns_median: time_solver(s, problems),
+        ns_median,
         err_median: sm.median,
         err_p99: sm.p99,
         err_max: sm.max,
@@ -118,11 +139,12 @@ pub fn table(families: &[SolverFamily], n: usize, seed: u64, solvers: &[&'static
     let mut rows = vec![];
     for &f in families {
         let problems = generate(f, n, seed);
-        for s in solvers {
-            if let Some(r) = evaluate(f, *s, &problems) {
-                rows.push(r);
-            }
-        }
+        let Some(degree) = problems.first().map(|p| p.coeffs.len() - 1) else {
+            continue;
+        };
+        let used: Vec<&dyn Solver> = solvers.iter().map(|s| *s as &dyn Solver).filter(|s| s.supports(degree)).collect();
+        let times = time_solvers(&used, &problems);
+        rows.extend(used.iter().zip(times).filter_map(|(s, ns)| evaluate(f, *s, &problems, ns)));
     }
     mark_pareto(&mut rows);
     rows
@@ -143,6 +165,40 @@ mod tests {
             .zip(want)
             .map(|(g, w)| (g - w).abs() / w.abs().max(f64::MIN_POSITIVE))
             .fold(0.0, f64::max)
+    }
+
+    /// A solver that counts its solves, in this process or as a batch peer.
+    struct Counting(std::sync::atomic::AtomicUsize, bool);
+
+    impl Solver for Counting {
+        fn name(&self) -> &'static str {
+            "counting"
+        }
+        fn degrees(&self) -> Degrees {
+            Degrees::Exactly(4)
+        }
+        fn solve_exact_degree(&self, c: &[f64]) -> Roots {
+            self.0.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            QuarticFast.solve_exact_degree(c)
+        }
+        fn timing_note(&self) -> Option<&'static str> {
+            self.1.then_some("a batch peer")
+        }
+    }
+
+    #[test]
+    fn every_solver_is_timed_on_every_problem_in_every_round() {
+        // The turns rotate, but each solver in this process solves the warm-up and every
+        // problem once per round; a batch peer solves them once, in one batch.
+        let problems = generate(SolverFamily::SampleB, 100, 3);
+        let s: Vec<Counting> = [false, false, true, false].iter().map(|b| Counting(0.into(), *b)).collect();
+        let solvers: Vec<&dyn Solver> = s.iter().map(|c| c as &dyn Solver).collect();
+        let ns = super::time_solvers(&solvers, &problems);
+        assert_eq!(ns.len(), 4);
+        assert!(ns.iter().all(|t| t.is_finite() && *t > 0.0), "{ns:?}");
+        let calls: Vec<usize> = s.iter().map(|c| c.0.load(std::sync::atomic::Ordering::Relaxed)).collect();
+        let n = problems.len();
+        assert_eq!(calls, vec![64 + super::ROUNDS * n, 64 + super::ROUNDS * n, n, 64 + super::ROUNDS * n]);
     }
 
     #[test]

@@ -17,63 +17,100 @@ use nalgebra::Vector3;
 pub const PAD: f64 = 1e-9;
 
 /// The part [lo, hi] of the ray's [t_min, t_max] inside the torus's slab and cylinder, or
-/// None when the ray misses them. Lengths and the direction are first scaled by powers of
-/// two (exact), and the chord's discriminant by a second one, as in
-/// [`super::sphere_geometric`], so no square over- or underflows at any scene scale.
+/// None when the ray misses them. Between 1e±90 nothing squared here leaves the range, and
+/// the range is computed as it is (the common case); otherwise lengths and the direction
+/// are first scaled by powers of two (exact), and the chord's discriminant by a second one,
+/// as in [`super::sphere_geometric`], so no square over- or underflows at any scene scale.
+#[inline]
 pub fn bounding_range(major: f64, minor: f64, ray: &Ray) -> Option<(f64, f64)> {
     use crate::numeric::{exponent, pow2};
     let (size, dm) = (ray.origin.amax().max(major + minor), ray.dir.amax());
-    // Between 1e±90 nothing squared here leaves the range: no scaling (the common case).
     let safe = |x: f64| (1e-90..=1e90).contains(&x);
-    let (p, q) = if safe(size) && safe(dm) && safe(major + minor) {
-        (0, 0)
-    } else {
-        (exponent(size), if dm > 0.0 { exponent(dm) } else { 0 })
-    };
+    if safe(size) && safe(dm) && safe(major + minor) {
+        let (h, rho) = (minor * (1.0 + PAD), (major + minor) * (1.0 + PAD));
+        return slab_and_cylinder(&ray.origin, &ray.dir, (ray.t_min, ray.t_max), (h, rho), false);
+    }
+    let (p, q) = (exponent(size), if dm > 0.0 { exponent(dm) } else { 0 });
     let o = ray.origin.map(|x| pow2(x, -p));
     let d = ray.dir.map(|x| pow2(x, -q));
     // In the scaled units the ray is o + τ d with τ = t·2^(q−p).
-    let (mut lo, mut hi) = (pow2(ray.t_min, q - p), pow2(ray.t_max, q - p));
-    // Slab |z| ≤ r.
-    let h = pow2(minor, -p) * (1.0 + PAD);
+    let range = (pow2(ray.t_min, q - p), pow2(ray.t_max, q - p));
+    let (h, rho) = (pow2(minor, -p) * (1.0 + PAD), pow2(major + minor, -p) * (1.0 + PAD));
+    let (lo, hi) = slab_and_cylinder(&o, &d, range, (h, rho), true)?;
+    Some((pow2(lo, p - q), pow2(hi, p - q)))
+}
+
+/// [`bounding_range`] in units where o and d need no scaling: the slab |z| ≤ h, then the
+/// cylinder x² + y² ≤ ρ². With a = |d_xy|², b′ = −o_xy·d_xy, the cylinder's chord is
+/// b′/a ± √((ρ² − |perp|²)/a), perp = o_xy + d_xy b′/a (no cancellation); `rescale` scales
+/// perp and ρ by a power of two before they are squared (needed only for scaled rays).
+/// One reciprocal for the plane pair and one for a ([`Reciprocal`]; the rounding it adds is
+/// far below [`PAD`]).
+#[inline(always)]
+fn slab_and_cylinder(
+    o: &Vector3<f64>,
+    d: &Vector3<f64>,
+    (mut lo, mut hi): (f64, f64),
+    (h, rho): (f64, f64),
+    rescale: bool,
+) -> Option<(f64, f64)> {
+    use crate::numeric::{exponent, pow2};
+    let sq = |x: f64, y: f64, r: f64| {
+        let s = if rescale { exponent(x.abs().max(y.abs()).max(r)) } else { 0 };
+        let (x, y, r) = if rescale { (pow2(x, -s), pow2(y, -s), pow2(r, -s)) } else { (x, y, r) };
+        (r * r - (x * x + y * y), s)
+    };
     if d.z == 0.0 {
         if o.z.abs() > h {
             return None;
         }
     } else {
-        let (a, b) = ((-h - o.z) / d.z, (h - o.z) / d.z);
+        let inv = Reciprocal::of(d.z);
+        let (a, b) = (inv.times(-h - o.z), inv.times(h - o.z));
         lo = lo.max(a.min(b));
         hi = hi.min(a.max(b));
+        if !(lo <= hi) {
+            return None;
+        }
     }
-    // Cylinder x² + y² ≤ ρ², ρ = (R + r)(1 + PAD): with a = |d_xy|², b′ = −o_xy·d_xy, the
-    // chord is b′/a ± √((ρ² − |perp|²)/a), perp = o_xy + d_xy b′/a (no cancellation).
-    let rho = pow2(major + minor, -p) * (1.0 + PAD);
     let a = d.x * d.x + d.y * d.y;
     if a == 0.0 {
-        let s = exponent(o.x.abs().max(o.y.abs()).max(rho));
-        let (x, y, r) = (pow2(o.x, -s), pow2(o.y, -s), pow2(rho, -s));
-        if x * x + y * y > r * r {
-            return None;
-        }
-    } else {
-        let bp = -(o.x * d.x + o.y * d.y);
-        let (px, py) = (o.x + d.x * (bp / a), o.y + d.y * (bp / a));
-        let s = if p == 0 && q == 0 {
-            0
-        } else {
-            exponent(px.abs().max(py.abs()).max(rho))
-        };
-        let (x, y, r) = (pow2(px, -s), pow2(py, -s), pow2(rho, -s));
-        let disc = r * r - (x * x + y * y);
-        if disc < 0.0 {
-            return None;
-        }
-        let half = pow2((disc / a).sqrt(), s);
-        let mid = bp / a;
-        lo = lo.max(mid - half);
-        hi = hi.min(mid + half);
+        return (!(sq(o.x, o.y, rho).0 < 0.0) && lo <= hi).then_some((lo, hi));
     }
-    (lo <= hi).then(|| (pow2(lo, p - q), pow2(hi, p - q)))
+    let inv_a = Reciprocal::of(a);
+    let mid = inv_a.times(-(o.x * d.x + o.y * d.y));
+    let (disc, s) = sq(o.x + d.x * mid, o.y + d.y * mid, rho);
+    if disc < 0.0 {
+        return None;
+    }
+    let half = inv_a.times(disc).sqrt();
+    let half = if rescale { pow2(half, s) } else { half };
+    lo = lo.max(mid - half);
+    hi = hi.min(mid + half);
+    (lo <= hi).then_some((lo, hi))
+}
+
+/// n/d as n·(1/d) when 1/d is finite (one division serves two quotients), as n/d when d is
+/// so small that 1/d overflows (then n·(1/d) would be 0·∞ = NaN, or ∞ for a finite n/d).
+#[derive(Clone, Copy)]
+struct Reciprocal {
+    d: f64,
+    inv: f64,
+}
+
+impl Reciprocal {
+    #[inline(always)]
+    fn of(d: f64) -> Reciprocal {
+        Reciprocal { d, inv: 1.0 / d }
+    }
+    #[inline(always)]
+    fn times(self, n: f64) -> f64 {
+        if self.inv.is_finite() {
+            n * self.inv
+        } else {
+            n / self.d
+        }
+    }
 }
 
 /// The hits' t values in the ray's range, ascending: cull, shift the origin to the point of
@@ -138,7 +175,8 @@ impl Culled<'_> {
 /// [t_min, t_max], since a computed root may lie outside the exact range by the solver's own
 /// error (seen on a tube of radius 1e-5, whose roots ±r came back a few 1e-9 outside
 /// ±r(1 + PAD)). The search range is the culled one widened by its own width on each side,
-/// plus an ulp of the shift.
+/// plus an ulp of the shift. Inlined: its result is not copied through memory.
+#[inline(always)]
 fn culled<'a>(
     major: f64,
     minor: f64,
@@ -294,6 +332,18 @@ mod tests {
             (lo - 2.75).abs() < 1e-8 && (hi - 3.25).abs() < 1e-8,
             "{lo} {hi}"
         );
+    }
+
+    #[test]
+    fn subnormal_direction_components_keep_the_range() {
+        // 1/d overflows for a subnormal d: the quotients fall back to division, or the ray
+        // starting on the slab's face (−h − o_z = 0, 0·∞ = NaN) and the ray down a cylinder
+        // with |d_xy|² = 1e-320 would be culled.
+        let h = 0.25 * (1.0 + PAD);
+        let (lo, hi) = bounding_range(1.0, 0.25, &ray([-3.0, 0.0, -h], [1.0, 0.0, 1e-320])).unwrap();
+        assert!((lo - 1.75).abs() < 1e-8 && (hi - 4.25).abs() < 1e-8, "{lo} {hi}");
+        let (lo, hi) = bounding_range(1.0, 0.25, &ray([1.1, 0.0, 3.0], [1e-160, 0.0, -1.0])).unwrap();
+        assert!((lo - 2.75).abs() < 1e-8 && (hi - 3.25).abs() < 1e-8, "{lo} {hi}");
     }
 
     #[test]

@@ -214,6 +214,7 @@ pub fn certainly_no_real_root(k: &[f64; 5]) -> bool {
 /// The real roots of k₀ + k₁x + … + k₄x⁴ (k₄ ≠ 0), ascending — [`QuarticFast`]'s steps,
 /// without the checks and scaling of [`Solver::solve`]: the caller keeps the coefficients in
 /// range (as [`super::plain`] does).
+#[inline]
 pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
     let dep = Depressed::of(k);
     let mut out = RealRoots4::default();
@@ -272,13 +273,19 @@ impl Solver for QuarticFast {
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let k: &[f64; 5] = k.try_into().expect("degree 4");
+        let r = real_roots(k);
         Roots {
-            real: real_roots(k).as_slice().to_vec(),
+            // No copy (and no call) for the no-root half of the torus rays.
+            real: if r.n == 0 { vec![] } else { r.as_slice().to_vec() },
             complex: vec![],
         }
     }
     fn quartic_real_roots(&self, k: &[f64; 5]) -> Option<RealRoots4> {
-        super::plain(k).then(|| real_roots(k))
+        // Solved first, tested after: `plain` reads the coefficients in vector loads, which
+        // stall on the caller's scalar stores just made (the torus path's); by the end of
+        // the solve they have landed. Solving coefficients that are not plain does no harm.
+        let r = real_roots(k);
+        super::plain(k).then_some(r)
     }
 }
 
