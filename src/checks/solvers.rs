@@ -13,12 +13,17 @@ use std::time::Instant;
 /// Rounds of [`time_solvers`]: in each, every solver solves every problem once.
 const ROUNDS: usize = 6;
 
+/// Untimed solves before each timed pass of [`time_solvers`].
+const WARM_UP: usize = 64;
+
 /// Median time per solve in ns of each solver on the same problems, from chunks of 32
 /// (median of the chunk means). The solvers take turns, a whole pass over the problems
 /// each, in an order that rotates from round to round, so a drift of the machine's speed
 /// (frequency, the other core's load) reaches them alike and their ratios are measured in
-/// the same run; within its pass a solver runs warm, as when timed alone. A solver in
-/// another process (a batch peer) is timed by one batch call over every problem.
+/// the same run. Each pass starts with [`WARM_UP`] untimed solves, so it is timed warm as a
+/// solver timed alone is (the effect of the turns on the times, 0–30 %, could not be told
+/// from this machine's noise). A solver in another process (a batch peer) is timed by one
+/// batch call over every problem.
 pub fn time_solvers(solvers: &[&dyn Solver], problems: &[Problem]) -> Vec<f64> {
     let mut ns = vec![f64::NAN; solvers.len()];
     let mut timed = vec![];
@@ -32,15 +37,14 @@ pub fn time_solvers(solvers: &[&dyn Solver], problems: &[Problem]) -> Vec<f64> {
             timed.push(i);
         }
     }
-    for &i in &timed {
-        for p in problems.iter().take(64) {
-            let _ = black_box(solvers[i].solve(black_box(&p.coeffs)));
-        }
-    }
     let mut per: Vec<Vec<f64>> = vec![vec![]; solvers.len()];
     for round in 0..ROUNDS {
         for j in 0..timed.len() {
             let i = timed[(j + round) % timed.len()];
+            // Warm again: the solver before it left its own code and heap behind.
+            for p in problems.iter().take(WARM_UP) {
+                let _ = black_box(solvers[i].solve(black_box(&p.coeffs)));
+            }
             for chunk in problems.chunks(32) {
                 let t0 = Instant::now();
                 for p in chunk {
@@ -188,7 +192,7 @@ mod tests {
 
     #[test]
     fn every_solver_is_timed_on_every_problem_in_every_round() {
-        // The turns rotate, but each solver in this process solves the warm-up and every
+        // The turns rotate, but each solver in this process solves its warm-up and every
         // problem once per round; a batch peer solves them once, in one batch.
         let problems = generate(SolverFamily::SampleB, 100, 3);
         let s: Vec<Counting> = [false, false, true, false].iter().map(|b| Counting(0.into(), *b)).collect();
@@ -198,7 +202,8 @@ mod tests {
         assert!(ns.iter().all(|t| t.is_finite() && *t > 0.0), "{ns:?}");
         let calls: Vec<usize> = s.iter().map(|c| c.0.load(std::sync::atomic::Ordering::Relaxed)).collect();
         let n = problems.len();
-        assert_eq!(calls, vec![64 + super::ROUNDS * n, 64 + super::ROUNDS * n, n, 64 + super::ROUNDS * n]);
+        let each = super::ROUNDS * (super::WARM_UP.min(n) + n);
+        assert_eq!(calls, vec![each, each, n, each]);
     }
 
     #[test]
