@@ -41,7 +41,8 @@ pub fn time_solvers(solvers: &[&dyn Solver], problems: &[Problem]) -> Vec<f64> {
     for round in 0..ROUNDS {
         for j in 0..timed.len() {
             let i = timed[(j + round) % timed.len()];
-            // Warm again: the solver before it left its own code and heap behind.
+            // Warm again: the solver before it may have left its own code, branch history
+            // and heap state behind.
             for p in problems.iter().take(WARM_UP) {
                 let _ = black_box(solvers[i].solve(black_box(&p.coeffs)));
             }
