@@ -273,10 +273,8 @@ impl Solver for QuarticFast {
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let k: &[f64; 5] = k.try_into().expect("degree 4");
-        let r = real_roots(k);
         Roots {
-            // No copy (and no call) for the no-root half of the torus rays.
-            real: if r.n == 0 { vec![] } else { r.as_slice().to_vec() },
+            real: real_roots(k).as_slice().to_vec(),
             complex: vec![],
         }
     }
