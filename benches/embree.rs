@@ -1,15 +1,17 @@
 //! Criterion benches of the Embree mesh oracle against the analytic intersection on the same
 //! rays: a 9 800-triangle sphere against the Hearn–Baker test, a 20 000-triangle torus against
 //! the origin-shifted quartic (`quartic-odm`, `quartic-fast`, `roots-crate`, `interval`), with and without
-//! the bounding slab and cylinder cull, and the culled first hit alone (the report's "t only").
+//! the bounding slab and cylinder cull, the culled first hit ray by ray, and the first hits of
+//! all rays (two at a time where the solver can: the report's "t only"). Embree traces the
+//! torus one ray at a time and as one stream.
 
-use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{black_box, criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, Throughput};
 use nalgebra::Vector3;
 use rand::SeedableRng;
 use surfbench::inputs::rays::random_ray;
-use surfbench::intersect::torus::{bounding_range, culled_roots, first_culled_root};
+use surfbench::intersect::torus::{bounding_range, culled_roots, first_culled_root, first_hits};
 use surfbench::intersect::{sphere_geometric, torus_quartic, Ray};
-use surfbench::checks::embree::oracle::{first_hit, with_scene, Mesh};
+use surfbench::checks::embree::oracle::{first_hit, stream_of, trace_stream, with_scene, Mesh};
 use surfbench::geom::parametric::Parametric;
 use surfbench::solver::by_name;
 
@@ -91,6 +93,14 @@ fn bench(c: &mut Criterion) {
         })
     });
     embree_bench(&mut g, "torus", &torus_mesh, &rt);
+    with_scene(&torus_mesh, |scene| {
+        let fr = f32rays(&rt);
+        g.bench_function(
+            BenchmarkId::new("embree-stream-1-thread", format!("torus-{}tri", torus_mesh.triangles.len())),
+            // A fresh stream for each pass (the trace writes the hits into it), built untimed.
+            |b| b.iter_batched_ref(|| stream_of(&fr), |st| trace_stream(scene, st), BatchSize::LargeInput),
+        );
+    });
     // The torus fast path step by step: the shifted quartic alone, the cull alone (no
     // solve), cull + solve in the culled range, and its first hit only, per solver.
     for name in ["quartic-odm", "quartic-fast", "roots-crate", "interval"] {
@@ -117,7 +127,16 @@ fn bench(c: &mut Criterion) {
                     .sum::<usize>()
             })
         });
-        // The report's "t only": the first hit, on the stack where the solver can.
+        // The report's "t only": every ray's first hit, two rays at a time where the solver
+        // can (quartic-fast), ray by ray otherwise.
+        g.bench_function(BenchmarkId::new(format!("torus-first-hits/{name}"), "torus"), |b| {
+            let mut out = vec![Ok(None); rt.len()];
+            b.iter(|| {
+                first_hits(1.0, 0.25, black_box(&rt), s, &mut out);
+                out.iter().filter(|h| matches!(h, Ok(Some(_)))).count()
+            })
+        });
+        // The first hit ray by ray, on the stack where the solver can.
         g.bench_function(BenchmarkId::new(format!("torus-first-hit/{name}"), "torus"), |b| {
             b.iter(|| {
                 rt.iter()

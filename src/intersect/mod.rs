@@ -17,6 +17,7 @@ use crate::geom::implicit::Implicit;
 use crate::geom::surface::Model;
 use crate::geom::parametric::Parametric;
 use crate::solver::{by_name, registry, SolveError, Solver};
+use crate::numeric::lanes::Lane;
 use crate::numeric::poly::Poly3;
 use nalgebra::Vector3;
 
@@ -236,20 +237,40 @@ fn implicit_hits(s: &Implicit, ray: &Ray, ts: &[f64]) -> Vec<Hit> {
 /// o_xy = o_x² + o_y²: c₄ = s², c₃ = 4se, c₂ = 4e² + 2sf₀ − 4R²s_xy, c₁ = 4ef₀ − 8R²e_xy,
 /// c₀ = f₀² − 4R²o_xy.
 pub fn torus_quartic(major: f64, minor: f64, o: &Vector3<f64>, d: &Vector3<f64>) -> [f64; 5] {
-    let s = d.norm_squared();
-    let e = o.dot(d);
-    let f0 = o.norm_squared() + major * major - minor * minor;
-    let sxy = d.x * d.x + d.y * d.y;
-    let exy = o.x * d.x + o.y * d.y;
-    let oxy = o.x * o.x + o.y * o.y;
-    let r4 = 4.0 * major * major;
+    torus_quartic_lanes(major, minor, &(*o).into(), &(*d).into())
+}
+
+/// [`torus_quartic`] over lanes (one ray per lane), the same arithmetic step for step.
+#[inline(always)]
+pub fn torus_quartic_lanes<T: Lane>(major: f64, minor: f64, o: &[T; 3], d: &[T; 3]) -> [T; 5] {
+    let c = T::splat;
+    let s = dot3(d, d);
+    let e = dot3(o, d);
+    let f0 = dot3(o, o) + c(major * major) - c(minor * minor);
+    let sxy = d[0] * d[0] + d[1] * d[1];
+    let exy = o[0] * d[0] + o[1] * d[1];
+    let oxy = o[0] * o[0] + o[1] * o[1];
+    let r4 = c(4.0 * major * major);
     [
         f0 * f0 - r4 * oxy,
-        4.0 * e * f0 - 2.0 * r4 * exy,
-        4.0 * e * e + 2.0 * s * f0 - r4 * sxy,
-        4.0 * s * e,
+        c(4.0) * e * f0 - c(2.0) * r4 * exy,
+        c(4.0) * e * e + c(2.0) * s * f0 - r4 * sxy,
+        c(4.0) * s * e,
         s * s,
     ]
+}
+
+/// a·b as nalgebra's `dot` sums a 3-vector's: (a₀b₀ + a₁b₁) + a₂b₂.
+#[inline(always)]
+fn dot3<T: Lane>(a: &[T; 3], b: &[T; 3]) -> T {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// The parameter of the line o + t·d closest to the origin, −(o·d)/|d|² (the shift of the
+/// origin-shifted quartics).
+#[inline(always)]
+pub fn closest_approach<T: Lane>(o: &[T; 3], d: &[T; 3]) -> T {
+    -dot3(o, d) / dot3(d, d)
 }
 
 /// The geometric (Hearn–Baker) sphere intersection. Lengths (P − C, R) and the direction v

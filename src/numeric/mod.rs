@@ -6,6 +6,7 @@ pub mod dd;
 pub mod eft;
 pub mod exact;
 pub mod hexfloat;
+pub mod lanes;
 pub mod poly;
 pub mod stats;
 

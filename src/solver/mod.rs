@@ -13,6 +13,7 @@ mod peers;
 mod quadratic;
 mod quartic;
 mod quartic_fast;
+mod quartic_lanes;
 mod sturm;
 
 pub use aberth::Aberth;
@@ -23,7 +24,12 @@ pub use peers::{RootsCrate, RootsSturm};
 pub use quadratic::{discriminant_fma, QuadraticNaive, QuadraticStable};
 pub use quartic::{QuarticFerrari, QuarticOdm};
 pub use quartic_fast::{certainly_no_real_root as quartic_certainly_complex, real_roots as quartic_real_roots, QuarticFast, RealRoots4};
+pub use quartic_lanes::real_roots_x2 as quartic_real_roots_x2;
 pub use sturm::SturmBisect;
+
+/// Two quartics solved at once, one per lane ([`quartic_real_roots_x2`]'s contract: four
+/// slots per lane, NaN where there is no root, and the lanes answered).
+pub type QuarticLanes = fn(&[crate::numeric::lanes::F2; 5], crate::numeric::lanes::M2) -> ([crate::numeric::lanes::F2; 4], crate::numeric::lanes::M2);
 
 /// The roots a solver found. Real roots are sorted ascending; complex roots are listed
 /// once per conjugate pair member (both members), where the method yields them.
@@ -177,6 +183,14 @@ pub trait Solver: Sync {
     /// coefficients are neither trimmed nor scaled). The torus's first hit uses it
     /// ([`crate::intersect::torus::first_culled_root`]).
     fn quartic_real_roots(&self, _k: &[f64; 5]) -> Option<RealRoots4> {
+        None
+    }
+
+    /// Two quartics at once, for solvers with such a path (`quartic-fast`): where a lane is
+    /// answered and its coefficients are [`plain`], its roots are [`Solver::quartic_real_roots`]'s
+    /// bit for bit. The torus's first hits of many rays use it
+    /// ([`crate::intersect::torus::first_hits`]).
+    fn quartic_lanes(&self) -> Option<QuarticLanes> {
         None
     }
 

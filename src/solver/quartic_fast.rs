@@ -6,6 +6,7 @@
 //! without computing them.
 
 use super::{Degrees, Roots, Solver};
+use crate::numeric::lanes::{Lane, Mask};
 
 /// Ferrari's factorisation, then Newton, for the real roots of k₀ + k₁x + … + k₄x⁴:
 ///
@@ -18,6 +19,9 @@ use super::{Degrees, Roots, Solver};
 ///    (the biquadratic: s → 0 and q/(2s) would be 0/0), y² solves w² + pw + r = 0.
 /// 4. Each real root x: one Newton step on the original coefficients, kept when it lowers
 ///    |p(x)| ([`polish`]).
+///
+/// Steps 1–4 are written once over [`Lane`]: on `f64` here, and on two quartics at once in
+/// [`super::quartic_lanes`], with the same bits in each lane.
 pub struct QuarticFast;
 
 /// At most four real roots, ascending, without a heap allocation.
@@ -35,40 +39,42 @@ impl RealRoots4 {
 
 /// y⁴ + py² + qy + r, the monic quartic shifted by x = y − shift, and the monic coefficients
 /// it came from (the magnitudes of the terms each of p, q, r sums bound their rounding).
-struct Depressed {
-    shift: f64,
-    p: f64,
-    q: f64,
-    r: f64,
+pub(super) struct Depressed<T> {
+    pub(super) shift: T,
+    pub(super) p: T,
+    pub(super) q: T,
+    pub(super) r: T,
     /// The monic coefficients of x³, x², x, 1, for the magnitudes ([`Depressed::mags`]).
-    monic: [f64; 4],
+    monic: [T; 4],
 }
 
-impl Depressed {
-    #[inline]
-    fn of(k: &[f64; 5]) -> Depressed {
-        let inv = 1.0 / k[4];
+impl<T: Lane> Depressed<T> {
+    #[inline(always)]
+    pub(super) fn of(k: &[T; 5]) -> Depressed<T> {
+        let s = T::splat;
+        let inv = s(1.0) / k[4];
         let (a, b, c, d) = (k[3] * inv, k[2] * inv, k[1] * inv, k[0] * inv);
         let aa = a * a;
         Depressed {
-            shift: 0.25 * a,
-            p: b - 0.375 * aa,
-            q: c - 0.5 * a * b + 0.125 * aa * a,
-            r: d - 0.25 * a * c + 0.0625 * aa * b - (3.0 / 256.0) * aa * aa,
+            shift: s(0.25) * a,
+            p: b - s(0.375) * aa,
+            q: c - s(0.5) * a * b + s(0.125) * aa * a,
+            r: d - s(0.25) * a * c + s(0.0625) * aa * b - s(3.0 / 256.0) * aa * aa,
             monic: [a, b, c, d],
         }
     }
 
     /// The magnitudes of the terms each of p, q, r sums (computed only when the early out
     /// needs them).
-    #[inline]
-    fn mags(&self) -> (f64, f64, f64) {
+    #[inline(always)]
+    fn mags(&self) -> (T, T, T) {
+        let s = T::splat;
         let [a, b, c, d] = self.monic;
         let aa = a * a;
         (
-            b.abs() + 0.375 * aa,
-            c.abs() + (0.5 * a * b).abs() + 0.125 * aa * a.abs(),
-            d.abs() + (0.25 * a * c).abs() + 0.0625 * aa * b.abs() + (3.0 / 256.0) * aa * aa,
+            b.abs() + s(0.375) * aa,
+            c.abs() + (s(0.5) * a * b).abs() + s(0.125) * aa * a.abs(),
+            d.abs() + (s(0.25) * a * c).abs() + s(0.0625) * aa * b.abs() + s(3.0 / 256.0) * aa * aa,
         )
     }
 
@@ -83,125 +89,192 @@ impl Depressed {
     /// second-order terms. The same for p and 64r − 16p². Where p, q, r are so uncertain
     /// that second order matters, the first-order bound is already of Δ's size, and the
     /// test falls through to Ferrari, which decides the count itself.
-    #[inline]
-    fn has_no_real_root(&self) -> bool {
+    #[inline(always)]
+    pub(super) fn has_no_real_root(&self) -> T::Mask {
+        let s = T::splat;
         let (p, q, r) = (self.p, self.q, self.r);
         let (pp, qq, rr) = (p * p, q * q, r * r);
-        let disc = 256.0 * rr * r - 128.0 * pp * rr + 144.0 * p * qq * r - 27.0 * qq * qq + 16.0 * pp * pp * r
-            - 4.0 * pp * p * qq;
-        if !(disc > 0.0) {
-            return false;
+        let disc = s(256.0) * rr * r - s(128.0) * pp * rr + s(144.0) * p * qq * r - s(27.0) * qq * qq
+            + s(16.0) * pp * pp * r
+            - s(4.0) * pp * p * qq;
+        let positive = disc.gt(s(0.0));
+        if !positive.any() {
+            return positive;
         }
         let eps = f64::EPSILON;
         let (p_mag, q_mag, r_mag) = self.mags();
-        let (dp, dq, dr) = (4.0 * eps * p_mag, 8.0 * eps * q_mag, 10.0 * eps * r_mag);
+        let (dp, dq, dr) = (s(4.0 * eps) * p_mag, s(8.0 * eps) * q_mag, s(10.0 * eps) * r_mag);
         let (ap, aq, ar) = (p.abs(), q.abs(), r.abs());
-        let gp = 256.0 * ap * rr + 144.0 * qq * ar + 64.0 * pp * ap * ar + 12.0 * pp * qq;
-        let gq = aq * (288.0 * ap * ar + 108.0 * qq + 8.0 * pp * ap);
-        let gr = 768.0 * rr + 256.0 * pp * ar + 144.0 * ap * qq + 16.0 * pp * pp;
-        let terms = 256.0 * rr * ar
-            + 128.0 * pp * rr
-            + 144.0 * ap * qq * ar
-            + 27.0 * qq * qq
-            + 16.0 * pp * pp * ar
-            + 4.0 * pp * ap * qq;
-        let margin = 4.0 * (gp * dp + gq * dq + gr * dr) + 16.0 * eps * terms;
-        let dd = 64.0 * r - 16.0 * pp;
-        let dd_margin = 4.0 * (64.0 * dr + 32.0 * ap * dp) + 16.0 * eps * (64.0 * ar + 16.0 * pp);
-        disc > margin && (p > 4.0 * dp || dd > dd_margin)
+        let gp = s(256.0) * ap * rr + s(144.0) * qq * ar + s(64.0) * pp * ap * ar + s(12.0) * pp * qq;
+        let gq = aq * (s(288.0) * ap * ar + s(108.0) * qq + s(8.0) * pp * ap);
+        let gr = s(768.0) * rr + s(256.0) * pp * ar + s(144.0) * ap * qq + s(16.0) * pp * pp;
+        let terms = s(256.0) * rr * ar
+            + s(128.0) * pp * rr
+            + s(144.0) * ap * qq * ar
+            + s(27.0) * qq * qq
+            + s(16.0) * pp * pp * ar
+            + s(4.0) * pp * ap * qq;
+        let margin = s(4.0) * (gp * dp + gq * dq + gr * dr) + s(16.0 * eps) * terms;
+        let dd = s(64.0) * r - s(16.0) * pp;
+        let dd_margin = s(4.0) * (s(64.0) * dr + s(32.0) * ap * dp) + s(16.0 * eps) * (s(64.0) * ar + s(16.0) * pp);
+        positive & disc.gt(margin) & (p.gt(s(4.0) * dp) | dd.gt(dd_margin))
     }
+}
+
+/// The depressed form m = t − a/3, t³ + Pt + Q = 0 of m³ + am² + bm + c, and Cardano's
+/// discriminant Q²/4 + P³/27 (> 0: one real root).
+#[inline(always)]
+pub(super) fn resolvent_depressed<T: Lane>(a: T, b: T, c: T) -> (T, T, T) {
+    let s = T::splat;
+    let p = b - a * a * s(1.0 / 3.0);
+    let q = s(2.0) * a * a * a * s(1.0 / 27.0) - a * b * s(1.0 / 3.0) + c;
+    (p, q, s(0.25) * q * q + p * p * p * s(1.0 / 27.0))
+}
+
+/// Cardano's root m of m³ + am² + bm + c from its depressed form (P, Q, disc > 0), without
+/// cancellation in u = ∛(−Q/2 − sgn(Q)√disc); t = u − P/(3u) cancels only when |t| ≪ |u|
+/// (P > 0, small Q), and m = t − a/3 only when |m| ≪ |a|/3: the mask says where, and there
+/// Newton refines it ([`newton3`]).
+#[inline(always)]
+pub(super) fn cardano<T: Lane>(a: T, p: T, q: T, disc: T) -> (T, T::Mask) {
+    let s = T::splat;
+    let u = cbrt(s(-0.5) * q - disc.sqrt().copysign(q));
+    let t = T::select(u.eq(s(0.0)), s(0.0), u - p / (s(3.0) * u));
+    let m = t - a * s(1.0 / 3.0);
+    let cancels = t.abs().lt(s(0.25) * u.abs()) | m.abs().lt(s(0.25) * (a * s(1.0 / 3.0)).abs());
+    (m, cancels)
 }
 
 /// The largest real root of m³ + am² + bm + c. With one real root (Cardano's discriminant
-/// > 0), Cardano's form without cancellation in u = ∛(−Q/2 − sgn(Q)√disc); t = u − P/(3u)
-/// cancels only when |t| ≪ |u| (P > 0, small Q), and m = t − a/3 only when |m| ≪ |a|/3:
-/// then Newton refines it. With three,
-/// Viète's 2ρ·cos(θ/3), refined by Newton (θ near π loses half the digits).
+/// > 0), [`cardano`], refined by Newton where it cancels. With three, Viète's
+/// 2ρ·cos(θ/3), refined by Newton (θ near π loses half the digits).
 #[inline]
 fn resolvent_root(a: f64, b: f64, c: f64) -> f64 {
-    let p = b - a * a * (1.0 / 3.0);
-    let q = 2.0 * a * a * a * (1.0 / 27.0) - a * b * (1.0 / 3.0) + c;
-    let disc = 0.25 * q * q + p * p * p * (1.0 / 27.0);
+    let (p, q, disc) = resolvent_depressed(a, b, c);
     if disc > 0.0 {
-        let u = cbrt(-0.5 * q - q.signum() * disc.sqrt());
-        let t = if u == 0.0 { 0.0 } else { u - p / (3.0 * u) };
-        let m = t - a * (1.0 / 3.0);
-        let cancels = t.abs() < 0.25 * u.abs() || m.abs() < 0.25 * (a * (1.0 / 3.0)).abs();
-        return if cancels { newton3(a, b, c, m) } else { m };
+        let (m, cancels) = cardano(a, p, q, disc);
+        return newton3(a, b, c, m, cancels);
     }
-    let rho = (-p * (1.0 / 3.0)).sqrt();
-    let cos = (-0.5 * q / (rho * rho * rho)).clamp(-1.0, 1.0);
-    newton3(a, b, c, 2.0 * rho * (cos.acos() * (1.0 / 3.0)).cos() - a * (1.0 / 3.0))
+    newton3(a, b, c, viete(a, p, q), true)
 }
 
-/// Two Newton steps on m³ + am² + bm + c from m (stopping at a zero value or derivative, or
-/// a step that leaves the finite numbers).
-#[inline]
-fn newton3(a: f64, b: f64, c: f64, mut m: f64) -> f64 {
+/// Viète's largest root 2ρ·cos(θ/3) − a/3 of m³ + am² + bm + c from its depressed form
+/// (P, Q, Cardano's discriminant ≤ 0: three real roots), ρ = √(−P/3), cos θ = −Q/(2ρ³).
+#[inline(always)]
+pub(super) fn viete<T: Lane>(a: T, p: T, q: T) -> T {
+    let s = T::splat;
+    let rho = (-p * s(1.0 / 3.0)).sqrt();
+    let cos = s(-0.5) * q / (rho * rho * rho);
+    // f64::clamp(−1, 1): a NaN stays NaN.
+    let cos = T::select(cos.lt(s(-1.0)), s(-1.0), T::select(cos.gt(s(1.0)), s(1.0), cos));
+    s(2.0) * rho * cos.map(|c| (c.acos() * (1.0 / 3.0)).cos()) - a * s(1.0 / 3.0)
+}
+
+/// Two Newton steps on m³ + am² + bm + c from m in the lanes of `active` (each lane stops at
+/// a zero value or derivative, or a step that leaves the finite numbers).
+#[inline(always)]
+pub(super) fn newton3<T: Lane>(a: T, b: T, c: T, mut m: T, active: T::Mask) -> T {
+    let s = T::splat;
+    let mut go = active;
     for _ in 0..2 {
+        if !go.any() {
+            break;
+        }
         let f = ((m + a) * m + b) * m + c;
-        let df = (3.0 * m + 2.0 * a) * m + b;
-        if df == 0.0 || f == 0.0 {
-            break;
-        }
+        let df = (s(3.0) * m + s(2.0) * a) * m + b;
+        go = go & !(df.eq(s(0.0)) | f.eq(s(0.0)));
         let next = m - f / df;
-        if !next.is_finite() {
-            break;
-        }
-        m = next;
+        go = go & next.is_finite();
+        m = T::select(go, next, m);
     }
     m
 }
 
 /// ∛x: the binary exponent divided by three on the bits (Kahan's constant, within 3.2 %),
 /// then two Halley steps (cubic convergence: 3e-2 → 3e-5 → 3e-14, below the 1e-13 the
-/// resolvent needs before the Newton steps on the roots). Zero, subnormals and non-finite
-/// values go to the library's cbrt.
-#[inline]
-fn cbrt(x: f64) -> f64 {
+/// resolvent needs before the Newton steps on the roots). Zero, subnormals and infinities
+/// go to the library's cbrt.
+#[inline(always)]
+fn cbrt<T: Lane>(x: T) -> T {
+    let s = T::splat;
     let ax = x.abs();
-    if !(ax >= f64::MIN_POSITIVE) || ax == f64::INFINITY {
-        return x.cbrt();
-    }
-    let mut y = f64::from_bits(ax.to_bits() / 3 + 0x2A9F_7893_782D_A1CE);
+    let mut y = ax.map(|v| f64::from_bits(v.to_bits() / 3 + 0x2A9F_7893_782D_A1CE));
     for _ in 0..2 {
         let y3 = y * y * y;
-        y *= (y3 + 2.0 * ax) / (2.0 * y3 + ax);
+        y = y * ((y3 + s(2.0) * ax) / (s(2.0) * y3 + ax));
     }
-    y.copysign(x)
+    let normal = ax.ge(s(f64::MIN_POSITIVE)) & ax.lt(s(f64::INFINITY));
+    let y = y.copysign(x);
+    if normal.all() {
+        return y;
+    }
+    // The library only in the lanes that need it (a NaN stays a NaN either way).
+    T::from_fn(|i| {
+        let (x, y) = (x.lane(i), y.lane(i));
+        if normal.lane(i) || x.is_nan() {
+            y
+        } else {
+            x.cbrt()
+        }
+    })
 }
 
-/// The real roots of y² + by + c, appended: the larger in magnitude by the formula, the
-/// other from the product c.
+/// The discriminant b² − 4c of y² + by + c.
+#[inline(always)]
+pub(super) fn quadratic_disc<T: Lane>(b: T, c: T) -> T {
+    b * b - T::splat(4.0) * c
+}
+
+/// The roots of y² + by + c from its discriminant d (real where d ≥ 0): the larger in
+/// magnitude by the formula, the other from the product c.
+#[inline(always)]
+pub(super) fn quadratic_roots<T: Lane>(b: T, c: T, d: T) -> (T, T) {
+    let s = T::splat;
+    let h = s(-0.5) * (b + d.sqrt().copysign(b));
+    let zero = h.eq(s(0.0));
+    (T::select(zero, s(0.0), h), T::select(zero, s(0.0), c / h))
+}
+
+/// The real roots of y² + by + c, appended (the square root only where d ≥ 0).
 #[inline]
 fn quadratic(b: f64, c: f64, out: &mut RealRoots4) {
-    let d = b * b - 4.0 * c;
+    let d = quadratic_disc(b, c);
     if d >= 0.0 {
-        let h = -0.5 * (b + b.signum() * d.sqrt());
-        let (x1, x2) = if h == 0.0 { (0.0, 0.0) } else { (h, c / h) };
+        let (x1, x2) = quadratic_roots(b, c, d);
         out.t[out.n] = x1;
         out.t[out.n + 1] = x2;
         out.n += 2;
     }
 }
 
-/// One Newton step on x, checked when it is large.
-#[inline]
-fn polish(k: &[f64; 5], x: f64) -> f64 {
-    let (p, d) = crate::numeric::poly::horner_d(k, x);
-    if p == 0.0 || d == 0.0 {
-        return x;
+/// k(x) and k′(x) by Horner.
+#[inline(always)]
+fn horner_d<T: Lane>(k: &[T; 5], x: T) -> (T, T) {
+    let (mut p, mut d) = (T::splat(0.0), T::splat(0.0));
+    for &c in k.iter().rev() {
+        d = d * x + p;
+        p = p * x + c;
     }
+    (p, d)
+}
+
+/// One Newton step on x, checked when it is large.
+#[inline(always)]
+pub(super) fn polish<T: Lane>(k: &[T; 5], x: T) -> T {
+    let s = T::splat;
+    let (p, d) = horner_d(k, x);
     let step = p / d;
     let y = x - step;
     // A step below 2^-20·|x| moves x by less than the root's error unless the first
     // digits are right: kept unchecked (a Newton step from six correct digits of a simple
     // root lands at the floor). A larger one is kept only when it lowers |p|.
-    if step.abs() <= x.abs() * (1.0 / 1048576.0) || crate::numeric::poly::horner_d(k, y).0.abs() < p.abs() {
-        y
-    } else {
-        x
+    let flat = p.eq(s(0.0)) | d.eq(s(0.0));
+    let mut take = step.abs().le(x.abs() * s(1.0 / 1048576.0));
+    let check = !take & !flat;
+    if check.any() {
+        take = take | (check & horner_d(k, y).0.abs().lt(p.abs()));
     }
+    T::select(flat, x, T::select(take, y, x))
 }
 
 /// [`QuarticFast`]'s early out: true when all four roots of k₀ + k₁x + … + k₄x⁴ (k₄ ≠ 0)
@@ -224,12 +297,7 @@ pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
     let (p, q, r) = (dep.p, dep.q, dep.r);
     let m = resolvent_root(p, 0.25 * p * p - r, -0.125 * q * q);
     let s = (2.0 * m).sqrt();
-    // q² ≤ ε²(|p|³ + |r|^{3/2}): q below rounding against p and r (no powf).
-    // The first test is a cheaper sufficient one for "not negligible" (|r|^{3/2} ≤ |r| + r²),
-    // so the square root is taken only when it fails; the answer is the second test's.
-    let (e2, p3, ar) = (f64::EPSILON * f64::EPSILON, p * p * p.abs(), r.abs());
-    let negligible = !(q * q > e2 * (p3 + ar + ar * ar)) && q * q <= e2 * (p3 + ar * ar.sqrt());
-    if negligible || !(s > 0.0) || !s.is_finite() {
+    if biquadratic(p, q, r, s) {
         // Biquadratic: y² = w, w² + pw + r = 0; the real roots ±√w of each w ≥ 0.
         let mut w = RealRoots4::default();
         quadratic(p, r, &mut w);
@@ -264,6 +332,19 @@ pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
     out
 }
 
+/// Where Ferrari's factors are unusable: q² ≤ ε²(|p|³ + |r|^{3/2}), q below rounding against
+/// p and r (no powf), so s → 0 and q/(2s) would be 0/0; or s = √(2m) is not a positive
+/// finite number. The first test is a cheaper sufficient one for "not negligible"
+/// (|r|^{3/2} ≤ |r| + r²); the answer is the second test's.
+#[inline(always)]
+pub(super) fn biquadratic<T: Lane>(p: T, q: T, r: T, s: T) -> T::Mask {
+    let e2 = T::splat(f64::EPSILON * f64::EPSILON);
+    let (p3, ar, qq) = (p * p * p.abs(), r.abs(), q * q);
+    let maybe = !qq.gt(e2 * (p3 + ar + ar * ar));
+    let negligible = if maybe.any() { maybe & qq.le(e2 * (p3 + ar * ar.sqrt())) } else { maybe };
+    negligible | !s.gt(T::splat(0.0)) | !s.is_finite()
+}
+
 impl Solver for QuarticFast {
     fn name(&self) -> &'static str {
         "quartic-fast"
@@ -277,6 +358,9 @@ impl Solver for QuarticFast {
             real: real_roots(k).as_slice().to_vec(),
             complex: vec![],
         }
+    }
+    fn quartic_lanes(&self) -> Option<super::QuarticLanes> {
+        Some(super::quartic_real_roots_x2)
     }
     fn quartic_real_roots(&self, k: &[f64; 5]) -> Option<RealRoots4> {
         // Solved first, tested after: `plain` reads the coefficients in vector loads, which

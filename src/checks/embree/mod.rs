@@ -173,6 +173,7 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
     // stored (NaN: no hit) in a slot allocated before the clock starts, so that its error is
     // measured with the rest at the cost of one store.
     let mut t_only = vec![f64::NAN; rays.len()];
+    let mut hits: Vec<Result<Option<f64>, crate::intersect::IntersectError>> = vec![Ok(None); rays.len()];
     let t0 = std::time::Instant::now();
     match (imp, m.deformation.as_ref(), &method) {
         (Implicit::Sphere { center, r }, None, _) => {
@@ -190,10 +191,12 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
             }
         }
         (Implicit::Torus { major, minor }, None, Method::TorusCulled(solver)) => {
-            // The analytic method's own path, first hit only: on quartic-fast, on the stack.
-            for (ray, slot) in rays.iter().zip(t_only.iter_mut()) {
-                if let Ok(Some(t)) = crate::intersect::torus::first_culled_root(*major, *minor, ray, *solver) {
-                    *slot = t;
+            // The analytic method's own path, first hit only: on quartic-fast, two rays at a
+            // time in the lanes of one register, each ray's result the one-ray path's.
+            crate::intersect::torus::first_hits(*major, *minor, &rays, *solver, &mut hits);
+            for (hit, slot) in hits.iter().zip(t_only.iter_mut()) {
+                if let Ok(Some(t)) = hit {
+                    *slot = *t;
                 }
             }
         }

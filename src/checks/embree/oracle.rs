@@ -234,14 +234,27 @@ pub fn trace(mesh: &Mesh, rays: &[([f32; 3], [f32; 3])]) -> Traced {
     with_scene(mesh, |committed| trace_in(committed, rays))
 }
 
+/// An Embree ray (origin, direction) with an empty hit record.
+fn ray_hit((o, d): &([f32; 3], [f32; 3])) -> RayHit {
+    RayHit::new(Ray::new(V3::new(o[0], o[1], o[2]), V3::new(d[0], d[1], d[2])))
+}
+
+/// The rays as one stream of Embree ray-hit records, for [`trace_stream`].
+pub fn stream_of(rays: &[([f32; 3], [f32; 3])]) -> Vec<RayHit> {
+    rays.iter().map(ray_hit).collect()
+}
+
+/// The stream traced at once (Embree's `rtcIntersect1M`, incoherent) on this thread; the
+/// number of hits.
+pub fn trace_stream(committed: &embree::CommittedScene, stream: &mut Vec<RayHit>) -> usize {
+    let mut ctx = IntersectContext::incoherent();
+    committed.intersect_stream_aos(&mut ctx, stream);
+    stream.iter().filter(|h| h.hit.hit()).count()
+}
+
 fn trace_in(committed: &embree::CommittedScene, rays: &[([f32; 3], [f32; 3])]) -> Traced {
     use rayon::prelude::*;
-    let mk = |(o, d): &([f32; 3], [f32; 3])| {
-        RayHit::new(Ray::new(
-            V3::new(o[0], o[1], o[2]),
-            V3::new(d[0], d[1], d[2]),
-        ))
-    };
+    let mk = ray_hit;
     let t0 = std::time::Instant::now();
     let mut ctx = IntersectContext::coherent();
     let hits: Vec<Option<f32>> = rays
@@ -253,10 +266,9 @@ fn trace_in(committed: &embree::CommittedScene, rays: &[([f32; 3], [f32; 3])]) -
         })
         .collect();
     let ns_single = t0.elapsed().as_nanos() as f64 / rays.len().max(1) as f64;
-    let mut stream: Vec<RayHit> = rays.iter().map(mk).collect();
+    let mut stream = stream_of(rays);
     let t0 = std::time::Instant::now();
-    let mut ctx = IntersectContext::incoherent();
-    committed.intersect_stream_aos(&mut ctx, &mut stream);
+    std::hint::black_box(trace_stream(committed, &mut stream));
     let ns_stream = t0.elapsed().as_nanos() as f64 / rays.len().max(1) as f64;
     let t0 = std::time::Instant::now();
     let n_hit: usize = rays

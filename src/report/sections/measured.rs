@@ -74,7 +74,8 @@ pub fn embree(r: &Results, plots: &[Plot]) -> Option<Section> {
     if let Some(to) = pick("torus", 20_000) {
         let ratio = to.embree_ns_single / to.analytic_ns_t_only;
         let err_ratio = to.t_err_max / to.analytic_err_max.max(f64::MIN_POSITIVE);
-        targets.push(vec![text(format!("Torus ({} triangles): analytic `{}` {:.0} ns/ray t only (cull, origin-shifted quartic, first hit) against Embree's {:.0}: {:.2}× (target ≥ 1.5×: {}); max error {:.2e} (target ≤ 1e-13: {}) against Embree's {:.2e}, {:.1e}× smaller.", to.triangles, to.analytic_method, to.analytic_ns_t_only, to.embree_ns_single, ratio, met(ratio >= 1.5), to.analytic_err_max, met(to.analytic_err_max <= 1e-13), to.t_err_max, err_ratio))]);
+        let stream = to.embree_ns_stream / to.analytic_ns_t_only;
+        targets.push(vec![text(format!("Torus ({} triangles): analytic `{}` {:.0} ns/ray t only (cull, origin-shifted quartic, first hit; two rays at a time) against Embree's {:.0} ns/ray, one ray at a time on one thread: {:.2}× (target ≥ 1.5×: {}); against Embree's stream of rays, {:.0} ns/ray: {:.2}×. Max error {:.2e} (target ≤ 1e-13: {}) against Embree's {:.2e}, {:.1e}× smaller.", to.triangles, to.analytic_method, to.analytic_ns_t_only, to.embree_ns_single, ratio, met(ratio >= 1.5), to.embree_ns_stream, stream, to.analytic_err_max, met(to.analytic_err_max <= 1e-13), to.t_err_max, err_ratio))]);
     }
     if !targets.is_empty() {
         s.push(Block::Para(vec![bold("Targets, measured in this run.")]));

@@ -9,7 +9,11 @@
 //! rounding does not cut a grazing hit off either.
 
 use super::{torus_quartic, Ray};
+use crate::numeric::lanes::Lane;
 use crate::solver::Solver;
+
+mod lanes;
+pub use lanes::first_hits;
 use nalgebra::Vector3;
 
 /// Relative enlargement of the bounding slab and cylinder: 1e-9, far above the few ulps of
@@ -28,6 +32,11 @@ pub fn bounding_range(major: f64, minor: f64, ray: &Ray) -> Option<(f64, f64)> {
     let safe = |x: f64| (1e-90..=1e90).contains(&x);
     if safe(size) && safe(dm) && safe(major + minor) {
         let (h, rho) = (minor * (1.0 + PAD), (major + minor) * (1.0 + PAD));
+        let (o, d) = (ray.origin.into(), ray.dir.into());
+        let (lo, hi, hit, special) = slab_and_cylinder_lanes(&o, &d, (ray.t_min, ray.t_max), (h, rho));
+        if !special {
+            return hit.then_some((lo, hi));
+        }
         return slab_and_cylinder(&ray.origin, &ray.dir, (ray.t_min, ray.t_max), (h, rho), false);
     }
     let (p, q) = (exponent(size), if dm > 0.0 { exponent(dm) } else { 0 });
@@ -88,6 +97,34 @@ fn slab_and_cylinder(
     lo = lo.max(mid - half);
     hi = hi.min(mid + half);
     (lo <= hi).then_some((lo, hi))
+}
+
+/// [`slab_and_cylinder`] unscaled, over lanes, without its special cases: the range, where
+/// the ray meets both the slab and the cylinder, and where a lane needs the special cases
+/// (d_z = 0, |d_xy| = 0, or a reciprocal that overflows). Elsewhere it is
+/// [`slab_and_cylinder`]'s arithmetic, step for step (the scalar path calls it too).
+#[inline(always)]
+pub(super) fn slab_and_cylinder_lanes<T: Lane>(
+    o: &[T; 3],
+    d: &[T; 3],
+    (lo, hi): (T, T),
+    (h, rho): (T, T),
+) -> (T, T, T::Mask, T::Mask) {
+    let (zero, one) = (T::splat(0.0), T::splat(1.0));
+    let inv_z = one / d[2];
+    let (a, b) = ((-h - o[2]) * inv_z, (h - o[2]) * inv_z);
+    let (lo, hi) = (lo.max(a.min(b)), hi.min(a.max(b)));
+    let slab = lo.le(hi);
+    let aa = d[0] * d[0] + d[1] * d[1];
+    let inv_a = one / aa;
+    let mid = -(o[0] * d[0] + o[1] * d[1]) * inv_a;
+    let (px, py) = (o[0] + d[0] * mid, o[1] + d[1] * mid);
+    let disc = rho * rho - (px * px + py * py);
+    let half = (disc * inv_a).sqrt();
+    let (lo, hi) = (lo.max(mid - half), hi.min(mid + half));
+    let hit = slab & !disc.lt(zero) & lo.le(hi);
+    let special = d[2].eq(zero) | aa.eq(zero) | !inv_z.is_finite() | !inv_a.is_finite();
+    (lo, hi, hit, special)
 }
 
 /// n/d as n·(1/d) when 1/d is finite (one division serves two quotients), as n/d when d is
@@ -186,7 +223,7 @@ fn culled<'a>(
     let Some((lo, hi)) = bounding_range(major, minor, ray) else {
         return Ok(None);
     };
-    let ts = -ray.origin.dot(&ray.dir) / ray.dir.norm_squared();
+    let ts = super::closest_approach(&ray.origin.into(), &ray.dir.into());
     let o: Vector3<f64> = ray.at(ts);
     let c = torus_quartic(major, minor, &o, &ray.dir);
     let w = (hi - lo) + f64::EPSILON * ts.abs();
