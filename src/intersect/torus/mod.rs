@@ -11,10 +11,10 @@
 use super::{torus_quartic, Ray};
 use crate::numeric::lanes::Lane;
 use crate::solver::Solver;
+use nalgebra::Vector3;
 
 mod lanes;
 pub use lanes::first_hits;
-use nalgebra::Vector3;
 
 /// Relative enlargement of the bounding slab and cylinder: 1e-9, far above the few ulps of
 /// rounding in the range computation, far below anything that would change what is culled.
@@ -22,7 +22,8 @@ pub const PAD: f64 = 1e-9;
 
 /// The part [lo, hi] of the ray's [t_min, t_max] inside the torus's slab and cylinder, or
 /// None when the ray misses them. Between 1e±90 nothing squared here leaves the range, and
-/// the range is computed as it is (the common case); otherwise lengths and the direction
+/// the range is computed as it is (the common case, by [`slab_and_cylinder_lanes`], which
+/// the two-ray path shares); otherwise lengths and the direction
 /// are first scaled by powers of two (exact), and the chord's discriminant by a second one,
 /// as in [`super::sphere_geometric`], so no square over- or underflows at any scene scale.
 #[inline]
