@@ -278,9 +278,10 @@ mod sse2 {
     }
 }
 
-#[cfg(not(target_arch = "x86_64"))]
+#[cfg(any(test, not(target_arch = "x86_64")))]
 mod portable {
-    //! [`F2`] as two f64 where there is no SSE2: the same results, lane by lane.
+    //! [`F2`] as two f64 where there is no SSE2: the same results, lane by lane (compiled
+    //! and tested on x86_64 too).
     use super::{Lane, Mask};
     use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
@@ -420,12 +421,12 @@ mod tests {
         a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
     }
 
-    #[test]
-    fn two_lanes_give_the_scalar_bits_in_each_lane() {
+    /// Each lane of a two-lane type gives f64's bits, op by op, on every pair of values.
+    fn lanes_match_f64<L: Lane>() {
         for &x in &SPECIAL {
             for &y in &SPECIAL {
-                let (a, b) = (F2::from_fn(|i| [x, y][i]), F2::from_fn(|i| [y, x][i]));
-                let ops: [(F2, [f64; 2]); 9] = [
+                let (a, b) = (L::from_fn(|i| [x, y][i]), L::from_fn(|i| [y, x][i]));
+                let ops: [(L, [f64; 2]); 9] = [
                     (a + b, [x + y, y + x]),
                     (a - b, [x - y, y - x]),
                     (a * b, [x * y, y * x]),
@@ -449,10 +450,17 @@ mod tests {
                     assert_eq!(m.any(), want[0] | want[1]);
                     assert_eq!(m.all(), want[0] & want[1]);
                     assert_eq!([(!m).lane(0), (!m).lane(1)], [!want[0], !want[1]]);
-                    let s = F2::select(m, a, b);
+                    let s = L::select(m, a, b);
                     assert!(same(s.lane(0), if want[0] { x } else { y }) && same(s.lane(1), if want[1] { y } else { x }));
                 }
             }
         }
+    }
+
+    #[test]
+    fn two_lanes_give_the_scalar_bits_in_each_lane() {
+        lanes_match_f64::<F2>();
+        // The portable pair, which other targets use, on this one too.
+        lanes_match_f64::<portable::F2>();
     }
 }
