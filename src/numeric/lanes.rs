@@ -438,10 +438,10 @@ mod tests {
                     (a.min(b), [x.min(y), y.min(x)]),
                 ];
                 for (k, (got, want)) in ops.iter().enumerate() {
-                    for i in 0..2 {
+                    for (i, &w) in want.iter().enumerate() {
                         // max/min of +0 and −0 may give either zero, as f64's may.
-                        let zeros = k >= 7 && want[i] == 0.0 && got.lane(i) == 0.0;
-                        assert!(same(got.lane(i), want[i]) || zeros, "op {k} on {x:e}, {y:e}: lane {i} {} vs {}", got.lane(i), want[i]);
+                        let zeros = k >= 7 && w == 0.0 && got.lane(i) == 0.0;
+                        assert!(same(got.lane(i), w) || zeros, "op {k} on {x:e}, {y:e}: lane {i} {} vs {w}", got.lane(i));
                     }
                 }
                 let masks = [(a.lt(b), [x < y, y < x]), (a.le(b), [x <= y, y <= x]), (a.eq(b), [x == y, y == x]), (a.is_finite(), [x.is_finite(), y.is_finite()])];

@@ -145,8 +145,8 @@ pub(super) fn cardano<T: Lane>(a: T, p: T, q: T, disc: T) -> (T, T::Mask) {
     (m, cancels)
 }
 
-/// The largest real root of m³ + am² + bm + c. With one real root (Cardano's discriminant
-/// > 0), [`cardano`], refined by Newton where it cancels. With three, Viète's
+/// The largest real root of m³ + am² + bm + c. With one real root (a positive Cardano
+/// discriminant), [`cardano`], refined by Newton where it cancels. With three, Viète's
 /// 2ρ·cos(θ/3), refined by Newton (θ near π loses half the digits).
 #[inline]
 fn resolvent_root(a: f64, b: f64, c: f64) -> f64 {

@@ -158,14 +158,14 @@ mod tests {
             ray([-3.0, 0.0, 0.0], [1.0, 0.0, 1e-3], 0.0),          // four hits (Viète)
         ];
         for s in &specials {
-            check(1.0, 0.25, &[ordinary.clone(), s.clone()], fast);
-            check(1.0, 0.25, &[s.clone(), ordinary.clone(), s.clone()], fast);
+            check(1.0, 0.25, &[ordinary, *s], fast);
+            check(1.0, 0.25, &[*s, ordinary, *s], fast);
         }
         // Scaled scenes: a torus of radius 2^±40 and 1e5.
         for scale in [2f64.powi(40), 2f64.powi(-40), 1e5] {
-            let rs: Vec<Ray> = [ordinary.clone(), specials[5].clone(), specials[8].clone()]
+            let rs: Vec<Ray> = [ordinary, specials[5], specials[8]]
                 .iter()
-                .map(|r| Ray { origin: r.origin * scale, ..r.clone() })
+                .map(|r| Ray { origin: r.origin * scale, ..*r })
                 .collect();
             check(scale, 0.25 * scale, &rs, fast);
         }
