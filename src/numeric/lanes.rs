@@ -20,8 +20,6 @@ pub trait Lane:
     Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
 {
     type Mask: Mask;
-    /// The number of lanes.
-    const N: usize;
     fn splat(x: f64) -> Self;
     /// Lane i is f(i).
     fn from_fn(f: impl FnMut(usize) -> f64) -> Self;
@@ -70,7 +68,6 @@ impl Mask for bool {
 
 impl Lane for f64 {
     type Mask = bool;
-    const N: usize = 1;
     #[inline(always)]
     fn splat(x: f64) -> f64 {
         x
@@ -204,7 +201,6 @@ mod sse2 {
 
     impl Lane for F2 {
         type Mask = M2;
-        const N: usize = 2;
         #[inline(always)]
         fn splat(x: f64) -> F2 {
             // SAFETY: as above.
@@ -351,7 +347,6 @@ mod portable {
     }
     impl Lane for F2 {
         type Mask = M2;
-        const N: usize = 2;
         fn splat(x: f64) -> F2 {
             F2([x, x])
         }

@@ -254,13 +254,12 @@ pub fn trace_stream(committed: &embree::CommittedScene, stream: &mut Vec<RayHit>
 
 fn trace_in(committed: &embree::CommittedScene, rays: &[([f32; 3], [f32; 3])]) -> Traced {
     use rayon::prelude::*;
-    let mk = ray_hit;
     let t0 = std::time::Instant::now();
     let mut ctx = IntersectContext::coherent();
     let hits: Vec<Option<f32>> = rays
         .iter()
         .map(|r| {
-            let mut rh = mk(r);
+            let mut rh = ray_hit(r);
             committed.intersect(&mut ctx, &mut rh);
             rh.hit.hit().then_some(rh.ray.tfar)
         })
@@ -278,7 +277,7 @@ fn trace_in(committed: &embree::CommittedScene, rays: &[([f32; 3], [f32; 3])]) -
             chunk
                 .iter()
                 .filter(|r| {
-                    let mut rh = mk(r);
+                    let mut rh = ray_hit(r);
                     committed.intersect(&mut ctx, &mut rh);
                     rh.hit.hit()
                 })
