@@ -233,6 +233,11 @@ fn solve_checked<S: Solver + ?Sized>(s: &S, c: &[f64], range: Option<(f64, f64)>
         Some((lo, hi)) => s.solve_in_exact_degree(k, pow2(lo, -e), pow2(hi, -e))?,
     };
     let r = if e == 0 { r } else { r.scaled(e) };
+    // One predictable branch in the common case (all finite), not one per root.
+    let finite = r.real.iter().fold(true, |ok, x| ok & x.is_finite()) & r.complex.iter().fold(true, |ok, z| ok & z.0.is_finite() & z.1.is_finite());
+    if finite {
+        return Ok(r);
+    }
     if let Some(v) = r.real.iter().find(|x| !x.is_finite()).map(|x| x.to_string()).or_else(|| r.complex.iter().find(|z| !(z.0.is_finite() && z.1.is_finite())).map(|z| format!("{}{:+}i", z.0, z.1))) {
         return Err(SolveError::NonFiniteRoot { solver: s.name().into(), value: v });
     }

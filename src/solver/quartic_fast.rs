@@ -6,7 +6,7 @@
 //! without computing them.
 
 use super::{Degrees, Roots, Solver};
-use crate::numeric::lanes::{Lane, Mask};
+use crate::numeric::lanes::{Lane, Mask, F2};
 
 /// Ferrari's factorisation, then Newton, for the real roots of k₀ + k₁x + … + k₄x⁴:
 ///
@@ -102,7 +102,27 @@ impl<T: Lane> Depressed<T> {
             return positive;
         }
         let eps = f64::EPSILON;
-        let (p_mag, q_mag, r_mag) = self.mags();
+        let mags = self.mags();
+        let (p_mag, r_mag) = (mags.0, mags.2);
+        let (dp, dr) = (s(4.0 * eps) * p_mag, s(10.0 * eps) * r_mag);
+        // Most often Δ clears a cheaper bound that is never below the margin
+        // ([`Depressed::margin_cap`]); the margin itself is computed only where it does not.
+        let clear = positive & disc.gt(Self::margin_cap(mags));
+        let doubt = positive & !clear;
+        let beyond = if doubt.any() { clear | (doubt & disc.gt(self.margin(mags))) } else { clear };
+        let ap = p.abs();
+        let dd = s(64.0) * r - s(16.0) * pp;
+        let dd_margin = s(4.0) * (s(64.0) * dr + s(32.0) * ap * dp) + s(16.0 * eps) * (s(64.0) * r.abs() + s(16.0) * pp);
+        beyond & (p.gt(s(4.0) * dp) | dd.gt(dd_margin))
+    }
+
+    /// Δ's error bound (see [`Depressed::has_no_real_root`]) from the magnitudes of p, q, r.
+    #[inline(always)]
+    fn margin(&self, (p_mag, q_mag, r_mag): (T, T, T)) -> T {
+        let s = T::splat;
+        let eps = f64::EPSILON;
+        let (p, q, r) = (self.p, self.q, self.r);
+        let (pp, qq, rr) = (p * p, q * q, r * r);
         let (dp, dq, dr) = (s(4.0 * eps) * p_mag, s(8.0 * eps) * q_mag, s(10.0 * eps) * r_mag);
         let (ap, aq, ar) = (p.abs(), q.abs(), r.abs());
         let gp = s(256.0) * ap * rr + s(144.0) * qq * ar + s(64.0) * pp * ap * ar + s(12.0) * pp * qq;
@@ -114,10 +134,26 @@ impl<T: Lane> Depressed<T> {
             + s(27.0) * qq * qq
             + s(16.0) * pp * pp * ar
             + s(4.0) * pp * ap * qq;
-        let margin = s(4.0) * (gp * dp + gq * dq + gr * dr) + s(16.0 * eps) * terms;
-        let dd = s(64.0) * r - s(16.0) * pp;
-        let dd_margin = s(4.0) * (s(64.0) * dr + s(32.0) * ap * dp) + s(16.0 * eps) * (s(64.0) * ar + s(16.0) * pp);
-        positive & disc.gt(margin) & (p.gt(s(4.0) * dp) | dd.gt(dd_margin))
+        s(4.0) * (gp * dp + gq * dq + gr * dr) + s(16.0 * eps) * terms
+    }
+
+    /// A cap on [`Depressed::margin`] in a third of its operations: 256ε·T, T the absolute
+    /// values of Δ's terms at the magnitudes (p_mag, q_mag, r_mag) ≥ (|p|, |q|, |r|). Each
+    /// gₓ·δx in the margin is, term by term, (weight of x: 4, 8, 10)·ε·(its degree in x) times
+    /// a term of T, and 4·Σ weight·degree ≤ 4·32 over Δ's terms (q⁴: 8·4); with the 16ε of
+    /// the evaluation, 144ε·T; 256ε leaves room for the rounding of both bounds. Test:
+    /// `the_margin_cap_is_never_below_the_margin`.
+    #[inline(always)]
+    fn margin_cap((pm, qm, rm): (T, T, T)) -> T {
+        let s = T::splat;
+        let (pp, qq, rr) = (pm * pm, qm * qm, rm * rm);
+        let t = s(256.0) * rr * rm
+            + s(128.0) * pp * rr
+            + s(144.0) * pm * qq * rm
+            + s(27.0) * qq * qq
+            + s(16.0) * pp * pp * rm
+            + s(4.0) * pp * pm * qq;
+        s(256.0 * f64::EPSILON) * t
     }
 }
 
@@ -308,12 +344,27 @@ pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
             out.n += 2;
         }
     } else {
+        // Both quadratics in one pair of lanes: y² ± sy + (p/2 + m ∓ q/(2s)).
         let h = 0.5 * q / s;
-        quadratic(s, 0.5 * p + m - h, &mut out);
-        quadratic(-s, 0.5 * p + m + h, &mut out);
+        let b = F2::from_fn(|i| if i == 0 { s } else { -s });
+        let c = F2::splat(0.5 * p + m) + F2::from_fn(|i| if i == 0 { -h } else { h });
+        let d = quadratic_disc(b, c);
+        let (x1, x2) = quadratic_roots(b, c, d);
+        for i in 0..2 {
+            if d.lane(i) >= 0.0 {
+                out.t[out.n] = x1.lane(i);
+                out.t[out.n + 1] = x2.lane(i);
+                out.n += 2;
+            }
+        }
     }
-    for x in &mut out.t[..out.n] {
-        *x = polish(k, *x - dep.shift);
+    // The roots in pairs, one pair per [`F2`] (the same bits as one at a time).
+    let kk = k.map(F2::splat);
+    let shift = F2::splat(dep.shift);
+    for pair in out.t[..out.n].chunks_exact_mut(2) {
+        let x = polish(&kk, F2::from_fn(|i| pair[i]) - shift);
+        pair[0] = x.lane(0);
+        pair[1] = x.lane(1);
     }
     // Ascending: a compare-and-swap network for two or four.
     let t = &mut out.t;
@@ -456,6 +507,24 @@ mod tests {
             (0.0, (-0.0f64).to_bits(), f64::INFINITY)
         );
         assert!(cbrt(f64::NAN).is_nan() && (cbrt(-8.0) + 2.0).abs() < 1e-15);
+    }
+
+    proptest::proptest! {
+        /// The cheap cap is never below the margin it stands in for (so the early out decides
+        /// as with the margin alone), on quartics with coefficients over 2^±40 and of either
+        /// sign, p, q, r cancelling or not.
+        #[test]
+        fn the_margin_cap_is_never_below_the_margin(
+            m in proptest::collection::vec(-1.0f64..1.0, 5),
+            e in proptest::collection::vec(-40i32..40, 5),
+        ) {
+            let k: [f64; 5] = std::array::from_fn(|i| crate::numeric::pow2(m[i], e[i]));
+            proptest::prop_assume!(k[4] != 0.0);
+            let dep = Depressed::of(&k);
+            let mags = dep.mags();
+            let (cap, margin) = (Depressed::<f64>::margin_cap(mags), dep.margin(mags));
+            proptest::prop_assert!(cap >= margin, "{k:?}: cap {cap:e} < margin {margin:e}");
+        }
     }
 
     #[test]
