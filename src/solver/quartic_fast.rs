@@ -168,28 +168,37 @@ pub(super) fn resolvent_depressed<T: Lane>(a: T, b: T, c: T) -> (T, T, T) {
 }
 
 /// Cardano's root m of m³ + am² + bm + c from its depressed form (P, Q, disc > 0), without
-/// cancellation in u = ∛(−Q/2 − sgn(Q)√disc); t = u − P/(3u) cancels only when |t| ≪ |u|
-/// (P > 0, small Q), and m = t − a/3 only when |m| ≪ |a|/3: the mask says where, and there
-/// Newton refines it ([`newton3`]).
+/// cancellation: u = ∛(−Q/2 − sgn(Q)√disc) and v = −P/(3u) give t = u + v, which cancels
+/// only when P > 0 (u, v of opposite signs); there t = −Q/(t² + P) = −Q/(u² + v² + P/3),
+/// a sum of positive terms. m = t − a/3 cancels only when |m| ≪ |a|/3; there m is the
+/// product of the roots −c over the complex pair's |m₂|² = (t/2 + a/3)² + ¾(u − v)², which
+/// does not cancel either (t ≈ a/3 there). So no Newton step is needed.
 #[inline(always)]
-pub(super) fn cardano<T: Lane>(a: T, p: T, q: T, disc: T) -> (T, T::Mask) {
+pub(super) fn cardano<T: Lane>(a: T, c: T, p: T, q: T, disc: T) -> T {
     let s = T::splat;
     let u = cbrt(s(-0.5) * q - disc.sqrt().copysign(q));
-    let t = T::select(u.eq(s(0.0)), s(0.0), u - p / (s(3.0) * u));
-    let m = t - a * s(1.0 / 3.0);
-    let cancels = t.abs().lt(s(0.25) * u.abs()) | m.abs().lt(s(0.25) * (a * s(1.0 / 3.0)).abs());
-    (m, cancels)
+    let v = T::select(u.eq(s(0.0)), s(0.0), -(p / (s(3.0) * u)));
+    let t = u + v;
+    let t_cancels = t.abs().lt(s(0.25) * u.abs());
+    let t = if t_cancels.any() { T::select(t_cancels, -q / (u * u + v * v + p * s(1.0 / 3.0)), t) } else { t };
+    let a3 = a * s(1.0 / 3.0);
+    let m = t - a3;
+    let m_cancels = m.abs().lt(s(0.25) * a3.abs());
+    if !m_cancels.any() {
+        return m;
+    }
+    let (re, im) = (s(0.5) * t + a3, u - v);
+    T::select(m_cancels, -c / (re * re + s(0.75) * im * im), m)
 }
 
 /// The largest real root of m³ + am² + bm + c. With one real root (a positive Cardano
-/// discriminant), [`cardano`], refined by Newton where it cancels. With three, Viète's
-/// 2ρ·cos(θ/3), refined by Newton (θ near π loses half the digits).
+/// discriminant), [`cardano`]. With three, Viète's 2ρ·cos(θ/3), refined by Newton (θ near
+/// π loses half the digits).
 #[inline]
 fn resolvent_root(a: f64, b: f64, c: f64) -> f64 {
     let (p, q, disc) = resolvent_depressed(a, b, c);
     if disc > 0.0 {
-        let (m, cancels) = cardano(a, p, q, disc);
-        return newton3(a, b, c, m, cancels);
+        return cardano(a, c, p, q, disc);
     }
     newton3(a, b, c, viete(a, p, q), true)
 }

@@ -28,13 +28,12 @@ pub fn real_roots_x2(k: &[F2; 5], live: M2) -> ([F2; 4], M2) {
     let (p, q, r) = (dep.p, dep.q, dep.r);
     let (ra, rb, rc) = (p, s(0.25) * p * p - r, s(-0.125) * q * q);
     let (pp, qq, disc) = resolvent_depressed(ra, rb, rc);
-    // One real resolvent root (two real roots): Cardano, refined where it cancels; three
-    // (four or no real roots): Viète, always refined.
+    // One real resolvent root (two real roots): Cardano; three (four or no real roots):
+    // Viète, refined by Newton.
     let one_real = disc.gt(s(0.0));
-    let (m, cancels) = cardano(ra, pp, qq, disc);
+    let m = cardano(ra, rc, pp, qq, disc);
     let three = todo & !one_real;
-    let m = if three.any() { F2::select(three, viete(ra, pp, qq), m) } else { m };
-    let m = newton3(ra, rb, rc, m, todo & (three | cancels));
+    let m = if three.any() { newton3(ra, rb, rc, F2::select(three, viete(ra, pp, qq), m), three) } else { m };
     let sq = (s(2.0) * m).sqrt();
     let alone = todo & biquadratic(p, q, r, sq);
     todo = todo & !alone;
