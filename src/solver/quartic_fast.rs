@@ -487,7 +487,9 @@ mod tests {
     #[test]
     fn the_resolvent_root_is_the_largest() {
         // (m − 1)(m − 2)(m − 3), (m − 2)(m² + 1), and a cancelling Cardano (P > 0, tiny Q):
-        // (m − 1e-9)(m² + m + 1).
+        // (m − 1e-9)(m² + m + 1) (m = t − a/3 cancels); and t = u + v cancelling (a = 0):
+        // m³ + m − 1e-9, whose root is 1e-9 − 1e-27 + …, 1e-9 to the last bit.
+        assert_eq!(resolvent_root(0.0, 1.0, -1e-9), 1e-9);
         assert!((resolvent_root(-6.0, 11.0, -6.0) - 3.0).abs() < 1e-15);
         assert!((resolvent_root(-2.0, 1.0, -2.0) - 2.0).abs() < 1e-15);
         let r = 1e-9;
