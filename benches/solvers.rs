@@ -14,6 +14,8 @@ fn solvers(c: &mut Criterion) {
         let family = fam.name();
         let problems = generate(fam, 256, 1);
         let degree = problems[0].coeffs.len() - 1;
+        // The coefficients side by side, as the report times them.
+        let flat: Vec<f64> = problems.iter().flat_map(|p| p.coeffs.iter().copied()).collect();
         let mut g = c.benchmark_group(format!("solve/{family}"));
         g.throughput(Throughput::Elements(problems.len() as u64));
         for s in registry().iter().filter(|s| s.supports(degree)) {
@@ -35,8 +37,8 @@ fn solvers(c: &mut Criterion) {
             );
             g.bench_function(BenchmarkId::new(s.name(), family), |b| {
                 b.iter(|| {
-                    for p in &problems {
-                        black_box(s.solve(black_box(&p.coeffs)).ok());
+                    for c in flat.chunks_exact(degree + 1) {
+                        black_box(s.solve(black_box(c)).ok());
                     }
                 })
             });

@@ -22,8 +22,9 @@ const WARM_UP: usize = 64;
 /// (frequency, the other core's load) reaches them alike and their ratios are measured in
 /// the same run. Each pass starts with [`WARM_UP`] untimed solves, so it is timed warm as a
 /// solver timed alone is (the effect of the turns on the times, 0–30 %, could not be told
-/// from this machine's noise). A solver in another process (a batch peer) is timed by one
-/// batch call over every problem.
+/// from this machine's noise). Every solver reads the same copy of the coefficients, side
+/// by side in one buffer. A solver in another process (a batch peer) is timed by one batch
+/// call over every problem.
 pub fn time_solvers(solvers: &[&dyn Solver], problems: &[Problem]) -> Vec<f64> {
     let mut ns = vec![f64::NAN; solvers.len()];
     let mut timed = vec![];
@@ -37,19 +38,30 @@ pub fn time_solvers(solvers: &[&dyn Solver], problems: &[Problem]) -> Vec<f64> {
             timed.push(i);
         }
     }
+    // The coefficients side by side in one buffer, as a renderer would hold them: where the
+    // problems' own vectors lie on the heap (after the certification's big integers) is not
+    // the solvers' cost.
+    let flat: Vec<f64> = problems.iter().flat_map(|p| p.coeffs.iter().copied()).collect();
+    let mut polys: Vec<&[f64]> = Vec::with_capacity(problems.len());
+    let mut rest = flat.as_slice();
+    for p in problems {
+        let (c, tail) = rest.split_at(p.coeffs.len());
+        polys.push(c);
+        rest = tail;
+    }
     let mut per: Vec<Vec<f64>> = vec![vec![]; solvers.len()];
     for round in 0..ROUNDS {
         for j in 0..timed.len() {
             let i = timed[(j + round) % timed.len()];
             // Warm again: the solver before it may have left its own code, branch history
             // and heap state behind.
-            for p in problems.iter().take(WARM_UP) {
-                let _ = black_box(solvers[i].solve(black_box(&p.coeffs)));
+            for c in polys.iter().take(WARM_UP) {
+                let _ = black_box(solvers[i].solve(black_box(c)));
             }
-            for chunk in problems.chunks(32) {
+            for chunk in polys.chunks(32) {
                 let t0 = Instant::now();
-                for p in chunk {
-                    let _ = black_box(solvers[i].solve(black_box(&p.coeffs)));
+                for c in chunk {
+                    let _ = black_box(solvers[i].solve(black_box(c)));
                 }
                 per[i].push(t0.elapsed().as_nanos() as f64 / chunk.len() as f64);
             }
