@@ -6,7 +6,7 @@
 //! without computing them.
 
 use super::{Degrees, Roots, Solver};
-use crate::numeric::lanes::{Lane, Mask, F2};
+use crate::numeric::lanes::{Lane, Mask, F1, F2};
 
 /// Ferrari's factorisation, then Newton, for the real roots of k₀ + k₁x + … + k₄x⁴:
 ///
@@ -195,9 +195,9 @@ pub(super) fn cardano<T: Lane>(a: T, c: T, p: T, q: T, disc: T) -> T {
 /// discriminant), [`cardano`]. With three, Viète's 2ρ·cos(θ/3), refined by Newton (θ near
 /// π loses half the digits).
 #[inline]
-fn resolvent_root(a: f64, b: f64, c: f64) -> f64 {
+fn resolvent_root<T: Lane<Mask = bool>>(a: T, b: T, c: T) -> T {
     let (p, q, disc) = resolvent_depressed(a, b, c);
-    if disc > 0.0 {
+    if disc.gt(T::splat(0.0)) {
         return cardano(a, c, p, q, disc);
     }
     newton3(a, b, c, viete(a, p, q), true)
@@ -334,15 +334,19 @@ pub fn certainly_no_real_root(k: &[f64; 5]) -> bool {
 /// range (as [`super::plain`] does).
 #[inline]
 pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
-    let dep = Depressed::of(k);
+    // On [`F1`]: f64's bits, without the vectorizer's shuffles in the chain.
+    let dep = Depressed::of(&k.map(F1));
     let mut out = RealRoots4::default();
     if dep.has_no_real_root() {
         return out;
     }
     let (p, q, r) = (dep.p, dep.q, dep.r);
-    let m = resolvent_root(p, 0.25 * p * p - r, -0.125 * q * q);
-    let s = (2.0 * m).sqrt();
-    if biquadratic(p, q, r, s) {
+    let m = resolvent_root(p, F1(0.25) * p * p - r, F1(-0.125) * q * q);
+    let s = (F1(2.0) * m).sqrt();
+    let biquadratic = biquadratic(p, q, r, s);
+    let h = (F1(0.5) * q / s).0;
+    let (p, r, m, s) = (p.0, r.0, m.0, s.0);
+    if biquadratic {
         // Biquadratic: y² = w, w² + pw + r = 0; the real roots ±√w of each w ≥ 0.
         let mut w = RealRoots4::default();
         quadratic(p, r, &mut w);
@@ -353,8 +357,7 @@ pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
             out.n += 2;
         }
     } else {
-        // Both quadratics in one pair of lanes: y² ± sy + (p/2 + m ∓ q/(2s)).
-        let h = 0.5 * q / s;
+        // Both quadratics in one pair of lanes: y² ± sy + (p/2 + m ∓ h), h = q/(2s).
         let b = F2::from_fn(|i| if i == 0 { s } else { -s });
         let c = F2::splat(0.5 * p + m) + F2::from_fn(|i| if i == 0 { -h } else { h });
         let d = quadratic_disc(b, c);
@@ -369,7 +372,7 @@ pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
     }
     // The roots in pairs, one pair per [`F2`] (the same bits as one at a time).
     let kk = k.map(F2::splat);
-    let shift = F2::splat(dep.shift);
+    let shift = F2::splat(dep.shift.0);
     for pair in out.t[..out.n].chunks_exact_mut(2) {
         let x = polish(&kk, F2::from_fn(|i| pair[i]) - shift);
         pair[0] = x.lane(0);
