@@ -128,12 +128,7 @@ impl<T: Lane> Depressed<T> {
         let gp = s(256.0) * ap * rr + s(144.0) * qq * ar + s(64.0) * pp * ap * ar + s(12.0) * pp * qq;
         let gq = aq * (s(288.0) * ap * ar + s(108.0) * qq + s(8.0) * pp * ap);
         let gr = s(768.0) * rr + s(256.0) * pp * ar + s(144.0) * ap * qq + s(16.0) * pp * pp;
-        let terms = s(256.0) * rr * ar
-            + s(128.0) * pp * rr
-            + s(144.0) * ap * qq * ar
-            + s(27.0) * qq * qq
-            + s(16.0) * pp * pp * ar
-            + s(4.0) * pp * ap * qq;
+        let terms = delta_terms(ap, ar, (pp, qq, rr));
         s(4.0) * (gp * dp + gq * dq + gr * dr) + s(16.0 * eps) * terms
     }
 
@@ -146,15 +141,21 @@ impl<T: Lane> Depressed<T> {
     #[inline(always)]
     fn margin_cap((pm, qm, rm): (T, T, T)) -> T {
         let s = T::splat;
-        let (pp, qq, rr) = (pm * pm, qm * qm, rm * rm);
-        let t = s(256.0) * rr * rm
-            + s(128.0) * pp * rr
-            + s(144.0) * pm * qq * rm
-            + s(27.0) * qq * qq
-            + s(16.0) * pp * pp * rm
-            + s(4.0) * pp * pm * qq;
-        s(256.0 * f64::EPSILON) * t
+        s(256.0 * f64::EPSILON) * delta_terms(pm, rm, (pm * pm, qm * qm, rm * rm))
     }
+}
+
+/// The absolute values of Δ's six terms, summed, at |p|, |r| (and p², q², r²): the
+/// magnitude of Δ's evaluation.
+#[inline(always)]
+fn delta_terms<T: Lane>(ap: T, ar: T, (pp, qq, rr): (T, T, T)) -> T {
+    let s = T::splat;
+    s(256.0) * rr * ar
+        + s(128.0) * pp * rr
+        + s(144.0) * ap * qq * ar
+        + s(27.0) * qq * qq
+        + s(16.0) * pp * pp * ar
+        + s(4.0) * pp * ap * qq
 }
 
 /// The depressed form m = t − a/3, t³ + Pt + Q = 0 of m³ + am² + bm + c, and Cardano's
