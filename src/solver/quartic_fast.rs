@@ -345,8 +345,7 @@ pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
     let m = resolvent_root(p, F1(0.25) * p * p - r, F1(-0.125) * q * q);
     let s = (F1(2.0) * m).sqrt();
     let biquadratic = biquadratic(p, q, r, s);
-    let h = (F1(0.5) * q / s).0;
-    let (p, r, m, s) = (p.0, r.0, m.0, s.0);
+    let (p, q, r, m, s) = (p.0, q.0, r.0, m.0, s.0);
     if biquadratic {
         // Biquadratic: y² = w, w² + pw + r = 0; the real roots ±√w of each w ≥ 0.
         let mut w = RealRoots4::default();
@@ -358,7 +357,8 @@ pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
             out.n += 2;
         }
     } else {
-        // Both quadratics in one pair of lanes: y² ± sy + (p/2 + m ∓ h), h = q/(2s).
+        // Both quadratics in one pair of lanes: y² ± sy + (p/2 + m ∓ q/(2s)).
+        let h = 0.5 * q / s;
         let b = F2::from_fn(|i| if i == 0 { s } else { -s });
         let c = F2::splat(0.5 * p + m) + F2::from_fn(|i| if i == 0 { -h } else { h });
         let d = quadratic_disc(b, c);

@@ -14,32 +14,24 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 #[derive(Clone, Copy, Debug, PartialEq, PartialOrd)]
 pub struct F1(pub f64);
 
-#[cfg(target_arch = "x86_64")]
+/// `$tr` for F1 by the SSE2 scalar instruction `$ins` on x86_64, by f64's elsewhere.
 macro_rules! scalar_op {
     ($tr:ident, $f:ident, $ins:literal) => {
         impl $tr for F1 {
             type Output = F1;
             #[inline(always)]
             fn $f(self, o: F1) -> F1 {
-                let mut a = self.0;
-                // SAFETY: one SSE2 scalar instruction (SSE2 is in the x86_64 baseline) on two
-                // registers: no memory, no stack, no flags.
-                unsafe {
-                    std::arch::asm!(concat!($ins, " {a}, {b}"), a = inout(xmm_reg) a, b = in(xmm_reg) o.0, options(pure, nomem, nostack, preserves_flags));
+                #[cfg(target_arch = "x86_64")]
+                {
+                    let mut a = self.0;
+                    // SAFETY: one SSE2 scalar instruction (SSE2 is in the x86_64 baseline) on
+                    // two registers: no memory, no stack, no flags.
+                    unsafe {
+                        std::arch::asm!(concat!($ins, " {a}, {b}"), a = inout(xmm_reg) a, b = in(xmm_reg) o.0, options(pure, nomem, nostack, preserves_flags));
+                    }
+                    F1(a)
                 }
-                F1(a)
-            }
-        }
-    };
-}
-
-#[cfg(not(target_arch = "x86_64"))]
-macro_rules! scalar_op {
-    ($tr:ident, $f:ident, $ins:literal) => {
-        impl $tr for F1 {
-            type Output = F1;
-            #[inline(always)]
-            fn $f(self, o: F1) -> F1 {
+                #[cfg(not(target_arch = "x86_64"))]
                 F1($tr::$f(self.0, o.0))
             }
         }
