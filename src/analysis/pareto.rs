@@ -43,6 +43,8 @@ pub const COLUMNS: [&str; 9] = [
 fn key(case: &str, surface_base: &str, fam: RayFamily) -> String {
     match fam {
         RayFamily::Random => format!("{case}/{surface_base}"),
+        // A ray class is drawn per surface, like the random rays it refines.
+        RayFamily::Sweep(s @ Sweep::Class(_)) => format!("{case}/{surface_base}/{s}"),
         RayFamily::Sweep(s) => format!("{case}/{s}"),
     }
 }

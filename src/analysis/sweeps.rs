@@ -38,7 +38,8 @@ pub fn points(checks: &[Check]) -> Vec<SweepPoint> {
     let mut map: HashMap<Key, SweepPoint> = HashMap::new();
     let mut order = vec![];
     for c in checks {
-        let Some(tag) = c.sweep else {
+        // Ray classes have no parameter: they are counted per class, not plotted against k.
+        let Some(tag) = c.sweep.filter(|t| !t.sweep.is_class()) else {
             continue;
         };
         let surface = c.subject.base();

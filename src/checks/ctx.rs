@@ -28,6 +28,32 @@ pub struct Measured {
     pub input: Input,
 }
 
+/// Which intersection methods a work item runs: all, only the built-in ones (the parent of
+/// the plugin workers), or one plugin method alone (its worker).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub enum Select {
+    #[default]
+    All,
+    BuiltIn,
+    Only(String),
+}
+
+impl Select {
+    /// Does the item run `m`?
+    pub fn keeps(&self, m: &crate::intersect::Method) -> bool {
+        match self {
+            Select::All => true,
+            Select::BuiltIn => m.plugin().is_none(),
+            Select::Only(name) => m.name() == *name,
+        }
+    }
+
+    /// Does the item run the built-in checks (formulas, Embree, images, vacuous families)?
+    pub fn keeps_builtins(&self) -> bool {
+        !matches!(self, Select::Only(_))
+    }
+}
+
 /// The context of the checks of one work item.
 pub struct CheckCtx<'a> {
     pub case: &'a str,
@@ -38,6 +64,8 @@ pub struct CheckCtx<'a> {
     formulas: &'a [Formula],
     /// The case's `[[plugin]]` names (their methods join the ray defaults).
     pub plugins: &'a [String],
+    /// Which intersection methods run.
+    pub select: Select,
     /// Where the rows go: memory, or the work item's spool part ([`CheckCtx::spool_to`]).
     rows: CheckTable,
 }
@@ -51,6 +79,7 @@ impl<'a> CheckCtx<'a> {
             overrides: &case.tolerances,
             formulas: &case.formulas,
             plugins: &case.plugin_names,
+            select: Select::All,
             rows: CheckTable::in_memory(),
         }
     }

@@ -2,7 +2,6 @@
 //! f64 inputs (polynomial surfaces), or a dense scan of F with bisection (the blend); and
 //! the first-order condition number of a root, which sets the t tolerance.
 
-use crate::geom::implicit::Implicit;
 use crate::geom::surface::Model;
 use crate::intersect::Ray;
 use crate::numeric::certified::{expanded, real_roots_int};
@@ -23,38 +22,8 @@ pub fn root_condition(c: &[f64], t: f64, scale: f64) -> f64 {
     }
 }
 
-/// Reference roots by a dense scan of F along the ray (non-polynomial F): 20 000 samples
-/// over [t_min, t_far], each sign change bisected to the last bit.
-pub fn dense_scan(s: &Implicit, ray: &Ray, t_far: f64) -> Vec<f64> {
-    let t0 = if ray.t_min.is_finite() { ray.t_min } else { 0.0 };
-    let t1 = ray.t_max.min(t_far);
-    let n = 20_000;
-    let f = |t: f64| s.value(&ray.at(t));
-    let mut out = vec![];
-    let mut prev = (t0, f(t0));
-    for i in 1..=n {
-        let t = t0 + (t1 - t0) * i as f64 / n as f64;
-        let v = f(t);
-        if (v > 0.0) != (prev.1 > 0.0) {
-            let (mut a, mut b) = (prev.0, t);
-            let sa = prev.1 > 0.0;
-            for _ in 0..200 {
-                let m = 0.5 * (a + b);
-                if m <= a || m >= b {
-                    break;
-                }
-                if (f(m) > 0.0) == sa {
-                    a = m;
-                } else {
-                    b = m;
-                }
-            }
-            out.push(0.5 * (a + b));
-        }
-        prev = (t, v);
-    }
-    out
-}
+/// Samples of the dense scan of a non-polynomial F.
+pub const DENSE_SAMPLES: usize = 20_000;
 
 /// The reference hits of one ray.
 pub struct RayReference {
@@ -67,11 +36,17 @@ pub struct RayReference {
 /// The reference hits of `ray` on `m`: certified (polynomial F) or a dense scan; None
 /// without an implicit form.
 pub fn reference(m: &Model, ray: &Ray) -> Option<Result<RayReference, String>> {
+    reference_in(m, ray, (ray.t_min, ray.t_max))
+}
+
+/// The same, with the certified roots taken over `range` instead of the ray's (the ray
+/// checks ask for the whole line, to see the roots just beyond the ends of the ray's range).
+pub fn reference_in(m: &Model, ray: &Ray, range: (f64, f64)) -> Option<Result<RayReference, String>> {
     let imp = m.implicit.as_ref()?;
     if let Some((p, k)) = imp.line_poly_int(ray.origin.into(), ray.dir.into()) {
         let (kn, kd) = (k.numer().clone(), k.denom().clone());
         let coeffs: Vec<f64> = p.iter().map(|c| crate::numeric::exact::div_to_f64(&(c * &kd), &kn)).collect();
-        return Some(match real_roots_int(&p, ray.t_min, ray.t_max) {
+        return Some(match real_roots_int(&p, range.0, range.1) {
             Ok(r) => Ok(RayReference {
                 roots: expanded(&r),
                 coeffs: Some(coeffs),
@@ -82,7 +57,7 @@ pub fn reference(m: &Model, ray: &Ray) -> Option<Result<RayReference, String>> {
     }
     let far = (Vector3::from(m.bound.0) - ray.origin).norm() / ray.dir.norm() + 2.0 * m.bound.1 / ray.dir.norm();
     Some(Ok(RayReference {
-        roots: dense_scan(imp, ray, far),
+        roots: crate::intersect::dense_scan(imp, ray, far, DENSE_SAMPLES),
         coeffs: None,
         oracle: Oracle::DenseScan,
     }))

@@ -3,15 +3,16 @@
 //! two rows per ray and method (`t-rel`, `misclassified`) and the time of each call.
 
 use crate::checks::ctx::{CheckCtx, Measured};
-use crate::checks::ray_reference::{reference, root_condition};
-use crate::checks::roots::compare;
-use crate::inputs::rays::{random_ray, sweep_rays, vary_rays};
+use crate::checks::ray_reference::{reference_in, root_condition};
+use crate::checks::roots::{compare_ray, FloorRoot};
+use crate::geom::surface::Model;
+use crate::inputs::classes::class_ray;
+use crate::inputs::rays::{sweep_rays, vary_rays};
 use crate::intersect::{intersect, locate, Hit, IntersectError, Method, Ray, Target};
 use crate::rows::{Input, Label, Metric, MethodId, RayFamily, Timing, Value};
-use crate::spec::names::SweepTag;
+use crate::spec::names::{RayClass, Sweep, SweepAt, SweepTag};
 use crate::spec::{CaseSurface, RaySpec};
 use crate::tolerance;
-use nalgebra::Vector3;
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -20,38 +21,50 @@ pub use crate::intersect::defaults::{applies, default_methods, methods_for};
 /// The rays of one surface, in order: explicit, sweeps, `vary` rays, random. The random
 /// rays are drawn a chunk at a time (from the one stream, so the rays do not depend on the
 /// chunk size), so memory does not grow with their number.
-pub struct SurfaceRays {
+pub struct SurfaceRays<'a> {
     fixed: std::vec::IntoIter<(Ray, Option<SweepTag>)>,
     rng: rand_chacha::ChaCha8Rng,
     random_left: usize,
-    center: Vector3<f64>,
-    radius: f64,
+    /// The random rays drawn so far (ray i is of class i mod |classes|).
+    drawn: usize,
+    classes: Vec<RayClass>,
+    model: &'a Model,
     range: (f64, f64),
     /// The families of the rays, in first-appearance order.
     pub families: Vec<RayFamily>,
 }
 
-impl SurfaceRays {
-    pub fn new(ctx: &CheckCtx, s: &CaseSurface, spec: &RaySpec) -> SurfaceRays {
+impl<'a> SurfaceRays<'a> {
+    pub fn new(ctx: &CheckCtx, s: &'a CaseSurface, spec: &RaySpec) -> SurfaceRays<'a> {
         let m = &s.model;
-        let center = Vector3::from(m.bound.0);
         let mut rays: Vec<(Ray, Option<SweepTag>)> = spec.explicit.iter().map(|r| (*r, None)).collect();
         for sw in &spec.sweeps {
-            rays.extend(sweep_rays(sw, center, m.bound.1).into_iter().map(|(r, t)| (r, Some(t))));
+            rays.extend(sweep_rays(sw, m).into_iter().map(|(r, t)| (r, Some(t))));
         }
         if let Some(v) = &s.vary {
             rays.extend(vary_rays(m, v).into_iter().map(|(r, t)| (r, Some(t))));
         }
         let mut families = crate::numeric::unique(rays.iter().map(|(_, t)| family(t)));
-        if spec.random > 0 && !families.contains(&RayFamily::Random) {
-            families.push(RayFamily::Random);
+        let classes = spec.classes.clone();
+        // The one class of today's random rays keeps their family (and baselines) as before.
+        let drawn_families: Vec<RayFamily> = match classes.as_slice() {
+            [RayClass::Outside] => vec![RayFamily::Random],
+            _ => classes.iter().map(|c| RayFamily::Sweep(Sweep::Class(*c))).collect(),
+        };
+        // `outside` stands in for a class that cannot be drawn on the surface.
+        let fallback = (classes.as_slice() != [RayClass::Outside]).then_some(RayFamily::Sweep(Sweep::Class(RayClass::Outside)));
+        for f in drawn_families.into_iter().take(spec.random).chain(fallback.filter(|_| spec.random > 0)) {
+            if !families.contains(&f) {
+                families.push(f);
+            }
         }
         SurfaceRays {
             fixed: rays.into_iter(),
             rng: ctx.rng("rays"),
             random_left: spec.random,
-            center,
-            radius: m.bound.1,
+            drawn: 0,
+            classes,
+            model: m,
             range: (spec.t_min, spec.t_max),
             families,
         }
@@ -62,14 +75,19 @@ impl SurfaceRays {
         let mut out: Vec<(Ray, Option<SweepTag>)> = self.fixed.by_ref().take(n).collect();
         while out.len() < n && self.random_left > 0 {
             self.random_left -= 1;
-            let (o, d) = random_ray(&mut self.rng, self.radius);
-            let ray = Ray {
-                origin: o + self.center,
-                dir: d,
-                t_min: self.range.0,
-                t_max: self.range.1,
+            let class = self.classes[self.drawn % self.classes.len()];
+            self.drawn += 1;
+            // A class that cannot be drawn on this surface (no point on it found) leaves an
+            // `outside` ray in its place, tagged as such.
+            let (ray, class) = match class_ray(class, self.model, &mut self.rng, self.range) {
+                Some(r) => (r, class),
+                None => (class_ray(RayClass::Outside, self.model, &mut self.rng, self.range).expect("outside rays always exist"), RayClass::Outside),
             };
-            out.push((ray, None));
+            let tag = match self.classes.as_slice() {
+                [RayClass::Outside] => None,
+                _ => Some(SweepTag { sweep: Sweep::Class(class), at: SweepAt::Drawn }),
+            };
+            out.push((ray, tag));
         }
         out
     }
@@ -110,7 +128,11 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
         })
         .collect();
     let (t_int, t_ref) = (ctx.tol(tolerance::INTERSECT_T), ctx.tol(tolerance::DENSE_SCAN_T));
-    let per_ray = |(i, (ray, tag)): (usize, &(Ray, Option<SweepTag>))| -> (Vec<Measured>, Vec<(usize, f64)>) {
+    let select = ctx.select.clone();
+    let methods: Vec<Method> = methods.into_iter().filter(|x| select.keeps(x)).collect();
+    // Per ray: its rows, its timings, and whether its reference has a hit in its range.
+    type PerRay = (Vec<Measured>, Vec<(usize, f64)>, bool);
+    let per_ray = |(i, (ray, tag)): (usize, &(Ray, Option<SweepTag>))| -> PerRay {
         let mut rows = vec![];
         let mut times = vec![];
         let input = Input::Ray {
@@ -131,8 +153,10 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
             sweep: *tag,
             input: input.clone(),
         };
-        let Some(reference) = reference(m, ray) else {
-            return (rows, times);
+        // The certified roots of the whole line: the ones just beyond t_min and t_max decide
+        // whether a hit at an end of the range may go either way.
+        let Some(reference) = reference_in(m, ray, (f64::NEG_INFINITY, f64::INFINITY)) else {
+            return (rows, times, false);
         };
         // The surface's length scale L in units of t: L/|v| (t is a length only when |v| = 1).
         let t_scale = m.scale / crate::numeric::norm3(&ray.dir);
@@ -141,25 +165,50 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
             Err(why) => {
                 let l = Label::Formula(crate::geom::formula::Formula::IntersectImplicit);
                 rows.push(row(l, MethodId::None, crate::rows::Oracle::Certified, Metric::Reference, f64::INFINITY, 0.0, Value::Text(why), Value::text("")));
-                return (rows, times);
+                return (rows, times, false);
             }
+        };
+        let range = (ray.t_min, ray.t_max);
+        let in_range = |t: &f64| *t >= ray.t_min && *t <= ray.t_max;
+        let hit_in_range = reference.roots.iter().any(in_range);
+        // The tolerance of a root (relative) and its floor (absolute, in t).
+        let tol_of = |t: f64| match &reference.coeffs {
+            Some(c) => (t_int * f64::EPSILON * root_condition(c, t, t_scale)).max(4.0 * f64::EPSILON),
+            None => t_ref,
+        };
+        let backward_ok = |x: f64| match &reference.coeffs {
+            Some(c) => crate::numeric::eft::comp_horner(c, x).abs() <= t_int * f64::EPSILON * crate::numeric::poly::abs_horner(c, x),
+            None => false,
         };
         for (k, method) in methods.iter().enumerate() {
             let label = Label::Formula(method.formula());
             let name = MethodId::named(method.name());
+            // User code (a plugin, or an intersector registered from Rust): its contract is judged.
+            let plugin = method.plugin().is_some() || method.external().is_some();
+            if plugin {
+                crate::plugin::take_violations();
+            }
             let t0 = Instant::now();
             let got = intersect(target, ray, method);
             let dt = t0.elapsed().as_nanos() as f64;
+            let mut broken: Vec<String> = if plugin { crate::plugin::take_violations() } else { vec![] };
             let hits: Vec<Hit> = match got {
                 Ok(h) => h,
                 Err(IntersectError::NotApplicable { .. }) => continue,
                 Err(e) => {
-                    rows.push(row(label, name, reference.oracle, Metric::TRel, f64::INFINITY, 0.0, Value::Text(format!("error: {e}")), Value::List(reference.roots.clone())));
+                    rows.push(row(label, name.clone(), reference.oracle, Metric::TRel, f64::INFINITY, 0.0, Value::Text(format!("error: {e}")), Value::List(reference.roots.clone())));
+                    if plugin {
+                        rows.push(contract_row(&row, label, name, reference.oracle, &broken));
+                    }
                     continue;
                 }
             };
             times.push((k * fams.len() + fam_index(tag), dt));
+            // What the method returned, as it returned it: a plugin's hits are judged, not repaired.
             let found: Vec<f64> = hits.iter().map(|h| h.t).collect();
+            if method.external().is_some() {
+                broken.extend(contract_violations(&found, ray));
+            }
             // What this method can see: a parametric patch only its own domain, sphere tracing the nearest hit.
             let mut want: Vec<f64> = reference.roots.clone();
             if let (Method::ParametricNewton | Method::ParametricSubdivision, Some(p)) = (method, &m.parametric) {
@@ -167,43 +216,46 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
                 want.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * t_scale);
             }
             if matches!(method, Method::SphereTrace) {
+                want.retain(in_range);
                 want.truncate(1);
             }
-            let cmp = compare(&found, &want, t_scale);
-            let tol = match &reference.coeffs {
-                Some(c) => {
-                    let cond = want.iter().map(|t| root_condition(c, *t, t_scale)).fold(0.0, f64::max);
-                    (t_int * f64::EPSILON * cond).max(4.0 * f64::EPSILON)
-                }
-                None => t_ref,
-            };
-            rows.push(row(label, name.clone(), reference.oracle, Metric::TRel, cmp.max_rel, tol, Value::List(found), Value::List(want.clone())));
+            let floors: Vec<FloorRoot> = want.iter().map(|t| FloorRoot { t: *t, floor: tol_of(*t) * t.abs().max(t_scale) }).collect();
+            let cmp = compare_ray(&found, &floors, range, t_scale, &backward_ok);
+            let tol = cmp.matched.iter().map(|t| tol_of(*t)).fold(4.0 * f64::EPSILON, f64::max);
+            let shown: Vec<f64> = want.iter().copied().filter(in_range).collect();
+            rows.push(row(label, name.clone(), reference.oracle, Metric::TRel, cmp.max_rel, tol, Value::List(found), Value::List(shown.clone())));
             let miscl = (cmp.missed + cmp.spurious) as f64;
             rows.push(row(
                 label,
-                name,
+                name.clone(),
                 reference.oracle,
                 Metric::Misclassified,
                 miscl,
                 0.0,
                 Value::Text(format!("missed {} spurious {}", cmp.missed, cmp.spurious)),
-                Value::Text(format!("{} hits", want.len())),
+                Value::Text(if cmp.optional > 0 { format!("{} hits ({} either way)", shown.len(), cmp.optional) } else { format!("{} hits", shown.len()) }),
             ));
+            if plugin {
+                rows.push(contract_row(&row, label, name, reference.oracle, &broken));
+            }
         }
-        (rows, times)
+        (rows, times, hit_in_range)
     };
     // Rays in parallel, a chunk at a time; results gathered in ray order, so the output is
     // deterministic.
-    type PerRay = (Vec<Measured>, Vec<(usize, f64)>);
     let mut first = 0;
+    // Per family: rays, and rays whose reference has a hit in range.
+    let mut reach = vec![(0usize, 0usize); fams.len()];
     loop {
         let chunk = rays.chunk(RAY_CHUNK);
         if chunk.is_empty() {
             break;
         }
         let results: Vec<PerRay> = chunk.par_iter().enumerate().map(|(i, r)| per_ray((first + i, r))).collect();
-        first += chunk.len();
-        for (r, t) in results {
+        for ((r, t, hit), (_, tag)) in results.into_iter().zip(&chunk) {
+            let f = &mut reach[fam_index(tag)];
+            f.0 += 1;
+            f.1 += usize::from(hit);
             for x in r {
                 ctx.push(x);
             }
@@ -211,6 +263,52 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
                 times[k].ns.push(dt);
             }
         }
+        first += chunk.len();
+    }
+    // A class or ray sweep whose every ray misses cannot fail: the family itself fails.
+    if !methods.is_empty() && select.keeps_builtins() {
+        for (f, (n, hit)) in fams.iter().zip(&reach) {
+            let RayFamily::Sweep(sw @ (Sweep::Class(_) | Sweep::Ray(..))) = f else { continue };
+            if *n > 0 && *hit == 0 {
+                ctx.push(Measured {
+                    label: Label::Formula(crate::geom::formula::Formula::IntersectImplicit),
+                    method: MethodId::None,
+                    oracle: crate::rows::Oracle::Certified,
+                    sample: 0,
+                    metric: Metric::Vacuous,
+                    error: *n as f64,
+                    tolerance: 0.0,
+                    value: Value::Text(format!("every one of the {n} rays of `{sw}` misses the surface: its rows could not fail")),
+                    reference: Value::text(""),
+                    sweep: Some(SweepTag { sweep: *sw, at: SweepAt::Drawn }),
+                    input: Input::None,
+                });
+            }
+        }
     }
     times.into_iter().filter(|t| !t.ns.is_empty()).collect()
+}
+
+/// The contract a plugin's hits break on `ray`: each hit a finite t in [t_min, t_max], in
+/// ascending order (the header's rules; the count is checked at the call).
+pub fn contract_violations(found: &[f64], ray: &Ray) -> Vec<String> {
+    use crate::numeric::hexfloat::hex;
+    let mut v = vec![];
+    for t in found {
+        if !t.is_finite() {
+            v.push(format!("returned t = {t}"));
+        } else if *t < ray.t_min || *t > ray.t_max {
+            v.push(format!("returned t = {} outside [t_min, t_max] = [{}, {}]", hex(*t), hex(ray.t_min), hex(ray.t_max)));
+        }
+    }
+    if found.windows(2).any(|w| !(w[0] <= w[1])) {
+        v.push(format!("hits not ascending: {found:?}"));
+    }
+    v
+}
+
+/// The `contract` row of one plugin call: the number of violations, each named.
+fn contract_row(row: &dyn Fn(Label, MethodId, crate::rows::Oracle, Metric, f64, f64, Value, Value) -> Measured, label: Label, name: MethodId, oracle: crate::rows::Oracle, broken: &[String]) -> Measured {
+    let text = if broken.is_empty() { "kept".to_string() } else { broken.join("; ") };
+    row(label, name, oracle, Metric::Contract, broken.len() as f64, 0.0, Value::Text(text), Value::text("the plugin contract (cases/README.md)"))
 }

@@ -58,6 +58,86 @@ pub fn compare(found: &[f64], reference: &[f64], scale: f64) -> RootErrors {
     }
 }
 
+/// A reference root of a ray and its floor: how far in t (absolute) the computed root of a
+/// careful method may lie from it (its conditioning-aware tolerance times max(|t|, L)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FloorRoot {
+    pub t: f64,
+    pub floor: f64,
+}
+
+/// How a ray method's hits compare with the reference roots of the whole line.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RayMatch {
+    /// Largest relative error of a matched hit; +∞ when a hit was missed or is spurious.
+    pub max_rel: f64,
+    pub missed: usize,
+    pub spurious: usize,
+    /// The reference roots that could be reported or not: within their floor of t_min or
+    /// t_max, or in a cluster whose floors overlap (a near-tangent pair, a multiple root).
+    pub optional: usize,
+    /// The reference roots that were matched (for the tolerance).
+    pub matched: Vec<f64>,
+}
+
+/// Compare a ray method's hits with the reference roots of the whole line (ascending). A
+/// root inside [t_min, t_max] by more than its floor must be found; one within its floor of
+/// either end, or in a cluster of roots whose floors overlap, may be found or not; any other
+/// is outside the range and must not be. A hit matching no reference root is spurious
+/// unless `backward_ok` says it is a root of a polynomial within the floor's backward error
+/// (a near-tangent complex pair found as two real roots).
+pub fn compare_ray(found: &[f64], reference: &[FloorRoot], range: (f64, f64), scale: f64, backward_ok: &dyn Fn(f64) -> bool) -> RayMatch {
+    #[derive(Clone, Copy, PartialEq)]
+    enum Need {
+        Required,
+        Optional,
+        Excluded,
+    }
+    let (lo, hi) = range;
+    let mut need = vec![Need::Excluded; reference.len()];
+    let mut i = 0;
+    while i < reference.len() {
+        // A cluster: consecutive roots whose floor intervals overlap.
+        let mut j = i + 1;
+        while j < reference.len() && reference[j].t - reference[j].floor <= reference[j - 1].t + reference[j - 1].floor {
+            j += 1;
+        }
+        let (a, b) = (reference[i].t - reference[i].floor, reference[j - 1].t + reference[j - 1].floor);
+        let meets = b >= lo && a <= hi;
+        let inside = a >= lo && b <= hi;
+        let n = match (j - i, meets, inside) {
+            (_, false, _) => Need::Excluded,
+            (1, true, true) => Need::Required,
+            _ => Need::Optional,
+        };
+        need[i..j].iter_mut().for_each(|x| *x = n);
+        i = j;
+    }
+    let mut f: Vec<f64> = found.to_vec();
+    f.sort_by(f64::total_cmp);
+    let rel = |a: f64, r: f64| (a - r).abs() / r.abs().max(scale).max(f64::MIN_POSITIVE);
+    let mut used = vec![false; f.len()];
+    let mut out = RayMatch { optional: need.iter().filter(|n| **n == Need::Optional).count(), ..RayMatch::default() };
+    let mut max_rel: f64 = 0.0;
+    for pass in [Need::Required, Need::Optional] {
+        for (r, _) in reference.iter().zip(&need).filter(|(_, n)| **n == pass) {
+            let best = (0..f.len()).filter(|k| !used[*k]).min_by(|a, b| rel(f[*a], r.t).total_cmp(&rel(f[*b], r.t)));
+            match best {
+                Some(k) if rel(f[k], r.t) <= MATCH => {
+                    used[k] = true;
+                    max_rel = max_rel.max(rel(f[k], r.t));
+                    out.matched.push(r.t);
+                }
+                _ if pass == Need::Required => out.missed += 1,
+                _ => {}
+            }
+        }
+    }
+    out.spurious = f.iter().zip(&used).filter(|(x, u)| !**u && !(x.is_finite() && **x >= lo && **x <= hi && backward_ok(**x))).count();
+    out.max_rel = if out.missed + out.spurious > 0 || max_rel.is_nan() { f64::INFINITY } else { max_rel };
+    out
+}
+
 /// The conditioning floor of each reference root: the relative forward error that a
 /// backward error of ε·Σ|cᵢ||t|ⁱ (one rounding of each coefficient) allows. For a root of
 /// multiplicity m (m equal entries of `reference`), (m!·ε·Σ|cᵢ||t|ⁱ / |p⁽ᵐ⁾(t)|)^(1/m) / |t|;
@@ -131,6 +211,41 @@ pub fn at_floor(found: &crate::solver::Roots, c: &[f64], reference: &[f64]) -> b
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ray_roots_at_the_ends_of_the_range_may_go_either_way() {
+        let no = |_: f64| false;
+        let r = |t: f64| FloorRoot { t, floor: 1e-15 };
+        // On the surface: the true t is 0 = t_min; ±ε or nothing are all fine, but 1 must be found.
+        for found in [&[1.0][..], &[1e-17, 1.0], &[-1e-17, 1.0]] {
+            let m = compare_ray(found, &[r(0.0), r(1.0)], (0.0, f64::INFINITY), 1.0, &no);
+            assert_eq!((m.missed, m.spurious, m.optional), (0, 0, 1), "{found:?}");
+        }
+        let m = compare_ray(&[], &[r(0.0), r(1.0)], (0.0, f64::INFINITY), 1.0, &no);
+        assert_eq!((m.missed, m.spurious), (1, 0));
+        assert!(m.max_rel.is_infinite());
+        // A root well outside the range must not be reported; one well inside must.
+        let m = compare_ray(&[-1.0, 1.0], &[r(-1.0), r(1.0)], (0.0, 2.0), 1.0, &no);
+        assert_eq!((m.missed, m.spurious), (0, 1));
+        let m = compare_ray(&[1.0], &[r(1.0), r(3.0)], (0.0, 2.0), 1.0, &no);
+        assert_eq!((m.missed, m.spurious, m.optional), (0, 0, 0));
+        // A segment ending at the hit (t_max = t): either way.
+        for found in [&[][..], &[1.0]] {
+            let m = compare_ray(found, &[r(1.0)], (0.5, 1.0), 1.0, &no);
+            assert_eq!((m.missed, m.spurious), (0, 0), "{found:?}");
+        }
+        // Two roots whose floors overlap (near tangent): none, one pair, or split.
+        let pair = [FloorRoot { t: 1.0, floor: 1e-8 }, FloorRoot { t: 1.0 + 1e-9, floor: 1e-8 }];
+        for found in [&[][..], &[1.0, 1.0], &[1.0 - 1e-9, 1.0 + 2e-9]] {
+            let m = compare_ray(found, &pair, (0.0, f64::INFINITY), 1.0, &no);
+            assert_eq!((m.missed, m.spurious), (0, 0), "{found:?}");
+        }
+        // No real root, and two found: spurious, unless their backward error is small.
+        assert_eq!(compare_ray(&[1.0, 1.0], &[], (0.0, 9.0), 1.0, &no).spurious, 2);
+        assert_eq!(compare_ray(&[1.0, 1.0], &[], (0.0, 9.0), 1.0, &|_| true).spurious, 0);
+        // A NaN is never a hit.
+        assert_eq!(compare_ray(&[f64::NAN], &[], (0.0, 9.0), 1.0, &|_| true).spurious, 1);
+    }
 
     #[test]
     fn compare_classifies() {

@@ -21,6 +21,13 @@ pub struct SurfaceOutput {
 /// Run every check the case asks for on `s`.
 pub fn surface_checks(ctx: &mut CheckCtx, case: &Case, s: &CaseSurface) -> SurfaceOutput {
     let mut out = SurfaceOutput::default();
+    // A plugin method's worker runs that method's rays and nothing else.
+    if !ctx.select.keeps_builtins() {
+        if let Some(spec) = &case.rays {
+            out.timings = crate::checks::rays::ray_checks(ctx, s, spec);
+        }
+        return out;
+    }
     crate::checks::formulas::formula_checks(ctx, case, s);
     if let Some(spec) = &case.rays {
         out.timings = crate::checks::rays::ray_checks(ctx, s, spec);
@@ -28,7 +35,7 @@ pub fn surface_checks(ctx: &mut CheckCtx, case: &Case, s: &CaseSurface) -> Surfa
     if let Some(spec) = &case.embree {
         out.embree = embree(ctx, s, spec);
     }
-    match images(case, s) {
+    match images(case, s, &ctx.select) {
         Ok(im) => out.images = im,
         Err(why) => ctx.failed(format!("image: {why}")),
     }
@@ -61,7 +68,7 @@ fn embree(ctx: &mut CheckCtx, s: &CaseSurface, spec: &crate::spec::EmbreeSpec) -
 
 /// The error images of one surface, when the case has an `[image]` section: every ray
 /// method of the case (or the surface's defaults) that applies to it.
-fn images(case: &Case, s: &CaseSurface) -> Result<Vec<Image>, String> {
+fn images(case: &Case, s: &CaseSurface, select: &crate::checks::ctx::Select) -> Result<Vec<Image>, String> {
     let Some(spec) = &case.image else {
         return Ok(vec![]);
     };
@@ -69,6 +76,7 @@ fn images(case: &Case, s: &CaseSurface) -> Result<Vec<Image>, String> {
     let m = &s.model;
     let methods: Vec<Method> = crate::checks::rays::methods_for(m, &listed, &case.plugin_names)
         .into_iter()
+        .filter(|x| select.keeps(x))
         .filter(|x| {
             // Only methods that act on this surface: ask each on a trivial ray.
             let probe = Ray {

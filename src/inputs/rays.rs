@@ -47,14 +47,24 @@ fn ray(origin: Vector3<f64>, dir: Vector3<f64>) -> Ray {
     }
 }
 
-/// The rays of a ray sweep about the bounding sphere (c, r), tagged.
-pub fn sweep_rays(sw: &RaySweepSpec, c: Vector3<f64>, r: f64) -> Vec<(Ray, SweepTag)> {
+/// The rays of a ray sweep about the bounding sphere (c, R) of `m`, tagged. The grazing
+/// family grazes the surface itself: its impact parameter is b = b*(1 − 10^−k), where b* is
+/// the largest b at which the line c − 3R·u + b·w + s·u still meets the surface (the
+/// bounding radius R for a sphere; found by bisection on the certified root count
+/// otherwise), with the last hitting line (`tangent`) and one at b*(1 + 10⁻¹²) (`outside`).
+pub fn sweep_rays(sw: &RaySweepSpec, m: &Model) -> Vec<(Ray, SweepTag)> {
+    let (c, r) = (Vector3::from(m.bound.0), m.bound.1);
     let (u, w) = frame();
     let sweep = match sw.kind {
         RaySweep::Distance => Sweep::Ray(RaySweep::Distance, sw.target),
         RaySweep::Grazing => Sweep::Ray(RaySweep::Grazing, SweepTarget::Centre),
     };
     let tag = |at| SweepTag { sweep, at };
+    let graze = |b: f64| ray(c - u * (3.0 * r) + w * b, u);
+    let b_tan = match (sw.kind, &m.implicit) {
+        (RaySweep::Grazing, Some(imp)) if !matches!(imp, Implicit::Sphere { .. }) => grazing_bound(imp, r, &graze),
+        _ => Some(r),
+    };
     let mut out = vec![];
     for k in sw.exponents[0]..=sw.exponents[1] {
         let rk = match sw.kind {
@@ -66,19 +76,49 @@ pub fn sweep_rays(sw: &RaySweepSpec, c: Vector3<f64>, r: f64) -> Vec<(Ray, Sweep
                 };
                 ray(o, (aim - o).normalize())
             }
-            RaySweep::Grazing => {
-                let b = r * (1.0 - 10f64.powi(-k));
-                ray(c - u * (3.0 * r) + w * b, u)
-            }
+            RaySweep::Grazing => match b_tan {
+                Some(b) => graze(b * (1.0 - 10f64.powi(-k))),
+                None => continue,
+            },
         };
         out.push((rk, tag(SweepAt::K(k as f64))));
     }
-    if sw.kind == RaySweep::Grazing {
-        for (at, b) in [(SweepAt::Tangent, r), (SweepAt::Outside, r * (1.0 + 1e-12))] {
-            out.push((ray(c - u * (3.0 * r) + w * b, u), tag(at)));
+    if let (RaySweep::Grazing, Some(b)) = (sw.kind, b_tan) {
+        for (at, b) in [(SweepAt::Tangent, b), (SweepAt::Outside, b * (1.0 + 1e-12))] {
+            out.push((graze(b), tag(at)));
         }
     }
     out
+}
+
+/// The largest impact parameter b in (0, R] at which the line `graze(b)` meets the surface
+/// (by its certified root count), to the last bit; None when no line of the family meets it.
+fn grazing_bound(imp: &Implicit, r: f64, graze: &dyn Fn(f64) -> Ray) -> Option<f64> {
+    let hits = |b: f64| -> bool {
+        match crate::intersect::reference_roots(imp, &graze(b)) {
+            Ok(Some(t)) => !t.is_empty(),
+            // Not polynomial: a sign change of F within the bounding sphere's chord.
+            Ok(None) => !crate::intersect::dense_scan(imp, &graze(b), 6.0 * r, 4096).is_empty(),
+            Err(_) => false,
+        }
+    };
+    // A hitting b below R, from the top down (a torus line through the centre may miss).
+    let mut lo = (1..=64).map(|j| r * (1.0 - j as f64 / 64.0)).find(|b| hits(*b))?;
+    let mut hi = r;
+    if hits(hi) {
+        return Some(hi);
+    }
+    loop {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            return Some(lo);
+        }
+        if hits(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
 }
 
 /// The ray from c + B·from at c + B·to, its direction normalised in unit coordinates

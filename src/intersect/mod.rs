@@ -160,6 +160,26 @@ impl Method {
         }
     }
 
+    /// The plugin (`plugin:NAME`) whose code this method runs, as its solver or intersector.
+    pub fn plugin(&self) -> Option<&'static str> {
+        let name = match self {
+            Method::Implicit(s) | Method::ImplicitF64(s) | Method::TorusShifted(s) | Method::TorusCulled(s) => s.name(),
+            Method::External(x) => x.name(),
+            Method::Deformed(inner) => return inner.plugin(),
+            _ => return None,
+        };
+        name.starts_with("plugin:").then_some(name)
+    }
+
+    /// The external intersector this method calls (its hits are the intersector's own).
+    pub fn external(&self) -> Option<&'static dyn external::Intersector> {
+        match self {
+            Method::External(x) => Some(*x),
+            Method::Deformed(inner) => inner.external(),
+            _ => None,
+        }
+    }
+
     /// The lecture's label of the method: 3.2 parametric, 3.3 deformed, 3.1 otherwise.
     pub fn formula(&self) -> Formula {
         match self {
@@ -461,12 +481,14 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
             match external::hits(*x, s, ray) {
                 None => Err(na(method, "its shapes do not include this surface")),
                 Some(Err(e)) => Err(IntersectError::External { method: x.name().into(), why: e.to_string() }),
-                Some(Ok(ts)) => {
-                    if let Some(t) = ts.iter().find(|t| !t.is_finite()) {
-                        return Err(IntersectError::External { method: x.name().into(), why: format!("returned t = {t}") });
-                    }
-                    Ok(implicit_hits(s, ray, &ts))
-                }
+                // As returned: order, range and NaNs are the caller's to judge, not to repair.
+                Some(Ok(ts)) => Ok(ts
+                    .iter()
+                    .map(|&t| {
+                        let p = ray.at(t);
+                        Hit { t, point: p, normal: s.grad_analytic(&p) }
+                    })
+                    .collect()),
             }
         }
         Method::SphereTrace => {
@@ -521,6 +543,38 @@ pub fn sphere_trace(s: &Implicit, lipschitz: f64, ray: &Ray, scale: f64) -> Opti
         t += f / (lipschitz * speed);
     }
     None
+}
+
+/// The roots of F along the ray by a dense scan (non-polynomial F): `n` samples over
+/// [t_min, t_far], each sign change bisected to the last bit.
+pub fn dense_scan(s: &Implicit, ray: &Ray, t_far: f64, n: usize) -> Vec<f64> {
+    let t0 = if ray.t_min.is_finite() { ray.t_min } else { 0.0 };
+    let t1 = ray.t_max.min(t_far);
+    let f = |t: f64| s.value(&ray.at(t));
+    let mut out = vec![];
+    let mut prev = (t0, f(t0));
+    for i in 1..=n {
+        let t = t0 + (t1 - t0) * i as f64 / n as f64;
+        let v = f(t);
+        if (v > 0.0) != (prev.1 > 0.0) {
+            let (mut a, mut b) = (prev.0, t);
+            let sa = prev.1 > 0.0;
+            for _ in 0..200 {
+                let m = 0.5 * (a + b);
+                if m <= a || m >= b {
+                    break;
+                }
+                if (f(m) > 0.0) == sa {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            out.push(0.5 * (a + b));
+        }
+        prev = (t, v);
+    }
+    out
 }
 
 /// The certified reference t values (with multiplicity) for a polynomial implicit surface.

@@ -58,7 +58,7 @@ impl Loaded {
         let n = high_first.len() - 1;
         let (mut re, mut im) = (vec![f64::NAN; n.max(1)], vec![f64::NAN; n.max(1)]);
         // SAFETY: c has n + 1 entries, re and im n each, as the header says.
-        let k = unsafe { f(high_first.as_ptr(), n as i32, re.as_mut_ptr(), im.as_mut_ptr()) };
+        let k = super::fpenv::guarded(|| unsafe { f(high_first.as_ptr(), n as i32, re.as_mut_ptr(), im.as_mut_ptr()) });
         if k < 0 || k as usize > n {
             return Some(Err(k));
         }
@@ -70,7 +70,7 @@ impl Loaded {
         let f = self.intersect?;
         let mut t = vec![f64::NAN; max];
         // SAFETY: params holds the kind's parameters, t has max_hits entries.
-        let k = unsafe { f(kind, params.as_ptr(), o.as_ptr(), d.as_ptr(), t_min, t_max, t.as_mut_ptr(), max as i32) };
+        let k = super::fpenv::guarded(|| unsafe { f(kind, params.as_ptr(), o.as_ptr(), d.as_ptr(), t_min, t_max, t.as_mut_ptr(), max as i32) });
         if k < 0 || k as usize > max {
             return Some(Err(k));
         }
@@ -162,7 +162,11 @@ impl Solver for PluginSolver {
         match l.solve(&high) {
             None => Err(fail("it exports no surfbench_solve".into())),
             Some(Err(-1)) => Err(fail("it returned -1 (input not supported)".into())),
-            Some(Err(k)) => Err(fail(format!("it returned {k} roots for degree {}", c.len() - 1))),
+            Some(Err(k)) => {
+                let why = format!("returned {k} roots for degree {} (accepted: -1 or 0 to the degree)", c.len() - 1);
+                super::violation(why.clone());
+                Err(fail(why))
+            }
             Some(Ok(z)) => Ok(Roots::from_complex(&z)),
         }
     }
@@ -191,14 +195,19 @@ impl Intersector for PluginIntersector {
         let (o, d) = (ray.origin.into(), ray.dir.into());
         match l.intersect(shape.kind(), &shape.params(), o, d, ray.t_min, ray.t_max, MAX_HITS) {
             None => Err(ExternalError::Failed("it exports no surfbench_intersect".into())),
-            Some(Err(-1)) => Err(ExternalError::Unsupported(shape.kind())),
-            Some(Err(k)) => Err(ExternalError::Failed(format!("it returned {k} (accepted: -1 or 0 to {MAX_HITS})"))),
-            Some(Ok(t)) => {
-                if t.windows(2).any(|w| !(w[0] <= w[1])) {
-                    return Err(ExternalError::Failed(format!("its hits are not ascending: {t:?}")));
-                }
-                Ok(t)
+            // The probe saw this kind answered: −1 now is a broken promise, not "unsupported".
+            Some(Err(-1)) => {
+                let why = format!("returned -1 for kind {}, which it answered when probed", shape.kind());
+                super::violation(why.clone());
+                Err(ExternalError::Failed(why))
             }
+            Some(Err(k)) => {
+                let why = format!("returned {k} hits (accepted: -1 or 0 to max_hits = {MAX_HITS})");
+                super::violation(why.clone());
+                Err(ExternalError::Failed(why))
+            }
+            // As returned: order, range and NaNs are judged by the checks (contract rows).
+            Some(Ok(t)) => Ok(t),
         }
     }
 }

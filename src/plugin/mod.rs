@@ -10,6 +10,7 @@
 
 mod abi;
 mod batch;
+pub mod fpenv;
 
 pub use abi::{probe_here as abi_probe, Exports, Loaded, PluginIntersector, PluginSolver, ABI_VERSION};
 pub use batch::BatchPeer;
@@ -31,6 +32,23 @@ pub enum Source {
 pub struct PluginSpec {
     pub name: String,
     pub source: Source,
+}
+
+thread_local! {
+    /// The contract violations of this thread's plugin calls since the last
+    /// [`take_violations`] (FP environment changed, a count out of range).
+    static VIOLATIONS: std::cell::RefCell<Vec<String>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Record a violation of the plugin contract by the current call on this thread.
+pub fn violation(why: String) {
+    VIOLATIONS.with(|v| v.borrow_mut().push(why));
+}
+
+/// The violations recorded on this thread since the last call (the checks take them right
+/// after each plugin call, on the thread that made it).
+pub fn take_violations() -> Vec<String> {
+    VIOLATIONS.with(|v| std::mem::take(&mut *v.borrow_mut()))
 }
 
 static WORKER: OnceLock<PathBuf> = OnceLock::new();

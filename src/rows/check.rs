@@ -2,7 +2,7 @@
 
 use crate::rows::fields::{Input, Label, MethodId, Oracle, Subject, Value};
 use crate::rows::metric::{Metric, Pass};
-use crate::spec::names::SweepTag;
+use crate::spec::names::{Named, RayClass, Sweep, SweepAt, SweepTag};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 /// The columns of `checks.csv`, in order.
@@ -49,6 +49,7 @@ impl Check {
     /// The `input` column: the sweep tag, then the exact inputs.
     pub fn input_text(&self) -> String {
         match &self.sweep {
+            Some(SweepTag { sweep: Sweep::Class(c), .. }) => format!("class={};{}", c.name(), self.input),
             Some(t) => format!("sweep={t};{}", self.input),
             None => self.input.to_string(),
         }
@@ -102,6 +103,13 @@ impl<'de> Deserialize<'de> for Check {
         let (sweep, input) = match label {
             Label::Exercise(_) if r.input.is_empty() => (None, Input::None),
             Label::Exercise(_) => (None, Input::Text(r.input.clone())),
+            _ if r.input.starts_with("class=") => match r.input["class=".len()..].split_once(';') {
+                Some((c, rest)) if RayClass::parse(c).is_some() => {
+                    let class = RayClass::parse(c).map(|c| SweepTag { sweep: Sweep::Class(c), at: SweepAt::Drawn });
+                    (class, Input::read(rest))
+                }
+                _ => (None, Input::Text(r.input.clone())),
+            },
             _ => match r.input.strip_prefix("sweep=").and_then(|x| x.split_once(';')) {
                 Some((tag, rest)) => match tag.parse::<SweepTag>() {
                     Ok(t) if format!("sweep={t};{rest}") == r.input => (Some(t), Input::read(rest)),

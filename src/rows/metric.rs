@@ -29,6 +29,12 @@ pub enum Metric {
     Verdict,
     /// An Embree hit that disagrees beyond its bound away from the silhouette (1) or not (0).
     GenuineDisagreement,
+    /// Violations of the plugin contract in one call (a hit outside [t_min, t_max], hits
+    /// not ascending, a NaN, a count above max_hits, the FP environment changed): passes at 0.
+    Contract,
+    /// A ray class or sweep whose every ray misses the surface: its rows cannot fail, so
+    /// the family is a failure, never a pass.
+    Vacuous,
 }
 
 /// A row's judgement: pass, fail, or unconditioned — its tolerance is not finite (the
@@ -80,14 +86,14 @@ impl Metric {
     /// metric leaves the row unconditioned.
     pub fn judge(self, error: f64, tolerance: f64) -> Pass {
         match self {
-            Metric::Reference | Metric::Panic | Metric::GaveUp | Metric::NothingChecked => Pass::No,
+            Metric::Reference | Metric::Panic | Metric::GaveUp | Metric::NothingChecked | Metric::Vacuous => Pass::No,
             Metric::Nonzero => Pass::from(self.passes(error, tolerance)),
             _ if !tolerance.is_finite() => Pass::Unconditioned,
             _ => Pass::from(self.passes(error, tolerance)),
         }
     }
 
-    pub const ALL: [Metric; 13] = [
+    pub const ALL: [Metric; 15] = [
         Metric::Rel,
         Metric::Angle,
         Metric::Residual,
@@ -101,6 +107,8 @@ impl Metric {
         Metric::NothingChecked,
         Metric::Verdict,
         Metric::GenuineDisagreement,
+        Metric::Contract,
+        Metric::Vacuous,
     ];
 
     pub fn name(self) -> &'static str {
@@ -118,6 +126,8 @@ impl Metric {
             Metric::NothingChecked => "nothing-checked",
             Metric::Verdict => "verdict",
             Metric::GenuineDisagreement => "genuine-disagreement",
+            Metric::Contract => "contract",
+            Metric::Vacuous => "vacuous",
         }
     }
 
@@ -130,7 +140,7 @@ impl Metric {
     pub fn passes(self, error: f64, tolerance: f64) -> bool {
         match self {
             Metric::Nonzero => error > tolerance,
-            Metric::Reference | Metric::Panic | Metric::GaveUp | Metric::NothingChecked => false,
+            Metric::Reference | Metric::Panic | Metric::GaveUp | Metric::NothingChecked | Metric::Vacuous => false,
             _ => error <= tolerance,
         }
     }

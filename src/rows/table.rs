@@ -128,7 +128,7 @@ impl Group {
 /// Does an analysis read this row one by one (so it is kept whole)?
 pub fn kept(c: &Check) -> bool {
     c.pass == Pass::No
-        || c.sweep.is_some()
+        || c.sweep.is_some_and(|t| !t.sweep.is_class())
         || c.metric == Metric::Verdict
         || matches!(c.method, MethodId::Derivative(Method::Fd(_)))
 }

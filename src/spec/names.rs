@@ -124,6 +124,48 @@ impl Named for RaySweep {
     }
 }
 
+/// A class of the random rays (`[rays] classes`): `random = N` draws its rays from the
+/// classes in turn (ray i from class i mod |classes|), each tagged `class=<name>` in `input`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum RayClass {
+    /// An origin at three bounding radii, a unit direction aimed into the bounding sphere.
+    Outside,
+    /// The same with |d| = 2^k (k in ±30), a non-dyadic |d| = 10^x (x in ±8), or an
+    /// axis-aligned d whose other components are exact 0 or −0.
+    Scaled,
+    /// An origin inside the surface (F < 0), any direction.
+    Inside,
+    /// An origin on the surface, or ±1 ulp or ±10^−k·L (k = 1..15) from it along the normal,
+    /// aimed in or out (secondary rays).
+    Near,
+    /// t_min > 0 and a finite t_max ending before, at or just after a hit (shadow rays).
+    Segment,
+    /// Tangent to the surface itself at one of its points (for a torus also on the outer
+    /// and inner equators and the top circle).
+    Tangent,
+}
+
+impl Named for RayClass {
+    const ALL: &'static [RayClass] = &[
+        RayClass::Outside,
+        RayClass::Scaled,
+        RayClass::Inside,
+        RayClass::Near,
+        RayClass::Segment,
+        RayClass::Tangent,
+    ];
+    fn name(self) -> &'static str {
+        match self {
+            RayClass::Outside => "outside",
+            RayClass::Scaled => "scaled",
+            RayClass::Inside => "inside",
+            RayClass::Near => "near",
+            RayClass::Segment => "segment",
+            RayClass::Tangent => "tangent",
+        }
+    }
+}
+
 /// Where a distance sweep aims (`[[rays.sweep]] target`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum SweepTarget {
@@ -229,6 +271,15 @@ pub enum Sweep {
     Vary(VaryKind, VaryRay),
     /// A root-cluster sweep of the solver comparison.
     Cluster(ClusterSweep),
+    /// A class of the random rays (not a sweep: no parameter; tagged `class=<name>`).
+    Class(RayClass),
+}
+
+impl Sweep {
+    /// A ray class rather than a sweep with a parameter.
+    pub fn is_class(self) -> bool {
+        matches!(self, Sweep::Class(_))
+    }
 }
 
 impl std::fmt::Display for Sweep {
@@ -238,6 +289,7 @@ impl std::fmt::Display for Sweep {
             Sweep::Ray(k, _) => f.write_str(k.name()),
             Sweep::Vary(k, r) => write!(f, "{}-{}", k.name(), r.name()),
             Sweep::Cluster(c) => f.write_str(c.name()),
+            Sweep::Class(c) => write!(f, "class-{}", c.name()),
         }
     }
 }
@@ -253,6 +305,9 @@ impl std::str::FromStr for Sweep {
         }
         if let Some(c) = ClusterSweep::parse(s) {
             return Ok(Sweep::Cluster(c));
+        }
+        if let Some(c) = s.strip_prefix("class-").and_then(RayClass::parse) {
+            return Ok(Sweep::Class(c));
         }
         for k in VaryKind::ALL {
             if let Some(r) = s
@@ -276,6 +331,8 @@ pub enum SweepAt {
     Tangent,
     /// The grazing family's ray just outside.
     Outside,
+    /// A random ray of a class: no parameter.
+    Drawn,
 }
 
 impl SweepAt {
@@ -293,6 +350,7 @@ impl std::fmt::Display for SweepAt {
             SweepAt::K(k) => write!(f, "k={k}"),
             SweepAt::Tangent => f.write_str("tangent"),
             SweepAt::Outside => f.write_str("outside"),
+            SweepAt::Drawn => f.write_str("drawn"),
         }
     }
 }
@@ -318,6 +376,7 @@ impl std::str::FromStr for SweepTag {
         let at = match at {
             "tangent" => SweepAt::Tangent,
             "outside" => SweepAt::Outside,
+            "drawn" => SweepAt::Drawn,
             _ => SweepAt::K(
                 at.strip_prefix("k=")
                     .and_then(|k| k.parse().ok())

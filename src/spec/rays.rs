@@ -3,7 +3,7 @@
 use crate::intersect::{Method, Ray};
 use crate::numeric::hexfloat::Num;
 use crate::numeric::shown;
-use crate::spec::names::{Named, RaySweep, SweepTarget};
+use crate::spec::names::{Named, RayClass, RaySweep, SweepTarget};
 use crate::spec::schema::RaysFile;
 use nalgebra::Vector3;
 
@@ -27,8 +27,10 @@ pub struct RaySweepSpec {
 /// The `[rays]` section.
 #[derive(Debug, Clone)]
 pub struct RaySpec {
-    /// Seeded random rays aimed at each surface's bounding sphere.
+    /// Seeded random rays, drawn from `classes` in turn.
     pub random: usize,
+    /// The classes of the random rays (every class unless the case lists some).
+    pub classes: Vec<RayClass>,
     pub explicit: Vec<Ray>,
     /// Intersection methods; empty means each surface's defaults.
     pub methods: Vec<Method>,
@@ -43,6 +45,21 @@ pub fn rays(r: &RaysFile) -> Result<RaySpec, (String, String)> {
     if r.random > MAX_RAYS {
         return Err(("random".into(), format!("field `random` = {}: accepted is 0 to {MAX_RAYS}", r.random)));
     }
+    let classes = match &r.classes {
+        None => RayClass::ALL.to_vec(),
+        Some(v) if v.is_empty() => return Err(("classes".into(), format!("field `classes` is empty; accepted: a list of one or more of {}", RayClass::accepted()))),
+        Some(v) => {
+            let mut out = vec![];
+            for (i, c) in v.iter().enumerate() {
+                let k = RayClass::parse(c).ok_or_else(|| (format!("classes[{i}]"), format!("field `classes`: unknown ray class `{c}`; accepted: {}", RayClass::accepted())))?;
+                if out.contains(&k) {
+                    return Err((format!("classes[{i}]"), format!("field `classes`: the class `{c}` is listed twice; accepted: each class once")));
+                }
+                out.push(k);
+            }
+            out
+        }
+    };
     let mut methods = vec![];
     for (i, m) in r.methods.iter().enumerate() {
         methods.push(Method::parse(m).ok_or_else(|| {
@@ -100,6 +117,7 @@ pub fn rays(r: &RaysFile) -> Result<RaySpec, (String, String)> {
     }
     Ok(RaySpec {
         random: r.random,
+        classes,
         explicit,
         methods,
         t_min,

@@ -60,6 +60,8 @@ fn default_methods() -> Vec<String> {
 pub struct RaysFile {
     #[serde(default)]
     pub random: usize,
+    /// The classes the random rays are drawn from (default: all).
+    pub classes: Option<Vec<String>>,
     #[serde(default)]
     pub methods: Vec<String>,
     #[serde(default)]
