@@ -152,6 +152,23 @@ impl<'a> CheckCtx<'a> {
         });
     }
 
+    /// A failed row for one method of the item (a plugin whose worker crashed, hung or exited).
+    pub fn method_failed(&mut self, label: Label, method: &str, why: String) {
+        self.push(Measured {
+            label,
+            method: MethodId::named(method.to_string()),
+            oracle: Oracle::None,
+            sample: 0,
+            metric: Metric::Panic,
+            error: f64::INFINITY,
+            tolerance: 0.0,
+            value: Value::Text(format!("worker: {why}")),
+            reference: Value::text(""),
+            sweep: None,
+            input: Input::None,
+        });
+    }
+
     /// A row saying a bounded search or iteration gave up, with why.
     pub fn gave_up(&mut self, label: Label, why: String) {
         self.push(Measured {

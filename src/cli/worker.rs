@@ -1,26 +1,32 @@
-//! The hidden subcommands a plugin runs under (see `surfbench::run::worker`):
-//! `__probe LIB` prints what a library exports, as JSON; `__worker --case FILE --item K
-//! --seed S` runs one work item and prints its rows. Both run user code: they are children
-//! of `surfbench run`, so a crash ends only them.
+//! The hidden subcommands a plugin runs under (see `surfbench::run::worker`). Both answer
+//! on descriptor 3 (`plugin::child::WIRE_FD`), never on stdout, which is the plugin's own:
+//! `__probe LIB` loads a library and says what it exports; `__probe LIB --solve N` and
+//! `__probe LIB --intersect K` make one probe call each; `__worker --case FILE --item K
+//! --seed S [--method NAME]` runs one work item (or one plugin method of it). They run user
+//! code: they are children of `surfbench run`, so a crash ends only them.
 
 use std::ffi::OsString;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use surfbench::plugin::child::answer;
 
 /// Run a hidden subcommand if argv names one; its exit status.
 pub fn hidden(argv: &[OsString]) -> Option<u8> {
     match argv.get(1)?.to_str()? {
-        "__probe" => Some(probe(argv.get(2)?)),
+        "__probe" => Some(probe(&argv[2..])),
         "__worker" => Some(worker(&argv[2..])),
         _ => None,
     }
 }
 
-fn probe(lib: &OsString) -> u8 {
-    match surfbench::plugin::abi_probe(std::path::Path::new(lib)) {
-        Ok(ex) => {
-            println!("{}", serde_json::to_string(&ex).unwrap_or_default());
-            0
-        }
+fn reply(r: Result<String, String>) -> u8 {
+    match r {
+        Ok(json) => match answer(json.as_bytes()) {
+            Ok(()) => 0,
+            Err(e) => {
+                eprintln!("cannot answer on descriptor 3: {e}");
+                2
+            }
+        },
         Err(e) => {
             eprintln!("{e}");
             2
@@ -28,8 +34,33 @@ fn probe(lib: &OsString) -> u8 {
     }
 }
 
+fn probe(args: &[OsString]) -> u8 {
+    use surfbench::plugin::{probe_intersect, probe_load, probe_solve, Loaded};
+    let Some(lib) = args.first().map(Path::new) else {
+        eprintln!("__probe: usage: __probe LIB [--solve N | --intersect K]");
+        return 2;
+    };
+    let what = args.get(1).and_then(|s| s.to_str());
+    let k: Option<i64> = args.get(2).and_then(|s| s.to_str()).and_then(|s| s.parse().ok());
+    reply((|| -> Result<String, String> {
+        let json = |v: Result<String, serde_json::Error>| v.map_err(|e| e.to_string());
+        match (what, k) {
+            (None, _) => json(serde_json::to_string(&probe_load(lib)?)),
+            (Some("--solve"), Some(n)) if n > 0 => {
+                let l = Loaded::open(lib)?;
+                json(serde_json::to_string(&probe_solve(&l, n as usize).ok_or("no surfbench_solve")?))
+            }
+            (Some("--intersect"), Some(k)) => {
+                let l = Loaded::open(lib)?;
+                json(serde_json::to_string(&probe_intersect(&l, k as i32).ok_or("no surfbench_intersect, or no such kind")?))
+            }
+            _ => Err("__probe: usage: __probe LIB [--solve N | --intersect K]".into()),
+        }
+    })())
+}
+
 fn worker(args: &[OsString]) -> u8 {
-    let (mut case, mut item, mut seed) = (None, None, 0u64);
+    let (mut case, mut item, mut seed, mut method) = (None, None, 0u64, None);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let v = it.next().and_then(|v| v.to_str().map(str::to_string));
@@ -37,8 +68,9 @@ fn worker(args: &[OsString]) -> u8 {
             (Some("--case"), Some(v)) => case = Some(PathBuf::from(v)),
             (Some("--item"), Some(v)) => item = v.parse::<usize>().ok(),
             (Some("--seed"), Some(v)) => seed = v.parse().unwrap_or(0),
+            (Some("--method"), Some(v)) => method = Some(v),
             _ => {
-                eprintln!("__worker: usage: __worker --case FILE --item K --seed S");
+                eprintln!("__worker: usage: __worker --case FILE --item K --seed S [--method NAME]");
                 return 2;
             }
         }
@@ -47,18 +79,5 @@ fn worker(args: &[OsString]) -> u8 {
         eprintln!("__worker: --case and --item are required");
         return 2;
     };
-    match surfbench::run::worker::serve(&case, item, seed) {
-        Ok(json) => {
-            use std::io::Write;
-            let mut o = std::io::stdout().lock();
-            if o.write_all(json.as_bytes()).and_then(|_| o.flush()).is_err() {
-                return 2;
-            }
-            0
-        }
-        Err(e) => {
-            eprintln!("{e}");
-            2
-        }
-    }
+    reply(surfbench::run::worker::serve(&case, item, seed, method))
 }

@@ -25,6 +25,10 @@ pub struct Exports {
     pub degrees: Vec<usize>,
     /// Kinds 1–4 its `surfbench_intersect` accepts.
     pub kinds: Vec<i32>,
+    /// The degrees and kinds on which the probe crashed or hung (each also in `degrees` or
+    /// `kinds`: the plugin runs where a case asks, and those items fail naming the signal).
+    #[serde(default)]
+    pub crashed: Vec<String>,
 }
 
 /// A loaded library and its entry points.
@@ -79,51 +83,135 @@ impl Loaded {
     }
 }
 
+/// The degrees the probe tries.
+pub const PROBE_DEGREES: std::ops::RangeInclusive<usize> = 1..=10;
+
+/// The kinds the probe tries.
+pub const PROBE_KINDS: [i32; 4] = [1, 2, 3, 4];
+
+/// Π (x − k/2), k = 1..n, highest power first: distinct real roots 1/2, 1, …, n/2.
+fn probe_poly(n: usize) -> Vec<f64> {
+    let mut c = vec![1.0];
+    for k in 1..=n {
+        let r = k as f64 / 2.0;
+        let mut next = vec![0.0; c.len() + 1];
+        for (i, a) in c.iter().enumerate() {
+            next[i] += a;
+            next[i + 1] -= a * r;
+        }
+        c = next;
+    }
+    c
+}
+
+/// The shape of a kind the probe tries, met by the probe ray (0, 0, 5) + t (0, 0, −1).
+fn probe_shape(kind: i32) -> Option<Shape> {
+    Some(match kind {
+        1 => Shape::Sphere { center: [0.0; 3], r: 1.0 },
+        2 => Shape::Torus { major: 1.0, minor: 0.25 },
+        3 => Shape::Ellipsoid { a: 1.0, b: 1.0, c: 1.0 },
+        4 => Shape::Quadric { k: [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0] },
+        _ => return None,
+    })
+}
+
+/// One probe call as the plugin answered it: the count it returned and the values it wrote
+/// (as bits, so that a NaN crosses the JSON of a probe child).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ProbeCall {
+    pub count: i32,
+    pub values: Vec<(u64, u64)>,
+}
+
+/// Call `surfbench_solve` on the probe polynomial of degree n.
+pub fn probe_solve(l: &Loaded, n: usize) -> Option<ProbeCall> {
+    let f = l.solve?;
+    let c = probe_poly(n);
+    let (mut re, mut im) = (vec![f64::NAN; n], vec![f64::NAN; n]);
+    // SAFETY: c has n + 1 entries, re and im n each, as the header says.
+    let count = super::fpenv::guarded(|| unsafe { f(c.as_ptr(), n as i32, re.as_mut_ptr(), im.as_mut_ptr()) });
+    let k = (count.max(0) as usize).min(n);
+    Some(ProbeCall { count, values: (0..k).map(|i| (re[i].to_bits(), im[i].to_bits())).collect() })
+}
+
+/// Hits the probe allows (the run's own limit).
+const PROBE_MAX_HITS: usize = MAX_HITS;
+
+/// Call `surfbench_intersect` on the probe shape of `kind` and the probe ray.
+pub fn probe_intersect(l: &Loaded, kind: i32) -> Option<ProbeCall> {
+    let f = l.intersect?;
+    let s = probe_shape(kind)?;
+    let mut t = vec![f64::NAN; PROBE_MAX_HITS];
+    let (o, d) = ([0.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
+    // SAFETY: params holds the kind's parameters, t has max_hits entries.
+    let count = super::fpenv::guarded(|| unsafe { f(kind, s.params().as_ptr(), o.as_ptr(), d.as_ptr(), 0.0, f64::INFINITY, t.as_mut_ptr(), PROBE_MAX_HITS as i32) });
+    let k = (count.max(0) as usize).min(PROBE_MAX_HITS);
+    Some(ProbeCall { count, values: t[..k].iter().map(|x| (x.to_bits(), 0)).collect() })
+}
+
+/// What a probe call says of a degree: Ok(true) answered, Ok(false) not supported (−1),
+/// Err naming what broke the header's contract.
+pub fn judge_solve(n: usize, c: &ProbeCall) -> Result<bool, String> {
+    match c.count {
+        -1 => Ok(false),
+        k if k < -1 || k as usize > n => Err(format!("returned {k} for degree {n} (accepted: -1, or 0 to {n} roots)")),
+        _ => match c.values.iter().map(|(r, i)| (f64::from_bits(*r), f64::from_bits(*i))).find(|(r, i)| !r.is_finite() || !i.is_finite()) {
+            Some((r, i)) => Err(format!("wrote the root {r}{i:+}i for degree {n} (accepted: finite values)")),
+            None => Ok(true),
+        },
+    }
+}
+
+/// What a probe call says of a kind (the ray's range is [0, ∞)).
+pub fn judge_intersect(kind: i32, c: &ProbeCall) -> Result<bool, String> {
+    let t: Vec<f64> = c.values.iter().map(|(b, _)| f64::from_bits(*b)).collect();
+    match c.count {
+        -1 => Ok(false),
+        k if k < -1 || k as usize > PROBE_MAX_HITS => Err(format!("returned {k} hits for kind {kind} (accepted: -1, or 0 to max_hits = {PROBE_MAX_HITS})")),
+        _ if t.iter().any(|x| !(*x >= 0.0 && x.is_finite())) => Err(format!("returned the hits {t:?} for kind {kind} on a ray with t_min = 0, t_max = inf (accepted: finite t in [t_min, t_max])")),
+        _ if t.windows(2).any(|w| w[0] > w[1]) => Err(format!("returned the hits {t:?} for kind {kind}, not ascending")),
+        _ => Ok(true),
+    }
+}
+
 /// Probe in this process: load, read the ABI version, and try each degree and kind once.
+/// A broken answer refuses the library.
 pub fn probe_here(path: &Path) -> Result<Exports, String> {
+    let mut ex = probe_load(path)?;
+    if ex.abi != super::ABI_VERSION {
+        return Ok(ex);
+    }
+    let l = Loaded::open(path)?;
+    for n in PROBE_DEGREES {
+        if let Some(c) = probe_solve(&l, n) {
+            if judge_solve(n, &c).map_err(|e| format!("surfbench_solve {e}"))? {
+                ex.degrees.push(n);
+            }
+        }
+    }
+    for k in PROBE_KINDS {
+        if let Some(c) = probe_intersect(&l, k) {
+            if judge_intersect(k, &c).map_err(|e| format!("surfbench_intersect {e}"))? {
+                ex.kinds.push(k);
+            }
+        }
+    }
+    Ok(ex)
+}
+
+/// Load a library and read its ABI version and entry points; nothing else is called.
+pub fn probe_load(path: &Path) -> Result<Exports, String> {
     let l = Loaded::open(path)?;
     // SAFETY: the ABI function takes nothing and returns an int.
-    let abi = unsafe { (l.abi)() };
-    let mut ex = Exports {
+    let abi = super::fpenv::guarded(|| unsafe { (l.abi)() });
+    Ok(Exports {
         abi,
         solve: l.solve.is_some(),
         intersect: l.intersect.is_some(),
         degrees: vec![],
         kinds: vec![],
-    };
-    if abi != super::ABI_VERSION {
-        return Ok(ex);
-    }
-    for n in 1..=10usize {
-        // Π (x − k/2), k = 1..n: distinct real roots.
-        let mut c = vec![1.0];
-        for k in 1..=n {
-            let r = k as f64 / 2.0;
-            let mut next = vec![0.0; c.len() + 1];
-            for (i, a) in c.iter().enumerate() {
-                next[i] += a;
-                next[i + 1] -= a * r;
-            }
-            c = next;
-        }
-        if let Some(Ok(_)) = l.solve(&c) {
-            ex.degrees.push(n);
-        }
-    }
-    let shapes = [
-        Shape::Sphere { center: [0.0; 3], r: 1.0 },
-        Shape::Torus { major: 1.0, minor: 0.25 },
-        Shape::Ellipsoid { a: 1.0, b: 1.0, c: 1.0 },
-        Shape::Quadric {
-            k: [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0],
-        },
-    ];
-    for s in shapes {
-        if let Some(Ok(_)) = l.intersect(s.kind(), &s.params(), [0.0, 0.0, 5.0], [0.0, 0.0, -1.0], 0.0, f64::INFINITY, 16) {
-            ex.kinds.push(s.kind());
-        }
-    }
-    Ok(ex)
+        crashed: vec![],
+    })
 }
 
 fn load<'a>(cell: &'a OnceLock<Result<Loaded, String>>, lib: &Path) -> Result<&'a Loaded, String> {

@@ -10,9 +10,10 @@
 
 mod abi;
 mod batch;
+pub mod child;
 pub mod fpenv;
 
-pub use abi::{probe_here as abi_probe, Exports, Loaded, PluginIntersector, PluginSolver, ABI_VERSION};
+pub use abi::{judge_intersect, judge_solve, probe_here as abi_probe, probe_intersect, probe_load, probe_solve, Exports, Loaded, PluginIntersector, PluginSolver, ProbeCall, ABI_VERSION, PROBE_DEGREES, PROBE_KINDS};
 pub use batch::BatchPeer;
 
 use std::path::{Path, PathBuf};
@@ -84,25 +85,63 @@ pub fn signal_name(sig: i32) -> String {
     }
 }
 
-/// Probe a library: in a child process when a worker is set, else here.
+/// Seconds each probe child may take (loading the library, or one probe call).
+pub const PROBE_TIMEOUT: f64 = 10.0;
+
+/// Probe a library: in child processes when a worker is set (one to load it, then one per
+/// degree and kind, so a crash or hang on one costs only that one), else here.
 pub fn probe(lib: &Path) -> Result<Exports, String> {
     let Some(exe) = worker() else {
         return abi::probe_here(lib);
     };
-    let out = std::process::Command::new(exe)
-        .arg("__probe")
-        .arg(lib)
-        .stdin(std::process::Stdio::null())
-        .output()
-        .map_err(|e| format!("cannot start the probe ({}): {e}", exe.display()))?;
-    if out.status.success() {
-        return serde_json::from_slice(&out.stdout).map_err(|e| format!("the probe's answer is not readable: {e}"));
+    let timeout = std::time::Duration::from_secs_f64(PROBE_TIMEOUT);
+    let call = |extra: &[&str]| -> Result<Vec<u8>, String> {
+        let mut args: Vec<&std::ffi::OsStr> = vec!["__probe".as_ref(), lib.as_os_str()];
+        args.extend(extra.iter().map(|s| std::ffi::OsStr::new(*s)));
+        let f = child::run(exe, &args, timeout).map_err(|e| format!("the probe {e}"))?;
+        match f.failure("the probe") {
+            Some(why) => Err(why),
+            None => Ok(f.wire),
+        }
+    };
+    let mut ex: Exports = serde_json::from_slice(&call(&[]).map_err(|e| format!("{e} while loading the library"))?).map_err(|e| format!("the probe's answer is not readable: {e}"))?;
+    if ex.abi != ABI_VERSION {
+        return Ok(ex);
     }
-    use std::os::unix::process::ExitStatusExt;
-    if let Some(sig) = out.status.signal() {
-        return Err(format!("the library crashed while probed ({})", signal_name(sig)));
+    let (solve, intersect) = (ex.solve, ex.intersect);
+    let mut crashed = vec![];
+    let mut each = |what: &str, k: String, judge: &dyn Fn(&ProbeCall) -> Result<bool, String>| -> Result<bool, String> {
+        match call(&[what, &k]) {
+            Err(why) => {
+                crashed.push(format!("{} {k}: {why}", if what == "--solve" { "degree" } else { "kind" }));
+                Ok(true)
+            }
+            Ok(w) => {
+                let c: ProbeCall = serde_json::from_slice(&w).map_err(|e| format!("the probe's answer is not readable: {e}"))?;
+                judge(&c)
+            }
+        }
+    };
+    let mut degrees = vec![];
+    let mut kinds = vec![];
+    if solve {
+        for n in PROBE_DEGREES {
+            if each("--solve", n.to_string(), &|c| judge_solve(n, c).map_err(|e| format!("surfbench_solve {e}")))? {
+                degrees.push(n);
+            }
+        }
     }
-    Err(String::from_utf8_lossy(&out.stderr).trim().to_string())
+    if intersect {
+        for k in PROBE_KINDS {
+            if each("--intersect", k.to_string(), &|c| judge_intersect(k, c).map_err(|e| format!("surfbench_intersect {e}")))? {
+                kinds.push(k);
+            }
+        }
+    }
+    ex.degrees = degrees;
+    ex.kinds = kinds;
+    ex.crashed = crashed;
+    Ok(ex)
 }
 
 /// Register a case's plugin: probe it and add its solver and/or intersector under

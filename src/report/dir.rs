@@ -121,6 +121,7 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis, hist: Option<&crate::histo
         std::fs::write(dir.join("compare.md"), crate::report::markdown::render(&crate::report::sections::compare_doc(base, &dir.display().to_string(), regs)))?;
     }
     write_csv(&dir.join("embree.csv"), &r.embree, &EMBREE_COLUMNS)?;
+    write_csv(&dir.join("plugins.csv"), &r.plugin_output, &crate::rows::PLUGIN_OUTPUT_COLUMNS)?;
     write_csv(&dir.join("pareto.csv"), &a.pareto, &crate::analysis::pareto::COLUMNS)?;
     write_csv(&dir.join("sweeps.csv"), &a.sweeps, &crate::analysis::sweeps::SWEEP_COLUMNS)?;
     write_images(dir, &r.images)?;
@@ -201,5 +202,7 @@ pub fn read(dir: &Path) -> anyhow::Result<Results> {
         solvers: read_csv::<SolverRow>(&dir.join("solvers.csv"))?,
         embree: read_csv::<EmbreeRow>(&dir.join("embree.csv"))?,
         images: read_images(dir)?,
+        // Older shards have no plugins.csv.
+        plugin_output: if dir.join("plugins.csv").exists() { read_csv(&dir.join("plugins.csv"))? } else { vec![] },
     })
 }

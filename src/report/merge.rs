@@ -91,6 +91,7 @@ pub fn merge(dirs: &[PathBuf], spool: Option<&std::path::Path>) -> Result<Result
         let r = &parts[*p];
         let subject = it.subject();
         let (case, surface) = (it.case.as_str(), subject.to_string());
+        out.plugin_output.extend(r.plugin_output.iter().filter(|o| o.item == it.label()).cloned());
         // A shard holds its items' rows item after item, in item order.
         while let Some((_, row)) = rows[*p].next_if(|(_, row)| row.as_ref().map_or(true, |c| c.case == case && c.subject == subject)) {
             out.checks.push(row?);

@@ -45,7 +45,29 @@ pub struct Results {
     pub solvers: Vec<solver::SolverRow>,
     pub embree: Vec<embree::EmbreeRow>,
     pub images: Vec<image::Image>,
+    /// What plugins printed to stdout and stderr (`plugins.csv`).
+    pub plugin_output: Vec<PluginOutput>,
 }
+
+/// What a plugin printed during one work item: the first bytes of its stdout or stderr
+/// (a row of `plugins.csv`).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PluginOutput {
+    pub case: String,
+    /// The work item (`case/surface`, `case/solvers`).
+    pub item: String,
+    /// The plugin method that ran (empty: every plugin of a `[solvers]` item).
+    pub method: String,
+    /// `stdout` or `stderr`.
+    pub stream: String,
+    /// Bytes written in all.
+    pub bytes: u64,
+    /// The first 4 KiB, as text.
+    pub text: String,
+}
+
+/// The columns of `plugins.csv`.
+pub const PLUGIN_OUTPUT_COLUMNS: [&str; 6] = ["case", "item", "method", "stream", "bytes", "text"];
 
 /// A case of a run, by name and file.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]

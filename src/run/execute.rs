@@ -3,8 +3,9 @@
 //! writes its check rows to its own part file as it makes them (memory stays flat in the
 //! number of rays); only the digests come back ([`crate::rows::CheckTable`]).
 
+use crate::checks::ctx::Select;
 use crate::checks::CheckCtx;
-use crate::rows::{CheckTable, Results, Subject, TimingRow, WorkItem};
+use crate::rows::{CheckTable, Label, PluginOutput, Results, Subject, TimingRow, WorkItem};
 use std::path::{Path, PathBuf};
 use crate::run::plan::Job;
 use rayon::prelude::*;
@@ -18,6 +19,8 @@ pub struct Output {
     pub solvers: Vec<crate::rows::solver::SolverRow>,
     pub embree: Vec<crate::rows::embree::EmbreeRow>,
     pub images: Vec<crate::rows::image::Image>,
+    /// What plugins printed.
+    pub plugin_output: Vec<PluginOutput>,
 }
 
 fn panic_text(e: Box<dyn std::any::Any + Send>) -> String {
@@ -56,30 +59,88 @@ fn context<'a>(case: &'a crate::spec::Case, subject: Subject, seed: u64, spool: 
     }
 }
 
-/// Run a job of a case with plugins in a worker process (when one is set); a worker that
-/// crashes or times out leaves one failed row naming what happened.
+/// The plugin methods a surface of a case runs (`plugin:NAME`, `implicit/plugin:NAME`, …).
+fn plugin_methods(case: &crate::spec::Case, s: &crate::spec::CaseSurface) -> Vec<String> {
+    let Some(r) = &case.rays else { return vec![] };
+    crate::checks::rays::methods_for(&s.model, &r.methods, &case.plugin_names).into_iter().filter(|m| m.plugin().is_some()).map(|m| m.name()).collect()
+}
+
+/// What a plugin printed, as rows of `plugins.csv`.
+fn said_rows(item: &WorkItem, method: &str, said: &crate::run::worker::Said) -> Vec<PluginOutput> {
+    [("stdout", &said.stdout), ("stderr", &said.stderr)]
+        .into_iter()
+        .filter(|(_, c)| c.bytes > 0)
+        .map(|(stream, c)| PluginOutput { case: item.case.clone(), item: item.label(), method: method.to_string(), stream: stream.into(), bytes: c.bytes, text: c.text() })
+        .collect()
+}
+
+/// Run a job of a case with plugins so that plugin code never runs in this process: a
+/// surface's built-in checks here, each of its plugin methods in a worker of its own; a
+/// `[solvers]` item in one worker, rerun here without the plugin solvers if that worker
+/// fails. A worker that crashes, hangs or exits costs only the plugin method(s) it ran:
+/// each gets a failed row saying what happened.
 fn isolated(item: &WorkItem, job: Job, seed: u64, timeout: std::time::Duration, spool: Option<&Path>) -> Output {
     let case = case_of(&job);
     let Some(exe) = crate::plugin::worker().filter(|_| !case.plugins.is_empty()) else {
-        return one(item, job, seed, spool);
+        return one(item, job, seed, spool, &Select::All);
     };
-    let mut ctx = context(case, item.subject(), seed, spool, item);
-    match crate::run::worker::call(exe, &case.file, local_index(&job), seed, timeout) {
-        Ok((rows, mut o)) => {
-            ctx.extend(rows);
-            o.checks = ctx.rows();
-            o
+    let k = local_index(&job);
+    match job {
+        Job::Surface(c, s) => {
+            let methods = plugin_methods(c, s);
+            let mut out = one(item, job, seed, spool, &Select::BuiltIn);
+            for m in methods {
+                let (r, said) = crate::run::worker::call(exe, &case.file, k, seed, timeout, Some(&m));
+                out.plugin_output.extend(said_rows(item, &m, &said));
+                match r {
+                    Ok((rows, o)) => {
+                        rows.into_iter().for_each(|c| out.checks.push(c));
+                        out.timings.extend(o.timings);
+                    }
+                    Err(why) => {
+                        let mut ctx = CheckCtx::new(case, item.subject(), seed);
+                        let label = crate::intersect::Method::parse(&m).map_or(Label::Run, |x| Label::Formula(x.formula()));
+                        ctx.method_failed(label, &m, why);
+                        ctx.rows().all().unwrap_or_default().iter().for_each(|c| out.checks.push(c.clone()));
+                    }
+                }
+            }
+            out.checks.finish();
+            out
         }
-        Err(why) => {
-            ctx.failed_with("worker", why);
-            Output { checks: ctx.rows(), ..Output::default() }
+        Job::Solvers(..) => {
+            let (r, said) = crate::run::worker::call(exe, &case.file, k, seed, timeout, None);
+            let mut ctx = context(case, item.subject(), seed, spool, item);
+            let logs = said_rows(item, "", &said);
+            match r {
+                Ok((rows, mut o)) => {
+                    ctx.extend(rows);
+                    o.checks = ctx.rows();
+                    o.plugin_output = logs;
+                    o
+                }
+                Err(why) => {
+                    drop(ctx);
+                    let mut o = one(item, job, seed, spool, &Select::BuiltIn);
+                    let mut ctx = CheckCtx::new(case, item.subject(), seed);
+                    for p in &case.plugin_names {
+                        ctx.method_failed(Label::Run, &format!("plugin:{p}"), format!("{why}; the built-in solvers were rerun without the plugins"));
+                    }
+                    ctx.rows().all().unwrap_or_default().iter().for_each(|c| o.checks.push(c.clone()));
+                    o.checks.finish();
+                    o.plugin_output = logs;
+                    o
+                }
+            }
         }
+        Job::Exercises(_) => one(item, job, seed, spool, &Select::All),
     }
 }
 
 /// Run one job; a panic anywhere in it leaves one failed row for the item. With `spool`, the
 /// rows go to the item's part file there.
-pub fn one(item: &WorkItem, job: Job, seed: u64, spool: Option<&Path>) -> Output {
+/// `select` says which intersection methods (and solvers) run.
+pub fn one(item: &WorkItem, job: Job, seed: u64, spool: Option<&Path>, select: &Select) -> Output {
     let (case, subject) = match &job {
         Job::Surface(c, s) => (*c, Subject::Surface(s.name.clone())),
         Job::Exercises(c) => (*c, Subject::Exercises),
@@ -88,6 +149,7 @@ pub fn one(item: &WorkItem, job: Job, seed: u64, spool: Option<&Path>) -> Output
     debug_assert_eq!(item.case, case.name);
     let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         let mut ctx = context(case, subject.clone(), seed, spool, item);
+        ctx.select = select.clone();
         let mut out = Output::default();
         match job {
             Job::Surface(case, s) => {
@@ -101,7 +163,8 @@ pub fn one(item: &WorkItem, job: Job, seed: u64, spool: Option<&Path>) -> Output
                 for &sw in &spec.sweeps {
                     crate::checks::clusters::cluster_checks(&mut ctx, sw);
                 }
-                out.solvers = crate::checks::solvers::table(&spec.families, spec.count, ctx.seed, &crate::solver::for_case(&case.plugin_names));
+                let plugins: &[String] = if *select == Select::BuiltIn { &[] } else { &case.plugin_names };
+                out.solvers = crate::checks::solvers::table(&spec.families, spec.count, ctx.seed, &crate::solver::for_case(plugins));
                 for r in out.solvers.iter_mut() {
                     r.case = case.name.clone();
                 }
@@ -142,6 +205,7 @@ pub fn execute(jobs: Vec<(WorkItem, Job)>, seed: u64, timeout: std::time::Durati
         r.solvers.extend(o.solvers);
         r.embree.extend(o.embree);
         r.images.extend(o.images);
+        r.plugin_output.extend(o.plugin_output);
     }
     r
 }

@@ -1,15 +1,15 @@
 //! Work items of cases with plugins run in a worker: this executable re-run as
 //! `__worker --case FILE --item K --seed S` (K: the item's position among its case's items).
 //! The worker loads the case, runs the item exactly as the parent would (the same code and
-//! timing loops), and prints its rows as JSON on stdout. The parent waits at most the
-//! plugin timeout; a worker that crashes, hangs or answers garbage costs that item only: it
-//! becomes a failed row that says what happened (the signal, the timeout).
+//! timing loops), and writes its rows as JSON on descriptor 3 (its stdout and stderr are the
+//! plugin's, captured). The parent waits at most the plugin timeout; a worker that crashes,
+//! hangs, exits or answers garbage costs only the plugin method it ran: that becomes a
+//! failed row that says what happened (the signal, the timeout).
 
 use crate::rows::image::{Image, ImageRow};
 use serde::{Deserialize, Serialize};
-use std::io::Read;
 use std::path::Path;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// The rows of one item, as they cross the pipe: each table as its CSV text.
 #[derive(Serialize, Deserialize, Default)]
@@ -74,66 +74,47 @@ impl Wire {
             solvers: csv_rows(&self.solvers)?,
             embree: csv_rows(&self.embree)?,
             images,
+            plugin_output: vec![],
         }))
     }
 }
 
-/// The worker's side: load the case, run its K-th item, return the JSON to print.
-pub fn serve(case_file: &Path, k: usize, seed: u64) -> Result<String, String> {
+/// The worker's side: load the case, run its K-th item (only the plugin method `method`
+/// when given, else only its built-in methods' rows are left to the parent), return the
+/// JSON of its rows.
+pub fn serve(case_file: &Path, k: usize, seed: u64, method: Option<String>) -> Result<String, String> {
     let case = crate::spec::load(case_file).map_err(|e| e.to_string())?;
     let cases = [case];
     let (item, job) = super::plan::all(&cases).into_iter().nth(k).ok_or_else(|| format!("{} has no work item {k}", case_file.display()))?;
-    let out = super::execute::one(&item, job, seed, None);
+    let select = method.map_or(crate::checks::ctx::Select::All, crate::checks::ctx::Select::Only);
+    let out = super::execute::one(&item, job, seed, None, &select);
     serde_json::to_string(&Wire::pack(&out)?).map_err(|e| e.to_string())
 }
 
-/// The parent's side: run item K of `case_file` in a worker; its check rows and the rest of
-/// its output, or Err saying why it gave none.
-pub fn call(exe: &Path, case_file: &Path, k: usize, seed: u64, timeout: Duration) -> Result<(Vec<crate::rows::Check>, super::execute::Output), String> {
-    use std::os::unix::process::ExitStatusExt;
-    let mut child = std::process::Command::new(exe)
-        .arg("__worker")
-        .arg("--case")
-        .arg(case_file)
-        .args(["--item", &k.to_string(), "--seed", &seed.to_string()])
-        .stdin(std::process::Stdio::null())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .map_err(|e| format!("cannot start the plugin worker ({}): {e}", exe.display()))?;
-    let mut stdout = child.stdout.take().ok_or("no stdout")?;
-    let mut stderr = child.stderr.take().ok_or("no stderr")?;
-    let reader = std::thread::spawn(move || {
-        let mut v = vec![];
-        let _ = stdout.read_to_end(&mut v);
-        v
-    });
-    let err_reader = std::thread::spawn(move || {
-        let mut v = vec![];
-        let _ = stderr.read_to_end(&mut v);
-        v
-    });
-    let start = Instant::now();
-    let status = loop {
-        if let Some(s) = child.try_wait().map_err(|e| e.to_string())? {
-            break s;
-        }
-        if start.elapsed() > timeout {
-            let _ = child.kill();
-            let _ = child.wait();
-            return Err(format!("the plugin worker did not finish within the plugin timeout of {} s and was killed", timeout.as_secs_f64()));
-        }
-        std::thread::sleep(Duration::from_millis(5));
+/// What a worker printed to its stdout and stderr (the plugin's own output).
+#[derive(Debug, Clone, Default)]
+pub struct Said {
+    pub stdout: crate::plugin::child::Captured,
+    pub stderr: crate::plugin::child::Captured,
+}
+
+/// The parent's side: run item K of `case_file` (or its plugin method `method` alone) in a
+/// worker; its check rows and the rest of its output, or Err saying why it gave none, with
+/// what the worker printed either way.
+pub fn call(exe: &Path, case_file: &Path, k: usize, seed: u64, timeout: Duration, method: Option<&str>) -> (Result<(Vec<crate::rows::Check>, super::execute::Output), String>, Said) {
+    let (k, seed) = (k.to_string(), seed.to_string());
+    let mut args: Vec<&std::ffi::OsStr> = vec!["__worker".as_ref(), "--case".as_ref(), case_file.as_os_str(), "--item".as_ref(), k.as_ref(), "--seed".as_ref(), seed.as_ref()];
+    if let Some(m) = method {
+        args.extend(["--method".as_ref(), std::ffi::OsStr::new(m)]);
+    }
+    let f = match crate::plugin::child::run(exe, &args, timeout) {
+        Ok(f) => f,
+        Err(e) => return (Err(format!("the plugin worker {e}")), Said::default()),
     };
-    let out = reader.join().unwrap_or_default();
-    let err = err_reader.join().unwrap_or_default();
-    if let Some(sig) = status.signal() {
-        return Err(format!("the plugin worker died of {} (a crash in plugin code)", crate::plugin::signal_name(sig)));
+    let said = Said { stdout: f.stdout.clone(), stderr: f.stderr.clone() };
+    if let Some(why) = f.failure("the plugin worker") {
+        return (Err(why), said);
     }
-    if !status.success() {
-        let last = String::from_utf8_lossy(&err).lines().last().unwrap_or("").to_string();
-        return Err(format!("the plugin worker exited with {status}: {last}"));
-    }
-    let wire: Wire = serde_json::from_slice(&out).map_err(|e| format!("the plugin worker's answer is not readable: {e}"))?;
-    wire.unpack()
+    let r = serde_json::from_slice::<Wire>(&f.wire).map_err(|e| format!("the plugin worker's answer is not readable: {e}")).and_then(Wire::unpack);
+    (r, said)
 }
