@@ -83,11 +83,20 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
     let mut nominal = vec![];
     let (mut wrong, mut missed, mut spurious) = (0, 0, 0);
     let polys: Vec<&[f64]> = problems.iter().map(|p| p.coeffs.as_slice()).collect();
+    crate::plugin::take_violations();
     let solved = s.solve_batch(&polys);
+    let contract = crate::plugin::take_violations().len();
     let mut off_floor = 0;
+    let (mut complex_missed, mut complex_spurious) = (0, 0);
     for (p, r) in problems.iter().zip(solved) {
         let roots = r.unwrap_or_default();
-        off_floor += usize::from(!crate::checks::roots::at_floor(&roots, &p.coeffs, &p.reference));
+        let floor = crate::checks::roots::at_floor(&roots, &p.coeffs, &p.reference);
+        off_floor += usize::from(!floor);
+        if s.all_roots() {
+            let (m, sp) = complex_counts(&roots, degree, p.reference.len());
+            complex_missed += m;
+            complex_spurious += if floor { 0 } else { sp };
+        }
         let found = roots.real;
         let e = compare(&found, &p.reference, 0.0);
         errs.push(e.max_rel);
@@ -112,6 +121,9 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
         missed,
         spurious,
         off_floor,
+        complex_missed,
+        complex_spurious,
+        contract,
         nominal_err_max: if nominal.is_empty() {
             f64::NAN
         } else {
@@ -122,10 +134,35 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
     })
 }
 
+/// The complex roots a solver that returns every root missed and invented on a polynomial of
+/// degree n with `real` certified real roots: each member without its conjugate within
+/// [`crate::checks::roots::MATCH`] is a missing member, and so is every root short of n;
+/// complex roots beyond the n − real the polynomial has are spurious.
+pub fn complex_counts(found: &crate::solver::Roots, n: usize, real: usize) -> (usize, usize) {
+    let z = &found.complex;
+    let mut used = vec![false; z.len()];
+    let mut unpaired = 0;
+    for i in 0..z.len() {
+        if used[i] {
+            continue;
+        }
+        used[i] = true;
+        let near = |j: &usize| !used[*j] && (z[*j].0 - z[i].0).hypot(z[*j].1 + z[i].1) <= crate::checks::roots::MATCH * z[i].0.hypot(z[i].1);
+        match (0..z.len()).find(near) {
+            Some(j) => used[j] = true,
+            None => unpaired += 1,
+        }
+    }
+    let total = found.real.len() + z.len();
+    let missed = unpaired + n.saturating_sub(total + unpaired);
+    let spurious = (z.len() - unpaired).saturating_sub(n.saturating_sub(real));
+    (missed, spurious)
+}
+
 /// The error a solver is ranked by on the front: its max relative error, ∞ when it got a
-/// real-root count wrong or missed or invented a root.
+/// real-root count wrong or missed or invented a root (a complex one included).
 pub fn front_error(r: &SolverRow) -> f64 {
-    if r.wrong_count > 0 || r.missed > 0 || r.spurious > 0 {
+    if r.wrong_count > 0 || r.missed > 0 || r.spurious > 0 || r.complex_missed > 0 || r.complex_spurious > 0 || r.contract > 0 {
         f64::INFINITY
     } else {
         r.err_max
@@ -147,6 +184,31 @@ pub fn mark_pareto(rows: &mut [SolverRow]) {
         });
         // A time that includes a process start-up is not comparable: never on the front.
         rows[i].pareto = !dominated && front_error(&rows[i]).is_finite() && rows[i].timing.is_empty();
+    }
+}
+
+/// The check rows of the plugin solvers of a solver table: per family, the calls that broke
+/// the contract and the complex roots missed or invented (each passes at 0), so that a
+/// plugin's broken answers fail the run, not only its row of `solvers.csv`.
+pub fn plugin_rows(ctx: &mut crate::checks::CheckCtx, rows: &[SolverRow]) {
+    use crate::rows::{Input, Label, Metric, MethodId, Oracle, Value};
+    for r in rows.iter().filter(|r| r.solver.starts_with("plugin:")) {
+        let row = |metric, error: usize, value: String| crate::checks::ctx::Measured {
+            label: Label::Run,
+            method: MethodId::named(r.solver.clone()),
+            oracle: Oracle::Certified,
+            sample: 0,
+            metric,
+            error: error as f64,
+            tolerance: 0.0,
+            value: Value::Text(value),
+            reference: Value::Text(format!("family {}, {} polynomials", r.family, r.n)),
+            sweep: None,
+            input: Input::None,
+        };
+        ctx.push(row(Metric::Contract, r.contract, format!("{} calls broke the plugin contract", r.contract)));
+        let m = r.complex_missed + r.complex_spurious;
+        ctx.push(row(Metric::Misclassified, m, format!("complex roots: missed {} spurious {}", r.complex_missed, r.complex_spurious)));
     }
 }
 
@@ -201,6 +263,23 @@ mod tests {
         fn timing_note(&self) -> Option<&'static str> {
             self.1.then_some("a batch peer")
         }
+    }
+
+    #[test]
+    fn complex_roots_are_judged_in_pairs() {
+        use super::complex_counts;
+        // x⁴ + 2x² + 1 = (x² + 1)²: no real root, ±i twice.
+        let all = Roots { real: vec![], complex: vec![(0.0, 1.0), (0.0, -1.0), (0.0, 1.0), (0.0, -1.0)] };
+        assert_eq!(complex_counts(&all, 4, 0), (0, 0));
+        // One member of each pair only.
+        let half = Roots { real: vec![], complex: vec![(0.0, 1.0), (0.0, 1.0)] };
+        assert_eq!(complex_counts(&half, 4, 0), (2, 0));
+        // A whole pair dropped.
+        let short = Roots { real: vec![], complex: vec![(0.0, 1.0), (0.0, -1.0)] };
+        assert_eq!(complex_counts(&short, 4, 0), (2, 0));
+        // A pair where the polynomial has only real roots.
+        let extra = Roots { real: vec![1.0, 2.0], complex: vec![(1.5, 1.0), (1.5, -1.0)] };
+        assert_eq!(complex_counts(&extra, 4, 4), (0, 2));
     }
 
     #[test]

@@ -29,6 +29,10 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
         return 2;
     }
     let degree = trimmed.len() - 1;
+    if degree > surfbench::solver::MAX_DEGREE {
+        eprintln!("error: degree {degree}: accepted are degrees up to {}", surfbench::solver::MAX_DEGREE);
+        return 2;
+    }
     let chosen: Vec<&dyn surfbench::solver::Solver> = if solver == "all" {
         registry()
             .iter()
@@ -54,6 +58,7 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
     }
     let mut out = String::from("solver,re,im\n");
     let mut gave_up = false;
+    let all = solver == "all";
     for s in chosen {
         match s.solve(trimmed) {
             Ok(r) => {
@@ -64,9 +69,14 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
                     out.push_str(&format!("{},{re:e},{im:e}\n", s.name()));
                 }
             }
-            Err(e) if e.is_input_error() => {
+            Err(e) if e.is_input_error() && !all => {
                 eprintln!("error: {}", super::safe(&e.to_string()));
                 return 2;
+            }
+            // With `all`, a solver that fails is a line of its own; the others still run.
+            Err(e) if all => {
+                let msg = super::safe(&e.to_string()).replace(['\n', '\r'], " ");
+                out.push_str(&format!("{},error,\"{}\"\n", s.name(), msg.replace('"', "\"\"")));
             }
             Err(e) => {
                 eprintln!("error: {}", super::safe(&e.to_string()));
@@ -75,6 +85,7 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
         }
     }
     super::out(&out);
+    // `all`: the input was valid, so 0 whatever the solvers did; one solver that failed: 1.
     if gave_up {
         1
     } else {

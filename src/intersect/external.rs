@@ -107,6 +107,10 @@ pub trait Intersector: Sync {
     /// The method name, as cases list it (plugins: `plugin:NAME`).
     fn name(&self) -> &'static str;
     fn intersect(&self, shape: &Shape, ray: &Ray) -> Result<Vec<f64>, ExternalError>;
+    /// The ABI kinds it answers, when known without calling it (a plugin's, from its probe).
+    fn kinds(&self) -> Option<Vec<i32>> {
+        None
+    }
 }
 
 static EXTRA: std::sync::RwLock<Vec<&'static dyn Intersector>> = std::sync::RwLock::new(Vec::new());
@@ -148,4 +152,14 @@ pub fn hits(x: &dyn Intersector, s: &Implicit, ray: &Ray) -> Option<Result<Vec<f
         }
     }
     None
+}
+
+/// Could `x` answer for this surface, judged without calling it: one of the surface's
+/// shapes is of a kind it answers (unknown kinds: any surface with a shape).
+pub fn covers(x: &dyn Intersector, s: &Implicit) -> bool {
+    let shapes = Shape::all_of(s);
+    match x.kinds() {
+        Some(k) => shapes.iter().any(|sh| k.contains(&sh.kind())),
+        None => !shapes.is_empty(),
+    }
 }

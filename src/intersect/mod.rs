@@ -357,6 +357,31 @@ impl<'a> Target<'a> {
     }
 }
 
+/// Does `method` act on the target at all (as [`intersect`] would not answer
+/// `NotApplicable`), judged without calling user code?
+pub fn applies_to(target: Target, method: &Method) -> bool {
+    let degree = || target.implicit.and_then(|s| s.poly()).map(|p| p.degree() as usize);
+    match method {
+        Method::Implicit(sv) | Method::ImplicitF64(sv) => degree().is_some_and(|d| sv.supports(d)),
+        Method::SphereGeometric | Method::Precision(..) => matches!(target.implicit, Some(Implicit::Sphere { .. })),
+        Method::TorusShifted(sv) | Method::TorusCulled(sv) => matches!(target.implicit, Some(Implicit::Torus { .. })) && sv.supports(4),
+        Method::Deformed(inner) => {
+            let (bi, bp) = match (target.implicit, target.parametric) {
+                (Some(Implicit::Deformed { base, .. }), p) => (Some(base.as_ref()), match p {
+                    Some(Parametric::Deformed { base: b, .. }) => Some(b.as_ref()),
+                    _ => None,
+                }),
+                (None, Some(Parametric::Deformed { base, .. })) => (None, Some(base.as_ref())),
+                _ => return false,
+            };
+            applies_to(Target { implicit: bi, parametric: bp, scale: target.scale, poly: None }, inner)
+        }
+        Method::ParametricNewton | Method::ParametricSubdivision => target.parametric.is_some(),
+        Method::SphereTrace => matches!(target.implicit, Some(Implicit::Blend(_))),
+        Method::External(x) => target.implicit.is_some_and(|s| external::covers(*x, s)),
+    }
+}
+
 /// Intersect `ray` with the target by `method`.
 pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>, IntersectError> {
     match method {

@@ -236,6 +236,10 @@ impl Solver for PluginSolver {
     fn supports(&self, n: usize) -> bool {
         self.degrees.contains(&n)
     }
+    /// The ABI: "writes every root, real (im = 0) and complex (both of a pair)".
+    fn all_roots(&self) -> bool {
+        true
+    }
     fn supported(&self) -> String {
         let d: Vec<String> = self.degrees.iter().map(usize::to_string).collect();
         format!("degrees {} (found by the probe)", d.join(", "))
@@ -274,6 +278,9 @@ const MAX_HITS: usize = 16;
 impl Intersector for PluginIntersector {
     fn name(&self) -> &'static str {
         self.name
+    }
+    fn kinds(&self) -> Option<Vec<i32>> {
+        Some(self.kinds.clone())
     }
     fn intersect(&self, shape: &Shape, ray: &Ray) -> Result<Vec<f64>, ExternalError> {
         if !self.kinds.contains(&shape.kind()) {

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 /// The columns of `solvers.csv`.
-pub const COLUMNS: [&str; 15] = [
+pub const COLUMNS: [&str; 18] = [
     "case",
     "family",
     "solver",
@@ -16,6 +16,9 @@ pub const COLUMNS: [&str; 15] = [
     "missed",
     "spurious",
     "off_floor",
+    "complex_missed",
+    "complex_spurious",
+    "contract",
     "nominal_err_max",
     "pareto",
     "timing",
@@ -40,6 +43,19 @@ pub struct SolverRow {
     /// ([`crate::checks::roots::at_floor`]).
     #[serde(default)]
     pub off_floor: usize,
+    /// For a solver that returns every root (a plugin, by the ABI; aberth, companion-eigen):
+    /// complex roots missing, a conjugate pair's member included (the real-coefficient
+    /// polynomial's non-real roots come in pairs, as many as the degree less the certified
+    /// real roots).
+    #[serde(default)]
+    pub complex_missed: usize,
+    /// Complex roots beyond that number, on problems not at the floor (a real root found as
+    /// a pair within its floor is not spurious).
+    #[serde(default)]
+    pub complex_spurious: usize,
+    /// Calls that broke the plugin contract (the FP environment changed, a count out of range).
+    #[serde(default)]
+    pub contract: usize,
     /// Max relative error against the nominal roots (families built from roots), else NaN.
     pub nominal_err_max: f64,
     pub pareto: bool,

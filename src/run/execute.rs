@@ -168,6 +168,7 @@ pub fn one(item: &WorkItem, job: Job, seed: u64, spool: Option<&Path>, select: &
                 for r in out.solvers.iter_mut() {
                     r.case = case.name.clone();
                 }
+                crate::checks::solvers::plugin_rows(&mut ctx, &out.solvers);
             }
         }
         out.checks = ctx.rows();

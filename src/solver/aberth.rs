@@ -137,6 +137,10 @@ fn polish_real(k: &[f64], x0: f64, reach: f64) -> f64 {
 }
 
 impl Solver for Aberth {
+    /// Every root, a complex pair as both members.
+    fn all_roots(&self) -> bool {
+        true
+    }
     fn name(&self) -> &'static str {
         "aberth"
     }

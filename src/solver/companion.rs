@@ -73,6 +73,10 @@ pub fn balance(m: &mut DMatrix<f64>) {
 }
 
 impl Solver for CompanionEigen {
+    /// Every root, a complex pair as both members.
+    fn all_roots(&self) -> bool {
+        true
+    }
     fn name(&self) -> &'static str {
         "companion-eigen"
     }

@@ -205,6 +205,11 @@ pub trait Solver: Sync {
     fn timing_note(&self) -> Option<&'static str> {
         None
     }
+    /// Does it return every root, complex ones as both members of each pair (so that a
+    /// missing member is an error)? Real-root solvers do not.
+    fn all_roots(&self) -> bool {
+        false
+    }
 }
 
 /// The checks and scaling of [`Solver::solve`], for the whole real line or a range.

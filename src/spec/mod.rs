@@ -213,10 +213,28 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
     };
     budget::expectations(&case).map_err(err)?;
     budget::budget(&case).map_err(err)?;
+    listed_methods_apply(&case).map_err(|(p, m)| here(&p, m))?;
     Ok(case)
 }
 
 /// The intersection methods a surface runs: the listed ones, or its defaults.
+/// Every method a case lists in `[rays] methods` acts on at least one of its surfaces: a
+/// listed method that applies to none is an error, never silently skipped.
+fn listed_methods_apply(case: &Case) -> Result<(), (String, String)> {
+    let Some(r) = &case.rays else { return Ok(()) };
+    for (i, m) in r.methods.iter().enumerate() {
+        let on = |s: &CaseSurface| crate::intersect::applies_to(crate::intersect::Target::of(&s.model), m);
+        if !case.surfaces.is_empty() && !case.surfaces.iter().any(on) {
+            let kinds: Vec<String> = case.surfaces.iter().map(|s| format!("`{}` ({})", s.name, s.model.kind)).collect();
+            return Err((
+                format!("rays.methods[{i}]"),
+                format!("[rays]: field `methods`: the method `{}` applies to none of the case's surfaces ({}); list only methods that act on one of them, or no `methods` for each surface's defaults", m.name(), kinds.join(", ")),
+            ));
+        }
+    }
+    Ok(())
+}
+
 pub fn default_ray_methods(m: &crate::geom::surface::Model, listed: &[crate::intersect::Method], plugins: &[String]) -> Vec<crate::intersect::Method> {
     crate::intersect::defaults::methods_for(m, listed, plugins)
 }
