@@ -109,9 +109,12 @@ pub const INTERSECT_T: Tolerance = Tolerance {
     name: "intersect-t",
     value: 64.0,
     reason: "a root finder with backward error ≤ k·ε·Σ|cᵢ||t|ⁱ moves a simple root by ≤ k·ε·cond(t), \
-             cond(t) = Σ|cᵢ||t|ⁱ/(|p′(t)|·max(|t|, L)); k = 64 covers the O(n) rounding of a degree-≤6 \
-             solve and the exact-then-rounded composition, and a multiple root (cond = ∞) is judged \
-             by classification only",
+             cond(t) = Σ|cᵢ||t|ⁱ/(|p′(t)|·max(|t|, L)); a method working from the f64 ray (F(L(t)) \
+             composed in f64, the origin shifted) has the ray problem's own floor beside it, \
+             cond_ray(t) = (|P| + |t||v| + L)·|∇F|/(|∇F·v|·max(|t|, L/|v|)), one rounding of each input; \
+             the larger of the two is used. k = 64 covers the O(n) rounding of a degree-≤6 solve and \
+             the composition, and a multiple root (cond = ∞) is judged by classification only. A root \
+             within k·ε·cond of t_min or t_max may be reported or not",
 };
 
 /// Intersection t against the dense-scan reference (non-polynomial surfaces).

@@ -3,7 +3,10 @@
    Tracing Gems ch. 7 (the discriminant from the distance of the centre to the line, then
    q = b' + sign(b') sqrt(a disc), t = c/q and q/a); kind 2, the torus, with the ray origin
    moved to its point closest to the centre (as POV-Ray does) and the quartic's real roots
-   found between the roots of its derivatives (bisection-safeguarded Newton). */
+   found between the roots of its derivatives (bisection-safeguarded Newton); kind 3, the
+   axis-aligned ellipsoid, by the same sphere test on the unit sphere after dividing the
+   ray's coordinates by the axes (t is preserved by the map). Every t is kept only inside
+   [t_min, t_max], and no step assumes |d| = 1. */
 #include "../surfbench_plugin.h"
 #include <math.h>
 
@@ -27,6 +30,12 @@ static int sphere(const double *p, const double o[3], const double d[3], double 
   if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
   int k = emit(t0, t_min, t_max, t, 0, max);
   return emit(t1, t_min, t_max, t, k, max);
+}
+
+static int ellipsoid(const double *p, const double o[3], const double d[3], double t_min, double t_max, double *t, int max) {
+  double unit[4] = {0.0, 0.0, 0.0, 1.0};
+  double ou[3] = {o[0] / p[0], o[1] / p[1], o[2] / p[2]}, du[3] = {d[0] / p[0], d[1] / p[1], d[2] / p[2]};
+  return sphere(unit, ou, du, t_min, t_max, t, max);
 }
 
 static double horner(const double *c, int n, double x) { /* c lowest power first */
@@ -94,6 +103,7 @@ int32_t surfbench_intersect(int32_t kind, const double *params, const double o[3
   switch (kind) {
   case 1: return sphere(params, o, d, t_min, t_max, t, max_hits);
   case 2: return torus(params, o, d, t_min, t_max, t, max_hits);
+  case 3: return ellipsoid(params, o, d, t_min, t_max, t, max_hits);
   default: return -1;
   }
 }

@@ -25,6 +25,27 @@ pub fn root_condition(c: &[f64], t: f64, scale: f64) -> f64 {
 /// Samples of the dense scan of a non-polynomial F.
 pub const DENSE_SAMPLES: usize = 20_000;
 
+/// First-order condition number of a hit t of the ray problem itself, relative to
+/// max(|t|, L/|v|): a backward error of one rounding in each input (the origin P, the
+/// direction v, the surface's own lengths, of size L) moves the surface along its normal by
+/// ε·(|P| + |t||v| + L), and so t by that over |∇F·v|/|∇F|. This is the floor of any method
+/// that computes from the f64 ray (composing F(L(t)) in f64, shifting the origin), beside
+/// [`root_condition`], the floor of the exactly composed polynomial rounded once: near the
+/// surface the polynomial's constant term is tiny and its root very well conditioned, while
+/// F(P) itself cannot be evaluated in f64 to better than ε·|P|²-ish. +∞ at a tangent hit.
+pub fn ray_condition(imp: &crate::geom::implicit::Implicit, ray: &Ray, t: f64, scale: f64) -> f64 {
+    let p = ray.at(t);
+    let g = imp.grad_analytic(&p);
+    let v = crate::numeric::norm3(&ray.dir);
+    let size = crate::numeric::norm3(&ray.origin) + t.abs() * v + scale;
+    let k = size * crate::numeric::norm3(&g) / (g.dot(&ray.dir).abs() * t.abs().max(scale / v));
+    if k.is_nan() {
+        f64::INFINITY
+    } else {
+        k
+    }
+}
+
 /// The reference hits of one ray.
 pub struct RayReference {
     pub roots: Vec<f64>,

@@ -3,7 +3,7 @@
 //! two rows per ray and method (`t-rel`, `misclassified`) and the time of each call.
 
 use crate::checks::ctx::{CheckCtx, Measured};
-use crate::checks::ray_reference::{reference_in, root_condition};
+use crate::checks::ray_reference::{ray_condition, reference_in, root_condition};
 use crate::checks::roots::{compare_ray, FloorRoot};
 use crate::geom::surface::Model;
 use crate::inputs::classes::class_ray;
@@ -172,9 +172,9 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
         let in_range = |t: &f64| *t >= ray.t_min && *t <= ray.t_max;
         let hit_in_range = reference.roots.iter().any(in_range);
         // The tolerance of a root (relative) and its floor (absolute, in t).
-        let tol_of = |t: f64| match &reference.coeffs {
-            Some(c) => (t_int * f64::EPSILON * root_condition(c, t, t_scale)).max(4.0 * f64::EPSILON),
-            None => t_ref,
+        let tol_of = |t: f64| match (&reference.coeffs, &m.implicit) {
+            (Some(c), Some(imp)) => (t_int * f64::EPSILON * root_condition(c, t, t_scale).max(ray_condition(imp, ray, t, m.scale))).max(4.0 * f64::EPSILON),
+            _ => t_ref,
         };
         let backward_ok = |x: f64| match &reference.coeffs {
             Some(c) => crate::numeric::eft::comp_horner(c, x).abs() <= t_int * f64::EPSILON * crate::numeric::poly::abs_horner(c, x),
