@@ -178,12 +178,14 @@ enum Cmd {
     /// Solve a polynomial: `surfbench solve --solver NAME -- c_n ... c_0` (highest power first).
     ///
     /// Prints CSV `solver,re,im` on stdout, one row per root found (im = 0 for real roots).
-    /// `--solver all` runs every solver that applies to the degree. Exit status 2 for a
-    /// non-numeric or non-finite coefficient, all-zero coefficients, a polynomial whose
-    /// degree drops to 0 or exceeds 100, an unknown solver, or a solver that does not
-    /// support the degree (nothing is printed); 1 when a solver gave up (it did not
-    /// converge, or a root lies outside the f64 range): its reason is on stderr and the
-    /// other solvers' roots are printed. A root is never printed as NaN or ±inf.
+    /// `--solver all` runs every solver that applies to the degree; one that fails gets the
+    /// line `NAME,error,"message"` and the others still run, and the exit status is 0
+    /// whenever the input was valid. Exit status 2 for a non-numeric or non-finite
+    /// coefficient, all-zero coefficients, a polynomial whose degree drops to 0 or exceeds
+    /// 100, an unknown solver, or a solver that does not support the degree (nothing is
+    /// printed); with one named solver, 1 when it gave up (it did not converge, or a root
+    /// lies outside the f64 range): its reason is on stderr. A root is never printed as NaN
+    /// or ±inf.
     Solve {
         /// A name from `surfbench solvers`, or `all`.
         #[arg(long)]

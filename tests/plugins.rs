@@ -247,3 +247,176 @@ fn a_registered_rust_solver_and_intersector_are_checked_like_built_in_ones() {
     assert!(good.len() >= 200 && good.iter().all(|c| !c.pass.failed()), "ball-x: {} rows", good.len());
     assert!(!bad.is_empty() && bad.iter().any(|c| c.pass.failed()), "implicit/halver: {} rows", bad.len());
 }
+
+// ---- The whole ray contract (issue #28): planted bugs flagged, careful code never. ----
+
+/// The case the README teaches a renderer team: only `random = 200` and the two sweeps, on
+/// a sphere and an ellipsoid; the plugin joins each surface's default methods.
+fn taught_case(lib: &Path) -> String {
+    format!(
+        "name = 'taught'\n{SPHERE_RAYS}[[plugin]]\nname = 'p'\nlibrary = '{}'\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\ncenter = [0.1, -0.2, 0.3]\n[[surface]]\nname = 'egg'\nkind = 'ellipsoid'\naxes = [2.0, 1.0, 0.5]\n",
+        lib.display()
+    )
+}
+
+/// Run the taught case on `planted.c` built with `defs`: (exit code, failed rows of
+/// plugin:p on the ball, on the egg, the run's folder).
+fn planted(tag: &str, defs: &[&str]) -> (Option<i32>, usize, usize, PathBuf) {
+    let d = tmpdir(&format!("planted-{tag}"));
+    let lib = build(&d, "tests/planted.c", "planted", defs);
+    let path = write_case(&d, "t.toml", &taught_case(&lib));
+    let out = d.join("out");
+    let (code, _, err) = run_bounded(&["run", &path, "--out", out.to_str().unwrap(), "--quiet"], 120);
+    assert!(out.join("checks.csv").exists(), "{tag}: no report: {err}");
+    let (ball, n_ball) = failures(&out, "ball", "plugin:p");
+    let (egg, n_egg) = failures(&out, "egg", "plugin:p");
+    assert!(n_ball > 600 && n_egg > 600, "{tag}: the plugin ran on both surfaces ({n_ball}, {n_egg} rows)");
+    (code, ball, egg, out)
+}
+
+#[test]
+fn the_taught_case_flags_every_planted_renderer_bug_and_never_careful_code() {
+    let (code, ball, egg, _) = planted("careful", &[]);
+    assert_eq!((ball, egg), (0, 0), "careful code flagged");
+    // The built-in defaults may fail as their cases declare; the plugin's rows decide here.
+    let _ = code;
+    for bug in ["INSIDE", "TMAX", "UNIT", "EPS", "FLOAT"] {
+        let (code, ball, egg, _) = planted(bug, &[&format!("-DBUG_{bug}")]);
+        assert_eq!(code, Some(1), "{bug}");
+        assert!(ball > 0 && egg > 0, "BUG_{bug} not flagged on both surfaces: ball {ball}, egg {egg}");
+    }
+}
+
+/// The failed rows of plugin:p with `metric` (and the value of the first).
+fn metric_failures(out: &Path, metric: &str) -> (usize, String) {
+    let h = header(out, "checks.csv");
+    let col = |n: &str| h.iter().position(|x| x == n).unwrap();
+    let mine: Vec<_> = rows(out, "checks.csv").into_iter().filter(|r| &r[col("method")] == "plugin:p" && &r[col("metric")] == metric && &r[col("pass")] == "false").collect();
+    (mine.len(), mine.first().map(|r| r[col("value")].to_string()).unwrap_or_default())
+}
+
+#[test]
+fn each_rule_of_the_ray_contract_is_a_failed_contract_row_naming_it() {
+    for (bug, says) in [("TMIN", "outside [t_min, t_max]"), ("TMAX", "outside [t_min, t_max]"), ("ORDER", "not ascending"), ("COUNT", "returned 17 hits"), ("NAN", "returned t = NaN"), ("FPENV", "rounding mode (toward +∞)")] {
+        let (code, _, _, out) = planted(bug, &[&format!("-DBUG_{bug}")]);
+        assert_eq!(code, Some(1), "{bug}");
+        let (n, first) = metric_failures(&out, "contract");
+        assert!(n > 0 && first.contains(says), "BUG_{bug}: {n} contract rows, first: {first}");
+    }
+    // Careful code keeps the contract on every ray: every contract row passes.
+    let (_, _, _, out) = planted("careful-contract", &[]);
+    assert_eq!(metric_failures(&out, "contract").0, 0);
+}
+
+/// Every row of the built-in methods, as text.
+fn builtin_rows(out: &Path) -> Vec<String> {
+    let h = header(out, "checks.csv");
+    let m = h.iter().position(|x| x == "method").unwrap();
+    rows(out, "checks.csv").into_iter().filter(|r| !r[m].starts_with("plugin:")).map(|r| r.iter().collect::<Vec<_>>().join(",")).collect()
+}
+
+#[test]
+fn a_plugin_that_changes_the_fp_environment_prints_or_exits_leaves_the_builtin_rows_bit_identical() {
+    let (_, _, _, base) = planted("quiet", &[]);
+    let want = builtin_rows(&base);
+    assert!(want.len() > 1000);
+    for bug in ["FPENV", "PRINT", "EXIT"] {
+        let (_, _, _, out) = planted(&format!("same-{bug}"), &[&format!("-DBUG_{bug}")]);
+        assert!(builtin_rows(&out) == want, "BUG_{bug}: the built-in rows changed");
+    }
+    // The chatty plugin is judged like a quiet one, and what it printed is kept.
+    let (code, ball, egg, out) = planted("chatty", &["-DBUG_PRINT"]);
+    assert_eq!((ball, egg), (0, 0), "{code:?}");
+    let said = std::fs::read_to_string(out.join("plugins.csv")).unwrap();
+    assert!(said.contains("plugin:p,stdout") && said.contains("debug: kind 1") && said.contains("plugin:p,stderr"), "{said}");
+    // exit(0) inside a call costs the plugin's method only: one failed row per surface naming it.
+    let (code, _, _, out) = planted("exits", &["-DBUG_EXIT"]);
+    assert_eq!(code, Some(1));
+    let (n, first) = metric_failures(&out, "panic");
+    assert!(n == 2 && first.contains("exited with status 0 before it answered"), "{n}: {first}");
+}
+
+#[test]
+fn a_probe_answer_that_breaks_the_contract_is_refused_naming_it() {
+    let d = tmpdir("planted-probe");
+    let lib = build(&d, "tests/planted.c", "planted", &["-DBUG_PROBE"]);
+    let path = write_case(&d, "t.toml", &taught_case(&lib));
+    let out = d.join("out");
+    let (code, _, err) = run_bounded(&["run", &path, "--out", out.to_str().unwrap(), "--quiet"], 60);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("t.toml") && err.contains("returned 17 hits for kind 1"), "{err}");
+    assert!(!out.exists());
+}
+
+#[test]
+fn solver_plugins_are_judged_on_complex_pairs_fp_environment_and_a_crash_in_one_degree() {
+    let d = tmpdir("planted-solver");
+    let case = |lib: &Path| format!("name = 's'\n[[plugin]]\nname = 'p'\nlibrary = '{}'\n[solvers]\nfamilies = ['sphere-rays', 'kahan', 'torus-rays']\ncount = 100\n", lib.display());
+    let go = |tag: &str, defs: &[&str]| {
+        let lib = build(&d, "tests/planted_solver.c", tag, defs);
+        let path = write_case(&d, &format!("{tag}.toml"), &case(&lib));
+        let out = d.join(format!("out-{tag}"));
+        let (code, _, err) = run_bounded(&["run", &path, "--out", out.to_str().unwrap(), "--quiet"], 120);
+        (code, err, out)
+    };
+    let solver_rows = |out: &Path| -> Vec<csv::StringRecord> {
+        let h = header(out, "solvers.csv");
+        let s = h.iter().position(|x| x == "solver").unwrap();
+        rows(out, "solvers.csv").into_iter().filter(|r| &r[s] == "plugin:p").collect()
+    };
+    let col = |out: &Path, name: &str| header(out, "solvers.csv").iter().position(|x| x == name).unwrap();
+    // Careful: both members of every pair, the environment kept.
+    let (code, err, out) = go("careful", &[]);
+    assert_eq!(code, Some(0), "{err}");
+    let r = solver_rows(&out);
+    assert!(r.len() == 2 && r.iter().all(|r| &r[col(&out, "complex_missed")] == "0" && &r[col(&out, "contract")] == "0"), "{r:?}");
+    // One member of each pair: counted and failed.
+    let (code, _, out) = go("half", &["-DBUG_HALF"]);
+    assert_eq!(code, Some(1));
+    let kahan = solver_rows(&out).into_iter().find(|r| &r[col(&out, "family")] == "kahan").unwrap();
+    assert!(kahan[col(&out, "complex_missed")].parse::<usize>().unwrap() > 0, "{kahan:?}");
+    // The FP environment: a contract count per family and a failed row.
+    let (code, _, out) = go("fpenv", &["-DBUG_FPENV"]);
+    assert_eq!(code, Some(1));
+    assert!(solver_rows(&out).iter().all(|r| &r[col(&out, "contract")] == "100"));
+    // A crash on quartics only: not refused at load; the [solvers] item fails naming the
+    // signal, and the built-in solvers' rows are still there.
+    let (code, err, out) = go("segv4", &["-DBUG_SEGV4"]);
+    assert_eq!(code, Some(1), "{err}");
+    let checks = std::fs::read_to_string(out.join("checks.csv")).unwrap();
+    assert!(checks.contains("SIGSEGV") && checks.contains("plugin:p"), "{checks}");
+    let all = rows(&out, "solvers.csv");
+    assert!(all.iter().any(|r| &r[col(&out, "solver")] == "quartic-odm"), "the built-ins were lost");
+}
+
+#[test]
+fn a_listed_method_that_applies_to_no_surface_is_refused() {
+    let d = tmpdir("listed-method");
+    let path = write_case(&d, "m.toml", "name = 'm'\n[rays]\nrandom = 4\nmethods = ['sphere-geometric', 'torus-culled/quartic-fast']\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\n");
+    let (code, _, err) = run_bounded(&["run", &path, "--out", d.join("out").to_str().unwrap()], 60);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("m.toml") && err.contains("torus-culled/quartic-fast"), "{err}");
+    assert!(err.contains("applies to none of the case's surfaces"), "{err}");
+}
+
+#[test]
+fn a_family_whose_every_ray_misses_is_a_vacuous_failure_and_the_ellipsoid_grazing_sweep_hits() {
+    let d = tmpdir("vacuous");
+    // From three bounding radii no ray reaches the sphere by t = 0.5.
+    let path = write_case(&d, "v.toml", "name = 'v'\nformulas = ['3.1']\n[rays]\nrandom = 20\nclasses = ['outside', 'scaled']\nt_max = 0.5\nmethods = ['sphere-geometric']\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\n");
+    let out = d.join("out");
+    let (code, _, err) = run_bounded(&["run", &path, "--out", out.to_str().unwrap(), "--quiet"], 60);
+    assert_eq!(code, Some(1), "{err}");
+    let checks = std::fs::read_to_string(out.join("checks.csv")).unwrap();
+    assert_eq!(checks.matches(",vacuous,").count(), 2, "{checks}");
+    // The grazing sweep of an ellipsoid grazes the ellipsoid: every k ray hits it.
+    let path = write_case(&d, "g.toml", "name = 'g'\nformulas = ['3.1']\n[rays]\nmethods = ['deformed:sphere-geometric']\nsweep = [{ kind = 'grazing', exponents = [1, 12] }]\n[[surface]]\nname = 'egg'\nkind = 'ellipsoid'\naxes = [2.0, 1.0, 0.5]\n");
+    let out = d.join("out-g");
+    let (code, _, err) = run_bounded(&["run", &path, "--out", out.to_str().unwrap(), "--quiet"], 60);
+    assert_eq!(code, Some(0), "{err}");
+    let h = header(&out, "checks.csv");
+    let (m, i, r) = (h.iter().position(|x| x == "metric").unwrap(), h.iter().position(|x| x == "input").unwrap(), h.iter().position(|x| x == "reference").unwrap());
+    let k_rows: Vec<_> = rows(&out, "checks.csv").into_iter().filter(|x| &x[m] == "misclassified" && x[i].contains("grazing:k=")).collect();
+    assert_eq!(k_rows.len(), 12);
+    assert!(k_rows.iter().all(|x| x[r].starts_with("2 hits")), "{k_rows:?}");
+}

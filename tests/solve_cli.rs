@@ -84,6 +84,26 @@ fn solve_prints_csv_roots_highest_power_first() {
 }
 
 #[test]
+fn solve_all_runs_every_solver_past_one_that_fails_and_exits_0() {
+    // x⁴ + 2x² + 1 = (x² + 1)²: companion-eigen's Schur iteration does not converge on it
+    // (a finding of its own); the solvers after it still answer.
+    let (code, out, err) = run(&["solve", "--solver", "all", "--", "1", "0", "2", "0", "1"]);
+    assert_eq!(code, Some(0), "{err}");
+    let names: Vec<&str> = out.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
+    let registry = run(&["solvers"]).1;
+    let quartic: Vec<&str> = registry.lines().filter(|s| names.contains(s)).collect();
+    for s in ["quartic-fast", "roots-crate", "interval", "aberth", "quartic-odm"] {
+        assert!(quartic.contains(&s), "{s} missing from:\n{out}");
+    }
+    // Failures are lines `NAME,error,"message"`, and only failures have `error`.
+    for l in out.lines().skip(1).filter(|l| l.split(',').nth(1) == Some("error")) {
+        assert!(l.split_once(",error,").is_some_and(|(_, m)| m.starts_with('"') && m.ends_with('"') && m.len() > 2), "{l}");
+    }
+    // Bad input is still exit 2.
+    assert_eq!(run(&["solve", "--solver", "all", "--", "1", "x"]).0, Some(2));
+}
+
+#[test]
 fn solve_bad_input_exits_2_with_one_line() {
     for (args, word) in [
         (

@@ -2,6 +2,7 @@
 //! sweeps and breakdown points, Pareto tables and the recommendation, the FD-step U-curve,
 //! and the comparison with a baseline. [`Analysis::of`] computes them once for every output.
 
+pub mod classes;
 pub mod compare;
 pub mod fd_step;
 pub mod pareto;
@@ -21,6 +22,8 @@ pub struct Analysis {
     pub sweeps: Vec<sweeps::SweepPoint>,
     pub breakdowns: Vec<sweeps::Breakdown>,
     pub pareto: Vec<pareto::ParetoRow>,
+    /// Rays and failures per ray class and method.
+    pub classes: Vec<classes::ClassRow>,
     pub fd: Vec<fd_step::FdPoint>,
     pub fd_optima: Vec<fd_step::FdOptimum>,
     pub outcome: crate::run::Outcome,
@@ -48,6 +51,7 @@ impl Analysis {
             findings,
             breakdowns: sweeps::breakdowns(&sweeps),
             pareto: pareto::tables(&r.checks, &r.timings),
+            classes: classes::rows(&r.checks),
             fd_optima: fd_step::optima(&fd),
             sweeps,
             fd,

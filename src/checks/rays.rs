@@ -176,8 +176,23 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
             (Some(c), Some(imp)) => (t_int * f64::EPSILON * root_condition(c, t, t_scale).max(ray_condition(imp, ray, t, m.scale))).max(4.0 * f64::EPSILON),
             _ => t_ref,
         };
-        let backward_ok = |x: f64| match &reference.coeffs {
-            Some(c) => crate::numeric::eft::comp_horner(c, x).abs() <= t_int * f64::EPSILON * crate::numeric::poly::abs_horner(c, x),
+        // The floor that decides whether a root may go either way: the ray problem's own
+        // (one rounding of each input), not the composed polynomial's, which is far larger
+        // wherever composing F(L(t)) itself cancels (a ray from 10¹² radii): a method that
+        // loses such hits is wrong, not ambiguous.
+        let floor_of = |t: f64| match &m.implicit {
+            Some(imp) => (t_int * f64::EPSILON * ray_condition(imp, ray, t, m.scale)).max(4.0 * f64::EPSILON) * t.abs().max(t_scale),
+            None => t_ref * t.abs().max(t_scale),
+        };
+        // A hit where the reference has none is not spurious when its point lies within the
+        // same backward error of the surface: |F(L(x))|/|∇F| ≤ 64·ε·(|P| + |x||v| + L), a
+        // near-tangent ray that the rounding of its inputs could make touch.
+        let backward_ok = |x: f64| match &m.implicit {
+            Some(imp) => {
+                let q = ray.at(x);
+                let size = crate::numeric::norm3(&ray.origin) + x.abs() * crate::numeric::norm3(&ray.dir) + m.scale;
+                imp.value(&q).abs() / crate::numeric::norm3(&imp.grad_analytic(&q)) <= t_int * f64::EPSILON * size
+            }
             None => false,
         };
         for (k, method) in methods.iter().enumerate() {
@@ -219,7 +234,7 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
                 want.retain(in_range);
                 want.truncate(1);
             }
-            let floors: Vec<FloorRoot> = want.iter().map(|t| FloorRoot { t: *t, floor: tol_of(*t) * t.abs().max(t_scale) }).collect();
+            let floors: Vec<FloorRoot> = want.iter().map(|t| FloorRoot { t: *t, floor: floor_of(*t) }).collect();
             let cmp = compare_ray(&found, &floors, range, t_scale, &backward_ok);
             let tol = cmp.matched.iter().map(|t| tol_of(*t)).fold(4.0 * f64::EPSILON, f64::max);
             let shown: Vec<f64> = want.iter().copied().filter(in_range).collect();

@@ -93,7 +93,8 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
         let floor = crate::checks::roots::at_floor(&roots, &p.coeffs, &p.reference);
         off_floor += usize::from(!floor);
         if s.all_roots() {
-            let (m, sp) = complex_counts(&roots, degree, p.reference.len());
+            // The degree of this polynomial: a family may mix degrees (Mignotte's, wide-range).
+            let (m, sp) = complex_counts(&roots, p.coeffs.len() - 1, p.reference.len());
             complex_missed += m;
             complex_spurious += if floor { 0 } else { sp };
         }
@@ -193,8 +194,9 @@ pub fn mark_pareto(rows: &mut [SolverRow]) {
 pub fn plugin_rows(ctx: &mut crate::checks::CheckCtx, rows: &[SolverRow]) {
     use crate::rows::{Input, Label, Metric, MethodId, Oracle, Value};
     for r in rows.iter().filter(|r| r.solver.starts_with("plugin:")) {
+        // Labelled 3.1, as the cluster sweeps of a [solvers] item are: declarable in `expect_fail`.
         let row = |metric, error: usize, value: String| crate::checks::ctx::Measured {
-            label: Label::Run,
+            label: Label::Formula(crate::geom::formula::Formula::IntersectImplicit),
             method: MethodId::named(r.solver.clone()),
             oracle: Oracle::Certified,
             sample: 0,

@@ -89,17 +89,18 @@ mod tests {
     fn a_changed_rounding_mode_is_seen_and_restored() {
         let before = FpEnv::save();
         super::super::take_violations();
-        let x = guarded(|| {
+        // (Arithmetic inside the closure would prove nothing: LLVM assumes the default
+        // environment and may move it across the asm. The C plugins of tests/plugins.rs
+        // change it for real.)
+        guarded(|| {
             let up = FpEnv { mxcsr: (before.mxcsr & !0x6000) | 0x4000 | 0x8040, x87: before.x87 };
             up.restore();
-            std::hint::black_box(1.0f64) / std::hint::black_box(3.0f64)
+            assert_ne!(FpEnv::save(), before);
         });
         let v = super::super::take_violations();
         assert_eq!(v.len(), 1, "{v:?}");
         assert!(v[0].contains("toward +∞") && v[0].contains("flush-to-zero") && v[0].contains("denormals-are-zero"), "{v:?}");
         assert_eq!(FpEnv::save(), before);
-        // Rounded up inside, to nearest after.
-        assert!(x > 1.0 / 3.0);
         assert!(guarded(|| 0) == 0 && super::super::take_violations().is_empty());
     }
 }

@@ -7,6 +7,23 @@ use crate::report::doc::{prose, bold, text, Block, Figure, Section, Table};
 use crate::report::plots::{Group, Plot};
 use crate::rows::Results;
 
+/// Rays and failing rays per ray class and method.
+pub fn classes(a: &Analysis) -> Option<Section> {
+    if a.classes.is_empty() {
+        return None;
+    }
+    use crate::spec::names::Named;
+    let mut t = Table::new(&["case", "class", "method", "rays", "failed"]);
+    for x in &a.classes {
+        t.row(vec![x.case.clone(), x.class.name().to_string(), x.method.clone(), x.rays.to_string(), x.failed.to_string()]);
+    }
+    let failing = a.classes.iter().filter(|x| x.failed > 0).count();
+    let mut s = Section::new("Ray classes");
+    s.push(Block::Para(prose(&format!("The random rays of each case, by class (`[rays] classes`, `cases/README.md`): outside, scaled directions (|d| = 2^±k, non-dyadic, axis-aligned with ±0 components), inside, on and near the surface, segments (t_min > 0, finite t_max) and tangent to the surface. A ray fails when its `t-rel`, `misclassified` or (plugins) `contract` row fails. {failing} of {} (case, class, method) rows have a failing ray.", a.classes.len()))));
+    s.push(Block::Details { summary: format!("{} rows", a.classes.len()), blocks: vec![Block::Table(t)] });
+    Some(s)
+}
+
 pub fn sweeps(a: &Analysis, plots: &[Plot]) -> Option<Section> {
     if a.breakdowns.is_empty() {
         return None;
@@ -27,7 +44,7 @@ pub fn sweeps(a: &Analysis, plots: &[Plot]) -> Option<Section> {
         ]);
     }
     let mut s = Section::new("Sweeps: breakdown points");
-    s.push(Block::Para(prose("The first sweep parameter k at which a method's relative t error exceeds 1e-12 and 1e-6 (— : never within the sweep; a wrong hit count counts as an error), the k from which it stays above the threshold to the end of the sweep (sustained; — : it recovers), and the total missed plus spurious hits over the sweep (tangent and just-outside rays included). Larger k is always the more extreme end. Ray sweeps: distance (origin at R·10^k from the centre; k = 0 puts the origin on the sphere, an isolated early failure), grazing (impact parameter R(1 − 10^−k)); surface sweeps (`vary`): scale-up/-down (lengths × 10^±k), thin (r = R·10^−k), aspect (c = a·10^−k), condition (cond M = 10^k); solver sweeps: pair-gap (roots 10^−k apart), multiplicity (k-fold root). The plots draw the thresholds as dashed lines.")));
+    s.push(Block::Para(prose("The first sweep parameter k at which a method's relative t error exceeds 1e-12 and 1e-6 (— : never within the sweep; a wrong hit count counts as an error), the k from which it stays above the threshold to the end of the sweep (sustained; — : it recovers), and the total missed plus spurious hits over the sweep (tangent and just-outside rays included). Larger k is always the more extreme end. Ray sweeps: distance (origin at R·10^k from the centre; k = 0 puts the origin on the sphere, an isolated early failure), grazing (impact parameter b*(1 − 10^−k), b* where the line leaves the surface itself); surface sweeps (`vary`): scale-up/-down (lengths × 10^±k), thin (r = R·10^−k), aspect (c = a·10^−k), condition (cond M = 10^k); solver sweeps: pair-gap (roots 10^−k apart), multiplicity (k-fold root). The plots draw the thresholds as dashed lines.")));
     s.push(Block::Details {
         summary: format!("{} rows (also `sweeps.csv`)", a.breakdowns.len()),
         blocks: vec![Block::Table(t)],
