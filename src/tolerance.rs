@@ -109,10 +109,11 @@ pub const INTERSECT_T: Tolerance = Tolerance {
     name: "intersect-t",
     value: 64.0,
     reason: "a root finder with backward error ≤ k·ε·Σ|cᵢ||t|ⁱ moves a simple root by ≤ k·ε·cond(t), \
-             cond(t) = Σ|cᵢ||t|ⁱ/(|p′(t)|·max(|t|, L)); a method working from the f64 ray (F(L(t)) \
-             composed in f64, the origin shifted) has the ray problem's own floor beside it, \
-             cond_ray(t) = (|P| + |t||v| + L)·|∇F|/(|∇F·v|·max(|t|, L/|v|)), one rounding of each input; \
-             the larger of the two is used. k = 64 covers the O(n) rounding of a degree-≤6 solve and \
+             cond(t) = Σ|cᵢ||t|ⁱ/(|p′(t)|·max(|t|, L)) for `implicit/<solver>` (F(L(t)) composed exactly, \
+             rounded once); every other method works from the f64 ray (F(L(t)) composed in f64, the \
+             origin shifted, the ray mapped) and has the ray problem's own floor beside it, \
+             cond_ray(t) = (|P| + |t||v| + L)·|∇F|/(|∇F·v|·max(|t|, L/|v|)), one rounding of each input: \
+             the larger of the two. k = 64 covers the O(n) rounding of a degree-≤6 solve and \
              the composition, and a multiple root (cond = ∞) is judged by classification only. A root \
              within k·ε·cond of t_min or t_max may be reported or not",
 };

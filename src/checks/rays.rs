@@ -172,8 +172,14 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
         let in_range = |t: &f64| *t >= ray.t_min && *t <= ray.t_max;
         let hit_in_range = reference.roots.iter().any(in_range);
         // The tolerance of a root (relative) and its floor (absolute, in t).
-        let tol_of = |t: f64| match (&reference.coeffs, &m.implicit) {
-            (Some(c), Some(imp)) => (t_int * f64::EPSILON * root_condition(c, t, t_scale).max(ray_condition(imp, ray, t, m.scale))).max(4.0 * f64::EPSILON),
+        // `implicit/<solver>` solves the exactly composed polynomial rounded once: its floor
+        // is that polynomial's. Every other method computes from the f64 ray, and has the
+        // ray problem's floor too (the larger of the two).
+        let tol_of = |t: f64, exact: bool| match (&reference.coeffs, &m.implicit) {
+            (Some(c), Some(imp)) => {
+                let k = root_condition(c, t, t_scale);
+                (t_int * f64::EPSILON * if exact { k } else { k.max(ray_condition(imp, ray, t, m.scale)) }).max(4.0 * f64::EPSILON)
+            }
             _ => t_ref,
         };
         // The floor that decides whether a root may go either way: the ray problem's own
@@ -236,7 +242,8 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
             }
             let floors: Vec<FloorRoot> = want.iter().map(|t| FloorRoot { t: *t, floor: floor_of(*t) }).collect();
             let cmp = compare_ray(&found, &floors, range, t_scale, &backward_ok);
-            let tol = cmp.matched.iter().map(|t| tol_of(*t)).fold(4.0 * f64::EPSILON, f64::max);
+            let exact = matches!(method, Method::Implicit(_));
+            let tol = cmp.matched.iter().map(|t| tol_of(*t, exact)).fold(4.0 * f64::EPSILON, f64::max);
             let shown: Vec<f64> = want.iter().copied().filter(in_range).collect();
             rows.push(row(label, name.clone(), reference.oracle, Metric::TRel, cmp.max_rel, tol, Value::List(found), Value::List(shown.clone())));
             let miscl = (cmp.missed + cmp.spurious) as f64;

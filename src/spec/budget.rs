@@ -34,6 +34,10 @@ fn methods(case: &Case) -> Vec<String> {
     if case.solvers.as_ref().is_some_and(|s| !s.sweeps.is_empty()) {
         v.extend(crate::solver::for_case(&case.plugin_names).iter().map(|s| s.name().to_string()));
     }
+    // A plugin solver of a [solvers] item has check rows of its own (contract, complex roots).
+    if case.solvers.is_some() {
+        v.extend(case.plugin_names.iter().map(|p| format!("plugin:{p}")));
+    }
     if let Some(e) = &case.embree {
         v.extend(e.resolutions.iter().map(|n| format!("embree-n{n}")));
     }
