@@ -69,7 +69,7 @@ pub struct FloorRoot {
 /// How a ray method's hits compare with the reference roots of the whole line.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct RayMatch {
-    /// Largest relative error of a matched hit; +∞ when a hit was missed or is spurious.
+    /// Largest relative error of a hit against its root; +∞ when hits are missing or too many.
     pub max_rel: f64,
     pub missed: usize,
     pub spurious: usize,
@@ -119,6 +119,7 @@ pub fn compare_ray(found: &[f64], reference: &[FloorRoot], range: (f64, f64), sc
     let mut used = vec![false; f.len()];
     let mut out = RayMatch { optional: need.iter().filter(|n| **n == Need::Optional).count(), ..RayMatch::default() };
     let mut max_rel: f64 = 0.0;
+    let mut unmatched = vec![];
     for pass in [Need::Required, Need::Optional] {
         for (r, _) in reference.iter().zip(&need).filter(|(_, n)| **n == pass) {
             let best = (0..f.len()).filter(|k| !used[*k]).min_by(|a, b| rel(f[*a], r.t).total_cmp(&rel(f[*b], r.t)));
@@ -128,13 +129,29 @@ pub fn compare_ray(found: &[f64], reference: &[FloorRoot], range: (f64, f64), sc
                     max_rel = max_rel.max(rel(f[k], r.t));
                     out.matched.push(r.t);
                 }
-                _ if pass == Need::Required => out.missed += 1,
+                _ if pass == Need::Required => {
+                    out.missed += 1;
+                    unmatched.push(r.t);
+                }
                 _ => {}
             }
         }
     }
-    out.spurious = f.iter().zip(&used).filter(|(x, u)| !**u && !(x.is_finite() && **x >= lo && **x <= hi && backward_ok(**x))).count();
-    out.max_rel = if out.missed + out.spurious > 0 || max_rel.is_nan() { f64::INFINITY } else { max_rel };
+    let left: Vec<f64> = f.iter().zip(&used).filter(|(x, u)| !**u && !(x.is_finite() && **x >= lo && **x <= hi && backward_ok(**x))).map(|(x, _)| *x).collect();
+    out.spurious = left.len();
+    // The t error pairs what is left in order, as the hit counts allow: a hit found far off
+    // its root is one error (classified missed and spurious besides), a hit too many or too
+    // few is ∞.
+    unmatched.sort_by(f64::total_cmp);
+    if unmatched.len() == left.len() {
+        for (r, x) in unmatched.iter().zip(&left) {
+            out.matched.push(*r);
+            max_rel = max_rel.max(rel(*x, *r));
+        }
+    } else {
+        max_rel = f64::INFINITY;
+    }
+    out.max_rel = if max_rel.is_nan() { f64::INFINITY } else { max_rel };
     out
 }
 
