@@ -60,7 +60,7 @@ enum Cmd {
     /// Run case files and write the report into DIR: index.html and report.md (the verdict
     /// first), summary.json, junit.xml, checks.csv, summary.csv, lecture.csv, findings.csv,
     /// timings.csv, solvers.csv, sweeps.csv, pareto.csv, embree.csv, images.csv, work.csv,
-    /// expect.csv, run.json, plots/ (indexed in plots.csv), images/, and with --baseline
+    /// expect.csv, plugins.csv (what plugins printed), run.json, plots/ (indexed in plots.csv), images/, and with --baseline
     /// compare.md, compare.csv. An empty file .surfbench-report marks the folder as
     /// surfbench's: --out refuses a non-empty folder without it.
     ///
@@ -178,8 +178,9 @@ enum Cmd {
     /// Solve a polynomial: `surfbench solve --solver NAME -- c_n ... c_0` (highest power first).
     ///
     /// Prints CSV `solver,re,im` on stdout, one row per root found (im = 0 for real roots).
-    /// `--solver all` runs every solver that applies to the degree; one that fails gets the
-    /// line `NAME,error,"message"` and the others still run, and the exit status is 0
+    /// `--solver all` runs every solver that applies to the degree, each with at least one
+    /// line: one that found no root gets `NAME,,` (empty re and im), one that fails gets
+    /// `NAME,error,"message"`, and the others still run; and the exit status is 0
     /// whenever the input was valid. Exit status 2 for a non-numeric or non-finite
     /// coefficient, all-zero coefficients, a polynomial whose degree drops to 0 or exceeds
     /// 100, an unknown solver, or a solver that does not support the degree (nothing is

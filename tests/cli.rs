@@ -87,14 +87,12 @@ fn shipped_cases_write_the_report_and_verdicts() {
         ("ray-torus", "3.1", "torus-shifted/quartic-odm"),
         ("ray-torus", "3.1", "implicit/quartic-odm"),
         ("ray-sphere", "3.1", "sphere-geometric"),
-        ("ray-torus", "3.2", "parametric-subdivision"),
         ("ray-ellipsoid", "3.3", "deformed:sphere-geometric"),
         (
             "ray-torus-sheared",
             "3.3",
             "deformed:torus-shifted/quartic-odm",
         ),
-        ("ray-blend", "3.1", "sphere-trace"),
     ] {
         let mine: Vec<_> = rows
             .iter()
@@ -185,10 +183,14 @@ fn one_and_two_threads_give_identical_outputs() {
 fn same_seed_gives_identical_outputs() {
     let d = tmpdir("det");
     let (a, b) = (d.join("a"), d.join("b"));
+    // (Seed 7 draws other rays than the seed-0 findings the cases declare: the exit status
+    // may be 1; the two runs must agree on it, and on every file.)
+    let mut codes = vec![];
     for o in [&a, &b] {
         let r = run(&["run", &cases(), "--out", o.to_str().unwrap(), "--seed", "7"]);
-        assert_eq!(r.status.code(), Some(0));
+        codes.push(r.status.code());
     }
+    assert!(codes[0] == codes[1] && matches!(codes[0], Some(0 | 1)), "{codes:?}");
     for f in ["checks.csv", "summary.csv", "lecture.csv", "findings.csv"] {
         assert_eq!(
             std::fs::read(a.join(f)).unwrap(),

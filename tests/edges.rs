@@ -39,8 +39,10 @@ const FIELDS: &[(&str, bool, &str, &str, &str)] = &[
     ("deform-matrix", true, "[[surface]]\nname=\"s\"\nkind=\"sphere\"\nradius=1.0\ndeform={matrix=[[X,0.0,0.0,0.0],[0.0,1.0,0.0,0.0],[0.0,0.0,1.0,0.0],[0.0,0.0,0.0,1.0]]}\n", "RRRRR", "deform"),
     ("origin", false, "[rays]\nexplicit=[{origin=[X,0.0,5.0], dir=[0.0,0.0,-1.0]}]\n[[surface]]\nname=\"s\"\nkind=\"sphere\"\nradius=1.0\n", "FFAAA", "origin"),
     ("dir", false, "[rays]\nexplicit=[{origin=[0.0,0.0,5.0], dir=[X,0.0,-1.0]}]\n[[surface]]\nname=\"s\"\nkind=\"sphere\"\nradius=1.0\n", "FFAAA", "dir"),
-    ("t_min", false, "[rays]\nrandom=2\nt_min=X\n[[surface]]\nname=\"s\"\nkind=\"sphere\"\nradius=1.0\n", "AAAAA", "t_min"),
-    ("t_max", false, "[rays]\nrandom=2\nt_max=X\n[[surface]]\nname=\"s\"\nkind=\"sphere\"\nradius=1.0\n", "ARAAA", "t_max"),
+    // A range no ray can reach (t_min = 1e308; t_max ≤ 5e-324 from three radii out) is
+    // vacuous: its classes fail, never pass.
+    ("t_min", false, "[rays]\nrandom=2\nt_min=X\n[[surface]]\nname=\"s\"\nkind=\"sphere\"\nradius=1.0\n", "FAAAA", "t_min"),
+    ("t_max", false, "[rays]\nrandom=2\nt_max=X\n[[surface]]\nname=\"s\"\nkind=\"sphere\"\nradius=1.0\n", "ARFFF", "t_max"),
     ("eye", false, "[image]\nsize=8\ncameras=[{name=\"c\", eye=[X,-5.0,0.0], look_at=[0.0,0.0,0.0], fov=40.0}]\n[[surface]]\nname=\"s\"\nkind=\"sphere\"\nradius=1.0\n", "AAAAA", "eye"),
     ("fov", false, "[image]\nsize=8\ncameras=[{name=\"c\", eye=[0.0,-5.0,0.0], look_at=[0.0,0.0,0.0], fov=X}]\n[[surface]]\nname=\"s\"\nkind=\"sphere\"\nradius=1.0\n", "RRARR", "`fov`"),
     ("tolerance", false, "[tolerances]\nresidual=X\n[[surface]]\nname=\"s\"\nkind=\"sphere\"\nradius=1.0\n", "ARAAA", "`residual`"),

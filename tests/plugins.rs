@@ -58,7 +58,8 @@ fn a_careful_sphere_fails_no_more_than_sphere_geometric_and_a_naive_one_is_flagg
     let (geo, n_geo) = failures(&out, "ball", "sphere-geometric");
     let (car, n_car) = failures(&out, "ball", "plugin:careful");
     let (nai, n_nai) = failures(&out, "ball", "plugin:naive");
-    assert!(n_car > 400 && n_car == n_geo && n_nai == n_geo, "rows: {n_geo} {n_car} {n_nai}; {err}");
+    // A plugin's rays have a third row each, `contract`.
+    assert!(n_car > 600 && 2 * n_car == 3 * n_geo && n_nai == n_car, "rows: {n_geo} {n_car} {n_nai}; {err}");
     assert!(car <= geo, "careful fails {car}, sphere-geometric {geo}");
     assert!(nai > 0, "the naive sphere is not flagged");
     // Its failures sit on the distance sweep.
@@ -270,7 +271,10 @@ fn planted(tag: &str, defs: &[&str]) -> (Option<i32>, usize, usize, PathBuf) {
     assert!(out.join("checks.csv").exists(), "{tag}: no report: {err}");
     let (ball, n_ball) = failures(&out, "ball", "plugin:p");
     let (egg, n_egg) = failures(&out, "egg", "plugin:p");
-    assert!(n_ball > 600 && n_egg > 600, "{tag}: the plugin ran on both surfaces ({n_ball}, {n_egg} rows)");
+    // (A plugin that exits in its first call leaves one failed row per surface.)
+    if !defs.contains(&"-DBUG_EXIT") {
+        assert!(n_ball > 600 && n_egg > 600, "{tag}: the plugin ran on both surfaces ({n_ball}, {n_egg} rows)");
+    }
     (code, ball, egg, out)
 }
 
@@ -402,8 +406,8 @@ fn a_listed_method_that_applies_to_no_surface_is_refused() {
 #[test]
 fn a_family_whose_every_ray_misses_is_a_vacuous_failure_and_the_ellipsoid_grazing_sweep_hits() {
     let d = tmpdir("vacuous");
-    // From three bounding radii no ray reaches the sphere by t = 0.5.
-    let path = write_case(&d, "v.toml", "name = 'v'\nformulas = ['3.1']\n[rays]\nrandom = 20\nclasses = ['outside', 'scaled']\nt_max = 0.5\nmethods = ['sphere-geometric']\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\n");
+    // From three bounding radii no ray reaches the sphere by t = 1e-12, even with |d| = 2^30.
+    let path = write_case(&d, "v.toml", "name = 'v'\nformulas = ['3.1']\n[rays]\nrandom = 20\nclasses = ['outside', 'scaled']\nt_max = 1e-12\nmethods = ['sphere-geometric']\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\n");
     let out = d.join("out");
     let (code, _, err) = run_bounded(&["run", &path, "--out", out.to_str().unwrap(), "--quiet"], 60);
     assert_eq!(code, Some(1), "{err}");
@@ -419,4 +423,28 @@ fn a_family_whose_every_ray_misses_is_a_vacuous_failure_and_the_ellipsoid_grazin
     let k_rows: Vec<_> = rows(&out, "checks.csv").into_iter().filter(|x| &x[m] == "misclassified" && x[i].contains("grazing:k=")).collect();
     assert_eq!(k_rows.len(), 12);
     assert!(k_rows.iter().all(|x| x[r].starts_with("2 hits")), "{k_rows:?}");
+}
+
+#[test]
+fn careful_code_fails_nowhere_on_the_full_battery_of_a_sphere_an_ellipsoid_and_a_torus() {
+    let d = tmpdir("careful-battery");
+    let lib = build(&d, "examples/careful.c", "careful", &[]);
+    let careful = ["plugin:careful", "sphere-geometric", "deformed:sphere-geometric", "torus-culled/quartic-fast", "torus-shifted/quartic-odm"];
+    let case = format!(
+        "name = 'battery'\n{SPHERE_RAYS}methods = {careful:?}\n[[plugin]]\nname = 'careful'\nlibrary = '{}'\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\ncenter = [0.1, -0.2, 0.3]\n[[surface]]\nname = 'egg'\nkind = 'ellipsoid'\naxes = [2.0, 1.0, 0.5]\n[[surface]]\nname = 'ring'\nkind = 'torus'\nmajor = 1.0\nminor = 0.3\n",
+        lib.display()
+    )
+    .replace("random = 200", "random = 600");
+    let path = write_case(&d, "b.toml", &case);
+    let out = d.join("out");
+    let (code, _, err) = run_bounded(&["run", &path, "--out", out.to_str().unwrap(), "--quiet"], 300);
+    assert_eq!(code, Some(0), "careful code flagged: {err}");
+    // Every class reached every surface, and the plugin ran on all three.
+    let checks = std::fs::read_to_string(out.join("checks.csv")).unwrap();
+    for class in ["outside", "scaled", "inside", "near", "segment", "tangent"] {
+        assert!(checks.contains(&format!("class={class};")), "{class}");
+    }
+    for s in ["ball", "egg", "ring"] {
+        assert!(failures(&out, s, "plugin:careful").1 > 1500, "{s}");
+    }
 }

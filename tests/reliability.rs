@@ -251,7 +251,8 @@ fn inputs_that_once_ran_for_minutes_end_with_rows_that_say_what_gave_up() {
     // scaled Hearn–Baker form finds both, and the f64 polynomial methods say why they cannot.
     let hb = find("sphere", "sphere-geometric", "0", "misclassified");
     assert_eq!(&hb[pass], "true", "{:?}", hb);
-    assert_eq!(&hb[refv], "2 hits");
+    // (They are one f64 apart: a cluster, either way for the count; both found.)
+    assert!(hb[refv].starts_with("2 hits"), "{:?}", hb);
     let t = find("torus", "torus-shifted/quartic-odm", "0", "misclassified");
     assert_eq!(&t[refv], "4 hits");
     let f = find("sphere", "implicit/quadratic-stable", "0", "t-rel");

@@ -95,6 +95,8 @@ fn solve_all_runs_every_solver_past_one_that_fails_and_exits_0() {
     for s in ["quartic-fast", "roots-crate", "interval", "aberth", "quartic-odm"] {
         assert!(quartic.contains(&s), "{s} missing from:\n{out}");
     }
+    // quartic-fast finds no real root: its line is `quartic-fast,,`.
+    assert!(out.lines().any(|l| l == "quartic-fast,,"), "{out}");
     // Failures are lines `NAME,error,"message"`, and only failures have `error`.
     for l in out.lines().skip(1).filter(|l| l.split(',').nth(1) == Some("error")) {
         assert!(l.split_once(",error,").is_some_and(|(_, m)| m.starts_with('"') && m.ends_with('"') && m.len() > 2), "{l}");
@@ -170,6 +172,10 @@ fn hostile_polynomials_never_hang_and_never_print_a_non_finite_root() {
         }
         for l in out.lines().skip(1) {
             let f: Vec<&str> = l.split(',').collect();
+            // `NAME,error,"…"` (a solver that failed) and `NAME,,` (no root) print no number.
+            if f[1] == "error" || (f[1].is_empty() && f[2].is_empty()) {
+                continue;
+            }
             for v in &f[1..] {
                 let x: f64 = v.parse().unwrap_or_else(|_| panic!("{label}: `{l}`"));
                 assert!(x.is_finite(), "{label}: non-finite root printed: {l}");

@@ -182,24 +182,28 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
             }
             _ => t_ref,
         };
-        // The floor that decides whether a root may go either way: the ray problem's own
-        // (one rounding of each input), not the composed polynomial's, which is far larger
-        // wherever composing F(L(t)) itself cancels (a ray from 10¹² radii): a method that
+        // The floor that decides whether a root may go either way, and the backward error
+        // within which a hit with no reference root is no error, are those of the method's
+        // own problem. For `implicit/<solver>` that is the exactly composed polynomial
+        // rounded once: its floor 64·ε·cond(t), and |p(x)| ≤ 64·ε·Σ|cᵢ||x|ⁱ. Every other
+        // method computes from the f64 ray: the ray problem's floor (one rounding of each
+        // input), and a hit whose point lies within that backward error of the surface,
+        // |F(L(x))|/|∇F| ≤ 64·ε·(|P| + |x||v| + L). Not the polynomial's, which is far
+        // larger wherever composing F(L(t)) cancels (a ray from 10¹² radii): a method that
         // loses such hits is wrong, not ambiguous.
-        let floor_of = |t: f64| match &m.implicit {
-            Some(imp) => (t_int * f64::EPSILON * ray_condition(imp, ray, t, m.scale)).max(4.0 * f64::EPSILON) * t.abs().max(t_scale),
-            None => t_ref * t.abs().max(t_scale),
+        let floor_of = |t: f64, exact: bool| match (&reference.coeffs, &m.implicit) {
+            (Some(c), Some(_)) if exact => tol_of(t, true) * t.abs().max(t_scale),
+            (_, Some(imp)) => (t_int * f64::EPSILON * ray_condition(imp, ray, t, m.scale)).max(4.0 * f64::EPSILON) * t.abs().max(t_scale),
+            _ => t_ref * t.abs().max(t_scale),
         };
-        // A hit where the reference has none is not spurious when its point lies within the
-        // same backward error of the surface: |F(L(x))|/|∇F| ≤ 64·ε·(|P| + |x||v| + L), a
-        // near-tangent ray that the rounding of its inputs could make touch.
-        let backward_ok = |x: f64| match &m.implicit {
-            Some(imp) => {
+        let backward_ok = |x: f64, exact: bool| match (&reference.coeffs, &m.implicit) {
+            (Some(c), Some(_)) if exact => crate::numeric::eft::comp_horner(c, x).abs() <= t_int * f64::EPSILON * crate::numeric::poly::abs_horner(c, x),
+            (_, Some(imp)) => {
                 let q = ray.at(x);
                 let size = crate::numeric::norm3(&ray.origin) + x.abs() * crate::numeric::norm3(&ray.dir) + m.scale;
                 imp.value(&q).abs() / crate::numeric::norm3(&imp.grad_analytic(&q)) <= t_int * f64::EPSILON * size
             }
-            None => false,
+            _ => false,
         };
         for (k, method) in methods.iter().enumerate() {
             let label = Label::Formula(method.formula());
@@ -240,9 +244,9 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
                 want.retain(in_range);
                 want.truncate(1);
             }
-            let floors: Vec<FloorRoot> = want.iter().map(|t| FloorRoot { t: *t, floor: floor_of(*t) }).collect();
-            let cmp = compare_ray(&found, &floors, range, t_scale, &backward_ok);
             let exact = matches!(method, Method::Implicit(_));
+            let floors: Vec<FloorRoot> = want.iter().map(|t| FloorRoot { t: *t, floor: floor_of(*t, exact) }).collect();
+            let cmp = compare_ray(&found, &floors, range, t_scale, &|x| backward_ok(x, exact));
             let tol = cmp.matched.iter().map(|t| tol_of(*t, exact)).fold(4.0 * f64::EPSILON, f64::max);
             let shown: Vec<f64> = want.iter().copied().filter(in_range).collect();
             rows.push(row(label, name.clone(), reference.oracle, Metric::TRel, cmp.max_rel, tol, Value::List(found), Value::List(shown.clone())));
@@ -290,7 +294,11 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
     // A class or ray sweep whose every ray misses cannot fail: the family itself fails.
     if !methods.is_empty() && select.keeps_builtins() {
         for (f, (n, hit)) in fams.iter().zip(&reach) {
+            // (Tangent rays graze by construction: whether the f64 ray touches is rounding's.)
             let RayFamily::Sweep(sw @ (Sweep::Class(_) | Sweep::Ray(..))) = f else { continue };
+            if *sw == Sweep::Class(RayClass::Tangent) {
+                continue;
+            }
             if *n > 0 && *hit == 0 {
                 ctx.push(Measured {
                     label: Label::Formula(crate::geom::formula::Formula::IntersectImplicit),

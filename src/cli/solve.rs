@@ -62,6 +62,10 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
     for s in chosen {
         match s.solve(trimmed) {
             Ok(r) => {
+                // With `all`, a solver that found no root still has its line: empty re and im.
+                if all && r.real.is_empty() && r.complex.is_empty() {
+                    out.push_str(&format!("{},,\n", s.name()));
+                }
                 for x in &r.real {
                     out.push_str(&format!("{},{x:e},0\n", s.name()));
                 }

@@ -128,23 +128,26 @@ pub fn class_ray(class: RayClass, m: &Model, rng: &mut impl Rng, range: (f64, f6
             Some(ranged(ray(o + c, d)))
         }
         RayClass::Scaled => {
-            let (o, d) = random_ray(rng, rad);
+            // Aimed at a point of the surface (a thin one is easily missed from outside):
+            // from three bounding radii, or along an axis.
+            let (p, _) = surface_point(m, rng)?;
+            let o = p + unit(rng) * (3.0 * rad);
+            let d = (p - o).normalize();
             let r = match rng.gen_range(0..3) {
                 0 => {
                     let k = rng.gen_range(1..=30) * if rng.gen_bool(0.5) { 1 } else { -1 };
-                    ray(o + c, d * crate::numeric::pow2(1.0, k))
+                    ray(o, d * crate::numeric::pow2(1.0, k))
                 }
-                1 => ray(o + c, d * 10f64.powf(rng.gen_range(-8.0..8.0))),
+                1 => ray(o, d * 10f64.powf(rng.gen_range(-8.0..8.0))),
                 _ => {
                     // Along an axis: the other components exact zeros of either sign.
                     let axis = rng.gen_range(0..3);
                     let sign = if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
-                    let target = unit(rng) * (rad * rng.gen_range(0.0..1.0f64).cbrt());
                     let mut e = Vector3::zeros();
                     e[axis] = sign;
                     let mut dir = Vector3::from_fn(|_, _| if rng.gen_bool(0.5) { 0.0 } else { -0.0 });
                     dir[axis] = sign * 10f64.powi(rng.gen_range(-8..=8));
-                    ray(c + target - e * (3.0 * rad), dir)
+                    ray(p - e * (3.0 * rad), dir)
                 }
             };
             Some(ranged(r))
@@ -176,7 +179,8 @@ pub fn class_ray(class: RayClass, m: &Model, rng: &mut impl Rng, range: (f64, f6
                 1 => ulp_step(&p, &n, side),
                 _ => p + n * (side * l * 10f64.powi(-rng.gen_range(1..=15))),
             };
-            let aim = if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
+            // Aimed in three times in four: out of a convex surface a ray meets only its origin.
+            let aim = if rng.gen_bool(0.25) { 1.0 } else { -1.0 };
             Some(ranged(ray(o, hemisphere(rng, &n, aim))))
         }
         RayClass::Segment => {
@@ -265,7 +269,7 @@ mod tests {
                             assert!(imp.value(&p).abs() / g.norm() < 1e-12, "{text}: {r:?}");
                             assert!(g.normalize().dot(&r.dir.normalize()).abs() < 1e-12, "{text}: {r:?}");
                         }
-                        RayClass::Outside | RayClass::Scaled => assert!((r.origin - Vector3::from(m.bound.0)).norm() > m.bound.1),
+                        RayClass::Outside | RayClass::Scaled => assert!((r.origin - Vector3::from(m.bound.0)).norm() > m.bound.1 || r.dir.iter().filter(|x| **x == 0.0).count() == 2),
                     }
                 }
             }
