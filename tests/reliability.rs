@@ -253,8 +253,10 @@ fn inputs_that_once_ran_for_minutes_end_with_rows_that_say_what_gave_up() {
     assert_eq!(&hb[pass], "true", "{:?}", hb);
     // (They are one f64 apart: a cluster, either way for the count; both found.)
     assert!(hb[refv].starts_with("2 hits"), "{:?}", hb);
+    // From 1e200 the ray problem's own floor (one rounding of the origin, normwise: 64·ε·1e200)
+    // dwarfs the unit torus: its four hits are one cluster that may be reported or not.
     let t = find("torus", "torus-shifted/quartic-odm", "0", "misclassified");
-    assert_eq!(&t[refv], "4 hits");
+    assert_eq!(&t[refv], "4 hits (4 either way)");
     let f = find("sphere", "implicit/quadratic-stable", "0", "t-rel");
     assert_eq!(&f[pass], "false");
     assert!(f[val].contains("leaves the f64 range"), "{:?}", f);
