@@ -177,11 +177,11 @@ pub fn judge_intersect(kind: i32, c: &ProbeCall) -> Result<bool, String> {
 /// Probe in this process: load, read the ABI version, and try each degree and kind once.
 /// A broken answer refuses the library.
 pub fn probe_here(path: &Path) -> Result<Exports, String> {
-    let mut ex = probe_load(path)?;
+    let l = Loaded::open(path)?;
+    let mut ex = exports_of(&l);
     if ex.abi != super::ABI_VERSION {
         return Ok(ex);
     }
-    let l = Loaded::open(path)?;
     for n in PROBE_DEGREES {
         if let Some(c) = probe_solve(&l, n) {
             if judge_solve(n, &c).map_err(|e| format!("surfbench_solve {e}"))? {
@@ -201,17 +201,21 @@ pub fn probe_here(path: &Path) -> Result<Exports, String> {
 
 /// Load a library and read its ABI version and entry points; nothing else is called.
 pub fn probe_load(path: &Path) -> Result<Exports, String> {
-    let l = Loaded::open(path)?;
+    Ok(exports_of(&Loaded::open(path)?))
+}
+
+/// A loaded library's ABI version and entry points (its degrees and kinds not yet probed).
+fn exports_of(l: &Loaded) -> Exports {
     // SAFETY: the ABI function takes nothing and returns an int.
     let abi = super::fpenv::guarded(|| unsafe { (l.abi)() });
-    Ok(Exports {
+    Exports {
         abi,
         solve: l.solve.is_some(),
         intersect: l.intersect.is_some(),
         degrees: vec![],
         kinds: vec![],
         crashed: vec![],
-    })
+    }
 }
 
 fn load<'a>(cell: &'a OnceLock<Result<Loaded, String>>, lib: &Path) -> Result<&'a Loaded, String> {
