@@ -24,12 +24,23 @@ pub fn rows(checks: &CheckTable) -> Vec<ClassRow> {
     // (case, class, method) → (t-rel n, t-rel fail, misclassified fail, contract fail)
     let mut acc: Vec<(usize, usize, usize, usize)> = vec![];
     for g in checks.groups() {
-        let Some(Sweep::Class(class)) = g.sweep else { continue };
+        let Some(Sweep::Class(class)) = g.sweep else {
+            continue;
+        };
         let method = g.method.to_string();
-        let i = match out.iter().position(|r| r.case == g.case && r.class == class && r.method == method) {
+        let i = match out
+            .iter()
+            .position(|r| r.case == g.case && r.class == class && r.method == method)
+        {
             Some(i) => i,
             None => {
-                out.push(ClassRow { case: g.case.clone(), class, method, rays: 0, failed: 0 });
+                out.push(ClassRow {
+                    case: g.case.clone(),
+                    class,
+                    method,
+                    rays: 0,
+                    failed: 0,
+                });
                 acc.push((0, 0, 0, 0));
                 out.len() - 1
             }
