@@ -70,7 +70,6 @@ plugins: deps
 test: deps plugins actionlint
 	$(CARGO) test --all-targets --quiet
 	$(CARGO) test --doc --quiet
-	$(CARGO) test --features fault-injection --test faults --quiet
 	$(CARGO) build --no-default-features --quiet
 	$(CARGO) build --manifest-path fuzz/Cargo.toml --quiet
 

@@ -390,40 +390,48 @@ static IV: Interval = Interval { fast: false };
 static IF: Interval = Interval { fast: true };
 
 /// Every solver, once. The order is the order of every table.
+///
+/// With the environment variable [`INJECT_FAULTS`] set to `1` (a test-only runtime switch,
+/// read once per process and inherited by the worker processes) the list ends with the two
+/// solvers of [`faults`] that fail on purpose; no build differs.
 pub fn registry() -> &'static [&'static dyn Solver] {
-    #[cfg(feature = "fault-injection")]
-    {
-        static WITH_FAULTS: [&dyn Solver; 16] = [
-            &QN,
-            &QS,
-            &CC,
-            &CB,
-            &QF,
-            &QO,
-            &QX,
-            &RC,
-            &RS,
-            &CE,
-            &SB,
-            &AB,
-            &IV,
-            &IF,
-            &faults::PANIC,
-            &faults::NAN,
-        ];
-        &WITH_FAULTS
-    }
-    #[cfg(not(feature = "fault-injection"))]
-    {
-        static ALL: [&dyn Solver; 14] = [&QN, &QS, &CC, &CB, &QF, &QO, &QX, &RC, &RS, &CE, &SB, &AB, &IV, &IF];
+    static ALL: [&dyn Solver; 16] = [
+        &QN,
+        &QS,
+        &CC,
+        &CB,
+        &QF,
+        &QO,
+        &QX,
+        &RC,
+        &RS,
+        &CE,
+        &SB,
+        &AB,
+        &IV,
+        &IF,
+        &faults::PANIC,
+        &faults::NAN,
+    ];
+    if faults::injected() {
         &ALL
+    } else {
+        &ALL[..14]
     }
 }
 
-/// Test-only solvers that fail on purpose (feature `fault-injection`).
-#[cfg(feature = "fault-injection")]
+/// The environment variable that adds the [`faults`] solvers to the registry when it is `1`.
+pub const INJECT_FAULTS: &str = "SURFBENCH_INJECT_FAULTS";
+
+/// Test-only solvers that fail on purpose (registered only under [`INJECT_FAULTS`]`=1`).
 pub mod faults {
     use super::{Degrees, Roots, Solver};
+
+    /// Whether this process runs with the fault solvers ([`super::INJECT_FAULTS`]`=1`).
+    pub fn injected() -> bool {
+        static ON: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+        *ON.get_or_init(|| std::env::var_os(super::INJECT_FAULTS).is_some_and(|v| v == "1"))
+    }
 
     /// Panics on every polynomial.
     pub struct FaultPanic;

@@ -88,7 +88,7 @@ fn input_validation() {
     ));
     assert_eq!(
         registry().len(),
-        if cfg!(feature = "fault-injection") {
+        if faults::injected() {
             16
         } else {
             14

@@ -2,7 +2,7 @@
 //! checks.csv byte for byte and the same tables, on cases with failing rows (declared), sweeps,
 //! finite-difference steps and exercise verdicts; and the CLI leaves no spool behind.
 
-mod common;
+use crate::common;
 
 use surfbench::analysis::Analysis;
 use surfbench::rows::Results;

@@ -1,7 +1,7 @@
 //! End-to-end tests of the `surfbench` binary: the report files, the lecture verdicts,
 //! determinism, the exit statuses and bad input.
 
-mod common;
+use crate::common;
 use common::{bin, run_quiet as run, tmpdir, write_case};
 use std::path::Path;
 

@@ -110,3 +110,24 @@ pub fn run_bounded(args: &[&str], secs: u64) -> (Option<i32>, String, String) {
     };
     (status.code(), out.join().unwrap(), err.join().unwrap())
 }
+
+/// For a test that changes process-wide state (the solver registry, say): all integration
+/// tests share one process, so the test body runs alone in a child process of this test
+/// binary. Call it first with the test's full path (`module::name`): it returns `true` in
+/// the child, where the body then runs; in the parent it runs the child, asserts that it
+/// passed, and returns `false`.
+pub fn in_own_process(test: &str) -> bool {
+    const KEY: &str = "SURFBENCH_TEST_CHILD";
+    if std::env::var(KEY).is_ok_and(|v| v == test) {
+        return true;
+    }
+    let o = Command::new(std::env::current_exe().expect("the test binary"))
+        .args([test, "--exact", "--test-threads=1", "--nocapture"])
+        .env(KEY, test)
+        .output()
+        .expect("the test binary runs");
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{test} failed in its own process:\n{out}\n{}", String::from_utf8_lossy(&o.stderr));
+    assert!(out.contains("1 passed"), "{test} did not run in its own process:\n{out}");
+    false
+}

@@ -1,7 +1,7 @@
 //! For teachers (issue #18): grading a class, the hints for common mistakes, the
 //! equivalence classes of wrong answers, hostile CSV files, and the kinder answer parser.
 
-mod common;
+use crate::common;
 
 use common::{run, tmpdir};
 use std::path::Path;

@@ -1,7 +1,7 @@
 //! Nothing outside `--out` is lost, `--out` survives kills and concurrent runs, and `merge`
 //! refuses shards that are not whole.
 
-mod common;
+use crate::common;
 use common::{bin, run, tmpdir, write_case};
 use std::io::{BufRead, BufReader};
 use std::path::Path;

@@ -1,7 +1,7 @@
 //! The docs stay true to the code: `cases/README.md` names every entry of every name list
 //! the parser accepts, and `surfbench run --help` names every file a report holds.
 
-mod common;
+use crate::common;
 use surfbench::geom::shape::Kind;
 use surfbench::spec::names::{ClusterSweep, Named, RaySweep, SolverFamily, SweepTarget, VaryKind};
 use surfbench::Formula;

@@ -1,8 +1,7 @@
-//! Fault injection (feature `fault-injection`): a solver that panics or returns NaN on a
-//! sample yields failed rows carrying the reason, and the run still completes.
-#![cfg(feature = "fault-injection")]
+//! Fault injection (the runtime switch `SURFBENCH_INJECT_FAULTS=1`): a solver that panics or
+//! returns NaN on a sample yields failed rows carrying the reason, and the run still completes.
 
-mod common;
+use crate::common;
 
 #[test]
 fn panicking_and_nan_solvers_become_failed_rows() {
@@ -20,6 +19,7 @@ fn panicking_and_nan_solvers_become_failed_rows() {
     .unwrap();
     let out = d.join("out");
     let o = common::bin()
+        .env(surfbench::solver::INJECT_FAULTS, "1")
         .args([
             "run",
             d.to_str().unwrap(),
@@ -56,4 +56,22 @@ fn panicking_and_nan_solvers_become_failed_rows() {
         p[0]
     );
     assert!(out.join("report.md").exists());
+}
+
+#[test]
+fn the_fault_solvers_exist_only_under_the_switch() {
+    let d = common::tmpdir("faults-off");
+    let case = common::write_case(
+        &d,
+        "a.toml",
+        "name='faulty'\nsamples=1\nformulas=['3.1']\n[rays]\nrandom=1\nmethods=['implicit/fault-nan']\n[[surface]]\nname='s'\nkind='sphere'\nradius=1.0\n",
+    );
+    let o = common::bin()
+        .env_remove(surfbench::solver::INJECT_FAULTS)
+        .args(["run", &case, "--out", d.join("out").to_str().unwrap(), "--quiet"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("fault-nan"));
+    assert!(!d.join("out").exists());
 }

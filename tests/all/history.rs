@@ -1,7 +1,7 @@
 //! The run history (issue #17): recorded runs survive failures, the schema migrates, and
 //! `history steps` finds an injected step and none in pure noise.
 
-mod common;
+use crate::common;
 
 use common::{bin, run, tmpdir, write_case};
 use std::io::{BufRead, BufReader};

@@ -2,7 +2,7 @@
 //! worker processes. Each test builds the plugins it needs from `plugins/` with the system C
 //! compiler into its own temporary folder, so `cargo test` needs no `make plugins` first.
 
-mod common;
+use crate::common;
 
 use common::{run_bounded, tmpdir, write_case};
 use std::path::{Path, PathBuf};
@@ -229,6 +229,9 @@ mod rust_users {
 
 #[test]
 fn a_registered_rust_solver_and_intersector_are_checked_like_built_in_ones() {
+    if !crate::common::in_own_process("plugins::a_registered_rust_solver_and_intersector_are_checked_like_built_in_ones") {
+        return;
+    }
     surfbench::solver::register(&rust_users::HALVER).unwrap();
     surfbench::intersect::external::register(&rust_users::BALL).unwrap();
     assert!(surfbench::solver::register(&rust_users::HALVER).is_err(), "a name registered twice");

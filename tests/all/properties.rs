@@ -3,7 +3,7 @@
 
 use nalgebra::{Matrix4, Vector3};
 use proptest::prelude::*;
-mod common;
+use crate::common;
 use proptest::test_runner::Config;
 
 fn seed() -> u64 {

@@ -2,7 +2,7 @@
 //! Markdown tables whose rows keep their width, every method drawn, honest statistics, and
 //! the CLI's manners.
 
-mod common;
+use crate::common;
 use common::{bin, repo, run, run_quiet, tmpdir, write_case};
 use std::io::Read;
 use std::process::Stdio;

@@ -1,6 +1,6 @@
 //! The exercise checker from the CLI: exit statuses, messages, the hostile-answer corpus.
 
-mod common;
+use crate::common;
 use common::run;
 
 use std::time::{Duration, Instant};
@@ -58,7 +58,7 @@ fn list_explain_and_verdicts() {
 
 #[test]
 fn hostile_answers_exit_2_fast() {
-    let corpus = include_str!("hostile/answers.txt");
+    let corpus = include_str!("../hostile/answers.txt");
     let mut n = 0;
     for line in corpus
         .lines()

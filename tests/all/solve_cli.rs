@@ -1,6 +1,6 @@
 //! The `surfbench solvers` / `surfbench solve` contract that scripts depend on.
 
-mod common;
+use crate::common;
 use common::run;
 
 

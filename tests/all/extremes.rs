@@ -8,7 +8,7 @@
 
 use nalgebra::Vector3;
 use proptest::prelude::*;
-mod common;
+use crate::common;
 use proptest::test_runner::Config;
 
 fn config(cases: u32) -> Config {

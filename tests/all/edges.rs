@@ -5,7 +5,7 @@
 //! check passes; F: accepted, and the report shows what fails (a finding, every failed row
 //! saying why).
 
-mod common;
+use crate::common;
 
 const VALUES: [&str; 5] = ["1e308", "-1e308", "5e-324", "-0.0", "0.0"];
 

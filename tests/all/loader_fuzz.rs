@@ -2,7 +2,7 @@
 //! or give an error that names the file.
 
 use proptest::prelude::*;
-mod common;
+use crate::common;
 use proptest::test_runner::Config;
 
 fn config() -> Config {
