@@ -70,8 +70,7 @@ plugins: deps
 test: deps plugins actionlint
 	$(CARGO) test --all-targets --quiet
 	$(CARGO) test --doc --quiet
-	$(CARGO) build --no-default-features --quiet
-	$(CARGO) build --manifest-path fuzz/Cargo.toml --quiet
+	$(CARGO) build --no-default-features -p surfbench -p surfbench-fuzz --quiet
 
 ## Criterion benchmarks.
 bench: deps
@@ -85,9 +84,9 @@ bench-memory: deps
 ## with a nightly toolchain and cargo-fuzz: `cargo +nightly fuzz run case_loader`).
 FUZZ_SECONDS ?= 60
 fuzz: deps
-	$(CARGO) build --manifest-path fuzz/Cargo.toml --quiet
-	./fuzz/target/debug/case_loader -max_total_time=$(FUZZ_SECONDS)
-	./fuzz/target/debug/solve -max_total_time=$(FUZZ_SECONDS)
+	$(CARGO) build -p surfbench-fuzz --quiet
+	./target/debug/case_loader -max_total_time=$(FUZZ_SECONDS)
+	./target/debug/solve -max_total_time=$(FUZZ_SECONDS)
 
 ## Mutation testing (cargo-mutants) of the formula, solver and intersection modules.
 ## The full set is ~1800 mutants (hours on 2 cores); MUTANTS_SHARD=k/n runs every n-th

@@ -79,5 +79,5 @@ fn worker(args: &[OsString]) -> u8 {
         eprintln!("__worker: --case and --item are required");
         return 2;
     };
-    reply(surfbench::run::worker::serve(&case, item, seed, method))
+    reply(surfbench::run::in_worker::serve(&case, item, seed, method))
 }

@@ -1,18 +1,26 @@
-//! The architecture, checked: folders depend only downward in the layer order of `lib.rs`,
-//! files within a folder import each other without circles, and no source file grows past
-//! 600 lines. The import graph is read from the `crate::…` and `super::…` paths of `src/`.
+//! The architecture, checked on the source of every crate of the workspace: folders depend
+//! only downward in the layer order below, no files import each other in a circle, and no
+//! source file grows past 600 lines. The import graph is read from the `crate::…`,
+//! `super::…`, `self::…` and `surfbench_core::…` paths of every `.rs` file (comments aside).
+//!
+//! A folder's `mod.rs` declares and re-exports its files, so an edge from a module to one of
+//! its own submodules is not counted; every other edge is, between any two files.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-/// The layers, lowest first (`lib.rs` and the CLI sit on top).
+/// The layers, lowest first (the CLI and the facade `src/lib.rs` sit on top).
 const LAYERS: [&str; 15] = [
-    "numeric", "geom", "solver", "intersect", "plugin", "tolerance", "exercise", "spec", "inputs", "rows", "checks", "run", "analysis", "history",
-    "report",
+    "numeric", "geom", "solver", "intersect", "tolerance", "exercise", "plugin", "spec", "inputs", "rows", "checks", "run", "analysis",
+    "history", "report",
 ];
 
-fn src() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("src")
+/// Each library crate: its source folder, the module path its root stands for, and the
+/// other crates it may name by their crate name.
+const CRATES: [(&str, &str); 3] = [("crates/core/src", ""), ("crates/exercise/src", "exercise"), ("crates/harness/src", "")];
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).to_path_buf()
 }
 
 fn files(dir: &Path, out: &mut Vec<PathBuf>) {
@@ -27,24 +35,72 @@ fn files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// The module path of a file: `checks/embree/mod.rs` → ["checks", "embree"].
-fn module_of(p: &Path) -> Vec<String> {
-    let rel = p.strip_prefix(src()).unwrap();
-    let mut parts: Vec<String> = rel.iter().map(|s| s.to_string_lossy().trim_end_matches(".rs").to_string()).collect();
-    if parts.last().is_some_and(|l| l == "mod") {
-        parts.pop();
-    }
-    parts
+/// One source file: its path and its module path in the workspace's one module tree (the
+/// crates' roots merged: `geom::normal`, `exercise::expr`, `checks::embree`).
+struct File {
+    path: PathBuf,
+    module: Vec<String>,
+    /// A `mod.rs` or `lib.rs` (shown in messages only).
+    #[allow(dead_code)]
+    is_folder_root: bool,
 }
 
-/// The `crate::a::b::…` paths a file uses (comments and strings aside), as segment lists.
-fn crate_paths(text: &str) -> Vec<Vec<String>> {
+fn workspace_files() -> Vec<File> {
     let mut out = vec![];
+    for (dir, prefix) in CRATES {
+        let dir = root().join(dir);
+        let mut all = vec![];
+        files(&dir, &mut all);
+        for p in all {
+            let rel = p.strip_prefix(&dir).unwrap();
+            let mut parts: Vec<String> = prefix.split('/').filter(|s| !s.is_empty()).map(String::from).collect();
+            parts.extend(rel.iter().map(|s| s.to_string_lossy().trim_end_matches(".rs").to_string()));
+            let last = parts.last().cloned().unwrap_or_default();
+            let is_folder_root = last == "mod" || last == "lib";
+            if is_folder_root {
+                parts.pop();
+            }
+            out.push(File { path: p, module: parts, is_folder_root });
+        }
+    }
+    out
+}
+
+/// The module paths a file names, resolved to absolute segment lists: `crate::` (and the
+/// core's crate name) from the tree's root, `self::` from the file's module, each `super::`
+/// one level up. `in_exercise`: the exercise crate's `crate::` is the `exercise` folder,
+/// except for the core's modules it imports at its root.
+fn paths_of(text: &str, f: &File) -> Vec<Vec<String>> {
+    let mut out = vec![];
+    let in_exercise = f.module.first().is_some_and(|m| m == "exercise");
     for line in text.lines() {
         let code = line.split("//").next().unwrap_or("");
-        let mut rest = code;
-        while let Some(i) = rest.find("crate::") {
-            let tail = &rest[i + 7..];
+        let bytes = code.as_bytes();
+        let mut i = 0;
+        while i < code.len() {
+            let starts = |w: &str| bytes[i..].starts_with(w.as_bytes()) && (i == 0 || !(bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_' || bytes[i - 1] == b':'));
+            let (base, skip): (Vec<String>, usize) = if starts("crate::") {
+                (if in_exercise { vec!["exercise".into()] } else { vec![] }, 7)
+            } else if starts("surfbench_core::") {
+                (vec![], 16)
+            } else if starts("self::") {
+                (f.module.clone(), 6)
+            } else if starts("super::") {
+                // `super` of `run::execute` (run/execute.rs) and of `checks::embree`
+                // (checks/embree/mod.rs) alike: the module one level up.
+                let mut m = f.module.clone();
+                m.pop();
+                let mut k = i + 7;
+                while code[k..].starts_with("super::") {
+                    m.pop();
+                    k += 7;
+                }
+                (m, k - i)
+            } else {
+                i += 1;
+                continue;
+            };
+            let tail = &code[i + skip..];
             let seg: Vec<String> = tail
                 .split(|c: char| !(c.is_alphanumeric() || c == '_' || c == ':'))
                 .next()
@@ -53,99 +109,134 @@ fn crate_paths(text: &str) -> Vec<Vec<String>> {
                 .filter(|s| !s.is_empty())
                 .map(String::from)
                 .collect();
-            out.push(seg);
-            rest = &tail[1.min(tail.len())..];
+            let mut path = base;
+            path.extend(seg);
+            // The exercise crate names the core's modules through its root.
+            if in_exercise && path.len() >= 2 && LAYERS[..5].contains(&path[1].as_str()) {
+                path.remove(0);
+            }
+            out.push(path);
+            i += skip;
         }
     }
     out
 }
 
-#[test]
-fn folders_depend_only_downward_and_files_have_no_circles() {
-    let mut all = vec![];
-    files(&src(), &mut all);
-    let modules: BTreeSet<Vec<String>> = all.iter().map(|p| module_of(p)).collect();
-    let rank = |top: &str| LAYERS.iter().position(|l| *l == top);
+/// The layer of a module path (its first segment), if it is one.
+fn rank(m: &[String]) -> Option<usize> {
+    m.first().and_then(|top| LAYERS.iter().position(|l| l == top))
+}
+
+/// The arrows up the layers and the circles between files, as messages (none when the
+/// architecture holds), for files with their texts.
+fn violations(all: &[File], texts: &[String]) -> (Vec<String>, Vec<String>) {
+    let modules: BTreeMap<Vec<String>, usize> = all.iter().enumerate().map(|(i, f)| (f.module.clone(), i)).collect();
     let mut upward = vec![];
-    // Sibling edges within a folder: (folder, from file, to file).
-    let mut edges: BTreeMap<Vec<String>, BTreeSet<(String, String)>> = BTreeMap::new();
-    for p in &all {
-        let m = module_of(p);
-        if m.is_empty() || m[0] == "main" || m[0] == "cli" || m[0] == "lib" {
-            continue; // the API facade and the CLI sit above every layer
-        }
-        let text = std::fs::read_to_string(p).unwrap();
-        for path in crate_paths(&text) {
-            let Some(top) = path.first() else { continue };
-            let (Some(from), Some(to)) = (rank(&m[0]), rank(top)) else {
-                if top != "unique" {
-                    continue;
-                }
-                upward.push(format!("{}: crate::unique (lib.rs is above every layer)", p.display()));
-                continue;
-            };
-            if to > from {
-                upward.push(format!("{} ({}) uses crate::{} ({})", p.display(), m[0], path.join("::"), top));
-            }
-            // The deepest module the path names.
-            let mut target = vec![];
-            for s in &path {
-                let mut t = target.clone();
-                t.push(s.clone());
-                if modules.contains(&t) {
-                    target = t;
-                } else {
-                    break;
+    let mut edges: BTreeSet<(usize, usize)> = BTreeSet::new();
+    for (i, f) in all.iter().enumerate() {
+        for path in paths_of(&texts[i], f) {
+            if let (Some(from), Some(to)) = (rank(&f.module), rank(&path)) {
+                if to > from {
+                    upward.push(format!("{} ({}) uses {} ({})", f.path.display(), f.module[0], path.join("::"), path[0]));
                 }
             }
-            // A sibling file of the same folder (not the folder's own mod.rs).
-            if target.len() == m.len() && target.len() >= 2 && target[..m.len() - 1] == m[..m.len() - 1] && target != m {
-                edges
-                    .entry(m[..m.len() - 1].to_vec())
-                    .or_default()
-                    .insert((m.last().unwrap().clone(), target.last().unwrap().clone()));
+            // The deepest module file the path names.
+            let mut target = None;
+            for k in 1..=path.len() {
+                if let Some(&j) = modules.get(&path[..k]) {
+                    target = Some(j);
+                }
+            }
+            let Some(j) = target else { continue };
+            let to = &all[j].module;
+            let own_submodule = to.len() > f.module.len() && to[..f.module.len()] == f.module[..];
+            if j != i && !own_submodule {
+                edges.insert((i, j));
             }
         }
     }
-    assert!(upward.is_empty(), "arrows up the layers:\n{}", upward.join("\n"));
-    // Cycles among sibling files, by depth-first search.
-    for (folder, e) in &edges {
-        let nodes: BTreeSet<&String> = e.iter().flat_map(|(a, b)| [a, b]).collect();
-        fn visit<'a>(n: &'a String, e: &'a BTreeSet<(String, String)>, stack: &mut Vec<&'a String>, done: &mut BTreeSet<&'a String>) -> Option<Vec<String>> {
-            if let Some(i) = stack.iter().position(|x| *x == n) {
-                return Some(stack[i..].iter().map(|s| s.to_string()).chain([n.clone()]).collect());
-            }
-            if done.contains(n) {
-                return None;
-            }
-            stack.push(n);
-            for (a, b) in e {
-                if a == n {
-                    if let Some(c) = visit(b, e, stack, done) {
-                        return Some(c);
-                    }
-                }
-            }
-            stack.pop();
-            done.insert(n);
-            None
+    // Circles among files, by depth-first search (at least one per strongly connected part).
+    fn visit(n: usize, e: &BTreeSet<(usize, usize)>, stack: &mut Vec<usize>, done: &mut BTreeSet<usize>, found: &mut Vec<Vec<usize>>) {
+        if let Some(i) = stack.iter().position(|x| *x == n) {
+            found.push(stack[i..].iter().copied().chain([n]).collect());
+            return;
         }
-        let mut done = BTreeSet::new();
-        for n in nodes {
-            let cycle = visit(n, e, &mut vec![], &mut done);
-            assert!(cycle.is_none(), "a circle of imports in src/{}: {}", folder.join("/"), cycle.unwrap().join(" → "));
+        if done.contains(&n) {
+            return;
         }
+        stack.push(n);
+        for &(_, b) in e.range((n, 0)..(n + 1, 0)) {
+            visit(b, e, stack, done, found);
+        }
+        stack.pop();
+        done.insert(n);
     }
+    let mut done = BTreeSet::new();
+    let mut found = vec![];
+    for n in 0..all.len() {
+        visit(n, &edges, &mut vec![], &mut done, &mut found);
+    }
+    let show = |c: &Vec<usize>| c.iter().map(|&k| all[k].path.display().to_string()).collect::<Vec<_>>().join(" → ");
+    (upward, found.iter().map(show).collect())
 }
 
 #[test]
-fn files_stay_small_and_src_holds_few_files() {
-    let mut all = vec![];
-    files(&src(), &mut all);
-    for p in &all {
-        let n = std::fs::read_to_string(p).unwrap().lines().count();
-        assert!(n <= 600, "{} has {n} lines (at most about 600)", p.display());
+fn folders_depend_only_downward_and_files_have_no_circles() {
+    let all = workspace_files();
+    assert!(all.len() > 100, "the crates' files are found ({})", all.len());
+    let texts: Vec<String> = all.iter().map(|f| std::fs::read_to_string(&f.path).unwrap()).collect();
+    let (upward, circles) = violations(&all, &texts);
+    assert!(upward.is_empty(), "arrows up the layers:\n{}", upward.join("\n"));
+    assert!(circles.is_empty(), "{} circles of imports between files:\n{}", circles.len(), circles.join("\n"));
+}
+
+/// Planted violations are found: the circle this check once missed (two sibling files
+/// importing each other through `super::`), one through `crate::` paths, and an arrow up
+/// the layers; a file using its folder's `mod.rs`, which re-exports it, is not a circle.
+#[test]
+fn planted_circles_and_upward_arrows_are_found() {
+    let file = |p: &str, m: &[&str], root: bool| File { path: p.into(), module: m.iter().map(|s| s.to_string()).collect(), is_folder_root: root };
+    let files = [
+        file("run/mod.rs", &["run"], true),
+        file("run/execute.rs", &["run", "execute"], false),
+        file("run/worker.rs", &["run", "worker"], false),
+        file("geom/mod.rs", &["geom"], true),
+        file("geom/a.rs", &["geom", "a"], false),
+        file("checks/mod.rs", &["checks"], true),
+        file("checks/x.rs", &["checks", "x"], false),
+        file("checks/y.rs", &["checks", "y"], false),
+    ];
+    let texts = |t: [&str; 8]| t.map(String::from).to_vec();
+    let clean = texts(["pub use execute::one;", "use super::worker::call;", "use crate::rows::Check;", "pub use a::A;", "use super::B;", "pub use x::X;", "use super::y::Y;", ""]);
+    assert_eq!(violations(&files, &clean), (vec![], vec![]));
+    let sibling = texts(["", "use super::worker::call;", "fn f() { super::execute::one() }", "", "", "", "", ""]);
+    assert_eq!(violations(&files, &sibling).1, vec!["run/execute.rs → run/worker.rs → run/execute.rs".to_string()]);
+    let via_mod = texts(["", "", "", "", "", "use self::z::Z; fn g() { y::f() }", "use super::y::Y;", "use crate::checks::x::X;"]);
+    assert_eq!(violations(&files, &via_mod).1, vec!["checks/x.rs → checks/y.rs → checks/x.rs".to_string()]);
+    let up = texts(["", "", "", "", "use crate::report::html;", "", "", ""]);
+    assert_eq!(violations(&files, &up).0.len(), 1);
+}
+
+#[test]
+fn the_resolver_sees_super_and_self_paths() {
+    let f = File { path: "x.rs".into(), module: vec!["run".into(), "execute".into()], is_folder_root: false };
+    let p = paths_of("use super::worker::{one, Output};\nuse self::inner::X; // crate::report\nlet s = \"a\";", &f);
+    assert_eq!(p, vec![vec!["run".to_string(), "worker".into()], vec!["run".into(), "execute".into(), "inner".into(), "X".into()]]);
+    let m = File { path: "mod.rs".into(), module: vec!["checks".into(), "embree".into()], is_folder_root: true };
+    assert_eq!(paths_of("use super::super::rows::Check;", &m), vec![vec!["rows".to_string(), "Check".into()]]);
+    let e = File { path: "grade.rs".into(), module: vec!["exercise".into(), "grade".into()], is_folder_root: false };
+    assert_eq!(paths_of("use crate::geom::kind::Kind; use crate::expr::parse;", &e), vec![vec!["geom".to_string(), "kind".into(), "Kind".into()], vec!["exercise".into(), "expr".into(), "parse".into()]]);
+}
+
+#[test]
+fn files_stay_small_and_folders_hold_few_files() {
+    let all = workspace_files();
+    for f in &all {
+        let n = std::fs::read_to_string(&f.path).unwrap().lines().count();
+        assert!(n <= 600, "{} has {n} lines (at most about 600)", f.path.display());
     }
-    let direct = std::fs::read_dir(src()).unwrap().filter(|e| e.as_ref().unwrap().path().is_file()).count();
-    assert!(direct <= 10, "src/ holds {direct} files directly");
+    for (dir, _) in CRATES {
+        let direct = std::fs::read_dir(root().join(dir)).unwrap().filter(|e| e.as_ref().unwrap().path().is_file()).count();
+        assert!(direct <= 10, "{dir} holds {direct} files directly");
+    }
 }

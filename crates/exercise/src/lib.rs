@@ -1,3 +1,5 @@
+// `!(x > 0.0)` is used on purpose: it is also true for NaN, which must be rejected.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 //! The exercise checker for the lecture's exercises 1–6: a student's answer is evaluated at
 //! seeded random points and instances and compared with the reference under the right
 //! equivalence (WeBWorK-style). Answers are untrusted: see `expr` for the limits.
@@ -10,7 +12,9 @@ pub mod hints;
 mod normals;
 mod statements;
 
-use crate::tolerance;
+use surfbench_core::tolerance;
+// The core's geometry and numerics at this crate's root, for the `crate::` paths below.
+use surfbench_core::{geom, numeric};
 use expr::{names, parse, ExprError, Node};
 
 /// Random instances per check (see `tolerance::EXERCISE_INSTANCES`).

@@ -5,23 +5,12 @@
 
 use crate::checks::ctx::Select;
 use crate::checks::CheckCtx;
-use crate::rows::{CheckTable, Label, PluginOutput, Results, Subject, TimingRow, WorkItem};
+use super::output::Output;
+use crate::rows::{Label, PluginOutput, Results, Subject, TimingRow, WorkItem};
 use std::path::{Path, PathBuf};
 use crate::run::plan::Job;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// What one work item produced.
-#[derive(Default)]
-pub struct Output {
-    pub checks: CheckTable,
-    pub timings: Vec<TimingRow>,
-    pub solvers: Vec<crate::rows::solver::SolverRow>,
-    pub embree: Vec<crate::rows::embree::EmbreeRow>,
-    pub images: Vec<crate::rows::image::Image>,
-    /// What plugins printed.
-    pub plugin_output: Vec<PluginOutput>,
-}
 
 fn panic_text(e: Box<dyn std::any::Any + Send>) -> String {
     e.downcast_ref::<&str>()

@@ -28,10 +28,7 @@ pub struct Manifest {
     pub files: Vec<FileSum>,
 }
 
-/// Lower-case hex of a digest.
-fn hex(digest: &[u8]) -> String {
-    digest.iter().map(|b| format!("{b:02x}")).collect()
-}
+use crate::numeric::hexfloat::bytes_hex as hex;
 
 /// A reader that hashes what passes through it.
 struct Hashing<R> {

@@ -163,14 +163,44 @@ impl<'de> Deserialize<'de> for Num {
     }
 }
 
-/// Map an array of [`Num`] to f64.
-pub fn nums<const N: usize>(a: [Num; N]) -> [f64; N] {
-    a.map(Num::get)
+/// Bytes as lowercase hex, two digits each: the one encoder of digests (case files, run
+/// manifests) and of binary rows crossing a worker's pipe.
+pub fn bytes_hex(b: &[u8]) -> String {
+    const DIGITS: &[u8; 16] = b"0123456789abcdef";
+    let mut s = String::with_capacity(2 * b.len());
+    for x in b {
+        s.push(DIGITS[usize::from(x >> 4)] as char);
+        s.push(DIGITS[usize::from(x & 15)] as char);
+    }
+    s
+}
+
+/// The bytes of [`bytes_hex`]'s text; Err on an odd length or a non-hex digit.
+pub fn hex_bytes(s: &str) -> Result<Vec<u8>, String> {
+    if s.len() % 2 != 0 {
+        return Err(format!("hex text of odd length {}", s.len()));
+    }
+    (0..s.len() / 2)
+        .map(|i| {
+            let pair = s.get(2 * i..2 * i + 2).ok_or("hex text with a non-ASCII character")?;
+            u8::from_str_radix(pair, 16).map_err(|e| format!("hex pair `{pair}`: {e}"))
+        })
+        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bytes_round_trip_through_hex() {
+        let b: Vec<u8> = (0..=255).collect();
+        let h = bytes_hex(&b);
+        assert_eq!(&h[..8], "00010203");
+        assert_eq!(&h[h.len() - 4..], "feff");
+        assert_eq!(hex_bytes(&h).unwrap(), b);
+        assert!(hex_bytes("abc").is_err() && hex_bytes("zz").is_err() && hex_bytes("é0").is_err());
+    }
 
     #[test]
     fn hex_round_trips() {

@@ -5,6 +5,8 @@
 pub mod env;
 pub mod execute;
 pub mod expect;
+pub mod in_worker;
+pub mod output;
 pub mod plan;
 pub mod worker;
 
@@ -33,7 +35,7 @@ pub fn run(cases: &[Case], opt: &RunOptions, progress: &(dyn Fn(usize, usize, &s
             h.update([0]);
             h.update(c.source_hash.as_bytes());
         }
-        h.finalize().iter().map(|b| format!("{b:02x}")).collect()
+        crate::numeric::hexfloat::bytes_hex(&h.finalize())
     };
     r.cases = cases
         .iter()

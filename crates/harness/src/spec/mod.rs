@@ -191,7 +191,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         file: path.to_path_buf(),
         source_hash: {
             use sha2::Digest;
-            sha2::Sha256::digest(text.as_bytes()).iter().map(|b| format!("{b:02x}")).collect()
+            crate::numeric::hexfloat::bytes_hex(&sha2::Sha256::digest(text.as_bytes()))
         },
         name: raw.name,
         description: raw.description,

@@ -1,0 +1,15 @@
+//! surfbench's core, with no I/O: exact, double-double and certified arithmetic
+//! ([`numeric`]), the lecture's surfaces, normals and curvatures ([`geom`]), the root solvers
+//! ([`solver`]) and ray-surface intersection ([`intersect`]), and the [`tolerance`] table
+//! every check reads. Folders depend only downward in that order (a test checks it).
+
+// `!(x > 0.0)` is used on purpose: it is also true for NaN, which must be rejected.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+pub mod geom;
+pub mod intersect;
+pub mod numeric;
+pub mod solver;
+pub mod tolerance;
+
+pub use numeric::unique;

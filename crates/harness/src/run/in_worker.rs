@@ -1,0 +1,19 @@
+//! The worker's side of a plugin worker (`surfbench __worker`): the parent's side is
+//! [`super::worker`]. Above [`super::execute`], which it calls, so that no two files of the
+//! runner import each other.
+
+use super::output::Wire;
+use std::path::Path;
+
+/// The worker's side: load the case, run its K-th item (only the plugin method `method`
+/// when given, else only its built-in methods' rows are left to the parent), return the
+/// JSON of its rows.
+pub fn serve(case_file: &Path, k: usize, seed: u64, method: Option<String>) -> Result<String, String> {
+    let case = crate::spec::load(case_file).map_err(|e| e.to_string())?;
+    let cases = [case];
+    let (item, job) = super::plan::all(&cases).into_iter().nth(k).ok_or_else(|| format!("{} has no work item {k}", case_file.display()))?;
+    let select = method.map_or(crate::checks::ctx::Select::All, crate::checks::ctx::Select::Only);
+    let out = super::execute::one(&item, job, seed, None, &select);
+    serde_json::to_string(&Wire::pack(&out)?).map_err(|e| e.to_string())
+}
+
