@@ -66,8 +66,12 @@ plugins: deps
 	@cc $(CFLAGS_PLUGIN) -o $(PLUGIN_DIR)/libplanted_solver_none.so plugins/tests/planted_solver.c -lm
 	@for b in HALF SEGV4 FPENV SILENT; do cc $(CFLAGS_PLUGIN) -DBUG_$$b -o $(PLUGIN_DIR)/libplanted_solver_$$b.so plugins/tests/planted_solver.c -lm; done
 
-## Run every test: unit, property and integration tests, with and without the Embree feature.
+## Run every test: the layout and lint gates, the unit tests of each crate, the integration
+## tests (one binary, tests/all/), the doc tests, and a build without the default features
+## (no Embree, history or serve) with the fuzz targets.
 test: deps plugins actionlint
+	$(CARGO) fmt --all --check
+	$(CARGO) clippy --all-targets --quiet -- -D warnings
 	$(CARGO) test --all-targets --quiet
 	$(CARGO) test --doc --quiet
 	$(CARGO) build --no-default-features -p surfbench -p surfbench-fuzz --quiet
@@ -91,7 +95,7 @@ fuzz: deps
 ## Mutation testing (cargo-mutants) of the formula, solver and intersection modules.
 ## The full set is ~1800 mutants (hours on 2 cores); MUTANTS_SHARD=k/n runs every n-th
 ## mutant (round-robin), a uniform sample. Results: $(MUTANTS_OUT)/mutants.out/.
-MUTANTS_FILES ?= src/geom/curvature.rs src/geom/normal.rs src/intersect/mod.rs src/solver/quadratic.rs src/solver/cubic.rs src/solver/quartic.rs
+MUTANTS_FILES ?= crates/core/src/geom/curvature.rs crates/core/src/geom/normal.rs crates/core/src/intersect/mod.rs crates/core/src/solver/quadratic.rs crates/core/src/solver/cubic.rs crates/core/src/solver/quartic.rs
 MUTANTS_SHARD ?= 1/1
 MUTANTS_OUT ?= reports/mutants
 mutants: deps

@@ -11,14 +11,7 @@ use surfbench::geom::parametric::Parametric;
 
 fn implicit_curvature(c: &mut Criterion) {
     let surfaces = [
-        (
-            "torus",
-            Implicit::Torus {
-                major: 1.0,
-                minor: 0.35,
-            },
-            Vector3::new(1.2, 0.3, 0.2),
-        ),
+        ("torus", Implicit::Torus { major: 1.0, minor: 0.35 }, Vector3::new(1.2, 0.3, 0.2)),
         ("heart", Implicit::Heart, Vector3::new(0.6, 0.3, 0.5)),
     ];
     let mut g = c.benchmark_group("implicit K,H (4.1-std, 4.2-std)");
@@ -37,10 +30,7 @@ fn implicit_curvature(c: &mut Criterion) {
 }
 
 fn parametric_normal(c: &mut Criterion) {
-    let s = Parametric::Torus {
-        major: 1.0,
-        minor: 0.35,
-    };
+    let s = Parametric::Torus { major: 1.0, minor: 0.35 };
     let mut g = c.benchmark_group("parametric N = P_s x P_t (2.2)");
     g.throughput(Throughput::Elements(1));
     for m in [Method::Analytic, Method::Autodiff, Method::Fd(1e-5)] {

@@ -24,6 +24,8 @@ fn case(dir: &Path, rays: usize) -> std::path::PathBuf {
 /// Run the case; (peak RSS in MB, seconds, check rows).
 fn measure(exe: &str, case: &Path, out: &Path) -> (f64, f64, usize) {
     let t0 = Instant::now();
+    // Reaped by wait4 below (for its rusage), not by Child::wait.
+    #[allow(clippy::zombie_processes)]
     let child = std::process::Command::new(exe)
         .arg("run")
         .arg(case)
@@ -40,20 +42,12 @@ fn measure(exe: &str, case: &Path, out: &Path) -> (f64, f64, usize) {
     // SAFETY: waiting for a child we spawned, with pointers to our own locals.
     let r = unsafe { libc::wait4(pid, &mut status, 0, &mut usage) };
     assert_eq!(r, pid, "wait4 failed");
-    assert!(
-        libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0,
-        "surfbench run failed on {}",
-        case.display()
-    );
+    assert!(libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0, "surfbench run failed on {}", case.display());
     let secs = t0.elapsed().as_secs_f64();
     // Counted as a stream: this process stays small, so a child it forks next does not start
     // with (and count in its peak RSS) a copy of a big buffer here.
     let rows = std::fs::File::open(out.join("checks.csv"))
-        .map(|f| {
-            std::io::BufRead::lines(std::io::BufReader::new(f))
-                .count()
-                .saturating_sub(1)
-        })
+        .map(|f| std::io::BufRead::lines(std::io::BufReader::new(f)).count().saturating_sub(1))
         .unwrap_or(0);
     (usage.ru_maxrss as f64 / 1024.0, secs, rows)
 }
@@ -61,41 +55,24 @@ fn measure(exe: &str, case: &Path, out: &Path) -> (f64, f64, usize) {
 fn main() {
     let exe = env!("CARGO_BIN_EXE_surfbench");
     let bench = std::env::args().any(|a| a == "--bench");
-    let default = if bench {
-        "1000,200000,1000000"
-    } else {
-        "1000,2000"
-    };
+    let default = if bench { "1000,200000,1000000" } else { "1000,2000" };
     let counts: Vec<usize> = std::env::var("SURFBENCH_MEMORY_RAYS")
         .unwrap_or_else(|_| default.into())
         .split(',')
-        .map(|s| {
-            s.trim()
-                .parse()
-                .expect("SURFBENCH_MEMORY_RAYS: comma-separated ray counts")
-        })
+        .map(|s| s.trim().parse().expect("SURFBENCH_MEMORY_RAYS: comma-separated ray counts"))
         .collect();
     let dir = std::env::temp_dir().join(format!("surfbench-memory-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("a scratch folder");
-    println!(
-        "{:>9} {:>12} {:>10} {:>14} {:>12}",
-        "rays", "check rows", "peak MB", "seconds", "µs per ray"
-    );
+    println!("{:>9} {:>12} {:>10} {:>14} {:>12}", "rays", "check rows", "peak MB", "seconds", "µs per ray");
     let mut results = vec![];
     for &n in &counts {
         let out = dir.join(format!("out{n}"));
         let (mb, secs, rows) = measure(exe, &case(&dir, n), &out);
         let _ = std::fs::remove_dir_all(&out);
-        println!(
-            "{n:>9} {rows:>12} {mb:>10.1} {secs:>14.2} {:>12.1}",
-            secs * 1e6 / n as f64
-        );
+        println!("{n:>9} {rows:>12} {mb:>10.1} {secs:>14.2} {:>12.1}", secs * 1e6 / n as f64);
         results.push((n, mb, secs));
     }
-    if let (Some(a), Some(b)) = (
-        results.iter().find(|r| r.0 == 200_000),
-        results.iter().find(|r| r.0 == 1_000_000),
-    ) {
+    if let (Some(a), Some(b)) = (results.iter().find(|r| r.0 == 200_000), results.iter().find(|r| r.0 == 1_000_000)) {
         println!(
             "target: 2·10⁵ rays ≤ {TARGET_MB} MB: {} ({:.1} MB); 10⁶ / 2·10⁵ peak: {:.2}×; time ratio {:.2}× for 5× the rays",
             if a.1 <= TARGET_MB { "met" } else { "missed" },

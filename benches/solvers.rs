@@ -21,20 +21,9 @@ fn solvers(c: &mut Criterion) {
         for s in registry().iter().filter(|s| s.supports(degree)) {
             let wrong = problems
                 .iter()
-                .filter(|p| {
-                    !compare(
-                        &s.solve(&p.coeffs).map(|r| r.real).unwrap_or_default(),
-                        &p.reference,
-                        0.0,
-                    )
-                    .count_ok
-                })
+                .filter(|p| !compare(&s.solve(&p.coeffs).map(|r| r.real).unwrap_or_default(), &p.reference, 0.0).count_ok)
                 .count();
-            eprintln!(
-                "{family}/{}: {wrong} of {} polynomials with a wrong real-root count",
-                s.name(),
-                problems.len()
-            );
+            eprintln!("{family}/{}: {wrong} of {} polynomials with a wrong real-root count", s.name(), problems.len());
             g.bench_function(BenchmarkId::new(s.name(), family), |b| {
                 b.iter(|| {
                     for c in flat.chunks_exact(degree + 1) {

@@ -39,5 +39,4 @@
 //! - `surfbench-harness` (`crates/harness`): [`plugin`] → [`spec`] → [`inputs`] → [`rows`] →
 //!   [`checks`] → [`run`] → [`analysis`] → `history` → [`report`].
 
-
 pub use surfbench_harness::*;

@@ -150,6 +150,7 @@ enum Cmd {
         seed: u64,
     },
     /// The run history: list, show, record, trend and steps over a history database.
+    #[cfg(feature = "history")]
     History {
         /// The history database.
         #[arg(long, default_value = "reports/history.sqlite", value_name = "FILE", global = true)]
@@ -161,6 +162,7 @@ enum Cmd {
     /// (`POST /api/check` with {"exercise","answer","seed"}, returning
     /// {"verdict","feedback","counterexample"}). Localhost only unless --bind says otherwise;
     /// bodies over 64 KiB get 413; each check is capped at 10 s, 4 run at once.
+    #[cfg(feature = "serve")]
     Serve {
         #[arg(long, default_value_t = 8080)]
         port: u16,
@@ -197,6 +199,7 @@ enum Cmd {
     },
 }
 
+#[cfg(feature = "history")]
 #[derive(Subcommand)]
 enum HistoryCmd {
     /// The recorded runs, newest first, with commit and totals.
@@ -265,29 +268,29 @@ fn main() -> ExitCode {
         }
     };
     let status = match cli.cmd {
-        Cmd::Run { paths, out, seed, shard, filter, threads, quiet, plugin_timeout, report } => cli::run::run(cli::run::RunArgs {
-            plugin_timeout,
-            paths,
-            out,
-            seed,
-            shard,
-            filter,
-            threads,
-            quiet,
-            report: report.into_args(),
-        }),
+        Cmd::Run { paths, out, seed, shard, filter, threads, quiet, plugin_timeout, report } => {
+            cli::run::run(cli::run::RunArgs { plugin_timeout, paths, out, seed, shard, filter, threads, quiet, report: report.into_args() })
+        }
         Cmd::Merge { dirs, out, report } => cli::run::merge(&dirs, &out, report.into_args()),
-        Cmd::Compare { base_dir, new_dir, error_factor, time_factor } => cli::compare::compare(&base_dir, &new_dir, error_factor, time_factor),
+        Cmd::Compare { base_dir, new_dir, error_factor, time_factor } => {
+            cli::compare::compare(&base_dir, &new_dir, error_factor, time_factor)
+        }
         Cmd::Exercise { id, file, out, answer, explain, seed } => match (id.as_str(), file) {
             ("grade", Some(f)) => cli::exercise::grade(&f, out.as_deref().unwrap_or(std::path::Path::new("grades")), seed),
-            ("grade", None) => cli::usage("exercise grade needs the submissions file: surfbench exercise grade SUBMISSIONS.csv [--out DIR]"),
-            (_, Some(f)) => cli::usage(format!("unexpected argument `{}`: only `exercise grade` takes a file (answers go in --answer)", f.display())),
+            ("grade", None) => {
+                cli::usage("exercise grade needs the submissions file: surfbench exercise grade SUBMISSIONS.csv [--out DIR]")
+            }
+            (_, Some(f)) => {
+                cli::usage(format!("unexpected argument `{}`: only `exercise grade` takes a file (answers go in --answer)", f.display()))
+            }
             _ => cli::exercise::exercise(&id, answer.as_deref(), explain, seed),
         },
         Cmd::Solvers => cli::solve::list(),
         Cmd::Solve { solver, coeffs } => cli::solve::solve(&solver, &coeffs),
         Cmd::Tolerances => cli::misc::tolerances(),
+        #[cfg(feature = "serve")]
         Cmd::Serve { port, bind, reveal } => cli::serve::serve(&bind, port, reveal),
+        #[cfg(feature = "history")]
         Cmd::History { db, cmd } => match cmd {
             HistoryCmd::List => cli::history::list(&db),
             HistoryCmd::Show { run } => cli::history::show(&db, &run),

@@ -1,5 +1,5 @@
 /* Intersectors with one bug each that renderers really ship, for surfbench's own tests
-   (tests/contract.rs). Built once per -D; without one it is the careful sphere and
+   (tests/all/contract.rs). Built once per -D; without one it is the careful sphere and
    ellipsoid of plugins/examples/careful.c, which surfbench must flag nowhere.
      BUG_INSIDE    returns nothing when the origin is inside (no refraction rays)
      BUG_TMAX      ignores t_max (shadow rays report hits beyond the light)

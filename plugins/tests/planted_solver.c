@@ -1,4 +1,4 @@
-/* Solvers with one bug each, for surfbench's own tests (tests/contract.rs). Without a -D
+/* Solvers with one bug each, for surfbench's own tests (tests/all/contract.rs). Without a -D
    it solves degrees 1 and 2 carefully (the stable quotient), every root written, a complex
    pair as both members, and returns -1 for other degrees.
      BUG_HALF     writes only one member of each complex pair

@@ -11,36 +11,31 @@ pub fn exercise(id: &str, answer: Option<&str>, explain: bool, seed: u64) -> u8 
     if explain {
         return match explain_text(id) {
             Some(t) => {
-                super::outln(format!("{t}"));
+                super::outln(t.to_string());
                 0
             }
             None => {
-                eprintln!(
-                    "error: unknown exercise `{id}`; accepted: {}",
-                    EXERCISES.iter().map(|e| e.0).collect::<Vec<_>>().join(", ")
-                );
+                eprintln!("error: unknown exercise `{id}`; accepted: {}", EXERCISES.iter().map(|e| e.0).collect::<Vec<_>>().join(", "));
                 2
             }
         };
     }
     match check(id, answer, seed) {
         Ok(Verdict::Correct) => {
-            super::outln(format!("correct"));
+            super::outln("correct".to_string());
             0
         }
-        Ok(Verdict::Incorrect {
-            point,
-            expected,
-            got,
-        }) => {
-            super::outln(format!(
-                "incorrect\ncounterexample: {point}\nexpected: {expected}\nstudent's value: {got}"
-            ));
+        Ok(Verdict::Incorrect { point, expected, got }) => {
+            super::outln(format!("incorrect\ncounterexample: {point}\nexpected: {expected}\nstudent's value: {got}"));
             1
         }
         Ok(Verdict::Statement { holds, report }) => {
             super::outln(format!("{}\n{report}", if holds { "holds" } else { "fails" }));
-            if holds { 0 } else { 1 }
+            if holds {
+                0
+            } else {
+                1
+            }
         }
         Err(e) => {
             eprintln!("error: {}", super::safe(&e.to_string()));
@@ -59,7 +54,10 @@ pub fn grade(file: &std::path::Path, out: &std::path::Path, seed: u64) -> u8 {
         let ours = out.join(MARKER).exists();
         let empty = std::fs::read_dir(out).map(|mut d| d.next().is_none()).unwrap_or(false);
         if !out.is_dir() || !(ours || empty) {
-            return super::usage(format!("--out {}: exists and is not a grades folder (no {MARKER}); give a new or empty folder", out.display()));
+            return super::usage(format!(
+                "--out {}: exists and is not a grades folder (no {MARKER}); give a new or empty folder",
+                out.display()
+            ));
         }
     }
     let subs = match read(file) {
@@ -92,7 +90,10 @@ pub fn grade(file: &std::path::Path, out: &std::path::Path, seed: u64) -> u8 {
                 name = format!("{}-{k}", student_file(student));
                 k += 1;
             }
-            std::fs::write(tmp.join("gradescope").join(format!("{name}.json")), serde_json::to_string_pretty(&gradescope(rows)).unwrap_or_default())?;
+            std::fs::write(
+                tmp.join("gradescope").join(format!("{name}.json")),
+                serde_json::to_string_pretty(&gradescope(rows)).unwrap_or_default(),
+            )?;
         }
         std::fs::write(tmp.join("summary.md"), summary_md(&subs, &grades, seed))?;
         if out.exists() {

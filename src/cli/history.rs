@@ -110,7 +110,9 @@ pub fn trend(db: &Path, out: &Path, filter: Option<&str>) -> u8 {
         Err(code) => return code,
     };
     match surfbench::report::plots::trend::write(out, &store, pattern.as_ref()) {
-        Ok(files) if files.is_empty() => usage(format!("no series{} in {}", filter.map(|f| format!(" match `{f}`")).unwrap_or_default(), db.display())),
+        Ok(files) if files.is_empty() => {
+            usage(format!("no series{} in {}", filter.map(|f| format!(" match `{f}`")).unwrap_or_default(), db.display()))
+        }
         Ok(files) => {
             outln(format!("{} plots (PNG and SVG) in {}", files.len(), out.display()));
             0

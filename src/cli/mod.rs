@@ -3,9 +3,11 @@
 
 pub mod compare;
 pub mod exercise;
+#[cfg(feature = "history")]
 pub mod history;
 pub mod misc;
 pub mod run;
+#[cfg(feature = "serve")]
 pub mod serve;
 pub mod solve;
 pub mod worker;

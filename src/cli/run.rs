@@ -1,9 +1,9 @@
 //! `surfbench run` and `surfbench merge`.
 
 use super::{outln, usage};
-use surfbench::analysis::compare::{Baseline, Comparison, Factors};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use surfbench::analysis::compare::{Baseline, Comparison, Factors};
 use surfbench::rows::Results;
 
 pub struct RunArgs {
@@ -34,7 +34,11 @@ impl ReportArgs {
         let abs = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
         let (h, o) = (abs(h), abs(out));
         if h.starts_with(&o) {
-            return Err(format!("--history {} lies inside --out {}, which each report replaces; keep the database beside it (e.g. reports/history.sqlite)", h.display(), o.display()));
+            return Err(format!(
+                "--history {} lies inside --out {}, which each report replaces; keep the database beside it (e.g. reports/history.sqlite)",
+                h.display(),
+                o.display()
+            ));
         }
         Ok(())
     }
@@ -45,10 +49,7 @@ impl ReportArgs {
         let Some(dir) = &self.baseline else {
             return Ok(None);
         };
-        Ok(Some(Comparison {
-            baseline: Baseline::read(dir).map_err(|e| format!("--baseline: {e}"))?,
-            factors,
-        }))
+        Ok(Some(Comparison { baseline: Baseline::read(dir).map_err(|e| format!("--baseline: {e}"))?, factors }))
     }
 }
 
@@ -114,17 +115,14 @@ pub fn run(a: RunArgs) -> u8 {
         Ok(s) => s,
         Err(e) => return usage(format!("--out {}: {e}", a.out.display())),
     };
-    let opt = surfbench::RunOptions {
-        seed: a.seed,
-        shard,
-        filter,
-        plugin_timeout: Some(a.plugin_timeout),
-        spool: Some(spool),
-    };
+    let opt = surfbench::RunOptions { seed: a.seed, shard, filter, plugin_timeout: Some(a.plugin_timeout), spool: Some(spool) };
     let tty = std::io::stderr().is_terminal();
     let bar = (!a.quiet && tty).then(|| {
         let b = indicatif::ProgressBar::new(0);
-        b.set_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()));
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
         b
     });
     let progress = |done: usize, total: usize, label: &str| {

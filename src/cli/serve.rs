@@ -53,29 +53,19 @@ fn judge(req: &CheckRequest, reveal: bool) -> CheckResponse {
         Ok(v) => {
             let hint = req.answer.as_deref().and_then(|a| hints::hint(&req.exercise, a, &v, req.seed)).unwrap_or_default();
             match v {
-                Verdict::Correct => CheckResponse {
-                    verdict: "correct",
-                    feedback: hint,
-                    ..Default::default()
-                },
+                Verdict::Correct => CheckResponse { verdict: "correct", feedback: hint, ..Default::default() },
                 Verdict::Incorrect { point, expected, got } => CheckResponse {
                     verdict: "incorrect",
                     feedback: hint,
                     counterexample: format!("at {point}: expected {expected}, got {got}"),
                     ..Default::default()
                 },
-                Verdict::Statement { holds, report } => CheckResponse {
-                    verdict: if holds { "holds" } else { "fails" },
-                    feedback: report,
-                    ..Default::default()
-                },
+                Verdict::Statement { holds, report } => {
+                    CheckResponse { verdict: if holds { "holds" } else { "fails" }, feedback: report, ..Default::default() }
+                }
             }
         }
-        Err(e) => CheckResponse {
-            verdict: "invalid",
-            feedback: e.to_string(),
-            ..Default::default()
-        },
+        Err(e) => CheckResponse { verdict: "invalid", feedback: e.to_string(), ..Default::default() },
     };
     if reveal || r.verdict == "correct" {
         r.reference = reference(&req.exercise);
@@ -87,11 +77,7 @@ async fn api_check(State(app): State<Arc<App>>, Json(req): Json<CheckRequest>) -
     let busy = || {
         (
             StatusCode::SERVICE_UNAVAILABLE,
-            Json(CheckResponse {
-                verdict: "invalid",
-                feedback: "the server is busy; try again".into(),
-                ..Default::default()
-            }),
+            Json(CheckResponse { verdict: "invalid", feedback: "the server is busy; try again".into(), ..Default::default() }),
         )
             .into_response()
     };
@@ -106,11 +92,7 @@ async fn api_check(State(app): State<Arc<App>>, Json(req): Json<CheckRequest>) -
         Ok(Ok(resp)) => Json(resp).into_response(),
         Ok(Err(_)) => (
             StatusCode::INTERNAL_SERVER_ERROR,
-            Json(CheckResponse {
-                verdict: "invalid",
-                feedback: "the check failed".into(),
-                ..Default::default()
-            }),
+            Json(CheckResponse { verdict: "invalid", feedback: "the check failed".into(), ..Default::default() }),
         )
             .into_response(),
         Err(_) => (
@@ -133,16 +115,7 @@ struct ExerciseInfo {
 }
 
 async fn exercises() -> Json<Vec<ExerciseInfo>> {
-    Json(
-        Id::ALL
-            .iter()
-            .map(|i| ExerciseInfo {
-                id: i.as_str(),
-                statement: i.summary(),
-                show_that: i.is_statement(),
-            })
-            .collect(),
-    )
+    Json(Id::ALL.iter().map(|i| ExerciseInfo { id: i.as_str(), statement: i.summary(), show_that: i.is_statement() }).collect())
 }
 
 async fn page() -> Html<&'static str> {
@@ -151,10 +124,7 @@ async fn page() -> Html<&'static str> {
 
 /// The router (also used by the tests through the binary).
 fn router(reveal: bool) -> Router {
-    let app = Arc::new(App {
-        reveal,
-        slots: tokio::sync::Semaphore::new(CONCURRENT),
-    });
+    let app = Arc::new(App { reveal, slots: tokio::sync::Semaphore::new(CONCURRENT) });
     Router::new()
         .route("/", get(page))
         .route("/api/exercises", get(exercises))

@@ -34,20 +34,13 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
         return 2;
     }
     let chosen: Vec<&dyn surfbench::solver::Solver> = if solver == "all" {
-        registry()
-            .iter()
-            .copied()
-            .filter(|s| s.supports(degree))
-            .collect()
+        registry().iter().copied().filter(|s| s.supports(degree)).collect()
     } else {
         match by_name(solver) {
             Some(s) => vec![s],
             None => {
                 let names: Vec<&str> = registry().iter().map(|s| s.name()).collect();
-                eprintln!(
-                    "error: unknown solver `{solver}`; accepted: all, {}",
-                    names.join(", ")
-                );
+                eprintln!("error: unknown solver `{solver}`; accepted: all, {}", names.join(", "));
                 return 2;
             }
         }
@@ -99,7 +92,7 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
 
 pub fn list() -> u8 {
     for s in surfbench::solver::registry() {
-        super::outln(format!("{}", s.name()));
+        super::outln(s.name().to_string());
     }
     0
 }

@@ -11,8 +11,21 @@ use std::path::{Path, PathBuf};
 
 /// The layers, lowest first (the CLI and the facade `src/lib.rs` sit on top).
 const LAYERS: [&str; 15] = [
-    "numeric", "geom", "solver", "intersect", "tolerance", "exercise", "plugin", "spec", "inputs", "rows", "checks", "run", "analysis",
-    "history", "report",
+    "numeric",
+    "geom",
+    "solver",
+    "intersect",
+    "tolerance",
+    "exercise",
+    "plugin",
+    "spec",
+    "inputs",
+    "rows",
+    "checks",
+    "run",
+    "analysis",
+    "history",
+    "report",
 ];
 
 /// Each library crate: its source folder, the module path its root stands for, and the
@@ -78,7 +91,10 @@ fn paths_of(text: &str, f: &File) -> Vec<Vec<String>> {
         let bytes = code.as_bytes();
         let mut i = 0;
         while i < code.len() {
-            let starts = |w: &str| bytes[i..].starts_with(w.as_bytes()) && (i == 0 || !(bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_' || bytes[i - 1] == b':'));
+            let starts = |w: &str| {
+                bytes[i..].starts_with(w.as_bytes())
+                    && (i == 0 || !(bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_' || bytes[i - 1] == b':'))
+            };
             let (base, skip): (Vec<String>, usize) = if starts("crate::") {
                 (if in_exercise { vec!["exercise".into()] } else { vec![] }, 7)
             } else if starts("surfbench_core::") {
@@ -195,7 +211,8 @@ fn folders_depend_only_downward_and_files_have_no_circles() {
 /// the layers; a file using its folder's `mod.rs`, which re-exports it, is not a circle.
 #[test]
 fn planted_circles_and_upward_arrows_are_found() {
-    let file = |p: &str, m: &[&str], root: bool| File { path: p.into(), module: m.iter().map(|s| s.to_string()).collect(), is_folder_root: root };
+    let file =
+        |p: &str, m: &[&str], root: bool| File { path: p.into(), module: m.iter().map(|s| s.to_string()).collect(), is_folder_root: root };
     let files = [
         file("run/mod.rs", &["run"], true),
         file("run/execute.rs", &["run", "execute"], false),
@@ -207,7 +224,16 @@ fn planted_circles_and_upward_arrows_are_found() {
         file("checks/y.rs", &["checks", "y"], false),
     ];
     let texts = |t: [&str; 8]| t.map(String::from).to_vec();
-    let clean = texts(["pub use execute::one;", "use super::worker::call;", "use crate::rows::Check;", "pub use a::A;", "use super::B;", "pub use x::X;", "use super::y::Y;", ""]);
+    let clean = texts([
+        "pub use execute::one;",
+        "use super::worker::call;",
+        "use crate::rows::Check;",
+        "pub use a::A;",
+        "use super::B;",
+        "pub use x::X;",
+        "use super::y::Y;",
+        "",
+    ]);
     assert_eq!(violations(&files, &clean), (vec![], vec![]));
     let sibling = texts(["", "use super::worker::call;", "fn f() { super::execute::one() }", "", "", "", "", ""]);
     assert_eq!(violations(&files, &sibling).1, vec!["run/execute.rs → run/worker.rs → run/execute.rs".to_string()]);
@@ -225,7 +251,10 @@ fn the_resolver_sees_super_and_self_paths() {
     let m = File { path: "mod.rs".into(), module: vec!["checks".into(), "embree".into()], is_folder_root: true };
     assert_eq!(paths_of("use super::super::rows::Check;", &m), vec![vec!["rows".to_string(), "Check".into()]]);
     let e = File { path: "grade.rs".into(), module: vec!["exercise".into(), "grade".into()], is_folder_root: false };
-    assert_eq!(paths_of("use crate::geom::kind::Kind; use crate::expr::parse;", &e), vec![vec!["geom".to_string(), "kind".into(), "Kind".into()], vec!["exercise".into(), "expr".into(), "parse".into()]]);
+    assert_eq!(
+        paths_of("use crate::geom::kind::Kind; use crate::expr::parse;", &e),
+        vec![vec!["geom".to_string(), "kind".into(), "Kind".into()], vec!["exercise".into(), "expr".into(), "parse".into()]]
+    );
 }
 
 #[test]

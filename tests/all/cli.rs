@@ -5,14 +5,8 @@ use crate::common;
 use common::{bin, run_quiet as run, tmpdir, write_case};
 use std::path::Path;
 
-
-
-
 fn cases() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("cases/lecture")
-        .display()
-        .to_string()
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/lecture").display().to_string()
 }
 
 fn lecture_rows(dir: &Path) -> Vec<csv::StringRecord> {
@@ -21,22 +15,14 @@ fn lecture_rows(dir: &Path) -> Vec<csv::StringRecord> {
 }
 
 fn verdict(rows: &[csv::StringRecord], label: &str, surface: &str) -> String {
-    rows.iter()
-        .find(|r| &r[0] == label && &r[2] == surface)
-        .map(|r| r[3].to_string())
-        .unwrap_or_else(|| "missing".into())
+    rows.iter().find(|r| &r[0] == label && &r[2] == surface).map(|r| r[3].to_string()).unwrap_or_else(|| "missing".into())
 }
 
 #[test]
 fn shipped_cases_write_the_report_and_verdicts() {
     let out = tmpdir("report").join("latest");
     let o = run(&["run", &cases(), "--out", out.to_str().unwrap()]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
     let checks = std::fs::read_to_string(out.join("checks.csv")).unwrap();
     assert_eq!(
         checks.lines().next().unwrap(),
@@ -44,13 +30,7 @@ fn shipped_cases_write_the_report_and_verdicts() {
     );
     let rows = lecture_rows(&out);
     // The misprints: (4.1) first form and (4.2) both forms fail; the rest hold.
-    for s in [
-        "sphere-r2",
-        "torus",
-        "ellipsoid",
-        "torus-sheared",
-        "hyperboloid",
-    ] {
+    for s in ["sphere-r2", "torus", "ellipsoid", "torus-sheared", "hyperboloid"] {
         assert_eq!(verdict(&rows, "4.1a", s), "fails", "4.1a on {s}");
         assert_eq!(verdict(&rows, "4.1b", s), "holds", "4.1b on {s}");
         assert_eq!(verdict(&rows, "4.2a", s), "fails", "4.2a on {s}");
@@ -74,10 +54,7 @@ fn shipped_cases_write_the_report_and_verdicts() {
     assert_eq!(verdict(&rows, "2.3-tangent-rule", "sphere-moved"), "holds");
     // Findings carry the printed/correct ratio: exactly 2 for (4.2).
     let f = std::fs::read_to_string(out.join("findings.csv")).unwrap();
-    let l = f
-        .lines()
-        .find(|l| l.starts_with("4.2a,torus,"))
-        .expect("4.2a finding on the torus");
+    let l = f.lines().find(|l| l.starts_with("4.2a,torus,")).expect("4.2a finding on the torus");
     assert!(l.contains(",2.000000"), "{l}");
     assert!(out.join("report.md").exists());
     // Intersection rows (§3) against the certified reference.
@@ -88,68 +65,31 @@ fn shipped_cases_write_the_report_and_verdicts() {
         ("ray-torus", "3.1", "implicit/quartic-odm"),
         ("ray-sphere", "3.1", "sphere-geometric"),
         ("ray-ellipsoid", "3.3", "deformed:sphere-geometric"),
-        (
-            "ray-torus-sheared",
-            "3.3",
-            "deformed:torus-shifted/quartic-odm",
-        ),
+        ("ray-torus-sheared", "3.3", "deformed:torus-shifted/quartic-odm"),
     ] {
-        let mine: Vec<_> = rows
-            .iter()
-            .filter(|x| &x[0] == "rays" && &x[1] == surface && &x[2] == formula && &x[3] == method)
-            .collect();
+        let mine: Vec<_> = rows.iter().filter(|x| &x[0] == "rays" && &x[1] == surface && &x[2] == formula && &x[3] == method).collect();
         assert!(mine.len() >= 100, "{surface} {method}: {} rows", mine.len());
-        assert!(
-            mine.iter().all(|x| &x[9] == "true"),
-            "{surface} {method} has failures"
-        );
+        assert!(mine.iter().all(|x| &x[9] == "true"), "{surface} {method} has failures");
     }
     let t = std::fs::read_to_string(out.join("timings.csv")).unwrap();
-    assert_eq!(
-        t.lines().next(),
-        Some("case,formula,method,n,ns_median,ns_p10,ns_p90,family")
-    );
+    assert_eq!(t.lines().next(), Some("case,formula,method,n,ns_median,ns_p10,ns_p90,family"));
     assert!(t.contains("rays,3.1,ray-torus:torus-shifted/quartic-odm,"));
 }
 
 #[test]
 fn solver_families_write_solvers_csv_with_every_solver() {
     let d = tmpdir("solvers");
-    let case = write_case(
-        &d,
-        "s.toml",
-        "name='s'\n[solvers]\nfamilies=['sample-b','sphere-rays']\ncount=40\n",
-    );
+    let case = write_case(&d, "s.toml", "name='s'\n[solvers]\nfamilies=['sample-b','sphere-rays']\ncount=40\n");
     let out = d.join("o");
     let o = run(&["run", &case, "--out", out.to_str().unwrap()]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
     let mut r = csv::Reader::from_path(out.join("solvers.csv")).unwrap();
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
-    let quartic: Vec<&str> = rows
-        .iter()
-        .filter(|x| &x[1] == "sample-b")
-        .map(|x| x.get(2).unwrap())
-        .collect();
-    for n in [
-        "quartic-ferrari",
-        "quartic-odm",
-        "roots-crate",
-        "roots-sturm",
-        "companion-eigen",
-        "sturm-bisect",
-        "aberth",
-    ] {
+    let quartic: Vec<&str> = rows.iter().filter(|x| &x[1] == "sample-b").map(|x| x.get(2).unwrap()).collect();
+    for n in ["quartic-ferrari", "quartic-odm", "roots-crate", "roots-sturm", "companion-eigen", "sturm-bisect", "aberth"] {
         assert!(quartic.contains(&n), "{n} missing: {quartic:?}");
     }
-    let odm = rows
-        .iter()
-        .find(|x| &x[1] == "sample-b" && &x[2] == "quartic-odm")
-        .unwrap();
+    let odm = rows.iter().find(|x| &x[1] == "sample-b" && &x[2] == "quartic-odm").unwrap();
     assert_eq!(&odm[8], "0", "quartic-odm wrong root counts on sample B");
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(md.contains("## Root solvers") && md.contains("Targets, measured in this run"));
@@ -160,22 +100,11 @@ fn one_and_two_threads_give_identical_outputs() {
     let d = tmpdir("threads");
     let (a, b) = (d.join("t1"), d.join("t2"));
     for (o, t) in [(&a, "1"), (&b, "2")] {
-        let r = run(&[
-            "run",
-            &cases(),
-            "--out",
-            o.to_str().unwrap(),
-            "--threads",
-            t,
-        ]);
+        let r = run(&["run", &cases(), "--out", o.to_str().unwrap(), "--threads", t]);
         assert_eq!(r.status.code(), Some(0));
     }
     for f in ["checks.csv", "summary.csv", "lecture.csv", "findings.csv"] {
-        assert_eq!(
-            std::fs::read(a.join(f)).unwrap(),
-            std::fs::read(b.join(f)).unwrap(),
-            "{f} differs between 1 and 2 threads"
-        );
+        assert_eq!(std::fs::read(a.join(f)).unwrap(), std::fs::read(b.join(f)).unwrap(), "{f} differs between 1 and 2 threads");
     }
 }
 
@@ -192,29 +121,17 @@ fn same_seed_gives_identical_outputs() {
     }
     assert!(codes[0] == codes[1] && matches!(codes[0], Some(0 | 1)), "{codes:?}");
     for f in ["checks.csv", "summary.csv", "lecture.csv", "findings.csv"] {
-        assert_eq!(
-            std::fs::read(a.join(f)).unwrap(),
-            std::fs::read(b.join(f)).unwrap(),
-            "{f} differs"
-        );
+        assert_eq!(std::fs::read(a.join(f)).unwrap(), std::fs::read(b.join(f)).unwrap(), "{f} differs");
     }
     let c = d.join("c");
     run(&["run", &cases(), "--out", c.to_str().unwrap(), "--seed", "8"]);
-    assert_ne!(
-        std::fs::read(a.join("checks.csv")).unwrap(),
-        std::fs::read(c.join("checks.csv")).unwrap()
-    );
+    assert_ne!(std::fs::read(a.join("checks.csv")).unwrap(), std::fs::read(c.join("checks.csv")).unwrap());
 }
-
 
 #[test]
 fn exit_status_1_on_unexpected_failure_and_on_expected_failure_that_passes() {
     let d = tmpdir("exit");
-    let failing = write_case(
-        &d,
-        "f.toml",
-        "name='f'\nsamples=4\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n",
-    );
+    let failing = write_case(&d, "f.toml", "name='f'\nsamples=4\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n");
     let o = run(&["run", &failing, "--out", d.join("o1").to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&o.stdout).contains("FAIL f / s / 4.1a ["));
@@ -226,13 +143,12 @@ fn exit_status_1_on_unexpected_failure_and_on_expected_failure_that_passes() {
     let o = run(&["run", &passing, "--out", d.join("o2").to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&o.stdout).contains("EXPECTED FAILURE NOW PASSES p / s / 4.1b"));
-    let ok = write_case(&d, "ok.toml", "name='ok'\nsamples=4\nexpect_fail=['4.1a','4.2a','4.2b']\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n");
-    assert_eq!(
-        run(&["run", &ok, "--out", d.join("o3").to_str().unwrap()])
-            .status
-            .code(),
-        Some(0)
+    let ok = write_case(
+        &d,
+        "ok.toml",
+        "name='ok'\nsamples=4\nexpect_fail=['4.1a','4.2a','4.2b']\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n",
     );
+    assert_eq!(run(&["run", &ok, "--out", d.join("o3").to_str().unwrap()]).status.code(), Some(0));
 }
 
 #[test]
@@ -240,7 +156,8 @@ fn bad_cases_exit_2_with_a_clear_message_and_no_report() {
     // Every file of the corpus is one kind of bad input; its `# expect:` lines (at the end,
     // so line numbers stay) are the fragments the message must hold.
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bad_cases");
-    let mut files: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|e| e == "toml")).collect();
+    let mut files: Vec<_> =
+        std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|e| e == "toml")).collect();
     files.sort();
     assert!(files.len() >= 40, "the corpus lost files: {}", files.len());
     for path in &files {
@@ -266,42 +183,20 @@ fn bad_cases_exit_2_with_a_clear_message_and_no_report() {
 
 #[test]
 fn unknown_path_and_usage_errors_exit_2() {
-    assert_eq!(
-        run(&["run", "/nonexistent/case.toml"]).status.code(),
-        Some(2)
-    );
-    assert_eq!(
-        bin().args(["frobnicate"]).output().unwrap().status.code(),
-        Some(2)
-    );
+    assert_eq!(run(&["run", "/nonexistent/case.toml"]).status.code(), Some(2));
+    assert_eq!(bin().args(["frobnicate"]).output().unwrap().status.code(), Some(2));
 }
 
 #[test]
 fn shards_merge_to_the_unsharded_run() {
     let d = tmpdir("shard");
     let full = d.join("full");
-    assert_eq!(
-        run(&["run", &cases(), "--out", full.to_str().unwrap()])
-            .status
-            .code(),
-        Some(0)
-    );
+    assert_eq!(run(&["run", &cases(), "--out", full.to_str().unwrap()]).status.code(), Some(0));
     let mut shards = vec![];
     for k in 1..=3 {
         let s = d.join(format!("s{k}"));
-        let o = run(&[
-            "run",
-            &cases(),
-            "--out",
-            s.to_str().unwrap(),
-            "--shard",
-            &format!("{k}/3"),
-        ]);
-        assert!(
-            matches!(o.status.code(), Some(0) | Some(1)),
-            "{}",
-            String::from_utf8_lossy(&o.stderr)
-        );
+        let o = run(&["run", &cases(), "--out", s.to_str().unwrap(), "--shard", &format!("{k}/3")]);
+        assert!(matches!(o.status.code(), Some(0) | Some(1)), "{}", String::from_utf8_lossy(&o.stderr));
         shards.push(s.to_str().unwrap().to_string());
     }
     let merged = d.join("merged");
@@ -309,70 +204,31 @@ fn shards_merge_to_the_unsharded_run() {
     args.extend(shards.iter().map(String::as_str));
     args.extend(["--out", merged.to_str().unwrap()]);
     let o = bin().args(&args).output().unwrap();
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    for f in [
-        "checks.csv",
-        "summary.csv",
-        "lecture.csv",
-        "findings.csv",
-        "work.csv",
-    ] {
-        assert_eq!(
-            std::fs::read(full.join(f)).unwrap(),
-            std::fs::read(merged.join(f)).unwrap(),
-            "{f} differs after merge"
-        );
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in ["checks.csv", "summary.csv", "lecture.csv", "findings.csv", "work.csv"] {
+        assert_eq!(std::fs::read(full.join(f)).unwrap(), std::fs::read(merged.join(f)).unwrap(), "{f} differs after merge");
     }
     // A shard holds about a third of the work.
-    let n = |p: &Path| {
-        std::fs::read_to_string(p.join("checks.csv"))
-            .unwrap()
-            .lines()
-            .count()
-    };
+    let n = |p: &Path| std::fs::read_to_string(p.join("checks.csv")).unwrap().lines().count();
     assert!(n(Path::new(&shards[0])) < n(&full));
-    assert_eq!(
-        run(&["run", &cases(), "--shard", "4/3"]).status.code(),
-        Some(2)
-    );
+    assert_eq!(run(&["run", &cases(), "--shard", "4/3"]).status.code(), Some(2));
 }
 
 #[test]
 fn compare_detects_an_injected_regression() {
     let d = tmpdir("compare");
     let base = d.join("base");
-    assert_eq!(
-        run(&["run", &cases(), "--out", base.to_str().unwrap()])
-            .status
-            .code(),
-        Some(0)
-    );
+    assert_eq!(run(&["run", &cases(), "--out", base.to_str().unwrap()]).status.code(), Some(0));
     let same = d.join("same");
     std::fs::create_dir_all(&same).unwrap();
     std::fs::copy(base.join("summary.csv"), same.join("summary.csv")).unwrap();
-    let o = bin()
-        .args(["compare", base.to_str().unwrap(), same.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stdout)
-    );
+    let o = bin().args(["compare", base.to_str().unwrap(), same.to_str().unwrap()]).output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stdout));
     assert!(same.join("compare.md").exists() && same.join("compare.csv").exists());
     // Inject: one summary row's max error grows 1000× and one gains a failure.
     let text = std::fs::read_to_string(base.join("summary.csv")).unwrap();
     let mut lines: Vec<String> = text.lines().map(String::from).collect();
-    let row = lines
-        .iter()
-        .position(|l| l.starts_with("torus,4.1b,autodiff,closed-form,rel,"))
-        .expect("a 4.1b row");
+    let row = lines.iter().position(|l| l.starts_with("torus,4.1b,autodiff,closed-form,rel,")).expect("a 4.1b row");
     let mut f: Vec<String> = lines[row].split(',').map(String::from).collect();
     let max: f64 = f[8].parse().unwrap();
     f[8] = format!("{:e}", max.max(1e-16) * 1000.0);
@@ -382,27 +238,11 @@ fn compare_detects_an_injected_regression() {
     let bad = d.join("bad");
     std::fs::create_dir_all(&bad).unwrap();
     std::fs::write(bad.join("summary.csv"), lines.join("\n") + "\n").unwrap();
-    let o = bin()
-        .args(["compare", base.to_str().unwrap(), bad.to_str().unwrap()])
-        .output()
-        .unwrap();
+    let o = bin().args(["compare", base.to_str().unwrap(), bad.to_str().unwrap()]).output().unwrap();
     let out = String::from_utf8_lossy(&o.stdout);
     assert_eq!(o.status.code(), Some(1), "{out}");
-    assert!(
-        out.contains("new-failure")
-            && out.contains("error-growth")
-            && out.contains("torus \\| 4.1b \\| autodiff"),
-        "{out}"
-    );
-    assert_eq!(
-        bin()
-            .args(["compare", "/nonexistent", bad.to_str().unwrap()])
-            .output()
-            .unwrap()
-            .status
-            .code(),
-        Some(2)
-    );
+    assert!(out.contains("new-failure") && out.contains("error-growth") && out.contains("torus \\| 4.1b \\| autodiff"), "{out}");
+    assert_eq!(bin().args(["compare", "/nonexistent", bad.to_str().unwrap()]).output().unwrap().status.code(), Some(2));
 }
 
 #[test]
@@ -414,25 +254,12 @@ fn explicit_points_and_tolerance_overrides() {
         "name='e'\nsamples=1\nformulas=['4.1b']\nmethods=['autodiff']\n[tolerances]\ncurvature-rel-exact = 1e-9\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\npoints=[[0.0, 0.0, 2.0]]\n",
     );
     let out = d.join("o");
-    assert_eq!(
-        run(&["run", &case, "--out", out.to_str().unwrap()])
-            .status
-            .code(),
-        Some(0)
-    );
+    assert_eq!(run(&["run", &case, "--out", out.to_str().unwrap()]).status.code(), Some(0));
     let mut r = csv::Reader::from_path(out.join("checks.csv")).unwrap();
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
     assert_eq!(rows.len(), 2, "one explicit and one random sample");
-    assert!(
-        rows[0][12].starts_with("p=0x0p+0,0x0p+0,0x1p+1"),
-        "{}",
-        &rows[0][12]
-    );
-    assert!(
-        rows.iter().all(|x| x[8].parse::<f64>().unwrap() == 1e-9),
-        "override recorded: {}",
-        &rows[0][8]
-    );
+    assert!(rows[0][12].starts_with("p=0x0p+0,0x0p+0,0x1p+1"), "{}", &rows[0][12]);
+    assert!(rows.iter().all(|x| x[8].parse::<f64>().unwrap() == 1e-9), "override recorded: {}", &rows[0][8]);
     let bad = write_case(&d, "b.toml", "name='b'\n[tolerances]\ncurvature-rel = 1e-9\n[[surface]]\nname='s2'\nkind='sphere'\nradius=2.0\n");
     let o = run(&["run", &bad, "--out", d.join("o2").to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
@@ -450,31 +277,16 @@ fn embree_oracle_agrees_on_sphere_and_torus_meshes() {
     );
     let out = d.join("o");
     let o = run(&["run", &case, "--out", out.to_str().unwrap()]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stdout)
-    );
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stdout));
     let mut r = csv::Reader::from_path(out.join("embree.csv")).unwrap();
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
     assert_eq!(rows.len(), 4);
     for x in &rows {
         assert_eq!(&x[8], "0", "genuine disagreements on {} n={}", &x[1], &x[2]);
-        assert!(
-            x[6].parse::<usize>().unwrap() >= 280,
-            "agreement on {} n={}: {}",
-            &x[1],
-            &x[2],
-            &x[6]
-        );
+        assert!(x[6].parse::<usize>().unwrap() >= 280, "agreement on {} n={}: {}", &x[1], &x[2], &x[6]);
     }
     // Finer mesh, smaller error (O(h²)).
-    let err = |s: &str, n: &str| {
-        rows.iter().find(|x| &x[1] == s && &x[2] == n).unwrap()[10]
-            .parse::<f64>()
-            .unwrap()
-    };
+    let err = |s: &str, n: &str| rows.iter().find(|x| &x[1] == s && &x[2] == n).unwrap()[10].parse::<f64>().unwrap();
     assert!(err("es", "64") < err("es", "16") / 4.0);
     assert!(out.join("plots/embree-convergence.png").exists());
 }
@@ -492,34 +304,16 @@ fn extremes_write_surface_sweeps_pareto_tables_and_error_images() {
     );
     let out = d.join("o");
     let o = run(&["run", &case, "--out", out.to_str().unwrap()]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stdout)
-    );
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stdout));
     // One surface per exponent, rays tagged by family; expectations judged for `t` as a whole.
     let sweeps = std::fs::read_to_string(out.join("sweeps.csv")).unwrap();
     for k in ["1", "3", "5"] {
-        assert!(
-            sweeps.contains(&format!(
-                "x,t,thin-tube,torus-shifted/quartic-odm,{k}.0,k={k},"
-            )),
-            "{sweeps}"
-        );
+        assert!(sweeps.contains(&format!("x,t,thin-tube,torus-shifted/quartic-odm,{k}.0,k={k},")), "{sweeps}");
     }
     // Pareto rows per family, with a front.
     let pareto = std::fs::read_to_string(out.join("pareto.csv")).unwrap();
-    assert!(
-        pareto
-            .lines()
-            .any(|l| l.starts_with("x/thin-graze,torus-shifted/quartic-odm,3,")),
-        "{pareto}"
-    );
-    assert!(
-        pareto.lines().skip(1).any(|l| l.ends_with(",true")),
-        "{pareto}"
-    );
+    assert!(pareto.lines().any(|l| l.starts_with("x/thin-graze,torus-shifted/quartic-odm,3,")), "{pareto}");
+    assert!(pareto.lines().skip(1).any(|l| l.ends_with(",true")), "{pareto}");
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(md.contains("## Intersections: what to use for what accuracy"));
     assert!(md.contains("**x/thin-graze** — ≤ 1e-12:"), "{md}");
@@ -530,47 +324,18 @@ fn extremes_write_surface_sweeps_pareto_tables_and_error_images() {
     assert_eq!(&png[1..4], b"PNG");
     assert_eq!(u32::from_be_bytes(png[16..20].try_into().unwrap()), 12);
     assert!(out.join("images/legend.png").exists());
-    assert!(std::fs::read_to_string(out.join("index.html"))
-        .unwrap()
-        .contains("images/t@k=1-near-normal.png"));
+    assert!(std::fs::read_to_string(out.join("index.html")).unwrap().contains("images/t@k=1-near-normal.png"));
     // Sharded runs merge to the same images.
     let mut shards = vec![];
     for k in 1..=2 {
         let sd = d.join(format!("s{k}"));
-        let o = run(&[
-            "run",
-            &case,
-            "--shard",
-            &format!("{k}/2"),
-            "--out",
-            sd.to_str().unwrap(),
-        ]);
+        let o = run(&["run", &case, "--shard", &format!("{k}/2"), "--out", sd.to_str().unwrap()]);
         assert!(o.status.code().is_some_and(|c| c <= 1));
         shards.push(sd.to_str().unwrap().to_string());
     }
     let merged = d.join("merged");
-    let o = bin()
-        .args([
-            "merge",
-            &shards[0],
-            &shards[1],
-            "--out",
-            merged.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert_eq!(
-        std::fs::read_to_string(merged.join("images.csv")).unwrap(),
-        images
-    );
-    assert_eq!(
-        std::fs::read(merged.join("images/t@k=3-near-torus-shifted_quartic-odm.png")).unwrap(),
-        png
-    );
+    let o = bin().args(["merge", &shards[0], &shards[1], "--out", merged.to_str().unwrap()]).output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read_to_string(merged.join("images.csv")).unwrap(), images);
+    assert_eq!(std::fs::read(merged.join("images/t@k=3-near-torus-shifted_quartic-odm.png")).unwrap(), png);
 }

@@ -13,20 +13,12 @@ pub fn bin() -> Command {
 /// Run it and return (exit status, stdout, stderr).
 pub fn run(args: &[&str]) -> (Option<i32>, String, String) {
     let o = bin().args(args).output().expect("the binary runs");
-    (
-        o.status.code(),
-        String::from_utf8_lossy(&o.stdout).into(),
-        String::from_utf8_lossy(&o.stderr).into(),
-    )
+    (o.status.code(), String::from_utf8_lossy(&o.stdout).into(), String::from_utf8_lossy(&o.stderr).into())
 }
 
 /// Run it with `--quiet` appended (for `run`).
 pub fn run_quiet(args: &[&str]) -> Output {
-    bin()
-        .args(args)
-        .arg("--quiet")
-        .output()
-        .expect("the binary runs")
+    bin().args(args).arg("--quiet").output().expect("the binary runs")
 }
 
 /// A fresh temporary folder for one test.
@@ -55,9 +47,7 @@ pub fn proptest_config(cases: u32, seed: u64) -> proptest::test_runner::Config {
     let env = |k: &str| std::env::var(k).ok().and_then(|s| s.parse::<u64>().ok());
     proptest::test_runner::Config {
         cases: env("PROPTEST_CASES").map_or(cases, |n| n as u32),
-        rng_seed: proptest::test_runner::RngSeed::Fixed(
-            env("SURFBENCH_PROPTEST_SEED").unwrap_or(seed),
-        ),
+        rng_seed: proptest::test_runner::RngSeed::Fixed(env("SURFBENCH_PROPTEST_SEED").unwrap_or(seed)),
         failure_persistence: None,
         ..proptest::test_runner::Config::default()
     }
@@ -65,10 +55,7 @@ pub fn proptest_config(cases: u32, seed: u64) -> proptest::test_runner::Config {
 
 /// The seed proptest runs use (for messages).
 pub fn proptest_seed(default: u64) -> u64 {
-    std::env::var("SURFBENCH_PROPTEST_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(default)
+    std::env::var("SURFBENCH_PROPTEST_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(default)
 }
 
 /// Run it, killing it after `secs` seconds: a hang is a failure (this bounds a loop, it does
@@ -76,12 +63,7 @@ pub fn proptest_seed(default: u64) -> u64 {
 pub fn run_bounded(args: &[&str], secs: u64) -> (Option<i32>, String, String) {
     use std::io::Read;
     use std::process::Stdio;
-    let mut child = bin()
-        .args(args)
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the binary runs");
+    let mut child = bin().args(args).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("the binary runs");
     let (mut so, mut se) = (child.stdout.take().unwrap(), child.stderr.take().unwrap());
     let out = std::thread::spawn(move || {
         let mut s = String::new();
@@ -101,10 +83,7 @@ pub fn run_bounded(args: &[&str], secs: u64) -> (Option<i32>, String, String) {
         if std::time::Instant::now() > deadline {
             let _ = child.kill();
             let _ = child.wait();
-            panic!(
-                "`surfbench {}` ran past {secs} s",
-                args.join(" ").chars().take(120).collect::<String>()
-            );
+            panic!("`surfbench {}` ran past {secs} s", args.join(" ").chars().take(120).collect::<String>());
         }
         std::thread::sleep(std::time::Duration::from_millis(20));
     };

@@ -29,7 +29,11 @@ fn cases_readme_names_every_accepted_name() {
 #[test]
 fn run_help_names_every_report_file() {
     let d = common::tmpdir("docs");
-    let case = common::write_case(&d, "c.toml", "name='c'\nsamples=1\nformulas=['2.1']\nmethods=['autodiff']\n[[surface]]\nname='s'\nkind='sphere'\nradius=1.0\n");
+    let case = common::write_case(
+        &d,
+        "c.toml",
+        "name='c'\nsamples=1\nformulas=['2.1']\nmethods=['autodiff']\n[[surface]]\nname='s'\nkind='sphere'\nradius=1.0\n",
+    );
     let out = d.join("o");
     let o = common::run_quiet(&["run", &case, "--out", out.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0));

@@ -50,7 +50,8 @@ const FIELDS: &[(&str, bool, &str, &str, &str)] = &[
     ("points", false, "[[surface]]\nname=\"s\"\nkind=\"sphere\"\nradius=1.0\npoints=[[X,0.0,0.0]]\n", "RRRRR", "points[0]"),
 ];
 
-const HEAD: &str = "name = \"edge\"\nsamples = 2\nformulas = [\"2.1\", \"2.2\", \"3.1\", \"3.2\", \"4.1b\", \"4.3\"]\nmethods = [\"autodiff\"]\n";
+const HEAD: &str =
+    "name = \"edge\"\nsamples = 2\nformulas = [\"2.1\", \"2.2\", \"3.1\", \"3.2\", \"4.1b\", \"4.3\"]\nmethods = [\"autodiff\"]\n";
 
 #[test]
 fn every_numeric_field_at_the_f64_edges_has_a_defined_outcome() {
@@ -81,7 +82,10 @@ fn every_numeric_field_at_the_f64_edges_has_a_defined_outcome() {
                 'R' => {
                     let first = err.lines().next().unwrap_or("");
                     assert!(first.contains("c.toml:"), "{name} = {v}: no line: {first}");
-                    assert!(first.contains(names) || first.contains("bounding sphere") || first.contains("leaves the f64 range"), "{name} = {v}: `{names}` not named: {first}");
+                    assert!(
+                        first.contains(names) || first.contains("bounding sphere") || first.contains("leaves the f64 range"),
+                        "{name} = {v}: `{names}` not named: {first}"
+                    );
                 }
                 'F' => {
                     let mut rd = csv::Reader::from_path(out.join("checks.csv")).unwrap();

@@ -5,7 +5,6 @@ use common::run;
 
 use std::time::{Duration, Instant};
 
-
 #[test]
 fn list_explain_and_verdicts() {
     let (code, out, _) = run(&["exercise", "list"]);
@@ -17,10 +16,7 @@ fn list_explain_and_verdicts() {
         assert_eq!(code, Some(0), "{id}");
         assert!(out.contains("reference"), "{id}: {out}");
     }
-    assert_eq!(
-        run(&["exercise", "2", "--answer", "cross(dD(s), v)"]),
-        (Some(0), "correct\n".into(), String::new())
-    );
+    assert_eq!(run(&["exercise", "2", "--answer", "cross(dD(s), v)"]), (Some(0), "correct\n".into(), String::new()));
     let (code, out, _) = run(&["exercise", "2", "--answer", "cross(D(s), v)", "--seed", "5"]);
     assert_eq!(code, Some(1));
     assert!(
@@ -30,28 +26,15 @@ fn list_explain_and_verdicts() {
         "{out}"
     );
     // Reproducible with --seed.
-    assert_eq!(
-        run(&["exercise", "2", "--answer", "cross(D(s), v)", "--seed", "5"]).1,
-        out
-    );
+    assert_eq!(run(&["exercise", "2", "--answer", "cross(D(s), v)", "--seed", "5"]).1, out);
     let (code, _, err) = run(&["exercise", "3", "--answer", "cross(dD(s), R)"]);
     assert_eq!(code, Some(2));
     assert!(
-        err.contains("at character 14")
-            && err.contains("unknown name `R`")
-            && err.contains("allowed names: s, t, Q, D(s), dD(s)"),
+        err.contains("at character 14") && err.contains("unknown name `R`") && err.contains("allowed names: s, t, Q, D(s), dD(s)"),
         "{err}"
     );
-    assert_eq!(
-        run(&["exercise", "1b"]).0,
-        Some(1),
-        "the printed identity fails"
-    );
-    assert_eq!(
-        run(&["exercise", "6"]).0,
-        Some(0),
-        "H = 1/R, K = 1/R² holds"
-    );
+    assert_eq!(run(&["exercise", "1b"]).0, Some(1), "the printed identity fails");
+    assert_eq!(run(&["exercise", "6"]).0, Some(0), "H = 1/R, K = 1/R² holds");
     assert_eq!(run(&["exercise", "7", "--answer", "1"]).0, Some(2));
     assert_eq!(run(&["exercise", "2"]).0, Some(2), "an answer is needed");
 }
@@ -60,23 +43,13 @@ fn list_explain_and_verdicts() {
 fn hostile_answers_exit_2_fast() {
     let corpus = include_str!("../hostile/answers.txt");
     let mut n = 0;
-    for line in corpus
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-    {
+    for line in corpus.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()) {
         let (id, answer) = line.split_once('\t').expect("exercise<TAB>answer");
         let t0 = Instant::now();
         let (code, out, err) = run(&["exercise", id, "--answer", answer]);
         assert_eq!(code, Some(2), "{id} `{answer}`: {out}{err}");
-        assert!(
-            err.starts_with("error: ") && err.contains("allowed names"),
-            "{id} `{answer}`: {err}"
-        );
-        assert!(
-            t0.elapsed() < Duration::from_secs(10),
-            "{id} `{answer}` took {:?}",
-            t0.elapsed()
-        );
+        assert!(err.starts_with("error: ") && err.contains("allowed names"), "{id} `{answer}`: {err}");
+        assert!(t0.elapsed() < Duration::from_secs(10), "{id} `{answer}` took {:?}", t0.elapsed());
         n += 1;
     }
     // A very long answer.

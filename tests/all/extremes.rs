@@ -6,9 +6,9 @@
 //! relative to its own size (its radius is below one ulp of its centre), so the centre
 //! offset is drawn relative to the radius, |c| = R·10^U(−8, 6).
 
+use crate::common;
 use nalgebra::Vector3;
 use proptest::prelude::*;
-use crate::common;
 use proptest::test_runner::Config;
 
 fn config(cases: u32) -> Config {
@@ -18,7 +18,6 @@ use surfbench::geom::affine::Affine;
 use surfbench::geom::implicit::Implicit;
 use surfbench::intersect::{intersect, Method, Ray, Target};
 use surfbench::tolerance::{RIGID_T, SPAWN_OFFSET};
-
 
 /// 10^U(a, b).
 fn log_uniform(a: f64, b: f64) -> impl Strategy<Value = f64> {
@@ -41,35 +40,21 @@ fn ball() -> impl Strategy<Value = Vector3<f64>> {
 
 /// A sphere (centre, R) and a ray from 10^U(0.5, 8)·R away, aimed within `aim`·R of the centre.
 fn sphere_and_ray(aim: f64) -> impl Strategy<Value = (Vector3<f64>, f64, Ray)> {
-    (
-        log_uniform(-8.0, 8.0),
-        log_uniform(-8.0, 6.0),
-        unit(),
-        log_uniform(0.5, 8.0),
-        unit(),
-        ball(),
-    )
-        .prop_map(move |(r, coff, cu, dist, ou, b)| {
+    (log_uniform(-8.0, 8.0), log_uniform(-8.0, 6.0), unit(), log_uniform(0.5, 8.0), unit(), ball()).prop_map(
+        move |(r, coff, cu, dist, ou, b)| {
             let c = cu * (r * coff);
             let o = c + ou * (r * dist);
             let target = c + b * (aim * r);
-            let ray = Ray {
-                origin: o,
-                dir: (target - o).normalize(),
-                t_min: 0.0,
-                t_max: f64::INFINITY,
-            };
+            let ray = Ray { origin: o, dir: (target - o).normalize(), t_min: 0.0, t_max: f64::INFINITY };
             (c, r, ray)
-        })
+        },
+    )
 }
 
 /// The sphere methods the properties hold for over the whole range: the geometric form
 /// (f64) and the stable quadratic in double-double.
 fn sphere_methods() -> Vec<Method> {
-    ["sphere-geometric", "sphere-stable@dd"]
-        .iter()
-        .map(|n| Method::parse(n).expect("a registered method"))
-        .collect()
+    ["sphere-geometric", "sphere-stable@dd"].iter().map(|n| Method::parse(n).expect("a registered method")).collect()
 }
 
 /// The quadratic in f64 coefficients (exactly composed, rounded once): its discriminant
@@ -79,12 +64,7 @@ fn sphere_methods() -> Vec<Method> {
 const QUADRATIC_MAX_DISTANCE: f64 = 1e6;
 
 fn hits(s: &Implicit, ray: &Ray, m: &Method, scale: f64) -> Vec<surfbench::intersect::Hit> {
-    let t = Target {
-        implicit: Some(s),
-        parametric: None,
-        scale,
-        poly: None,
-    };
+    let t = Target { implicit: Some(s), parametric: None, scale, poly: None };
     intersect(t, ray, m).expect("the method applies")
 }
 
@@ -192,52 +172,19 @@ fn quadratic_form_is_not_rigid_motion_invariant_far_away() {
     let (c, r) = (Vector3::new(0.3, -0.2, 0.1), 1.0);
     let o = c + Vector3::new(1.0, 0.3, 0.2).normalize() * 1e6;
     let aim = c + Vector3::new(0.0, 0.3, -0.1);
-    let ray = Ray {
-        origin: o,
-        dir: (aim - o).normalize(),
-        t_min: 0.0,
-        t_max: f64::INFINITY,
-    };
-    let map = Affine::rotate([0.2, 1.0, -0.4], 0.7)
-        .unwrap()
-        .then(&Affine::translate([12.5, -3.25, 7.0]).unwrap())
-        .unwrap();
+    let ray = Ray { origin: o, dir: (aim - o).normalize(), t_min: 0.0, t_max: f64::INFINITY };
+    let map = Affine::rotate([0.2, 1.0, -0.4], 0.7).unwrap().then(&Affine::translate([12.5, -3.25, 7.0]).unwrap()).unwrap();
     let c2 = map.point(&c);
-    let ray2 = Ray {
-        origin: map.point(&ray.origin),
-        dir: map.tangent(&ray.dir),
-        ..ray
-    };
-    let (s1, s2) = (
-        Implicit::Sphere {
-            center: c.into(),
-            r,
-        },
-        Implicit::Sphere {
-            center: c2.into(),
-            r,
-        },
-    );
-    let size = ray.origin.norm()
-        + c.norm()
-        + ray2.origin.norm()
-        + c2.norm()
-        + 12.5f64.hypot(7.0)
-        + 3.25
-        + r;
+    let ray2 = Ray { origin: map.point(&ray.origin), dir: map.tangent(&ray.dir), ..ray };
+    let (s1, s2) = (Implicit::Sphere { center: c.into(), r }, Implicit::Sphere { center: c2.into(), r });
+    let size = ray.origin.norm() + c.norm() + ray2.origin.norm() + c2.norm() + 12.5f64.hypot(7.0) + 3.25 + r;
     let delta = |name: &str| {
         let m = Method::parse(name).unwrap();
         let (t1, t2) = (hits(&s1, &ray, &m, r)[0].t, hits(&s2, &ray2, &m, r)[0].t);
-        (
-            (t1 - t2).abs(),
-            RIGID_T.value * f64::EPSILON * (size + t1.abs()),
-        )
+        ((t1 - t2).abs(), RIGID_T.value * f64::EPSILON * (size + t1.abs()))
     };
     let (dq, bound) = delta("implicit/quadratic-stable");
-    assert!(
-        dq > bound,
-        "the quadratic form now meets the rigid-motion bound: |Δt| = {dq:e} ≤ {bound:e}"
-    );
+    assert!(dq > bound, "the quadratic form now meets the rigid-motion bound: |Δt| = {dq:e} ≤ {bound:e}");
     let (dg, bound) = delta("sphere-geometric");
     assert!(dg <= bound, "geometric: |Δt| = {dg:e} > {bound:e}");
 }

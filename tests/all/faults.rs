@@ -20,41 +20,18 @@ fn panicking_and_nan_solvers_become_failed_rows() {
     let out = d.join("out");
     let o = common::bin()
         .env(surfbench::solver::INJECT_FAULTS, "1")
-        .args([
-            "run",
-            d.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--quiet",
-        ])
+        .args(["run", d.to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet"])
         .output()
         .unwrap();
-    assert_eq!(
-        o.status.code(),
-        Some(1),
-        "{}",
-        String::from_utf8_lossy(&o.stdout)
-    );
+    assert_eq!(o.status.code(), Some(1), "{}", String::from_utf8_lossy(&o.stdout));
     let text = std::fs::read_to_string(out.join("checks.csv")).unwrap();
     // NaN roots: failed t-rel rows for that method; the honest solver still passes.
-    assert!(text.lines().any(
-        |l| l.starts_with("faulty,nan-sphere,3.1,implicit/fault-nan,") && l.contains(",false,")
-    ));
-    assert!(text
-        .lines()
-        .filter(|l| l.starts_with("faulty,nan-sphere,3.1,implicit/quadratic-stable,"))
-        .all(|l| l.contains(",true,")));
+    assert!(text.lines().any(|l| l.starts_with("faulty,nan-sphere,3.1,implicit/fault-nan,") && l.contains(",false,")));
+    assert!(text.lines().filter(|l| l.starts_with("faulty,nan-sphere,3.1,implicit/quadratic-stable,")).all(|l| l.contains(",true,")));
     // The panic: one failed row naming it, for that surface only.
-    let p: Vec<&str> = text
-        .lines()
-        .filter(|l| l.starts_with("panicky,p-sphere,run,"))
-        .collect();
+    let p: Vec<&str> = text.lines().filter(|l| l.starts_with("panicky,p-sphere,run,")).collect();
     assert_eq!(p.len(), 1, "{text}");
-    assert!(
-        p[0].contains("panic: fault-panic: injected failure"),
-        "{}",
-        p[0]
-    );
+    assert!(p[0].contains("panic: fault-panic: injected failure"), "{}", p[0]);
     assert!(out.join("report.md").exists());
 }
 

@@ -10,7 +10,8 @@ use std::process::Stdio;
 use surfbench::history::Store;
 use surfbench::rows::summary::SummaryRow;
 
-const CASE: &str = "name = 'h'\nsamples = 2\nformulas = ['2.1']\nmethods = ['autodiff']\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\n";
+const CASE: &str =
+    "name = 'h'\nsamples = 2\nformulas = ['2.1']\nmethods = ['autodiff']\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\n";
 
 fn runs(db: &Path) -> usize {
     Store::open_existing(db).map(|s| s.list().unwrap().len()).unwrap_or(0)
@@ -31,13 +32,8 @@ fn two_runs_are_two_runs_and_a_killed_run_adds_none() {
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     assert!(html.contains("History") && html.contains("2 runs recorded"), "no History section");
     // Killed while the report is being swapped in: the run was inserted but not committed.
-    let mut child = bin()
-        .args(args)
-        .env("SURFBENCH_TEST_HOOK", "pause-in-replace")
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child =
+        bin().args(args).env("SURFBENCH_TEST_HOOK", "pause-in-replace").stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
     let mut line = String::new();
     BufReader::new(child.stderr.as_mut().unwrap()).read_line(&mut line).unwrap();
     assert!(line.contains("paused"), "{line}");
@@ -154,7 +150,8 @@ fn the_schema_migrates_forward_and_refuses_a_newer_one() {
 #[test]
 fn nightly_local_with_two_shards_equals_the_unsharded_run_and_records_it() {
     let d = tmpdir("nightly-local");
-    let cases = ["cases/lecture/sphere.toml", "cases/lecture/torus.toml", "cases/lecture/simple.toml", "cases/exercises/answers.toml"].map(|c| common::repo(c).display().to_string());
+    let cases = ["cases/lecture/sphere.toml", "cases/lecture/torus.toml", "cases/lecture/simple.toml", "cases/exercises/answers.toml"]
+        .map(|c| common::repo(c).display().to_string());
     let (out, db) = (d.join("nightly"), d.join("h.sqlite"));
     let st = std::process::Command::new("bash")
         .arg(common::repo(".ci/nightly-local"))
@@ -186,7 +183,8 @@ fn a_history_inside_the_report_folder_is_refused() {
     let d = tmpdir("history-inside");
     let case = write_case(&d, "h.toml", CASE);
     let out = d.join("out");
-    let (code, _, err) = run(&["run", &case, "--out", out.to_str().unwrap(), "--quiet", "--history", out.join("h.sqlite").to_str().unwrap()]);
+    let (code, _, err) =
+        run(&["run", &case, "--out", out.to_str().unwrap(), "--quiet", "--history", out.join("h.sqlite").to_str().unwrap()]);
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("--history") && err.contains("inside --out"), "{err}");
     assert!(!out.exists());

@@ -1,8 +1,8 @@
 //! A bounded fuzz of the case loader: mutated case files never panic the loader; they load
 //! or give an error that names the file.
 
-use proptest::prelude::*;
 use crate::common;
+use proptest::prelude::*;
 use proptest::test_runner::Config;
 
 fn config() -> Config {
@@ -23,7 +23,6 @@ major = 1.0
 minor = 0.35
 deform = { steps = [ { scale = [1.5, 0.8, 1.0] }, { shear = { from = "x", to = "z", k = 0.4 } } ] }
 "#;
-
 
 proptest! {
     #![proptest_config(config())]

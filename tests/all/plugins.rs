@@ -298,13 +298,23 @@ fn the_taught_case_flags_every_planted_renderer_bug_and_never_careful_code() {
 fn metric_failures(out: &Path, metric: &str) -> (usize, String) {
     let h = header(out, "checks.csv");
     let col = |n: &str| h.iter().position(|x| x == n).unwrap();
-    let mine: Vec<_> = rows(out, "checks.csv").into_iter().filter(|r| &r[col("method")] == "plugin:p" && &r[col("metric")] == metric && &r[col("pass")] == "false").collect();
+    let mine: Vec<_> = rows(out, "checks.csv")
+        .into_iter()
+        .filter(|r| &r[col("method")] == "plugin:p" && &r[col("metric")] == metric && &r[col("pass")] == "false")
+        .collect();
     (mine.len(), mine.first().map(|r| r[col("value")].to_string()).unwrap_or_default())
 }
 
 #[test]
 fn each_rule_of_the_ray_contract_is_a_failed_contract_row_naming_it() {
-    for (bug, says) in [("TMIN", "outside [t_min, t_max]"), ("TMAX", "outside [t_min, t_max]"), ("ORDER", "not ascending"), ("COUNT", "returned 17 hits"), ("NAN", "returned t = NaN"), ("FPENV", "rounding mode (toward +∞)")] {
+    for (bug, says) in [
+        ("TMIN", "outside [t_min, t_max]"),
+        ("TMAX", "outside [t_min, t_max]"),
+        ("ORDER", "not ascending"),
+        ("COUNT", "returned 17 hits"),
+        ("NAN", "returned t = NaN"),
+        ("FPENV", "rounding mode (toward +∞)"),
+    ] {
         let (code, _, _, out) = planted(bug, &[&format!("-DBUG_{bug}")]);
         assert_eq!(code, Some(1), "{bug}");
         let (n, first) = metric_failures(&out, "contract");
@@ -358,7 +368,9 @@ fn a_probe_answer_that_breaks_the_contract_is_refused_naming_it() {
 #[test]
 fn solver_plugins_are_judged_on_complex_pairs_fp_environment_and_a_crash_in_one_degree() {
     let d = tmpdir("planted-solver");
-    let case = |lib: &Path| format!("name = 's'\n[[plugin]]\nname = 'p'\nlibrary = '{}'\n[solvers]\nfamilies = ['sphere-rays', 'kahan', 'torus-rays']\ncount = 100\n", lib.display());
+    let case = |lib: &Path| {
+        format!("name = 's'\n[[plugin]]\nname = 'p'\nlibrary = '{}'\n[solvers]\nfamilies = ['sphere-rays', 'kahan', 'torus-rays']\ncount = 100\n", lib.display())
+    };
     let go = |tag: &str, defs: &[&str]| {
         let lib = build(&d, "tests/planted_solver.c", tag, defs);
         let path = write_case(&d, &format!("{tag}.toml"), &case(&lib));
@@ -422,7 +434,11 @@ fn a_family_whose_every_ray_misses_is_a_vacuous_failure_and_the_ellipsoid_grazin
     let (code, _, err) = run_bounded(&["run", &path, "--out", out.to_str().unwrap(), "--quiet"], 60);
     assert_eq!(code, Some(0), "{err}");
     let h = header(&out, "checks.csv");
-    let (m, i, r) = (h.iter().position(|x| x == "metric").unwrap(), h.iter().position(|x| x == "input").unwrap(), h.iter().position(|x| x == "reference").unwrap());
+    let (m, i, r) = (
+        h.iter().position(|x| x == "metric").unwrap(),
+        h.iter().position(|x| x == "input").unwrap(),
+        h.iter().position(|x| x == "reference").unwrap(),
+    );
     let k_rows: Vec<_> = rows(&out, "checks.csv").into_iter().filter(|x| &x[m] == "misclassified" && x[i].contains("grazing:k=")).collect();
     assert_eq!(k_rows.len(), 12);
     assert!(k_rows.iter().all(|x| x[r].starts_with("2 hits")), "{k_rows:?}");
@@ -432,7 +448,8 @@ fn a_family_whose_every_ray_misses_is_a_vacuous_failure_and_the_ellipsoid_grazin
 fn careful_code_fails_nowhere_on_the_full_battery_of_a_sphere_an_ellipsoid_and_a_torus() {
     let d = tmpdir("careful-battery");
     let lib = build(&d, "examples/careful.c", "careful", &[]);
-    let careful = ["plugin:careful", "sphere-geometric", "deformed:sphere-geometric", "torus-culled/quartic-fast", "torus-shifted/quartic-odm"];
+    let careful =
+        ["plugin:careful", "sphere-geometric", "deformed:sphere-geometric", "torus-culled/quartic-fast", "torus-shifted/quartic-odm"];
     let case = format!(
         "name = 'battery'\n{SPHERE_RAYS}methods = {careful:?}\n[[plugin]]\nname = 'careful'\nlibrary = '{}'\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\ncenter = [0.1, -0.2, 0.3]\n[[surface]]\nname = 'egg'\nkind = 'ellipsoid'\naxes = [2.0, 1.0, 0.5]\n[[surface]]\nname = 'ring'\nkind = 'torus'\nmajor = 1.0\nminor = 0.3\n",
         lib.display()

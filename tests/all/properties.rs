@@ -1,9 +1,9 @@
 //! Property tests of the lecture's formulas (proptest, fixed seed printed on failure).
 //! Set SURFBENCH_PROPTEST_SEED to reproduce or vary a run; PROPTEST_CASES to change the count.
 
+use crate::common;
 use nalgebra::{Matrix4, Vector3};
 use proptest::prelude::*;
-use crate::common;
 use proptest::test_runner::Config;
 
 fn seed() -> u64 {
@@ -14,14 +14,12 @@ fn config(cases: u32) -> Config {
     common::proptest_config(cases, 0x5eed_2026)
 }
 use surfbench::geom::affine::Affine;
+use surfbench::geom::closed::ClosedForm;
 use surfbench::geom::curvature::{h_implicit_std, k_implicit_std};
 use surfbench::geom::derivative::{implicit_autodiff, parametric_autodiff};
 use surfbench::geom::implicit::Implicit;
 use surfbench::geom::parametric::{Curve, Parametric};
-use surfbench::geom::closed::ClosedForm;
 use surfbench::tolerance;
-
-
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(f64::MIN_POSITIVE)
@@ -41,59 +39,32 @@ fn st() -> impl Strategy<Value = (f64, f64)> {
 }
 
 fn rigid() -> impl Strategy<Value = Affine> {
-    (
-        prop::array::uniform3(-1.0f64..1.0),
-        -3.0f64..3.0,
-        prop::array::uniform3(-5.0f64..5.0),
-    )
-        .prop_filter("axis must be non-zero", |(a, _, _)| {
-            Vector3::from(*a).norm() > 1e-3
-        })
-        .prop_map(|(axis, ang, w)| {
-            Affine::rotate(axis, ang)
-                .unwrap()
-                .then(&Affine::translate(w).unwrap())
-                .unwrap()
-        })
+    (prop::array::uniform3(-1.0f64..1.0), -3.0f64..3.0, prop::array::uniform3(-5.0f64..5.0))
+        .prop_filter("axis must be non-zero", |(a, _, _)| Vector3::from(*a).norm() > 1e-3)
+        .prop_map(|(axis, ang, w)| Affine::rotate(axis, ang).unwrap().then(&Affine::translate(w).unwrap()).unwrap())
 }
 
 /// A random affine map with condition number at most ~1e3.
 fn general_map() -> impl Strategy<Value = Affine> {
-    (
-        prop::array::uniform9(-2.0f64..2.0),
-        prop::array::uniform3(-3.0f64..3.0),
-    )
-        .prop_filter_map("well conditioned", |(u, w)| {
-            let mut m = Matrix4::identity();
-            for i in 0..3 {
-                for j in 0..3 {
-                    m[(i, j)] = u[3 * i + j];
-                }
-                m[(3, i)] = w[i];
+    (prop::array::uniform9(-2.0f64..2.0), prop::array::uniform3(-3.0f64..3.0)).prop_filter_map("well conditioned", |(u, w)| {
+        let mut m = Matrix4::identity();
+        for i in 0..3 {
+            for j in 0..3 {
+                m[(i, j)] = u[3 * i + j];
             }
-            Affine::new(m).ok().filter(|a| a.condition < 1e3)
-        })
+            m[(3, i)] = w[i];
+        }
+        Affine::new(m).ok().filter(|a| a.condition < 1e3)
+    })
 }
 
 fn parametric_surface() -> impl Strategy<Value = Parametric> {
     prop_oneof![
         ring_torus().prop_map(|(major, minor)| Parametric::Torus { major, minor }),
         (0.1f64..10.0).prop_map(|r| Parametric::RationalSphere { r }),
-        (
-            prop::array::uniform3(-1.0f64..1.0),
-            prop::array::uniform3(-1.0f64..1.0),
-            prop::array::uniform3(-1.0f64..1.0)
-        )
-            .prop_map(|(a, b, v)| Parametric::Cylinder {
-                curve: Curve::Ellipse {
-                    center: [0.0; 3],
-                    a,
-                    b
-                },
-                v
-            }),
-        prop::array::uniform4(prop::array::uniform4(prop::array::uniform3(-2.0f64..2.0)))
-            .prop_map(|ctrl| Parametric::Bezier { ctrl }),
+        (prop::array::uniform3(-1.0f64..1.0), prop::array::uniform3(-1.0f64..1.0), prop::array::uniform3(-1.0f64..1.0))
+            .prop_map(|(a, b, v)| Parametric::Cylinder { curve: Curve::Ellipse { center: [0.0; 3], a, b }, v }),
+        prop::array::uniform4(prop::array::uniform4(prop::array::uniform3(-2.0f64..2.0))).prop_map(|ctrl| Parametric::Bezier { ctrl }),
     ]
 }
 

@@ -56,7 +56,10 @@ fn out_never_replaces_what_is_not_a_report() {
 /// Start a run that pauses inside the replace; return it once it says so.
 fn paused_run(case: &str, out: &Path, exchange: bool) -> std::process::Child {
     let mut cmd = bin();
-    cmd.args(["run", case, "--out", out.to_str().unwrap(), "--quiet"]).env("SURFBENCH_TEST_HOOK", "pause-in-replace").stderr(Stdio::piped()).stdout(Stdio::null());
+    cmd.args(["run", case, "--out", out.to_str().unwrap(), "--quiet"])
+        .env("SURFBENCH_TEST_HOOK", "pause-in-replace")
+        .stderr(Stdio::piped())
+        .stdout(Stdio::null());
     if !exchange {
         cmd.env("SURFBENCH_NO_RENAME_EXCHANGE", "1");
     }
@@ -238,10 +241,13 @@ fn inputs_that_once_ran_for_minutes_end_with_rows_that_say_what_gave_up() {
     let mut rd = csv::Reader::from_path(out.join("checks.csv")).unwrap();
     let h = rd.headers().unwrap().clone();
     let col = |n: &str| h.iter().position(|x| x == n).unwrap();
-    let (s, m, k, met, pass, val, refv) = (col("surface"), col("method"), col("sample"), col("metric"), col("pass"), col("value"), col("reference"));
+    let (s, m, k, met, pass, val, refv) =
+        (col("surface"), col("method"), col("sample"), col("metric"), col("pass"), col("value"), col("reference"));
     let rows: Vec<csv::StringRecord> = rd.records().map(Result::unwrap).collect();
     let find = |surf: &str, method: &str, sample: &str, metric: &str| -> &csv::StringRecord {
-        rows.iter().find(|r| &r[s] == surf && &r[m] == method && &r[k] == sample && &r[met] == metric).unwrap_or_else(|| panic!("no row {surf} {method} {sample} {metric}"))
+        rows.iter()
+            .find(|r| &r[s] == surf && &r[m] == method && &r[k] == sample && &r[met] == metric)
+            .unwrap_or_else(|| panic!("no row {surf} {method} {sample} {metric}"))
     };
     // The empty quadric: a failed row that gave up, not "0 checks, pass".
     let g = find("empty", "-", "0", "gave-up");

@@ -11,7 +11,13 @@ use std::process::Stdio;
 fn small_report(name: &str) -> std::path::PathBuf {
     let d = tmpdir(name);
     let out = d.join("o");
-    let o = run_quiet(&["run", repo("cases/lecture/rays.toml").to_str().unwrap(), repo("cases/lecture/sphere.toml").to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let o = run_quiet(&[
+        "run",
+        repo("cases/lecture/rays.toml").to_str().unwrap(),
+        repo("cases/lecture/sphere.toml").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
     out
 }
@@ -20,11 +26,22 @@ fn small_report(name: &str) -> std::path::PathBuf {
 fn summary_json_and_junit_xml_parse_and_say_how_the_run_went() {
     let out = small_report("machine");
     let py = "import json,sys,xml.dom.minidom as m\nj=json.load(open(sys.argv[1]))\nassert j['status']=='pass' and j['exit_code']==0, j['status']\nassert j['totals']['checks']>1000 and j['environment']['seed']==0\nassert all(isinstance(r['err_max'],(int,float)) or r['err_max'] in ('inf','nan') for r in j['summary'])\nassert {'formulas','methods','areas','regressions'} <= set(j)\nx=m.parse(sys.argv[2])\nts=x.getElementsByTagName('testsuites')[0]\nassert int(ts.getAttribute('tests'))==len(j['summary']), (ts.getAttribute('tests'), len(j['summary']))\nassert int(ts.getAttribute('failures'))==0\nassert len(x.getElementsByTagName('testcase'))==len(j['summary'])\nprint('ok')\n";
-    let o = std::process::Command::new("python3").args(["-c", py, out.join("summary.json").to_str().unwrap(), out.join("junit.xml").to_str().unwrap()]).output().expect("python3 runs");
+    let o = std::process::Command::new("python3")
+        .args(["-c", py, out.join("summary.json").to_str().unwrap(), out.join("junit.xml").to_str().unwrap()])
+        .output()
+        .expect("python3 runs");
     assert!(o.status.success(), "{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
     // --format json prints the same document on stdout.
     let d = tmpdir("json-stdout");
-    let (code, stdout, _) = run(&["run", repo("cases/lecture/sphere.toml").to_str().unwrap(), "--out", d.join("o").to_str().unwrap(), "--quiet", "--format", "json"]);
+    let (code, stdout, _) = run(&[
+        "run",
+        repo("cases/lecture/sphere.toml").to_str().unwrap(),
+        "--out",
+        d.join("o").to_str().unwrap(),
+        "--quiet",
+        "--format",
+        "json",
+    ]);
     assert_eq!(code, Some(0));
     let v: serde_json::Value = serde_json::from_str(&stdout).expect("stdout is JSON");
     assert_eq!(v["status"], "pass");
@@ -85,7 +102,8 @@ fn every_intersection_method_appears_in_a_plot() {
         }
     }
     assert!(methods.len() > 8, "{methods:?}: more than a plot holds");
-    let drawn: std::collections::BTreeSet<String> = csv::Reader::from_path(out.join("plots.csv")).unwrap().records().map(|r| r.unwrap()[2].to_string()).collect();
+    let drawn: std::collections::BTreeSet<String> =
+        csv::Reader::from_path(out.join("plots.csv")).unwrap().records().map(|r| r.unwrap()[2].to_string()).collect();
     let missing: Vec<_> = methods.iter().filter(|m| !drawn.contains(*m)).collect();
     assert!(missing.is_empty(), "not in any plot: {missing:?}");
     for r in csv::Reader::from_path(out.join("plots.csv")).unwrap().records() {
@@ -112,7 +130,11 @@ fn no_statistic_is_an_interpolation_against_a_cap() {
 fn a_baseline_regression_fails_the_run_and_heads_the_report() {
     let d = tmpdir("baseline");
     // FD derivatives: errors ~1e-9, well above the comparison's 4ε floor.
-    let case = write_case(&d, "c.toml", "name='c'\nsamples=4\nformulas=['4.1b']\nmethods=['fd-h1e-4']\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n");
+    let case = write_case(
+        &d,
+        "c.toml",
+        "name='c'\nsamples=4\nformulas=['4.1b']\nmethods=['fd-h1e-4']\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n",
+    );
     let base = d.join("base");
     assert_eq!(run_quiet(&["run", &case, "--out", base.to_str().unwrap()]).status.code(), Some(0));
     // Pretend the baseline was 1000× more accurate.
@@ -180,7 +202,8 @@ fn cli_manners() {
     assert!(err.contains("--threads -1: accepted is 1 or more"), "{err}");
     // A filter that matches nothing is an error, and nothing is written.
     let d = tmpdir("filter");
-    let (code, _, err) = run(&["run", repo("cases/lecture/sphere.toml").to_str().unwrap(), "--filter", "nomatch*", "--out", d.join("o").to_str().unwrap()]);
+    let (code, _, err) =
+        run(&["run", repo("cases/lecture/sphere.toml").to_str().unwrap(), "--filter", "nomatch*", "--out", d.join("o").to_str().unwrap()]);
     assert_eq!(code, Some(2));
     assert!(err.contains("matches no work item"), "{err}");
     assert!(!d.join("o").exists());

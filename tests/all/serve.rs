@@ -29,12 +29,8 @@ fn start(extra: &[&str]) -> Server {
         .unwrap();
     let mut line = String::new();
     BufReader::new(child.stdout.take().unwrap()).read_line(&mut line).unwrap();
-    let addr = line
-        .split("http://")
-        .nth(1)
-        .and_then(|s| s.split('/').next())
-        .unwrap_or_else(|| panic!("no address in `{line}`"))
-        .to_string();
+    let addr =
+        line.split("http://").nth(1).and_then(|s| s.split('/').next()).unwrap_or_else(|| panic!("no address in `{line}`")).to_string();
     assert!(addr.starts_with("127.0.0.1:"), "binds to localhost by default: {addr}");
     Server { child, addr }
 }

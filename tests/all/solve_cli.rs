@@ -3,17 +3,12 @@
 use crate::common;
 use common::run;
 
-
-
 #[test]
 fn solvers_lists_the_registry_one_per_line() {
     let (code, out, _) = run(&["solvers"]);
     assert_eq!(code, Some(0));
     let names: Vec<&str> = out.lines().collect();
-    let want: Vec<&str> = surfbench::solver::registry()
-        .iter()
-        .map(|s| s.name())
-        .collect();
+    let want: Vec<&str> = surfbench::solver::registry().iter().map(|s| s.name()).collect();
     assert_eq!(names, want);
     for n in [
         "quadratic-naive",
@@ -35,17 +30,7 @@ fn solvers_lists_the_registry_one_per_line() {
 #[test]
 fn solve_prints_csv_roots_highest_power_first() {
     // t⁴ − 5t² + 4 = (t² − 1)(t² − 4)
-    let (code, out, _) = run(&[
-        "solve",
-        "--solver",
-        "quartic-odm",
-        "--",
-        "1",
-        "0",
-        "-5",
-        "0",
-        "4",
-    ]);
+    let (code, out, _) = run(&["solve", "--solver", "quartic-odm", "--", "1", "0", "-5", "0", "4"]);
     assert_eq!(code, Some(0));
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some("solver,re,im"));
@@ -61,26 +46,12 @@ fn solve_prints_csv_roots_highest_power_first() {
     // Complex roots carry im ≠ 0: t² + 1.
     let (code, out, _) = run(&["solve", "--solver", "quadratic-stable", "--", "1", "0", "1"]);
     assert_eq!(code, Some(0));
-    assert!(
-        out.lines()
-            .skip(1)
-            .all(|l| l.ends_with(",1e0") || l.ends_with(",-1e0")),
-        "{out}"
-    );
+    assert!(out.lines().skip(1).all(|l| l.ends_with(",1e0") || l.ends_with(",-1e0")), "{out}");
     // --solver all: every solver that applies to degree 2.
     let (code, out, _) = run(&["solve", "--solver", "all", "--", "1", "-3", "2"]);
     assert_eq!(code, Some(0));
-    let used: std::collections::BTreeSet<&str> = out
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').next().unwrap())
-        .collect();
-    assert!(
-        used.contains("quadratic-naive")
-            && used.contains("aberth")
-            && !used.contains("quartic-odm"),
-        "{used:?}"
-    );
+    let used: std::collections::BTreeSet<&str> = out.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
+    assert!(used.contains("quadratic-naive") && used.contains("aberth") && !used.contains("quartic-odm"), "{used:?}");
 }
 
 #[test]
@@ -108,28 +79,13 @@ fn solve_all_runs_every_solver_past_one_that_fails_and_exits_0() {
 #[test]
 fn solve_bad_input_exits_2_with_one_line() {
     for (args, word) in [
-        (
-            vec!["--solver", "quartic-odm", "--", "1", "x", "2"],
-            "not a number",
-        ),
-        (
-            vec!["--solver", "quartic-odm", "--", "1", "inf", "2"],
-            "not finite",
-        ),
-        (
-            vec!["--solver", "all", "--", "0", "0", "0"],
-            "identically zero",
-        ),
+        (vec!["--solver", "quartic-odm", "--", "1", "x", "2"], "not a number"),
+        (vec!["--solver", "quartic-odm", "--", "1", "inf", "2"], "not finite"),
+        (vec!["--solver", "all", "--", "0", "0", "0"], "identically zero"),
         (vec!["--solver", "all", "--", "0", "3"], "degree drops to 0"),
         (vec!["--solver", "nope", "--", "1", "2"], "unknown solver"),
-        (
-            vec!["--solver", "quadratic-naive", "--", "1", "0", "0", "1"],
-            "does not support degree 3",
-        ),
-        (
-            vec!["--solver", "quadratic-naive", "--", "0", "1", "2"],
-            "does not support degree 1",
-        ),
+        (vec!["--solver", "quadratic-naive", "--", "1", "0", "0", "1"], "does not support degree 3"),
+        (vec!["--solver", "quadratic-naive", "--", "0", "1", "2"], "does not support degree 1"),
     ] {
         let mut a = vec!["solve"];
         a.extend(args.iter());

@@ -14,15 +14,8 @@ const DEADLINE: Duration = Duration::from_secs(60);
 
 #[test]
 fn every_solver_finishes_on_every_family_and_the_inputs_that_hung() {
-    let mut polys: Vec<(String, Vec<Vec<f64>>)> = SolverFamily::ALL
-        .iter()
-        .map(|f| {
-            (
-                f.name().to_string(),
-                generate(*f, 20, 5).into_iter().map(|p| p.coeffs).collect(),
-            )
-        })
-        .collect();
+    let mut polys: Vec<(String, Vec<Vec<f64>>)> =
+        SolverFamily::ALL.iter().map(|f| (f.name().to_string(), generate(*f, 20, 5).into_iter().map(|p| p.coeffs).collect())).collect();
     polys.push((
         "once-hung".into(),
         vec![
@@ -42,11 +35,7 @@ fn every_solver_finishes_on_every_family_and_the_inputs_that_hung() {
                 }
                 let _ = tx.send(());
             });
-            assert!(
-                rx.recv_timeout(DEADLINE).is_ok(),
-                "{} did not finish {fam} within {DEADLINE:?}",
-                s.name()
-            );
+            assert!(rx.recv_timeout(DEADLINE).is_ok(), "{} did not finish {fam} within {DEADLINE:?}", s.name());
         }
     }
 }
@@ -64,11 +53,7 @@ fn hard_families_are_certified_and_of_their_degree() {
         let ps = generate(f, 30, 1);
         assert_eq!(ps.len(), 30, "{f:?}");
         for p in &ps {
-            assert!(
-                degrees.contains(&(p.coeffs.len() - 1)),
-                "{f:?}: degree {}",
-                p.coeffs.len() - 1
-            );
+            assert!(degrees.contains(&(p.coeffs.len() - 1)), "{f:?}: degree {}", p.coeffs.len() - 1);
         }
     }
     // Wilkinson-10's coefficients are exact: its certified roots are 1..10 times 2^j.
@@ -83,11 +68,7 @@ fn hard_families_are_certified_and_of_their_degree() {
     // Mignotte: two real roots near 1/a (within 5%: their gap is ~a^−(n+2)/2 ≤ 3^−3.5), the pair being the hard part.
     for p in generate(SolverFamily::Mignotte, 10, 4) {
         let a = p.coeffs[1] / 4.0;
-        let near = p
-            .reference
-            .iter()
-            .filter(|t| ((**t * a) - 1.0).abs() < 0.05)
-            .count();
+        let near = p.reference.iter().filter(|t| ((**t * a) - 1.0).abs() < 0.05).count();
         assert_eq!(near, 2, "{:?}: {:?}", p.coeffs, p.reference);
     }
 }
@@ -102,7 +83,14 @@ fn aberth_is_at_the_floor_on_every_hard_family() {
     // centred exponents). Repeated: zero roots sat about 1e-154 (deflated exactly).
     use surfbench::checks::roots::at_floor;
     let aberth = surfbench::solver::by_name("aberth").unwrap();
-    for f in [SolverFamily::Wilkinson10, SolverFamily::Wilkinson20, SolverFamily::Mignotte, SolverFamily::WideRange, SolverFamily::Repeated, SolverFamily::Clustered] {
+    for f in [
+        SolverFamily::Wilkinson10,
+        SolverFamily::Wilkinson20,
+        SolverFamily::Mignotte,
+        SolverFamily::WideRange,
+        SolverFamily::Repeated,
+        SolverFamily::Clustered,
+    ] {
         let n = if f == SolverFamily::Wilkinson20 { 40 } else { 300 };
         for p in generate(f, n, 7) {
             let r = aberth.solve(&p.coeffs).unwrap();

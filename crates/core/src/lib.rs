@@ -3,8 +3,9 @@
 //! ([`solver`]) and ray-surface intersection ([`intersect`]), and the [`tolerance`] table
 //! every check reads. Folders depend only downward in that order (a test checks it).
 
-// `!(x > 0.0)` is used on purpose: it is also true for NaN, which must be rejected.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
+// `!(x > 0.0)` and `!(a && x <= hi)` are used on purpose: they are also true for NaN, which
+// must be rejected; the "simplified" forms are not.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::nonminimal_bool)]
 
 pub mod geom;
 pub mod intersect;

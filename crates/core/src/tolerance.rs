@@ -97,8 +97,7 @@ pub const ULP_STD: Tolerance = Tolerance {
 pub const PER_CONDITION: Tolerance = Tolerance {
     name: "per-condition",
     value: 1e-13,
-    reason:
-        "under a random map M the f64 error of P·M⁻¹, N·M_u⁻ᵀ and the curvature of F_new grows \
+    reason: "under a random map M the f64 error of P·M⁻¹, N·M_u⁻ᵀ and the curvature of F_new grows \
              with cond(M_u); ~450 ulps per unit condition covers the ~40-flop formulas while an \
              O(1) formula error stays visible for cond ≤ 1e6",
 };
@@ -168,8 +167,7 @@ pub const EXERCISE_POINTS: Tolerance = Tolerance {
 pub const SPAWN_OFFSET: Tolerance = Tolerance {
     name: "spawn-offset",
     value: 8.0,
-    reason:
-        "the reprojection costs a subtraction, a norm (4 roundings), a division, a product and \
+    reason: "the reprojection costs a subtraction, a norm (4 roundings), a division, a product and \
              an addition: ≤ 7 roundings of quantities bounded by |c| + R (pbrt-v4 uses γ₅|p| for a \
              sphere at the origin); 8 ε·(|c| + R) bounds the distance to the surface",
 };
@@ -251,18 +249,11 @@ mod tests {
     #[test]
     fn table_lists_every_tolerance() {
         let src = include_str!("tolerance.rs");
-        let defined = src
-            .lines()
-            .filter(|l| l.starts_with("pub const ") && l.contains(": Tolerance ="))
-            .count();
+        let defined = src.lines().filter(|l| l.starts_with("pub const ") && l.contains(": Tolerance =")).count();
         assert_eq!(defined, super::TABLE.len());
         let mut names: Vec<&str> = super::TABLE.iter().map(|t| t.name).collect();
         names.sort_unstable();
         names.dedup();
-        assert_eq!(
-            names.len(),
-            super::TABLE.len(),
-            "tolerance names are unique"
-        );
+        assert_eq!(names.len(), super::TABLE.len(), "tolerance names are unique");
     }
 }

@@ -2,13 +2,13 @@
 //! up to a non-zero factor (it must vanish on the moved surface and not off it).
 
 use super::expr::{eval, Env, Value};
-use super::{plain_err, answer_err, parse_answer, AnswerError, Verdict, INSTANCES, POINTS};
+use super::normals::fmt3;
+use super::{answer_err, parse_answer, plain_err, AnswerError, Verdict, INSTANCES, POINTS};
 use crate::tolerance;
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::collections::BTreeMap;
-use super::normals::fmt3;
 use std::f64::consts::PI;
 
 /// The transformed surface of 5b: P_new = P_old·R + v (row vectors), R the rotation by π/6
@@ -21,11 +21,7 @@ pub fn f5b(p: &Vector3<f64>) -> f64 {
 
 fn map5b(q: &Vector3<f64>) -> Vector3<f64> {
     let (c, s) = ((PI / 6.0).cos(), (PI / 6.0).sin());
-    Vector3::new(
-        q[0] * c - q[1] * s + 1.0,
-        q[0] * s + q[1] * c + 3.0,
-        q[2] + 2.0,
-    )
+    Vector3::new(q[0] * c - q[1] * s + 1.0, q[0] * s + q[1] * c + 3.0, q[2] + 2.0)
 }
 
 /// G(P) of a 5b answer.
@@ -49,24 +45,9 @@ pub(super) fn check_5b(text: &str, seed: u64) -> Result<Verdict, AnswerError> {
     let node = parse_answer("5b", text)?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let g = |p: &Vector3<f64>| -> Result<f64, AnswerError> {
-        let vars: BTreeMap<&str, Value> = [
-            ("x", Value::S(p[0])),
-            ("y", Value::S(p[1])),
-            ("z", Value::S(p[2])),
-        ]
-        .into_iter()
-        .collect();
+        let vars: BTreeMap<&str, Value> = [("x", Value::S(p[0])), ("y", Value::S(p[1])), ("z", Value::S(p[2]))].into_iter().collect();
         let f = |_: &str, _: f64| None;
-        match eval(
-            &node,
-            &Env {
-                vars: &vars,
-                funcs: &f,
-                func_names: &[],
-            },
-        )
-        .map_err(|e| answer_err("5b", e))?
-        {
+        match eval(&node, &Env { vars: &vars, funcs: &f, func_names: &[] }).map_err(|e| answer_err("5b", e))? {
             Value::S(x) => Ok(x),
             _ => Err(plain_err("5b", "the answer must be a scalar expression in x, y, z")),
         }
@@ -74,10 +55,7 @@ pub(super) fn check_5b(text: &str, seed: u64) -> Result<Verdict, AnswerError> {
     let mut on = vec![];
     let mut off = vec![];
     for _ in 0..INSTANCES * POINTS {
-        let (a, b): (f64, f64) = (
-            rng.gen_range(0.5..2.0) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 },
-            rng.gen_range(0.5..2.0),
-        );
+        let (a, b): (f64, f64) = (rng.gen_range(0.5..2.0) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 }, rng.gen_range(0.5..2.0));
         let q = Vector3::new(a, b, 1.0 / (a * b));
         let n = Vector3::new(q[1] * q[2], q[0] * q[2], q[0] * q[1]).normalize();
         on.push(map5b(&q));
@@ -111,4 +89,3 @@ pub(super) fn check_5b(text: &str, seed: u64) -> Result<Verdict, AnswerError> {
     }
     Ok(Verdict::Correct)
 }
-

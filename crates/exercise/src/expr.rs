@@ -17,9 +17,7 @@ pub const MAX_NODES: usize = 2000;
 pub const MAX_EXPONENT: f64 = 64.0;
 
 /// Built-in function names (cannot be shadowed).
-pub const FUNCTIONS: &[&str] = &[
-    "cross", "dot", "norm", "sqrt", "sin", "cos", "tan", "exp", "ln",
-];
+pub const FUNCTIONS: &[&str] = &["cross", "dot", "norm", "sqrt", "sin", "cos", "tan", "exp", "ln"];
 /// Built-in constants.
 pub const CONSTANTS: &[&str] = &["pi"];
 
@@ -61,10 +59,7 @@ struct Parser<'a> {
 }
 
 fn err(pos: usize, msg: impl Into<String>) -> ExprError {
-    ExprError {
-        pos,
-        msg: msg.into(),
-    }
+    ExprError { pos, msg: msg.into() }
 }
 
 impl Parser<'_> {
@@ -88,20 +83,14 @@ impl Parser<'_> {
     fn node(&mut self) -> Result<(), ExprError> {
         self.nodes += 1;
         if self.nodes > MAX_NODES {
-            return Err(err(
-                self.i,
-                format!("the expression is too large (more than {MAX_NODES} nodes)"),
-            ));
+            return Err(err(self.i, format!("the expression is too large (more than {MAX_NODES} nodes)")));
         }
         Ok(())
     }
     fn enter(&mut self) -> Result<(), ExprError> {
         self.depth += 1;
         if self.depth > MAX_DEPTH {
-            return Err(err(
-                self.i,
-                format!("nesting deeper than {MAX_DEPTH} levels"),
-            ));
+            return Err(err(self.i, format!("nesting deeper than {MAX_DEPTH} levels")));
         }
         Ok(())
     }
@@ -164,7 +153,10 @@ impl Parser<'_> {
             let b = self.unary()?;
             if let Node::Num(e) = b {
                 if e.abs() > MAX_EXPONENT {
-                    return Err(err(pos, format!("exponent {e} is too large; accepted are exponents of at most {MAX_EXPONENT} in magnitude")));
+                    return Err(err(
+                        pos,
+                        format!("exponent {e} is too large; accepted are exponents of at most {MAX_EXPONENT} in magnitude"),
+                    ));
                 }
             }
             self.node()?;
@@ -210,9 +202,7 @@ impl Parser<'_> {
             }
             Some(c) if c.is_ascii_digit() || c == '.' => {
                 let start = self.i;
-                while self.i < self.s.len()
-                    && ((self.s[self.i] as char).is_ascii_digit() || self.s[self.i] == b'.')
-                {
+                while self.i < self.s.len() && ((self.s[self.i] as char).is_ascii_digit() || self.s[self.i] == b'.') {
                     self.i += 1;
                 }
                 if self.i < self.s.len() && (self.s[self.i] == b'e' || self.s[self.i] == b'E') {
@@ -230,9 +220,7 @@ impl Parser<'_> {
                     }
                 }
                 let text = std::str::from_utf8(&self.s[start..self.i]).unwrap_or("");
-                let v: f64 = text
-                    .parse()
-                    .map_err(|_| err(start, format!("`{text}` is not a number")))?;
+                let v: f64 = text.parse().map_err(|_| err(start, format!("`{text}` is not a number")))?;
                 if !v.is_finite() {
                     return Err(err(start, format!("`{text}` is too large")));
                 }
@@ -240,14 +228,10 @@ impl Parser<'_> {
             }
             Some(c) if c.is_ascii_alphabetic() || c == '_' => {
                 let start = self.i;
-                while self.i < self.s.len()
-                    && ((self.s[self.i] as char).is_ascii_alphanumeric() || self.s[self.i] == b'_')
-                {
+                while self.i < self.s.len() && ((self.s[self.i] as char).is_ascii_alphanumeric() || self.s[self.i] == b'_') {
                     self.i += 1;
                 }
-                let mut name = std::str::from_utf8(&self.s[start..self.i])
-                    .unwrap_or("")
-                    .to_string();
+                let mut name = std::str::from_utf8(&self.s[start..self.i]).unwrap_or("").to_string();
                 // A prime is the derivative: `D'(s)` is `dD(s)`.
                 if self.s.get(self.i) == Some(&b'\'') {
                     self.i += 1;
@@ -271,44 +255,24 @@ impl Parser<'_> {
 /// Parse one expression.
 pub fn parse(text: &str) -> Result<Node, ExprError> {
     if text.len() > MAX_LEN {
-        return Err(err(
-            MAX_LEN,
-            format!("the answer is longer than {MAX_LEN} characters"),
-        ));
+        return Err(err(MAX_LEN, format!("the answer is longer than {MAX_LEN} characters")));
     }
     if let Some((i, c)) = text.char_indices().find(|(_, c)| !c.is_ascii()) {
-        return Err(err(
-            i,
-            format!("character `{c}` is not accepted; write expressions in ASCII"),
-        ));
+        return Err(err(i, format!("character `{c}` is not accepted; write expressions in ASCII")));
     }
-    let mut p = Parser {
-        s: text.as_bytes(),
-        i: 0,
-        depth: 0,
-        nodes: 0,
-    };
+    let mut p = Parser { s: text.as_bytes(), i: 0, depth: 0, nodes: 0 };
     let n = p.expr()?;
     p.ws();
     if p.i < p.s.len() {
-        return Err(err(
-            p.i,
-            format!("unexpected `{}`", &text[p.i..(p.i + 1).min(text.len())]),
-        ));
+        return Err(err(p.i, format!("unexpected `{}`", &text[p.i..(p.i + 1).min(text.len())])));
     }
     Ok(n)
 }
 
 /// Parse `name = expr; name = expr; ...` (exercise 1a). Names must not shadow built-ins.
-pub fn parse_assignments(
-    text: &str,
-    allowed: &[&str],
-) -> Result<BTreeMap<String, Node>, ExprError> {
+pub fn parse_assignments(text: &str, allowed: &[&str]) -> Result<BTreeMap<String, Node>, ExprError> {
     if text.len() > MAX_LEN {
-        return Err(err(
-            MAX_LEN,
-            format!("the answer is longer than {MAX_LEN} characters"),
-        ));
+        return Err(err(MAX_LEN, format!("the answer is longer than {MAX_LEN} characters")));
     }
     let mut out = BTreeMap::new();
     let mut offset = 0;
@@ -318,21 +282,13 @@ pub fn parse_assignments(
         if part.trim().is_empty() {
             continue;
         }
-        let (name, rhs) = part
-            .split_once('=')
-            .ok_or_else(|| err(here, "expected `name = value`"))?;
+        let (name, rhs) = part.split_once('=').ok_or_else(|| err(here, "expected `name = value`"))?;
         let name = name.trim();
         if FUNCTIONS.contains(&name) || CONSTANTS.contains(&name) {
-            return Err(err(
-                here,
-                format!("`{name}` is a built-in name and cannot be assigned"),
-            ));
+            return Err(err(here, format!("`{name}` is a built-in name and cannot be assigned")));
         }
         if !allowed.contains(&name) {
-            return Err(err(
-                here,
-                format!("unknown name `{name}`; accepted: {}", allowed.join(", ")),
-            ));
+            return Err(err(here, format!("unknown name `{name}`; accepted: {}", allowed.join(", "))));
         }
         let node = parse(rhs).map_err(|e| err(here + name.len() + 1 + e.pos, e.msg))?;
         out.insert(name.to_string(), node);
@@ -351,10 +307,7 @@ pub struct Env<'a> {
 fn num(v: Value, pos: usize, what: &str) -> Result<f64, ExprError> {
     match v {
         Value::S(x) => Ok(x),
-        _ => Err(err(
-            pos,
-            format!("{what} needs a number, got a vector or matrix"),
-        )),
+        _ => Err(err(pos, format!("{what} needs a number, got a vector or matrix"))),
     }
 }
 
@@ -384,30 +337,15 @@ pub fn eval(n: &Node, env: &Env) -> Result<Value, ExprError> {
             Value::M(m) => Value::M(-m),
         },
         Node::List(items, pos) => {
-            let vals: Vec<Value> = items
-                .iter()
-                .map(|i| eval(i, env))
-                .collect::<Result<_, _>>()?;
+            let vals: Vec<Value> = items.iter().map(|i| eval(i, env)).collect::<Result<_, _>>()?;
             match vals.as_slice() {
                 [Value::S(a), Value::S(b), Value::S(c)] => Value::V(Vector3::new(*a, *b, *c)),
-                [Value::V(a), Value::V(b), Value::V(c)] => Value::M(Matrix3::from_rows(&[
-                    a.transpose(),
-                    b.transpose(),
-                    c.transpose(),
-                ])),
-                _ => {
-                    return Err(err(
-                        *pos,
-                        "a vector literal needs exactly 3 numbers, a matrix literal 3 vectors",
-                    ))
-                }
+                [Value::V(a), Value::V(b), Value::V(c)] => Value::M(Matrix3::from_rows(&[a.transpose(), b.transpose(), c.transpose()])),
+                _ => return Err(err(*pos, "a vector literal needs exactly 3 numbers, a matrix literal 3 vectors")),
             }
         }
         Node::Call(name, args, pos) => {
-            let vals: Vec<Value> = args
-                .iter()
-                .map(|a| eval(a, env))
-                .collect::<Result<_, _>>()?;
+            let vals: Vec<Value> = args.iter().map(|a| eval(a, env)).collect::<Result<_, _>>()?;
             let one = |what: &str| -> Result<f64, ExprError> {
                 if vals.len() != 1 {
                     return Err(err(*pos, format!("`{what}` takes 1 argument")));
@@ -440,10 +378,7 @@ pub fn eval(n: &Node, env: &Env) -> Result<Value, ExprError> {
                 }
                 f if env.func_names.contains(&f) => {
                     let x = one(f)?;
-                    Value::V(
-                        (env.funcs)(f, x)
-                            .ok_or_else(|| err(*pos, format!("`{f}` cannot be evaluated here")))?,
-                    )
+                    Value::V((env.funcs)(f, x).ok_or_else(|| err(*pos, format!("`{f}` cannot be evaluated here")))?)
                 }
                 other => return Err(err(*pos, format!("unknown function `{other}`"))),
             }
@@ -456,29 +391,20 @@ pub fn eval(n: &Node, env: &Env) -> Result<Value, ExprError> {
                 ('-', Value::S(p), Value::S(q)) => Value::S(p - q),
                 ('-', Value::V(p), Value::V(q)) => Value::V(p - q),
                 ('*', Value::S(p), Value::S(q)) => Value::S(p * q),
-                ('*', Value::S(p), Value::V(q)) | ('*', Value::V(q), Value::S(p)) => {
-                    Value::V(q * p)
-                }
+                ('*', Value::S(p), Value::V(q)) | ('*', Value::V(q), Value::S(p)) => Value::V(q * p),
                 ('/', Value::S(p), Value::S(q)) => Value::S(p / q),
                 ('/', Value::V(p), Value::S(q)) => Value::V(p / q),
                 ('^', Value::S(p), Value::S(q)) => {
                     if q.abs() > MAX_EXPONENT {
-                        return Err(err(*pos, format!("exponent {q} is too large; accepted are exponents of at most {MAX_EXPONENT} in magnitude")));
+                        return Err(err(
+                            *pos,
+                            format!("exponent {q} is too large; accepted are exponents of at most {MAX_EXPONENT} in magnitude"),
+                        ));
                     }
                     Value::S(p.powf(q))
                 }
-                ('*', Value::V(_), Value::V(_)) => {
-                    return Err(err(
-                        *pos,
-                        "`*` of two vectors is ambiguous: use dot(a, b) or cross(a, b)",
-                    ))
-                }
-                _ => {
-                    return Err(err(
-                        *pos,
-                        format!("`{op}` does not apply to these operands (scalar/vector mismatch)"),
-                    ))
-                }
+                ('*', Value::V(_), Value::V(_)) => return Err(err(*pos, "`*` of two vectors is ambiguous: use dot(a, b) or cross(a, b)")),
+                _ => return Err(err(*pos, format!("`{op}` does not apply to these operands (scalar/vector mismatch)"))),
             }
         }
     })
@@ -509,18 +435,9 @@ mod tests {
     use super::*;
 
     fn ev(text: &str) -> Result<Value, ExprError> {
-        let vars: BTreeMap<&str, Value> = [
-            ("s", Value::S(2.0)),
-            ("v", Value::V(Vector3::new(1.0, 0.0, 0.0))),
-        ]
-        .into_iter()
-        .collect();
+        let vars: BTreeMap<&str, Value> = [("s", Value::S(2.0)), ("v", Value::V(Vector3::new(1.0, 0.0, 0.0)))].into_iter().collect();
         let f = |_: &str, x: f64| Some(Vector3::new(x, x * x, 1.0));
-        let env = Env {
-            vars: &vars,
-            funcs: &f,
-            func_names: &["D"],
-        };
+        let env = Env { vars: &vars, funcs: &f, func_names: &["D"] };
         eval(&parse(text)?, &env)
     }
 
@@ -528,14 +445,9 @@ mod tests {
     fn evaluates() {
         assert_eq!(ev("1 + 2*3^2 - -1").unwrap(), Value::S(20.0));
         assert_eq!(ev("2^3^2").unwrap(), Value::S(512.0), "right associative");
-        assert_eq!(
-            ev("cross(D(s), v)").unwrap(),
-            Value::V(Vector3::new(0.0, 1.0, -4.0))
-        );
+        assert_eq!(ev("cross(D(s), v)").unwrap(), Value::V(Vector3::new(0.0, 1.0, -4.0)));
         assert_eq!(ev("dot([1,2,3], [4,5,6]) / 2").unwrap(), Value::S(16.0));
-        assert!(
-            matches!(ev("norm(v)*pi").unwrap(), Value::S(x) if (x - std::f64::consts::PI).abs() < 1e-15)
-        );
+        assert!(matches!(ev("norm(v)*pi").unwrap(), Value::S(x) if (x - std::f64::consts::PI).abs() < 1e-15));
     }
 
     #[test]
@@ -548,9 +460,6 @@ mod tests {
         assert!(ev("q + 1").unwrap_err().msg.contains("unknown name"));
         assert!(ev("v * v").unwrap_err().msg.contains("ambiguous"));
         assert_eq!(ev("1 +").unwrap_err().pos, 3);
-        assert!(parse_assignments("sin = [1,2,3]", &["u", "v", "M"])
-            .unwrap_err()
-            .msg
-            .contains("built-in"));
+        assert!(parse_assignments("sin = [1,2,3]", &["u", "v", "M"]).unwrap_err().msg.contains("built-in"));
     }
 }

@@ -103,7 +103,9 @@ fn grade_one(exercise: &str, answer: &str, seed: u64) -> (&'static str, String) 
                 ),
             )
         }
-        Some(id) if id.is_statement() => return ("invalid", format!("exercise {exercise} is a \"show that\": there is no answer to grade")),
+        Some(id) if id.is_statement() => {
+            return ("invalid", format!("exercise {exercise} is a \"show that\": there is no answer to grade"))
+        }
         Some(_) => {}
     }
     match check(exercise, Some(answer), seed) {
@@ -140,13 +142,7 @@ pub fn grade(subs: &[Submission], seed: u64) -> Vec<Grade> {
                 Ok(a) => result[&(s.exercise.as_str(), a.as_str())].clone(),
                 Err(why) => ("invalid", why.clone()),
             };
-            Grade {
-                student: s.student.clone(),
-                exercise: s.exercise.clone(),
-                verdict,
-                score: u8::from(verdict == "correct"),
-                feedback,
-            }
+            Grade { student: s.student.clone(), exercise: s.exercise.clone(), verdict, score: u8::from(verdict == "correct"), feedback }
         })
         .collect()
 }
@@ -174,7 +170,8 @@ pub fn classes(subs: &[Submission], grades: &[Grade], exercise: &str, seed: u64)
     }
     let profiled: Vec<(&str, usize, Option<Profile>)> = texts.par_iter().map(|(t, n)| (*t, *n, profile(exercise, t, seed))).collect();
     // (profile, [(text, count)])
-    let mut groups: Vec<(Option<Profile>, Vec<(&str, usize)>)> = vec![];
+    type Group<'a> = (Option<Profile>, Vec<(&'a str, usize)>);
+    let mut groups: Vec<Group> = vec![];
     for (t, n, p) in profiled {
         match groups.iter_mut().find(|(q, _)| match (q, &p) {
             (Some(q), Some(p)) => same(q, p),
@@ -207,7 +204,8 @@ pub fn summary_md(subs: &[Submission], grades: &[Grade], seed: u64) -> String {
         grades.len(),
         grades.iter().map(|g| g.student.as_str()).collect::<std::collections::BTreeSet<_>>().len()
     );
-    let mut exercises: Vec<&str> = grades.iter().map(|g| g.exercise.as_str()).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
+    let mut exercises: Vec<&str> =
+        grades.iter().map(|g| g.exercise.as_str()).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
     exercises.sort_by_key(|e| Id::parse(e).map_or(usize::MAX, |i| i as usize));
     for e in exercises {
         let mine: Vec<&Grade> = grades.iter().filter(|g| g.exercise == e).collect();

@@ -42,7 +42,9 @@ pub fn profile(id: &str, text: &str, seed: u64) -> Option<Profile> {
 /// Do two profiles agree (the same answer up to the exercise's equivalence)?
 pub fn same(a: &Profile, b: &Profile) -> bool {
     match (a, b) {
-        (Profile::Vectors(x), Profile::Vectors(y)) => x.len() == y.len() && x.iter().zip(y).all(|(p, q)| (p.amax() == 0.0 && q.amax() == 0.0) || parallel(p, q)),
+        (Profile::Vectors(x), Profile::Vectors(y)) => {
+            x.len() == y.len() && x.iter().zip(y).all(|(p, q)| (p.amax() == 0.0 && q.amax() == 0.0) || parallel(p, q))
+        }
         (Profile::Scalars(x), Profile::Scalars(y)) => proportional(x, y),
         (Profile::Text(x), Profile::Text(y)) => x == y,
         _ => false,

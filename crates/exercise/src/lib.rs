@@ -1,5 +1,6 @@
-// `!(x > 0.0)` is used on purpose: it is also true for NaN, which must be rejected.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
+// `!(x > 0.0)` and `!(a && x <= hi)` are used on purpose: they are also true for NaN, which
+// must be rejected; the "simplified" forms are not.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::nonminimal_bool)]
 //! The exercise checker for the lecture's exercises 1–6: a student's answer is evaluated at
 //! seeded random points and instances and compared with the reference under the right
 //! equivalence (WeBWorK-style). Answers are untrusted: see `expr` for the limits.
@@ -14,8 +15,8 @@ mod statements;
 
 use surfbench_core::tolerance;
 // The core's geometry and numerics at this crate's root, for the `crate::` paths below.
-use surfbench_core::{geom, numeric};
 use expr::{names, parse, ExprError, Node};
+use surfbench_core::{geom, numeric};
 
 /// Random instances per check (see `tolerance::EXERCISE_INSTANCES`).
 pub const INSTANCES: usize = tolerance::EXERCISE_INSTANCES.value as usize;
@@ -136,11 +137,7 @@ pub(crate) fn allowed_list(id: &str) -> Vec<String> {
 }
 
 pub(crate) fn answer_err(id: &str, e: ExprError) -> AnswerError {
-    AnswerError {
-        msg: e.to_string(),
-        allowed: allowed_list(id),
-        at: None,
-    }
+    AnswerError { msg: e.to_string(), allowed: allowed_list(id), at: None }
 }
 
 /// A plain error about an answer (no position).
@@ -206,7 +203,12 @@ pub fn check(id: &str, answer: Option<&str>, seed: u64) -> Result<Verdict, Answe
         a.ok_or_else(|| plain_err(id, format!("exercise {id} needs --answer 'EXPR'")))
     }
     if Id::parse(id).is_some_and(Id::is_statement) && answer.is_some() {
-        return Err(plain_err(id, format!("exercise {id} is a \"show that\": it takes no answer (the statement itself is tested as printed); run it without --answer")));
+        return Err(plain_err(
+            id,
+            format!(
+                "exercise {id} is a \"show that\": it takes no answer (the statement itself is tested as printed); run it without --answer"
+            ),
+        ));
     }
     match id {
         "1a" => statements::check_1a(need(id, answer)?),
@@ -251,13 +253,8 @@ pub enum VerdictWord {
 }
 
 impl VerdictWord {
-    pub const ALL: [VerdictWord; 5] = [
-        VerdictWord::Correct,
-        VerdictWord::Incorrect,
-        VerdictWord::Invalid,
-        VerdictWord::Holds,
-        VerdictWord::Fails,
-    ];
+    pub const ALL: [VerdictWord; 5] =
+        [VerdictWord::Correct, VerdictWord::Incorrect, VerdictWord::Invalid, VerdictWord::Holds, VerdictWord::Fails];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -303,58 +300,23 @@ mod tests {
     fn right_and_wrong_answers() {
         assert_eq!(verdict("2", "cross(dD(s), v)"), Verdict::Correct);
         assert_eq!(verdict("2", "-3*cross(v, dD(s))"), Verdict::Correct);
-        assert!(matches!(
-            verdict("2", "cross(D(s), v)"),
-            Verdict::Incorrect { .. }
-        ));
-        assert_eq!(
-            verdict("3", "(1-t)*cross(dD(s), Q - D(s))"),
-            Verdict::Correct
-        );
-        assert_eq!(
-            verdict("3", "cross(dD(s), Q - D(s))"),
-            Verdict::Correct,
-            "the factor 1 − t > 0 may be dropped"
-        );
-        assert!(matches!(
-            verdict("3", "cross(dD(s), Q)"),
-            Verdict::Incorrect { .. }
-        ));
-        assert_eq!(
-            verdict("4", "cross((1-t)*dU1(s) + t*dU2(s), U2(s) - U1(s))"),
-            Verdict::Correct
-        );
-        assert!(matches!(
-            verdict("4", "cross(dU1(s), U2(s) - U1(s))"),
-            Verdict::Incorrect { .. }
-        ));
+        assert!(matches!(verdict("2", "cross(D(s), v)"), Verdict::Incorrect { .. }));
+        assert_eq!(verdict("3", "(1-t)*cross(dD(s), Q - D(s))"), Verdict::Correct);
+        assert_eq!(verdict("3", "cross(dD(s), Q - D(s))"), Verdict::Correct, "the factor 1 − t > 0 may be dropped");
+        assert!(matches!(verdict("3", "cross(dD(s), Q)"), Verdict::Incorrect { .. }));
+        assert_eq!(verdict("4", "cross((1-t)*dU1(s) + t*dU2(s), U2(s) - U1(s))"), Verdict::Correct);
+        assert!(matches!(verdict("4", "cross(dU1(s), U2(s) - U1(s))"), Verdict::Incorrect { .. }));
         assert_eq!(verdict("5a", "[0.5, 1, 2]"), Verdict::Correct);
         assert_eq!(verdict("5a", "[1, 2, 4]"), Verdict::Correct);
-        assert!(matches!(
-            verdict("5a", "[2, 1, 0.5]"),
-            Verdict::Incorrect { .. }
-        ));
+        assert!(matches!(verdict("5a", "[2, 1, 0.5]"), Verdict::Incorrect { .. }));
         let good5b = "((x-1)*cos(pi/6) + (y-3)*sin(pi/6)) * (-(x-1)*sin(pi/6) + (y-3)*cos(pi/6)) * (z-2) - 1";
         assert_eq!(verdict("5b", good5b), Verdict::Correct);
         assert_eq!(verdict("5b", &format!("2*({good5b})")), Verdict::Correct);
-        let wrong_dir =
-            "((x-1)*cos(pi/6) - (y-3)*sin(pi/6)) * ((x-1)*sin(pi/6) + (y-3)*cos(pi/6)) * (z-2) - 1";
-        assert!(
-            matches!(verdict("5b", wrong_dir), Verdict::Incorrect { .. }),
-            "rotating the wrong way"
-        );
-        assert!(
-            matches!(verdict("5b", "0*x"), Verdict::Incorrect { .. }),
-            "zero everywhere"
-        );
-        assert_eq!(
-            verdict("1a", "u=[1,0,0]; v=[0,1,0]; M=[[2,0,0],[0,1,0],[0,0,1]]"),
-            Verdict::Correct
-        );
-        assert!(matches!(
-            verdict("1a", "u=[1,0,0]; v=[0,1,0]; M=[[1,0,0],[0,1,0],[0,0,1]]"),
-            Verdict::Incorrect { .. }
-        ));
+        let wrong_dir = "((x-1)*cos(pi/6) - (y-3)*sin(pi/6)) * ((x-1)*sin(pi/6) + (y-3)*cos(pi/6)) * (z-2) - 1";
+        assert!(matches!(verdict("5b", wrong_dir), Verdict::Incorrect { .. }), "rotating the wrong way");
+        assert!(matches!(verdict("5b", "0*x"), Verdict::Incorrect { .. }), "zero everywhere");
+        assert_eq!(verdict("1a", "u=[1,0,0]; v=[0,1,0]; M=[[2,0,0],[0,1,0],[0,0,1]]"), Verdict::Correct);
+        assert!(matches!(verdict("1a", "u=[1,0,0]; v=[0,1,0]; M=[[1,0,0],[0,1,0],[0,0,1]]"), Verdict::Incorrect { .. }));
     }
 
     #[test]
@@ -363,8 +325,7 @@ mod tests {
             Verdict::Statement { holds, report } => {
                 assert!(!holds, "{report}");
                 assert!(
-                    report.contains("counterexample")
-                        && report.contains("(u·M)×(v·M) = (u×v)·M*  (M* cofactor matrix): holds"),
+                    report.contains("counterexample") && report.contains("(u·M)×(v·M) = (u×v)·M*  (M* cofactor matrix): holds"),
                     "{report}"
                 );
             }
@@ -374,8 +335,7 @@ mod tests {
             Verdict::Statement { holds, report } => {
                 assert!(holds, "{report}");
                 assert!(
-                    report.contains("(4.2) quotient, implicit: disagrees")
-                        && report.contains("(4.4) |H|, parametric (ii): confirms"),
+                    report.contains("(4.2) quotient, implicit: disagrees") && report.contains("(4.4) |H|, parametric (ii): confirms"),
                     "{report}"
                 );
             }
@@ -388,15 +348,7 @@ mod tests {
         for a in ["cross(dD(s), w)", "foo(s)", "2^99999", "((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((s))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))", "dD(s) +", "s"] {
             assert!(check("2", Some(a), 1).is_err(), "{a}");
         }
-        assert!(check(
-            "1a",
-            Some("sin=[1,2,3]; v=[0,1,0]; M=[[1,0,0],[0,1,0],[0,0,1]]"),
-            1
-        )
-        .unwrap_err()
-        .msg
-        .contains("built-in"));
+        assert!(check("1a", Some("sin=[1,2,3]; v=[0,1,0]; M=[[1,0,0],[0,1,0],[0,0,1]]"), 1).unwrap_err().msg.contains("built-in"));
         assert!(check("9", Some("1"), 1).is_err());
     }
 }
-

@@ -2,7 +2,7 @@
 //! (the normal to xyz − 1 at a point): answers accepted up to a non-zero factor.
 
 use super::expr::{eval, Env, Value};
-use super::{plain_err, allowed, answer_err, parse_answer, AnswerError, Verdict, INSTANCES, POINTS};
+use super::{allowed, answer_err, parse_answer, plain_err, AnswerError, Verdict, INSTANCES, POINTS};
 use crate::tolerance;
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
@@ -19,13 +19,7 @@ struct Curve {
 
 impl Curve {
     fn random(rng: &mut ChaCha8Rng, plane: Option<(Vector3<f64>, Vector3<f64>)>) -> Curve {
-        let mut r3 = || {
-            Vector3::new(
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-            )
-        };
+        let mut r3 = || Vector3::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0));
         let (a, b) = (r3(), r3());
         let c0 = r3();
         let inplane = |x: f64, y: f64| match plane {
@@ -36,24 +30,13 @@ impl Curve {
         let mut k = || rng.gen_range(-1.0..1.0);
         let c = [c0, inplane(k(), k()), inplane(k(), k()), inplane(k(), k())];
         let wave = inplane(k(), k());
-        Curve {
-            c,
-            wave,
-            omega: 0.5 + k().abs() * 1.5,
-        }
+        Curve { c, wave, omega: 0.5 + k().abs() * 1.5 }
     }
     fn at(&self, s: f64) -> Vector3<f64> {
-        self.c[0]
-            + self.c[1] * s
-            + self.c[2] * (s * s)
-            + self.c[3] * (s * s * s)
-            + self.wave * (self.omega * s).sin()
+        self.c[0] + self.c[1] * s + self.c[2] * (s * s) + self.c[3] * (s * s * s) + self.wave * (self.omega * s).sin()
     }
     fn d(&self, s: f64) -> Vector3<f64> {
-        self.c[1]
-            + self.c[2] * (2.0 * s)
-            + self.c[3] * (3.0 * s * s)
-            + self.wave * (self.omega * (self.omega * s).cos())
+        self.c[1] + self.c[2] * (2.0 * s) + self.c[3] * (3.0 * s * s) + self.wave * (self.omega * (self.omega * s).cos())
     }
 }
 
@@ -137,7 +120,9 @@ impl Sample {
         let inst = match id {
             "2" => format!("D(s) = {}, dD(s) = {}, v = {}", fmt3(&d.at(s)), fmt3(&d.d(s)), fmt3(&self.off)),
             "3" => format!("D(s) = {}, dD(s) = {}, Q = {}", fmt3(&d.at(s)), fmt3(&d.d(s)), fmt3(&self.off)),
-            _ => format!("U1(s) = {}, dU1(s) = {}, U2(s) = {}, dU2(s) = {}", fmt3(&d.at(s)), fmt3(&d.d(s)), fmt3(&d2.at(s)), fmt3(&d2.d(s))),
+            _ => {
+                format!("U1(s) = {}, dU1(s) = {}, U2(s) = {}, dU2(s) = {}", fmt3(&d.at(s)), fmt3(&d.d(s)), fmt3(&d2.at(s)), fmt3(&d2.d(s)))
+            }
         };
         format!("instance {}, s = {s:.6}, t = {:.6}; {inst}", self.inst, self.t)
     }
@@ -204,7 +189,10 @@ pub(super) fn eval_at(id: &str, node: &super::expr::Node, x: &Sample) -> Result<
     let env = Env { vars: &x.vars, funcs: &f, func_names: &funcs };
     match eval(node, &env).map_err(|e| answer_err(id, e))? {
         Value::V(v) => Ok(v),
-        Value::S(v) => Err(plain_err(id, format!("the answer is a number ({v}), but a normal vector is asked for; write a vector, e.g. cross(a, b) or [a, b, c]"))),
+        Value::S(v) => Err(plain_err(
+            id,
+            format!("the answer is a number ({v}), but a normal vector is asked for; write a vector, e.g. cross(a, b) or [a, b, c]"),
+        )),
         Value::M(_) => Err(plain_err(id, "the answer is a matrix, but a normal vector is asked for")),
     }
 }
@@ -241,11 +229,7 @@ pub(super) fn check_5a(text: &str) -> Result<Verdict, AnswerError> {
     let node = parse_answer("5a", text)?;
     let vars = BTreeMap::new();
     let f = |_: &str, _: f64| None;
-    let env = Env {
-        vars: &vars,
-        funcs: &f,
-        func_names: &[],
-    };
+    let env = Env { vars: &vars, funcs: &f, func_names: &[] };
     let want = Vector3::new(0.5, 1.0, 2.0); // ∇(xyz − 1) = (yz, xz, xy) at (2, 1, 0.5)
     let value = eval(&node, &env).map_err(|e| answer_err("5a", e))?;
     if let Value::V(v) = &value {
@@ -261,4 +245,3 @@ pub(super) fn check_5a(text: &str) -> Result<Verdict, AnswerError> {
         _ => Err(plain_err("5a", "the answer must be a vector [a, b, c]")),
     }
 }
-

@@ -4,12 +4,12 @@
 //! `surfbench-exercise` (re-exported here as [`geom`], [`exercise`], ...). The `surfbench`
 //! crate re-exports this one; its documentation shows the use from Rust.
 
-// `!(x > 0.0)` is used on purpose: it is also true for NaN, which must be rejected.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
+// `!(x > 0.0)` and `!(a && x <= hi)` are used on purpose: they are also true for NaN, which
+// must be rejected; the "simplified" forms are not.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::nonminimal_bool)]
 
 pub mod analysis;
 pub mod checks;
-#[cfg(feature = "history")]
 pub mod history;
 pub mod inputs;
 pub mod plugin;
@@ -23,10 +23,10 @@ pub use surfbench_exercise as exercise;
 
 pub use analysis::Analysis;
 pub use geom::formula::Formula;
-pub use numeric::unique;
 pub use geom::implicit::Implicit;
 pub use geom::parametric::Parametric;
 pub use geom::surface::Model;
+pub use numeric::unique;
 pub use rows::{Check, Metric, Results};
 pub use run::{Outcome, RunOptions};
 pub use spec::{Case, CaseError};
@@ -88,18 +88,17 @@ pub fn load_cases(paths: &[impl AsRef<Path>]) -> Result<Vec<Case>, Error> {
     for f in &files {
         match spec::load(f) {
             Ok(c) => {
-                let at = |msg: String| CaseError {
-                    file: f.display().to_string(),
-                    line: None,
-                    msg,
-                };
+                let at = |msg: String| CaseError { file: f.display().to_string(), line: None, msg };
                 if let Some(prev) = cases.iter().find(|p| p.name == c.name) {
                     errors.push(at(format!("duplicate case name `{}` (also in {})", c.name, prev.file.display())));
                     continue;
                 }
                 for s in &c.surfaces {
                     if let Some(other) = surfaces.insert(s.name.to_string(), c.name.clone()) {
-                        errors.push(at(format!("surface name `{}` is also used by case `{other}`; surface names key lecture.csv and must be unique in a run", s.name)));
+                        errors.push(at(format!(
+                            "surface name `{}` is also used by case `{other}`; surface names key lecture.csv and must be unique in a run",
+                            s.name
+                        )));
                     }
                 }
                 cases.push(c);

@@ -20,7 +20,9 @@ pub const MAX_CONDITION: f64 = 1e14;
 /// Why a matrix is not accepted as a deformation.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AffineError {
-    #[error("M_u⁻¹ has entries beyond the f64 range (the map shrinks by more than 1e-308); accepted are maps whose inverse is representable")]
+    #[error(
+        "M_u⁻¹ has entries beyond the f64 range (the map shrinks by more than 1e-308); accepted are maps whose inverse is representable"
+    )]
     InverseOverflows,
     #[error("matrix has a non-finite entry at row {row}, column {col}; every entry must be a finite number")]
     NonFinite { row: usize, col: usize },
@@ -99,14 +101,15 @@ impl Affine {
             }
         };
         if !(condition <= MAX_CONDITION) {
-            return Err(AffineError::IllConditioned {
-                cond: condition,
-                limit: MAX_CONDITION,
-            });
+            return Err(AffineError::IllConditioned { cond: condition, limit: MAX_CONDITION });
         }
         // nalgebra's cofactor inverse (bit for bit the earlier maps'), or LU where its
         // determinant underflows.
-        let mu_inv = mu_n.try_inverse().or_else(|| mu_n.lu().try_inverse()).ok_or(AffineError::IllConditioned { cond: f64::INFINITY, limit: MAX_CONDITION })?.map(|x| crate::numeric::pow2(x, -e));
+        let mu_inv = mu_n
+            .try_inverse()
+            .or_else(|| mu_n.lu().try_inverse())
+            .ok_or(AffineError::IllConditioned { cond: f64::INFINITY, limit: MAX_CONDITION })?
+            .map(|x| crate::numeric::pow2(x, -e));
         if mu_inv.iter().any(|x| !x.is_finite()) {
             return Err(AffineError::InverseOverflows);
         }
@@ -123,15 +126,7 @@ impl Affine {
         let det_cbrt = crate::numeric::pow2(mu_n.determinant().abs().cbrt(), e);
         let smin = crate::numeric::pow2(smin, e);
         let sigma_min = if smin > 0.0 { smin } else { sigma_max / condition };
-        Ok(Affine {
-            m,
-            inv,
-            condition,
-            sigma_max,
-            sigma_min,
-            det_cbrt,
-            exact_inv,
-        })
+        Ok(Affine { m, inv, condition, sigma_max, sigma_min, det_cbrt, exact_inv })
     }
 
     /// The identity map.
@@ -163,8 +158,7 @@ impl Affine {
         // nalgebra's rotation acts on column vectors: p' = R p. For rows p' = p R^T.
         let r = nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(ax), angle);
         let mut m = Matrix4::identity();
-        m.fixed_view_mut::<3, 3>(0, 0)
-            .copy_from(&r.matrix().transpose());
+        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&r.matrix().transpose());
         Affine::new(m)
     }
 
@@ -233,10 +227,7 @@ pub fn apply_point(a: &Matrix4<f64>, p: &Vector3<f64>) -> Vector3<f64> {
 }
 
 /// `(P, 1) * A` for any number type, used to compose F_old(P * M^{-1}) generically (1.1).
-pub fn apply_point_generic<D: DualNum<Primitive = f64> + Copy>(
-    a: &Matrix4<f64>,
-    p: [D; 3],
-) -> [D; 3] {
+pub fn apply_point_generic<D: DualNum<Primitive = f64> + Copy>(a: &Matrix4<f64>, p: [D; 3]) -> [D; 3] {
     let mut out = [D::from(0.0); 3];
     for (j, o) in out.iter_mut().enumerate() {
         *o = p[0] * a[(0, j)] + p[1] * a[(1, j)] + p[2] * a[(2, j)] + a[(3, j)];
@@ -272,25 +263,13 @@ mod tests {
 
     #[test]
     fn rejects_bad_matrices() {
-        assert!(matches!(
-            Affine::scale([1.0, 1.0, 1e-300]),
-            Err(AffineError::IllConditioned { .. })
-        ));
-        assert!(matches!(
-            Affine::scale([1.0, 1.0, 1e-15]),
-            Err(AffineError::IllConditioned { .. })
-        ));
+        assert!(matches!(Affine::scale([1.0, 1.0, 1e-300]), Err(AffineError::IllConditioned { .. })));
+        assert!(matches!(Affine::scale([1.0, 1.0, 1e-15]), Err(AffineError::IllConditioned { .. })));
         assert!(Affine::scale([1.0, 1.0, 1e-13]).is_ok());
-        assert!(matches!(
-            Affine::scale([1.0, 1.0, 0.0]),
-            Err(AffineError::Singular)
-        ));
+        assert!(matches!(Affine::scale([1.0, 1.0, 0.0]), Err(AffineError::Singular)));
         let mut m = Matrix4::identity();
         m[(1, 2)] = f64::NAN;
-        assert!(matches!(
-            Affine::new(m),
-            Err(AffineError::NonFinite { row: 1, col: 2 })
-        ));
+        assert!(matches!(Affine::new(m), Err(AffineError::NonFinite { row: 1, col: 2 })));
         let mut m = Matrix4::identity();
         m[(0, 3)] = 1.0;
         assert!(matches!(Affine::new(m), Err(AffineError::NotAffine { .. })));
@@ -309,10 +288,7 @@ mod tests {
     #[test]
     fn affine_composition_matches_pointwise() {
         let f: crate::numeric::poly::Poly3<f64> = crate::numeric::poly::Poly3::from_terms(&[(1.0, [1, 1, 1]), (-1.0, [0, 0, 0])]);
-        let a = Affine::rotate([0.0, 0.0, 1.0], 0.5)
-            .unwrap()
-            .then(&Affine::translate([1.0, 3.0, 2.0]).unwrap())
-            .unwrap();
+        let a = Affine::rotate([0.0, 0.0, 1.0], 0.5).unwrap().then(&Affine::translate([1.0, 3.0, 2.0]).unwrap()).unwrap();
         let g = f.compose_affine(&a.inv);
         let p = nalgebra::Vector3::new(0.7, -1.1, 2.3);
         let q = a.point_inv(&p);
@@ -335,5 +311,4 @@ mod tests {
         let back = x.compose_affine_with(&inv).compose_affine(&m.m);
         assert_eq!(back, crate::numeric::poly::Poly3::var(0));
     }
-
 }

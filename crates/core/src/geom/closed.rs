@@ -63,11 +63,7 @@ fn c<F: Real>(x: f64) -> F {
 
 fn unit<F: Real>(v: [F; 3]) -> Vector3<f64> {
     let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    Vector3::new(
-        (v[0] / n).to_f64(),
-        (v[1] / n).to_f64(),
-        (v[2] / n).to_f64(),
-    )
+    Vector3::new((v[0] / n).to_f64(), (v[1] / n).to_f64(), (v[2] / n).to_f64())
 }
 
 impl ClosedForm {
@@ -80,11 +76,7 @@ impl ClosedForm {
         match self {
             ClosedForm::Sphere { center, r } => {
                 let r = c::<F>(*r);
-                let d = [
-                    c::<F>(center[0]) - x,
-                    c::<F>(center[1]) - y,
-                    c::<F>(center[2]) - z,
-                ];
+                let d = [c::<F>(center[0]) - x, c::<F>(center[1]) - y, c::<F>(center[2]) - z];
                 (one / (r * r), one / r, unit(d))
             }
             ClosedForm::Torus { major, minor } => {
@@ -108,15 +100,9 @@ impl ClosedForm {
             ClosedForm::Cone { k } => {
                 let k = c::<F>(*k);
                 let rho = (x * x + y * y).sqrt();
-                (
-                    zero,
-                    one / (two * rho * (one + k * k).sqrt()),
-                    unit([-x, -y, k * k * z]),
-                )
+                (zero, one / (two * rho * (one + k * k).sqrt()), unit([-x, -y, k * k * z]))
             }
-            ClosedForm::Plane { n } => {
-                (zero, zero, unit([c::<F>(n[0]), c::<F>(n[1]), c::<F>(n[2])]))
-            }
+            ClosedForm::Plane { n } => (zero, zero, unit([c::<F>(n[0]), c::<F>(n[1]), c::<F>(n[2])])),
             ClosedForm::CubicXyz => {
                 let fx = -one / (x * x * y);
                 let fy = -one / (x * y * y);
@@ -126,8 +112,7 @@ impl ClosedForm {
                 let w2 = one + fx * fx + fy * fy;
                 let w = w2.sqrt();
                 let k = (fxx * fyy - fxy * fxy) / (w2 * w2);
-                let h = ((one + fx * fx) * fyy - two * fx * fy * fxy + (one + fy * fy) * fxx)
-                    / (two * w2 * w);
+                let h = ((one + fx * fx) * fyy - two * fx * fy * fxy + (one + fy * fy) * fxx) / (two * w2 * w);
                 (k, h, unit([-fx, -fy, one]))
             }
         }
@@ -136,11 +121,7 @@ impl ClosedForm {
     /// The double-double reference, rounded to f64.
     pub fn reference(&self, p: &Vector3<f64>) -> Reference {
         let (k, h, n) = self.eval::<Dd>(p);
-        Reference {
-            k: k.to_f64(),
-            h: h.to_f64(),
-            n,
-        }
+        Reference { k: k.to_f64(), h: h.to_f64(), n }
     }
 }
 
@@ -151,17 +132,8 @@ mod tests {
     #[test]
     fn ellipsoid_reduces_to_sphere() {
         let p = Vector3::new(0.6, 0.0, 0.8) * 2.0;
-        let e = ClosedForm::Ellipsoid {
-            a: 2.0,
-            b: 2.0,
-            c: 2.0,
-        }
-        .reference(&p);
-        let s = ClosedForm::Sphere {
-            center: [0.0; 3],
-            r: 2.0,
-        }
-        .reference(&p);
+        let e = ClosedForm::Ellipsoid { a: 2.0, b: 2.0, c: 2.0 }.reference(&p);
+        let s = ClosedForm::Sphere { center: [0.0; 3], r: 2.0 }.reference(&p);
         assert!((e.k - s.k).abs() < 1e-16 && (e.h - s.h).abs() < 1e-16);
         assert!((e.n - s.n).norm() < 1e-16);
     }
@@ -170,11 +142,7 @@ mod tests {
     fn torus_outer_equator() {
         // v = 0: K = 1/(r(R + r)), H = (R + 2r)/(2r(R + r)).
         let (big, r) = (3.0, 1.0);
-        let t = ClosedForm::Torus {
-            major: big,
-            minor: r,
-        }
-        .reference(&Vector3::new(4.0, 0.0, 0.0));
+        let t = ClosedForm::Torus { major: big, minor: r }.reference(&Vector3::new(4.0, 0.0, 0.0));
         assert_eq!(t.k, 1.0 / 4.0);
         assert_eq!(t.h, 5.0 / 8.0);
         assert_eq!(t.n, Vector3::new(-1.0, 0.0, 0.0));
@@ -183,15 +151,9 @@ mod tests {
     #[test]
     fn double_double_is_more_accurate_than_f64() {
         let p = Vector3::new(0.1, 0.2, 0.3);
-        let s = ClosedForm::Sphere {
-            center: [0.0; 3],
-            r: 3.0,
-        };
+        let s = ClosedForm::Sphere { center: [0.0; 3], r: 3.0 };
         let (k, _, _) = s.eval::<Dd>(&p);
-        assert!(
-            k.lo() != 0.0,
-            "1/9 is not a dyadic rational, so the low word is non-zero"
-        );
+        assert!(k.lo() != 0.0, "1/9 is not a dyadic rational, so the low word is non-zero");
         let (kf, _, _) = s.eval::<f64>(&p);
         assert_eq!(kf, k.to_f64());
     }

@@ -46,7 +46,8 @@ pub fn det4_laplace(b: &Matrix4<f64>) -> f64 {
     let minor = |skip: usize| {
         let c: Vec<usize> = (0..4).filter(|&j| j != skip).collect();
         let m = |i: usize, j: usize| b[(i, c[j])];
-        m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) + m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0))
+        m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0))
+            + m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0))
     };
     (0..4).map(|j| if (3 + j) % 2 == 0 { 1.0 } else { -1.0 } * b[(3, j)] * minor(j)).sum()
 }
@@ -74,17 +75,9 @@ pub fn h_implicit_std(g: &Vector3<f64>, h: &Matrix3<f64>) -> f64 {
 pub fn h_42b_divergence_autodiff(s: &Implicit, p: &Vector3<f64>) -> f64 {
     let mut div = 0.0;
     for i in 0..3 {
-        let x: SVector<Dual64, 3> = SVector::from_fn(|k, _| {
-            if k == i {
-                Dual64::from_re(p[k]).derivative()
-            } else {
-                Dual64::from_re(p[k])
-            }
-        });
-        let (_, g) = gradient(
-            |v: SVector<DualSVec<Dual64, 3>, 3>| s.eval([v[0], v[1], v[2]]),
-            &x,
-        );
+        let x: SVector<Dual64, 3> =
+            SVector::from_fn(|k, _| if k == i { Dual64::from_re(p[k]).derivative() } else { Dual64::from_re(p[k]) });
+        let (_, g) = gradient(|v: SVector<DualSVec<Dual64, 3>, 3>| s.eval([v[0], v[1], v[2]]), &x);
         let norm = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
         div += (g[i] / norm).eps;
     }
@@ -93,11 +86,7 @@ pub fn h_42b_divergence_autodiff(s: &Implicit, p: &Vector3<f64>) -> f64 {
 
 /// (4.2), divergence form, by central differences of the unit gradient field with step h:
 /// Σᵢ (Gᵢ(P + h eᵢ) − Gᵢ(P − h eᵢ)) / 2h with G = ∇F/|∇F| from `grad`.
-pub fn h_42b_divergence_fd(
-    grad: impl Fn(&Vector3<f64>) -> Vector3<f64>,
-    p: &Vector3<f64>,
-    h: f64,
-) -> f64 {
+pub fn h_42b_divergence_fd(grad: impl Fn(&Vector3<f64>) -> Vector3<f64>, p: &Vector3<f64>, h: f64) -> f64 {
     let unit = |q: Vector3<f64>| {
         let g = grad(&q);
         g / g.norm()
@@ -115,9 +104,7 @@ pub fn h_42b_divergence_fd(
 pub fn h_42b_divergence_expanded(g: &Vector3<f64>, h: &Matrix3<f64>) -> f64 {
     let n = g.norm();
     let hg = h * g;
-    (0..3)
-        .map(|i| h[(i, i)] / n - g[i] * hg[i] / (n * n * n))
-        .sum()
+    (0..3).map(|i| h[(i, i)] / n - g[i] * hg[i] / (n * n * n)).sum()
 }
 
 /// Principal curvatures (κ₁ ≤ κ₂) of an implicit surface for n = −∇F/|∇F|, from the
@@ -125,20 +112,11 @@ pub fn h_42b_divergence_expanded(g: &Vector3<f64>, h: &Matrix3<f64>) -> f64 {
 /// basis. An independent route to K = κ₁κ₂ and H = (κ₁ + κ₂)/2.
 pub fn implicit_principal(g: &Vector3<f64>, h: &Matrix3<f64>) -> [f64; 2] {
     let n = g / g.norm();
-    let a = if n[0].abs() < 0.6 {
-        Vector3::x()
-    } else {
-        Vector3::y()
-    };
+    let a = if n[0].abs() < 0.6 { Vector3::x() } else { Vector3::y() };
     let t1 = (a - n * n.dot(&a)).normalize();
     let t2 = n.cross(&t1);
     let proj = |u: &Vector3<f64>, v: &Vector3<f64>| (u.transpose() * h * v)[0] / g.norm();
-    sym2_eigen(Matrix2::new(
-        proj(&t1, &t1),
-        proj(&t1, &t2),
-        proj(&t2, &t1),
-        proj(&t2, &t2),
-    ))
+    sym2_eigen(Matrix2::new(proj(&t1, &t1), proj(&t1, &t2), proj(&t2, &t1), proj(&t2, &t2)))
 }
 
 /// The first fundamental form I = [[P_s·P_s, P_s·P_t], [P_t·P_s, P_t·P_t]] (§4.2).
@@ -200,10 +178,7 @@ pub struct KH {
 
 impl KH {
     pub fn from_principal(kappa: [f64; 2]) -> KH {
-        KH {
-            k: kappa[0] * kappa[1],
-            h: 0.5 * (kappa[0] + kappa[1]),
-        }
+        KH { k: kappa[0] * kappa[1], h: 0.5 * (kappa[0] + kappa[1]) }
     }
 }
 
@@ -227,21 +202,11 @@ mod tests {
     #[test]
     fn divergence_by_differences_matches_autodiff() {
         // (4.2b) div(∇F/|∇F|) by central differences against the exact divergence.
-        let s = Implicit::Torus {
-            major: 1.0,
-            minor: 0.35,
-        };
-        for p in [
-            Vector3::new(1.2, 0.3, 0.2),
-            Vector3::new(-0.4, 0.7, -0.25),
-            Vector3::new(0.1, -1.1, 0.3),
-        ] {
+        let s = Implicit::Torus { major: 1.0, minor: 0.35 };
+        for p in [Vector3::new(1.2, 0.3, 0.2), Vector3::new(-0.4, 0.7, -0.25), Vector3::new(0.1, -1.1, 0.3)] {
             let exact = h_42b_divergence_autodiff(&s, &p);
             let fd = h_42b_divergence_fd(|q| s.grad_analytic(q), &p, 1e-5);
-            assert!(
-                (fd - exact).abs() <= 1e-6 * exact.abs().max(1.0),
-                "{p:?}: {fd} vs {exact}"
-            );
+            assert!((fd - exact).abs() <= 1e-6 * exact.abs().max(1.0), "{p:?}: {fd} vs {exact}");
         }
     }
 
@@ -255,10 +220,7 @@ mod tests {
     #[test]
     fn sphere_values_of_the_printed_formulas() {
         // F = x²+y²+z²−R², R = 2, at (0, 0, 2): ∇F = (0,0,4), hess = 2I.
-        let s = Implicit::Sphere {
-            center: [0.0; 3],
-            r: 2.0,
-        };
+        let s = Implicit::Sphere { center: [0.0; 3], r: 2.0 };
         let p = Vector3::new(0.0, 0.0, 2.0);
         let (_, g, h) = implicit_autodiff(&s, &p);
         assert!((k_41a_printed(&g, &h) - 2.0 / 2.0).abs() < 1e-15); // 16R²/(2R)³ = 2/R = 1

@@ -44,10 +44,7 @@ impl Method {
 
 /// F, ∇F and hess F at `p` by automatic differentiation.
 pub fn implicit_autodiff(s: &Implicit, p: &Vector3<f64>) -> (f64, Vector3<f64>, Matrix3<f64>) {
-    let (f, g, h) = hessian(
-        |v: SVector<Dual2SVec64<3>, 3>| s.eval([v[0], v[1], v[2]]),
-        p,
-    );
+    let (f, g, h) = hessian(|v: SVector<Dual2SVec64<3>, 3>| s.eval([v[0], v[1], v[2]]), p);
     (f, g, h)
 }
 
@@ -63,9 +60,7 @@ pub fn implicit_fd(s: &Implicit, p: &Vector3<f64>, h: f64) -> (Vector3<f64>, Mat
     for i in 0..3 {
         hess[(i, i)] = (f(p + e(i)) - 2.0 * f0 + f(p - e(i))) / (h * h);
         for j in 0..i {
-            let v = (f(p + e(i) + e(j)) - f(p + e(i) - e(j)) - f(p - e(i) + e(j))
-                + f(p - e(i) - e(j)))
-                / (4.0 * h * h);
+            let v = (f(p + e(i) + e(j)) - f(p + e(i) - e(j)) - f(p - e(i) + e(j)) + f(p - e(i) - e(j))) / (4.0 * h * h);
             hess[(i, j)] = v;
             hess[(j, i)] = v;
         }
@@ -74,12 +69,7 @@ pub fn implicit_fd(s: &Implicit, p: &Vector3<f64>, h: f64) -> (Vector3<f64>, Mat
 }
 
 /// ∇F and hess F by `method`; `scale` is the surface's length scale, multiplying the FD step.
-pub fn implicit_derivs(
-    s: &Implicit,
-    p: &Vector3<f64>,
-    method: Method,
-    scale: f64,
-) -> (Vector3<f64>, Matrix3<f64>) {
+pub fn implicit_derivs(s: &Implicit, p: &Vector3<f64>, method: Method, scale: f64) -> (Vector3<f64>, Matrix3<f64>) {
     match method {
         Method::Analytic => (s.grad_analytic(p), s.hess_analytic(p)),
         Method::Autodiff => {
@@ -94,18 +84,12 @@ pub fn implicit_derivs(
 /// per coordinate.
 pub fn parametric_autodiff(s: &Parametric, st: [f64; 2]) -> Jet2 {
     let x = SVector::<f64, 2>::from(st);
-    let mut out = [(
-        0.0,
-        SVector::<f64, 2>::zeros(),
-        nalgebra::Matrix2::<f64>::zeros(),
-    ); 3];
+    let mut out = [(0.0, SVector::<f64, 2>::zeros(), nalgebra::Matrix2::<f64>::zeros()); 3];
     for (k, o) in out.iter_mut().enumerate() {
         *o = hessian(|v: SVector<Dual2SVec64<2>, 2>| s.eval(v[0], v[1])[k], &x);
     }
     type Second = (f64, SVector<f64, 2>, nalgebra::Matrix2<f64>);
-    let col = |f: &dyn Fn(&Second) -> f64| {
-        Vector3::new(f(&out[0]), f(&out[1]), f(&out[2]))
-    };
+    let col = |f: &dyn Fn(&Second) -> f64| Vector3::new(f(&out[0]), f(&out[1]), f(&out[2]));
     Jet2 {
         p: col(&|o| o.0),
         ps: col(&|o| o.1[0]),
@@ -127,8 +111,7 @@ pub fn parametric_fd(s: &Parametric, st: [f64; 2], h: f64) -> Jet2 {
         pt: (p(u, v + h) - p(u, v - h)) / (2.0 * h),
         pss: (p(u + h, v) - 2.0 * p0 + p(u - h, v)) / (h * h),
         ptt: (p(u, v + h) - 2.0 * p0 + p(u, v - h)) / (h * h),
-        pst: (p(u + h, v + h) - p(u + h, v - h) - p(u - h, v + h) + p(u - h, v - h))
-            / (4.0 * h * h),
+        pst: (p(u + h, v + h) - p(u + h, v - h) - p(u - h, v + h) + p(u - h, v - h)) / (4.0 * h * h),
     }
 }
 

@@ -159,11 +159,7 @@ impl Formula {
 
     /// The labels a case file accepts, for messages and docs.
     pub fn case_labels() -> Vec<&'static str> {
-        Formula::ALL
-            .into_iter()
-            .filter(|f| f.in_case_files())
-            .map(Formula::label)
-            .collect()
+        Formula::ALL.into_iter().filter(|f| f.in_case_files()).map(Formula::label).collect()
     }
 
     /// The statement as printed, for the lecture verdict table (None: not a lecture label).
@@ -183,9 +179,7 @@ impl Formula {
             KParametric => "K = Det(II)/Det(I)",
             HParametric => "H = Trace(I*II^*) / (2 Det(I))",
             DeformedCurvature => "curvature of a deformed surface from F_new or S_new (section 4.3)",
-            SummaryImplicitH => {
-                "H = Trace(I*II^*) / (2 Det(I)), printed under 5.1 for implicit surfaces"
-            }
+            SummaryImplicitH => "H = Trace(I*II^*) / (2 Det(I)), printed under 5.1 for implicit surfaces",
             _ => return None,
         })
     }
@@ -203,16 +197,7 @@ impl Formula {
 
     /// Does checking it need the surface's parametric form? ("model only what a case requires")
     pub fn needs_parametric(self) -> bool {
-        matches!(
-            self,
-            DeformedParametric
-                | ParametricNormal
-                | KParametric
-                | HParametric
-                | DeformedCurvature
-                | Agree
-                | IntersectParametric
-        )
+        matches!(self, DeformedParametric | ParametricNormal | KParametric | HParametric | DeformedCurvature | Agree | IntersectParametric)
     }
 
     /// Is it a ray–surface intersection label (§3)?
@@ -226,7 +211,8 @@ impl Formula {
             ImplicitNormal | ParametricNormal => Quantity::Normal,
             KCofactor | KBordered | KImplicitStd | KParametric => Quantity::Gaussian,
             HQuotient | HDivergence | HImplicitStd | HParametric => Quantity::Mean,
-            _ => return None,
+            DeformedImplicit | DeformedParametric | DeformedNormal | TangentRule | AffineW | DeformedCurvature | Agree
+            | IntersectImplicit | IntersectParametric | IntersectDeformed | OracleEmbree | SummaryImplicitH => return None,
         })
     }
 
@@ -237,29 +223,23 @@ impl Formula {
 
     /// The implicit normal and curvature formulas, in row order.
     pub fn implicit() -> impl Iterator<Item = Formula> {
-        Formula::ALL
-            .into_iter()
-            .filter(|f| f.quantity().is_some() && f.is_implicit())
+        Formula::ALL.into_iter().filter(|f| f.quantity().is_some() && f.is_implicit())
     }
 
     /// The parametric normal and curvature formulas, in row order.
     pub fn parametric() -> impl Iterator<Item = Formula> {
-        Formula::ALL
-            .into_iter()
-            .filter(|f| f.quantity().is_some() && !f.is_implicit())
+        Formula::ALL.into_iter().filter(|f| f.quantity().is_some() && !f.is_implicit())
     }
 
+    /// Whether a formula with a [`Formula::quantity`] is written on F (else on S). Every
+    /// variant is listed: a new one does not compile until it is placed.
     fn is_implicit(self) -> bool {
-        matches!(
-            self,
-            ImplicitNormal
-                | KCofactor
-                | KBordered
-                | KImplicitStd
-                | HQuotient
-                | HDivergence
-                | HImplicitStd
-        )
+        match self {
+            ImplicitNormal | KCofactor | KBordered | KImplicitStd | HQuotient | HDivergence | HImplicitStd => true,
+            ParametricNormal | KParametric | HParametric => false,
+            DeformedImplicit | DeformedParametric | DeformedNormal | TangentRule | AffineW | DeformedCurvature | Agree
+            | IntersectImplicit | IntersectParametric | IntersectDeformed | OracleEmbree | SummaryImplicitH => false,
+        }
     }
 
     /// An implicit formula's value at a point (N for 2.1, else K or H for n = −∇F/|∇F|).
@@ -275,11 +255,7 @@ impl Formula {
             HDivergence => s(match at.method {
                 Method::Analytic => h_42b_divergence_expanded(g, h),
                 Method::Autodiff => h_42b_divergence_autodiff(at.surface, &at.p),
-                Method::Fd(step) => h_42b_divergence_fd(
-                    |q| at.surface.grad_analytic(q),
-                    &at.p,
-                    step * at.scale,
-                ),
+                Method::Fd(step) => h_42b_divergence_fd(|q| at.surface.grad_analytic(q), &at.p, step * at.scale),
             }),
             HImplicitStd => s(h_implicit_std(g, h)),
             _ => return None,

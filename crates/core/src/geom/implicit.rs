@@ -7,8 +7,8 @@
 //! trivariate polynomial (`poly`).
 
 use crate::geom::affine::{apply_point_generic, Affine};
-use crate::numeric::poly::{exact_affine_inverse, Poly1, Poly3};
 use crate::geom::procedural::Blend;
+use crate::numeric::poly::{exact_affine_inverse, Poly1, Poly3};
 use nalgebra::{Matrix3, Matrix4, Vector3};
 use num_dual::DualNum;
 use num_rational::BigRational;
@@ -103,29 +103,18 @@ impl Implicit {
         let t = Poly3::<T>::from_terms;
         let k = |x: f64| T::from_f64(x);
         Some(match self {
-            Implicit::Plane { n, d } => t(&[
-                (n[0], [1, 0, 0]),
-                (n[1], [0, 1, 0]),
-                (n[2], [0, 0, 1]),
-                (-d, [0, 0, 0]),
-            ]),
+            Implicit::Plane { n, d } => t(&[(n[0], [1, 0, 0]), (n[1], [0, 1, 0]), (n[2], [0, 0, 1]), (-d, [0, 0, 0])]),
             Implicit::Sphere { center: c, r } => {
                 let lin = |i: usize| Poly3::var(i) - Poly3::constant(k(c[i]));
                 lin(0).pow(2) + lin(1).pow(2) + lin(2).pow(2) - Poly3::constant(k(*r) * k(*r))
             }
-            Implicit::Cylinder { r } => {
-                t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0])]) - Poly3::constant(k(*r) * k(*r))
-            }
-            Implicit::Cone { k: kk } => {
-                t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0])])
-                    - t(&[(1.0, [0, 0, 2])]).scale(&(k(*kk) * k(*kk)))
-            }
+            Implicit::Cylinder { r } => t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0])]) - Poly3::constant(k(*r) * k(*r)),
+            Implicit::Cone { k: kk } => t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0])]) - t(&[(1.0, [0, 0, 2])]).scale(&(k(*kk) * k(*kk))),
             Implicit::Torus { major, minor } => {
                 let (big, small) = (k(*major), k(*minor));
                 let s = t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0]), (1.0, [0, 0, 2])])
                     + Poly3::constant(big.clone() * big.clone() - small.clone() * small);
-                let rho2 =
-                    t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0])]).scale(&(k(4.0) * big.clone() * big));
+                let rho2 = t(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0])]).scale(&(k(4.0) * big.clone() * big));
                 s.pow(2) - rho2
             }
             Implicit::Quadric { q } => {
@@ -148,12 +137,7 @@ impl Implicit {
             }
             Implicit::CubicXyz => t(&[(1.0, [1, 1, 1]), (-1.0, [0, 0, 0])]),
             Implicit::Heart => {
-                let a = t(&[
-                    (1.0, [2, 0, 0]),
-                    (2.25, [0, 2, 0]),
-                    (1.0, [0, 0, 2]),
-                    (-1.0, [0, 0, 0]),
-                ]);
+                let a = t(&[(1.0, [2, 0, 0]), (2.25, [0, 2, 0]), (1.0, [0, 0, 2]), (-1.0, [0, 0, 0])]);
                 a.pow(3) - t(&[(1.0, [2, 0, 3]), (9.0 / 80.0, [0, 2, 3])])
             }
             Implicit::Deformed { .. } | Implicit::Blend(_) => return None,
@@ -165,10 +149,7 @@ impl Implicit {
     /// zero set is exactly that of F_old(P·M⁻¹) for the given f64 matrix M.
     pub fn poly_exact(&self) -> Option<Poly3<BigRational>> {
         match self {
-            Implicit::Deformed { base, map } => Some(
-                base.poly_exact()?
-                    .compose_affine_with(&exact_affine_inverse(&map.m)?),
-            ),
+            Implicit::Deformed { base, map } => Some(base.poly_exact()?.compose_affine_with(&exact_affine_inverse(&map.m)?)),
             other => other.poly_in::<BigRational>(),
         }
     }
@@ -177,11 +158,7 @@ impl Implicit {
     /// positive rational K with F(L(t)) = P(t)/K (§3.1, step 1). A deformed surface maps
     /// the line exactly by M⁻¹ (in rationals) and composes the original F. None for
     /// non-polynomial surfaces.
-    pub fn line_poly_int(
-        &self,
-        p: [f64; 3],
-        v: [f64; 3],
-    ) -> Option<(crate::numeric::exact::IPoly, BigRational)> {
+    pub fn line_poly_int(&self, p: [f64; 3], v: [f64; 3]) -> Option<(crate::numeric::exact::IPoly, BigRational)> {
         use crate::numeric::poly::Coeff;
         use num_integer::Integer;
         let mut o: [BigRational; 3] = p.map(BigRational::from_f64);
@@ -189,16 +166,10 @@ impl Implicit {
         let mut s = self;
         while let Implicit::Deformed { base, map } = s {
             let inv = &map.exact_inv;
-            let o2: [BigRational; 3] = std::array::from_fn(|j| {
-                (0..3).fold(inv[3][j].clone(), |acc, i| {
-                    acc + o[i].clone() * inv[i][j].clone()
-                })
-            });
-            let d2: [BigRational; 3] = std::array::from_fn(|j| {
-                (0..3).fold(BigRational::from_f64(0.0), |acc, i| {
-                    acc + d[i].clone() * inv[i][j].clone()
-                })
-            });
+            let o2: [BigRational; 3] =
+                std::array::from_fn(|j| (0..3).fold(inv[3][j].clone(), |acc, i| acc + o[i].clone() * inv[i][j].clone()));
+            let d2: [BigRational; 3] =
+                std::array::from_fn(|j| (0..3).fold(BigRational::from_f64(0.0), |acc, i| acc + d[i].clone() * inv[i][j].clone()));
             o = o2;
             d = d2;
             s = base;
@@ -209,21 +180,15 @@ impl Implicit {
             den = den.lcm(x.denom());
         }
         let dq = BigRational::from_integer(den.clone());
-        let oi: [num_bigint::BigInt; 3] =
-            std::array::from_fn(|j| (o[j].clone() * dq.clone()).to_integer());
-        let vi: [num_bigint::BigInt; 3] =
-            std::array::from_fn(|j| (d[j].clone() * dq.clone()).to_integer());
+        let oi: [num_bigint::BigInt; 3] = std::array::from_fn(|j| (o[j].clone() * dq.clone()).to_integer());
+        let vi: [num_bigint::BigInt; 3] = std::array::from_fn(|j| (d[j].clone() * dq.clone()).to_integer());
         Some(crate::numeric::exact::compose_line_exact(&poly, &oi, &vi, &den))
     }
 
     /// F(L(t)) exactly, as a univariate polynomial in rationals (§3.1, step 1).
     pub fn line_poly_exact(&self, p: [f64; 3], v: [f64; 3]) -> Option<Poly1<BigRational>> {
         let (ip, k) = self.line_poly_int(p, v)?;
-        Some(Poly1::new(
-            ip.into_iter()
-                .map(|c| BigRational::from_integer(c) / k.clone())
-                .collect(),
-        ))
+        Some(Poly1::new(ip.into_iter().map(|c| BigRational::from_integer(c) / k.clone()).collect()))
     }
 
     /// F(L(t)) composed exactly and rounded once to f64 (each coefficient correctly rounded).
@@ -231,11 +196,7 @@ impl Implicit {
         let (ip, k) = self.line_poly_int(p, v)?;
         let (kn, kd) = (k.numer().clone(), k.denom().clone());
         // c / (kn/kd) = c·kd / kn, kn > 0.
-        Some(
-            ip.into_iter()
-                .map(|c| crate::numeric::exact::div_to_f64(&(c * &kd), &kn))
-                .collect(),
-        )
+        Some(ip.into_iter().map(|c| crate::numeric::exact::div_to_f64(&(c * &kd), &kn)).collect())
     }
 
     /// Hand-derived ∇F (2.1). For `Deformed`, the chain rule gives ∇F_new(P) = M_u⁻¹ ∇F_old(P·M⁻¹),
@@ -254,11 +215,7 @@ impl Implicit {
             }
             Implicit::Quadric { q } => {
                 let q3: Matrix3<f64> = q.fixed_view::<3, 3>(0, 0).into_owned();
-                let b = Vector3::new(
-                    q[(0, 3)] + q[(3, 0)],
-                    q[(1, 3)] + q[(3, 1)],
-                    q[(2, 3)] + q[(3, 2)],
-                );
+                let b = Vector3::new(q[(0, 3)] + q[(3, 0)], q[(1, 3)] + q[(3, 1)], q[(2, 3)] + q[(3, 2)]);
                 (q3 + q3.transpose()) * p + b
             }
             Implicit::CubicXyz => Vector3::new(y * z, x * z, x * y),

@@ -72,4 +72,3 @@ impl std::fmt::Display for Kind {
         f.write_str(self.name())
     }
 }
-

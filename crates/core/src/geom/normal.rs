@@ -3,15 +3,9 @@
 //! and the fourth coordinate of (N, 0)·M⁻ᵀ).
 
 use crate::geom::affine::{apply_row4, Affine};
-use crate::geom::derivative::{implicit_derivs, parametric_derivs, Method};
-use crate::geom::implicit::Implicit;
+use crate::geom::derivative::{parametric_derivs, Method};
 use crate::geom::parametric::Parametric;
 use nalgebra::Vector3;
-
-/// (2.1) N = ∇F at `p`, by `method` (`scale` sets the finite-difference step).
-pub fn implicit_normal(s: &Implicit, p: &Vector3<f64>, method: Method, scale: f64) -> Vector3<f64> {
-    implicit_derivs(s, p, method, scale).0
-}
 
 /// (2.2) N = ∂P/∂s × ∂P/∂t at (s, t), by `method`.
 pub fn parametric_normal(s: &Parametric, st: [f64; 2], method: Method) -> Vector3<f64> {
@@ -81,10 +75,7 @@ mod tests {
 
     #[test]
     fn fourth_coordinate_is_minus_n_dot_w_mu_inv() {
-        let m = Affine::scale([2.0, 1.0, 3.0])
-            .unwrap()
-            .then(&Affine::translate([1.0, 2.0, 3.0]).unwrap())
-            .unwrap();
+        let m = Affine::scale([2.0, 1.0, 3.0]).unwrap().then(&Affine::translate([1.0, 2.0, 3.0]).unwrap()).unwrap();
         let n = Vector3::new(0.3, -0.4, 0.5);
         let row = normal_as_affine_vector(&m, &n);
         let first3 = deformed_normal(&m, &n);

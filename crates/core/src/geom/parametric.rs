@@ -22,11 +22,7 @@ pub struct Jet2 {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Curve {
     /// D(s) = c + a cos s + b sin s, s in [0, 2π]: a planar ellipse (a circle when a ⟂ b, |a| = |b|).
-    Ellipse {
-        center: [f64; 3],
-        a: [f64; 3],
-        b: [f64; 3],
-    },
+    Ellipse { center: [f64; 3], a: [f64; 3], b: [f64; 3] },
     /// D(s) = Σ c_k s^k, s in [−1, 1]. Planar when the c_k (k ≥ 1) span at most a plane.
     Poly { coeffs: Vec<[f64; 3]> },
     /// D(s) = (r cos s, r sin s, pitch·s), s in [0, 2π]: not planar.
@@ -57,11 +53,7 @@ impl Curve {
             Curve::Ellipse { center, a, b } => {
                 let (a, b) = (Vector3::from(*a), Vector3::from(*b));
                 let (c, sn) = (s.cos(), s.sin());
-                [
-                    Vector3::from(*center) + a * c + b * sn,
-                    -a * sn + b * c,
-                    -a * c - b * sn,
-                ]
+                [Vector3::from(*center) + a * c + b * sn, -a * sn + b * c, -a * c - b * sn]
             }
             Curve::Poly { coeffs } => {
                 let mut out = [Vector3::zeros(); 3];
@@ -125,12 +117,7 @@ fn bernstein_jet(u: f64) -> [[f64; 4]; 3] {
     let v = 1.0 - u;
     [
         [v * v * v, 3.0 * u * v * v, 3.0 * u * u * v, u * u * u],
-        [
-            -3.0 * v * v,
-            3.0 * v * v - 6.0 * u * v,
-            6.0 * u * v - 3.0 * u * u,
-            3.0 * u * u,
-        ],
+        [-3.0 * v * v, 3.0 * v * v - 6.0 * u * v, 6.0 * u * v - 3.0 * u * u, 3.0 * u * u],
         [6.0 * v, -12.0 * v + 6.0 * u, 6.0 * v - 12.0 * u, 6.0 * u],
     ]
 }
@@ -141,11 +128,7 @@ impl Parametric {
         match self {
             Parametric::RationalSphere { r } => {
                 let w = s * s + t * t + 1.0;
-                [
-                    s * (2.0 * r) / w,
-                    t * (2.0 * r) / w,
-                    (D::from(1.0) - s * s - t * t) * *r / w,
-                ]
+                [s * (2.0 * r) / w, t * (2.0 * r) / w, (D::from(1.0) - s * s - t * t) * *r / w]
             }
             Parametric::Torus { major, minor } => {
                 let rho = t.cos() * *minor + *major;
@@ -177,12 +160,7 @@ impl Parametric {
             }
             Parametric::Deformed { base, map } => {
                 let p = base.eval(s, t);
-                std::array::from_fn(|j| {
-                    p[0] * map.m[(0, j)]
-                        + p[1] * map.m[(1, j)]
-                        + p[2] * map.m[(2, j)]
-                        + map.m[(3, j)]
-                })
+                std::array::from_fn(|j| p[0] * map.m[(0, j)] + p[1] * map.m[(1, j)] + p[2] * map.m[(2, j)] + map.m[(3, j)])
             }
         }
     }
@@ -202,16 +180,8 @@ impl Parametric {
                 let k = 2.0 * r;
                 Jet2 {
                     p,
-                    ps: Vector3::new(
-                        k * (1.0 / w - 2.0 * s * s / w2),
-                        -2.0 * k * s * t / w2,
-                        -4.0 * r * s / w2,
-                    ),
-                    pt: Vector3::new(
-                        -2.0 * k * s * t / w2,
-                        k * (1.0 / w - 2.0 * t * t / w2),
-                        -4.0 * r * t / w2,
-                    ),
+                    ps: Vector3::new(k * (1.0 / w - 2.0 * s * s / w2), -2.0 * k * s * t / w2, -4.0 * r * s / w2),
+                    pt: Vector3::new(-2.0 * k * s * t / w2, k * (1.0 / w - 2.0 * t * t / w2), -4.0 * r * t / w2),
                     pss: Vector3::new(
                         k * (-6.0 * s / w2 + 8.0 * s * s * s / w3),
                         k * t * (-2.0 / w2 + 8.0 * s * s / w3),
@@ -243,36 +213,15 @@ impl Parametric {
             }
             Parametric::Cylinder { curve, v } => {
                 let [_, d1, d2] = curve.jet(s);
-                Jet2 {
-                    p,
-                    ps: d1,
-                    pt: Vector3::from(*v),
-                    pss: d2,
-                    pst: Vector3::zeros(),
-                    ptt: Vector3::zeros(),
-                }
+                Jet2 { p, ps: d1, pt: Vector3::from(*v), pss: d2, pst: Vector3::zeros(), ptt: Vector3::zeros() }
             }
             Parametric::Cone { curve, apex } => {
                 let [d0, d1, d2] = curve.jet(s);
-                Jet2 {
-                    p,
-                    ps: d1 * (1.0 - t),
-                    pt: Vector3::from(*apex) - d0,
-                    pss: d2 * (1.0 - t),
-                    pst: -d1,
-                    ptt: Vector3::zeros(),
-                }
+                Jet2 { p, ps: d1 * (1.0 - t), pt: Vector3::from(*apex) - d0, pss: d2 * (1.0 - t), pst: -d1, ptt: Vector3::zeros() }
             }
             Parametric::Ruled { u1, u2 } => {
                 let ([a0, a1, a2], [b0, b1, b2]) = (u1.jet(s), u2.jet(s));
-                Jet2 {
-                    p,
-                    ps: a1 * (1.0 - t) + b1 * t,
-                    pt: b0 - a0,
-                    pss: a2 * (1.0 - t) + b2 * t,
-                    pst: b1 - a1,
-                    ptt: Vector3::zeros(),
-                }
+                Jet2 { p, ps: a1 * (1.0 - t) + b1 * t, pt: b0 - a0, pss: a2 * (1.0 - t) + b2 * t, pst: b1 - a1, ptt: Vector3::zeros() }
             }
             Parametric::Bezier { ctrl } => {
                 let (bs, bt) = (bernstein_jet(s), bernstein_jet(t));
@@ -285,14 +234,7 @@ impl Parametric {
                     }
                     acc
                 };
-                Jet2 {
-                    p,
-                    ps: sum(1, 0),
-                    pt: sum(0, 1),
-                    pss: sum(2, 0),
-                    pst: sum(1, 1),
-                    ptt: sum(0, 2),
-                }
+                Jet2 { p, ps: sum(1, 0), pt: sum(0, 1), pss: sum(2, 0), pst: sum(1, 1), ptt: sum(0, 2) }
             }
             Parametric::Deformed { base, map } => {
                 let j = base.jet_analytic(s, t);
@@ -326,9 +268,7 @@ impl Parametric {
         let closed = |c: &Curve| !matches!(c, Curve::Poly { .. } | Curve::Helix { .. });
         match self {
             Parametric::Torus { .. } => [true, true],
-            Parametric::Cylinder { curve, .. } | Parametric::Cone { curve, .. } => {
-                [closed(curve), false]
-            }
+            Parametric::Cylinder { curve, .. } | Parametric::Cone { curve, .. } => [closed(curve), false],
             Parametric::Ruled { u1, u2 } => [closed(u1) && closed(u2), false],
             Parametric::Deformed { base, .. } => base.periodic(),
             _ => [false, false],

@@ -5,8 +5,8 @@
 use crate::geom::affine::Affine;
 use crate::geom::closed::{ClosedForm, Reference};
 use crate::geom::implicit::Implicit;
-use crate::geom::parametric::Parametric;
 use crate::geom::kind::Kind;
+use crate::geom::parametric::Parametric;
 use nalgebra::Vector3;
 
 /// The deformation of a deformed surface, with the original (old) surface's forms.
@@ -49,16 +49,12 @@ pub struct Modelled {
 
 impl std::fmt::Display for Modelled {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        let parts: Vec<&str> = [
-            (self.implicit, "implicit"),
-            (self.parametric, "parametric"),
-            (self.closed_form, "closed-form"),
-            (self.deformed, "deformed"),
-        ]
-        .iter()
-        .filter(|x| x.0)
-        .map(|x| x.1)
-        .collect();
+        let parts: Vec<&str> =
+            [(self.implicit, "implicit"), (self.parametric, "parametric"), (self.closed_form, "closed-form"), (self.deformed, "deformed")]
+                .iter()
+                .filter(|x| x.0)
+                .map(|x| x.1)
+                .collect();
         f.write_str(&parts.join("+"))
     }
 }
@@ -103,11 +99,7 @@ impl Model {
             None => Some(cf.reference(p)),
             Some((map, s)) => {
                 let r = cf.reference(&map.point_inv(p));
-                Some(Reference {
-                    k: r.k / (s * s),
-                    h: r.h / s,
-                    n: map.normal(&r.n).normalize(),
-                })
+                Some(Reference { k: r.k / (s * s), h: r.h / s, n: map.normal(&r.n).normalize() })
             }
         }
     }
@@ -137,14 +129,8 @@ impl Model {
     /// Deform by `map` (1.1), (1.2): F_new(P) = F_old(P·M⁻¹), S_new = S_old·M.
     pub fn deformed(mut self, map: Affine) -> Model {
         let (old_i, old_p) = (self.implicit.take(), self.parametric.take());
-        self.implicit = old_i.clone().map(|b| Implicit::Deformed {
-            base: Box::new(b),
-            map: map.clone(),
-        });
-        self.parametric = old_p.clone().map(|b| Parametric::Deformed {
-            base: Box::new(b),
-            map: map.clone(),
-        });
+        self.implicit = old_i.clone().map(|b| Implicit::Deformed { base: Box::new(b), map: map.clone() });
+        self.parametric = old_p.clone().map(|b| Parametric::Deformed { base: Box::new(b), map: map.clone() });
         // A closed form survives a conformal map (K/s², H/s); any other map drops it.
         if self.closed.is_some() && self.closed_map.is_none() && map.is_conformal(1e-12) {
             let s = map.det_cbrt;
@@ -157,15 +143,8 @@ impl Model {
         }
         // The bounding sphere maps to a sphere of radius R·σ_max(M_u) about the mapped centre.
         let c = map.point(&Vector3::from(self.bound.0));
-        self.bound = (
-            [c[0], c[1], c[2]],
-            self.bound.1 * map.sigma_max,
-        );
-        self.deformation = Some(Deformation {
-            map,
-            old_implicit: old_i,
-            old_parametric: old_p,
-        });
+        self.bound = ([c[0], c[1], c[2]], self.bound.1 * map.sigma_max);
+        self.deformation = Some(Deformation { map, old_implicit: old_i, old_parametric: old_p });
         self
     }
 }

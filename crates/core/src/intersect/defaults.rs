@@ -8,44 +8,46 @@ use crate::intersect::Method;
 
 /// The methods run when a case does not list any, by what the surface is.
 pub fn default_methods(m: &Model) -> Vec<Method> {
+    use crate::solver::builtin::*;
     let deg = m.implicit.as_ref().and_then(|i| i.poly()).map(|p| p.degree());
-    let implicit = |names: &[&str]| -> Vec<String> { names.iter().map(|s| format!("implicit/{s}")).collect() };
-    let mut v: Vec<String> = match deg {
-        Some(2) => implicit(&["quadratic-naive", "quadratic-stable", "roots-crate", "companion-eigen"]),
-        Some(3) => implicit(&["cubic-cardano", "cubic-blinn", "roots-crate", "sturm-bisect"]),
-        Some(4) => implicit(&["quartic-ferrari", "quartic-odm", "roots-crate", "companion-eigen", "sturm-bisect", "aberth"]),
-        Some(_) => implicit(&["sturm-bisect", "aberth", "companion-eigen"]),
-        None if m.implicit.is_some() => vec!["sphere-trace".into()],
+    let implicit =
+        |solvers: &[&'static dyn crate::solver::Solver]| -> Vec<Method> { solvers.iter().map(|s| Method::Implicit(*s)).collect() };
+    let deformed = |inner: Method| Method::Deformed(Box::new(inner));
+    let mut out: Vec<Method> = match deg {
+        Some(2) => implicit(&[QUADRATIC_NAIVE, QUADRATIC_STABLE, ROOTS_CRATE, COMPANION_EIGEN]),
+        Some(3) => implicit(&[CUBIC_CARDANO, CUBIC_BLINN, ROOTS_CRATE, STURM_BISECT]),
+        Some(4) => implicit(&[QUARTIC_FERRARI, QUARTIC_ODM, ROOTS_CRATE, COMPANION_EIGEN, STURM_BISECT, ABERTH]),
+        Some(_) => implicit(&[STURM_BISECT, ABERTH, COMPANION_EIGEN]),
+        None if m.implicit.is_some() => vec![Method::SphereTrace],
         None => vec![],
     };
     match &m.implicit {
         Some(Implicit::Sphere { .. }) => {
-            v.push("sphere-geometric".into());
-            v.push("implicit-f64/quadratic-stable".into());
+            out.push(Method::SphereGeometric);
+            out.push(Method::ImplicitF64(QUADRATIC_STABLE));
         }
         Some(Implicit::Torus { .. }) => {
-            v.push("torus-shifted/quartic-odm".into());
-            v.push("implicit-f64/quartic-odm".into());
+            out.push(Method::TorusShifted(QUARTIC_ODM));
+            out.push(Method::ImplicitF64(QUARTIC_ODM));
         }
         Some(Implicit::Deformed { base, .. }) => {
             match base.as_ref() {
-                Implicit::Sphere { .. } => v.push("deformed:sphere-geometric".into()),
-                Implicit::Torus { .. } => v.push("deformed:torus-shifted/quartic-odm".into()),
+                Implicit::Sphere { .. } => out.push(deformed(Method::SphereGeometric)),
+                Implicit::Torus { .. } => out.push(deformed(Method::TorusShifted(QUARTIC_ODM))),
                 _ => {}
             }
             if deg == Some(2) {
-                v.push("deformed:implicit/quadratic-stable".into());
+                out.push(deformed(Method::Implicit(QUADRATIC_STABLE)));
             } else if deg == Some(4) {
-                v.push("deformed:implicit/quartic-odm".into());
+                out.push(deformed(Method::Implicit(QUARTIC_ODM)));
             }
         }
         _ => {}
     }
     if m.parametric.is_some() && m.implicit.is_some() {
-        v.push("parametric-newton".into());
-        v.push("parametric-subdivision".into());
+        out.push(Method::ParametricNewton);
+        out.push(Method::ParametricSubdivision);
     }
-    let mut out: Vec<Method> = v.iter().filter_map(|n| Method::parse(n)).collect();
     // A library user's registered solvers and intersectors (not the case plugins: those
     // join only the cases that declare them, through `extra` of [`methods_for`]).
     if deg.is_some() {
@@ -97,9 +99,65 @@ pub fn methods_for(m: &Model, listed: &[Method], plugins: &[String]) -> Vec<Meth
 /// Solver-based methods need a degree their solver supports; other methods decide per ray.
 pub fn applies(m: &Method, degree: Option<usize>) -> bool {
     match m {
-        Method::Implicit(s) | Method::ImplicitF64(s) | Method::TorusShifted(s) | Method::TorusCulled(s) => degree.is_none_or(|d| s.supports(d)),
+        Method::Implicit(s) | Method::ImplicitF64(s) | Method::TorusShifted(s) | Method::TorusCulled(s) => {
+            degree.is_none_or(|d| s.supports(d))
+        }
         Method::Deformed(inner) => applies(inner, degree),
         _ => true,
     }
 }
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::kind::Kind;
+    use crate::geom::shape::ShapeSpec;
+
+    fn model(kind: &str, keys: &str) -> Model {
+        let kind = Kind::parse(kind).unwrap();
+        let v: toml::Table = toml::from_str(keys).unwrap();
+        ShapeSpec::deserialize_as(kind, v).unwrap().build().unwrap()
+    }
+
+    fn names(m: &Model) -> Vec<String> {
+        default_methods(m).iter().map(|x| x.name()).collect()
+    }
+
+    /// The defaults are typed values now; these are the names the case files, checks.csv
+    /// and cases/README.md have always shown for them (none dropped, same order).
+    #[test]
+    fn the_default_methods_keep_their_names_and_order() {
+        let q = |s: &[&str]| s.iter().map(|x| x.to_string()).collect::<Vec<_>>();
+        assert_eq!(
+            names(&model("sphere", "radius = 1.0")),
+            q(&[
+                "implicit/quadratic-naive",
+                "implicit/quadratic-stable",
+                "implicit/roots-crate",
+                "implicit/companion-eigen",
+                "sphere-geometric",
+                "implicit-f64/quadratic-stable",
+                "parametric-newton",
+                "parametric-subdivision",
+            ])
+        );
+        let torus = names(&model("torus", "major = 1.0\nminor = 0.25"));
+        assert_eq!(
+            torus[..8],
+            q(&[
+                "implicit/quartic-ferrari",
+                "implicit/quartic-odm",
+                "implicit/roots-crate",
+                "implicit/companion-eigen",
+                "implicit/sturm-bisect",
+                "implicit/aberth",
+                "torus-shifted/quartic-odm",
+                "implicit-f64/quartic-odm",
+            ])[..]
+        );
+        let egg = names(&model("ellipsoid", "axes = [2.0, 1.0, 0.5]"));
+        assert!(egg.contains(&"deformed:sphere-geometric".to_string()), "{egg:?}");
+        assert!(egg.contains(&"deformed:implicit/quadratic-stable".to_string()), "{egg:?}");
+        assert_eq!(names(&model("heart", ""))[..3], q(&["implicit/sturm-bisect", "implicit/aberth", "implicit/companion-eigen"])[..]);
+    }
+}

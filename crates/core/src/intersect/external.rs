@@ -50,7 +50,18 @@ impl Shape {
                 vec![
                     Shape::Sphere { center: *center, r: *r },
                     Shape::Quadric {
-                        k: [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, -2.0 * c[0], -2.0 * c[1], -2.0 * c[2], c[0] * c[0] + c[1] * c[1] + c[2] * c[2] - r2],
+                        k: [
+                            1.0,
+                            1.0,
+                            1.0,
+                            0.0,
+                            0.0,
+                            0.0,
+                            -2.0 * c[0],
+                            -2.0 * c[1],
+                            -2.0 * c[2],
+                            c[0] * c[0] + c[1] * c[1] + c[2] * c[2] - r2,
+                        ],
                     },
                 ]
             }
@@ -78,15 +89,21 @@ impl Shape {
                         let (a, b, c) = (m[(0, 0)].abs(), m[(1, 1)].abs(), m[(2, 2)].abs());
                         vec![
                             Shape::Ellipsoid { a, b, c },
-                            Shape::Quadric {
-                                k: [1.0 / (a * a), 1.0 / (b * b), 1.0 / (c * c), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0],
-                            },
+                            Shape::Quadric { k: [1.0 / (a * a), 1.0 / (b * b), 1.0 / (c * c), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0] },
                         ]
                     }
+                    // Any other deformed surface: the ABI has no kind for it.
                     _ => vec![],
                 }
             }
-            _ => vec![],
+            // Kinds the ABI cannot describe (plugins/surfbench_plugin.h): listed, so a new
+            // variant of `Implicit` does not compile until it is placed here.
+            Implicit::Plane { .. }
+            | Implicit::Cylinder { .. }
+            | Implicit::Cone { .. }
+            | Implicit::CubicXyz { .. }
+            | Implicit::Heart { .. }
+            | Implicit::Blend { .. } => vec![],
         }
     }
 }

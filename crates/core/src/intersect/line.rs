@@ -8,11 +8,7 @@ use crate::numeric::certified::{expanded, CertifyError};
 /// The roots of F along the ray by a dense scan (non-polynomial F): `n` samples over
 /// [t_min, t_far], each sign change bisected to the last bit.
 pub fn dense_scan(s: &Implicit, ray: &Ray, t_far: f64, n: usize) -> Vec<f64> {
-    let t0 = if ray.t_min.is_finite() {
-        ray.t_min
-    } else {
-        0.0
-    };
+    let t0 = if ray.t_min.is_finite() { ray.t_min } else { 0.0 };
     let t1 = ray.t_max.min(t_far);
     let f = |t: f64| s.value(&ray.at(t));
     let mut out = vec![];
@@ -46,7 +42,5 @@ pub fn reference_roots(s: &Implicit, ray: &Ray) -> Result<Option<Vec<f64>>, Cert
     let Some((p, _)) = s.line_poly_int(ray.origin.into(), ray.dir.into()) else {
         return Ok(None);
     };
-    Ok(Some(expanded(&crate::numeric::certified::real_roots_int(
-        &p, ray.t_min, ray.t_max,
-    )?)))
+    Ok(Some(expanded(&crate::numeric::certified::real_roots_int(&p, ray.t_min, ray.t_max)?)))
 }

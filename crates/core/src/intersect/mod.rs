@@ -12,14 +12,14 @@ pub mod precision;
 pub mod torus;
 
 use crate::geom::affine::Affine;
-use crate::numeric::certified::CertifyError;
 use crate::geom::formula::Formula;
 use crate::geom::implicit::Implicit;
-use crate::geom::surface::Model;
 use crate::geom::parametric::Parametric;
-use crate::solver::{by_name, registry, SolveError, Solver};
+use crate::geom::surface::Model;
+use crate::numeric::certified::CertifyError;
 use crate::numeric::lanes::Lane;
 use crate::numeric::poly::Poly3;
+use crate::solver::{by_name, registry, SolveError, Solver};
 use nalgebra::Vector3;
 
 pub use line::{dense_scan, reference_roots};
@@ -46,12 +46,7 @@ pub enum RayError {
 }
 
 impl Ray {
-    pub fn new(
-        origin: Vector3<f64>,
-        dir: Vector3<f64>,
-        t_min: f64,
-        t_max: f64,
-    ) -> Result<Ray, RayError> {
+    pub fn new(origin: Vector3<f64>, dir: Vector3<f64>, t_min: f64, t_max: f64) -> Result<Ray, RayError> {
         if !origin.iter().chain(dir.iter()).all(|x| x.is_finite()) {
             return Err(RayError::NonFinite);
         }
@@ -61,12 +56,7 @@ impl Ray {
         if t_min.is_nan() || t_max.is_nan() || t_min > t_max {
             return Err(RayError::Range(t_min, t_max));
         }
-        Ok(Ray {
-            origin,
-            dir,
-            t_min,
-            t_max,
-        })
+        Ok(Ray { origin, dir, t_min, t_max })
     }
 
     pub fn at(&self, t: f64) -> Vector3<f64> {
@@ -230,10 +220,7 @@ fn in_range(c: &[f64]) -> Result<&[f64], IntersectError> {
 }
 
 fn na(m: &Method, why: &'static str) -> IntersectError {
-    IntersectError::NotApplicable {
-        method: m.name(),
-        why,
-    }
+    IntersectError::NotApplicable { method: m.name(), why }
 }
 
 fn implicit_hits(s: &Implicit, ray: &Ray, ts: &[f64]) -> Vec<Hit> {
@@ -243,11 +230,7 @@ fn implicit_hits(s: &Implicit, ray: &Ray, ts: &[f64]) -> Vec<Hit> {
         .filter(|t| *t >= ray.t_min && *t <= ray.t_max)
         .map(|t| {
             let p = ray.at(t);
-            Hit {
-                t,
-                point: p,
-                normal: s.grad_analytic(&p),
-            }
+            Hit { t, point: p, normal: s.grad_analytic(&p) }
         })
         .collect();
     hits.sort_by(|a, b| a.t.total_cmp(&b.t));
@@ -273,13 +256,7 @@ pub fn torus_quartic_lanes<T: Lane>(major: f64, minor: f64, o: &[T; 3], d: &[T; 
     let exy = o[0] * d[0] + o[1] * d[1];
     let oxy = o[0] * o[0] + o[1] * o[1];
     let r4 = c(4.0 * major * major);
-    [
-        f0 * f0 - r4 * oxy,
-        c(4.0) * e * f0 - c(2.0) * r4 * exy,
-        c(4.0) * e * e + c(2.0) * s * f0 - r4 * sxy,
-        c(4.0) * s * e,
-        s * s,
-    ]
+    [f0 * f0 - r4 * oxy, c(4.0) * e * f0 - c(2.0) * r4 * exy, c(4.0) * e * e + c(2.0) * s * f0 - r4 * sxy, c(4.0) * s * e, s * s]
 }
 
 /// a·b as nalgebra's `dot` sums a 3-vector's: (a₀b₀ + a₁b₁) + a₂b₂.
@@ -345,12 +322,7 @@ pub struct Target<'a> {
 impl<'a> Target<'a> {
     /// What the methods act on for a modelled surface: its forms and length scale.
     pub fn of(m: &'a Model) -> Target<'a> {
-        Target {
-            implicit: m.implicit.as_ref(),
-            parametric: m.parametric.as_ref(),
-            scale: m.scale,
-            poly: None,
-        }
+        Target { implicit: m.implicit.as_ref(), parametric: m.parametric.as_ref(), scale: m.scale, poly: None }
     }
 
     /// The same with F's f64 polynomial cached (from `Implicit::poly` of the same surface).
@@ -369,10 +341,13 @@ pub fn applies_to(target: Target, method: &Method) -> bool {
         Method::TorusShifted(sv) | Method::TorusCulled(sv) => matches!(target.implicit, Some(Implicit::Torus { .. })) && sv.supports(4),
         Method::Deformed(inner) => {
             let (bi, bp) = match (target.implicit, target.parametric) {
-                (Some(Implicit::Deformed { base, .. }), p) => (Some(base.as_ref()), match p {
-                    Some(Parametric::Deformed { base: b, .. }) => Some(b.as_ref()),
-                    _ => None,
-                }),
+                (Some(Implicit::Deformed { base, .. }), p) => (
+                    Some(base.as_ref()),
+                    match p {
+                        Some(Parametric::Deformed { base: b, .. }) => Some(b.as_ref()),
+                        _ => None,
+                    },
+                ),
                 (None, Some(Parametric::Deformed { base, .. })) => (None, Some(base.as_ref())),
                 _ => return false,
             };
@@ -388,19 +363,13 @@ pub fn applies_to(target: Target, method: &Method) -> bool {
 pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>, IntersectError> {
     match method {
         Method::Implicit(solver) => {
-            let s = target
-                .implicit
-                .ok_or_else(|| na(method, "needs an implicit form"))?;
-            let c = s
-                .line_poly_rounded(ray.origin.into(), ray.dir.into())
-                .ok_or_else(|| na(method, "needs a polynomial F"))?;
+            let s = target.implicit.ok_or_else(|| na(method, "needs an implicit form"))?;
+            let c = s.line_poly_rounded(ray.origin.into(), ray.dir.into()).ok_or_else(|| na(method, "needs a polynomial F"))?;
             let r = solver.solve(in_range(&c)?)?;
             Ok(implicit_hits(s, ray, &r.real))
         }
         Method::ImplicitF64(solver) => {
-            let s = target
-                .implicit
-                .ok_or_else(|| na(method, "needs an implicit form"))?;
+            let s = target.implicit.ok_or_else(|| na(method, "needs an implicit form"))?;
             let built;
             let f = match target.poly {
                 Some(f) => f,
@@ -414,25 +383,14 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
             Ok(implicit_hits(s, ray, &r.real))
         }
         Method::SphereGeometric => match target.implicit {
-            Some(s @ Implicit::Sphere { center, r }) => Ok(implicit_hits(
-                s,
-                ray,
-                &sphere_geometric(&Vector3::from(*center), *r, ray),
-            )),
+            Some(s @ Implicit::Sphere { center, r }) => Ok(implicit_hits(s, ray, &sphere_geometric(&Vector3::from(*center), *r, ray))),
             _ => Err(na(method, "needs a sphere")),
         },
         Method::Precision(form, prec) => match target.implicit {
             Some(s @ Implicit::Sphere { center, r }) => Ok(implicit_hits(
                 s,
                 ray,
-                &crate::intersect::precision::roots_at(
-                    *form,
-                    *prec,
-                    &Vector3::from(*center),
-                    *r,
-                    &ray.origin,
-                    &ray.dir,
-                ),
+                &crate::intersect::precision::roots_at(*form, *prec, &Vector3::from(*center), *r, &ray.origin, &ray.dir),
             )),
             _ => Err(na(method, "needs a sphere")),
         },
@@ -448,59 +406,34 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
             _ => Err(na(method, "needs a torus")),
         },
         Method::TorusCulled(solver) => match target.implicit {
-            Some(s @ Implicit::Torus { major, minor }) => {
-                Ok(implicit_hits(s, ray, &torus::culled_roots(*major, *minor, ray, *solver)?))
-            }
+            Some(s @ Implicit::Torus { major, minor }) => Ok(implicit_hits(s, ray, &torus::culled_roots(*major, *minor, ray, *solver)?)),
             _ => Err(na(method, "needs a torus")),
         },
         Method::Deformed(inner) => {
-            let (map, base_i, base_p): (&Affine, Option<&Implicit>, Option<&Parametric>) =
-                match (target.implicit, target.parametric) {
-                    (Some(Implicit::Deformed { base, map }), p) => {
-                        let bp = match p {
-                            Some(Parametric::Deformed { base: b, .. }) => Some(b.as_ref()),
-                            _ => None,
-                        };
-                        (map, Some(base.as_ref()), bp)
-                    }
-                    (None, Some(Parametric::Deformed { base, map })) => {
-                        (map, None, Some(base.as_ref()))
-                    }
-                    _ => return Err(na(method, "needs a deformed surface")),
-                };
+            let (map, base_i, base_p): (&Affine, Option<&Implicit>, Option<&Parametric>) = match (target.implicit, target.parametric) {
+                (Some(Implicit::Deformed { base, map }), p) => {
+                    let bp = match p {
+                        Some(Parametric::Deformed { base: b, .. }) => Some(b.as_ref()),
+                        _ => None,
+                    };
+                    (map, Some(base.as_ref()), bp)
+                }
+                (None, Some(Parametric::Deformed { base, map })) => (map, None, Some(base.as_ref())),
+                _ => return Err(na(method, "needs a deformed surface")),
+            };
             // Step 1: L(t)·M⁻¹ = P·M⁻¹ + t (v·M_u⁻¹); step 2: intersect the original surface.
-            let local = Ray {
-                origin: map.point_inv(&ray.origin),
-                dir: map.tangent_inv(&ray.dir),
-                ..*ray
-            };
-            let inner_target = Target {
-                implicit: base_i,
-                parametric: base_p,
-                scale: target.scale,
-                poly: None,
-            };
+            let local = Ray { origin: map.point_inv(&ray.origin), dir: map.tangent_inv(&ray.dir), ..*ray };
+            let inner_target = Target { implicit: base_i, parametric: base_p, scale: target.scale, poly: None };
             let hits = intersect(inner_target, &local, inner)?;
             // Step 3: R_i = L(t_i); normals by §2.3.
-            Ok(hits
-                .into_iter()
-                .map(|h| Hit {
-                    t: h.t,
-                    point: ray.at(h.t),
-                    normal: map.normal(&h.normal),
-                })
-                .collect())
+            Ok(hits.into_iter().map(|h| Hit { t: h.t, point: ray.at(h.t), normal: map.normal(&h.normal) }).collect())
         }
         Method::ParametricNewton => {
-            let p = target
-                .parametric
-                .ok_or_else(|| na(method, "needs a parametric form"))?;
+            let p = target.parametric.ok_or_else(|| na(method, "needs a parametric form"))?;
             Ok(newton_hits(p, ray, target.scale, 8))
         }
         Method::ParametricSubdivision => {
-            let p = target
-                .parametric
-                .ok_or_else(|| na(method, "needs a parametric form"))?;
+            let p = target.parametric.ok_or_else(|| na(method, "needs a parametric form"))?;
             Ok(subdivision_hits(p, ray, target.scale))
         }
         Method::External(x) => {
@@ -519,16 +452,12 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
             }
         }
         Method::SphereTrace => {
-            let s = target
-                .implicit
-                .ok_or_else(|| na(method, "needs an implicit form"))?;
+            let s = target.implicit.ok_or_else(|| na(method, "needs an implicit form"))?;
             let lip = match s {
                 Implicit::Blend(_) => crate::geom::procedural::Blend::LIPSCHITZ,
                 _ => return Err(na(method, "needs a Lipschitz bound (the blend)")),
             };
-            Ok(sphere_trace(s, lip, ray, target.scale)
-                .into_iter()
-                .collect())
+            Ok(sphere_trace(s, lip, ray, target.scale).into_iter().collect())
         }
     }
 }
@@ -537,11 +466,7 @@ pub fn intersect(target: Target, ray: &Ray, method: &Method) -> Result<Vec<Hit>,
 /// Newton steps on t. Gives up past t_max, after 100 000 steps, or when F exceeds 1e6·scale.
 pub fn sphere_trace(s: &Implicit, lipschitz: f64, ray: &Ray, scale: f64) -> Option<Hit> {
     let speed = ray.dir.norm();
-    let mut t = if ray.t_min.is_finite() {
-        ray.t_min
-    } else {
-        0.0
-    };
+    let mut t = if ray.t_min.is_finite() { ray.t_min } else { 0.0 };
     for _ in 0..100_000 {
         if t > ray.t_max {
             return None;
@@ -557,11 +482,7 @@ pub fn sphere_trace(s: &Implicit, lipschitz: f64, ray: &Ray, scale: f64) -> Opti
                 }
             }
             let q = ray.at(t);
-            return (t >= ray.t_min && t <= ray.t_max).then(|| Hit {
-                t,
-                point: q,
-                normal: s.grad_analytic(&q),
-            });
+            return (t >= ray.t_min && t <= ray.t_max).then(|| Hit { t, point: q, normal: s.grad_analytic(&q) });
         }
         if f > 1e6 * scale || f < 0.0 {
             // Far away, or started inside: sphere tracing from outside only.

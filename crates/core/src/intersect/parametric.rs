@@ -8,11 +8,7 @@ use nalgebra::{Matrix2, Vector2, Vector3};
 /// Two unit vectors perpendicular to v and to each other.
 pub fn perpendiculars(v: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
     let vn = v.normalize();
-    let a = if vn.x.abs() < 0.6 {
-        Vector3::x()
-    } else {
-        Vector3::y()
-    };
+    let a = if vn.x.abs() < 0.6 { Vector3::x() } else { Vector3::y() };
     let n1 = vn.cross(&a).normalize();
     let n2 = vn.cross(&n1);
     (n1, n2)
@@ -21,10 +17,7 @@ pub fn perpendiculars(v: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
 fn in_domain(p: &Parametric, u: f64, v: f64) -> bool {
     let [[s0, s1], [t0, t1]] = p.domain();
     let eps = 1e-12;
-    u >= s0 - eps * (s1 - s0).abs()
-        && u <= s1 + eps * (s1 - s0).abs()
-        && v >= t0 - eps * (t1 - t0).abs()
-        && v <= t1 + eps * (t1 - t0).abs()
+    u >= s0 - eps * (s1 - s0).abs() && u <= s1 + eps * (s1 - s0).abs() && v >= t0 - eps * (t1 - t0).abs() && v <= t1 + eps * (t1 - t0).abs()
 }
 
 /// Wrap periodic parameters back into the domain.
@@ -41,15 +34,7 @@ fn wrap(p: &Parametric, mut u: f64, mut v: f64) -> (f64, f64) {
 }
 
 /// 2-D Newton from (u, v); returns the converged (u, v) or None.
-fn newton(
-    p: &Parametric,
-    ray: &Ray,
-    n1: &Vector3<f64>,
-    n2: &Vector3<f64>,
-    mut u: f64,
-    mut v: f64,
-    scale: f64,
-) -> Option<(f64, f64)> {
+fn newton(p: &Parametric, ray: &Ray, n1: &Vector3<f64>, n2: &Vector3<f64>, mut u: f64, mut v: f64, scale: f64) -> Option<(f64, f64)> {
     for _ in 0..40 {
         let j = p.jet_analytic(u, v);
         let d = j.p - ray.origin;
@@ -81,17 +66,10 @@ fn collect(p: &Parametric, ray: &Ray, sols: Vec<(f64, f64)>, scale: f64) -> Vec<
         if t < ray.t_min || t > ray.t_max {
             continue;
         }
-        if hits
-            .iter()
-            .any(|h| (h.t - t).abs() <= 1e-9 * (scale + t.abs()))
-        {
+        if hits.iter().any(|h| (h.t - t).abs() <= 1e-9 * (scale + t.abs())) {
             continue;
         }
-        hits.push(Hit {
-            t,
-            point: ray.at(t),
-            normal: j.ps.cross(&j.pt),
-        });
+        hits.push(Hit { t, point: ray.at(t), normal: j.ps.cross(&j.pt) });
     }
     hits.sort_by(|a, b| a.t.total_cmp(&b.t));
     hits
@@ -181,12 +159,7 @@ pub fn locate(p: &Parametric, q: &Vector3<f64>, scale: f64) -> Option<(f64, f64)
     for _ in 0..50 {
         let j = p.jet_analytic(u, v);
         let r = j.p - q;
-        let jt = Matrix2::new(
-            j.ps.dot(&j.ps),
-            j.ps.dot(&j.pt),
-            j.pt.dot(&j.ps),
-            j.pt.dot(&j.pt),
-        );
+        let jt = Matrix2::new(j.ps.dot(&j.ps), j.ps.dot(&j.pt), j.pt.dot(&j.ps), j.pt.dot(&j.pt));
         let step = jt.lu().solve(&Vector2::new(j.ps.dot(&r), j.pt.dot(&r)))?;
         u -= step[0];
         v -= step[1];

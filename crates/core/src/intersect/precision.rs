@@ -77,13 +77,7 @@ fn sign<T: Real>(x: T) -> T {
 }
 
 /// The real roots t (sorted, possibly empty) of the sphere quadratic by `form` in T.
-pub fn roots<T: Real>(
-    form: Form,
-    center: &Vector3<f64>,
-    r: f64,
-    o: &Vector3<f64>,
-    v: &Vector3<f64>,
-) -> Vec<f64> {
+pub fn roots<T: Real>(form: Form, center: &Vector3<f64>, r: f64, o: &Vector3<f64>, v: &Vector3<f64>) -> Vec<f64> {
     let (c0, o, v, r) = (lift::<T>(center), lift::<T>(o), lift::<T>(v), T::of(r));
     let f = [o[0] - c0[0], o[1] - c0[1], o[2] - c0[2]];
     let a = dot(&v, &v);
@@ -137,14 +131,7 @@ pub fn roots<T: Real>(
 }
 
 /// [`roots`] at the run-time precision.
-pub fn roots_at(
-    form: Form,
-    p: Precision,
-    center: &Vector3<f64>,
-    r: f64,
-    o: &Vector3<f64>,
-    v: &Vector3<f64>,
-) -> Vec<f64> {
+pub fn roots_at(form: Form, p: Precision, center: &Vector3<f64>, r: f64, o: &Vector3<f64>, v: &Vector3<f64>) -> Vec<f64> {
     match p {
         Precision::F32 => roots::<f32>(form, center, r, o, v),
         Precision::F64 => roots::<f64>(form, center, r, o, v),
@@ -177,16 +164,8 @@ mod tests {
             (Vector3::new(1e6, 2.0, -3.0), Vector3::new(-1.0, 1e-6, 0.0)),
             (Vector3::new(0.0, 0.0, 9.0), Vector3::new(0.1, 0.2, -1.0)),
         ] {
-            let ray = Ray {
-                origin: o,
-                dir: v,
-                t_min: f64::NEG_INFINITY,
-                t_max: f64::INFINITY,
-            };
-            assert_eq!(
-                roots::<f64>(Form::Geometric, &c, 1.3, &o, &v),
-                sphere_geometric(&c, 1.3, &ray)
-            );
+            let ray = Ray { origin: o, dir: v, t_min: f64::NEG_INFINITY, t_max: f64::INFINITY };
+            assert_eq!(roots::<f64>(Form::Geometric, &c, 1.3, &o, &v), sphere_geometric(&c, 1.3, &ray));
         }
     }
 
@@ -194,31 +173,15 @@ mod tests {
     fn precision_orders_the_far_error() {
         // Unit sphere seen from d radii along x: true roots d ∓ 1, exact in f64.
         let err = |p, d: f64| {
-            let (c, o, v) = (
-                Vector3::zeros(),
-                Vector3::new(d, 0.0, 0.0),
-                Vector3::new(-1.0, 0.0, 0.0),
-            );
+            let (c, o, v) = (Vector3::zeros(), Vector3::new(d, 0.0, 0.0), Vector3::new(-1.0, 0.0, 0.0));
             let t = roots_at(Form::Naive, p, &c, 1.0, &o, &v);
             ((t[0] - (d - 1.0)).abs() / (d - 1.0)).max((t[1] - (d + 1.0)).abs() / (d + 1.0))
         };
         // At 1e4 f32 rounds c = d² − 1 to d²: a double root, error ~1e-4; f64 is exact.
-        assert!(
-            err(Precision::F32, 1e4) > 1e-6,
-            "{:e}",
-            err(Precision::F32, 1e4)
-        );
+        assert!(err(Precision::F32, 1e4) > 1e-6, "{:e}", err(Precision::F32, 1e4));
         assert!(err(Precision::F64, 1e4) < 1e-15);
         // At 1e9 f64 does the same (c rounds to 1e18); double-double does not.
-        assert!(
-            err(Precision::F64, 1e9) > 1e-12,
-            "{:e}",
-            err(Precision::F64, 1e9)
-        );
-        assert!(
-            err(Precision::Dd, 1e9) <= 1e-16,
-            "{:e}",
-            err(Precision::Dd, 1e9)
-        );
+        assert!(err(Precision::F64, 1e9) > 1e-12, "{:e}", err(Precision::F64, 1e9));
+        assert!(err(Precision::Dd, 1e9) <= 1e-16, "{:e}", err(Precision::Dd, 1e9));
     }
 }

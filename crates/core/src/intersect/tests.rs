@@ -13,18 +13,10 @@ fn ts(h: &[Hit]) -> Vec<f64> {
 fn sphere_hits_in_closed_form() {
     // Unit sphere, ray from (−5, 0, 0.6) along +x: t = 5 ∓ 0.8 (both hits in the
     // rational patch's domain [−2, 2]², which covers z > −0.6).
-    let s = Implicit::Sphere {
-        center: [0.0; 3],
-        r: 1.0,
-    };
+    let s = Implicit::Sphere { center: [0.0; 3], r: 1.0 };
     let p = Parametric::RationalSphere { r: 1.0 };
     let r = ray([-5.0, 0.0, 0.6], [1.0, 0.0, 0.0]);
-    let tgt = Target {
-        implicit: Some(&s),
-        parametric: Some(&p),
-        scale: 1.0,
-        poly: None,
-    };
+    let tgt = Target { implicit: Some(&s), parametric: Some(&p), scale: 1.0, poly: None };
     for m in [
         "implicit/quadratic-stable",
         "implicit-f64/quadratic-naive",
@@ -36,10 +28,7 @@ fn sphere_hits_in_closed_form() {
         let h = intersect(tgt, &r, &Method::parse(m).unwrap()).unwrap();
         let t = ts(&h);
         assert_eq!(t.len(), 2, "{m}: {t:?}");
-        assert!(
-            (t[0] - 4.2).abs() < 1e-12 && (t[1] - 5.8).abs() < 1e-12,
-            "{m}: {t:?}"
-        );
+        assert!((t[0] - 4.2).abs() < 1e-12 && (t[1] - 5.8).abs() < 1e-12, "{m}: {t:?}");
         // The normal at the first hit points along the surface normal (up to sign).
         let n = h[0].normal.normalize();
         assert!(crate::geom::normal::line_angle(&n, &h[0].point) < 1e-9, "{m}");
@@ -51,81 +40,38 @@ fn sphere_hits_in_closed_form() {
 fn ellipsoid_direct_and_deformed_agree_with_closed_form() {
     // x²/4 + y² + z² = 1, ray along x from (−5, 0.5, 0): x = ±2√(0.75).
     let m = crate::geom::affine::Affine::scale([2.0, 1.0, 1.0]).unwrap();
-    let e = Implicit::Deformed {
-        base: Box::new(Implicit::Sphere {
-            center: [0.0; 3],
-            r: 1.0,
-        }),
-        map: m.clone(),
-    };
-    let ep = Parametric::Deformed {
-        base: Box::new(Parametric::RationalSphere { r: 1.0 }),
-        map: m,
-    };
+    let e = Implicit::Deformed { base: Box::new(Implicit::Sphere { center: [0.0; 3], r: 1.0 }), map: m.clone() };
+    let ep = Parametric::Deformed { base: Box::new(Parametric::RationalSphere { r: 1.0 }), map: m };
     let r = ray([-5.0, 0.5, 0.0], [1.0, 0.0, 0.0]);
     let x = 2.0 * 0.75f64.sqrt();
-    let tgt = Target {
-        implicit: Some(&e),
-        parametric: Some(&ep),
-        scale: 1.0,
-        poly: None,
-    };
-    for name in [
-        "implicit/quadratic-stable",
-        "deformed:sphere-geometric",
-        "deformed:implicit/quadratic-stable",
-        "deformed:parametric-newton",
-    ] {
+    let tgt = Target { implicit: Some(&e), parametric: Some(&ep), scale: 1.0, poly: None };
+    for name in
+        ["implicit/quadratic-stable", "deformed:sphere-geometric", "deformed:implicit/quadratic-stable", "deformed:parametric-newton"]
+    {
         let t = ts(&intersect(tgt, &r, &Method::parse(name).unwrap()).unwrap());
-        assert!(
-            (t[0] - (5.0 - x)).abs() < 1e-12 && (t[1] - (5.0 + x)).abs() < 1e-12,
-            "{name}: {t:?}"
-        );
+        assert!((t[0] - (5.0 - x)).abs() < 1e-12 && (t[1] - (5.0 + x)).abs() < 1e-12, "{name}: {t:?}");
     }
 }
 
 #[test]
 fn torus_hits_match_the_certified_reference() {
-    let t = Implicit::Torus {
-        major: 1.0,
-        minor: 0.25,
-    };
-    let tp = Parametric::Torus {
-        major: 1.0,
-        minor: 0.25,
-    };
-    let tgt = Target {
-        implicit: Some(&t),
-        parametric: Some(&tp),
-        scale: 0.25,
-        poly: None,
-    };
+    let t = Implicit::Torus { major: 1.0, minor: 0.25 };
+    let tp = Parametric::Torus { major: 1.0, minor: 0.25 };
+    let tgt = Target { implicit: Some(&t), parametric: Some(&tp), scale: 0.25, poly: None };
     let r = ray([-3.0, 0.1, 0.05], [1.0, 0.0, 0.0]);
     let reference = reference_roots(&t, &r).unwrap().unwrap();
     assert_eq!(reference.len(), 4);
-    for m in [
-        "implicit/quartic-odm",
-        "torus-shifted/quartic-odm",
-        "implicit-f64/sturm-bisect",
-        "implicit/aberth",
-        "parametric-subdivision",
-    ] {
+    for m in ["implicit/quartic-odm", "torus-shifted/quartic-odm", "implicit-f64/sturm-bisect", "implicit/aberth", "parametric-subdivision"]
+    {
         let got = ts(&intersect(tgt, &r, &Method::parse(m).unwrap()).unwrap());
         assert_eq!(got.len(), 4, "{m}: {got:?}");
         for (g, r) in got.iter().zip(&reference) {
-            assert!(
-                (g - r).abs() <= 1e-9 * r.abs(),
-                "{m}: {got:?} vs {reference:?}"
-            );
+            assert!((g - r).abs() <= 1e-9 * r.abs(), "{m}: {got:?} vs {reference:?}");
         }
     }
     // A ray through the hole along the axis misses.
     let down = ray([0.0, 0.0, 3.0], [0.0, 0.0, -1.0]);
-    assert!(
-        intersect(tgt, &down, &Method::parse("implicit/quartic-odm").unwrap())
-            .unwrap()
-            .is_empty()
-    );
+    assert!(intersect(tgt, &down, &Method::parse("implicit/quartic-odm").unwrap()).unwrap().is_empty());
     assert!(reference_roots(&t, &down).unwrap().unwrap().is_empty());
 }
 
@@ -133,19 +79,8 @@ fn torus_hits_match_the_certified_reference() {
 fn blend_sphere_trace_finds_the_nearest_hit() {
     // With a tiny blend radius the blend is the union of the spheres, offset by at most k·ln 2.
     let k = 1e-3;
-    let b = Implicit::Blend(crate::geom::procedural::Blend::two_spheres(
-        [-0.6, 0.0, 0.0],
-        0.7,
-        [0.6, 0.1, 0.0],
-        0.5,
-        k,
-    ));
-    let tgt = Target {
-        implicit: Some(&b),
-        parametric: None,
-        scale: 0.5,
-        poly: None,
-    };
+    let b = Implicit::Blend(crate::geom::procedural::Blend::two_spheres([-0.6, 0.0, 0.0], 0.7, [0.6, 0.1, 0.0], 0.5, k));
+    let tgt = Target { implicit: Some(&b), parametric: None, scale: 0.5, poly: None };
     let r = ray([-3.0, 0.0, 0.0], [1.0, 0.0, 0.0]);
     let h = intersect(tgt, &r, &Method::SphereTrace).unwrap();
     assert_eq!(h.len(), 1);
@@ -156,47 +91,18 @@ fn blend_sphere_trace_finds_the_nearest_hit() {
 
 #[test]
 fn methods_refuse_surfaces_they_do_not_apply_to() {
-    let t = Implicit::Torus {
-        major: 1.0,
-        minor: 0.25,
-    };
-    let tgt = Target {
-        implicit: Some(&t),
-        parametric: None,
-        scale: 1.0,
-        poly: None,
-    };
+    let t = Implicit::Torus { major: 1.0, minor: 0.25 };
+    let tgt = Target { implicit: Some(&t), parametric: None, scale: 1.0, poly: None };
     let r = ray([-3.0, 0.0, 0.0], [1.0, 0.0, 0.0]);
+    assert!(matches!(intersect(tgt, &r, &Method::SphereGeometric), Err(IntersectError::NotApplicable { .. })));
+    assert!(matches!(intersect(tgt, &r, &Method::ParametricNewton), Err(IntersectError::NotApplicable { .. })));
     assert!(matches!(
-        intersect(tgt, &r, &Method::SphereGeometric),
-        Err(IntersectError::NotApplicable { .. })
-    ));
-    assert!(matches!(
-        intersect(tgt, &r, &Method::ParametricNewton),
-        Err(IntersectError::NotApplicable { .. })
-    ));
-    assert!(matches!(
-        intersect(
-            tgt,
-            &r,
-            &Method::Implicit(by_name("quadratic-stable").unwrap())
-        ),
+        intersect(tgt, &r, &Method::Implicit(by_name("quadratic-stable").unwrap())),
         Err(IntersectError::Solve(SolveError::Degree { degree: 4, .. }))
     ));
-    assert_eq!(
-        Ray::new(Vector3::zeros(), Vector3::zeros(), 0.0, 1.0),
-        Err(RayError::ZeroDirection)
-    );
-    assert!(matches!(
-        Ray::new(Vector3::zeros(), Vector3::x(), 2.0, 1.0),
-        Err(RayError::Range(..))
-    ));
-    for name in [
-        "implicit/quartic-odm",
-        "deformed:torus-shifted/aberth",
-        "sphere-trace",
-        "parametric-subdivision",
-    ] {
+    assert_eq!(Ray::new(Vector3::zeros(), Vector3::zeros(), 0.0, 1.0), Err(RayError::ZeroDirection));
+    assert!(matches!(Ray::new(Vector3::zeros(), Vector3::x(), 2.0, 1.0), Err(RayError::Range(..))));
+    for name in ["implicit/quartic-odm", "deformed:torus-shifted/aberth", "sphere-trace", "parametric-subdivision"] {
         assert_eq!(Method::parse(name).unwrap().name(), name);
     }
     assert!(Method::parse("implicit/nope").is_none());
@@ -205,16 +111,8 @@ fn methods_refuse_surfaces_they_do_not_apply_to() {
 #[test]
 fn torus_shift_handles_unnormalised_directions() {
     // t scales as 1/|v|: the shift −(o·v)/|v|² must use the squared norm.
-    let s = Implicit::Torus {
-        major: 1.0,
-        minor: 0.25,
-    };
-    let tgt = Target {
-        implicit: Some(&s),
-        parametric: None,
-        scale: 0.25,
-        poly: None,
-    };
+    let s = Implicit::Torus { major: 1.0, minor: 0.25 };
+    let tgt = Target { implicit: Some(&s), parametric: None, scale: 0.25, poly: None };
     let m = Method::TorusShifted(by_name("quartic-odm").unwrap());
     let o = [-3.0, 0.2, 0.1];
     let unit = ts(&intersect(tgt, &ray(o, [1.0, 0.0, 0.0]), &m).unwrap());
@@ -223,53 +121,21 @@ fn torus_shift_handles_unnormalised_directions() {
         let scaled = ts(&intersect(tgt, &ray(o, [k, 0.0, 0.0]), &m).unwrap());
         assert_eq!(scaled.len(), 4, "k = {k}");
         for (a, b) in unit.iter().zip(&scaled) {
-            assert!(
-                (a / k - b).abs() <= 1e-12 * a.abs() / k,
-                "k = {k}: {a} vs {b}"
-            );
+            assert!((a / k - b).abs() <= 1e-12 * a.abs() / k, "k = {k}: {a} vs {b}");
         }
     }
 }
 
 #[test]
 fn sphere_trace_gives_up_inside_and_far_away() {
-    let b = Implicit::Blend(crate::geom::procedural::Blend::two_spheres(
-        [-0.6, 0.0, 0.0],
-        0.7,
-        [0.6, 0.1, 0.0],
-        0.5,
-        1e-3,
-    ));
-    let tgt = Target {
-        implicit: Some(&b),
-        parametric: None,
-        scale: 0.5,
-        poly: None,
-    };
+    let b = Implicit::Blend(crate::geom::procedural::Blend::two_spheres([-0.6, 0.0, 0.0], 0.7, [0.6, 0.1, 0.0], 0.5, 1e-3));
+    let tgt = Target { implicit: Some(&b), parametric: None, scale: 0.5, poly: None };
     // Started inside (F < 0): sphere tracing works from outside only.
-    assert!(intersect(
-        tgt,
-        &ray([-0.6, 0.0, 0.0], [1.0, 0.0, 0.0]),
-        &Method::SphereTrace
-    )
-    .unwrap()
-    .is_empty());
+    assert!(intersect(tgt, &ray([-0.6, 0.0, 0.0], [1.0, 0.0, 0.0]), &Method::SphereTrace).unwrap().is_empty());
     // Started beyond F > 1e6·scale, it gives up (documented), even aimed at the blend.
-    assert!(intersect(
-        tgt,
-        &ray([-1e7, 0.0, 0.0], [1.0, 0.0, 0.0]),
-        &Method::SphereTrace
-    )
-    .unwrap()
-    .is_empty());
+    assert!(intersect(tgt, &ray([-1e7, 0.0, 0.0], [1.0, 0.0, 0.0]), &Method::SphereTrace).unwrap().is_empty());
     // Aimed away, no hit within the step budget.
-    assert!(intersect(
-        tgt,
-        &ray([-3.0, 0.0, 0.0], [-1.0, 0.0, 0.0]),
-        &Method::SphereTrace
-    )
-    .unwrap()
-    .is_empty());
+    assert!(intersect(tgt, &ray([-3.0, 0.0, 0.0], [-1.0, 0.0, 0.0]), &Method::SphereTrace).unwrap().is_empty());
     // A hit beyond t_max is not reported.
     let mut r = ray([-3.0, 0.0, 0.0], [1.0, 0.0, 0.0]);
     r.t_max = 1.0;
@@ -280,25 +146,12 @@ fn sphere_trace_gives_up_inside_and_far_away() {
 fn torus_shift_keeps_far_rays_accurate() {
     // From 1e5 radii the unshifted quartic has lost every digit; moving the origin to the
     // closest approach −(o·v)/|v|² (and not, say, to the mirror point) restores them.
-    let s = Implicit::Torus {
-        major: 1.0,
-        minor: 0.25,
-    };
-    let tgt = Target {
-        implicit: Some(&s),
-        parametric: None,
-        scale: 0.25,
-        poly: None,
-    };
+    let s = Implicit::Torus { major: 1.0, minor: 0.25 };
+    let tgt = Target { implicit: Some(&s), parametric: None, scale: 0.25, poly: None };
     let m = Method::TorusShifted(by_name("quartic-odm").unwrap());
     let aim = Vector3::new(1.0, 0.05, 0.1);
     let o = Vector3::new(-3.0e4, 8.0e4, 5.0e4);
-    let r = Ray {
-        origin: o,
-        dir: (aim - o).normalize(),
-        t_min: 0.0,
-        t_max: f64::INFINITY,
-    };
+    let r = Ray { origin: o, dir: (aim - o).normalize(), t_min: 0.0, t_max: f64::INFINITY };
     let want = reference_roots(&s, &r).unwrap().unwrap();
     let got = ts(&intersect(tgt, &r, &m).unwrap());
     assert_eq!(got.len(), want.len(), "{got:?} vs {want:?}");

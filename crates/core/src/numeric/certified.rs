@@ -6,9 +6,7 @@
 //! interval whose two ends round to the same f64 is certified by exact signs: the result is
 //! the correctly rounded value of every real root of the f64 problem.
 
-use crate::numeric::exact::{
-    degree, derivative, exact_div, from_rational, gcd, prem, primitive, sign_at, Dyadic, IPoly,
-};
+use crate::numeric::exact::{degree, derivative, exact_div, from_rational, gcd, prem, primitive, sign_at, Dyadic, IPoly};
 use crate::numeric::poly::Poly1;
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -78,11 +76,7 @@ pub fn sturm(f: &IPoly) -> Vec<IPoly> {
         // prem = lc(b)^δ · rem; the Sturm member is −rem (up to a positive factor).
         let delta = degree(a) - degree(b) + 1;
         let flip = b[degree(b)].is_negative() && delta % 2 == 1;
-        let next: IPoly = if flip {
-            r
-        } else {
-            r.iter().map(|c| -c).collect()
-        };
+        let next: IPoly = if flip { r } else { r.iter().map(|c| -c).collect() };
         seq.push(primitive(&next));
     }
     seq
@@ -117,23 +111,14 @@ fn root_bound(p: &IPoly) -> Dyadic {
     }
     let b = m + BigInt::one();
     let bits = b.bits();
-    Dyadic {
-        m: BigInt::one() << (bits as usize),
-        k: 0,
-    }
+    Dyadic { m: BigInt::one() << (bits as usize), k: 0 }
 }
 
 /// f64 approximation of f scaled so its coefficients stay in range (for Newton guesses).
 fn approx(f: &IPoly) -> Vec<f64> {
     let top = f.iter().map(|c| c.bits()).max().unwrap_or(0);
     let shift = top.saturating_sub(900);
-    f.iter()
-        .map(|c| {
-            BigRational::new(c.clone(), BigInt::one() << (shift as usize))
-                .to_f64()
-                .unwrap_or(0.0)
-        })
-        .collect()
+    f.iter().map(|c| BigRational::new(c.clone(), BigInt::one() << (shift as usize)).to_f64().unwrap_or(0.0)).collect()
 }
 
 fn next_up(x: f64) -> f64 {
@@ -220,11 +205,7 @@ fn refine(f: &IPoly, mut lo: Dyadic, mut hi: Dyadic) -> f64 {
 /// Every real root of the integer polynomial p in [t_min, t_max] (infinite ends allowed),
 /// sorted, each once with its multiplicity. Distinct roots that round to the same f64 (1e200
 /// ± 1) are distinct hits and are listed once each.
-pub fn real_roots_int(
-    p: &IPoly,
-    t_min: f64,
-    t_max: f64,
-) -> Result<Vec<CertifiedRoot>, CertifyError> {
+pub fn real_roots_int(p: &IPoly, t_min: f64, t_max: f64) -> Result<Vec<CertifiedRoot>, CertifyError> {
     if t_min.is_nan() || t_max.is_nan() || t_min > t_max {
         return Err(CertifyError::BadRange(t_min, t_max));
     }
@@ -235,29 +216,15 @@ pub fn real_roots_int(
         return Ok(vec![]);
     }
     let bound = root_bound(p);
-    let lo0 = if t_min.is_finite() {
-        Dyadic::from_f64(t_min)
-    } else {
-        Dyadic {
-            m: -bound.m.clone(),
-            k: 0,
-        }
-    };
-    let hi0 = if t_max.is_finite() {
-        Dyadic::from_f64(t_max)
-    } else {
-        bound
-    };
+    let lo0 = if t_min.is_finite() { Dyadic::from_f64(t_min) } else { Dyadic { m: -bound.m.clone(), k: 0 } };
+    let hi0 = if t_max.is_finite() { Dyadic::from_f64(t_max) } else { bound };
     let mut out: Vec<CertifiedRoot> = vec![];
     for (mult, f) in square_free(p) {
         let seq = sturm(&f);
         // Each exact root is met once: at an end of the range, at a bisection midpoint, or
         // isolated inside an interval (a, b] that excludes the roots already met.
         let push = |t: f64, out: &mut Vec<CertifiedRoot>| {
-            out.push(CertifiedRoot {
-                t,
-                multiplicity: mult,
-            });
+            out.push(CertifiedRoot { t, multiplicity: mult });
         };
         let single = lo0 == hi0;
         for end in if single { vec![&lo0] } else { vec![&lo0, &hi0] } {
@@ -298,11 +265,7 @@ pub fn real_roots_int(
 }
 
 /// The same for a rational polynomial (converted to a positive integer multiple).
-pub fn real_roots(
-    p: &Poly1<BigRational>,
-    t_min: f64,
-    t_max: f64,
-) -> Result<Vec<CertifiedRoot>, CertifyError> {
+pub fn real_roots(p: &Poly1<BigRational>, t_min: f64, t_max: f64) -> Result<Vec<CertifiedRoot>, CertifyError> {
     if p.c.iter().all(|c| c.is_zero()) {
         return Err(CertifyError::IdenticallyZero);
     }
@@ -311,9 +274,7 @@ pub fn real_roots(
 
 /// The real roots with multiplicity, expanded (a double root appears twice).
 pub fn expanded(r: &[CertifiedRoot]) -> Vec<f64> {
-    r.iter()
-        .flat_map(|x| std::iter::repeat_n(x.t, x.multiplicity))
-        .collect()
+    r.iter().flat_map(|x| std::iter::repeat_n(x.t, x.multiplicity)).collect()
 }
 
 #[cfg(test)]
@@ -334,27 +295,14 @@ mod tests {
         assert_eq!(
             r,
             vec![
-                CertifiedRoot {
-                    t: -2.0,
-                    multiplicity: 1
-                },
-                CertifiedRoot {
-                    t: 1.0,
-                    multiplicity: 2
-                },
-                CertifiedRoot {
-                    t: 3.0,
-                    multiplicity: 1
-                }
+                CertifiedRoot { t: -2.0, multiplicity: 1 },
+                CertifiedRoot { t: 1.0, multiplicity: 2 },
+                CertifiedRoot { t: 3.0, multiplicity: 1 }
             ]
         );
         let r = real_roots(&p, 0.0, 2.0).unwrap();
         assert_eq!(expanded(&r), vec![1.0, 1.0]);
-        assert_eq!(
-            real_roots(&p, 3.0, 10.0).unwrap().len(),
-            1,
-            "a root at the end counts"
-        );
+        assert_eq!(real_roots(&p, 3.0, 10.0).unwrap().len(), 1, "a root at the end counts");
         // A root exactly at both ends of a one-point range counts once.
         assert_eq!(expanded(&real_roots(&p, 1.0, 1.0).unwrap()), vec![1.0, 1.0]);
         assert_eq!(real_roots(&p, 2.0, 2.0).unwrap(), vec![]);
@@ -366,33 +314,21 @@ mod tests {
         assert_eq!(expanded(&r), vec![2f64.powi(665); 2]);
         // Triple root.
         let t3 = Poly1::new(vec![qi(-1), qi(3), qi(-3), qi(1)]);
-        assert_eq!(
-            real_roots(&t3, -5.0, 5.0).unwrap(),
-            vec![CertifiedRoot {
-                t: 1.0,
-                multiplicity: 3
-            }]
-        );
+        assert_eq!(real_roots(&t3, -5.0, 5.0).unwrap(), vec![CertifiedRoot { t: 1.0, multiplicity: 3 }]);
     }
 
     #[test]
     fn irrational_roots_are_correctly_rounded() {
         let p = Poly1::new(vec![qi(-2), qi(0), qi(1)]);
         let r = real_roots(&p, f64::NEG_INFINITY, f64::INFINITY).unwrap();
-        assert_eq!(
-            r.iter().map(|x| x.t).collect::<Vec<_>>(),
-            vec![-std::f64::consts::SQRT_2, std::f64::consts::SQRT_2]
-        );
+        assert_eq!(r.iter().map(|x| x.t).collect::<Vec<_>>(), vec![-std::f64::consts::SQRT_2, std::f64::consts::SQRT_2]);
         let e = Q::new(BigInt::from(1), BigInt::from(1u64 << 40));
         let a = qi(1) + e;
         let p = Poly1::new(vec![a.clone(), -(qi(1) + a), qi(1)]);
         let r = real_roots(&p, 0.0, 2.0).unwrap();
         assert_eq!(r.len(), 2);
         assert_eq!(r[1].t, 1.0 + 2f64.powi(-40));
-        assert_eq!(
-            real_roots(&Poly1::new(vec![qi(0)]), 0.0, 1.0),
-            Err(CertifyError::IdenticallyZero)
-        );
+        assert_eq!(real_roots(&Poly1::new(vec![qi(0)]), 0.0, 1.0), Err(CertifyError::IdenticallyZero));
         // 1/3 is not dyadic: the nearest f64.
         let p = Poly1::new(vec![qi(-1), qi(3)]);
         assert_eq!(real_roots(&p, 0.0, 1.0).unwrap()[0].t, 1.0 / 3.0);

@@ -13,13 +13,7 @@ use twofloat::TwoFloat;
 
 /// A number type the closed-form references are written over (f64 or [`Dd`]).
 pub trait Real:
-    Copy
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Div<Output = Self>
-    + Neg<Output = Self>
-    + PartialOrd
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> + PartialOrd
 {
     fn of(x: f64) -> Self;
     fn sqrt(self) -> Self;
@@ -135,11 +129,7 @@ mod tests {
         let residual = (ours * Dd::of(9.0) - Dd::of(1.0)).to_f64().abs();
         assert!(residual < 1e-31, "{residual:e}");
         // Records the upstream defect; if twofloat fixes it, this assert tells us.
-        assert_eq!(
-            upstream.lo(),
-            0.0,
-            "twofloat's TwoFloat/TwoFloat division changed: re-check the repair"
-        );
+        assert_eq!(upstream.lo(), 0.0, "twofloat's TwoFloat/TwoFloat division changed: re-check the repair");
     }
 
     #[test]

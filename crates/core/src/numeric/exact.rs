@@ -25,10 +25,7 @@ impl Dyadic {
     pub fn from_f64(x: f64) -> Dyadic {
         let (m, e) = decompose(x);
         if e >= 0 {
-            Dyadic {
-                m: m << (e as usize),
-                k: 0,
-            }
+            Dyadic { m: m << (e as usize), k: 0 }
         } else {
             Dyadic { m, k: (-e) as u64 }
         }
@@ -44,10 +41,7 @@ impl Dyadic {
     /// Remove common factors of two.
     pub fn reduced(mut self) -> Dyadic {
         if self.m.is_zero() {
-            return Dyadic {
-                m: BigInt::zero(),
-                k: 0,
-            };
+            return Dyadic { m: BigInt::zero(), k: 0 };
         }
         let tz = self.m.trailing_zeros().unwrap_or(0).min(self.k);
         self.m >>= tz as usize;
@@ -57,9 +51,7 @@ impl Dyadic {
 
     /// Nearest f64 (round to nearest via the rational value).
     pub fn to_f64(&self) -> f64 {
-        BigRational::new(self.m.clone(), BigInt::one() << (self.k as usize))
-            .to_f64()
-            .unwrap_or(f64::NAN)
+        BigRational::new(self.m.clone(), BigInt::one() << (self.k as usize)).to_f64().unwrap_or(f64::NAN)
     }
 
     pub fn to_rational(&self) -> BigRational {
@@ -73,18 +65,10 @@ pub fn decompose(x: f64) -> (BigInt, i64) {
         return (BigInt::zero(), 0);
     }
     let bits = x.to_bits();
-    let sign = if bits >> 63 == 1 {
-        Sign::Minus
-    } else {
-        Sign::Plus
-    };
+    let sign = if bits >> 63 == 1 { Sign::Minus } else { Sign::Plus };
     let exp = ((bits >> 52) & 0x7ff) as i64;
     let frac = bits & ((1u64 << 52) - 1);
-    let (mant, e) = if exp == 0 {
-        (frac, -1074)
-    } else {
-        (frac | (1u64 << 52), exp - 1075)
-    };
+    let (mant, e) = if exp == 0 { (frac, -1074) } else { (frac | (1u64 << 52), exp - 1075) };
     (BigInt::from_biguint(sign, mant.into()), e)
 }
 
@@ -117,11 +101,7 @@ pub fn mul(a: &IPoly, b: &IPoly) -> IPoly {
 
 pub fn add(a: &IPoly, b: &IPoly) -> IPoly {
     let n = a.len().max(b.len());
-    trim(
-        (0..n)
-            .map(|i| a.get(i).cloned().unwrap_or_default() + b.get(i).cloned().unwrap_or_default())
-            .collect(),
-    )
+    trim((0..n).map(|i| a.get(i).cloned().unwrap_or_default() + b.get(i).cloned().unwrap_or_default()).collect())
 }
 
 pub fn scale(a: &IPoly, k: &BigInt) -> IPoly {
@@ -129,13 +109,7 @@ pub fn scale(a: &IPoly, k: &BigInt) -> IPoly {
 }
 
 pub fn derivative(a: &IPoly) -> IPoly {
-    trim(
-        a.iter()
-            .enumerate()
-            .skip(1)
-            .map(|(i, c)| c * BigInt::from(i))
-            .collect(),
-    )
+    trim(a.iter().enumerate().skip(1).map(|(i, c)| c * BigInt::from(i)).collect())
 }
 
 /// The content-free, positive-leading-sign-preserving part: p / gcd(coefficients).
@@ -229,59 +203,25 @@ pub fn from_rational(p: &[BigRational]) -> IPoly {
     for c in p {
         l = l.lcm(c.denom());
     }
-    primitive(&trim(
-        p.iter()
-            .map(|c| (c * BigRational::from_integer(l.clone())).to_integer())
-            .collect(),
-    ))
+    primitive(&trim(p.iter().map(|c| (c * BigRational::from_integer(l.clone())).to_integer()).collect()))
 }
 
 /// Scale a list of f64 by a common 2^S so all are integers: value = int / 2^S.
 pub fn common_dyadic(values: &[f64]) -> (Vec<BigInt>, u64) {
     let parts: Vec<(BigInt, i64)> = values.iter().map(|v| decompose(*v)).collect();
-    let emin = parts
-        .iter()
-        .filter(|(m, _)| !m.is_zero())
-        .map(|(_, e)| *e)
-        .min()
-        .unwrap_or(0)
-        .min(0);
+    let emin = parts.iter().filter(|(m, _)| !m.is_zero()).map(|(_, e)| *e).min().unwrap_or(0).min(0);
     let s = (-emin) as u64;
-    (
-        parts
-            .into_iter()
-            .map(|(m, e)| {
-                if m.is_zero() {
-                    m
-                } else {
-                    m << ((e - emin) as usize)
-                }
-            })
-            .collect(),
-        s,
-    )
+    (parts.into_iter().map(|(m, e)| if m.is_zero() { m } else { m << ((e - emin) as usize) }).collect(), s)
 }
-
 
 /// F(L(t)) for a trivariate polynomial with f64 coefficients and the line
 /// x_j(t) = (O_j + t V_j) / D (integers O, V, D > 0), exactly:
 /// returns (P, K) with F(L(t)) = P(t) / K, P integer, K > 0 rational.
-pub fn compose_line(
-    f: &crate::numeric::poly::Poly3<f64>,
-    o: &[BigInt; 3],
-    v: &[BigInt; 3],
-    den: &BigInt,
-) -> (IPoly, BigRational) {
+pub fn compose_line(f: &crate::numeric::poly::Poly3<f64>, o: &[BigInt; 3], v: &[BigInt; 3], den: &BigInt) -> (IPoly, BigRational) {
     let coeffs: Vec<f64> = f.terms.values().copied().collect();
     let (ci, g) = common_dyadic(&coeffs);
     let terms: Vec<([u32; 3], BigInt)> = f.terms.keys().copied().zip(ci).collect();
-    compose_line_int(
-        &terms,
-        BigRational::from_integer(BigInt::one() << (g as usize)),
-        o,
-        v,
-        den,
-    )
+    compose_line_int(&terms, BigRational::from_integer(BigInt::one() << (g as usize)), o, v, den)
 }
 
 /// [`compose_line`] for a polynomial with rational coefficients (the exact F of a surface).
@@ -291,37 +231,18 @@ pub fn compose_line_exact(
     v: &[BigInt; 3],
     den: &BigInt,
 ) -> (IPoly, BigRational) {
-    let l = f
-        .terms
-        .values()
-        .fold(BigInt::one(), |acc, c| acc.lcm(c.denom()));
-    let terms: Vec<([u32; 3], BigInt)> = f
-        .terms
-        .iter()
-        .map(|(e, c)| (*e, (c * BigRational::from_integer(l.clone())).to_integer()))
-        .collect();
+    let l = f.terms.values().fold(BigInt::one(), |acc, c| acc.lcm(c.denom()));
+    let terms: Vec<([u32; 3], BigInt)> =
+        f.terms.iter().map(|(e, c)| (*e, (c * BigRational::from_integer(l.clone())).to_integer())).collect();
     compose_line_int(&terms, BigRational::from_integer(l), o, v, den)
 }
 
 /// F(L(t)) for F = Σ cₑ xᵉ / k0 (integer cₑ, k0 > 0) and the line (O + tV)/D:
 /// (P, K) with F(L(t)) = P(t)/K.
-fn compose_line_int(
-    terms: &[([u32; 3], BigInt)],
-    k0: BigRational,
-    o: &[BigInt; 3],
-    v: &[BigInt; 3],
-    den: &BigInt,
-) -> (IPoly, BigRational) {
-    let deg = terms
-        .iter()
-        .filter(|(_, c)| !c.is_zero())
-        .map(|(e, _)| (e[0] + e[1] + e[2]) as usize)
-        .max()
-        .unwrap_or(0);
+fn compose_line_int(terms: &[([u32; 3], BigInt)], k0: BigRational, o: &[BigInt; 3], v: &[BigInt; 3], den: &BigInt) -> (IPoly, BigRational) {
+    let deg = terms.iter().filter(|(_, c)| !c.is_zero()).map(|(e, _)| (e[0] + e[1] + e[2]) as usize).max().unwrap_or(0);
     // Powers of the linear forms and of D.
-    let lin: Vec<IPoly> = (0..3)
-        .map(|j| trim(vec![o[j].clone(), v[j].clone()]))
-        .collect();
+    let lin: Vec<IPoly> = (0..3).map(|j| trim(vec![o[j].clone(), v[j].clone()])).collect();
     let powers: Vec<Vec<IPoly>> = lin
         .iter()
         .map(|l| {
@@ -344,10 +265,7 @@ fn compose_line_int(
             continue;
         }
         let total = (e[0] + e[1] + e[2]) as usize;
-        let term = mul(
-            &mul(&powers[0][e[0] as usize], &powers[1][e[1] as usize]),
-            &powers[2][e[2] as usize],
-        );
+        let term = mul(&mul(&powers[0][e[0] as usize], &powers[1][e[1] as usize]), &powers[2][e[2] as usize]);
         acc = add(&acc, &scale(&term, &(c * &dpow[deg - total])));
     }
     // F(L) = acc / (k0 · D^deg)
@@ -397,10 +315,7 @@ mod tests {
         let p = ip(&[-2, 0, 1]); // t² − 2
         let r2 = std::f64::consts::SQRT_2;
         assert_eq!(sign_at(&p, &Dyadic::from_f64(r2)), 1);
-        assert_eq!(
-            sign_at(&p, &Dyadic::from_f64(f64::from_bits(r2.to_bits() - 1))),
-            -1
-        );
+        assert_eq!(sign_at(&p, &Dyadic::from_f64(f64::from_bits(r2.to_bits() - 1))), -1);
         let m = Dyadic::midpoint(&Dyadic::from_f64(1.0), &Dyadic::from_f64(2.0));
         assert_eq!(m.to_f64(), 1.5);
     }
@@ -412,10 +327,7 @@ mod tests {
         assert_eq!(div_to_f64(&BigInt::from(-2), &BigInt::from(7)), -2.0 / 7.0);
         let big = BigInt::from_f64(1e300).unwrap();
         assert_eq!(div_to_f64(&big, &(BigInt::from(3) * &big)), 1.0 / 3.0);
-        assert_eq!(
-            div_to_f64(&BigInt::from(1), &(BigInt::one() << 1100usize)),
-            0.0f64.max(2f64.powi(-1100))
-        );
+        assert_eq!(div_to_f64(&BigInt::from(1), &(BigInt::one() << 1100usize)), 0.0f64.max(2f64.powi(-1100)));
     }
 
     #[test]

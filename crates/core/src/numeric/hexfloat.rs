@@ -177,7 +177,7 @@ pub fn bytes_hex(b: &[u8]) -> String {
 
 /// The bytes of [`bytes_hex`]'s text; Err on an odd length or a non-hex digit.
 pub fn hex_bytes(s: &str) -> Result<Vec<u8>, String> {
-    if s.len() % 2 != 0 {
+    if !s.len().is_multiple_of(2) {
         return Err(format!("hex text of odd length {}", s.len()));
     }
     (0..s.len() / 2)

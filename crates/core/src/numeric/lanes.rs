@@ -19,9 +19,7 @@ pub trait Mask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output
 }
 
 /// f64 in one or more lanes.
-pub trait Lane:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
-{
+pub trait Lane: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> {
     type Mask: Mask;
     fn splat(x: f64) -> Self;
     /// Lane i is f(i).
@@ -400,20 +398,8 @@ mod tests {
 
     /// Values where lane-wise and scalar results could part: signed zeros, NaN, infinities,
     /// subnormals, huge and tiny.
-    const SPECIAL: [f64; 12] = [
-        0.0,
-        -0.0,
-        1.0,
-        -2.5,
-        f64::NAN,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        5e-324,
-        -1e-310,
-        1e300,
-        -1e-300,
-        std::f64::consts::PI,
-    ];
+    const SPECIAL: [f64; 12] =
+        [0.0, -0.0, 1.0, -2.5, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 5e-324, -1e-310, 1e300, -1e-300, std::f64::consts::PI];
 
     fn same(a: f64, b: f64) -> bool {
         a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
@@ -442,7 +428,12 @@ mod tests {
                         assert!(same(got.lane(i), w) || zeros, "op {k} on {x:e}, {y:e}: lane {i} {} vs {w}", got.lane(i));
                     }
                 }
-                let masks = [(a.lt(b), [x < y, y < x]), (a.le(b), [x <= y, y <= x]), (a.eq(b), [x == y, y == x]), (a.is_finite(), [x.is_finite(), y.is_finite()])];
+                let masks = [
+                    (a.lt(b), [x < y, y < x]),
+                    (a.le(b), [x <= y, y <= x]),
+                    (a.eq(b), [x == y, y == x]),
+                    (a.is_finite(), [x.is_finite(), y.is_finite()]),
+                ];
                 for (m, want) in masks {
                     assert_eq!([m.lane(0), m.lane(1)], want, "{x:e}, {y:e}");
                     assert_eq!(m.any(), want[0] | want[1]);

@@ -14,14 +14,7 @@ use std::ops::{Add, Mul, Neg, Sub};
 
 /// A commutative ring for polynomial coefficients.
 pub trait Coeff:
-    Clone
-    + PartialEq
-    + Zero
-    + One
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Neg<Output = Self>
+    Clone + PartialEq + Zero + One + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
 {
     /// The exact value of an f64 (every finite f64 is a dyadic rational).
     fn from_f64(x: f64) -> Self;
@@ -92,12 +85,7 @@ impl Poly1<BigRational> {
     /// Round each exact coefficient to the nearest f64 (ties as num-traits' `to_f64`).
     pub fn to_f64(&self) -> Poly1<f64> {
         use num_traits::ToPrimitive;
-        Poly1::new(
-            self.c
-                .iter()
-                .map(|x| x.to_f64().unwrap_or(f64::NAN))
-                .collect(),
-        )
+        Poly1::new(self.c.iter().map(|x| x.to_f64().unwrap_or(f64::NAN)).collect())
     }
 }
 
@@ -164,9 +152,7 @@ impl<T: Coeff> Poly3<T> {
     pub fn var(axis: usize) -> Self {
         let mut e = [0u32; 3];
         e[axis] = 1;
-        Poly3 {
-            terms: BTreeMap::from([(e, T::one())]),
-        }
+        Poly3 { terms: BTreeMap::from([(e, T::one())]) }
     }
 
     /// Build from `(coefficient, [i, j, k])` pairs given as f64 (exactly converted).
@@ -182,11 +168,7 @@ impl<T: Coeff> Poly3<T> {
 
     /// Total degree.
     pub fn degree(&self) -> u32 {
-        self.terms
-            .keys()
-            .map(|e| e[0] + e[1] + e[2])
-            .max()
-            .unwrap_or(0)
+        self.terms.keys().map(|e| e[0] + e[1] + e[2]).max().unwrap_or(0)
     }
 
     pub fn scale(&self, k: &T) -> Self {
@@ -229,10 +211,7 @@ impl<T: Coeff> Poly3<T> {
             .collect();
         let mut acc = R::zero();
         for (e, c) in &self.terms {
-            let term = lift(c)
-                * powers[0][e[0] as usize].clone()
-                * powers[1][e[1] as usize].clone()
-                * powers[2][e[2] as usize].clone();
+            let term = lift(c) * powers[0][e[0] as usize].clone() * powers[1][e[1] as usize].clone() * powers[2][e[2] as usize].clone();
             acc = acc + term;
         }
         acc
@@ -241,9 +220,7 @@ impl<T: Coeff> Poly3<T> {
     /// F(P * A) for a 4x4 affine matrix `A` in the row-vector convention (1.1 with A = M^{-1}),
     /// rounding A's entries into the ring (exact for f64 entries and rationals).
     pub fn compose_affine(&self, a: &nalgebra::Matrix4<f64>) -> Poly3<T> {
-        self.compose_affine_with(&std::array::from_fn(|i| {
-            std::array::from_fn(|j| T::from_f64(a[(i, j)]))
-        }))
+        self.compose_affine_with(&std::array::from_fn(|i| std::array::from_fn(|j| T::from_f64(a[(i, j)]))))
     }
 
     /// F(P * A) for a 4x4 affine matrix given in the coefficient ring (row-vector convention).
@@ -260,8 +237,7 @@ impl<T: Coeff> Poly3<T> {
 
     /// F(L(t)) with L(t) = P + t v, exact in the coefficient ring (§3.1).
     pub fn compose_line(&self, p: [f64; 3], v: [f64; 3]) -> Poly1<T> {
-        let vars: [Poly1<T>; 3] =
-            std::array::from_fn(|j| Poly1::linear(T::from_f64(p[j]), T::from_f64(v[j])));
+        let vars: [Poly1<T>; 3] = std::array::from_fn(|j| Poly1::linear(T::from_f64(p[j]), T::from_f64(v[j])));
         self.substitute(&vars, |c| Poly1::new(vec![c.clone()]))
     }
 }
@@ -278,13 +254,7 @@ impl Poly3<f64> {
 
     /// The exact rational polynomial with the same (f64) coefficients.
     pub fn to_rational(&self) -> Poly3<BigRational> {
-        Poly3 {
-            terms: self
-                .terms
-                .iter()
-                .map(|(e, c)| (*e, BigRational::from_f64(*c)))
-                .collect(),
-        }
+        Poly3 { terms: self.terms.iter().map(|(e, c)| (*e, BigRational::from_f64(*c))).collect() }
     }
 }
 
@@ -297,17 +267,13 @@ pub fn exact_affine_inverse(m: &nalgebra::Matrix4<f64>) -> Option<[[BigRational;
         let (r0, r1, c0, c1) = ((i + 1) % 3, (i + 2) % 3, (j + 1) % 3, (j + 2) % 3);
         mu[r0][c0].clone() * mu[r1][c1].clone() - mu[r0][c1].clone() * mu[r1][c0].clone()
     };
-    let det = (0..3).fold(BigRational::zero(), |acc, j| {
-        acc + mu[0][j].clone() * cof(0, j)
-    });
+    let det = (0..3).fold(BigRational::zero(), |acc, j| acc + mu[0][j].clone() * cof(0, j));
     if det.is_zero() {
         return None;
     }
     // inverse = adj / det, adj[i][j] = cof(j, i)
-    let inv: [[BigRational; 3]; 3] =
-        std::array::from_fn(|i| std::array::from_fn(|j| cof(j, i) / det.clone()));
-    let mut out: [[BigRational; 4]; 4] =
-        std::array::from_fn(|_| std::array::from_fn(|_| BigRational::zero()));
+    let inv: [[BigRational; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| cof(j, i) / det.clone()));
+    let mut out: [[BigRational; 4]; 4] = std::array::from_fn(|_| std::array::from_fn(|_| BigRational::zero()));
     for i in 0..3 {
         for j in 0..3 {
             out[i][j] = inv[i][j].clone();
@@ -326,9 +292,7 @@ pub fn exact_affine_inverse(m: &nalgebra::Matrix4<f64>) -> Option<[[BigRational;
 
 impl<T: Coeff> Zero for Poly3<T> {
     fn zero() -> Self {
-        Poly3 {
-            terms: BTreeMap::new(),
-        }
+        Poly3 { terms: BTreeMap::new() }
     }
     fn is_zero(&self) -> bool {
         self.terms.values().all(|c| c.is_zero())
@@ -424,18 +388,10 @@ mod tests {
         // x^2 + y^2 + z^2 - 1 along P = (0.1, 0, -3), v = (0, 0.5, 1):
         // (0.1)^2 + (0.5 t)^2 + (t - 3)^2 - 1 = 1.25 t^2 - 6 t + (8 + 0.01) exactly in Q,
         // where 0.1 is the f64 nearest to 1/10 (not 1/10 itself).
-        let f: Poly3<BigRational> = Poly3::from_terms(&[
-            (1.0, [2, 0, 0]),
-            (1.0, [0, 2, 0]),
-            (1.0, [0, 0, 2]),
-            (-1.0, [0, 0, 0]),
-        ]);
+        let f: Poly3<BigRational> = Poly3::from_terms(&[(1.0, [2, 0, 0]), (1.0, [0, 2, 0]), (1.0, [0, 0, 2]), (-1.0, [0, 0, 0])]);
         let g = f.compose_line([0.1, 0.0, -3.0], [0.0, 0.5, 1.0]);
         let tenth = BigRational::from_f64(0.1);
-        assert_eq!(
-            g.c,
-            vec![tenth.clone() * tenth + q(8, 1), q(-6, 1), q(5, 4)]
-        );
+        assert_eq!(g.c, vec![tenth.clone() * tenth + q(8, 1), q(-6, 1), q(5, 4)]);
     }
 
     #[test]

@@ -57,21 +57,11 @@ pub fn quantile(data: &[f64], tau: f64) -> f64 {
 /// Summarize `errors` (NaN is treated as +∞).
 pub fn summarize(errors: &[f64]) -> Summary {
     if errors.is_empty() {
-        return Summary {
-            n: 0,
-            max: f64::NAN,
-            p99: f64::NAN,
-            median: f64::NAN,
-        };
+        return Summary { n: 0, max: f64::NAN, p99: f64::NAN, median: f64::NAN };
     }
     let mut v: Vec<f64> = errors.iter().copied().map(fix).collect();
     v.sort_by(f64::total_cmp);
-    Summary {
-        n: v.len(),
-        max: v.iter().copied().fold(0.0, f64::max),
-        p99: quantile_sorted(&v, 0.99),
-        median: quantile_sorted(&v, 0.5),
-    }
+    Summary { n: v.len(), max: v.iter().copied().fold(0.0, f64::max), p99: quantile_sorted(&v, 0.99), median: quantile_sorted(&v, 0.5) }
 }
 
 #[cfg(test)]

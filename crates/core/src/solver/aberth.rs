@@ -48,17 +48,13 @@ fn eval(k: &[f64], z: C64) -> (C64, C64) {
 /// and rotated off the real axis. A zero c₀ gives a hull starting at the first nonzero one.
 fn newton_polygon_start(k: &[f64]) -> Vec<C64> {
     let n = k.len() - 1;
-    let pts: Vec<(usize, f64)> = (0..=n)
-        .filter(|&i| k[i] != 0.0)
-        .map(|i| (i, k[i].abs().log2()))
-        .collect();
+    let pts: Vec<(usize, f64)> = (0..=n).filter(|&i| k[i] != 0.0).map(|i| (i, k[i].abs().log2())).collect();
     // Upper hull (Andrew's monotone chain on increasing i).
     let mut hull: Vec<(usize, f64)> = vec![];
     for &p in &pts {
         while hull.len() >= 2 {
             let (a, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
-            let cross =
-                (b.0 as f64 - a.0 as f64) * (p.1 - a.1) - (b.1 - a.1) * (p.0 as f64 - a.0 as f64);
+            let cross = (b.0 as f64 - a.0 as f64) * (p.1 - a.1) - (b.1 - a.1) * (p.0 as f64 - a.0 as f64);
             if cross >= 0.0 {
                 hull.pop();
             } else {
@@ -76,14 +72,9 @@ fn newton_polygon_start(k: &[f64]) -> Vec<C64> {
     for w in hull.windows(2) {
         let ((i, li), (j, lj)) = (w[0], w[1]);
         let m = j - i;
-        let r = ((li - lj) / m as f64)
-            .exp2()
-            .clamp(f64::MIN_POSITIVE, f64::MAX.sqrt());
+        let r = ((li - lj) / m as f64).exp2().clamp(f64::MIN_POSITIVE, f64::MAX.sqrt());
         for q in 0..m {
-            z.push(C64::from_polar(
-                r,
-                2.0 * std::f64::consts::PI * (q as f64 + 0.5) / m as f64 + 0.4 + i as f64,
-            ));
+            z.push(C64::from_polar(r, 2.0 * std::f64::consts::PI * (q as f64 + 0.5) / m as f64 + 0.4 + i as f64));
         }
     }
     z
@@ -153,7 +144,7 @@ impl Solver for Aberth {
         let m = k.iter().take_while(|c| **c == 0.0).count();
         if m > 0 {
             let mut r = if k.len() - m > 1 { self.solve_exact_degree(&k[m..]) } else { Roots::default() };
-            r.real.extend(std::iter::repeat(0.0).take(m));
+            r.real.extend(std::iter::repeat_n(0.0, m));
             r.real.sort_by(f64::total_cmp);
             return r;
         }
@@ -168,9 +159,7 @@ impl Solver for Aberth {
                     continue;
                 }
                 let (p, d) = eval(k, z[i]);
-                let bound = 4.0
-                    * f64::EPSILON
-                    * abs_k.iter().rev().fold(0.0, |acc, c| acc * z[i].norm() + c);
+                let bound = 4.0 * f64::EPSILON * abs_k.iter().rev().fold(0.0, |acc, c| acc * z[i].norm() + c);
                 let one = C64::new(1.0, 0.0);
                 let w = div(p, d);
                 let s: C64 = (0..n).filter(|&j| j != i).map(|j| div(one, z[i] - z[j])).sum();
@@ -204,9 +193,7 @@ impl Solver for Aberth {
         let mut real = vec![];
         let mut complex = vec![];
         for (i, c) in z.iter().enumerate() {
-            let partner = (0..n)
-                .filter(|&j| j != i)
-                .any(|j| (z[j] - c.conj()).norm() < c.im.abs());
+            let partner = (0..n).filter(|&j| j != i).any(|j| (z[j] - c.conj()).norm() < c.im.abs());
             if c.im.abs() <= 8.0 * f64::EPSILON * c.norm() || !partner || within_double_root_floor(k, c) {
                 real.push(c.re);
             } else {
@@ -217,11 +204,7 @@ impl Solver for Aberth {
         // neighbour among all the roots (two roots of a cluster must not merge).
         let all: Vec<C64> = z.clone();
         for x in real.iter_mut() {
-            let gap = all
-                .iter()
-                .map(|w| (w - *x).norm())
-                .filter(|d| *d > 0.0)
-                .fold(f64::INFINITY, f64::min);
+            let gap = all.iter().map(|w| (w - *x).norm()).filter(|d| *d > 0.0).fold(f64::INFINITY, f64::min);
             *x = polish_real(k, *x, 0.25 * gap);
         }
         real.sort_by(f64::total_cmp);

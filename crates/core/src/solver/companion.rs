@@ -95,7 +95,10 @@ impl Solver for CompanionEigen {
         let n = k.len() - 1;
         let mut m = companion(k);
         if m.iter().any(|x| !x.is_finite()) {
-            return Err(super::SolveError::NoConvergence { solver: self.name().into(), why: "the companion matrix has non-finite entries (coefficients ratios overflow)".into() });
+            return Err(super::SolveError::NoConvergence {
+                solver: self.name().into(),
+                why: "the companion matrix has non-finite entries (coefficients ratios overflow)".into(),
+            });
         }
         balance(&mut m);
         let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 100 * n).ok_or_else(|| super::SolveError::NoConvergence {

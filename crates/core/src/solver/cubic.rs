@@ -26,10 +26,7 @@ impl Solver for CubicCardano {
             let v = (-q / 2.0 - s).cbrt();
             let re = -(u + v) / 2.0 - shift;
             let im = (3f64.sqrt() / 2.0 * (u - v)).abs();
-            Roots {
-                real: vec![u + v - shift],
-                complex: vec![(re, im), (re, -im)],
-            }
+            Roots { real: vec![u + v - shift], complex: vec![(re, im), (re, -im)] }
         } else if disc == 0.0 {
             let u = (-q / 2.0).cbrt();
             Roots::from_real(vec![2.0 * u - shift, -u - shift, -u - shift])

@@ -16,7 +16,7 @@
 //! ray) are reported with multiplicity j + 1 when p′ has that point j times. Only real roots
 //! are found.
 
-use super::{Degrees, Roots, Solver, SolveError};
+use super::{Degrees, Roots, SolveError, Solver};
 use crate::numeric::eft::{comp_horner, horner_with_bound};
 
 /// Highest degree: the cost grows as n² (n levels of derivatives, n intervals each).

@@ -29,7 +29,8 @@ pub use sturm::SturmBisect;
 
 /// Two quartics solved at once, one per lane ([`quartic_real_roots_x2`]'s contract: four
 /// slots per lane, NaN where there is no root, and the lanes answered).
-pub type QuarticLanes = fn(&[crate::numeric::lanes::F2; 5], crate::numeric::lanes::M2) -> ([crate::numeric::lanes::F2; 4], crate::numeric::lanes::M2);
+pub type QuarticLanes =
+    fn(&[crate::numeric::lanes::F2; 5], crate::numeric::lanes::M2) -> ([crate::numeric::lanes::F2; 4], crate::numeric::lanes::M2);
 
 /// The roots a solver found. Real roots are sorted ascending; complex roots are listed
 /// once per conjugate pair member (both members), where the method yields them.
@@ -51,10 +52,7 @@ impl Roots {
 
     pub fn from_real(mut r: Vec<f64>) -> Roots {
         r.sort_by(f64::total_cmp);
-        Roots {
-            real: r,
-            complex: vec![],
-        }
+        Roots { real: r, complex: vec![] }
     }
 
     /// Split complex values into real (im == 0 exactly) and complex ones.
@@ -106,11 +104,7 @@ impl std::fmt::Display for Degrees {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SolveError {
     #[error("solver `{solver}` does not support degree {degree}; it supports {supported}")]
-    Degree {
-        solver: &'static str,
-        degree: usize,
-        supported: Degrees,
-    },
+    Degree { solver: &'static str, degree: usize, supported: Degrees },
     #[error("the polynomial is identically zero (all coefficients are 0)")]
     Zero,
     #[error("coefficient {index} is not finite ({value})")]
@@ -224,11 +218,7 @@ fn solve_checked<S: Solver + ?Sized>(s: &S, c: &[f64], range: Option<(f64, f64)>
         return Err(SolveError::TooHigh { degree: n, max: MAX_DEGREE });
     }
     if !s.supports(n) {
-        return Err(SolveError::Degree {
-            solver: s.name(),
-            degree: n,
-            supported: s.degrees(),
-        });
+        return Err(SolveError::Degree { solver: s.name(), degree: n, supported: s.degrees() });
     }
     let (scaled, e) = if plain { (None, 0) } else { scale_for_solving(c) };
     let k = scaled.as_deref().unwrap_or(c);
@@ -239,11 +229,18 @@ fn solve_checked<S: Solver + ?Sized>(s: &S, c: &[f64], range: Option<(f64, f64)>
     };
     let r = if e == 0 { r } else { r.scaled(e) };
     // One predictable branch in the common case (all finite), not one per root.
-    let finite = r.real.iter().fold(true, |ok, x| ok & x.is_finite()) & r.complex.iter().fold(true, |ok, z| ok & z.0.is_finite() & z.1.is_finite());
+    let finite =
+        r.real.iter().fold(true, |ok, x| ok & x.is_finite()) & r.complex.iter().fold(true, |ok, z| ok & z.0.is_finite() & z.1.is_finite());
     if finite {
         return Ok(r);
     }
-    if let Some(v) = r.real.iter().find(|x| !x.is_finite()).map(|x| x.to_string()).or_else(|| r.complex.iter().find(|z| !(z.0.is_finite() && z.1.is_finite())).map(|z| format!("{}{:+}i", z.0, z.1))) {
+    if let Some(v) = r
+        .real
+        .iter()
+        .find(|x| !x.is_finite())
+        .map(|x| x.to_string())
+        .or_else(|| r.complex.iter().find(|z| !(z.0.is_finite() && z.1.is_finite())).map(|z| format!("{}{:+}i", z.0, z.1)))
+    {
         return Err(SolveError::NonFiniteRoot { solver: s.name().into(), value: v });
     }
     Ok(r)
@@ -272,7 +269,7 @@ pub fn plain(c: &[f64]) -> bool {
     let (inside, near) = low.iter().fold((true, false), |(ok, near), &x| {
         let d = biased(x) - 1023 - en;
         let nonzero = x != 0.0;
-        (ok & (!nonzero | ((d >= -928) & (d <= 31))), near | (nonzero & (d >= -32) & (d <= 31)))
+        (ok & (!nonzero | (-928..=31).contains(&d)), near | (nonzero & (-32..=31).contains(&d)))
     });
     inside & near
 }
@@ -280,6 +277,15 @@ pub fn plain(c: &[f64]) -> bool {
 /// Binary orders of magnitude between the largest and smallest scaled coefficient beyond
 /// which normalising the largest to 1 would put the smallest near the subnormal range.
 const SUBNORMAL_RISK: i32 = 960;
+
+/// Fujiwara's bound of the root magnitudes, max |kᵢ/kₙ|^(1/(n−i)), as a binary exponent from
+/// the coefficients' exponents alone (`ex`, no division or logarithm): the one bound both
+/// power-of-two scalings below take. None when every lower coefficient is zero.
+fn fujiwara_exponent(k: &[f64], ex: impl Fn(f64) -> i32) -> Option<i32> {
+    let n = k.len() - 1;
+    let en = ex(k[n]);
+    (0..n).filter(|&i| k[i] != 0.0).map(|i| (ex(k[i]) - en).div_euclid((n - i) as i32)).max()
+}
 
 /// Exact power-of-two scaling for solving: when the roots' magnitude (a Fujiwara-type bound
 /// from the binary exponents) lies outside 2^±32, t = 2^e·u; then the coefficients of the
@@ -291,8 +297,7 @@ const SUBNORMAL_RISK: i32 = 960;
 pub fn scale_for_solving(k: &[f64]) -> (Option<Vec<f64>>, i32) {
     use crate::numeric::exponent;
     let n = k.len() - 1;
-    let en = exponent(k[n]);
-    let e = (0..n).filter(|&i| k[i] != 0.0).map(|i| (exponent(k[i]) - en).div_euclid((n - i) as i32)).max().unwrap_or(0);
+    let e = fujiwara_exponent(k, exponent).unwrap_or(0);
     let e = if e.abs() <= 32 { 0 } else { e };
     // The exponent of each scaled coefficient, and the normalisation of the largest.
     let exps = || (0..=n).filter(|&i| k[i] != 0.0).map(|i| exponent(k[i]) + i as i32 * e);
@@ -332,32 +337,20 @@ pub fn with_root_scaling(k: &[f64], inner: fn(&[f64]) -> Roots) -> Roots {
     let n = k.len() - 1;
     // Binary exponent of a finite non-zero (subnormals count as −1023).
     let ex = |x: f64| ((x.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-    let en = ex(k[n]);
-    let e = (0..n)
-        .filter(|&i| k[i] != 0.0)
-        .map(|i| (ex(k[i]) - en).div_euclid((n - i) as i32))
-        .max();
-    let Some(e) = e else {
+    let Some(e) = fujiwara_exponent(k, ex) else {
         return inner(k);
     };
     if e.abs() <= 32 {
         return inner(k);
     }
     let scaled: Vec<f64> = (0..=n).map(|i| pow2(k[i], -e * (n - i) as i32)).collect();
-    if scaled
-        .iter()
-        .any(|x| !x.is_finite() || (*x != 0.0 && x.abs() < f64::MIN_POSITIVE))
-    {
+    if scaled.iter().any(|x| !x.is_finite() || (*x != 0.0 && x.abs() < f64::MIN_POSITIVE)) {
         return inner(k);
     }
     let r = inner(&scaled);
     Roots {
         real: r.real.iter().map(|x| pow2(*x, e)).collect(),
-        complex: r
-            .complex
-            .iter()
-            .map(|(re, im)| (pow2(*re, e), pow2(*im, e)))
-            .collect(),
+        complex: r.complex.iter().map(|(re, im)| (pow2(*re, e), pow2(*im, e))).collect(),
     }
 }
 
@@ -389,30 +382,41 @@ static AB: Aberth = Aberth;
 static IV: Interval = Interval { fast: false };
 static IF: Interval = Interval { fast: true };
 
+/// The built-in solvers, each by its name as a constant: code that picks one (the default
+/// methods, the Embree oracle's analytic method) names it here, so a typo does not compile.
+pub mod builtin {
+    use super::Solver;
+    /// `quadratic-naive`.
+    pub static QUADRATIC_NAIVE: &dyn Solver = &super::QN;
+    /// `quadratic-stable`.
+    pub static QUADRATIC_STABLE: &dyn Solver = &super::QS;
+    /// `cubic-cardano`.
+    pub static CUBIC_CARDANO: &dyn Solver = &super::CC;
+    /// `cubic-blinn`.
+    pub static CUBIC_BLINN: &dyn Solver = &super::CB;
+    /// `quartic-ferrari`.
+    pub static QUARTIC_FERRARI: &dyn Solver = &super::QF;
+    /// `quartic-odm`.
+    pub static QUARTIC_ODM: &dyn Solver = &super::QO;
+    /// `quartic-fast`.
+    pub static QUARTIC_FAST: &dyn Solver = &super::QX;
+    /// `roots-crate`.
+    pub static ROOTS_CRATE: &dyn Solver = &super::RC;
+    /// `companion-eigen`.
+    pub static COMPANION_EIGEN: &dyn Solver = &super::CE;
+    /// `sturm-bisect`.
+    pub static STURM_BISECT: &dyn Solver = &super::SB;
+    /// `aberth`.
+    pub static ABERTH: &dyn Solver = &super::AB;
+}
+
 /// Every solver, once. The order is the order of every table.
 ///
 /// With the environment variable [`INJECT_FAULTS`] set to `1` (a test-only runtime switch,
 /// read once per process and inherited by the worker processes) the list ends with the two
 /// solvers of [`faults`] that fail on purpose; no build differs.
 pub fn registry() -> &'static [&'static dyn Solver] {
-    static ALL: [&dyn Solver; 16] = [
-        &QN,
-        &QS,
-        &CC,
-        &CB,
-        &QF,
-        &QO,
-        &QX,
-        &RC,
-        &RS,
-        &CE,
-        &SB,
-        &AB,
-        &IV,
-        &IF,
-        &faults::PANIC,
-        &faults::NAN,
-    ];
+    static ALL: [&dyn Solver; 16] = [&QN, &QS, &CC, &CB, &QF, &QO, &QX, &RC, &RS, &CE, &SB, &AB, &IV, &IF, &faults::PANIC, &faults::NAN];
     if faults::injected() {
         &ALL
     } else {
@@ -460,10 +464,7 @@ pub mod faults {
             Degrees::AtLeast(1)
         }
         fn solve_exact_degree(&self, c: &[f64]) -> Roots {
-            Roots {
-                real: vec![f64::NAN; c.len() - 1],
-                complex: vec![],
-            }
+            Roots { real: vec![f64::NAN; c.len() - 1], complex: vec![] }
         }
     }
 }

@@ -41,10 +41,7 @@ impl Solver for RootsSturm {
         let n = k.len() - 1;
         // x^n + a[0] x^{n-1} + ... + a[n-1]
         let a: Vec<f64> = (0..n).map(|i| k[n - 1 - i] / k[n]).collect();
-        let mut conv = roots::SimpleConvergency {
-            eps: 1e-12,
-            max_iter: 200,
-        };
+        let mut conv = roots::SimpleConvergency { eps: 1e-12, max_iter: 200 };
         let found = roots::find_roots_sturm(&a, &mut conv);
         Roots::from_real(found.into_iter().filter_map(Result::ok).collect())
     }

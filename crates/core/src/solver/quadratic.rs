@@ -18,10 +18,7 @@ impl Solver for QuadraticNaive {
         let d = b * b - 4.0 * a * c;
         if d < 0.0 {
             let (re, im) = (-b / (2.0 * a), (-d).sqrt() / (2.0 * a));
-            return Roots {
-                real: vec![],
-                complex: vec![(re, im.abs()), (re, -im.abs())],
-            };
+            return Roots { real: vec![], complex: vec![(re, im.abs()), (re, -im.abs())] };
         }
         let s = d.sqrt();
         Roots::from_real(vec![(-b - s) / (2.0 * a), (-b + s) / (2.0 * a)])
@@ -68,10 +65,7 @@ impl Solver for QuadraticStable {
         let d = discriminant_fma(a, b, c);
         if d < 0.0 {
             let (re, im) = (-b / (2.0 * a), (-d).sqrt() / (2.0 * a));
-            return Roots {
-                real: vec![],
-                complex: vec![(re, im.abs()), (re, -im.abs())],
-            };
+            return Roots { real: vec![], complex: vec![(re, im.abs()), (re, -im.abs())] };
         }
         let q = -0.5 * (b + b.signum() * d.sqrt());
         if q == 0.0 {

@@ -57,10 +57,7 @@ impl Solver for QuarticFerrari {
         let (shift, p, q, r) = depressed(k);
         let ys: Vec<C64> = if q == 0.0 {
             // Biquadratic: y² = z, z² + p z + r = 0.
-            quadratic_textbook(p, r)
-                .iter()
-                .flat_map(|z| [z.sqrt(), -z.sqrt()])
-                .collect()
+            quadratic_textbook(p, r).iter().flat_map(|z| [z.sqrt(), -z.sqrt()]).collect()
         } else {
             let m = largest_real_cubic_root(p, p * p / 4.0 - r, -q * q / 8.0);
             let s = (2.0 * m).sqrt();
@@ -183,9 +180,7 @@ fn phi0(a: f64, b: f64, c: f64, d: f64, scaled: bool) -> f64 {
             let hhs = aqs * cqs;
             let dqs = dq / (rf * rf);
             g = hhs - 4.0 * dqs - 3.0 * ggs;
-            h = (8.0 * dqs + hhs - 2.0 * ggs) * bqs / 3.0
-                - cqs * (cqs / rf)
-                - (dq / rf) * aqs * aqs;
+            h = (8.0 * dqs + hhs - 2.0 * ggs) * bqs / 3.0 - cqs * (cqs / rf) - (dq / rf) * aqs * aqs;
             x = dominant_root(g, h);
             if !x.is_finite() {
                 x = dominant_root_large(g, h);
@@ -234,9 +229,7 @@ fn rel(v: f64, target: f64) -> f64 {
 
 /// Backward error of the LDLᵀ parameters (TOMS 1010 eq. 21).
 fn err_ldlt(b: f64, c: f64, d: f64, d2: f64, l1: f64, l2: f64, l3: f64) -> f64 {
-    rel(d2 + l1 * l1 + 2.0 * l3, b)
-        + rel(2.0 * d2 * l2 + 2.0 * l1 * l3, c)
-        + rel(d2 * l2 * l2 + l3 * l3, d)
+    rel(d2 + l1 * l1 + 2.0 * l3, b) + rel(2.0 * d2 * l2 + 2.0 * l1 * l3, c) + rel(d2 * l2 * l2 + l3 * l3, d)
 }
 
 /// Backward error of a real factorization on a, b, c (eq. 40) and on all four (eq. 53).
@@ -264,20 +257,9 @@ fn err_abcd_complex(a: f64, b: f64, c: f64, d: f64, x: [C64; 4]) -> f64 {
 /// Keeps the iterate with the smallest absolute residual; stops when the relative one stops falling.
 fn newton_factors(a: f64, b: f64, c: f64, d: f64, x0: [f64; 4]) -> [f64; 4] {
     let target = [d, c, b, a];
-    let resid = |x: &[f64; 4]| {
-        [
-            x[1] * x[3] - d,
-            x[1] * x[2] + x[0] * x[3] - c,
-            x[1] + x[0] * x[2] + x[3] - b,
-            x[0] + x[2] - a,
-        ]
-    };
+    let resid = |x: &[f64; 4]| [x[1] * x[3] - d, x[1] * x[2] + x[0] * x[3] - c, x[1] + x[0] * x[2] + x[3] - b, x[0] + x[2] - a];
     let norms = |f: &[f64; 4]| {
-        let rel: f64 = f
-            .iter()
-            .zip(target)
-            .map(|(fi, t)| if t == 0.0 { fi.abs() } else { (fi / t).abs() })
-            .sum();
+        let rel: f64 = f.iter().zip(target).map(|(fi, t)| if t == 0.0 { fi.abs() } else { (fi / t).abs() }).sum();
         let abs: f64 = f.iter().map(|v| v.abs()).sum();
         (rel, abs)
     };
@@ -313,14 +295,9 @@ fn newton_step(x: &[f64; 4], f: &[f64; 4]) -> Option<[f64; 4]> {
     let [a1, b1, a2, b2] = *x;
     let (g1, g2) = (f[1] - b1 * f[3], f[2] - a1 * f[3]);
     // Rows: (dα₁, dβ₁, dβ₂) coefficients and right-hand side.
-    let m = [
-        [0.0, b2, b1, f[0]],
-        [b2 - b1, a2, a1, g1],
-        [a2 - a1, 1.0, 1.0, g2],
-    ];
+    let m = [[0.0, b2, b1, f[0]], [b2 - b1, a2, a1, g1], [a2 - a1, 1.0, 1.0, g2]];
     let det3 = |c0: usize, c1: usize, c2: usize| {
-        m[0][c0] * (m[1][c1] * m[2][c2] - m[1][c2] * m[2][c1])
-            - m[0][c1] * (m[1][c0] * m[2][c2] - m[1][c2] * m[2][c0])
+        m[0][c0] * (m[1][c1] * m[2][c2] - m[1][c2] * m[2][c1]) - m[0][c1] * (m[1][c0] * m[2][c2] - m[1][c2] * m[2][c0])
             + m[0][c2] * (m[1][c0] * m[2][c1] - m[1][c1] * m[2][c0])
     };
     let det = det3(0, 1, 2);
@@ -337,11 +314,7 @@ fn newton_step(x: &[f64; 4], f: &[f64; 4]) -> Option<[f64; 4]> {
 fn quadratic_stable(a: f64, b: f64) -> [C64; 2] {
     let disc = discriminant_fma(1.0, a, b);
     if disc >= 0.0 {
-        let div = if a >= 0.0 {
-            -a - disc.sqrt()
-        } else {
-            -a + disc.sqrt()
-        };
+        let div = if a >= 0.0 { -a - disc.sqrt() } else { -a + disc.sqrt() };
         let zmax = div / 2.0;
         let zmin = if zmax == 0.0 { 0.0 } else { b / zmax };
         [C64::new(zmax, 0.0), C64::new(zmin, 0.0)]
@@ -356,11 +329,7 @@ fn quadratic_complex(a: C64, b: C64) -> [C64; 2] {
     let s = (a * a - b * 4.0).sqrt();
     let (z1, z2) = (-(a + s) * 0.5, -(a - s) * 0.5);
     let zmax = if z1.norm() > z2.norm() { z1 } else { z2 };
-    let zmin = if zmax.norm() == 0.0 {
-        C64::new(0.0, 0.0)
-    } else {
-        b / zmax
-    };
+    let zmin = if zmax.norm() == 0.0 { C64::new(0.0, 0.0) } else { b / zmax };
     [zmax, zmin]
 }
 
@@ -451,9 +420,7 @@ pub(super) fn odm(k: &[f64]) -> Roots {
     let (d2, l2) = cands
         .iter()
         .copied()
-        .min_by(|x, y| {
-            err_ldlt(b, c, d, x.0, l1, x.1, l3).total_cmp(&err_ldlt(b, c, d, y.0, l1, y.1, l3))
-        })
+        .min_by(|x, y| err_ldlt(b, c, d, x.0, l1, x.1, l3).total_cmp(&err_ldlt(b, c, d, y.0, l1, y.1, l3)))
         .unwrap_or((0.0, 0.0));
 
     enum Fact {
@@ -467,10 +434,7 @@ pub(super) fn odm(k: &[f64]) -> Roots {
         let (mut aq, mut cq) = (l1 + gam, l1 - gam);
         let (bq, dq) = balance_betas(l3 + gam * l2, l3 - gam * l2, d);
         let pick = |vals: Vec<f64>, f: &dyn Fn(f64) -> [f64; 4]| {
-            vals.into_iter()
-                .map(|v| (v, err_abc(a, b, c, f(v))))
-                .min_by(|x, y| x.1.total_cmp(&y.1))
-                .expect("at least one candidate")
+            vals.into_iter().map(|v| (v, err_abc(a, b, c, f(v)))).min_by(|x, y| x.1.total_cmp(&y.1)).expect("at least one candidate")
         };
         let errmin;
         if aq.abs() < cq.abs() {
@@ -534,5 +498,5 @@ pub(super) fn odm(k: &[f64]) -> Roots {
 }
 
 #[cfg(test)]
-#[path = "quartic_parts.rs"]
+#[path = "tests_quartic_parts.rs"]
 mod parts;

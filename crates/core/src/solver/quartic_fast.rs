@@ -94,8 +94,7 @@ impl<T: Lane> Depressed<T> {
         let s = T::splat;
         let (p, q, r) = (self.p, self.q, self.r);
         let (pp, qq, rr) = (p * p, q * q, r * r);
-        let disc = s(256.0) * rr * r - s(128.0) * pp * rr + s(144.0) * p * qq * r - s(27.0) * qq * qq
-            + s(16.0) * pp * pp * r
+        let disc = s(256.0) * rr * r - s(128.0) * pp * rr + s(144.0) * p * qq * r - s(27.0) * qq * qq + s(16.0) * pp * pp * r
             - s(4.0) * pp * p * qq;
         let positive = disc.gt(s(0.0));
         if !positive.any() {
@@ -150,12 +149,7 @@ impl<T: Lane> Depressed<T> {
 #[inline(always)]
 fn delta_terms<T: Lane>(ap: T, ar: T, (pp, qq, rr): (T, T, T)) -> T {
     let s = T::splat;
-    s(256.0) * rr * ar
-        + s(128.0) * pp * rr
-        + s(144.0) * ap * qq * ar
-        + s(27.0) * qq * qq
-        + s(16.0) * pp * pp * ar
-        + s(4.0) * pp * ap * qq
+    s(256.0) * rr * ar + s(128.0) * pp * rr + s(144.0) * ap * qq * ar + s(27.0) * qq * qq + s(16.0) * pp * pp * ar + s(4.0) * pp * ap * qq
 }
 
 /// The depressed form m = t − a/3, t³ + Pt + Q = 0 of m³ + am² + bm + c, and Cardano's
@@ -388,9 +382,7 @@ pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
     };
     match out.n {
         2 => cs(0, 1),
-        4 => [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)]
-            .into_iter()
-            .for_each(|(i, j)| cs(i, j)),
+        4 => [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)].into_iter().for_each(|(i, j)| cs(i, j)),
         _ => {}
     }
     out
@@ -418,10 +410,7 @@ impl Solver for QuarticFast {
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let k: &[f64; 5] = k.try_into().expect("degree 4");
-        Roots {
-            real: real_roots(k).as_slice().to_vec(),
-            complex: vec![],
-        }
+        Roots { real: real_roots(k).as_slice().to_vec(), complex: vec![] }
     }
     fn quartic_lanes(&self) -> Option<super::QuarticLanes> {
         Some(super::quartic_real_roots_x2)
@@ -442,11 +431,7 @@ mod tests {
 
     #[test]
     fn roots_of_known_quartics() {
-        for roots in [
-            [-3.0, -1.0, 0.5, 2.0],
-            [1.0, 1.0 + 1e-6, 5.0, 7.0],
-            [-1e3, 1e-3, 2.0, 3.0],
-        ] {
+        for roots in [[-3.0, -1.0, 0.5, 2.0], [1.0, 1.0 + 1e-6, 5.0, 7.0], [-1e3, 1e-3, 2.0, 3.0]] {
             let r = QuarticFast.solve(&from_roots(&roots)).unwrap();
             assert_eq!(r.real.len(), 4, "{roots:?}: {r:?}");
             for (x, t) in r.real.iter().zip(roots) {
@@ -458,18 +443,11 @@ mod tests {
         assert_eq!(r.real, vec![-2.0, -1.0, 1.0, 2.0]);
         let r = QuarticFast.solve(&[3.0, -4.0, 4.0, -4.0, 1.0]).unwrap();
         assert_eq!(r.real.len(), 2);
-        assert!(
-            (r.real[0] - 1.0).abs() < 1e-15 && (r.real[1] - 3.0).abs() < 4e-15,
-            "{r:?}"
-        );
+        assert!((r.real[0] - 1.0).abs() < 1e-15 && (r.real[1] - 3.0).abs() < 4e-15, "{r:?}");
         assert!(r.complex.is_empty(), "real roots only: {r:?}");
         // No real root: (x² + 1)(x² + 4), and (x² + 1)² + 1e-6 (Δ tiny: decided by Ferrari).
         assert!(QuarticFast.solve(&[4.0, 0.0, 5.0, 0.0, 1.0]).unwrap().real.is_empty());
-        assert!(QuarticFast
-            .solve(&[1.0 + 1e-6, 0.0, 2.0, 0.0, 1.0])
-            .unwrap()
-            .real
-            .is_empty());
+        assert!(QuarticFast.solve(&[1.0 + 1e-6, 0.0, 2.0, 0.0, 1.0]).unwrap().real.is_empty());
     }
 
     #[test]
@@ -482,10 +460,7 @@ mod tests {
         // A tangent double root at x = 2 beside a complex pair: (x − 2)²(x² + 1), Δ = 0.
         assert!(!Depressed::of(&[4.0, -4.0, 5.0, -4.0, 1.0]).has_no_real_root());
         let r = QuarticFast.solve(&[4.0, -4.0, 5.0, -4.0, 1.0]).unwrap();
-        assert!(
-            !r.real.is_empty() && r.real.iter().all(|x| (x - 2.0).abs() < 1e-7),
-            "{r:?}"
-        );
+        assert!(!r.real.is_empty() && r.real.iter().all(|x| (x - 2.0).abs() < 1e-7), "{r:?}");
     }
 
     #[test]
@@ -497,11 +472,7 @@ mod tests {
         assert!((resolvent_root(-6.0, 11.0, -6.0) - 3.0).abs() < 1e-15);
         assert!((resolvent_root(-2.0, 1.0, -2.0) - 2.0).abs() < 1e-15);
         let r = 1e-9;
-        assert!(
-            (resolvent_root(1.0 - r, 1.0 - r, -r) - r).abs() < 1e-24,
-            "{}",
-            resolvent_root(1.0 - r, 1.0 - r, -r)
-        );
+        assert!((resolvent_root(1.0 - r, 1.0 - r, -r) - r).abs() < 1e-24, "{}", resolvent_root(1.0 - r, 1.0 - r, -r));
     }
 
     #[test]
@@ -517,10 +488,7 @@ mod tests {
             x *= 1.0137;
         }
         assert!(worst <= 3e-14, "{worst:e}");
-        assert_eq!(
-            (cbrt(0.0), cbrt(-0.0).to_bits(), cbrt(f64::INFINITY)),
-            (0.0, (-0.0f64).to_bits(), f64::INFINITY)
-        );
+        assert_eq!((cbrt(0.0), cbrt(-0.0).to_bits(), cbrt(f64::INFINITY)), (0.0, (-0.0f64).to_bits(), f64::INFINITY));
         assert!(cbrt(f64::NAN).is_nan() && (cbrt(-8.0) + 2.0).abs() < 1e-15);
     }
 

@@ -6,10 +6,7 @@
 //! A lane is left to the scalar path (not `answered`) only for the biquadratic (q below
 //! rounding: y² solves a quadratic), which the lanes do not do.
 
-use super::quartic_fast::{
-    biquadratic, cardano, newton3, polish, quadratic_disc, quadratic_roots, resolvent_depressed,
-    viete, Depressed,
-};
+use super::quartic_fast::{biquadratic, cardano, newton3, polish, quadratic_disc, quadratic_roots, resolvent_depressed, viete, Depressed};
 use crate::numeric::lanes::{Lane, Mask, F2, M2};
 
 /// The real roots of the quartic k₀ + k₁x + … + k₄x⁴ in each lane of `live` (k₄ ≠ 0, as for

@@ -32,12 +32,7 @@ fn trim_small(mut p: Vec<f64>, scale: f64) -> Vec<f64> {
 
 /// The f64 Sturm sequence of `k`.
 pub fn sturm_sequence(k: &[f64]) -> Vec<Vec<f64>> {
-    let d: Vec<f64> = k
-        .iter()
-        .enumerate()
-        .skip(1)
-        .map(|(i, c)| c * i as f64)
-        .collect();
+    let d: Vec<f64> = k.iter().enumerate().skip(1).map(|(i, c)| c * i as f64).collect();
     let mut seq = vec![k.to_vec(), d];
     loop {
         let n = seq.len();
@@ -82,12 +77,7 @@ impl Solver for SturmBisect {
         let gcd_degree = seq.last().map(|p| p.len() - 1).unwrap_or(0);
         let bound = cauchy_bound(k);
         let mut out = vec![];
-        let mut stack = vec![(
-            -bound,
-            bound,
-            sign_changes(&seq, -bound),
-            sign_changes(&seq, bound),
-        )];
+        let mut stack = vec![(-bound, bound, sign_changes(&seq, -bound), sign_changes(&seq, bound))];
         let mut guard = 0;
         while let Some((lo, hi, vlo, vhi)) = stack.pop() {
             guard += 1;
@@ -130,10 +120,7 @@ impl Solver for SturmBisect {
                 .iter()
                 .copied()
                 .filter(|r| {
-                    horner(g, *r).abs()
-                        <= 1e-8
-                            * g.iter().fold(0.0f64, |m, x| m.max(x.abs()))
-                            * (1.0 + r.abs()).powi(g.len() as i32)
+                    horner(g, *r).abs() <= 1e-8 * g.iter().fold(0.0f64, |m, x| m.max(x.abs())) * (1.0 + r.abs()).powi(g.len() as i32)
                 })
                 .collect();
             out.extend(extra.into_iter().take(gcd_degree));

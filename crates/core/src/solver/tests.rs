@@ -16,29 +16,15 @@ fn from_roots(r: &[f64]) -> Vec<f64> {
 
 #[test]
 fn every_solver_finds_well_separated_real_roots() {
-    for roots in [
-        vec![-1.5, 2.0],
-        vec![-2.0, 0.5, 3.0],
-        vec![-1.7, -0.3, 0.4, 2.5],
-        vec![-1.0, 0.25, 1.5, 2.0, 3.5],
-    ] {
+    for roots in [vec![-1.5, 2.0], vec![-2.0, 0.5, 3.0], vec![-1.7, -0.3, 0.4, 2.5], vec![-1.0, 0.25, 1.5, 2.0, 3.5]] {
         let c = from_roots(&roots);
         for s in registry().iter().filter(|s| s.name() != "roots-sturm") {
             if !s.supports(roots.len()) {
-                assert!(
-                    matches!(s.solve(&c), Err(SolveError::Degree { .. })),
-                    "{}",
-                    s.name()
-                );
+                assert!(matches!(s.solve(&c), Err(SolveError::Degree { .. })), "{}", s.name());
                 continue;
             }
             let got = s.solve(&c).unwrap();
-            assert_eq!(
-                got.real.len(),
-                roots.len(),
-                "{} on {roots:?}: {got:?}",
-                s.name()
-            );
+            assert_eq!(got.real.len(), roots.len(), "{} on {roots:?}: {got:?}", s.name());
             for (g, r) in got.real.iter().zip(&roots) {
                 assert!((g - r).abs() < 1e-9, "{} on {roots:?}: {got:?}", s.name());
             }
@@ -52,48 +38,21 @@ fn complex_roots_are_reported_where_the_method_yields_them() {
     let r = QuadraticStable.solve(&[1.0, 0.0, 1.0]).unwrap();
     assert!(r.real.is_empty() && r.complex.len() == 2);
     let c = [-6.0, 1.0, -5.0, 1.0, 1.0];
-    for s in [
-        &QuarticOdm as &dyn Solver,
-        &QuarticFerrari,
-        &CompanionEigen,
-        &Aberth,
-    ] {
+    for s in [&QuarticOdm as &dyn Solver, &QuarticFerrari, &CompanionEigen, &Aberth] {
         let r = s.solve(&c).unwrap();
         assert_eq!(r.real.len(), 2, "{}: {r:?}", s.name());
         assert_eq!(r.complex.len(), 2, "{}: {r:?}", s.name());
-        assert!(
-            r.complex
-                .iter()
-                .all(|(re, im)| re.abs() < 1e-9 && (im.abs() - 1.0).abs() < 1e-9),
-            "{}: {r:?}",
-            s.name()
-        );
+        assert!(r.complex.iter().all(|(re, im)| re.abs() < 1e-9 && (im.abs() - 1.0).abs() < 1e-9), "{}: {r:?}", s.name());
     }
 }
 
 #[test]
 fn input_validation() {
-    assert_eq!(
-        QuadraticNaive.solve(&[0.0, 0.0, 0.0]),
-        Err(SolveError::Zero)
-    );
-    assert!(matches!(
-        QuadraticNaive.solve(&[1.0, f64::NAN, 1.0]),
-        Err(SolveError::NonFinite { index: 1, .. })
-    ));
+    assert_eq!(QuadraticNaive.solve(&[0.0, 0.0, 0.0]), Err(SolveError::Zero));
+    assert!(matches!(QuadraticNaive.solve(&[1.0, f64::NAN, 1.0]), Err(SolveError::NonFinite { index: 1, .. })));
     // A zero leading coefficient drops the degree: 2t − 4 is linear, which the quadratic refuses.
-    assert!(matches!(
-        QuadraticNaive.solve(&[-4.0, 2.0, 0.0]),
-        Err(SolveError::Degree { degree: 1, .. })
-    ));
-    assert_eq!(
-        registry().len(),
-        if faults::injected() {
-            16
-        } else {
-            14
-        }
-    );
+    assert!(matches!(QuadraticNaive.solve(&[-4.0, 2.0, 0.0]), Err(SolveError::Degree { degree: 1, .. })));
+    assert_eq!(registry().len(), if faults::injected() { 16 } else { 14 });
     let names: Vec<&str> = registry().iter().map(|s| s.name()).collect();
     let mut sorted = names.clone();
     sorted.sort();
@@ -102,13 +61,43 @@ fn input_validation() {
     // The names are an interface (case files, the CLI, the report): pinned.
     assert_eq!(
         &names[..14],
-        ["quadratic-naive", "quadratic-stable", "cubic-cardano", "cubic-blinn", "quartic-ferrari", "quartic-odm", "quartic-fast", "roots-crate", "roots-sturm", "companion-eigen", "sturm-bisect", "aberth", "interval", "interval-fast"]
+        [
+            "quadratic-naive",
+            "quadratic-stable",
+            "cubic-cardano",
+            "cubic-blinn",
+            "quartic-ferrari",
+            "quartic-odm",
+            "quartic-fast",
+            "roots-crate",
+            "roots-sturm",
+            "companion-eigen",
+            "sturm-bisect",
+            "aberth",
+            "interval",
+            "interval-fast"
+        ]
     );
     // And so is what each accepts, with its text for messages.
     let degrees: Vec<String> = registry().iter().take(14).map(|s| s.supported()).collect();
     assert_eq!(
         degrees,
-        ["degree 2", "degree 2", "degree 3", "degree 3", "degree 4", "degree 4", "degree 4", "degrees 1 to 4", "any degree ≥ 1", "any degree ≥ 1", "any degree ≥ 1", "any degree ≥ 1", "degrees 1 to 10", "degrees 1 to 10"]
+        [
+            "degree 2",
+            "degree 2",
+            "degree 3",
+            "degree 3",
+            "degree 4",
+            "degree 4",
+            "degree 4",
+            "degrees 1 to 4",
+            "any degree ≥ 1",
+            "any degree ≥ 1",
+            "any degree ≥ 1",
+            "any degree ≥ 1",
+            "degrees 1 to 10",
+            "degrees 1 to 10"
+        ]
     );
     assert!(by_name("quartic-odm").is_some() && by_name("nope").is_none());
 }
@@ -121,10 +110,7 @@ fn stable_quadratic_beats_naive_on_cancellation() {
     let n = QuadraticNaive.solve(&c).unwrap().real[0];
     let s = QuadraticStable.solve(&c).unwrap().real[0];
     assert!(((s - small) / small).abs() < 1e-15, "{s}");
-    assert!(
-        ((n - small) / small).abs() > 1e-9,
-        "naive happened to be accurate: {n}"
-    );
+    assert!(((n - small) / small).abs() > 1e-9, "naive happened to be accurate: {n}");
 }
 
 #[test]
@@ -135,14 +121,7 @@ fn roots_sturm_misses_the_largest_root() {
     assert_eq!(r.real.len(), 3, "roots-sturm's behaviour changed: {r:?}");
     assert!(r.real.iter().all(|x| (x - 2.5).abs() > 0.1));
     // It does find all roots of the quadratic and cubic cases.
-    assert_eq!(
-        RootsSturm
-            .solve(&from_roots(&[-1.5, 2.0]))
-            .unwrap()
-            .real
-            .len(),
-        2
-    );
+    assert_eq!(RootsSturm.solve(&from_roots(&[-1.5, 2.0])).unwrap().real.len(), 2);
 }
 
 #[test]

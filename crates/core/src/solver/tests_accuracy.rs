@@ -13,7 +13,6 @@ fn certified(c: &[f64]) -> Vec<f64> {
     expanded(&real_roots(&p, f64::NEG_INFINITY, f64::INFINITY).expect("certifiable"))
 }
 
-
 /// Each wanted root matched to its own found one within `tol` (by nearest unused: sorting
 /// both lists would pair 2 + 3i with 2.0000000000000004 − 3i).
 fn close(got: &[(f64, f64)], want: &[(f64, f64)], tol: f64) -> bool {
@@ -38,11 +37,7 @@ fn complex_roots_have_the_right_values() {
     for s in [&QuadraticNaive as &dyn Solver, &QuadraticStable] {
         let r = s.solve(&[5.0, 2.0, 1.0]).unwrap();
         assert!(r.real.is_empty(), "{}", s.name());
-        assert!(
-            close(&r.complex, &[(-1.0, 2.0), (-1.0, -2.0)], 1e-15),
-            "{}: {r:?}",
-            s.name()
-        );
+        assert!(close(&r.complex, &[(-1.0, 2.0), (-1.0, -2.0)], 1e-15), "{}: {r:?}", s.name());
     }
     // (t − 1)(t² + 2t + 5) = t³ + t² + 3t − 5.
     for s in [&CubicCardano as &dyn Solver, &CubicBlinn] {
@@ -50,21 +45,12 @@ fn complex_roots_have_the_right_values() {
         assert_eq!(r.real.len(), 1, "{}: {r:?}", s.name());
         assert!((r.real[0] - 1.0).abs() < 1e-14, "{}: {r:?}", s.name());
         if !r.complex.is_empty() {
-            assert!(
-                close(&r.complex, &[(-1.0, 2.0), (-1.0, -2.0)], 1e-13),
-                "{}: {r:?}",
-                s.name()
-            );
+            assert!(close(&r.complex, &[(-1.0, 2.0), (-1.0, -2.0)], 1e-13), "{}: {r:?}", s.name());
         }
     }
     // (t² + 2t + 5)(t² − 4t + 13) = t⁴ − 2t³ + 10t² + 6t + 65: −1 ± 2i, 2 ± 3i.
     let want = [(-1.0, 2.0), (-1.0, -2.0), (2.0, 3.0), (2.0, -3.0)];
-    for s in [
-        &QuarticOdm as &dyn Solver,
-        &QuarticFerrari,
-        &CompanionEigen,
-        &Aberth,
-    ] {
+    for s in [&QuarticOdm as &dyn Solver, &QuarticFerrari, &CompanionEigen, &Aberth] {
         let r = s.solve(&[65.0, 6.0, 10.0, -2.0, 1.0]).unwrap();
         assert!(r.real.is_empty(), "{}: {r:?}", s.name());
         assert!(close(&r.complex, &want, 1e-12), "{}: {r:?}", s.name());
@@ -76,66 +62,41 @@ fn max_rel(got: &[f64], want: &[f64]) -> f64 {
     if got.len() != want.len() {
         return f64::INFINITY;
     }
-    got.iter()
-        .zip(want)
-        .map(|(g, w)| (g - w).abs() / w.abs().max(f64::MIN_POSITIVE))
-        .fold(0.0, f64::max)
+    got.iter().zip(want).map(|(g, w)| (g - w).abs() / w.abs().max(f64::MIN_POSITIVE)).fold(0.0, f64::max)
 }
 
 #[test]
 fn closed_form_solvers_stay_accurate_across_magnitudes() {
     // Roots scaled by 10^k: k = ±100 takes the quartic through TOMS 1010's rescaling and
     // large-coefficient branches (the coefficients reach 1e±400 before scaling).
-    let shapes: [&[f64]; 3] = [
-        &[-3.1, -0.7, 0.4, 2.9],
-        &[-2.0, 1e-3, 5.0, 7.5],
-        &[0.5, 1.5, 2.5, 3.5],
-    ];
+    let shapes: [&[f64]; 3] = [&[-3.1, -0.7, 0.4, 2.9], &[-2.0, 1e-3, 5.0, 7.5], &[0.5, 1.5, 2.5, 3.5]];
     for k in (-100..=100).step_by(10) {
         let s = 10f64.powi(k);
         for shape in shapes {
             let roots: Vec<f64> = shape.iter().map(|r| r * s).collect();
             let c = crate::numeric::poly::from_roots(&roots);
-            if c.iter()
-                .any(|x| !x.is_finite() || (*x != 0.0 && x.abs() < 1e-300))
-            {
+            if c.iter().any(|x| !x.is_finite() || (*x != 0.0 && x.abs() < 1e-300)) {
                 continue;
             }
             let want = certified(&c);
             let got = QuarticOdm.solve(&c).unwrap().real;
             let e = max_rel(&got, &want);
-            assert!(
-                e <= 1e-12,
-                "quartic-odm, roots {roots:?}: {got:?} vs {want:?} ({e:e})"
-            );
+            assert!(e <= 1e-12, "quartic-odm, roots {roots:?}: {got:?} vs {want:?} ({e:e})");
             // Cubic and quadratic parts of the same shapes.
             let c3 = crate::numeric::poly::from_roots(&roots[..3]);
             let w3 = certified(&c3);
             // Cardano is the textbook form, unscaled: it underflows below ~1e-50 (recorded in
             // `cardano_underflows_for_tiny_roots`), so it is held to this range only.
-            let solvers: &[&dyn Solver] = if k >= -50 {
-                &[&CubicBlinn, &CubicCardano]
-            } else {
-                &[&CubicBlinn]
-            };
+            let solvers: &[&dyn Solver] = if k >= -50 { &[&CubicBlinn, &CubicCardano] } else { &[&CubicBlinn] };
             for solver in solvers {
                 let g3 = solver.solve(&c3).unwrap().real;
                 let e3 = max_rel(&g3, &w3);
-                assert!(
-                    e3 <= 1e-9,
-                    "{}, roots {:?}: {g3:?} vs {w3:?} ({e3:e})",
-                    solver.name(),
-                    &roots[..3]
-                );
+                assert!(e3 <= 1e-9, "{}, roots {:?}: {g3:?} vs {w3:?} ({e3:e})", solver.name(), &roots[..3]);
             }
             let c2 = crate::numeric::poly::from_roots(&roots[..2]);
             let g2 = QuadraticStable.solve(&c2).unwrap().real;
             let e2 = max_rel(&g2, &certified(&c2));
-            assert!(
-                e2 <= 4.0 * f64::EPSILON,
-                "quadratic-stable {:?}: {e2:e}",
-                &roots[..2]
-            );
+            assert!(e2 <= 4.0 * f64::EPSILON, "quadratic-stable {:?}: {e2:e}", &roots[..2]);
         }
     }
 }
@@ -151,10 +112,7 @@ fn quartic_odm_mixed_real_and_complex_at_scale() {
         let r = QuarticOdm.solve(&c).unwrap();
         let e = max_rel(&r.real, &want);
         assert!(e <= 1e-13, "s = {s:e}: {r:?} vs {want:?}");
-        assert!(
-            close(&r.complex, &[(-s, 2.0 * s), (-s, -2.0 * s)], 1e-12 * s),
-            "s = {s:e}: {r:?}"
-        );
+        assert!(close(&r.complex, &[(-s, 2.0 * s), (-s, -2.0 * s)], 1e-12 * s), "s = {s:e}: {r:?}");
     }
 }
 
@@ -180,27 +138,15 @@ fn cubics_with_one_real_root_in_both_blinn_branches_and_non_monic() {
     // (t − r)(t² + p t + q) with q > p²/4, scaled by a non-power-of-two leading coefficient,
     // so that both of Blinn's one-real-root branches (b³d ≥ ac³ and its complement) and
     // Cardano's normalisation by the leading coefficient are exercised.
-    for (r, p, q) in [
-        (5.0, 2.0, 5.0),
-        (-0.1, -4.0, 13.0),
-        (0.3, 0.1, 40.0),
-        (-7.0, 1.0, 0.5),
-    ] {
+    for (r, p, q) in [(5.0, 2.0, 5.0), (-0.1, -4.0, 13.0), (0.3, 0.1, 40.0), (-7.0, 1.0, 0.5)] {
         for lead in [1.0, 3.7, -0.29] {
-            let c: Vec<f64> = [-r * q, q - r * p, p - r, 1.0]
-                .iter()
-                .map(|x| x * lead)
-                .collect();
+            let c: Vec<f64> = [-r * q, q - r * p, p - r, 1.0].iter().map(|x| x * lead).collect();
             let want = certified(&c);
             assert_eq!(want.len(), 1, "{c:?}");
             for s in [&CubicBlinn as &dyn Solver, &CubicCardano] {
                 let got = s.solve(&c).unwrap().real;
                 let e = max_rel(&got, &want);
-                assert!(
-                    e <= 1e-13,
-                    "{} on r = {r}, p = {p}, q = {q}, lead {lead}: {got:?} vs {want:?}",
-                    s.name()
-                );
+                assert!(e <= 1e-13, "{} on r = {r}, p = {p}, q = {q}, lead {lead}: {got:?} vs {want:?}", s.name());
             }
         }
     }
@@ -221,10 +167,7 @@ fn fma_discriminant_is_nearly_exact() {
         let d = discriminant_fma(a, b, c);
         let diff = q(d) - exact.clone();
         let err = if diff < q(0.0) { -diff } else { diff };
-        let ulp = f64::EPSILON
-            * crate::numeric::exact::div_to_f64(exact.numer(), exact.denom())
-                .abs()
-                .max(f64::MIN_POSITIVE);
+        let ulp = f64::EPSILON * crate::numeric::exact::div_to_f64(exact.numer(), exact.denom()).abs().max(f64::MIN_POSITIVE);
         assert!(err <= q(2.0 * ulp), "a = {a}, b = {b}, c = {c}: D = {d:e}");
     }
 }
@@ -251,13 +194,9 @@ fn a_zero_discriminant_gives_a_real_double_root() {
         }
     }
     // The degree message names what each solver supports.
-    let e = QuadraticNaive
-        .solve(&[1.0, 1.0, 1.0, 1.0])
-        .unwrap_err()
-        .to_string();
+    let e = QuadraticNaive.solve(&[1.0, 1.0, 1.0, 1.0]).unwrap_err().to_string();
     assert!(e.contains("supports degree 2"), "{e}");
 }
-
 
 #[test]
 fn blinn_picks_the_end_that_avoids_cancellation() {

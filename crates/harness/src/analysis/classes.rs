@@ -28,19 +28,10 @@ pub fn rows(checks: &CheckTable) -> Vec<ClassRow> {
             continue;
         };
         let method = g.method.to_string();
-        let i = match out
-            .iter()
-            .position(|r| r.case == g.case && r.class == class && r.method == method)
-        {
+        let i = match out.iter().position(|r| r.case == g.case && r.class == class && r.method == method) {
             Some(i) => i,
             None => {
-                out.push(ClassRow {
-                    case: g.case.clone(),
-                    class,
-                    method,
-                    rays: 0,
-                    failed: 0,
-                });
+                out.push(ClassRow { case: g.case.clone(), class, method, rays: 0, failed: 0 });
                 acc.push((0, 0, 0, 0));
                 out.len() - 1
             }

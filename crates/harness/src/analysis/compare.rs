@@ -104,16 +104,20 @@ impl Baseline {
                 }
             }
             if r.pass + r.fail + r.unconditioned != r.n {
-                return Err(format!("{}: line {}: pass {} + fail {} + unconditioned {} ≠ n {}", path.display(), i + 2, r.pass, r.fail, r.unconditioned, r.n));
+                return Err(format!(
+                    "{}: line {}: pass {} + fail {} + unconditioned {} ≠ n {}",
+                    path.display(),
+                    i + 2,
+                    r.pass,
+                    r.fail,
+                    r.unconditioned,
+                    r.n
+                ));
             }
         }
         let tp = dir.join("timings.csv");
         let timings = if tp.exists() { read(&tp)? } else { vec![] };
-        Ok(Baseline {
-            dir: dir.display().to_string(),
-            summary,
-            timings,
-        })
+        Ok(Baseline { dir: dir.display().to_string(), summary, timings })
     }
 }
 
@@ -240,11 +244,7 @@ mod tests {
 
     #[test]
     fn regressions_and_their_ratios() {
-        let base = Baseline {
-            dir: "b".into(),
-            summary: vec![row(0, 1e-16)],
-            timings: vec![],
-        };
+        let base = Baseline { dir: "b".into(), summary: vec![row(0, 1e-16)], timings: vec![] };
         let f = Factors::default();
         assert!(compare(&base, &[row(0, 3e-16)], &[], f).is_empty(), "below the 4ε floor");
         let r = compare(&base, &[row(2, 1e-12)], &[], f);

@@ -49,11 +49,7 @@ pub fn points(checks: &[Check]) -> Vec<FdPoint> {
                 steps.len() - 1
             }
         };
-        steps[si].1.push(if c.error.is_nan() {
-            f64::INFINITY
-        } else {
-            c.error
-        });
+        steps[si].1.push(if c.error.is_nan() { f64::INFINITY } else { c.error });
     }
     let mut out = vec![];
     for ((case, surface, formula), mut steps) in groups {
@@ -94,10 +90,7 @@ pub struct FdOptimum {
 pub fn optima(p: &[FdPoint]) -> Vec<FdOptimum> {
     let mut out: Vec<FdOptimum> = vec![];
     for x in p {
-        match out
-            .iter_mut()
-            .find(|o| o.case == x.case && o.surface == x.surface && o.formula == x.formula)
-        {
+        match out.iter_mut().find(|o| o.case == x.case && o.surface == x.surface && o.formula == x.formula) {
             None => out.push(FdOptimum {
                 case: x.case.clone(),
                 surface: x.surface.clone(),
@@ -146,22 +139,11 @@ mod tests {
 
     #[test]
     fn the_optimum_is_the_bottom_of_the_u() {
-        let rows: Vec<Check> = [
-            (1e-1, 1e-2),
-            (1e-3, 1e-6),
-            (1e-5, 1e-10),
-            (1e-7, 1e-8),
-            (1e-9, 1e-6),
-        ]
-        .iter()
-        .flat_map(|(h, e)| {
-            [
-                chk(&format!("fd-h{h:e}"), *e),
-                chk(&format!("fd-h{h:e}"), e / 10.0),
-            ]
-        })
-        .chain([chk("analytic", 0.0)])
-        .collect();
+        let rows: Vec<Check> = [(1e-1, 1e-2), (1e-3, 1e-6), (1e-5, 1e-10), (1e-7, 1e-8), (1e-9, 1e-6)]
+            .iter()
+            .flat_map(|(h, e)| [chk(&format!("fd-h{h:e}"), *e), chk(&format!("fd-h{h:e}"), e / 10.0)])
+            .chain([chk("analytic", 0.0)])
+            .collect();
         let p = points(&rows);
         assert_eq!(p.len(), 5);
         assert_eq!(p[2].err_median, 1e-10);

@@ -27,17 +27,7 @@ pub struct ParetoRow {
     pub front: bool,
 }
 
-pub const COLUMNS: [&str; 9] = [
-    "family",
-    "method",
-    "rays",
-    "ns_median",
-    "err_median",
-    "err_p99",
-    "err_max",
-    "failures",
-    "front",
-];
+pub const COLUMNS: [&str; 9] = ["family", "method", "rays", "ns_median", "err_median", "err_p99", "err_max", "failures", "front"];
 
 /// The family key of a row or timing: sweep families span the case's surfaces.
 fn key(case: &str, surface_base: &str, fam: RayFamily) -> String {
@@ -166,33 +156,23 @@ pub fn holds_furthest<'a>(
     j: usize,
 ) -> Option<(&'a ParetoRow, Option<f64>)> {
     let first = |m: &str| -> Option<Option<f64>> {
-        let mine: Vec<Option<f64>> = breakdowns
-            .iter()
-            .filter(|b| b.method == m && format!("{}/{}", b.case, b.sweep) == family)
-            .map(|b| b.sustained[j])
-            .collect();
+        let mine: Vec<Option<f64>> =
+            breakdowns.iter().filter(|b| b.method == m && format!("{}/{}", b.case, b.sweep) == family).map(|b| b.sustained[j]).collect();
         if mine.is_empty() {
             return None;
         }
         // The earliest breakdown over the surfaces (None = never).
-        Some(
-            mine.into_iter()
-                .fold(None, |acc: Option<f64>, k| match (acc, k) {
-                    (None, k) => k,
-                    (a, None) => a,
-                    (Some(a), Some(b)) => Some(a.min(b)),
-                }),
-        )
+        Some(mine.into_iter().fold(None, |acc: Option<f64>, k| match (acc, k) {
+            (None, k) => k,
+            (a, None) => a,
+            (Some(a), Some(b)) => Some(a.min(b)),
+        }))
     };
     let key = |k: Option<f64>| k.unwrap_or(f64::INFINITY);
     rows.iter()
         .filter(|r| r.family == family)
         .filter_map(|r| first(&r.method).map(|k| (r, k)))
-        .max_by(|a, b| {
-            key(a.1)
-                .total_cmp(&key(b.1))
-                .then(b.0.ns_median.total_cmp(&a.0.ns_median))
-        })
+        .max_by(|a, b| key(a.1).total_cmp(&key(b.1)).then(b.0.ns_median.total_cmp(&a.0.ns_median)))
 }
 
 /// What to use in one family for one accuracy need.
@@ -268,14 +248,8 @@ mod tests {
         mark_front(&mut rows);
         let front: Vec<bool> = rows.iter().map(|r| r.front).collect();
         assert_eq!(front, [true, true, false, false]);
-        assert_eq!(
-            fastest_within(&rows, "f", 1e-12).map(|r| r.method.as_str()),
-            Some("slow-exact")
-        );
-        assert_eq!(
-            fastest_within(&rows, "f", 1e-6).map(|r| r.method.as_str()),
-            Some("fast-rough")
-        );
+        assert_eq!(fastest_within(&rows, "f", 1e-12).map(|r| r.method.as_str()), Some("slow-exact"));
+        assert_eq!(fastest_within(&rows, "f", 1e-6).map(|r| r.method.as_str()), Some("fast-rough"));
         let rec = recommendation(&rows, &[]);
         assert_eq!(rec.len(), 1);
         assert_eq!(rec[0].choices[0], (1e-12, Choice::Fastest("slow-exact".into(), 100.0)));
@@ -295,11 +269,7 @@ mod tests {
         for r in rows.iter_mut() {
             r.family = "c/pair-gap".into();
         }
-        let bd = [
-            b("fast-rough", Some(3.0)),
-            b("slow-exact", Some(7.0)),
-            b("slow-rough", Some(5.0)),
-        ];
+        let bd = [b("fast-rough", Some(3.0)), b("slow-exact", Some(7.0)), b("slow-rough", Some(5.0))];
         let (r, k) = holds_furthest(&rows, &bd, "c/pair-gap", 0).unwrap();
         assert_eq!((r.method.as_str(), k), ("slow-exact", Some(7.0)));
     }

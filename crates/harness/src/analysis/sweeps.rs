@@ -89,9 +89,7 @@ pub fn breakdowns(p: &[SweepPoint]) -> Vec<Breakdown> {
     // Per breakdown row: (k, bad at each threshold), for the sustained breakdown.
     let mut seen: Vec<Vec<(f64, [bool; 2])>> = vec![];
     for x in p {
-        let i = match out.iter().position(|b| {
-            b.case == x.case && b.surface == x.surface && b.sweep == x.sweep && b.method == x.method
-        }) {
+        let i = match out.iter().position(|b| b.case == x.case && b.surface == x.surface && b.sweep == x.sweep && b.method == x.method) {
             Some(i) => i,
             None => {
                 out.push(Breakdown {

@@ -4,9 +4,9 @@
 
 use crate::geom::derivative::Method;
 use crate::geom::formula::Formula;
-use crate::rows::verdict::{Finding, Verdict, VerdictKind};
 use crate::rows::table::Group;
-use crate::rows::{CheckTable, Label, Metric, MethodId, WorkItem, WorkKind};
+use crate::rows::verdict::{Finding, Verdict, VerdictKind};
+use crate::rows::{CheckTable, Label, MethodId, Metric, WorkItem, WorkKind};
 use std::collections::HashMap;
 
 /// Why 5.1-H cannot be evaluated on an implicit surface.

@@ -3,7 +3,7 @@
 
 use crate::checks::ctx::{CheckCtx, Measured};
 use crate::exercise::{check, verdict_word, Verdict};
-use crate::rows::{Input, Label, Metric, MethodId, Oracle, Value};
+use crate::rows::{Input, Label, MethodId, Metric, Oracle, Value};
 use crate::spec::AnswerSpec;
 
 pub fn answer_checks(ctx: &mut CheckCtx, answers: &[AnswerSpec]) {

@@ -9,7 +9,7 @@ use crate::checks::ray_reference::root_condition;
 use crate::checks::roots::compare;
 use crate::geom::formula::Formula;
 use crate::inputs::clusters::polynomials;
-use crate::rows::{Input, Label, Metric, MethodId, Oracle, Value};
+use crate::rows::{Input, Label, MethodId, Metric, Oracle, Value};
 use crate::spec::names::{ClusterSweep, Sweep, SweepAt, SweepTag};
 use crate::tolerance;
 
@@ -18,10 +18,7 @@ pub fn cluster_checks(ctx: &mut CheckCtx, sweep: ClusterSweep) {
     let t_int = ctx.tol(tolerance::INTERSECT_T);
     for k in sweep.exponents() {
         let polys = polynomials(sweep, k, ctx.seed);
-        let tag = SweepTag {
-            sweep: Sweep::Cluster(sweep),
-            at: SweepAt::K(k as f64),
-        };
+        let tag = SweepTag { sweep: Sweep::Cluster(sweep), at: SweepAt::K(k as f64) };
         let input = Input::Coeffs(polys.first().map(|p| p.coeffs.clone()).unwrap_or_default());
         let coeffs: Vec<&[f64]> = polys.iter().map(|p| p.coeffs.as_slice()).collect();
         for s in crate::solver::for_case(ctx.plugins).iter().filter(|s| s.supports(4)) {

@@ -4,7 +4,7 @@
 
 use crate::geom::formula::Formula;
 use crate::inputs::seed::rng_for;
-use crate::rows::{Check, CheckTable, Input, Label, Metric, MethodId, Oracle, Subject, Value};
+use crate::rows::{Check, CheckTable, Input, Label, MethodId, Metric, Oracle, Subject, Value};
 use crate::spec::names::SweepTag;
 use crate::spec::Case;
 use crate::tolerance::Tolerance;
@@ -92,11 +92,7 @@ impl<'a> CheckCtx<'a> {
 
     /// The RNG of one input stream of this subject (`stream` is `""` for its samples).
     pub fn rng(&self, stream: &str) -> ChaCha8Rng {
-        let case = if stream.is_empty() {
-            self.case.to_string()
-        } else {
-            format!("{}/{stream}", self.case)
-        };
+        let case = if stream.is_empty() { self.case.to_string() } else { format!("{}/{stream}", self.case) };
         rng_for(self.seed, &case, &self.subject.to_string())
     }
 

@@ -12,7 +12,7 @@ use crate::geom::normal::{deformed_normal, normal_as_affine_vector, tangent_rule
 use crate::geom::surface::Model;
 use crate::inputs::samples::Sample;
 use crate::rows::fields::num;
-use crate::rows::{Metric, MethodId, Oracle, Tag, Value};
+use crate::rows::{MethodId, Metric, Oracle, Tag, Value};
 use crate::tolerance;
 use nalgebra::Vector3;
 
@@ -41,11 +41,31 @@ pub fn deformed_checks(ctx: &mut CheckCtx, m: &Model, at: &At, s: &Sample) {
     if let (Some(imp), Some(old)) = (&m.implicit, &d.old_implicit) {
         let (f, g, _) = implicit_autodiff(imp, &p_fwd);
         let res = finite_or_inf((f / (g.norm() * l)).abs());
-        ctx.formula_row(at, Formula::DeformedImplicit, MethodId::Tag(Tag::Generic), Oracle::ForwardMap, Metric::Residual, res, tolerance::RESIDUAL, Value::Text(format!("F_new(Q*M)={}", num(f))), zero());
+        ctx.formula_row(
+            at,
+            Formula::DeformedImplicit,
+            MethodId::Tag(Tag::Generic),
+            Oracle::ForwardMap,
+            Metric::Residual,
+            res,
+            tolerance::RESIDUAL,
+            Value::Text(format!("F_new(Q*M)={}", num(f))),
+            zero(),
+        );
         if let Some(poly) = imp.poly() {
             let fp = poly.eval([p_fwd[0], p_fwd[1], p_fwd[2]]);
             let res = finite_or_inf((fp / (g.norm() * l)).abs());
-            ctx.formula_row(at, Formula::DeformedImplicit, MethodId::Tag(Tag::Poly), Oracle::ForwardMap, Metric::Residual, res, tolerance::RESIDUAL, Value::Num(fp), zero());
+            ctx.formula_row(
+                at,
+                Formula::DeformedImplicit,
+                MethodId::Tag(Tag::Poly),
+                Oracle::ForwardMap,
+                Metric::Residual,
+                res,
+                tolerance::RESIDUAL,
+                Value::Num(fp),
+                zero(),
+            );
         }
         // §2.3: N_new = N_old·M_u⁻ᵀ against a reference that does not use the rule.
         let (_, n_old, _) = implicit_autodiff(old, &q);
@@ -65,7 +85,17 @@ pub fn deformed_checks(ctx: &mut CheckCtx, m: &Model, at: &At, s: &Sample) {
         if winv.norm() > 0.0 {
             let row = normal_as_affine_vector(map, &n_old);
             let mag = row[3].abs() / (n_old.norm() * winv.norm());
-            ctx.formula_row(at, Formula::AffineW, MethodId::Tag(Tag::Exact), Oracle::Definition, Metric::Nonzero, mag, tolerance::NONZERO, Value::Num(row[3]), Value::text("!=0"));
+            ctx.formula_row(
+                at,
+                Formula::AffineW,
+                MethodId::Tag(Tag::Exact),
+                Oracle::Definition,
+                Metric::Nonzero,
+                mag,
+                tolerance::NONZERO,
+                Value::Num(row[3]),
+                Value::text("!=0"),
+            );
         }
     }
     if let (Some(par), Some(st), Some(imp)) = (&m.parametric, s.st, &m.implicit) {
@@ -73,7 +103,17 @@ pub fn deformed_checks(ctx: &mut CheckCtx, m: &Model, at: &At, s: &Sample) {
         let pn = par.point(st[0], st[1]);
         let (f, g, _) = implicit_autodiff(imp, &pn);
         let res = finite_or_inf((f / (g.norm() * l)).abs());
-        ctx.formula_row(at, Formula::DeformedParametric, MethodId::Tag(Tag::Generic), Oracle::Implicit11, Metric::Residual, res, tolerance::RESIDUAL, Value::Text(format!("F_new(S_new)={}", num(f))), zero());
+        ctx.formula_row(
+            at,
+            Formula::DeformedParametric,
+            MethodId::Tag(Tag::Generic),
+            Oracle::Implicit11,
+            Metric::Residual,
+            res,
+            tolerance::RESIDUAL,
+            Value::Text(format!("F_new(S_new)={}", num(f))),
+            zero(),
+        );
         // §4.3: curvature of the deformed surface through F_new and through S_new.
         let (r, _, oracle) = implicit_reference(m, imp, s);
         let (_, gg, hh) = implicit_autodiff(imp, &s.p);

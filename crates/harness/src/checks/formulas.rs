@@ -14,7 +14,7 @@ use crate::geom::implicit::Implicit;
 use crate::geom::surface::Model;
 use crate::inputs::samples::{samples_or_why, Sample};
 use crate::rows::check::ulp_error;
-use crate::rows::{Input, Metric, MethodId, Oracle, Tag, Value};
+use crate::rows::{Input, MethodId, Metric, Oracle, Tag, Value};
 use crate::spec::{Case, CaseSurface};
 use crate::tolerance;
 use nalgebra::Vector3;
@@ -37,7 +37,11 @@ fn implicit_checks(ctx: &mut CheckCtx, methods: &[Method], m: &Model, imp: &Impl
                     ctx.angle_row(at, f, id.clone(), oracle, &n, &n_ref, tolerance::normal(method))
                 }
                 (Some(q), FormulaValue::Scalar(x)) => {
-                    let (rv, power) = if q == Quantity::Gaussian { (r.k, 2) } else { (h_ref, 1) };
+                    let (rv, power) = match q {
+                        Quantity::Gaussian => (r.k, 2),
+                        Quantity::Mean => (h_ref, 1),
+                        Quantity::Normal => unreachable!("a normal formula's value is a vector"),
+                    };
                     ctx.curvature_row(at, f, id.clone(), oracle, x, rv, r.kmax(), power, tolerance::curvature(method));
                     if f.is_standard() {
                         standard.push((f, x, rv, power));
@@ -72,7 +76,11 @@ fn parametric_checks(ctx: &mut CheckCtx, methods: &[Method], m: &Model, at: &At,
                     ctx.angle_row(at, f, id.clone(), oracle, &v, &n_ref, tolerance::normal(method))
                 }
                 (Some(q), Some(FormulaValue::Scalar(x))) => {
-                    let (rv, power) = if q == Quantity::Gaussian { (r.k, 2) } else { (r.h_for(&n.normalize()), 1) };
+                    let (rv, power) = match q {
+                        Quantity::Gaussian => (r.k, 2),
+                        Quantity::Mean => (r.h_for(&n.normalize()), 1),
+                        Quantity::Normal => unreachable!("a normal formula's value is a vector"),
+                    };
                     ctx.curvature_row(at, f, id.clone(), oracle, x, rv, r.kmax(), power, tolerance::curvature(method));
                 }
                 _ => {}
@@ -100,21 +108,11 @@ fn agreement_checks(ctx: &mut CheckCtx, m: &Model, imp: &Implicit, at: &At, s: &
 /// parametric form when it has one), then `case.samples` seeded random ones.
 pub fn sample_points(ctx: &CheckCtx, case: &Case, s: &CaseSurface) -> (Vec<Sample>, Option<String>) {
     let m = &s.model;
-    let mut pts: Vec<Sample> = s
-        .params
-        .iter()
-        .map(|st| Sample {
-            p: m.parametric.as_ref().expect("validated").point(st[0], st[1]),
-            st: Some(*st),
-        })
-        .collect();
+    let mut pts: Vec<Sample> =
+        s.params.iter().map(|st| Sample { p: m.parametric.as_ref().expect("validated").point(st[0], st[1]), st: Some(*st) }).collect();
     for q in &s.points {
         let p = Vector3::from(*q);
-        let st = m
-            .parametric
-            .as_ref()
-            .and_then(|par| crate::intersect::locate(par, &p, m.scale))
-            .map(|(a, b)| [a, b]);
+        let st = m.parametric.as_ref().and_then(|par| crate::intersect::locate(par, &p, m.scale)).map(|(a, b)| [a, b]);
         pts.push(Sample { p, st });
     }
     let mut rng = ctx.rng("");

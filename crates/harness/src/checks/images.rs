@@ -22,13 +22,7 @@ pub const LOG_RANGE: (f64, f64) = (-17.0, 0.0);
 /// Blue → cyan → green → yellow → red for x in [0, 1].
 pub fn ramp(x: f64) -> [u8; 3] {
     let x = x.clamp(0.0, 1.0);
-    let stops = [
-        [0.0, 0.0, 140.0],
-        [0.0, 200.0, 255.0],
-        [40.0, 200.0, 40.0],
-        [255.0, 230.0, 0.0],
-        [220.0, 0.0, 0.0],
-    ];
+    let stops = [[0.0, 0.0, 140.0], [0.0, 200.0, 255.0], [40.0, 200.0, 40.0], [255.0, 230.0, 0.0], [220.0, 0.0, 0.0]];
     let s = x * 4.0;
     let i = (s.floor() as usize).min(3);
     let f = s - i as f64;
@@ -62,12 +56,7 @@ pub fn pixel_ray(c: &Camera, n: usize, i: usize, j: usize) -> Ray {
     let t = (c.fov.to_radians() / 2.0).tan();
     let x = (2.0 * (i as f64 + 0.5) / n as f64 - 1.0) * t;
     let y = (1.0 - 2.0 * (j as f64 + 0.5) / n as f64) * t;
-    Ray {
-        origin: eye,
-        dir: (f + r * x + u * y).normalize(),
-        t_min: 0.0,
-        t_max: f64::INFINITY,
-    }
+    Ray { origin: eye, dir: (f + r * x + u * y).normalize(), t_min: 0.0, t_max: f64::INFINITY }
 }
 
 /// What one pixel saw: the reference nearest hit (t, point) and each method's nearest t.
@@ -90,13 +79,7 @@ fn encode(w: usize, h: usize, rgb: &[u8]) -> Result<Vec<u8>, String> {
 
 /// Every image of one surface: per camera, one error image per method plus the normal, K
 /// and H shadings. Also a count per method of missed and spurious pixels, for the titles.
-pub fn render(
-    case: &str,
-    surface: &str,
-    m: &Model,
-    spec: &ImageSpec,
-    methods: &[Method],
-) -> Result<Vec<Image>, String> {
+pub fn render(case: &str, surface: &str, m: &Model, spec: &ImageSpec, methods: &[Method]) -> Result<Vec<Image>, String> {
     let Some(imp) = m.implicit.as_ref() else {
         return Ok(vec![]);
     };
@@ -122,14 +105,7 @@ pub fn render(
                         _ => None,
                     }
                 };
-                let found = methods
-                    .iter()
-                    .map(|x| {
-                        intersect(target, &ray, x)
-                            .ok()
-                            .and_then(|h| h.first().map(|h| h.t))
-                    })
-                    .collect();
+                let found = methods.iter().map(|x| intersect(target, &ray, x).ok().and_then(|h| h.first().map(|h| h.t))).collect();
                 Pixel { reference, found }
             })
             .collect();
@@ -160,12 +136,7 @@ pub fn render(
                 surface: surface.to_string(),
                 camera: cam.name.clone(),
                 file: crate::rows::image::file_stem(&format!("{stem}-{}", x.name().replace([':', '/', '@'], "_"))),
-                title: format!(
-                    "{}, camera {}: {} — worst {worst:.1e}, {missed} missed, {spurious} spurious",
-                    surface,
-                    cam.name,
-                    x.name()
-                ),
+                title: format!("{}, camera {}: {} — worst {worst:.1e}, {missed} missed, {spurious} spurious", surface, cam.name, x.name()),
                 png: encode(n, n, &rgb)?,
             });
         }
@@ -225,13 +196,7 @@ mod tests {
 
     #[test]
     fn the_centre_pixel_looks_at_the_target() {
-        let c = Camera {
-            name: "c".into(),
-            eye: [0.0, -5.0, 0.0],
-            look_at: [0.0; 3],
-            up: [0.0, 0.0, 1.0],
-            fov: 30.0,
-        };
+        let c = Camera { name: "c".into(), eye: [0.0, -5.0, 0.0], look_at: [0.0; 3], up: [0.0, 0.0, 1.0], fov: 30.0 };
         let r = pixel_ray(&c, 3, 1, 1);
         assert!((r.dir - Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-15);
         // Top-left pixel points up and left.

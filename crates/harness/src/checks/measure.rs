@@ -5,7 +5,7 @@ use crate::checks::ctx::{CheckCtx, Measured};
 use crate::geom::formula::Formula;
 use crate::geom::normal::line_angle;
 use crate::rows::check::rel_error;
-use crate::rows::{Input, Label, Metric, MethodId, Oracle, Value};
+use crate::rows::{Input, Label, MethodId, Metric, Oracle, Value};
 use crate::tolerance::{self, Tolerance};
 use nalgebra::Vector3;
 
@@ -53,7 +53,18 @@ impl CheckCtx<'_> {
     /// A relative curvature row, the floor scaled to K (power 2) or H (power 1) by the
     /// reference's principal-curvature scale `kmax` (see `tolerance::CURVATURE_FLOOR`).
     #[allow(clippy::too_many_arguments)]
-    pub fn curvature_row(&mut self, at: &At, f: Formula, method: MethodId, oracle: Oracle, v: f64, r: f64, kmax: f64, power: i32, tol: Tolerance) {
+    pub fn curvature_row(
+        &mut self,
+        at: &At,
+        f: Formula,
+        method: MethodId,
+        oracle: Oracle,
+        v: f64,
+        r: f64,
+        kmax: f64,
+        power: i32,
+        tol: Tolerance,
+    ) {
         let error = rel_error(v, r, floor(kmax, power, at.scale));
         self.formula_row(at, f, method, oracle, Metric::Rel, error, tol, Value::Num(v), Value::Num(r));
     }
@@ -72,4 +83,3 @@ pub fn floor(kmax: f64, power: i32, scale: f64) -> f64 {
     let s = if kmax > 0.0 { kmax } else { 1.0 / scale };
     tolerance::CURVATURE_FLOOR.value * s.powi(power)
 }
-

@@ -68,18 +68,10 @@ pub fn reference_in(m: &Model, ray: &Ray, range: (f64, f64)) -> Option<Result<Ra
         let (kn, kd) = (k.numer().clone(), k.denom().clone());
         let coeffs: Vec<f64> = p.iter().map(|c| crate::numeric::exact::div_to_f64(&(c * &kd), &kn)).collect();
         return Some(match real_roots_int(&p, range.0, range.1) {
-            Ok(r) => Ok(RayReference {
-                roots: expanded(&r),
-                coeffs: Some(coeffs),
-                oracle: Oracle::Certified,
-            }),
+            Ok(r) => Ok(RayReference { roots: expanded(&r), coeffs: Some(coeffs), oracle: Oracle::Certified }),
             Err(e) => Err(e.to_string()),
         });
     }
     let far = (Vector3::from(m.bound.0) - ray.origin).norm() / ray.dir.norm() + 2.0 * m.bound.1 / ray.dir.norm();
-    Some(Ok(RayReference {
-        roots: crate::intersect::dense_scan(imp, ray, far, DENSE_SAMPLES),
-        coeffs: None,
-        oracle: Oracle::DenseScan,
-    }))
+    Some(Ok(RayReference { roots: crate::intersect::dense_scan(imp, ray, far, DENSE_SAMPLES), coeffs: None, oracle: Oracle::DenseScan }))
 }

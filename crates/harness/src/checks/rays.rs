@@ -9,7 +9,7 @@ use crate::geom::surface::Model;
 use crate::inputs::classes::class_ray;
 use crate::inputs::rays::{sweep_rays, vary_rays};
 use crate::intersect::{intersect, locate, Hit, IntersectError, Method, Ray, Target};
-use crate::rows::{Input, Label, Metric, MethodId, RayFamily, Timing, Value};
+use crate::rows::{Input, Label, MethodId, Metric, RayFamily, Timing, Value};
 use crate::spec::names::{RayClass, Sweep, SweepAt, SweepTag};
 use crate::spec::{CaseSurface, RaySpec};
 use crate::tolerance;
@@ -81,7 +81,10 @@ impl<'a> SurfaceRays<'a> {
             // `outside` ray in its place, tagged as such.
             let (ray, class) = match class_ray(class, self.model, &mut self.rng, self.range) {
                 Some(r) => (r, class),
-                None => (class_ray(RayClass::Outside, self.model, &mut self.rng, self.range).expect("outside rays always exist"), RayClass::Outside),
+                None => (
+                    class_ray(RayClass::Outside, self.model, &mut self.rng, self.range).expect("outside rays always exist"),
+                    RayClass::Outside,
+                ),
             };
             let tag = match self.classes.as_slice() {
                 [RayClass::Outside] => None,
@@ -135,11 +138,7 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
     let per_ray = |(i, (ray, tag)): (usize, &(Ray, Option<SweepTag>))| -> PerRay {
         let mut rows = vec![];
         let mut times = vec![];
-        let input = Input::Ray {
-            origin: ray.origin,
-            dir: ray.dir,
-            range: Some((ray.t_min, ray.t_max)),
-        };
+        let input = Input::Ray { origin: ray.origin, dir: ray.dir, range: Some((ray.t_min, ray.t_max)) };
         let row = |label: Label, method: MethodId, oracle, metric, error, tolerance, value, reference| Measured {
             label,
             method,
@@ -164,7 +163,16 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
             Ok(r) => r,
             Err(why) => {
                 let l = Label::Formula(crate::geom::formula::Formula::IntersectImplicit);
-                rows.push(row(l, MethodId::None, crate::rows::Oracle::Certified, Metric::Reference, f64::INFINITY, 0.0, Value::Text(why), Value::text("")));
+                rows.push(row(
+                    l,
+                    MethodId::None,
+                    crate::rows::Oracle::Certified,
+                    Metric::Reference,
+                    f64::INFINITY,
+                    0.0,
+                    Value::Text(why),
+                    Value::text(""),
+                ));
                 return (rows, times, false);
             }
         };
@@ -197,7 +205,9 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
             _ => t_ref * t.abs().max(t_scale),
         };
         let backward_ok = |x: f64, exact: bool| match (&reference.coeffs, &m.implicit) {
-            (Some(c), Some(_)) if exact => crate::numeric::eft::comp_horner(c, x).abs() <= t_int * f64::EPSILON * crate::numeric::poly::abs_horner(c, x),
+            (Some(c), Some(_)) if exact => {
+                crate::numeric::eft::comp_horner(c, x).abs() <= t_int * f64::EPSILON * crate::numeric::poly::abs_horner(c, x)
+            }
             (_, Some(imp)) => {
                 let q = ray.at(x);
                 let size = crate::numeric::norm3(&ray.origin) + x.abs() * crate::numeric::norm3(&ray.dir) + m.scale;
@@ -221,7 +231,16 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
                 Ok(h) => h,
                 Err(IntersectError::NotApplicable { .. }) => continue,
                 Err(e) => {
-                    rows.push(row(label, name.clone(), reference.oracle, Metric::TRel, f64::INFINITY, 0.0, Value::Text(format!("error: {e}")), Value::List(reference.roots.clone())));
+                    rows.push(row(
+                        label,
+                        name.clone(),
+                        reference.oracle,
+                        Metric::TRel,
+                        f64::INFINITY,
+                        0.0,
+                        Value::Text(format!("error: {e}")),
+                        Value::List(reference.roots.clone()),
+                    ));
                     if plugin {
                         rows.push(contract_row(&row, label, name, reference.oracle, &broken));
                     }
@@ -249,7 +268,16 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
             let cmp = compare_ray(&found, &floors, range, t_scale, &|x| backward_ok(x, exact));
             let tol = cmp.matched.iter().map(|t| tol_of(*t, exact)).fold(4.0 * f64::EPSILON, f64::max);
             let shown: Vec<f64> = want.iter().copied().filter(in_range).collect();
-            rows.push(row(label, name.clone(), reference.oracle, Metric::TRel, cmp.max_rel, tol, Value::List(found), Value::List(shown.clone())));
+            rows.push(row(
+                label,
+                name.clone(),
+                reference.oracle,
+                Metric::TRel,
+                cmp.max_rel,
+                tol,
+                Value::List(found),
+                Value::List(shown.clone()),
+            ));
             let miscl = (cmp.missed + cmp.spurious) as f64;
             rows.push(row(
                 label,
@@ -259,7 +287,11 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
                 miscl,
                 0.0,
                 Value::Text(format!("missed {} spurious {}", cmp.missed, cmp.spurious)),
-                Value::Text(if cmp.optional > 0 { format!("{} hits ({} either way)", shown.len(), cmp.optional) } else { format!("{} hits", shown.len()) }),
+                Value::Text(if cmp.optional > 0 {
+                    format!("{} hits ({} either way)", shown.len(), cmp.optional)
+                } else {
+                    format!("{} hits", shown.len())
+                }),
             ));
             if plugin {
                 rows.push(contract_row(&row, label, name, reference.oracle, &broken));
@@ -338,7 +370,22 @@ pub fn contract_violations(found: &[f64], ray: &Ray) -> Vec<String> {
 }
 
 /// The `contract` row of one plugin call: the number of violations, each named.
-fn contract_row(row: &dyn Fn(Label, MethodId, crate::rows::Oracle, Metric, f64, f64, Value, Value) -> Measured, label: Label, name: MethodId, oracle: crate::rows::Oracle, broken: &[String]) -> Measured {
+fn contract_row(
+    row: &dyn Fn(Label, MethodId, crate::rows::Oracle, Metric, f64, f64, Value, Value) -> Measured,
+    label: Label,
+    name: MethodId,
+    oracle: crate::rows::Oracle,
+    broken: &[String],
+) -> Measured {
     let text = if broken.is_empty() { "kept".to_string() } else { broken.join("; ") };
-    row(label, name, oracle, Metric::Contract, broken.len() as f64, 0.0, Value::Text(text), Value::text("the plugin contract (cases/README.md)"))
+    row(
+        label,
+        name,
+        oracle,
+        Metric::Contract,
+        broken.len() as f64,
+        0.0,
+        Value::Text(text),
+        Value::text("the plugin contract (cases/README.md)"),
+    )
 }

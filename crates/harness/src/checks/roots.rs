@@ -23,39 +23,19 @@ pub fn compare(found: &[f64], reference: &[f64], scale: f64) -> RootErrors {
     f.sort_by(f64::total_cmp);
     let rel = |a: f64, r: f64| (a - r).abs() / r.abs().max(scale).max(f64::MIN_POSITIVE);
     let count_ok = f.len() == reference.len();
-    let max_rel = if count_ok {
-        f.iter()
-            .zip(reference)
-            .map(|(a, r)| rel(*a, *r))
-            .fold(0.0, f64::max)
-    } else {
-        f64::INFINITY
-    };
+    let max_rel = if count_ok { f.iter().zip(reference).map(|(a, r)| rel(*a, *r)).fold(0.0, f64::max) } else { f64::INFINITY };
     // Greedy matching for classification.
     let mut used = vec![false; f.len()];
     let mut missed = 0;
     for r in reference {
-        let best = f
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| !used[*i])
-            .min_by(|a, b| rel(*a.1, *r).total_cmp(&rel(*b.1, *r)));
+        let best = f.iter().enumerate().filter(|(i, _)| !used[*i]).min_by(|a, b| rel(*a.1, *r).total_cmp(&rel(*b.1, *r)));
         match best {
             Some((i, a)) if rel(*a, *r) <= MATCH => used[i] = true,
             _ => missed += 1,
         }
     }
     let spurious = used.iter().filter(|u| !**u).count();
-    RootErrors {
-        max_rel: if max_rel.is_nan() {
-            f64::INFINITY
-        } else {
-            max_rel
-        },
-        count_ok,
-        missed,
-        spurious,
-    }
+    RootErrors { max_rel: if max_rel.is_nan() { f64::INFINITY } else { max_rel }, count_ok, missed, spurious }
 }
 
 /// A reference root of a ray and its floor: how far in t (absolute) the computed root of a
@@ -137,7 +117,12 @@ pub fn compare_ray(found: &[f64], reference: &[FloorRoot], range: (f64, f64), sc
             }
         }
     }
-    let left: Vec<f64> = f.iter().zip(&used).filter(|(x, u)| !**u && !(x.is_finite() && **x >= lo && **x <= hi && backward_ok(**x))).map(|(x, _)| *x).collect();
+    let left: Vec<f64> = f
+        .iter()
+        .zip(&used)
+        .filter(|(x, u)| !**u && !(x.is_finite() && **x >= lo && **x <= hi && backward_ok(**x)))
+        .map(|(x, _)| *x)
+        .collect();
     out.spurious = left.len();
     // The t error pairs what is left in order, as the hit counts allow: a hit found far off
     // its root is one error (classified missed and spurious besides), a hit too many or too
@@ -168,21 +153,11 @@ pub fn floors(c: &[f64], reference: &[f64]) -> Vec<f64> {
         let m = reference[i..].iter().take_while(|x| **x == t).count();
         // The m-th derivative's coefficients, divided by m! (binomial weights, exact in f64
         // for the degrees solved here).
-        let dm: Vec<f64> = (m..c.len())
-            .map(|k| {
-                c[k] * (0..m)
-                    .map(|j| (k - j) as f64 / (m - j) as f64)
-                    .product::<f64>()
-            })
-            .collect();
+        let dm: Vec<f64> = (m..c.len()).map(|k| c[k] * (0..m).map(|j| (k - j) as f64 / (m - j) as f64).product::<f64>()).collect();
         let mag = crate::numeric::poly::abs_horner(c, t);
         let (pm, _) = horner_d(&dm, t);
-        let f =
-            (f64::EPSILON * mag / pm.abs()).powf(1.0 / m as f64) / t.abs().max(f64::MIN_POSITIVE);
-        out.extend(std::iter::repeat_n(
-            if f.is_nan() { f64::INFINITY } else { f },
-            m,
-        ));
+        let f = (f64::EPSILON * mag / pm.abs()).powf(1.0 / m as f64) / t.abs().max(f64::MIN_POSITIVE);
+        out.extend(std::iter::repeat_n(if f.is_nan() { f64::INFINITY } else { f }, m));
         i += m;
     }
     out
@@ -196,19 +171,13 @@ pub fn floors(c: &[f64], reference: &[f64]) -> Vec<f64> {
 pub fn at_floor(found: &crate::solver::Roots, c: &[f64], reference: &[f64]) -> bool {
     let k = crate::tolerance::SOLVER_FLOOR.value;
     let fl = floors(c, reference);
-    let cands: Vec<(f64, f64, bool)> = found
-        .real
-        .iter()
-        .map(|x| (*x, 0.0, true))
-        .chain(found.complex.iter().map(|z| (z.0, z.1, false)))
-        .collect();
+    let cands: Vec<(f64, f64, bool)> =
+        found.real.iter().map(|x| (*x, 0.0, true)).chain(found.complex.iter().map(|z| (z.0, z.1, false))).collect();
     let mut used = vec![false; cands.len()];
     for (r, f) in reference.iter().zip(&fl) {
         let tol = (k * f + k * f64::EPSILON) * r.abs().max(f64::MIN_POSITIVE);
         let dist = |z: &(f64, f64, bool)| (z.0 - r).hypot(z.1);
-        let best = (0..cands.len())
-            .filter(|i| !used[*i])
-            .min_by(|a, b| dist(&cands[*a]).total_cmp(&dist(&cands[*b])));
+        let best = (0..cands.len()).filter(|i| !used[*i]).min_by(|a, b| dist(&cands[*a]).total_cmp(&dist(&cands[*b])));
         match best {
             Some(i) if dist(&cands[i]) <= tol => used[i] = true,
             _ => return false,
@@ -218,10 +187,7 @@ pub fn at_floor(found: &crate::solver::Roots, c: &[f64], reference: &[f64]) -> b
     // same backward error: |p(x)| (compensated Horner, accurate) ≤ k·ε·Σ|cᵢ||x|ⁱ. That is
     // a complex pair of the reference with an imaginary part below its floor, found as real
     // (b² ≈ 4ac one rounding away from a double root).
-    let backward_ok = |x: f64| {
-        crate::numeric::eft::comp_horner(c, x).abs()
-            <= k * f64::EPSILON * crate::numeric::poly::abs_horner(c, x)
-    };
+    let backward_ok = |x: f64| crate::numeric::eft::comp_horner(c, x).abs() <= k * f64::EPSILON * crate::numeric::poly::abs_horner(c, x);
     cands.iter().zip(&used).all(|(z, u)| *u || !z.2 || backward_ok(z.0))
 }
 
@@ -287,51 +253,18 @@ mod tests {
         // (t − 1)(t − 2) = t² − 3t + 2: cond(1) = (1 + 3 + 2)/(|p′(1)|·1) = 6, cond(2) = (4 + 6 + 2)/(1·2) = 6.
         let c = [2.0, -3.0, 1.0];
         let f = floors(&c, &[1.0, 2.0]);
-        assert!(
-            (f[0] - 6.0 * f64::EPSILON).abs() < 1e-30 && (f[1] - 6.0 * f64::EPSILON).abs() < 1e-30,
-            "{f:?}"
-        );
+        assert!((f[0] - 6.0 * f64::EPSILON).abs() < 1e-30 && (f[1] - 6.0 * f64::EPSILON).abs() < 1e-30, "{f:?}");
         // (t − 1)² = t² − 2t + 1: m = 2, p″/2! = 1, Σ|c| = 4: floor √(4ε).
         let f = floors(&[1.0, -2.0, 1.0], &[1.0, 1.0]);
-        assert!(
-            (f[0] - (4.0 * f64::EPSILON).sqrt()).abs() < 1e-20 && f[0] == f[1],
-            "{f:?}"
-        );
+        assert!((f[0] - (4.0 * f64::EPSILON).sqrt()).abs() < 1e-20 && f[0] == f[1], "{f:?}");
         // A double root found as a complex pair within the floor is at the floor; a far one is not.
-        let pair = Roots {
-            real: vec![],
-            complex: vec![(1.0, 1e-9), (1.0, -1e-9)],
-        };
+        let pair = Roots { real: vec![], complex: vec![(1.0, 1e-9), (1.0, -1e-9)] };
         assert!(at_floor(&pair, &[1.0, -2.0, 1.0], &[1.0, 1.0]));
-        let far = Roots {
-            real: vec![1.0 + 1e-6, 1.0 - 1e-6],
-            complex: vec![],
-        };
+        let far = Roots { real: vec![1.0 + 1e-6, 1.0 - 1e-6], complex: vec![] };
         assert!(!at_floor(&far, &[1.0, -2.0, 1.0], &[1.0, 1.0]));
         // A simple root off by 100 floors is not; a leftover real root is not.
-        assert!(at_floor(
-            &Roots {
-                real: vec![1.0, 2.0],
-                complex: vec![]
-            },
-            &c,
-            &[1.0, 2.0]
-        ));
-        assert!(!at_floor(
-            &Roots {
-                real: vec![1.0 + 600.0 * f64::EPSILON, 2.0],
-                complex: vec![]
-            },
-            &c,
-            &[1.0, 2.0]
-        ));
-        assert!(!at_floor(
-            &Roots {
-                real: vec![1.0, 2.0, 3.0],
-                complex: vec![]
-            },
-            &c,
-            &[1.0, 2.0]
-        ));
+        assert!(at_floor(&Roots { real: vec![1.0, 2.0], complex: vec![] }, &c, &[1.0, 2.0]));
+        assert!(!at_floor(&Roots { real: vec![1.0 + 600.0 * f64::EPSILON, 2.0], complex: vec![] }, &c, &[1.0, 2.0]));
+        assert!(!at_floor(&Roots { real: vec![1.0, 2.0, 3.0], complex: vec![] }, &c, &[1.0, 2.0]));
     }
 }

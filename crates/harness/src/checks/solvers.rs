@@ -3,8 +3,8 @@
 
 use crate::checks::roots::compare;
 use crate::inputs::families::{generate, Problem};
-pub use crate::rows::solver::{SolverRow, COLUMNS};
 use crate::numeric::stats::summarize;
+pub use crate::rows::solver::{SolverRow, COLUMNS};
 use crate::solver::Solver;
 use crate::spec::names::{Named, SolverFamily};
 use std::hint::black_box;
@@ -125,11 +125,7 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
         complex_missed,
         complex_spurious,
         contract,
-        nominal_err_max: if nominal.is_empty() {
-            f64::NAN
-        } else {
-            summarize(&nominal).max
-        },
+        nominal_err_max: if nominal.is_empty() { f64::NAN } else { summarize(&nominal).max },
         pareto: false,
         timing: s.timing_note().unwrap_or("").into(),
     })
@@ -148,7 +144,8 @@ pub fn complex_counts(found: &crate::solver::Roots, n: usize, real: usize) -> (u
             continue;
         }
         used[i] = true;
-        let near = |j: &usize| !used[*j] && (z[*j].0 - z[i].0).hypot(z[*j].1 + z[i].1) <= crate::checks::roots::MATCH * z[i].0.hypot(z[i].1);
+        let near =
+            |j: &usize| !used[*j] && (z[*j].0 - z[i].0).hypot(z[*j].1 + z[i].1) <= crate::checks::roots::MATCH * z[i].0.hypot(z[i].1);
         match (0..z.len()).find(near) {
             Some(j) => used[j] = true,
             None => unpaired += 1,
@@ -192,7 +189,7 @@ pub fn mark_pareto(rows: &mut [SolverRow]) {
 /// the contract and the complex roots missed or invented (each passes at 0), so that a
 /// plugin's broken answers fail the run, not only its row of `solvers.csv`.
 pub fn plugin_rows(ctx: &mut crate::checks::CheckCtx, rows: &[SolverRow]) {
-    use crate::rows::{Input, Label, Metric, MethodId, Oracle, Value};
+    use crate::rows::{Input, Label, MethodId, Metric, Oracle, Value};
     for r in rows.iter().filter(|r| r.solver.starts_with("plugin:")) {
         // Labelled 3.1, as the cluster sweeps of a [solvers] item are: declarable in `expect_fail`.
         let row = |metric, error: usize, value: String| crate::checks::ctx::Measured {
@@ -242,10 +239,7 @@ mod tests {
         if got.len() != want.len() {
             return f64::INFINITY;
         }
-        got.iter()
-            .zip(want)
-            .map(|(g, w)| (g - w).abs() / w.abs().max(f64::MIN_POSITIVE))
-            .fold(0.0, f64::max)
+        got.iter().zip(want).map(|(g, w)| (g - w).abs() / w.abs().max(f64::MIN_POSITIVE)).fold(0.0, f64::max)
     }
 
     /// A solver that counts its solves, in this process or as a batch peer.
@@ -357,18 +351,12 @@ mod tests {
                 assert_eq!(r.real.len() + r.complex.len(), 4, "{fam:?}: {r:?}");
                 let back = expand_roots(&r);
                 let norm = monic.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-                let e = (0..4)
-                    .map(|i| (back[i] - monic[i]).abs())
-                    .fold(0.0, f64::max)
-                    / norm;
+                let e = (0..4).map(|i| (back[i] - monic[i]).abs()).fold(0.0, f64::max) / norm;
                 worst = worst.max(e);
             }
         }
         // Measured worst 1.04e-15 (4.7ε) over these 1600; expanding the roots back in f64 adds a
         // few roundings more, so 16ε.
-        assert!(
-            worst <= 16.0 * f64::EPSILON,
-            "worst backward error {worst:e}"
-        );
+        assert!(worst <= 16.0 * f64::EPSILON, "worst backward error {worst:e}");
     }
 }

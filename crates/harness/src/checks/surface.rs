@@ -6,7 +6,7 @@ use crate::checks::ctx::CheckCtx;
 use crate::intersect::{intersect, IntersectError, Method, Ray, Target};
 use crate::rows::embree::EmbreeRow;
 use crate::rows::image::Image;
-use crate::rows::{Subject, Timing};
+use crate::rows::Timing;
 use crate::spec::{Case, CaseSurface};
 use nalgebra::Vector3;
 
@@ -79,19 +79,9 @@ fn images(case: &Case, s: &CaseSurface, select: &crate::checks::ctx::Select) -> 
         .filter(|x| select.keeps(x))
         .filter(|x| {
             // Only methods that act on this surface: ask each on a trivial ray.
-            let probe = Ray {
-                origin: Vector3::new(0.0, 0.0, 1e3),
-                dir: -Vector3::z(),
-                t_min: 0.0,
-                t_max: f64::INFINITY,
-            };
+            let probe = Ray { origin: Vector3::new(0.0, 0.0, 1e3), dir: -Vector3::z(), t_min: 0.0, t_max: f64::INFINITY };
             !matches!(intersect(Target::of(m), &probe, x), Err(IntersectError::NotApplicable { .. }))
         })
         .collect();
     crate::checks::images::render(&case.name, &s.name.to_string(), m, spec, &methods)
-}
-
-/// The subject of a surface's rows.
-pub fn subject(s: &CaseSurface) -> Subject {
-    Subject::Surface(s.name.clone())
 }

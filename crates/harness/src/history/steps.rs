@@ -97,11 +97,7 @@ pub fn detect(values: &[f64], d: Detector) -> Vec<Step> {
         // A level held for fewer than `min_runs` runs on either side is a spike.
         let held = w[1] - w[0] >= d.min_runs && w[2] - w[1] >= d.min_runs;
         if held && (b - a).abs() >= d.min_factor.log10() {
-            steps.push(Step {
-                at: idx[w[1]],
-                before: 10f64.powf(a),
-                after: 10f64.powf(b),
-            });
+            steps.push(Step { at: idx[w[1]], before: 10f64.powf(a), after: 10f64.powf(b) });
         }
     }
     steps

@@ -1,48 +1,11 @@
 //! The SQLite store: open (and migrate), record a run in one transaction, list and read.
 
 use super::schema::{MIGRATIONS, VERSION};
+use super::series::{RunInfo, Series, SeriesKind};
 use crate::analysis::Analysis;
 use crate::rows::Results;
 use rusqlite::{params, Connection, OptionalExtension};
 use std::path::Path;
-
-/// One recorded run.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RunInfo {
-    pub id: i64,
-    pub commit: String,
-    pub branch: String,
-    pub date: String,
-    pub host: String,
-    pub seed: u64,
-    pub threads: usize,
-    pub run_seconds: f64,
-    pub version: String,
-    pub shard: Option<String>,
-    pub checks: usize,
-    pub failed: usize,
-    /// Failing groups not declared (plus declared ones that passed).
-    pub unexpected: usize,
-    pub exit_code: i32,
-}
-
-/// What a series measures.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SeriesKind {
-    /// A summary row's max error, keyed `case | formula | method | oracle | metric`.
-    Error,
-    /// A timing row's median ns, keyed `case | formula | surface | method | family`.
-    Time,
-}
-
-/// One quantity across the runs that have it, oldest first.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Series {
-    pub kind: SeriesKind,
-    pub key: String,
-    /// (run id, commit, value); for errors also the failing-row count.
-    pub points: Vec<(i64, String, f64, usize)>,
-}
 
 /// The history database.
 pub struct Store {
@@ -66,7 +29,10 @@ impl Store {
             .query_row("PRAGMA user_version", [], |r| r.get(0))
             .map_err(|e| format!("{}: not a surfbench history database ({e})", path.display()))?;
         if version > VERSION {
-            return Err(format!("{}: schema version {version} is newer than this surfbench's {VERSION}; use a newer surfbench", path.display()));
+            return Err(format!(
+                "{}: schema version {version} is newer than this surfbench's {VERSION}; use a newer surfbench",
+                path.display()
+            ));
         }
         let tx = conn.transaction().map_err(&err)?;
         for (i, m) in MIGRATIONS.iter().enumerate().skip(version as usize) {
@@ -101,7 +67,12 @@ impl Store {
 
     /// Record one run, then call `then` (which sees the new run) before the transaction
     /// commits: an error from `then`, or a kill before it returns, records nothing.
-    pub fn record_then<T>(&mut self, r: &Results, a: &Analysis, then: impl FnOnce(&Store) -> Result<T, String>) -> Result<(i64, T), String> {
+    pub fn record_then<T>(
+        &mut self,
+        r: &Results,
+        a: &Analysis,
+        then: impl FnOnce(&Store) -> Result<T, String>,
+    ) -> Result<(i64, T), String> {
         let e = |e: rusqlite::Error| format!("recording the run: {e}");
         self.conn.execute_batch("BEGIN IMMEDIATE").map_err(e)?;
         let id = match self.insert(r, a).and_then(|id| then(self).map(|t| (id, t))) {
@@ -203,7 +174,8 @@ impl Store {
         })
     }
 
-    const COLUMNS: &'static str = "id, commit_id, branch, date, host, seed, threads, run_seconds, version, shard, checks, failed, unexpected, exit_code";
+    const COLUMNS: &'static str =
+        "id, commit_id, branch, date, host, seed, threads, run_seconds, version, shard, checks, failed, unexpected, exit_code";
 
     /// Every run, newest first.
     pub fn list(&self) -> Result<Vec<RunInfo>, String> {
@@ -260,11 +232,7 @@ impl Store {
             }
             match out.last_mut() {
                 Some(s) if s.key == key => s.points.push((run, commit, v, fail)),
-                _ => out.push(Series {
-                    kind,
-                    key,
-                    points: vec![(run, commit, v, fail)],
-                }),
+                _ => out.push(Series { kind, key, points: vec![(run, commit, v, fail)] }),
             }
         }
         Ok(out)

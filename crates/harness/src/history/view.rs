@@ -1,8 +1,12 @@
 //! What the report shows of the history: the last runs, sparklines of the headline
 //! figures, and the step changes found in every series.
 
-use super::steps::{detect, Detector, Step};
-use super::{RunInfo, SeriesKind, Store};
+use super::steps::Step;
+#[cfg(feature = "history")]
+use super::steps::{detect, Detector};
+#[cfg(feature = "history")]
+use super::Store;
+use super::{RunInfo, SeriesKind};
 
 /// A step found in one series.
 #[derive(Debug, Clone, PartialEq)]
@@ -36,6 +40,7 @@ pub struct View {
 pub const WINDOW: usize = 200;
 
 /// Every step in the series matching `filter`, newest first.
+#[cfg(feature = "history")]
 pub fn steps(store: &Store, filter: Option<&glob::Pattern>) -> Result<Vec<Found>, String> {
     let mut found = vec![];
     for kind in [SeriesKind::Error, SeriesKind::Time] {
@@ -48,13 +53,7 @@ pub fn steps(store: &Store, filter: Option<&glob::Pattern>) -> Result<Vec<Found>
             let values: Vec<f64> = pts.iter().map(|p| p.2).collect();
             for step in detect(&values, d) {
                 let (run, commit) = (pts[step.at].0, pts[step.at].1.clone());
-                found.push(Found {
-                    kind,
-                    key: s.key.clone(),
-                    step,
-                    run,
-                    commit,
-                });
+                found.push(Found { kind, key: s.key.clone(), step, run, commit });
             }
         }
     }
@@ -63,13 +62,10 @@ pub fn steps(store: &Store, filter: Option<&glob::Pattern>) -> Result<Vec<Found>
 }
 
 /// The view of the last `last` runs.
+#[cfg(feature = "history")]
 pub fn view(store: &Store, last: usize) -> Result<View, String> {
     let all = store.list()?;
-    Ok(View {
-        total_runs: all.len(),
-        runs: all.into_iter().take(last).collect(),
-        steps: steps(store, None)?,
-    })
+    Ok(View { total_runs: all.len(), runs: all.into_iter().take(last).collect(), steps: steps(store, None)? })
 }
 
 /// A sparkline of values (oldest first): ▁▂▃▄▅▆▇█, scaled to their range.

@@ -21,11 +21,7 @@ const LINE_TRIES: usize = 32;
 
 fn unit(rng: &mut impl Rng) -> Vector3<f64> {
     loop {
-        let v = Vector3::new(
-            rng.gen_range(-1.0..1.0),
-            rng.gen_range(-1.0..1.0),
-            rng.gen_range(-1.0..1.0),
-        );
+        let v = Vector3::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0));
         let n = v.norm();
         if n > 0.1 && n <= 1.0 {
             return v / n;
@@ -34,12 +30,7 @@ fn unit(rng: &mut impl Rng) -> Vector3<f64> {
 }
 
 fn ray(origin: Vector3<f64>, dir: Vector3<f64>) -> Ray {
-    Ray {
-        origin,
-        dir,
-        t_min: 0.0,
-        t_max: f64::INFINITY,
-    }
+    Ray { origin, dir, t_min: 0.0, t_max: f64::INFINITY }
 }
 
 /// The real roots of F along `ray` in its range: certified for a polynomial F, else the
@@ -48,8 +39,7 @@ fn line_roots(m: &Model, imp: &Implicit, r: &Ray) -> Vec<f64> {
     match crate::intersect::reference_roots(imp, r) {
         Ok(Some(t)) => t,
         Ok(None) => {
-            let far = (Vector3::from(m.bound.0) - r.origin).norm() / r.dir.norm()
-                + 2.0 * m.bound.1 / r.dir.norm();
+            let far = (Vector3::from(m.bound.0) - r.origin).norm() / r.dir.norm() + 2.0 * m.bound.1 / r.dir.norm();
             crate::intersect::dense_scan(imp, r, far.min(r.t_max), 4096)
         }
         Err(_) => vec![],
@@ -131,11 +121,7 @@ pub fn class_ray(class: RayClass, m: &Model, rng: &mut impl Rng, range: (f64, f6
     let c = Vector3::from(m.bound.0);
     let rad = m.bound.1;
     let l = m.scale;
-    let ranged = |r: Ray| Ray {
-        t_min: range.0,
-        t_max: range.1,
-        ..r
-    };
+    let ranged = |r: Ray| Ray { t_min: range.0, t_max: range.1, ..r };
     match class {
         RayClass::Outside => {
             let (o, d) = random_ray(rng, rad);
@@ -159,8 +145,7 @@ pub fn class_ray(class: RayClass, m: &Model, rng: &mut impl Rng, range: (f64, f6
                     let sign = if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
                     let mut e = Vector3::zeros();
                     e[axis] = sign;
-                    let mut dir =
-                        Vector3::from_fn(|_, _| if rng.gen_bool(0.5) { 0.0 } else { -0.0 });
+                    let mut dir = Vector3::from_fn(|_, _| if rng.gen_bool(0.5) { 0.0 } else { -0.0 });
                     dir[axis] = sign * 10f64.powi(rng.gen_range(-8..=8));
                     ray(p - e * (3.0 * rad), dir)
                 }
@@ -219,11 +204,7 @@ pub fn class_ray(class: RayClass, m: &Model, rng: &mut impl Rng, range: (f64, f6
                 (_, 1) => t[i - 1],
                 _ => t[i - 1] + step(rng),
             };
-            Some(Ray {
-                t_min: t_min.min(t_max),
-                t_max,
-                ..line
-            })
+            Some(Ray { t_min: t_min.min(t_max), t_max, ..line })
         }
         RayClass::Tangent => {
             let (p, d) = match (&m.implicit, rng.gen_range(0..2)) {
@@ -246,18 +227,9 @@ fn torus_tangent(major: f64, minor: f64, rng: &mut impl Rng) -> (Vector3<f64>, V
     let (s, c) = phi.sin_cos();
     let along = Vector3::new(-s, c, 0.0);
     match rng.gen_range(0..4) {
-        0 => (
-            Vector3::new((major + minor) * c, (major + minor) * s, 0.0),
-            Vector3::z(),
-        ),
-        1 => (
-            Vector3::new((major + minor) * c, (major + minor) * s, 0.0),
-            along,
-        ),
-        2 => (
-            Vector3::new((major - minor) * c, (major - minor) * s, 0.0),
-            along,
-        ),
+        0 => (Vector3::new((major + minor) * c, (major + minor) * s, 0.0), Vector3::z()),
+        1 => (Vector3::new((major + minor) * c, (major + minor) * s, 0.0), along),
+        2 => (Vector3::new((major - minor) * c, (major - minor) * s, 0.0), along),
         _ => (Vector3::new(major * c, major * s, minor), along),
     }
 }
@@ -270,56 +242,35 @@ mod tests {
 
     fn model(text: &str) -> Model {
         let case = format!("name='c'\n[[surface]]\nname='s'\n{text}\n");
-        crate::spec::parse(&case, std::path::Path::new("c.toml"))
-            .unwrap()
-            .surfaces[0]
-            .model
-            .clone()
+        crate::spec::parse(&case, std::path::Path::new("c.toml")).unwrap().surfaces[0].model.clone()
     }
 
     #[test]
     fn every_class_draws_rays_of_its_kind() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-        for text in [
-            "kind='sphere'\nradius=1.0",
-            "kind='torus'\nmajor=1.0\nminor=0.25",
-            "kind='ellipsoid'\naxes=[2.0, 1.0, 0.5]",
-        ] {
+        for text in ["kind='sphere'\nradius=1.0", "kind='torus'\nmajor=1.0\nminor=0.25", "kind='ellipsoid'\naxes=[2.0, 1.0, 0.5]"] {
             let m = model(text);
             let imp = m.implicit.as_ref().unwrap();
             for &class in RayClass::ALL {
                 for _ in 0..20 {
                     let r = class_ray(class, &m, &mut rng, (0.0, f64::INFINITY)).expect("drawn");
-                    assert!(
-                        Ray::new(r.origin, r.dir, r.t_min, r.t_max).is_ok(),
-                        "{class:?}: {r:?}"
-                    );
+                    assert!(Ray::new(r.origin, r.dir, r.t_min, r.t_max).is_ok(), "{class:?}: {r:?}");
                     match class {
                         RayClass::Inside => assert!(imp.value(&r.origin) < 0.0, "{text}: {r:?}"),
                         RayClass::Near => {
                             let g = imp.grad_analytic(&r.origin).norm();
-                            assert!(
-                                imp.value(&r.origin).abs() / g <= 0.2 * m.scale,
-                                "{text}: {r:?}"
-                            );
+                            assert!(imp.value(&r.origin).abs() / g <= 0.2 * m.scale, "{text}: {r:?}");
                         }
-                        RayClass::Segment => assert!(
-                            r.t_min > 0.0 && r.t_max.is_finite() && r.t_min <= r.t_max,
-                            "{r:?}"
-                        ),
+                        RayClass::Segment => assert!(r.t_min > 0.0 && r.t_max.is_finite() && r.t_min <= r.t_max, "{r:?}"),
                         RayClass::Tangent => {
                             // The ray passes within rounding of the surface, and is tangent there.
                             let p = r.at(3.0 * m.bound.1);
                             let g = imp.grad_analytic(&p);
                             assert!(imp.value(&p).abs() / g.norm() < 1e-12, "{text}: {r:?}");
-                            assert!(
-                                g.normalize().dot(&r.dir.normalize()).abs() < 1e-12,
-                                "{text}: {r:?}"
-                            );
+                            assert!(g.normalize().dot(&r.dir.normalize()).abs() < 1e-12, "{text}: {r:?}");
                         }
                         RayClass::Outside | RayClass::Scaled => assert!(
-                            (r.origin - Vector3::from(m.bound.0)).norm() > m.bound.1
-                                || r.dir.iter().filter(|x| **x == 0.0).count() == 2
+                            (r.origin - Vector3::from(m.bound.0)).norm() > m.bound.1 || r.dir.iter().filter(|x| **x == 0.0).count() == 2
                         ),
                     }
                 }

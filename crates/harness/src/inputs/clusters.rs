@@ -45,11 +45,7 @@ pub fn polynomials(sweep: ClusterSweep, k: i32, seed: u64) -> Vec<Problem> {
             let c = from_roots(&nom);
             let exact = Poly1::new(c.iter().map(|x| BigRational::from_f64(*x)).collect());
             let r = real_roots(&exact, f64::NEG_INFINITY, f64::INFINITY).ok()?;
-            Some(Problem {
-                coeffs: c,
-                reference: expanded(&r),
-                nominal: Some(nom),
-            })
+            Some(Problem { coeffs: c, reference: expanded(&r), nominal: Some(nom) })
         })
         .collect()
 }

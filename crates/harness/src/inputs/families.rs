@@ -1,10 +1,10 @@
 //! Seeded input families for the root-solver comparison (§3.1): every solver sees the same
 //! polynomials, and every polynomial carries its certified reference roots.
 
-use crate::numeric::certified::{expanded, real_roots};
 use crate::geom::implicit::Implicit;
-use crate::numeric::poly::Poly1;
 use crate::inputs::seed::rng_for;
+use crate::numeric::certified::{expanded, real_roots};
+use crate::numeric::poly::Poly1;
 use crate::spec::names::{Named, SolverFamily};
 use nalgebra::Vector3;
 use num_rational::BigRational;
@@ -27,11 +27,7 @@ fn certify(coeffs: Vec<f64>, nominal: Option<Vec<f64>>) -> Option<Problem> {
     use crate::numeric::poly::Coeff;
     let exact = Poly1::new(coeffs.iter().map(|c| BigRational::from_f64(*c)).collect());
     let r = real_roots(&exact, f64::NEG_INFINITY, f64::INFINITY).ok()?;
-    Some(Problem {
-        coeffs,
-        reference: expanded(&r),
-        nominal,
-    })
+    Some(Problem { coeffs, reference: expanded(&r), nominal })
 }
 
 /// `n` problems of `family`, reproducible from `seed`.
@@ -50,26 +46,14 @@ pub fn generate(family: SolverFamily, n: usize, seed: u64) -> Vec<Problem> {
             }
             SolverFamily::RandomCoeffs => certify((0..5).map(|_| rng.gen_range(-1.0..1.0)).collect(), None),
             SolverFamily::TorusRays => {
-                let t = Implicit::Torus {
-                    major: 1.0,
-                    minor: 0.25,
-                };
+                let t = Implicit::Torus { major: 1.0, minor: 0.25 };
                 let (o, d) = crate::inputs::rays::random_ray(&mut rng, 1.25);
-                certify(
-                    t.line_poly_rounded(o.into(), d.into()).expect("polynomial"),
-                    None,
-                )
+                certify(t.line_poly_rounded(o.into(), d.into()).expect("polynomial"), None)
             }
             SolverFamily::SphereRays => {
-                let s = Implicit::Sphere {
-                    center: [0.0; 3],
-                    r: 1.0,
-                };
+                let s = Implicit::Sphere { center: [0.0; 3], r: 1.0 };
                 let (o, d) = crate::inputs::rays::random_ray(&mut rng, 1.0);
-                certify(
-                    s.line_poly_rounded(o.into(), d.into()).expect("polynomial"),
-                    None,
-                )
+                certify(s.line_poly_rounded(o.into(), d.into()).expect("polynomial"), None)
             }
             SolverFamily::CubicRealRoots => {
                 let r: Vec<f64> = (0..3).map(|_| rng.gen_range(-1.0..1.0)).collect();
@@ -81,9 +65,7 @@ pub fn generate(family: SolverFamily, n: usize, seed: u64) -> Vec<Problem> {
                 // Rays at xyz − 1 = 0 (exercise 5) from around (1, 1, 1).
                 let (o, d) = crate::inputs::rays::random_ray(&mut rng, 1.0);
                 let o = o + Vector3::new(1.0, 1.0, 1.0);
-                let exact = Implicit::CubicXyz
-                    .line_poly_exact(o.into(), d.into())
-                    .expect("polynomial");
+                let exact = Implicit::CubicXyz.line_poly_exact(o.into(), d.into()).expect("polynomial");
                 if exact.degree() != 3 {
                     continue;
                 }
@@ -94,35 +76,20 @@ pub fn generate(family: SolverFamily, n: usize, seed: u64) -> Vec<Problem> {
                 let k = rng.gen_range(1..=12);
                 let delta = 10f64.powi(-k);
                 let r = match rng.gen_range(0..4) {
-                    0 => vec![
-                        base,
-                        base,
-                        rng.gen_range(-1.0..1.0),
-                        rng.gen_range(-1.0..1.0),
-                    ],
+                    0 => vec![base, base, rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0)],
                     1 => vec![base, base, base, rng.gen_range(-1.0..1.0)],
                     2 => vec![base; 4],
-                    _ => vec![
-                        base,
-                        base + delta,
-                        rng.gen_range(-1.0..1.0),
-                        rng.gen_range(-1.0..1.0),
-                    ],
+                    _ => vec![base, base + delta, rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0)],
                 };
                 let mut s = r.clone();
                 s.sort_by(f64::total_cmp);
                 certify(from_roots(&r), Some(s))
             }
             SolverFamily::Wilkinson10 | SolverFamily::Wilkinson20 => {
-                let n = if family == SolverFamily::Wilkinson10 {
-                    10
-                } else {
-                    20
-                };
+                let n = if family == SolverFamily::Wilkinson10 { 10 } else { 20 };
                 // Scaled by 2^j (exact) and mirrored at random: the same conditioning at
                 // every scale and sign.
-                let s =
-                    2f64.powi(rng.gen_range(-8..=8)) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
+                let s = 2f64.powi(rng.gen_range(-8..=8)) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
                 let r: Vec<f64> = (1..=n).map(|k| k as f64 * s).collect();
                 let mut sorted = r.clone();
                 sorted.sort_by(f64::total_cmp);
@@ -148,10 +115,7 @@ pub fn generate(family: SolverFamily, n: usize, seed: u64) -> Vec<Problem> {
                         ks.push(k);
                     }
                 }
-                let r: Vec<f64> = ks
-                    .iter()
-                    .map(|k| 10f64.powi(*k) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 })
-                    .collect();
+                let r: Vec<f64> = ks.iter().map(|k| 10f64.powi(*k) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 }).collect();
                 certify(from_roots(&r), None)
             }
             SolverFamily::Repeated => {
@@ -163,9 +127,7 @@ pub fn generate(family: SolverFamily, n: usize, seed: u64) -> Vec<Problem> {
                     }
                 };
                 let (m, k) = (rng.gen_range(2..=4), rng.gen_range(1..=3));
-                let r: Vec<f64> = std::iter::repeat_n(a, m)
-                    .chain(std::iter::repeat_n(b, k))
-                    .collect();
+                let r: Vec<f64> = std::iter::repeat_n(a, m).chain(std::iter::repeat_n(b, k)).collect();
                 let mut sorted = r.clone();
                 sorted.sort_by(f64::total_cmp);
                 certify(from_roots(&r), Some(sorted))
@@ -174,10 +136,7 @@ pub fn generate(family: SolverFamily, n: usize, seed: u64) -> Vec<Problem> {
                 // a (t − r₁)(t − r₂), r = 1 + δ, δ ~ 1e-8, a ~ 1e8 (Kahan's 94906265.625 t² −
                 // 189812534 t + 94906268.375 is one such): b² − 4ac cancels to ~1e-16 of b².
                 let a = (rng.gen_range(1e7..1e8f64) * 8.0).round() / 8.0;
-                let (r1, r2) = (
-                    1.0 + rng.gen_range(-1e-8..1e-8),
-                    1.0 + rng.gen_range(-1e-8..1e-8),
-                );
+                let (r1, r2) = (1.0 + rng.gen_range(-1e-8..1e-8), 1.0 + rng.gen_range(-1e-8..1e-8));
                 certify(vec![a * r1 * r2, -a * (r1 + r2), a], None)
             }
         };
@@ -207,5 +166,4 @@ mod tests {
             }
         }
     }
-
 }

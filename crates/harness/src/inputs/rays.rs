@@ -15,11 +15,7 @@ use rand::Rng;
 pub fn random_ray(rng: &mut impl Rng, rad: f64) -> (Vector3<f64>, Vector3<f64>) {
     let dir_on_sphere = |rng: &mut dyn rand::RngCore| -> Vector3<f64> {
         loop {
-            let v = Vector3::new(
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-            );
+            let v = Vector3::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0));
             let n = v.norm();
             if n > 0.1 && n <= 1.0 {
                 return v / n;
@@ -39,12 +35,7 @@ pub fn frame() -> (Vector3<f64>, Vector3<f64>) {
 }
 
 fn ray(origin: Vector3<f64>, dir: Vector3<f64>) -> Ray {
-    Ray {
-        origin,
-        dir,
-        t_min: 0.0,
-        t_max: f64::INFINITY,
-    }
+    Ray { origin, dir, t_min: 0.0, t_max: f64::INFINITY }
 }
 
 /// The rays of a ray sweep about the bounding sphere (c, R) of `m`, tagged. The grazing
@@ -163,10 +154,7 @@ pub fn vary_rays(m: &Model, v: &Vary) -> Vec<(Ray, SweepTag)> {
     }
     out.into_iter()
         .map(|(r, rk)| {
-            let tag = SweepTag {
-                sweep: Sweep::Vary(v.kind, r),
-                at: SweepAt::K(v.k),
-            };
+            let tag = SweepTag { sweep: Sweep::Vary(v.kind, r), at: SweepAt::K(v.k) };
             (rk, tag)
         })
         .collect()

@@ -112,10 +112,7 @@ pub fn samples_counted(model: &Model, n: usize, rng: &mut ChaCha8Rng, bbox: &Sta
         while out.len() < n {
             let s = rng.gen_range(s0 + ms..s1 - ms);
             let t = rng.gen_range(t0 + mt..t1 - mt);
-            out.push(Sample {
-                p: par.point(s, t),
-                st: Some([s, t]),
-            });
+            out.push(Sample { p: par.point(s, t), st: Some([s, t]) });
         }
         return (out, dropped);
     }

@@ -20,10 +20,5 @@ pub fn fnv1a(parts: &[&[u8]]) -> u64 {
 
 /// The RNG for one (seed, case, surface).
 pub fn rng_for(seed: u64, case: &str, surface: &str) -> ChaCha8Rng {
-    ChaCha8Rng::seed_from_u64(fnv1a(&[
-        &seed.to_le_bytes(),
-        case.as_bytes(),
-        surface.as_bytes(),
-    ]))
+    ChaCha8Rng::seed_from_u64(fnv1a(&[&seed.to_le_bytes(), case.as_bytes(), surface.as_bytes()]))
 }
-

@@ -70,11 +70,23 @@ impl Loaded {
     }
 
     /// `surfbench_intersect`; Err(count) when it returned −1 or more than `max` hits.
-    pub fn intersect(&self, kind: i32, params: &[f64], o: [f64; 3], d: [f64; 3], t_min: f64, t_max: f64, max: usize) -> Option<Result<Vec<f64>, i32>> {
+    /// The arguments are the C function's (plugins/surfbench_plugin.h).
+    #[allow(clippy::too_many_arguments)]
+    pub fn intersect(
+        &self,
+        kind: i32,
+        params: &[f64],
+        o: [f64; 3],
+        d: [f64; 3],
+        t_min: f64,
+        t_max: f64,
+        max: usize,
+    ) -> Option<Result<Vec<f64>, i32>> {
         let f = self.intersect?;
         let mut t = vec![f64::NAN; max];
         // SAFETY: params holds the kind's parameters, t has max_hits entries.
-        let k = super::fpenv::guarded(|| unsafe { f(kind, params.as_ptr(), o.as_ptr(), d.as_ptr(), t_min, t_max, t.as_mut_ptr(), max as i32) });
+        let k =
+            super::fpenv::guarded(|| unsafe { f(kind, params.as_ptr(), o.as_ptr(), d.as_ptr(), t_min, t_max, t.as_mut_ptr(), max as i32) });
         if k < 0 || k as usize > max {
             return Some(Err(k));
         }
@@ -144,7 +156,9 @@ pub fn probe_intersect(l: &Loaded, kind: i32) -> Option<ProbeCall> {
     let mut t = vec![f64::NAN; PROBE_MAX_HITS];
     let (o, d) = ([0.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
     // SAFETY: params holds the kind's parameters, t has max_hits entries.
-    let count = super::fpenv::guarded(|| unsafe { f(kind, s.params().as_ptr(), o.as_ptr(), d.as_ptr(), 0.0, f64::INFINITY, t.as_mut_ptr(), PROBE_MAX_HITS as i32) });
+    let count = super::fpenv::guarded(|| unsafe {
+        f(kind, s.params().as_ptr(), o.as_ptr(), d.as_ptr(), 0.0, f64::INFINITY, t.as_mut_ptr(), PROBE_MAX_HITS as i32)
+    });
     let k = (count.max(0) as usize).min(PROBE_MAX_HITS);
     Some(ProbeCall { count, values: t[..k].iter().map(|x| (x.to_bits(), 0)).collect() })
 }
@@ -167,8 +181,12 @@ pub fn judge_intersect(kind: i32, c: &ProbeCall) -> Result<bool, String> {
     let t: Vec<f64> = c.values.iter().map(|(b, _)| f64::from_bits(*b)).collect();
     match c.count {
         -1 => Ok(false),
-        k if k < -1 || k as usize > PROBE_MAX_HITS => Err(format!("returned {k} hits for kind {kind} (accepted: -1, or 0 to max_hits = {PROBE_MAX_HITS})")),
-        _ if t.iter().any(|x| !(*x >= 0.0 && x.is_finite())) => Err(format!("returned the hits {t:?} for kind {kind} on a ray with t_min = 0, t_max = inf (accepted: finite t in [t_min, t_max])")),
+        k if k < -1 || k as usize > PROBE_MAX_HITS => {
+            Err(format!("returned {k} hits for kind {kind} (accepted: -1, or 0 to max_hits = {PROBE_MAX_HITS})"))
+        }
+        _ if t.iter().any(|x| !(*x >= 0.0 && x.is_finite())) => Err(format!(
+            "returned the hits {t:?} for kind {kind} on a ray with t_min = 0, t_max = inf (accepted: finite t in [t_min, t_max])"
+        )),
         _ if t.windows(2).any(|w| w[0] > w[1]) => Err(format!("returned the hits {t:?} for kind {kind}, not ascending")),
         _ => Ok(true),
     }
@@ -208,14 +226,7 @@ pub fn probe_load(path: &Path) -> Result<Exports, String> {
 fn exports_of(l: &Loaded) -> Exports {
     // SAFETY: the ABI function takes nothing and returns an int.
     let abi = super::fpenv::guarded(|| unsafe { (l.abi)() });
-    Exports {
-        abi,
-        solve: l.solve.is_some(),
-        intersect: l.intersect.is_some(),
-        degrees: vec![],
-        kinds: vec![],
-        crashed: vec![],
-    }
+    Exports { abi, solve: l.solve.is_some(), intersect: l.intersect.is_some(), degrees: vec![], kinds: vec![], crashed: vec![] }
 }
 
 fn load<'a>(cell: &'a OnceLock<Result<Loaded, String>>, lib: &Path) -> Result<&'a Loaded, String> {

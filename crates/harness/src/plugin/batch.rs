@@ -95,15 +95,7 @@ impl Solver for BatchPeer {
         let mut answers = match self.run(&ok) {
             Ok(a) => a.into_iter(),
             Err(why) => {
-                return polys
-                    .iter()
-                    .map(|_| {
-                        Err(SolveError::NoConvergence {
-                            solver: self.name.into(),
-                            why: why.clone(),
-                        })
-                    })
-                    .collect()
+                return polys.iter().map(|_| Err(SolveError::NoConvergence { solver: self.name.into(), why: why.clone() })).collect()
             }
         };
         trimmed.into_iter().map(|r| r.and_then(|_| answers.next().unwrap_or(Err(SolveError::Zero)))).collect()

@@ -49,23 +49,14 @@ impl Finished {
     /// exit before answering (`exit()` called in plugin code).
     pub fn failure(&self, who: &str) -> Option<String> {
         if let Some(sig) = self.status.signal() {
-            return Some(format!(
-                "{who} died of {} (a crash in plugin code)",
-                super::signal_name(sig)
-            ));
+            return Some(format!("{who} died of {} (a crash in plugin code)", super::signal_name(sig)));
         }
         if !self.status.success() {
-            let last = String::from_utf8_lossy(&self.stderr.head)
-                .lines()
-                .last()
-                .unwrap_or("")
-                .to_string();
+            let last = String::from_utf8_lossy(&self.stderr.head).lines().last().unwrap_or("").to_string();
             return Some(format!("{who} exited with {}: {last}", self.status));
         }
         if self.wire.is_empty() {
-            return Some(format!(
-                "{who} exited with status 0 before it answered (exit() called in plugin code?)"
-            ));
+            return Some(format!("{who} exited with status 0 before it answered (exit() called in plugin code?)"));
         }
         None
     }
@@ -94,21 +85,13 @@ pub fn run(exe: &Path, args: &[&std::ffi::OsStr], timeout: Duration) -> Result<F
     let mut fds = [0i32; 2];
     // SAFETY: pipe2 fills two descriptors, both close-on-exec.
     if unsafe { libc::pipe2(fds.as_mut_ptr(), libc::O_CLOEXEC) } != 0 {
-        return Err(format!(
-            "cannot make a pipe: {}",
-            std::io::Error::last_os_error()
-        ));
+        return Err(format!("cannot make a pipe: {}", std::io::Error::last_os_error()));
     }
     // SAFETY: both descriptors are fresh and owned here.
-    let (read_end, write_end) =
-        unsafe { (OwnedFd::from_raw_fd(fds[0]), OwnedFd::from_raw_fd(fds[1])) };
+    let (read_end, write_end) = unsafe { (OwnedFd::from_raw_fd(fds[0]), OwnedFd::from_raw_fd(fds[1])) };
     let w = fds[1];
     let mut cmd = Command::new(exe);
-    cmd.args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .process_group(0);
+    cmd.args(args).stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped()).process_group(0);
     // SAFETY: between fork and exec only dup2, which is async-signal-safe; the new
     // descriptor 3 is not close-on-exec.
     unsafe {
@@ -119,9 +102,7 @@ pub fn run(exe: &Path, args: &[&std::ffi::OsStr], timeout: Duration) -> Result<F
             Ok(())
         });
     }
-    let mut child = cmd
-        .spawn()
-        .map_err(|e| format!("cannot start {}: {e}", exe.display()))?;
+    let mut child = cmd.spawn().map_err(|e| format!("cannot start {}: {e}", exe.display()))?;
     drop(write_end);
     let wire = drain(std::fs::File::from(read_end), usize::MAX);
     let out = drain(child.stdout.take().ok_or("no stdout")?, KEEP);
@@ -136,10 +117,7 @@ pub fn run(exe: &Path, args: &[&std::ffi::OsStr], timeout: Duration) -> Result<F
             // SAFETY: a signal to the child's own process group.
             unsafe { libc::kill(-pid, libc::SIGKILL) };
             let _ = child.wait();
-            return Err(format!(
-                "did not finish within the plugin timeout of {} s and was killed",
-                timeout.as_secs_f64()
-            ));
+            return Err(format!("did not finish within the plugin timeout of {} s and was killed", timeout.as_secs_f64()));
         }
         std::thread::sleep(Duration::from_millis(2));
     };

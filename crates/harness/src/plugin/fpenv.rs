@@ -48,8 +48,7 @@ impl FpEnv {
         let (a, b) = (before.mxcsr & MXCSR_CONTROL, self.mxcsr & MXCSR_CONTROL);
         let mut what = vec![];
         if (a ^ b) & 0x6000 != 0 {
-            let mode =
-                ["to nearest", "toward −∞", "toward +∞", "toward zero"][((b >> 13) & 3) as usize];
+            let mode = ["to nearest", "toward −∞", "toward +∞", "toward zero"][((b >> 13) & 3) as usize];
             what.push(format!("the rounding mode ({mode})"));
         }
         if (a ^ b) & 0x8000 != 0 {
@@ -62,12 +61,16 @@ impl FpEnv {
             what.push("the exception masks".to_string());
         }
         if before.x87 != self.x87 {
-            what.push(format!(
-                "the x87 control word ({:#06x} → {:#06x})",
-                before.x87, self.x87
-            ));
+            what.push(format!("the x87 control word ({:#06x} → {:#06x})", before.x87, self.x87));
         }
-        (!what.is_empty()).then(|| format!("changed the floating-point environment: {} (MXCSR {:#010x} → {:#010x}); surfbench restored it", what.join(", "), before.mxcsr, self.mxcsr))
+        (!what.is_empty()).then(|| {
+            format!(
+                "changed the floating-point environment: {} (MXCSR {:#010x} → {:#010x}); surfbench restored it",
+                what.join(", "),
+                before.mxcsr,
+                self.mxcsr
+            )
+        })
     }
 }
 
@@ -94,24 +97,16 @@ mod tests {
         let before = FpEnv::save();
         super::super::take_violations();
         // (Arithmetic inside the closure would prove nothing: LLVM assumes the default
-        // environment and may move it across the asm. The C plugins of tests/plugins.rs
+        // environment and may move it across the asm. The C plugins of tests/all/plugins.rs
         // change it for real.)
         guarded(|| {
-            let up = FpEnv {
-                mxcsr: (before.mxcsr & !0x6000) | 0x4000 | 0x8040,
-                x87: before.x87,
-            };
+            let up = FpEnv { mxcsr: (before.mxcsr & !0x6000) | 0x4000 | 0x8040, x87: before.x87 };
             up.restore();
             assert_ne!(FpEnv::save(), before);
         });
         let v = super::super::take_violations();
         assert_eq!(v.len(), 1, "{v:?}");
-        assert!(
-            v[0].contains("toward +∞")
-                && v[0].contains("flush-to-zero")
-                && v[0].contains("denormals-are-zero"),
-            "{v:?}"
-        );
+        assert!(v[0].contains("toward +∞") && v[0].contains("flush-to-zero") && v[0].contains("denormals-are-zero"), "{v:?}");
         assert_eq!(FpEnv::save(), before);
         assert!(guarded(|| 0) == 0 && super::super::take_violations().is_empty());
     }

@@ -13,7 +13,10 @@ mod batch;
 pub mod child;
 pub mod fpenv;
 
-pub use abi::{judge_intersect, judge_solve, probe_here as abi_probe, probe_intersect, probe_load, probe_solve, Exports, Loaded, PluginIntersector, PluginSolver, ProbeCall, ABI_VERSION, PROBE_DEGREES, PROBE_KINDS};
+pub use abi::{
+    judge_intersect, judge_solve, probe_here as abi_probe, probe_intersect, probe_load, probe_solve, Exports, Loaded, PluginIntersector,
+    PluginSolver, ProbeCall, ABI_VERSION, PROBE_DEGREES, PROBE_KINDS,
+};
 pub use batch::BatchPeer;
 
 use std::path::{Path, PathBuf};
@@ -104,7 +107,8 @@ pub fn probe(lib: &Path) -> Result<Exports, String> {
             None => Ok(f.wire),
         }
     };
-    let mut ex: Exports = serde_json::from_slice(&call(&[]).map_err(|e| format!("{e} while loading the library"))?).map_err(|e| format!("the probe's answer is not readable: {e}"))?;
+    let mut ex: Exports = serde_json::from_slice(&call(&[]).map_err(|e| format!("{e} while loading the library"))?)
+        .map_err(|e| format!("the probe's answer is not readable: {e}"))?;
     if ex.abi != ABI_VERSION {
         return Ok(ex);
     }
@@ -185,36 +189,21 @@ pub fn declare(p: &PluginSpec) -> Result<(), String> {
             }
             let loaded: &'static OnceLock<Result<Loaded, String>> = Box::leak(Box::new(OnceLock::new()));
             if ex.solve {
-                let s: &'static PluginSolver = Box::leak(Box::new(PluginSolver {
-                    name: leak(name.clone()),
-                    lib: lib.clone(),
-                    degrees: ex.degrees.clone(),
-                    loaded,
-                }));
+                let s: &'static PluginSolver =
+                    Box::leak(Box::new(PluginSolver { name: leak(name.clone()), lib: lib.clone(), degrees: ex.degrees.clone(), loaded }));
                 crate::solver::register(s)?;
             }
             if ex.intersect {
-                let x: &'static PluginIntersector = Box::leak(Box::new(PluginIntersector {
-                    name: leak(name.clone()),
-                    lib: lib.clone(),
-                    kinds: ex.kinds.clone(),
-                    loaded,
-                }));
+                let x: &'static PluginIntersector =
+                    Box::leak(Box::new(PluginIntersector { name: leak(name.clone()), lib: lib.clone(), kinds: ex.kinds.clone(), loaded }));
                 crate::intersect::external::register(x)?;
             }
         }
         Source::Command { argv, dir } => {
-            let s: &'static BatchPeer = Box::leak(Box::new(BatchPeer {
-                name: leak(name),
-                argv: argv.clone(),
-                dir: dir.clone(),
-            }));
+            let s: &'static BatchPeer = Box::leak(Box::new(BatchPeer { name: leak(name), argv: argv.clone(), dir: dir.clone() }));
             crate::solver::register(s)?;
         }
     }
     declared.push(p.clone());
     Ok(())
 }
-
-#[cfg(test)]
-mod tests;

@@ -3,6 +3,7 @@
 //! merged from shards.
 
 use crate::analysis::Analysis;
+use crate::report::outdir::OutDir;
 use crate::rows::embree::{EmbreeRow, COLUMNS as EMBREE_COLUMNS};
 use crate::rows::image::{Image, ImageRow, IMAGE_COLUMNS};
 use crate::rows::solver::{SolverRow, COLUMNS as SOLVER_COLUMNS};
@@ -13,7 +14,6 @@ use crate::rows::work::{EXPECT_COLUMNS, WORK_COLUMNS};
 use crate::rows::{Check, Results, TimingRow, WorkItem};
 use crate::spec::Expectation;
 use serde::{Deserialize, Serialize};
-use crate::report::outdir::OutDir;
 use std::path::Path;
 
 pub fn write_csv<T: Serialize>(path: &Path, rows: &[T], header: &[&str]) -> anyhow::Result<()> {
@@ -32,7 +32,9 @@ pub fn write_csv<T: Serialize>(path: &Path, rows: &[T], header: &[&str]) -> anyh
 pub fn check_rows(dir: &Path) -> anyhow::Result<impl Iterator<Item = (usize, Result<Check, String>)>> {
     let path = dir.join("checks.csv");
     let r = csv::Reader::from_path(&path).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-    Ok(r.into_deserialize::<Check>().enumerate().map(move |(i, row)| (i + 2, row.map_err(|e| format!("{}: line {}: {e}", path.display(), i + 2)))))
+    Ok(r.into_deserialize::<Check>()
+        .enumerate()
+        .map(move |(i, row)| (i + 2, row.map_err(|e| format!("{}: line {}: {e}", path.display(), i + 2)))))
 }
 
 pub fn read_csv<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<Vec<T>> {
@@ -56,14 +58,7 @@ fn read_images(dir: &Path) -> anyhow::Result<Vec<Image>> {
         }
         let path = dir.join("images").join(format!("{}.png", r.file));
         let png = std::fs::read(&path).map_err(|e| anyhow::anyhow!("{}: {e} (listed in {})", path.display(), index.display()))?;
-        out.push(Image {
-            case: r.case,
-            surface: r.surface,
-            camera: r.camera,
-            file: r.file,
-            title: r.title,
-            png,
-        });
+        out.push(Image { case: r.case, surface: r.surface, camera: r.camera, file: r.file, title: r.title, png });
     }
     Ok(out)
 }
@@ -118,7 +113,10 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis, hist: Option<&crate::histo
     std::fs::write(dir.join("junit.xml"), crate::report::machine::junit(r, a))?;
     if let Some((base, regs)) = &a.regressions {
         write_csv(&dir.join("compare.csv"), regs, &crate::analysis::compare::COLUMNS)?;
-        std::fs::write(dir.join("compare.md"), crate::report::markdown::render(&crate::report::sections::compare_doc(base, &dir.display().to_string(), regs)))?;
+        std::fs::write(
+            dir.join("compare.md"),
+            crate::report::markdown::render(&crate::report::sections::compare_doc(base, &dir.display().to_string(), regs)),
+        )?;
     }
     write_csv(&dir.join("embree.csv"), &r.embree, &EMBREE_COLUMNS)?;
     write_csv(&dir.join("plugins.csv"), &r.plugin_output, &crate::rows::PLUGIN_OUTPUT_COLUMNS)?;
@@ -135,7 +133,8 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis, hist: Option<&crate::histo
     std::fs::write(dir.join("report.md"), crate::report::markdown::render(&doc))?;
     std::fs::write(dir.join("index.html"), crate::report::html::render(&doc))?;
     let images: Vec<String> = r.images.iter().map(|i| i.file.clone()).collect();
-    let manifest = crate::report::manifest::make(dir, &r.cases_hash, r.env.seed, r.shard, r.items_total, &images).map_err(|e| anyhow::anyhow!(e))?;
+    let manifest =
+        crate::report::manifest::make(dir, &r.cases_hash, r.env.seed, r.shard, r.items_total, &images).map_err(|e| anyhow::anyhow!(e))?;
     std::fs::write(dir.join("run.json"), serde_json::to_string_pretty(&RunFile { env: r.env.clone(), cases: r.cases.clone(), manifest })?)?;
     Ok(())
 }
@@ -148,7 +147,12 @@ pub fn write(out: &OutDir, r: &Results, base: Option<&crate::analysis::compare::
 /// [`write`], and record the run in the history database `history` (when given): the run is
 /// inserted, the report (with its History section) is written and swapped in, and only then
 /// is the insertion committed. A failure or a kill anywhere before leaves the history as it was.
-pub fn write_recorded(out: &OutDir, r: &Results, base: Option<&crate::analysis::compare::Comparison>, history: Option<&Path>) -> anyhow::Result<Analysis> {
+pub fn write_recorded(
+    out: &OutDir,
+    r: &Results,
+    base: Option<&crate::analysis::compare::Comparison>,
+    history: Option<&Path>,
+) -> anyhow::Result<Analysis> {
     let a = Analysis::with_baseline(r, base);
     let files = |hist: Option<&crate::history::view::View>| -> Result<(), String> {
         let tmp = out.temp()?;
@@ -160,6 +164,12 @@ pub fn write_recorded(out: &OutDir, r: &Results, base: Option<&crate::analysis::
     };
     match history {
         None => files(None).map_err(|e| anyhow::anyhow!(e))?,
+        #[cfg(not(feature = "history"))]
+        Some(db) => anyhow::bail!(
+            "{}: this surfbench was built without the `history` feature (SQLite); build it with the default features to record runs",
+            db.display()
+        ),
+        #[cfg(feature = "history")]
         Some(db) => {
             let mut store = crate::history::Store::open(db).map_err(|e| anyhow::anyhow!(e))?;
             store
@@ -179,7 +189,8 @@ pub const HISTORY_RUNS: usize = 20;
 /// Read `run.json` of a report folder.
 pub fn read_run(dir: &Path) -> Result<RunFile, String> {
     let p = dir.join("run.json");
-    let text = std::fs::read_to_string(&p).map_err(|e| format!("{}: {e} (is {} a surfbench report folder?)", p.display(), dir.display()))?;
+    let text =
+        std::fs::read_to_string(&p).map_err(|e| format!("{}: {e} (is {} a surfbench report folder?)", p.display(), dir.display()))?;
     serde_json::from_str(&text).map_err(|e| format!("{}: {e}", p.display()))
 }
 

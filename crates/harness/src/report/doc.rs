@@ -17,7 +17,10 @@ pub enum Inline {
     Text(String),
     Code(String),
     Bold(String),
-    Link { text: String, href: String },
+    Link {
+        text: String,
+        href: String,
+    },
     /// A status word, coloured in HTML and bold in Markdown when not plain.
     Status(Tone, String),
 }
@@ -39,11 +42,7 @@ pub fn bold(s: impl Into<String>) -> Inline {
 
 /// Prose with `code` spans marked by backticks, as inlines.
 pub fn prose(s: &str) -> Vec<Inline> {
-    s.split('`')
-        .enumerate()
-        .filter(|(_, p)| !p.is_empty())
-        .map(|(i, p)| if i % 2 == 1 { code(p) } else { text(p) })
-        .collect()
+    s.split('`').enumerate().filter(|(_, p)| !p.is_empty()).map(|(i, p)| if i % 2 == 1 { code(p) } else { text(p) }).collect()
 }
 
 /// A cell of plain text.
@@ -59,10 +58,7 @@ pub struct Table {
 
 impl Table {
     pub fn new(header: &[&str]) -> Table {
-        Table {
-            header: header.iter().map(|s| s.to_string()).collect(),
-            rows: vec![],
-        }
+        Table { header: header.iter().map(|s| s.to_string()).collect(), rows: vec![] }
     }
 
     /// Add a row of plain-text cells.
@@ -95,7 +91,10 @@ pub enum Block {
     /// Small figures side by side (error images).
     Gallery(Vec<Figure>),
     /// Content folded behind a summary line.
-    Details { summary: String, blocks: Vec<Block> },
+    Details {
+        summary: String,
+        blocks: Vec<Block>,
+    },
 }
 
 /// A section: a heading with an anchor, its blocks, and subsections.
@@ -109,12 +108,7 @@ pub struct Section {
 
 impl Section {
     pub fn new(title: &str) -> Section {
-        Section {
-            title: title.into(),
-            id: anchor(title),
-            blocks: vec![],
-            subsections: vec![],
-        }
+        Section { title: title.into(), id: anchor(title), blocks: vec![], subsections: vec![] }
     }
 
     pub fn para(mut self, p: Vec<Inline>) -> Section {

@@ -6,14 +6,26 @@ use std::fmt::Write as _;
 
 /// Escape text for HTML content and attribute values.
 pub fn esc(s: &str) -> String {
+    escape(s, true)
+}
+
+/// Escape text for HTML content outside attributes (also Markdown's text): `&`, `<`, `>` and
+/// control characters; quotes stay as they are.
+pub fn text(s: &str) -> String {
+    escape(s, false)
+}
+
+/// The one HTML escaper: `&`, `<`, `>`, the quotes when `quotes`, and control characters
+/// other than line feed and tab as numeric references.
+fn escape(s: &str, quotes: bool) -> String {
     let mut out = String::with_capacity(s.len());
     for ch in s.chars() {
         match ch {
             '&' => out.push_str("&amp;"),
             '<' => out.push_str("&lt;"),
             '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
+            '"' if quotes => out.push_str("&quot;"),
+            '\'' if quotes => out.push_str("&#39;"),
             c if c.is_control() && c != '\n' && c != '\t' => {
                 let _ = write!(out, "&#x{:x};", c as u32);
             }

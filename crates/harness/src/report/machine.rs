@@ -135,14 +135,25 @@ pub fn junit(r: &Results, a: &Analysis) -> String {
             let msg = format!("{} of {} fail; max error {:e}", x.fail, x.n, x.err_max);
             if x.fail > 0 && unexpected.contains(&(x.case.clone(), format!("{}|{}|{}|{}", x.formula, x.method, x.oracle, x.metric))) {
                 f += 1;
-                let _ = write!(body, "<failure type=\"unexpected-failure\" message=\"{}\">worst surface: {}\nworst input: {}\nreproduce: {}</failure>", xml(&msg), xml(&x.worst_surface), xml(&x.worst_input), xml(&x.repro));
+                let _ = write!(
+                    body,
+                    "<failure type=\"unexpected-failure\" message=\"{}\">worst surface: {}\nworst input: {}\nreproduce: {}</failure>",
+                    xml(&msg),
+                    xml(&x.worst_surface),
+                    xml(&x.worst_input),
+                    xml(&x.repro)
+                );
             } else if x.fail > 0 {
                 s += 1;
                 let _ = write!(body, "<skipped message=\"{}\"/>", xml(&format!("expected failure (declared in expect_fail): {msg}")));
             }
             body.push_str("</testcase>");
         }
-        let _ = write!(suites, "<testsuite name=\"{}\" tests=\"{t}\" failures=\"{f}\" skipped=\"{s}\" errors=\"0\">{body}</testsuite>", xml(case));
+        let _ = write!(
+            suites,
+            "<testsuite name=\"{}\" tests=\"{t}\" failures=\"{f}\" skipped=\"{s}\" errors=\"0\">{body}</testsuite>",
+            xml(case)
+        );
         (tests, failures, skipped) = (tests + t, failures + f, skipped + s);
     }
     let mut extra = |suite: &str, cases: Vec<(String, String)>| {
@@ -151,15 +162,32 @@ pub fn junit(r: &Results, a: &Analysis) -> String {
         }
         let mut body = String::new();
         for (name, msg) in &cases {
-            let _ = write!(body, "<testcase classname=\"{}\" name=\"{}\"><failure message=\"{}\"/></testcase>", xml(suite), xml(name), xml(msg));
+            let _ = write!(
+                body,
+                "<testcase classname=\"{}\" name=\"{}\"><failure message=\"{}\"/></testcase>",
+                xml(suite),
+                xml(name),
+                xml(msg)
+            );
         }
-        let _ = write!(suites, "<testsuite name=\"{}\" tests=\"{n}\" failures=\"{n}\" skipped=\"0\" errors=\"0\">{body}</testsuite>", xml(suite), n = cases.len());
+        let _ = write!(
+            suites,
+            "<testsuite name=\"{}\" tests=\"{n}\" failures=\"{n}\" skipped=\"0\" errors=\"0\">{body}</testsuite>",
+            xml(suite),
+            n = cases.len()
+        );
         tests += cases.len();
         failures += cases.len();
     };
-    extra("expected-failures-that-now-pass", a.outcome.unexpected_passes.iter().map(|g| (g.to_string(), "declared in expect_fail, but every check passes".into())).collect());
+    extra(
+        "expected-failures-that-now-pass",
+        a.outcome.unexpected_passes.iter().map(|g| (g.to_string(), "declared in expect_fail, but every check passes".into())).collect(),
+    );
     if let Some((base, regs)) = &a.regressions {
-        extra("regressions", regs.iter().map(|x| (x.key.clone(), format!("{} against {base}: {} → {}", x.kind.name(), x.base, x.new))).collect());
+        extra(
+            "regressions",
+            regs.iter().map(|x| (x.key.clone(), format!("{} against {base}: {} → {}", x.kind.name(), x.base, x.new))).collect(),
+        );
     }
     format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"surfbench\" tests=\"{tests}\" failures=\"{failures}\" skipped=\"{skipped}\" errors=\"0\">{suites}</testsuites>\n")
 }

@@ -65,14 +65,24 @@ fn sum(dir: &Path, name: &str) -> Result<FileSum, String> {
 
 /// The files a manifest covers: the merge inputs and every image.
 pub fn covered(dir: &Path, images: &[String]) -> Vec<String> {
-    let mut v: Vec<String> = ["work.csv", "expect.csv", "checks.csv", "timings.csv", "solvers.csv", "embree.csv", "images.csv"].iter().map(|s| s.to_string()).collect();
+    let mut v: Vec<String> = ["work.csv", "expect.csv", "checks.csv", "timings.csv", "solvers.csv", "embree.csv", "images.csv"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
     v.extend(images.iter().map(|f| format!("images/{f}.png")));
     v.retain(|f| dir.join(f).exists() || !f.starts_with("images/"));
     v
 }
 
 /// The manifest of the files just written into `dir`.
-pub fn make(dir: &Path, cases_hash: &str, seed: u64, shard: Option<(usize, usize)>, items_total: usize, images: &[String]) -> Result<Manifest, String> {
+pub fn make(
+    dir: &Path,
+    cases_hash: &str,
+    seed: u64,
+    shard: Option<(usize, usize)>,
+    items_total: usize,
+    images: &[String],
+) -> Result<Manifest, String> {
     let files = covered(dir, images).iter().map(|f| sum(dir, f)).collect::<Result<_, _>>()?;
     Ok(Manifest { cases_hash: cases_hash.into(), seed, shard, items_total, files })
 }
@@ -86,7 +96,12 @@ pub fn verify(dir: &Path, m: &Manifest) -> Result<(), String> {
         }
         let now = sum(dir, &f.name)?;
         if now.sha256 != f.sha256 {
-            return Err(format!("{}: its content changed since the run wrote it ({} rows now, {} written): truncated or edited", p.display(), now.rows, f.rows));
+            return Err(format!(
+                "{}: its content changed since the run wrote it ({} rows now, {} written): truncated or edited",
+                p.display(),
+                now.rows,
+                f.rows
+            ));
         }
     }
     Ok(())

@@ -9,9 +9,10 @@ fn esc(s: &str) -> String {
     s.replace('\\', "\\\\").replace('|', "\\|").replace(['\n', '\r'], " ")
 }
 
-/// Text outside code spans: HTML's three specials as entities, on one line.
+/// Text outside code spans: HTML's three specials as entities ([`html::text`], the one
+/// escaper), on one line.
 fn plain(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace(['\n', '\r'], " ")
+    crate::report::html::text(&s.replace(['\n', '\r'], " "))
 }
 
 fn inline(parts: &[Inline], in_table: bool) -> String {
@@ -108,12 +109,7 @@ mod tests {
     fn cells_are_escaped_so_rows_keep_their_width() {
         let mut t = Table::new(&["a", "b"]);
         t.row_cells(vec![vec![code("x | y")], cell("p|q\nr")]);
-        let d = Doc {
-            title: "t".into(),
-            lead: vec![],
-            toc_after: 0,
-            sections: vec![Section::new("S").block(Block::Table(t))],
-        };
+        let d = Doc { title: "t".into(), lead: vec![], toc_after: 0, sections: vec![Section::new("S").block(Block::Table(t))] };
         let md = render(&d);
         let row = md.lines().find(|l| l.contains("x ")).unwrap();
         assert_eq!(row, "| `x \\| y` | p\\|q r |");

@@ -18,10 +18,20 @@ pub fn merge(dirs: &[PathBuf], spool: Option<&std::path::Path>) -> Result<Result
     for (d, r) in &runs[1..] {
         let m = &r.manifest;
         if m.cases_hash != first.cases_hash {
-            return Err(format!("{} comes from another case set than {} (the cases differ); shards of one run share their cases", d.display(), first_dir.display()));
+            return Err(format!(
+                "{} comes from another case set than {} (the cases differ); shards of one run share their cases",
+                d.display(),
+                first_dir.display()
+            ));
         }
         if m.seed != first.seed {
-            return Err(format!("{} ran with seed {}, {} with seed {}; shards of one run share the seed", d.display(), m.seed, first_dir.display(), first.seed));
+            return Err(format!(
+                "{} ran with seed {}, {} with seed {}; shards of one run share the seed",
+                d.display(),
+                m.seed,
+                first_dir.display(),
+                first.seed
+            ));
         }
     }
     match first.shard {
@@ -41,7 +51,8 @@ pub fn merge(dirs: &[PathBuf], spool: Option<&std::path::Path>) -> Result<Result
                 }
                 seen[k - 1] = Some(d);
             }
-            let missing: Vec<String> = seen.iter().enumerate().filter(|(_, s)| s.is_none()).map(|(k, _)| format!("{}/{n}", k + 1)).collect();
+            let missing: Vec<String> =
+                seen.iter().enumerate().filter(|(_, s)| s.is_none()).map(|(k, _)| format!("{}/{n}", k + 1)).collect();
             if !missing.is_empty() {
                 return Err(format!("shard {} is missing; give every shard of the run", missing.join(", ")));
             }

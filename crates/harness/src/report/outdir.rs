@@ -77,7 +77,10 @@ fn lock(dir: &Path) -> Result<File, String> {
     // SAFETY: flock on a file descriptor we own; no memory is shared.
     let r = unsafe { libc::flock(f.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) };
     if r != 0 {
-        return Err(format!("--out {}: another surfbench run is writing this report folder; wait for it, or use another --out", dir.display()));
+        return Err(format!(
+            "--out {}: another surfbench run is writing this report folder; wait for it, or use another --out",
+            dir.display()
+        ));
     }
     Ok(f)
 }
@@ -142,7 +145,10 @@ impl OutDir {
             let canon = canonical_or_self(out);
             for f in inputs {
                 if canonical_or_self(f).starts_with(&canon) {
-                    return Err(format!("--out {shown} holds the case file {} this run reads; a report would replace it. Use another folder", f.display()));
+                    return Err(format!(
+                        "--out {shown} holds the case file {} this run reads; a report would replace it. Use another folder",
+                        f.display()
+                    ));
                 }
             }
             let foreign = std::fs::read_dir(out).map_err(|e| format!("--out {shown}: {e}"))?.next().is_some() && !has_marker(out);
@@ -163,7 +169,10 @@ impl OutDir {
     fn recover(&self) -> Result<(), String> {
         for (kind, pid, p) in leftovers(&self.parent, &self.stem) {
             if pid_alive(pid) && pid != std::process::id() {
-                return Err(format!("--out {}: another surfbench run (pid {pid}) is replacing this report folder; wait for it, or use another --out", self.path.display()));
+                return Err(format!(
+                    "--out {}: another surfbench run (pid {pid}) is replacing this report folder; wait for it, or use another --out",
+                    self.path.display()
+                ));
             }
             if !has_marker(&p) {
                 continue;

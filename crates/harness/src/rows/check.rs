@@ -6,21 +6,8 @@ use crate::spec::names::{Named, RayClass, Sweep, SweepAt, SweepTag};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 /// The columns of `checks.csv`, in order.
-pub const CHECK_COLUMNS: [&str; 13] = [
-    "case",
-    "surface",
-    "formula",
-    "method",
-    "oracle",
-    "sample",
-    "metric",
-    "error",
-    "tolerance",
-    "pass",
-    "value",
-    "reference",
-    "input",
-];
+pub const CHECK_COLUMNS: [&str; 13] =
+    ["case", "surface", "formula", "method", "oracle", "sample", "metric", "error", "tolerance", "pass", "value", "reference", "input"];
 
 /// One row of `checks.csv`.
 #[derive(Debug, Clone, PartialEq)]
@@ -123,11 +110,9 @@ impl<'de> Deserialize<'de> for Check {
             subject: r.surface.parse().map_err(D::Error::custom)?,
             label,
             method: MethodId::from(r.method.as_str()),
-            oracle: Oracle::parse(&r.oracle)
-                .ok_or_else(|| D::Error::custom(format!("unknown oracle `{}`", r.oracle)))?,
+            oracle: Oracle::parse(&r.oracle).ok_or_else(|| D::Error::custom(format!("unknown oracle `{}`", r.oracle)))?,
             sample: r.sample,
-            metric: Metric::parse(&r.metric)
-                .ok_or_else(|| D::Error::custom(format!("unknown metric `{}`", r.metric)))?,
+            metric: Metric::parse(&r.metric).ok_or_else(|| D::Error::custom(format!("unknown metric `{}`", r.metric)))?,
             error: r.error,
             tolerance: r.tolerance,
             pass: Pass::parse(&r.pass).ok_or_else(|| D::Error::custom(format!("pass `{}`: accepted are true, false, n/a", r.pass)))?,
@@ -185,10 +170,7 @@ mod tests {
             x,t@k=3,3.1,torus-shifted/quartic-odm,certified,2,t-rel,0.0,1e-13,true,1.0000000000000000e0,1.0000000000000000e0,\"sweep=thin-graze:k=3;o=0x1p+0,0x0p+0,0x1.8p+1;d=0x0p+0,0x0p+0,-0x1p+0;t=0x0p+0,inf\"\n\
             x,[solvers],3.1,aberth,certified,15,t-rel,inf,1e-10,false,,8 polynomials,sweep=pair-gap:k=15;coeffs=0x1p+0\n\
             x,[exercises],ex-2,answer #1,reference,0,verdict,0.0,0.0,true,correct,correct,\"cross(dD(s), v)\"\n";
-        let rows: Vec<Check> = csv::Reader::from_reader(text.as_bytes())
-            .deserialize()
-            .collect::<Result<_, _>>()
-            .unwrap();
+        let rows: Vec<Check> = csv::Reader::from_reader(text.as_bytes()).deserialize().collect::<Result<_, _>>().unwrap();
         assert_eq!(rows[0].sweep.map(|t| t.to_string()).as_deref(), Some("thin-graze:k=3"));
         assert!(matches!(rows[1].subject, Subject::Solvers));
         let mut w = csv::Writer::from_writer(vec![]);

@@ -6,8 +6,8 @@ use crate::exercise::Id;
 use crate::geom::derivative::Method as Derivative;
 use crate::geom::formula::Formula;
 use crate::numeric::hexfloat::{hex, parse_hex};
-pub use crate::spec::names::Tag;
 use crate::spec::names::SurfaceName;
+pub use crate::spec::names::Tag;
 use nalgebra::Vector3;
 
 /// What a row is about: a surface of the case, or a case's solver or exercise section.
@@ -277,7 +277,10 @@ fn hex3(v: &Vector3<f64>) -> String {
 pub enum Input {
     None,
     /// A surface point, with its parameters when it came from P(s, t): `p=x,y,z[;st=s,t]`.
-    Point { p: Vector3<f64>, st: Option<[f64; 2]> },
+    Point {
+        p: Vector3<f64>,
+        st: Option<[f64; 2]>,
+    },
     /// A ray, with its t range when it has one: `o=…;d=…[;t=t_min,t_max]`.
     Ray {
         origin: Vector3<f64>,
@@ -354,11 +357,7 @@ impl Input {
                 }
                 None => None,
             };
-            return Some(Input::Ray {
-                origin: vec3(o)?,
-                dir: vec3(d)?,
-                range,
-            });
+            return Some(Input::Ray { origin: vec3(o)?, dir: vec3(d)?, range });
         }
         None
     }
@@ -370,7 +369,15 @@ mod tests {
 
     #[test]
     fn cells_round_trip() {
-        for s in ["p=0x1p+0,0x0p+0,-0x1.8p-3", "p=0x1p+0,0x0p+0,0x0p+0;st=0x1p-1,0x1p+1", "o=0x1p+0,0x0p+0,0x0p+0;d=-0x1p+0,0x0p+0,0x0p+0;t=0x0p+0,inf", "o=0x1p+0,0x0p+0,0x0p+0;d=-0x1p+0,0x0p+0,0x0p+0", "coeffs=0x1p+0,-0x1p+1", "u=[1,0,0]; v=[0,1,0]", ""] {
+        for s in [
+            "p=0x1p+0,0x0p+0,-0x1.8p-3",
+            "p=0x1p+0,0x0p+0,0x0p+0;st=0x1p-1,0x1p+1",
+            "o=0x1p+0,0x0p+0,0x0p+0;d=-0x1p+0,0x0p+0,0x0p+0;t=0x0p+0,inf",
+            "o=0x1p+0,0x0p+0,0x0p+0;d=-0x1p+0,0x0p+0,0x0p+0",
+            "coeffs=0x1p+0,-0x1p+1",
+            "u=[1,0,0]; v=[0,1,0]",
+            "",
+        ] {
             assert_eq!(Input::read(s).to_string(), s);
         }
         assert!(matches!(Input::read("p=0x1p+0,0x0p+0,0x0p+0"), Input::Point { .. }));

@@ -15,9 +15,9 @@ pub mod verdict;
 pub mod work;
 
 pub use check::{Check, CHECK_COLUMNS};
-pub use table::CheckTable;
 pub use fields::{Input, Label, MethodId, Oracle, Subject, Tag, Value};
 pub use metric::{Metric, Pass};
+pub use table::CheckTable;
 pub use timing::{RayFamily, Timing, TimingRow};
 pub use work::{WorkItem, WorkKind};
 

@@ -10,7 +10,7 @@
 //! order into `checks.csv` when the report is written: the parts are the reorder buffer.
 //!
 //! Whichever way the rows go, every analysis reads the same digest, so the two give the same
-//! report byte for byte (tested in `tests/streaming.rs`).
+//! report byte for byte (tested in `tests/all/streaming.rs`).
 
 use crate::geom::derivative::Method;
 use crate::rows::check::{Check, CHECK_COLUMNS};
@@ -109,13 +109,7 @@ impl Group {
     pub fn worst_of<'a>(groups: impl IntoIterator<Item = &'a Group>) -> Option<&'a Check> {
         groups
             .into_iter()
-            .reduce(|a, b| {
-                if Group::worse(b.worst.error, b.worst_seq, a.worst.error, a.worst_seq) {
-                    b
-                } else {
-                    a
-                }
-            })
+            .reduce(|a, b| if Group::worse(b.worst.error, b.worst_seq, a.worst.error, a.worst_seq) { b } else { a })
             .map(|g| &g.worst)
     }
 
@@ -133,16 +127,14 @@ pub fn kept(c: &Check) -> bool {
         || matches!(c.method, MethodId::Derivative(Method::Fd(_)))
 }
 
-/// Where the rows go.
+/// Where the rows go. One per table, so the size of the spool variant does not matter.
 #[derive(Debug)]
+#[allow(clippy::large_enum_variant)]
 enum Store {
     /// Every row, in memory.
     Memory(Vec<Check>),
     /// Headerless CSV parts on disk, in order; rows go to the writer of the last one.
-    Spool {
-        parts: Vec<PathBuf>,
-        writer: Option<csv::Writer<BufWriter<File>>>,
-    },
+    Spool { parts: Vec<PathBuf>, writer: Option<csv::Writer<BufWriter<File>>> },
 }
 
 /// The rows of a work item or of a run: group digests, the rows kept whole, and the rows
@@ -168,34 +160,20 @@ impl Default for CheckTable {
 impl CheckTable {
     /// A table holding every row in memory.
     pub fn in_memory() -> CheckTable {
-        CheckTable {
-            groups: vec![],
-            by_label: Default::default(),
-            kept: vec![],
-            store: Store::Memory(vec![]),
-            rows: 0,
-            error: None,
-        }
+        CheckTable { groups: vec![], by_label: Default::default(), kept: vec![], store: Store::Memory(vec![]), rows: 0, error: None }
     }
 
     /// A table writing its rows to the CSV part `path` (created, or emptied).
     pub fn spooled(path: &Path) -> CheckTable {
         let mut t = CheckTable::in_memory();
         let writer = match File::create(path) {
-            Ok(f) => Some(
-                csv::WriterBuilder::new()
-                    .has_headers(false)
-                    .from_writer(BufWriter::new(f)),
-            ),
+            Ok(f) => Some(csv::WriterBuilder::new().has_headers(false).from_writer(BufWriter::new(f))),
             Err(e) => {
                 t.error = Some(format!("{}: {e}", path.display()));
                 None
             }
         };
-        t.store = Store::Spool {
-            parts: vec![path.to_path_buf()],
-            writer,
-        };
+        t.store = Store::Spool { parts: vec![path.to_path_buf()], writer };
         t
     }
 
@@ -208,19 +186,12 @@ impl CheckTable {
 
     /// The group holding rows like `c`, if there is one.
     fn find(&self, c: &Check) -> Option<usize> {
-        self.by_label
-            .get(&(c.label, c.metric))?
-            .iter()
-            .copied()
-            .find(|&i| self.groups[i].holds(c))
+        self.by_label.get(&(c.label, c.metric))?.iter().copied().find(|&i| self.groups[i].holds(c))
     }
 
     /// A new group, after the others.
     fn insert(&mut self, g: Group) -> usize {
-        self.by_label
-            .entry((g.label, g.metric))
-            .or_default()
-            .push(self.groups.len());
+        self.by_label.entry((g.label, g.metric)).or_default().push(self.groups.len());
         self.groups.push(g);
         self.groups.len() - 1
     }
@@ -239,9 +210,7 @@ impl CheckTable {
         }
         match &mut self.store {
             Store::Memory(all) => all.push(c),
-            Store::Spool {
-                writer: Some(w), ..
-            } => {
+            Store::Spool { writer: Some(w), .. } => {
                 if let Err(e) = w.serialize(&c) {
                     self.error.get_or_insert(e.to_string());
                 }
@@ -281,32 +250,19 @@ impl CheckTable {
         if let Some(e) = other.error {
             self.error.get_or_insert(e);
         }
-        self.store = match (
-            std::mem::replace(&mut self.store, Store::Memory(vec![])),
-            other.store,
-        ) {
+        self.store = match (std::mem::replace(&mut self.store, Store::Memory(vec![])), other.store) {
             (Store::Memory(mut a), Store::Memory(b)) => {
                 a.extend(b);
                 Store::Memory(a)
             }
-            (Store::Memory(a), Store::Spool { parts, .. }) if a.is_empty() => Store::Spool {
-                parts,
-                writer: None,
-            },
+            (Store::Memory(a), Store::Spool { parts, .. }) if a.is_empty() => Store::Spool { parts, writer: None },
             (Store::Spool { mut parts, .. }, Store::Spool { parts: more, .. }) => {
                 parts.extend(more);
-                Store::Spool {
-                    parts,
-                    writer: None,
-                }
+                Store::Spool { parts, writer: None }
             }
-            (Store::Spool { parts, .. }, Store::Memory(b)) if b.is_empty() => Store::Spool {
-                parts,
-                writer: None,
-            },
+            (Store::Spool { parts, .. }, Store::Memory(b)) if b.is_empty() => Store::Spool { parts, writer: None },
             (a, _) => {
-                self.error
-                    .get_or_insert("in-memory and spooled rows mixed in one table".into());
+                self.error.get_or_insert("in-memory and spooled rows mixed in one table".into());
                 a
             }
         };
@@ -343,10 +299,7 @@ impl CheckTable {
 
     /// The groups gathered by `key` (a summary over surfaces, say), each key in the order of
     /// its first row.
-    pub fn gathered<K: Eq + std::hash::Hash + Clone>(
-        &self,
-        key: impl Fn(&Group) -> K,
-    ) -> Vec<(K, Vec<&Group>)> {
+    pub fn gathered<K: Eq + std::hash::Hash + Clone>(&self, key: impl Fn(&Group) -> K) -> Vec<(K, Vec<&Group>)> {
         let mut out: Vec<(K, Vec<&Group>)> = vec![];
         let mut index: std::collections::HashMap<K, usize> = Default::default();
         for g in &self.groups {
@@ -379,19 +332,14 @@ impl CheckTable {
         if let Some(e) = &self.error {
             return Err(format!("the check rows could not be spooled: {e}"));
         }
-        if let Store::Spool {
-            writer: Some(_), ..
-        } = &self.store
-        {
+        if let Store::Spool { writer: Some(_), .. } = &self.store {
             return Err("the check rows' spool part is still open".into());
         }
         let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
         let mut out = BufWriter::new(File::create(path).map_err(|e| err(&e))?);
         match &self.store {
             Store::Memory(all) => {
-                let mut w = csv::WriterBuilder::new()
-                    .has_headers(false)
-                    .from_writer(&mut out);
+                let mut w = csv::WriterBuilder::new().has_headers(false).from_writer(&mut out);
                 w.write_record(CHECK_COLUMNS).map_err(|e| err(&e))?;
                 for c in all {
                     w.serialize(c).map_err(|e| err(&e))?;
@@ -399,9 +347,7 @@ impl CheckTable {
                 w.flush().map_err(|e| err(&e))?;
             }
             Store::Spool { parts, .. } => {
-                let mut w = csv::WriterBuilder::new()
-                    .has_headers(false)
-                    .from_writer(&mut out);
+                let mut w = csv::WriterBuilder::new().has_headers(false).from_writer(&mut out);
                 w.write_record(CHECK_COLUMNS).map_err(|e| err(&e))?;
                 w.flush().map_err(|e| err(&e))?;
                 drop(w);
@@ -453,30 +399,13 @@ mod tests {
     #[test]
     fn digests_count_and_keep_the_last_worst() {
         let t = CheckTable::of(rows());
-        assert_eq!(
-            (t.len(), t.passed(), t.failed(), t.unconditioned()),
-            (5, 3, 1, 1)
-        );
+        assert_eq!((t.len(), t.passed(), t.failed(), t.unconditioned()), (5, 3, 1, 1));
         let g = t.groups();
         assert_eq!(g.len(), 2);
-        assert_eq!(
-            (
-                g[0].n,
-                g[0].errors.clone(),
-                g[0].worst.sample,
-                g[0].worst_seq
-            ),
-            (3, vec![1.0, 2.0, 2.0], 3, 3)
-        );
-        assert_eq!(
-            (g[1].n, g[1].fail, g[1].worst.sample, g[1].first_seq),
-            (2, 1, 4, 1)
-        );
+        assert_eq!((g[0].n, g[0].errors.clone(), g[0].worst.sample, g[0].worst_seq), (3, vec![1.0, 2.0, 2.0], 3, 3));
+        assert_eq!((g[1].n, g[1].fail, g[1].worst.sample, g[1].first_seq), (2, 1, 4, 1));
         // Only the failing row is kept whole.
-        assert_eq!(
-            t.kept().iter().map(|c| c.sample).collect::<Vec<_>>(),
-            vec![1]
-        );
+        assert_eq!(t.kept().iter().map(|c| c.sample).collect::<Vec<_>>(), vec![1]);
     }
 
     #[test]
@@ -510,26 +439,18 @@ mod tests {
         assert!(spool.all().is_none());
         let mut open = CheckTable::spooled(&dir.join("open.part"));
         open.push(rows()[0].clone());
-        assert!(open
-            .write_csv(&dir.join("open.csv"))
-            .unwrap_err()
-            .contains("still open"));
+        assert!(open.write_csv(&dir.join("open.csv")).unwrap_err().contains("still open"));
         open.finish();
         open.write_csv(&dir.join("open.csv")).unwrap();
         spool.write_csv(&dir.join("spool.csv")).unwrap();
         let a = std::fs::read(dir.join("mem.csv")).unwrap();
         assert_eq!(a, std::fs::read(dir.join("spool.csv")).unwrap());
-        assert!(
-            !dir.join("0.part").exists(),
-            "parts are removed once copied"
-        );
+        assert!(!dir.join("0.part").exists(), "parts are removed once copied");
         // The header is the serde one of a row.
         let mut w = csv::Writer::from_writer(vec![]);
         w.serialize(&rows()[0]).unwrap();
         let text = String::from_utf8(w.into_inner().unwrap()).unwrap();
-        assert!(String::from_utf8(a)
-            .unwrap()
-            .starts_with(text.lines().next().unwrap()));
+        assert!(String::from_utf8(a).unwrap().starts_with(text.lines().next().unwrap()));
         let _ = std::fs::remove_dir_all(&dir);
     }
 
@@ -538,9 +459,7 @@ mod tests {
         let mut t = CheckTable::spooled(Path::new("/nonexistent-surfbench/part.csv"));
         t.push(rows()[0].clone());
         t.finish();
-        let e = t
-            .write_csv(&std::env::temp_dir().join("never.csv"))
-            .unwrap_err();
+        let e = t.write_csv(&std::env::temp_dir().join("never.csv")).unwrap_err();
         assert!(e.contains("/nonexistent-surfbench/part.csv"), "{e}");
     }
 }

@@ -112,10 +112,8 @@ impl<'de> Deserialize<'de> for TimingRow {
         use serde::de::Error;
         let r = Raw::deserialize(d)?;
         // Surface names have no `:` (refused when a case is read), method names may.
-        let (surface, method) = r
-            .method
-            .split_once(':')
-            .ok_or_else(|| D::Error::custom(format!("timing method `{}` is not `surface:method`", r.method)))?;
+        let (surface, method) =
+            r.method.split_once(':').ok_or_else(|| D::Error::custom(format!("timing method `{}` is not `surface:method`", r.method)))?;
         Ok(TimingRow {
             case: r.case,
             formula: Formula::parse(&r.formula).ok_or_else(|| D::Error::custom(format!("unknown formula `{}`", r.formula)))?,

@@ -58,13 +58,7 @@ impl Serialize for WorkItem {
             WorkKind::Solvers => "solver families".into(),
             WorkKind::Exercises => "exercise checker".into(),
         };
-        Raw {
-            index: self.index,
-            case: self.case.clone(),
-            surface: self.subject().to_string(),
-            modelled,
-        }
-        .serialize(s)
+        Raw { index: self.index, case: self.case.clone(), surface: self.subject().to_string(), modelled }.serialize(s)
     }
 }
 
@@ -75,16 +69,9 @@ impl<'de> Deserialize<'de> for WorkItem {
         let kind = match r.surface.parse::<Subject>().map_err(D::Error::custom)? {
             Subject::Solvers => WorkKind::Solvers,
             Subject::Exercises => WorkKind::Exercises,
-            subject => WorkKind::Surface {
-                subject,
-                modelled: r.modelled.parse().map_err(D::Error::custom)?,
-            },
+            subject => WorkKind::Surface { subject, modelled: r.modelled.parse().map_err(D::Error::custom)? },
         };
-        Ok(WorkItem {
-            index: r.index,
-            case: r.case,
-            kind,
-        })
+        Ok(WorkItem { index: r.index, case: r.case, kind })
     }
 }
 

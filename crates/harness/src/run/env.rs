@@ -38,8 +38,14 @@ pub fn capture(seed: u64, shard: Option<(usize, usize)>) -> Environment {
     let now = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0);
     Environment {
         date: rfc3339(now),
-        commit: env("SURFBENCH_COMMIT").or_else(|| env("GITHUB_SHA")).or_else(|| git(&["rev-parse", "HEAD"])).unwrap_or_else(|| "unknown".into()),
-        branch: env("SURFBENCH_BRANCH").or_else(|| env("GITHUB_REF_NAME")).or_else(|| git(&["rev-parse", "--abbrev-ref", "HEAD"])).unwrap_or_else(|| "unknown".into()),
+        commit: env("SURFBENCH_COMMIT")
+            .or_else(|| env("GITHUB_SHA"))
+            .or_else(|| git(&["rev-parse", "HEAD"]))
+            .unwrap_or_else(|| "unknown".into()),
+        branch: env("SURFBENCH_BRANCH")
+            .or_else(|| env("GITHUB_REF_NAME"))
+            .or_else(|| git(&["rev-parse", "--abbrev-ref", "HEAD"]))
+            .unwrap_or_else(|| "unknown".into()),
         host: host(),
         version: env!("CARGO_PKG_VERSION").into(),
         seed,

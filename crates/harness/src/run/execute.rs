@@ -3,13 +3,13 @@
 //! writes its check rows to its own part file as it makes them (memory stays flat in the
 //! number of rays); only the digests come back ([`crate::rows::CheckTable`]).
 
+use super::output::Output;
 use crate::checks::ctx::Select;
 use crate::checks::CheckCtx;
-use super::output::Output;
 use crate::rows::{Label, PluginOutput, Results, Subject, TimingRow, WorkItem};
-use std::path::{Path, PathBuf};
 use crate::run::plan::Job;
 use rayon::prelude::*;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 fn panic_text(e: Box<dyn std::any::Any + Send>) -> String {
@@ -51,7 +51,11 @@ fn context<'a>(case: &'a crate::spec::Case, subject: Subject, seed: u64, spool: 
 /// The plugin methods a surface of a case runs (`plugin:NAME`, `implicit/plugin:NAME`, …).
 fn plugin_methods(case: &crate::spec::Case, s: &crate::spec::CaseSurface) -> Vec<String> {
     let Some(r) = &case.rays else { return vec![] };
-    crate::checks::rays::methods_for(&s.model, &r.methods, &case.plugin_names).into_iter().filter(|m| m.plugin().is_some()).map(|m| m.name()).collect()
+    crate::checks::rays::methods_for(&s.model, &r.methods, &case.plugin_names)
+        .into_iter()
+        .filter(|m| m.plugin().is_some())
+        .map(|m| m.name())
+        .collect()
 }
 
 /// What a plugin printed, as rows of `plugins.csv`.
@@ -59,7 +63,14 @@ fn said_rows(item: &WorkItem, method: &str, said: &crate::run::worker::Said) -> 
     [("stdout", &said.stdout), ("stderr", &said.stderr)]
         .into_iter()
         .filter(|(_, c)| c.bytes > 0)
-        .map(|(stream, c)| PluginOutput { case: item.case.clone(), item: item.label(), method: method.to_string(), stream: stream.into(), bytes: c.bytes, text: c.text() })
+        .map(|(stream, c)| PluginOutput {
+            case: item.case.clone(),
+            item: item.label(),
+            method: method.to_string(),
+            stream: stream.into(),
+            bytes: c.bytes,
+            text: c.text(),
+        })
         .collect()
 }
 
@@ -113,7 +124,11 @@ fn isolated(item: &WorkItem, job: Job, seed: u64, timeout: std::time::Duration, 
                     let mut o = one(item, job, seed, spool, &Select::BuiltIn);
                     let mut ctx = CheckCtx::new(case, item.subject(), seed);
                     for p in &case.plugin_names {
-                        ctx.method_failed(Label::Run, &format!("plugin:{p}"), format!("{why}; the built-in solvers were rerun without the plugins"));
+                        ctx.method_failed(
+                            Label::Run,
+                            &format!("plugin:{p}"),
+                            format!("{why}; the built-in solvers were rerun without the plugins"),
+                        );
                     }
                     ctx.rows().all().unwrap_or_default().iter().for_each(|c| o.checks.push(c.clone()));
                     o.checks.finish();
@@ -167,15 +182,18 @@ pub fn one(item: &WorkItem, job: Job, seed: u64, spool: Option<&Path>, select: &
     r.unwrap_or_else(|e| {
         let mut ctx = context(case, subject, seed, spool, item);
         ctx.failed(panic_text(e));
-        Output {
-            checks: ctx.rows(),
-            ..Output::default()
-        }
+        Output { checks: ctx.rows(), ..Output::default() }
     })
 }
 
 /// Run the jobs in parallel; results in job order (check rows spooled to `spool` when given).
-pub fn execute(jobs: Vec<(WorkItem, Job)>, seed: u64, timeout: std::time::Duration, spool: Option<&Path>, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Results {
+pub fn execute(
+    jobs: Vec<(WorkItem, Job)>,
+    seed: u64,
+    timeout: std::time::Duration,
+    spool: Option<&Path>,
+    progress: &(dyn Fn(usize, usize, &str) + Sync),
+) -> Results {
     let total = jobs.len();
     let done = AtomicUsize::new(0);
     let outs: Vec<(WorkItem, Output)> = jobs

@@ -93,23 +93,13 @@ pub fn outcome(r: &Results) -> Outcome {
     let mut o = Outcome::default();
     for ((case, surface, formula), (label, all_pass)) in &by_formula {
         if *all_pass && declared(case, *label, surface) {
-            o.unexpected_passes.push(Group {
-                case: case.clone(),
-                surface: surface.clone(),
-                formula: formula.clone(),
-                method: None,
-            });
+            o.unexpected_passes.push(Group { case: case.clone(), surface: surface.clone(), formula: formula.clone(), method: None });
         }
     }
     for ((case, surface, formula, method), (label, all_pass)) in &by_method {
         let whole = declared(case, *label, surface);
         let this = declared_method(case, *label, surface, method);
-        let g = || Group {
-            case: case.clone(),
-            surface: surface.clone(),
-            formula: formula.clone(),
-            method: Some(method.clone()),
-        };
+        let g = || Group { case: case.clone(), surface: surface.clone(), formula: formula.clone(), method: Some(method.clone()) };
         match (whole || this, *all_pass) {
             (false, false) => o.unexpected_failures.push(g()),
             (true, true) if this => o.unexpected_passes.push(g()),

@@ -16,4 +16,3 @@ pub fn serve(case_file: &Path, k: usize, seed: u64, method: Option<String>) -> R
     let out = super::execute::one(&item, job, seed, None, &select);
     serde_json::to_string(&Wire::pack(&out)?).map_err(|e| e.to_string())
 }
-

@@ -37,17 +37,7 @@ pub fn run(cases: &[Case], opt: &RunOptions, progress: &(dyn Fn(usize, usize, &s
         }
         crate::numeric::hexfloat::bytes_hex(&h.finalize())
     };
-    r.cases = cases
-        .iter()
-        .map(|c| crate::rows::CaseRef {
-            name: c.name.clone(),
-            file: c.file.display().to_string(),
-        })
-        .collect();
-    r.env = crate::rows::env::Environment {
-        run_seconds: start.elapsed().as_secs_f64(),
-        peak_rss_mb: env::peak_rss_mb(),
-        ..env
-    };
+    r.cases = cases.iter().map(|c| crate::rows::CaseRef { name: c.name.clone(), file: c.file.display().to_string() }).collect();
+    r.env = crate::rows::env::Environment { run_seconds: start.elapsed().as_secs_f64(), peak_rss_mb: env::peak_rss_mb(), ..env };
     r
 }

@@ -55,24 +55,19 @@ impl Wire {
     pub fn unpack(self) -> Result<(Vec<crate::rows::Check>, Output), String> {
         let mut images = vec![];
         for (r, png) in self.images {
-            images.push(Image {
-                case: r.case,
-                surface: r.surface,
-                camera: r.camera,
-                file: r.file,
-                title: r.title,
-                png: hex_bytes(&png)?,
-            });
+            images.push(Image { case: r.case, surface: r.surface, camera: r.camera, file: r.file, title: r.title, png: hex_bytes(&png)? });
         }
         let checks = csv_rows(&self.checks)?;
-        Ok((checks, Output {
-            checks: Default::default(),
-            timings: csv_rows(&self.timings)?,
-            solvers: csv_rows(&self.solvers)?,
-            embree: csv_rows(&self.embree)?,
-            images,
-            plugin_output: vec![],
-        }))
+        Ok((
+            checks,
+            Output {
+                checks: Default::default(),
+                timings: csv_rows(&self.timings)?,
+                solvers: csv_rows(&self.solvers)?,
+                embree: csv_rows(&self.embree)?,
+                images,
+                plugin_output: vec![],
+            },
+        ))
     }
 }
-

@@ -42,10 +42,7 @@ pub fn all(cases: &[Case]) -> Vec<(WorkItem, Job<'_>)> {
     };
     for case in cases {
         for s in &case.surfaces {
-            let kind = WorkKind::Surface {
-                subject: Subject::Surface(s.name.clone()),
-                modelled: s.model.modelled(),
-            };
+            let kind = WorkKind::Surface { subject: Subject::Surface(s.name.clone()), modelled: s.model.modelled() };
             add(case, kind, Job::Surface(case, s));
         }
         if !case.answers.is_empty() {

@@ -20,9 +20,24 @@ pub struct Said {
 /// The parent's side: run item K of `case_file` (or its plugin method `method` alone) in a
 /// worker; its check rows and the rest of its output, or Err saying why it gave none, with
 /// what the worker printed either way.
-pub fn call(exe: &Path, case_file: &Path, k: usize, seed: u64, timeout: Duration, method: Option<&str>) -> (Result<(Vec<crate::rows::Check>, Output), String>, Said) {
+pub fn call(
+    exe: &Path,
+    case_file: &Path,
+    k: usize,
+    seed: u64,
+    timeout: Duration,
+    method: Option<&str>,
+) -> (Result<(Vec<crate::rows::Check>, Output), String>, Said) {
     let (k, seed) = (k.to_string(), seed.to_string());
-    let mut args: Vec<&std::ffi::OsStr> = vec!["__worker".as_ref(), "--case".as_ref(), case_file.as_os_str(), "--item".as_ref(), k.as_ref(), "--seed".as_ref(), seed.as_ref()];
+    let mut args: Vec<&std::ffi::OsStr> = vec![
+        "__worker".as_ref(),
+        "--case".as_ref(),
+        case_file.as_os_str(),
+        "--item".as_ref(),
+        k.as_ref(),
+        "--seed".as_ref(),
+        seed.as_ref(),
+    ];
     if let Some(m) = method {
         args.extend(["--method".as_ref(), std::ffi::OsStr::new(m)]);
     }
@@ -34,6 +49,8 @@ pub fn call(exe: &Path, case_file: &Path, k: usize, seed: u64, timeout: Duration
     if let Some(why) = f.failure("the plugin worker") {
         return (Err(why), said);
     }
-    let r = serde_json::from_slice::<Wire>(&f.wire).map_err(|e| format!("the plugin worker's answer is not readable: {e}")).and_then(Wire::unpack);
+    let r = serde_json::from_slice::<Wire>(&f.wire)
+        .map_err(|e| format!("the plugin worker's answer is not readable: {e}"))
+        .and_then(Wire::unpack);
     (r, said)
 }

@@ -53,13 +53,23 @@ pub fn expectations(case: &Case) -> Result<(), Located> {
         let p = format!("expect_fail[{i}]");
         if let Some(s) = &e.surface {
             if !surfaces.contains(s) && !(s == "[solvers]" && case.solvers.is_some()) {
-                let hint = crate::spec::error::closest(s, surfaces.iter().map(String::as_str)).map(|b| format!(" (did you mean `{b}`?)")).unwrap_or_default();
-                return Err(at(&p, format!("`expect_fail` entry `{e}` names the surface `{s}`, which the case does not have{hint}; its surfaces: {}", surfaces.join(", "))));
+                let hint = crate::spec::error::closest(s, surfaces.iter().map(String::as_str))
+                    .map(|b| format!(" (did you mean `{b}`?)"))
+                    .unwrap_or_default();
+                return Err(at(
+                    &p,
+                    format!(
+                        "`expect_fail` entry `{e}` names the surface `{s}`, which the case does not have{hint}; its surfaces: {}",
+                        surfaces.join(", ")
+                    ),
+                ));
             }
         }
         if let Some(m) = &e.method {
             if !known.contains(m) {
-                let hint = crate::spec::error::closest(m, known.iter().map(String::as_str)).map(|b| format!(" (did you mean `{b}`?)")).unwrap_or_default();
+                let hint = crate::spec::error::closest(m, known.iter().map(String::as_str))
+                    .map(|b| format!(" (did you mean `{b}`?)"))
+                    .unwrap_or_default();
                 return Err(at(&p, format!("`expect_fail` entry `{e}` names the method `{m}`, which no surface of the case runs{hint}; an expectation that can never fire is refused")));
             }
         }

@@ -61,10 +61,7 @@ pub struct Locator {
 
 impl Locator {
     pub fn new(text: &str) -> Locator {
-        Locator {
-            text: text.to_string(),
-            doc: toml_edit::ImDocument::parse(text.to_string()).ok(),
-        }
+        Locator { text: text.to_string(), doc: toml_edit::ImDocument::parse(text.to_string()).ok() }
     }
 
     /// The span of the deepest key or value along `steps` that exists.
@@ -130,8 +127,8 @@ pub fn edit_distance(a: &str, b: &str) -> usize {
     for (i, row) in d.iter_mut().enumerate() {
         row[0] = i;
     }
-    for j in 0..=b.len() {
-        d[0][j] = j;
+    for (j, x) in d[0].iter_mut().enumerate() {
+        *x = j;
     }
     for i in 1..=a.len() {
         for j in 1..=b.len() {
@@ -151,12 +148,7 @@ pub fn edit_distance(a: &str, b: &str) -> usize {
 /// than `name`.
 pub fn closest<'a>(word: &str, names: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
     let limit = word.chars().count().div_ceil(3).clamp(1, 3);
-    names
-        .into_iter()
-        .map(|n| (edit_distance(word, n), n))
-        .filter(|(d, _)| *d <= limit)
-        .min_by_key(|(d, _)| *d)
-        .map(|(_, n)| n)
+    names.into_iter().map(|n| (edit_distance(word, n), n)).filter(|(d, _)| *d <= limit).min_by_key(|(d, _)| *d).map(|(_, n)| n)
 }
 
 /// Plain words for serde's messages, and "did you mean `x`?" after "unknown field `y`,

@@ -33,12 +33,9 @@ impl Expectation {
             Some((l, r)) => (l, Some(r)),
             None => (entry, None),
         };
-        let formula = Formula::parse(label).filter(|f| f.in_case_files()).ok_or_else(|| {
-            format!(
-                "unknown formula `{label}` in `expect_fail`; accepted: {}",
-                Formula::case_labels().join(", ")
-            )
-        })?;
+        let formula = Formula::parse(label)
+            .filter(|f| f.in_case_files())
+            .ok_or_else(|| format!("unknown formula `{label}` in `expect_fail`; accepted: {}", Formula::case_labels().join(", ")))?;
         let (surface, method) = match rest {
             None => (None, None),
             Some(r) => match r.split_once('#') {
@@ -49,26 +46,17 @@ impl Expectation {
         if surface.as_deref() == Some("") || method.as_deref() == Some("") {
             return Err(format!("`expect_fail` entry `{entry}`: accepted are `label`, `label@surface`, `label@surface#method`"));
         }
-        Ok(Expectation {
-            case: case.into(),
-            formula,
-            surface,
-            method,
-        })
+        Ok(Expectation { case: case.into(), formula, surface, method })
     }
 
     /// Does it declare (formula, surface) failing for every method?
     pub fn covers(&self, formula: Formula, surface: &str) -> bool {
-        self.method.is_none()
-            && self.formula == formula
-            && self.surface.as_deref().is_none_or(|s| s == surface)
+        self.method.is_none() && self.formula == formula && self.surface.as_deref().is_none_or(|s| s == surface)
     }
 
     /// Does it declare (formula, surface, method) failing for that method alone?
     pub fn covers_method(&self, formula: Formula, surface: &str, method: &str) -> bool {
-        self.formula == formula
-            && self.surface.as_deref() == Some(surface)
-            && self.method.as_deref() == Some(method)
+        self.formula == formula && self.surface.as_deref() == Some(surface) && self.method.as_deref() == Some(method)
     }
 }
 

@@ -14,8 +14,8 @@ pub mod sections;
 pub mod surfaces;
 pub mod vary;
 
-pub use error::CaseError;
 pub use crate::plugin::PluginSpec;
+pub use error::CaseError;
 pub use expect::Expectation;
 pub use rays::{RaySpec, RaySweepSpec, MAX_RAYS};
 pub use sections::{AnswerSpec, Camera, EmbreeSpec, ImageSpec, SolverSpec};
@@ -99,23 +99,11 @@ pub fn load(path: &Path) -> Result<Case, CaseError> {
 /// Parse and validate case text (`path` is used in messages).
 pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
     let file = path.display().to_string();
-    let raw: schema::CaseFile = toml::from_str(text).map_err(|e| CaseError {
-        file: file.clone(),
-        line: None,
-        msg: suggest(e.to_string().trim_end()),
-    })?;
+    let raw: schema::CaseFile =
+        toml::from_str(text).map_err(|e| CaseError { file: file.clone(), line: None, msg: suggest(e.to_string().trim_end()) })?;
     let loc = Locator::new(text);
-    let err = |l: Located| CaseError {
-        file: file.clone(),
-        line: loc.line(&l.path),
-        msg: l.msg,
-    };
-    let here = |path: &str, msg: String| {
-        err(Located {
-            path: path.into(),
-            msg,
-        })
-    };
+    let err = |l: Located| CaseError { file: file.clone(), line: loc.line(&l.path), msg: l.msg };
+    let here = |path: &str, msg: String| err(Located { path: path.into(), msg });
     if raw.samples == 0 || raw.samples > MAX_SAMPLES {
         return Err(here("samples", format!("field `samples` = {}: accepted is 1 to {MAX_SAMPLES}", raw.samples)));
     }
@@ -139,19 +127,10 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
             )
         })?);
     }
-    let unknown = |f: &str| {
-        format!(
-            "unknown formula `{f}` in `formulas`/`expect_fail`; accepted: {}",
-            Formula::case_labels().join(", ")
-        )
-    };
+    let unknown = |f: &str| format!("unknown formula `{f}` in `formulas`/`expect_fail`; accepted: {}", Formula::case_labels().join(", "));
     let mut formulas = vec![];
     for (i, f) in raw.formulas.iter().enumerate() {
-        formulas.push(
-            Formula::parse(f)
-                .filter(|x| x.in_case_files())
-                .ok_or_else(|| here(&format!("formulas[{i}]"), unknown(f)))?,
-        );
+        formulas.push(Formula::parse(f).filter(|x| x.in_case_files()).ok_or_else(|| here(&format!("formulas[{i}]"), unknown(f)))?);
     }
     let mut expect_fail = vec![];
     for (i, e) in raw.expect_fail.iter().enumerate() {
@@ -172,10 +151,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
     let tolerances = sections::tolerances(&raw.tolerances).map_err(err)?;
     let answers = sections::answers(&raw.answer).map_err(err)?;
     if surfaces.is_empty() && solvers.is_none() && answers.is_empty() {
-        return Err(here(
-            "name",
-            "a case needs at least one [[surface]], a [solvers] section or an [[answer]]".into(),
-        ));
+        return Err(here("name", "a case needs at least one [[surface]], a [solvers] section or an [[answer]]".into()));
     }
     // Model only what the case requires: without a formula that uses it, the parametric
     // form is not built (samples then come from Newton projection onto F = 0).
@@ -235,7 +211,11 @@ fn listed_methods_apply(case: &Case) -> Result<(), (String, String)> {
     Ok(())
 }
 
-pub fn default_ray_methods(m: &crate::geom::surface::Model, listed: &[crate::intersect::Method], plugins: &[String]) -> Vec<crate::intersect::Method> {
+pub fn default_ray_methods(
+    m: &crate::geom::surface::Model,
+    listed: &[crate::intersect::Method],
+    plugins: &[String],
+) -> Vec<crate::intersect::Method> {
     crate::intersect::defaults::methods_for(m, listed, plugins)
 }
 

@@ -146,14 +146,8 @@ pub enum RayClass {
 }
 
 impl Named for RayClass {
-    const ALL: &'static [RayClass] = &[
-        RayClass::Outside,
-        RayClass::Scaled,
-        RayClass::Inside,
-        RayClass::Near,
-        RayClass::Segment,
-        RayClass::Tangent,
-    ];
+    const ALL: &'static [RayClass] =
+        &[RayClass::Outside, RayClass::Scaled, RayClass::Inside, RayClass::Near, RayClass::Segment, RayClass::Tangent];
     fn name(self) -> &'static str {
         match self {
             RayClass::Outside => "outside",
@@ -194,13 +188,7 @@ pub enum VaryKind {
 }
 
 impl Named for VaryKind {
-    const ALL: &'static [VaryKind] = &[
-        VaryKind::ScaleUp,
-        VaryKind::ScaleDown,
-        VaryKind::Thin,
-        VaryKind::Aspect,
-        VaryKind::Condition,
-    ];
+    const ALL: &'static [VaryKind] = &[VaryKind::ScaleUp, VaryKind::ScaleDown, VaryKind::Thin, VaryKind::Aspect, VaryKind::Condition];
     fn name(self) -> &'static str {
         match self {
             VaryKind::ScaleUp => "scale-up",
@@ -238,16 +226,8 @@ pub enum VaryRay {
 }
 
 impl Named for VaryRay {
-    const ALL: &'static [VaryRay] = &[
-        VaryRay::Centre,
-        VaryRay::Offset,
-        VaryRay::Face,
-        VaryRay::Hole,
-        VaryRay::Axis,
-        VaryRay::Tube,
-        VaryRay::Graze,
-        VaryRay::Stretched,
-    ];
+    const ALL: &'static [VaryRay] =
+        &[VaryRay::Centre, VaryRay::Offset, VaryRay::Face, VaryRay::Hole, VaryRay::Axis, VaryRay::Tube, VaryRay::Graze, VaryRay::Stretched];
     fn name(self) -> &'static str {
         match self {
             VaryRay::Centre => "centre",
@@ -310,11 +290,7 @@ impl std::str::FromStr for Sweep {
             return Ok(Sweep::Class(c));
         }
         for k in VaryKind::ALL {
-            if let Some(r) = s
-                .strip_prefix(k.name())
-                .and_then(|r| r.strip_prefix('-'))
-                .and_then(VaryRay::parse)
-            {
+            if let Some(r) = s.strip_prefix(k.name()).and_then(|r| r.strip_prefix('-')).and_then(VaryRay::parse) {
                 return Ok(Sweep::Vary(*k, r));
             }
         }
@@ -378,15 +354,10 @@ impl std::str::FromStr for SweepTag {
             "outside" => SweepAt::Outside,
             "drawn" => SweepAt::Drawn,
             _ => SweepAt::K(
-                at.strip_prefix("k=")
-                    .and_then(|k| k.parse().ok())
-                    .ok_or_else(|| format!("sweep tag `{s}`: bad parameter `{at}`"))?,
+                at.strip_prefix("k=").and_then(|k| k.parse().ok()).ok_or_else(|| format!("sweep tag `{s}`: bad parameter `{at}`"))?,
             ),
         };
-        Ok(SweepTag {
-            sweep: fam.parse()?,
-            at,
-        })
+        Ok(SweepTag { sweep: fam.parse()?, at })
     }
 }
 
@@ -434,10 +405,7 @@ pub struct SurfaceName {
 
 impl SurfaceName {
     pub fn plain(base: &str) -> SurfaceName {
-        SurfaceName {
-            base: base.into(),
-            k: None,
-        }
+        SurfaceName { base: base.into(), k: None }
     }
 }
 
@@ -455,10 +423,9 @@ impl std::str::FromStr for SurfaceName {
     fn from_str(s: &str) -> Result<SurfaceName, String> {
         match s.split_once("@k=") {
             None => Ok(SurfaceName::plain(s)),
-            Some((b, k)) => Ok(SurfaceName {
-                base: b.into(),
-                k: Some(k.parse().map_err(|_| format!("surface `{s}`: bad sweep parameter"))?),
-            }),
+            Some((b, k)) => {
+                Ok(SurfaceName { base: b.into(), k: Some(k.parse().map_err(|_| format!("surface `{s}`: bad sweep parameter"))?) })
+            }
         }
     }
 }

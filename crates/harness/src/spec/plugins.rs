@@ -12,10 +12,7 @@ pub fn plugins(raw: &[PluginFile], case: &Path) -> Result<Vec<PluginSpec>, Locat
     let dir = case.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let mut out: Vec<PluginSpec> = vec![];
     for (i, p) in raw.iter().enumerate() {
-        let here = |f: &str, msg: String| Located {
-            path: format!("plugin[{i}].{f}"),
-            msg: format!("[[plugin]] #{}: {msg}", i + 1),
-        };
+        let here = |f: &str, msg: String| Located { path: format!("plugin[{i}].{f}"), msg: format!("[[plugin]] #{}: {msg}", i + 1) };
         if p.name.is_empty() || p.name.len() > 64 || !p.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
             return Err(here(
                 "name",
@@ -30,10 +27,7 @@ pub fn plugins(raw: &[PluginFile], case: &Path) -> Result<Vec<PluginSpec>, Locat
                 let path = Path::new(lib);
                 Source::Library(if path.is_absolute() { path.to_path_buf() } else { dir.join(path) })
             }
-            (None, Some(argv)) if !argv.is_empty() && !argv[0].is_empty() => Source::Command {
-                argv: argv.clone(),
-                dir: dir.to_path_buf(),
-            },
+            (None, Some(argv)) if !argv.is_empty() && !argv[0].is_empty() => Source::Command { argv: argv.clone(), dir: dir.to_path_buf() },
             (None, Some(_)) => {
                 return Err(here(
                     "command",
@@ -43,7 +37,10 @@ pub fn plugins(raw: &[PluginFile], case: &Path) -> Result<Vec<PluginSpec>, Locat
             _ => {
                 return Err(here(
                     "library",
-                    format!("plugin `{}` needs exactly one of `library` (a shared library with the C ABI) and `command` (a batch peer)", p.name),
+                    format!(
+                        "plugin `{}` needs exactly one of `library` (a shared library with the C ABI) and `command` (a batch peer)",
+                        p.name
+                    ),
                 ))
             }
         };

@@ -47,13 +47,23 @@ pub fn rays(r: &RaysFile) -> Result<RaySpec, (String, String)> {
     }
     let classes = match &r.classes {
         None => RayClass::ALL.to_vec(),
-        Some(v) if v.is_empty() => return Err(("classes".into(), format!("field `classes` is empty; accepted: a list of one or more of {}", RayClass::accepted()))),
+        Some(v) if v.is_empty() => {
+            return Err((
+                "classes".into(),
+                format!("field `classes` is empty; accepted: a list of one or more of {}", RayClass::accepted()),
+            ))
+        }
         Some(v) => {
             let mut out = vec![];
             for (i, c) in v.iter().enumerate() {
-                let k = RayClass::parse(c).ok_or_else(|| (format!("classes[{i}]"), format!("field `classes`: unknown ray class `{c}`; accepted: {}", RayClass::accepted())))?;
+                let k = RayClass::parse(c).ok_or_else(|| {
+                    (format!("classes[{i}]"), format!("field `classes`: unknown ray class `{c}`; accepted: {}", RayClass::accepted()))
+                })?;
                 if out.contains(&k) {
-                    return Err((format!("classes[{i}]"), format!("field `classes`: the class `{c}` is listed twice; accepted: each class once")));
+                    return Err((
+                        format!("classes[{i}]"),
+                        format!("field `classes`: the class `{c}` is listed twice; accepted: each class once"),
+                    ));
                 }
                 out.push(k);
             }
@@ -63,10 +73,7 @@ pub fn rays(r: &RaysFile) -> Result<RaySpec, (String, String)> {
     let mut methods = vec![];
     for (i, m) in r.methods.iter().enumerate() {
         methods.push(Method::parse(m).ok_or_else(|| {
-            (
-                format!("methods[{i}]"),
-                format!("field `methods`: unknown intersection method `{m}`; accepted: {}", Method::accepted()),
-            )
+            (format!("methods[{i}]"), format!("field `methods`: unknown intersection method `{m}`; accepted: {}", Method::accepted()))
         })?);
     }
     let t_min = r.t_min.map_or(0.0, Num::get);
@@ -78,7 +85,10 @@ pub fn rays(r: &RaysFile) -> Result<RaySpec, (String, String)> {
     for (i, e) in r.explicit.iter().enumerate() {
         for (field, v) in [("origin", e.origin), ("dir", e.dir)] {
             if let Some(x) = v.iter().map(|x| x.0).find(|x| !x.is_finite()) {
-                return Err((format!("explicit[{i}].{field}"), format!("explicit ray #{}: field `{field}` has the entry {x}: accepted are finite numbers", i + 1)));
+                return Err((
+                    format!("explicit[{i}].{field}"),
+                    format!("explicit ray #{}: field `{field}` has the entry {x}: accepted are finite numbers", i + 1),
+                ));
             }
         }
         let ray = Ray::new(
@@ -96,9 +106,8 @@ pub fn rays(r: &RaysFile) -> Result<RaySpec, (String, String)> {
     let mut sweeps = vec![];
     for (i, sw) in r.sweep.iter().enumerate() {
         let here = |f: &str| format!("sweep[{i}].{f}");
-        let kind = RaySweep::parse(&sw.kind).ok_or_else(|| {
-            (here("kind"), format!("sweep #{}: field `kind` = `{}`; accepted: {}", i + 1, sw.kind, RaySweep::accepted()))
-        })?;
+        let kind = RaySweep::parse(&sw.kind)
+            .ok_or_else(|| (here("kind"), format!("sweep #{}: field `kind` = `{}`; accepted: {}", i + 1, sw.kind, RaySweep::accepted())))?;
         let target = SweepTarget::parse(&sw.target).ok_or_else(|| {
             (here("target"), format!("sweep #{}: field `target` = `{}`; accepted: {}", i + 1, sw.target, SweepTarget::accepted()))
         })?;
@@ -109,19 +118,7 @@ pub fn rays(r: &RaysFile) -> Result<RaySpec, (String, String)> {
                 format!("sweep #{}: field `exponents` = [{a}, {b}]: accepted is an increasing range within [-300, 300]", i + 1),
             ));
         }
-        sweeps.push(RaySweepSpec {
-            kind,
-            target,
-            exponents: sw.exponents,
-        });
+        sweeps.push(RaySweepSpec { kind, target, exponents: sw.exponents });
     }
-    Ok(RaySpec {
-        random: r.random,
-        classes,
-        explicit,
-        methods,
-        t_min,
-        t_max,
-        sweeps,
-    })
+    Ok(RaySpec { random: r.random, classes, explicit, methods, t_min, t_max, sweeps })
 }

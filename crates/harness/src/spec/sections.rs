@@ -71,7 +71,10 @@ pub fn solvers(sv: &SolversFile) -> Result<SolverSpec, Located> {
     let mut sweeps = vec![];
     for (i, f) in sv.sweeps.iter().enumerate() {
         sweeps.push(ClusterSweep::parse(f).ok_or_else(|| {
-            at(format!("solvers.sweeps[{i}]"), format!("[solvers]: unknown sweep `{f}` in `sweeps`; accepted: {}", ClusterSweep::accepted()))
+            at(
+                format!("solvers.sweeps[{i}]"),
+                format!("[solvers]: unknown sweep `{f}` in `sweeps`; accepted: {}", ClusterSweep::accepted()),
+            )
         })?);
     }
     if families.is_empty() && sweeps.is_empty() {
@@ -80,27 +83,27 @@ pub fn solvers(sv: &SolversFile) -> Result<SolverSpec, Located> {
     if sv.count == 0 || sv.count > MAX_SAMPLES {
         return Err(at("solvers.count", format!("[solvers]: field `count` = {}: accepted is 1 to {MAX_SAMPLES}", sv.count)));
     }
-    Ok(SolverSpec {
-        families,
-        count: sv.count,
-        sweeps,
-    })
+    Ok(SolverSpec { families, count: sv.count, sweeps })
 }
 
 pub fn embree(e: &EmbreeFile) -> Result<EmbreeSpec, Located> {
-    if e.resolutions.is_empty() || e.resolutions.len() > crate::spec::budget::MAX_RESOLUTIONS || e.resolutions.iter().any(|n| *n < 4 || *n > 512) {
+    if e.resolutions.is_empty()
+        || e.resolutions.len() > crate::spec::budget::MAX_RESOLUTIONS
+        || e.resolutions.iter().any(|n| *n < 4 || *n > 512)
+    {
         return Err(at(
             "embree.resolutions",
-            format!("[embree]: field `resolutions` = {:?}: accepted is a list of 1 to {} integers from 4 to 512", e.resolutions, crate::spec::budget::MAX_RESOLUTIONS),
+            format!(
+                "[embree]: field `resolutions` = {:?}: accepted is a list of 1 to {} integers from 4 to 512",
+                e.resolutions,
+                crate::spec::budget::MAX_RESOLUTIONS
+            ),
         ));
     }
     if e.rays == 0 || e.rays > MAX_SAMPLES {
         return Err(at("embree.rays", format!("[embree]: field `rays` = {}: accepted is 1 to {MAX_SAMPLES}", e.rays)));
     }
-    Ok(EmbreeSpec {
-        resolutions: e.resolutions.clone(),
-        rays: e.rays,
-    })
+    Ok(EmbreeSpec { resolutions: e.resolutions.clone(), rays: e.rays })
 }
 
 pub fn image(im: &ImageFile) -> Result<ImageSpec, Located> {
@@ -120,7 +123,10 @@ pub fn image(im: &ImageFile) -> Result<ImageSpec, Located> {
         }
         let fov = c.fov.0;
         if !(fov > 0.0 && fov < 180.0) {
-            return Err(err(p("fov"), format!("camera #{}: field `fov` = {}: accepted is 0 < fov < 180 (degrees)", i + 1, crate::numeric::shown(fov))));
+            return Err(err(
+                p("fov"),
+                format!("camera #{}: field `fov` = {}: accepted is 0 < fov < 180 (degrees)", i + 1, crate::numeric::shown(fov)),
+            ));
         }
         let f = Vector3::from(look_at) - Vector3::from(eye);
         if f.norm() == 0.0 || f.cross(&Vector3::from(up)).norm() == 0.0 {
@@ -132,18 +138,9 @@ pub fn image(im: &ImageFile) -> Result<ImageSpec, Located> {
         if c.name.is_empty() || !c.name.chars().all(|ch| ch.is_ascii_alphanumeric() || ch == '-') {
             return Err(err(p("name"), format!("camera #{}: field `name` = `{}`: accepted are letters, digits and `-`", i + 1, c.name)));
         }
-        cameras.push(Camera {
-            name: c.name.clone(),
-            eye,
-            look_at,
-            up,
-            fov,
-        });
+        cameras.push(Camera { name: c.name.clone(), eye, look_at, up, fov });
     }
-    Ok(ImageSpec {
-        size: im.size,
-        cameras,
-    })
+    Ok(ImageSpec { size: im.size, cameras })
 }
 
 pub fn answers(list: &[AnswerFile]) -> Result<Vec<AnswerSpec>, Located> {
@@ -151,7 +148,10 @@ pub fn answers(list: &[AnswerFile]) -> Result<Vec<AnswerSpec>, Located> {
     for (i, a) in list.iter().enumerate() {
         let exercise = Id::parse(&a.exercise).ok_or_else(|| {
             let ids: Vec<&str> = Id::ALL.iter().map(|e| e.as_str()).collect();
-            at(format!("answer[{i}].exercise"), format!("[[answer]] #{}: unknown exercise `{}`; accepted: {}", i + 1, a.exercise, ids.join(", ")))
+            at(
+                format!("answer[{i}].exercise"),
+                format!("[[answer]] #{}: unknown exercise `{}`; accepted: {}", i + 1, a.exercise, ids.join(", ")),
+            )
         })?;
         let expect = VerdictWord::parse(&a.expect).ok_or_else(|| {
             at(
@@ -159,11 +159,7 @@ pub fn answers(list: &[AnswerFile]) -> Result<Vec<AnswerSpec>, Located> {
                 format!("[[answer]] #{}: field `expect` = `{}`; accepted: correct, incorrect, invalid, holds, fails", i + 1, a.expect),
             )
         })?;
-        out.push(AnswerSpec {
-            exercise,
-            answer: a.answer.clone(),
-            expect,
-        });
+        out.push(AnswerSpec { exercise, answer: a.answer.clone(), expect });
     }
     Ok(out)
 }
@@ -173,11 +169,17 @@ pub fn tolerances(t: &BTreeMap<String, Num>) -> Result<BTreeMap<String, f64>, Lo
     for (name, v) in t {
         if !crate::tolerance::TABLE.iter().any(|t| t.name == name) {
             let names: Vec<&str> = crate::tolerance::TABLE.iter().map(|t| t.name).collect();
-            return Err(at(format!("tolerances.{name}"), format!("[tolerances]: unknown tolerance `{name}`; accepted: {}", names.join(", "))));
+            return Err(at(
+                format!("tolerances.{name}"),
+                format!("[tolerances]: unknown tolerance `{name}`; accepted: {}", names.join(", ")),
+            ));
         }
         let v = v.0;
         if !(v.is_finite() && v >= 0.0) {
-            return Err(at(format!("tolerances.{name}"), format!("[tolerances]: `{name}` = {}: accepted is a finite number ≥ 0", crate::numeric::shown(v))));
+            return Err(at(
+                format!("tolerances.{name}"),
+                format!("[tolerances]: `{name}` = {}: accepted is a finite number ≥ 0", crate::numeric::shown(v)),
+            ));
         }
         out.insert(name.clone(), v);
     }

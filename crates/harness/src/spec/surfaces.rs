@@ -47,9 +47,8 @@ fn serde_err(base: &str, e: serde_path_to_error::Error<toml::de::Error>, kind: O
         (Some(k), Some((field, tail))) => {
             let keys: Vec<&str> = tail.split('`').skip(1).step_by(2).collect();
             let own = if keys.is_empty() { "none".to_string() } else { keys.join(", ") };
-            let hint = closest(field, keys.iter().copied().chain(COMMON_KEYS))
-                .map(|b| format!("; did you mean `{b}`?"))
-                .unwrap_or_default();
+            let hint =
+                closest(field, keys.iter().copied().chain(COMMON_KEYS)).map(|b| format!("; did you mean `{b}`?")).unwrap_or_default();
             format!(
                 "field `{field}` does not apply to kind `{k}` (its keys: {own}; every surface also takes {}){hint}",
                 COMMON_KEYS.join(", ")
@@ -75,13 +74,8 @@ pub fn surfaces(tables: &[toml::Table]) -> Result<Vec<CaseSurface>, Located> {
             None => return Err(at(base, here(format!("missing field `kind`; accepted: {}", Kind::accepted())))),
         };
         let kind = Kind::parse(&kind_text).ok_or_else(|| {
-            let hint = closest(&kind_text, Kind::ALL.map(Kind::name))
-                .map(|b| format!(" (did you mean `{b}`?)"))
-                .unwrap_or_default();
-            at(
-                format!("{base}.kind"),
-                here(format!("unknown surface kind `{kind_text}`{hint}; accepted: {}", Kind::accepted())),
-            )
+            let hint = closest(&kind_text, Kind::ALL.map(Kind::name)).map(|b| format!(" (did you mean `{b}`?)")).unwrap_or_default();
+            at(format!("{base}.kind"), here(format!("unknown surface kind `{kind_text}`{hint}; accepted: {}", Kind::accepted())))
         })?;
         let (mut common, mut own) = (toml::Table::new(), toml::Table::new());
         for (k, v) in table {
@@ -94,14 +88,11 @@ pub fn surfaces(tables: &[toml::Table]) -> Result<Vec<CaseSurface>, Located> {
             .map_err(|e| serde_err(&base, e, None))
             .map_err(|l| at(l.path, here(l.msg)))?;
         let mut track = serde_path_to_error::Track::new();
-        let shape = ShapeSpec::deserialize_as(
-            kind,
-            serde_path_to_error::Deserializer::new(toml::Value::Table(own), &mut track),
-        )
-        .map_err(|e| {
-            let l = serde_err(&base, serde_path_to_error::Error::new(track.path(), e), Some(kind));
-            at(l.path, here(l.msg))
-        })?;
+        let shape =
+            ShapeSpec::deserialize_as(kind, serde_path_to_error::Deserializer::new(toml::Value::Table(own), &mut track)).map_err(|e| {
+                let l = serde_err(&base, serde_path_to_error::Error::new(track.path(), e), Some(kind));
+                at(l.path, here(l.msg))
+            })?;
         if let Err(m) = crate::spec::names::check_name(&c.name) {
             return Err(at(format!("{base}.name"), here(format!("field `name` = {m}"))));
         }
@@ -126,12 +117,20 @@ fn on_surface(m: &crate::geom::surface::Model, q: &[f64; 3]) -> Result<(), Strin
         let gn = crate::numeric::norm3(&g);
         let d = f.abs() / gn;
         if !(d <= tol * m.scale) {
-            return Err(format!("is not on the surface: |F|/|∇F| = {} (F = {}, |∇F| = {}), accepted is at most {tol:e}·L = {} (`point-on-surface`)", shown(d), shown(f), shown(gn), shown(tol * m.scale)));
+            return Err(format!(
+                "is not on the surface: |F|/|∇F| = {} (F = {}, |∇F| = {}), accepted is at most {tol:e}·L = {} (`point-on-surface`)",
+                shown(d),
+                shown(f),
+                shown(gn),
+                shown(tol * m.scale)
+            ));
         }
         return Ok(());
     }
     match &m.parametric {
-        Some(par) if crate::intersect::locate(par, &p, m.scale).is_none() => Err("is not on the patch: no parameter pair (s, t) in its domain maps to it".into()),
+        Some(par) if crate::intersect::locate(par, &p, m.scale).is_none() => {
+            Err("is not on the patch: no parameter pair (s, t) in its domain maps to it".into())
+        }
         _ => Ok(()),
     }
 }
@@ -145,9 +144,8 @@ fn expand(c: &SurfaceCommon, shape: ShapeSpec, base: &str) -> Result<Vec<CaseSur
     let Some(v) = &c.vary else {
         return Ok(vec![build(c, &shape, c.deform.as_ref(), SurfaceName::plain(&c.name), None, base)?]);
     };
-    let kind = VaryKind::parse(&v.kind).ok_or_else(|| {
-        at(format!("{base}.vary.kind"), format!("field `vary.kind` = `{}`; accepted: {}", v.kind, VaryKind::accepted()))
-    })?;
+    let kind = VaryKind::parse(&v.kind)
+        .ok_or_else(|| at(format!("{base}.vary.kind"), format!("field `vary.kind` = `{}`; accepted: {}", v.kind, VaryKind::accepted())))?;
     let steps = |m: String| at(format!("{base}.vary"), m);
     if !kind.kinds().contains(&shape.kind()) {
         return Err(steps(apply(kind, 0.0, &shape).err().unwrap_or_default()));
@@ -158,10 +156,7 @@ fn expand(c: &SurfaceCommon, shape: ShapeSpec, base: &str) -> Result<Vec<CaseSur
     let mut out = vec![];
     for k in exponents(v.exponents[0].0, v.exponents[1].0, v.step.0).map_err(steps)? {
         let (s, deform) = apply(kind, k, &shape).map_err(steps)?;
-        let name = SurfaceName {
-            base: c.name.clone(),
-            k: Some(k),
-        };
+        let name = SurfaceName { base: c.name.clone(), k: Some(k) };
         out.push(build(c, &s, deform.as_ref(), name, Some(Vary { kind, k }), base)?);
     }
     Ok(out)
@@ -196,7 +191,9 @@ fn build(
     let mut points = vec![];
     for (i, q) in c.points.iter().flatten().enumerate() {
         let q = finite(*q, format!("{base}.points[{i}]"), &format!("points[{i}]"))?;
-        on_surface(&m, &q).map_err(|why| at(format!("{base}.points[{i}]"), format!("field `points[{i}]` = [{}, {}, {}] {why}", shown(q[0]), shown(q[1]), shown(q[2]))))?;
+        on_surface(&m, &q).map_err(|why| {
+            at(format!("{base}.points[{i}]"), format!("field `points[{i}]` = [{}, {}, {}] {why}", shown(q[0]), shown(q[1]), shown(q[2])))
+        })?;
         points.push(q);
     }
     let mut params = vec![];
@@ -208,10 +205,7 @@ fn build(
         let from = finite(sw.from, format!("{base}.param_sweep.from"), "param_sweep.from")?;
         let to = finite(sw.to, format!("{base}.param_sweep.to"), "param_sweep.to")?;
         if sw.n < 2 || sw.n > MAX_SAMPLES {
-            return Err(at(
-                format!("{base}.param_sweep.n"),
-                format!("field `param_sweep.n` = {}: accepted is 2 to {MAX_SAMPLES}", sw.n),
-            ));
+            return Err(at(format!("{base}.param_sweep.n"), format!("field `param_sweep.n` = {}: accepted is 2 to {MAX_SAMPLES}", sw.n)));
         }
         for i in 0..sw.n {
             let a = i as f64 / (sw.n - 1) as f64;
@@ -229,11 +223,5 @@ fn build(
             params.push(finite(*q, format!("{base}.params[{i}]"), &format!("params[{i}]"))?);
         }
     }
-    Ok(CaseSurface {
-        name,
-        model: m,
-        points,
-        params,
-        vary,
-    })
+    Ok(CaseSurface { name, model: m, points, params, vary })
 }

@@ -41,11 +41,7 @@ pub fn exponents(a: f64, b: f64, step: f64) -> Result<Vec<f64>, String> {
 }
 
 /// The shape and deformation of the surface at sweep parameter k (L = 10^k).
-pub fn apply(
-    kind: VaryKind,
-    k: f64,
-    shape: &ShapeSpec,
-) -> Result<(ShapeSpec, Option<DeformSpec>), String> {
+pub fn apply(kind: VaryKind, k: f64, shape: &ShapeSpec) -> Result<(ShapeSpec, Option<DeformSpec>), String> {
     let l = 10f64.powf(k);
     let mismatch = || {
         format!(
@@ -61,26 +57,15 @@ pub fn apply(
     Ok(match (kind, shape) {
         (VaryKind::ScaleUp, s) => (s.scaled(l).ok_or_else(mismatch)?, None),
         (VaryKind::ScaleDown, s) => (s.scaled(1.0 / l).ok_or_else(mismatch)?, None),
-        (VaryKind::Thin, ShapeSpec::Torus(t)) => (
-            ShapeSpec::Torus(TorusSpec {
-                major: t.major,
-                minor: t.major.map(|x| Num(x.0 / l)),
-            }),
-            None,
-        ),
-        (VaryKind::Aspect, ShapeSpec::Ellipsoid(e)) => (
-            ShapeSpec::Ellipsoid(EllipsoidSpec {
-                axes: e.axes.map(|a| [a[0], a[1], Num(a[0].0 / l)]),
-            }),
-            None,
-        ),
-        (VaryKind::Condition, s) => (
-            s.clone(),
-            Some(DeformSpec {
-                matrix: None,
-                steps: Some(StepSpec::conditioned([1.0, 1.0 / l.sqrt(), 1.0 / l])),
-            }),
-        ),
+        (VaryKind::Thin, ShapeSpec::Torus(t)) => {
+            (ShapeSpec::Torus(TorusSpec { major: t.major, minor: t.major.map(|x| Num(x.0 / l)) }), None)
+        }
+        (VaryKind::Aspect, ShapeSpec::Ellipsoid(e)) => {
+            (ShapeSpec::Ellipsoid(EllipsoidSpec { axes: e.axes.map(|a| [a[0], a[1], Num(a[0].0 / l)]) }), None)
+        }
+        (VaryKind::Condition, s) => {
+            (s.clone(), Some(DeformSpec { matrix: None, steps: Some(StepSpec::conditioned([1.0, 1.0 / l.sqrt(), 1.0 / l])) }))
+        }
         _ => return Err(mismatch()),
     })
 }

@@ -15,17 +15,9 @@ pub struct BezierSpec {
 
 impl BezierSpec {
     pub fn build(&self) -> Result<Model, FieldError> {
-        let c = self.ctrl.as_ref().ok_or_else(|| {
-            FieldError::new("ctrl", "kind `bezier` requires `ctrl` (4 rows of 4 control points)")
-        })?;
-        if c.len() != 4
-            || c.iter().any(|r| r.len() != 4)
-            || c.iter().flatten().flatten().any(|x| !x.0.is_finite())
-        {
-            return Err(FieldError::new(
-                "ctrl",
-                "field `ctrl`: accepted is 4 rows of 4 finite control points [x, y, z]",
-            ));
+        let c = self.ctrl.as_ref().ok_or_else(|| FieldError::new("ctrl", "kind `bezier` requires `ctrl` (4 rows of 4 control points)"))?;
+        if c.len() != 4 || c.iter().any(|r| r.len() != 4) || c.iter().flatten().flatten().any(|x| !x.0.is_finite()) {
+            return Err(FieldError::new("ctrl", "field `ctrl`: accepted is 4 rows of 4 finite control points [x, y, z]"));
         }
         let ctrl = std::array::from_fn(|i| std::array::from_fn(|j| c[i][j].map(Num::get)));
         let mut m = Model::new(Kind::Bezier);

@@ -31,11 +31,7 @@ impl BlendSpec {
         );
         let mut m = Model::new(kd);
         m.scale = b.r1.min(b.r2);
-        let mid = [
-            0.5 * (b.c1[0] + b.c2[0]),
-            0.5 * (b.c1[1] + b.c2[1]),
-            0.5 * (b.c1[2] + b.c2[2]),
-        ];
+        let mid = [0.5 * (b.c1[0] + b.c2[0]), 0.5 * (b.c1[1] + b.c2[1]), 0.5 * (b.c1[2] + b.c2[2])];
         let half = 0.5 * (Vector3::from(b.c1) - Vector3::from(b.c2)).norm();
         m.bound = (mid, half + b.r1.max(b.r2) + b.k);
         m.implicit = Some(Implicit::Blend(b));

@@ -53,23 +53,11 @@ impl StepSpec {
     pub fn conditioned(scale: [f64; 3]) -> Vec<StepSpec> {
         let rot = |deg: f64| StepSpec {
             scale: None,
-            rotate: Some(RotateSpec {
-                axis: [Num(1.0); 3],
-                degrees: Num(deg),
-            }),
+            rotate: Some(RotateSpec { axis: [Num(1.0); 3], degrees: Num(deg) }),
             shear: None,
             translate: None,
         };
-        vec![
-            rot(-30.0),
-            StepSpec {
-                scale: Some(scale.map(Num)),
-                rotate: None,
-                shear: None,
-                translate: None,
-            },
-            rot(30.0),
-        ]
+        vec![rot(-30.0), StepSpec { scale: Some(scale.map(Num)), rotate: None, shear: None, translate: None }, rot(30.0)]
     }
 }
 
@@ -82,15 +70,10 @@ impl DeformSpec {
             (None, Some(steps)) => {
                 let mut acc = Affine::identity();
                 for (i, st) in steps.iter().enumerate() {
-                    let n = [
-                        st.scale.is_some(),
-                        st.rotate.is_some(),
-                        st.shear.is_some(),
-                        st.translate.is_some(),
-                    ]
-                    .iter()
-                    .filter(|x| **x)
-                    .count();
+                    let n = [st.scale.is_some(), st.rotate.is_some(), st.shear.is_some(), st.translate.is_some()]
+                        .iter()
+                        .filter(|x| **x)
+                        .count();
                     let here = |e: String| FieldError::new("deform.steps", format!("deform step #{}: {e}", i + 1));
                     if n != 1 {
                         return Err(here("give exactly one of scale, rotate, shear, translate".into()));
@@ -116,10 +99,7 @@ impl DeformSpec {
                 }
                 Ok(acc)
             }
-            _ => Err(FieldError::new(
-                "deform",
-                "field `deform`: give exactly one of `matrix` (4x4, row-vector convention) or `steps`",
-            )),
+            _ => Err(FieldError::new("deform", "field `deform`: give exactly one of `matrix` (4x4, row-vector convention) or `steps`")),
         }
     }
 }

@@ -60,10 +60,7 @@ impl std::fmt::Display for FieldError {
 
 impl FieldError {
     pub fn new(field: &str, msg: impl Into<String>) -> FieldError {
-        FieldError {
-            field: field.into(),
-            msg: msg.into(),
-        }
+        FieldError { field: field.into(), msg: msg.into() }
     }
 }
 
@@ -133,25 +130,27 @@ impl ShapeSpec {
         let m = |x: Option<Num>| x.map(|v| Num(v.0 * f));
         let m3 = |x: Option<[Num; 3]>| x.map(|a| a.map(|v| Num(v.0 * f)));
         Some(match self {
-            ShapeSpec::Sphere(s) => ShapeSpec::Sphere(SphereSpec {
-                radius: m(s.radius),
-                center: m3(s.center),
-            }),
-            ShapeSpec::Torus(s) => ShapeSpec::Torus(TorusSpec {
-                major: m(s.major),
-                minor: m(s.minor),
-            }),
+            ShapeSpec::Sphere(s) => ShapeSpec::Sphere(SphereSpec { radius: m(s.radius), center: m3(s.center) }),
+            ShapeSpec::Torus(s) => ShapeSpec::Torus(TorusSpec { major: m(s.major), minor: m(s.minor) }),
             ShapeSpec::Ellipsoid(s) => ShapeSpec::Ellipsoid(EllipsoidSpec { axes: m3(s.axes) }),
-            _ => return None,
+            ShapeSpec::Plane(_)
+            | ShapeSpec::Cylinder(_)
+            | ShapeSpec::Cone(_)
+            | ShapeSpec::Quadric(_)
+            | ShapeSpec::Xyz(_)
+            | ShapeSpec::Heart(_)
+            | ShapeSpec::Blend(_)
+            | ShapeSpec::GeneralizedCylinder(_)
+            | ShapeSpec::GeneralizedCone(_)
+            | ShapeSpec::Ruled(_)
+            | ShapeSpec::Bezier(_) => return None,
         })
     }
 }
 
 /// A required field.
 pub(crate) fn need<T: Copy>(v: Option<T>, field: &str, kind: Kind, what: &str) -> Result<T, FieldError> {
-    v.ok_or_else(|| {
-        FieldError::new(field, format!("kind `{kind}` requires field `{field}` ({what})"))
-    })
+    v.ok_or_else(|| FieldError::new(field, format!("kind `{kind}` requires field `{field}` ({what})")))
 }
 
 /// The bounding sphere of a parametric-only model, from its points on a 33 × 33 grid of
@@ -190,10 +189,7 @@ pub(crate) fn positive(x: Num, field: &str) -> Result<f64, FieldError> {
     } else if x > 0.0 && x.is_finite() {
         Err(FieldError::new(field, format!("field `{field}` = {x:e} is subnormal: accepted is a finite number > 0 of at least 2.2e-308")))
     } else {
-        Err(FieldError::new(
-            field,
-            format!("field `{field}` = {}: accepted is a finite number > 0", crate::numeric::shown(x)),
-        ))
+        Err(FieldError::new(field, format!("field `{field}` = {}: accepted is a finite number > 0", crate::numeric::shown(x))))
     }
 }
 
@@ -202,10 +198,7 @@ pub(crate) fn finite1(x: Num, field: &str) -> Result<f64, FieldError> {
     if x.0.is_finite() {
         Ok(x.0)
     } else {
-        Err(FieldError::new(
-            field,
-            format!("field `{field}` = {}: accepted is a finite number", crate::numeric::shown(x.0)),
-        ))
+        Err(FieldError::new(field, format!("field `{field}` = {}: accepted is a finite number", crate::numeric::shown(x.0))))
     }
 }
 
@@ -214,9 +207,6 @@ pub(crate) fn finite<const N: usize>(v: [Num; N], field: &str) -> Result<[f64; N
     if v.iter().all(|x| x.0.is_finite()) {
         Ok(v.map(Num::get))
     } else {
-        Err(FieldError::new(
-            field,
-            format!("field `{field}` has a non-finite entry: accepted are finite numbers"),
-        ))
+        Err(FieldError::new(field, format!("field `{field}` has a non-finite entry: accepted are finite numbers")))
     }
 }

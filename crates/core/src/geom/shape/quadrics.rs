@@ -88,14 +88,8 @@ impl CylinderSpec {
         let r = positive(need(self.radius, "radius", k, "radius > 0")?, "radius")?;
         let mut m = Model::new(k);
         m.implicit = Some(Implicit::Cylinder { r });
-        m.parametric = Some(Parametric::Cylinder {
-            curve: Curve::Ellipse {
-                center: [0.0; 3],
-                a: [r, 0.0, 0.0],
-                b: [0.0, r, 0.0],
-            },
-            v: [0.0, 0.0, r],
-        });
+        m.parametric =
+            Some(Parametric::Cylinder { curve: Curve::Ellipse { center: [0.0; 3], a: [r, 0.0, 0.0], b: [0.0, r, 0.0] }, v: [0.0, 0.0, r] });
         m.closed = Some(ClosedForm::Cylinder { r });
         m.developable = true;
         m.scale = r;
@@ -118,11 +112,7 @@ impl ConeSpec {
         let mut m = Model::new(k);
         m.implicit = Some(Implicit::Cone { k: kk });
         m.parametric = Some(Parametric::Cone {
-            curve: Curve::Ellipse {
-                center: [0.0, 0.0, 1.0],
-                a: [kk, 0.0, 0.0],
-                b: [0.0, kk, 0.0],
-            },
+            curve: Curve::Ellipse { center: [0.0, 0.0, 1.0], a: [kk, 0.0, 0.0], b: [0.0, kk, 0.0] },
             apex: [0.0; 3],
         });
         m.closed = Some(ClosedForm::Cone { k: kk });
@@ -145,24 +135,11 @@ impl EllipsoidSpec {
         let [a, b, c] = need(self.axes, "axes", k, "semi-axes [a, b, c] > 0")?;
         let (a, b, c) = (positive(a, "axes[0]")?, positive(b, "axes[1]")?, positive(c, "axes[2]")?);
         let map = Affine::scale([a, b, c]).map_err(|e| FieldError::new("axes", format!("field `axes`: {e}")))?;
-        let unit = Implicit::Sphere {
-            center: [0.0; 3],
-            r: 1.0,
-        };
+        let unit = Implicit::Sphere { center: [0.0; 3], r: 1.0 };
         let mut m = Model::new(k);
-        m.implicit = Some(Implicit::Deformed {
-            base: Box::new(unit.clone()),
-            map: map.clone(),
-        });
-        m.parametric = Some(Parametric::Deformed {
-            base: Box::new(Parametric::RationalSphere { r: 1.0 }),
-            map: map.clone(),
-        });
-        m.deformation = Some(Deformation {
-            map,
-            old_implicit: Some(unit),
-            old_parametric: Some(Parametric::RationalSphere { r: 1.0 }),
-        });
+        m.implicit = Some(Implicit::Deformed { base: Box::new(unit.clone()), map: map.clone() });
+        m.parametric = Some(Parametric::Deformed { base: Box::new(Parametric::RationalSphere { r: 1.0 }), map: map.clone() });
+        m.deformation = Some(Deformation { map, old_implicit: Some(unit), old_parametric: Some(Parametric::RationalSphere { r: 1.0 }) });
         m.closed = Some(ClosedForm::Ellipsoid { a, b, c });
         m.scale = a.min(b).min(c);
         m.bound = ([0.0; 3], a.max(b).max(c));
@@ -205,10 +182,7 @@ impl QuadricSpec {
                 put(2, 3, c[8]);
                 Ok(q)
             }
-            _ => Err(FieldError::new(
-                "matrix",
-                "kind `quadric` requires exactly one of `matrix` (symmetric 4x4) or `coeffs` (10 numbers)",
-            )),
+            _ => Err(FieldError::new("matrix", "kind `quadric` requires exactly one of `matrix` (symmetric 4x4) or `coeffs` (10 numbers)")),
         }
     }
 

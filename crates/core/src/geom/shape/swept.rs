@@ -45,44 +45,27 @@ impl CurveSpec {
                     nalgebra::Vector3::from(v.map(|x| crate::numeric::pow2(x, -e)))
                 };
                 if unit(a).cross(&unit(b)) == nalgebra::Vector3::zeros() {
-                    return Err(ctx(FieldError::new("b", "fields `a` and `b` are parallel: the ellipse would be a segment; accepted are two axes spanning a plane")));
+                    return Err(ctx(FieldError::new(
+                        "b",
+                        "fields `a` and `b` are parallel: the ellipse would be a segment; accepted are two axes spanning a plane",
+                    )));
                 }
-                Curve::Ellipse {
-                    center: finite(self.center.unwrap_or_default(), "center").map_err(ctx)?,
-                    a,
-                    b,
-                }
+                Curve::Ellipse { center: finite(self.center.unwrap_or_default(), "center").map_err(ctx)?, a, b }
             }
             "poly" => {
-                let coeffs = self
-                    .coeffs
-                    .clone()
-                    .ok_or_else(|| ctx(FieldError::new("coeffs", "kind `poly` requires `coeffs`")))?;
+                let coeffs = self.coeffs.clone().ok_or_else(|| ctx(FieldError::new("coeffs", "kind `poly` requires `coeffs`")))?;
                 if coeffs.len() < 2 || coeffs.iter().flatten().any(|x| !x.0.is_finite()) {
                     return Err(ctx(FieldError::new("coeffs", "`coeffs` needs at least 2 finite 3-vectors")));
                 }
-                Curve::Poly {
-                    coeffs: coeffs.into_iter().map(|c| c.map(Num::get)).collect(),
-                }
+                Curve::Poly { coeffs: coeffs.into_iter().map(|c| c.map(Num::get)).collect() }
             }
             "helix" => {
-                let r = self.r.ok_or_else(|| {
-                    ctx(FieldError::new("r", "kind `helix` requires field `r` (radius)"))
-                })?;
-                let pitch = self.pitch.ok_or_else(|| {
-                    ctx(FieldError::new("pitch", "kind `helix` requires field `pitch` (rise per radian)"))
-                })?;
-                Curve::Helix {
-                    r: positive(r, "r").map_err(ctx)?,
-                    pitch: super::finite1(pitch, "pitch").map_err(ctx)?,
-                }
+                let r = self.r.ok_or_else(|| ctx(FieldError::new("r", "kind `helix` requires field `r` (radius)")))?;
+                let pitch =
+                    self.pitch.ok_or_else(|| ctx(FieldError::new("pitch", "kind `helix` requires field `pitch` (rise per radian)")))?;
+                Curve::Helix { r: positive(r, "r").map_err(ctx)?, pitch: super::finite1(pitch, "pitch").map_err(ctx)? }
             }
-            _ => {
-                return Err(ctx(FieldError::new(
-                    "kind",
-                    format!("unknown curve kind `{k}`; accepted: ellipse, circle, poly, helix"),
-                )))
-            }
+            _ => return Err(ctx(FieldError::new("kind", format!("unknown curve kind `{k}`; accepted: ellipse, circle, poly, helix")))),
         })
     }
 }
@@ -98,14 +81,14 @@ pub struct GenCylinderSpec {
 impl GenCylinderSpec {
     pub fn build(&self) -> Result<Model, FieldError> {
         let k = Kind::GeneralizedCylinder;
-        let c = self
-            .curve
-            .as_ref()
-            .ok_or_else(|| FieldError::new("curve", "kind `generalized-cylinder` requires `curve`"))?
-            .build("curve")?;
+        let c =
+            self.curve.as_ref().ok_or_else(|| FieldError::new("curve", "kind `generalized-cylinder` requires `curve`"))?.build("curve")?;
         let v = finite(need(self.v, "v", k, "direction vector")?, "v")?;
         if v.iter().all(|x| x.abs() < f64::MIN_POSITIVE) {
-            return Err(FieldError::new("v", "field `v` must not be the zero vector: the cylinder C(s,t) = D(s) + t·v would be the curve itself"));
+            return Err(FieldError::new(
+                "v",
+                "field `v` must not be the zero vector: the cylinder C(s,t) = D(s) + t·v would be the curve itself",
+            ));
         }
         let mut m = Model::new(k);
         m.parametric = Some(Parametric::Cylinder { curve: c, v });
@@ -125,11 +108,7 @@ pub struct GenConeSpec {
 impl GenConeSpec {
     pub fn build(&self) -> Result<Model, FieldError> {
         let k = Kind::GeneralizedCone;
-        let c = self
-            .curve
-            .as_ref()
-            .ok_or_else(|| FieldError::new("curve", "kind `generalized-cone` requires `curve`"))?
-            .build("curve")?;
+        let c = self.curve.as_ref().ok_or_else(|| FieldError::new("curve", "kind `generalized-cone` requires `curve`"))?.build("curve")?;
         let apex = finite(need(self.apex, "apex", k, "apex point")?, "apex")?;
         let mut m = Model::new(k);
         m.parametric = Some(Parametric::Cone { curve: c, apex });
@@ -153,11 +132,7 @@ impl RuledSpec {
             .as_ref()
             .ok_or_else(|| FieldError::new("curve", "kind `ruled` requires `curve` (U1) and `curve2` (U2)"))?
             .build("curve")?;
-        let u2 = self
-            .curve2
-            .as_ref()
-            .ok_or_else(|| FieldError::new("curve2", "kind `ruled` requires `curve2` (U2)"))?
-            .build("curve2")?;
+        let u2 = self.curve2.as_ref().ok_or_else(|| FieldError::new("curve2", "kind `ruled` requires `curve2` (U2)"))?.build("curve2")?;
         let mut m = Model::new(Kind::Ruled);
         m.parametric = Some(Parametric::Ruled { u1, u2 });
         super::with_patch_bound(m, "curve")

@@ -25,7 +25,11 @@ impl TorusSpec {
         if minor >= major {
             return Err(FieldError::new(
                 "minor",
-                format!("field `minor` = {}: a torus needs minor < major (a ring torus), and major = {}", crate::numeric::shown(minor), crate::numeric::shown(major)),
+                format!(
+                    "field `minor` = {}: a torus needs minor < major (a ring torus), and major = {}",
+                    crate::numeric::shown(minor),
+                    crate::numeric::shown(major)
+                ),
             ));
         }
         let mut m = Model::new(k);

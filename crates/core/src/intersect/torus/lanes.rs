@@ -12,13 +12,7 @@ use crate::solver::{plain, QuarticLanes, Solver};
 
 /// out\[i\] = [`first_culled_root`]`(major, minor, &rays[i], solver)` for every ray, two rays at a
 /// time where the solver has a two-lane path, one at a time otherwise.
-pub fn first_hits(
-    major: f64,
-    minor: f64,
-    rays: &[Ray],
-    solver: &dyn Solver,
-    out: &mut [Result<Option<f64>, IntersectError>],
-) {
+pub fn first_hits(major: f64, minor: f64, rays: &[Ray], solver: &dyn Solver, out: &mut [Result<Option<f64>, IntersectError>]) {
     assert_eq!(rays.len(), out.len(), "one result per ray");
     let Some(lanes) = solver.quartic_lanes() else {
         for (r, o) in rays.iter().zip(out.iter_mut()) {
@@ -147,15 +141,15 @@ mod tests {
         let fast = by_name("quartic-fast").unwrap();
         let ordinary = ray([-3.0, 0.1, 0.05], [1.0, 0.02, -0.01], 0.0);
         let specials = [
-            ray([-3.0, 0.0, 0.1], [1.0, 0.0, 0.0], 0.0),           // d_z = 0
-            ray([1.0, 0.0, 3.0], [0.0, 0.0, -1.0], 0.0),           // |d_xy| = 0, down the tube
+            ray([-3.0, 0.0, 0.1], [1.0, 0.0, 0.0], 0.0),                    // d_z = 0
+            ray([1.0, 0.0, 3.0], [0.0, 0.0, -1.0], 0.0),                    // |d_xy| = 0, down the tube
             ray([-3.0, 0.0, -0.25 * (1.0 + PAD)], [1.0, 0.0, 1e-320], 0.0), // 1/d_z overflows
-            ray([-3e95, 1.0, 0.1], [1.0, 0.0, 0.0], 0.0),          // beyond 1e90: scaled
-            ray([f64::NAN, 0.0, 0.0], [1.0, 0.0, 0.0], 0.0),       // not finite
-            ray([0.0, 0.0, 0.25], [0.0, 0.6, -0.8], 0.0),          // starts on the surface
-            ray([-0.5, -0.5, 3.0], [0.2, 0.2, -1.0], 0.0),         // through the hole
-            ray([-3.0, 0.0, 0.25], [1.0, 0.0, 0.0], 0.0),          // tangent to the top
-            ray([-3.0, 0.0, 0.0], [1.0, 0.0, 1e-3], 0.0),          // four hits (Viète)
+            ray([-3e95, 1.0, 0.1], [1.0, 0.0, 0.0], 0.0),                   // beyond 1e90: scaled
+            ray([f64::NAN, 0.0, 0.0], [1.0, 0.0, 0.0], 0.0),                // not finite
+            ray([0.0, 0.0, 0.25], [0.0, 0.6, -0.8], 0.0),                   // starts on the surface
+            ray([-0.5, -0.5, 3.0], [0.2, 0.2, -1.0], 0.0),                  // through the hole
+            ray([-3.0, 0.0, 0.25], [1.0, 0.0, 0.0], 0.0),                   // tangent to the top
+            ray([-3.0, 0.0, 0.0], [1.0, 0.0, 1e-3], 0.0),                   // four hits (Viète)
         ];
         for s in &specials {
             check(1.0, 0.25, &[ordinary, *s], fast);
@@ -163,10 +157,7 @@ mod tests {
         }
         // Scaled scenes: a torus of radius 2^±40 and 1e5.
         for scale in [2f64.powi(40), 2f64.powi(-40), 1e5] {
-            let rs: Vec<Ray> = [ordinary, specials[5], specials[8]]
-                .iter()
-                .map(|r| Ray { origin: r.origin * scale, ..*r })
-                .collect();
+            let rs: Vec<Ray> = [ordinary, specials[5], specials[8]].iter().map(|r| Ray { origin: r.origin * scale, ..*r }).collect();
             check(scale, 0.25 * scale, &rs, fast);
         }
     }

@@ -105,12 +105,7 @@ fn slab_and_cylinder(
 /// (d_z = 0, |d_xy| = 0, or a reciprocal that overflows). Elsewhere it is
 /// [`slab_and_cylinder`]'s arithmetic, step for step (the scalar path calls it too).
 #[inline(always)]
-pub(super) fn slab_and_cylinder_lanes<T: Lane>(
-    o: &[T; 3],
-    d: &[T; 3],
-    (lo, hi): (T, T),
-    (h, rho): (T, T),
-) -> (T, T, T::Mask, T::Mask) {
+pub(super) fn slab_and_cylinder_lanes<T: Lane>(o: &[T; 3], d: &[T; 3], (lo, hi): (T, T), (h, rho): (T, T)) -> (T, T, T::Mask, T::Mask) {
     let (zero, one) = (T::splat(0.0), T::splat(1.0));
     let inv_z = one / d[2];
     let (a, b) = ((-h - o[2]) * inv_z, (h - o[2]) * inv_z);
@@ -154,12 +149,7 @@ impl Reciprocal {
 /// The hits' t values in the ray's range, ascending: cull, shift the origin to the point of
 /// closest approach to the torus centre, compose the quartic, solve near the culled range,
 /// shift back.
-pub fn culled_roots(
-    major: f64,
-    minor: f64,
-    ray: &Ray,
-    solver: &dyn Solver,
-) -> Result<Vec<f64>, super::IntersectError> {
+pub fn culled_roots(major: f64, minor: f64, ray: &Ray, solver: &dyn Solver) -> Result<Vec<f64>, super::IntersectError> {
     Ok(match culled(major, minor, ray, solver)? {
         None => vec![],
         Some(c) => c.roots().collect(),
@@ -169,12 +159,7 @@ pub fn culled_roots(
 /// The first hit's t in the ray's range: [`culled_roots`]'s first, without a heap
 /// allocation when the solver solves quartics on the stack
 /// ([`Solver::quartic_real_roots`]) and the quartic's coefficients are plain.
-pub fn first_culled_root(
-    major: f64,
-    minor: f64,
-    ray: &Ray,
-    solver: &dyn Solver,
-) -> Result<Option<f64>, super::IntersectError> {
+pub fn first_culled_root(major: f64, minor: f64, ray: &Ray, solver: &dyn Solver) -> Result<Option<f64>, super::IntersectError> {
     Ok(culled(major, minor, ray, solver)?.and_then(|c| c.roots().next()))
 }
 
@@ -200,10 +185,7 @@ impl Culled<'_> {
             Found::Stack(r) => r.as_slice(),
             Found::Heap(v) => v.as_slice(),
         };
-        u.iter()
-            .filter(|u| (self.lo..=self.hi).contains(*u))
-            .map(|u| u + self.ts)
-            .filter(|t| *t >= self.ray.t_min && *t <= self.ray.t_max)
+        u.iter().filter(|u| (self.lo..=self.hi).contains(*u)).map(|u| u + self.ts).filter(|t| *t >= self.ray.t_min && *t <= self.ray.t_max)
     }
 }
 
@@ -215,12 +197,7 @@ impl Culled<'_> {
 /// ±r(1 + PAD)). The search range is the culled one widened by its own width on each side,
 /// plus an ulp of the shift. Inlined: its result is not copied through memory.
 #[inline(always)]
-fn culled<'a>(
-    major: f64,
-    minor: f64,
-    ray: &'a Ray,
-    solver: &dyn Solver,
-) -> Result<Option<Culled<'a>>, super::IntersectError> {
+fn culled<'a>(major: f64, minor: f64, ray: &'a Ray, solver: &dyn Solver) -> Result<Option<Culled<'a>>, super::IntersectError> {
     let Some((lo, hi)) = bounding_range(major, minor, ray) else {
         return Ok(None);
     };
@@ -253,12 +230,7 @@ mod tests {
     }
 
     fn ray(o: [f64; 3], d: [f64; 3]) -> Ray {
-        Ray {
-            origin: o.into(),
-            dir: d.into(),
-            t_min: 0.0,
-            t_max: f64::INFINITY,
-        }
+        Ray { origin: o.into(), dir: d.into(), t_min: 0.0, t_max: f64::INFINITY }
     }
 
     #[test]
@@ -274,30 +246,15 @@ mod tests {
                 // From a box of half-width 3.75 around the torus towards a point of its
                 // bounding box (inputs::rays sits above this layer).
                 let o = Vector3::from_fn(|_, _| rng.gen_range(-3.75..3.75));
-                let aim = Vector3::new(
-                    rng.gen_range(-1.25..1.25),
-                    rng.gen_range(-1.25..1.25),
-                    rng.gen_range(-0.3..0.3),
-                );
-                Ray {
-                    origin: o,
-                    dir: (aim - o).normalize(),
-                    t_min: 0.0,
-                    t_max: f64::INFINITY,
-                }
+                let aim = Vector3::new(rng.gen_range(-1.25..1.25), rng.gen_range(-1.25..1.25), rng.gen_range(-0.3..0.3));
+                Ray { origin: o, dir: (aim - o).normalize(), t_min: 0.0, t_max: f64::INFINITY }
             })
             .collect();
         for k in 0..200 {
             let x: f64 = rng.gen_range(-1.2..1.2);
             rays.push(ray([x, -3.0, small], [0.0, 1.0, 0.0]));
-            rays.push(ray(
-                [-3.0, 0.0, (k as f64 / 200.0 - 0.5) * 0.5],
-                [1.0, 0.0, 0.0],
-            ));
-            rays.push(ray(
-                [big + small, -3.0, 0.0],
-                [0.0, 1.0, 1e-3 * (k as f64 - 100.0)],
-            ));
+            rays.push(ray([-3.0, 0.0, (k as f64 / 200.0 - 0.5) * 0.5], [1.0, 0.0, 0.0]));
+            rays.push(ray([big + small, -3.0, 0.0], [0.0, 1.0, 1e-3 * (k as f64 - 100.0)]));
         }
         let mut hits = 0;
         for r in &rays {
@@ -319,12 +276,7 @@ mod tests {
         for _ in 0..4000 {
             let o = Vector3::from_fn(|_, _| rng.gen_range(-3.0..3.0));
             let aim = Vector3::from_fn(|_, _| rng.gen_range(-1.2..1.2));
-            let r = Ray {
-                origin: o,
-                dir: (aim - o) * rng.gen_range(0.1..10.0),
-                t_min: rng.gen_range(0.0..0.5),
-                t_max: f64::INFINITY,
-            };
+            let r = Ray { origin: o, dir: (aim - o) * rng.gen_range(0.1..10.0), t_min: rng.gen_range(0.0..0.5), t_max: f64::INFINITY };
             let want: Vec<f64> = match bounding_range(1.0, 0.25, &r) {
                 None => vec![],
                 Some((lo, hi)) => {
@@ -347,29 +299,14 @@ mod tests {
 
     #[test]
     fn rays_outside_the_slab_or_the_cylinder_are_culled() {
-        assert_eq!(
-            bounding_range(1.0, 0.25, &ray([0.0, 0.0, 0.3], [1.0, 0.0, 0.0])),
-            None
-        );
-        assert_eq!(
-            bounding_range(1.0, 0.25, &ray([1.3, 0.0, 0.0], [0.0, 0.0, 1.0])),
-            None
-        );
-        assert_eq!(
-            bounding_range(1.0, 0.25, &ray([-3.0, 1.3, 0.0], [1.0, 0.0, 0.0])),
-            None
-        );
+        assert_eq!(bounding_range(1.0, 0.25, &ray([0.0, 0.0, 0.3], [1.0, 0.0, 0.0])), None);
+        assert_eq!(bounding_range(1.0, 0.25, &ray([1.3, 0.0, 0.0], [0.0, 0.0, 1.0])), None);
+        assert_eq!(bounding_range(1.0, 0.25, &ray([-3.0, 1.3, 0.0], [1.0, 0.0, 0.0])), None);
         // Behind the origin: the range ends before t_min.
-        assert_eq!(
-            bounding_range(1.0, 0.25, &ray([3.0, 0.0, 0.0], [1.0, 0.0, 0.0])),
-            None
-        );
+        assert_eq!(bounding_range(1.0, 0.25, &ray([3.0, 0.0, 0.0], [1.0, 0.0, 0.0])), None);
         // Through the hole along the axis: in the cylinder, in the slab for |t − 3| ≤ r.
         let (lo, hi) = bounding_range(1.0, 0.25, &ray([0.0, 0.0, 3.0], [0.0, 0.0, -1.0])).unwrap();
-        assert!(
-            (lo - 2.75).abs() < 1e-8 && (hi - 3.25).abs() < 1e-8,
-            "{lo} {hi}"
-        );
+        assert!((lo - 2.75).abs() < 1e-8 && (hi - 3.25).abs() < 1e-8, "{lo} {hi}");
     }
 
     #[test]
@@ -412,12 +349,8 @@ mod tests {
                     t_max: f64::INFINITY,
                 };
                 let (big, small) = (crate::numeric::pow2(1.0, k), crate::numeric::pow2(0.25, k));
-                let got = bounding_range(big, small, &r)
-                    .unwrap_or_else(|| panic!("2^{k}, |d| 2^{dk}: culled"));
-                let want = (
-                    crate::numeric::pow2(lo, k - dk),
-                    crate::numeric::pow2(hi, k - dk),
-                );
+                let got = bounding_range(big, small, &r).unwrap_or_else(|| panic!("2^{k}, |d| 2^{dk}: culled"));
+                let want = (crate::numeric::pow2(lo, k - dk), crate::numeric::pow2(hi, k - dk));
                 assert_eq!(got, want, "2^{k}, |d| 2^{dk}");
             }
         }

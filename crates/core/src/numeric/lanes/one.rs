@@ -129,21 +129,8 @@ mod tests {
     /// tiny values.
     #[test]
     fn one_lane_gives_the_f64_bits() {
-        let special = [
-            0.0,
-            -0.0,
-            1.0,
-            -2.5,
-            f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            5e-324,
-            -1e-310,
-            1e300,
-            -1e-300,
-            std::f64::consts::PI,
-            0.1,
-        ];
+        let special =
+            [0.0, -0.0, 1.0, -2.5, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 5e-324, -1e-310, 1e300, -1e-300, std::f64::consts::PI, 0.1];
         let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
         for &x in &special {
             for &y in &special {
@@ -158,15 +145,9 @@ mod tests {
                     (a.copysign(b).0, x.copysign(y)),
                 ];
                 for (k, (got, want)) in ops.into_iter().enumerate() {
-                    assert!(
-                        same(got, want),
-                        "op {k} on {x:e}, {y:e}: {got:e} vs {want:e}"
-                    );
+                    assert!(same(got, want), "op {k} on {x:e}, {y:e}: {got:e} vs {want:e}");
                 }
-                assert_eq!(
-                    [a.lt(b), a.le(b), a.eq(b), a.is_finite()],
-                    [x < y, x <= y, x == y, x.is_finite()]
-                );
+                assert_eq!([a.lt(b), a.le(b), a.eq(b), a.is_finite()], [x < y, x <= y, x == y, x.is_finite()]);
             }
         }
     }

@@ -14,22 +14,22 @@
 //! other disagreement is genuine (a bug on one side) and fails, naming the ray in hex.
 
 use crate::checks::ctx::{CheckCtx, Measured};
-use crate::geom::formula::Formula;
-use crate::rows::{Input, Label, Metric, MethodId, Oracle, Value};
-use crate::spec::EmbreeSpec;
 use crate::geom::curvature::{h_implicit_std, k_implicit_std};
 use crate::geom::derivative::implicit_autodiff;
-use crate::inputs::rays::random_ray;
+use crate::geom::formula::Formula;
 use crate::geom::implicit::Implicit;
-use crate::intersect::{intersect, Method, Ray, Target};
 use crate::geom::surface::Model;
+use crate::inputs::rays::random_ray;
+use crate::intersect::{intersect, Method, Ray, Target};
+use crate::rows::{Input, Label, MethodId, Metric, Oracle, Value};
+use crate::spec::EmbreeSpec;
 pub mod oracle;
-pub use oracle::{first_hit, first_hits, with_scene};
-use oracle::{trace, Mesh};
-use crate::geom::parametric::Parametric;
 use crate::checks::ray_reference::reference;
+use crate::geom::parametric::Parametric;
 use crate::numeric::stats::summarize;
 use nalgebra::Vector3;
+pub use oracle::{first_hit, first_hits, with_scene};
+use oracle::{trace, Mesh};
 
 pub use crate::rows::embree::{EmbreeRow, COLUMNS};
 
@@ -41,8 +41,7 @@ pub fn uv_sphere(center: [f64; 3], r: f64, n: usize) -> Mesh {
         let th = std::f64::consts::PI * i as f64 / m as f64;
         for j in 0..n {
             let ph = std::f64::consts::TAU * j as f64 / n as f64;
-            let p = Vector3::from(center)
-                + Vector3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()) * r;
+            let p = Vector3::from(center) + Vector3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()) * r;
             vertices.push([p[0] as f32, p[1] as f32, p[2] as f32]);
         }
     }
@@ -60,10 +59,7 @@ pub fn uv_sphere(center: [f64; 3], r: f64, n: usize) -> Mesh {
             }
         }
     }
-    Mesh {
-        vertices,
-        triangles,
-    }
+    Mesh { vertices, triangles }
 }
 
 fn transform(mesh: &mut Mesh, map: &crate::geom::affine::Affine) {
@@ -77,31 +73,13 @@ fn transform(mesh: &mut Mesh, map: &crate::geom::affine::Affine) {
 /// deformed by transforming the vertices by M; anything else by marching tetrahedra over its
 /// bounding box.
 pub fn tessellate(m: &Model, n: usize) -> Option<Mesh> {
-    let base = m
-        .deformation
-        .as_ref()
-        .and_then(|d| d.old_implicit.as_ref())
-        .or(m.implicit.as_ref())?;
+    let base = m.deformation.as_ref().and_then(|d| d.old_implicit.as_ref()).or(m.implicit.as_ref())?;
     let mut mesh = match base {
         Implicit::Sphere { center, r } => uv_sphere(*center, *r, n),
-        Implicit::Torus { major, minor } => Mesh::grid(
-            &Parametric::Torus {
-                major: *major,
-                minor: *minor,
-            },
-            n,
-            n,
-            true,
-            true,
-        ),
+        Implicit::Torus { major, minor } => Mesh::grid(&Parametric::Torus { major: *major, minor: *minor }, n, n, true, true),
         _ => {
             let imp = m.implicit.as_ref()?;
-            return Some(Mesh::isosurface(
-                &|p| imp.value(p),
-                m.bound.0,
-                m.bound.1 * 1.05,
-                n,
-            ));
+            return Some(Mesh::isosurface(&|p| imp.value(p), m.bound.0, m.bound.1 * 1.05, n));
         }
     };
     if let Some(d) = &m.deformation {
@@ -111,17 +89,14 @@ pub fn tessellate(m: &Model, n: usize) -> Option<Mesh> {
 }
 
 fn analytic_method(m: &Model) -> Method {
-    let name = match (
-        &m.implicit,
-        m.deformation.as_ref().and_then(|d| d.old_implicit.as_ref()),
-    ) {
-        (_, Some(Implicit::Sphere { .. })) => "deformed:sphere-geometric",
-        (_, Some(Implicit::Torus { .. })) => "deformed:torus-shifted/quartic-odm",
-        (Some(Implicit::Sphere { .. }), _) => "sphere-geometric",
-        (Some(Implicit::Torus { .. }), _) => "torus-culled/quartic-fast",
-        _ => "implicit-f64/sturm-bisect",
-    };
-    Method::parse(name).expect("valid method name")
+    use crate::solver::builtin::{QUARTIC_FAST, QUARTIC_ODM, STURM_BISECT};
+    match (&m.implicit, m.deformation.as_ref().and_then(|d| d.old_implicit.as_ref())) {
+        (_, Some(Implicit::Sphere { .. })) => Method::Deformed(Box::new(Method::SphereGeometric)),
+        (_, Some(Implicit::Torus { .. })) => Method::Deformed(Box::new(Method::TorusShifted(QUARTIC_ODM))),
+        (Some(Implicit::Sphere { .. }), _) => Method::SphereGeometric,
+        (Some(Implicit::Torus { .. }), _) => Method::TorusCulled(QUARTIC_FAST),
+        _ => Method::ImplicitF64(STURM_BISECT),
+    }
 }
 
 /// Run the oracle on one surface; returns check rows and table rows.
@@ -131,12 +106,7 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
     let rays: Vec<Ray> = (0..spec.rays)
         .map(|_| {
             let (o, d) = random_ray(&mut rng, m.bound.1);
-            Ray {
-                origin: o + center,
-                dir: d,
-                t_min: 0.0,
-                t_max: f64::INFINITY,
-            }
+            Ray { origin: o + center, dir: d, t_min: 0.0, t_max: f64::INFINITY }
         })
         .collect();
     let Some(imp) = m.implicit.as_ref() else {
@@ -160,14 +130,7 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
     let method = analytic_method(m);
     let target = Target::of(m);
     let t0 = std::time::Instant::now();
-    let analytic: Vec<Option<f64>> = rays
-        .iter()
-        .map(|r| {
-            intersect(target, r, &method)
-                .ok()
-                .and_then(|h| h.first().map(|x| x.t))
-        })
-        .collect();
+    let analytic: Vec<Option<f64>> = rays.iter().map(|r| intersect(target, r, &method).ok().and_then(|h| h.first().map(|x| x.t))).collect();
     let analytic_ns = t0.elapsed().as_nanos() as f64 / rays.len() as f64;
     // t only: the bare closed form / quartic, without hit records. Each ray's first t is
     // stored (NaN: no hit) in a slot allocated before the clock starts, so that its error is
@@ -220,15 +183,8 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
             _ => None,
         })
         .fold(0.0, f64::max);
-    let f32rays: Vec<([f32; 3], [f32; 3])> = rays
-        .iter()
-        .map(|r| {
-            (
-                r.origin.map(|x| x as f32).into(),
-                r.dir.map(|x| x as f32).into(),
-            )
-        })
-        .collect();
+    let f32rays: Vec<([f32; 3], [f32; 3])> =
+        rays.iter().map(|r| (r.origin.map(|x| x as f32).into(), r.dir.map(|x| x as f32).into())).collect();
     let mut rows = vec![];
     for &n in &spec.resolutions {
         let Some(mesh) = tessellate(m, n) else {
@@ -239,10 +195,7 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
         let (mut agree, mut sil, mut gen) = (0, 0, 0);
         let mut errs = vec![];
         for (i, ((ray, e), r)) in rays.iter().zip(&tr.hits).zip(&refs).enumerate() {
-            let f32err = 2f64.powi(-22)
-                * (ray.origin.norm()
-                    + e.map(|t| t as f64).unwrap_or(0.0) * ray.dir.norm()
-                    + m.bound.1);
+            let f32err = 2f64.powi(-22) * (ray.origin.norm() + e.map(|t| t as f64).unwrap_or(0.0) * ray.dir.norm() + m.bound.1);
             let (verdict, err, bound) = match (e.map(|t| t as f64), r) {
                 (None, None) => ("agree", 0.0, 0.0),
                 (Some(te), Some((t, cos, kappa))) => {
@@ -260,29 +213,13 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
                         ("genuine", err, bound)
                     }
                 }
-                (None, Some((t, cos, kappa))) => (
-                    if *cos <= h * kappa {
-                        "silhouette"
-                    } else {
-                        "genuine"
-                    },
-                    f64::INFINITY,
-                    *t,
-                ),
+                (None, Some((t, cos, kappa))) => (if *cos <= h * kappa { "silhouette" } else { "genuine" }, f64::INFINITY, *t),
                 (Some(te), None) => {
                     let q = ray.at(te);
                     let (f, g, _) = implicit_autodiff(imp, &q);
                     let dist = (f / g.norm()).abs();
                     let kappa = 1.0 / m.scale;
-                    (
-                        if dist <= 2.0 * (kappa * h * h / 4.0 + f32err) {
-                            "silhouette"
-                        } else {
-                            "genuine"
-                        },
-                        f64::INFINITY,
-                        dist,
-                    )
+                    (if dist <= 2.0 * (kappa * h * h / 4.0 + f32err) { "silhouette" } else { "genuine" }, f64::INFINITY, dist)
                 }
             };
             match verdict {
@@ -305,11 +242,7 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
                 )),
                 reference: Value::text("agree or silhouette"),
                 sweep: None,
-                input: Input::Ray {
-                    origin: ray.origin,
-                    dir: ray.dir,
-                    range: None,
-                },
+                input: Input::Ray { origin: ray.origin, dir: ray.dir, range: None },
             });
         }
         let s = summarize(&errs);

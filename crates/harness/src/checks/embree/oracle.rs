@@ -22,10 +22,7 @@ impl Mesh {
     /// last column/row to the first, so a closed surface (torus) has no seam.
     pub fn grid(p: &Parametric, n: usize, m: usize, closed_s: bool, closed_t: bool) -> Mesh {
         let [[s0, s1], [t0, t1]] = p.domain();
-        let (ns, nt) = (
-            if closed_s { n } else { n + 1 },
-            if closed_t { m } else { m + 1 },
-        );
+        let (ns, nt) = (if closed_s { n } else { n + 1 }, if closed_t { m } else { m + 1 });
         let mut vertices = Vec::with_capacity(ns * nt);
         for i in 0..ns {
             for j in 0..nt {
@@ -44,10 +41,7 @@ impl Mesh {
                 triangles.push([a, c, d]);
             }
         }
-        Mesh {
-            vertices,
-            triangles,
-        }
+        Mesh { vertices, triangles }
     }
 }
 
@@ -56,18 +50,11 @@ impl Mesh {
     /// tetrahedra sharing the main diagonal, and F = 0 is linearly interpolated on their edges.
     /// Shared edges give shared vertices positions, so the mesh has no cracks (watertight up to
     /// f32 rounding). For implicit-only surfaces (§1.1): quadrics, xyz − 1, the heart, the blend.
-    pub fn isosurface(
-        f: &dyn Fn(&nalgebra::Vector3<f64>) -> f64,
-        center: [f64; 3],
-        half: f64,
-        n: usize,
-    ) -> Mesh {
+    pub fn isosurface(f: &dyn Fn(&nalgebra::Vector3<f64>) -> f64, center: [f64; 3], half: f64, n: usize) -> Mesh {
         use nalgebra::Vector3;
         let c = Vector3::from(center);
         let h = 2.0 * half / n as f64;
-        let at = |i: usize, j: usize, k: usize| {
-            c + Vector3::new(i as f64, j as f64, k as f64) * h - Vector3::repeat(half)
-        };
+        let at = |i: usize, j: usize, k: usize| c + Vector3::new(i as f64, j as f64, k as f64) * h - Vector3::repeat(half);
         let mut vals = vec![0.0; (n + 1) * (n + 1) * (n + 1)];
         let idx = |i: usize, j: usize, k: usize| (i * (n + 1) + j) * (n + 1) + k;
         for i in 0..=n {
@@ -77,24 +64,8 @@ impl Mesh {
                 }
             }
         }
-        const CORNER: [[usize; 3]; 8] = [
-            [0, 0, 0],
-            [1, 0, 0],
-            [1, 1, 0],
-            [0, 1, 0],
-            [0, 0, 1],
-            [1, 0, 1],
-            [1, 1, 1],
-            [0, 1, 1],
-        ];
-        const TETS: [[usize; 4]; 6] = [
-            [0, 6, 1, 2],
-            [0, 6, 2, 3],
-            [0, 6, 3, 7],
-            [0, 6, 7, 4],
-            [0, 6, 4, 5],
-            [0, 6, 5, 1],
-        ];
+        const CORNER: [[usize; 3]; 8] = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]];
+        const TETS: [[usize; 4]; 6] = [[0, 6, 1, 2], [0, 6, 2, 3], [0, 6, 3, 7], [0, 6, 7, 4], [0, 6, 4, 5], [0, 6, 5, 1]];
         let mut vertices = vec![];
         let mut triangles = vec![];
         let push = |p: Vector3<f64>, vertices: &mut Vec<[f32; 3]>| {
@@ -104,40 +75,23 @@ impl Mesh {
         for i in 0..n {
             for j in 0..n {
                 for k in 0..n {
-                    let pos: Vec<Vector3<f64>> = CORNER
-                        .iter()
-                        .map(|d| at(i + d[0], j + d[1], k + d[2]))
-                        .collect();
-                    let v: Vec<f64> = CORNER
-                        .iter()
-                        .map(|d| vals[idx(i + d[0], j + d[1], k + d[2])])
-                        .collect();
+                    let pos: Vec<Vector3<f64>> = CORNER.iter().map(|d| at(i + d[0], j + d[1], k + d[2])).collect();
+                    let v: Vec<f64> = CORNER.iter().map(|d| vals[idx(i + d[0], j + d[1], k + d[2])]).collect();
                     for t in TETS {
-                        let inside: Vec<usize> =
-                            t.iter().copied().filter(|&a| v[a] < 0.0).collect();
-                        let outside: Vec<usize> =
-                            t.iter().copied().filter(|&a| v[a] >= 0.0).collect();
+                        let inside: Vec<usize> = t.iter().copied().filter(|&a| v[a] < 0.0).collect();
+                        let outside: Vec<usize> = t.iter().copied().filter(|&a| v[a] >= 0.0).collect();
                         // Order the edge's ends canonically, so the cube on either side of a
                         // shared edge computes the bit-identical point (no cracks).
                         let cut = |a: usize, b: usize| {
                             let key = |p: &Vector3<f64>| (p[0], p[1], p[2]);
-                            let (a, b) = if key(&pos[a]).partial_cmp(&key(&pos[b]))
-                                == Some(std::cmp::Ordering::Greater)
-                            {
-                                (b, a)
-                            } else {
-                                (a, b)
-                            };
+                            let (a, b) =
+                                if key(&pos[a]).partial_cmp(&key(&pos[b])) == Some(std::cmp::Ordering::Greater) { (b, a) } else { (a, b) };
                             let s = v[a] / (v[a] - v[b]);
                             pos[a] + (pos[b] - pos[a]) * s
                         };
                         match inside.len() {
                             1 | 3 => {
-                                let (one, three) = if inside.len() == 1 {
-                                    (inside[0], &outside)
-                                } else {
-                                    (outside[0], &inside)
-                                };
+                                let (one, three) = if inside.len() == 1 { (inside[0], &outside) } else { (outside[0], &inside) };
                                 let a = push(cut(one, three[0]), &mut vertices);
                                 let b = push(cut(one, three[1]), &mut vertices);
                                 let cc = push(cut(one, three[2]), &mut vertices);
@@ -159,10 +113,7 @@ impl Mesh {
                 }
             }
         }
-        Mesh {
-            vertices,
-            triangles,
-        }
+        Mesh { vertices, triangles }
     }
 
     /// The longest edge, in f64.
@@ -170,12 +121,7 @@ impl Mesh {
         let p = |i: u32| nalgebra::Vector3::from(self.vertices[i as usize].map(|x| x as f64));
         self.triangles
             .iter()
-            .map(|t| {
-                [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])]
-                    .iter()
-                    .map(|(a, b)| (p(*a) - p(*b)).norm())
-                    .fold(0.0, f64::max)
-            })
+            .map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])].iter().map(|(a, b)| (p(*a) - p(*b)).norm()).fold(0.0, f64::max))
             .fold(0.0, f64::max)
     }
 }
@@ -215,16 +161,8 @@ pub fn with_scene<R>(mesh: &Mesh, f: impl FnOnce(&embree::CommittedScene) -> R) 
 }
 
 /// First hit of one ray in a committed scene.
-pub fn first_hit(
-    scene: &embree::CommittedScene,
-    ctx: &mut IntersectContext,
-    o: [f32; 3],
-    d: [f32; 3],
-) -> Option<f32> {
-    let mut rh = RayHit::new(Ray::new(
-        V3::new(o[0], o[1], o[2]),
-        V3::new(d[0], d[1], d[2]),
-    ));
+pub fn first_hit(scene: &embree::CommittedScene, ctx: &mut IntersectContext, o: [f32; 3], d: [f32; 3]) -> Option<f32> {
+    let mut rh = RayHit::new(Ray::new(V3::new(o[0], o[1], o[2]), V3::new(d[0], d[1], d[2])));
     scene.intersect(ctx, &mut rh);
     rh.hit.hit().then_some(rh.ray.tfar)
 }
@@ -286,12 +224,7 @@ fn trace_in(committed: &embree::CommittedScene, rays: &[([f32; 3], [f32; 3])]) -
         .sum();
     let ns_all_threads = t0.elapsed().as_nanos() as f64 / rays.len().max(1) as f64;
     std::hint::black_box(n_hit);
-    Traced {
-        hits,
-        ns_single,
-        ns_stream,
-        ns_all_threads,
-    }
+    Traced { hits, ns_single, ns_stream, ns_all_threads }
 }
 
 /// First-hit distance of each ray (origin, unit direction) against the mesh, from Embree
@@ -307,18 +240,9 @@ mod tests {
     #[test]
     fn embree_hits_the_tessellated_torus_within_the_chordal_bound() {
         // Torus R = 1, r = 0.25; a ray down the z axis at x = 1 hits the tube top at z = r.
-        let p = Parametric::Torus {
-            major: 1.0,
-            minor: 0.25,
-        };
+        let p = Parametric::Torus { major: 1.0, minor: 0.25 };
         let mesh = Mesh::grid(&p, 128, 64, true, true);
-        let hits = first_hits(
-            &mesh,
-            &[
-                ([1.0, 0.0, 3.0], [0.0, 0.0, -1.0]),
-                ([0.0, 0.0, 3.0], [0.0, 0.0, -1.0]),
-            ],
-        );
+        let hits = first_hits(&mesh, &[([1.0, 0.0, 3.0], [0.0, 0.0, -1.0]), ([0.0, 0.0, 3.0], [0.0, 0.0, -1.0])]);
         let t = hits[0].expect("hits the tube");
         // Sagitta of a chord of angle 2π/64 on radius r: r(1 − cos(π/64)).
         let sag = 0.25 * (1.0 - (std::f64::consts::PI / 64.0).cos());
@@ -331,13 +255,7 @@ mod tests {
         let f = |p: &nalgebra::Vector3<f64>| p.norm_squared() - 1.0;
         let mesh = Mesh::isosurface(&f, [0.0; 3], 1.25, 40);
         assert!(mesh.triangles.len() > 1000);
-        let tr = trace(
-            &mesh,
-            &[
-                ([0.0, 0.0, -3.0], [0.0, 0.0, 1.0]),
-                ([0.3, 0.2, 3.0], [0.0, 0.0, -1.0]),
-            ],
-        );
+        let tr = trace(&mesh, &[([0.0, 0.0, -3.0], [0.0, 0.0, 1.0]), ([0.3, 0.2, 3.0], [0.0, 0.0, -1.0])]);
         let h = 2.5 / 40.0;
         let t0 = tr.hits[0].expect("hit") as f64;
         assert!((t0 - 2.0).abs() < h, "{t0}");

@@ -3,8 +3,8 @@
 //! zeros in a `0` band at the bottom, ∞ (a wrong count, no hit) in an `∞` band at the top —
 //! and optional threshold lines, a reference slope, a Pareto front and point labels.
 
-use plotters::coord::types::RangedCoordf64;
 use plotters::coord::ranged1d::{Ranged, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -98,7 +98,12 @@ struct YAxis {
 
 impl YAxis {
     fn of(c: &Chart) -> YAxis {
-        let ys = c.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).chain(c.thresholds.iter().map(|t| t.0)).chain(c.reference.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
+        let ys = c
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .chain(c.thresholds.iter().map(|t| t.0))
+            .chain(c.reference.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
         let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
         let (mut zeros, mut infs) = (false, false);
         for y in ys {
@@ -181,7 +186,12 @@ enum Glyph {
     Triangle,
 }
 
-fn body<'a, DB, X>(mut chart: ChartContext<'a, DB, Cartesian2d<X, plotters::coord::combinators::LogCoord<f64>>>, c: &Chart, y: &YAxis, legend: &mut Vec<(Glyph, RGBColor, String)>) -> Result<(), String>
+fn body<'a, DB, X>(
+    mut chart: ChartContext<'a, DB, Cartesian2d<X, plotters::coord::combinators::LogCoord<f64>>>,
+    c: &Chart,
+    y: &YAxis,
+    legend: &mut Vec<(Glyph, RGBColor, String)>,
+) -> Result<(), String>
 where
     DB: DrawingBackend + 'a,
     DB::ErrorType: 'static,
@@ -200,7 +210,15 @@ where
         .y_desc(c.y_label.as_str())
         .label_style(("sans-serif", 13))
         .y_label_formatter(&|v: &f64| y.label(*v))
-        .x_label_formatter(&|v: &f64| if log_x { format!("{v:.0e}") } else if v.abs() >= 100.0 || *v == v.round() { format!("{v:.0}") } else { format!("{v:.2}") })
+        .x_label_formatter(&|v: &f64| {
+            if log_x {
+                format!("{v:.0e}")
+            } else if v.abs() >= 100.0 || *v == v.round() {
+                format!("{v:.0}")
+            } else {
+                format!("{v:.2}")
+            }
+        })
         .draw()
         .map_err(e)?;
     let grey = RGBColor(150, 150, 150);
@@ -262,7 +280,9 @@ where
         }
         legend.push((if c.mark == Mark::Lines { Glyph::Line } else { Glyph::Dot }, col, s.name.clone()));
         if c.label_points {
-            chart.draw_series(pts.iter().map(|&p| Text::new(s.name.clone(), p, ("sans-serif", 11).into_font().color(&BLACK)))).map_err(e)?;
+            chart
+                .draw_series(pts.iter().map(|&p| Text::new(s.name.clone(), p, ("sans-serif", 11).into_font().color(&BLACK))))
+                .map_err(e)?;
         }
     }
     if !c.marks.is_empty() {
@@ -303,7 +323,9 @@ where
         match g {
             Glyph::Dot => side.draw(&Circle::new((x + 8, yy), 5, col.filled())),
             Glyph::Line => side.draw(&PathElement::new(vec![(x, yy), (x + 16, yy)], col.stroke_width(2))),
-            Glyph::Dashed => side.draw(&PathElement::new(vec![(x, yy), (x + 5, yy)], col.stroke_width(2))).and_then(|_| side.draw(&PathElement::new(vec![(x + 10, yy), (x + 16, yy)], col.stroke_width(2)))),
+            Glyph::Dashed => side
+                .draw(&PathElement::new(vec![(x, yy), (x + 5, yy)], col.stroke_width(2)))
+                .and_then(|_| side.draw(&PathElement::new(vec![(x + 10, yy), (x + 16, yy)], col.stroke_width(2)))),
             Glyph::Cross => side.draw(&Cross::new((x + 8, yy), 4, col.stroke_width(2))),
             Glyph::Triangle => side.draw(&TriangleMarker::new((x + 8, yy), 5, col.filled())),
         }

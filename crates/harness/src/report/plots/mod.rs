@@ -3,13 +3,14 @@
 
 pub mod chart;
 pub mod legend;
+#[cfg(feature = "history")]
 pub mod trend;
 
 use crate::analysis::Analysis;
 use crate::geom::derivative::Method;
 use crate::geom::formula::{Formula, Quantity};
 use crate::numeric::unique;
-use crate::rows::{Label, Metric, MethodId, Results};
+use crate::rows::{Label, MethodId, Metric, Results};
 use chart::{Chart, Mark, Series};
 use std::path::Path;
 
@@ -58,11 +59,7 @@ impl Writer<'_> {
                 (file_name(&format!("{file}-{}", i + 1)), format!("{} (part {} of {n})", c.title, i + 1))
             };
             let names = part.iter().map(|s| s.name.clone()).collect();
-            let chart = Chart {
-                title: title.clone(),
-                series: part,
-                ..c.clone()
-            };
+            let chart = Chart { title: title.clone(), series: part, ..c.clone() };
             chart::write(self.dir, &file, &chart)?;
             self.out.push(Plot { file, title, group, series: names });
         }
@@ -100,7 +97,12 @@ pub fn write_all(dir: &Path, r: &Results, a: &Analysis) -> anyhow::Result<Vec<Pl
 
 fn distributions(w: &mut Writer, r: &Results) -> anyhow::Result<()> {
     let pick = |f: Formula, m: &MethodId, metric: Metric| -> Vec<f64> {
-        r.checks.groups().iter().filter(|c| c.label == Label::Formula(f) && &c.method == m && c.metric == metric).flat_map(|c| c.errors.iter().copied()).collect()
+        r.checks
+            .groups()
+            .iter()
+            .filter(|c| c.label == Label::Formula(f) && &c.method == m && c.metric == metric)
+            .flat_map(|c| c.errors.iter().copied())
+            .collect()
     };
     let autodiff = MethodId::Derivative(Method::Autodiff);
     let series: Vec<Series> = Formula::ALL
@@ -110,13 +112,28 @@ fn distributions(w: &mut Writer, r: &Results) -> anyhow::Result<()> {
         .filter(|s| !s.points.is_empty())
         .collect();
     if !series.is_empty() {
-        w.write("cdf-curvature-formulas", Group::Distributions, Chart::new("Error CDF of the curvature formulas (autodiff derivatives)", "fraction of samples", "relative error", series))?;
+        w.write(
+            "cdf-curvature-formulas",
+            Group::Distributions,
+            Chart::new("Error CDF of the curvature formulas (autodiff derivatives)", "fraction of samples", "relative error", series),
+        )?;
     }
-    let mut methods = unique(r.checks.groups().iter().filter(|c| c.label == Label::Formula(Formula::KImplicitStd) && c.metric == Metric::Rel).map(|c| c.method.clone()));
+    let mut methods = unique(
+        r.checks
+            .groups()
+            .iter()
+            .filter(|c| c.label == Label::Formula(Formula::KImplicitStd) && c.metric == Metric::Rel)
+            .map(|c| c.method.clone()),
+    );
     methods.sort_by_key(|m| m.to_string());
-    let series: Vec<Series> = methods.iter().map(|m| Series { name: m.to_string(), points: cdf(&pick(Formula::KImplicitStd, m, Metric::Rel)) }).collect();
+    let series: Vec<Series> =
+        methods.iter().map(|m| Series { name: m.to_string(), points: cdf(&pick(Formula::KImplicitStd, m, Metric::Rel)) }).collect();
     if !series.is_empty() {
-        w.write("cdf-derivative-methods", Group::Distributions, Chart::new("Error CDF of K (4.1-std) by derivative method", "fraction of samples", "relative error", series))?;
+        w.write(
+            "cdf-derivative-methods",
+            Group::Distributions,
+            Chart::new("Error CDF of K (4.1-std) by derivative method", "fraction of samples", "relative error", series),
+        )?;
     }
     let mut rmethods = unique(r.checks.groups().iter().filter(|c| c.metric == Metric::TRel).map(|c| c.method.to_string()));
     rmethods.sort();
@@ -124,11 +141,21 @@ fn distributions(w: &mut Writer, r: &Results) -> anyhow::Result<()> {
         .iter()
         .map(|m| Series {
             name: m.clone(),
-            points: cdf(&r.checks.groups().iter().filter(|c| c.metric == Metric::TRel && &c.method.to_string() == m).flat_map(|c| c.errors.iter().copied()).collect::<Vec<_>>()),
+            points: cdf(&r
+                .checks
+                .groups()
+                .iter()
+                .filter(|c| c.metric == Metric::TRel && &c.method.to_string() == m)
+                .flat_map(|c| c.errors.iter().copied())
+                .collect::<Vec<_>>()),
         })
         .collect();
     if !series.is_empty() {
-        w.write("cdf-intersections", Group::Distributions, Chart::new("Error CDF of the hit t by intersection method (all surfaces)", "fraction of rays", "relative t error", series))?;
+        w.write(
+            "cdf-intersections",
+            Group::Distributions,
+            Chart::new("Error CDF of the hit t by intersection method (all surfaces)", "fraction of rays", "relative t error", series),
+        )?;
     }
     Ok(())
 }
@@ -160,7 +187,12 @@ fn fd(w: &mut Writer, a: &Analysis) -> anyhow::Result<()> {
             .into_iter()
             .map(|f| Series { points: mine.iter().filter(|p| p.formula == f).map(|p| (p.h, p.err_max)).collect(), name: f })
             .collect();
-        let mut c = Chart::new(format!("{surface}: finite-difference step (worst error per h)"), "step h (relative to the length scale)", "worst error", series);
+        let mut c = Chart::new(
+            format!("{surface}: finite-difference step (worst error per h)"),
+            "step h (relative to the length scale)",
+            "worst error",
+            series,
+        );
         c.log_x = true;
         w.write(&format!("fd-step-{case}-{surface}"), Group::FdStep, c)?;
     }
@@ -174,11 +206,22 @@ fn embree(w: &mut Writer, r: &Results) -> anyhow::Result<()> {
     }
     for s in &surfaces {
         let mine: Vec<_> = r.embree.iter().filter(|e| &e.surface == s).collect();
-        let mut series: Vec<Series> = mine.iter().map(|e| Series { name: format!("Embree, {} triangles", e.triangles), points: vec![(e.embree_ns_single, e.t_err_p99)] }).collect();
+        let mut series: Vec<Series> = mine
+            .iter()
+            .map(|e| Series { name: format!("Embree, {} triangles", e.triangles), points: vec![(e.embree_ns_single, e.t_err_p99)] })
+            .collect();
         if let Some(e) = mine.first() {
-            series.push(Series { name: format!("analytic {} (max)", e.analytic_method), points: vec![(e.analytic_ns_t_only.max(1e-3), e.analytic_err_max)] });
+            series.push(Series {
+                name: format!("analytic {} (max)", e.analytic_method),
+                points: vec![(e.analytic_ns_t_only.max(1e-3), e.analytic_err_max)],
+            });
         }
-        let mut c = Chart::new(format!("{s}: speed against accuracy, per mesh resolution and the analytic method"), "ns per ray (one thread)", "p99 |Δt| (analytic: max)", series);
+        let mut c = Chart::new(
+            format!("{s}: speed against accuracy, per mesh resolution and the analytic method"),
+            "ns per ray (one thread)",
+            "p99 |Δt| (analytic: max)",
+            series,
+        );
         c.log_x = true;
         c.mark = Mark::Points;
         c.label_points = true;
@@ -186,14 +229,18 @@ fn embree(w: &mut Writer, r: &Results) -> anyhow::Result<()> {
     }
     let series: Vec<Series> = surfaces
         .iter()
-        .map(|s| Series { name: s.clone(), points: r.embree.iter().filter(|e| &e.surface == s).map(|e| (e.triangles as f64, e.t_err_p99)).collect() })
+        .map(|s| Series {
+            name: s.clone(),
+            points: r.embree.iter().filter(|e| &e.surface == s).map(|e| (e.triangles as f64, e.t_err_p99)).collect(),
+        })
         .collect();
     // The O(h²) = O(1/triangles) slope through the first surface's coarsest mesh.
     let reference = series.first().and_then(|s| s.points.first()).map(|&(t0, e0)| {
         let t1 = r.embree.iter().map(|e| e.triangles as f64).fold(t0, f64::max);
         Series { name: "O(h²) = O(1/triangles) reference".into(), points: vec![(t0, e0), (t1, e0 * t0 / t1)] }
     });
-    let mut c = Chart::new("Embree mesh oracle: p99 |t_embree − t_ref| against triangles", "triangles", "p99 |Δt| (non-grazing hits)", series);
+    let mut c =
+        Chart::new("Embree mesh oracle: p99 |t_embree − t_ref| against triangles", "triangles", "p99 |Δt| (non-grazing hits)", series);
     c.log_x = true;
     c.reference = reference;
     w.write("embree-convergence", Group::Embree, c)

@@ -47,10 +47,7 @@ pub fn write(dir: &Path, store: &Store, filter: Option<&glob::Pattern>) -> Resul
                 };
                 let chart_series: Vec<Series> = part
                     .iter()
-                    .map(|s| Series {
-                        name: name(&s.key),
-                        points: s.points.iter().map(|p| (p.0 as f64, p.2)).collect(),
-                    })
+                    .map(|s| Series { name: name(&s.key), points: s.points.iter().map(|p| (p.0 as f64, p.2)).collect() })
                     .collect();
                 let mut c = Chart::new(
                     format!(
@@ -63,8 +60,11 @@ pub fn write(dir: &Path, store: &Store, filter: Option<&glob::Pattern>) -> Resul
                     chart_series,
                 );
                 for f in found.iter().filter(|f| f.kind == kind && f.is_regression() && part.iter().any(|s| s.key == f.key)) {
-                    c.marks
-                        .push((f.run as f64, f.step.after, format!("×{:.1} at {}", f.step.factor(), f.commit.chars().take(8).collect::<String>())));
+                    c.marks.push((
+                        f.run as f64,
+                        f.step.after,
+                        format!("×{:.1} at {}", f.step.factor(), f.commit.chars().take(8).collect::<String>()),
+                    ));
                 }
                 chart::write(dir, &stem, &c).map_err(|e| e.to_string())?;
                 files.push(stem);

@@ -49,11 +49,7 @@ pub fn verdict(r: &Results, a: &Analysis) -> Section {
     let o = &a.outcome;
     let fails = r.checks.failed();
     let expected = crate::run::expect::failing_as_declared(r);
-    let status = if a.exit_code() == 0 {
-        Inline::Status(Tone::Good, "PASS".into())
-    } else {
-        Inline::Status(Tone::Bad, "FAIL".into())
-    };
+    let status = if a.exit_code() == 0 { Inline::Status(Tone::Good, "PASS".into()) } else { Inline::Status(Tone::Bad, "FAIL".into()) };
     let mut s = Section::new("Verdict");
     let mut lead = vec![status];
     lead.extend(prose(&format!(" — {} checks, {fails} failing, {expected} of them declared in `expect_fail`.", r.checks.len())));
@@ -80,7 +76,12 @@ pub fn verdict(r: &Results, a: &Analysis) -> Section {
         }
     }
     if !o.unexpected_failures.is_empty() {
-        s.push(Block::Para(vec![Inline::Status(Tone::Bad, "Unexpected failures".into()), text(" (the worst rows and the command that reproduces each are in "), Inline::Link { text: "Failing checks".into(), href: "#failing-checks".into() }, text("):")]));
+        s.push(Block::Para(vec![
+            Inline::Status(Tone::Bad, "Unexpected failures".into()),
+            text(" (the worst rows and the command that reproduces each are in "),
+            Inline::Link { text: "Failing checks".into(), href: "#failing-checks".into() },
+            text("):"),
+        ]));
         s.push(Block::List(o.unexpected_failures.iter().map(|g| vec![text(g.to_string())]).collect()));
     }
     if !o.unexpected_passes.is_empty() {
@@ -120,9 +121,23 @@ pub fn counts(r: &Results) -> Section {
             total[k] += e[k];
         }
         let unexpected = if e[2] > 0 { vec![Inline::Status(Tone::Bad, e[2].to_string())] } else { cell("0") };
-        t.row_cells(vec![cell(*a), cell(e[3].to_string()), cell(e[0].to_string()), cell(e[1].to_string()), unexpected, cell(e[4].to_string())]);
+        t.row_cells(vec![
+            cell(*a),
+            cell(e[3].to_string()),
+            cell(e[0].to_string()),
+            cell(e[1].to_string()),
+            unexpected,
+            cell(e[4].to_string()),
+        ]);
     }
-    t.row_cells(vec![vec![bold("all")], vec![bold(total[3].to_string())], vec![bold(total[0].to_string())], vec![bold(total[1].to_string())], vec![bold(total[2].to_string())], vec![bold(total[4].to_string())]]);
+    t.row_cells(vec![
+        vec![bold("all")],
+        vec![bold(total[3].to_string())],
+        vec![bold(total[0].to_string())],
+        vec![bold(total[1].to_string())],
+        vec![bold(total[2].to_string())],
+        vec![bold(total[4].to_string())],
+    ]);
     Section::new("Counts")
         .block(Block::Table(t))
         .para(prose("Unconditioned: rows whose tolerance is not finite (the condition number of a multiple root, or one that overflowed), so they can neither pass nor fail; their errors are still in the tables."))
@@ -140,7 +155,14 @@ pub fn environment(r: &Results) -> Section {
         ("surfbench", e.version.clone()),
         ("threads", e.threads.to_string()),
         ("run time", format!("{:.1} s", e.run_seconds)),
-        ("peak memory (RSS, the run)", if e.peak_rss_mb > 0.0 { format!("{:.0} MB for {} check rows", e.peak_rss_mb, r.checks.len()) } else { "— (not recorded)".into() }),
+        (
+            "peak memory (RSS, the run)",
+            if e.peak_rss_mb > 0.0 {
+                format!("{:.0} MB for {} check rows", e.peak_rss_mb, r.checks.len())
+            } else {
+                "— (not recorded)".into()
+            },
+        ),
         ("shard", e.shard.clone().unwrap_or_else(|| "— (unsharded)".into())),
         ("cases", r.cases.len().to_string()),
     ] {

@@ -49,10 +49,7 @@ pub fn history(v: &View) -> Section {
             format!("{:.1}", r.run_seconds),
         ]);
     }
-    s.push(Block::Details {
-        summary: format!("the last {} runs", v.runs.len()),
-        blocks: vec![Block::Table(runs)],
-    });
+    s.push(Block::Details { summary: format!("the last {} runs", v.runs.len()), blocks: vec![Block::Table(runs)] });
     if v.steps.is_empty() {
         s.push(Block::Para(vec![text("No step changes in the recorded series.")]));
     } else {

@@ -4,7 +4,7 @@
 use super::sci;
 use crate::analysis::Analysis;
 use crate::geom::formula::Formula;
-use crate::report::doc::{prose, bold, cell, code, text, Block, Inline, Section, Table, Tone};
+use crate::report::doc::{bold, cell, code, prose, text, Block, Inline, Section, Table, Tone};
 use crate::rows::verdict::VerdictKind;
 
 pub fn findings(a: &Analysis) -> Section {
@@ -70,12 +70,11 @@ pub fn verdicts(a: &Analysis) -> Section {
         .para(prose("Verdicts use exact (autodiff) derivatives; — : the label does not apply to the surface; 5.1-H is not applicable to any implicit surface (the parametric (4.4) copied under 5.1). Orientation: implicit H is for n = −∇F/|∇F|, parametric H for n = P_s×P_t/|P_s×P_t|, with κ = x″·n. Every row, with its worst error and input, is in `lecture.csv`."))
         .block(Block::Table(t));
     if only_na > 0 {
-        s.push(Block::Para(vec![text(format!("{only_na} surfaces of intersection-only cases have no formula verdict (only 5.1-H, not applicable) and are not listed."))]));
+        s.push(Block::Para(vec![text(format!(
+            "{only_na} surfaces of intersection-only cases have no formula verdict (only 5.1-H, not applicable) and are not listed."
+        ))]));
     }
-    s.push(Block::Details {
-        summary: "The labels, as printed".into(),
-        blocks: vec![Block::Table(legend)],
-    });
+    s.push(Block::Details { summary: "The labels, as printed".into(), blocks: vec![Block::Table(legend)] });
     s
 }
 
@@ -83,9 +82,20 @@ pub fn verdicts(a: &Analysis) -> Section {
 /// command that reruns its work item.
 pub fn failing(a: &Analysis, r: &crate::rows::Results) -> Section {
     let unexpected = crate::run::expect::failing_unexpectedly(r, " | ");
-    let key = |x: &crate::rows::summary::SummaryRow| (x.case.clone(), format!("{} | {} | {} | {}", x.formula, x.method, x.oracle, x.metric));
+    let key =
+        |x: &crate::rows::summary::SummaryRow| (x.case.clone(), format!("{} | {} | {} | {}", x.formula, x.method, x.oracle, x.metric));
     let table = |rows: Vec<&crate::rows::summary::SummaryRow>| {
-        let mut t = Table::new(&["case", "formula", "method", "metric", "fail / n", "max error", "worst surface", "worst input (hex)", "reproduce"]);
+        let mut t = Table::new(&[
+            "case",
+            "formula",
+            "method",
+            "metric",
+            "fail / n",
+            "max error",
+            "worst surface",
+            "worst input (hex)",
+            "reproduce",
+        ]);
         for x in rows {
             t.row_cells(vec![
                 cell(&x.case),

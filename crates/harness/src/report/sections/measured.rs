@@ -4,7 +4,7 @@
 
 use super::sci;
 use crate::analysis::Analysis;
-use crate::report::doc::{prose, bold, code, text, Block, Section, Table};
+use crate::report::doc::{bold, code, prose, text, Block, Section, Table};
 use crate::report::plots::{Group, Plot};
 use crate::report::sections::figures;
 use crate::rows::{Label, Metric, Results, WorkKind};
@@ -15,7 +15,15 @@ pub fn fd(a: &Analysis, plots: &[Plot]) -> Option<Section> {
     }
     let mut t = Table::new(&["case", "surface", "formula", "best h", "worst error at best h", "at the largest h", "at the smallest h"]);
     for x in &a.fd_optima {
-        t.row(vec![x.case.clone(), x.surface.clone(), x.formula.clone(), format!("{:e}", x.h_best), sci(x.err_best), sci(x.err_largest_h), sci(x.err_smallest_h)]);
+        t.row(vec![
+            x.case.clone(),
+            x.surface.clone(),
+            x.formula.clone(),
+            format!("{:e}", x.h_best),
+            sci(x.err_best),
+            sci(x.err_largest_h),
+            sci(x.err_smallest_h),
+        ]);
     }
     Some(Section::new("Finite-difference step: the U-curve")
         .para(vec![text("Worst error over the samples for each step h (relative to the surface's length scale): truncation O(h²) on the left arm, rounding O(ε/h) (normals) or O(ε/h²) (curvatures) on the right; theory puts the optimum near ε^(1/3) ≈ 6e-6 for normals and ε^(1/4) ≈ 1e-4 for curvatures. ")])
@@ -36,7 +44,24 @@ pub fn embree(r: &Results, plots: &[Plot]) -> Option<Section> {
     if rows.is_empty() {
         return None;
     }
-    let mut t = Table::new(&["surface", "n", "triangles", "h", "agree", "silhouette", "genuine", "max |Δt|", "p99 |Δt|", "Embree 1 thread", "stream", "all threads", "analytic", "analytic ns", "t only", "analytic max |Δt|"]);
+    let mut t = Table::new(&[
+        "surface",
+        "n",
+        "triangles",
+        "h",
+        "agree",
+        "silhouette",
+        "genuine",
+        "max |Δt|",
+        "p99 |Δt|",
+        "Embree 1 thread",
+        "stream",
+        "all threads",
+        "analytic",
+        "analytic ns",
+        "t only",
+        "analytic max |Δt|",
+    ]);
     for x in rows {
         t.row(vec![
             x.surface.clone(),
@@ -58,7 +83,7 @@ pub fn embree(r: &Results, plots: &[Plot]) -> Option<Section> {
         ]);
     }
     let mut s = Section::new("Embree mesh oracle")
-        .para(vec![text("Each surface tessellated (lat–long sphere, torus (s, t) grid, vertices transformed by M for deformed surfaces; marching tetrahedra otherwise) and traced by Embree 3 (ROBUST scene, f32). A hit agrees when |t_embree − t_ref| ≤ (κh²/4 + f32 rounding)/|cos θ| (the deviation of an inscribed triangle with longest edge h at the largest principal curvature κ, with a 1.5× margin; derivation in src/checks/embree/mod.rs); hit/miss disagreements within |cos θ| ≤ hκ of the silhouette are expected; any other is genuine and fails. Times are ns per ray on this machine, from one run.")])
+        .para(vec![text("Each surface tessellated (lat–long sphere, torus (s, t) grid, vertices transformed by M for deformed surfaces; marching tetrahedra otherwise) and traced by Embree 3 (ROBUST scene, f32). A hit agrees when |t_embree − t_ref| ≤ (κh²/4 + f32 rounding)/|cos θ| (the deviation of an inscribed triangle with longest edge h at the largest principal curvature κ, with a 1.5× margin; derivation in crates/harness/src/checks/embree/mod.rs); hit/miss disagreements within |cos θ| ≤ hκ of the silhouette are expected; any other is genuine and fails. Times are ns per ray on this machine, from one run.")])
         .block(Block::Table(t));
     // Targets, as ratios measured in this run.
     let pick = |kind: &str, tris: usize| {
@@ -91,7 +116,20 @@ pub fn solvers(r: &Results, plots: &[Plot]) -> Option<Section> {
     }
     let mut s = Section::new("Root solvers").para(vec![text("Every solver on the same seeded polynomials; errors are max relative root errors per polynomial against the certified roots of the f64 polynomial (∞ when the real-root count is wrong); p99 and median are statrs quantiles (Hyndman–Fan 8). ★ marks the Pareto front of median time against max error, a wrong, missed or spurious root counting as ∞ (the plots draw the front). `plugin:NAME` rows are the case's plugins (peers such as GSL, Boost.Math, numpy, or your own); a time marked \"process, not comparable\" includes a batch peer's process and is never on the front.")]);
     for f in crate::numeric::unique(rows.iter().map(|r| r.family.as_str())) {
-        let mut t = Table::new(&["solver", "n", "median ns", "median err", "p99 err", "max err", "wrong count", "missed", "spurious", "off floor", "max err vs nominal", "front"]);
+        let mut t = Table::new(&[
+            "solver",
+            "n",
+            "median ns",
+            "median err",
+            "p99 err",
+            "max err",
+            "wrong count",
+            "missed",
+            "spurious",
+            "off floor",
+            "max err vs nominal",
+            "front",
+        ]);
         for x in rows.iter().filter(|r| r.family == f) {
             t.row(vec![
                 x.solver.clone(),
@@ -137,46 +175,36 @@ pub fn solvers(r: &Results, plots: &[Plot]) -> Option<Section> {
         };
         s.push(Block::Para(vec![bold("Fast and accurate"), text(line)]));
     }
-    s.push(Block::Para(vec![bold("General-degree solvers at the floor"), text(format!(" (target: one solver of any degree at the conditioning floor on every polynomial of every family, {} floors + ulps): {}.", crate::tolerance::SOLVER_FLOOR.value, general_at_floor(rows)))]));
+    s.push(Block::Para(vec![
+        bold("General-degree solvers at the floor"),
+        text(format!(
+            " (target: one solver of any degree at the conditioning floor on every polynomial of every family, {} floors + ulps): {}.",
+            crate::tolerance::SOLVER_FLOOR.value,
+            general_at_floor(rows)
+        )),
+    ]));
     Some(s.blocks_opt(figures(plots, Group::Solvers, "solver")))
 }
 
 /// For each solver of any degree (the registry's, and plugins' that say so), the polynomials
 /// off the floor over all families, and whether one is at the floor everywhere.
 fn general_at_floor(rows: &[crate::rows::solver::SolverRow]) -> String {
-    let general = |name: &str| {
-        crate::solver::by_name(name)
-            .is_some_and(|s| matches!(s.degrees(), crate::solver::Degrees::AtLeast(1)))
-    };
-    let names = crate::numeric::unique(
-        rows.iter()
-            .filter(|r| general(&r.solver))
-            .map(|r| r.solver.as_str()),
-    );
+    let general = |name: &str| crate::solver::by_name(name).is_some_and(|s| matches!(s.degrees(), crate::solver::Degrees::AtLeast(1)));
+    let names = crate::numeric::unique(rows.iter().filter(|r| general(&r.solver)).map(|r| r.solver.as_str()));
     let fams = crate::numeric::unique(rows.iter().map(|r| r.family.as_str()));
     let per: Vec<(String, usize, usize)> = names
         .iter()
         .map(|n| {
             let mine: Vec<_> = rows.iter().filter(|r| r.solver == *n).collect();
-            (
-                n.to_string(),
-                mine.iter().map(|r| r.off_floor).sum(),
-                mine.iter().map(|r| r.n).sum(),
-            )
+            (n.to_string(), mine.iter().map(|r| r.off_floor).sum(), mine.iter().map(|r| r.n).sum())
         })
         .collect();
     let winners: Vec<&str> = per
         .iter()
-        .filter(|(n, off, _)| {
-            *off == 0 && rows.iter().filter(|r| r.solver == *n).count() == fams.len()
-        })
+        .filter(|(n, off, _)| *off == 0 && rows.iter().filter(|r| r.solver == *n).count() == fams.len())
         .map(|(n, _, _)| n.as_str())
         .collect();
-    let list = per
-        .iter()
-        .map(|(n, off, tot)| format!("{n} off the floor on {off} of {tot}"))
-        .collect::<Vec<_>>()
-        .join(", ");
+    let list = per.iter().map(|(n, off, tot)| format!("{n} off the floor on {off} of {tot}")).collect::<Vec<_>>().join(", ");
     format!(
         "{list}; {}",
         if winners.is_empty() {
@@ -186,7 +214,6 @@ fn general_at_floor(rows: &[crate::rows::solver::SolverRow]) -> String {
         }
     )
 }
-
 
 pub fn exercises(r: &Results) -> Option<Section> {
     // Verdict rows are kept whole (`rows::table::kept`).
@@ -208,9 +235,11 @@ pub fn exercises(r: &Results) -> Option<Section> {
             vec![if c.pass.passed() { text("yes") } else { bold("no") }],
         ]);
     }
-    Some(Section::new("Exercise checker")
-        .para(prose("Sample answers from `cases/exercises/`, each with the verdict the checker must give."))
-        .block(Block::Table(t)))
+    Some(
+        Section::new("Exercise checker")
+            .para(prose("Sample answers from `cases/exercises/`, each with the verdict the checker must give."))
+            .block(Block::Table(t)),
+    )
 }
 
 pub fn modelled(r: &Results) -> Section {

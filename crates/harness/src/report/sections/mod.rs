@@ -20,7 +20,11 @@ pub(crate) fn sci(x: f64) -> String {
     if x.is_nan() {
         "—".into()
     } else if x.is_infinite() {
-        if x > 0.0 { "∞".into() } else { "−∞".into() }
+        if x > 0.0 {
+            "∞".into()
+        } else {
+            "−∞".into()
+        }
     } else {
         format!("{x:.2e}")
     }
@@ -31,19 +35,12 @@ pub(crate) fn figures(plots: &[Plot], group: Group, what: &str) -> Option<Block>
     let figs: Vec<Figure> = plots
         .iter()
         .filter(|p| p.group == group)
-        .map(|p| Figure {
-            src: format!("plots/{}.png", p.file),
-            svg: Some(format!("plots/{}.svg", p.file)),
-            title: p.title.clone(),
-        })
+        .map(|p| Figure { src: format!("plots/{}.png", p.file), svg: Some(format!("plots/{}.svg", p.file)), title: p.title.clone() })
         .collect();
     match figs.len() {
         0 => None,
         1..=2 => Some(Block::Figures(figs)),
-        n => Some(Block::Details {
-            summary: format!("{n} {what} plots (PNG and SVG in `plots/`)"),
-            blocks: vec![Block::Figures(figs)],
-        }),
+        n => Some(Block::Details { summary: format!("{n} {what} plots (PNG and SVG in `plots/`)"), blocks: vec![Block::Figures(figs)] }),
     }
 }
 
@@ -64,19 +61,20 @@ pub fn document(r: &Results, a: &Analysis, plots: &[Plot], hist: Option<&crate::
     sections.extend(measured::solvers(r, plots));
     sections.extend(measured::exercises(r));
     if let Some(b) = figures(plots, Group::Distributions, "distribution") {
-        sections.push(Section::new("Error distributions").para(vec![text("Empirical CDFs of the errors; methods beyond eight per plot are in further parts, so every method appears.")]).block(b));
+        sections.push(
+            Section::new("Error distributions")
+                .para(vec![text(
+                    "Empirical CDFs of the errors; methods beyond eight per plot are in further parts, so every method appears.",
+                )])
+                .block(b),
+        );
     }
     sections.extend(rays::images(r));
     sections.extend(rays::timings(r));
     sections.push(lecture::summary(a));
     sections.push(measured::modelled(r));
     sections.push(measured::tolerances());
-    Doc {
-        title: "surfbench report".into(),
-        lead: vec![],
-        sections,
-        toc_after: 3,
-    }
+    Doc { title: "surfbench report".into(), lead: vec![], sections, toc_after: 3 }
 }
 
 /// `compare.md`: the regressions of a report against a baseline.

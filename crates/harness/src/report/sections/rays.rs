@@ -3,7 +3,7 @@
 
 use super::sci;
 use crate::analysis::Analysis;
-use crate::report::doc::{prose, bold, text, Block, Figure, Section, Table};
+use crate::report::doc::{bold, prose, text, Block, Figure, Section, Table};
 use crate::report::plots::{Group, Plot};
 use crate::rows::Results;
 
@@ -28,7 +28,17 @@ pub fn sweeps(a: &Analysis, plots: &[Plot]) -> Option<Section> {
     if a.breakdowns.is_empty() {
         return None;
     }
-    let mut t = Table::new(&["case", "surface", "sweep", "method", "first k > 1e-12", "first k > 1e-6", "sustained > 1e-12", "sustained > 1e-6", "missed + spurious"]);
+    let mut t = Table::new(&[
+        "case",
+        "surface",
+        "sweep",
+        "method",
+        "first k > 1e-12",
+        "first k > 1e-6",
+        "sustained > 1e-12",
+        "sustained > 1e-6",
+        "missed + spurious",
+    ]);
     let f = |x: Option<f64>| x.map(|k| format!("{k}")).unwrap_or_else(|| "—".into());
     for x in &a.breakdowns {
         t.row(vec![
@@ -45,10 +55,7 @@ pub fn sweeps(a: &Analysis, plots: &[Plot]) -> Option<Section> {
     }
     let mut s = Section::new("Sweeps: breakdown points");
     s.push(Block::Para(prose("The first sweep parameter k at which a method's relative t error exceeds 1e-12 and 1e-6 (— : never within the sweep; a wrong hit count counts as an error), the k from which it stays above the threshold to the end of the sweep (sustained; — : it recovers), and the total missed plus spurious hits over the sweep (tangent and just-outside rays included). Larger k is always the more extreme end. Ray sweeps: distance (origin at R·10^k from the centre; k = 0 puts the origin on the sphere, an isolated early failure), grazing (impact parameter b*(1 − 10^−k), b* where the line leaves the surface itself); surface sweeps (`vary`): scale-up/-down (lengths × 10^±k), thin (r = R·10^−k), aspect (c = a·10^−k), condition (cond M = 10^k); solver sweeps: pair-gap (roots 10^−k apart), multiplicity (k-fold root). The plots draw the thresholds as dashed lines.")));
-    s.push(Block::Details {
-        summary: format!("{} rows (also `sweeps.csv`)", a.breakdowns.len()),
-        blocks: vec![Block::Table(t)],
-    });
+    s.push(Block::Details { summary: format!("{} rows (also `sweeps.csv`)", a.breakdowns.len()), blocks: vec![Block::Table(t)] });
     if let Some(b) = crate::report::sections::figures(plots, Group::Sweeps, "sweep") {
         s.push(b);
     }
@@ -109,10 +116,7 @@ pub fn pareto(a: &Analysis) -> Vec<Section> {
                 if x.front { "★".into() } else { String::new() },
             ]);
         }
-        second.push(Block::Details {
-            summary: f.to_string(),
-            blocks: vec![Block::Table(t)],
-        });
+        second.push(Block::Details { summary: f.to_string(), blocks: vec![Block::Table(t)] });
     }
     vec![first, second]
 }
@@ -161,11 +165,7 @@ pub fn images(r: &Results) -> Option<Section> {
             .images
             .iter()
             .filter(|i| i.surface == surface && i.camera == camera)
-            .map(|i| Figure {
-                src: format!("images/{}.png", i.file),
-                svg: None,
-                title: i.title.clone(),
-            })
+            .map(|i| Figure { src: format!("images/{}.png", i.file), svg: None, title: i.title.clone() })
             .collect();
         s.push(Block::Para(vec![bold(format!("{surface}, camera {camera}"))]));
         s.push(Block::Gallery(figs));

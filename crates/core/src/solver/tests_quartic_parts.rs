@@ -14,17 +14,12 @@ fn close(got: f64, want: f64, tol: f64) -> bool {
 
 /// x³ + g x + h from three roots summing to zero.
 fn depressed(r: [f64; 3]) -> (f64, f64) {
-    assert_eq!(
-        r[0] + r[1] + r[2],
-        0.0,
-        "the roots of a depressed cubic sum to zero"
-    );
+    assert_eq!(r[0] + r[1] + r[2], 0.0, "the roots of a depressed cubic sum to zero");
     (r[0] * r[1] + r[0] * r[2] + r[1] * r[2], -r[0] * r[1] * r[2])
 }
 
 fn dominant_of(r: [f64; 3]) -> f64 {
-    r.into_iter()
-        .fold(0.0, |m, x| if x.abs() > m.abs() { x } else { m })
+    r.into_iter().fold(0.0, |m, x| if x.abs() > m.abs() { x } else { m })
 }
 
 #[test]
@@ -34,16 +29,8 @@ fn thresholds_and_rescale_factors_sit_just_below_overflow() {
     assert!(maxf2().powi(2).is_finite() && (100.0 * maxf2()).powi(2).is_infinite());
     assert!(maxf3().powi(3).is_finite() && (100.0 * maxf3()).powi(3).is_infinite());
     let golden = 1.618034f64;
-    assert!(close(
-        f64::MAX / quartic_rescale().powi(4),
-        golden.powi(4),
-        1e-12
-    ));
-    assert!(close(
-        f64::MAX / cubic_rescale().powi(3),
-        golden.powi(3),
-        1e-12
-    ));
+    assert!(close(f64::MAX / quartic_rescale().powi(4), golden.powi(4), 1e-12));
+    assert!(close(f64::MAX / cubic_rescale().powi(3), golden.powi(3), 1e-12));
 }
 
 /// Cubics whose every branch of the two dominant-root formulas is taken: three real roots
@@ -78,25 +65,13 @@ fn dominant_root_on_cubics_with_known_roots() {
     for r in CUBICS_THREE_REAL {
         let (g, h) = depressed(r);
         let want = dominant_of(r);
-        for (name, got) in [
-            ("dominant_root", dominant_root(g, h)),
-            ("dominant_root_large", dominant_root_large(g, h)),
-        ] {
-            assert!(
-                close(got.abs(), want.abs(), TIGHT),
-                "{name}: roots {r:?}: {got} vs ±{want}"
-            );
+        for (name, got) in [("dominant_root", dominant_root(g, h)), ("dominant_root_large", dominant_root_large(g, h))] {
+            assert!(close(got.abs(), want.abs(), TIGHT), "{name}: roots {r:?}: {got} vs ±{want}");
         }
     }
     for (g, h, want) in CUBICS_ONE_REAL {
-        for (name, got) in [
-            ("dominant_root", dominant_root(g, h)),
-            ("dominant_root_large", dominant_root_large(g, h)),
-        ] {
-            assert!(
-                close(got, want, TIGHT),
-                "{name}: x³ + {g}x + {h}: {got} vs {want}"
-            );
+        for (name, got) in [("dominant_root", dominant_root(g, h)), ("dominant_root_large", dominant_root_large(g, h))] {
+            assert!(close(got, want, TIGHT), "{name}: x³ + {g}x + {h}: {got} vs {want}");
         }
     }
     // r = 0: x³ + g x has the roots 0 and ±√(−g).
@@ -114,18 +89,11 @@ fn dominant_root_at_scales_where_q_cubed_overflows() {
             let (g, h) = depressed(r);
             let want = dominant_of(r) * s;
             let got = dominant_root(g * s * s, h * s * s * s);
-            assert!(
-                close(got.abs(), want.abs(), 1e-13),
-                "roots {r:?}·{s:e}: {got:e} vs ±{want:e}"
-            );
+            assert!(close(got.abs(), want.abs(), 1e-13), "roots {r:?}·{s:e}: {got:e} vs ±{want:e}");
         }
         for (g, h, want) in CUBICS_ONE_REAL {
             let got = dominant_root(g * s * s, h * s * s * s);
-            assert!(
-                close(got, want * s, 1e-13),
-                "x³ + {g}x + {h} at {s:e}: {got:e} vs {:e}",
-                want * s
-            );
+            assert!(close(got, want * s, 1e-13), "x³ + {g}x + {h} at {s:e}: {got:e} vs {:e}", want * s);
         }
     }
 }
@@ -140,10 +108,7 @@ fn refine_cubic_root_reaches_the_root_and_keeps_an_exact_one() {
         }
         assert_eq!(refine_cubic_root(g, h, want), want, "an exact root is kept");
         let got = refine_cubic_root(g, h, want * (1.0 + 1e-6));
-        assert!(
-            close(got, want, TIGHT),
-            "roots {r:?}: Newton from 1e-6 off gives {got}"
-        );
+        assert!(close(got, want, TIGHT), "roots {r:?}: Newton from 1e-6 off gives {got}");
     }
 }
 
@@ -174,38 +139,18 @@ fn phi0_is_the_dominant_pairing_sum_less_b_over_3() {
     // β₁ + β₂ = r₁r₂ + r₃r₄ = 2 l₃ = b/3 + φ. The three pairings give the three roots of the
     // resolvent; φ₀ is the one of largest magnitude. All three are real when the roots are
     // real or two conjugate pairs.
-    let real_sets: [[f64; 4]; 5] = [
-        [1.0, 2.0, -3.0, -0.5],
-        [1.0, 1.5, 2.5, 4.0],
-        [-1.0, -2.0, 0.25, 3.0],
-        [0.125, 0.25, 8.0, 16.0],
-        [-7.0, 0.5, 0.75, 6.0],
-    ];
+    let real_sets: [[f64; 4]; 5] =
+        [[1.0, 2.0, -3.0, -0.5], [1.0, 1.5, 2.5, 4.0], [-1.0, -2.0, 0.25, 3.0], [0.125, 0.25, 8.0, 16.0], [-7.0, 0.5, 0.75, 6.0]];
     for r in real_sets {
         let k = monic_from(&r, &[]);
-        let sums = [
-            r[0] * r[1] + r[2] * r[3],
-            r[0] * r[2] + r[1] * r[3],
-            r[0] * r[3] + r[1] * r[2],
-        ];
+        let sums = [r[0] * r[1] + r[2] * r[3], r[0] * r[2] + r[1] * r[3], r[0] * r[3] + r[1] * r[2]];
         check_phi0(&k, sums, &format!("roots {r:?}"));
     }
-    for pairs in [
-        [(1.0, 2.0), (-0.5, 0.25)],
-        [(0.0, 1.0), (3.0, 0.5)],
-        [(-2.0, 4.0), (-2.0, 0.125)],
-    ] {
+    for pairs in [[(1.0, 2.0), (-0.5, 0.25)], [(0.0, 1.0), (3.0, 0.5)], [(-2.0, 4.0), (-2.0, 0.125)]] {
         let k = monic_from(&[], &pairs);
-        let (z, w) = (
-            C64::new(pairs[0].0, pairs[0].1),
-            C64::new(pairs[1].0, pairs[1].1),
-        );
+        let (z, w) = (C64::new(pairs[0].0, pairs[0].1), C64::new(pairs[1].0, pairs[1].1));
         // z z̄ + w w̄, z w + z̄ w̄ = 2 Re(z w), z w̄ + z̄ w = 2 Re(z w̄).
-        let sums = [
-            z.norm_sqr() + w.norm_sqr(),
-            2.0 * (z * w).re,
-            2.0 * (z * w.conj()).re,
-        ];
+        let sums = [z.norm_sqr() + w.norm_sqr(), 2.0 * (z * w).re, 2.0 * (z * w.conj()).re];
         check_phi0(&k, sums, &format!("pairs {pairs:?}"));
     }
 }
@@ -217,19 +162,12 @@ fn phi0_rescales_its_cubic_when_the_resolvent_overflows() {
     // rescaled by MAX^(1/3)/1.618 and scaled back.
     for r in [[1e120, 1e-10, 2.0, 3.0], [1e77, 1e76, -1e77, 3e76]] {
         let k = monic_from(&r, &[]);
-        let sums = [
-            r[0] * r[1] + r[2] * r[3],
-            r[0] * r[2] + r[1] * r[3],
-            r[0] * r[3] + r[1] * r[2],
-        ];
+        let sums = [r[0] * r[1] + r[2] * r[3], r[0] * r[2] + r[1] * r[3], r[0] * r[3] + r[1] * r[2]];
         let b = k[2];
         let phis = sums.map(|y| y - b / 3.0);
         let want = dominant_of(phis);
         let got = phi0(k[3], k[2], k[1], k[0], true);
-        assert!(
-            close(got, want, 1e-12),
-            "roots {r:?}: φ₀ = {got:e} vs {want:e} (all {phis:?})"
-        );
+        assert!(close(got, want, 1e-12), "roots {r:?}: φ₀ = {got:e} vs {want:e} (all {phis:?})");
     }
 }
 
@@ -240,21 +178,10 @@ fn phi0_rescaled_branch_in_the_flow_of_odm() {
     // so the cubic is rescaled as well; φ₀ scales like b (by rf²).
     let r = [1e300, -1e-5, 1e-6, 1.0];
     let k = monic_from(&r, &[]);
-    let sums = [
-        r[0] * r[1] + r[2] * r[3],
-        r[0] * r[2] + r[1] * r[3],
-        r[0] * r[3] + r[1] * r[2],
-    ];
+    let sums = [r[0] * r[1] + r[2] * r[3], r[0] * r[2] + r[1] * r[3], r[0] * r[3] + r[1] * r[2]];
     let want = dominant_of(sums.map(|y| y - k[2] / 3.0));
     let rf = quartic_rescale();
-    let got = phi0(
-        k[3] / rf,
-        k[2] / (rf * rf),
-        k[1] / (rf * rf * rf),
-        k[0] / (rf * rf * rf * rf),
-        true,
-    ) * rf
-        * rf;
+    let got = phi0(k[3] / rf, k[2] / (rf * rf), k[1] / (rf * rf * rf), k[0] / (rf * rf * rf * rf), true) * rf * rf;
     assert!(close(got, want, 1e-13), "φ₀ = {got:e} vs {want:e}");
 }
 
@@ -264,16 +191,10 @@ fn check_phi0(k: &[f64; 5], sums: [f64; 3], what: &str) {
     let want = dominant_of(phis);
     let scale = phis.iter().fold(b.abs(), |m, p| m.max(p.abs()));
     let got = phi0(k[3], k[2], k[1], k[0], false);
-    assert!(
-        (got - want).abs() <= 1e-13 * scale,
-        "{what}: φ₀ = {got} vs {want} (all {phis:?})"
-    );
+    assert!((got - want).abs() <= 1e-13 * scale, "{what}: φ₀ = {got} vs {want} (all {phis:?})");
     // The scaled branch gives the same φ₀ on modest coefficients.
     let got = phi0(k[3], k[2], k[1], k[0], true);
-    assert!(
-        (got - want).abs() <= 1e-13 * scale,
-        "{what}, scaled: φ₀ = {got} vs {want}"
-    );
+    assert!((got - want).abs() <= 1e-13 * scale, "{what}, scaled: φ₀ = {got} vs {want}");
 }
 
 #[test]
@@ -297,12 +218,9 @@ fn backward_errors_weigh_each_coefficient() {
     assert_eq!(crel(C64::new(2.0, 0.0), 1.0), 1.0);
     let xc = x.map(|v| C64::new(v, 0.0));
     assert_eq!(err_abcd_complex(4.0, 9.0, 10.0, 8.0, xc), 0.0);
-    for (k, want) in [
-        ([8.0, 9.0, 10.0, 8.0], 0.5),
-        ([4.0, 18.0, 10.0, 8.0], 0.5),
-        ([4.0, 9.0, 20.0, 8.0], 0.5),
-        ([4.0, 9.0, 10.0, 16.0], 0.5),
-    ] {
+    for (k, want) in
+        [([8.0, 9.0, 10.0, 8.0], 0.5), ([4.0, 18.0, 10.0, 8.0], 0.5), ([4.0, 9.0, 20.0, 8.0], 0.5), ([4.0, 9.0, 10.0, 16.0], 0.5)]
+    {
         assert_eq!(err_abcd_complex(k[0], k[1], k[2], k[3], xc), want, "{k:?}");
     }
     // (x² + (1+i)x + (2+i))(x² + (1−i)x + (2−i)) = x⁴ + 2x³ + 6x² + 6x + 5.
@@ -322,16 +240,10 @@ fn candidate_expressions_agree_on_exact_factors() {
     let [a1, b1, a2, b2] = FACTORS;
     let c1 = alpha1_candidates(A, B, C, b1, a2, b2);
     assert_eq!(c1.len(), 3);
-    assert!(
-        c1.iter().all(|&v| close(v, a1, TIGHT)),
-        "α₁ candidates {c1:?}"
-    );
+    assert!(c1.iter().all(|&v| close(v, a1, TIGHT)), "α₁ candidates {c1:?}");
     let c2 = alpha1_candidates(A, B, C, b2, a1, b1);
     assert_eq!(c2.len(), 3);
-    assert!(
-        c2.iter().all(|&v| close(v, a2, TIGHT)),
-        "α₂ candidates {c2:?}"
-    );
+    assert!(c2.iter().all(|&v| close(v, a2, TIGHT)), "α₂ candidates {c2:?}");
     // A zero divisor drops that expression.
     assert_eq!(alpha1_candidates(A, B, C, b1, 0.0, 0.0).len(), 1);
     assert_eq!(alpha1_candidates(A, B, C, 0.0, 0.0, b2).len(), 2, "β₂ ≠ 0 keeps the first");
@@ -339,11 +251,7 @@ fn candidate_expressions_agree_on_exact_factors() {
     assert_eq!(ldlt_candidates(2.0, 12.0, 18.0), vec![(2.0, 3.0); 3]);
     assert_eq!(ldlt_candidates(0.0, 12.0, 18.0).len(), 2);
     assert_eq!(ldlt_candidates(2.0, 0.0, 18.0), vec![(2.0, 0.0)]);
-    assert_eq!(
-        ldlt_candidates(2.0, 12.0, 0.0).len(),
-        2,
-        "l₂ = 0 drops δ₂/(2 l₂)"
-    );
+    assert_eq!(ldlt_candidates(2.0, 12.0, 0.0).len(), 2, "l₂ = 0 drops δ₂/(2 l₂)");
 }
 
 #[test]
@@ -368,33 +276,21 @@ fn d2_is_near_zero_relative_to_each_of_its_terms() {
 }
 
 fn max_abs_diff(x: [f64; 4], y: [f64; 4]) -> f64 {
-    x.iter()
-        .zip(y)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max)
+    x.iter().zip(y).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)
 }
 
 #[test]
 fn newton_on_the_factors_converges_quadratically() {
     let off = [1e-6, -2e-6, 1.5e-6, -1e-6];
     let x0: [f64; 4] = std::array::from_fn(|i| FACTORS[i] + off[i]);
-    let f = [
-        x0[1] * x0[3] - D,
-        x0[1] * x0[2] + x0[0] * x0[3] - C,
-        x0[1] + x0[0] * x0[2] + x0[3] - B,
-        x0[0] + x0[2] - A,
-    ];
+    let f = [x0[1] * x0[3] - D, x0[1] * x0[2] + x0[0] * x0[3] - C, x0[1] + x0[0] * x0[2] + x0[3] - B, x0[0] + x0[2] - A];
     let dx = newton_step(&x0, &f).expect("a regular Jacobian");
     let x1: [f64; 4] = std::array::from_fn(|i| x0[i] - dx[i]);
     let (e0, e1) = (max_abs_diff(x0, FACTORS), max_abs_diff(x1, FACTORS));
     assert!(e1 <= 10.0 * e0 * e0, "one step: {e0:e} → {e1:e}");
     let x = newton_factors(A, B, C, D, x0);
     assert!(max_abs_diff(x, FACTORS) <= 1e-14, "{x:?}");
-    assert_eq!(
-        newton_factors(A, B, C, D, FACTORS),
-        FACTORS,
-        "exact factors are kept"
-    );
+    assert_eq!(newton_factors(A, B, C, D, FACTORS), FACTORS, "exact factors are kept");
     // A singular Jacobian (all zero) gives no step.
     assert!(newton_step(&[0.0; 4], &[1.0; 4]).is_none());
 }
@@ -408,10 +304,7 @@ fn quadratic_complex_takes_the_large_root_first() {
     assert!((big - r1).norm() <= 1e-14 * r1.norm(), "{big} vs {r1}");
     assert!((small - r2).norm() <= 1e-14 * r2.norm(), "{small} vs {r2}");
     // Zero roots: z_max = 0 gives z_min = 0.
-    assert_eq!(
-        quadratic_complex(C64::new(0.0, 0.0), C64::new(0.0, 0.0)),
-        [C64::new(0.0, 0.0); 2]
-    );
+    assert_eq!(quadratic_complex(C64::new(0.0, 0.0), C64::new(0.0, 0.0)), [C64::new(0.0, 0.0); 2]);
 }
 #[test]
 fn case_iii_symmetric_root_pairs_take_the_d2_zero_factorization() {
@@ -434,16 +327,9 @@ fn case_iii_symmetric_root_pairs_take_the_d2_zero_factorization() {
             _ => (monic_from(&[], &[(u, w), (u, v)]), 0, 4),
         };
         let got = odm(&k);
-        assert_eq!(
-            (got.real.len(), got.complex.len()),
-            (real, complex),
-            "u = {u}, v = {v}, w = {w}: {got:?}"
-        );
+        assert_eq!((got.real.len(), got.complex.len()), (real, complex), "u = {u}, v = {v}, w = {w}: {got:?}");
         for z in got.complex.iter() {
-            assert!(
-                (z.0 - u).abs() <= 1e-8 * (1.0 + u.abs()),
-                "u = {u}, v = {v}, w = {w}: {got:?}"
-            );
+            assert!((z.0 - u).abs() <= 1e-8 * (1.0 + u.abs()), "u = {u}, v = {v}, w = {w}: {got:?}");
         }
     }
 }
@@ -457,11 +343,7 @@ fn dominant_root_hands_over_when_only_q_cubed_would_overflow() {
     assert!(-g / 3.0 > maxf3() && 0.5 * h < maxf2());
     let sigma = 2f64.powi(170);
     let want = dominant_root(g / (sigma * sigma), h / (sigma * sigma * sigma)) * sigma;
-    assert!(
-        close(dominant_root(g, h), want, 1e-13),
-        "{:e} vs {want:e}",
-        dominant_root(g, h)
-    );
+    assert!(close(dominant_root(g, h), want, 1e-13), "{:e} vs {want:e}", dominant_root(g, h));
     // At the threshold itself both forms are finite and agree: the choice of > or ≥ there
     // is not observable (the surviving mutant is equivalent).
     let q = maxf3();
