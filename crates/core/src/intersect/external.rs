@@ -101,8 +101,8 @@ impl Shape {
             Implicit::Plane { .. }
             | Implicit::Cylinder { .. }
             | Implicit::Cone { .. }
-            | Implicit::CubicXyz { .. }
-            | Implicit::Heart { .. }
+            | Implicit::CubicXyz
+            | Implicit::Heart
             | Implicit::Blend { .. } => vec![],
         }
     }
