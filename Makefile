@@ -74,7 +74,7 @@ test: deps plugins actionlint
 	$(CARGO) clippy --all-targets --quiet -- -D warnings
 	$(CARGO) test --all-targets --quiet
 	$(CARGO) test --doc --quiet
-	$(CARGO) build --no-default-features -p surfbench -p surfbench-fuzz --quiet
+	$(CARGO) build --profile test --no-default-features -p surfbench -p surfbench-fuzz --quiet
 
 ## Criterion benchmarks.
 bench: deps
