@@ -7,10 +7,10 @@ use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criteri
 use surfbench::checks::roots::compare;
 use surfbench::inputs::families::generate;
 use surfbench::solver::registry;
-use surfbench::spec::names::{Named, SolverFamily};
+use surfbench::spec::names::SolverFamily;
 
 fn solvers(c: &mut Criterion) {
-    for &fam in SolverFamily::ALL {
+    for fam in SolverFamily::ALL {
         let family = fam.name();
         let problems = generate(fam, 256, 1);
         let degree = problems[0].coeffs.len() - 1;

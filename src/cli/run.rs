@@ -189,7 +189,7 @@ fn finish(out: &surfbench::report::OutDir, result: &Results, base: Option<&Compa
         if a.exit_code() == 0 { "PASS" } else { "FAIL" },
         result.checks.len(),
         fails,
-        surfbench::run::expect::failing_as_declared(result),
+        a.expected.failing_as_declared,
         dir.display(),
         dir.display()
     ));

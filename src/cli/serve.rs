@@ -11,7 +11,7 @@ use axum::{Json, Router};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use std::time::Duration;
-use surfbench::exercise::{check, explain, hints, Id, Verdict};
+use surfbench::exercise::{check, explanation, hints, Id, Verdict};
 
 /// Largest request body.
 pub const MAX_BODY: usize = 64 * 1024;
@@ -45,13 +45,18 @@ struct CheckResponse {
 }
 
 fn reference(id: &str) -> Option<String> {
-    explain(id).and_then(|t| t.lines().next().map(|l| l.trim_start_matches("reference: ").to_string()))
+    Id::parse(id).map(|id| explanation(id).reference)
 }
 
 fn judge(req: &CheckRequest, reveal: bool) -> CheckResponse {
     let mut r = match check(&req.exercise, req.answer.as_deref(), req.seed) {
         Ok(v) => {
-            let hint = req.answer.as_deref().and_then(|a| hints::hint(&req.exercise, a, &v, req.seed)).unwrap_or_default();
+            let hint = req
+                .answer
+                .as_deref()
+                .zip(Id::parse(&req.exercise))
+                .and_then(|(a, id)| hints::hint(id, a, &v, req.seed))
+                .unwrap_or_default();
             match v {
                 Verdict::Correct => CheckResponse { verdict: "correct", feedback: hint, ..Default::default() },
                 Verdict::Incorrect { point, expected, got } => CheckResponse {

@@ -10,7 +10,8 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// The layers, lowest first (the CLI and the facade `src/lib.rs` sit on top).
-const LAYERS: [&str; 15] = [
+const LAYERS: [&str; 16] = [
+    "names",
     "numeric",
     "geom",
     "solver",
@@ -128,7 +129,7 @@ fn paths_of(text: &str, f: &File) -> Vec<Vec<String>> {
             let mut path = base;
             path.extend(seg);
             // The exercise crate names the core's modules through its root.
-            if in_exercise && path.len() >= 2 && LAYERS[..5].contains(&path[1].as_str()) {
+            if in_exercise && path.len() >= 2 && LAYERS[..6].contains(&path[1].as_str()) {
                 path.remove(0);
             }
             out.push(path);

@@ -3,7 +3,7 @@
 
 use crate::common;
 use surfbench::geom::shape::Kind;
-use surfbench::spec::names::{ClusterSweep, Named, RaySweep, SolverFamily, SweepTarget, VaryKind};
+use surfbench::spec::names::{ClusterSweep, RaySweep, SolverFamily, SweepTarget, VaryKind};
 use surfbench::Formula;
 
 fn missing(doc: &str, names: impl IntoIterator<Item = String>) -> Vec<String> {

@@ -5,12 +5,12 @@ use crate::common;
 
 use common::{run, tmpdir};
 use std::path::Path;
-use surfbench::exercise::{check, grade, hints, Verdict};
+use surfbench::exercise::{check, grade, hints, Id, Verdict};
 
 /// The hint an answer gets (its feedback beyond the verdict).
 fn hint_of(id: &str, answer: &str) -> (bool, String) {
     let v = check(id, Some(answer), 0).unwrap_or_else(|e| panic!("{id} `{answer}`: {e}"));
-    (v == Verdict::Correct, hints::hint(id, answer, &v, 0).unwrap_or_default())
+    (v == Verdict::Correct, hints::hint(Id::parse(id).unwrap(), answer, &v, 0).unwrap_or_default())
 }
 
 #[test]

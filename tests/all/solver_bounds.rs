@@ -6,7 +6,7 @@
 use std::sync::mpsc;
 use std::time::Duration;
 use surfbench::inputs::families::generate;
-use surfbench::spec::names::{Named, SolverFamily};
+use surfbench::spec::names::SolverFamily;
 
 /// Per (solver, family) of 20 polynomials: far above the slowest measured (companion-eigen
 /// on Wilkinson-20, ~10 ms per polynomial in a debug build), far below "hangs".
@@ -106,7 +106,7 @@ fn the_fast_quartics_early_out_holds_only_without_real_roots() {
     // not say so, and it must say so on nearly all of the torus rays and random quartics
     // without one (else it buys nothing). Clustered roots (Δ near 0) are in doubt: Ferrari
     // decides them.
-    for &fam in SolverFamily::ALL {
+    for fam in SolverFamily::ALL {
         // Quartic families only (one problem tells; certifying the others costs seconds).
         if generate(fam, 1, 5).first().is_none_or(|p| p.coeffs.len() != 5) {
             continue;

@@ -9,6 +9,7 @@
 
 pub mod geom;
 pub mod intersect;
+pub mod names;
 pub mod numeric;
 pub mod solver;
 pub mod tolerance;

@@ -3,7 +3,7 @@
 
 use super::expr::{eval, Env, Value};
 use super::normals::fmt3;
-use super::{answer_err, parse_answer, plain_err, AnswerError, Verdict, INSTANCES, POINTS};
+use super::{answer_err, parse_answer, plain_err, AnswerError, Id, Verdict, INSTANCES, POINTS};
 use crate::tolerance;
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
@@ -28,9 +28,9 @@ fn map5b(q: &Vector3<f64>) -> Vector3<f64> {
 pub(super) fn eval_g(node: &super::expr::Node, p: &Vector3<f64>) -> Result<f64, AnswerError> {
     let vars: BTreeMap<&str, Value> = [("x", Value::S(p[0])), ("y", Value::S(p[1])), ("z", Value::S(p[2]))].into_iter().collect();
     let f = |_: &str, _: f64| None;
-    match eval(node, &Env { vars: &vars, funcs: &f, func_names: &[] }).map_err(|e| answer_err("5b", e))? {
+    match eval(node, &Env { vars: &vars, funcs: &f, func_names: &[] }).map_err(|e| answer_err(Id::E5b, e))? {
         Value::S(x) => Ok(x),
-        _ => Err(plain_err("5b", "the answer must be a scalar expression in x, y, z")),
+        _ => Err(plain_err(Id::E5b, "the answer must be a scalar expression in x, y, z")),
     }
 }
 
@@ -42,14 +42,14 @@ pub(super) fn box_points(seed: u64) -> Vec<Vector3<f64>> {
 }
 
 pub(super) fn check_5b(text: &str, seed: u64) -> Result<Verdict, AnswerError> {
-    let node = parse_answer("5b", text)?;
+    let node = parse_answer(Id::E5b, text)?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let g = |p: &Vector3<f64>| -> Result<f64, AnswerError> {
         let vars: BTreeMap<&str, Value> = [("x", Value::S(p[0])), ("y", Value::S(p[1])), ("z", Value::S(p[2]))].into_iter().collect();
         let f = |_: &str, _: f64| None;
-        match eval(&node, &Env { vars: &vars, funcs: &f, func_names: &[] }).map_err(|e| answer_err("5b", e))? {
+        match eval(&node, &Env { vars: &vars, funcs: &f, func_names: &[] }).map_err(|e| answer_err(Id::E5b, e))? {
             Value::S(x) => Ok(x),
-            _ => Err(plain_err("5b", "the answer must be a scalar expression in x, y, z")),
+            _ => Err(plain_err(Id::E5b, "the answer must be a scalar expression in x, y, z")),
         }
     };
     let mut on = vec![];
@@ -66,7 +66,7 @@ pub(super) fn check_5b(text: &str, seed: u64) -> Result<Verdict, AnswerError> {
     // Values near the ends of the f64 range have lost their digits (a right answer times
     // 1e-320 rounds to a few subnormal bits): such an answer cannot be judged.
     if scale.is_finite() && scale != 0.0 && !(1e-280..=1e280).contains(&scale) {
-        return Err(plain_err("5b", format!("the answer's values off the surface are of size {scale:.1e}, too close to the ends of the f64 range to tell zero from non-zero; remove the constant factor")));
+        return Err(plain_err(Id::E5b, format!("the answer's values off the surface are of size {scale:.1e}, too close to the ends of the f64 range to tell zero from non-zero; remove the constant factor")));
     }
     for (p, v) in off.iter().zip(&off_vals) {
         if !v.is_finite() || v.abs() <= tolerance::EXERCISE_ZERO.value * scale || scale == 0.0 {

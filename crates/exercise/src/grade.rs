@@ -4,7 +4,7 @@
 //! that agree with each other at the checker's sample points) with what each computes.
 
 use super::hints::{diagnose, hint, profile, same, Profile};
-use super::{check, Id, Verdict};
+use super::{check_id, Id, Verdict};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -88,7 +88,7 @@ pub fn read(path: &Path) -> Result<Vec<Submission>, String> {
 
 /// Grade one (exercise, answer); the verdict word, and the feedback.
 fn grade_one(exercise: &str, answer: &str, seed: u64) -> (&'static str, String) {
-    match Id::parse(exercise) {
+    let id = match Id::parse(exercise) {
         None => {
             return (
                 "invalid",
@@ -106,14 +106,14 @@ fn grade_one(exercise: &str, answer: &str, seed: u64) -> (&'static str, String) 
         Some(id) if id.is_statement() => {
             return ("invalid", format!("exercise {exercise} is a \"show that\": there is no answer to grade"))
         }
-        Some(_) => {}
-    }
-    match check(exercise, Some(answer), seed) {
-        Ok(v @ Verdict::Correct) => ("correct", hint(exercise, answer, &v, seed).unwrap_or_default()),
+        Some(id) => id,
+    };
+    match check_id(id, Some(answer), seed) {
+        Ok(v @ Verdict::Correct) => ("correct", hint(id, answer, &v, seed).unwrap_or_default()),
         Ok(v @ Verdict::Incorrect { .. }) => {
             let Verdict::Incorrect { point, expected, got } = &v else { unreachable!() };
             let base = format!("at {point}: expected {expected}, got {got}");
-            match hint(exercise, answer, &v, seed) {
+            match hint(id, answer, &v, seed) {
                 Some(h) => ("incorrect", format!("{h}; {base}")),
                 None => ("incorrect", base),
             }
@@ -160,6 +160,10 @@ pub struct Class {
 
 /// The classes of the incorrect answers to `exercise`, largest first.
 pub fn classes(subs: &[Submission], grades: &[Grade], exercise: &str, seed: u64) -> Vec<Class> {
+    // Only a known exercise has incorrect grades (an unknown one is graded invalid).
+    let Some(id) = Id::parse(exercise) else {
+        return vec![];
+    };
     let mut texts: BTreeMap<&str, usize> = BTreeMap::new();
     for (s, g) in subs.iter().zip(grades) {
         if g.exercise == exercise && g.verdict == "incorrect" {
@@ -168,7 +172,7 @@ pub fn classes(subs: &[Submission], grades: &[Grade], exercise: &str, seed: u64)
             }
         }
     }
-    let profiled: Vec<(&str, usize, Option<Profile>)> = texts.par_iter().map(|(t, n)| (*t, *n, profile(exercise, t, seed))).collect();
+    let profiled: Vec<(&str, usize, Option<Profile>)> = texts.par_iter().map(|(t, n)| (*t, *n, profile(id, t, seed))).collect();
     // (profile, [(text, count)])
     type Group<'a> = (Option<Profile>, Vec<(&'a str, usize)>);
     let mut groups: Vec<Group> = vec![];
@@ -189,7 +193,7 @@ pub fn classes(subs: &[Submission], grades: &[Grade], exercise: &str, seed: u64)
             Class {
                 size: members.iter().map(|m| m.1).sum(),
                 representative: members[0].0.to_string(),
-                computes: p.as_ref().and_then(|p| diagnose(exercise, p, seed)),
+                computes: p.as_ref().and_then(|p| diagnose(id, p, seed)),
             }
         })
         .collect();

@@ -3,8 +3,8 @@
 //! wrong answer written in the checker's own language and compared the same way.
 
 use super::equations::box_points;
-use super::normals::{eval_at, parallel, samples};
-use super::{parse_answer, Verdict};
+use super::normals::{eval_at, parallel, samples, Swept};
+use super::{parse_answer, Id, Verdict};
 use nalgebra::Vector3;
 
 /// The values of an answer at the sample points of its exercise.
@@ -19,23 +19,24 @@ pub enum Profile {
 }
 
 /// The profile of `text` for exercise `id`, or None when it cannot be evaluated.
-pub fn profile(id: &str, text: &str, seed: u64) -> Option<Profile> {
+pub fn profile(id: Id, text: &str, seed: u64) -> Option<Profile> {
     match id {
-        "2" | "3" | "4" => {
+        Id::E2 | Id::E3 | Id::E4 => {
+            let ex = Swept::of(id)?;
             let node = parse_answer(id, text).ok()?;
-            let v: Result<Vec<_>, _> = samples(id, seed).iter().map(|x| eval_at(id, &node, x)).collect();
+            let v: Result<Vec<_>, _> = samples(ex, seed).iter().map(|x| eval_at(ex, &node, x)).collect();
             v.ok().map(Profile::Vectors)
         }
-        "5a" => match super::normals::eval_5a(text) {
+        Id::E5a => match super::normals::eval_5a(text) {
             Ok(v) => Some(Profile::Vectors(vec![v])),
             Err(_) => None,
         },
-        "5b" => {
+        Id::E5b => {
             let node = parse_answer(id, text).ok()?;
             let v: Option<Vec<f64>> = box_points(seed).iter().map(|p| super::equations::eval_g(&node, p).ok()).collect();
             v.map(Profile::Scalars)
         }
-        _ => Some(Profile::Text(text.chars().filter(|c| !c.is_whitespace()).collect())),
+        Id::E1a | Id::E1b | Id::E6 => Some(Profile::Text(text.chars().filter(|c| !c.is_whitespace()).collect())),
     }
 }
 
@@ -67,25 +68,25 @@ fn proportional(x: &[f64], y: &[f64]) -> bool {
 }
 
 /// The common mistakes of each exercise: (what it is, the wrong answer that makes it).
-pub fn mistakes(id: &str) -> &'static [(&'static str, &'static str)] {
+pub fn mistakes(id: Id) -> &'static [(&'static str, &'static str)] {
     match id {
-        "2" => &[
+        Id::E2 => &[
             ("D in place of D′: cross(D(s), v) is not C_s × C_t", "cross(D(s), v)"),
             ("the tangent D′(s) itself, which lies in the surface", "dD(s)"),
             ("the ruling direction v itself, which lies in the surface", "v"),
         ],
-        "3" => &[
+        Id::E3 => &[
             ("D in place of D′: cross(D(s), Q − D(s)) is not C_s × C_t", "cross(D(s), Q - D(s))"),
             ("Q in place of Q − D(s) in C_t", "cross(dD(s), Q)"),
             ("the ruling Q − D(s) itself, which lies in the surface", "Q - D(s)"),
         ],
-        "4" => &[
+        Id::E4 => &[
             ("U in place of U′: the curves where their derivatives belong", "cross((1-t)*U1(s) + t*U2(s), U2(s) - U1(s))"),
             ("only U1′ in C_s: its dependence on t dropped", "cross(dU1(s), U2(s) - U1(s))"),
             ("the ruling U2 − U1 itself, which lies in the surface", "U2(s) - U1(s)"),
         ],
-        "5a" => &[("the point (x, y, z) itself, not the gradient (yz, xz, xy)", "[2, 1, 0.5]")],
-        "5b" => &[
+        Id::E5a => &[("the point (x, y, z) itself, not the gradient (yz, xz, xy)", "[2, 1, 0.5]")],
+        Id::E5b => &[
             ("a rotation by −θ instead of θ", "((x-1)*cos(pi/6) - (y-3)*sin(pi/6))*((x-1)*sin(pi/6) + (y-3)*cos(pi/6))*(z-2) - 1"),
             (
                 "the translation applied before the rotation",
@@ -97,12 +98,12 @@ pub fn mistakes(id: &str) -> &'static [(&'static str, &'static str)] {
             ),
             ("the surface not moved at all (F_old itself)", "x*y*z - 1"),
         ],
-        _ => &[],
+        Id::E1a | Id::E1b | Id::E6 => &[],
     }
 }
 
 /// What a wrong answer computes, when it is a known mistake.
-pub fn diagnose(id: &str, p: &Profile, seed: u64) -> Option<String> {
+pub fn diagnose(id: Id, p: &Profile, seed: u64) -> Option<String> {
     if let Profile::Vectors(v) = p {
         if !v.is_empty() && v.iter().all(|x| x.amax() == 0.0) {
             return Some("the zero vector at every point; a normal is never zero".into());
@@ -113,7 +114,7 @@ pub fn diagnose(id: &str, p: &Profile, seed: u64) -> Option<String> {
 
 /// Feedback for an answer beyond its verdict: the mistake a wrong answer makes, and notes on
 /// a right one (orientation, a factor that vanishes somewhere).
-pub fn hint(id: &str, text: &str, verdict: &Verdict, seed: u64) -> Option<String> {
+pub fn hint(id: Id, text: &str, verdict: &Verdict, seed: u64) -> Option<String> {
     let p = profile(id, text, seed)?;
     match verdict {
         Verdict::Incorrect { .. } => diagnose(id, &p, seed).map(|what| format!("it looks like {what}")),
@@ -124,22 +125,22 @@ pub fn hint(id: &str, text: &str, verdict: &Verdict, seed: u64) -> Option<String
 
 /// Notes on a correct normal: −N (accepted: no exercise asks for an outward normal), and for
 /// the cone a normal without the factor (1 − t), which vanishes at the apex t = 1.
-fn correct_note(id: &str, text: &str, p: &Profile, seed: u64) -> Option<String> {
+fn correct_note(id: Id, text: &str, p: &Profile, seed: u64) -> Option<String> {
     let Profile::Vectors(got) = p else { return None };
-    let pts = if id == "5a" { vec![] } else { samples(id, seed) };
+    let pts = Swept::of(id).map_or(vec![], |ex| samples(ex, seed));
     let want: Vec<Vector3<f64>> = match id {
-        "2" | "3" | "4" => pts.iter().map(|x| x.want).collect(),
-        "5a" => vec![Vector3::new(0.5, 1.0, 2.0)],
-        _ => return None,
+        Id::E2 | Id::E3 | Id::E4 => pts.iter().map(|x| x.want).collect(),
+        Id::E5a => vec![Vector3::new(0.5, 1.0, 2.0)],
+        Id::E1a | Id::E1b | Id::E5b | Id::E6 => return None,
     };
     let mut notes = vec![];
     if got.iter().zip(&want).all(|(g, w)| g.dot(w) < 0.0) {
         notes.push("accepted with the opposite orientation: the exercise does not ask for an outward normal, so −N is as right as N (yours points the other way)".to_string());
     }
-    if id == "3" {
+    if id == Id::E3 {
         let node = parse_answer(id, text).ok()?;
-        let x = pts.first()?.at_t(id, 1.0);
-        if eval_at(id, &node, &x).is_ok_and(|v| v.amax() > 0.0) {
+        let x = pts.first()?.at_t(Swept::Cone, 1.0);
+        if eval_at(Swept::Cone, &node, &x).is_ok_and(|v| v.amax() > 0.0) {
             notes.push("your normal omits the factor (1 − t), which vanishes at the apex t = 1: there C_s = 0 and the cone has no normal, but yours is not zero".into());
         }
     }

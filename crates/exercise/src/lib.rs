@@ -115,19 +115,19 @@ impl std::fmt::Display for AnswerError {
     }
 }
 
-pub(crate) fn allowed(id: &str) -> (Vec<&'static str>, Vec<&'static str>) {
+pub(crate) fn allowed(id: Id) -> (Vec<&'static str>, Vec<&'static str>) {
     // (variables, symbolic functions)
     match id {
-        "2" => (vec!["s", "t", "v"], vec!["D", "dD"]),
-        "3" => (vec!["s", "t", "Q"], vec!["D", "dD"]),
-        "4" => (vec!["s", "t"], vec!["U1", "U2", "dU1", "dU2"]),
-        "5b" => (vec!["x", "y", "z"], vec![]),
-        "1a" => (vec!["u", "v", "M"], vec![]),
-        _ => (vec![], vec![]),
+        Id::E2 => (vec!["s", "t", "v"], vec!["D", "dD"]),
+        Id::E3 => (vec!["s", "t", "Q"], vec!["D", "dD"]),
+        Id::E4 => (vec!["s", "t"], vec!["U1", "U2", "dU1", "dU2"]),
+        Id::E5b => (vec!["x", "y", "z"], vec![]),
+        Id::E1a => (vec!["u", "v", "M"], vec![]),
+        Id::E1b | Id::E5a | Id::E6 => (vec![], vec![]),
     }
 }
 
-pub(crate) fn allowed_list(id: &str) -> Vec<String> {
+pub(crate) fn allowed_list(id: Id) -> Vec<String> {
     let (v, f) = allowed(id);
     let mut out: Vec<String> = v.iter().map(|s| s.to_string()).collect();
     out.extend(f.iter().map(|s| format!("{s}(s)")));
@@ -136,12 +136,12 @@ pub(crate) fn allowed_list(id: &str) -> Vec<String> {
     out
 }
 
-pub(crate) fn answer_err(id: &str, e: ExprError) -> AnswerError {
+pub(crate) fn answer_err(id: Id, e: ExprError) -> AnswerError {
     AnswerError { msg: e.to_string(), allowed: allowed_list(id), at: None }
 }
 
 /// A plain error about an answer (no position).
-pub(crate) fn plain_err(id: &str, msg: impl Into<String>) -> AnswerError {
+pub(crate) fn plain_err(id: Id, msg: impl Into<String>) -> AnswerError {
     AnswerError { msg: msg.into(), allowed: allowed_list(id), at: None }
 }
 
@@ -161,9 +161,9 @@ fn call_bare(n: Node, funcs: &[&str]) -> Node {
 
 /// An implicit equation written as one (`lhs = rhs`, `… = 0`) becomes `(lhs) - (rhs)`
 /// (exercise 5b); the positions before `=` are unchanged.
-fn equation_text(id: &str, text: &str) -> String {
+fn equation_text(id: Id, text: &str) -> String {
     match (id, text.split_once('=')) {
-        ("5b", Some((lhs, rhs))) if !rhs.contains('=') => {
+        (Id::E5b, Some((lhs, rhs))) if !rhs.contains('=') => {
             if rhs.trim() == "0" {
                 lhs.to_string()
             } else {
@@ -175,7 +175,7 @@ fn equation_text(id: &str, text: &str) -> String {
 }
 
 /// Parse an answer and check that it names only allowed names (before any evaluation).
-pub(crate) fn parse_answer(id: &str, text: &str) -> Result<Node, AnswerError> {
+pub(crate) fn parse_answer(id: Id, text: &str) -> Result<Node, AnswerError> {
     let placed = |e: ExprError| {
         let pos = e.pos.min(text.len());
         AnswerError { at: Some((text.to_string(), pos)), ..answer_err(id, e) }
@@ -197,12 +197,25 @@ pub(crate) fn parse_answer(id: &str, text: &str) -> Result<Node, AnswerError> {
     Ok(n)
 }
 
-/// Check `answer` for exercise `id` (answers are needed for all but 1b and 6).
+/// Check `answer` for the exercise named `id` (`1a`, …, `6`; answers are needed for all but
+/// 1b and 6): [`check_id`] once the name is known.
 pub fn check(id: &str, answer: Option<&str>, seed: u64) -> Result<Verdict, AnswerError> {
-    fn need<'a>(id: &str, a: Option<&'a str>) -> Result<&'a str, AnswerError> {
+    match Id::parse(id) {
+        Some(id) => check_id(id, answer, seed),
+        None => Err(AnswerError {
+            msg: format!("unknown exercise `{id}`"),
+            allowed: EXERCISES.iter().map(|e| e.0.to_string()).collect(),
+            at: None,
+        }),
+    }
+}
+
+/// Check `answer` for exercise `id` (answers are needed for all but 1b and 6).
+pub fn check_id(id: Id, answer: Option<&str>, seed: u64) -> Result<Verdict, AnswerError> {
+    fn need(id: Id, a: Option<&str>) -> Result<&str, AnswerError> {
         a.ok_or_else(|| plain_err(id, format!("exercise {id} needs --answer 'EXPR'")))
     }
-    if Id::parse(id).is_some_and(Id::is_statement) && answer.is_some() {
+    if id.is_statement() && answer.is_some() {
         return Err(plain_err(
             id,
             format!(
@@ -211,36 +224,94 @@ pub fn check(id: &str, answer: Option<&str>, seed: u64) -> Result<Verdict, Answe
         ));
     }
     match id {
-        "1a" => statements::check_1a(need(id, answer)?),
-        "1b" => Ok(statements::check_1b(seed)),
-        "2" | "3" | "4" => normals::check_normal(id, need(id, answer)?, seed),
-        "5a" => normals::check_5a(need(id, answer)?),
-        "5b" => equations::check_5b(need(id, answer)?, seed),
-        "6" => Ok(statements::check_6(seed)),
-        _ => Err(AnswerError {
-            msg: format!("unknown exercise `{id}`"),
-            allowed: EXERCISES.iter().map(|e| e.0.to_string()).collect(),
-            at: None,
-        }),
+        Id::E1a => statements::check_1a(need(id, answer)?),
+        Id::E1b => Ok(statements::check_1b(seed)),
+        Id::E2 => normals::check_normal(normals::Swept::Cylinder, need(id, answer)?, seed),
+        Id::E3 => normals::check_normal(normals::Swept::Cone, need(id, answer)?, seed),
+        Id::E4 => normals::check_normal(normals::Swept::Ruled, need(id, answer)?, seed),
+        Id::E5a => normals::check_5a(need(id, answer)?),
+        Id::E5b => equations::check_5b(need(id, answer)?, seed),
+        Id::E6 => Ok(statements::check_6(seed)),
     }
 }
 
-/// The reference answer, the equivalence and what the checker evaluates.
-pub fn explain(id: &str) -> Option<String> {
-    let common = format!("{INSTANCES} random instances × {POINTS} points (seeded by --seed); parallelism tolerance {:e} relative, zero threshold {:e} relative", tolerance::EXERCISE_PARALLEL.value, tolerance::EXERCISE_ZERO.value);
-    Some(match id {
-        "1a" => format!("reference: any u, v, M with (u×v)·M ≠ (u·M)×(v·M), e.g. u=[1,0,0]; v=[0,1,0]; M=[[2,0,0],[0,1,0],[0,0,1]] ((u×v)·M = (0,0,1), (u·M)×(v·M) = (0,0,2)).\nequivalence: the two sides differ by more than {:e} relative.\nevaluates: both sides for the given u, v, M (row vectors times M).", tolerance::EXERCISE_PARALLEL.value),
-        "1b" => "reference: the printed identity is false unless det M = 1; the correct forms are (u·M)×(v·M) = (u×v)·M* and (u·M*)×(v·M*) = det(M)·(u×v)·M, M* the cofactor matrix.\nevaluates: both sides on random u, v, M, with M* as the cofactor matrix and as the adjugate.".into(),
-        "2" => format!("reference: N(s,t) = C_s × C_t = D′(s) × v, i.e. cross(dD(s), v).\nequivalence: parallel to the reference, with a non-zero factor that may vary with (s, t).\nevaluates: the answer with D a random planar curve (a cubic plus a sine term in a random plane) and v off that plane; {common}."),
-        "3" => format!("reference: N(s,t) = C_s × C_t = (1−t) D′(s) × (Q − D(s)), i.e. (1-t)*cross(dD(s), Q - D(s)).\nequivalence: parallel, non-zero factor (t in [0, 0.9], away from the apex).\nevaluates: random planar D, Q off its plane; {common}."),
-        "4" => format!("reference: N(s,t) = ((1−t) U1′(s) + t U2′(s)) × (U2(s) − U1(s)).\nequivalence: parallel, non-zero factor.\nevaluates: random non-planar curves U1, U2, t in [0, 1]; {common}."),
-        "5a" => format!("reference: ∇(xyz − 1) = (yz, xz, xy) = (0.5, 1, 2) at (2, 1, 0.5).\nequivalence: a non-zero multiple (parallelism tolerance {:e}).", tolerance::EXERCISE_PARALLEL.value),
-        "5b" => format!("reference: with P_new = P_old·R + (1, 3, 2), R the rotation by π/6 about z (row vectors), F_new(P) = F_old((P − (1,3,2))·Rᵀ): ((x−1)cos(π/6) + (y−3)sin(π/6))·(−(x−1)sin(π/6) + (y−3)cos(π/6))·(z−2) − 1 = 0.\nequivalence: up to a non-zero factor: the answer must vanish at points of the transformed surface (|G| ≤ {:e}·max|G off|) and must not vanish at points moved off it along the normal.\nevaluates: {} points on and {} off the surface.", tolerance::EXERCISE_PARALLEL.value, INSTANCES * POINTS, INSTANCES * POINTS),
-        "6" => "reference: H = 1/R, K = 1/R² (H for the inward normal).\nevaluates: K and H of spheres of random radius from the implicit equation (i) by (4.1) both forms, (4.2) both forms and the standard forms, and from the rational parametrization (ii) by (4.3) and (4.4).".into(),
-        _ => return None,
-    })
+/// What the checker says of an exercise: the reference answer, the equivalence it judges by
+/// and what it evaluates. Structured, so that a page shows the reference alone; its text
+/// (Display) is what `exercise ID --explain` prints.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Explanation {
+    pub reference: String,
+    pub equivalence: Option<String>,
+    pub evaluates: Option<String>,
 }
 
+impl std::fmt::Display for Explanation {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "reference: {}", self.reference)?;
+        if let Some(e) = &self.equivalence {
+            write!(f, "\nequivalence: {e}")?;
+        }
+        if let Some(e) = &self.evaluates {
+            write!(f, "\nevaluates: {e}")?;
+        }
+        Ok(())
+    }
+}
+
+/// The reference answer, the equivalence and what the checker evaluates, as text (None for
+/// an unknown exercise).
+pub fn explain(id: &str) -> Option<String> {
+    Id::parse(id).map(|id| explanation(id).to_string())
+}
+
+/// What the checker says of exercise `id`.
+pub fn explanation(id: Id) -> Explanation {
+    let common = format!("{INSTANCES} random instances × {POINTS} points (seeded by --seed); parallelism tolerance {:e} relative, zero threshold {:e} relative", tolerance::EXERCISE_PARALLEL.value, tolerance::EXERCISE_ZERO.value);
+    let parallel = tolerance::EXERCISE_PARALLEL.value;
+    let e = |reference: String, equivalence: Option<String>, evaluates: Option<String>| Explanation { reference, equivalence, evaluates };
+    match id {
+        Id::E1a => e(
+            "any u, v, M with (u×v)·M ≠ (u·M)×(v·M), e.g. u=[1,0,0]; v=[0,1,0]; M=[[2,0,0],[0,1,0],[0,0,1]] ((u×v)·M = (0,0,1), (u·M)×(v·M) = (0,0,2)).".into(),
+            Some(format!("the two sides differ by more than {parallel:e} relative.")),
+            Some("both sides for the given u, v, M (row vectors times M).".into()),
+        ),
+        Id::E1b => e(
+            "the printed identity is false unless det M = 1; the correct forms are (u·M)×(v·M) = (u×v)·M* and (u·M*)×(v·M*) = det(M)·(u×v)·M, M* the cofactor matrix.".into(),
+            None,
+            Some("both sides on random u, v, M, with M* as the cofactor matrix and as the adjugate.".into()),
+        ),
+        Id::E2 => e(
+            "N(s,t) = C_s × C_t = D′(s) × v, i.e. cross(dD(s), v).".into(),
+            Some("parallel to the reference, with a non-zero factor that may vary with (s, t).".into()),
+            Some(format!("the answer with D a random planar curve (a cubic plus a sine term in a random plane) and v off that plane; {common}.")),
+        ),
+        Id::E3 => e(
+            "N(s,t) = C_s × C_t = (1−t) D′(s) × (Q − D(s)), i.e. (1-t)*cross(dD(s), Q - D(s)).".into(),
+            Some("parallel, non-zero factor (t in [0, 0.9], away from the apex).".into()),
+            Some(format!("random planar D, Q off its plane; {common}.")),
+        ),
+        Id::E4 => e(
+            "N(s,t) = ((1−t) U1′(s) + t U2′(s)) × (U2(s) − U1(s)).".into(),
+            Some("parallel, non-zero factor.".into()),
+            Some(format!("random non-planar curves U1, U2, t in [0, 1]; {common}.")),
+        ),
+        Id::E5a => e(
+            "∇(xyz − 1) = (yz, xz, xy) = (0.5, 1, 2) at (2, 1, 0.5).".into(),
+            Some(format!("a non-zero multiple (parallelism tolerance {parallel:e}).")),
+            None,
+        ),
+        Id::E5b => e(
+            "with P_new = P_old·R + (1, 3, 2), R the rotation by π/6 about z (row vectors), F_new(P) = F_old((P − (1,3,2))·Rᵀ): ((x−1)cos(π/6) + (y−3)sin(π/6))·(−(x−1)sin(π/6) + (y−3)cos(π/6))·(z−2) − 1 = 0.".into(),
+            Some(format!("up to a non-zero factor: the answer must vanish at points of the transformed surface (|G| ≤ {parallel:e}·max|G off|) and must not vanish at points moved off it along the normal.")),
+            Some(format!("{} points on and {} off the surface.", INSTANCES * POINTS, INSTANCES * POINTS)),
+        ),
+        Id::E6 => e(
+            "H = 1/R, K = 1/R² (H for the inward normal).".into(),
+            None,
+            Some("K and H of spheres of random radius from the implicit equation (i) by (4.1) both forms, (4.2) both forms and the standard forms, and from the rational parametrization (ii) by (4.3) and (4.4).".into()),
+        ),
+    }
+}
 /// A verdict as one word, for case files (`[[answer]] expect`) and the CLI.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VerdictWord {

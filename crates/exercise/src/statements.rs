@@ -3,7 +3,7 @@
 
 use super::expr::{eval, parse_assignments, Env, Value};
 use super::normals::fmt3;
-use super::{answer_err, plain_err, AnswerError, Verdict, INSTANCES, POINTS};
+use super::{answer_err, plain_err, AnswerError, Id, Verdict, INSTANCES, POINTS};
 use crate::geom::curvature::{
     h_42a_printed, h_42b_divergence_autodiff, h_44, h_implicit_std, k_41a_printed, k_41b_printed, k_43, k_implicit_std,
 };
@@ -22,15 +22,15 @@ fn rowmul(v: &Vector3<f64>, m: &Matrix3<f64>) -> Vector3<f64> {
 }
 
 pub(super) fn check_1a(text: &str) -> Result<Verdict, AnswerError> {
-    let a = parse_assignments(text, &["u", "v", "M"]).map_err(|e| answer_err("1a", e))?;
+    let a = parse_assignments(text, &["u", "v", "M"]).map_err(|e| answer_err(Id::E1a, e))?;
     let vars = BTreeMap::new();
     let f = |_: &str, _: f64| None;
     let env = Env { vars: &vars, funcs: &f, func_names: &[] };
-    let get = |n: &str| a.get(n).ok_or_else(|| plain_err("1a", format!("missing `{n} = ...`")));
+    let get = |n: &str| a.get(n).ok_or_else(|| plain_err(Id::E1a, format!("missing `{n} = ...`")));
     let (u, v, m) = match (eval(get("u")?, &env), eval(get("v")?, &env), eval(get("M")?, &env)) {
         (Ok(Value::V(u)), Ok(Value::V(v)), Ok(Value::M(m))) => (u, v, m),
-        (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => return Err(answer_err("1a", e)),
-        _ => return Err(plain_err("1a", "u and v must be vectors [a, b, c] and M a matrix [[..],[..],[..]]")),
+        (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => return Err(answer_err(Id::E1a, e)),
+        _ => return Err(plain_err(Id::E1a, "u and v must be vectors [a, b, c] and M a matrix [[..],[..],[..]]")),
     };
     let lhs = rowmul(&u.cross(&v), &m);
     let rhs = rowmul(&u, &m).cross(&rowmul(&v, &m));

@@ -18,7 +18,7 @@ pub mod rows;
 pub mod run;
 pub mod spec;
 
-pub use surfbench_core::{geom, intersect, numeric, solver, tolerance};
+pub use surfbench_core::{geom, intersect, names, numeric, solver, tolerance};
 pub use surfbench_exercise as exercise;
 
 pub use analysis::Analysis;

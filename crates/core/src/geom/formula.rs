@@ -13,54 +13,57 @@ use crate::geom::implicit::Implicit;
 use crate::geom::parametric::Jet2;
 use nalgebra::{Matrix3, Vector3};
 
-/// A formula of the lecture, or a check surfbench adds beside them (the standard forms,
-/// `agree`, the Embree oracle).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Formula {
-    /// (1.1) F_new(P) = F_old(P·M⁻¹).
-    DeformedImplicit,
-    /// (1.2) S_new = S_old·M.
-    DeformedParametric,
-    /// (2.1) N = ∇F.
-    ImplicitNormal,
-    /// (2.2) N = P_s × P_t.
-    ParametricNormal,
-    /// §2.3 N_new = N_old·M_u⁻ᵀ.
-    DeformedNormal,
-    /// §2.3 N_new = N_old·M_u, right for conformal maps only.
-    TangentRule,
-    /// §2.3 the fourth coordinate of (N, 0)·M⁻ᵀ is not zero in general.
-    AffineW,
-    /// (4.1) first form, K = ∇F·hess*·∇Fᵀ/|∇F|³.
-    KCofactor,
-    /// (4.1) second form, K = −Det[[hess, ∇Fᵀ], [∇F, 0]]/|∇F|⁴.
-    KBordered,
-    /// The standard implicit K (power 4).
-    KImplicitStd,
-    /// (4.2) quotient form.
-    HQuotient,
-    /// (4.2) divergence form.
-    HDivergence,
-    /// The standard implicit H (with the factor 1/2).
-    HImplicitStd,
-    /// (4.3) K = Det(II)/Det(I).
-    KParametric,
-    /// (4.4) H = Trace(I·II*)/(2 Det I).
-    HParametric,
-    /// §4.3 curvature of a deformed surface from F_new or S_new.
-    DeformedCurvature,
-    /// Implicit and parametric K, H agree at the same point.
-    Agree,
-    /// §3.1 ray–implicit intersection.
-    IntersectImplicit,
-    /// §3.2 ray–parametric intersection.
-    IntersectParametric,
-    /// §3.3 ray–deformed intersection.
-    IntersectDeformed,
-    /// The Embree triangle-mesh oracle.
-    OracleEmbree,
-    /// 5.1's H for implicit surfaces (the parametric (4.4) copied; a verdict only).
-    SummaryImplicitH,
+crate::named! {
+    /// A formula of the lecture, or a check surfbench adds beside them (the standard forms,
+    /// `agree`, the Embree oracle). The name of each is its label in `checks.csv`,
+    /// `lecture.csv` and case files.
+    #[derive(PartialOrd, Ord)]
+    pub enum Formula {
+        /// (1.1) F_new(P) = F_old(P·M⁻¹).
+        DeformedImplicit => "1.1",
+        /// (1.2) S_new = S_old·M.
+        DeformedParametric => "1.2",
+        /// (2.1) N = ∇F.
+        ImplicitNormal => "2.1",
+        /// (2.2) N = P_s × P_t.
+        ParametricNormal => "2.2",
+        /// §2.3 N_new = N_old·M_u⁻ᵀ.
+        DeformedNormal => "2.3",
+        /// §2.3 N_new = N_old·M_u, right for conformal maps only.
+        TangentRule => "2.3-tangent-rule",
+        /// §2.3 the fourth coordinate of (N, 0)·M⁻ᵀ is not zero in general.
+        AffineW => "2.3-w",
+        /// (4.1) first form, K = ∇F·hess*·∇Fᵀ/|∇F|³.
+        KCofactor => "4.1a",
+        /// (4.1) second form, K = −Det[[hess, ∇Fᵀ], [∇F, 0]]/|∇F|⁴.
+        KBordered => "4.1b",
+        /// The standard implicit K (power 4).
+        KImplicitStd => "4.1-std",
+        /// (4.2) quotient form.
+        HQuotient => "4.2a",
+        /// (4.2) divergence form.
+        HDivergence => "4.2b",
+        /// The standard implicit H (with the factor 1/2).
+        HImplicitStd => "4.2-std",
+        /// (4.3) K = Det(II)/Det(I).
+        KParametric => "4.3",
+        /// (4.4) H = Trace(I·II*)/(2 Det I).
+        HParametric => "4.4",
+        /// §4.3 curvature of a deformed surface from F_new or S_new.
+        DeformedCurvature => "S4.3",
+        /// Implicit and parametric K, H agree at the same point.
+        Agree => "agree",
+        /// §3.1 ray–implicit intersection.
+        IntersectImplicit => "3.1",
+        /// §3.2 ray–parametric intersection.
+        IntersectParametric => "3.2",
+        /// §3.3 ray–deformed intersection.
+        IntersectDeformed => "3.3",
+        /// The Embree triangle-mesh oracle.
+        OracleEmbree => "oracle-embree",
+        /// 5.1's H for implicit surfaces (the parametric (4.4) copied; a verdict only).
+        SummaryImplicitH => "5.1-H",
+    }
 }
 
 /// What a normal or curvature formula computes.
@@ -93,63 +96,10 @@ pub struct ImplicitPoint<'a> {
 use Formula::*;
 
 impl Formula {
-    /// Every formula, in the order of the tables (and of the rows of one sample).
-    pub const ALL: [Formula; 22] = [
-        DeformedImplicit,
-        DeformedParametric,
-        ImplicitNormal,
-        ParametricNormal,
-        DeformedNormal,
-        TangentRule,
-        AffineW,
-        KCofactor,
-        KBordered,
-        KImplicitStd,
-        HQuotient,
-        HDivergence,
-        HImplicitStd,
-        KParametric,
-        HParametric,
-        DeformedCurvature,
-        Agree,
-        IntersectImplicit,
-        IntersectParametric,
-        IntersectDeformed,
-        OracleEmbree,
-        SummaryImplicitH,
-    ];
-
     /// The label of `checks.csv`, `lecture.csv` and case files.
-    pub fn label(self) -> &'static str {
-        match self {
-            DeformedImplicit => "1.1",
-            DeformedParametric => "1.2",
-            ImplicitNormal => "2.1",
-            ParametricNormal => "2.2",
-            DeformedNormal => "2.3",
-            TangentRule => "2.3-tangent-rule",
-            AffineW => "2.3-w",
-            KCofactor => "4.1a",
-            KBordered => "4.1b",
-            KImplicitStd => "4.1-std",
-            HQuotient => "4.2a",
-            HDivergence => "4.2b",
-            HImplicitStd => "4.2-std",
-            KParametric => "4.3",
-            HParametric => "4.4",
-            DeformedCurvature => "S4.3",
-            Agree => "agree",
-            IntersectImplicit => "3.1",
-            IntersectParametric => "3.2",
-            IntersectDeformed => "3.3",
-            OracleEmbree => "oracle-embree",
-            SummaryImplicitH => "5.1-H",
-        }
-    }
-
-    /// Look a label up.
-    pub fn parse(label: &str) -> Option<Formula> {
-        Formula::ALL.into_iter().find(|f| f.label() == label)
+    /// The label of `checks.csv`, `lecture.csv` and case files (its name in the list).
+    pub const fn label(self) -> &'static str {
+        self.name()
     }
 
     /// May a case file name it in `formulas` and `expect_fail`? (5.1-H is a verdict only.)
@@ -180,7 +130,9 @@ impl Formula {
             HParametric => "H = Trace(I*II^*) / (2 Det(I))",
             DeformedCurvature => "curvature of a deformed surface from F_new or S_new (section 4.3)",
             SummaryImplicitH => "H = Trace(I*II^*) / (2 Det(I)), printed under 5.1 for implicit surfaces",
-            _ => return None,
+            KImplicitStd | HImplicitStd | Agree | IntersectImplicit | IntersectParametric | IntersectDeformed | OracleEmbree => {
+                return None
+            }
         })
     }
 
@@ -191,7 +143,7 @@ impl Formula {
             KCofactor => "4.1-std: K = grad F*hess*(F)*grad F^T / |grad F|^4; the printed power 3 makes printed/correct = |grad F| (the formula is right only where |grad F| = 1)",
             HQuotient => "4.2-std: H = (|grad F|^2 Trace(hess F) - grad F*hess F*grad F^T) / (2|grad F|^3); the printed quotient is k1+k2 = 2H",
             HDivergence => "H = (1/2) div(grad F/|grad F|); the divergence of the unit normal is k1+k2 = 2H",
-            _ => "",
+            DeformedImplicit | DeformedParametric | ImplicitNormal | ParametricNormal | DeformedNormal | TangentRule | AffineW | KBordered | KImplicitStd | HImplicitStd | KParametric | HParametric | DeformedCurvature | Agree | IntersectImplicit | IntersectParametric | IntersectDeformed | OracleEmbree | SummaryImplicitH => "",
         }
     }
 
@@ -258,7 +210,9 @@ impl Formula {
                 Method::Fd(step) => h_42b_divergence_fd(|q| at.surface.grad_analytic(q), &at.p, step * at.scale),
             }),
             HImplicitStd => s(h_implicit_std(g, h)),
-            _ => return None,
+            DeformedImplicit | DeformedParametric | ParametricNormal | DeformedNormal | TangentRule | AffineW | KParametric
+            | HParametric | DeformedCurvature | Agree | IntersectImplicit | IntersectParametric | IntersectDeformed | OracleEmbree
+            | SummaryImplicitH => return None,
         })
     }
 
@@ -268,14 +222,10 @@ impl Formula {
             ParametricNormal => FormulaValue::Vector(j.ps.cross(&j.pt)),
             KParametric => FormulaValue::Scalar(k_43(j)),
             HParametric => FormulaValue::Scalar(h_44(j)),
-            _ => return None,
+            DeformedImplicit | DeformedParametric | ImplicitNormal | DeformedNormal | TangentRule | AffineW | KCofactor | KBordered
+            | KImplicitStd | HQuotient | HDivergence | HImplicitStd | DeformedCurvature | Agree | IntersectImplicit
+            | IntersectParametric | IntersectDeformed | OracleEmbree | SummaryImplicitH => return None,
         })
-    }
-}
-
-impl std::fmt::Display for Formula {
-    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str(self.label())
     }
 }
 

@@ -14,49 +14,29 @@
 use crate::numeric::dd::{Dd, Real};
 use nalgebra::Vector3;
 
-/// One of the three sphere forms.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Form {
-    Naive,
-    Stable,
-    Geometric,
-}
-
-/// The number type a form runs in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Precision {
-    F32,
-    F64,
-    Dd,
-}
-
-impl Form {
-    pub const ALL: [Form; 3] = [Form::Naive, Form::Stable, Form::Geometric];
-    pub fn name(self) -> &'static str {
-        match self {
-            Form::Naive => "naive",
-            Form::Stable => "stable",
-            Form::Geometric => "geometric",
-        }
+crate::named! {
+    /// One of the three sphere forms.
+    pub enum Form {
+        Naive => "naive",
+        Stable => "stable",
+        Geometric => "geometric",
     }
 }
 
-impl Precision {
-    pub const ALL: [Precision; 3] = [Precision::F32, Precision::F64, Precision::Dd];
-    pub fn name(self) -> &'static str {
-        match self {
-            Precision::F32 => "f32",
-            Precision::F64 => "f64",
-            Precision::Dd => "dd",
-        }
+crate::named! {
+    /// The number type a form runs in.
+    pub enum Precision {
+        F32 => "f32",
+        F64 => "f64",
+        Dd => "dd",
     }
 }
 
 /// Parse `sphere-<form>@<precision>`, e.g. `sphere-naive@f32`.
 pub fn parse(s: &str) -> Option<(Form, Precision)> {
     let (form, prec) = s.strip_prefix("sphere-")?.split_once('@')?;
-    let f = Form::ALL.into_iter().find(|f| f.name() == form)?;
-    let p = Precision::ALL.into_iter().find(|p| p.name() == prec)?;
+    let f = Form::parse(form)?;
+    let p = Precision::parse(prec)?;
     Some((f, p))
 }
 

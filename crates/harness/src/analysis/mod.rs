@@ -4,10 +4,13 @@
 
 pub mod classes;
 pub mod compare;
+pub mod expected;
 pub mod fd_step;
 pub mod pareto;
+pub mod solver_floor;
 pub mod summary;
 pub mod sweeps;
+pub mod targets;
 pub mod verdicts;
 
 use crate::rows::summary::SummaryRow;
@@ -27,6 +30,12 @@ pub struct Analysis {
     pub fd: Vec<fd_step::FdPoint>,
     pub fd_optima: Vec<fd_step::FdOptimum>,
     pub outcome: crate::run::Outcome,
+    /// The failing rows against the declared expectations.
+    pub expected: expected::Expected,
+    /// The general-degree solvers against the floor target.
+    pub general_floor: solver_floor::GeneralFloor,
+    /// The performance and accuracy targets, measured in this run.
+    pub targets: targets::Measured,
     /// The comparison with a baseline, when one was given: (baseline directory, regressions).
     pub regressions: Option<(String, Vec<compare::Regression>)>,
 }
@@ -56,6 +65,9 @@ impl Analysis {
             sweeps,
             fd,
             outcome: crate::run::outcome(r),
+            expected: expected::Expected::of(r),
+            general_floor: solver_floor::general_at_floor(&r.solvers),
+            targets: targets::measure(&r.embree, &r.solvers),
         }
     }
 

@@ -4,9 +4,9 @@
 use crate::checks::roots::compare;
 use crate::inputs::families::{generate, Problem};
 use crate::numeric::stats::summarize;
-pub use crate::rows::solver::{SolverRow, COLUMNS};
+pub use crate::rows::solver::{SolverRow, SolverTiming, COLUMNS};
 use crate::solver::Solver;
-use crate::spec::names::{Named, SolverFamily};
+use crate::spec::names::SolverFamily;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -127,7 +127,7 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
         contract,
         nominal_err_max: if nominal.is_empty() { f64::NAN } else { summarize(&nominal).max },
         pareto: false,
-        timing: s.timing_note().unwrap_or("").into(),
+        timing: SolverTiming::of_note(s.timing_note()),
     })
 }
 
@@ -157,16 +157,6 @@ pub fn complex_counts(found: &crate::solver::Roots, n: usize, real: usize) -> (u
     (missed, spurious)
 }
 
-/// The error a solver is ranked by on the front: its max relative error, ∞ when it got a
-/// real-root count wrong or missed or invented a root (a complex one included).
-pub fn front_error(r: &SolverRow) -> f64 {
-    if r.wrong_count > 0 || r.missed > 0 || r.spurious > 0 || r.complex_missed > 0 || r.complex_spurious > 0 || r.contract > 0 {
-        f64::INFINITY
-    } else {
-        r.err_max
-    }
-}
-
 /// Mark the Pareto front (minimal median time and minimal max error, a wrong, missed or
 /// spurious root counting as ∞) within each family.
 pub fn mark_pareto(rows: &mut [SolverRow]) {
@@ -175,13 +165,13 @@ pub fn mark_pareto(rows: &mut [SolverRow]) {
         let dominated = (0..rows.len()).any(|j| {
             j != i
                 && fams[j] == fams[i]
-                && rows[j].timing.is_empty()
+                && rows[j].timing.is_here()
                 && rows[j].ns_median <= rows[i].ns_median
-                && front_error(&rows[j]) <= front_error(&rows[i])
-                && (rows[j].ns_median < rows[i].ns_median || front_error(&rows[j]) < front_error(&rows[i]))
+                && rows[j].front_error() <= rows[i].front_error()
+                && (rows[j].ns_median < rows[i].ns_median || rows[j].front_error() < rows[i].front_error())
         });
         // A time that includes a process start-up is not comparable: never on the front.
-        rows[i].pareto = !dominated && front_error(&rows[i]).is_finite() && rows[i].timing.is_empty();
+        rows[i].pareto = !dominated && rows[i].front_error().is_finite() && rows[i].timing.is_here();
     }
 }
 

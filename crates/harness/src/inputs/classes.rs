@@ -237,7 +237,6 @@ fn torus_tangent(major: f64, minor: f64, rng: &mut impl Rng) -> (Vector3<f64>, V
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spec::names::Named;
     use rand::SeedableRng;
 
     fn model(text: &str) -> Model {
@@ -251,7 +250,7 @@ mod tests {
         for text in ["kind='sphere'\nradius=1.0", "kind='torus'\nmajor=1.0\nminor=0.25", "kind='ellipsoid'\naxes=[2.0, 1.0, 0.5]"] {
             let m = model(text);
             let imp = m.implicit.as_ref().unwrap();
-            for &class in RayClass::ALL {
+            for class in RayClass::ALL {
                 for _ in 0..20 {
                     let r = class_ray(class, &m, &mut rng, (0.0, f64::INFINITY)).expect("drawn");
                     assert!(Ray::new(r.origin, r.dir, r.t_min, r.t_max).is_ok(), "{class:?}: {r:?}");

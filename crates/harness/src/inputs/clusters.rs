@@ -7,7 +7,7 @@ use crate::inputs::families::{from_roots, Problem};
 use crate::inputs::seed::rng_for;
 use crate::numeric::certified::{expanded, real_roots};
 use crate::numeric::poly::{Coeff, Poly1};
-use crate::spec::names::{ClusterSweep, Named};
+use crate::spec::names::ClusterSweep;
 use num_rational::BigRational;
 use rand::Rng;
 

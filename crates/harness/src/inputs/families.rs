@@ -5,7 +5,7 @@ use crate::geom::implicit::Implicit;
 use crate::inputs::seed::rng_for;
 use crate::numeric::certified::{expanded, real_roots};
 use crate::numeric::poly::Poly1;
-use crate::spec::names::{Named, SolverFamily};
+use crate::spec::names::SolverFamily;
 use nalgebra::Vector3;
 use num_rational::BigRational;
 use rand::Rng;

@@ -44,15 +44,12 @@ fn figures(checks: &CheckTable, key: impl Fn(&Group) -> (String, String), name: 
 /// `summary.json`.
 pub fn summary_json(r: &Results, a: &Analysis) -> String {
     let fails = r.checks.failed();
-    let expected = crate::run::expect::failing_as_declared(r);
+    let expected = a.expected.failing_as_declared;
     let mut areas: Vec<Value> = vec![];
-    for name in crate::numeric::unique(r.checks.groups().iter().map(crate::report::sections::area)) {
-        let mine: Vec<&Group> = r.checks.groups().iter().filter(|c| crate::report::sections::area(c) == name).collect();
-        let ex: usize = mine.iter().filter(|c| crate::run::expect::expected_group(&r.expectations, c)).map(|c| c.fail).sum();
-        let f: usize = mine.iter().map(|c| c.fail).sum();
-        let pass: usize = mine.iter().map(|c| c.pass).sum();
-        let n: usize = mine.iter().map(|c| c.n).sum();
-        areas.push(json!({ "area": name, "checks": n, "pass": pass, "fail_expected": ex, "fail_unexpected": f - ex, "unconditioned": n - pass - f }));
+    for x in &a.expected.areas {
+        let (n, pass, ex) = (x.n, x.pass, x.fail_expected);
+        let f = x.fail_expected + x.fail_unexpected;
+        areas.push(json!({ "area": x.area, "checks": n, "pass": pass, "fail_expected": ex, "fail_unexpected": f - ex, "unconditioned": n - pass - f }));
     }
     let regressions = a.regressions.as_ref().map(|(base, regs)| {
         json!({
@@ -121,9 +118,8 @@ pub fn xml(s: &str) -> String {
 /// `junit.xml`: a test suite per case, a test case per summary row (failing unexpectedly: a
 /// failure carrying the worst input and the repro command; failing as declared: skipped),
 /// plus the expected failures that now pass and the regressions, as failures.
-pub fn junit(r: &Results, a: &Analysis) -> String {
+pub fn junit(_r: &Results, a: &Analysis) -> String {
     use std::fmt::Write as _;
-    let unexpected = crate::run::expect::failing_unexpectedly(r, "|");
     let mut suites = String::new();
     let (mut tests, mut failures, mut skipped) = (0, 0, 0);
     for case in crate::numeric::unique(a.summary.iter().map(|x| x.case.as_str())) {
@@ -133,7 +129,7 @@ pub fn junit(r: &Results, a: &Analysis) -> String {
             let name = format!("{} [{}, {}]", x.method, x.oracle, x.metric);
             let _ = write!(body, "<testcase classname=\"{}\" name=\"{}\">", xml(&format!("{}.{}", x.case, x.formula)), xml(&name));
             let msg = format!("{} of {} fail; max error {:e}", x.fail, x.n, x.err_max);
-            if x.fail > 0 && unexpected.contains(&(x.case.clone(), format!("{}|{}|{}|{}", x.formula, x.method, x.oracle, x.metric))) {
+            if a.expected.fails_unexpectedly(x) {
                 f += 1;
                 let _ = write!(
                     body,

@@ -2,7 +2,7 @@
 
 use crate::rows::fields::{Input, Label, MethodId, Oracle, Subject, Value};
 use crate::rows::metric::{Metric, Pass};
-use crate::spec::names::{Named, RayClass, Sweep, SweepAt, SweepTag};
+use crate::spec::names::{RayClass, Sweep, SweepAt, SweepTag};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 /// The columns of `checks.csv`, in order.

@@ -147,74 +147,25 @@ impl From<&str> for MethodId {
     }
 }
 
-/// The `oracle` column: what the value is compared with.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Oracle {
-    ClosedForm,
-    Parametric,
-    ShapeOperator,
-    Implicit,
-    DevelopableWeingarten,
-    Weingarten,
-    ForwardMap,
-    Parametric12,
-    Autodiff11,
-    Definition,
-    Implicit11,
-    Certified,
-    DenseScan,
-    /// The exercise checker's reference answer.
-    Reference,
-    None,
-}
-
-impl Oracle {
-    pub const ALL: [Oracle; 15] = [
-        Oracle::ClosedForm,
-        Oracle::Parametric,
-        Oracle::ShapeOperator,
-        Oracle::Implicit,
-        Oracle::DevelopableWeingarten,
-        Oracle::Weingarten,
-        Oracle::ForwardMap,
-        Oracle::Parametric12,
-        Oracle::Autodiff11,
-        Oracle::Definition,
-        Oracle::Implicit11,
-        Oracle::Certified,
-        Oracle::DenseScan,
-        Oracle::Reference,
-        Oracle::None,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Oracle::ClosedForm => "closed-form",
-            Oracle::Parametric => "parametric",
-            Oracle::ShapeOperator => "shape-operator",
-            Oracle::Implicit => "implicit",
-            Oracle::DevelopableWeingarten => "developable+weingarten",
-            Oracle::Weingarten => "weingarten",
-            Oracle::ForwardMap => "forward-map",
-            Oracle::Parametric12 => "parametric-1.2",
-            Oracle::Autodiff11 => "autodiff-1.1",
-            Oracle::Definition => "definition",
-            Oracle::Implicit11 => "implicit-1.1",
-            Oracle::Certified => "certified",
-            Oracle::DenseScan => "dense-scan",
-            Oracle::Reference => "reference",
-            Oracle::None => "-",
-        }
-    }
-
-    pub fn parse(s: &str) -> Option<Oracle> {
-        Oracle::ALL.into_iter().find(|o| o.name() == s)
-    }
-}
-
-impl std::fmt::Display for Oracle {
-    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str(self.name())
+surfbench_core::named! {
+    /// The `oracle` column: what the value is compared with.
+    pub enum Oracle {
+        ClosedForm => "closed-form",
+        Parametric => "parametric",
+        ShapeOperator => "shape-operator",
+        Implicit => "implicit",
+        DevelopableWeingarten => "developable+weingarten",
+        Weingarten => "weingarten",
+        ForwardMap => "forward-map",
+        Parametric12 => "parametric-1.2",
+        Autodiff11 => "autodiff-1.1",
+        Definition => "definition",
+        Implicit11 => "implicit-1.1",
+        Certified => "certified",
+        DenseScan => "dense-scan",
+        /// The exercise checker's reference answer.
+        Reference => "reference",
+        None => "-",
     }
 }
 

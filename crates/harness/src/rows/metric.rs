@@ -1,40 +1,42 @@
 //! The error metrics of the check rows. Each metric owns its pass rule.
 
-/// How a check's error is measured, and so how it passes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Metric {
-    /// |v − r| / max(|r|, floor).
-    Rel,
-    /// Angle in radians between two lines.
-    Angle,
-    /// |F(P)| / (|∇F(P)|·L), the first-order distance to the surface.
-    Residual,
-    /// A magnitude claimed to be non-zero: passes when it exceeds the tolerance.
-    Nonzero,
-    /// Units in the last place against a double-double reference.
-    Ulp,
-    /// Relative error of the hit parameters t (∞ for a wrong hit count).
-    TRel,
-    /// Missed plus spurious hits.
-    Misclassified,
-    /// The reference itself could not be computed: always a failure.
-    Reference,
-    /// The work item could not run (a panic, a missing feature): always a failure.
-    Panic,
-    /// A bounded search or iteration gave up (no sample points, no convergence): always a failure.
-    GaveUp,
-    /// None of the case's checks applies to a surface: a failure, never "0 checks, pass".
-    NothingChecked,
-    /// An exercise checker's verdict against the declared one (0: same, 1: different).
-    Verdict,
-    /// An Embree hit that disagrees beyond its bound away from the silhouette (1) or not (0).
-    GenuineDisagreement,
-    /// Violations of the plugin contract in one call (a hit outside [t_min, t_max], hits
-    /// not ascending, a NaN, a count above max_hits, the FP environment changed): passes at 0.
-    Contract,
-    /// A ray class or sweep whose every ray misses the surface: its rows cannot fail, so
-    /// the family is a failure, never a pass.
-    Vacuous,
+surfbench_core::named! {
+    /// How a check's error is measured, and so how it passes.
+    #[derive(PartialOrd, Ord)]
+    pub enum Metric {
+        /// |v − r| / max(|r|, floor).
+        Rel => "rel",
+        /// Angle in radians between two lines.
+        Angle => "angle",
+        /// |F(P)| / (|∇F(P)|·L), the first-order distance to the surface.
+        Residual => "residual",
+        /// A magnitude claimed to be non-zero: passes when it exceeds the tolerance.
+        Nonzero => "nonzero",
+        /// Units in the last place against a double-double reference.
+        Ulp => "ulp",
+        /// Relative error of the hit parameters t (∞ for a wrong hit count).
+        TRel => "t-rel",
+        /// Missed plus spurious hits.
+        Misclassified => "misclassified",
+        /// The reference itself could not be computed: always a failure.
+        Reference => "reference",
+        /// The work item could not run (a panic, a missing feature): always a failure.
+        Panic => "panic",
+        /// A bounded search or iteration gave up (no sample points, no convergence): always a failure.
+        GaveUp => "gave-up",
+        /// None of the case's checks applies to a surface: a failure, never "0 checks, pass".
+        NothingChecked => "nothing-checked",
+        /// An exercise checker's verdict against the declared one (0: same, 1: different).
+        Verdict => "verdict",
+        /// An Embree hit that disagrees beyond its bound away from the silhouette (1) or not (0).
+        GenuineDisagreement => "genuine-disagreement",
+        /// Violations of the plugin contract in one call (a hit outside [t_min, t_max], hits
+        /// not ascending, a NaN, a count above max_hits, the FP environment changed): passes at 0.
+        Contract => "contract",
+        /// A ray class or sweep whose every ray misses the surface: its rows cannot fail, so
+        /// the family is a failure, never a pass.
+        Vacuous => "vacuous",
+    }
 }
 
 /// A row's judgement: pass, fail, or unconditioned — its tolerance is not finite (the
@@ -88,51 +90,22 @@ impl Metric {
         match self {
             Metric::Reference | Metric::Panic | Metric::GaveUp | Metric::NothingChecked | Metric::Vacuous => Pass::No,
             Metric::Nonzero => Pass::from(self.passes(error, tolerance)),
-            _ if !tolerance.is_finite() => Pass::Unconditioned,
-            _ => Pass::from(self.passes(error, tolerance)),
+            Metric::Rel
+            | Metric::Angle
+            | Metric::Residual
+            | Metric::Ulp
+            | Metric::TRel
+            | Metric::Misclassified
+            | Metric::Verdict
+            | Metric::GenuineDisagreement
+            | Metric::Contract => {
+                if tolerance.is_finite() {
+                    Pass::from(self.passes(error, tolerance))
+                } else {
+                    Pass::Unconditioned
+                }
+            }
         }
-    }
-
-    pub const ALL: [Metric; 15] = [
-        Metric::Rel,
-        Metric::Angle,
-        Metric::Residual,
-        Metric::Nonzero,
-        Metric::Ulp,
-        Metric::TRel,
-        Metric::Misclassified,
-        Metric::Reference,
-        Metric::Panic,
-        Metric::GaveUp,
-        Metric::NothingChecked,
-        Metric::Verdict,
-        Metric::GenuineDisagreement,
-        Metric::Contract,
-        Metric::Vacuous,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Metric::Rel => "rel",
-            Metric::Angle => "angle",
-            Metric::Residual => "residual",
-            Metric::Nonzero => "nonzero",
-            Metric::Ulp => "ulp",
-            Metric::TRel => "t-rel",
-            Metric::Misclassified => "misclassified",
-            Metric::Reference => "reference",
-            Metric::Panic => "panic",
-            Metric::GaveUp => "gave-up",
-            Metric::NothingChecked => "nothing-checked",
-            Metric::Verdict => "verdict",
-            Metric::GenuineDisagreement => "genuine-disagreement",
-            Metric::Contract => "contract",
-            Metric::Vacuous => "vacuous",
-        }
-    }
-
-    pub fn parse(s: &str) -> Option<Metric> {
-        Metric::ALL.into_iter().find(|m| m.name() == s)
     }
 
     /// The pass rule: error ≤ tolerance, except `nonzero` (error > tolerance) and the
@@ -141,19 +114,21 @@ impl Metric {
         match self {
             Metric::Nonzero => error > tolerance,
             Metric::Reference | Metric::Panic | Metric::GaveUp | Metric::NothingChecked | Metric::Vacuous => false,
-            _ => error <= tolerance,
+            Metric::Rel
+            | Metric::Angle
+            | Metric::Residual
+            | Metric::Ulp
+            | Metric::TRel
+            | Metric::Misclassified
+            | Metric::Verdict
+            | Metric::GenuineDisagreement
+            | Metric::Contract => error <= tolerance,
         }
     }
 
     /// Does a larger value mean a worse result (an error), so growth is a regression?
     pub fn is_error(self) -> bool {
         self != Metric::Nonzero
-    }
-}
-
-impl std::fmt::Display for Metric {
-    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str(self.name())
     }
 }
 

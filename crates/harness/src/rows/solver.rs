@@ -59,8 +59,64 @@ pub struct SolverRow {
     /// Max relative error against the nominal roots (families built from roots), else NaN.
     pub nominal_err_max: f64,
     pub pareto: bool,
-    /// Empty: timed in this process, in the loop of every solver; otherwise why the time
-    /// is not comparable ("process, not comparable" for a batch peer).
+    /// Where the time was taken (the CSV writes "" for this process, else why the time is
+    /// not comparable).
     #[serde(default)]
-    pub timing: String,
+    pub timing: SolverTiming,
+}
+
+impl SolverRow {
+    /// The error a solver is ranked by on the front: its max relative error, ∞ when it got a
+    /// real-root count wrong or missed or invented a root (a complex one included).
+    pub fn front_error(&self) -> f64 {
+        let r = self;
+        if r.wrong_count > 0 || r.missed > 0 || r.spurious > 0 || r.complex_missed > 0 || r.complex_spurious > 0 || r.contract > 0 {
+            f64::INFINITY
+        } else {
+            r.err_max
+        }
+    }
+}
+
+/// Where a solver row's time was taken.
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(from = "String", into = "String")]
+pub enum SolverTiming {
+    /// In this process, in the loop of every solver: comparable, on the Pareto front.
+    #[default]
+    Here,
+    /// Elsewhere, with the reason the time is not comparable ("process, not comparable"
+    /// for a batch peer); never on the front.
+    NotComparable(String),
+}
+
+impl SolverTiming {
+    /// Timed in this process (comparable with the others).
+    pub fn is_here(&self) -> bool {
+        *self == SolverTiming::Here
+    }
+
+    /// From a solver's timing note (`Solver::timing_note`).
+    pub fn of_note(note: Option<&str>) -> SolverTiming {
+        note.map_or(SolverTiming::Here, |n| SolverTiming::NotComparable(n.to_string()))
+    }
+}
+
+impl From<String> for SolverTiming {
+    fn from(s: String) -> SolverTiming {
+        if s.is_empty() {
+            SolverTiming::Here
+        } else {
+            SolverTiming::NotComparable(s)
+        }
+    }
+}
+
+impl From<SolverTiming> for String {
+    fn from(t: SolverTiming) -> String {
+        match t {
+            SolverTiming::Here => String::new(),
+            SolverTiming::NotComparable(why) => why,
+        }
+    }
 }

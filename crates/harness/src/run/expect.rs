@@ -55,22 +55,6 @@ pub fn expected_group(exps: &[crate::spec::Expectation], g: &crate::rows::table:
     exps.iter().any(|e| e.case == g.case && (e.covers(f, &surface) || e.covers_method(f, &surface, &method)))
 }
 
-/// The failing rows declared as expected failures.
-pub fn failing_as_declared(r: &Results) -> usize {
-    r.checks.groups().iter().filter(|g| g.fail > 0 && expected_group(&r.expectations, g)).map(|g| g.fail).sum()
-}
-
-/// The (case, `formula | method | oracle | metric`) of the groups with undeclared failing
-/// rows (joined with `sep`), as the summary rows are keyed.
-pub fn failing_unexpectedly(r: &Results, sep: &str) -> std::collections::BTreeSet<(String, String)> {
-    r.checks
-        .groups()
-        .iter()
-        .filter(|g| g.fail > 0 && !expected_group(&r.expectations, g))
-        .map(|g| (g.case.clone(), [g.label.to_string(), g.method.to_string(), g.oracle.to_string(), g.metric.to_string()].join(sep)))
-        .collect()
-}
-
 /// Compare the rows with the expectations.
 pub fn outcome(r: &Results) -> Outcome {
     // Per group: (label, every judged row passes); unconditioned rows are not judged, and a

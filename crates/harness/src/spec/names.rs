@@ -4,94 +4,40 @@
 
 use crate::geom::shape::Kind;
 
-/// A name enum: one list, its case-file spellings, a parser and the "accepted:" text.
-pub trait Named: Copy + PartialEq + 'static {
-    const ALL: &'static [Self];
-    fn name(self) -> &'static str;
-    fn parse(s: &str) -> Option<Self> {
-        Self::ALL.iter().copied().find(|x| x.name() == s)
-    }
-    /// Every name, comma-separated.
-    fn accepted() -> String {
-        Self::ALL.iter().map(|x| x.name()).collect::<Vec<_>>().join(", ")
-    }
-}
+pub use crate::names::Named;
 
-/// A polynomial family of the solver comparison (`[solvers] families`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum SolverFamily {
-    SampleB,
-    RandomCoeffs,
-    TorusRays,
-    SphereRays,
-    Clustered,
-    CubicRealRoots,
-    CubicRays,
-    /// Wilkinson's Π(t − k), k = 1..10 (exact integer coefficients), scaled by 2^j.
-    Wilkinson10,
-    /// The same to k = 20: the coefficients round (20! > 2⁵³), the classic ill-conditioned case.
-    Wilkinson20,
-    /// Mignotte-like tⁿ − 2(a t − 1)²: two real roots within ~a^−(n+2)/2 of 1/a.
-    Mignotte,
-    /// Three or four real roots of magnitudes 10^k, k spread over ±100 (±75 for four).
-    WideRange,
-    /// (t − a)^m (t − b)^k with dyadic a, b: exactly repeated roots, m, k ≤ 4.
-    Repeated,
-    /// Kahan's quadratics a t² + b t + c with b² ≈ 4ac: two roots 1e-8 apart near 1.
-    Kahan,
-}
-
-impl Named for SolverFamily {
-    const ALL: &'static [SolverFamily] = &[
-        SolverFamily::SampleB,
-        SolverFamily::RandomCoeffs,
-        SolverFamily::TorusRays,
-        SolverFamily::SphereRays,
-        SolverFamily::Clustered,
-        SolverFamily::CubicRealRoots,
-        SolverFamily::CubicRays,
-        SolverFamily::Wilkinson10,
-        SolverFamily::Wilkinson20,
-        SolverFamily::Mignotte,
-        SolverFamily::WideRange,
-        SolverFamily::Repeated,
-        SolverFamily::Kahan,
-    ];
-    fn name(self) -> &'static str {
-        match self {
-            SolverFamily::SampleB => "sample-b",
-            SolverFamily::RandomCoeffs => "random-coeffs",
-            SolverFamily::TorusRays => "torus-rays",
-            SolverFamily::SphereRays => "sphere-rays",
-            SolverFamily::Clustered => "clustered",
-            SolverFamily::CubicRealRoots => "cubic-real-roots",
-            SolverFamily::CubicRays => "cubic-rays",
-            SolverFamily::Wilkinson10 => "wilkinson-10",
-            SolverFamily::Wilkinson20 => "wilkinson-20",
-            SolverFamily::Mignotte => "mignotte",
-            SolverFamily::WideRange => "wide-range",
-            SolverFamily::Repeated => "repeated",
-            SolverFamily::Kahan => "kahan",
-        }
+surfbench_core::named! {
+    /// A polynomial family of the solver comparison (`[solvers] families`).
+    pub enum SolverFamily {
+        SampleB => "sample-b",
+        RandomCoeffs => "random-coeffs",
+        TorusRays => "torus-rays",
+        SphereRays => "sphere-rays",
+        Clustered => "clustered",
+        CubicRealRoots => "cubic-real-roots",
+        CubicRays => "cubic-rays",
+        /// Wilkinson's Π(t − k), k = 1..10 (exact integer coefficients), scaled by 2^j.
+        Wilkinson10 => "wilkinson-10",
+        /// The same to k = 20: the coefficients round (20! > 2⁵³), the classic ill-conditioned case.
+        Wilkinson20 => "wilkinson-20",
+        /// Mignotte-like tⁿ − 2(a t − 1)²: two real roots within ~a^−(n+2)/2 of 1/a.
+        Mignotte => "mignotte",
+        /// Three or four real roots of magnitudes 10^k, k spread over ±100 (±75 for four).
+        WideRange => "wide-range",
+        /// (t − a)^m (t − b)^k with dyadic a, b: exactly repeated roots, m, k ≤ 4.
+        Repeated => "repeated",
+        /// Kahan's quadratics a t² + b t + c with b² ≈ 4ac: two roots 1e-8 apart near 1.
+        Kahan => "kahan",
     }
 }
 
-/// A root-cluster sweep of the solver comparison (`[solvers] sweeps`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum ClusterSweep {
-    /// Two roots 10^−k apart, k = 1..15.
-    PairGap,
-    /// A root of multiplicity k = 2, 3, 4.
-    Multiplicity,
-}
-
-impl Named for ClusterSweep {
-    const ALL: &'static [ClusterSweep] = &[ClusterSweep::PairGap, ClusterSweep::Multiplicity];
-    fn name(self) -> &'static str {
-        match self {
-            ClusterSweep::PairGap => "pair-gap",
-            ClusterSweep::Multiplicity => "multiplicity",
-        }
+surfbench_core::named! {
+    /// A root-cluster sweep of the solver comparison (`[solvers] sweeps`).
+    pub enum ClusterSweep {
+        /// Two roots 10^−k apart, k = 1..15.
+        PairGap => "pair-gap",
+        /// A root of multiplicity k = 2, 3, 4.
+        Multiplicity => "multiplicity",
     }
 }
 
@@ -105,98 +51,54 @@ impl ClusterSweep {
     }
 }
 
-/// A ray sweep family (`[[rays.sweep]] kind`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum RaySweep {
-    /// Origin at R·10^k from the centre.
-    Distance,
-    /// Impact parameter R(1 − 10^−k).
-    Grazing,
-}
-
-impl Named for RaySweep {
-    const ALL: &'static [RaySweep] = &[RaySweep::Distance, RaySweep::Grazing];
-    fn name(self) -> &'static str {
-        match self {
-            RaySweep::Distance => "distance",
-            RaySweep::Grazing => "grazing",
-        }
+surfbench_core::named! {
+    /// A ray sweep family (`[[rays.sweep]] kind`).
+    pub enum RaySweep {
+        /// Origin at R·10^k from the centre.
+        Distance => "distance",
+        /// Impact parameter R(1 − 10^−k).
+        Grazing => "grazing",
     }
 }
 
-/// A class of the random rays (`[rays] classes`): `random = N` draws its rays from the
-/// classes in turn (ray i from class i mod |classes|), each tagged `class=<name>` in `input`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum RayClass {
-    /// An origin at three bounding radii, a unit direction aimed into the bounding sphere.
-    Outside,
-    /// The same with |d| = 2^k (k in ±30), a non-dyadic |d| = 10^x (x in ±8), or an
-    /// axis-aligned d whose other components are exact 0 or −0.
-    Scaled,
-    /// An origin inside the surface (F < 0), any direction.
-    Inside,
-    /// An origin on the surface, or ±1 ulp or ±10^−k·L (k = 1..15) from it along the normal,
-    /// aimed in or out (secondary rays).
-    Near,
-    /// t_min > 0 and a finite t_max ending before, at or just after a hit (shadow rays).
-    Segment,
-    /// Tangent to the surface itself at one of its points (for a torus also on the outer
-    /// and inner equators and the top circle).
-    Tangent,
-}
-
-impl Named for RayClass {
-    const ALL: &'static [RayClass] =
-        &[RayClass::Outside, RayClass::Scaled, RayClass::Inside, RayClass::Near, RayClass::Segment, RayClass::Tangent];
-    fn name(self) -> &'static str {
-        match self {
-            RayClass::Outside => "outside",
-            RayClass::Scaled => "scaled",
-            RayClass::Inside => "inside",
-            RayClass::Near => "near",
-            RayClass::Segment => "segment",
-            RayClass::Tangent => "tangent",
-        }
+surfbench_core::named! {
+    /// A class of the random rays (`[rays] classes`): `random = N` draws its rays from the
+    /// classes in turn (ray i from class i mod |classes|), each tagged `class=<name>` in `input`.
+    pub enum RayClass {
+        /// An origin at three bounding radii, a unit direction aimed into the bounding sphere.
+        Outside => "outside",
+        /// The same with |d| = 2^k (k in ±30), a non-dyadic |d| = 10^x (x in ±8), or an
+        /// axis-aligned d whose other components are exact 0 or −0.
+        Scaled => "scaled",
+        /// An origin inside the surface (F < 0), any direction.
+        Inside => "inside",
+        /// An origin on the surface, or ±1 ulp or ±10^−k·L (k = 1..15) from it along the normal,
+        /// aimed in or out (secondary rays).
+        Near => "near",
+        /// t_min > 0 and a finite t_max ending before, at or just after a hit (shadow rays).
+        Segment => "segment",
+        /// Tangent to the surface itself at one of its points (for a torus also on the outer
+        /// and inner equators and the top circle).
+        Tangent => "tangent",
     }
 }
 
-/// Where a distance sweep aims (`[[rays.sweep]] target`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum SweepTarget {
-    Centre,
-    Edge,
-}
-
-impl Named for SweepTarget {
-    const ALL: &'static [SweepTarget] = &[SweepTarget::Centre, SweepTarget::Edge];
-    fn name(self) -> &'static str {
-        match self {
-            SweepTarget::Centre => "centre",
-            SweepTarget::Edge => "edge",
-        }
+surfbench_core::named! {
+    /// Where a distance sweep aims (`[[rays.sweep]] target`).
+    pub enum SweepTarget {
+        Centre => "centre",
+        Edge => "edge",
     }
 }
 
-/// A surface-parameter sweep (`vary.kind`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum VaryKind {
-    ScaleUp,
-    ScaleDown,
-    Thin,
-    Aspect,
-    Condition,
-}
-
-impl Named for VaryKind {
-    const ALL: &'static [VaryKind] = &[VaryKind::ScaleUp, VaryKind::ScaleDown, VaryKind::Thin, VaryKind::Aspect, VaryKind::Condition];
-    fn name(self) -> &'static str {
-        match self {
-            VaryKind::ScaleUp => "scale-up",
-            VaryKind::ScaleDown => "scale-down",
-            VaryKind::Thin => "thin",
-            VaryKind::Aspect => "aspect",
-            VaryKind::Condition => "condition",
-        }
+surfbench_core::named! {
+    /// A surface-parameter sweep (`vary.kind`).
+    pub enum VaryKind {
+        ScaleUp => "scale-up",
+        ScaleDown => "scale-down",
+        Thin => "thin",
+        Aspect => "aspect",
+        Condition => "condition",
     }
 }
 
@@ -211,34 +113,18 @@ impl VaryKind {
     }
 }
 
-/// One of the fixed rays of a surface sweep.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum VaryRay {
-    Centre,
-    Offset,
-    Face,
-    Hole,
-    Axis,
-    Tube,
-    Graze,
-    /// The `centre` ray with its direction not of unit length but of the scene's size.
-    Stretched,
-}
-
-impl Named for VaryRay {
-    const ALL: &'static [VaryRay] =
-        &[VaryRay::Centre, VaryRay::Offset, VaryRay::Face, VaryRay::Hole, VaryRay::Axis, VaryRay::Tube, VaryRay::Graze, VaryRay::Stretched];
-    fn name(self) -> &'static str {
-        match self {
-            VaryRay::Centre => "centre",
-            VaryRay::Offset => "offset",
-            VaryRay::Face => "face",
-            VaryRay::Hole => "hole",
-            VaryRay::Axis => "axis",
-            VaryRay::Tube => "tube",
-            VaryRay::Graze => "graze",
-            VaryRay::Stretched => "stretched",
-        }
+surfbench_core::named! {
+    /// One of the fixed rays of a surface sweep.
+    pub enum VaryRay {
+        Centre => "centre",
+        Offset => "offset",
+        Face => "face",
+        Hole => "hole",
+        Axis => "axis",
+        Tube => "tube",
+        Graze => "graze",
+        /// The `centre` ray with its direction not of unit length but of the scene's size.
+        Stretched => "stretched",
     }
 }
 
@@ -291,7 +177,7 @@ impl std::str::FromStr for Sweep {
         }
         for k in VaryKind::ALL {
             if let Some(r) = s.strip_prefix(k.name()).and_then(|r| r.strip_prefix('-')).and_then(VaryRay::parse) {
-                return Ok(Sweep::Vary(*k, r));
+                return Ok(Sweep::Vary(k, r));
             }
         }
         Err(format!("unknown sweep family `{s}`"))

@@ -3,7 +3,7 @@
 use crate::intersect::{Method, Ray};
 use crate::numeric::hexfloat::Num;
 use crate::numeric::shown;
-use crate::spec::names::{Named, RayClass, RaySweep, SweepTarget};
+use crate::spec::names::{RayClass, RaySweep, SweepTarget};
 use crate::spec::schema::RaysFile;
 use nalgebra::Vector3;
 

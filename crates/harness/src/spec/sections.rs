@@ -3,7 +3,7 @@
 
 use crate::exercise::{Id, VerdictWord};
 use crate::numeric::hexfloat::Num;
-use crate::spec::names::{ClusterSweep, Named, SolverFamily};
+use crate::spec::names::{ClusterSweep, SolverFamily};
 use crate::spec::schema::{AnswerFile, EmbreeFile, ImageFile, SolversFile};
 use crate::spec::surfaces::{Located, MAX_SAMPLES};
 use nalgebra::Vector3;

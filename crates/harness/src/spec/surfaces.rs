@@ -7,7 +7,7 @@ use crate::geom::surface::Model;
 use crate::numeric::hexfloat::Num;
 use crate::numeric::shown;
 use crate::spec::error::closest;
-use crate::spec::names::{Named, SurfaceName, VaryKind};
+use crate::spec::names::{SurfaceName, VaryKind};
 use crate::spec::schema::{SurfaceCommon, COMMON_KEYS};
 use crate::spec::vary::{apply, exponents, Vary};
 

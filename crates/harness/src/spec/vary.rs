@@ -13,7 +13,7 @@
 
 use crate::geom::shape::{DeformSpec, EllipsoidSpec, ShapeSpec, StepSpec, TorusSpec};
 use crate::numeric::hexfloat::Num;
-use crate::spec::names::{Named, VaryKind};
+use crate::spec::names::VaryKind;
 
 /// Largest number of surfaces one `vary` may generate.
 pub const MAX_STEPS: usize = 400;

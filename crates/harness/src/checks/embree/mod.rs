@@ -31,7 +31,7 @@ use nalgebra::Vector3;
 pub use oracle::{first_hit, first_hits, with_scene};
 use oracle::{trace, Mesh};
 
-pub use crate::rows::embree::{EmbreeRow, COLUMNS};
+pub use crate::rows::embree::{Agreement, EmbreeRow, COLUMNS};
 
 /// A latitude–longitude sphere: n around, n/2 from pole to pole.
 pub fn uv_sphere(center: [f64; 3], r: f64, n: usize) -> Mesh {
@@ -89,12 +89,12 @@ pub fn tessellate(m: &Model, n: usize) -> Option<Mesh> {
 }
 
 fn analytic_method(m: &Model) -> Method {
-    use crate::solver::builtin::{QUARTIC_FAST, QUARTIC_ODM, STURM_BISECT};
+    use crate::solver::builtin::{QUARTIC_ODM, STURM_BISECT};
     match (&m.implicit, m.deformation.as_ref().and_then(|d| d.old_implicit.as_ref())) {
         (_, Some(Implicit::Sphere { .. })) => Method::Deformed(Box::new(Method::SphereGeometric)),
         (_, Some(Implicit::Torus { .. })) => Method::Deformed(Box::new(Method::TorusShifted(QUARTIC_ODM))),
-        (Some(Implicit::Sphere { .. }), _) => Method::SphereGeometric,
-        (Some(Implicit::Torus { .. }), _) => Method::TorusCulled(QUARTIC_FAST),
+        (Some(Implicit::Sphere { .. }), _) => crate::rows::embree::sphere_method(),
+        (Some(Implicit::Torus { .. }), _) => crate::rows::embree::torus_method(),
         _ => Method::ImplicitF64(STURM_BISECT),
     }
 }
@@ -197,7 +197,7 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
         for (i, ((ray, e), r)) in rays.iter().zip(&tr.hits).zip(&refs).enumerate() {
             let f32err = 2f64.powi(-22) * (ray.origin.norm() + e.map(|t| t as f64).unwrap_or(0.0) * ray.dir.norm() + m.bound.1);
             let (verdict, err, bound) = match (e.map(|t| t as f64), r) {
-                (None, None) => ("agree", 0.0, 0.0),
+                (None, None) => (Agreement::Agree, 0.0, 0.0),
                 (Some(te), Some((t, cos, kappa))) => {
                     let sag = kappa * h * h / 4.0;
                     let bound = (sag + f32err) / cos.max(1e-12);
@@ -206,26 +206,32 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
                         errs.push(err);
                     }
                     if err <= bound {
-                        ("agree", err, bound)
+                        (Agreement::Agree, err, bound)
                     } else if *cos <= h * kappa {
-                        ("silhouette", err, bound)
+                        (Agreement::Silhouette, err, bound)
                     } else {
-                        ("genuine", err, bound)
+                        (Agreement::Genuine, err, bound)
                     }
                 }
-                (None, Some((t, cos, kappa))) => (if *cos <= h * kappa { "silhouette" } else { "genuine" }, f64::INFINITY, *t),
+                (None, Some((t, cos, kappa))) => {
+                    (if *cos <= h * kappa { Agreement::Silhouette } else { Agreement::Genuine }, f64::INFINITY, *t)
+                }
                 (Some(te), None) => {
                     let q = ray.at(te);
                     let (f, g, _) = implicit_autodiff(imp, &q);
                     let dist = (f / g.norm()).abs();
                     let kappa = 1.0 / m.scale;
-                    (if dist <= 2.0 * (kappa * h * h / 4.0 + f32err) { "silhouette" } else { "genuine" }, f64::INFINITY, dist)
+                    (
+                        if dist <= 2.0 * (kappa * h * h / 4.0 + f32err) { Agreement::Silhouette } else { Agreement::Genuine },
+                        f64::INFINITY,
+                        dist,
+                    )
                 }
             };
             match verdict {
-                "agree" => agree += 1,
-                "silhouette" => sil += 1,
-                _ => gen += 1,
+                Agreement::Agree => agree += 1,
+                Agreement::Silhouette => sil += 1,
+                Agreement::Genuine => gen += 1,
             }
             ctx.push(Measured {
                 label: Label::Formula(Formula::OracleEmbree),
@@ -233,7 +239,7 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
                 oracle: Oracle::Certified,
                 sample: i,
                 metric: Metric::GenuineDisagreement,
-                error: if verdict == "genuine" { 1.0 } else { 0.0 },
+                error: if verdict == Agreement::Genuine { 1.0 } else { 0.0 },
                 tolerance: 0.0,
                 value: Value::Text(format!(
                     "{verdict}: embree {} ref {} err {err:.3e} bound {bound:.3e}",

@@ -249,8 +249,8 @@ fn embree(w: &mut Writer, r: &Results) -> anyhow::Result<()> {
 fn solvers(w: &mut Writer, r: &Results) -> anyhow::Result<()> {
     for f in unique(r.solvers.iter().map(|s| s.family.clone())) {
         // A batch peer's time includes its process: not on the same axis.
-        let mine: Vec<_> = r.solvers.iter().filter(|s| s.family == f && s.timing.is_empty()).collect();
-        let err = |s: &crate::rows::solver::SolverRow| crate::checks::solvers::front_error(s);
+        let mine: Vec<_> = r.solvers.iter().filter(|s| s.family == f && s.timing.is_here()).collect();
+        let err = |s: &crate::rows::solver::SolverRow| s.front_error();
         let series: Vec<Series> = mine.iter().map(|s| Series { name: s.solver.clone(), points: vec![(s.ns_median, err(s))] }).collect();
         let front: Vec<(f64, f64)> = mine.iter().filter(|s| s.pareto).map(|s| (s.ns_median, err(s))).collect();
         let title = if front.is_empty() {

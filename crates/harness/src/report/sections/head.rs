@@ -3,22 +3,10 @@
 //! by area, and the environment.
 
 use crate::analysis::Analysis;
-use crate::geom::formula::Formula;
 use crate::report::doc::{bold, cell, code, prose, text, Block, Cell, Inline, Section, Table, Tone};
-use crate::rows::table::Group;
-use crate::rows::{Label, Results, Subject};
+use crate::rows::Results;
 
-/// The area a row belongs to, for the counts.
-pub fn area(c: &Group) -> &'static str {
-    match c.label {
-        Label::Run => "could not run",
-        Label::Exercise(_) => "exercise checker",
-        Label::Formula(Formula::OracleEmbree) => "Embree oracle",
-        Label::Formula(f) if f.is_intersection() && c.subject == Subject::Solvers => "root solvers",
-        Label::Formula(f) if f.is_intersection() => "intersections (§3)",
-        Label::Formula(_) => "formulas (§1, §2, §4)",
-    }
-}
+pub use crate::analysis::expected::area;
 
 fn ratio(x: f64) -> String {
     if x.is_nan() {
@@ -48,7 +36,7 @@ pub fn regression_table(regs: &[crate::analysis::compare::Regression]) -> Table 
 pub fn verdict(r: &Results, a: &Analysis) -> Section {
     let o = &a.outcome;
     let fails = r.checks.failed();
-    let expected = crate::run::expect::failing_as_declared(r);
+    let expected = a.expected.failing_as_declared;
     let status = if a.exit_code() == 0 { Inline::Status(Tone::Good, "PASS".into()) } else { Inline::Status(Tone::Bad, "FAIL".into()) };
     let mut s = Section::new("Verdict");
     let mut lead = vec![status];
@@ -93,27 +81,10 @@ pub fn verdict(r: &Results, a: &Analysis) -> Section {
     s
 }
 
-pub fn counts(r: &Results) -> Section {
-    let mut areas: Vec<(&str, [usize; 5])> = vec![];
-    for c in r.checks.groups() {
-        let a = area(c);
-        let i = match areas.iter().position(|x| x.0 == a) {
-            Some(i) => i,
-            None => {
-                areas.push((a, [0; 5]));
-                areas.len() - 1
-            }
-        };
-        let e = &mut areas[i].1;
-        e[0] += c.pass;
-        e[4] += c.unconditioned();
-        if crate::run::expect::expected_group(&r.expectations, c) {
-            e[1] += c.fail;
-        } else {
-            e[2] += c.fail;
-        }
-        e[3] += c.n;
-    }
+pub fn counts(a: &Analysis) -> Section {
+    // [pass, fail expected, fail unexpected, checks, unconditioned] per area.
+    let areas: Vec<(&str, [usize; 5])> =
+        a.expected.areas.iter().map(|x| (x.area, [x.pass, x.fail_expected, x.fail_unexpected, x.n, x.unconditioned])).collect();
     let mut t = Table::new(&["area", "checks", "pass", "fail, expected", "fail, unexpected", "unconditioned"]);
     let mut total = [0usize; 5];
     for (a, e) in &areas {

@@ -80,10 +80,7 @@ pub fn verdicts(a: &Analysis) -> Section {
 
 /// The summary rows that fail: unexpected ones first, each with its worst input and a
 /// command that reruns its work item.
-pub fn failing(a: &Analysis, r: &crate::rows::Results) -> Section {
-    let unexpected = crate::run::expect::failing_unexpectedly(r, " | ");
-    let key =
-        |x: &crate::rows::summary::SummaryRow| (x.case.clone(), format!("{} | {} | {} | {}", x.formula, x.method, x.oracle, x.metric));
+pub fn failing(a: &Analysis, _r: &crate::rows::Results) -> Section {
     let table = |rows: Vec<&crate::rows::summary::SummaryRow>| {
         let mut t = Table::new(&[
             "case",
@@ -112,7 +109,7 @@ pub fn failing(a: &Analysis, r: &crate::rows::Results) -> Section {
         t
     };
     let failing: Vec<_> = a.summary.iter().filter(|x| x.fail > 0).collect();
-    let (bad, expected): (Vec<_>, Vec<_>) = failing.into_iter().partition(|x| unexpected.contains(&key(x)));
+    let (bad, expected): (Vec<_>, Vec<_>) = failing.into_iter().partition(|x| a.expected.fails_unexpectedly(x));
     let mut s = Section::new("Failing checks").para(prose("Summary rows with failing checks. The command reruns the work item of the worst row with the same seed (deterministic); every number of the worst input is an exact hex float, and case files accept hex floats (`radius = \"0x1.8p+0\"`)."));
     if bad.is_empty() {
         s.push(Block::Para(vec![Inline::Status(Tone::Good, "No unexpected failures.".into())]));

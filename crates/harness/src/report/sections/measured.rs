@@ -7,6 +7,7 @@ use crate::analysis::Analysis;
 use crate::report::doc::{bold, code, prose, text, Block, Section, Table};
 use crate::report::plots::{Group, Plot};
 use crate::report::sections::figures;
+use crate::rows::solver::SolverTiming;
 use crate::rows::{Label, Metric, Results, WorkKind};
 
 pub fn fd(a: &Analysis, plots: &[Plot]) -> Option<Section> {
@@ -39,7 +40,7 @@ fn met(ok: bool) -> &'static str {
     }
 }
 
-pub fn embree(r: &Results, plots: &[Plot]) -> Option<Section> {
+pub fn embree(r: &Results, a: &Analysis, plots: &[Plot]) -> Option<Section> {
     let rows = &r.embree;
     if rows.is_empty() {
         return None;
@@ -85,22 +86,18 @@ pub fn embree(r: &Results, plots: &[Plot]) -> Option<Section> {
     let mut s = Section::new("Embree mesh oracle")
         .para(vec![text("Each surface tessellated (lat–long sphere, torus (s, t) grid, vertices transformed by M for deformed surfaces; marching tetrahedra otherwise) and traced by Embree 3 (ROBUST scene, f32). A hit agrees when |t_embree − t_ref| ≤ (κh²/4 + f32 rounding)/|cos θ| (the deviation of an inscribed triangle with longest edge h at the largest principal curvature κ, with a 1.5× margin; derivation in crates/harness/src/checks/embree/mod.rs); hit/miss disagreements within |cos θ| ≤ hκ of the silhouette are expected; any other is genuine and fails. Times are ns per ray on this machine, from one run.")])
         .block(Block::Table(t));
-    // Targets, as ratios measured in this run.
-    let pick = |kind: &str, tris: usize| {
-        rows.iter()
-            .filter(|r| r.surface.contains(kind) && !r.surface.contains("sheared"))
-            .min_by_key(|r| (r.triangles as i64 - tris as i64).abs())
-    };
+    // Targets, measured in this run (analysis::targets).
+    use crate::analysis::targets::{EMBREE_SPHERE_SPEEDUP, EMBREE_TORUS_ERROR, EMBREE_TORUS_SPEEDUP};
     let mut targets = vec![];
-    if let Some(sp) = pick("sphere", 20_000) {
-        let ratio = sp.embree_ns_single / sp.analytic_ns_t_only;
-        targets.push(prose(&format!("Sphere ({} triangles): analytic `{}` {:.0} ns/ray t only ({:.0} with hit records and normals) against Embree's {:.0} ns/ray on one thread: {:.1}× (target ≥ 20×: {}).", sp.triangles, sp.analytic_method, sp.analytic_ns_t_only, sp.analytic_ns, sp.embree_ns_single, ratio, met(ratio >= 20.0))));
+    if let Some(t) = &a.targets.embree_sphere {
+        let sp = &t.row;
+        targets.push(prose(&format!("Sphere ({} triangles): analytic `{}` {:.0} ns/ray t only ({:.0} with hit records and normals) against Embree's {:.0} ns/ray on one thread: {:.1}× (target {}: {}).", sp.triangles, sp.analytic_method, sp.analytic_ns_t_only, sp.analytic_ns, sp.embree_ns_single, t.speedup, EMBREE_SPHERE_SPEEDUP.shown, met(t.speedup_met))));
     }
-    if let Some(to) = pick("torus", 20_000) {
-        let ratio = to.embree_ns_single / to.analytic_ns_t_only;
+    if let Some(t) = &a.targets.embree_torus {
+        let to = &t.row;
         let err_ratio = to.t_err_max / to.analytic_err_max.max(f64::MIN_POSITIVE);
         let stream = to.embree_ns_stream / to.analytic_ns_t_only;
-        targets.push(vec![text(format!("Torus ({} triangles): analytic `{}` {:.0} ns/ray t only (cull, origin-shifted quartic, first hit; two rays at a time) against Embree's {:.0} ns/ray, one ray at a time on one thread: {:.2}× (target ≥ 1.5×: {}); against Embree's stream of rays, {:.0} ns/ray: {:.2}×. Max error {:.2e} (target ≤ 1e-13: {}) against Embree's {:.2e}, {:.1e}× smaller.", to.triangles, to.analytic_method, to.analytic_ns_t_only, to.embree_ns_single, ratio, met(ratio >= 1.5), to.embree_ns_stream, stream, to.analytic_err_max, met(to.analytic_err_max <= 1e-13), to.t_err_max, err_ratio))]);
+        targets.push(vec![text(format!("Torus ({} triangles): analytic `{}` {:.0} ns/ray t only (cull, origin-shifted quartic, first hit; two rays at a time) against Embree's {:.0} ns/ray, one ray at a time on one thread: {:.2}× (target {}: {}); against Embree's stream of rays, {:.0} ns/ray: {:.2}×. Max error {:.2e} (target {}: {}) against Embree's {:.2e}, {:.1e}× smaller.", to.triangles, to.analytic_method, to.analytic_ns_t_only, to.embree_ns_single, t.speedup, EMBREE_TORUS_SPEEDUP.shown, met(t.speedup_met), to.embree_ns_stream, stream, to.analytic_err_max, EMBREE_TORUS_ERROR.shown, met(t.error_met), to.t_err_max, err_ratio))]);
     }
     if !targets.is_empty() {
         s.push(Block::Para(vec![bold("Targets, measured in this run.")]));
@@ -109,7 +106,7 @@ pub fn embree(r: &Results, plots: &[Plot]) -> Option<Section> {
     Some(s.blocks_opt(figures(plots, Group::Embree, "Embree")))
 }
 
-pub fn solvers(r: &Results, plots: &[Plot]) -> Option<Section> {
+pub fn solvers(r: &Results, a: &Analysis, plots: &[Plot]) -> Option<Section> {
     let rows = &r.solvers;
     if rows.is_empty() {
         return None;
@@ -134,7 +131,10 @@ pub fn solvers(r: &Results, plots: &[Plot]) -> Option<Section> {
             t.row(vec![
                 x.solver.clone(),
                 x.n.to_string(),
-                if x.timing.is_empty() { format!("{:.0}", x.ns_median) } else { format!("{:.0} ({})", x.ns_median, x.timing) },
+                match &x.timing {
+                    SolverTiming::Here => format!("{:.0}", x.ns_median),
+                    SolverTiming::NotComparable(why) => format!("{:.0} ({why})", x.ns_median),
+                },
                 sci(x.err_median),
                 sci(x.err_p99),
                 sci(x.err_max),
@@ -151,25 +151,19 @@ pub fn solvers(r: &Results, plots: &[Plot]) -> Option<Section> {
             blocks: vec![Block::Table(t)],
         });
     }
-    let find = |f: &str, n: &str| rows.iter().find(|r| r.family == f && r.solver == n);
-    if let (Some(o), Some(rc)) = (find("sample-b", "quartic-odm"), find("sample-b", "roots-crate")) {
-        let ratio = o.ns_median / rc.ns_median;
+    use crate::analysis::targets::{FAST_ACCURATE, ODM_SAMPLE_B_ERROR, ODM_SAMPLE_B_TIME, ODM_SAMPLE_B_WRONG};
+    if let Some(t) = &a.targets.sample_b {
+        let (o, rc) = (&t.odm, &t.roots_crate);
         s.push(Block::Para(vec![
             bold("Targets, measured in this run"),
-            text(format!(" (sample B): quartic-odm median relative error {:.2e} (target ≤ 1e-15: {}), wrong root counts {} (target 0: {}); median time {:.0} ns against roots-crate's {:.0} ns, ratio {:.2} (target ≤ 2.5: {}).", o.err_median, met(o.err_median <= 1e-15), o.wrong_count, met(o.wrong_count == 0), o.ns_median, rc.ns_median, ratio, met(ratio <= 2.5))),
+            text(format!(" (sample B): quartic-odm median relative error {:.2e} (target {}: {}), wrong root counts {} (target {}: {}); median time {:.0} ns against roots-crate's {:.0} ns, ratio {:.2} (target {}: {}).", o.err_median, ODM_SAMPLE_B_ERROR.shown, met(t.error_met), o.wrong_count, ODM_SAMPLE_B_WRONG.shown, met(t.wrong_met), o.ns_median, rc.ns_median, t.ratio, ODM_SAMPLE_B_TIME.shown, met(t.time_met))),
         ]));
     }
-    if let Some(rc) = find("torus-rays", "roots-crate") {
-        // The fastest solver (of this process: a batch peer's time is not comparable) that is
-        // accurate on every torus ray.
-        let accurate = rows
-            .iter()
-            .filter(|r| r.family == "torus-rays" && r.timing.is_empty() && r.err_max <= 1e-12 && r.wrong_count == 0)
-            .min_by(|a, b| a.ns_median.total_cmp(&b.ns_median));
-        let line = match accurate {
-            Some(f) => {
-                let ratio = f.ns_median / rc.ns_median;
-                format!(" (torus-rays): the fastest solver with max relative error ≤ 1e-12 and no wrong root count is {} at {:.0} ns (max error {:.2e}) against roots-crate's {:.0} ns (max error {:.2e}): {:.2}× (target ≤ 1.0×: {}).", f.solver, f.ns_median, f.err_max, rc.ns_median, rc.err_max, ratio, met(ratio <= 1.0))
+    if let Some(t) = &a.targets.fast_accurate {
+        let rc = &t.roots_crate;
+        let line = match &t.fastest {
+            Some((f, ratio, ok)) => {
+                format!(" (torus-rays): the fastest solver with max relative error ≤ 1e-12 and no wrong root count is {} at {:.0} ns (max error {:.2e}) against roots-crate's {:.0} ns (max error {:.2e}): {:.2}× (target {}: {}).", f.solver, f.ns_median, f.err_max, rc.ns_median, rc.err_max, ratio, FAST_ACCURATE.shown, met(*ok))
             }
             None => " (torus-rays): no solver has max relative error ≤ 1e-12 and no wrong root count (target: one as fast as roots-crate: missed).".into(),
         };
@@ -180,37 +174,21 @@ pub fn solvers(r: &Results, plots: &[Plot]) -> Option<Section> {
         text(format!(
             " (target: one solver of any degree at the conditioning floor on every polynomial of every family, {} floors + ulps): {}.",
             crate::tolerance::SOLVER_FLOOR.value,
-            general_at_floor(rows)
+            general_at_floor(&a.general_floor)
         )),
     ]));
     Some(s.blocks_opt(figures(plots, Group::Solvers, "solver")))
 }
 
-/// For each solver of any degree (the registry's, and plugins' that say so), the polynomials
-/// off the floor over all families, and whether one is at the floor everywhere.
-fn general_at_floor(rows: &[crate::rows::solver::SolverRow]) -> String {
-    let general = |name: &str| crate::solver::by_name(name).is_some_and(|s| matches!(s.degrees(), crate::solver::Degrees::AtLeast(1)));
-    let names = crate::numeric::unique(rows.iter().filter(|r| general(&r.solver)).map(|r| r.solver.as_str()));
-    let fams = crate::numeric::unique(rows.iter().map(|r| r.family.as_str()));
-    let per: Vec<(String, usize, usize)> = names
-        .iter()
-        .map(|n| {
-            let mine: Vec<_> = rows.iter().filter(|r| r.solver == *n).collect();
-            (n.to_string(), mine.iter().map(|r| r.off_floor).sum(), mine.iter().map(|r| r.n).sum())
-        })
-        .collect();
-    let winners: Vec<&str> = per
-        .iter()
-        .filter(|(n, off, _)| *off == 0 && rows.iter().filter(|r| r.solver == *n).count() == fams.len())
-        .map(|(n, _, _)| n.as_str())
-        .collect();
-    let list = per.iter().map(|(n, off, tot)| format!("{n} off the floor on {off} of {tot}")).collect::<Vec<_>>().join(", ");
+/// The general-degree solvers against the floor target, as judged in the analysis.
+fn general_at_floor(g: &crate::analysis::solver_floor::GeneralFloor) -> String {
+    let list = g.per.iter().map(|(n, off, tot)| format!("{n} off the floor on {off} of {tot}")).collect::<Vec<_>>().join(", ");
     format!(
         "{list}; {}",
-        if winners.is_empty() {
+        if g.winners.is_empty() {
             "**missed**: none is at the floor everywhere".to_string()
         } else {
-            format!("met by {}", winners.join(", "))
+            format!("met by {}", g.winners.join(", "))
         }
     )
 }

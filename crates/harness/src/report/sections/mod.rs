@@ -46,7 +46,7 @@ pub(crate) fn figures(plots: &[Plot], group: Group, what: &str) -> Option<Block>
 
 /// The whole report.
 pub fn document(r: &Results, a: &Analysis, plots: &[Plot], hist: Option<&crate::history::view::View>) -> Doc {
-    let mut sections = vec![head::verdict(r, a), head::counts(r), head::environment(r)];
+    let mut sections = vec![head::verdict(r, a), head::counts(a), head::environment(r)];
     if let Some(v) = hist {
         sections.push(history::history(v));
     }
@@ -57,8 +57,8 @@ pub fn document(r: &Results, a: &Analysis, plots: &[Plot], hist: Option<&crate::
     sections.extend(rays::classes(a));
     sections.extend(rays::sweeps(a, plots));
     sections.extend(measured::fd(a, plots));
-    sections.extend(measured::embree(r, plots));
-    sections.extend(measured::solvers(r, plots));
+    sections.extend(measured::embree(r, a, plots));
+    sections.extend(measured::solvers(r, a, plots));
     sections.extend(measured::exercises(r));
     if let Some(b) = figures(plots, Group::Distributions, "distribution") {
         sections.push(

@@ -12,7 +12,6 @@ pub fn classes(a: &Analysis) -> Option<Section> {
     if a.classes.is_empty() {
         return None;
     }
-    use crate::spec::names::Named;
     let mut t = Table::new(&["case", "class", "method", "rays", "failed"]);
     for x in &a.classes {
         t.row(vec![x.case.clone(), x.class.name().to_string(), x.method.clone(), x.rays.to_string(), x.failed.to_string()]);
