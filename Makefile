@@ -67,14 +67,15 @@ plugins: deps
 	@for b in HALF SEGV4 FPENV SILENT; do cc $(CFLAGS_PLUGIN) -DBUG_$$b -o $(PLUGIN_DIR)/libplanted_solver_$$b.so plugins/tests/planted_solver.c -lm; done
 
 ## Run every test: the layout and lint gates, the unit tests of each crate, the integration
-## tests (one binary, tests/all/), the doc tests, and a build without the default features
-## (no Embree, history or serve) with the fuzz targets.
+## tests (one binary, tests/all/), the doc tests, and a check without the default features
+## (no Embree, history or serve) with the fuzz targets (it reuses clippy's check of the
+## dependencies; `make fuzz` builds and runs the fuzz targets).
 test: deps plugins actionlint
 	$(CARGO) fmt --all --check
 	$(CARGO) clippy --all-targets --quiet -- -D warnings
 	$(CARGO) test --all-targets --quiet
 	$(CARGO) test --doc --quiet
-	$(CARGO) build --profile test --no-default-features -p surfbench -p surfbench-fuzz --quiet
+	$(CARGO) check --no-default-features -p surfbench -p surfbench-fuzz --quiet
 
 ## Criterion benchmarks.
 bench: deps
