@@ -45,7 +45,7 @@ pub fn verdicts(rows: &CheckTable, items: &[WorkItem]) -> (Vec<Verdict>, Vec<Fin
                         statement: format!("{statement} [{NA_51H}]"),
                         surface: surface.clone(),
                         verdict: VerdictKind::NotApplicable,
-                        max_err: String::new(),
+                        max_err: None,
                         worst_input: String::new(),
                     });
                 }
@@ -79,7 +79,7 @@ pub fn verdicts(rows: &CheckTable, items: &[WorkItem]) -> (Vec<Verdict>, Vec<Fin
                 statement,
                 surface: surface.clone(),
                 verdict: if holds { VerdictKind::Holds } else { VerdictKind::Fails },
-                max_err: format!("{:.3e}", worst.error),
+                max_err: Some(worst.error),
                 worst_input: worst.input_text(),
             });
             if !holds && !matches!(f, Formula::TangentRule | Formula::AffineW) {

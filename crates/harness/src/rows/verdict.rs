@@ -35,8 +35,31 @@ pub struct Verdict {
     pub statement: String,
     pub surface: String,
     pub verdict: VerdictKind,
-    pub max_err: String,
+    /// The worst error of the label's rows on the surface (None: not applicable); the CSV
+    /// writes it with 4 significant digits, empty for None.
+    #[serde(with = "sci4")]
+    pub max_err: Option<f64>,
     pub worst_input: String,
+}
+
+/// An optional error as `lecture.csv` writes it: `{:.3e}`, or empty.
+mod sci4 {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
+        match v {
+            Some(x) => s.serialize_str(&format!("{x:.3e}")),
+            None => s.serialize_str(""),
+        }
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
+        let t = String::deserialize(d)?;
+        if t.is_empty() {
+            return Ok(None);
+        }
+        t.parse().map(Some).map_err(|e| serde::de::Error::custom(format!("max_err `{t}`: {e}")))
+    }
 }
 
 pub const LECTURE_COLUMNS: [&str; 6] = ["label", "statement", "surface", "verdict", "max_err", "worst_input"];
@@ -55,3 +78,29 @@ pub struct Finding {
 }
 
 pub const FINDING_COLUMNS: [&str; 7] = ["label", "surface", "point", "printed", "correct", "ratio", "correct_form"];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn max_err_is_written_as_before_and_read_back() {
+        let row = |e| Verdict {
+            label: "4.1a".into(),
+            statement: "K".into(),
+            surface: "s".into(),
+            verdict: VerdictKind::Fails,
+            max_err: e,
+            worst_input: String::new(),
+        };
+        let mut w = csv::Writer::from_writer(vec![]);
+        w.serialize(row(Some(0.012345678))).unwrap();
+        w.serialize(row(None)).unwrap();
+        let text = String::from_utf8(w.into_inner().unwrap()).unwrap();
+        assert!(text.contains(",fails,1.235e-2,"), "{text}");
+        assert!(text.lines().nth(2).unwrap().contains(",fails,,"), "{text}");
+        let back: Vec<Verdict> = csv::Reader::from_reader(text.as_bytes()).deserialize().collect::<Result<_, _>>().unwrap();
+        assert_eq!(back[0].max_err, Some(1.235e-2));
+        assert_eq!(back[1].max_err, None);
+    }
+}
