@@ -6,8 +6,6 @@ use crate::analysis::Analysis;
 use crate::report::doc::{bold, cell, code, prose, text, Block, Cell, Inline, Section, Table, Tone};
 use crate::rows::Results;
 
-pub use crate::analysis::expected::area;
-
 fn ratio(x: f64) -> String {
     if x.is_nan() {
         "—".into()

@@ -8,7 +8,7 @@ mod lecture;
 mod measured;
 mod rays;
 
-pub use head::{area, regression_table};
+pub use head::regression_table;
 
 use crate::analysis::Analysis;
 use crate::report::doc::{prose, text, Block, Doc, Figure, Section};
