@@ -157,18 +157,15 @@ pub fn measure(embree: &[EmbreeRow], solvers: &[SolverRow]) -> Measured {
     let pick = |method: String| {
         embree.iter().filter(|r| r.analytic_method == method).min_by_key(|r| (r.triangles as i64 - EMBREE_TRIANGLES as i64).abs()).cloned()
     };
-    let embree_sphere = pick(crate::rows::embree::sphere_method().name()).map(|row| {
+    // Embree's single-thread time over the analytic method's (t only), judged by `speed`.
+    let judged = |row: EmbreeRow, speed: &Target, error_met: bool| {
         let speedup = row.embree_ns_single / row.analytic_ns_t_only;
-        EmbreeTarget { speedup, speedup_met: EMBREE_SPHERE_SPEEDUP.met(speedup), error_met: true, row }
-    });
+        EmbreeTarget { speedup, speedup_met: speed.met(speedup), error_met, row }
+    };
+    let embree_sphere = pick(crate::rows::embree::sphere_method().name()).map(|row| judged(row, &EMBREE_SPHERE_SPEEDUP, true));
     let embree_torus = pick(crate::rows::embree::torus_method().name()).map(|row| {
-        let speedup = row.embree_ns_single / row.analytic_ns_t_only;
-        EmbreeTarget {
-            speedup,
-            speedup_met: EMBREE_TORUS_SPEEDUP.met(speedup),
-            error_met: EMBREE_TORUS_ERROR.met(row.analytic_err_max),
-            row,
-        }
+        let error_met = EMBREE_TORUS_ERROR.met(row.analytic_err_max);
+        judged(row, &EMBREE_TORUS_SPEEDUP, error_met)
     });
     let find = |f: &str, n: &str| solvers.iter().find(|r| r.family == f && r.solver == n).cloned();
     let sample_b = match (find("sample-b", "quartic-odm"), find("sample-b", "roots-crate")) {
