@@ -1,12 +1,12 @@
 //! `surfbench serve` (issue #18): the JSON API over plain HTTP (verdicts, hints, the 413,
 //! bad JSON) and the page in a real browser: headless Chromium driven over WebDriver
-//! (chromedriver, the fantoccini crate) types an answer, clicks, and reads the verdict.
+//! (chromedriver, W3C WebDriver over plain HTTP) types an answer, clicks, and reads the verdict.
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
 use std::process::{Child, Command, Stdio};
 
-/// A running server, killed on drop.
+/// A running server (or chromedriver), killed on drop.
 struct Server {
     child: Child,
     addr: String,
@@ -81,56 +81,132 @@ fn the_api_judges_hints_and_refuses_what_it_must() {
     assert!(check(&srv.addr, "2", "cross(D(s), v)")["reference"].is_string(), "--reveal shows the reference");
 }
 
+/// One W3C WebDriver command to chromedriver on localhost (plain HTTP/1.1, `Connection:
+/// close`): its `value`, or the driver's error. The protocol is a few JSON requests; the
+/// browser and its driver are the real components under test, so no client crate (and its
+/// 48 dependencies) is built for them.
+fn webdriver(port: u16, method: &str, path: &str, body: serde_json::Value) -> Result<serde_json::Value, String> {
+    let body = if method == "GET" || method == "DELETE" { String::new() } else { body.to_string() };
+    let mut s = TcpStream::connect(("127.0.0.1", port)).map_err(|e| e.to_string())?;
+    let head = format!(
+        "{method} {path} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        body.len()
+    );
+    s.write_all(head.as_bytes()).and_then(|_| s.write_all(body.as_bytes())).map_err(|e| e.to_string())?;
+    // chromedriver answers `Connection: close` but keeps the socket open: read the head, then
+    // exactly `Content-Length` bytes (or chunks to the last one); never more than 60 s.
+    s.set_read_timeout(Some(std::time::Duration::from_secs(60))).map_err(|e| e.to_string())?;
+    let mut raw = vec![];
+    let mut buf = [0u8; 65536];
+    let (headers, payload) = loop {
+        let n = s.read(&mut buf).map_err(|e| format!("{method} {path}: {e}"))?;
+        raw.extend_from_slice(&buf[..n]);
+        let Some(end) = raw.windows(4).position(|w| w == b"\r\n\r\n") else {
+            if n == 0 {
+                return Err(format!("no HTTP response: {}", String::from_utf8_lossy(&raw)));
+            }
+            continue;
+        };
+        let head = String::from_utf8_lossy(&raw[..end]).to_ascii_lowercase();
+        let body = &raw[end + 4..];
+        let length = head.lines().find_map(|l| l.strip_prefix("content-length:")).and_then(|v| v.trim().parse::<usize>().ok());
+        let chunked = head.lines().any(|l| l.starts_with("transfer-encoding:") && l.contains("chunked"));
+        let done = match length {
+            Some(len) => body.len() >= len,
+            None => chunked && body.windows(5).any(|w| w == b"0\r\n\r\n"),
+        };
+        if done || n == 0 {
+            let text = String::from_utf8_lossy(body).to_string();
+            break (head, if chunked { unchunk(&text) } else { text });
+        }
+    };
+    let v: serde_json::Value = serde_json::from_str(&payload).map_err(|e| format!("{e}: {payload}"))?;
+    let status: u16 = headers.split_whitespace().nth(1).and_then(|c| c.parse().ok()).unwrap_or(0);
+    if status != 200 {
+        return Err(format!("{method} {path}: HTTP {status}: {}", v["value"]));
+    }
+    Ok(v["value"].clone())
+}
+
+/// The body of a chunked HTTP/1.1 response.
+fn unchunk(mut s: &str) -> String {
+    let mut out = String::new();
+    while let Some((size, rest)) = s.split_once("\r\n") {
+        let n = usize::from_str_radix(size.trim(), 16).unwrap_or(0);
+        if n == 0 || rest.len() < n {
+            break;
+        }
+        out.push_str(&rest[..n]);
+        s = rest[n..].trim_start_matches("\r\n");
+    }
+    out
+}
+
+/// A WebDriver session in headless Chromium.
+struct Browser {
+    port: u16,
+    session: String,
+}
+
+impl Browser {
+    fn cmd(&self, method: &str, path: &str, body: serde_json::Value) -> serde_json::Value {
+        let path = format!("/session/{}{path}", self.session);
+        webdriver(self.port, method, &path, body).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// The element matching `css`, waited for up to 20 s (the page fetches the verdict).
+    fn find(&self, css: &str) -> String {
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(20);
+        loop {
+            let path = format!("/session/{}/element", self.session);
+            match webdriver(self.port, "POST", &path, serde_json::json!({"using": "css selector", "value": css})) {
+                Ok(v) => return v["element-6066-11e4-a52e-4f735466cecf"].as_str().expect("a W3C element reference").to_string(),
+                Err(e) if std::time::Instant::now() > deadline => panic!("no element `{css}`: {e}"),
+                Err(_) => std::thread::sleep(std::time::Duration::from_millis(100)),
+            }
+        }
+    }
+
+    fn text(&self, element: &str) -> String {
+        self.cmd("GET", &format!("/element/{element}/text"), serde_json::Value::Null).as_str().unwrap_or_default().to_string()
+    }
+}
+
 #[test]
 fn a_student_checks_an_answer_in_headless_chromium() {
     let srv = start(&[]);
     let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
-    let mut driver = Command::new("chromedriver")
+    let driver = Command::new("chromedriver")
         .arg(format!("--port={port}"))
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
         .expect("chromedriver (Debian chromium-driver, installed by .ci/deps)");
-    let rt = tokio::runtime::Runtime::new().unwrap();
-    let result = rt.block_on(async {
-        let mut caps = serde_json::Map::new();
-        caps.insert(
-            "goog:chromeOptions".into(),
-            serde_json::json!({"args": ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"], "binary": "/usr/bin/chromium"}),
-        );
-        let url = format!("http://127.0.0.1:{port}");
-        let mut client = None;
-        for _ in 0..50 {
-            // Plain HTTP to chromedriver on localhost: no TLS connector needed.
-            let http = hyper_util::client::legacy::connect::HttpConnector::new();
-            if let Ok(c) = fantoccini::ClientBuilder::new(http).capabilities(caps.clone()).connect(&url).await {
-                client = Some(c);
-                break;
-            }
-            tokio::time::sleep(std::time::Duration::from_millis(200)).await;
+    let _driver = Server { child: driver, addr: String::new() }; // killed on drop, a panic too
+    let caps = serde_json::json!({"capabilities": {"alwaysMatch": {"goog:chromeOptions": {
+        "args": ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"], "binary": "/usr/bin/chromium"}}}});
+    let mut session = None;
+    for _ in 0..50 {
+        if let Ok(v) = webdriver(port, "POST", "/session", caps.clone()) {
+            session = v["sessionId"].as_str().map(str::to_string);
+            break;
         }
-        let c = client.expect("a WebDriver session");
-        c.goto(&format!("http://{}/", srv.addr)).await.unwrap();
-        let verdict_of = |answer: &'static str| {
-            let c = c.clone();
-            async move {
-                let box_ = c.wait().for_element(fantoccini::Locator::Id("answer-2")).await.unwrap();
-                box_.clear().await.unwrap();
-                box_.send_keys(answer).await.unwrap();
-                c.find(fantoccini::Locator::Id("check-2")).await.unwrap().click().await.unwrap();
-                let v = c.wait().for_element(fantoccini::Locator::Css("#result-2 .verdict")).await.unwrap();
-                let fb = c.find(fantoccini::Locator::Id("result-2")).await.unwrap().text().await.unwrap();
-                (v.text().await.unwrap(), fb)
-            }
-        };
-        let wrong = verdict_of("cross(D(s), v)").await;
-        let right = verdict_of("cross(dD(s), v)").await;
-        c.close().await.unwrap();
-        (wrong, right)
-    });
-    let _ = driver.kill();
-    let _ = driver.wait();
-    let ((wv, wf), (rv, rf)) = result;
+        std::thread::sleep(std::time::Duration::from_millis(200));
+    }
+    let b = Browser { port, session: session.expect("a WebDriver session") };
+    b.cmd("POST", "/url", serde_json::json!({"url": format!("http://{}/", srv.addr)}));
+    let verdict_of = |answer: &str| {
+        let box_ = b.find("#answer-2");
+        b.cmd("POST", &format!("/element/{box_}/clear"), serde_json::json!({}));
+        b.cmd("POST", &format!("/element/{box_}/value"), serde_json::json!({"text": answer}));
+        let button = b.find("#check-2");
+        b.cmd("POST", &format!("/element/{button}/click"), serde_json::json!({}));
+        let v = b.find("#result-2 .verdict");
+        (b.text(&v), b.text(&b.find("#result-2")))
+    };
+    let (wv, wf) = verdict_of("cross(D(s), v)");
+    let (rv, rf) = verdict_of("cross(dD(s), v)");
+    let _ = webdriver(port, "DELETE", &format!("/session/{}", b.session), serde_json::Value::Null);
     assert_eq!(wv, "incorrect", "{wf}");
     assert!(wf.contains("D in place of D′") && wf.contains("counterexample"), "{wf}");
     assert_eq!(rv, "correct", "{rf}");

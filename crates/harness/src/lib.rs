@@ -86,7 +86,7 @@ pub fn load_cases(paths: &[impl AsRef<Path>]) -> Result<Vec<Case>, Error> {
     let mut errors = vec![];
     let mut surfaces: std::collections::BTreeMap<String, String> = Default::default();
     for f in &files {
-        match spec::load(f) {
+        match run::load(f) {
             Ok(c) => {
                 let at = |msg: String| CaseError { file: f.display().to_string(), line: None, msg };
                 if let Some(prev) = cases.iter().find(|p| p.name == c.name) {

@@ -148,11 +148,19 @@ pub fn probe(lib: &Path) -> Result<Exports, String> {
     Ok(ex)
 }
 
+/// The plugins declared in this process, in order.
+static DECLARED: std::sync::Mutex<Vec<PluginSpec>> = std::sync::Mutex::new(Vec::new());
+
+/// Has `p` (this name from this source) been declared in this process?
+pub fn is_declared(p: &PluginSpec) -> bool {
+    DECLARED.lock().unwrap_or_else(|e| e.into_inner()).iter().any(|x| x == p)
+}
+
 /// Register a case's plugin: probe it and add its solver and/or intersector under
 /// `plugin:NAME`. The same name declared again with the same source is the same plugin.
+/// Called while a case is loaded (`run::load`), never while it is parsed.
 pub fn declare(p: &PluginSpec) -> Result<(), String> {
     let name = format!("plugin:{}", p.name);
-    static DECLARED: std::sync::Mutex<Vec<PluginSpec>> = std::sync::Mutex::new(Vec::new());
     let mut declared = DECLARED.lock().unwrap_or_else(|e| e.into_inner());
     if let Some(prev) = declared.iter().find(|x| x.name == p.name) {
         if prev.source == p.source {

@@ -6,11 +6,13 @@ pub mod env;
 pub mod execute;
 pub mod expect;
 pub mod in_worker;
+pub mod load;
 pub mod output;
 pub mod plan;
 pub mod worker;
 
 pub use expect::{outcome, Group, Outcome};
+pub use load::load;
 pub use plan::RunOptions;
 
 use crate::rows::Results;

@@ -60,7 +60,7 @@ pub struct Case {
     /// Error images, when the case asks for them.
     pub image: Option<ImageSpec>,
     pub surfaces: Vec<CaseSurface>,
-    /// `[[plugin]]`: the plugins the case declares (registered when it was loaded).
+    /// `[[plugin]]`: the plugins the case declares (registered by `run::load` before it was parsed).
     pub plugins: Vec<PluginSpec>,
     /// Their names (`NAME` of `plugin:NAME`).
     pub plugin_names: Vec<String>,
@@ -86,7 +86,7 @@ pub fn tol(overrides: &BTreeMap<String, f64>, t: Tolerance) -> Tolerance {
     }
 }
 
-/// Load and validate one case file.
+/// Read and validate one case file (its plugins declared already: see [`parse`]).
 pub fn load(path: &Path) -> Result<Case, CaseError> {
     let text = std::fs::read_to_string(path).map_err(|e| CaseError {
         file: path.display().to_string(),
@@ -96,7 +96,22 @@ pub fn load(path: &Path) -> Result<Case, CaseError> {
     parse(&text, path)
 }
 
-/// Parse and validate case text (`path` is used in messages).
+/// The `[[plugin]]` entries of case text, validated (nothing loaded): the loader declares
+/// them before it calls [`parse`]. An error is the one [`parse`] would give.
+pub fn plugin_entries(text: &str, path: &Path) -> Result<Vec<PluginSpec>, CaseError> {
+    let file = path.display().to_string();
+    let raw: schema::CaseFile =
+        toml::from_str(text).map_err(|e| CaseError { file: file.clone(), line: None, msg: suggest(e.to_string().trim_end()) })?;
+    plugins::plugins(&raw.plugin, path).map_err(|l| located(text, path, l))
+}
+
+/// A [`Located`] error of case text as a [`CaseError`]: the file, and the line of its field.
+pub fn located(text: &str, path: &Path, l: Located) -> CaseError {
+    CaseError { file: path.display().to_string(), line: Locator::new(text).line(&l.path), msg: l.msg }
+}
+
+/// Parse and validate case text (`path` is used in messages). Pure: its plugins must have
+/// been declared already (`run::load` does that), else the case is refused.
 pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
     let file = path.display().to_string();
     let raw: schema::CaseFile =
@@ -117,6 +132,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         return Err(here("name", format!("field `name` = {m}")));
     }
     let plugins = plugins::plugins(&raw.plugin, path).map_err(err)?;
+    plugins::all_declared(&plugins).map_err(err)?;
     let plugin_names: Vec<String> = plugins.iter().map(|p| p.name.clone()).collect();
     let mut methods = vec![];
     for (i, m) in raw.methods.iter().enumerate() {

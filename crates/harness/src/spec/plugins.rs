@@ -1,18 +1,33 @@
 //! `[[plugin]]`: user code a case puts through the same checks as surfbench's own. Each
-//! entry is validated, its library resolved against the case file's folder, probed and
-//! registered as `plugin:NAME` ([`crate::plugin::declare`]) before anything runs.
+//! entry is validated and its library resolved against the case file's folder here; nothing
+//! is loaded. Probing and registering it as `plugin:NAME` ([`crate::plugin::declare`]) is
+//! the loader's job (`run::load`), before the rest of the case is parsed.
 
 use crate::plugin::{PluginSpec, Source};
 use crate::spec::schema::PluginFile;
 use crate::spec::surfaces::Located;
 use std::path::Path;
 
-/// Validate and declare the plugins of the case file at `case`.
+/// Where the `i`-th entry's error is reported: its `library` or `command` field, and the
+/// message prefixed with the entry's number.
+pub fn at(i: usize, field: &str, msg: String) -> Located {
+    Located { path: format!("plugin[{i}].{field}"), msg: format!("[[plugin]] #{}: {msg}", i + 1) }
+}
+
+/// The field an entry's source came from (where a loading error is reported).
+pub fn source_field(p: &PluginSpec) -> &'static str {
+    match p.source {
+        Source::Library(_) => "library",
+        Source::Command { .. } => "command",
+    }
+}
+
+/// Validate the plugins of the case file at `case` (no side effect: nothing is loaded).
 pub fn plugins(raw: &[PluginFile], case: &Path) -> Result<Vec<PluginSpec>, Located> {
     let dir = case.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let mut out: Vec<PluginSpec> = vec![];
     for (i, p) in raw.iter().enumerate() {
-        let here = |f: &str, msg: String| Located { path: format!("plugin[{i}].{f}"), msg: format!("[[plugin]] #{}: {msg}", i + 1) };
+        let here = |f: &str, msg: String| at(i, f, msg);
         if p.name.is_empty() || p.name.len() > 64 || !p.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
             return Err(here(
                 "name",
@@ -44,10 +59,23 @@ pub fn plugins(raw: &[PluginFile], case: &Path) -> Result<Vec<PluginSpec>, Locat
                 ))
             }
         };
-        let spec = PluginSpec { name: p.name.clone(), source };
-        let field = if p.library.is_some() { "library" } else { "command" };
-        crate::plugin::declare(&spec).map_err(|m| here(field, format!("plugin `{}`: {m}", p.name)))?;
-        out.push(spec);
+        out.push(PluginSpec { name: p.name.clone(), source });
     }
     Ok(out)
+}
+
+/// Every plugin of a case is declared before the case's methods are read (they may name
+/// `plugin:NAME`): a case parsed without its loader is refused, never half-read.
+pub fn all_declared(specs: &[PluginSpec]) -> Result<(), Located> {
+    match specs.iter().position(|p| !crate::plugin::is_declared(p)) {
+        None => Ok(()),
+        Some(i) => Err(at(
+            i,
+            source_field(&specs[i]),
+            format!(
+                "plugin `{}` is not loaded: a case with [[plugin]] is read by `surfbench::load_cases` (or `run::load`), which probes and declares its plugins first",
+                specs[i].name
+            ),
+        )),
+    }
 }
