@@ -7,6 +7,13 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+/// `surfbench run --reference`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Reference {
+    Filtered,
+    Exact,
+}
+
 #[derive(Parser)]
 #[command(name = "surfbench", version, about = "Verify and benchmark the surface formulas of 'Surfaces I - The General Theory'")]
 struct Cli {
@@ -93,6 +100,11 @@ enum Cmd {
         /// process, killed past this and reported as a failed row).
         #[arg(long, default_value_t = 60.0, value_name = "SECONDS", allow_negative_numbers = true)]
         plugin_timeout: f64,
+        /// The certified reference: `filtered` (floating-point candidates certified by exact
+        /// signs, the exact path where that cannot decide) or `exact` (the exact path only, to
+        /// cross-check; the same answers, slower).
+        #[arg(long, value_enum, default_value_t = Reference::Filtered)]
+        reference: Reference,
         #[command(flatten)]
         report: ReportOpts,
     },
@@ -268,7 +280,12 @@ fn main() -> ExitCode {
         }
     };
     let status = match cli.cmd {
-        Cmd::Run { paths, out, seed, shard, filter, threads, quiet, plugin_timeout, report } => {
+        Cmd::Run { paths, out, seed, shard, filter, threads, quiet, plugin_timeout, reference, report } => {
+            if reference == Reference::Exact {
+                // Before any thread or worker process starts: the workers inherit it.
+                std::env::set_var(surfbench::solver::reference::REFERENCE_ENV, "exact");
+                surfbench::solver::reference::set_path(surfbench::solver::reference::Path::Exact);
+            }
             cli::run::run(cli::run::RunArgs { plugin_timeout, paths, out, seed, shard, filter, threads, quiet, report: report.into_args() })
         }
         Cmd::Merge { dirs, out, report } => cli::run::merge(&dirs, &out, report.into_args()),

@@ -339,3 +339,33 @@ fn extremes_write_surface_sweeps_pareto_tables_and_error_images() {
     assert_eq!(std::fs::read_to_string(merged.join("images.csv")).unwrap(), images);
     assert_eq!(std::fs::read(merged.join("images/t@k=3-near-torus-shifted_quartic-odm.png")).unwrap(), png);
 }
+
+/// `--reference exact` (the exact path only) and the default filtered reference give the
+/// same bytes on the lecture's cases (rays of the sphere, torus, ellipsoid and the deformed
+/// quadrics), and the environment says which ran and what the filter decided.
+#[test]
+fn the_filtered_and_the_exact_reference_write_the_same_rows() {
+    let d = tmpdir("reference");
+    let (f, e) = (d.join("filtered"), d.join("exact"));
+    let rf = run(&["run", &cases(), "--out", f.to_str().unwrap()]);
+    let re = run(&["run", &cases(), "--out", e.to_str().unwrap(), "--reference", "exact"]);
+    assert!(rf.status.code() == re.status.code() && matches!(rf.status.code(), Some(0 | 1)), "{rf:?}");
+    for file in ["checks.csv", "summary.csv", "lecture.csv", "findings.csv"] {
+        assert!(std::fs::read(f.join(file)).unwrap() == std::fs::read(e.join(file)).unwrap(), "{file} differs");
+    }
+    let env = |dir: &Path| -> serde_json::Value {
+        serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()["environment"]
+            ["reference"]
+            .clone()
+    };
+    let (a, b) = (env(&f), env(&e));
+    assert_eq!(a["exact_only"], false);
+    assert!(a["filtered"].as_u64().unwrap() > 500 && a["filtered"].as_u64() > a["exact"].as_u64(), "{a}");
+    assert_eq!((b["exact_only"].as_bool(), b["filtered"].as_u64()), (Some(true), Some(0)), "{b}");
+    assert_eq!(b["exact"].as_u64().unwrap(), a["filtered"].as_u64().unwrap() + a["exact"].as_u64().unwrap(), "the same polynomials");
+    assert!(std::fs::read_to_string(f.join("report.md")).unwrap().contains("decided by the filter"));
+    let typo = run(&["run", &cases(), "--out", d.join("t").to_str().unwrap(), "--reference", "exakt"]);
+    assert_eq!(typo.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&typo.stderr).contains("filtered, exact"), "{}", String::from_utf8_lossy(&typo.stderr));
+    assert!(!d.join("t").exists());
+}

@@ -159,6 +159,24 @@ impl Implicit {
     /// the line exactly by M⁻¹ (in rationals) and composes the original F. None for
     /// non-polynomial surfaces.
     pub fn line_poly_int(&self, p: [f64; 3], v: [f64; 3]) -> Option<(crate::numeric::exact::IPoly, BigRational)> {
+        use num_bigint::BigInt;
+        if p.iter().chain(v.iter()).any(|x| !x.is_finite()) {
+            return None;
+        }
+        let form = exact_line_form(self)?;
+        // The six coordinates as integers over one power of two, 2^E.
+        let parts: Vec<(BigInt, i64)> = p.iter().chain(v.iter()).map(|x| crate::numeric::exact::decompose(*x)).collect();
+        let big_e = parts.iter().map(|(_, e)| -e).max().unwrap_or(0).max(0);
+        let int = |i: usize| &parts[i].0 << ((parts[i].1 + big_e) as usize);
+        let (o, d): ([BigInt; 3], [BigInt; 3]) = (std::array::from_fn(int), std::array::from_fn(|j| int(j + 3)));
+        let (oi, vi, den) = form.map_line(o, d, big_e as usize);
+        Some(crate::numeric::exact::compose_line_int(&form.terms, BigRational::from_integer(form.k0.clone()), &oi, &vi, &den))
+    }
+
+    /// [`Implicit::line_poly_int`] as it was first written: rationals all the way, the
+    /// polynomial rebuilt for every line (kept to test the fast form against, and for
+    /// `--reference exact`'s cross-check).
+    pub fn line_poly_int_rational(&self, p: [f64; 3], v: [f64; 3]) -> Option<(crate::numeric::exact::IPoly, BigRational)> {
         use crate::numeric::poly::Coeff;
         use num_integer::Integer;
         let mut o: [BigRational; 3] = p.map(BigRational::from_f64);
@@ -295,4 +313,33 @@ impl Implicit {
             Implicit::Blend(_) => "blend",
         }
     }
+}
+
+thread_local! {
+    /// The exact line forms of the last surfaces this thread composed a line on (a ray
+    /// check asks for one surface many times in a row).
+    static LINE_FORMS: std::cell::RefCell<Vec<(Implicit, std::rc::Rc<crate::geom::line_form::ExactLineForm>)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// The exact line form of `imp` (None: F is not a polynomial), from this thread's cache.
+fn exact_line_form(imp: &Implicit) -> Option<std::rc::Rc<crate::geom::line_form::ExactLineForm>> {
+    if let Some(f) = LINE_FORMS.with(|c| c.borrow().iter().find(|(k, _)| k == imp).map(|(_, f)| f.clone())) {
+        return Some(f);
+    }
+    let mut inverses = vec![];
+    let mut s = imp;
+    while let Implicit::Deformed { base, map } = s {
+        inverses.push(&*map.exact_inv);
+        s = base;
+    }
+    let form = std::rc::Rc::new(crate::geom::line_form::ExactLineForm::new(&s.poly_in::<BigRational>()?, &inverses));
+    LINE_FORMS.with(|c| {
+        let mut c = c.borrow_mut();
+        if c.len() >= 8 {
+            c.remove(0);
+        }
+        c.push((imp.clone(), form.clone()));
+    });
+    Some(form)
 }

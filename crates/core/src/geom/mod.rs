@@ -8,6 +8,7 @@ pub mod derivative;
 pub mod formula;
 pub mod implicit;
 pub mod kind;
+pub mod line_form;
 pub mod normal;
 pub mod parametric;
 pub mod procedural;

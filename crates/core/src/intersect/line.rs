@@ -42,5 +42,5 @@ pub fn reference_roots(s: &Implicit, ray: &Ray) -> Result<Option<Vec<f64>>, Cert
     let Some((p, _)) = s.line_poly_int(ray.origin.into(), ray.dir.into()) else {
         return Ok(None);
     };
-    Ok(Some(expanded(&crate::numeric::certified::real_roots_int(&p, ray.t_min, ray.t_max)?)))
+    Ok(Some(expanded(&crate::solver::reference::real_roots(&p, ray.t_min, ray.t_max)?)))
 }

@@ -63,6 +63,24 @@ pub fn square_free(p: &IPoly) -> Vec<(usize, IPoly)> {
     out
 }
 
+/// The square-free parts of p with their multiplicities and Sturm sequences. The Sturm
+/// sequence of p itself ends in gcd(p, p′) up to a constant: when that is a constant, p is
+/// square-free (the common case) and Yun's decomposition, a second remainder sequence, is
+/// skipped; the parts are the same (p up to a constant factor, multiplicity 1).
+fn square_free_parts(p: &IPoly) -> Vec<(usize, IPoly, Vec<IPoly>)> {
+    let seq = sturm(p);
+    if seq.last().is_some_and(|g| degree(g) == 0) {
+        return vec![(1, p.clone(), seq)];
+    }
+    square_free(p)
+        .into_iter()
+        .map(|(m, f)| {
+            let s = sturm(&f);
+            (m, f, s)
+        })
+        .collect()
+}
+
 /// The Sturm sequence of f, each member a positive multiple of the classical one.
 pub fn sturm(f: &IPoly) -> Vec<IPoly> {
     let mut seq = vec![primitive(f), primitive(&derivative(f))];
@@ -121,7 +139,7 @@ fn approx(f: &IPoly) -> Vec<f64> {
     f.iter().map(|c| BigRational::new(c.clone(), BigInt::one() << (shift as usize)).to_f64().unwrap_or(0.0)).collect()
 }
 
-fn next_up(x: f64) -> f64 {
+pub fn next_up(x: f64) -> f64 {
     if x.is_nan() || x == f64::INFINITY {
         return x;
     }
@@ -132,13 +150,13 @@ fn next_up(x: f64) -> f64 {
     f64::from_bits(if x > 0.0 { b + 1 } else { b - 1 })
 }
 
-fn next_down(x: f64) -> f64 {
+pub fn next_down(x: f64) -> f64 {
     -next_up(-x)
 }
 
 /// Certify that the root of the square-free f nearest the f64 x rounds to x: f changes
 /// sign between the midpoints of x and its neighbours.
-fn certify_rounding(f: &IPoly, x: f64) -> bool {
+pub fn certify_rounding(f: &IPoly, x: f64) -> bool {
     if !x.is_finite() {
         return false;
     }
@@ -152,20 +170,26 @@ fn certify_rounding(f: &IPoly, x: f64) -> bool {
     sa != 0 && sb != 0 && sa != sb
 }
 
-/// Refine the single simple root of f in (lo, hi), with f(lo)·f(hi) < 0.
-fn refine(f: &IPoly, mut lo: Dyadic, mut hi: Dyadic) -> f64 {
+/// Most bisections of one refinement: from the Cauchy bound of coefficients 2^±4000 apart
+/// (a torus of size 2^1000) down to one ulp takes over 3 000 (the cap was 3 000, and an
+/// unfinished refinement returned its midpoint, uncertified: found by the filter's test).
+const MAX_REFINE_STEPS: usize = 20_000;
+
+/// Refine the single simple root of f in (lo, hi), with f(lo)·f(hi) < 0: its correctly
+/// rounded value, or None when [`MAX_REFINE_STEPS`] bisections did not certify it.
+fn refine(f: &IPoly, mut lo: Dyadic, mut hi: Dyadic) -> Option<f64> {
     let fa = approx(f);
     let mut slo = sign_at(f, &lo);
-    for _ in 0..3000 {
+    for _ in 0..MAX_REFINE_STEPS {
         let (a, b) = (lo.to_f64(), hi.to_f64());
         if a == b {
-            return a;
+            return Some(a);
         }
         if a.is_finite() && b.is_finite() && next_up(a) >= b {
             // Two adjacent f64: the root rounds to one of them.
             for x in [a, b] {
                 if certify_rounding(f, x) {
-                    return x;
+                    return Some(x);
                 }
             }
         }
@@ -184,13 +208,13 @@ fn refine(f: &IPoly, mut lo: Dyadic, mut hi: Dyadic) -> f64 {
                 x = nx;
             }
             if x > a && x < b && certify_rounding(f, x) {
-                return x;
+                return Some(x);
             }
         }
         let mid = Dyadic::midpoint(&lo, &hi);
         let s = sign_at(f, &mid);
         if s == 0 {
-            return mid.to_f64();
+            return Some(mid.to_f64());
         }
         if s == slo {
             lo = mid;
@@ -199,7 +223,7 @@ fn refine(f: &IPoly, mut lo: Dyadic, mut hi: Dyadic) -> f64 {
             hi = mid;
         }
     }
-    Dyadic::midpoint(&lo, &hi).to_f64()
+    None
 }
 
 /// Every real root of the integer polynomial p in [t_min, t_max] (infinite ends allowed),
@@ -219,8 +243,7 @@ pub fn real_roots_int(p: &IPoly, t_min: f64, t_max: f64) -> Result<Vec<Certified
     let lo0 = if t_min.is_finite() { Dyadic::from_f64(t_min) } else { Dyadic { m: -bound.m.clone(), k: 0 } };
     let hi0 = if t_max.is_finite() { Dyadic::from_f64(t_max) } else { bound };
     let mut out: Vec<CertifiedRoot> = vec![];
-    for (mult, f) in square_free(p) {
-        let seq = sturm(&f);
+    for (mult, f, seq) in square_free_parts(p) {
         // Each exact root is met once: at an end of the range, at a bisection midpoint, or
         // isolated inside an interval (a, b] that excludes the roots already met.
         let push = |t: f64, out: &mut Vec<CertifiedRoot>| {
@@ -249,7 +272,7 @@ pub fn real_roots_int(p: &IPoly, t_min: f64, t_max: f64) -> Result<Vec<Certified
                 continue;
             }
             if count == 1 && fa != 0 && fb != 0 && fa != fb {
-                push(refine(&f, a, b), &mut out);
+                push(refine(&f, a, b).ok_or(CertifyError::TooManySteps(MAX_REFINE_STEPS))?, &mut out);
                 continue;
             }
             let m = Dyadic::midpoint(&a, &b);

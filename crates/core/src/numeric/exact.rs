@@ -50,13 +50,63 @@ impl Dyadic {
     }
 
     /// Nearest f64 (round to nearest via the rational value).
+    /// m / 2^k rounded to the nearest f64 (ties to even; ±∞ beyond the range, subnormals
+    /// rounded at 2⁻¹⁰⁷⁴), from the top bits of m: no rational, no gcd (the certified
+    /// reference converts every bisection end). Equal to [`Dyadic::to_f64_rational`] on
+    /// every input (tested).
     pub fn to_f64(&self) -> f64 {
+        dyadic_to_f64(&self.m, self.k as i64)
+    }
+
+    /// The same through `BigRational::to_f64` (the slower path it replaced, kept for the test).
+    pub fn to_f64_rational(&self) -> f64 {
         BigRational::new(self.m.clone(), BigInt::one() << (self.k as usize)).to_f64().unwrap_or(f64::NAN)
     }
 
     pub fn to_rational(&self) -> BigRational {
         BigRational::new(self.m.clone(), BigInt::one() << (self.k as usize))
     }
+}
+
+/// m · 2^-k rounded to the nearest f64, ties to even.
+pub fn dyadic_to_f64(m: &BigInt, k: i64) -> f64 {
+    if m.is_zero() {
+        return 0.0;
+    }
+    let neg = m.sign() == Sign::Minus;
+    let a = m.magnitude();
+    let nb = a.bits() as i64;
+    // The value is in [2^e, 2^(e+1)); its ulp as an f64 is 2^ulp_exp.
+    let e = nb - 1 - k;
+    let signed = |x: f64| if neg { -x } else { x };
+    if e > 1023 {
+        return signed(f64::INFINITY);
+    }
+    let ulp_exp = (e - 52).max(-1074);
+    let shift = ulp_exp + k; // mant = round(a / 2^shift)
+    let mant: u64 = if shift <= 0 {
+        (a << ((-shift) as usize)).to_u64().expect("at most 53 bits")
+    } else if shift > nb + 1 {
+        0 // below half the smallest subnormal
+    } else {
+        let q = (a >> (shift as usize)).to_u64().expect("at most 53 bits");
+        let half_bit = a.bit((shift - 1) as u64);
+        let below_half = a.trailing_zeros().is_some_and(|z| (z as i64) < shift - 1);
+        if half_bit && (below_half || q & 1 == 1) {
+            q + 1
+        } else {
+            q
+        }
+    };
+    // mant · 2^ulp_exp as IEEE bits: the exponent field carries a rounding overflow.
+    let bits = (((ulp_exp + 1074) as u64) << 52) + mant;
+    if mant == 0 {
+        return signed(0.0);
+    }
+    if bits >= 0x7ff0_0000_0000_0000 {
+        return signed(f64::INFINITY);
+    }
+    signed(f64::from_bits(bits))
 }
 
 /// x = m·2^e exactly, m an integer (0 for x = 0). x must be finite.
@@ -239,7 +289,13 @@ pub fn compose_line_exact(
 
 /// F(L(t)) for F = Σ cₑ xᵉ / k0 (integer cₑ, k0 > 0) and the line (O + tV)/D:
 /// (P, K) with F(L(t)) = P(t)/K.
-fn compose_line_int(terms: &[([u32; 3], BigInt)], k0: BigRational, o: &[BigInt; 3], v: &[BigInt; 3], den: &BigInt) -> (IPoly, BigRational) {
+pub fn compose_line_int(
+    terms: &[([u32; 3], BigInt)],
+    k0: BigRational,
+    o: &[BigInt; 3],
+    v: &[BigInt; 3],
+    den: &BigInt,
+) -> (IPoly, BigRational) {
     let deg = terms.iter().filter(|(_, c)| !c.is_zero()).map(|(e, _)| (e[0] + e[1] + e[2]) as usize).max().unwrap_or(0);
     // Powers of the linear forms and of D.
     let lin: Vec<IPoly> = (0..3).map(|j| trim(vec![o[j].clone(), v[j].clone()])).collect();
@@ -305,6 +361,39 @@ mod tests {
 
     fn ip(v: &[i64]) -> IPoly {
         v.iter().map(|x| BigInt::from(*x)).collect()
+    }
+
+    #[test]
+    fn dyadic_to_f64_rounds_as_the_rational_conversion_on_every_kind_of_input() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let mut cases: Vec<Dyadic> = vec![];
+        // Random magnitudes of 1 to 400 bits over the whole range, normal to underflow and overflow.
+        for _ in 0..40_000 {
+            let bits = rng.gen_range(1..400u32);
+            let mut m = BigInt::zero();
+            for _ in 0..bits.div_ceil(32) {
+                m = (m << 32usize) + BigInt::from(rng.gen::<u32>());
+            }
+            m >>= (bits.div_ceil(32) * 32 - bits) as usize;
+            if rng.gen() {
+                m = -m;
+            }
+            cases.push(Dyadic { m, k: rng.gen_range(0..1600) });
+        }
+        // Ties and near-ties at 53 bits, at the subnormal edge and at the top of the range.
+        for j in 0..80usize {
+            for d in [-1i64, 0, 1] {
+                let m = ((BigInt::one() << 53usize) + BigInt::one()) << j;
+                cases.push(Dyadic { m: m + d, k: j as u64 });
+                cases.push(Dyadic { m: BigInt::from(3) + d, k: 1074 + j as u64 });
+                cases.push(Dyadic { m: (BigInt::one() << (1024 + j)) - (BigInt::one() << (970 + j)) + d, k: j as u64 });
+            }
+        }
+        for x in cases {
+            let (fast, slow) = (x.to_f64(), x.to_f64_rational());
+            assert_eq!(fast.to_bits(), slow.to_bits(), "{} / 2^{}: {fast:e} against {slow:e}", x.m, x.k);
+        }
     }
 
     #[test]

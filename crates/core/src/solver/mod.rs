@@ -14,6 +14,7 @@ mod quadratic;
 mod quartic;
 mod quartic_fast;
 mod quartic_lanes;
+pub mod reference;
 mod sturm;
 
 pub use aberth::Aberth;

@@ -4,9 +4,10 @@
 
 use crate::geom::surface::Model;
 use crate::intersect::Ray;
-use crate::numeric::certified::{expanded, real_roots_int};
+use crate::numeric::certified::expanded;
 use crate::numeric::poly::horner_d;
 use crate::rows::Oracle;
+use crate::solver::reference::real_roots as real_roots_int;
 use nalgebra::Vector3;
 
 /// First-order condition number of a root t of p, relative to max(|t|, L):

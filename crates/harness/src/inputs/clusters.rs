@@ -5,8 +5,9 @@
 
 use crate::inputs::families::{from_roots, Problem};
 use crate::inputs::seed::rng_for;
-use crate::numeric::certified::{expanded, real_roots};
+use crate::numeric::certified::expanded;
 use crate::numeric::poly::{Coeff, Poly1};
+use crate::solver::reference::real_roots_rational as real_roots;
 use crate::spec::names::ClusterSweep;
 use num_rational::BigRational;
 use rand::Rng;

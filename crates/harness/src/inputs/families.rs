@@ -3,8 +3,9 @@
 
 use crate::geom::implicit::Implicit;
 use crate::inputs::seed::rng_for;
-use crate::numeric::certified::{expanded, real_roots};
+use crate::numeric::certified::expanded;
 use crate::numeric::poly::Poly1;
+use crate::solver::reference::real_roots_rational as real_roots;
 use crate::spec::names::SolverFamily;
 use nalgebra::Vector3;
 use num_rational::BigRational;

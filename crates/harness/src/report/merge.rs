@@ -90,6 +90,11 @@ pub fn merge(dirs: &[PathBuf], spool: Option<&std::path::Path>) -> Result<Result
     }
     out.env.run_seconds = parts.iter().map(|p| p.env.run_seconds).fold(0.0, f64::max);
     out.env.peak_rss_mb = parts.iter().map(|p| p.env.peak_rss_mb).fold(0.0, f64::max);
+    out.env.reference = crate::rows::env::ReferenceUse {
+        exact_only: parts.iter().any(|p| p.env.reference.exact_only),
+        filtered: parts.iter().map(|p| p.env.reference.filtered).sum(),
+        exact: parts.iter().map(|p| p.env.reference.exact).sum(),
+    };
     out.env.shard = (parts.len() > 1).then(|| format!("merged from {} shards", parts.len()));
     for r in &parts {
         for e in &r.expectations {

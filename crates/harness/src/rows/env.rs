@@ -25,6 +25,20 @@ pub struct Environment {
     /// 0 in reports written before it was recorded).
     #[serde(default)]
     pub peak_rss_mb: f64,
+    /// The certified reference: its path and what its filter decided (absent in older reports).
+    #[serde(default)]
+    pub reference: ReferenceUse,
+}
+
+/// The certified reference of a run (issue #30): the exact path only (`--reference exact`)
+/// or filtered, and how many polynomials the filter decided and how many went to the exact
+/// path, counted in the run's own process (plugin work items run in worker processes,
+/// whose references are not counted; after a merge, the shards' sums).
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ReferenceUse {
+    pub exact_only: bool,
+    pub filtered: u64,
+    pub exact: u64,
 }
 
 /// A UTC date-time from seconds since the Unix epoch (proleptic Gregorian calendar).

@@ -53,5 +53,6 @@ pub fn capture(seed: u64, shard: Option<(usize, usize)>) -> Environment {
         run_seconds: 0.0,
         shard: shard.map(|(k, n)| format!("{k}/{n}")),
         peak_rss_mb: 0.0,
+        reference: Default::default(),
     }
 }

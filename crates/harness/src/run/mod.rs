@@ -21,6 +21,7 @@ use crate::spec::Case;
 /// Run the cases. `progress` is called with (done, total, label) as items finish.
 pub fn run(cases: &[Case], opt: &RunOptions, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Results {
     let start = std::time::Instant::now();
+    let counted = crate::solver::reference::counts();
     let env = env::capture(opt.seed, opt.shard);
     let all = plan::all(cases);
     let items_total = all.len();
@@ -40,6 +41,12 @@ pub fn run(cases: &[Case], opt: &RunOptions, progress: &(dyn Fn(usize, usize, &s
         crate::numeric::hexfloat::bytes_hex(&h.finalize())
     };
     r.cases = cases.iter().map(|c| crate::rows::CaseRef { name: c.name.clone(), file: c.file.display().to_string() }).collect();
-    r.env = crate::rows::env::Environment { run_seconds: start.elapsed().as_secs_f64(), peak_rss_mb: env::peak_rss_mb(), ..env };
+    let (filtered, exact) = crate::solver::reference::counts();
+    let reference = crate::rows::env::ReferenceUse {
+        exact_only: crate::solver::reference::path() == crate::solver::reference::Path::Exact,
+        filtered: filtered - counted.0,
+        exact: exact - counted.1,
+    };
+    r.env = crate::rows::env::Environment { run_seconds: start.elapsed().as_secs_f64(), peak_rss_mb: env::peak_rss_mb(), reference, ..env };
     r
 }

@@ -112,6 +112,23 @@ pub fn counts(a: &Analysis) -> Section {
         .para(prose("Unconditioned: rows whose tolerance is not finite (the condition number of a multiple root, or one that overflowed), so they can neither pass nor fail; their errors are still in the tables."))
 }
 
+/// The environment block's line on the certified reference (issue #30).
+fn reference_use(u: &crate::rows::env::ReferenceUse) -> String {
+    let total = u.filtered + u.exact;
+    if u.exact_only {
+        format!("exact path only (`--reference exact`): {} polynomials", u.exact)
+    } else if total == 0 {
+        "filtered: no polynomial in this process".into()
+    } else {
+        format!(
+            "filtered: {} of {total} polynomials decided by the filter ({:.2} %), {} by the exact path",
+            u.filtered,
+            100.0 * u.filtered as f64 / total as f64,
+            u.exact
+        )
+    }
+}
+
 pub fn environment(r: &Results) -> Section {
     let e = &r.env;
     let mut t = Table::new(&["what", "value"]);
@@ -132,6 +149,7 @@ pub fn environment(r: &Results) -> Section {
                 "— (not recorded)".into()
             },
         ),
+        ("certified reference", reference_use(&e.reference)),
         ("shard", e.shard.clone().unwrap_or_else(|| "— (unsharded)".into())),
         ("cases", r.cases.len().to_string()),
     ] {
