@@ -8,12 +8,7 @@ use std::path::Path;
 
 /// Read, declare the plugins of, and parse the case file at `path`.
 pub fn load(path: &Path) -> Result<Case, CaseError> {
-    let text = std::fs::read_to_string(path).map_err(|e| CaseError {
-        file: path.display().to_string(),
-        line: None,
-        msg: format!("cannot read: {e}"),
-    })?;
-    load_text(&text, path)
+    load_text(&spec::read(path)?, path)
 }
 
 /// [`load`] of case text (`path` names it in messages and anchors relative plugin paths).

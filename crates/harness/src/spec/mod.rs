@@ -88,12 +88,12 @@ pub fn tol(overrides: &BTreeMap<String, f64>, t: Tolerance) -> Tolerance {
 
 /// Read and validate one case file (its plugins declared already: see [`parse`]).
 pub fn load(path: &Path) -> Result<Case, CaseError> {
-    let text = std::fs::read_to_string(path).map_err(|e| CaseError {
-        file: path.display().to_string(),
-        line: None,
-        msg: format!("cannot read: {e}"),
-    })?;
-    parse(&text, path)
+    parse(&read(path)?, path)
+}
+
+/// The text of a case file, or the error that names it.
+pub fn read(path: &Path) -> Result<String, CaseError> {
+    std::fs::read_to_string(path).map_err(|e| CaseError { file: path.display().to_string(), line: None, msg: format!("cannot read: {e}") })
 }
 
 /// The `[[plugin]]` entries of case text, validated (nothing loaded): the loader declares
