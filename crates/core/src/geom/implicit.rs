@@ -174,8 +174,8 @@ impl Implicit {
     }
 
     /// [`Implicit::line_poly_int`] as it was first written: rationals all the way, the
-    /// polynomial rebuilt for every line (kept to test the fast form against, and for
-    /// `--reference exact`'s cross-check).
+    /// polynomial rebuilt for every line (kept to test the fast form against, and timed
+    /// beside it in `benches/reference.rs`).
     pub fn line_poly_int_rational(&self, p: [f64; 3], v: [f64; 3]) -> Option<(crate::numeric::exact::IPoly, BigRational)> {
         use crate::numeric::poly::Coeff;
         use num_integer::Integer;

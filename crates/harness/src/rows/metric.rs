@@ -87,33 +87,29 @@ impl Metric {
     /// Judge a row: [`Metric::passes`], except that a non-finite tolerance of an error
     /// metric leaves the row unconditioned.
     pub fn judge(self, error: f64, tolerance: f64) -> Pass {
-        match self {
-            Metric::Reference | Metric::Panic | Metric::GaveUp | Metric::NothingChecked | Metric::Vacuous => Pass::No,
-            Metric::Nonzero => Pass::from(self.passes(error, tolerance)),
-            Metric::Rel
-            | Metric::Angle
-            | Metric::Residual
-            | Metric::Ulp
-            | Metric::TRel
-            | Metric::Misclassified
-            | Metric::Verdict
-            | Metric::GenuineDisagreement
-            | Metric::Contract => {
-                if tolerance.is_finite() {
-                    Pass::from(self.passes(error, tolerance))
-                } else {
-                    Pass::Unconditioned
-                }
-            }
+        match self.rule() {
+            Rule::Never => Pass::No,
+            Rule::Above => Pass::from(self.passes(error, tolerance)),
+            Rule::AtMost if tolerance.is_finite() => Pass::from(self.passes(error, tolerance)),
+            Rule::AtMost => Pass::Unconditioned,
         }
     }
 
     /// The pass rule: error ≤ tolerance, except `nonzero` (error > tolerance) and the
     /// rows that report a failure to check (`reference`, `panic`), which never pass.
     pub fn passes(self, error: f64, tolerance: f64) -> bool {
+        match self.rule() {
+            Rule::Above => error > tolerance,
+            Rule::Never => false,
+            Rule::AtMost => error <= tolerance,
+        }
+    }
+
+    /// Each metric's pass rule, in one exhaustive match (a new metric must choose one).
+    fn rule(self) -> Rule {
         match self {
-            Metric::Nonzero => error > tolerance,
-            Metric::Reference | Metric::Panic | Metric::GaveUp | Metric::NothingChecked | Metric::Vacuous => false,
+            Metric::Nonzero => Rule::Above,
+            Metric::Reference | Metric::Panic | Metric::GaveUp | Metric::NothingChecked | Metric::Vacuous => Rule::Never,
             Metric::Rel
             | Metric::Angle
             | Metric::Residual
@@ -122,7 +118,7 @@ impl Metric {
             | Metric::Misclassified
             | Metric::Verdict
             | Metric::GenuineDisagreement
-            | Metric::Contract => error <= tolerance,
+            | Metric::Contract => Rule::AtMost,
         }
     }
 
@@ -130,6 +126,15 @@ impl Metric {
     pub fn is_error(self) -> bool {
         self != Metric::Nonzero
     }
+}
+
+/// How a metric's rows pass: error ≤ tolerance, error > tolerance, or never (a row that
+/// reports a failure to check).
+#[derive(Clone, Copy)]
+enum Rule {
+    AtMost,
+    Above,
+    Never,
 }
 
 #[cfg(test)]
