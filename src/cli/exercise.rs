@@ -44,71 +44,42 @@ pub fn exercise(id: &str, answer: Option<&str>, explain: bool, seed: u64) -> u8 
     }
 }
 
-/// The marker of a grades folder: `--out` replaces only folders that have it (or are empty).
-const MARKER: &str = ".surfbench-grades";
-
-/// `surfbench exercise grade`.
+/// `surfbench exercise grade`: the grades folder has the discipline of `run --out`
+/// ([`surfbench::report::OutDir`]): refused when it holds the submissions file or is
+/// someone else's, built in a hidden sibling, swapped in whole, and what a killed run left
+/// is recovered by the next.
 pub fn grade(file: &std::path::Path, out: &std::path::Path, seed: u64) -> u8 {
-    use surfbench::exercise::grade::{grade, gradescope, read, student_file, summary_md, GRADE_COLUMNS};
-    if out.exists() {
-        let ours = out.join(MARKER).exists();
-        let empty = std::fs::read_dir(out).map(|mut d| d.next().is_none()).unwrap_or(false);
-        if !out.is_dir() || !(ours || empty) {
-            return super::usage(format!(
-                "--out {}: exists and is not a grades folder (no {MARKER}); give a new or empty folder",
-                out.display()
-            ));
-        }
-    }
+    use surfbench::exercise::grade::{grade, read, summary_md};
+    use surfbench::report::{FolderKind, OutDir};
+    let dir = match OutDir::claim_kind(out, &[file.to_path_buf()], FolderKind::Grades) {
+        Ok(d) => d,
+        Err(e) => return super::usage(e),
+    };
     let subs = match read(file) {
         Ok(s) => s,
-        Err(e) => return super::usage(e),
+        Err(e) => {
+            dir.abandon(None);
+            return super::usage(e);
+        }
     };
     let t0 = std::time::Instant::now();
     let grades = grade(&subs, seed);
-    let tmp = out.with_file_name(format!(".tmp-{}-{}", out.file_name().and_then(|s| s.to_str()).unwrap_or("grades"), std::process::id()));
-    let write = || -> std::io::Result<()> {
-        std::fs::create_dir_all(tmp.join("gradescope"))?;
-        std::fs::write(tmp.join(MARKER), "")?;
-        let mut w = csv::Writer::from_path(tmp.join("grades.csv"))?;
-        if grades.is_empty() {
-            w.write_record(GRADE_COLUMNS)?;
-        }
-        for g in &grades {
-            w.serialize(g)?;
-        }
-        w.flush()?;
-        let mut by: std::collections::BTreeMap<String, Vec<&surfbench::exercise::grade::Grade>> = Default::default();
-        for g in &grades {
-            by.entry(g.student.clone()).or_default().push(g);
-        }
-        let mut used = std::collections::BTreeSet::new();
-        for (student, rows) in &by {
-            let mut name = student_file(student);
-            let mut k = 2;
-            while !used.insert(name.clone()) {
-                name = format!("{}-{k}", student_file(student));
-                k += 1;
-            }
-            std::fs::write(
-                tmp.join("gradescope").join(format!("{name}.json")),
-                serde_json::to_string_pretty(&gradescope(rows)).unwrap_or_default(),
-            )?;
-        }
-        std::fs::write(tmp.join("summary.md"), summary_md(&subs, &grades, seed))?;
-        if out.exists() {
-            std::fs::remove_dir_all(out)?;
-        }
-        std::fs::rename(&tmp, out)
+    let write = || -> Result<(), String> {
+        let tmp = dir.temp()?;
+        let io = |e: std::io::Error| format!("{}: {e}", tmp.display());
+        write_grades(&tmp, &grades).map_err(io)?;
+        std::fs::write(tmp.join("summary.md"), summary_md(&subs, &grades, seed)).map_err(io)?;
+        dir.replace(&tmp)
     };
     if let Err(e) = write() {
-        let _ = std::fs::remove_dir_all(&tmp);
+        dir.abandon(dir.temp().ok().as_deref());
         return super::usage(format!("writing {}: {e}", out.display()));
     }
     let count = |v: &str| grades.iter().filter(|g| g.verdict == v).count();
     super::outln(format!(
-        "graded {} rows in {:.1} s: {} correct, {} incorrect, {} invalid; {}/grades.csv, {}/summary.md, {}/gradescope/",
+        "graded {} rows ({} read) in {:.1} s: {} correct, {} incorrect, {} invalid; {}/grades.csv, {}/summary.md, {}/gradescope/",
         grades.len(),
+        subs.len(),
         t0.elapsed().as_secs_f64(),
         count("correct"),
         count("incorrect"),
@@ -118,4 +89,36 @@ pub fn grade(file: &std::path::Path, out: &std::path::Path, seed: u64) -> u8 {
         out.display()
     ));
     0
+}
+
+/// `grades.csv` and `gradescope/` into the folder `tmp`.
+fn write_grades(tmp: &std::path::Path, grades: &[surfbench::exercise::grade::Grade]) -> std::io::Result<()> {
+    use surfbench::exercise::grade::{assignment, csv_cell, gradescope, student_file, GRADE_COLUMNS};
+    let exercises = assignment(grades);
+    std::fs::create_dir_all(tmp.join("gradescope"))?;
+    let mut w = csv::Writer::from_path(tmp.join("grades.csv"))?;
+    w.write_record(GRADE_COLUMNS)?;
+    for g in grades {
+        w.write_record([csv_cell(&g.student), csv_cell(&g.exercise), g.verdict.to_string(), g.score.to_string(), csv_cell(&g.feedback)])?;
+    }
+    w.flush()?;
+    let mut by: std::collections::BTreeMap<&str, Vec<&surfbench::exercise::grade::Grade>> = Default::default();
+    // A row that names no student is in grades.csv only.
+    for g in grades.iter().filter(|g| !g.student.is_empty()) {
+        by.entry(g.student.as_str()).or_default().push(g);
+    }
+    let mut used = std::collections::BTreeSet::new();
+    for (student, rows) in &by {
+        let mut name = student_file(student);
+        let mut k = 2;
+        while !used.insert(name.clone()) {
+            name = format!("{}-{k}", student_file(student));
+            k += 1;
+        }
+        std::fs::write(
+            tmp.join("gradescope").join(format!("{name}.json")),
+            serde_json::to_string_pretty(&gradescope(rows, &exercises)).unwrap_or_default(),
+        )?;
+    }
+    Ok(())
 }

@@ -85,8 +85,13 @@ pub fn show(db: &Path, run: &str) -> u8 {
     }
 }
 
+/// `history record DIR`: the whole report, its check rows included (read back and verified
+/// against its manifest, as `merge` reads a shard), recorded once.
 pub fn record(db: &Path, dir: &Path) -> u8 {
-    let r = match surfbench::report::read(dir) {
+    if let Err(e) = Store::check(db) {
+        return usage(e);
+    }
+    let r = match surfbench::report::merge(&[dir.to_path_buf()], None) {
         Ok(r) => r,
         Err(e) => return usage(format!("history record {}: {e}", dir.display())),
     };

@@ -40,6 +40,8 @@ impl ReportArgs {
                 o.display()
             ));
         }
+        #[cfg(feature = "history")]
+        surfbench::history::Store::check(&h).map_err(|e| format!("--history {e}"))?;
         Ok(())
     }
 

@@ -92,7 +92,7 @@ fn a_hostile_csv_never_stops_the_batch() {
     let out = d.join("out");
     let (code, stdout, err) = common::run_bounded(&["exercise", "grade", &file, "--out", out.to_str().unwrap()], 300);
     assert_eq!(code, Some(0), "{err}");
-    assert!(stdout.contains("graded 100004 rows"), "{stdout}");
+    assert!(stdout.contains("graded 100004 rows (100004 read)"), "{stdout}");
     let rows: Vec<Vec<String>> = csv::Reader::from_path(out.join("grades.csv"))
         .unwrap()
         .records()
@@ -100,7 +100,7 @@ fn a_hostile_csv_never_stops_the_batch() {
         .collect();
     let row = |student: &str| rows.iter().find(|r| r[0] == student).unwrap_or_else(|| panic!("no row for {student}")).clone();
     assert!(
-        row("big")[2] == "invalid" && row("big")[4].starts_with("line 2: a field of 10485760 bytes"),
+        row("big")[2] == "invalid" && row("big")[4].starts_with("line 2: a line of over"),
         "the 10 MB field: {:?}",
         &row("big")[..3]
     );
@@ -140,4 +140,121 @@ fn the_parser_accepts_what_students_write_and_points_at_errors() {
     assert_eq!(code, Some(2), "an answer to a show-that exercise is an error");
     assert!(err.contains("takes no answer"), "{err}");
     let _ = grade::MAX_FIELD;
+}
+
+/// The grades of a `grades.csv`: rows of (student, exercise, verdict, score, feedback).
+fn grades_csv(out: &Path) -> Vec<Vec<String>> {
+    csv::Reader::from_path(out.join("grades.csv")).unwrap().records().map(|r| r.unwrap().iter().map(str::to_string).collect()).collect()
+}
+
+#[test]
+fn the_grades_folder_never_deletes_its_input_and_recovers_a_killed_run() {
+    let d = tmpdir("grade-folder");
+    let out = d.join("grades");
+    let subs = "student,exercise,answer\nann,2,\"cross(dD(s), v)\"\n";
+    let file = write(&d, "class.csv", subs);
+    assert_eq!(run(&["exercise", "grade", &file, "--out", out.to_str().unwrap()]).0, Some(0));
+    // The submissions inside the grades folder: refused, the file kept.
+    let inside = write(&out, "class.csv", subs);
+    let (code, _, err) = run(&["exercise", "grade", &inside, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("holds the input file"), "{err}");
+    assert_eq!(std::fs::read_to_string(&inside).unwrap(), subs);
+    std::fs::remove_file(&inside).unwrap();
+    // `--out .` from inside a grades folder: refused, the grades kept.
+    let o = common::bin().current_dir(&out).args(["exercise", "grade", &file, "--out", "."]).output().unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(out.join("grades.csv").is_file() && out.join("summary.md").is_file(), "the previous grades were lost");
+    // Killed while the new grades are swapped in: the next run recovers what it left.
+    let mut child = common::bin()
+        .args(["exercise", "grade", &file, "--out", out.to_str().unwrap()])
+        .env("SURFBENCH_TEST_HOOK", "pause-in-replace")
+        .env("SURFBENCH_NO_RENAME_EXCHANGE", "1")
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    std::io::BufRead::read_line(&mut std::io::BufReader::new(child.stderr.as_mut().unwrap()), &mut line).unwrap();
+    assert!(line.contains("paused"), "{line}");
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let hidden = || -> Vec<String> {
+        std::fs::read_dir(&d).unwrap().flatten().map(|e| e.file_name().to_string_lossy().to_string()).filter(|n| n.starts_with('.')).collect()
+    };
+    assert!(!hidden().is_empty() && !out.exists(), "the kill fell between the renames: {:?}", hidden());
+    let (code, _, err) = run(&["exercise", "grade", &file, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(err.contains("restored the previous"), "{err}");
+    assert_eq!(hidden(), Vec::<String>::new(), "left behind");
+    assert!(out.join("grades.csv").is_file());
+}
+
+#[test]
+fn grades_are_one_per_student_and_exercise_with_a_fixed_max_score_and_safe_cells() {
+    let d = tmpdir("grade-rows");
+    let csv = "student,exercise,answer\n\
+        ann,2,\"cross(D(s), v)\"\n\
+        ann,2,\"cross(dD(s), v)\"\n\
+        ann,2,\"cross(dD(s), v)\"\n\
+        ann,5a,\"[0.5, 1, 2]\"\n\
+        bob,2,\"cross(dD(s), v)\"\n\
+        =HYPERLINK(\"http://x\"),2,\"cross(dD(s), v)\"\n\
+        ,2,\"cross(dD(s), v)\"\n\
+        cat,2,\"cross(dD(s), v)\n\
+        dan,2,\"cross(dD(s), v)\"\n";
+    let file = write(&d, "class.csv", csv);
+    let out = d.join("out");
+    let (code, stdout, err) = run(&["exercise", "grade", &file, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(stdout.contains("graded 7 rows (9 read)"), "{stdout}");
+    let rows = grades_csv(&out);
+    let of = |s: &str| rows.iter().filter(|r| r[0] == s).cloned().collect::<Vec<_>>();
+    // Resubmissions: one grade, the last, with a note; the score does not grow.
+    let ann = of("ann");
+    assert_eq!(ann.len(), 2, "{ann:?}");
+    assert!(ann[0][1] == "2" && ann[0][2] == "correct" && ann[0][4].contains("line 4 is graded, lines 2, 3 superseded"), "{ann:?}");
+    let gs = |s: &str| -> serde_json::Value { serde_json::from_str(&std::fs::read_to_string(out.join(format!("gradescope/{s}.json"))).unwrap()).unwrap() };
+    assert_eq!((gs("ann")["score"].as_u64(), gs("ann")["max_score"].as_u64()), (Some(2), Some(2)));
+    // A skipped exercise scores 0 of the same max_score.
+    let bob = gs("bob");
+    assert_eq!((bob["score"].as_u64(), bob["max_score"].as_u64()), (Some(1), Some(2)), "{bob}");
+    assert!(bob["tests"].as_array().unwrap().iter().any(|t| t["output"] == "no submission" && t["score"] == 0), "{bob}");
+    // A formula in a cell is neutralised; an empty name is refused; an unterminated quote is
+    // that row's error and never swallows the next student.
+    assert_eq!(of("'=HYPERLINK(\"http://x\")").len(), 1, "{rows:?}");
+    assert!(!rows.iter().any(|r| r[0].starts_with('=')), "a raw formula cell");
+    let empty = of("");
+    assert!(empty.len() == 1 && empty[0][2] == "invalid" && empty[0][4].contains("line 8: the student name is empty"), "{empty:?}");
+    let cat = of("cat");
+    assert!(cat.len() == 1 && cat[0][2] == "invalid" && cat[0][4].contains("line 9: unreadable row: an unterminated quote"), "{cat:?}");
+    assert_eq!(of("dan")[0][2], "correct", "the row after the unterminated quote");
+    // The cell rule itself.
+    use surfbench::exercise::grade::csv_cell;
+    for (i, o) in [("=1+1", "'=1+1"), ("+1", "'+1"), ("-1", "'-1"), ("@SUM(A1)", "'@SUM(A1)"), ("\tx", "'\tx"), ("ann", "ann"), ("a=b", "a=b")] {
+        assert_eq!(csv_cell(i), o);
+    }
+}
+
+#[test]
+fn many_distinct_wrong_answers_are_grouped_near_linearly() {
+    // 5 000 distinct wrong answers, in 1 000 classes of 5 equivalent forms each. Before the
+    // hashing, grouping compared each new answer with every class (32 000 took 74 s; 100 000
+    // take 38.6 s in a release build now, 216.6 s before, measured in one session).
+    let d = tmpdir("grade-many");
+    let mut csv = String::from("student,exercise,answer\n");
+    for k in 0..1000 {
+        for (j, form) in ["cross(dD(s), v) + {k}*v", "{k}*v + cross(dD(s), v)", "2*cross(dD(s), v) + {k2}*v", "-cross(dD(s), v) - {k}*v", "cross(dD(s),v)+v*{k}"].iter().enumerate() {
+            let a = form.replace("{k2}", &(2 * (k + 1)).to_string()).replace("{k}", &(k + 1).to_string());
+            csv += &format!("s{k}-{j},2,\"{a}\"\n");
+        }
+    }
+    let file = write(&d, "many.csv", &csv);
+    let out = d.join("out");
+    let (code, stdout, err) = common::run_bounded(&["exercise", "grade", &file, "--out", out.to_str().unwrap()], 300);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(stdout.contains("0 correct, 5000 incorrect"), "{stdout}");
+    let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    let classes = summary.lines().filter(|l| l.starts_with("| 5 | `")).count();
+    assert_eq!(classes, 1000, "every class of five forms is one class");
 }

@@ -189,3 +189,117 @@ fn a_history_inside_the_report_folder_is_refused() {
     assert!(err.contains("--history") && err.contains("inside --out"), "{err}");
     assert!(!out.exists());
 }
+
+/// A case with one failing check (the printed 4.1a on a sphere of radius 2, undeclared).
+const FAILING: &str = "name='f'\nsamples=4\nformulas=['4.1a']\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n";
+
+#[test]
+fn first_opens_of_a_new_database_from_many_processes_do_not_race() {
+    // Reliability III: two first runs migrated concurrently and the loser failed ("table
+    // runs already exists"). Eight threads open one new file at once, three rounds.
+    for round in 0..3 {
+        let d = tmpdir(&format!("history-race-{round}"));
+        let db = d.join("new.sqlite");
+        let barrier = std::sync::Arc::new(std::sync::Barrier::new(8));
+        let handles: Vec<_> = (0..8)
+            .map(|_| {
+                let (db, b) = (db.clone(), barrier.clone());
+                std::thread::spawn(move || {
+                    b.wait();
+                    Store::open(&db).map(|s| s.version())
+                })
+            })
+            .collect();
+        for h in handles {
+            assert_eq!(h.join().unwrap(), Ok(surfbench::history::schema::VERSION));
+        }
+    }
+    // And as processes: three first runs with --history into one new database.
+    let d = tmpdir("history-race-runs");
+    let case = write_case(&d, "h.toml", CASE);
+    let db = d.join("h.sqlite");
+    let children: Vec<_> = (0..3)
+        .map(|i| {
+            bin()
+                .args(["run", &case, "--out", d.join(format!("o{i}")).to_str().unwrap(), "--quiet", "--history", db.to_str().unwrap()])
+                .stdout(Stdio::null())
+                .stderr(Stdio::piped())
+                .spawn()
+                .unwrap()
+        })
+        .collect();
+    for c in children {
+        let o = c.wait_with_output().unwrap();
+        assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    assert_eq!(runs(&db), 3);
+}
+
+#[test]
+fn history_record_reads_the_check_rows_and_records_a_report_once() {
+    let d = tmpdir("history-record");
+    let case = write_case(&d, "f.toml", FAILING);
+    let (out, db) = (d.join("out"), d.join("h.sqlite"));
+    assert_eq!(run(&["run", &case, "--out", out.to_str().unwrap(), "--quiet"]).0, Some(1));
+    let (code, text, err) = run(&["history", "record", out.to_str().unwrap(), "--db", db.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(text.contains("as run 1"), "{text}");
+    let r = &Store::open_existing(&db).unwrap().list().unwrap()[0];
+    assert!(r.checks > 0 && r.failed > 0 && r.exit_code == 1, "recorded as clean: {r:?}");
+    // The same report again: refused, nothing added.
+    let (code, _, err) = run(&["history", "record", out.to_str().unwrap(), "--db", db.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("already recorded, as run 1"), "{err}");
+    assert_eq!(runs(&db), 1);
+    // A report `run --history` recorded: refused too.
+    let out2 = d.join("out2");
+    assert_eq!(run(&["run", &case, "--out", out2.to_str().unwrap(), "--quiet", "--history", db.to_str().unwrap()]).0, Some(1));
+    let (code, _, err) = run(&["history", "record", out2.to_str().unwrap(), "--db", db.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert_eq!(runs(&db), 2);
+}
+
+#[test]
+fn reading_never_writes_and_a_foreign_or_future_database_is_refused_before_any_work() {
+    let d = tmpdir("history-foreign");
+    let case = write_case(&d, "h.toml", CASE);
+    // A read-only history (a downloaded artifact) is listed, its bytes unchanged.
+    let db = d.join("h.sqlite");
+    assert_eq!(run(&["run", &case, "--out", d.join("o").to_str().unwrap(), "--quiet", "--history", db.to_str().unwrap()]).0, Some(0));
+    let before = std::fs::read(&db).unwrap();
+    let mut perm = std::fs::metadata(&db).unwrap().permissions();
+    perm.set_readonly(true);
+    std::fs::set_permissions(&db, perm).unwrap();
+    for args in [&["history", "list"][..], &["history", "show", "latest"], &["history", "steps"]] {
+        let mut a = args.to_vec();
+        a.extend(["--db", db.to_str().unwrap()]);
+        let (code, text, err) = run(&a);
+        assert_eq!(code, Some(0), "{args:?}: {err}");
+        assert!(!text.is_empty());
+    }
+    assert_eq!(std::fs::read(&db).unwrap(), before, "a read changed the database");
+    // Another program's database: never written, by reads or by runs.
+    let foreign = d.join("theirs.sqlite");
+    rusqlite::Connection::open(&foreign).unwrap().execute_batch("CREATE TABLE accounts (id INTEGER, owner TEXT); INSERT INTO accounts VALUES (1, 'x');").unwrap();
+    let theirs = std::fs::read(&foreign).unwrap();
+    let (code, _, err) = run(&["history", "list", "--db", foreign.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("not a surfbench history database"), "{err}");
+    let out = d.join("never");
+    let (code, _, err) = run(&["run", &case, "--out", out.to_str().unwrap(), "--quiet", "--history", foreign.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("not a surfbench history database"), "{err}");
+    assert!(!out.exists(), "the run worked before refusing the database");
+    assert_eq!(std::fs::read(&foreign).unwrap(), theirs, "another program's database was written");
+    // A future schema: refused before any work too.
+    let newer = d.join("v99.sqlite");
+    {
+        let c = rusqlite::Connection::open(&newer).unwrap();
+        c.execute_batch(surfbench::history::schema::MIGRATIONS[0]).unwrap();
+        c.execute_batch("PRAGMA user_version = 99").unwrap();
+    }
+    let (code, _, err) = run(&["run", &case, "--out", out.to_str().unwrap(), "--quiet", "--history", newer.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("newer"), "{err}");
+    assert!(!out.exists());
+}

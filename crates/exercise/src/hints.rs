@@ -40,6 +40,56 @@ pub fn profile(id: Id, text: &str, seed: u64) -> Option<Profile> {
     }
 }
 
+/// The hash bucket of a profile: its canonical form (each vector scaled to unit length with
+/// its largest component positive; the scalars divided by their largest), rounded to four
+/// decimals. Profiles that [`same`] calls equal land in one bucket unless a coordinate
+/// straddles a rounding edge (then they form two classes: a split, never a wrong merge).
+/// None: a profile that agrees with nothing (non-finite values).
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub enum Bucket {
+    Rounded(Vec<i64>),
+    Text(String),
+}
+
+pub fn bucket(p: &Profile) -> Option<Bucket> {
+    let round = |v: f64| (v * 1e4).round() as i64;
+    match p {
+        Profile::Vectors(vs) => {
+            let mut key = Vec::with_capacity(3 * vs.len());
+            for v in vs {
+                if v.iter().any(|c| !c.is_finite()) {
+                    return None;
+                }
+                let m = v.amax();
+                if m == 0.0 {
+                    key.extend([0, 0, 0]);
+                    continue;
+                }
+                // Divided by its largest component first (each |w_i| ≤ 1), so the norm can
+                // neither overflow nor underflow.
+                let w = v / m;
+                let big = (0..3).max_by(|&i, &j| w[i].abs().total_cmp(&w[j].abs())).unwrap_or(0);
+                let u = w.normalize() * w[big].signum();
+                key.extend(u.iter().map(|&c| round(c)));
+            }
+            Some(Bucket::Rounded(key))
+        }
+        Profile::Scalars(x) => {
+            if x.iter().any(|v| !v.is_finite()) {
+                return None;
+            }
+            let Some(i) = (0..x.len()).max_by(|&i, &j| x[i].abs().total_cmp(&x[j].abs())) else {
+                return Some(Bucket::Rounded(vec![]));
+            };
+            if x[i] == 0.0 {
+                return Some(Bucket::Rounded(vec![0; x.len()]));
+            }
+            Some(Bucket::Rounded(x.iter().map(|v| round(v / x[i])).collect()))
+        }
+        Profile::Text(t) => Some(Bucket::Text(t.clone())),
+    }
+}
+
 /// Do two profiles agree (the same answer up to the exercise's equivalence)?
 pub fn same(a: &Profile, b: &Profile) -> bool {
     match (a, b) {

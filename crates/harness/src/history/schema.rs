@@ -1,8 +1,12 @@
 //! The history schema and its migrations. `PRAGMA user_version` holds the version; each
 //! migration takes the database from version i to i + 1, inside the opening transaction.
 
+/// `PRAGMA application_id` of a surfbench history database ("SBH1"), set by migration 3:
+/// a file with another application id is another program's and is never written.
+pub const APPLICATION_ID: i64 = 0x5342_4831;
+
 /// The migrations, in order: `MIGRATIONS[i]` takes version i to i + 1.
-pub const MIGRATIONS: [&str; 2] = [
+pub const MIGRATIONS: [&str; 3] = [
     // 1: runs, their summary rows and timing rows.
     "CREATE TABLE runs (
         id INTEGER PRIMARY KEY,
@@ -26,6 +30,11 @@ pub const MIGRATIONS: [&str; 2] = [
     "CREATE INDEX summary_key ON summary (case_name, formula, method, oracle, metric, run);
      CREATE INDEX timings_key ON timings (case_name, surface, method, family, run);
      ALTER TABLE runs ADD COLUMN exit_code INTEGER NOT NULL DEFAULT 0;",
+    // 3: each run's unique id (`run.json`'s `env.run_id`), so one report is recorded once;
+    // the application id that marks the file as surfbench's.
+    "ALTER TABLE runs ADD COLUMN run_uid TEXT;
+     CREATE UNIQUE INDEX runs_uid ON runs (run_uid);
+     PRAGMA application_id = 1396852785;",
 ];
 
 /// The version this build writes.

@@ -1,6 +1,6 @@
 //! The SQLite store: open (and migrate), record a run in one transaction, list and read.
 
-use super::schema::{MIGRATIONS, VERSION};
+use super::schema::{APPLICATION_ID, MIGRATIONS, VERSION};
 use super::series::{RunInfo, Series, SeriesKind};
 use crate::analysis::Analysis;
 use crate::rows::Results;
@@ -10,41 +10,75 @@ use std::path::Path;
 /// The history database.
 pub struct Store {
     conn: Connection,
+    /// The schema version of the file (older ones are read, never written, by
+    /// [`Store::open_existing`]).
+    version: i64,
 }
+
+/// How long a writer waits for another's lock (a concurrent run recording).
+const BUSY: std::time::Duration = std::time::Duration::from_secs(30);
 
 fn db_err(path: &Path) -> impl Fn(rusqlite::Error) -> String + '_ {
     move |e| format!("{}: {e}", path.display())
 }
 
+/// Whether the file of `conn` is a surfbench history (or empty), read without writing:
+/// its schema version, or why it is refused.
+fn inspect(conn: &Connection, path: &Path) -> Result<i64, String> {
+    let shown = path.display();
+    let not_ours = |why: &str| format!("{shown}: not a surfbench history database ({why}); surfbench never writes another program's database. Give another --db");
+    let pragma = |name: &str| conn.query_row(&format!("PRAGMA {name}"), [], |r| r.get::<_, i64>(0)).map_err(|e| not_ours(&e.to_string()));
+    let (version, app) = (pragma("user_version")?, pragma("application_id")?);
+    let tables: i64 =
+        conn.query_row("SELECT count(*) FROM sqlite_master", [], |r| r.get(0)).map_err(|e| not_ours(&e.to_string()))?;
+    let has_runs: i64 = conn
+        .query_row("SELECT count(*) FROM pragma_table_info('runs') WHERE name = 'commit_id'", [], |r| r.get(0))
+        .map_err(|e| not_ours(&e.to_string()))?;
+    if app != 0 && app != APPLICATION_ID {
+        return Err(not_ours(&format!("its application id is {app:#x}")));
+    }
+    if version == 0 && tables > 0 {
+        return Err(not_ours("it holds tables and no surfbench schema version"));
+    }
+    if version > VERSION {
+        return Err(format!("{shown}: schema version {version} is newer than this surfbench's {VERSION}; use a newer surfbench"));
+    }
+    if version > 0 && has_runs == 0 {
+        return Err(not_ours(&format!("schema version {version} but no surfbench `runs` table")));
+    }
+    Ok(version)
+}
+
 impl Store {
-    /// Open the database at `path` (created when absent) and migrate it to [`VERSION`].
+    /// Open the database at `path` (created when absent) and migrate it to [`VERSION`]: the
+    /// migration runs in one `BEGIN IMMEDIATE` transaction (two first runs into a new file
+    /// take turns: the second sees the first's schema), and a file that is not a surfbench
+    /// history is refused before anything is written.
     pub fn open(path: &Path) -> Result<Store, String> {
         let err = db_err(path);
         if path.is_dir() {
             return Err(format!("{}: is a folder; --db takes a database file (e.g. reports/history.sqlite)", path.display()));
         }
         let mut conn = Connection::open(path).map_err(&err)?;
-        conn.busy_timeout(std::time::Duration::from_secs(10)).map_err(&err)?;
-        let version: i64 = conn
-            .query_row("PRAGMA user_version", [], |r| r.get(0))
-            .map_err(|e| format!("{}: not a surfbench history database ({e})", path.display()))?;
-        if version > VERSION {
-            return Err(format!(
-                "{}: schema version {version} is newer than this surfbench's {VERSION}; use a newer surfbench",
-                path.display()
-            ));
-        }
-        let tx = conn.transaction().map_err(&err)?;
+        conn.busy_timeout(BUSY).map_err(&err)?;
+        inspect(&conn, path)?;
+        let tx = conn.transaction_with_behavior(rusqlite::TransactionBehavior::Immediate).map_err(&err)?;
+        // Again under the write lock: another process may have migrated meanwhile.
+        let version = inspect(&tx, path)?;
         for (i, m) in MIGRATIONS.iter().enumerate().skip(version as usize) {
             tx.execute_batch(m).map_err(|e| format!("{}: migration to schema version {}: {e}", path.display(), i + 1))?;
         }
-        tx.pragma_update(None, "user_version", VERSION).map_err(&err)?;
+        if version < VERSION {
+            tx.pragma_update(None, "user_version", VERSION).map_err(&err)?;
+        }
         tx.commit().map_err(&err)?;
         conn.execute_batch("PRAGMA foreign_keys = ON").map_err(&err)?;
-        Ok(Store { conn })
+        Ok(Store { conn, version: VERSION })
     }
 
-    /// Open a database for reading only: it must exist.
+    /// Open a database for reading only (`history list`, `show`, `trend`, `steps`): it must
+    /// exist and be a surfbench history of this or an older schema; nothing is written, so a
+    /// read-only file (a downloaded CI artifact) can be read.
     pub fn open_existing(path: &Path) -> Result<Store, String> {
         if !path.is_file() {
             return Err(format!(
@@ -52,12 +86,34 @@ impl Store {
                 path.display()
             ));
         }
-        Store::open(path)
+        let err = db_err(path);
+        let conn = Connection::open_with_flags(path, rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY).map_err(&err)?;
+        conn.busy_timeout(BUSY).map_err(&err)?;
+        let version = inspect(&conn, path)?;
+        if version == 0 {
+            return Err(format!("{}: an empty database; no runs recorded yet", path.display()));
+        }
+        Ok(Store { conn, version })
+    }
+
+    /// Refuse, before any work, a `--history` file that [`Store::open`] would refuse: another
+    /// program's database or a newer schema. An absent file is fine (it is created).
+    pub fn check(path: &Path) -> Result<(), String> {
+        if path.is_dir() {
+            return Err(format!("{}: is a folder; --history takes a database file (e.g. reports/history.sqlite)", path.display()));
+        }
+        if !path.exists() {
+            return Ok(());
+        }
+        let err = db_err(path);
+        let conn = Connection::open_with_flags(path, rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY).map_err(&err)?;
+        conn.busy_timeout(BUSY).map_err(&err)?;
+        inspect(&conn, path).map(|_| ())
     }
 
     /// The schema version of the open database.
     pub fn version(&self) -> i64 {
-        self.conn.query_row("PRAGMA user_version", [], |r| r.get(0)).unwrap_or(0)
+        self.version
     }
 
     /// Record one run with its summary and timing rows, in one transaction. Returns its id.
@@ -92,9 +148,14 @@ impl Store {
         let env = &r.env;
         let failed = r.checks.failed();
         let unexpected = a.outcome.unexpected_failures.len() + a.outcome.unexpected_passes.len();
+        let uid = run_uid(env);
+        let earlier: Option<i64> = tx.query_row("SELECT id FROM runs WHERE run_uid = ?1", [&uid], |r| r.get(0)).optional().map_err(e)?;
+        if let Some(n) = earlier {
+            return Err(format!("this report (run id {uid}) is already recorded, as run {n}; a report is recorded once"));
+        }
         tx.execute(
-            "INSERT INTO runs (commit_id, branch, date, host, seed, threads, run_seconds, version, shard, checks, failed, unexpected, exit_code)
-             VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)",
+            "INSERT INTO runs (commit_id, branch, date, host, seed, threads, run_seconds, version, shard, checks, failed, unexpected, exit_code, run_uid)
+             VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)",
             params![
                 env.commit,
                 env.branch,
@@ -108,7 +169,8 @@ impl Store {
                 r.checks.len() as i64,
                 failed as i64,
                 unexpected as i64,
-                a.exit_code()
+                a.exit_code(),
+                uid
             ],
         )
         .map_err(e)?;
@@ -155,6 +217,15 @@ impl Store {
         Ok(id)
     }
 
+    /// The columns of a run, for this file's schema (version 1 had no exit status).
+    fn columns(&self) -> String {
+        if self.version >= 2 {
+            Store::COLUMNS.to_string()
+        } else {
+            Store::COLUMNS.replace(", exit_code", ", 0")
+        }
+    }
+
     fn info(r: &rusqlite::Row) -> rusqlite::Result<RunInfo> {
         Ok(RunInfo {
             id: r.get(0)?,
@@ -179,7 +250,7 @@ impl Store {
 
     /// Every run, newest first.
     pub fn list(&self) -> Result<Vec<RunInfo>, String> {
-        let mut st = self.conn.prepare(&format!("SELECT {} FROM runs ORDER BY id DESC", Store::COLUMNS)).map_err(|e| e.to_string())?;
+        let mut st = self.conn.prepare(&format!("SELECT {} FROM runs ORDER BY id DESC", self.columns())).map_err(|e| e.to_string())?;
         let rows = st.query_map([], Store::info).map_err(|e| e.to_string())?;
         rows.collect::<Result<Vec<_>, _>>().map_err(|e| e.to_string())
     }
@@ -187,7 +258,7 @@ impl Store {
     /// One run.
     pub fn run(&self, id: i64) -> Result<Option<RunInfo>, String> {
         self.conn
-            .query_row(&format!("SELECT {} FROM runs WHERE id = ?1", Store::COLUMNS), [id], Store::info)
+            .query_row(&format!("SELECT {} FROM runs WHERE id = ?1", self.columns()), [id], Store::info)
             .optional()
             .map_err(|e| e.to_string())
     }
@@ -236,5 +307,15 @@ impl Store {
             }
         }
         Ok(out)
+    }
+}
+
+/// The id a run is recorded under: `env.run_id`, or for a report written before run ids were
+/// recorded, its date, host, commit, seed and duration.
+fn run_uid(env: &crate::rows::env::Environment) -> String {
+    if env.run_id.is_empty() {
+        format!("legacy:{}:{}:{}:{}:{}", env.date, env.host, env.commit, env.seed, env.run_seconds)
+    } else {
+        env.run_id.clone()
     }
 }

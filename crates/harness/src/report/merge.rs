@@ -96,6 +96,10 @@ pub fn merge(dirs: &[PathBuf], spool: Option<&std::path::Path>) -> Result<Result
         exact: parts.iter().map(|p| p.env.reference.exact).sum(),
     };
     out.env.shard = (parts.len() > 1).then(|| format!("merged from {} shards", parts.len()));
+    if parts.len() > 1 {
+        // The merged run is a run of its own (its shards may be recorded too).
+        out.env.run_id = crate::rows::env::new_run_id();
+    }
     for r in &parts {
         for e in &r.expectations {
             if !out.expectations.contains(e) {

@@ -14,4 +14,4 @@ pub mod sections;
 
 pub use dir::{read, write};
 pub use merge::merge;
-pub use outdir::OutDir;
+pub use outdir::{FolderKind, OutDir};

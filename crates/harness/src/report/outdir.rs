@@ -21,6 +21,49 @@ pub const SPOOL: &str = ".rows";
 /// The marker every report folder holds.
 pub const MARKER: &str = ".surfbench-report";
 
+/// What a claimed folder holds: a report (`run`, `merge`) or a class's grades
+/// (`exercise grade`); each has its own marker and its own sibling names, so neither
+/// replaces or recovers the other's folders.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FolderKind {
+    Report,
+    Grades,
+}
+
+impl FolderKind {
+    /// The marker file inside the folder.
+    pub fn marker(self) -> &'static str {
+        match self {
+            FolderKind::Report => MARKER,
+            FolderKind::Grades => ".surfbench-grades",
+        }
+    }
+
+    /// The prefix of the hidden siblings (`<prefix>-tmp-<name>-<pid>`).
+    fn prefix(self) -> &'static str {
+        match self {
+            FolderKind::Report => ".surfbench",
+            FolderKind::Grades => ".surfbench-grades",
+        }
+    }
+
+    fn what(self) -> &'static str {
+        match self {
+            FolderKind::Report => "report",
+            FolderKind::Grades => "grades folder",
+        }
+    }
+
+    fn marker_text(self) -> String {
+        match self {
+            FolderKind::Report => format!("surfbench {} report folder: `surfbench run --out` replaces it\n", env!("CARGO_PKG_VERSION")),
+            FolderKind::Grades => {
+                format!("surfbench {} grades folder: `surfbench exercise grade --out` replaces it\n", env!("CARGO_PKG_VERSION"))
+            }
+        }
+    }
+}
+
 /// A claimed (validated, locked) report folder.
 pub struct OutDir {
     pub path: PathBuf,
@@ -35,26 +78,27 @@ pub struct OutDir {
     tmp: std::cell::RefCell<Option<PathBuf>>,
     /// Whether this run created the (empty) folder, so a failed write removes it again.
     created: bool,
+    kind: FolderKind,
 }
 
 fn canonical_or_self(p: &Path) -> PathBuf {
     std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf())
 }
 
-fn has_marker(dir: &Path) -> bool {
-    dir.join(MARKER).is_file()
+fn has_marker(dir: &Path, kind: FolderKind) -> bool {
+    dir.join(kind.marker()).is_file()
 }
 
 fn pid_alive(pid: u32) -> bool {
     Path::new(&format!("/proc/{pid}")).exists()
 }
 
-fn sibling(parent: &Path, kind: &str, stem: &str, pid: u32) -> PathBuf {
-    parent.join(format!(".surfbench-{kind}-{stem}-{pid}"))
+fn sibling(parent: &Path, folder: FolderKind, kind: &str, stem: &str, pid: u32) -> PathBuf {
+    parent.join(format!("{}-{kind}-{stem}-{pid}", folder.prefix()))
 }
 
 /// The siblings an earlier run left: (kind, pid, path).
-fn leftovers(parent: &Path, stem: &str) -> Vec<(String, u32, PathBuf)> {
+fn leftovers(parent: &Path, folder: FolderKind, stem: &str) -> Vec<(String, u32, PathBuf)> {
     let Ok(entries) = std::fs::read_dir(parent) else {
         return vec![];
     };
@@ -62,7 +106,7 @@ fn leftovers(parent: &Path, stem: &str) -> Vec<(String, u32, PathBuf)> {
     for e in entries.flatten() {
         let name = e.file_name().to_string_lossy().to_string();
         for kind in ["tmp", "old"] {
-            let prefix = format!(".surfbench-{kind}-{stem}-");
+            let prefix = format!("{}-{kind}-{stem}-", folder.prefix());
             if let Some(pid) = name.strip_prefix(&prefix).and_then(|p| p.parse::<u32>().ok()) {
                 out.push((kind.to_string(), pid, e.path()));
             }
@@ -71,15 +115,16 @@ fn leftovers(parent: &Path, stem: &str) -> Vec<(String, u32, PathBuf)> {
     out
 }
 
-fn lock(dir: &Path) -> Result<File, String> {
+fn lock(dir: &Path, folder: FolderKind) -> Result<File, String> {
     use std::os::fd::AsRawFd;
     let f = File::open(dir).map_err(|e| format!("--out {}: cannot open: {e}", dir.display()))?;
     // SAFETY: flock on a file descriptor we own; no memory is shared.
     let r = unsafe { libc::flock(f.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) };
     if r != 0 {
         return Err(format!(
-            "--out {}: another surfbench run is writing this report folder; wait for it, or use another --out",
-            dir.display()
+            "--out {}: another surfbench run is writing this {}; wait for it, or use another --out",
+            dir.display(),
+            folder.what()
         ));
     }
     Ok(f)
@@ -114,8 +159,14 @@ fn test_pause() {
 }
 
 impl OutDir {
-    /// Validate `out` against the case files `inputs`, recover an interrupted run, lock it.
+    /// Validate the report folder `out` against the case files `inputs`, recover an
+    /// interrupted run, lock it.
     pub fn claim(out: &Path, inputs: &[PathBuf]) -> Result<OutDir, String> {
+        OutDir::claim_kind(out, inputs, FolderKind::Report)
+    }
+
+    /// [`OutDir::claim`] for a folder of `kind`; `inputs` are the files the command reads.
+    pub fn claim_kind(out: &Path, inputs: &[PathBuf], kind: FolderKind) -> Result<OutDir, String> {
         let shown = out.display();
         let stem = match out.file_name().and_then(|s| s.to_str()) {
             Some(s) if s != "." && s != ".." => s.to_string(),
@@ -139,6 +190,7 @@ impl OutDir {
             new_lock: std::cell::RefCell::new(None),
             tmp: std::cell::RefCell::new(None),
             created: false,
+            kind,
         };
         o.recover()?;
         if out.is_dir() {
@@ -146,35 +198,41 @@ impl OutDir {
             for f in inputs {
                 if canonical_or_self(f).starts_with(&canon) {
                     return Err(format!(
-                        "--out {shown} holds the case file {} this run reads; a report would replace it. Use another folder",
-                        f.display()
+                        "--out {shown} holds the {} {} this run reads; the {} would replace it. Use another folder",
+                        if kind == FolderKind::Report { "case file" } else { "input file" },
+                        f.display(),
+                        kind.what()
                     ));
                 }
             }
-            let foreign = std::fs::read_dir(out).map_err(|e| format!("--out {shown}: {e}"))?.next().is_some() && !has_marker(out);
+            let foreign = std::fs::read_dir(out).map_err(|e| format!("--out {shown}: {e}"))?.next().is_some() && !has_marker(out, kind);
             if foreign {
-                return Err(format!("--out {shown} is a folder that is not a surfbench report (no {MARKER}) and is not empty; surfbench replaces its --out, so it refuses. Use an empty or new folder"));
+                return Err(format!(
+                    "--out {shown} is a folder that is not a surfbench {} (no {}) and is not empty; surfbench replaces its --out, so it refuses. Use an empty or new folder",
+                    kind.what(),
+                    kind.marker()
+                ));
             }
         } else {
             std::fs::create_dir(out).map_err(|e| format!("--out {shown}: cannot create: {e}"))?;
-            std::fs::write(out.join(MARKER), marker_text()).map_err(|e| format!("--out {shown}: {e}"))?;
+            std::fs::write(out.join(kind.marker()), kind.marker_text()).map_err(|e| format!("--out {shown}: {e}"))?;
             o.created = true;
         }
-        o._lock = lock(out)?;
+        o._lock = lock(out, kind)?;
         Ok(o)
     }
 
     /// Undo what an interrupted run left: restore the previous report when the folder is
     /// missing, remove stale temporary folders (of dead processes, holding the marker).
     fn recover(&self) -> Result<(), String> {
-        for (kind, pid, p) in leftovers(&self.parent, &self.stem) {
+        for (kind, pid, p) in leftovers(&self.parent, self.kind, &self.stem) {
             if pid_alive(pid) && pid != std::process::id() {
                 return Err(format!(
                     "--out {}: another surfbench run (pid {pid}) is replacing this report folder; wait for it, or use another --out",
                     self.path.display()
                 ));
             }
-            if !has_marker(&p) {
+            if !has_marker(&p, self.kind) {
                 continue;
             }
             if kind == "old" && !self.path.exists() {
@@ -193,14 +251,14 @@ impl OutDir {
         if let Some(t) = self.tmp.borrow().clone().filter(|t| t.is_dir()) {
             return Ok(t);
         }
-        let tmp = sibling(&self.parent, "tmp", &self.stem, std::process::id());
+        let tmp = sibling(&self.parent, self.kind, "tmp", &self.stem, std::process::id());
         if tmp.exists() {
             std::fs::remove_dir_all(&tmp).map_err(|e| e.to_string())?;
         }
         std::fs::create_dir(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
-        std::fs::write(tmp.join(MARKER), marker_text()).map_err(|e| e.to_string())?;
+        std::fs::write(tmp.join(self.kind.marker()), self.kind.marker_text()).map_err(|e| e.to_string())?;
         // Held once it becomes the report, so no run can claim it while this one finishes.
-        *self.new_lock.borrow_mut() = Some(lock(&tmp)?);
+        *self.new_lock.borrow_mut() = Some(lock(&tmp, self.kind)?);
         *self.tmp.borrow_mut() = Some(tmp.clone());
         Ok(tmp)
     }
@@ -222,7 +280,7 @@ impl OutDir {
             std::fs::remove_dir_all(tmp).map_err(err)?;
             return Ok(());
         }
-        let old = sibling(&self.parent, "old", &self.stem, std::process::id());
+        let old = sibling(&self.parent, self.kind, "old", &self.stem, std::process::id());
         std::fs::rename(&self.path, &old).map_err(err)?;
         test_pause();
         std::fs::rename(tmp, &self.path).map_err(err)?;
@@ -239,8 +297,4 @@ impl OutDir {
             let _ = std::fs::remove_dir_all(&self.path);
         }
     }
-}
-
-fn marker_text() -> String {
-    format!("surfbench {} report folder: `surfbench run --out` replaces it\n", env!("CARGO_PKG_VERSION"))
 }

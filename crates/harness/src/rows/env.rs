@@ -28,6 +28,21 @@ pub struct Environment {
     /// The certified reference: its path and what its filter decided (absent in older reports).
     #[serde(default)]
     pub reference: ReferenceUse,
+    /// A unique id of the run (32 hex digits; empty in reports written before it was
+    /// recorded): the history records one report once.
+    #[serde(default)]
+    pub run_id: String,
+}
+
+/// A fresh run id: 128 bits from the clock, the process id and the standard library's
+/// per-process random hash keys.
+pub fn new_run_id() -> String {
+    use std::hash::{BuildHasher, Hasher};
+    let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_nanos()).unwrap_or(0);
+    let mut h = std::collections::hash_map::RandomState::new().build_hasher();
+    h.write_u128(nanos);
+    h.write_u32(std::process::id());
+    format!("{:016x}{:016x}", h.finish(), (nanos as u64) ^ ((std::process::id() as u64) << 40))
 }
 
 /// The certified reference of a run (issue #30): the exact path only (`--reference exact`)

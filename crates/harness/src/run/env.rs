@@ -54,5 +54,6 @@ pub fn capture(seed: u64, shard: Option<(usize, usize)>) -> Environment {
         shard: shard.map(|(k, n)| format!("{k}/{n}")),
         peak_rss_mb: 0.0,
         reference: Default::default(),
+        run_id: crate::rows::env::new_run_id(),
     }
 }
