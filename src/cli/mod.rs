@@ -32,13 +32,22 @@ pub fn usage(msg: impl std::fmt::Display) -> u8 {
     2
 }
 
-/// Write to stdout; a closed pipe (`surfbench … | head -1`) ends the process quietly with
-/// status 0, as a Unix filter does.
+/// Set once stdout is a closed pipe: nothing more is written to it.
+static STDOUT_CLOSED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Write to stdout. A closed pipe (`surfbench … | head -1`) silences stdout for the rest of
+/// the command, which goes on to its end: the exit status is still the verdict (a failing
+/// run piped into `head` exits 1, not 0).
 pub fn out(text: &str) {
+    use std::sync::atomic::Ordering;
+    if STDOUT_CLOSED.load(Ordering::Relaxed) {
+        return;
+    }
     let mut o = std::io::stdout().lock();
     if let Err(e) = o.write_all(safe(text).as_bytes()).and_then(|_| o.flush()) {
         if e.kind() == std::io::ErrorKind::BrokenPipe {
-            std::process::exit(0);
+            STDOUT_CLOSED.store(true, Ordering::Relaxed);
+            return;
         }
         eprintln!("error: writing to stdout: {e}");
         std::process::exit(2);

@@ -242,6 +242,7 @@ fn compare_detects_an_injected_regression() {
     let out = String::from_utf8_lossy(&o.stdout);
     assert_eq!(o.status.code(), Some(1), "{out}");
     assert!(out.contains("new-failure") && out.contains("error-growth") && out.contains("torus \\| 4.1b \\| autodiff"), "{out}");
+    assert_eq!(exit_with_stdout_closed(&["compare", base.to_str().unwrap(), bad.to_str().unwrap()]), Some(1), "a closed pipe hid the regression");
     assert_eq!(bin().args(["compare", "/nonexistent", bad.to_str().unwrap()]).output().unwrap().status.code(), Some(2));
 }
 
@@ -368,4 +369,26 @@ fn the_filtered_and_the_exact_reference_write_the_same_rows() {
     assert_eq!(typo.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&typo.stderr).contains("filtered, exact"), "{}", String::from_utf8_lossy(&typo.stderr));
     assert!(!d.join("t").exists());
+}
+
+/// The exit status of surfbench with its stdout a pipe whose reader has gone (`… | head -0`).
+fn exit_with_stdout_closed(args: &[&str]) -> Option<i32> {
+    let mut child = bin().args(args).stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::null()).spawn().unwrap();
+    drop(child.stdout.take());
+    child.wait().unwrap().code()
+}
+
+#[test]
+fn a_closed_stdout_never_changes_the_verdict() {
+    let d = tmpdir("closed-stdout");
+    let failing = write_case(&d, "f.toml", "name='f'\nsamples=4\nformulas=['4.1a']\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n");
+    for fmt in ["text", "json"] {
+        let out = d.join(format!("o-{fmt}"));
+        assert_eq!(exit_with_stdout_closed(&["run", &failing, "--out", out.to_str().unwrap(), "--format", fmt]), Some(1), "{fmt}");
+        assert!(out.join("index.html").is_file(), "the report is whole");
+    }
+    // A passing run stays 0, and bad input stays 2.
+    let ok = write_case(&d, "ok.toml", "name='ok'\nsamples=2\nformulas=['2.1']\n[[surface]]\nname='s'\nkind='sphere'\nradius=1.0\n");
+    assert_eq!(exit_with_stdout_closed(&["run", &ok, "--out", d.join("ok").to_str().unwrap()]), Some(0));
+    assert_eq!(exit_with_stdout_closed(&["run", d.join("absent.toml").to_str().unwrap(), "--out", d.join("x").to_str().unwrap()]), Some(2));
 }
