@@ -392,3 +392,46 @@ fn a_closed_stdout_never_changes_the_verdict() {
     assert_eq!(exit_with_stdout_closed(&["run", &ok, "--out", d.join("ok").to_str().unwrap()]), Some(0));
     assert_eq!(exit_with_stdout_closed(&["run", d.join("absent.toml").to_str().unwrap(), "--out", d.join("x").to_str().unwrap()]), Some(2));
 }
+
+#[test]
+fn a_damaged_or_hostile_baseline_is_refused_naming_its_line() {
+    let d = tmpdir("baseline-hostile");
+    let case = write_case(&d, "ok.toml", "name='ok'\nsamples=2\nformulas=['2.1']\n[rays]\nrandom=20\n[[surface]]\nname='s'\nkind='sphere'\nradius=1.0\n");
+    let base = d.join("base");
+    assert_eq!(run(&["run", &case, "--out", base.to_str().unwrap()]).status.code(), Some(0));
+    let summary = std::fs::read_to_string(base.join("summary.csv")).unwrap();
+    let timings = std::fs::read_to_string(base.join("timings.csv")).unwrap();
+    let tamper = |name: &str, summary: &str, timings: &str| -> String {
+        let b = d.join(name);
+        std::fs::create_dir_all(&b).unwrap();
+        std::fs::write(b.join("summary.csv"), summary).unwrap();
+        std::fs::write(b.join("timings.csv"), timings).unwrap();
+        b.display().to_string()
+    };
+    // A repeated key: a clean copy of a row after its failing one would win.
+    let mut lines: Vec<&str> = summary.lines().collect();
+    lines.insert(2, lines[1]);
+    let repeated = tamper("repeated", &(lines.join("\n") + "\n"), &timings);
+    // Times of NaN, ∞ and below zero.
+    let t: Vec<&str> = timings.lines().collect();
+    let mut f: Vec<String> = t[1].split(',').map(String::from).collect();
+    let mut bad_times = vec![];
+    for v in ["NaN", "inf", "-5.0"] {
+        f[4] = v.into();
+        bad_times.push(tamper(&format!("t{v}"), &summary, &format!("{}\n{}\n", t[0], f.join(","))));
+    }
+    for b in std::iter::once(&repeated).chain(&bad_times) {
+        let o = bin().args(["compare", b, base.to_str().unwrap()]).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{b}: {err}");
+        assert!(err.contains("line 2") || err.contains("line 3"), "{b}: {err}");
+        let out = d.join("never");
+        let o = bin().args(["run", &case, "--out", out.to_str().unwrap(), "--baseline", b]).output().unwrap();
+        assert_eq!(o.status.code(), Some(2), "{b}");
+        assert!(!out.exists(), "worked before refusing the baseline");
+    }
+    let err = String::from_utf8_lossy(&bin().args(["compare", &repeated, base.to_str().unwrap()]).output().unwrap().stderr).to_string();
+    assert!(err.contains("line 3: the row `ok | 2.1") && err.contains("repeats line 2"), "{err}");
+    // The untouched baseline is accepted.
+    assert_eq!(bin().args(["compare", base.to_str().unwrap(), base.to_str().unwrap()]).output().unwrap().status.code(), Some(0));
+}

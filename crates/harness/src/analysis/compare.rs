@@ -115,8 +115,27 @@ impl Baseline {
                 ));
             }
         }
+        // A repeated key would let the last row win and hide a new failure.
+        let mut seen: BTreeMap<String, usize> = BTreeMap::new();
+        for (i, r) in summary.iter().enumerate() {
+            if let Some(first) = seen.insert(key(r), i + 2) {
+                return Err(format!(
+                    "{}: line {}: the row `{}` repeats line {first}; a baseline holds each key once",
+                    path.display(),
+                    i + 2,
+                    key(r)
+                ));
+            }
+        }
         let tp = dir.join("timings.csv");
-        let timings = if tp.exists() { read(&tp)? } else { vec![] };
+        let timings: Vec<TimingRow> = if tp.exists() { read(&tp)? } else { vec![] };
+        for (i, t) in timings.iter().enumerate() {
+            for (f, v) in [("ns_median", t.ns_median), ("ns_p10", t.ns_p10), ("ns_p90", t.ns_p90)] {
+                if !v.is_finite() || v < 0.0 {
+                    return Err(format!("{}: line {}: field `{f}` = {v}: accepted is a finite number of ns ≥ 0", tp.display(), i + 2));
+                }
+            }
+        }
         Ok(Baseline { dir: dir.display().to_string(), summary, timings })
     }
 }
@@ -127,6 +146,26 @@ fn key(r: &SummaryRow) -> String {
 
 fn tkey(t: &TimingRow) -> String {
     format!("{} | {} | {}:{} | {}", t.case, t.formula, t.surface, t.method, t.family)
+}
+
+/// The keys of timing rows, unique: a method timed beside each of several plugins (in the
+/// same loop as each) has one row per item, in item order; its k-th row (k ≥ 2) is keyed
+/// `… #k`, so base and new are compared occurrence by occurrence and a repeated row in a
+/// baseline can never stand in for another.
+fn tkeys(rows: &[TimingRow]) -> Vec<String> {
+    let mut seen: BTreeMap<String, usize> = BTreeMap::new();
+    rows.iter()
+        .map(|t| {
+            let k = tkey(t);
+            let n = seen.entry(k.clone()).or_default();
+            *n += 1;
+            if *n == 1 {
+                k
+            } else {
+                format!("{k} #{n}")
+            }
+        })
+        .collect()
 }
 
 /// The regressions of (summary, timings) against `base`.
@@ -181,9 +220,9 @@ pub fn compare(base: &Baseline, summary: &[SummaryRow], timings: &[TimingRow], f
             });
         }
     }
-    let tmap: BTreeMap<String, &TimingRow> = base.timings.iter().map(|t| (tkey(t), t)).collect();
-    for t in timings {
-        if let Some(b) = tmap.get(&tkey(t)) {
+    let tmap: BTreeMap<String, &TimingRow> = tkeys(&base.timings).into_iter().zip(&base.timings).collect();
+    for (k, t) in tkeys(timings).into_iter().zip(timings) {
+        if let Some(b) = tmap.get(&k) {
             // A median of a handful of rays (a sweep family has one ray per surface) is
             // one preemption away from a 50× outlier: only rows with enough rays count.
             if t.n < MIN_TIMING_RAYS || b.n < MIN_TIMING_RAYS {
@@ -192,7 +231,7 @@ pub fn compare(base: &Baseline, summary: &[SummaryRow], timings: &[TimingRow], f
             if t.ns_median > f.time * b.ns_median {
                 out.push(Regression {
                     kind: Kind::Slowdown,
-                    key: tkey(t),
+                    key: k.clone(),
                     base: format!("{:.0} ns", b.ns_median),
                     new: format!("{:.0} ns", t.ns_median),
                     ratio: t.ns_median / b.ns_median,
