@@ -95,7 +95,6 @@ impl Parser<'_> {
         Ok(())
     }
     fn expr(&mut self) -> Result<Node, ExprError> {
-        self.enter()?;
         let mut a = self.term()?;
         loop {
             let pos = self.i;
@@ -111,7 +110,6 @@ impl Parser<'_> {
                 break;
             }
         }
-        self.depth -= 1;
         Ok(a)
     }
     fn term(&mut self) -> Result<Node, ExprError> {
@@ -133,15 +131,19 @@ impl Parser<'_> {
         }
         Ok(a)
     }
+    /// A sign is a level of nesting (`--x` nests), as are a parenthesis, a bracket, a call
+    /// and an exponent: each costs one of the [`MAX_DEPTH`] levels, once.
     fn unary(&mut self) -> Result<Node, ExprError> {
+        if self.peek() != Some('-') && self.peek() != Some('+') {
+            return self.power();
+        }
         self.enter()?;
         let r = if self.eat('-') {
             self.node()?;
             Node::Neg(Box::new(self.unary()?))
-        } else if self.eat('+') {
-            self.unary()?
         } else {
-            self.power()?
+            self.eat('+');
+            self.unary()?
         };
         self.depth -= 1;
         Ok(r)
@@ -150,7 +152,9 @@ impl Parser<'_> {
         let a = self.atom()?;
         let pos = self.i;
         if self.eat('^') {
+            self.enter()?;
             let b = self.unary()?;
+            self.depth -= 1;
             if let Node::Num(e) = b {
                 if e.abs() > MAX_EXPONENT {
                     return Err(err(
@@ -222,7 +226,14 @@ impl Parser<'_> {
                 let text = std::str::from_utf8(&self.s[start..self.i]).unwrap_or("");
                 let v: f64 = text.parse().map_err(|_| err(start, format!("`{text}` is not a number")))?;
                 if !v.is_finite() {
-                    return Err(err(start, format!("`{text}` is too large")));
+                    return Err(err(start, format!("`{text}` is too large for f64; an answer with it cannot be judged: remove the constant factor")));
+                }
+                let mantissa = text.split(['e', 'E']).next().unwrap_or("");
+                if v == 0.0 && mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b)) {
+                    return Err(err(
+                        start,
+                        format!("`{text}` underflows f64 (it rounds to 0); an answer with it cannot be judged: remove the constant factor"),
+                    ));
                 }
                 Ok(Node::Num(v))
             }
@@ -290,8 +301,11 @@ pub fn parse_assignments(text: &str, allowed: &[&str]) -> Result<BTreeMap<String
         if !allowed.contains(&name) {
             return Err(err(here, format!("unknown name `{name}`; accepted: {}", allowed.join(", "))));
         }
-        let node = parse(rhs).map_err(|e| err(here + name.len() + 1 + e.pos, e.msg))?;
-        out.insert(name.to_string(), node);
+        let at = here + part.find('=').unwrap_or(0) + 1;
+        let node = parse(rhs).map_err(|e| err(at + e.pos, e.msg))?;
+        if out.insert(name.to_string(), node).is_some() {
+            return Err(err(here, format!("`{name}` is assigned twice; give each name once")));
+        }
     }
     Ok(out)
 }
@@ -461,5 +475,36 @@ mod tests {
         assert!(ev("v * v").unwrap_err().msg.contains("ambiguous"));
         assert_eq!(ev("1 +").unwrap_err().pos, 3);
         assert!(parse_assignments("sin = [1,2,3]", &["u", "v", "M"]).unwrap_err().msg.contains("built-in"));
+    }
+
+    #[test]
+    fn each_parenthesis_is_one_level_of_nesting() {
+        // Reliability III: each parenthesis cost three of the 64 levels (21 were accepted).
+        let nested = |n: usize| format!("{}s{}", "(".repeat(n), ")".repeat(n));
+        assert_eq!(ev(&nested(MAX_DEPTH)).unwrap(), Value::S(2.0));
+        assert!(ev(&nested(MAX_DEPTH + 1)).unwrap_err().msg.contains("nesting deeper than 64"));
+        let brackets = format!("{}1{}", "[1, 1, ".repeat(MAX_DEPTH), "]".repeat(MAX_DEPTH));
+        assert!(parse(&brackets).is_ok());
+        assert!(parse(&format!("{}s", "-".repeat(MAX_DEPTH))).is_ok());
+        assert!(parse(&format!("{}s", "-".repeat(MAX_DEPTH + 1))).unwrap_err().msg.contains("nesting"));
+        let tower = format!("s{}", "^1".repeat(MAX_DEPTH + 1));
+        assert!(parse(&tower).unwrap_err().msg.contains("nesting"));
+    }
+
+    #[test]
+    fn a_literal_that_leaves_f64_cannot_be_judged_and_a_name_is_assigned_once() {
+        for (t, word) in [("1e-400", "underflows"), ("3.5e-999", "underflows"), ("1e400", "too large")] {
+            let e = ev(&format!("cross(D(s), v)*{t}")).unwrap_err();
+            assert!(e.msg.contains(word) && e.msg.contains("cannot be judged"), "{t}: {}", e.msg);
+        }
+        // Zero written as zero, and the smallest subnormal, are numbers.
+        for t in ["0", "0.0", "0e-400", "0.000e5", "5e-324"] {
+            assert!(parse(t).is_ok(), "{t}");
+        }
+        let e = parse_assignments("u = [1,0,0]; v = [0,1,0]; u = [0,0,1]", &["u", "v", "M"]).unwrap_err();
+        assert!(e.msg.contains("`u` is assigned twice"), "{}", e.msg);
+        assert_eq!(e.pos, 25);
+        let e = parse_assignments(" u = [1,0,", &["u"]).unwrap_err();
+        assert_eq!(e.pos, 10, "the position of an error after a name with a blank before it");
     }
 }

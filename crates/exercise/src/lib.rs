@@ -363,6 +363,24 @@ pub fn verdict_word(r: &Result<Verdict, AnswerError>) -> VerdictWord {
 mod tests {
     use super::*;
 
+    #[test]
+    fn a_counterexample_to_1a_is_judged_after_exact_scaling() {
+        // Reliability III: with tiny vectors both sides underflowed to 0 and a true
+        // counterexample was judged incorrect; huge ones overflowed.
+        for k in ["1e-200", "1e-160", "1e200", "1"] {
+            let a = format!("u = [{k}, 0, 0]; v = [0, {k}, 0]; M = [[2, 0, 0], [0, 1, 0], [0, 0, 1]]");
+            assert_eq!(check("1a", Some(&a), 0), Ok(Verdict::Correct), "{a}");
+            let a = format!("u = [{k}, 0, 0]; v = [0, {k}, 0]; M = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]");
+            assert!(matches!(check("1a", Some(&a), 0), Ok(Verdict::Incorrect { .. })), "{a}: M = I is no counterexample");
+        }
+        // M's scale matters (the right side is quadratic in M): 2I is a counterexample, tiny or not.
+        for c in ["2", "1e-150", "1e150"] {
+            let a = format!("u = [1e-200, 0, 0]; v = [0, 1e-200, 0]; M = [[{c}, 0, 0], [0, {c}, 0], [0, 0, {c}]]");
+            assert_eq!(check("1a", Some(&a), 0), Ok(Verdict::Correct), "{a}");
+        }
+        assert!(check("1a", Some("u = [1e308*10, 0, 0]; v = [0, 1, 0]; M = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]"), 0).is_err());
+    }
+
     fn verdict(id: &str, a: &str) -> Verdict {
         check(id, Some(a), 1).unwrap()
     }

@@ -33,7 +33,6 @@ pub(super) fn check_1a(text: &str) -> Result<Verdict, AnswerError> {
         _ => return Err(plain_err(Id::E1a, "u and v must be vectors [a, b, c] and M a matrix [[..],[..],[..]]")),
     };
     let lhs = rowmul(&u.cross(&v), &m);
-    let rhs = rowmul(&u, &m).cross(&rowmul(&v, &m));
     let point = format!(
         "u = {}, v = {}, M rows = {}, {}, {}",
         fmt3(&u),
@@ -42,11 +41,45 @@ pub(super) fn check_1a(text: &str) -> Result<Verdict, AnswerError> {
         fmt3(&m.row(1).transpose()),
         fmt3(&m.row(2).transpose())
     );
-    if (lhs - rhs).norm() > tolerance::EXERCISE_PARALLEL.value * (lhs.norm() + rhs.norm()) {
+    let differ = sides_differ(&u, &v, &m).ok_or_else(|| {
+        plain_err(Id::E1a, "u, v or M holds a non-finite value (an overflow in its evaluation); it cannot be judged: use smaller numbers")
+    })?;
+    if differ {
         Ok(Verdict::Correct)
     } else {
         Ok(Verdict::Incorrect { point, expected: "(u×v)·M ≠ (u·M)×(v·M)".into(), got: format!("both sides equal {}", fmt3(&lhs)) })
     }
+}
+
+/// Whether (u×v)·M ≠ (u·M)×(v·M), judged after exact power-of-two scaling (1a's guard,
+/// like the normals' `parallel`): both sides are linear in u and in v, so u and v are
+/// brought to a largest component in [1, 2) exactly; the left side is linear in M and the
+/// right quadratic, so with M = 2^e·M₀ the sides are L·2^e and R·2^2e for the scaled
+/// L, R, compared with the common power of two taken out. Tiny or huge vectors can no
+/// longer underflow both sides to 0 (a true counterexample judged incorrect) or overflow.
+/// None: a non-finite input.
+fn sides_differ(u: &Vector3<f64>, v: &Vector3<f64>, m: &Matrix3<f64>) -> Option<bool> {
+    use crate::numeric::{exponent, pow2};
+    let (us, vs) = (super::normals::unit_scale(u)?, super::normals::unit_scale(v)?);
+    if !m.iter().all(|x| x.is_finite()) {
+        return None;
+    }
+    let mmax = m.amax();
+    if us.amax() == 0.0 || vs.amax() == 0.0 || mmax == 0.0 {
+        return Some(false); // both sides are exactly zero
+    }
+    let e = exponent(mmax);
+    let ms = m.map(|x| pow2(x, -e));
+    let l = rowmul(&us.cross(&vs), &ms);
+    let r = rowmul(&us, &ms).cross(&rowmul(&vs, &ms));
+    // The true sides are 2^k·l·2^e and 2^k·r·2^2e (k from u and v): compare l with r·2^e.
+    let (ln, rn) = (l.amax(), r.amax());
+    if ln == 0.0 || rn == 0.0 {
+        return Some(ln != rn);
+    }
+    let top = exponent(ln).max(exponent(rn).saturating_add(e));
+    let (l, r) = (l.map(|x| pow2(x, -top)), r.map(|x| pow2(x, e - top)));
+    Some((l - r).norm() > tolerance::EXERCISE_PARALLEL.value * (l.norm() + r.norm()))
 }
 
 fn cof(m: &Matrix3<f64>) -> Matrix3<f64> {
