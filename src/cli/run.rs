@@ -201,6 +201,9 @@ fn finish(out: &surfbench::report::OutDir, result: &Results, base: Option<&Compa
     for g in &a.outcome.unexpected_passes {
         outln(format!("EXPECTED FAILURE NOW PASSES {g}"));
     }
+    for e in &a.outcome.stale {
+        eprintln!("warning: expect_fail {} matches no check row of this run; remove or correct it", super::safe(e));
+    }
     if let Some((_, regs)) = &a.regressions {
         for r in regs {
             outln(format!("REGRESSION {} {}: {} → {}", r.kind.name(), r.key, r.base, r.new));

@@ -435,3 +435,23 @@ fn a_damaged_or_hostile_baseline_is_refused_naming_its_line() {
     // The untouched baseline is accepted.
     assert_eq!(bin().args(["compare", base.to_str().unwrap(), base.to_str().unwrap()]).output().unwrap().status.code(), Some(0));
 }
+
+#[test]
+fn an_expectation_that_matches_nothing_is_reported() {
+    let d = tmpdir("stale-expect");
+    // 4.2b is declared, but the case runs 2.1 only.
+    let case = write_case(&d, "s.toml", "name='s'\nsamples=2\nformulas=['2.1']\nexpect_fail=['4.2b', '2.1@ball']\n[[surface]]\nname='ball'\nkind='sphere'\nradius=1.0\n");
+    let out = d.join("out");
+    let o = bin().args(["run", &case, "--out", out.to_str().unwrap(), "--quiet"]).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    // 2.1@ball fires (and passes: that fails the run); 4.2b matches nothing (a warning).
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("warning: expect_fail s / 4.2b matches no check row"), "{err}");
+    assert!(!err.contains("s / 2.1@ball matches"), "{err}");
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(json["stale_expectations"], serde_json::json!(["s / 4.2b"]));
+    assert!(std::fs::read_to_string(out.join("report.md")).unwrap().contains("Expectations that match nothing"));
+    // A filtered run holds part of the rows: no warning.
+    let o = bin().args(["run", &case, "--out", out.to_str().unwrap(), "--quiet", "--filter", "nothing/*"]).output().unwrap();
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("matches no check row"));
+}

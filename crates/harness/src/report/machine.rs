@@ -89,6 +89,7 @@ pub fn summary_json(r: &Results, a: &Analysis) -> String {
         "areas": areas,
         "unexpected_failures": a.outcome.unexpected_failures.iter().map(group).collect::<Vec<_>>(),
         "unexpected_passes": a.outcome.unexpected_passes.iter().map(group).collect::<Vec<_>>(),
+        "stale_expectations": a.outcome.stale,
         "regressions": regressions,
         "formulas": figures(&r.checks, |c| (c.label.to_string(), c.metric.to_string()), "formula"),
         "methods": figures(&r.checks, |c| (c.method.to_string(), c.metric.to_string()), "method"),

@@ -31,6 +31,11 @@ pub struct Outcome {
     pub unexpected_failures: Vec<Group>,
     /// Declared expected failures whose rows all pass: reported, and they fail the run.
     pub unexpected_passes: Vec<Group>,
+    /// `expect_fail` entries that match no judged check row of a whole run (a formula the
+    /// case never runs, a method that checks nothing): a warning, in the report, on stderr and
+    /// in summary.json. Not judged for a shard or a `--filter`ed run, which hold only part of
+    /// the rows.
+    pub stale: Vec<String>,
 }
 
 impl Outcome {
@@ -75,6 +80,16 @@ pub fn outcome(r: &Results) -> Outcome {
         label.formula().is_some_and(|f| r.expectations.iter().any(|e| e.case == case && e.covers_method(f, surface, method)))
     };
     let mut o = Outcome::default();
+    if r.shard.is_none() && r.items.len() == r.items_total {
+        for e in &r.expectations {
+            let fires = by_method.iter().any(|((case, surface, _, method), (label, _))| {
+                *case == e.case && label.formula().is_some_and(|f| e.covers(f, surface) || e.covers_method(f, surface, method))
+            });
+            if !fires {
+                o.stale.push(format!("{} / {e}", e.case));
+            }
+        }
+    }
     for ((case, surface, formula), (label, all_pass)) in &by_formula {
         if *all_pass && declared(case, *label, surface) {
             o.unexpected_passes.push(Group { case: case.clone(), surface: surface.clone(), formula: formula.clone(), method: None });

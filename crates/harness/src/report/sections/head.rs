@@ -76,6 +76,12 @@ pub fn verdict(r: &Results, a: &Analysis) -> Section {
         s.push(Block::Para(p));
         s.push(Block::List(o.unexpected_passes.iter().map(|g| vec![text(g.to_string())]).collect()));
     }
+    if !o.stale.is_empty() {
+        let mut p = vec![Inline::Status(Tone::Warn, "Expectations that match nothing".into())];
+        p.extend(prose(" (an `expect_fail` entry no check row of this run falls under: a formula the case does not run, or a method with no judged rows; remove or correct it):"));
+        s.push(Block::Para(p));
+        s.push(Block::List(o.stale.iter().map(|g| vec![text(g.clone())]).collect()));
+    }
     s
 }
 
