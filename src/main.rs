@@ -90,7 +90,7 @@ enum Cmd {
         /// Run only work items whose `case/surface` matches this glob, e.g. 'torus/*'.
         #[arg(long)]
         filter: Option<String>,
-        /// Worker threads (default: all cores).
+        /// Worker threads (default: all cores; at most 256, a larger number is capped with a warning).
         #[arg(long, allow_negative_numbers = true)]
         threads: Option<i64>,
         /// No progress output on stderr.

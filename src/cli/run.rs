@@ -18,6 +18,13 @@ pub struct RunArgs {
     pub report: ReportArgs,
 }
 
+/// Most worker threads `--threads` starts (a larger request is capped, with a warning).
+pub const MAX_THREADS: i64 = 256;
+
+fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
 /// How a report is judged and announced: against a baseline, in text or JSON.
 pub struct ReportArgs {
     pub baseline: Option<PathBuf>,
@@ -80,6 +87,13 @@ pub fn run(a: RunArgs) -> u8 {
     if let Some(n) = a.threads.filter(|n| *n < 1) {
         return usage(format!("--threads {n}: accepted is 1 or more"));
     }
+    let threads = a.threads.map(|n| {
+        if n > MAX_THREADS {
+            eprintln!("warning: --threads {n}: capped at {MAX_THREADS} (each thread is a real one; this machine has {} cores)", cores());
+        }
+        n.min(MAX_THREADS)
+    });
+    surfbench::plugin::set_timeout(std::time::Duration::from_secs_f64(a.plugin_timeout));
     let base = match a.report.comparison().and_then(|b| a.report.check_history(&a.out).map(|_| b)) {
         Ok(b) => b,
         Err(e) => return usage(e),
@@ -107,7 +121,7 @@ pub fn run(a: RunArgs) -> u8 {
         Ok(o) => o,
         Err(e) => return usage(e),
     };
-    if let Some(n) = a.threads {
+    if let Some(n) = threads {
         if rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global().is_err() {
             return usage("could not start the worker threads");
         }

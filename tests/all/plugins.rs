@@ -468,3 +468,119 @@ fn careful_code_fails_nowhere_on_the_full_battery_of_a_sphere_an_ellipsoid_and_a
         assert!(failures(&out, s, "plugin:careful").1 > 1500, "{s}");
     }
 }
+
+/// Processes whose command line holds `marker` (helpers a plugin or peer left).
+fn left_running(marker: &str) -> Vec<String> {
+    let o = std::process::Command::new("pgrep").args(["-f", marker]).output().unwrap();
+    String::from_utf8_lossy(&o.stdout).lines().map(str::to_string).collect()
+}
+
+#[test]
+fn broken_batch_peers_are_refused_at_load_or_fail_their_rows_with_the_reason() {
+    let d = tmpdir("peer-broken");
+    let case = |name: &str, argv: &str| {
+        write_case(&d, &format!("{name}.toml"), &format!("name = '{name}'\n[[plugin]]\nname = 'p'\ncommand = {argv}\n[solvers]\nfamilies = ['sphere-rays']\ncount = 20\n"))
+    };
+    let peer = |file: &str, body: &str| {
+        std::fs::write(d.join(file), body).unwrap();
+    };
+    // A good peer for comparison: numpy-free, the closed-form quadratic.
+    peer("good.py", "import sys, cmath\nfor line in sys.stdin:\n    a, b, k = [float(x) for x in line.split()]\n    s = cmath.sqrt(b*b - 4*a*k)\n    for z in ((-b - s)/(2*a), (-b + s)/(2*a)):\n        print(f'{z.real!r},{z.imag!r}')\n    print()\n");
+    peer("garbage.py", "import sys\nfor line in sys.stdin:\n    print('hello there')\n    print()\n");
+    peer("exit3.py", "import sys\nsys.stderr.write('peer: out of licences\\n')\nsys.exit(3)\n");
+    peer("hang.py", "import time\ntime.sleep(1000)\n");
+    // Passes the probe (one polynomial), then breaks on the run's batch.
+    peer("later.py", "import sys\nlines = sys.stdin.readlines()\nif len(lines) > 1:\n    sys.stderr.write('peer: batch too big\\n'); sys.exit(4)\nprint('1.0,0.0'); print('2.0,0.0'); print()\n");
+    let refused: [(&str, &str, &str); 4] = [
+        ("missing", "['./no-such-peer']", "cannot start `./no-such-peer`"),
+        ("exit3", "['python3', 'exit3.py']", "exited with exit status: 3: peer: out of licences"),
+        ("garbage", "['python3', 'garbage.py']", "output line 1: `hello there` is not `re,im`"),
+        ("hang", "['python3', 'hang.py']", "did not finish within the plugin timeout of 2 s"),
+    ];
+    for (name, argv, want) in refused {
+        let path = case(name, argv);
+        let out = d.join(format!("out-{name}"));
+        let (code, _, err) = run_bounded(&["run", &path, "--out", out.to_str().unwrap(), "--quiet", "--plugin-timeout", "2"], 60);
+        assert_eq!(code, Some(2), "{name}: {err}");
+        assert!(err.contains(&format!("{name}.toml")) && err.contains(want), "{name}: {err}");
+        assert!(!out.exists(), "{name}: a report was written");
+    }
+    // Broken after the probe: a failed contract row that carries the reason; the built-in
+    // solvers keep their rows.
+    let path = case("later", "['python3', 'later.py']");
+    let out = d.join("out-later");
+    let (code, _, err) = run_bounded(&["run", &path, "--out", out.to_str().unwrap(), "--quiet"], 120);
+    assert_eq!(code, Some(1), "{err}");
+    let checks = std::fs::read_to_string(out.join("checks.csv")).unwrap();
+    assert!(
+        checks.lines().any(|l| l.contains("plugin:p") && l.contains(",contract,") && l.contains("exited with exit status: 4: peer: batch too big") && l.contains(",false,")),
+        "no failed contract row with the reason"
+    );
+    let solvers = std::fs::read_to_string(out.join("solvers.csv")).unwrap();
+    assert!(solvers.lines().any(|l| l.contains(",quadratic-stable,") && l.contains("sphere-rays")), "the built-in rows went with it");
+    assert!(solvers.lines().any(|l| l.contains("plugin:p") && l.contains("batch too big")), "solvers.csv has no failure reason");
+    // Careful code is never flagged: the good peer passes.
+    let path = case("good", "['python3', 'good.py']");
+    let (code, _, err) = run_bounded(&["run", &path, "--out", d.join("out-good").to_str().unwrap(), "--quiet"], 120);
+    assert_eq!(code, Some(0), "{err}");
+}
+
+#[test]
+fn a_peer_whose_helper_holds_stdout_open_passes_and_nothing_outlives_the_run() {
+    let d = tmpdir("peer-helper");
+    // The answer is right; a helper it starts keeps stdout open for 987 s.
+    std::fs::write(
+        d.join("helper.py"),
+        "import sys, cmath, subprocess\nsubprocess.Popen(['sleep', '987652'])\nfor line in sys.stdin:\n    a, b, k = [float(x) for x in line.split()]\n    s = cmath.sqrt(b*b - 4*a*k)\n    for z in ((-b - s)/(2*a), (-b + s)/(2*a)):\n        print(f'{z.real!r},{z.imag!r}')\n    print()\nsys.stdout.flush()\n",
+    )
+    .unwrap();
+    // A peer that prints without end: capped, not buffered whole.
+    std::fs::write(d.join("flood.py"), "import sys\nsys.stdin.read()\nwhile True:\n    sys.stdout.write('1.0,0.0\\n' * 100000)\n").unwrap();
+    let path = write_case(&d, "h.toml", "name = 'h'\n[[plugin]]\nname = 'p'\ncommand = ['python3', 'helper.py']\n[solvers]\nfamilies = ['sphere-rays']\ncount = 20\n");
+    let t0 = std::time::Instant::now();
+    let (code, _, err) = run_bounded(&["run", &path, "--out", d.join("out").to_str().unwrap(), "--quiet", "--plugin-timeout", "30"], 120);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(t0.elapsed().as_secs() < 25, "the run waited for the helper");
+    assert_eq!(left_running("987652"), Vec::<String>::new(), "a helper outlived the run");
+    let path = write_case(&d, "f.toml", "name = 'f'\n[[plugin]]\nname = 'p'\ncommand = ['python3', 'flood.py']\n[solvers]\nfamilies = ['sphere-rays']\ncount = 20\n");
+    let (code, _, err) = run_bounded(&["run", &path, "--out", d.join("out-f").to_str().unwrap(), "--quiet"], 120);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("printed more than") && err.contains("was killed"), "{err}");
+}
+
+#[test]
+fn a_library_that_checks_nothing_hangs_at_load_or_starts_helpers_is_handled() {
+    let d = tmpdir("plugin-load");
+    let decline = build(&d, "tests/faulty.c", "decline", &["-DFAULT_NOSYM", "-DFAULT_DECLINE"]);
+    let hang = build(&d, "tests/faulty.c", "ctorhang", &["-DFAULT_CTOR_HANG"]);
+    let helper = build(&d, "tests/faulty.c", "ctorhelper", &["-DFAULT_CTOR_HELPER"]);
+    let case = |name: &str, lib: &Path| {
+        write_case(&d, &format!("{name}.toml"), &format!("name = '{name}'\n[[plugin]]\nname = 'p'\nlibrary = '{}'\n[solvers]\nfamilies = ['sample-b']\ncount = 20\n", lib.display()))
+    };
+    let (code, _, err) = run_bounded(&["run", &case("decline", &decline), "--out", d.join("o1").to_str().unwrap(), "--quiet"], 60);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("decline.toml") && err.contains("checks nothing"), "{err}");
+    let t0 = std::time::Instant::now();
+    let (code, _, err) =
+        run_bounded(&["run", &case("hang", &hang), "--out", d.join("o2").to_str().unwrap(), "--quiet", "--plugin-timeout", "2"], 60);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("did not finish within the plugin timeout of 2 s"), "{err}");
+    assert!(t0.elapsed().as_secs() < 30, "the probe's timeout is the plugin timeout");
+    let path = write_case(
+        &d,
+        "helper.toml",
+        &format!("name = 'helper'\n[[plugin]]\nname = 'p'\nlibrary = '{}'\n[[surface]]\nname = 's'\nkind = 'sphere'\nradius = 1.0\n[rays]\nrandom = 10\nmethods = ['plugin:p']\n", helper.display()),
+    );
+    let (code, _, err) = run_bounded(&["run", &path, "--out", d.join("o3").to_str().unwrap(), "--quiet"], 120);
+    assert!(code == Some(0) || code == Some(1), "{err}");
+    assert_eq!(left_running("987651"), Vec::<String>::new(), "a helper a constructor started outlived the run");
+    // A constructor that prints (JSON among it) is not mistaken for the probe's answer.
+    let printer = build(&d, "tests/faulty.c", "ctorprint", &["-DFAULT_CTOR_PRINT"]);
+    let path = write_case(
+        &d,
+        "printer.toml",
+        &format!("name = 'printer'\n[[plugin]]\nname = 'p'\nlibrary = '{}'\n[[surface]]\nname = 's'\nkind = 'sphere'\nradius = 1.0\n[rays]\nrandom = 10\nmethods = ['plugin:p']\n", printer.display()),
+    );
+    let (code, _, err) = run_bounded(&["run", &path, "--out", d.join("o4").to_str().unwrap(), "--quiet"], 120);
+    assert!(code == Some(0) || code == Some(1), "{err}");
+}

@@ -114,6 +114,10 @@ pub enum SolveError {
     TooHigh { degree: usize, max: usize },
     #[error("solver `{solver}` did not converge: {why}")]
     NoConvergence { solver: String, why: String },
+    /// The solver failed as a program (a batch peer that could not start, exited, printed
+    /// garbage or too much, was killed): a broken contract, never a declined input.
+    #[error("solver `{solver}` failed: {why}")]
+    Failed { solver: String, why: String },
     #[error("solver `{solver}` gave a root that is not finite ({value}): a root outside the f64 range, or a failure; no root is reported")]
     NonFiniteRoot { solver: String, value: String },
 }

@@ -85,7 +85,16 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
     let polys: Vec<&[f64]> = problems.iter().map(|p| p.coeffs.as_slice()).collect();
     crate::plugin::take_violations();
     let solved = s.solve_batch(&polys);
-    let contract = crate::plugin::take_violations().len();
+    let mut contract = crate::plugin::take_violations().len();
+    let mut failure = String::new();
+    for r in &solved {
+        if let Err(crate::solver::SolveError::Failed { why, .. }) = r {
+            contract += 1;
+            if failure.is_empty() {
+                failure = why.clone();
+            }
+        }
+    }
     let mut off_floor = 0;
     let (mut complex_missed, mut complex_spurious) = (0, 0);
     for (p, r) in problems.iter().zip(solved) {
@@ -128,6 +137,7 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
         nominal_err_max: if nominal.is_empty() { f64::NAN } else { summarize(&nominal).max },
         pareto: false,
         timing: SolverTiming::of_note(s.timing_note()),
+        failure,
     })
 }
 
@@ -195,7 +205,8 @@ pub fn plugin_rows(ctx: &mut crate::checks::CheckCtx, rows: &[SolverRow]) {
             sweep: None,
             input: Input::None,
         };
-        ctx.push(row(Metric::Contract, r.contract, format!("{} calls broke the plugin contract", r.contract)));
+        let said = if r.failure.is_empty() { String::new() } else { format!(": {}", r.failure) };
+        ctx.push(row(Metric::Contract, r.contract, format!("{} calls broke the plugin contract{said}", r.contract)));
         let m = r.complex_missed + r.complex_spurious;
         ctx.push(row(Metric::Misclassified, m, format!("complex roots: missed {} spurious {}", r.complex_missed, r.complex_spurious)));
     }

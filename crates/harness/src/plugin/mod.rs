@@ -88,8 +88,35 @@ pub fn signal_name(sig: i32) -> String {
     }
 }
 
-/// Seconds each probe child may take (loading the library, or one probe call).
+/// Seconds each probe child may take (loading the library, or one probe call) unless the
+/// run sets its plugin timeout ([`set_timeout`]).
 pub const PROBE_TIMEOUT: f64 = 10.0;
+
+static TIMEOUT: OnceLock<std::time::Duration> = OnceLock::new();
+
+/// The plugin timeout of this run (`--plugin-timeout`): each load-time probe and each batch
+/// peer run outside a worker gets it.
+pub fn set_timeout(t: std::time::Duration) {
+    let _ = TIMEOUT.set(t);
+}
+
+/// The plugin timeout ([`PROBE_TIMEOUT`] unless set).
+pub fn timeout() -> std::time::Duration {
+    TIMEOUT.get().copied().unwrap_or(std::time::Duration::from_secs_f64(PROBE_TIMEOUT))
+}
+
+static IN_WORKER: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// This process is a plugin worker: the processes it starts stay in its process group,
+/// which its parent kills at the timeout and when it ends.
+pub fn set_in_worker() {
+    IN_WORKER.store(true, std::sync::atomic::Ordering::SeqCst);
+}
+
+/// Is this process a plugin worker?
+pub fn in_worker() -> bool {
+    IN_WORKER.load(std::sync::atomic::Ordering::SeqCst)
+}
 
 /// Probe a library: in child processes when a worker is set (one to load it, then one per
 /// degree and kind, so a crash or hang on one costs only that one), else here.
@@ -97,7 +124,7 @@ pub fn probe(lib: &Path) -> Result<Exports, String> {
     let Some(exe) = worker() else {
         return abi::probe_here(lib);
     };
-    let timeout = std::time::Duration::from_secs_f64(PROBE_TIMEOUT);
+    let timeout = self::timeout();
     let call = |extra: &[&str]| -> Result<Vec<u8>, String> {
         let mut args: Vec<&std::ffi::OsStr> = vec!["__probe".as_ref(), lib.as_os_str()];
         args.extend(extra.iter().map(|s| std::ffi::OsStr::new(*s)));
@@ -195,6 +222,21 @@ pub fn declare(p: &PluginSpec) -> Result<(), String> {
                     lib.display()
                 ));
             }
+            if ex.degrees.is_empty() && ex.kinds.is_empty() {
+                return Err(format!(
+                    "library {}: answered −1 (not supported) to every probe{}{}: a listed plugin that checks nothing is refused",
+                    lib.display(),
+                    if ex.solve { format!(" of surfbench_solve (degrees {PROBE_DEGREES:?})") } else { String::new() },
+                    if ex.intersect { format!(" of surfbench_intersect (kinds {PROBE_KINDS:?})") } else { String::new() },
+                ));
+            }
+            if ex.solve && ex.degrees.is_empty() {
+                eprintln!(
+                    "warning: library {}: surfbench_solve answered −1 to every probe degree; plugin:{} is an intersector only",
+                    lib.display(),
+                    p.name
+                );
+            }
             let loaded: &'static OnceLock<Result<Loaded, String>> = Box::leak(Box::new(OnceLock::new()));
             if ex.solve {
                 let s: &'static PluginSolver =
@@ -208,8 +250,9 @@ pub fn declare(p: &PluginSpec) -> Result<(), String> {
             }
         }
         Source::Command { argv, dir } => {
-            let s: &'static BatchPeer = Box::leak(Box::new(BatchPeer { name: leak(name), argv: argv.clone(), dir: dir.clone() }));
-            crate::solver::register(s)?;
+            let peer = BatchPeer { name: leak(name), argv: argv.clone(), dir: dir.clone() };
+            peer.probe(timeout()).map_err(|e| format!("command `{}`: {e}", argv.join(" ")))?;
+            crate::solver::register(Box::leak(Box::new(peer)))?;
         }
     }
     declared.push(p.clone());

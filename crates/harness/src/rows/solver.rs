@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 /// The columns of `solvers.csv`.
-pub const COLUMNS: [&str; 18] = [
+pub const COLUMNS: [&str; 19] = [
     "case",
     "family",
     "solver",
@@ -22,6 +22,7 @@ pub const COLUMNS: [&str; 18] = [
     "nominal_err_max",
     "pareto",
     "timing",
+    "failure",
 ];
 
 /// One (family, solver) row of `solvers.csv`.
@@ -63,6 +64,10 @@ pub struct SolverRow {
     /// not comparable).
     #[serde(default)]
     pub timing: SolverTiming,
+    /// Why the solver failed as a program on some polynomials (a batch peer that could not
+    /// start, exited, printed garbage, was killed; counted in `contract`), else empty.
+    #[serde(default)]
+    pub failure: String,
 }
 
 impl SolverRow {

@@ -9,6 +9,7 @@ use std::path::Path;
 /// when given, else only its built-in methods' rows are left to the parent), return the
 /// JSON of its rows.
 pub fn serve(case_file: &Path, k: usize, seed: u64, method: Option<String>) -> Result<String, String> {
+    crate::plugin::set_in_worker();
     let case = super::load::load(case_file).map_err(|e| e.to_string())?;
     let cases = [case];
     let (item, job) = super::plan::all(&cases).into_iter().nth(k).ok_or_else(|| format!("{} has no work item {k}", case_file.display()))?;

@@ -48,7 +48,7 @@ mod tests {
 
     #[test]
     fn the_loader_declares_then_parses_and_a_method_may_name_the_plugin() {
-        let text = "name='q'\n[solvers]\nfamilies=['kahan']\n[[plugin]]\nname='load-test-peer'\ncommand=['python3', 'peer.py']\n";
+        let text = "name='q'\n[solvers]\nfamilies=['kahan']\n[[plugin]]\nname='load-test-peer'\ncommand=['python3', '-c', 'import sys; [print(\"error\\n\") for l in sys.stdin]']\n";
         assert!(spec::parse(text, Path::new("q.toml")).is_err(), "not declared yet");
         let c = load_text(text, Path::new("q.toml")).unwrap();
         assert_eq!(c.plugin_names, ["load-test-peer"]);
