@@ -239,7 +239,6 @@ impl BatchPeer {
 /// pipe holds nothing more: what the peer wrote before it exited is in the pipe by then, and
 /// a helper that keeps the pipe open is not waited for.
 fn read_until_exit(r: &mut (impl Read + std::os::fd::AsRawFd), exited: &std::sync::atomic::AtomicBool, f: &mut dyn FnMut(&[u8]) -> bool) {
-    use std::os::fd::AsRawFd;
     let fd = r.as_raw_fd();
     let mut buf = vec![0u8; 65_536];
     loop {
