@@ -81,6 +81,53 @@ fn the_api_judges_hints_and_refuses_what_it_must() {
     assert!(check(&srv.addr, "2", "cross(D(s), v)")["reference"].is_string(), "--reveal shows the reference");
 }
 
+#[test]
+fn slow_and_oversized_clients_are_answered_at_once_or_cut_off() {
+    use std::time::{Duration, Instant};
+    let srv = start(&[]);
+    // A body announced over the cap: 413 at once, before any of it is sent.
+    let mut s = TcpStream::connect(&srv.addr).unwrap();
+    s.set_read_timeout(Some(Duration::from_secs(5))).unwrap();
+    let t0 = Instant::now();
+    s.write_all(format!("POST /api/check HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 100000000\r\n\r\n").as_bytes()).unwrap();
+    let mut buf = [0u8; 64];
+    let n = s.read(&mut buf).expect("an answer before the body");
+    assert!(String::from_utf8_lossy(&buf[..n]).starts_with("HTTP/1.1 413"), "{}", String::from_utf8_lossy(&buf[..n]));
+    assert!(t0.elapsed() < Duration::from_secs(3));
+    // A header sent one byte at a time, and a body of one byte every 5 s: cut off, so a
+    // connection cannot be held for good (the idle limit is 10 s, the lifetime 30 s).
+    let mut slow = TcpStream::connect(&srv.addr).unwrap();
+    slow.write_all(b"POST /api/check HTTP/1.1\r\nHost: x\r\nContent-Length: 1000\r\n\r\n{").unwrap();
+    let t0 = Instant::now();
+    let mut closed = false;
+    while t0.elapsed() < Duration::from_secs(45) {
+        std::thread::sleep(Duration::from_secs(5));
+        if slow.write_all(b" ").is_err() {
+            closed = true;
+            break;
+        }
+    }
+    assert!(closed, "a body sent at 1 byte per 5 s kept its connection for 45 s");
+    assert!(t0.elapsed() < Duration::from_secs(42), "{:?}", t0.elapsed());
+    // The server still answers.
+    assert_eq!(check(&srv.addr, "2", "cross(dD(s), v)")["verdict"], "correct");
+}
+
+#[test]
+fn a_bind_beyond_this_machine_is_warned_about() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_surfbench"))
+        .args(["serve", "--port", "0", "--bind", "0.0.0.0"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    BufReader::new(child.stderr.take().unwrap()).read_line(&mut line).unwrap();
+    let _ = child.kill();
+    let _ = child.wait();
+    assert!(line.contains("warning: --bind 0.0.0.0") && line.contains("reachable from other machines"), "{line}");
+}
+
 /// One W3C WebDriver command to chromedriver on localhost (plain HTTP/1.1, `Connection:
 /// close`): its `value`, or the driver's error. The protocol is a few JSON requests; the
 /// browser and its driver are the real components under test, so no client crate (and its

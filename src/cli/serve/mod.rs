@@ -1,7 +1,10 @@
 //! `surfbench serve`: a page where students check answers to the lecture's exercises, and
-//! its JSON API (`POST /api/check`). Bound to localhost by default; request bodies capped at
-//! 64 KiB (413 beyond); each check capped in time; at most a few checks at once; answers
-//! only ever go through the checker's bounded expression language.
+//! its JSON API (`POST /api/check`). Bound to localhost by default (a warning otherwise);
+//! request bodies capped at 64 KiB (413 beyond, at once when the announced length is over);
+//! connections bounded in time ([`guard`]); each check capped in time; at most a few checks
+//! at once; answers only ever go through the checker's bounded expression language.
+
+mod guard;
 
 use axum::extract::{DefaultBodyLimit, State};
 use axum::http::StatusCode;
@@ -127,6 +130,19 @@ async fn page() -> Html<&'static str> {
     Html(include_str!("serve.html"))
 }
 
+/// A request whose `Content-Length` is over [`MAX_BODY`] gets 413 before its body is read.
+async fn announced_length(req: axum::extract::Request, next: axum::middleware::Next) -> Response {
+    let announced = req.headers().get(axum::http::header::CONTENT_LENGTH).and_then(|v| v.to_str().ok()).and_then(|v| v.parse::<u64>().ok());
+    if announced.is_some_and(|n| n > MAX_BODY as u64) {
+        return (
+            StatusCode::PAYLOAD_TOO_LARGE,
+            Json(CheckResponse { verdict: "invalid", feedback: format!("the request body is over {MAX_BODY} bytes"), ..Default::default() }),
+        )
+            .into_response();
+    }
+    next.run(req).await
+}
+
 /// The router (also used by the tests through the binary).
 fn router(reveal: bool) -> Router {
     let app = Arc::new(App { reveal, slots: tokio::sync::Semaphore::new(CONCURRENT) });
@@ -135,6 +151,7 @@ fn router(reveal: bool) -> Router {
         .route("/api/exercises", get(exercises))
         .route("/api/check", post(api_check))
         .layer(DefaultBodyLimit::max(MAX_BODY))
+        .layer(axum::middleware::from_fn(announced_length))
         .with_state(app)
 }
 
@@ -150,11 +167,16 @@ pub fn serve(bind: &str, port: u16, reveal: bool) -> u8 {
             Err(e) => return super::usage(format!("--bind {bind} --port {port}: {e}")),
         };
         let addr = listener.local_addr().map(|a| a.to_string()).unwrap_or_default();
+        if listener.local_addr().is_ok_and(|a| !a.ip().is_loopback()) {
+            eprintln!(
+                "warning: --bind {bind}: the checker is reachable from other machines on {addr}; it has no authentication (the default, 127.0.0.1, is this machine only)"
+            );
+        }
         super::outln(format!(
             "surfbench serve: http://{addr}/ (exercise page; POST /api/check){}",
             if reveal { "; references revealed" } else { "" }
         ));
-        match axum::serve(listener, router(reveal)).await {
+        match axum::serve(guard::GuardedListener(listener), router(reveal)).await {
             Ok(()) => 0,
             Err(e) => super::usage(format!("server: {e}")),
         }
