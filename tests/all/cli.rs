@@ -455,3 +455,21 @@ fn an_expectation_that_matches_nothing_is_reported() {
     let o = bin().args(["run", &case, "--out", out.to_str().unwrap(), "--quiet", "--filter", "nothing/*"]).output().unwrap();
     assert!(!String::from_utf8_lossy(&o.stderr).contains("matches no check row"));
 }
+
+#[test]
+fn a_fifo_is_no_case_file_and_an_escape_in_the_commit_never_reaches_report_md() {
+    let d = tmpdir("fifo-esc");
+    let fifo = d.join("pipe.toml");
+    assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let o = bin().args(["run", fifo.to_str().unwrap(), "--out", d.join("x").to_str().unwrap()]).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("pipe.toml: a FIFO (named pipe), not a case file"), "{err}");
+    let case = write_case(&d, "ok.toml", "name='ok'\nsamples=2\nformulas=['2.1']\n[[surface]]\nname='s'\nkind='sphere'\nradius=1.0\n");
+    let out = d.join("out");
+    let o = bin().args(["run", &case, "--out", out.to_str().unwrap(), "--quiet"]).env("SURFBENCH_COMMIT", "abc\u{1b}[2J\u{1b}]0;pwned\u{7}").output().unwrap();
+    assert_eq!(o.status.code(), Some(0));
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(!md.contains('\u{1b}') && !md.contains('\u{7}'), "a raw control character in report.md");
+    assert!(md.contains("abc"), "the commit is shown");
+}

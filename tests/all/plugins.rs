@@ -584,3 +584,21 @@ fn a_library_that_checks_nothing_hangs_at_load_or_starts_helpers_is_handled() {
     let (code, _, err) = run_bounded(&["run", &path, "--out", d.join("o4").to_str().unwrap(), "--quiet"], 120);
     assert!(code == Some(0) || code == Some(1), "{err}");
 }
+
+#[test]
+fn one_library_reached_by_two_relative_paths_is_one_plugin() {
+    let d = tmpdir("plugin-paths");
+    std::fs::create_dir_all(d.join("a/lib")).unwrap();
+    std::fs::create_dir_all(d.join("b")).unwrap();
+    build(&d.join("a/lib"), "examples/careful.c", "careful", &[]);
+    let body = |lib: &str, name: &str| {
+        format!("name = '{name}'\n[[plugin]]\nname = 'careful'\nlibrary = '{lib}'\n[[surface]]\nname = 's-{name}'\nkind = 'sphere'\nradius = 1.0\n[rays]\nrandom = 5\nmethods = ['plugin:careful']\n")
+    };
+    let a = write_case(&d.join("a"), "a.toml", &body("lib/libcareful.so", "a"));
+    let b = write_case(&d.join("b"), "b.toml", &body("../a/./lib/../lib/libcareful.so", "b"));
+    let (code, _, err) = run_bounded(&["run", &a, &b, "--out", d.join("out").to_str().unwrap(), "--quiet"], 120);
+    assert!(code == Some(0) || code == Some(1), "refused: {err}");
+    assert!(!err.contains("another source"), "{err}");
+    let checks = std::fs::read_to_string(d.join("out/checks.csv")).unwrap();
+    assert!(checks.lines().any(|l| l.starts_with("a,s-a,3.1,plugin:careful")) && checks.lines().any(|l| l.starts_with("b,s-b,3.1,plugin:careful")));
+}

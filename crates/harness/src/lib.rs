@@ -67,6 +67,22 @@ pub fn case_files(paths: &[impl AsRef<Path>]) -> Result<Vec<PathBuf>, Error> {
         } else if p.is_file() {
             out.push(p.to_path_buf());
             Ok(())
+        } else if let Ok(m) = std::fs::metadata(p) {
+            // Never opened: reading a FIFO would wait for a writer.
+            let what = {
+                use std::os::unix::fs::FileTypeExt;
+                let t = m.file_type();
+                if t.is_fifo() {
+                    "a FIFO (named pipe)"
+                } else if t.is_socket() {
+                    "a socket"
+                } else if t.is_block_device() || t.is_char_device() {
+                    "a device"
+                } else {
+                    "not a regular file"
+                }
+            };
+            Err(Error::Usage(format!("{}: {what}, not a case file; accepted are .toml files and folders of them", p.display())))
         } else {
             Err(Error::Usage(format!("{}: no such file or directory", p.display())))
         }

@@ -6,17 +6,30 @@ use crate::report::doc::{Block, Doc, Inline, Section, Table, Tone};
 use std::fmt::Write as _;
 
 fn esc(s: &str) -> String {
-    s.replace('\\', "\\\\").replace('|', "\\|").replace(['\n', '\r'], " ")
+    visible(s).replace('\\', "\\\\").replace('|', "\\|")
+}
+
+/// On one line, and with every other control character (an ESC from an environment
+/// variable, say) shown escaped (`\u{1b}`), so nothing in report.md can drive a terminal
+/// that prints it.
+fn visible(s: &str) -> String {
+    s.chars()
+        .flat_map(|c| match c {
+            '\n' | '\r' => vec![' '],
+            c if c.is_control() && c != '\t' => c.escape_unicode().collect(),
+            c => vec![c],
+        })
+        .collect()
 }
 
 /// Text outside code spans: HTML's three specials as entities ([`html::text`], the one
 /// escaper), on one line.
 fn plain(s: &str) -> String {
-    crate::report::html::text(&s.replace(['\n', '\r'], " "))
+    crate::report::html::text(&visible(s))
 }
 
 fn inline(parts: &[Inline], in_table: bool) -> String {
-    let code = |s: &str| if in_table { esc(s) } else { s.replace(['\n', '\r'], " ") };
+    let code = |s: &str| if in_table { esc(s) } else { visible(s) };
     let e = |s: &str| if in_table { esc(&plain(s)) } else { plain(s) };
     parts
         .iter()
@@ -109,9 +122,13 @@ mod tests {
     fn cells_are_escaped_so_rows_keep_their_width() {
         let mut t = Table::new(&["a", "b"]);
         t.row_cells(vec![vec![code("x | y")], cell("p|q\nr")]);
+        t.row_cells(vec![vec![code("a\u{1b}[31mred")], cell("b\u{1b}]0;title\u{7}")]);
         let d = Doc { title: "t".into(), lead: vec![], toc_after: 0, sections: vec![Section::new("S").block(Block::Table(t))] };
         let md = render(&d);
         let row = md.lines().find(|l| l.contains("x ")).unwrap();
         assert_eq!(row, "| `x \\| y` | p\\|q r |");
+        // A raw ESC (or BEL) reaches no line of report.md.
+        assert!(!md.contains('\u{1b}') && !md.contains('\u{7}'), "{md}");
+        assert!(md.contains("u{1b}[31mred"), "the ESC is shown escaped: {md}");
     }
 }

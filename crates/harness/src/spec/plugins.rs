@@ -40,9 +40,11 @@ pub fn plugins(raw: &[PluginFile], case: &Path) -> Result<Vec<PluginSpec>, Locat
         let source = match (&p.library, &p.command) {
             (Some(lib), None) => {
                 let path = Path::new(lib);
-                Source::Library(if path.is_absolute() { path.to_path_buf() } else { dir.join(path) })
+                Source::Library(canonical(if path.is_absolute() { path.to_path_buf() } else { dir.join(path) }))
             }
-            (None, Some(argv)) if !argv.is_empty() && !argv[0].is_empty() => Source::Command { argv: argv.clone(), dir: dir.to_path_buf() },
+            (None, Some(argv)) if !argv.is_empty() && !argv[0].is_empty() => {
+                Source::Command { argv: argv.clone(), dir: canonical(dir.to_path_buf()) }
+            }
             (None, Some(_)) => {
                 return Err(here(
                     "command",
@@ -78,4 +80,10 @@ pub fn all_declared(specs: &[PluginSpec]) -> Result<(), Located> {
             ),
         )),
     }
+}
+
+/// A path as the file system resolves it (`a/../lib.so` and `./lib.so` are one library), or
+/// as given when it does not exist (the loader then says so).
+fn canonical(p: std::path::PathBuf) -> std::path::PathBuf {
+    std::fs::canonicalize(&p).unwrap_or(p)
 }
