@@ -156,3 +156,31 @@ fn hostile_polynomials_never_hang_and_never_print_a_non_finite_root() {
 fn words(s: &str) -> Vec<String> {
     s.split_whitespace().map(String::from).collect()
 }
+
+#[test]
+fn the_degree_cap_is_each_solvers_own() {
+    // (x − 1)(x − 2)…: a product would overflow; a random-coefficient polynomial of degree
+    // 1000 has all its roots near the unit circle, a well-scaled test of the O(n²) solvers.
+    let mut state = 12345u64;
+    let mut coeff = || {
+        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        format!("{:.6}", (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
+    };
+    let c: Vec<String> = (0..=1000).map(|_| coeff()).collect();
+    let args = |solver: &str| -> Vec<String> { ["solve", "--solver", solver].iter().map(|s| s.to_string()).chain(c.iter().cloned()).collect() };
+    for s in ["aberth", "sturm-bisect"] {
+        let a = args(s);
+        let (code, out, err) = common::run(&a.iter().map(String::as_str).collect::<Vec<_>>());
+        assert_eq!(code, Some(0), "{s}: {err}");
+        assert!(out.lines().count() > 2, "{s}: no roots");
+    }
+    let a = args("companion-eigen");
+    let (code, _, err) = common::run(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("past this solver's limit of 100"), "{err}");
+    let mut a = args("aberth");
+    a.push("1.0".into());
+    let (code, _, err) = common::run(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("degree 1001: accepted are degrees up to 1000"), "{err}");
+}

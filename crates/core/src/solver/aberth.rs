@@ -138,6 +138,9 @@ impl Solver for Aberth {
     fn degrees(&self) -> Degrees {
         Degrees::AtLeast(1)
     }
+    fn max_degree(&self) -> usize {
+        super::HIGH_DEGREE
+    }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         // c₀ = … = c_{m−1} = 0: x = 0 is a root of multiplicity m, exactly; iterating on it
         // would leave m approximations scattered about 1e-154 (the repeated family).

@@ -110,7 +110,7 @@ pub enum SolveError {
     Zero,
     #[error("coefficient {index} is not finite ({value})")]
     NonFinite { index: usize, value: f64 },
-    #[error("degree {degree} is past the limit of {max} (the cost of the general solvers grows as n² per sweep)")]
+    #[error("degree {degree} is past this solver's limit of {max} (the O(n²)-per-sweep solvers aberth and sturm-bisect take up to 1000)")]
     TooHigh { degree: usize, max: usize },
     #[error("solver `{solver}` did not converge: {why}")]
     NoConvergence { solver: String, why: String },
@@ -130,8 +130,14 @@ impl SolveError {
     }
 }
 
-/// Highest degree `solve` accepts.
+/// Highest degree `solve` accepts for a solver that says nothing else
+/// ([`Solver::max_degree`]): the companion matrix's QR iteration is O(n³), the peers' and
+/// the bracketing solvers' costs are unmeasured beyond it.
 pub const MAX_DEGREE: usize = 100;
+
+/// The cap of the solvers that are O(n²) per sweep (Aberth–Ehrlich, Sturm bisection):
+/// degree 1000 takes well under a second.
+pub const HIGH_DEGREE: usize = 1000;
 
 /// A root solver.
 pub trait Solver: Sync {
@@ -143,9 +149,13 @@ pub trait Solver: Sync {
     fn supported(&self) -> String {
         self.degrees().to_string()
     }
+    /// The highest degree it accepts ([`MAX_DEGREE`] unless its cost allows more).
+    fn max_degree(&self) -> usize {
+        MAX_DEGREE
+    }
     /// Does it accept degree `n`?
     fn supports(&self, n: usize) -> bool {
-        self.degrees().contains(n)
+        self.degrees().contains(n) && n <= self.max_degree()
     }
     /// Solve for a polynomial of exact degree `c.len() − 1` (leading coefficient ≠ 0).
     fn solve_exact_degree(&self, c: &[f64]) -> Roots;
@@ -169,7 +179,7 @@ pub trait Solver: Sync {
         solve_checked(self, c, Some((lo, hi)))
     }
 
-    /// Validate, drop zero leading coefficients, check the degree (at most [`MAX_DEGREE`]),
+    /// Validate, drop zero leading coefficients, check the degree (at most [`Solver::max_degree`]),
     /// scale the polynomial exactly when its roots or coefficients lie far from 1
     /// ([`scale_for_solving`]), solve, scale the roots back, and refuse non-finite roots.
     fn solve(&self, c: &[f64]) -> Result<Roots, SolveError> {
@@ -219,8 +229,8 @@ fn solve_checked<S: Solver + ?Sized>(s: &S, c: &[f64], range: Option<(f64, f64)>
     if n == 0 {
         return Ok(Roots::default());
     }
-    if n > MAX_DEGREE {
-        return Err(SolveError::TooHigh { degree: n, max: MAX_DEGREE });
+    if n > s.max_degree() {
+        return Err(SolveError::TooHigh { degree: n, max: s.max_degree() });
     }
     if !s.supports(n) {
         return Err(SolveError::Degree { solver: s.name(), degree: n, supported: s.degrees() });

@@ -72,6 +72,9 @@ impl Solver for SturmBisect {
     fn degrees(&self) -> Degrees {
         Degrees::AtLeast(1)
     }
+    fn max_degree(&self) -> usize {
+        super::HIGH_DEGREE
+    }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         let seq = sturm_sequence(k);
         let gcd_degree = seq.last().map(|p| p.len() - 1).unwrap_or(0);
