@@ -72,6 +72,19 @@ pub fn balance(m: &mut DMatrix<f64>) {
     }
 }
 
+/// H·M·H with H = I − 2vvᵀ/vᵀv the reflection along a fixed pseudo-random v (seed `k`):
+/// an orthogonal similarity, so the eigenvalues are M's.
+fn reflected(m: &DMatrix<f64>, k: u64) -> DMatrix<f64> {
+    let n = m.nrows();
+    let mut state = 0x9e37_79b9_7f4a_7c15u64.wrapping_mul(k);
+    let v = nalgebra::DVector::from_fn(n, |_, _| {
+        state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    });
+    let h = DMatrix::identity(n, n) - (&v * v.transpose()) * (2.0 / v.dot(&v));
+    &h * m * &h
+}
+
 impl Solver for CompanionEigen {
     /// Every root, a complex pair as both members.
     fn all_roots(&self) -> bool {
@@ -101,11 +114,22 @@ impl Solver for CompanionEigen {
             });
         }
         balance(&mut m);
-        let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 100 * n).ok_or_else(|| super::SolveError::NoConvergence {
+        // nalgebra's shifts have no exceptional ones (LAPACK's): on a companion matrix whose
+        // roots have equal modulus (x⁴ + x² + 1, x²⁰ − 1) the iteration cycles. Then the
+        // matrix is rotated by an orthogonal similarity (a Householder reflection from a
+        // fixed vector): the same eigenvalues (backward-stable, an error of order ε‖M‖), a
+        // matrix whose Hessenberg form no longer cycles. Up to three reflections are tried.
+        let mut tried = m.clone();
+        for attempt in 0..4 {
+            if let Some(schur) = nalgebra::linalg::Schur::try_new(tried.clone(), f64::EPSILON, 100 * n) {
+                let z: Vec<(f64, f64)> = schur.complex_eigenvalues().iter().map(|c| (c.re, c.im)).collect();
+                return Ok(Roots::from_complex(&z));
+            }
+            tried = reflected(&m, attempt + 1);
+        }
+        Err(super::SolveError::NoConvergence {
             solver: self.name().into(),
-            why: format!("the Schur iteration of the {n}×{n} companion matrix did not converge in {} sweeps", 100 * n),
-        })?;
-        let z: Vec<(f64, f64)> = schur.complex_eigenvalues().iter().map(|c| (c.re, c.im)).collect();
-        Ok(Roots::from_complex(&z))
+            why: format!("the Schur iteration of the {n}×{n} companion matrix did not converge in {} sweeps, nor after three orthogonal similarities", 100 * n),
+        })
     }
 }

@@ -188,3 +188,33 @@ fn plain_polynomials_need_no_scaling() {
     assert!(super::plain(&[2f64.powi(33), 2f64.powi(33)]) && !super::plain(&[2f64.powi(34), 2f64.powi(34)]));
     assert!(super::plain(&[2f64.powi(-64), 2f64.powi(-64)]) && !super::plain(&[2f64.powi(-65), 2f64.powi(-65)]));
 }
+
+#[test]
+fn companion_eigen_converges_when_the_roots_have_equal_modulus() {
+    // Reliability III: nalgebra's shifts cycled on these (no exceptional shifts).
+    use super::companion::CompanionEigen;
+    let monic = |pairs: &[(usize, f64)], n: usize| {
+        let mut c = vec![0.0; n + 1];
+        c[n] = 1.0;
+        for &(k, v) in pairs {
+            c[k] = v;
+        }
+        c
+    };
+    // (coefficients lowest first, the roots' modulus, the accuracy their multiplicity allows)
+    let cases: [(Vec<f64>, f64, f64); 5] = [
+        (monic(&[(0, 1.0), (2, 1.0)], 4), 1.0, 1e-12),
+        (monic(&[(0, 1.0), (2, 2.0)], 4), 1.0, 1e-6),
+        (monic(&[(0, 0.5)], 6), 0.5f64.powf(1.0 / 6.0), 1e-12),
+        (monic(&[(0, -1.0)], 20), 1.0, 1e-12),
+        (monic(&[(0, 1.0), (4, 1.0)], 8), 1.0, 1e-12),
+    ];
+    for (c, modulus, tol) in cases {
+        let r = CompanionEigen.solve(&c).unwrap_or_else(|e| panic!("{c:?}: {e}"));
+        let n = c.len() - 1;
+        assert_eq!(r.real.len() + r.complex.len(), n, "{c:?}: {r:?}");
+        for z in r.real.iter().map(|&x| (x, 0.0)).chain(r.complex.iter().copied()) {
+            assert!((z.0.hypot(z.1) - modulus).abs() <= tol, "{c:?}: root {z:?} off the circle of radius {modulus}");
+        }
+    }
+}
