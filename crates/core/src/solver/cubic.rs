@@ -65,6 +65,14 @@ impl Solver for CubicBlinn {
 
 /// Blinn's method proper, on k (lowest first, k[3] ≠ 0).
 fn blinn(k: &[f64]) -> Roots {
+    // A root at exactly 0 (d = 0: a ray that starts on the surface) makes the D-end
+    // depression 0/0. It is exact to take it out: t · (a t² + b t + c).
+    if k[0] == 0.0 {
+        let mut r = super::quadratic::QuadraticStable.solve_exact_degree(&k[1..]);
+        r.real.push(0.0);
+        r.real.sort_by(f64::total_cmp);
+        return r;
+    }
     let (a, b, c, d) = (k[3], k[2] / 3.0, k[1] / 3.0, k[0]);
     let d1 = a * c - b * b;
     let d2 = a * d - b * c;

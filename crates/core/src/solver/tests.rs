@@ -218,3 +218,32 @@ fn companion_eigen_converges_when_the_roots_have_equal_modulus() {
         }
     }
 }
+
+#[test]
+fn cubics_with_a_subnormal_leading_coefficient_and_representable_roots_are_solved() {
+    // Reliability III: cubic-cardano gave −∞ on a cubic whose leading coefficient is
+    // subnormal and whose roots are representable; cubic-blinn gave no root at all when one
+    // root is exactly 0 (d = 0, a ray that starts on the surface).
+    use super::cubic::{CubicBlinn, CubicCardano};
+    let mut tried = 0;
+    for a in [5e-324f64, 1e-320, 3e-315, 1e-310, 2e-308, 1.0] {
+        for r1 in [0.0f64, 1e-10, 1.0, 3.0, 1e50, 1e100] {
+            for r2 in [-2.0f64, 1e-5, 1e20, -1e101] {
+                for r3 in [0.5f64, -7.0, 1e3] {
+                    let c = [-a * r1 * r2 * r3, a * (r1 * r2 + r1 * r3 + r2 * r3), -a * (r1 + r2 + r3), a];
+                    if c.iter().any(|x| !x.is_finite()) || c[0] == 0.0 && r1 != 0.0 {
+                        continue;
+                    }
+                    tried += 1;
+                    for s in [&CubicCardano as &dyn Solver, &CubicBlinn] {
+                        let r = s.solve(&c).unwrap_or_else(|e| panic!("{}: {c:?} (roots {r1}, {r2}, {r3}): {e}", s.name()));
+                        assert!(!r.real.is_empty(), "{}: {c:?}: a cubic has a real root", s.name());
+                    }
+                }
+            }
+        }
+    }
+    assert!(tried > 300, "{tried}");
+    let r = CubicBlinn.solve(&[0.0, 0.0, -1.0, 1.0]).unwrap();
+    assert_eq!(r.real, vec![0.0, 0.0, 1.0]);
+}
