@@ -75,3 +75,54 @@ fn huge_and_tiny_answers_are_never_judged_correct() {
     assert_eq!(code, Some(2));
     assert!(err.contains("cannot be checked"), "{err}");
 }
+
+#[test]
+fn the_round_3_corpus_of_answers_is_judged_as_it_says() {
+    // tests/hostile/round3/answers.txt: exercise, exit status, a substring, the answer.
+    let corpus = include_str!("../hostile/round3/answers.txt");
+    let mut n = 0;
+    for line in corpus.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()) {
+        let f: Vec<&str> = line.splitn(4, '\t').collect();
+        let [id, code, want, answer] = f[..] else { panic!("exercise<TAB>exit<TAB>substring<TAB>answer: {line}") };
+        let (got, out, err) = run(&["exercise", id, "--answer", answer]);
+        assert_eq!(got, Some(code.parse().unwrap()), "{id} `{answer}`: {out}{err}");
+        assert!(out.contains(want) || err.contains(want), "{id} `{answer}`: wanted `{want}` in {out}{err}");
+        n += 1;
+    }
+    assert!(n >= 10, "the corpus lost lines: {n}");
+}
+
+#[test]
+fn the_round_3_corpus_of_class_files_is_graded_as_it_says() {
+    // tests/hostile/round3/grades/NAME.csv beside NAME.expect: every row of grades.csv.
+    let dir = crate::common::repo("tests/hostile/round3/grades");
+    let d = crate::common::tmpdir("grade-corpus");
+    let mut files = 0;
+    for e in std::fs::read_dir(&dir).unwrap().flatten().filter(|e| e.path().extension().is_some_and(|x| x == "csv")) {
+        let csv_file = e.path();
+        let expect = std::fs::read_to_string(csv_file.with_extension("expect")).unwrap();
+        let out = d.join(csv_file.file_stem().unwrap());
+        let (code, _, err) = run(&["exercise", "grade", csv_file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+        assert_eq!(code, Some(0), "{}: {err}", csv_file.display());
+        let rows: Vec<Vec<String>> = csv::Reader::from_path(out.join("grades.csv"))
+            .unwrap()
+            .records()
+            .map(|r| r.unwrap().iter().map(str::to_string).collect())
+            .collect();
+        let want: Vec<&str> = expect.lines().filter(|l| !l.starts_with('#') && !l.is_empty()).collect();
+        assert_eq!(rows.len(), want.len(), "{}: {rows:?}", csv_file.display());
+        for (row, w) in rows.iter().zip(want) {
+            let f: Vec<&str> = w.split('\t').collect();
+            assert_eq!((row[0].as_str(), row[1].as_str(), row[2].as_str()), (f[0], f[1], f[2]), "{}: {row:?}", csv_file.display());
+            assert!(row[4].contains(f.get(3).copied().unwrap_or("")), "{}: {row:?} wants `{}`", csv_file.display(), f[3]);
+        }
+        // Every student's max_score is the assignment's (2 and 5a), resubmissions or not.
+        for g in std::fs::read_dir(out.join("gradescope")).unwrap().flatten() {
+            let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(g.path()).unwrap()).unwrap();
+            assert_eq!(v["max_score"], 2, "{}", g.path().display());
+            assert!(v["score"].as_u64().unwrap() <= 2);
+        }
+        files += 1;
+    }
+    assert!(files >= 1);
+}
