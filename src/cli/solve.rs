@@ -31,7 +31,10 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
     let degree = trimmed.len() - 1;
     let cap = registry().iter().map(|s| s.max_degree()).max().unwrap_or(surfbench::solver::MAX_DEGREE);
     if degree > cap {
-        eprintln!("error: degree {degree}: accepted are degrees up to {cap} (aberth and sturm-bisect; the others up to {})", surfbench::solver::MAX_DEGREE);
+        eprintln!(
+            "error: degree {degree}: accepted are degrees up to {cap} (aberth and sturm-bisect; the others up to {})",
+            surfbench::solver::MAX_DEGREE
+        );
         return 2;
     }
     let chosen: Vec<&dyn surfbench::solver::Solver> = if solver == "all" {

@@ -242,7 +242,11 @@ fn compare_detects_an_injected_regression() {
     let out = String::from_utf8_lossy(&o.stdout);
     assert_eq!(o.status.code(), Some(1), "{out}");
     assert!(out.contains("new-failure") && out.contains("error-growth") && out.contains("torus \\| 4.1b \\| autodiff"), "{out}");
-    assert_eq!(exit_with_stdout_closed(&["compare", base.to_str().unwrap(), bad.to_str().unwrap()]), Some(1), "a closed pipe hid the regression");
+    assert_eq!(
+        exit_with_stdout_closed(&["compare", base.to_str().unwrap(), bad.to_str().unwrap()]),
+        Some(1),
+        "a closed pipe hid the regression"
+    );
     assert_eq!(bin().args(["compare", "/nonexistent", bad.to_str().unwrap()]).output().unwrap().status.code(), Some(2));
 }
 
@@ -396,7 +400,11 @@ fn a_closed_stdout_never_changes_the_verdict() {
 #[test]
 fn a_damaged_or_hostile_baseline_is_refused_naming_its_line() {
     let d = tmpdir("baseline-hostile");
-    let case = write_case(&d, "ok.toml", "name='ok'\nsamples=2\nformulas=['2.1']\n[rays]\nrandom=20\n[[surface]]\nname='s'\nkind='sphere'\nradius=1.0\n");
+    let case = write_case(
+        &d,
+        "ok.toml",
+        "name='ok'\nsamples=2\nformulas=['2.1']\n[rays]\nrandom=20\n[[surface]]\nname='s'\nkind='sphere'\nradius=1.0\n",
+    );
     let base = d.join("base");
     assert_eq!(run(&["run", &case, "--out", base.to_str().unwrap()]).status.code(), Some(0));
     let summary = std::fs::read_to_string(base.join("summary.csv")).unwrap();
@@ -440,7 +448,11 @@ fn a_damaged_or_hostile_baseline_is_refused_naming_its_line() {
 fn an_expectation_that_matches_nothing_is_reported() {
     let d = tmpdir("stale-expect");
     // 4.2b is declared, but the case runs 2.1 only.
-    let case = write_case(&d, "s.toml", "name='s'\nsamples=2\nformulas=['2.1']\nexpect_fail=['4.2b', '2.1@ball']\n[[surface]]\nname='ball'\nkind='sphere'\nradius=1.0\n");
+    let case = write_case(
+        &d,
+        "s.toml",
+        "name='s'\nsamples=2\nformulas=['2.1']\nexpect_fail=['4.2b', '2.1@ball']\n[[surface]]\nname='ball'\nkind='sphere'\nradius=1.0\n",
+    );
     let out = d.join("out");
     let o = bin().args(["run", &case, "--out", out.to_str().unwrap(), "--quiet"]).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
@@ -467,7 +479,11 @@ fn a_fifo_is_no_case_file_and_an_escape_in_the_commit_never_reaches_report_md() 
     assert!(err.contains("pipe.toml: a FIFO (named pipe), not a case file"), "{err}");
     let case = write_case(&d, "ok.toml", "name='ok'\nsamples=2\nformulas=['2.1']\n[[surface]]\nname='s'\nkind='sphere'\nradius=1.0\n");
     let out = d.join("out");
-    let o = bin().args(["run", &case, "--out", out.to_str().unwrap(), "--quiet"]).env("SURFBENCH_COMMIT", "abc\u{1b}[2J\u{1b}]0;pwned\u{7}").output().unwrap();
+    let o = bin()
+        .args(["run", &case, "--out", out.to_str().unwrap(), "--quiet"])
+        .env("SURFBENCH_COMMIT", "abc\u{1b}[2J\u{1b}]0;pwned\u{7}")
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(0));
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(!md.contains('\u{1b}') && !md.contains('\u{7}'), "a raw control character in report.md");

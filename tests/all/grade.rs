@@ -99,11 +99,7 @@ fn a_hostile_csv_never_stops_the_batch() {
         .map(|r| r.unwrap().iter().map(str::to_string).collect())
         .collect();
     let row = |student: &str| rows.iter().find(|r| r[0] == student).unwrap_or_else(|| panic!("no row for {student}")).clone();
-    assert!(
-        row("big")[2] == "invalid" && row("big")[4].starts_with("line 2: a line of over"),
-        "the 10 MB field: {:?}",
-        &row("big")[..3]
-    );
+    assert!(row("big")[2] == "invalid" && row("big")[4].starts_with("line 2: a line of over"), "the 10 MB field: {:?}", &row("big")[..3]);
     assert_eq!(row("quote")[2], "invalid", "bad quoting");
     assert!(row("short")[4].starts_with("line 4: the row has 2 fields"), "{:?}", row("short"));
     assert_eq!((row("r0")[2].as_str(), row("r1")[2].as_str()), ("correct", "invalid"), "the rows after the bad ones");
@@ -180,7 +176,12 @@ fn the_grades_folder_never_deletes_its_input_and_recovers_a_killed_run() {
     child.kill().unwrap();
     child.wait().unwrap();
     let hidden = || -> Vec<String> {
-        std::fs::read_dir(&d).unwrap().flatten().map(|e| e.file_name().to_string_lossy().to_string()).filter(|n| n.starts_with('.')).collect()
+        std::fs::read_dir(&d)
+            .unwrap()
+            .flatten()
+            .map(|e| e.file_name().to_string_lossy().to_string())
+            .filter(|n| n.starts_with('.'))
+            .collect()
     };
     assert!(!hidden().is_empty() && !out.exists(), "the kill fell between the renames: {:?}", hidden());
     let (code, _, err) = run(&["exercise", "grade", &file, "--out", out.to_str().unwrap()]);
@@ -214,7 +215,9 @@ fn grades_are_one_per_student_and_exercise_with_a_fixed_max_score_and_safe_cells
     let ann = of("ann");
     assert_eq!(ann.len(), 2, "{ann:?}");
     assert!(ann[0][1] == "2" && ann[0][2] == "correct" && ann[0][4].contains("line 4 is graded, lines 2, 3 superseded"), "{ann:?}");
-    let gs = |s: &str| -> serde_json::Value { serde_json::from_str(&std::fs::read_to_string(out.join(format!("gradescope/{s}.json"))).unwrap()).unwrap() };
+    let gs = |s: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(out.join(format!("gradescope/{s}.json"))).unwrap()).unwrap()
+    };
     assert_eq!((gs("ann")["score"].as_u64(), gs("ann")["max_score"].as_u64()), (Some(2), Some(2)));
     // A skipped exercise scores 0 of the same max_score.
     let bob = gs("bob");
@@ -231,7 +234,9 @@ fn grades_are_one_per_student_and_exercise_with_a_fixed_max_score_and_safe_cells
     assert_eq!(of("dan")[0][2], "correct", "the row after the unterminated quote");
     // The cell rule itself.
     use surfbench::exercise::grade::csv_cell;
-    for (i, o) in [("=1+1", "'=1+1"), ("+1", "'+1"), ("-1", "'-1"), ("@SUM(A1)", "'@SUM(A1)"), ("\tx", "'\tx"), ("ann", "ann"), ("a=b", "a=b")] {
+    for (i, o) in
+        [("=1+1", "'=1+1"), ("+1", "'+1"), ("-1", "'-1"), ("@SUM(A1)", "'@SUM(A1)"), ("\tx", "'\tx"), ("ann", "ann"), ("a=b", "a=b")]
+    {
         assert_eq!(csv_cell(i), o);
     }
 }
@@ -244,7 +249,16 @@ fn many_distinct_wrong_answers_are_grouped_near_linearly() {
     let d = tmpdir("grade-many");
     let mut csv = String::from("student,exercise,answer\n");
     for k in 0..1000 {
-        for (j, form) in ["cross(dD(s), v) + {k}*v", "{k}*v + cross(dD(s), v)", "2*cross(dD(s), v) + {k2}*v", "-cross(dD(s), v) - {k}*v", "cross(dD(s),v)+v*{k}"].iter().enumerate() {
+        for (j, form) in [
+            "cross(dD(s), v) + {k}*v",
+            "{k}*v + cross(dD(s), v)",
+            "2*cross(dD(s), v) + {k2}*v",
+            "-cross(dD(s), v) - {k}*v",
+            "cross(dD(s),v)+v*{k}",
+        ]
+        .iter()
+        .enumerate()
+        {
             let a = form.replace("{k2}", &(2 * (k + 1)).to_string()).replace("{k}", &(k + 1).to_string());
             csv += &format!("s{k}-{j},2,\"{a}\"\n");
         }

@@ -280,7 +280,10 @@ fn reading_never_writes_and_a_foreign_or_future_database_is_refused_before_any_w
     assert_eq!(std::fs::read(&db).unwrap(), before, "a read changed the database");
     // Another program's database: never written, by reads or by runs.
     let foreign = d.join("theirs.sqlite");
-    rusqlite::Connection::open(&foreign).unwrap().execute_batch("CREATE TABLE accounts (id INTEGER, owner TEXT); INSERT INTO accounts VALUES (1, 'x');").unwrap();
+    rusqlite::Connection::open(&foreign)
+        .unwrap()
+        .execute_batch("CREATE TABLE accounts (id INTEGER, owner TEXT); INSERT INTO accounts VALUES (1, 'x');")
+        .unwrap();
     let theirs = std::fs::read(&foreign).unwrap();
     let (code, _, err) = run(&["history", "list", "--db", foreign.to_str().unwrap()]);
     assert_eq!(code, Some(2), "{err}");

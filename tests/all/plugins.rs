@@ -479,7 +479,11 @@ fn left_running(marker: &str) -> Vec<String> {
 fn broken_batch_peers_are_refused_at_load_or_fail_their_rows_with_the_reason() {
     let d = tmpdir("peer-broken");
     let case = |name: &str, argv: &str| {
-        write_case(&d, &format!("{name}.toml"), &format!("name = '{name}'\n[[plugin]]\nname = 'p'\ncommand = {argv}\n[solvers]\nfamilies = ['sphere-rays']\ncount = 20\n"))
+        write_case(
+            &d,
+            &format!("{name}.toml"),
+            &format!("name = '{name}'\n[[plugin]]\nname = 'p'\ncommand = {argv}\n[solvers]\nfamilies = ['sphere-rays']\ncount = 20\n"),
+        )
     };
     let peer = |file: &str, body: &str| {
         std::fs::write(d.join(file), body).unwrap();
@@ -513,7 +517,10 @@ fn broken_batch_peers_are_refused_at_load_or_fail_their_rows_with_the_reason() {
     assert_eq!(code, Some(1), "{err}");
     let checks = std::fs::read_to_string(out.join("checks.csv")).unwrap();
     assert!(
-        checks.lines().any(|l| l.contains("plugin:p") && l.contains(",contract,") && l.contains("exited with exit status: 4: peer: batch too big") && l.contains(",false,")),
+        checks.lines().any(|l| l.contains("plugin:p")
+            && l.contains(",contract,")
+            && l.contains("exited with exit status: 4: peer: batch too big")
+            && l.contains(",false,")),
         "no failed contract row with the reason"
     );
     let solvers = std::fs::read_to_string(out.join("solvers.csv")).unwrap();
@@ -536,13 +543,21 @@ fn a_peer_whose_helper_holds_stdout_open_passes_and_nothing_outlives_the_run() {
     .unwrap();
     // A peer that prints without end: capped, not buffered whole.
     std::fs::write(d.join("flood.py"), "import sys\nsys.stdin.read()\nwhile True:\n    sys.stdout.write('1.0,0.0\\n' * 100000)\n").unwrap();
-    let path = write_case(&d, "h.toml", "name = 'h'\n[[plugin]]\nname = 'p'\ncommand = ['python3', 'helper.py']\n[solvers]\nfamilies = ['sphere-rays']\ncount = 20\n");
+    let path = write_case(
+        &d,
+        "h.toml",
+        "name = 'h'\n[[plugin]]\nname = 'p'\ncommand = ['python3', 'helper.py']\n[solvers]\nfamilies = ['sphere-rays']\ncount = 20\n",
+    );
     let t0 = std::time::Instant::now();
     let (code, _, err) = run_bounded(&["run", &path, "--out", d.join("out").to_str().unwrap(), "--quiet", "--plugin-timeout", "30"], 120);
     assert_eq!(code, Some(0), "{err}");
     assert!(t0.elapsed().as_secs() < 25, "the run waited for the helper");
     assert_eq!(left_running("987652"), Vec::<String>::new(), "a helper outlived the run");
-    let path = write_case(&d, "f.toml", "name = 'f'\n[[plugin]]\nname = 'p'\ncommand = ['python3', 'flood.py']\n[solvers]\nfamilies = ['sphere-rays']\ncount = 20\n");
+    let path = write_case(
+        &d,
+        "f.toml",
+        "name = 'f'\n[[plugin]]\nname = 'p'\ncommand = ['python3', 'flood.py']\n[solvers]\nfamilies = ['sphere-rays']\ncount = 20\n",
+    );
     let (code, _, err) = run_bounded(&["run", &path, "--out", d.join("out-f").to_str().unwrap(), "--quiet"], 120);
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("printed more than") && err.contains("was killed"), "{err}");
@@ -555,7 +570,14 @@ fn a_library_that_checks_nothing_hangs_at_load_or_starts_helpers_is_handled() {
     let hang = build(&d, "tests/faulty.c", "ctorhang", &["-DFAULT_CTOR_HANG"]);
     let helper = build(&d, "tests/faulty.c", "ctorhelper", &["-DFAULT_CTOR_HELPER"]);
     let case = |name: &str, lib: &Path| {
-        write_case(&d, &format!("{name}.toml"), &format!("name = '{name}'\n[[plugin]]\nname = 'p'\nlibrary = '{}'\n[solvers]\nfamilies = ['sample-b']\ncount = 20\n", lib.display()))
+        write_case(
+            &d,
+            &format!("{name}.toml"),
+            &format!(
+                "name = '{name}'\n[[plugin]]\nname = 'p'\nlibrary = '{}'\n[solvers]\nfamilies = ['sample-b']\ncount = 20\n",
+                lib.display()
+            ),
+        )
     };
     let (code, _, err) = run_bounded(&["run", &case("decline", &decline), "--out", d.join("o1").to_str().unwrap(), "--quiet"], 60);
     assert_eq!(code, Some(2), "{err}");
@@ -600,5 +622,8 @@ fn one_library_reached_by_two_relative_paths_is_one_plugin() {
     assert!(code == Some(0) || code == Some(1), "refused: {err}");
     assert!(!err.contains("another source"), "{err}");
     let checks = std::fs::read_to_string(d.join("out/checks.csv")).unwrap();
-    assert!(checks.lines().any(|l| l.starts_with("a,s-a,3.1,plugin:careful")) && checks.lines().any(|l| l.starts_with("b,s-b,3.1,plugin:careful")));
+    assert!(
+        checks.lines().any(|l| l.starts_with("a,s-a,3.1,plugin:careful"))
+            && checks.lines().any(|l| l.starts_with("b,s-b,3.1,plugin:careful"))
+    );
 }

@@ -167,7 +167,8 @@ fn the_degree_cap_is_each_solvers_own() {
         format!("{:.6}", (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
     };
     let c: Vec<String> = (0..=1000).map(|_| coeff()).collect();
-    let args = |solver: &str| -> Vec<String> { ["solve", "--solver", solver].iter().map(|s| s.to_string()).chain(c.iter().cloned()).collect() };
+    let args =
+        |solver: &str| -> Vec<String> { ["solve", "--solver", solver].iter().map(|s| s.to_string()).chain(c.iter().cloned()).collect() };
     for s in ["aberth", "sturm-bisect"] {
         let a = args(s);
         let (code, out, err) = common::run(&a.iter().map(String::as_str).collect::<Vec<_>>());

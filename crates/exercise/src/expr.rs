@@ -226,7 +226,10 @@ impl Parser<'_> {
                 let text = std::str::from_utf8(&self.s[start..self.i]).unwrap_or("");
                 let v: f64 = text.parse().map_err(|_| err(start, format!("`{text}` is not a number")))?;
                 if !v.is_finite() {
-                    return Err(err(start, format!("`{text}` is too large for f64; an answer with it cannot be judged: remove the constant factor")));
+                    return Err(err(
+                        start,
+                        format!("`{text}` is too large for f64; an answer with it cannot be judged: remove the constant factor"),
+                    ));
                 }
                 let mantissa = text.split(['e', 'E']).next().unwrap_or("");
                 if v == 0.0 && mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b)) {

@@ -147,7 +147,9 @@ pub fn read(path: &Path) -> Result<Vec<Submission>, String> {
         None => Err("the file is empty".to_string()),
         Some(Err(e)) => Err(e.to_string()),
         Some(Ok((_, true))) => Err(format!("a line over {MAX_LINE} bytes")),
-        Some(Ok((b, false))) => text(b).map_err(|_| "not UTF-8".to_string()).and_then(|h| split_line(h.trim_start_matches('\u{feff}')).map_err(|e| e.0)),
+        Some(Ok((b, false))) => {
+            text(b).map_err(|_| "not UTF-8".to_string()).and_then(|h| split_line(h.trim_start_matches('\u{feff}')).map_err(|e| e.0))
+        }
     }
     .map_err(|e| format!("{shown}: line 1: {e}"))?;
     let col = |name: &str| header.iter().position(|h| h.trim().eq_ignore_ascii_case(name));
@@ -161,7 +163,8 @@ pub fn read(path: &Path) -> Result<Vec<Submission>, String> {
     for (k, raw) in lines.enumerate() {
         let line = k as u64 + 2;
         let raw = raw.map_err(|e| format!("{shown}: line {line}: {e}"))?;
-        let bad = |why: String| Submission { line, student: String::new(), exercise: String::new(), answer: Err(format!("line {line}: {why}")) };
+        let bad =
+            |why: String| Submission { line, student: String::new(), exercise: String::new(), answer: Err(format!("line {line}: {why}")) };
         let (raw, cut) = raw;
         if cut {
             // The student and exercise, when their fields end within the part kept.
@@ -199,7 +202,8 @@ pub fn read(path: &Path) -> Result<Vec<Submission>, String> {
             }
         };
         let field = |i: usize| -> Result<String, String> {
-            let f = fields.get(i).ok_or_else(|| format!("line {line}: the row has {} fields, the header {}", fields.len(), header.len()))?;
+            let f =
+                fields.get(i).ok_or_else(|| format!("line {line}: the row has {} fields, the header {}", fields.len(), header.len()))?;
             if f.len() > MAX_FIELD {
                 return Err(format!("line {line}: a field of {} bytes; accepted are at most {MAX_FIELD}", f.len()));
             }

@@ -136,7 +136,11 @@ async fn announced_length(req: axum::extract::Request, next: axum::middleware::N
     if announced.is_some_and(|n| n > MAX_BODY as u64) {
         return (
             StatusCode::PAYLOAD_TOO_LARGE,
-            Json(CheckResponse { verdict: "invalid", feedback: format!("the request body is over {MAX_BODY} bytes"), ..Default::default() }),
+            Json(CheckResponse {
+                verdict: "invalid",
+                feedback: format!("the request body is over {MAX_BODY} bytes"),
+                ..Default::default()
+            }),
         )
             .into_response();
     }

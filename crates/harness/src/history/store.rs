@@ -26,11 +26,12 @@ fn db_err(path: &Path) -> impl Fn(rusqlite::Error) -> String + '_ {
 /// its schema version, or why it is refused.
 fn inspect(conn: &Connection, path: &Path) -> Result<i64, String> {
     let shown = path.display();
-    let not_ours = |why: &str| format!("{shown}: not a surfbench history database ({why}); surfbench never writes another program's database. Give another --db");
+    let not_ours = |why: &str| {
+        format!("{shown}: not a surfbench history database ({why}); surfbench never writes another program's database. Give another --db")
+    };
     let pragma = |name: &str| conn.query_row(&format!("PRAGMA {name}"), [], |r| r.get::<_, i64>(0)).map_err(|e| not_ours(&e.to_string()));
     let (version, app) = (pragma("user_version")?, pragma("application_id")?);
-    let tables: i64 =
-        conn.query_row("SELECT count(*) FROM sqlite_master", [], |r| r.get(0)).map_err(|e| not_ours(&e.to_string()))?;
+    let tables: i64 = conn.query_row("SELECT count(*) FROM sqlite_master", [], |r| r.get(0)).map_err(|e| not_ours(&e.to_string()))?;
     let has_runs: i64 = conn
         .query_row("SELECT count(*) FROM pragma_table_info('runs') WHERE name = 'commit_id'", [], |r| r.get(0))
         .map_err(|e| not_ours(&e.to_string()))?;

@@ -301,7 +301,9 @@ impl Solver for BatchPeer {
             .map(|r| {
                 r.and_then(|_| match answers.next() {
                     Some(Answer::Roots(z)) => Ok(Roots::from_complex(&z)),
-                    Some(Answer::Declined) => Err(SolveError::NoConvergence { solver: self.name.into(), why: "the peer answered `error`".into() }),
+                    Some(Answer::Declined) => {
+                        Err(SolveError::NoConvergence { solver: self.name.into(), why: "the peer answered `error`".into() })
+                    }
                     Some(Answer::Garbage(why)) => Err(SolveError::Failed { solver: self.name.into(), why }),
                     None => Err(SolveError::Zero),
                 })
