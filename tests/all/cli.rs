@@ -489,3 +489,15 @@ fn a_fifo_is_no_case_file_and_an_escape_in_the_commit_never_reaches_report_md() 
     assert!(!md.contains('\u{1b}') && !md.contains('\u{7}'), "a raw control character in report.md");
     assert!(md.contains("abc"), "the commit is shown");
 }
+
+#[test]
+fn threads_beyond_the_cap_are_capped_with_a_warning() {
+    let d = tmpdir("threads-cap");
+    let case = write_case(&d, "ok.toml", "name='ok'\nsamples=2\nformulas=['2.1']\n[[surface]]\nname='s'\nkind='sphere'\nradius=1.0\n");
+    let o = bin().args(["run", &case, "--out", d.join("o").to_str().unwrap(), "--quiet", "--threads", "100000"]).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(err.contains("--threads 100000: capped at 256"), "{err}");
+    let run: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(d.join("o/run.json")).unwrap()).unwrap();
+    assert_eq!(run["env"]["threads"], 256);
+}

@@ -509,6 +509,7 @@ fn broken_batch_peers_are_refused_at_load_or_fail_their_rows_with_the_reason() {
         assert!(err.contains(&format!("{name}.toml")) && err.contains(want), "{name}: {err}");
         assert!(!out.exists(), "{name}: a report was written");
     }
+    assert_eq!(left_running("hang.py"), Vec::<String>::new(), "the hung peer outlived the run");
     // Broken after the probe: a failed contract row that carries the reason; the built-in
     // solvers keep their rows.
     let path = case("later", "['python3', 'later.py']");

@@ -89,10 +89,7 @@ fn slow_and_oversized_clients_are_answered_at_once_or_cut_off() {
     let mut s = TcpStream::connect(&srv.addr).unwrap();
     s.set_read_timeout(Some(Duration::from_secs(5))).unwrap();
     let t0 = Instant::now();
-    s.write_all(
-        format!("POST /api/check HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 100000000\r\n\r\n").as_bytes(),
-    )
-    .unwrap();
+    s.write_all(b"POST /api/check HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 100000000\r\n\r\n").unwrap();
     let mut buf = [0u8; 64];
     let n = s.read(&mut buf).expect("an answer before the body");
     assert!(String::from_utf8_lossy(&buf[..n]).starts_with("HTTP/1.1 413"), "{}", String::from_utf8_lossy(&buf[..n]));
