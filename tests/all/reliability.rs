@@ -225,7 +225,7 @@ fn names_holding_html_are_shown_never_rendered() {
 
 /// The legal inputs that once ran for minutes (issue #16): a ray from 1e200 (its F(L(t))
 /// coefficients overflow), a ray down the torus axis from its centre (companion-eigen's
-/// Schur loop), and an empty quadric (the sample search). Each ends quickly with failed rows
+/// Schur loop, which now converges), and an empty quadric (the sample search). Each ends quickly with failed rows
 /// that say what gave up, and the methods that can answer still do.
 #[test]
 fn inputs_that_once_ran_for_minutes_end_with_rows_that_say_what_gave_up() {
@@ -266,9 +266,11 @@ fn inputs_that_once_ran_for_minutes_end_with_rows_that_say_what_gave_up() {
     let f = find("sphere", "implicit/quadratic-stable", "0", "t-rel");
     assert_eq!(&f[pass], "false");
     assert!(f[val].contains("leaves the f64 range"), "{:?}", f);
-    // The torus axis ray misses; companion-eigen's Schur gives up within its cap, the others answer.
+    // The torus axis ray misses (F(L(t)) = (t² + 0.75)² has roots of equal modulus):
+    // companion-eigen's Schur iteration once cycled there and gave up within its cap; since
+    // Reliability III it retries after an orthogonal similarity and answers, like the others.
     let c = find("torus", "implicit/companion-eigen", "1", "t-rel");
-    assert!(c[val].contains("did not converge"), "{:?}", c);
+    assert_eq!(&c[pass], "true", "{:?}", c);
     assert_eq!(&find("torus", "implicit/quartic-odm", "1", "misclassified")[pass], "true");
 }
 

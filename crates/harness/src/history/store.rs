@@ -26,6 +26,21 @@ fn db_err(path: &Path) -> impl Fn(rusqlite::Error) -> String + '_ {
 /// its schema version, or why it is refused.
 fn inspect(conn: &Connection, path: &Path) -> Result<i64, String> {
     let shown = path.display();
+    // One snapshot for the four reads (a writer may commit between them otherwise); inside a
+    // caller's transaction already when it holds one.
+    let own = conn.is_autocommit();
+    if own {
+        conn.execute_batch("BEGIN").map_err(|e| format!("{shown}: {e}"))?;
+    }
+    let r = inspect_now(conn, path);
+    if own {
+        let _ = conn.execute_batch("COMMIT");
+    }
+    r
+}
+
+fn inspect_now(conn: &Connection, path: &Path) -> Result<i64, String> {
+    let shown = path.display();
     let not_ours = |why: &str| {
         format!("{shown}: not a surfbench history database ({why}); surfbench never writes another program's database. Give another --db")
     };
@@ -62,9 +77,9 @@ impl Store {
         }
         let mut conn = Connection::open(path).map_err(&err)?;
         conn.busy_timeout(BUSY).map_err(&err)?;
-        inspect(&conn, path)?;
+        // Under the write lock (nothing is written before `inspect` accepts the file): another
+        // process may be migrating the same new file, and the reads must see one state.
         let tx = conn.transaction_with_behavior(rusqlite::TransactionBehavior::Immediate).map_err(&err)?;
-        // Again under the write lock: another process may have migrated meanwhile.
         let version = inspect(&tx, path)?;
         for (i, m) in MIGRATIONS.iter().enumerate().skip(version as usize) {
             tx.execute_batch(m).map_err(|e| format!("{}: migration to schema version {}: {e}", path.display(), i + 1))?;
