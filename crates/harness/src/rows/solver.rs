@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 /// The columns of `solvers.csv`.
-pub const COLUMNS: [&str; 19] = [
+pub const COLUMNS: [&str; 20] = [
     "case",
     "family",
     "solver",
@@ -23,6 +23,7 @@ pub const COLUMNS: [&str; 19] = [
     "pareto",
     "timing",
     "failure",
+    "fallback",
 ];
 
 /// One (family, solver) row of `solvers.csv`.
@@ -68,6 +69,10 @@ pub struct SolverRow {
     /// start, exited, printed garbage, was killed; counted in `contract`), else empty.
     #[serde(default)]
     pub failure: String,
+    /// Polynomials a solver with a robust path (`quartic-fast`) sent there after its
+    /// a-posteriori test; 0 for the others.
+    #[serde(default)]
+    pub fallback: usize,
 }
 
 impl SolverRow {
