@@ -12,7 +12,7 @@ mod interval;
 mod peers;
 mod quadratic;
 mod quartic;
-pub mod quartic_fast;
+mod quartic_fast;
 mod quartic_lanes;
 pub mod reference;
 mod sturm;

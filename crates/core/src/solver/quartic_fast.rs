@@ -327,108 +327,13 @@ pub fn certainly_no_real_root(k: &[f64; 5]) -> bool {
 /// The real roots of k₀ + k₁x + … + k₄x⁴ (k₄ ≠ 0), ascending — [`QuarticFast`]'s steps,
 /// without the checks and scaling of [`Solver::solve`]: the caller keeps the coefficients in
 /// range (as [`super::plain`] does).
-///
-/// Ferrari's answer is kept only when [`suspect`] finds nothing to doubt in it; otherwise the
-/// robust path (`quartic-odm`, TOMS 1010) answers, and [`fallbacks`] counts it.
 #[inline]
 pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
-    let (out, decided) = ferrari_roots(k);
-    if decided || !suspect(k, out.as_slice()) {
-        return out;
-    }
-    robust(k)
-}
-
-/// The robust path: TOMS 1010's real roots (ascending, at most four).
-#[cold]
-pub(super) fn robust(k: &[f64; 5]) -> RealRoots4 {
-    FALLBACKS.with(|c| c.set(c.get() + 1));
-    let r = super::quartic::QuarticOdm.solve_exact_degree(k);
-    let mut out = RealRoots4::default();
-    for &x in r.real.iter().take(4) {
-        out.t[out.n] = x;
-        out.n += 1;
-    }
-    out
-}
-
-thread_local! {
-    static FALLBACKS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
-}
-
-/// How many quartics on this thread went to the robust path so far (the solver table takes
-/// the difference around a family: `solvers.csv`'s `fallback`).
-pub fn fallbacks() -> u64 {
-    FALLBACKS.with(|c| c.get())
-}
-
-/// A root is kept when its backward error is within `ACCEPT`·ε: |k(x)| ≤ ACCEPT·ε·Σ|kᵢ||x|ⁱ.
-/// To first order its forward error is then within ACCEPT conditioning floors (the floor
-/// test allows 16); a Newton-polished simple root sits at 1–2 ε.
-pub const ACCEPT: f64 = 8.0;
-
-/// The number of distinct real roots, when the discriminant's sign and the all-real test are
-/// certain beyond their rounding bounds ([`Depressed::margin`]): Δ < 0 two, Δ > 0 four or
-/// none. None near a multiple root (|Δ| within its bound), where no count is certain.
-pub fn certain_count(k: &[f64; 5]) -> Option<usize> {
-    let dep = Depressed::of(&k.map(F1));
-    let (p, q, r) = (dep.p.0, dep.q.0, dep.r.0);
-    let (pp, qq, rr) = (p * p, q * q, r * r);
-    let disc = 256.0 * rr * r - 128.0 * pp * rr + 144.0 * p * qq * r - 27.0 * qq * qq + 16.0 * pp * pp * r - 4.0 * pp * p * qq;
-    let mags = dep.mags();
-    let beyond = disc.abs() > Depressed::<F1>::margin_cap(mags).0 || disc.abs() > dep.margin(mags).0;
-    if !beyond || disc == 0.0 {
-        return None;
-    }
-    if disc < 0.0 {
-        return Some(2);
-    }
-    let eps = f64::EPSILON;
-    let (dp, dr) = (4.0 * eps * mags.0 .0, 10.0 * eps * mags.2 .0);
-    let dd = 64.0 * r - 16.0 * pp;
-    let dd_margin = 4.0 * (64.0 * dr + 32.0 * p.abs() * dp) + 16.0 * eps * (64.0 * r.abs() + 16.0 * pp);
-    if p < -4.0 * dp && dd < -dd_margin {
-        Some(4)
-    } else if p > 4.0 * dp || dd > dd_margin {
-        Some(0)
-    } else {
-        None
-    }
-}
-
-/// Does Ferrari's answer `roots` (ascending) leave a doubt that it is at the conditioning
-/// floor? Yes when the number of real roots is not certain ([`certain_count`]) or differs
-/// from it, when two roots coincide (the count says they are distinct: two close roots
-/// returned as one double root), or when a root's backward error exceeds [`ACCEPT`]·ε (a
-/// spurious root, a small root with a few digits). Cheap: a discriminant and one Horner
-/// pass per root, no division.
-pub fn suspect(k: &[f64; 5], roots: &[f64]) -> bool {
-    if certain_count(k) != Some(roots.len()) {
-        return true;
-    }
-    if roots.windows(2).any(|w| w[0] == w[1]) {
-        return true;
-    }
-    roots.iter().any(|&x| {
-        let (mut v, mut m) = (0.0f64, 0.0f64);
-        let ax = x.abs();
-        for &c in k.iter().rev() {
-            v = v * x + c;
-            m = m * ax + c.abs();
-        }
-        !(v.abs() <= ACCEPT * f64::EPSILON * m)
-    })
-}
-
-/// Ferrari's real roots (ascending) and whether the early out decided them (no real root,
-/// certain: nothing to doubt).
-#[inline]
-fn ferrari_roots(k: &[f64; 5]) -> (RealRoots4, bool) {
     // On [`F1`]: f64's bits, without the vectorizer's shuffles in the chain.
     let dep = Depressed::of(&k.map(F1));
     let mut out = RealRoots4::default();
     if dep.has_no_real_root() {
-        return (out, true);
+        return out;
     }
     let (p, q, r) = (dep.p, dep.q, dep.r);
     let m = resolvent_root(p, F1(0.25) * p * p - r, F1(-0.125) * q * q);
@@ -480,7 +385,7 @@ fn ferrari_roots(k: &[f64; 5]) -> (RealRoots4, bool) {
         4 => [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)].into_iter().for_each(|(i, j)| cs(i, j)),
         _ => {}
     }
-    (out, false)
+    out
 }
 
 /// Where Ferrari's factors are unusable: q² ≤ ε²(|p|³ + |r|^{3/2}), q below rounding against
@@ -603,65 +508,6 @@ mod tests {
             let (cap, margin) = (Depressed::<f64>::margin_cap(mags), dep.margin(mags));
             proptest::prop_assert!(cap >= margin, "{k:?}: cap {cap:e} < margin {margin:e}");
         }
-    }
-
-    #[test]
-    fn ferrari_in_doubt_goes_to_the_robust_path_and_the_answer_is_at_the_floor() {
-        // The classes the literature's test sets found off the floor (issue #32), and a
-        // triple root Ferrari got wrong by 0.27: each is now answered by the robust path, at
-        // the nominal roots within their conditioning.
-        let cases: [(Vec<f64>, Vec<f64>, f64); 5] = [
-            // x⁴ − x³ = x³(x − 1): Ferrari gave −0.268 and 0.886.
-            (vec![0.0, 0.0, 0.0, -1.0, 1.0], vec![0.0, 0.0, 0.0, 1.0], 1e-5),
-            // Roots spread over decades: the smallest kept 2–3 digits.
-            (from_roots(&[1e-9, 1e-3, 1.0, 1e6]), vec![1e-9, 1e-3, 1.0, 1e6], 1e-9),
-            // A huge root beside small ones: a spurious 1e9 and a lost 0.05.
-            (from_roots(&[0.05, 0.07, 0.3, 4e8]), vec![0.05, 0.07, 0.3, 4e8], 1e-9),
-            // Two real roots 5e-7 apart beside a complex pair: once one double root.
-            (
-                {
-                    let a = from_roots(&[1.0, 1.0 + 5e-7]);
-                    // × (x² + 1)
-                    vec![a[0], a[1], a[2] + a[0], a[1], a[2]]
-                },
-                vec![1.0, 1.0 + 5e-7],
-                1e-8,
-            ),
-            // Four simple, well-separated roots: no doubt, no fallback.
-            (from_roots(&[-3.0, -1.0, 0.5, 2.0]), vec![-3.0, -1.0, 0.5, 2.0], 1e-13),
-        ];
-        for (k, want, tol) in cases {
-            let k: [f64; 5] = k.try_into().unwrap();
-            let before = fallbacks();
-            let r = real_roots(&k);
-            let fell = fallbacks() - before;
-            assert_eq!(r.as_slice().len(), want.len(), "{k:?}: {:?}", r.as_slice());
-            for (x, t) in r.as_slice().iter().zip(&want) {
-                assert!((x - t).abs() <= tol * t.abs().max(1e-300) || (x - t).abs() <= tol, "{k:?}: {:?} vs {want:?}", r.as_slice());
-            }
-            // Ferrari is wrong on the triple root: the robust path answered; the four simple
-            // roots are not in doubt.
-            if k == [0.0, 0.0, 0.0, -1.0, 1.0] {
-                assert_eq!(fell, 1, "{k:?}");
-            }
-            if want == [-3.0, -1.0, 0.5, 2.0] {
-                assert_eq!(fell, 0, "{k:?}");
-            }
-        }
-    }
-
-    #[test]
-    fn the_certain_count_and_the_suspicion_test() {
-        let k = |r: &[f64]| -> [f64; 5] { from_roots(r).try_into().unwrap() };
-        assert_eq!(certain_count(&k(&[-3.0, -1.0, 0.5, 2.0])), Some(4));
-        assert_eq!(certain_count(&[3.0, -4.0, 4.0, -4.0, 1.0]), Some(2)); // (x² + 1)(x − 1)(x − 3)
-        assert_eq!(certain_count(&[4.0, 0.0, 5.0, 0.0, 1.0]), Some(0)); // (x² + 1)(x² + 4)
-        assert_eq!(certain_count(&[4.0, -4.0, 5.0, -4.0, 1.0]), None, "a double root: no count is certain");
-        let good = k(&[-3.0, -1.0, 0.5, 2.0]);
-        assert!(!suspect(&good, &[-3.0, -1.0, 0.5, 2.0]));
-        assert!(suspect(&good, &[-3.0, -1.0, 0.5]), "a root missing");
-        assert!(suspect(&good, &[-3.0, -1.0, 0.5, 2.0 + 1e-9]), "a root off by 1e-9");
-        assert!(suspect(&good, &[-3.0, -1.0, -1.0, 2.0]), "a coincident pair");
     }
 
     #[test]

@@ -3,9 +3,8 @@
 //! lane gets the bits the scalar path gives, for a quarter fewer instructions per quartic and
 //! two dependency chains in flight. Branches become masks; work no lane needs is skipped.
 //!
-//! A lane is left to the scalar path (not `answered`) for the biquadratic (q below
-//! rounding: y² solves a quadratic), which the lanes do not do, and where Ferrari's answer
-//! is in doubt (the scalar path then takes the robust path).
+//! A lane is left to the scalar path (not `answered`) only for the biquadratic (q below
+//! rounding: y² solves a quadratic), which the lanes do not do.
 
 use super::quartic_fast::{biquadratic, cardano, newton3, polish, quadratic_disc, quadratic_roots, resolvent_depressed, viete, Depressed};
 use crate::numeric::lanes::{Lane, Mask, F2, M2};
@@ -58,26 +57,7 @@ pub fn real_roots_x2(k: &[F2; 5], live: M2) -> ([F2; 4], M2) {
             *slot = F2::select(v2, polish(k, x - dep.shift), s(f64::NAN));
         }
     }
-    // Ferrari's answer of each lane passes the same a-posteriori test as the scalar path's
-    // ([`super::quartic_fast::suspect`]); a lane in doubt is left to the scalar path, which
-    // takes the robust path there: the same bits either way.
-    let mut keep = [true; 2];
-    for (i, kept) in keep.iter_mut().enumerate() {
-        if !todo.lane(i) {
-            continue;
-        }
-        let kl: [f64; 5] = std::array::from_fn(|j| k[j].lane(i));
-        let mut r = [0.0f64; 4];
-        let mut n = 0;
-        for x in out.iter().map(|x| x.lane(i)).filter(|x| !x.is_nan()) {
-            r[n] = x;
-            n += 1;
-        }
-        r[..n].sort_by(f64::total_cmp);
-        *kept = !super::quartic_fast::suspect(&kl, &r[..n]);
-    }
-    let kept = F2::from_fn(|i| if keep[i] { 1.0 } else { 0.0 }).eq(s(1.0));
-    (out, live & !alone & kept)
+    (out, live & !alone)
 }
 
 #[cfg(test)]

@@ -84,9 +84,7 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
     let (mut wrong, mut missed, mut spurious) = (0, 0, 0);
     let polys: Vec<&[f64]> = problems.iter().map(|p| p.coeffs.as_slice()).collect();
     crate::plugin::take_violations();
-    let fell = crate::solver::quartic_fast::fallbacks();
     let solved = s.solve_batch(&polys);
-    let fallback = (crate::solver::quartic_fast::fallbacks() - fell) as usize;
     let mut contract = crate::plugin::take_violations().len();
     let mut failure = String::new();
     for r in &solved {
@@ -140,7 +138,6 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
         pareto: false,
         timing: SolverTiming::of_note(s.timing_note()),
         failure,
-        fallback,
     })
 }
 

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 /// The columns of `solvers.csv`.
-pub const COLUMNS: [&str; 20] = [
+pub const COLUMNS: [&str; 19] = [
     "case",
     "family",
     "solver",
@@ -23,7 +23,6 @@ pub const COLUMNS: [&str; 20] = [
     "pareto",
     "timing",
     "failure",
-    "fallback",
 ];
 
 /// One (family, solver) row of `solvers.csv`.
@@ -69,10 +68,6 @@ pub struct SolverRow {
     /// start, exited, printed garbage, was killed; counted in `contract`), else empty.
     #[serde(default)]
     pub failure: String,
-    /// Polynomials a solver with a robust path (`quartic-fast`) sent there after its
-    /// a-posteriori test; 0 for the others.
-    #[serde(default)]
-    pub fallback: usize,
 }
 
 impl SolverRow {
