@@ -219,9 +219,8 @@ impl Browser {
     }
 }
 
-#[test]
-fn a_student_checks_an_answer_in_headless_chromium() {
-    let srv = start(&[]);
+/// chromedriver (killed on drop) and a headless Chromium session in it.
+fn chromium() -> (Server, Browser) {
     let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
     let driver = Command::new("chromedriver")
         .arg(format!("--port={port}"))
@@ -229,7 +228,7 @@ fn a_student_checks_an_answer_in_headless_chromium() {
         .stderr(Stdio::null())
         .spawn()
         .expect("chromedriver (Debian chromium-driver, installed by .ci/deps)");
-    let _driver = Server { child: driver, addr: String::new() }; // killed on drop, a panic too
+    let driver = Server { child: driver, addr: String::new() }; // killed on drop, a panic too
     let caps = serde_json::json!({"capabilities": {"alwaysMatch": {"goog:chromeOptions": {
         "args": ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"], "binary": "/usr/bin/chromium"}}}});
     let mut session = None;
@@ -240,7 +239,42 @@ fn a_student_checks_an_answer_in_headless_chromium() {
         }
         std::thread::sleep(std::time::Duration::from_millis(200));
     }
-    let b = Browser { port, session: session.expect("a WebDriver session") };
+    (driver, Browser { port, session: session.expect("a WebDriver session") })
+}
+
+#[test]
+fn the_report_has_no_horizontal_overflow_at_400_and_1400_px() {
+    // Issue #34: the page was 495 px wide in a 400 px frame (.pair>section had no min-width).
+    let d = crate::common::tmpdir("report-layout");
+    let case = crate::common::write_case(
+        &d,
+        "c.toml",
+        "name='layout'\nsamples=2\nformulas=['2.1','3.1']\n[rays]\nrandom=20\n[[surface]]\nname='a-surface-with-a-rather-long-name-for-the-tables'\nkind='sphere'\nradius=1.0\n",
+    );
+    let out = d.join("out");
+    assert_eq!(crate::common::run(&["run", &case, "--out", out.to_str().unwrap(), "--quiet"]).0, Some(0));
+    let (_driver, b) = chromium();
+    for width in [400, 1400] {
+        b.cmd("POST", "/window/rect", serde_json::json!({"width": width, "height": 900}));
+        b.cmd("POST", "/url", serde_json::json!({"url": format!("file://{}", out.join("index.html").display())}));
+        let v = b.cmd(
+            "POST",
+            "/execute/sync",
+            serde_json::json!({"script": "return [document.documentElement.scrollWidth, document.documentElement.clientWidth, document.querySelectorAll('td.num').length]", "args": []}),
+        );
+        let (scroll, client, num) = (v[0].as_u64().unwrap(), v[1].as_u64().unwrap(), v[2].as_u64().unwrap());
+        assert!(client > 300 && scroll <= client, "at {width} px the page is {scroll} px wide in {client}");
+        assert!(num > 10, "numeric cells are right-aligned (class num): {num}");
+    }
+    let _ = webdriver(b.port, "DELETE", &format!("/session/{}", b.session), serde_json::Value::Null);
+}
+
+#[test]
+fn a_student_checks_an_answer_in_headless_chromium() {
+    let srv = start(&[]);
+    let (_driver, b) = chromium();
+    let port = b.port;
+
     b.cmd("POST", "/url", serde_json::json!({"url": format!("http://{}/", srv.addr)}));
     let verdict_of = |answer: &str| {
         let box_ = b.find("#answer-2");

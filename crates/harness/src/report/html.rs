@@ -67,6 +67,15 @@ fn inline(parts: &[Inline]) -> String {
         .collect()
 }
 
+/// Is a cell a number (right-aligned, tabular digits)? One text or code part that parses as
+/// f64 (`inf` and `NaN` too), or "—", optionally with a unit (`ns`, `s`, `×`, `%`, `MB`).
+fn numeric(c: &[Inline]) -> bool {
+    let [Inline::Text(t) | Inline::Code(t) | Inline::Bold(t) | Inline::Status(_, t)] = c else { return false };
+    let t = t.trim();
+    let bare = ["ns", "µs", "ms", "s", "×", "x", "%", "MB"].iter().find_map(|u| t.strip_suffix(u)).unwrap_or(t).trim();
+    !bare.is_empty() && (bare == "—" || bare == "∞" || bare.parse::<f64>().is_ok())
+}
+
 fn figure(s: &mut String, f: &Figure, small: bool) {
     let class = if small { " class=\"small\"" } else { "" };
     let _ = write!(
@@ -97,10 +106,15 @@ fn blocks(s: &mut String, bs: &[Block]) {
                     let _ = write!(s, "<th>{}</th>", esc(h));
                 }
                 s.push_str("</tr></thead><tbody>");
+                // A column is right-aligned when every cell of it is a number (or empty).
+                let num: Vec<bool> = (0..t.header.len())
+                    .map(|j| t.rows.iter().all(|r| r.get(j).is_none_or(|c| c.is_empty() || numeric(c))) && !t.rows.is_empty())
+                    .collect();
                 for r in &t.rows {
                     s.push_str("<tr>");
-                    for c in r {
-                        let _ = write!(s, "<td>{}</td>", inline(c));
+                    for (j, c) in r.iter().enumerate() {
+                        let class = if num.get(j).copied().unwrap_or(false) { " class=\"num\"" } else { "" };
+                        let _ = write!(s, "<td{class}>{}</td>", inline(c));
                     }
                     s.push_str("</tr>");
                 }
@@ -158,11 +172,11 @@ const STYLE: &str = "body{font-family:system-ui,sans-serif;margin:0 auto;padding
 h1{margin-top:0}h2{border-bottom:1px solid #ddd;padding-bottom:.2em;margin-top:1.6em}\
 .scroll{overflow-x:auto;max-width:100%;margin:.8em 0}table{border-collapse:collapse;font-size:13px}\
 td,th{border:1px solid #ccc;padding:3px 6px;text-align:left;vertical-align:top}th{background:#eee;position:sticky;top:0}\
-code{font-size:12px;word-break:break-all}.good{color:#070;font-weight:600}.bad{color:#b00;font-weight:700}.warn{color:#a60;font-weight:600}\
+code{font-size:12px}p code,li code{overflow-wrap:anywhere}td code{white-space:nowrap}td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}.good{color:#070;font-weight:600}.bad{color:#b00;font-weight:700}.warn{color:#a60;font-weight:600}\
 figure{margin:.4em 0}.figs{display:grid;grid-template-columns:repeat(auto-fill,minmax(min(440px,100%),1fr));gap:10px}figure img{max-width:100%;height:auto;border:1px solid #ddd}figcaption{font-size:12px;color:#555}\
 .gallery{display:flex;flex-wrap:wrap;gap:8px}.gallery figure.small{width:260px;margin:0}.gallery img{width:256px;image-rendering:pixelated}\
 .toc{background:#f6f6f6;border:1px solid #ddd;padding:.5em 1em;font-size:14px}.toc ol{margin:.2em 0;padding-left:1.4em}\
-.pair{display:flex;flex-wrap:wrap;gap:0 2.5em}.pair>section{flex:1 1 360px}details{margin:.6em 0}summary{cursor:pointer;font-weight:600}@media(max-width:600px){body{padding:.5em}td,th{font-size:12px}}";
+.pair{display:flex;flex-wrap:wrap;gap:0 2.5em}.pair>section{flex:1 1 360px;min-width:0}details{margin:.6em 0}summary{cursor:pointer;font-weight:600}@media(max-width:600px){body{padding:.5em}td,th{font-size:12px}}";
 
 /// Render the document as a page.
 pub fn render(d: &Doc) -> String {
