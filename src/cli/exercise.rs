@@ -67,7 +67,7 @@ pub fn grade(file: &std::path::Path, out: &std::path::Path, seed: u64) -> u8 {
     let write = || -> Result<(), String> {
         let tmp = dir.temp()?;
         let io = |e: std::io::Error| format!("{}: {e}", tmp.display());
-        write_grades(&tmp, &grades).map_err(io)?;
+        write_grades(&tmp, &grades, t0.elapsed().as_secs()).map_err(io)?;
         std::fs::write(tmp.join("summary.md"), summary_md(&subs, &grades, seed)).map_err(io)?;
         dir.replace(&tmp)
     };
@@ -92,7 +92,7 @@ pub fn grade(file: &std::path::Path, out: &std::path::Path, seed: u64) -> u8 {
 }
 
 /// `grades.csv` and `gradescope/` into the folder `tmp`.
-fn write_grades(tmp: &std::path::Path, grades: &[surfbench::exercise::grade::Grade]) -> std::io::Result<()> {
+fn write_grades(tmp: &std::path::Path, grades: &[surfbench::exercise::grade::Grade], seconds: u64) -> std::io::Result<()> {
     use surfbench::exercise::grade::{assignment, csv_cell, gradescope, student_file, GRADE_COLUMNS};
     let exercises = assignment(grades);
     std::fs::create_dir_all(tmp.join("gradescope"))?;
@@ -117,7 +117,7 @@ fn write_grades(tmp: &std::path::Path, grades: &[surfbench::exercise::grade::Gra
         }
         std::fs::write(
             tmp.join("gradescope").join(format!("{name}.json")),
-            serde_json::to_string_pretty(&gradescope(rows, &exercises)).unwrap_or_default(),
+            serde_json::to_string_pretty(&gradescope(rows, &exercises, seconds)).unwrap_or_default(),
         )?;
     }
     Ok(())

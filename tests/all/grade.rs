@@ -219,6 +219,15 @@ fn grades_are_one_per_student_and_exercise_with_a_fixed_max_score_and_safe_cells
         serde_json::from_str(&std::fs::read_to_string(out.join(format!("gradescope/{s}.json"))).unwrap()).unwrap()
     };
     assert_eq!((gs("ann")["score"].as_u64(), gs("ann")["max_score"].as_u64()), (Some(2), Some(2)));
+    // Gradescope's fields (its results.json spec), and the wording of summary.md.
+    let ann_gs = gs("ann");
+    assert!(
+        ann_gs["execution_time"].is_u64() && ann_gs["visibility"] == "visible" && ann_gs["tests"][0]["visibility"] == "visible",
+        "{ann_gs}"
+    );
+    let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    assert!(summary.contains("## Exercise 5a\n\n1 answer: 1 correct"), "{summary}");
+    assert!(summary.contains("9 rows, 7 graded"), "{summary}");
     // A skipped exercise scores 0 of the same max_score.
     let bob = gs("bob");
     assert_eq!((bob["score"].as_u64(), bob["max_score"].as_u64()), (Some(1), Some(2)), "{bob}");

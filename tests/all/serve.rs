@@ -76,7 +76,15 @@ fn the_api_judges_hints_and_refuses_what_it_must() {
     // 64 KiB is the cap: larger bodies get 413.
     let big = serde_json::json!({"exercise": "2", "answer": "x".repeat(70 * 1024)}).to_string();
     assert_eq!(post(&srv.addr, "/api/check", big.as_bytes()).0, 413);
-    assert_eq!(post(&srv.addr, "/api/check", b"not json").0, 400);
+    // Errors are JSON with their status: bad JSON 400, an unknown exercise 404.
+    let (status, body) = post(&srv.addr, "/api/check", b"not json");
+    assert_eq!(status, 400);
+    let v: serde_json::Value = serde_json::from_str(&body).unwrap_or_else(|e| panic!("{e}: {body}"));
+    assert_eq!(v["verdict"], "invalid");
+    let (status, body) = post(&srv.addr, "/api/check", br#"{"exercise": "7", "answer": "1"}"#);
+    assert_eq!(status, 404, "{body}");
+    let v: serde_json::Value = serde_json::from_str(&body).unwrap_or_else(|e| panic!("{e}: {body}"));
+    assert!(v["feedback"].as_str().unwrap().contains("unknown exercise `7`"), "{v}");
     let srv = start(&["--reveal"]);
     assert!(check(&srv.addr, "2", "cross(D(s), v)")["reference"].is_string(), "--reveal shows the reference");
 }

@@ -412,11 +412,14 @@ pub fn summary_md(subs: &[Submission], grades: &[Grade], seed: u64) -> String {
     let superseded = named(subs.len(), subs.iter().filter(|s| s.student.is_empty()).count())
         - named(grades.len(), grades.iter().filter(|g| g.student.is_empty()).count());
     let mut s = format!(
-        "# Grades\n\n{} rows, {} graded ({} superseded by a later submission of the same student and exercise), {} students, seed {seed}.\n\n",
-        subs.len(),
+        "# Grades\n\n{}, {} graded ({} superseded by a later submission of the same student and exercise), {}, seed {seed}.\n\n",
+        plural(subs.len(), "row"),
         grades.len(),
         superseded,
-        grades.iter().filter(|g| !g.student.is_empty()).map(|g| g.student.as_str()).collect::<std::collections::BTreeSet<_>>().len()
+        plural(
+            grades.iter().filter(|g| !g.student.is_empty()).map(|g| g.student.as_str()).collect::<std::collections::BTreeSet<_>>().len(),
+            "student"
+        )
     );
     let mut exercises: Vec<&str> =
         grades.iter().map(|g| g.exercise.as_str()).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
@@ -426,8 +429,8 @@ pub fn summary_md(subs: &[Submission], grades: &[Grade], seed: u64) -> String {
         let count = |v: &str| mine.iter().filter(|g| g.verdict == v).count();
         let shown = if e.is_empty() { "(none given)".to_string() } else { md_escape(e) };
         s += &format!(
-            "## Exercise {shown}\n\n{} answers: {} correct, {} incorrect, {} invalid.\n\n",
-            mine.len(),
+            "## Exercise {shown}\n\n{}: {} correct, {} incorrect, {} invalid.\n\n",
+            plural(mine.len(), "answer"),
             count("correct"),
             count("incorrect"),
             count("invalid")
@@ -447,6 +450,11 @@ pub fn summary_md(subs: &[Submission], grades: &[Grade], seed: u64) -> String {
         }
     }
     s
+}
+
+/// `1 answer`, `2 answers`.
+fn plural(n: usize, word: &str) -> String {
+    format!("{n} {word}{}", if n == 1 { "" } else { "s" })
 }
 
 fn md_escape(t: &str) -> String {
@@ -475,7 +483,8 @@ pub fn student_file(s: &str) -> String {
 /// The Gradescope `results.json` of one student: a test per exercise of the assignment (a
 /// skipped one scores 0 of 1), and one of `max_score` 0 per row naming no gradeable
 /// exercise; `max_score` is the same for every student.
-pub fn gradescope(rows: &[&Grade], assignment: &[Id]) -> serde_json::Value {
+/// `execution_time`: seconds the whole class took to grade (Gradescope's field, whole seconds).
+pub fn gradescope(rows: &[&Grade], assignment: &[Id], execution_time: u64) -> serde_json::Value {
     let test = |name: String, score: u8, max: u8, output: String| {
         serde_json::json!({
             "name": name,
@@ -483,6 +492,7 @@ pub fn gradescope(rows: &[&Grade], assignment: &[Id]) -> serde_json::Value {
             "max_score": max,
             "status": if score == max && max > 0 { "passed" } else { "failed" },
             "output": output,
+            "visibility": "visible",
         })
     };
     let said = |g: &Grade| format!("{}{}{}", g.verdict, if g.feedback.is_empty() { "" } else { ": " }, g.feedback);
@@ -499,6 +509,9 @@ pub fn gradescope(rows: &[&Grade], assignment: &[Id]) -> serde_json::Value {
     serde_json::json!({
         "score": rows.iter().filter(|g| Id::parse(&g.exercise).is_some_and(|i| assignment.contains(&i))).map(|g| g.score as u32).sum::<u32>(),
         "max_score": assignment.len(),
+        "execution_time": execution_time,
+        "visibility": "visible",
+        "stdout_visibility": "visible",
         "tests": tests,
     })
 }

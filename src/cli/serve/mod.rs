@@ -81,7 +81,21 @@ fn judge(req: &CheckRequest, reveal: bool) -> CheckResponse {
     r
 }
 
-async fn api_check(State(app): State<Arc<App>>, Json(req): Json<CheckRequest>) -> Response {
+/// An error as the API's JSON (`verdict: invalid`, the reason in `feedback`) with its status.
+fn api_error(status: StatusCode, feedback: String) -> Response {
+    (status, Json(CheckResponse { verdict: "invalid", feedback, ..Default::default() })).into_response()
+}
+
+async fn api_check(State(app): State<Arc<App>>, req: Result<Json<CheckRequest>, axum::extract::rejection::JsonRejection>) -> Response {
+    // A body that is not the request's JSON (400, 415, 422) is answered in JSON too.
+    let req = match req {
+        Ok(Json(r)) => r,
+        Err(e) => return api_error(e.status(), e.body_text()),
+    };
+    if Id::parse(&req.exercise).is_none() {
+        let known: Vec<&str> = Id::ALL.iter().map(|i| i.as_str()).collect();
+        return api_error(StatusCode::NOT_FOUND, format!("unknown exercise `{}`; accepted: {}", req.exercise, known.join(", ")));
+    }
     let busy = || {
         (
             StatusCode::SERVICE_UNAVAILABLE,
