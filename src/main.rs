@@ -113,7 +113,9 @@ enum Cmd {
         /// Shard output directories.
         #[arg(required = true)]
         dirs: Vec<PathBuf>,
-        #[arg(long)]
+        /// The merged report folder (the same rules as `run --out`: a new, empty or surfbench
+        /// report folder, replaced whole).
+        #[arg(long, value_name = "DIR")]
         out: PathBuf,
         #[command(flatten)]
         report: ReportOpts,
@@ -124,10 +126,15 @@ enum Cmd {
     /// intersection times grown past --time-factor, and summary rows that disappeared.
     /// Exit status 1 on any regression, 2 on unreadable input.
     Compare {
+        /// The baseline report folder (its summary.csv; timings.csv when present).
         base_dir: PathBuf,
+        /// The new report folder; compare.md and compare.csv are written into it.
         new_dir: PathBuf,
+        /// A max error grown more than this factor is a regression.
         #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
         error_factor: f64,
+        /// A median intersection time grown more than this factor is a regression (rows of at
+        /// least 16 rays only).
         #[arg(long, default_value_t = 20.0, allow_negative_numbers = true)]
         time_factor: f64,
     },
@@ -154,10 +161,13 @@ enum Cmd {
         /// With `grade`: the output folder.
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
+        /// The answer to check, in the checker's expression language (e.g. 'cross(dD(s), v)').
         #[arg(long, allow_hyphen_values = true)]
         answer: Option<String>,
+        /// Print the reference answer, the equivalence and what is evaluated.
         #[arg(long)]
         explain: bool,
+        /// Seed of the random instances (curves, points) the answer is evaluated on.
         #[arg(long, default_value_t = 0)]
         seed: u64,
     },
@@ -176,8 +186,11 @@ enum Cmd {
     /// bodies over 64 KiB get 413; each check is capped at 10 s, 4 run at once.
     #[cfg(feature = "serve")]
     Serve {
+        /// The TCP port (0: any free port; the address is printed).
         #[arg(long, default_value_t = 8080)]
         port: u16,
+        /// The address to listen on; beyond 127.0.0.1 the page is reachable from other
+        /// machines (a warning is printed: there is no authentication).
         #[arg(long, default_value = "127.0.0.1")]
         bind: String,
         /// Show each exercise's reference answer with every verdict (default: only after a
@@ -222,10 +235,14 @@ enum HistoryCmd {
         run: String,
     },
     /// Record a report folder (written by `run` or `merge`) as a run.
-    Record { dir: PathBuf },
+    Record {
+        /// The report folder to record (written by `surfbench run` or `merge`).
+        dir: PathBuf,
+    },
     /// Plots (PNG and SVG) of max error and median time against run, one per (formula,
     /// method) and per timing key, with regressions (steps up) marked.
     Trend {
+        /// The folder the plots are written into.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
         /// Only series whose key (`case | formula | method | oracle | metric`, or `case |
@@ -317,4 +334,37 @@ fn main() -> ExitCode {
         },
     };
     ExitCode::from(status)
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    /// Every subcommand and every argument says what it does in `--help` (issue #34).
+    #[test]
+    fn every_subcommand_and_argument_has_help() {
+        fn walk(c: &clap::Command, path: &str, missing: &mut Vec<String>) {
+            for a in c.get_arguments() {
+                if a.get_id() == "help" || a.get_id() == "version" {
+                    continue;
+                }
+                if a.get_help().is_none() && a.get_long_help().is_none() {
+                    missing.push(format!("{path} {}", a.get_id()));
+                }
+            }
+            for s in c.get_subcommands() {
+                if s.get_name() == "help" {
+                    continue;
+                }
+                let p = format!("{path} {}", s.get_name());
+                if s.get_about().is_none() && s.get_long_about().is_none() {
+                    missing.push(p.clone());
+                }
+                walk(s, &p, missing);
+            }
+        }
+        let mut missing = vec![];
+        walk(&super::Cli::command(), "surfbench", &mut missing);
+        assert!(missing.is_empty(), "no help text: {missing:#?}");
+    }
 }
