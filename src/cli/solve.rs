@@ -4,14 +4,19 @@ pub fn solve(solver: &str, coeffs: &[String]) -> u8 {
     use surfbench::solver::{by_name, registry, trim};
     let mut c = vec![];
     for (i, s) in coeffs.iter().enumerate() {
-        match s.trim().parse::<f64>() {
+        // Decimal, or a hex float as reports print worst inputs (`0x1.8p+1`, `-0x1p-3`).
+        let parsed = surfbench::numeric::hexfloat::parse_hex(s.trim()).map(Ok).unwrap_or_else(|| s.trim().parse::<f64>());
+        match parsed {
             Ok(v) if v.is_finite() => c.push(v),
             Ok(v) => {
                 eprintln!("error: coefficient #{} (`{s}`) is not finite ({v}); accepted are finite numbers", i + 1);
                 return 2;
             }
             Err(_) => {
-                eprintln!("error: coefficient #{} (`{s}`) is not a number; accepted are finite decimal numbers such as -1.5e3", i + 1);
+                eprintln!(
+                    "error: coefficient #{} (`{s}`) is not a number; accepted are finite decimal numbers such as -1.5e3, or hex floats such as 0x1.8p+1",
+                    i + 1
+                );
                 return 2;
             }
         }

@@ -501,3 +501,13 @@ fn threads_beyond_the_cap_are_capped_with_a_warning() {
     let run: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(d.join("o/run.json")).unwrap()).unwrap();
     assert_eq!(run["env"]["threads"], 256);
 }
+
+#[test]
+fn run_outside_the_repository_names_the_working_directory() {
+    let d = tmpdir("outside");
+    let o = bin().current_dir(&d).args(["run", "--out", "o"]).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("cases: no such file or directory (looked in") && err.contains(d.file_name().unwrap().to_str().unwrap()), "{err}");
+    assert!(!d.join("o").exists());
+}

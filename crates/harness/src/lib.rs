@@ -84,7 +84,15 @@ pub fn case_files(paths: &[impl AsRef<Path>]) -> Result<Vec<PathBuf>, Error> {
             };
             Err(Error::Usage(format!("{}: {what}, not a case file; accepted are .toml files and folders of them", p.display())))
         } else {
-            Err(Error::Usage(format!("{}: no such file or directory", p.display())))
+            // Say where it was looked for: the default `cases` is relative to the working
+            // directory, so a run from outside the repository finds nothing.
+            let here = std::env::current_dir().map(|d| d.display().to_string()).unwrap_or_else(|_| "?".into());
+            let hint = if p.is_relative() {
+                format!(" (looked in {here}; run from the repository, or give the case files or folders)")
+            } else {
+                String::new()
+            };
+            Err(Error::Usage(format!("{}: no such file or directory{hint}", p.display())))
         }
     }
     let mut out = vec![];
