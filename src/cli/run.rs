@@ -210,7 +210,24 @@ fn finish(out: &surfbench::report::OutDir, result: &Results, base: Option<&Compa
         dir.display()
     ));
     for g in &a.outcome.unexpected_failures {
-        outln(format!("FAIL {g}"));
+        // The group's worst unexpectedly failing summary row: its error and its repro.
+        let worst = a
+            .summary
+            .iter()
+            .filter(|x| x.case == g.case && x.formula == g.formula && g.method.as_ref().is_none_or(|m| *m == x.method))
+            .filter(|x| a.expected.fails_unexpectedly(x))
+            .max_by(|x, y| x.err_max.total_cmp(&y.err_max));
+        match worst {
+            Some(x) => outln(format!(
+                "FAIL {g}: {} of {} {} checks fail, max error {:.3e}{}",
+                x.fail,
+                x.n,
+                x.metric,
+                x.err_max,
+                if x.repro.is_empty() { String::new() } else { format!("; reproduce: {}", x.repro) }
+            )),
+            None => outln(format!("FAIL {g}")),
+        }
     }
     for g in &a.outcome.unexpected_passes {
         outln(format!("EXPECTED FAILURE NOW PASSES {g}"));

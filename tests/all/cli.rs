@@ -134,7 +134,11 @@ fn exit_status_1_on_unexpected_failure_and_on_expected_failure_that_passes() {
     let failing = write_case(&d, "f.toml", "name='f'\nsamples=4\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n");
     let o = run(&["run", &failing, "--out", d.join("o1").to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&o.stdout).contains("FAIL f / s / 4.1a ["));
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert!(said.contains("FAIL f / s / 4.1a ["), "{said}");
+    // Each FAIL line says how bad and how to reproduce it.
+    let line = said.lines().find(|l| l.starts_with("FAIL f / s / 4.1a [autodiff]")).expect("a FAIL line");
+    assert!(line.contains("4 of 4 rel checks fail, max error 3.000e0; reproduce: surfbench run "), "{line}");
     let passing = write_case(
         &d,
         "p.toml",
