@@ -13,7 +13,7 @@ fn open_filtered(db: &Path, filter: Option<&str>) -> Result<(Store, Option<glob:
 
 fn line(r: &RunInfo) -> String {
     format!(
-        "{:>5}  {}  {:<10}  {:<12}  {:>7} checks  {:>6} failing  {:>3} unexpected  exit {}  {:>5.0} s",
+        "{:>5}  {:<20}  {:<10}  {:<12}  {:>8}  {:>8}  {:>10}  {:>4}  {:>7.0}",
         r.id,
         r.date,
         r.commit.chars().take(10).collect::<String>(),
@@ -34,6 +34,10 @@ pub fn list(db: &Path) -> u8 {
     match store.list() {
         Ok(runs) => {
             outln(format!("{} runs in {} (newest first)", runs.len(), db.display()));
+            outln(format!(
+                "{:>5}  {:<20}  {:<10}  {:<12}  {:>8}  {:>8}  {:>10}  {:>4}  {:>7}",
+                "run", "date (UTC)", "commit", "branch", "checks", "failing", "unexpected", "exit", "seconds"
+            ));
             for r in &runs {
                 outln(line(r));
             }
@@ -139,14 +143,14 @@ pub fn steps(db: &Path, filter: Option<&str>) -> u8 {
             }
             for f in &found {
                 outln(format!(
-                    "{} since run {} (first commit after: {}): {} {:.3e} -> {:.3e} ({:.2}x)",
+                    "{} since run {} (first commit after: {}): {} {:.3e} -> {:.3e} ({})",
                     if f.is_regression() { "UP  " } else { "down" },
                     f.run,
                     f.commit,
                     f.key,
                     f.step.before,
                     f.step.after,
-                    f.step.factor()
+                    surfbench::numeric::factor_text(f.step.factor())
                 ));
             }
             u8::from(found.iter().any(|f| f.is_regression()))
