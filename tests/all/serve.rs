@@ -295,6 +295,14 @@ fn a_student_checks_an_answer_in_headless_chromium() {
     };
     let (wv, wf) = verdict_of("cross(D(s), v)");
     let (rv, rf) = verdict_of("cross(dD(s), v)");
+    // `code` in a statement or a feedback is rendered as code, not shown as backticks.
+    let (_, iv) = verdict_of("cross(dD(s), w)");
+    let shown = b.cmd(
+        "POST",
+        "/execute/sync",
+        serde_json::json!({"script": "const p = document.querySelector('#ex-1a p'); const f = document.querySelector('#result-2 .feedback'); return [p.textContent.includes('`'), p.querySelectorAll('code').length, f.textContent.includes('`'), f.querySelectorAll('code').length]", "args": []}),
+    );
+    assert_eq!(shown, serde_json::json!([false, 1, false, 1]), "backticks on the page: {iv}");
     let _ = webdriver(port, "DELETE", &format!("/session/{}", b.session), serde_json::Value::Null);
     assert_eq!(wv, "incorrect", "{wf}");
     assert!(wf.contains("D in place of D′") && wf.contains("counterexample"), "{wf}");

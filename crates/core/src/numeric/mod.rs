@@ -95,7 +95,13 @@ mod tests {
 /// (a step ratio of 0.001 printed as `0.00x`, or 9.1e10 as `90792989410.60x`, said nothing).
 pub fn factor_text(f: f64) -> String {
     if !f.is_finite() {
-        return if f.is_nan() { "n/a".into() } else if f > 0.0 { "∞×".into() } else { "−∞×".into() };
+        return if f.is_nan() {
+            "n/a".into()
+        } else if f > 0.0 {
+            "∞×".into()
+        } else {
+            "−∞×".into()
+        };
     }
     if f == 0.0 {
         return "0×".into();
@@ -112,7 +118,15 @@ pub fn factor_text(f: f64) -> String {
 mod factor_tests {
     #[test]
     fn factors_have_three_significant_digits() {
-        for (f, s) in [(1.5, "1.50×"), (0.001234, "1.23e-3×"), (0.0123, "0.0123×"), (90792989410.6, "9.08e10×"), (123.4, "123×"), (f64::INFINITY, "∞×"), (0.0, "0×")] {
+        for (f, s) in [
+            (1.5, "1.50×"),
+            (0.001234, "1.23e-3×"),
+            (0.0123, "0.0123×"),
+            (90792989410.6, "9.08e10×"),
+            (123.4, "123×"),
+            (f64::INFINITY, "∞×"),
+            (0.0, "0×"),
+        ] {
             assert_eq!(super::factor_text(f), s);
         }
     }
