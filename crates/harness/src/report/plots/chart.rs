@@ -30,7 +30,8 @@ pub const PALETTE: [RGBColor; 10] = [
     RGBColor(148, 103, 189),
     RGBColor(140, 86, 75),
     RGBColor(227, 119, 194),
-    RGBColor(127, 127, 127),
+    // No grey and no near-black: those are the bands', the thresholds' and the front's.
+    RGBColor(0, 0, 128),
     RGBColor(188, 189, 34),
     RGBColor(23, 190, 207),
 ];
@@ -240,9 +241,12 @@ where
     if y.inf.is_some() {
         legend.push((Glyph::Triangle, grey, "∞ band: wrong count, no hit".into()));
     }
+    // Thresholds in a style no series has (the palette has no near-black): dark grey,
+    // dashed, told apart by their dash lengths.
     for (i, (t, name)) in c.thresholds.iter().enumerate() {
-        let col = [RGBColor(200, 0, 0), RGBColor(230, 140, 0)][i % 2];
-        chart.draw_series(DashedLineSeries::new(vec![(xa, *t), (xb, *t)], 6, 4, col.stroke_width(2))).map_err(e)?;
+        let col = RGBColor(40, 40, 40);
+        let (dash, gap) = [(3, 3), (10, 4)][i % 2];
+        chart.draw_series(DashedLineSeries::new(vec![(xa, *t), (xb, *t)], dash, gap, col.stroke_width(2))).map_err(e)?;
         legend.push((Glyph::Dashed, col, name.clone()));
     }
     if let Some(r) = &c.reference {
