@@ -19,6 +19,10 @@ enum Reference {
 struct Cli {
     #[command(subcommand)]
     cmd: Cmd,
+    /// Colour the PASS, FAIL, REGRESSION and EXPECTED FAILURE NOW PASSES words on stdout:
+    /// `auto` when stdout is a terminal and NO_COLOR is unset or empty, `always`, `never`.
+    #[arg(long, value_enum, default_value_t = clap::ColorChoice::Auto, global = true, value_name = "WHEN")]
+    color: clap::ColorChoice,
 }
 
 /// How `run` and `merge` judge and announce the report.
@@ -296,6 +300,7 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
+    cli::set_color(cli.color);
     let status = match cli.cmd {
         Cmd::Run { paths, out, seed, shard, filter, threads, quiet, plugin_timeout, reference, report } => {
             if reference == Reference::Exact {

@@ -32,6 +32,35 @@ pub fn usage(msg: impl std::fmt::Display) -> u8 {
     2
 }
 
+static COLOR: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Decide whether stdout's status words are coloured (`--color`; `auto`: a terminal, and
+/// NO_COLOR unset or empty, as no-color.org asks).
+pub fn set_color(when: clap::ColorChoice) {
+    use std::io::IsTerminal;
+    let on = match when {
+        clap::ColorChoice::Always => true,
+        clap::ColorChoice::Never => false,
+        clap::ColorChoice::Auto => std::io::stdout().is_terminal() && std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()),
+    };
+    COLOR.store(on, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// A line's leading status word in its colour (bold green PASS, bold red FAIL and
+/// REGRESSION, bold yellow EXPECTED FAILURE NOW PASSES), after [`safe`]: the only escape
+/// sequences surfbench writes are these.
+fn paint(line: &str) -> String {
+    const WORDS: [(&str, &str); 4] = [("PASS", "1;32"), ("FAIL", "1;31"), ("REGRESSION", "1;31"), ("EXPECTED FAILURE NOW PASSES", "1;33")];
+    for (w, code) in WORDS {
+        if let Some(rest) = line.strip_prefix(w) {
+            if rest.is_empty() || rest.starts_with([' ', ':']) {
+                return format!("\u{1b}[{code}m{w}\u{1b}[0m{rest}");
+            }
+        }
+    }
+    line.to_string()
+}
+
 /// Set once stdout is a closed pipe: nothing more is written to it.
 static STDOUT_CLOSED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
@@ -43,8 +72,12 @@ pub fn out(text: &str) {
     if STDOUT_CLOSED.load(Ordering::Relaxed) {
         return;
     }
+    let mut text = safe(text);
+    if COLOR.load(Ordering::Relaxed) {
+        text = text.split_inclusive('\n').map(paint).collect();
+    }
     let mut o = std::io::stdout().lock();
-    if let Err(e) = o.write_all(safe(text).as_bytes()).and_then(|_| o.flush()) {
+    if let Err(e) = o.write_all(text.as_bytes()).and_then(|_| o.flush()) {
         if e.kind() == std::io::ErrorKind::BrokenPipe {
             STDOUT_CLOSED.store(true, Ordering::Relaxed);
             return;

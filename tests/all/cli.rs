@@ -515,3 +515,24 @@ fn run_outside_the_repository_names_the_working_directory() {
     assert!(err.contains("cases: no such file or directory (looked in") && err.contains(d.file_name().unwrap().to_str().unwrap()), "{err}");
     assert!(!d.join("o").exists());
 }
+
+#[test]
+fn status_words_are_coloured_only_when_asked_or_on_a_terminal() {
+    let d = tmpdir("color");
+    let failing = write_case(&d, "f.toml", "name='f'\nsamples=4\nformulas=['4.1a']\n[[surface]]\nname='s'\nkind='sphere'\nradius=2.0\n");
+    let out = d.join("o");
+    let go = |extra: &[&str], no_color: bool| -> String {
+        let mut c = bin();
+        c.args(["run", &failing, "--out", out.to_str().unwrap(), "--quiet"]).args(extra);
+        if no_color {
+            c.env("NO_COLOR", "1");
+        }
+        String::from_utf8_lossy(&c.output().unwrap().stdout).to_string()
+    };
+    let always = go(&["--color", "always"], true);
+    assert!(always.starts_with("\u{1b}[1;31mFAIL\u{1b}[0m: "), "{always:?}");
+    // A pipe (auto), NO_COLOR, and never: plain.
+    for s in [go(&[], false), go(&["--color", "auto"], true), go(&["--color", "never"], false)] {
+        assert!(!s.contains('\u{1b}') && s.starts_with("FAIL: "), "{s:?}");
+    }
+}
