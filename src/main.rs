@@ -66,6 +66,46 @@ impl ReportOpts {
     }
 }
 
+/// How `exercise ID` / `exercise check ID` checks an answer.
+#[derive(Args)]
+struct CheckOpts {
+    /// The answer to check, in the checker's expression language (e.g. 'cross(dD(s), v)').
+    #[arg(long, allow_hyphen_values = true)]
+    answer: Option<String>,
+    /// Print the reference answer, the equivalence and what is evaluated.
+    #[arg(long)]
+    explain: bool,
+    /// Seed of the random instances (curves, points) the answer is evaluated on.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
+/// `surfbench exercise …`.
+#[derive(Subcommand)]
+enum ExerciseCmd {
+    /// List the exercises with their statements.
+    List,
+    /// Check one answer (the same as `exercise ID --answer …`).
+    Check {
+        /// The exercise id (`exercise list` lists them).
+        id: String,
+        #[command(flatten)]
+        check: CheckOpts,
+    },
+    /// Grade a class: a CSV with columns student, exercise, answer; DIR gets grades.csv,
+    /// gradescope/<student>.json and summary.md.
+    Grade {
+        /// The submissions CSV (one row per line).
+        file: PathBuf,
+        /// The grades folder (replaced whole; never one that is not a grades folder).
+        #[arg(long, value_name = "DIR", default_value = "grades")]
+        out: PathBuf,
+        /// Seed of the random instances the answers are evaluated on.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+    },
+}
+
 #[derive(Subcommand)]
 enum Cmd {
     /// Run case files and write the report into DIR: index.html and report.md (the verdict
@@ -157,23 +197,17 @@ enum Cmd {
     /// (student, exercise, verdict, score, feedback), gradescope/<student>.json (Gradescope's
     /// results.json) and summary.md (per exercise, the counts and the wrong answers grouped
     /// into classes with what each computes). A bad row is an `invalid` grade naming its line.
+    #[command(
+        args_conflicts_with_subcommands = true,
+        after_help = "Examples:\n  surfbench exercise list\n  surfbench exercise 2 --answer 'cross(dD(s), v)'\n  surfbench exercise check 5a --answer '[0.5, 1, 2]'\n  surfbench exercise grade class.csv --out grades"
+    )]
     Exercise {
-        /// Exercise id, `list`, or `grade`.
-        id: String,
-        /// With `grade`: the submissions CSV.
-        file: Option<PathBuf>,
-        /// With `grade`: the output folder.
-        #[arg(long, value_name = "DIR")]
-        out: Option<PathBuf>,
-        /// The answer to check, in the checker's expression language (e.g. 'cross(dD(s), v)').
-        #[arg(long, allow_hyphen_values = true)]
-        answer: Option<String>,
-        /// Print the reference answer, the equivalence and what is evaluated.
-        #[arg(long)]
-        explain: bool,
-        /// Seed of the random instances (curves, points) the answer is evaluated on.
-        #[arg(long, default_value_t = 0)]
-        seed: u64,
+        #[command(subcommand)]
+        cmd: Option<ExerciseCmd>,
+        /// The exercise id (as `exercise check ID`; `exercise list` lists them).
+        id: Option<String>,
+        #[command(flatten)]
+        check: CheckOpts,
     },
     /// The run history: list, show, record, trend and steps over a history database.
     #[cfg(feature = "history")]
@@ -314,15 +348,12 @@ fn main() -> ExitCode {
         Cmd::Compare { base_dir, new_dir, error_factor, time_factor } => {
             cli::compare::compare(&base_dir, &new_dir, error_factor, time_factor)
         }
-        Cmd::Exercise { id, file, out, answer, explain, seed } => match (id.as_str(), file) {
-            ("grade", Some(f)) => cli::exercise::grade(&f, out.as_deref().unwrap_or(std::path::Path::new("grades")), seed),
-            ("grade", None) => {
-                cli::usage("exercise grade needs the submissions file: surfbench exercise grade SUBMISSIONS.csv [--out DIR]")
-            }
-            (_, Some(f)) => {
-                cli::usage(format!("unexpected argument `{}`: only `exercise grade` takes a file (answers go in --answer)", f.display()))
-            }
-            _ => cli::exercise::exercise(&id, answer.as_deref(), explain, seed),
+        Cmd::Exercise { cmd, id, check } => match (cmd, id) {
+            (Some(ExerciseCmd::List), _) => cli::exercise::exercise("list", None, false, 0),
+            (Some(ExerciseCmd::Check { id, check: c }), _) => cli::exercise::exercise(&id, c.answer.as_deref(), c.explain, c.seed),
+            (Some(ExerciseCmd::Grade { file, out, seed }), _) => cli::exercise::grade(&file, &out, seed),
+            (None, Some(id)) => cli::exercise::exercise(&id, check.answer.as_deref(), check.explain, check.seed),
+            (None, None) => cli::usage("exercise: give an exercise id, or one of list, check, grade (`surfbench exercise --help`)"),
         },
         Cmd::Solvers => cli::solve::list(),
         Cmd::Solve { solver, coeffs } => cli::solve::solve(&solver, &coeffs),
