@@ -256,8 +256,9 @@ enum Cmd {
         /// A name from `surfbench solvers`, or `all`.
         #[arg(long)]
         solver: String,
-        /// Coefficients c_n ... c_0, highest power first (after `--`).
-        #[arg(allow_hyphen_values = true, required = true, num_args = 1..)]
+        /// Coefficients c_n ... c_0, highest power first: decimals (negative ones too) or hex
+        /// floats (a negative hex float after `--`).
+        #[arg(allow_negative_numbers = true, required = true, num_args = 1..)]
         coeffs: Vec<String>,
     },
 }

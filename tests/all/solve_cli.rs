@@ -189,10 +189,17 @@ fn the_degree_cap_is_each_solvers_own() {
 #[test]
 fn solve_takes_hex_floats_as_the_reports_print_them() {
     let dec = common::run(&["solve", "--solver", "quadratic-stable", "1", "0", "-4"]);
-    let hex = common::run(&["solve", "--solver", "quadratic-stable", "0x1p+0", "0x0p+0", "-0x1p+2"]);
+    let hex = common::run(&["solve", "--solver", "quadratic-stable", "--", "0x1p+0", "0x0p+0", "-0x1p+2"]);
     assert_eq!(dec.0, Some(0));
     assert_eq!(dec, hex);
     let (code, _, err) = common::run(&["solve", "--solver", "quadratic-stable", "1", "0", "0xZZ"]);
     assert_eq!(code, Some(2));
     assert!(err.contains("hex floats such as 0x1.8p+1"), "{err}");
+}
+
+#[test]
+fn a_misspelt_flag_gets_clap_s_suggestion() {
+    let (code, _, err) = common::run(&["solve", "--solvr", "all", "--", "1", "0", "-1"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("unexpected argument '--solvr'") && err.contains("'--solver'"), "{err}");
 }
