@@ -19,6 +19,7 @@ pub struct ParetoRow {
     pub family: String,
     pub method: String,
     pub rays: usize,
+    #[serde(serialize_with = "crate::rows::missing::ser", deserialize_with = "crate::rows::missing::de")]
     pub ns_median: f64,
     pub err_median: f64,
     pub err_p99: f64,

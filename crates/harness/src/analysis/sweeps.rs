@@ -19,10 +19,13 @@ pub struct SweepPoint {
     #[serde(serialize_with = "display")]
     pub sweep: Sweep,
     pub method: String,
-    /// The sweep parameter k (NaN for the grazing family's `tangent` and `outside` rays).
+    /// The sweep parameter k (no value, an empty field, for the grazing family's `tangent`
+    /// and `outside` rays).
+    #[serde(serialize_with = "crate::rows::missing::ser")]
     pub k: f64,
     pub label: String,
     pub t_rel: f64,
+    #[serde(serialize_with = "crate::rows::missing::ser")]
     pub misclassified: f64,
 }
 

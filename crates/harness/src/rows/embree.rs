@@ -15,7 +15,9 @@ pub struct EmbreeRow {
     pub silhouette: usize,
     pub genuine: usize,
     /// |t_embree − t_ref| over rays both hit, max and p99.
+    #[serde(serialize_with = "crate::rows::missing::ser", deserialize_with = "crate::rows::missing::de")]
     pub t_err_max: f64,
+    #[serde(serialize_with = "crate::rows::missing::ser", deserialize_with = "crate::rows::missing::de")]
     pub t_err_p99: f64,
     pub embree_ns_single: f64,
     pub embree_ns_stream: f64,

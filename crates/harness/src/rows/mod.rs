@@ -7,6 +7,7 @@ pub mod env;
 pub mod fields;
 pub mod image;
 pub mod metric;
+pub mod missing;
 pub mod solver;
 pub mod summary;
 pub mod table;

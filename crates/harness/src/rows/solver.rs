@@ -57,7 +57,9 @@ pub struct SolverRow {
     /// Calls that broke the plugin contract (the FP environment changed, a count out of range).
     #[serde(default)]
     pub contract: usize,
-    /// Max relative error against the nominal roots (families built from roots), else NaN.
+    /// Max relative error against the nominal roots (families built from roots), else no
+    /// value (an empty field).
+    #[serde(serialize_with = "crate::rows::missing::ser", deserialize_with = "crate::rows::missing::de")]
     pub nominal_err_max: f64,
     pub pareto: bool,
     /// Where the time was taken (the CSV writes "" for this process, else why the time is
