@@ -143,10 +143,14 @@ pub fn steps(db: &Path, filter: Option<&str>) -> u8 {
             }
             for f in &found {
                 outln(format!(
-                    "{} since run {} (first commit after: {}): {} {:.3e} -> {:.3e} ({})",
+                    "{} since run {} ({}): {} {:.3e} -> {:.3e} ({})",
                     if f.is_regression() { "UP  " } else { "down" },
                     f.run,
-                    f.commit,
+                    if f.cases_changed {
+                        format!("the case files changed at this run; commit {}", f.commit)
+                    } else {
+                        format!("first commit after: {}", f.commit)
+                    },
                     f.key,
                     f.step.before,
                     f.step.after,

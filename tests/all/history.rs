@@ -82,10 +82,17 @@ fn summary(err_max: f64) -> SummaryRow {
 
 /// A synthetic history: 40 runs of one error series, `f(i)` at run i, commit `c<i>`.
 fn synthetic(db: &Path, f: impl Fn(usize) -> f64) {
+    synthetic_cases(db, f, |_| "cases-a".into())
+}
+
+/// [`synthetic`] with the case-file hash `h(i)` at run i.
+fn synthetic_cases(db: &Path, f: impl Fn(usize) -> f64, h: impl Fn(usize) -> String) {
     let mut store = Store::open(db).unwrap();
     for i in 0..40 {
         let mut r = surfbench::Results::default();
         r.env.commit = format!("c{i}");
+        r.env.run_id = format!("synthetic-{i}");
+        r.cases_hash = h(i);
         let mut a = surfbench::Analysis::of(&r);
         a.summary = vec![summary(f(i))];
         store.record(&r, &a).unwrap();
@@ -305,4 +312,20 @@ fn reading_never_writes_and_a_foreign_or_future_database_is_refused_before_any_w
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("newer"), "{err}");
     assert!(!out.exists());
+}
+
+#[test]
+fn a_step_where_the_case_files_changed_is_said_so_not_blamed_on_a_commit() {
+    let d = tmpdir("history-cases");
+    let db = d.join("h.sqlite");
+    // The error grows 32 420× at run 28, where the case file changed (a tolerance edited).
+    synthetic_cases(&db, |i| if i >= 27 { 3.242e-11 } else { 1e-15 }, |i| if i >= 27 { "cases-b".into() } else { "cases-a".into() });
+    let (code, out, err) = run(&["history", "steps", "--db", db.to_str().unwrap()]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(out.contains("since run 28 (the case files changed at this run; commit c27)") && out.contains("(3.24e4×)"), "{out}");
+    // The same step with the case files unchanged is the commit's.
+    let db2 = d.join("h2.sqlite");
+    synthetic(&db2, |i| if i >= 27 { 3.242e-11 } else { 1e-15 });
+    let (_, out, _) = run(&["history", "steps", "--db", db2.to_str().unwrap()]);
+    assert!(out.contains("first commit after: c27") && !out.contains("case files changed"), "{out}");
 }

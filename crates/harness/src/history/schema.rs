@@ -6,7 +6,7 @@
 pub const APPLICATION_ID: i64 = 0x5342_4831;
 
 /// The migrations, in order: `MIGRATIONS[i]` takes version i to i + 1.
-pub const MIGRATIONS: [&str; 3] = [
+pub const MIGRATIONS: [&str; 4] = [
     // 1: runs, their summary rows and timing rows.
     "CREATE TABLE runs (
         id INTEGER PRIMARY KEY,
@@ -35,6 +35,9 @@ pub const MIGRATIONS: [&str; 3] = [
     "ALTER TABLE runs ADD COLUMN run_uid TEXT;
      CREATE UNIQUE INDEX runs_uid ON runs (run_uid);
      PRAGMA application_id = 1396852785;",
+    // 4: the hash of each run's case files, so a step where they changed is said so, not
+    // blamed on a commit.
+    "ALTER TABLE runs ADD COLUMN cases_hash TEXT;",
 ];
 
 /// The version this build writes.

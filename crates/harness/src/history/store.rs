@@ -170,8 +170,8 @@ impl Store {
             return Err(format!("this report (run id {uid}) is already recorded, as run {n}; a report is recorded once"));
         }
         tx.execute(
-            "INSERT INTO runs (commit_id, branch, date, host, seed, threads, run_seconds, version, shard, checks, failed, unexpected, exit_code, run_uid)
-             VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)",
+            "INSERT INTO runs (commit_id, branch, date, host, seed, threads, run_seconds, version, shard, checks, failed, unexpected, exit_code, run_uid, cases_hash)
+             VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)",
             params![
                 env.commit,
                 env.branch,
@@ -186,7 +186,8 @@ impl Store {
                 failed as i64,
                 unexpected as i64,
                 a.exit_code(),
-                uid
+                uid,
+                r.cases_hash
             ],
         )
         .map_err(e)?;
@@ -291,6 +292,20 @@ impl Store {
             })
             .map_err(|e| e.to_string())?;
         rows.collect::<Result<Vec<_>, _>>().map_err(|e| e.to_string())
+    }
+
+    /// Each run's case-file hash (runs recorded before it was, and files older than schema
+    /// version 4, have none).
+    pub fn cases_hashes(&self) -> Result<std::collections::HashMap<i64, String>, String> {
+        if self.version < 4 {
+            return Ok(Default::default());
+        }
+        let mut st = self
+            .conn
+            .prepare("SELECT id, cases_hash FROM runs WHERE cases_hash IS NOT NULL AND cases_hash != ''")
+            .map_err(|e| e.to_string())?;
+        let rows = st.query_map([], |r| Ok((r.get::<_, i64>(0)?, r.get::<_, String>(1)?))).map_err(|e| e.to_string())?;
+        rows.collect::<Result<_, _>>().map_err(|e| e.to_string())
     }
 
     /// Every series of one kind whose key matches `filter` (a glob on the key), oldest run first.

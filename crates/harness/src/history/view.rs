@@ -17,6 +17,9 @@ pub struct Found {
     /// The first run after the step, and its commit.
     pub run: i64,
     pub commit: String,
+    /// The case files changed between the run before the step and this one: the step is
+    /// theirs, not the commit's.
+    pub cases_changed: bool,
 }
 
 impl Found {
@@ -43,6 +46,7 @@ pub const WINDOW: usize = 200;
 #[cfg(feature = "history")]
 pub fn steps(store: &Store, filter: Option<&glob::Pattern>) -> Result<Vec<Found>, String> {
     let mut found = vec![];
+    let hashes = store.cases_hashes()?;
     for kind in [SeriesKind::Error, SeriesKind::Time] {
         let d = match kind {
             SeriesKind::Error => Detector::ERROR,
@@ -53,7 +57,9 @@ pub fn steps(store: &Store, filter: Option<&glob::Pattern>) -> Result<Vec<Found>
             let values: Vec<f64> = pts.iter().map(|p| p.2).collect();
             for step in detect(&values, d) {
                 let (run, commit) = (pts[step.at].0, pts[step.at].1.clone());
-                found.push(Found { kind, key: s.key.clone(), step, run, commit });
+                let before = step.at.checked_sub(1).map(|i| pts[i].0);
+                let cases_changed = before.is_some_and(|b| matches!((hashes.get(&b), hashes.get(&run)), (Some(x), Some(y)) if x != y));
+                found.push(Found { kind, key: s.key.clone(), step, run, commit, cases_changed });
             }
         }
     }

@@ -59,7 +59,7 @@ pub fn history(v: &View) -> Section {
         for f in v.steps.iter().take(SHOWN_STEPS) {
             t.row_cells(vec![
                 vec![text(f.run.to_string())],
-                vec![code(short(&f.commit))],
+                if f.cases_changed { vec![text("the case files changed")] } else { vec![code(short(&f.commit))] },
                 vec![code(&f.key)],
                 vec![text(level(f.kind, f.step.before))],
                 vec![text(level(f.kind, f.step.after))],
