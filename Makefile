@@ -66,20 +66,22 @@ plugins: deps
 	@cc $(CFLAGS_PLUGIN) -o $(PLUGIN_DIR)/libplanted_solver_none.so plugins/tests/planted_solver.c -lm
 	@for b in HALF SEGV4 FPENV SILENT; do cc $(CFLAGS_PLUGIN) -DBUG_$$b -o $(PLUGIN_DIR)/libplanted_solver_$$b.so plugins/tests/planted_solver.c -lm; done
 
-## Run every test: the layout and lint gates, the unit tests of each crate, the integration
+## Run every test: the layout and lint gates (clippy also lints the criterion benchmarks,
+## which the test build does not compile), the unit tests of each crate, the integration
 ## tests (one binary, tests/all/), the doc tests, and a check without the default features
-## (no Embree, history or serve) with the fuzz targets (it reuses clippy's check of the
-## dependencies; `make fuzz` builds and runs the fuzz targets).
+## (no Embree, history or serve; it reuses clippy's check of the dependencies). The fuzz
+## targets (two calls into the library, whose code these tests cover) are built by
+## `make fuzz`: libFuzzer's C++ build alone would add 35 s to every CI run.
 test: deps plugins actionlint
 	$(CARGO) fmt --all --check
-	$(CARGO) clippy --all-targets --quiet -- -D warnings
+	$(CARGO) clippy --all-targets -p surfbench -p surfbench-core -p surfbench-exercise -p surfbench-harness -p surfbench-benches --quiet -- -D warnings
 	$(CARGO) test --all-targets --quiet
 	$(CARGO) test --doc --quiet
-	$(CARGO) check --no-default-features -p surfbench -p surfbench-fuzz --quiet
+	$(CARGO) check --no-default-features -p surfbench --quiet
 
-## Criterion benchmarks.
+## Criterion benchmarks (the package surfbench-benches in benches/).
 bench: deps
-	$(CARGO) bench
+	$(CARGO) bench -p surfbench-benches
 
 ## The memory target: peak RSS of runs of 10³, 2·10⁵ and 10⁶ sphere rays (about 4 minutes).
 bench-memory: deps

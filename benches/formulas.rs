@@ -1,6 +1,6 @@
 //! Criterion benches of the derivative methods behind the normal (2.1) and curvature
 //! (4.1), (4.2) formulas: hand-derived, autodiff and finite differences, per surface.
-//! Run with `make bench` (or `cargo bench --bench formulas`).
+//! Run with `make bench` (or `cargo bench -p surfbench-benches --bench formulas`).
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use nalgebra::Vector3;
