@@ -11,7 +11,7 @@ CASES ?= cases
 HISTORY ?= reports/history.sqlite
 SHARDS ?= 2
 
-.PHONY: all deps report baseline test bench bench-memory fuzz mutants clean plugins nightly-local actionlint
+.PHONY: all deps report baseline test bench bench-memory fuzz mutants clean plugins nightly-local actionlint man docs
 
 all: report
 
@@ -78,6 +78,23 @@ test: deps plugins actionlint
 	$(CARGO) test --all-targets --quiet
 	$(CARGO) test --doc --quiet
 	$(CARGO) check --no-default-features -p surfbench --quiet
+
+## The man pages (build/man/surfbench.1, surfbench-run.1, ...; `man -l build/man/surfbench-run.1`)
+## and the shell completions (build/completions/: bash, zsh, fish).
+man: deps
+	@$(CARGO) build --quiet
+	@./target/debug/surfbench man -o build/man
+	@mkdir -p build/completions
+	@./target/debug/surfbench completions bash > build/completions/surfbench.bash
+	@./target/debug/surfbench completions zsh > build/completions/_surfbench
+	@./target/debug/surfbench completions fish > build/completions/surfbench.fish
+	@echo "completions in build/completions/"
+
+## Regenerate docs/summary.schema.json (the JSON Schema of summary.json) from the types that
+## write it; a test fails when the shipped file is stale.
+docs: deps
+	@$(CARGO) build --quiet
+	./target/debug/surfbench schema > docs/summary.schema.json
 
 ## Criterion benchmarks (the package surfbench-benches in benches/).
 bench: deps

@@ -76,7 +76,7 @@ struct CheckOpts {
     #[arg(long)]
     explain: bool,
     /// Seed of the random instances (curves, points) the answer is evaluated on.
-    #[arg(long, default_value_t = 0)]
+    #[arg(short, long, default_value_t = 0)]
     seed: u64,
 }
 
@@ -84,8 +84,12 @@ struct CheckOpts {
 #[derive(Subcommand)]
 enum ExerciseCmd {
     /// List the exercises with their statements.
+    #[command(after_help = "Example:\n  surfbench exercise list")]
     List,
     /// Check one answer (the same as `exercise ID --answer …`).
+    #[command(
+        after_help = "Examples:\n  surfbench exercise check 2 --answer 'cross(dD(s), v)'\n  surfbench exercise check 4 --explain\n  surfbench exercise check 1b"
+    )]
     Check {
         /// The exercise id (`exercise list` lists them).
         id: String,
@@ -94,21 +98,26 @@ enum ExerciseCmd {
     },
     /// Grade a class: a CSV with columns student, exercise, answer; DIR gets grades.csv,
     /// gradescope/<student>.json and summary.md.
+    #[command(
+        after_help = "Example (class.csv: student,exercise,answer):\n  surfbench exercise grade class.csv -o grades && cat grades/summary.md"
+    )]
     Grade {
         /// The submissions CSV (one row per line).
         file: PathBuf,
         /// The grades folder (replaced whole; never one that is not a grades folder).
-        #[arg(long, value_name = "DIR", default_value = "grades")]
+        #[arg(short, long, value_name = "DIR", default_value = "grades")]
         out: PathBuf,
         /// Seed of the random instances the answers are evaluated on.
-        #[arg(long, default_value_t = 0)]
+        #[arg(short, long, default_value_t = 0)]
         seed: u64,
     },
 }
 
 #[derive(Subcommand)]
 enum Cmd {
-    /// Run case files and write the report into DIR: index.html and report.md (the verdict
+    /// Run case files and write the report (the verdict first) into --out.
+    ///
+    /// The report folder gets index.html and report.md (the verdict
     /// first), summary.json, junit.xml, checks.csv, summary.csv, lecture.csv, findings.csv,
     /// timings.csv, solvers.csv, sweeps.csv, pareto.csv, embree.csv, images.csv, work.csv,
     /// expect.csv, plugins.csv (what plugins printed), run.json, plots/ (indexed in plots.csv), images/, and with --baseline
@@ -118,15 +127,18 @@ enum Cmd {
     /// Exit status: 0 when every check passes (declared expected failures excepted) and
     /// nothing regressed, 1 when a check fails, an expected failure starts passing or a
     /// baseline row regressed, 2 for invalid input or usage (then nothing is written).
+    #[command(
+        after_help = "Examples:\n  surfbench run                                   # every case in cases/, into reports/latest\n  surfbench run cases/lecture/torus.toml -o /tmp/torus\n  surfbench run --filter 'torus/*' -j 2 -q\n  surfbench run --baseline reports/baseline --format json > summary.json\n  surfbench run --shard 1/2 -o shard1 && surfbench run --shard 2/2 -o shard2"
+    )]
     Run {
         /// Case files or directories (searched recursively for *.toml).
         #[arg(default_value = "cases")]
         paths: Vec<PathBuf>,
         /// Output directory, replaced atomically.
-        #[arg(long, default_value = "reports/latest")]
+        #[arg(short, long, default_value = "reports/latest")]
         out: PathBuf,
         /// Seed mixed into every case's own seed.
-        #[arg(long, default_value_t = 0)]
+        #[arg(short, long, default_value_t = 0)]
         seed: u64,
         /// Run a deterministic 1/N of the work items (K in 1..=N), e.g. 2/4.
         #[arg(long)]
@@ -135,10 +147,10 @@ enum Cmd {
         #[arg(long)]
         filter: Option<String>,
         /// Worker threads (default: all cores; at most 256, a larger number is capped with a warning).
-        #[arg(long, allow_negative_numbers = true)]
+        #[arg(short = 'j', long, allow_negative_numbers = true)]
         threads: Option<i64>,
         /// No progress output on stderr.
-        #[arg(long)]
+        #[arg(short, long)]
         quiet: bool,
         /// Seconds a work item of a case with [[plugin]]s may take (each runs in a worker
         /// process, killed past this and reported as a failed row).
@@ -153,13 +165,16 @@ enum Cmd {
         report: ReportOpts,
     },
     /// Join shard outputs (`run --shard K/N`) into one report, in the unsharded order.
+    #[command(
+        after_help = "Example:\n  surfbench merge shard1 shard2 -o merged --baseline reports/baseline --history reports/history.sqlite"
+    )]
     Merge {
         /// Shard output directories.
         #[arg(required = true)]
         dirs: Vec<PathBuf>,
         /// The merged report folder (the same rules as `run --out`: a new, empty or surfbench
         /// report folder, replaced whole).
-        #[arg(long, value_name = "DIR")]
+        #[arg(short, long, value_name = "DIR")]
         out: PathBuf,
         #[command(flatten)]
         report: ReportOpts,
@@ -167,8 +182,13 @@ enum Cmd {
     /// Compare a report with a baseline; write compare.md and compare.csv into NEW_DIR.
     ///
     /// Regressions: new failures, max errors grown past --error-factor, median
-    /// intersection times grown past --time-factor, and summary rows that disappeared.
-    /// Exit status 1 on any regression, 2 on unreadable input.
+    /// intersection times grown past --time-factor (when the U-test on the rounds says so),
+    /// and summary rows that disappeared. Improvements: fewer failures, errors shrunk past
+    /// the factor, speedups past the factor. Exit status 1 on any regression, 2 on
+    /// unreadable input.
+    #[command(
+        after_help = "Examples:\n  surfbench compare reports/baseline reports/latest\n  surfbench compare reports/baseline reports/latest --format md\n  surfbench compare old new --error-factor 4 --time-factor 2"
+    )]
     Compare {
         /// The baseline report folder (its summary.csv; timings.csv when present).
         base_dir: PathBuf,
@@ -177,10 +197,15 @@ enum Cmd {
         /// A max error grown more than this factor is a regression.
         #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
         error_factor: f64,
-        /// A median intersection time grown more than this factor is a regression (rows of at
-        /// least 16 rays only).
+        /// A median intersection time grown more than this factor is a regression, shrunk
+        /// more an improvement (rows of at least 16 rays only, and only when the U-test on
+        /// the rows' 8 round medians gives p < 0.05).
         #[arg(long, default_value_t = 20.0, allow_negative_numbers = true)]
         time_factor: f64,
+        /// What to print: an aligned plain-text table (text), compare.md (md), or the JSON
+        /// of summary.json's `regressions` member (json).
+        #[arg(long, value_enum, default_value_t = cli::compare::Format::Text)]
+        format: cli::compare::Format,
     },
     /// Check a student's answer to one of the lecture's exercises (`exercise list` lists them).
     ///
@@ -211,6 +236,9 @@ enum Cmd {
     },
     /// The run history: list, show, record, trend and steps over a history database.
     #[cfg(feature = "history")]
+    #[command(
+        after_help = "Examples:\n  surfbench history list\n  surfbench history show latest\n  surfbench history steps --filter '*torus*'\n  surfbench history trend -o reports/trend\n  surfbench history --db nightly.sqlite record reports/latest"
+    )]
     History {
         /// The history database.
         #[arg(long, default_value = "reports/history.sqlite", value_name = "FILE", global = true)]
@@ -223,6 +251,9 @@ enum Cmd {
     /// {"verdict","feedback","counterexample"}). Localhost only unless --bind says otherwise;
     /// bodies over 64 KiB get 413; each check is capped at 10 s, 4 run at once.
     #[cfg(feature = "serve")]
+    #[command(
+        after_help = "Examples:\n  surfbench serve                     # http://127.0.0.1:8080/\n  surfbench serve --port 0 --reveal\n  curl -s localhost:8080/api/check -d '{\"exercise\":\"2\",\"answer\":\"cross(dD(s), v)\"}' -H 'content-type: application/json'"
+    )]
     Serve {
         /// The TCP port (0: any free port; the address is printed).
         #[arg(long, default_value_t = 8080)]
@@ -237,8 +268,10 @@ enum Cmd {
         reveal: bool,
     },
     /// Print the tolerance table with the reason for each entry.
+    #[command(after_help = "Example:\n  surfbench tolerances | grep -i torus")]
     Tolerances,
     /// Print the registered root solvers, one name per line.
+    #[command(after_help = "Example:\n  surfbench solvers")]
     Solvers,
     /// Solve a polynomial: `surfbench solve --solver NAME -- c_n ... c_0` (highest power first).
     ///
@@ -252,6 +285,9 @@ enum Cmd {
     /// printed); with one named solver, 1 when it gave up (it did not converge, or a root
     /// lies outside the f64 range): its reason is on stderr. A root is never printed as NaN
     /// or ±inf.
+    #[command(
+        after_help = "Examples:\n  surfbench solve --solver quartic-fast -- 1 0 -5 0 4      # x⁴ − 5x² + 4\n  surfbench solve --solver all -- 1 -3 3 -1\n  surfbench solve --solver sturm-bisect -- 0x1p0 -0x1.8p1 0x1p1"
+    )]
     Solve {
         /// A name from `surfbench solvers`, or `all`.
         #[arg(long)]
@@ -261,28 +297,53 @@ enum Cmd {
         #[arg(allow_negative_numbers = true, required = true, num_args = 1..)]
         coeffs: Vec<String>,
     },
+    /// Print the JSON Schema of summary.json (also docs/summary.schema.json).
+    #[command(after_help = "Example:\n  surfbench schema > summary.schema.json")]
+    Schema,
+    /// Print a shell completion script.
+    #[command(
+        after_help = "Examples:\n  surfbench completions bash > ~/.local/share/bash-completion/completions/surfbench\n  surfbench completions zsh > ~/.zfunc/_surfbench"
+    )]
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Write the man pages (surfbench.1 and one per subcommand, e.g. surfbench-run.1) into a folder.
+    #[command(after_help = "Examples:\n  surfbench man -o build/man && man build/man/surfbench-run.1\n  make man")]
+    Man {
+        /// The folder the pages are written into (created when absent).
+        #[arg(short, long, value_name = "DIR", default_value = "build/man")]
+        out: PathBuf,
+    },
 }
 
 #[cfg(feature = "history")]
 #[derive(Subcommand)]
 enum HistoryCmd {
     /// The recorded runs, newest first, with commit and totals.
+    #[command(after_help = "Example:\n  surfbench history --db reports/history.sqlite list")]
     List,
     /// One run: its environment, totals and failing summary rows.
+    #[command(after_help = "Examples:\n  surfbench history show latest\n  surfbench history show 12")]
     Show {
         /// A run id from `history list`, or `latest`.
         run: String,
     },
     /// Record a report folder (written by `run` or `merge`) as a run.
+    #[command(after_help = "Example:\n  surfbench history --db nightly.sqlite record reports/latest")]
     Record {
         /// The report folder to record (written by `surfbench run` or `merge`).
         dir: PathBuf,
     },
     /// Plots (PNG and SVG) of max error and median time against run, one per (formula,
     /// method) and per timing key, with regressions (steps up) marked.
+    #[command(
+        after_help = "Examples:\n  surfbench history trend -o reports/trend\n  surfbench history trend -o /tmp/t --filter '*quartic*'"
+    )]
     Trend {
         /// The folder the plots are written into.
-        #[arg(long, value_name = "DIR")]
+        #[arg(short, long, value_name = "DIR")]
         out: PathBuf,
         /// Only series whose key (`case | formula | method | oracle | metric`, or `case |
         /// formula | surface | method | family` for times) matches this glob, e.g. '*torus*'.
@@ -292,27 +353,12 @@ enum HistoryCmd {
     /// Step changes in every series (asv-style piecewise-constant fit with a penalty), the
     /// newest first, each with the first commit after it. Exit 1 when a step is up. A time
     /// must hold its new level for two runs (one slow run is a spike); an error, one.
+    #[command(after_help = "Examples:\n  surfbench history steps\n  surfbench history steps --filter '*torus*'")]
     Steps {
         /// Only series whose key matches this glob (as for `trend`), e.g. '*torus*'.
         #[arg(long)]
         filter: Option<String>,
     },
-}
-
-/// "Did you mean" for a mistyped subcommand that clap's own similarity misses (a swap of
-/// two letters, e.g. `rnu`): the subcommand within two edits.
-fn subcommand_tip(e: &clap::Error) -> Option<String> {
-    use clap::error::{ContextKind, ContextValue};
-    if e.kind() != clap::error::ErrorKind::InvalidSubcommand || e.get(ContextKind::SuggestedSubcommand).is_some() {
-        return None;
-    }
-    let Some(ContextValue::String(typed)) = e.get(ContextKind::InvalidSubcommand) else {
-        return None;
-    };
-    let cmd = <Cli as clap::CommandFactory>::command();
-    let names: Vec<String> = cmd.get_subcommands().map(|c| c.get_name().to_string()).collect();
-    let best = surfbench::spec::error::closest(typed, names.iter().map(String::as_str).filter(|n| n.len() > 2))?;
-    Some(format!("tip: did you mean `{best}`? (`surfbench {best} --help`)"))
 }
 
 fn main() -> ExitCode {
@@ -329,9 +375,6 @@ fn main() -> ExitCode {
         Err(e) => {
             let code = if e.use_stderr() { 2 } else { 0 };
             let _ = e.print();
-            if let Some(tip) = subcommand_tip(&e) {
-                eprintln!("{tip}");
-            }
             return ExitCode::from(code);
         }
     };
@@ -346,8 +389,8 @@ fn main() -> ExitCode {
             cli::run::run(cli::run::RunArgs { plugin_timeout, paths, out, seed, shard, filter, threads, quiet, report: report.into_args() })
         }
         Cmd::Merge { dirs, out, report } => cli::run::merge(&dirs, &out, report.into_args()),
-        Cmd::Compare { base_dir, new_dir, error_factor, time_factor } => {
-            cli::compare::compare(&base_dir, &new_dir, error_factor, time_factor)
+        Cmd::Compare { base_dir, new_dir, error_factor, time_factor, format } => {
+            cli::compare::compare(&base_dir, &new_dir, error_factor, time_factor, format)
         }
         Cmd::Exercise { cmd, id, check } => match (cmd, id) {
             (Some(ExerciseCmd::List), _) => cli::exercise::exercise("list", None, false, 0),
@@ -359,6 +402,9 @@ fn main() -> ExitCode {
         Cmd::Solvers => cli::solve::list(),
         Cmd::Solve { solver, coeffs } => cli::solve::solve(&solver, &coeffs),
         Cmd::Tolerances => cli::misc::tolerances(),
+        Cmd::Schema => cli::misc::schema(),
+        Cmd::Completions { shell } => cli::misc::completions(shell, &mut <Cli as clap::CommandFactory>::command()),
+        Cmd::Man { out } => cli::misc::man(&<Cli as clap::CommandFactory>::command(), &out),
         #[cfg(feature = "serve")]
         Cmd::Serve { port, bind, reveal } => cli::serve::serve(&bind, port, reveal),
         #[cfg(feature = "history")]

@@ -192,12 +192,12 @@ fn finish(out: &surfbench::report::OutDir, result: &Results, base: Option<&Compa
         Err(e) => return usage(format!("writing {}: {e}", dir.display())),
     };
     if json {
-        super::out(&surfbench::report::machine::summary_json(result, &a));
+        super::out(&surfbench::report::json::summary_json(result, &a));
         return a.exit_code() as u8;
     }
     let fails = result.checks.failed();
     let regressions = match &a.regressions {
-        Some((b, r)) => format!("; {} regressions against {b}", r.len()),
+        Some((b, r)) => format!("; {} regressions and {} improvements against {b}", r.len(), a.improvements.len()),
         None => String::new(),
     };
     outln(format!(

@@ -7,6 +7,7 @@ pub mod eft;
 pub mod exact;
 pub mod hexfloat;
 pub mod lanes;
+pub mod mann_whitney;
 pub mod poly;
 pub mod stats;
 

@@ -1,5 +1,10 @@
 //! The nightly comparison: a report against a baseline. New failures, errors that grew past
-//! a factor, slowdowns past a (generous) factor, and rows that disappeared are regressions.
+//! a factor, slowdowns past a (generous) factor, and rows that disappeared are regressions;
+//! fewer failures, errors shrunk past the factor and speedups past the factor are
+//! improvements. A time change counts only when the Mann–Whitney U-test on the rows' round
+//! medians (8 rounds each, [`crate::rows::timing::ROUNDS`]) says it is significant at
+//! [`ALPHA`], as Google Benchmark's compare.py tests its repetitions; a baseline without
+//! rounds (written before they were recorded) is judged by the factor alone.
 
 use crate::rows::summary::SummaryRow;
 use crate::rows::TimingRow;
@@ -14,14 +19,20 @@ pub const ERROR_FLOOR: f64 = 4.0 * f64::EPSILON;
 /// Timing rows with fewer rays than this (in the baseline or the new run) are not compared.
 pub const MIN_TIMING_RAYS: usize = 16;
 
-/// The kinds of regression.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+/// Significance level of the U-test on a timing row's rounds.
+pub const ALPHA: f64 = 0.05;
+
+/// The kinds of change: the first four are regressions, the last three improvements.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum Kind {
     NewFailure,
     ErrorGrowth,
     Slowdown,
     Missing,
+    Fixed,
+    ErrorShrink,
+    Speedup,
 }
 
 impl Kind {
@@ -31,23 +42,71 @@ impl Kind {
             Kind::ErrorGrowth => "error-growth",
             Kind::Slowdown => "slowdown",
             Kind::Missing => "missing",
+            Kind::Fixed => "fixed",
+            Kind::ErrorShrink => "error-shrink",
+            Kind::Speedup => "speedup",
         }
+    }
+
+    pub fn is_regression(self) -> bool {
+        matches!(self, Kind::NewFailure | Kind::ErrorGrowth | Kind::Slowdown | Kind::Missing)
     }
 }
 
-/// One regression (a row of `compare.csv`).
+/// One change (a row of `compare.csv`): a regression or an improvement.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Regression {
     pub kind: Kind,
-    /// `case | formula | method | oracle | metric`, or for timings `case | formula | surface:method | family`.
+    /// `case | formula | method | oracle | metric`, or for timings `case | formula | surface | method | family`.
     pub key: String,
+    /// The baseline's value, with its unit (3 significant digits).
     pub base: String,
+    /// The new value, with its unit (3 significant digits).
     pub new: String,
     /// new / base: failures, max error (floored) or median time; NaN for a missing row.
+    #[serde(serialize_with = "crate::rows::missing::ser")]
     pub ratio: f64,
+    /// Timings: the two-sided p-value of the U-test on the rounds (empty: no rounds to test).
+    #[serde(serialize_with = "crate::rows::missing::ser")]
+    pub p_value: f64,
 }
 
-pub const COLUMNS: [&str; 5] = ["kind", "key", "base", "new", "ratio"];
+/// A change: [`Regression`] is the name the report has always used for a row.
+pub type Change = Regression;
+
+pub const COLUMNS: [&str; 6] = ["kind", "key", "base", "new", "ratio", "p_value"];
+
+/// The changes of a comparison.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Changes {
+    pub regressions: Vec<Change>,
+    pub improvements: Vec<Change>,
+}
+
+impl Changes {
+    /// Regressions first, then improvements (the rows of `compare.csv`).
+    pub fn all(&self) -> Vec<Change> {
+        self.regressions.iter().chain(&self.improvements).cloned().collect()
+    }
+}
+
+/// x with 3 significant digits (`1.23e-14`, `4.56e3`; 0 and ∞ as themselves).
+pub fn sig3(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return if x.is_nan() { "n/a".into() } else { format!("{x}") };
+    }
+    format!("{x:.2e}")
+}
+
+/// ns with 3 significant digits: `123 ns`, `1.23e4 ns`.
+fn ns3(x: f64) -> String {
+    if x.is_finite() && (1.0..1000.0).contains(&x.abs()) {
+        let mag = x.abs().log10().floor() as usize;
+        format!("{x:.*} ns", 2usize.saturating_sub(mag))
+    } else {
+        format!("{} ns", sig3(x))
+    }
+}
 
 /// The factors beyond which a change is a regression.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -145,7 +204,7 @@ fn key(r: &SummaryRow) -> String {
 }
 
 fn tkey(t: &TimingRow) -> String {
-    format!("{} | {} | {}:{} | {}", t.case, t.formula, t.surface, t.method, t.family)
+    format!("{} | {} | {} | {} | {}", t.case, t.formula, t.surface, t.method, t.family)
 }
 
 /// The keys of timing rows, unique: a method timed beside each of several plugins (in the
@@ -168,78 +227,75 @@ fn tkeys(rows: &[TimingRow]) -> Vec<String> {
         .collect()
 }
 
-/// The regressions of (summary, timings) against `base`.
-pub fn compare(base: &Baseline, summary: &[SummaryRow], timings: &[TimingRow], f: Factors) -> Vec<Regression> {
+fn change(kind: Kind, key: &str, base: String, new: String, ratio: f64) -> Change {
+    Change { kind, key: key.to_string(), base, new, ratio, p_value: f64::NAN }
+}
+
+/// The regressions and improvements of (summary, timings) against `base`.
+pub fn compare(base: &Baseline, summary: &[SummaryRow], timings: &[TimingRow], f: Factors) -> Changes {
     let bmap: BTreeMap<String, &SummaryRow> = base.summary.iter().map(|r| (key(r), r)).collect();
     let nmap: BTreeMap<String, &SummaryRow> = summary.iter().map(|r| (key(r), r)).collect();
     let mut out = vec![];
+    let fails = |r: &SummaryRow| format!("{} of {} fail", r.fail, r.n);
     for r in summary {
         let k = key(r);
         match bmap.get(&k) {
-            None if r.fail > 0 => out.push(Regression {
-                kind: Kind::NewFailure,
-                key: k,
-                base: "absent".into(),
-                new: format!("{} of {} fail", r.fail, r.n),
-                ratio: f64::INFINITY,
-            }),
+            None if r.fail > 0 => out.push(change(Kind::NewFailure, &k, "absent".into(), fails(r), f64::INFINITY)),
             None => {}
             Some(b) => {
                 if r.fail > b.fail {
-                    out.push(Regression {
-                        kind: Kind::NewFailure,
-                        key: k.clone(),
-                        base: format!("{} of {} fail", b.fail, b.n),
-                        new: format!("{} of {} fail", r.fail, r.n),
-                        ratio: r.fail as f64 / b.fail as f64,
-                    });
+                    out.push(change(Kind::NewFailure, &k, fails(b), fails(r), r.fail as f64 / b.fail as f64));
+                } else if r.fail < b.fail {
+                    out.push(change(Kind::Fixed, &k, fails(b), fails(r), r.fail as f64 / b.fail as f64));
                 }
                 let (x, y) = (b.err_max.max(ERROR_FLOOR), r.err_max.max(ERROR_FLOOR));
                 let grew = y > f.error * x || (r.err_max.is_nan() && !b.err_max.is_nan());
+                let shrank = x > f.error * y;
                 // "nonzero" rows measure a magnitude that should stay large, not an error.
-                if r.metric.is_error() && grew {
-                    out.push(Regression {
-                        kind: Kind::ErrorGrowth,
-                        key: k,
-                        base: format!("{:e}", b.err_max),
-                        new: format!("{:e}", r.err_max),
-                        ratio: y / x,
-                    });
+                if r.metric.is_error() && (grew || shrank) {
+                    let kind = if grew { Kind::ErrorGrowth } else { Kind::ErrorShrink };
+                    out.push(change(kind, &k, sig3(b.err_max), sig3(r.err_max), y / x));
                 }
             }
         }
     }
     for (k, b) in &bmap {
         if !nmap.contains_key(k) {
-            out.push(Regression {
-                kind: Kind::Missing,
-                key: k.clone(),
-                base: format!("{} checks", b.n),
-                new: "absent".into(),
-                ratio: f64::NAN,
-            });
+            out.push(change(Kind::Missing, k, format!("{} checks", b.n), "absent".into(), f64::NAN));
         }
     }
     let tmap: BTreeMap<String, &TimingRow> = tkeys(&base.timings).into_iter().zip(&base.timings).collect();
     for (k, t) in tkeys(timings).into_iter().zip(timings) {
-        if let Some(b) = tmap.get(&k) {
-            // A median of a handful of rays (a sweep family has one ray per surface) is
-            // one preemption away from a 50× outlier: only rows with enough rays count.
-            if t.n < MIN_TIMING_RAYS || b.n < MIN_TIMING_RAYS {
-                continue;
-            }
-            if t.ns_median > f.time * b.ns_median {
-                out.push(Regression {
-                    kind: Kind::Slowdown,
-                    key: k.clone(),
-                    base: format!("{:.0} ns", b.ns_median),
-                    new: format!("{:.0} ns", t.ns_median),
-                    ratio: t.ns_median / b.ns_median,
-                });
-            }
+        let Some(b) = tmap.get(&k) else { continue };
+        // A median of a handful of rays (a sweep family has one ray per surface) is
+        // one preemption away from a 50× outlier: only rows with enough rays count.
+        if t.n < MIN_TIMING_RAYS || b.n < MIN_TIMING_RAYS {
+            continue;
         }
+        let ratio = t.ns_median / b.ns_median;
+        let kind = if ratio > f.time {
+            Kind::Slowdown
+        } else if ratio < 1.0 / f.time {
+            Kind::Speedup
+        } else {
+            continue;
+        };
+        let (rb, rn) = (b.round_samples(), t.round_samples());
+        let p = if rb.len() >= 2 && rn.len() >= 2 {
+            surfbench_core::numeric::mann_whitney::u_test(&rb, &rn).map_or(f64::NAN, |u| u.p)
+        } else {
+            f64::NAN
+        };
+        // Not significant: the rounds overlap too much to call it a change of the method.
+        if p >= ALPHA {
+            continue;
+        }
+        let mut c = change(kind, &k, ns3(b.ns_median), ns3(t.ns_median), ratio);
+        c.p_value = p;
+        out.push(c);
     }
-    out
+    let (regressions, improvements) = out.into_iter().partition(|c| c.kind.is_regression());
+    Changes { regressions, improvements }
 }
 
 /// A baseline and the factors to judge a run against it.
@@ -250,7 +306,7 @@ pub struct Comparison {
 }
 
 /// Compare report directory `new` (its `summary.csv`, `timings.csv`) with `base`.
-pub fn compare_dirs(base: &Path, new: &Path, f: Factors) -> Result<Vec<Regression>, String> {
+pub fn compare_dirs(base: &Path, new: &Path, f: Factors) -> Result<Changes, String> {
     let b = Baseline::read(base)?;
     let n = Baseline::read(new)?;
     Ok(compare(&b, &n.summary, &n.timings, f))
@@ -285,11 +341,59 @@ mod tests {
     fn regressions_and_their_ratios() {
         let base = Baseline { dir: "b".into(), summary: vec![row(0, 1e-16)], timings: vec![] };
         let f = Factors::default();
-        assert!(compare(&base, &[row(0, 3e-16)], &[], f).is_empty(), "below the 4ε floor");
-        let r = compare(&base, &[row(2, 1e-12)], &[], f);
+        assert_eq!(compare(&base, &[row(0, 3e-16)], &[], f), Changes::default(), "below the 4ε floor");
+        let r = compare(&base, &[row(2, 1e-12)], &[], f).regressions;
         assert_eq!(r.iter().map(|x| x.kind).collect::<Vec<_>>(), [Kind::NewFailure, Kind::ErrorGrowth]);
         assert!((r[1].ratio - 1e-12 / ERROR_FLOOR).abs() < 1e-6 * r[1].ratio);
-        assert_eq!(compare(&base, &[], &[], f)[0].kind, Kind::Missing);
+        assert_eq!(r[1].base, "1.00e-16");
+        assert_eq!(compare(&base, &[], &[], f).regressions[0].kind, Kind::Missing);
+        // The other way round: improvements, and no regression.
+        let back = Baseline { dir: "b".into(), summary: vec![row(2, 1e-12)], timings: vec![] };
+        let c = compare(&back, &[row(0, 1e-16)], &[], f);
+        assert!(c.regressions.is_empty());
+        assert_eq!(c.improvements.iter().map(|x| x.kind).collect::<Vec<_>>(), [Kind::Fixed, Kind::ErrorShrink]);
         assert!(Factors::new(f64::INFINITY, 20.0).is_err() && Factors::new(0.5, 20.0).is_err());
+    }
+
+    fn timing(median: f64, rounds: [f64; 8]) -> TimingRow {
+        TimingRow {
+            case: "c".into(),
+            formula: crate::geom::formula::Formula::parse("3.1").unwrap(),
+            surface: "s".parse().unwrap(),
+            method: "m".into(),
+            n: 64,
+            ns_median: median,
+            ns_p10: median,
+            ns_p90: median,
+            family: crate::rows::timing::RayFamily::Random,
+            rounds,
+        }
+    }
+
+    #[test]
+    fn a_time_change_counts_only_when_the_rounds_differ_significantly() {
+        let f = Factors { error: 10.0, time: 2.0 };
+        let slow = [300.0, 310.0, 290.0, 305.0, 295.0, 302.0, 298.0, 301.0];
+        let fast = [100.0, 103.0, 97.0, 101.0, 99.0, 102.0, 98.0, 104.0];
+        let base = Baseline { dir: "b".into(), summary: vec![], timings: vec![timing(100.0, fast)] };
+        let c = compare(&base, &[], &[timing(300.0, slow)], f);
+        assert_eq!(c.regressions.len(), 1, "{c:?}");
+        assert_eq!(c.regressions[0].kind, Kind::Slowdown);
+        assert!((c.regressions[0].p_value - 2.0 / 12870.0).abs() < 1e-12, "{}", c.regressions[0].p_value);
+        assert_eq!((c.regressions[0].base.as_str(), c.regressions[0].new.as_str()), ("100 ns", "300 ns"));
+        // The other way: a speedup, an improvement.
+        let back = Baseline { dir: "b".into(), summary: vec![], timings: vec![timing(300.0, slow)] };
+        assert_eq!(compare(&back, &[], &[timing(100.0, fast)], f).improvements[0].kind, Kind::Speedup);
+        // The medians differ 3×, but the rounds overlap (one slow outlier round in the
+        // baseline's favour and noise): not significant, no regression.
+        let noisy = [100.0, 900.0, 95.0, 800.0, 110.0, 700.0, 105.0, 1000.0];
+        let mixed = [300.0, 90.0, 850.0, 100.0, 750.0, 98.0, 650.0, 120.0];
+        let base = Baseline { dir: "b".into(), summary: vec![], timings: vec![timing(100.0, noisy)] };
+        assert!(compare(&base, &[], &[timing(300.0, mixed)], f).regressions.is_empty());
+        // A baseline without rounds: the factor alone.
+        let old = Baseline { dir: "b".into(), summary: vec![], timings: vec![timing(100.0, [f64::NAN; 8])] };
+        let c = compare(&old, &[], &[timing(300.0, slow)], f);
+        assert_eq!(c.regressions.len(), 1);
+        assert!(c.regressions[0].p_value.is_nan());
     }
 }

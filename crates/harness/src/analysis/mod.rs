@@ -38,6 +38,8 @@ pub struct Analysis {
     pub targets: targets::Measured,
     /// The comparison with a baseline, when one was given: (baseline directory, regressions).
     pub regressions: Option<(String, Vec<compare::Regression>)>,
+    /// The improvements against the baseline (none without one).
+    pub improvements: Vec<compare::Change>,
 }
 
 impl Analysis {
@@ -52,10 +54,13 @@ impl Analysis {
         let fd = fd_step::points(r.checks.kept());
         let (verdicts, findings) = verdicts::verdicts(&r.checks, &r.items);
         let summary = summary::summary(&r.checks, r);
-        let regressions = base.map(|c| (c.baseline.dir.clone(), compare::compare(&c.baseline, &summary, &r.timings, c.factors)));
+        let changes = base.map(|c| (c.baseline.dir.clone(), compare::compare(&c.baseline, &summary, &r.timings, c.factors)));
+        let improvements = changes.as_ref().map(|(_, c)| c.improvements.clone()).unwrap_or_default();
+        let regressions = changes.map(|(dir, c)| (dir, c.regressions));
         Analysis {
             summary,
             regressions,
+            improvements,
             verdicts,
             findings,
             breakdowns: sweeps::breakdowns(&sweeps),

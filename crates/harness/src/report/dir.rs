@@ -109,13 +109,15 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis, hist: Option<&crate::histo
     write_csv(&dir.join("summary.csv"), &a.summary, &SUMMARY_COLUMNS)?;
     write_csv(&dir.join("work.csv"), &r.items, &WORK_COLUMNS)?;
     write_csv(&dir.join("expect.csv"), &r.expectations, &EXPECT_COLUMNS)?;
-    std::fs::write(dir.join("summary.json"), crate::report::machine::summary_json(r, a))?;
+    std::fs::write(dir.join("summary.json"), crate::report::json::summary_json(r, a))?;
+    crate::report::columns::write(dir)?;
     std::fs::write(dir.join("junit.xml"), crate::report::machine::junit(r, a))?;
     if let Some((base, regs)) = &a.regressions {
-        write_csv(&dir.join("compare.csv"), regs, &crate::analysis::compare::COLUMNS)?;
+        let changes = crate::analysis::compare::Changes { regressions: regs.clone(), improvements: a.improvements.clone() };
+        write_csv(&dir.join("compare.csv"), &changes.all(), &crate::analysis::compare::COLUMNS)?;
         std::fs::write(
             dir.join("compare.md"),
-            crate::report::markdown::render(&crate::report::sections::compare_doc(base, &dir.display().to_string(), regs)),
+            crate::report::markdown::render(&crate::report::sections::compare_doc(base, &dir.display().to_string(), &changes)),
         )?;
     }
     write_csv(&dir.join("embree.csv"), &r.embree, &EMBREE_COLUMNS)?;

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 /// Where and how a run happened.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default, schemars::JsonSchema)]
 pub struct Environment {
     /// Start of the run, UTC, RFC 3339.
     pub date: String,
@@ -12,10 +12,13 @@ pub struct Environment {
     pub commit: String,
     /// The git branch (or `$GITHUB_REF_NAME`), else `unknown`.
     pub branch: String,
+    /// The host name of the machine that ran it.
     pub host: String,
     /// surfbench's version.
     pub version: String,
+    /// The `--seed` mixed into every case's own seed.
     pub seed: u64,
+    /// Worker threads.
     pub threads: usize,
     /// Wall-clock seconds of the run (of the slowest shard after a merge).
     pub run_seconds: f64,
@@ -49,10 +52,13 @@ pub fn new_run_id() -> String {
 /// or filtered, and how many polynomials the filter decided and how many went to the exact
 /// path, counted in the run's own process (plugin work items run in worker processes,
 /// whose references are not counted; after a merge, the shards' sums).
-#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize, schemars::JsonSchema)]
 pub struct ReferenceUse {
+    /// `--reference exact`: every polynomial went the exact path.
     pub exact_only: bool,
+    /// Polynomials the floating-point filter decided (a count).
     pub filtered: u64,
+    /// Polynomials decided by the exact path (a count).
     pub exact: u64,
 }
 

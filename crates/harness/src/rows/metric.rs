@@ -39,6 +39,29 @@ surfbench_core::named! {
     }
 }
 
+impl Metric {
+    /// The unit an error in this metric is measured in (`columns.csv`).
+    pub fn unit(self) -> &'static str {
+        match self {
+            Metric::Rel => "relative: |v − r| / max(|r|, floor)",
+            Metric::Angle => "radians",
+            Metric::Residual => "relative: |F(P)| / (|∇F(P)|·L), a distance over the case's length scale",
+            Metric::Nonzero => "the magnitude itself, in the quantity's unit (must exceed the tolerance)",
+            Metric::Ulp => "units in the last place",
+            Metric::TRel => "relative error of t (∞: a wrong hit count)",
+            Metric::Misclassified => "count of missed plus spurious hits",
+            Metric::Reference => "count (1: the reference could not be computed)",
+            Metric::Panic => "count (1: the work item could not run)",
+            Metric::GaveUp => "count (1: a bounded search gave up)",
+            Metric::NothingChecked => "count (1: no check applied)",
+            Metric::Verdict => "0: the same verdict, 1: a different one",
+            Metric::GenuineDisagreement => "0 or 1",
+            Metric::Contract => "count of contract violations in one call",
+            Metric::Vacuous => "count (1: every ray of the family misses)",
+        }
+    }
+}
+
 /// A row's judgement: pass, fail, or unconditioned — its tolerance is not finite (the
 /// condition number of a multiple root, or one that overflowed), so it cannot fail and is
 /// not counted as a pass either.

@@ -44,26 +44,62 @@ pub struct Timing {
     pub ns: Vec<f64>,
 }
 
-/// A summarized timing row of `timings.csv` (its `method` column is `surface:method`).
+/// Rounds a timing row's rays are dealt into (ray i to round i mod [`ROUNDS`]): each round's
+/// median is one repetition of the measurement, what `compare`'s Mann–Whitney U-test between
+/// a baseline and a new run takes as its samples (as Google Benchmark's compare.py does with
+/// its repetitions).
+pub const ROUNDS: usize = 8;
+
+/// A summarized timing row of `timings.csv`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimingRow {
     pub case: String,
     pub formula: Formula,
     pub surface: SurfaceName,
     pub method: String,
+    /// Rays timed.
     pub n: usize,
+    /// Median ns per intersect call.
     pub ns_median: f64,
     pub ns_p10: f64,
     pub ns_p90: f64,
     pub family: RayFamily,
+    /// The median ns of each round (NaN: a round without rays, or a baseline written before
+    /// rounds were recorded).
+    pub rounds: [f64; ROUNDS],
 }
 
-pub const TIMING_COLUMNS: [&str; 8] = ["case", "formula", "method", "n", "ns_median", "ns_p10", "ns_p90", "family"];
+pub const TIMING_COLUMNS: [&str; 17] = [
+    "case",
+    "formula",
+    "surface",
+    "method",
+    "n",
+    "ns_median",
+    "ns_p10",
+    "ns_p90",
+    "family",
+    "ns_round_1",
+    "ns_round_2",
+    "ns_round_3",
+    "ns_round_4",
+    "ns_round_5",
+    "ns_round_6",
+    "ns_round_7",
+    "ns_round_8",
+];
 
 impl TimingRow {
     pub fn from_samples(t: &Timing) -> TimingRow {
         use statrs::statistics::{Data, OrderStatistics};
         let mut d = Data::new(t.ns.clone());
+        let mut rounds = [f64::NAN; ROUNDS];
+        for (j, r) in rounds.iter_mut().enumerate() {
+            let x: Vec<f64> = t.ns.iter().skip(j).step_by(ROUNDS).copied().collect();
+            if !x.is_empty() {
+                *r = Data::new(x).median();
+            }
+        }
         TimingRow {
             case: t.case.clone(),
             formula: t.formula,
@@ -74,14 +110,24 @@ impl TimingRow {
             ns_p10: d.quantile(0.1),
             ns_p90: d.quantile(0.9),
             family: t.family,
+            rounds,
         }
+    }
+
+    /// The rounds that hold a value.
+    pub fn round_samples(&self) -> Vec<f64> {
+        self.rounds.iter().copied().filter(|x| !x.is_nan()).collect()
     }
 }
 
+/// A row as written; `surface` is empty in files written before it had its own column,
+/// whose `method` was `surface:method`.
 #[derive(Serialize, Deserialize)]
 struct Raw {
     case: String,
     formula: String,
+    #[serde(default)]
+    surface: String,
     method: String,
     n: usize,
     ns_median: f64,
@@ -89,19 +135,49 @@ struct Raw {
     ns_p90: f64,
     #[serde(default)]
     family: String,
+    #[serde(default = "nan", serialize_with = "super::missing::ser", deserialize_with = "super::missing::de")]
+    ns_round_1: f64,
+    #[serde(default = "nan", serialize_with = "super::missing::ser", deserialize_with = "super::missing::de")]
+    ns_round_2: f64,
+    #[serde(default = "nan", serialize_with = "super::missing::ser", deserialize_with = "super::missing::de")]
+    ns_round_3: f64,
+    #[serde(default = "nan", serialize_with = "super::missing::ser", deserialize_with = "super::missing::de")]
+    ns_round_4: f64,
+    #[serde(default = "nan", serialize_with = "super::missing::ser", deserialize_with = "super::missing::de")]
+    ns_round_5: f64,
+    #[serde(default = "nan", serialize_with = "super::missing::ser", deserialize_with = "super::missing::de")]
+    ns_round_6: f64,
+    #[serde(default = "nan", serialize_with = "super::missing::ser", deserialize_with = "super::missing::de")]
+    ns_round_7: f64,
+    #[serde(default = "nan", serialize_with = "super::missing::ser", deserialize_with = "super::missing::de")]
+    ns_round_8: f64,
+}
+
+fn nan() -> f64 {
+    f64::NAN
 }
 
 impl Serialize for TimingRow {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let r = self.rounds;
         Raw {
             case: self.case.clone(),
             formula: self.formula.label().into(),
-            method: format!("{}:{}", self.surface, self.method),
+            surface: self.surface.to_string(),
+            method: self.method.clone(),
             n: self.n,
             ns_median: self.ns_median,
             ns_p10: self.ns_p10,
             ns_p90: self.ns_p90,
             family: self.family.to_string(),
+            ns_round_1: r[0],
+            ns_round_2: r[1],
+            ns_round_3: r[2],
+            ns_round_4: r[3],
+            ns_round_5: r[4],
+            ns_round_6: r[5],
+            ns_round_7: r[6],
+            ns_round_8: r[7],
         }
         .serialize(s)
     }
@@ -111,19 +187,28 @@ impl<'de> Deserialize<'de> for TimingRow {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<TimingRow, D::Error> {
         use serde::de::Error;
         let r = Raw::deserialize(d)?;
-        // Surface names have no `:` (refused when a case is read), method names may.
-        let (surface, method) =
-            r.method.split_once(':').ok_or_else(|| D::Error::custom(format!("timing method `{}` is not `surface:method`", r.method)))?;
+        // Older files: `surface:method` in one column (surface names have no `:`, refused
+        // when a case is read; method names may have one).
+        let (surface, method) = if r.surface.is_empty() {
+            let (s, m) = r
+                .method
+                .split_once(':')
+                .ok_or_else(|| D::Error::custom(format!("timing row without a surface: method `{}` is not `surface:method`", r.method)))?;
+            (s.to_string(), m.to_string())
+        } else {
+            (r.surface, r.method)
+        };
         Ok(TimingRow {
             case: r.case,
             formula: Formula::parse(&r.formula).ok_or_else(|| D::Error::custom(format!("unknown formula `{}`", r.formula)))?,
             surface: surface.parse().map_err(D::Error::custom)?,
-            method: method.into(),
+            method,
             n: r.n,
             ns_median: r.ns_median,
             ns_p10: r.ns_p10,
             ns_p90: r.ns_p90,
             family: r.family.parse().map_err(D::Error::custom)?,
+            rounds: [r.ns_round_1, r.ns_round_2, r.ns_round_3, r.ns_round_4, r.ns_round_5, r.ns_round_6, r.ns_round_7, r.ns_round_8],
         })
     }
 }

@@ -6,26 +6,21 @@ use crate::analysis::Analysis;
 use crate::report::doc::{bold, cell, code, prose, text, Block, Cell, Inline, Section, Table, Tone};
 use crate::rows::Results;
 
-fn ratio(x: f64) -> String {
-    if x.is_nan() {
-        "—".into()
-    } else if x.is_infinite() {
-        "∞".into()
-    } else {
-        format!("{x:.3}×")
-    }
-}
-
-/// The regressions table (also `compare.md`).
+/// The changes table (also `compare.md`): regressions in red, improvements in green, the
+/// factor new/base with 3 significant digits, and a timing row's U-test p-value.
 pub fn regression_table(regs: &[crate::analysis::compare::Regression]) -> Table {
-    let mut t = Table::new(&["kind", "case · formula · method · oracle · metric (or timing key)", "base", "new", "new/base"]);
+    let mut t = Table::new(&["kind", "case · formula · method · oracle · metric (or timing key)", "base", "new", "new/base", "p (U-test)"]);
     for r in regs {
+        let tone = if r.kind.is_regression() { Tone::Bad } else { Tone::Good };
+        let ratio = if r.ratio.is_nan() { "—".into() } else { crate::numeric::factor_text(r.ratio) };
+        let p = if r.p_value.is_nan() { "—".into() } else { format!("{:.2e}", r.p_value) };
         t.row_cells(vec![
-            vec![Inline::Status(Tone::Bad, r.kind.name().into())],
+            vec![Inline::Status(tone, r.kind.name().into())],
             vec![code(&r.key)],
             cell(&r.base),
             cell(&r.new),
-            cell(ratio(r.ratio)),
+            cell(ratio),
+            cell(p),
         ]);
     }
     t
@@ -49,7 +44,11 @@ pub fn verdict(r: &Results, a: &Analysis) -> Section {
     };
     let mut t = Table::new(&["what", "result"]);
     match &a.regressions {
-        Some((dir, x)) => t.row_cells(vec![prose(&format!("regressions against the baseline `{dir}`")), count(x.len(), Tone::Bad)]),
+        Some((dir, x)) => {
+            t.row_cells(vec![prose(&format!("regressions against the baseline `{dir}`")), count(x.len(), Tone::Bad)]);
+            let n = a.improvements.len();
+            t.row_cells(vec![cell("improvements"), vec![Inline::Status(if n == 0 { Tone::Warn } else { Tone::Good }, n.to_string())]]);
+        }
         None => t.row_cells(vec![cell("regressions"), prose("no baseline given (`--baseline DIR`)")]),
     }
     t.row_cells(vec![cell("unexpected failures"), count(o.unexpected_failures.len(), Tone::Bad)]);
@@ -59,6 +58,10 @@ pub fn verdict(r: &Results, a: &Analysis) -> Section {
         if !x.is_empty() {
             s.push(Block::Para(prose(&format!("Regressions against `{dir}` (also `compare.md`, `compare.csv`):"))));
             s.push(Block::Table(regression_table(x)));
+        }
+        if !a.improvements.is_empty() {
+            s.push(Block::Para(prose(&format!("Improvements against `{dir}`:"))));
+            s.push(Block::Table(regression_table(&a.improvements)));
         }
     }
     if !o.unexpected_failures.is_empty() {

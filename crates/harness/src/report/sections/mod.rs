@@ -77,19 +77,25 @@ pub fn document(r: &Results, a: &Analysis, plots: &[Plot], hist: Option<&crate::
     Doc { title: "surfbench report".into(), lead: vec![], sections, toc_after: 3 }
 }
 
-/// `compare.md`: the regressions of a report against a baseline.
-pub fn compare_doc(base: &str, new: &str, regs: &[crate::analysis::compare::Regression]) -> Doc {
-    let mut s = Section::new("Regressions");
-    if regs.is_empty() {
-        s.push(Block::Para(vec![text("No regressions.")]));
-    } else {
-        s.push(Block::Para(vec![text(format!("{} regressions.", regs.len()))]));
-        s.push(Block::Table(regression_table(regs)));
+/// `compare.md`: the regressions and the improvements of a report against a baseline.
+pub fn compare_doc(base: &str, new: &str, changes: &crate::analysis::compare::Changes) -> Doc {
+    let mut sections = vec![];
+    for (title, rows, none) in
+        [("Regressions", &changes.regressions, "No regressions."), ("Improvements", &changes.improvements, "No improvements.")]
+    {
+        let mut s = Section::new(title);
+        if rows.is_empty() {
+            s.push(Block::Para(vec![text(none)]));
+        } else {
+            s.push(Block::Para(vec![text(format!("{} {}.", rows.len(), title.to_lowercase()))]));
+            s.push(Block::Table(regression_table(rows)));
+        }
+        sections.push(s);
     }
     Doc {
         title: "surfbench compare".into(),
         lead: vec![Block::Para(prose(&format!("base: `{base}`, new: `{new}`.")))],
-        sections: vec![s],
+        sections,
         toc_after: usize::MAX,
     }
 }
