@@ -132,6 +132,15 @@ fn the_parser_accepts_what_students_write_and_points_at_errors() {
     let (code, _, err) = run(&["exercise", "2", "--answer", "cross(dD(s), w)"]);
     assert_eq!(code, Some(2));
     assert!(err.contains("  cross(dD(s), w)\n               ^"), "no caret under the spot:\n{err}");
+    // grades.csv's feedback for the same answer has the same caret.
+    let d = common::tmpdir("caret");
+    let file = write(&d, "c.csv", "student,exercise,answer\nann,2,\"cross(dD(s), w)\"\n");
+    let (code, _, err) = run(&["exercise", "grade", &file, "-o", d.join("g").to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    let mut rd = csv::Reader::from_path(d.join("g/grades.csv")).unwrap();
+    let r = rd.records().next().unwrap().unwrap();
+    assert_eq!(&r[2], "invalid");
+    assert!(r[4].contains("  cross(dD(s), w)\n               ^"), "no caret in grades.csv: {:?}", &r[4]);
     let (code, _, err) = run(&["exercise", "1b", "--answer", "foo"]);
     assert_eq!(code, Some(2), "an answer to a show-that exercise is an error");
     assert!(err.contains("takes no answer"), "{err}");

@@ -274,6 +274,39 @@ fn the_report_has_no_horizontal_overflow_at_400_and_1400_px() {
         assert!(client > 300 && scroll <= client, "at {width} px the page is {scroll} px wide in {client}");
         assert!(num > 10, "numeric cells are right-aligned (class num): {num}");
     }
+    // The summary table sorts and filters (tables.js): type a method's name, and only its
+    // rows stay; click the max-error header, and the shown rows are in ascending order.
+    let sec = "#summary-per-case-formula-method-and-oracle";
+    b.cmd(
+        "POST",
+        "/execute/sync",
+        serde_json::json!({"script": format!("document.querySelector('{sec} details').open = true"), "args": []}),
+    );
+    let table = format!("document.querySelector('{sec} table.sortable')");
+    let rows = |b: &Browser| -> (u64, u64) {
+        let v = b.cmd(
+            "POST",
+            "/execute/sync",
+            serde_json::json!({"script": format!("const t = {table}; const r = [...t.tBodies[0].rows]; return [r.length, r.filter(x => !x.hidden).length]"), "args": []}),
+        );
+        (v[0].as_u64().unwrap(), v[1].as_u64().unwrap())
+    };
+    let (all, shown) = rows(&b);
+    assert!(all >= 8 && shown == all, "{all} rows, {shown} shown");
+    let input = b.find(&format!("{sec} .tablebar input"));
+    b.cmd("POST", &format!("/element/{input}/value"), serde_json::json!({"text": "quadratic-naive"}));
+    let (_, kept) = rows(&b);
+    assert!(kept > 0 && kept < all, "the filter kept {kept} of {all}");
+    let order = b.cmd(
+        "POST",
+        "/execute/sync",
+        serde_json::json!({"script": format!("const t = {table}; const j = [...t.tHead.rows[0].cells].findIndex(c => c.textContent.startsWith('max')); t.tHead.rows[0].cells[j].click(); return [t.tHead.rows[0].cells[j].getAttribute('aria-sort'), [...t.tBodies[0].rows].filter(x => !x.hidden).map(r => r.cells[j].textContent)]"), "args": []}),
+    );
+    assert_eq!(order[0], "ascending");
+    let key = |s: &str| if s == "∞" { f64::INFINITY } else { s.parse::<f64>().unwrap_or(f64::NAN) };
+    let vals: Vec<f64> = order[1].as_array().unwrap().iter().map(|x| key(x.as_str().unwrap())).collect();
+    assert!(vals.len() as u64 == kept && vals.iter().all(|v| !v.is_nan()), "{order}");
+    assert!(vals.windows(2).all(|w| w[0] <= w[1]), "not ascending: {vals:?}");
     let _ = webdriver(b.port, "DELETE", &format!("/session/{}", b.session), serde_json::Value::Null);
 }
 

@@ -253,7 +253,9 @@ fn grade_one(exercise: &str, answer: &str, seed: u64) -> (&'static str, String) 
             }
         }
         Ok(Verdict::Statement { .. }) => ("invalid", "a show-that exercise".into()),
-        Err(e) => ("invalid", e.msg.clone()),
+        // The message, the answer with a caret under the spot, and the allowed names: what
+        // `surfbench exercise check` prints.
+        Err(e) => ("invalid", e.to_string()),
     }
 }
 

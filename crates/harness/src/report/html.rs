@@ -69,6 +69,14 @@ fn inline(parts: &[Inline]) -> String {
 
 /// Is a cell a number (right-aligned, tabular digits)? One text or code part that parses as
 /// f64 (`inf` and `NaN` too), or "—", optionally with a unit (`ns`, `s`, `×`, `%`, `MB`).
+/// Rows from which a table is sortable and filterable (tables.js).
+pub const SORTABLE: usize = 8;
+/// Rows beyond which a table scrolls in a box of its own height (its header sticks).
+pub const LONG: usize = 30;
+
+/// The sort and filter script, inlined at the end of the page (nothing is fetched).
+const SCRIPT: &str = include_str!("../../assets/tables.js");
+
 fn numeric(c: &[Inline]) -> bool {
     let [Inline::Text(t) | Inline::Code(t) | Inline::Bold(t) | Inline::Status(_, t)] = c else { return false };
     let t = t.trim();
@@ -101,7 +109,11 @@ fn blocks(s: &mut String, bs: &[Block]) {
                 s.push_str("</ul>");
             }
             Block::Table(t) => {
-                s.push_str("<div class=\"scroll\"><table><thead><tr>");
+                // Long tables scroll in a box of their own, so the sticky header stays in
+                // view; tables of SORTABLE rows or more get the sort and filter script.
+                let long = if t.rows.len() > LONG { " long" } else { "" };
+                let sortable = if t.rows.len() >= SORTABLE { " class=\"sortable\"" } else { "" };
+                let _ = write!(s, "<div class=\"scroll{long}\"><table{sortable}><thead><tr>");
                 for h in &t.header {
                     let _ = write!(s, "<th>{}</th>", esc(h));
                 }
@@ -171,7 +183,9 @@ fn toc(s: &mut String, d: &Doc) {
 const STYLE: &str = "body{font-family:system-ui,sans-serif;margin:0 auto;padding:1em;max-width:1200px;line-height:1.4;color:#222}\
 h1{margin-top:0}h2{border-bottom:1px solid #ddd;padding-bottom:.2em;margin-top:1.6em}\
 .scroll{overflow-x:auto;max-width:100%;margin:.8em 0}table{border-collapse:collapse;font-size:13px}\
-td,th{border:1px solid #ccc;padding:3px 6px;text-align:left;vertical-align:top}th{background:#eee;position:sticky;top:0}\
+td,th{border:1px solid #ccc;padding:3px 6px;text-align:left;vertical-align:top}th{background:#eee;position:sticky;top:0;z-index:1}\
+.scroll.long{max-height:75vh;overflow:auto}th.sort{cursor:pointer}th[aria-sort=ascending]::after{content:\" \\25B2\"}th[aria-sort=descending]::after{content:\" \\25BC\"}\
+.tablebar{margin:.6em 0 -.4em;font-size:13px}.tablebar input{font:inherit;padding:2px 6px;width:min(22em,100%)}.tablebar .count{margin-left:.6em;color:#555}\
 code{font-size:12px}p code,li code{overflow-wrap:anywhere}td code{white-space:nowrap}td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}.good{color:#070;font-weight:600}.bad{color:#b00;font-weight:700}.warn{color:#a60;font-weight:600}\
 figure{margin:.4em 0}.figs{display:grid;grid-template-columns:repeat(auto-fill,minmax(min(440px,100%),1fr));gap:10px}figure img{max-width:100%;height:auto;border:1px solid #ddd}figcaption{font-size:12px;color:#555}\
 .gallery{display:flex;flex-wrap:wrap;gap:8px}.gallery figure.small{width:260px;margin:0}.gallery img{width:256px;image-rendering:pixelated}\
@@ -199,6 +213,9 @@ pub fn render(d: &Doc) -> String {
             toc(&mut s, d);
         }
         section(&mut s, x, 2);
+    }
+    if s.contains("<table class=\"sortable\">") {
+        let _ = write!(s, "<script>{SCRIPT}</script>");
     }
     s.push_str("</body></html>\n");
     s
