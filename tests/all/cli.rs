@@ -72,8 +72,11 @@ fn shipped_cases_write_the_report_and_verdicts() {
         assert!(mine.iter().all(|x| &x[9] == "true"), "{surface} {method} has failures");
     }
     let t = std::fs::read_to_string(out.join("timings.csv")).unwrap();
-    assert_eq!(t.lines().next(), Some("case,formula,method,n,ns_median,ns_p10,ns_p90,family"));
-    assert!(t.contains("rays,3.1,ray-torus:torus-shifted/quartic-odm,"));
+    assert_eq!(
+        t.lines().next(),
+        Some("case,formula,surface,method,n,ns_median,ns_p10,ns_p90,family,ns_round_1,ns_round_2,ns_round_3,ns_round_4,ns_round_5,ns_round_6,ns_round_7,ns_round_8")
+    );
+    assert!(t.contains("rays,3.1,ray-torus,torus-shifted/quartic-odm,"));
 }
 
 #[test]
@@ -245,7 +248,7 @@ fn compare_detects_an_injected_regression() {
     let o = bin().args(["compare", base.to_str().unwrap(), bad.to_str().unwrap()]).output().unwrap();
     let out = String::from_utf8_lossy(&o.stdout);
     assert_eq!(o.status.code(), Some(1), "{out}");
-    assert!(out.contains("new-failure") && out.contains("error-growth") && out.contains("torus \\| 4.1b \\| autodiff"), "{out}");
+    assert!(out.contains("new-failure") && out.contains("error-growth") && out.contains("torus | 4.1b | autodiff"), "{out}");
     assert_eq!(
         exit_with_stdout_closed(&["compare", base.to_str().unwrap(), bad.to_str().unwrap()]),
         Some(1),

@@ -92,6 +92,8 @@ fn synthetic_cases(db: &Path, f: impl Fn(usize) -> f64, h: impl Fn(usize) -> Str
         let mut r = surfbench::Results::default();
         r.env.commit = format!("c{i}");
         r.env.run_id = format!("synthetic-{i}");
+        // Nightly: one run a day from 2026-11-01.
+        r.env.date = surfbench::rows::env::rfc3339(1_793_491_200 + 86_400 * i as u64);
         r.cases_hash = h(i);
         let mut a = surfbench::Analysis::of(&r);
         a.summary = vec![summary(f(i))];
@@ -128,7 +130,22 @@ fn history_steps_finds_an_injected_step_and_none_in_pure_noise() {
     assert!(out.contains("1 plots"), "{out}");
     let svg = std::fs::read_to_string(plots.join("error-3.1-implicit_quartic-odm.svg")).unwrap();
     assert!(svg.contains("regression") && svg.contains("c27"), "the step is not marked");
+    assert!(svg.contains("2026-11-") && svg.contains("date of the run"), "the x axis is not the date");
     assert!(plots.join("error-3.1-implicit_quartic-odm.png").exists());
+    // A report recorded into that history draws the stepped series against date and links
+    // the plot from its step table.
+    let case = common::write_case(
+        &d,
+        "c.toml",
+        "name='c'\nsamples=2\nformulas=['4.1b']\nmethods=['autodiff']\n[[surface]]\nname='s'\nkind='sphere'\nradius=1.0\n",
+    );
+    let out = d.join("report");
+    let (code, _, err) = run(&["run", &case, "-o", out.to_str().unwrap(), "-q", "--history", stepped.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains("href=\"plots/trend-1.svg\""), "no trend link in the History section");
+    let svg = std::fs::read_to_string(out.join("plots/trend-1.svg")).unwrap();
+    assert!(svg.contains("syn | 3.1 | implicit/quartic-odm") && svg.contains("c27"), "the linked plot is not the stepped series");
 }
 
 #[test]

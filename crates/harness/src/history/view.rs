@@ -37,6 +37,57 @@ pub struct View {
     pub total_runs: usize,
     /// Steps in every series, the newest first.
     pub steps: Vec<Found>,
+    /// The series of the first [`SHOWN_STEPS`] steps, each once, in the order they are
+    /// first named: the report draws each against date (`plots/trend-<k>.svg`, k from 1).
+    pub series: Vec<TrendSeries>,
+}
+
+/// Steps the report lists (all are in `surfbench history steps`).
+pub const SHOWN_STEPS: usize = 30;
+
+/// One recorded series against date.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrendSeries {
+    pub kind: SeriesKind,
+    pub key: String,
+    pub points: Vec<TrendPoint>,
+}
+
+/// One run's value of a series.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrendPoint {
+    pub run: i64,
+    /// The run's start, seconds since the Unix epoch (UTC).
+    pub secs: f64,
+    pub commit: String,
+    pub value: f64,
+}
+
+impl View {
+    /// The file stem of the trend plot of `key` (`trend-<k>`), when the report draws one.
+    pub fn trend_stem(&self, key: &str) -> Option<String> {
+        self.series.iter().position(|s| s.key == key).map(|i| format!("trend-{}", i + 1))
+    }
+}
+
+/// The series `store` holds under (kind, key) against the runs' dates.
+#[cfg(feature = "history")]
+pub fn dated(store: &Store, kind: SeriesKind, filter: Option<&glob::Pattern>) -> Result<Vec<TrendSeries>, String> {
+    let dates: std::collections::HashMap<i64, f64> =
+        store.list()?.into_iter().map(|r| (r.id, crate::rows::env::parse_rfc3339(&r.date).map_or(f64::NAN, |s| s as f64))).collect();
+    Ok(store
+        .series(kind, filter)?
+        .into_iter()
+        .map(|s| TrendSeries {
+            kind,
+            points: s
+                .points
+                .iter()
+                .map(|p| TrendPoint { run: p.0, secs: dates.get(&p.0).copied().unwrap_or(f64::NAN), commit: p.1.clone(), value: p.2 })
+                .collect(),
+            key: s.key,
+        })
+        .collect())
 }
 
 /// How many runs a series is fitted over (the newest ones): O(n²) per series.
@@ -71,7 +122,23 @@ pub fn steps(store: &Store, filter: Option<&glob::Pattern>) -> Result<Vec<Found>
 #[cfg(feature = "history")]
 pub fn view(store: &Store, last: usize) -> Result<View, String> {
     let all = store.list()?;
-    Ok(View { total_runs: all.len(), runs: all.into_iter().take(last).collect(), steps: steps(store, None)? })
+    let steps = steps(store, None)?;
+    let mut series: Vec<TrendSeries> = vec![];
+    for kind in [SeriesKind::Error, SeriesKind::Time] {
+        let wanted: Vec<&Found> = steps.iter().take(SHOWN_STEPS).filter(|f| f.kind == kind).collect();
+        if wanted.is_empty() {
+            continue;
+        }
+        for s in dated(store, kind, None)? {
+            if wanted.iter().any(|f| f.key == s.key) {
+                series.push(s);
+            }
+        }
+    }
+    // In the order the step table first names them.
+    let order = |k: &str| steps.iter().position(|f| f.key == k).unwrap_or(usize::MAX);
+    series.sort_by_key(|s| order(&s.key));
+    Ok(View { total_runs: all.len(), runs: all.into_iter().take(last).collect(), steps, series })
 }
 
 /// A sparkline of values (oldest first): ▁▂▃▄▅▆▇█, scaled to their range.

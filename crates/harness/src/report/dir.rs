@@ -126,6 +126,9 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis, hist: Option<&crate::histo
     write_csv(&dir.join("sweeps.csv"), &a.sweeps, &crate::analysis::sweeps::SWEEP_COLUMNS)?;
     write_images(dir, &r.images)?;
     let plots = crate::report::plots::write_all(&dir.join("plots"), r, a)?;
+    if let Some(v) = hist {
+        crate::report::plots::trend::for_view(&dir.join("plots"), v)?;
+    }
     let index: Vec<PlotRow> = plots
         .iter()
         .flat_map(|p| p.series.iter().map(move |s| PlotRow { file: p.file.clone(), title: p.title.clone(), series: s.clone() }))

@@ -69,7 +69,7 @@ fn inline(parts: &[Inline]) -> String {
 
 /// Is a cell a number (right-aligned, tabular digits)? One text or code part that parses as
 /// f64 (`inf` and `NaN` too), or "—", optionally with a unit (`ns`, `s`, `×`, `%`, `MB`).
-/// Rows from which a table is sortable and filterable (tables.js).
+/// Rows from which a table of three or more columns is sortable and filterable (tables.js).
 pub const SORTABLE: usize = 8;
 /// Rows beyond which a table scrolls in a box of its own height (its header sticks).
 pub const LONG: usize = 30;
@@ -86,13 +86,29 @@ fn numeric(c: &[Inline]) -> bool {
 
 fn figure(s: &mut String, f: &Figure, small: bool) {
     let class = if small { " class=\"small\"" } else { "" };
-    let _ = write!(
-        s,
-        "<figure{class}><img src=\"{}\" alt=\"{}\" loading=\"lazy\"><figcaption>{}</figcaption></figure>",
-        href(&f.src),
-        esc(&f.title),
-        esc(&f.title)
-    );
+    // SVG first (it scales with the page, its text stays sharp), the PNG a link away.
+    match &f.svg {
+        Some(svg) => {
+            let _ = write!(
+                s,
+                "<figure{class}><a href=\"{}\"><img src=\"{}\" alt=\"{}\" loading=\"lazy\"></a><figcaption>{} (<a href=\"{}\">PNG</a>)</figcaption></figure>",
+                href(svg),
+                href(svg),
+                esc(&f.title),
+                esc(&f.title),
+                href(&f.src)
+            );
+        }
+        None => {
+            let _ = write!(
+                s,
+                "<figure{class}><img src=\"{}\" alt=\"{}\" loading=\"lazy\"><figcaption>{}</figcaption></figure>",
+                href(&f.src),
+                esc(&f.title),
+                esc(&f.title)
+            );
+        }
+    }
 }
 
 fn blocks(s: &mut String, bs: &[Block]) {
@@ -112,7 +128,8 @@ fn blocks(s: &mut String, bs: &[Block]) {
                 // Long tables scroll in a box of their own, so the sticky header stays in
                 // view; tables of SORTABLE rows or more get the sort and filter script.
                 let long = if t.rows.len() > LONG { " long" } else { "" };
-                let sortable = if t.rows.len() >= SORTABLE { " class=\"sortable\"" } else { "" };
+                // (A two-column what/value table is a list, not data to sort.)
+                let sortable = if t.rows.len() >= SORTABLE && t.header.len() > 2 { " class=\"sortable\"" } else { "" };
                 let _ = write!(s, "<div class=\"scroll{long}\"><table{sortable}><thead><tr>");
                 for h in &t.header {
                     let _ = write!(s, "<th>{}</th>", esc(h));

@@ -64,7 +64,12 @@ pub enum Status {
     Fail,
 }
 
-/// The whole document.
+/// summary.json of a surfbench report: the verdict, the totals, the environment, the
+/// comparison with a baseline, and error figures. Units: counts are numbers of checks;
+/// errors (`err_*`) are in the unit of their row's `metric` (columns.csv lists each metric's
+/// unit: rel, t-rel and residual are relative, angle is in radians, ulp in units in the
+/// last place); `run_seconds` in seconds, `peak_rss_mb` in MiB. No value is null; an
+/// infinite number is "inf" or "-inf".
 #[derive(Debug, Clone, Serialize, JsonSchema)]
 pub struct Summary {
     /// [`SCHEMA_VERSION`]: the version of this layout.

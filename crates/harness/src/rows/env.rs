@@ -79,8 +79,42 @@ pub fn rfc3339(secs: u64) -> String {
     format!("{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z", rem / 3600, rem % 3600 / 60, rem % 60)
 }
 
+/// Seconds since the Unix epoch of `YYYY-MM-DDTHH:MM:SSZ` (what [`rfc3339`] writes; a
+/// fraction of a second is ignored); None for anything else.
+pub fn parse_rfc3339(t: &str) -> Option<u64> {
+    let b = t.as_bytes();
+    if b.len() < 20 || b[4] != b'-' || b[7] != b'-' || b[10] != b'T' || b[13] != b':' || b[16] != b':' || !t.ends_with('Z') {
+        return None;
+    }
+    let num = |r: std::ops::Range<usize>| t.get(r)?.parse::<i64>().ok();
+    let (y, m, d) = (num(0..4)?, num(5..7)?, num(8..10)?);
+    let (hh, mm, ss) = (num(11..13)?, num(14..16)?, num(17..19)?);
+    if !(1..=12).contains(&m) || !(1..=31).contains(&d) || hh > 23 || mm > 59 || ss > 60 {
+        return None;
+    }
+    // Howard Hinnant's days_from_civil.
+    let y = if m <= 2 { y - 1 } else { y };
+    let era = y.div_euclid(400);
+    let yoe = y.rem_euclid(400);
+    let mp = (m + 9) % 12;
+    let doy = (153 * mp + 2) / 5 + d - 1;
+    let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    let days = era * 146_097 + doe - 719_468;
+    u64::try_from(days * 86_400 + hh * 3600 + mm * 60 + ss).ok()
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn dates_read_back() {
+        for s in [0u64, 951_782_400, 1_797_375_599, 4_102_444_800, 1_234_567_890] {
+            assert_eq!(super::parse_rfc3339(&super::rfc3339(s)), Some(s), "{s}");
+        }
+        assert_eq!(super::parse_rfc3339("2026-12-20T07:23:12.5Z"), Some(super::parse_rfc3339("2026-12-20T07:23:12Z").unwrap()));
+        assert_eq!(super::parse_rfc3339("yesterday"), None);
+        assert_eq!(super::parse_rfc3339("2026-13-01T00:00:00Z"), None);
+    }
+
     #[test]
     fn dates() {
         assert_eq!(super::rfc3339(0), "1970-01-01T00:00:00Z");

@@ -3,7 +3,6 @@
 
 pub mod chart;
 pub mod legend;
-#[cfg(feature = "history")]
 pub mod trend;
 
 use crate::analysis::Analysis;
@@ -59,7 +58,18 @@ impl Writer<'_> {
                 (file_name(&format!("{file}-{}", i + 1)), format!("{} (part {} of {n})", c.title, i + 1))
             };
             let names = part.iter().map(|s| s.name.clone()).collect();
-            let chart = Chart { title: title.clone(), series: part, ..c.clone() };
+            // The front's points drawn in this part: a line through points of other parts
+            // would run to points this plot does not have.
+            let front = c.front.as_ref().map(|f| {
+                f.iter()
+                    .filter(|q| {
+                        part.iter().any(|s| s.points.iter().any(|p| p.0.to_bits() == q.0.to_bits() && p.1.to_bits() == q.1.to_bits()))
+                    })
+                    .copied()
+                    .collect::<Vec<_>>()
+            });
+            let front = front.filter(|f| !f.is_empty());
+            let chart = Chart { title: title.clone(), series: part, front, ..c.clone() };
             chart::write(self.dir, &file, &chart)?;
             self.out.push(Plot { file, title, group, series: names });
         }
@@ -80,9 +90,9 @@ fn cdf(errors: &[f64]) -> Vec<(f64, f64)> {
     (0..CDF_POINTS).map(|k| point(k * (n - 1) / (CDF_POINTS - 1))).collect()
 }
 
-/// Most points an error CDF is drawn with (a chart is 1000 pixels wide; 10⁶ rays would make
-/// a 100 MB SVG).
-pub const CDF_POINTS: usize = 2000;
+/// Most points an error CDF is drawn with: what the eye can tell apart on a 640-pixel-wide
+/// chart, and its SVG stays under 50 KB with eight series (10⁶ rays would make a 100 MB one).
+pub const CDF_POINTS: usize = 300;
 
 /// Every plot the report has data for.
 pub fn write_all(dir: &Path, r: &Results, a: &Analysis) -> anyhow::Result<Vec<Plot>> {
@@ -280,5 +290,29 @@ mod tests {
         assert!(c.windows(2).all(|w| w[0].0 < w[1].0 && w[0].1 <= w[1].1));
         // Short ones are drawn whole; NaN counts as ∞.
         assert_eq!(super::cdf(&[2.0, f64::NAN, 1.0]), vec![(1.0 / 3.0, 1.0), (2.0 / 3.0, 2.0), (1.0, f64::INFINITY)]);
+    }
+
+    /// Issue #34: a CDF SVG reached 494 KB (every point a marker). Eight series of 10⁵
+    /// errors spanning 30 decades, zeros and ∞ included: at most 50 KB.
+    #[test]
+    fn a_cdf_of_eight_long_series_is_at_most_50_kb() {
+        let series: Vec<super::Series> = (0..8)
+            .map(|k| {
+                let e: Vec<f64> = (0..100_000)
+                    .map(|i| match i % 997 {
+                        0 => 0.0,
+                        1 => f64::INFINITY,
+                        _ => 10f64.powf(-30.0 + 30.0 * ((i * (k + 3)) % 100_000) as f64 / 1e5),
+                    })
+                    .collect();
+                super::Series { name: format!("method-{k}"), points: super::cdf(&e) }
+            })
+            .collect();
+        let dir = std::env::temp_dir().join(format!("surfbench-cdf-{}", std::process::id()));
+        let c = super::Chart::new("CDF", "fraction", "error", series);
+        super::chart::write(&dir, "cdf", &c).unwrap();
+        let kb = std::fs::metadata(dir.join("cdf.svg")).unwrap().len() as f64 / 1024.0;
+        let _ = std::fs::remove_dir_all(&dir);
+        assert!(kb <= 50.0, "{kb:.1} KB");
     }
 }

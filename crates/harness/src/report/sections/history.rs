@@ -1,9 +1,9 @@
 //! The History section: the last runs, sparklines of the headline figures, and the step
 //! changes found in the recorded series (with the first commit after each).
 
-use crate::history::view::{sparkline, View};
+use crate::history::view::{sparkline, View, SHOWN_STEPS};
 use crate::history::SeriesKind;
-use crate::report::doc::{code, prose, text, Block, Section, Table};
+use crate::report::doc::{code, prose, text, Block, Inline, Section, Table};
 
 fn short(commit: &str) -> String {
     commit.chars().take(10).collect()
@@ -15,9 +15,6 @@ fn level(kind: SeriesKind, v: f64) -> String {
         SeriesKind::Time => format!("{v:.0} ns"),
     }
 }
-
-/// Steps shown in the report (all are in `surfbench history steps`).
-const SHOWN_STEPS: usize = 30;
 
 pub fn history(v: &View) -> Section {
     let mut s = Section::new("History").para(prose(&format!(
@@ -55,7 +52,8 @@ pub fn history(v: &View) -> Section {
     } else {
         let ups = v.steps.iter().filter(|f| f.is_regression()).count();
         s.push(Block::Para(vec![text(format!("{} step changes ({ups} up: regressions), the newest first:", v.steps.len()))]));
-        let mut t = Table::new(&["since run", "first commit after", "series", "before", "after", "factor"]);
+        s.push(Block::Para(prose("Each series' plot against date (its regressions marked with the first commit after them) is linked; `surfbench history trend -o DIR` draws every series.")));
+        let mut t = Table::new(&["since run", "first commit after", "series", "before", "after", "factor", "trend"]);
         for f in v.steps.iter().take(SHOWN_STEPS) {
             t.row_cells(vec![
                 vec![text(f.run.to_string())],
@@ -63,7 +61,15 @@ pub fn history(v: &View) -> Section {
                 vec![code(&f.key)],
                 vec![text(level(f.kind, f.step.before))],
                 vec![text(level(f.kind, f.step.after))],
-                vec![text(format!("{:.2}×{}", f.step.factor(), if f.is_regression() { " ↑" } else { " ↓" }))],
+                vec![text(format!("{}{}", crate::numeric::factor_text(f.step.factor()), if f.is_regression() { " ↑" } else { " ↓" }))],
+                match v.trend_stem(&f.key) {
+                    Some(stem) => vec![
+                        Inline::Link { text: "SVG".into(), href: format!("plots/{stem}.svg") },
+                        text(" "),
+                        Inline::Link { text: "PNG".into(), href: format!("plots/{stem}.png") },
+                    ],
+                    None => vec![text("—")],
+                },
             ]);
         }
         s.push(Block::Table(t));
