@@ -3,6 +3,8 @@
 use super::outln;
 
 pub fn tolerances() -> u8 {
+    // Tab-separated, with a header (`cut -f`, `column -t -s$'\t'`).
+    outln("name\tvalue\treason");
     for t in surfbench::tolerance::TABLE {
         outln(format!("{}\t{:e}\t{}", t.name, t.value, t.reason.split_whitespace().collect::<Vec<_>>().join(" ")));
     }
