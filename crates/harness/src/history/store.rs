@@ -312,11 +312,14 @@ impl Store {
     pub fn series(&self, kind: SeriesKind, filter: Option<&glob::Pattern>) -> Result<Vec<Series>, String> {
         let sql = match kind {
             SeriesKind::Error => "SELECT s.case_name || ' | ' || s.formula || ' | ' || s.method || ' | ' || s.oracle || ' | ' || s.metric, s.run, r.commit_id, s.err_max, s.fail FROM summary s JOIN runs r ON r.id = s.run ORDER BY 1, s.run",
-            SeriesKind::Time => "SELECT t.case_name || ' | ' || t.formula || ' | ' || t.surface || ' | ' || t.method || ' | ' || t.family, t.run, r.commit_id, t.ns_median, 0 FROM timings t JOIN runs r ON r.id = t.run ORDER BY 1, t.run",
+            SeriesKind::Time => "SELECT t.case_name || ' | ' || t.formula || ' | ' || t.surface || ' | ' || t.method || ' | ' || t.family, t.run, r.commit_id, t.ns_median, 0 FROM timings t JOIN runs r ON r.id = t.run WHERE t.n >= ?1 ORDER BY 1, t.run",
         };
         let mut st = self.conn.prepare(sql).map_err(|e| e.to_string())?;
+        // Timing rows of fewer rays than compare judges (a sweep point is one ray) are
+        // noise, not a series: one preemption makes a "step".
+        let params: Vec<i64> = if kind == SeriesKind::Time { vec![crate::analysis::compare::MIN_TIMING_RAYS as i64] } else { vec![] };
         let rows = st
-            .query_map([], |r| {
+            .query_map(rusqlite::params_from_iter(params), |r| {
                 Ok((
                     r.get::<_, String>(0)?,
                     r.get::<_, i64>(1)?,

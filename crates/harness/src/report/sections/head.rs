@@ -47,7 +47,7 @@ pub fn verdict(r: &Results, a: &Analysis) -> Section {
         Some((dir, x)) => {
             t.row_cells(vec![prose(&format!("regressions against the baseline `{dir}`")), count(x.len(), Tone::Bad)]);
             let n = a.improvements.len();
-            t.row_cells(vec![cell("improvements"), vec![Inline::Status(if n == 0 { Tone::Warn } else { Tone::Good }, n.to_string())]]);
+            t.row_cells(vec![cell("improvements"), if n == 0 { cell("none") } else { vec![Inline::Status(Tone::Good, n.to_string())] }]);
         }
         None => t.row_cells(vec![cell("regressions"), prose("no baseline given (`--baseline DIR`)")]),
     }
