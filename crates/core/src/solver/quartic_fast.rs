@@ -200,14 +200,20 @@ fn resolvent_root<T: Lane<Mask = bool>>(a: T, b: T, c: T) -> T {
 
 /// Viète's largest root 2ρ·cos(θ/3) − a/3 of m³ + am² + bm + c from its depressed form
 /// (P, Q, Cardano's discriminant ≤ 0: three real roots), ρ = √(−P/3), cos θ = −Q/(2ρ³).
+/// At ρ = 0 (P = 0, so Q = 0 too up to rounding: a triple root, as for the resolvent of
+/// x⁴ − x³, whose roots 0, 0, 0, 1 pair alike) cos θ would be 0/0; there t = ∛(−Q).
 #[inline(always)]
 pub(super) fn viete<T: Lane>(a: T, p: T, q: T) -> T {
     let s = T::splat;
     let rho = (-p * s(1.0 / 3.0)).sqrt();
-    let cos = s(-0.5) * q / (rho * rho * rho);
+    let rho3 = rho * rho * rho;
+    let cos = s(-0.5) * q / rho3;
     // f64::clamp(−1, 1): a NaN stays NaN.
     let cos = T::select(cos.lt(s(-1.0)), s(-1.0), T::select(cos.gt(s(1.0)), s(1.0), cos));
-    s(2.0) * rho * cos.map(|c| (c.acos() * (1.0 / 3.0)).cos()) - a * s(1.0 / 3.0)
+    let t = s(2.0) * rho * cos.map(|c| (c.acos() * (1.0 / 3.0)).cos());
+    let triple = rho3.eq(s(0.0));
+    let t = if triple.any() { T::select(triple, cbrt(-q), t) } else { t };
+    t - a * s(1.0 / 3.0)
 }
 
 /// Two Newton steps on m³ + am² + bm + c from m in the lanes of `active` (each lane stops at
@@ -507,6 +513,30 @@ mod tests {
             let mags = dep.mags();
             let (cap, margin) = (Depressed::<f64>::margin_cap(mags), dep.margin(mags));
             proptest::prop_assert!(cap >= margin, "{k:?}: cap {cap:e} < margin {margin:e}");
+        }
+    }
+
+    /// Issue #32: x⁴ − x³ (roots 0, 0, 0, 1) gave −0.268 and 0.886. Its resolvent has a
+    /// triple root (P = Q = 0), where Viète's cos θ was 0/0, so s = √(2m) was NaN and the
+    /// biquadratic fallback solved a quartic whose q is not 0. Triple roots of the resolvent
+    /// come from quartics whose roots pair alike: (x − a)³(x − b), (x − a)⁴.
+    #[test]
+    fn a_triple_root_of_the_resolvent_is_not_a_biquadratic() {
+        for (k, want) in [
+            ([0.0, 0.0, 0.0, -1.0, 1.0], vec![0.0, 0.0, 0.0, 1.0]),
+            (from_roots(&[2.0, 2.0, 2.0, -1.0]).try_into().unwrap(), vec![-1.0, 2.0, 2.0, 2.0]),
+            (from_roots(&[3.0, 3.0, 3.0, 3.0]).try_into().unwrap(), vec![3.0; 4]),
+        ] {
+            let r = real_roots(&k);
+            let got = r.as_slice();
+            // A triple root is found to ε^(1/3) of it, at most (its conditioning floor).
+            assert!(!got.is_empty() && got.iter().all(|x| x.is_finite()), "{k:?}: {got:?}");
+            for x in got {
+                assert!(want.iter().any(|w| (x - w).abs() <= 1e-4 * w.abs().max(1.0)), "{k:?}: {x} is no root of {want:?} ({got:?})");
+            }
+            for w in &want {
+                assert!(got.iter().any(|x| (x - w).abs() <= 1e-4 * w.abs().max(1.0)), "{k:?}: {w} missed ({got:?})");
+            }
         }
     }
 

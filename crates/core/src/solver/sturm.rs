@@ -112,9 +112,19 @@ impl Solver for SturmBisect {
                 }
                 continue;
             }
-            let vm = sign_changes(&seq, mid);
-            stack.push((lo, mid, vlo, vm));
-            stack.push((mid, hi, vm, vhi));
+            // Split where p is not zero: at a root, every member of the sequence may vanish
+            // (x⁴ − x³ at 0, the midpoint of ±bound), its count is 0, and the roots right
+            // of it were lost. Off-centre tries keep the split inside (lo, hi).
+            let mut split = mid;
+            for j in 1..=8 {
+                if horner(k, split) != 0.0 {
+                    break;
+                }
+                split = lo + (hi - lo) * (0.5 + j as f64 / 41.0);
+            }
+            let vm = sign_changes(&seq, split);
+            stack.push((lo, split, vlo, vm));
+            stack.push((split, hi, vm, vhi));
         }
         // The gcd's roots are multiple roots of p; Sturm counts each once, so repeat them.
         if gcd_degree > 0 && !out.is_empty() {
@@ -126,8 +136,32 @@ impl Solver for SturmBisect {
                     horner(g, *r).abs() <= 1e-8 * g.iter().fold(0.0f64, |m, x| m.max(x.abs())) * (1.0 + r.abs()).powi(g.len() as i32)
                 })
                 .collect();
-            out.extend(extra.into_iter().take(gcd_degree));
+            // The gcd's degree in copies, dealt round the roots it vanishes at (one such
+            // root, as the triple 0 of x⁴ − x³, takes them all).
+            if !extra.is_empty() {
+                out.extend((0..gcd_degree).map(|i| extra[i % extra.len()]));
+            }
         }
         Roots::from_real(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Issue #32's input x⁴ − x³: the midpoint of ±Cauchy's bound is the triple root 0, where
+    /// the whole sequence vanishes; the root 1 was lost and 0 found four times.
+    #[test]
+    fn a_root_at_the_split_point_loses_nothing() {
+        let mut r = SturmBisect.solve(&[0.0, 0.0, 0.0, -1.0, 1.0]).unwrap().real;
+        r.sort_by(f64::total_cmp);
+        assert_eq!(r.len(), 4, "{r:?}");
+        assert!(r[..3].iter().all(|x| x.abs() < 1e-6) && (r[3] - 1.0).abs() < 1e-12, "{r:?}");
+        // (x − 1)(x + 1)x: 0 is the midpoint again, a simple root.
+        let mut r = SturmBisect.solve(&[0.0, -1.0, 0.0, 1.0]).unwrap().real;
+        r.sort_by(f64::total_cmp);
+        assert_eq!(r.len(), 3, "{r:?}");
+        assert!((r[0] + 1.0).abs() < 1e-12 && r[1].abs() < 1e-12 && (r[2] - 1.0).abs() < 1e-12, "{r:?}");
     }
 }
