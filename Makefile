@@ -11,7 +11,7 @@ CASES ?= cases
 HISTORY ?= reports/history.sqlite
 SHARDS ?= 2
 
-.PHONY: all deps report baseline test bench bench-memory fuzz mutants clean plugins nightly-local actionlint man docs
+.PHONY: all deps report baseline test bench bench-memory fuzz mutants clean plugins nightly-local actionlint man docs clippy
 
 all: report
 
@@ -66,18 +66,27 @@ plugins: deps
 	@cc $(CFLAGS_PLUGIN) -o $(PLUGIN_DIR)/libplanted_solver_none.so plugins/tests/planted_solver.c -lm
 	@for b in HALF SEGV4 FPENV SILENT; do cc $(CFLAGS_PLUGIN) -DBUG_$$b -o $(PLUGIN_DIR)/libplanted_solver_$$b.so plugins/tests/planted_solver.c -lm; done
 
-## Run every test: the layout and lint gates (clippy also lints the criterion benchmarks,
-## which the test build does not compile), the unit tests of each crate, the integration
-## tests (one binary, tests/all/), the doc tests, and a check without the default features
-## (no Embree, history or serve; it reuses clippy's check of the dependencies). The fuzz
-## targets (two calls into the library, whose code these tests cover) are built by
-## `make fuzz`: libFuzzer's C++ build alone would add 35 s to every CI run.
+## Run every test: the layout and lint gates, the unit tests of each crate, the integration
+## tests (one binary, tests/all/), the doc tests, a check without the default features (no
+## Embree, history or serve), and the criterion benchmarks compiled (not run). Clippy lints
+## while the tests build: cargo clippy is `cargo check` with clippy-driver as the workspace's
+## rustc wrapper, and the same wrapper under `cargo test` lints and builds in one pass,
+## where a separate clippy run checked every dependency a second time (about 3 minutes of a
+## fresh clone's build on 2 cores). CLIPPY_ARGS carries -D warnings to clippy-driver only
+## (the dependencies are built as by a plain cargo test). The fuzz targets (two calls into
+## the library, whose code these tests cover) are built by `make fuzz`: libFuzzer's C++
+## build alone would add 35 s to every CI run.
+LINT = RUSTC_WORKSPACE_WRAPPER=clippy-driver CLIPPY_ARGS=-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__
 test: deps plugins actionlint
 	$(CARGO) fmt --all --check
+	$(LINT) $(CARGO) test --all-targets --quiet
+	$(LINT) $(CARGO) test --doc --quiet
+	$(LINT) $(CARGO) test --benches --no-run -p surfbench-benches --quiet
+	$(LINT) $(CARGO) check --no-default-features -p surfbench --quiet
+
+## Lint the way `make test` does, without running anything.
+clippy:
 	$(CARGO) clippy --all-targets -p surfbench -p surfbench-core -p surfbench-exercise -p surfbench-harness -p surfbench-benches --quiet -- -D warnings
-	$(CARGO) test --all-targets --quiet
-	$(CARGO) test --doc --quiet
-	$(CARGO) check --no-default-features -p surfbench --quiet
 
 ## The man pages (build/man/surfbench.1, surfbench-run.1, ...; `man -l build/man/surfbench-run.1`)
 ## and the shell completions (build/completions/: bash, zsh, fish).

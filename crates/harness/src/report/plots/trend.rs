@@ -5,11 +5,8 @@
 //! per series of the steps it lists ([`for_view`]), linked from the step table.
 
 use super::chart::{self, Chart, Series};
-use super::FACET;
 use crate::history::view::{Found, TrendSeries, View};
 use crate::history::SeriesKind;
-use crate::rows::image::file_stem;
-use std::collections::BTreeMap;
 use std::path::Path;
 
 fn what(kind: SeriesKind) -> (&'static str, &'static str) {
@@ -53,6 +50,9 @@ pub fn for_view(dir: &Path, v: &View) -> anyhow::Result<()> {
 /// `surfbench history trend`: write the trend plots into `dir`; returns the file stems.
 #[cfg(feature = "history")]
 pub fn write(dir: &Path, store: &crate::history::Store, filter: Option<&glob::Pattern>) -> Result<Vec<String>, String> {
+    use super::FACET;
+    use crate::rows::image::file_stem;
+    use std::collections::BTreeMap;
     let found = crate::history::view::steps(store, filter)?;
     let mut files = vec![];
     for kind in [SeriesKind::Error, SeriesKind::Time] {
