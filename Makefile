@@ -67,8 +67,10 @@ plugins: deps
 	@for b in HALF SEGV4 FPENV SILENT; do cc $(CFLAGS_PLUGIN) -DBUG_$$b -o $(PLUGIN_DIR)/libplanted_solver_$$b.so plugins/tests/planted_solver.c -lm; done
 
 ## Run every test: the layout and lint gates, the unit tests of each crate, the integration
-## tests (one binary, tests/all/), the doc tests, a check without the default features (no
-## Embree, history or serve), and the criterion benchmarks compiled (not run). Clippy lints
+## tests (one binary, tests/all/), the doc tests, the criterion benchmarks compiled (not
+## run), and a build without the default features (no Embree, history or serve; a build in
+## the test profile, on the dependencies the tests built, where a `cargo check` would check
+## every one of them again). Clippy lints
 ## while the tests build: cargo clippy is `cargo check` with clippy-driver as the workspace's
 ## rustc wrapper, and the same wrapper under `cargo test` lints and builds in one pass,
 ## where a separate clippy run checked every dependency a second time (about 3 minutes of a
@@ -82,7 +84,7 @@ test: deps plugins actionlint
 	$(LINT) $(CARGO) test --all-targets --quiet
 	$(LINT) $(CARGO) test --doc --quiet
 	$(LINT) $(CARGO) test --benches --no-run -p surfbench-benches --quiet
-	$(LINT) $(CARGO) check --no-default-features -p surfbench --quiet
+	$(LINT) $(CARGO) test --no-run --no-default-features -p surfbench --bins --quiet
 
 ## Lint the way `make test` does, without running anything.
 clippy:
