@@ -67,23 +67,22 @@ plugins: deps
 	@for b in HALF SEGV4 FPENV SILENT; do cc $(CFLAGS_PLUGIN) -DBUG_$$b -o $(PLUGIN_DIR)/libplanted_solver_$$b.so plugins/tests/planted_solver.c -lm; done
 
 ## Run every test: the layout and lint gates, the unit tests of each crate, the integration
-## tests (one binary, tests/all/), the doc tests, the criterion benchmarks compiled (not
-## run), and a build without the default features (no Embree, history or serve; a build in
-## the test profile, on the dependencies the tests built, where a `cargo check` would check
-## every one of them again). Clippy lints
-## while the tests build: cargo clippy is `cargo check` with clippy-driver as the workspace's
-## rustc wrapper, and the same wrapper under `cargo test` lints and builds in one pass,
-## where a separate clippy run checked every dependency a second time (about 3 minutes of a
-## fresh clone's build on 2 cores). CLIPPY_ARGS carries -D warnings to clippy-driver only
-## (the dependencies are built as by a plain cargo test). The fuzz targets (two calls into
-## the library, whose code these tests cover) are built by `make fuzz`: libFuzzer's C++
-## build alone would add 35 s to every CI run.
+## tests (one binary, tests/all/), the doc tests, and a build without the default features
+## (no Embree, history or serve; in the test profile, on the dependencies the tests built,
+## where a `cargo check` would check every one of them again).
+## Clippy lints while the tests build: cargo clippy is `cargo check` with clippy-driver as
+## the workspace's rustc wrapper, and the same wrapper under `cargo test` lints and builds
+## in one pass, where a separate clippy run checked every dependency a second time. CLIPPY_ARGS
+## carries -D warnings to clippy-driver only (the dependencies build as for a plain cargo
+## test). Not built here: the fuzz targets (`make fuzz`; two calls into the library, whose
+## code these tests cover; libFuzzer's C++ build alone took 35 s) and the criterion
+## benchmarks (`make bench` builds them, `make clippy` lints them; criterion's build took
+## 89 s of a fresh clone's).
 LINT = RUSTC_WORKSPACE_WRAPPER=clippy-driver CLIPPY_ARGS=-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__
 test: deps plugins actionlint
 	$(CARGO) fmt --all --check
 	$(LINT) $(CARGO) test --all-targets --quiet
 	$(LINT) $(CARGO) test --doc --quiet
-	$(LINT) $(CARGO) test --benches --no-run -p surfbench-benches --quiet
 	$(LINT) $(CARGO) test --no-run --no-default-features -p surfbench --bins --quiet
 
 ## Lint the way `make test` does, without running anything.

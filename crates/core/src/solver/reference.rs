@@ -29,6 +29,10 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 static EXACT_ONLY: AtomicBool = AtomicBool::new(false);
 static DECIDED: AtomicU64 = AtomicU64::new(0);
 static FELL_BACK: AtomicU64 = AtomicU64::new(0);
+/// Nanoseconds spent in the filter for the inputs it decided, and in the filter and the
+/// exact path for the others (each call's wall time, summed over threads).
+static DECIDED_NS: AtomicU64 = AtomicU64::new(0);
+static FELL_BACK_NS: AtomicU64 = AtomicU64::new(0);
 
 /// The path of the certified reference: `Filtered` (the default) or `Exact` only.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -62,16 +66,27 @@ pub fn counts() -> (u64, u64) {
     (DECIDED.load(Ordering::Relaxed), FELL_BACK.load(Ordering::Relaxed))
 }
 
+/// Nanoseconds (in the inputs the filter decided, in the others) in this process so far:
+/// with [`counts`], the reference's cost per polynomial on each path.
+pub fn nanos() -> (u64, u64) {
+    (DECIDED_NS.load(Ordering::Relaxed), FELL_BACK_NS.load(Ordering::Relaxed))
+}
+
 /// Every real root of p in [t_min, t_max], as [`certified::real_roots_int`] gives them.
 pub fn real_roots(p: &IPoly, t_min: f64, t_max: f64) -> Result<Vec<CertifiedRoot>, CertifyError> {
+    let t0 = std::time::Instant::now();
+    let ns = |t0: std::time::Instant| u64::try_from(t0.elapsed().as_nanos()).unwrap_or(u64::MAX);
     if path() == Path::Filtered {
         if let Some(r) = filtered(p, t_min, t_max) {
             DECIDED.fetch_add(1, Ordering::Relaxed);
+            DECIDED_NS.fetch_add(ns(t0), Ordering::Relaxed);
             return Ok(r);
         }
     }
     FELL_BACK.fetch_add(1, Ordering::Relaxed);
-    certified::real_roots_int(p, t_min, t_max)
+    let r = certified::real_roots_int(p, t_min, t_max);
+    FELL_BACK_NS.fetch_add(ns(t0), Ordering::Relaxed);
+    r
 }
 
 /// Why the filter left an input to the exact path.

@@ -94,6 +94,8 @@ pub fn merge(dirs: &[PathBuf], spool: Option<&std::path::Path>) -> Result<Result
         exact_only: parts.iter().any(|p| p.env.reference.exact_only),
         filtered: parts.iter().map(|p| p.env.reference.filtered).sum(),
         exact: parts.iter().map(|p| p.env.reference.exact).sum(),
+        filtered_ns: parts.iter().map(|p| p.env.reference.filtered_ns).sum(),
+        exact_ns: parts.iter().map(|p| p.env.reference.exact_ns).sum(),
     };
     out.env.shard = (parts.len() > 1).then(|| format!("merged from {} shards", parts.len()));
     if parts.len() > 1 {

@@ -60,6 +60,13 @@ pub struct ReferenceUse {
     pub filtered: u64,
     /// Polynomials decided by the exact path (a count).
     pub exact: u64,
+    /// Nanoseconds spent on the polynomials the filter decided (summed over threads; 0 in
+    /// reports written before it was recorded).
+    #[serde(default)]
+    pub filtered_ns: u64,
+    /// Nanoseconds spent on the others: the filter's try, then the exact path.
+    #[serde(default)]
+    pub exact_ns: u64,
 }
 
 /// A UTC date-time from seconds since the Unix epoch (proleptic Gregorian calendar).

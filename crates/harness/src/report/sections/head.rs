@@ -124,18 +124,47 @@ pub fn counts(a: &Analysis) -> Section {
 /// The environment block's line on the certified reference (issue #30).
 fn reference_use(u: &crate::rows::env::ReferenceUse) -> String {
     let total = u.filtered + u.exact;
+    // Mean time per polynomial on a path (unknown in reports written before it was timed).
+    let per = |ns: u64, n: u64| {
+        if n == 0 || (u.filtered_ns == 0 && u.exact_ns == 0) {
+            String::new()
+        } else {
+            format!(", {} each", duration(ns as f64 / n as f64))
+        }
+    };
     if u.exact_only {
-        format!("exact path only (`--reference exact`): {} polynomials", u.exact)
+        format!("exact path only (`--reference exact`): {} polynomials{}", u.exact, per(u.exact_ns, u.exact))
     } else if total == 0 {
         "filtered: no polynomial in this process".into()
     } else {
         format!(
-            "filtered: {} of {total} polynomials decided by the filter ({:.2} %), {} by the exact path",
+            "filtered: {} of {total} polynomials decided by the filter ({:.2} %){}, {} by the exact path{} (mean wall time per polynomial, this process's threads)",
             u.filtered,
             100.0 * u.filtered as f64 / total as f64,
-            u.exact
+            per(u.filtered_ns, u.filtered),
+            u.exact,
+            per(u.exact_ns, u.exact)
         )
     }
+}
+
+/// ns as `850 ns`, `4.20 µs`, `1.30 ms` (3 significant digits).
+fn duration(ns: f64) -> String {
+    let (v, unit) = if ns < 1e3 {
+        (ns, "ns")
+    } else if ns < 1e6 {
+        (ns / 1e3, "µs")
+    } else {
+        (ns / 1e6, "ms")
+    };
+    let digits = if v >= 100.0 || unit == "ns" {
+        0
+    } else if v >= 10.0 {
+        1
+    } else {
+        2
+    };
+    format!("{v:.digits$} {unit}")
 }
 
 pub fn environment(r: &Results) -> Section {
