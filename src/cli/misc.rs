@@ -39,6 +39,9 @@ pub fn man(cmd: &clap::Command, dir: &std::path::Path) -> u8 {
         }
         Ok(())
     }
+    if dir.exists() && !dir.is_dir() {
+        return super::usage(format!("man -o {}: not a folder; accepted is a folder, created when absent", dir.display()));
+    }
     let mut n = 0;
     let mut cmd = cmd.clone();
     cmd.build();

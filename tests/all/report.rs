@@ -258,6 +258,13 @@ fn completions_man_pages_and_the_schema_are_generated() {
     assert!(page.starts_with(".ie") || page.contains(".TH"), "{page}");
     assert!(page.contains("Gradescope") || page.contains("submissions"), "{page}");
     assert!(d.join("surfbench.1").exists() && d.join("surfbench-history-steps.1").exists());
+    // A file where the folder should be: refused, the file untouched.
+    let f = d.join("surfbench.1");
+    let before = std::fs::read(&f).unwrap();
+    let (code, _, err) = run(&["man", "-o", f.to_str().unwrap()]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("not a folder"), "{err}");
+    assert_eq!(std::fs::read(&f).unwrap(), before);
     // The shipped schema is the one the types derive, and `surfbench schema` prints it.
     let (code, schema, _) = run(&["schema"]);
     assert_eq!(code, Some(0));
