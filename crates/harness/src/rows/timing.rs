@@ -212,3 +212,31 @@ impl<'de> Deserialize<'de> for TimingRow {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// timings.csv written before the surface had its own column and before rounds: still
+    /// read (an old baseline), rounds missing; and the current form reads back to itself.
+    #[test]
+    fn old_and_new_timing_files_read() {
+        let old = "case,formula,method,n,ns_median,ns_p10,ns_p90,family\nrays,3.1,ray-torus:torus-shifted/quartic-odm,64,410.0,300.0,600.0,random\n";
+        let rows: Vec<TimingRow> = csv::Reader::from_reader(old.as_bytes()).deserialize().map(Result::unwrap).collect();
+        assert_eq!((rows[0].surface.to_string().as_str(), rows[0].method.as_str()), ("ray-torus", "torus-shifted/quartic-odm"));
+        assert!(rows[0].round_samples().is_empty());
+        let mut w = csv::Writer::from_writer(vec![]);
+        let mut r = rows[0].clone();
+        r.rounds = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, f64::NAN];
+        w.serialize(&r).unwrap();
+        let text = String::from_utf8(w.into_inner().unwrap()).unwrap();
+        assert!(text.starts_with(&TIMING_COLUMNS.join(",")), "{text}");
+        let back: TimingRow = csv::Reader::from_reader(text.as_bytes()).deserialize().next().unwrap().unwrap();
+        assert_eq!(back.round_samples(), vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
+        assert_eq!(back.method, r.method);
+        // A row without a surface in either form is an error, not a guess.
+        let bad = "case,formula,method,n,ns_median,ns_p10,ns_p90,family\nrays,3.1,no-surface,64,1,1,1,random\n";
+        let e = csv::Reader::from_reader(bad.as_bytes()).deserialize::<TimingRow>().next().unwrap();
+        assert!(e.is_err_and(|e| e.to_string().contains("without a surface")));
+    }
+}
