@@ -115,8 +115,45 @@ pub fn factor_text(f: f64) -> String {
     }
 }
 
+/// A time in ns with 3 significant digits in a fitting unit: `850 ns`, `4.20 µs`, `1.30 ms`,
+/// `2.50 s` (compare's rows, the report's reference times).
+pub fn ns_text(ns: f64) -> String {
+    if !ns.is_finite() {
+        return format!("{ns} ns");
+    }
+    let (v, unit) = match ns.abs() {
+        a if a < 1e3 => return format!("{ns:.0} ns"),
+        a if a < 1e6 => (ns / 1e3, "µs"),
+        a if a < 1e9 => (ns / 1e6, "ms"),
+        _ => (ns / 1e9, "s"),
+    };
+    let digits = if v.abs() >= 100.0 {
+        0
+    } else if v.abs() >= 10.0 {
+        1
+    } else {
+        2
+    };
+    format!("{v:.digits$} {unit}")
+}
+
 #[cfg(test)]
 mod factor_tests {
+    #[test]
+    fn times_have_three_significant_digits_and_a_unit() {
+        for (ns, t) in [
+            (100.0, "100 ns"),
+            (999.4, "999 ns"),
+            (4200.0, "4.20 µs"),
+            (23_200.0, "23.2 µs"),
+            (878_000.0, "878 µs"),
+            (1.3e6, "1.30 ms"),
+            (2.5e9, "2.50 s"),
+        ] {
+            assert_eq!(super::ns_text(ns), t);
+        }
+    }
+
     #[test]
     fn factors_have_three_significant_digits() {
         for (f, s) in [

@@ -53,9 +53,9 @@ impl Kind {
     }
 }
 
-/// One change (a row of `compare.csv`): a regression or an improvement.
+/// One change (a row of `compare.csv`): a regression or an improvement ([`Kind`]).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Regression {
+pub struct Change {
     pub kind: Kind,
     /// `case | formula | method | oracle | metric`, or for timings `case | formula | surface | method | family`.
     pub key: String,
@@ -70,9 +70,6 @@ pub struct Regression {
     #[serde(serialize_with = "crate::rows::missing::ser")]
     pub p_value: f64,
 }
-
-/// A change: [`Regression`] is the name the report has always used for a row.
-pub type Change = Regression;
 
 pub const COLUMNS: [&str; 6] = ["kind", "key", "base", "new", "ratio", "p_value"];
 
@@ -96,16 +93,6 @@ pub fn sig3(x: f64) -> String {
         return if x.is_nan() { "n/a".into() } else { format!("{x}") };
     }
     format!("{x:.2e}")
-}
-
-/// ns with 3 significant digits: `123 ns`, `1.23e4 ns`.
-fn ns3(x: f64) -> String {
-    if x.is_finite() && (1.0..1000.0).contains(&x.abs()) {
-        let mag = x.abs().log10().floor() as usize;
-        format!("{x:.*} ns", 2usize.saturating_sub(mag))
-    } else {
-        format!("{} ns", sig3(x))
-    }
 }
 
 /// The factors beyond which a change is a regression.
@@ -290,7 +277,7 @@ pub fn compare(base: &Baseline, summary: &[SummaryRow], timings: &[TimingRow], f
         if p >= ALPHA {
             continue;
         }
-        let mut c = change(kind, &k, ns3(b.ns_median), ns3(t.ns_median), ratio);
+        let mut c = change(kind, &k, crate::numeric::ns_text(b.ns_median), crate::numeric::ns_text(t.ns_median), ratio);
         c.p_value = p;
         out.push(c);
     }

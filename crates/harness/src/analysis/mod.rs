@@ -37,7 +37,7 @@ pub struct Analysis {
     /// The performance and accuracy targets, measured in this run.
     pub targets: targets::Measured,
     /// The comparison with a baseline, when one was given: (baseline directory, regressions).
-    pub regressions: Option<(String, Vec<compare::Regression>)>,
+    pub regressions: Option<(String, Vec<compare::Change>)>,
     /// The improvements against the baseline (none without one).
     pub improvements: Vec<compare::Change>,
 }

@@ -8,7 +8,7 @@ use crate::rows::Results;
 
 /// The changes table (also `compare.md`): regressions in red, improvements in green, the
 /// factor new/base with 3 significant digits, and a timing row's U-test p-value.
-pub fn regression_table(regs: &[crate::analysis::compare::Regression]) -> Table {
+pub fn regression_table(regs: &[crate::analysis::compare::Change]) -> Table {
     let mut t = Table::new(&["kind", "case · formula · method · oracle · metric (or timing key)", "base", "new", "new/base", "p (U-test)"]);
     for r in regs {
         let tone = if r.kind.is_regression() { Tone::Bad } else { Tone::Good };
@@ -129,7 +129,7 @@ fn reference_use(u: &crate::rows::env::ReferenceUse) -> String {
         if n == 0 || (u.filtered_ns == 0 && u.exact_ns == 0) {
             String::new()
         } else {
-            format!(", {} each", duration(ns as f64 / n as f64))
+            format!(", {} each", crate::numeric::ns_text(ns as f64 / n as f64))
         }
     };
     if u.exact_only {
@@ -146,25 +146,6 @@ fn reference_use(u: &crate::rows::env::ReferenceUse) -> String {
             per(u.exact_ns, u.exact)
         )
     }
-}
-
-/// ns as `850 ns`, `4.20 µs`, `1.30 ms` (3 significant digits).
-fn duration(ns: f64) -> String {
-    let (v, unit) = if ns < 1e3 {
-        (ns, "ns")
-    } else if ns < 1e6 {
-        (ns / 1e3, "µs")
-    } else {
-        (ns / 1e6, "ms")
-    };
-    let digits = if v >= 100.0 || unit == "ns" {
-        0
-    } else if v >= 10.0 {
-        1
-    } else {
-        2
-    };
-    format!("{v:.digits$} {unit}")
 }
 
 pub fn environment(r: &Results) -> Section {
