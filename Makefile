@@ -11,7 +11,7 @@ CASES ?= cases
 HISTORY ?= reports/history.sqlite
 SHARDS ?= 2
 
-.PHONY: all deps report baseline test bench bench-memory fuzz mutants clean plugins nightly-local actionlint man docs clippy
+.PHONY: all deps report reference-check baseline test bench bench-memory fuzz mutants clean plugins nightly-local actionlint man docs clippy
 
 all: report
 
@@ -29,6 +29,16 @@ report: deps plugins
 	  $(if $(wildcard $(BASELINE)/summary.csv),--baseline $(BASELINE)) || status=$$?; \
 	if [ $$status -eq 1 ] && [ -f $(OUT)/compare.md ]; then cat $(OUT)/compare.md; fi; \
 	exit $$status
+
+## The certified reference's two paths on every shipped case: the filtered run and the
+## `--reference exact` run must write byte-identical accuracy tables (build/reference-check/).
+reference-check: deps plugins
+	@$(CARGO) build --release --quiet
+	@rm -rf build/reference-check && mkdir -p build/reference-check
+	@./target/release/surfbench run $(CASES) --out build/reference-check/filtered --seed $(SEED) --quiet; test $$? -le 1
+	@./target/release/surfbench run $(CASES) --out build/reference-check/exact --seed $(SEED) --quiet --reference exact; test $$? -le 1
+	@for f in checks.csv summary.csv lecture.csv sweeps.csv findings.csv; do 	  cmp build/reference-check/filtered/$$f build/reference-check/exact/$$f || exit 1; done
+	@echo "reference-check: the filtered and the exact reference wrote the same tables"
 
 ## The nightly workflow (.github/workflows/nightly.yml) on this machine: SHARDS shard runs
 ## in parallel processes, merged, compared with the baseline and recorded in the history.

@@ -6,7 +6,7 @@ use surfbench::spec::names::{Named, SolverFamily};
 use Named as _;
 
 fn main() {
-    let rows = surfbench::checks::solvers::table(&SolverFamily::ALL, 2000, 1, surfbench::solver::registry());
+    let (rows, _) = surfbench::checks::solvers::table(&SolverFamily::ALL, 2000, 1, surfbench::solver::registry());
     for r in rows {
         println!(
             "{:14} {:16} ns {:8.1} med {:9.2e} p99 {:9.2e} max {:9.2e} wrong {:4} miss {:4} spur {:4} nom {:9.2e} {}",

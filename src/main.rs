@@ -120,7 +120,7 @@ enum Cmd {
     /// The report folder gets index.html and report.md (the verdict
     /// first), summary.json, junit.xml, checks.csv, summary.csv, lecture.csv, findings.csv,
     /// timings.csv, solvers.csv, sweeps.csv, pareto.csv, embree.csv, images.csv, work.csv,
-    /// expect.csv, plugins.csv (what plugins printed), columns.csv (every column's unit), run.json, plots/ (indexed in plots.csv), images/, and with --baseline
+    /// expect.csv, plugins.csv (what plugins printed), reference.csv (the certified reference per input family), columns.csv (every column's unit), run.json, plots/ (indexed in plots.csv), images/, and with --baseline
     /// compare.md, compare.csv. An empty file .surfbench-report marks the folder as
     /// surfbench's: --out refuses a non-empty folder without it.
     ///

@@ -376,6 +376,27 @@ fn the_filtered_and_the_exact_reference_write_the_same_rows() {
     assert_eq!((b["exact_only"].as_bool(), b["filtered"].as_u64()), (Some(true), Some(0)), "{b}");
     assert_eq!(b["exact"].as_u64().unwrap(), a["filtered"].as_u64().unwrap() + a["exact"].as_u64().unwrap(), "the same polynomials");
     assert!(std::fs::read_to_string(f.join("report.md")).unwrap().contains("decided by the filter"));
+    // Per input family (reference.csv): every ray family of the cases has a row, their sums
+    // stay within the run's totals, and the exact path's rows show no filtered polynomial.
+    let per_family = |dir: &Path| -> Vec<(String, String, u64, u64)> {
+        let mut r = csv::Reader::from_path(dir.join("reference.csv")).unwrap();
+        let h = r.headers().unwrap().clone();
+        let col = |name: &str| h.iter().position(|x| x == name).unwrap();
+        let (src, fam, fi, ex) = (col("source"), col("family"), col("filtered"), col("exact"));
+        r.records()
+            .map(|x| {
+                let x = x.unwrap();
+                (x[src].to_string(), x[fam].to_string(), x[fi].parse().unwrap(), x[ex].parse().unwrap())
+            })
+            .collect()
+    };
+    let (pf, pe) = (per_family(&f), per_family(&e));
+    assert!(pf.iter().any(|(s, fam, n, _)| s == "rays" && fam == "random" && *n > 0), "{pf:?}");
+    let sum = |rows: &[(String, String, u64, u64)]| rows.iter().map(|r| r.2 + r.3).sum::<u64>();
+    assert!(sum(&pf) > 0 && sum(&pf) <= a["filtered"].as_u64().unwrap() + a["exact"].as_u64().unwrap(), "{pf:?}");
+    assert_eq!(sum(&pf), sum(&pe), "the same calls on both paths");
+    assert!(pe.iter().all(|r| r.2 == 0), "{pe:?}");
+    assert!(a["undecided"].is_object(), "{a}");
     let typo = run(&["run", &cases(), "--out", d.join("t").to_str().unwrap(), "--reference", "exakt"]);
     assert_eq!(typo.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&typo.stderr).contains("filtered, exact"), "{}", String::from_utf8_lossy(&typo.stderr));

@@ -122,7 +122,8 @@ pub fn decompose(x: f64) -> (BigInt, i64) {
     (BigInt::from_biguint(sign, mant.into()), e)
 }
 
-fn trim(mut p: IPoly) -> IPoly {
+/// p without its trailing zero coefficients.
+pub fn trim(mut p: IPoly) -> IPoly {
     while p.last().is_some_and(|c| c.is_zero()) {
         p.pop();
     }
@@ -297,14 +298,17 @@ pub fn compose_line_int(
     den: &BigInt,
 ) -> (IPoly, BigRational) {
     let deg = terms.iter().filter(|(_, c)| !c.is_zero()).map(|(e, _)| (e[0] + e[1] + e[2]) as usize).max().unwrap_or(0);
-    // Powers of the linear forms and of D.
+    // Powers of the linear forms (only as high as a term needs) and of D.
     let lin: Vec<IPoly> = (0..3).map(|j| trim(vec![o[j].clone(), v[j].clone()])).collect();
+    let top: Vec<usize> =
+        (0..3).map(|j| terms.iter().filter(|(_, c)| !c.is_zero()).map(|(e, _)| e[j] as usize).max().unwrap_or(0)).collect();
     let powers: Vec<Vec<IPoly>> = lin
         .iter()
-        .map(|l| {
+        .zip(&top)
+        .map(|(l, &top)| {
             let mut p = vec![vec![BigInt::one()]];
-            for k in 1..=deg {
-                let next = mul(&p[k - 1], l);
+            for k in 1..=top {
+                let next = if k == 1 { l.clone() } else { mul(&p[k - 1], l) };
                 p.push(next);
             }
             p
@@ -315,15 +319,30 @@ pub fn compose_line_int(
         let next = &dpow[k - 1] * den;
         dpow.push(next);
     }
-    let mut acc: IPoly = vec![];
+    // Σ c·D^(deg − |e|)·Πⱼ (Oⱼ + t Vⱼ)^eⱼ, accumulated in place.
+    let mut acc: IPoly = vec![BigInt::zero(); deg + 1];
     for (e, c) in terms {
         if c.is_zero() {
             continue;
         }
         let total = (e[0] + e[1] + e[2]) as usize;
-        let term = mul(&mul(&powers[0][e[0] as usize], &powers[1][e[1] as usize]), &powers[2][e[2] as usize]);
-        acc = add(&acc, &scale(&term, &(c * &dpow[deg - total])));
+        let factor = if total == deg { c.clone() } else { c * &dpow[deg - total] };
+        // The product of the non-trivial powers (x⁰ = 1 is skipped).
+        let parts: Vec<&IPoly> = (0..3).filter(|&j| e[j] > 0).map(|j| &powers[j][e[j] as usize]).collect();
+        let term = match parts.as_slice() {
+            [] => vec![BigInt::one()],
+            [a] => (*a).clone(),
+            [a, b] => mul(a, b),
+            [a, b, c] => mul(&mul(a, b), c),
+            _ => unreachable!("three coordinates"),
+        };
+        for (i, x) in term.iter().enumerate() {
+            if !x.is_zero() {
+                acc[i] += x * &factor;
+            }
+        }
     }
+    let acc = trim(acc);
     // F(L) = acc / (k0 · D^deg)
     let k = k0 * BigRational::from_integer(dpow[deg].clone());
     (acc, k)

@@ -17,7 +17,8 @@ use crate::tolerance;
 pub fn cluster_checks(ctx: &mut CheckCtx, sweep: ClusterSweep) {
     let t_int = ctx.tol(tolerance::INTERSECT_T);
     for k in sweep.exponents() {
-        let polys = polynomials(sweep, k, ctx.seed);
+        let (polys, tally) = crate::solver::reference::traced(|| polynomials(sweep, k, ctx.seed));
+        ctx.count_reference(crate::rows::env::SourceKind::Cluster, sweep.to_string(), &tally);
         let tag = SweepTag { sweep: Sweep::Cluster(sweep), at: SweepAt::K(k as f64) };
         let input = Input::Coeffs(polys.first().map(|p| p.coeffs.clone()).unwrap_or_default());
         let coeffs: Vec<&[f64]> = polys.iter().map(|p| p.coeffs.as_slice()).collect();

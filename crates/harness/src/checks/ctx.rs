@@ -68,6 +68,8 @@ pub struct CheckCtx<'a> {
     pub select: Select,
     /// Where the rows go: memory, or the work item's spool part ([`CheckCtx::spool_to`]).
     rows: CheckTable,
+    /// The certified reference's use, per input family ([`CheckCtx::count_reference`]).
+    reference: Vec<crate::rows::env::SourceUse>,
 }
 
 impl<'a> CheckCtx<'a> {
@@ -81,7 +83,32 @@ impl<'a> CheckCtx<'a> {
             plugins: &case.plugin_names,
             select: Select::All,
             rows: CheckTable::in_memory(),
+            reference: vec![],
         }
+    }
+
+    /// Count what the certified reference did for one input family of this item (summed
+    /// with the family's earlier counts).
+    pub fn count_reference(&mut self, source: crate::rows::env::SourceKind, family: String, t: &crate::solver::reference::Tally) {
+        if t.calls() == 0 {
+            return;
+        }
+        let row = crate::rows::env::SourceUse::new(self.case, &self.subject.to_string(), source, family, t);
+        match self.reference.iter_mut().find(|r| r.source == row.source && r.family == row.family) {
+            Some(r) => {
+                r.filtered += row.filtered;
+                r.exact += row.exact;
+                r.filtered_ns += row.filtered_ns;
+                r.exact_ns += row.exact_ns;
+                r.undecided = r.undecided.plus(&row.undecided);
+            }
+            None => self.reference.push(row),
+        }
+    }
+
+    /// The counts of [`CheckCtx::count_reference`] so far (taken out).
+    pub fn take_reference(&mut self) -> Vec<crate::rows::env::SourceUse> {
+        std::mem::take(&mut self.reference)
     }
 
     /// Send this item's rows to the spool part `path` as they are made, instead of memory.

@@ -63,6 +63,8 @@ pub fn pixel_ray(c: &Camera, n: usize, i: usize, j: usize) -> Ray {
 struct Pixel {
     reference: Option<f64>,
     found: Vec<Option<f64>>,
+    /// What the certified reference did for this pixel's ray.
+    tally: crate::solver::reference::Tally,
 }
 
 fn encode(w: usize, h: usize, rgb: &[u8]) -> Result<Vec<u8>, String> {
@@ -78,10 +80,18 @@ fn encode(w: usize, h: usize, rgb: &[u8]) -> Result<Vec<u8>, String> {
 }
 
 /// Every image of one surface: per camera, one error image per method plus the normal, K
-/// and H shadings. Also a count per method of missed and spurious pixels, for the titles.
-pub fn render(case: &str, surface: &str, m: &Model, spec: &ImageSpec, methods: &[Method]) -> Result<Vec<Image>, String> {
+/// and H shadings. Also a count per method of missed and spurious pixels, for the titles;
+/// and what the certified reference did for the pixels.
+pub fn render(
+    case: &str,
+    surface: &str,
+    m: &Model,
+    spec: &ImageSpec,
+    methods: &[Method],
+) -> Result<(Vec<Image>, crate::solver::reference::Tally), String> {
+    let mut used = crate::solver::reference::Tally::ZERO;
     let Some(imp) = m.implicit.as_ref() else {
-        return Ok(vec![]);
+        return Ok((vec![], used));
     };
     let target = Target::of(m);
     let n = spec.size;
@@ -97,18 +107,23 @@ pub fn render(case: &str, surface: &str, m: &Model, spec: &ImageSpec, methods: &
                 let f = c - ray.origin;
                 let s = f.dot(&ray.dir).max(0.0) / ray.dir.norm_squared();
                 let miss = (ray.at(s) - c).norm() > m.bound.1 * (1.0 + 1e-6);
-                let reference = if miss {
-                    None
-                } else {
-                    match crate::checks::ray_reference::reference(m, &ray) {
-                        Some(Ok(r)) => r.roots.first().copied(),
-                        _ => None,
+                let (reference, tally) = crate::solver::reference::traced(|| {
+                    if miss {
+                        None
+                    } else {
+                        match crate::checks::ray_reference::reference(m, &ray) {
+                            Some(Ok(r)) => r.roots.first().copied(),
+                            _ => None,
+                        }
                     }
-                };
+                });
                 let found = methods.iter().map(|x| intersect(target, &ray, x).ok().and_then(|h| h.first().map(|h| h.t))).collect();
-                Pixel { reference, found }
+                Pixel { reference, found, tally }
             })
             .collect();
+        for p in &pixels {
+            used += p.tally;
+        }
         let stem = format!("{}-{}", surface, cam.name);
         for (k, x) in methods.iter().enumerate() {
             let (mut missed, mut spurious, mut worst) = (0, 0, 0.0f64);
@@ -173,7 +188,7 @@ pub fn render(case: &str, surface: &str, m: &Model, spec: &ImageSpec, methods: &
             });
         }
     }
-    Ok(out)
+    Ok((out, used))
 }
 
 #[cfg(test)]

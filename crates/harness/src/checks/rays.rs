@@ -10,6 +10,7 @@ use crate::inputs::classes::class_ray;
 use crate::inputs::rays::{sweep_rays, vary_rays};
 use crate::intersect::{intersect, locate, Hit, IntersectError, Method, Ray, Target};
 use crate::rows::{Input, Label, MethodId, Metric, RayFamily, Timing, Value};
+use crate::solver::reference::Tally;
 use crate::spec::names::{RayClass, Sweep, SweepAt, SweepTag};
 use crate::spec::{CaseSurface, RaySpec};
 use crate::tolerance;
@@ -133,8 +134,9 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
     let (t_int, t_ref) = (ctx.tol(tolerance::INTERSECT_T), ctx.tol(tolerance::DENSE_SCAN_T));
     let select = ctx.select.clone();
     let methods: Vec<Method> = methods.into_iter().filter(|x| select.keeps(x)).collect();
-    // Per ray: its rows, its timings, and whether its reference has a hit in its range.
-    type PerRay = (Vec<Measured>, Vec<(usize, f64)>, bool);
+    // Per ray: its rows, its timings, whether its reference has a hit in its range, and what
+    // the certified reference did for it.
+    type PerRay = (Vec<Measured>, Vec<(usize, f64)>, bool, Tally);
     let per_ray = |(i, (ray, tag)): (usize, &(Ray, Option<SweepTag>))| -> PerRay {
         let mut rows = vec![];
         let mut times = vec![];
@@ -154,8 +156,9 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
         };
         // The certified roots of the whole line: the ones just beyond t_min and t_max decide
         // whether a hit at an end of the range may go either way.
-        let Some(reference) = reference_in(m, ray, (f64::NEG_INFINITY, f64::INFINITY)) else {
-            return (rows, times, false);
+        let (reference, tally) = crate::solver::reference::traced(|| reference_in(m, ray, (f64::NEG_INFINITY, f64::INFINITY)));
+        let Some(reference) = reference else {
+            return (rows, times, false, tally);
         };
         // The surface's length scale L in units of t: L/|v| (t is a length only when |v| = 1).
         let t_scale = m.scale / crate::numeric::norm3(&ray.dir);
@@ -173,7 +176,7 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
                     Value::Text(why),
                     Value::text(""),
                 ));
-                return (rows, times, false);
+                return (rows, times, false, tally);
             }
         };
         let range = (ray.t_min, ray.t_max);
@@ -297,20 +300,22 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
                 rows.push(contract_row(&row, label, name, reference.oracle, &broken));
             }
         }
-        (rows, times, hit_in_range)
+        (rows, times, hit_in_range, tally)
     };
     // Rays in parallel, a chunk at a time; results gathered in ray order, so the output is
     // deterministic.
     let mut first = 0;
     // Per family: rays, and rays whose reference has a hit in range.
     let mut reach = vec![(0usize, 0usize); fams.len()];
+    let mut used = vec![Tally::ZERO; fams.len()];
     loop {
         let chunk = rays.chunk(RAY_CHUNK);
         if chunk.is_empty() {
             break;
         }
         let results: Vec<PerRay> = chunk.par_iter().enumerate().map(|(i, r)| per_ray((first + i, r))).collect();
-        for ((r, t, hit), (_, tag)) in results.into_iter().zip(&chunk) {
+        for ((r, t, hit, tally), (_, tag)) in results.into_iter().zip(&chunk) {
+            used[fam_index(tag)] += tally;
             let f = &mut reach[fam_index(tag)];
             f.0 += 1;
             f.1 += usize::from(hit);
@@ -322,6 +327,9 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
             }
         }
         first += chunk.len();
+    }
+    for (f, t) in fams.iter().zip(&used) {
+        ctx.count_reference(crate::rows::env::SourceKind::Rays, f.to_string(), t);
     }
     // A class or ray sweep whose every ray misses cannot fail: the family itself fails.
     if !methods.is_empty() && select.keeps_builtins() {

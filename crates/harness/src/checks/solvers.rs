@@ -212,12 +212,20 @@ pub fn plugin_rows(ctx: &mut crate::checks::CheckCtx, rows: &[SolverRow]) {
     }
 }
 
-/// The whole table: every family × every applicable solver.
+/// The whole table: every family × every applicable solver, and what the certified
+/// reference did for each family's polynomials.
 /// `solvers` is the case's list ([`crate::solver::for_case`]).
-pub fn table(families: &[SolverFamily], n: usize, seed: u64, solvers: &[&'static dyn Solver]) -> Vec<SolverRow> {
+pub fn table(
+    families: &[SolverFamily],
+    n: usize,
+    seed: u64,
+    solvers: &[&'static dyn Solver],
+) -> (Vec<SolverRow>, Vec<(SolverFamily, crate::solver::reference::Tally)>) {
     let mut rows = vec![];
+    let mut used = vec![];
     for &f in families {
-        let problems = generate(f, n, seed);
+        let (problems, tally) = crate::solver::reference::traced(|| generate(f, n, seed));
+        used.push((f, tally));
         let Some(degree) = problems.first().map(|p| p.coeffs.len() - 1) else {
             continue;
         };
@@ -226,7 +234,7 @@ pub fn table(families: &[SolverFamily], n: usize, seed: u64, solvers: &[&'static
         rows.extend(used.iter().zip(times).filter_map(|(s, ns)| evaluate(f, *s, &problems, ns)));
     }
     mark_pareto(&mut rows);
-    rows
+    (rows, used)
 }
 
 #[cfg(test)]

@@ -36,7 +36,10 @@ pub fn surface_checks(ctx: &mut CheckCtx, case: &Case, s: &CaseSurface) -> Surfa
         out.embree = embree(ctx, s, spec);
     }
     match images(case, s, &ctx.select) {
-        Ok(im) => out.images = im,
+        Ok((im, used)) => {
+            out.images = im;
+            ctx.count_reference(crate::rows::env::SourceKind::Image, "pixels".into(), &used);
+        }
         Err(why) => ctx.failed(format!("image: {why}")),
     }
     if ctx.is_empty() && out.embree.is_empty() && out.images.is_empty() {
@@ -68,9 +71,13 @@ fn embree(ctx: &mut CheckCtx, s: &CaseSurface, spec: &crate::spec::EmbreeSpec) -
 
 /// The error images of one surface, when the case has an `[image]` section: every ray
 /// method of the case (or the surface's defaults) that applies to it.
-fn images(case: &Case, s: &CaseSurface, select: &crate::checks::ctx::Select) -> Result<Vec<Image>, String> {
+fn images(
+    case: &Case,
+    s: &CaseSurface,
+    select: &crate::checks::ctx::Select,
+) -> Result<(Vec<Image>, crate::solver::reference::Tally), String> {
     let Some(spec) = &case.image else {
-        return Ok(vec![]);
+        return Ok((vec![], crate::solver::reference::Tally::ZERO));
     };
     let listed = case.rays.as_ref().map(|r| r.methods.clone()).unwrap_or_default();
     let m = &s.model;

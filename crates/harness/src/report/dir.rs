@@ -122,6 +122,8 @@ fn write_files(dir: &Path, r: &Results, a: &Analysis, hist: Option<&crate::histo
     }
     write_csv(&dir.join("embree.csv"), &r.embree, &EMBREE_COLUMNS)?;
     write_csv(&dir.join("plugins.csv"), &r.plugin_output, &crate::rows::PLUGIN_OUTPUT_COLUMNS)?;
+    let by_source: Vec<_> = r.env.reference.by_source.iter().map(|u| u.csv_row()).collect();
+    write_csv(&dir.join("reference.csv"), &by_source, &crate::rows::env::REFERENCE_COLUMNS)?;
     write_csv(&dir.join("pareto.csv"), &a.pareto, &crate::analysis::pareto::COLUMNS)?;
     write_csv(&dir.join("sweeps.csv"), &a.sweeps, &crate::analysis::sweeps::SWEEP_COLUMNS)?;
     write_images(dir, &r.images)?;
@@ -220,5 +222,7 @@ pub fn read(dir: &Path) -> anyhow::Result<Results> {
         images: read_images(dir)?,
         // Older shards have no plugins.csv.
         plugin_output: if dir.join("plugins.csv").exists() { read_csv(&dir.join("plugins.csv"))? } else { vec![] },
+        // In run.json's environment (`env.reference.by_source`).
+        reference: vec![],
     })
 }

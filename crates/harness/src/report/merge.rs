@@ -96,6 +96,16 @@ pub fn merge(dirs: &[PathBuf], spool: Option<&std::path::Path>) -> Result<Result
         exact: parts.iter().map(|p| p.env.reference.exact).sum(),
         filtered_ns: parts.iter().map(|p| p.env.reference.filtered_ns).sum(),
         exact_ns: parts.iter().map(|p| p.env.reference.exact_ns).sum(),
+        undecided: parts.iter().fold(Default::default(), |a, p| p.env.reference.undecided.plus(&a)),
+        // In work-item order, as one unsharded run writes them.
+        by_source: {
+            let mut rows: Vec<_> = parts.iter().flat_map(|p| p.env.reference.by_source.iter().cloned()).collect();
+            let at = |r: &crate::rows::env::SourceUse| {
+                items.iter().position(|(it, _)| it.case == r.case && it.subject().to_string() == r.surface).unwrap_or(usize::MAX)
+            };
+            rows.sort_by_key(|r| at(r));
+            rows
+        },
     };
     out.env.shard = (parts.len() > 1).then(|| format!("merged from {} shards", parts.len()));
     if parts.len() > 1 {

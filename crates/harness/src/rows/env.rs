@@ -67,7 +67,194 @@ pub struct ReferenceUse {
     /// Nanoseconds spent on the others: the filter's try, then the exact path.
     #[serde(default)]
     pub exact_ns: u64,
+    /// Why the filter left the polynomials it did not decide (empty in older reports).
+    #[serde(default)]
+    pub undecided: Undecided,
+    /// The same counts per case, surface and input family (a ray class or sweep, a solver
+    /// family, a cluster sweep, the images, the Embree rays): `reference.csv`. Calls made
+    /// elsewhere (the formula checks' hits) are in the totals only.
+    #[serde(default)]
+    pub by_source: Vec<SourceUse>,
 }
+
+/// Polynomials the filter left to the exact path, by reason (see
+/// `crates/core/src/solver/reference/mod.rs`, `Undecided`).
+#[derive(Debug, Clone, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema)]
+pub struct Undecided {
+    /// An empty or single-point range.
+    pub range: u64,
+    /// Degree 0 or above 4.
+    pub degree: u64,
+    /// A multiple root whose square-free parts the filter could not decide, or an open
+    /// classification.
+    pub multiple: u64,
+    /// Coefficients that do not survive the scaling to f64.
+    pub coefficients: u64,
+    /// Real roots the break points did not separate (a tight cluster).
+    pub isolate: u64,
+    /// A root beyond the f64 range, an exact zero at a break point, or a tie.
+    pub certify: u64,
+}
+
+impl Undecided {
+    /// From the reference's counts (in the order of its reasons).
+    pub fn from_counts(w: &[u64; 6]) -> Undecided {
+        Undecided { range: w[0], degree: w[1], multiple: w[2], coefficients: w[3], isolate: w[4], certify: w[5] }
+    }
+
+    /// The counts, named by the reference's own list of reasons, in its order.
+    pub fn named(&self) -> [(&'static str, u64); 6] {
+        let n = [self.range, self.degree, self.multiple, self.coefficients, self.isolate, self.certify];
+        std::array::from_fn(|i| (crate::solver::reference::Undecided::ALL[i].name(), n[i]))
+    }
+
+    /// The sum of two.
+    pub fn plus(&self, o: &Undecided) -> Undecided {
+        Undecided {
+            range: self.range + o.range,
+            degree: self.degree + o.degree,
+            multiple: self.multiple + o.multiple,
+            coefficients: self.coefficients + o.coefficients,
+            isolate: self.isolate + o.isolate,
+            certify: self.certify + o.certify,
+        }
+    }
+}
+
+/// What kind of input called the certified reference.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "kebab-case")]
+pub enum SourceKind {
+    /// A surface's rays (the family is the ray class or sweep, or `random`).
+    Rays,
+    /// A `[solvers]` family's polynomials.
+    SolverFamily,
+    /// A `[solvers]` cluster sweep.
+    Cluster,
+    /// The error images' pixels.
+    Image,
+    /// The Embree oracle's rays.
+    Embree,
+}
+
+impl SourceKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            SourceKind::Rays => "rays",
+            SourceKind::SolverFamily => "solver-family",
+            SourceKind::Cluster => "cluster",
+            SourceKind::Image => "image",
+            SourceKind::Embree => "embree",
+        }
+    }
+}
+
+/// The certified reference's use by one input family of one work item (a row of
+/// `reference.csv`).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize, schemars::JsonSchema)]
+pub struct SourceUse {
+    pub case: String,
+    /// The surface, or `solvers`.
+    pub surface: String,
+    pub source: SourceKind,
+    /// The family as the other tables name it (`timings.csv`'s family, `solvers.csv`'s).
+    pub family: String,
+    /// Polynomials the filter decided (a count).
+    pub filtered: u64,
+    /// Polynomials decided by the exact path (a count).
+    pub exact: u64,
+    /// Nanoseconds on the filtered ones (summed).
+    pub filtered_ns: u64,
+    /// Nanoseconds on the others (summed).
+    pub exact_ns: u64,
+    /// Why the filter left the others.
+    pub undecided: Undecided,
+}
+
+impl SourceUse {
+    /// A row from the reference's tally.
+    pub fn new(case: &str, surface: &str, source: SourceKind, family: String, t: &crate::solver::reference::Tally) -> SourceUse {
+        SourceUse {
+            case: case.to_string(),
+            surface: surface.to_string(),
+            source,
+            family,
+            filtered: t.decided,
+            exact: t.exact,
+            filtered_ns: t.decided_ns,
+            exact_ns: t.exact_ns,
+            undecided: Undecided::from_counts(&t.why),
+        }
+    }
+
+    /// The filter's share of the calls, 0 to 1 (None without calls).
+    pub fn share(&self) -> Option<f64> {
+        let n = self.filtered + self.exact;
+        (n > 0).then(|| self.filtered as f64 / n as f64)
+    }
+
+    /// Its row of `reference.csv` (flat: one column per reason).
+    pub fn csv_row(&self) -> SourceCsvRow {
+        let mean = |ns: u64, n: u64| if n == 0 { None } else { Some(ns as f64 / n as f64) };
+        let u = &self.undecided;
+        SourceCsvRow {
+            case: self.case.clone(),
+            surface: self.surface.clone(),
+            source: self.source,
+            family: self.family.clone(),
+            filtered: self.filtered,
+            exact: self.exact,
+            share: self.share(),
+            filtered_ns_mean: mean(self.filtered_ns, self.filtered),
+            exact_ns_mean: mean(self.exact_ns, self.exact),
+            range: u.range,
+            degree: u.degree,
+            multiple: u.multiple,
+            coefficients: u.coefficients,
+            isolate: u.isolate,
+            certify: u.certify,
+        }
+    }
+}
+
+/// A row of `reference.csv`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SourceCsvRow {
+    pub case: String,
+    pub surface: String,
+    pub source: SourceKind,
+    pub family: String,
+    pub filtered: u64,
+    pub exact: u64,
+    pub share: Option<f64>,
+    pub filtered_ns_mean: Option<f64>,
+    pub exact_ns_mean: Option<f64>,
+    pub range: u64,
+    pub degree: u64,
+    pub multiple: u64,
+    pub coefficients: u64,
+    pub isolate: u64,
+    pub certify: u64,
+}
+
+/// The columns of `reference.csv`.
+pub const REFERENCE_COLUMNS: [&str; 15] = [
+    "case",
+    "surface",
+    "source",
+    "family",
+    "filtered",
+    "exact",
+    "share",
+    "filtered_ns_mean",
+    "exact_ns_mean",
+    "range",
+    "degree",
+    "multiple",
+    "coefficients",
+    "isolate",
+    "certify",
+];
 
 /// A UTC date-time from seconds since the Unix epoch (proleptic Gregorian calendar).
 pub fn rfc3339(secs: u64) -> String {
@@ -127,5 +314,22 @@ mod tests {
         assert_eq!(super::rfc3339(0), "1970-01-01T00:00:00Z");
         assert_eq!(super::rfc3339(951_782_400), "2000-02-29T00:00:00Z");
         assert_eq!(super::rfc3339(1_797_375_599), "2026-12-15T22:59:59Z");
+    }
+}
+
+#[cfg(test)]
+mod reference_tests {
+    use super::*;
+
+    /// The report's reason columns follow the reference's own list, in its order.
+    #[test]
+    fn the_reasons_are_the_references_own() {
+        let u = Undecided::from_counts(&[1, 2, 3, 4, 5, 6]);
+        let named = u.named();
+        let cols = &REFERENCE_COLUMNS[9..];
+        for (i, r) in crate::solver::reference::Undecided::ALL.iter().enumerate() {
+            assert_eq!(named[i], (r.name(), i as u64 + 1));
+            assert_eq!(cols[i], r.name());
+        }
     }
 }

@@ -48,6 +48,9 @@ pub struct Results {
     pub images: Vec<image::Image>,
     /// What plugins printed to stdout and stderr (`plugins.csv`).
     pub plugin_output: Vec<PluginOutput>,
+    /// The items' reference counts per input family, until [`crate::run::run`] moves them
+    /// into `env.reference.by_source`.
+    pub reference: Vec<env::SourceUse>,
 }
 
 /// What a plugin printed during one work item: the first bytes of its stdout or stderr

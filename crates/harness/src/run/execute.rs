@@ -168,13 +168,18 @@ pub fn one(item: &WorkItem, job: Job, seed: u64, spool: Option<&Path>, select: &
                     crate::checks::clusters::cluster_checks(&mut ctx, sw);
                 }
                 let plugins: &[String] = if *select == Select::BuiltIn { &[] } else { &case.plugin_names };
-                out.solvers = crate::checks::solvers::table(&spec.families, spec.count, ctx.seed, &crate::solver::for_case(plugins));
+                let (rows, used) = crate::checks::solvers::table(&spec.families, spec.count, ctx.seed, &crate::solver::for_case(plugins));
+                out.solvers = rows;
+                for (f, t) in used {
+                    ctx.count_reference(crate::rows::env::SourceKind::SolverFamily, f.to_string(), &t);
+                }
                 for r in out.solvers.iter_mut() {
                     r.case = case.name.clone();
                 }
                 crate::checks::solvers::plugin_rows(&mut ctx, &out.solvers);
             }
         }
+        out.reference = ctx.take_reference();
         out.checks = ctx.rows();
         out
     }));
@@ -214,6 +219,7 @@ pub fn execute(
         r.embree.extend(o.embree);
         r.images.extend(o.images);
         r.plugin_output.extend(o.plugin_output);
+        r.reference.extend(o.reference);
     }
     r
 }

@@ -21,8 +21,7 @@ use crate::spec::Case;
 /// Run the cases. `progress` is called with (done, total, label) as items finish.
 pub fn run(cases: &[Case], opt: &RunOptions, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Results {
     let start = std::time::Instant::now();
-    let counted = crate::solver::reference::counts();
-    let timed = crate::solver::reference::nanos();
+    let before = crate::solver::reference::total();
     let env = env::capture(opt.seed, opt.shard);
     let all = plan::all(cases);
     let items_total = all.len();
@@ -42,14 +41,16 @@ pub fn run(cases: &[Case], opt: &RunOptions, progress: &(dyn Fn(usize, usize, &s
         crate::numeric::hexfloat::bytes_hex(&h.finalize())
     };
     r.cases = cases.iter().map(|c| crate::rows::CaseRef { name: c.name.clone(), file: c.file.display().to_string() }).collect();
-    let (filtered, exact) = crate::solver::reference::counts();
-    let (filtered_ns, exact_ns) = crate::solver::reference::nanos();
+    let t = crate::solver::reference::total().since(&before);
+    let by_source = std::mem::take(&mut r.reference);
     let reference = crate::rows::env::ReferenceUse {
         exact_only: crate::solver::reference::path() == crate::solver::reference::Path::Exact,
-        filtered: filtered - counted.0,
-        exact: exact - counted.1,
-        filtered_ns: filtered_ns - timed.0,
-        exact_ns: exact_ns - timed.1,
+        filtered: t.decided,
+        exact: t.exact,
+        filtered_ns: t.decided_ns,
+        exact_ns: t.exact_ns,
+        undecided: crate::rows::env::Undecided::from_counts(&t.why),
+        by_source,
     };
     r.env = crate::rows::env::Environment { run_seconds: start.elapsed().as_secs_f64(), peak_rss_mb: env::peak_rss_mb(), reference, ..env };
     r

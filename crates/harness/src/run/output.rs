@@ -16,6 +16,8 @@ pub struct Output {
     pub images: Vec<crate::rows::image::Image>,
     /// What plugins printed.
     pub plugin_output: Vec<PluginOutput>,
+    /// The certified reference's use per input family (this process's calls only).
+    pub reference: Vec<crate::rows::env::SourceUse>,
 }
 
 /// The rows of one item, as they cross the pipe: each table as its CSV text.
@@ -67,6 +69,7 @@ impl Wire {
                 embree: csv_rows(&self.embree)?,
                 images,
                 plugin_output: vec![],
+                reference: vec![],
             },
         ))
     }

@@ -113,19 +113,21 @@ pub fn run(ctx: &mut CheckCtx, m: &Model, spec: &EmbreeSpec) -> Vec<EmbreeRow> {
         return vec![];
     };
     // Reference nearest hits (once per ray) and the geometry there.
-    let refs: Vec<Option<(f64, f64, f64)>> = rays
-        .iter()
-        .map(|r| {
-            let roots = reference(m, r)?.ok()?.roots;
-            let t = roots.into_iter().find(|t| *t >= 0.0)?;
-            let p = r.at(t);
-            let (_, g, h) = implicit_autodiff(imp, &p);
-            let (k, hh) = (k_implicit_std(&g, &h), h_implicit_std(&g, &h));
-            let kappa = hh.abs() + (hh * hh - k).max(0.0).sqrt();
-            let cos = (g.normalize().dot(&r.dir.normalize())).abs();
-            Some((t, cos, kappa))
-        })
-        .collect();
+    let (refs, used) = crate::solver::reference::traced(|| {
+        rays.iter()
+            .map(|r| {
+                let roots = reference(m, r)?.ok()?.roots;
+                let t = roots.into_iter().find(|t| *t >= 0.0)?;
+                let p = r.at(t);
+                let (_, g, h) = implicit_autodiff(imp, &p);
+                let (k, hh) = (k_implicit_std(&g, &h), h_implicit_std(&g, &h));
+                let kappa = hh.abs() + (hh * hh - k).max(0.0).sqrt();
+                let cos = (g.normalize().dot(&r.dir.normalize())).abs();
+                Some((t, cos, kappa))
+            })
+            .collect::<Vec<Option<(f64, f64, f64)>>>()
+    });
+    ctx.count_reference(crate::rows::env::SourceKind::Embree, "random".into(), &used);
     // The analytic method on the same rays: time and error.
     let method = analytic_method(m);
     let target = Target::of(m);

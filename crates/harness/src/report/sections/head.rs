@@ -137,15 +137,56 @@ fn reference_use(u: &crate::rows::env::ReferenceUse) -> String {
     } else if total == 0 {
         "filtered: no polynomial in this process".into()
     } else {
+        let why: Vec<String> = u.undecided.named().iter().filter(|(_, n)| *n > 0).map(|(k, n)| format!("{k} {n}")).collect();
         format!(
-            "filtered: {} of {total} polynomials decided by the filter ({:.2} %){}, {} by the exact path{} (mean wall time per polynomial, this process's threads)",
+            "filtered: {} of {total} polynomials decided by the filter ({:.2} %){}, {} by the exact path{} (mean wall time per polynomial, this process's threads){}",
             u.filtered,
             100.0 * u.filtered as f64 / total as f64,
             per(u.filtered_ns, u.filtered),
             u.exact,
-            per(u.exact_ns, u.exact)
+            per(u.exact_ns, u.exact),
+            if why.is_empty() { String::new() } else { format!("; left to the exact path: {}", why.join(", ")) }
         )
     }
+}
+
+/// The certified reference's use per input family, summed over the cases and surfaces
+/// (`reference.csv` has them one by one).
+fn reference_by_family(u: &crate::rows::env::ReferenceUse) -> Option<Table> {
+    use crate::rows::env::SourceUse;
+    let mut sums: Vec<SourceUse> = vec![];
+    for r in &u.by_source {
+        match sums.iter_mut().find(|x| x.source == r.source && x.family == r.family) {
+            Some(x) => {
+                x.filtered += r.filtered;
+                x.exact += r.exact;
+                x.filtered_ns += r.filtered_ns;
+                x.exact_ns += r.exact_ns;
+                x.undecided = x.undecided.plus(&r.undecided);
+            }
+            None => sums.push(r.clone()),
+        }
+    }
+    if sums.is_empty() {
+        return None;
+    }
+    sums.sort_by(|a, b| (a.source, &a.family).cmp(&(b.source, &b.family)));
+    let mut t =
+        Table::new(&["input", "family", "polynomials", "filter decided", "filtered, each", "exact path, each", "left to the exact path"]);
+    let each = |ns: u64, n: u64| if n == 0 { "—".to_string() } else { crate::numeric::ns_text(ns as f64 / n as f64) };
+    for x in sums {
+        let why: Vec<String> = x.undecided.named().iter().filter(|(_, n)| *n > 0).map(|(k, n)| format!("{k} {n}")).collect();
+        t.row(vec![
+            x.source.name().into(),
+            x.family.clone(),
+            (x.filtered + x.exact).to_string(),
+            x.share().map_or("—".into(), |s| format!("{:.2} %", 100.0 * s)),
+            each(x.filtered_ns, x.filtered),
+            each(x.exact_ns, x.exact),
+            if why.is_empty() { "—".into() } else { why.join(", ") },
+        ]);
+    }
+    Some(t)
 }
 
 pub fn environment(r: &Results) -> Section {
@@ -174,5 +215,11 @@ pub fn environment(r: &Results) -> Section {
     ] {
         t.row(vec![k.into(), v]);
     }
-    Section::new("Environment").block(Block::Table(t))
+    let s = Section::new("Environment").block(Block::Table(t));
+    match reference_by_family(&e.reference) {
+        Some(by) => s
+            .para(prose("The certified reference per input family, over every case and surface (one row per case and surface in reference.csv; plugin items' references run in their worker processes and are not counted):"))
+            .block(Block::Table(by)),
+        None => s,
+    }
 }
