@@ -51,6 +51,26 @@ jobs:
           include-hidden-files: true
           retention-days: 3
 
+  # The certified reference's two paths on every shipped case write the same tables (the
+  # filtered path is what the shards use; `--reference exact` is the cross-check).
+  reference-check:
+    runs-on: ubuntu-latest
+    container: rust:1-bookworm
+    steps:
+      - uses: actions/checkout@v4
+      - name: Cache cargo
+        uses: actions/cache@v4
+        with:
+          path: |
+            ~/.cargo/registry
+            ~/.cargo/git
+            target
+          key: cargo-${{ runner.os }}-${{ hashFiles('Cargo.lock') }}
+      - name: Install what is missing
+        run: apt-get update -qq && bash .ci/deps
+      - name: Filtered against exact, byte for byte
+        run: make reference-check
+
   merge:
     needs: shard
     runs-on: ubuntu-latest
