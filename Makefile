@@ -72,7 +72,7 @@ plugins: deps
 	@cc $(CFLAGS_PLUGIN) -o $(PLUGIN_DIR)/libempty.so plugins/examples/empty.c
 	@for f in SEGV HANG ABI2 NOSYM; do cc $(CFLAGS_PLUGIN) -DFAULT_$$f -o $(PLUGIN_DIR)/libfault_$$f.so plugins/tests/faulty.c -lm; done
 	@cc $(CFLAGS_PLUGIN) -o $(PLUGIN_DIR)/libplanted_none.so plugins/tests/planted.c -lm
-	@for b in INSIDE TMAX UNIT EPS FLOAT TMIN ORDER COUNT NAN FPENV PRINT EXIT PROBE; do cc $(CFLAGS_PLUGIN) -DBUG_$$b -o $(PLUGIN_DIR)/libplanted_$$b.so plugins/tests/planted.c -lm; done
+	@for b in INSIDE TMAX UNIT EPS FLOAT TMIN ORDER COUNT NAN FPENV PRINT EXIT PROBE NEAR BIGDIR CONE; do cc $(CFLAGS_PLUGIN) -DBUG_$$b -o $(PLUGIN_DIR)/libplanted_$$b.so plugins/tests/planted.c -lm; done
 	@cc $(CFLAGS_PLUGIN) -o $(PLUGIN_DIR)/libplanted_solver_none.so plugins/tests/planted_solver.c -lm
 	@for b in HALF SEGV4 FPENV SILENT; do cc $(CFLAGS_PLUGIN) -DBUG_$$b -o $(PLUGIN_DIR)/libplanted_solver_$$b.so plugins/tests/planted_solver.c -lm; done
 

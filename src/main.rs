@@ -164,6 +164,49 @@ enum Cmd {
         #[command(flatten)]
         report: ReportOpts,
     },
+    /// Search each surface × ray method for its worst ray; shrink failures to a repro.
+    ///
+    /// For every surface with [rays] and every ray method of the cases (plugins included),
+    /// a search from the case's explicit rays and rays of every class maximises error /
+    /// tolerance over the ray's own check rows against the certified reference (∞ for a
+    /// wrong hit count or a broken plugin contract). A ray that fails (ratio > 1) is shrunk
+    /// (fewest significand bits, zeros, exponents toward 1) while it still fails. --out gets
+    /// hunt.csv, hunt.md, hunt.toml (the shrunk failures as explicit rays: `surfbench run
+    /// hunt.toml` reproduces each) and plots/ (the worst ratio against evaluations). The
+    /// result depends on --seed, not on --threads. Exit status: 0 when no item fails, 1 when
+    /// one does, 2 for invalid input (then nothing is written).
+    #[command(
+        after_help = "Examples:\n  surfbench hunt cases/lecture/rays.toml -o hunt\n  surfbench hunt my-plugin.toml --budget 5000 --seed 3\n  surfbench run hunt/hunt.toml -o repro          # reproduce what it found\n  surfbench hunt cases --filter 'rays/ray-torus' --format json"
+    )]
+    Hunt {
+        /// Case files or directories (searched recursively for *.toml).
+        #[arg(default_value = "cases")]
+        paths: Vec<PathBuf>,
+        /// Output directory, replaced atomically.
+        #[arg(short, long, default_value = "hunt")]
+        out: PathBuf,
+        /// Seed of every item's search (with the item's name).
+        #[arg(short, long, default_value_t = 0)]
+        seed: u64,
+        /// Evaluations per work item (seeds included; the shrinking's are extra).
+        #[arg(long, default_value_t = surfbench::hunt::DEFAULT_BUDGET)]
+        budget: usize,
+        /// Hunt only surfaces whose `case/surface` matches this glob, e.g. 'torus/*'.
+        #[arg(long)]
+        filter: Option<String>,
+        /// Worker threads (default: all cores; the result does not depend on it).
+        #[arg(short = 'j', long, allow_negative_numbers = true)]
+        threads: Option<i64>,
+        /// Seconds one plugin method's whole hunt may take (in its own child process).
+        #[arg(long, default_value_t = 600.0, value_name = "SECONDS", allow_negative_numbers = true)]
+        plugin_timeout: f64,
+        /// What to print on stdout: the failures and a summary line (text), or JSON.
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+        /// No progress output on stderr.
+        #[arg(short, long)]
+        quiet: bool,
+    },
     /// Join shard outputs (`run --shard K/N`) into one report, in the unsharded order.
     #[command(
         after_help = "Example:\n  surfbench merge shard1 shard2 -o merged --baseline reports/baseline --history reports/history.sqlite"
@@ -389,6 +432,17 @@ fn main() -> ExitCode {
             cli::run::run(cli::run::RunArgs { plugin_timeout, paths, out, seed, shard, filter, threads, quiet, report: report.into_args() })
         }
         Cmd::Merge { dirs, out, report } => cli::run::merge(&dirs, &out, report.into_args()),
+        Cmd::Hunt { paths, out, seed, budget, filter, threads, plugin_timeout, format, quiet } => cli::hunt::hunt(cli::hunt::HuntArgs {
+            paths,
+            out,
+            seed,
+            budget,
+            filter,
+            threads,
+            plugin_timeout,
+            json: format == Format::Json,
+            quiet,
+        }),
         Cmd::Compare { base_dir, new_dir, error_factor, time_factor, format } => {
             cli::compare::compare(&base_dir, &new_dir, error_factor, time_factor, format)
         }

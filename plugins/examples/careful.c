@@ -26,7 +26,11 @@ static int sphere(const double *p, const double o[3], const double d[3], double 
   if (disc < 0.0) return 0;
   double c = f[0] * f[0] + f[1] * f[1] + f[2] * f[2] - r * r;
   double q = b + copysign(sqrt(a * disc), b);
-  double t0 = c / q, t1 = q / a;
+  /* c = |f|^2 - r^2 is accurate to a few eps (|f|^2 + r^2) only: where it is that small
+     (a near-tangent ray from the surface) c/q is noise over a small q, and the near root
+     is the closest approach less the half chord (surfbench hunt found it). */
+  double noisy = fabs(c) <= 8.0 * 2.220446049250313e-16 * (f[0] * f[0] + f[1] * f[1] + f[2] * f[2] + r * r);
+  double t0 = noisy ? (b - copysign(sqrt(a * disc), b)) / a : c / q, t1 = q / a;
   if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
   int k = emit(t0, t_min, t_max, t, 0, max);
   return emit(t1, t_min, t_max, t, k, max);

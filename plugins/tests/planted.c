@@ -13,7 +13,11 @@
      BUG_FPENV     leaves the rounding mode at +inf with FTZ and DAZ set
      BUG_PRINT     prints a debug line to stdout and to stderr on every call
      BUG_EXIT      calls exit(0) on a ray from inside
-     BUG_PROBE     returns max_hits + 1 to the probe's ray (refused at load) */
+     BUG_PROBE     returns max_hits + 1 to the probe's ray (refused at load)
+   and three that only a search finds reliably (tests/all/hunt.rs):
+     BUG_NEAR      no hit when the origin is within ~5e-10 r of the sphere
+     BUG_BIGDIR    the far hit 1e-6 off when |d| > 1e6
+     BUG_CONE      both hits 1e-7 off in a thin cone of directions about +z */
 #include "../surfbench_plugin.h"
 #include <math.h>
 #include <stdio.h>
@@ -59,6 +63,9 @@ static int sphere(const double *p, const double o[3], const double d[3], double 
 #ifdef BUG_INSIDE
   if (c < 0.0) return 0;
 #endif
+#ifdef BUG_NEAR
+  if (fabs(c) < 1e-9 * r * r) return 0;
+#endif
 #if defined(BUG_COUNT) || defined(BUG_EXIT)
   if (c < 0.0) {
 #ifdef BUG_EXIT
@@ -75,7 +82,15 @@ static int sphere(const double *p, const double o[3], const double d[3], double 
     return 0;
   }
   double q = b + copysign(sqrt(a * disc), b);
-  real_t t0 = c / q, t1 = q / a;
+  /* As careful.c: c/q only where c is not rounding noise. */
+  int noisy = fabs(c) <= 8.0 * 2.220446049250313e-16 * (f[0] * f[0] + f[1] * f[1] + f[2] * f[2] + r * r);
+  real_t t0 = noisy ? (b - copysign(sqrt(a * disc), b)) / a : c / q, t1 = q / a;
+#ifdef BUG_BIGDIR
+  if (a > 1e12) t1 *= 1.0 + 1e-6;
+#endif
+#ifdef BUG_CONE
+  if (d[2] > 0.0 && d[2] * d[2] > (1.0 - 1e-9) * a) { t0 *= 1.0 + 1e-7; t1 *= 1.0 + 1e-7; }
+#endif
   if (t0 > t1) { real_t s = t0; t0 = t1; t1 = s; }
 #ifdef BUG_ORDER
   /* Ascending on the probe's ray (origin (0, 0, 5)), so the library loads. */

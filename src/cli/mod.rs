@@ -5,6 +5,7 @@ pub mod compare;
 pub mod exercise;
 #[cfg(feature = "history")]
 pub mod history;
+pub mod hunt;
 pub mod misc;
 pub mod run;
 #[cfg(feature = "serve")]

@@ -14,6 +14,7 @@ pub fn hidden(argv: &[OsString]) -> Option<u8> {
     match argv.get(1)?.to_str()? {
         "__probe" => Some(probe(&argv[2..])),
         "__worker" => Some(worker(&argv[2..])),
+        "__hunt" => Some(hunt(&argv[2..])),
         _ => None,
     }
 }
@@ -80,4 +81,29 @@ fn worker(args: &[OsString]) -> u8 {
         return 2;
     };
     reply(surfbench::run::in_worker::serve(&case, item, seed, method))
+}
+
+/// `__hunt --case FILE --surface K --method NAME --seed S --budget N`: hunt one plugin item.
+fn hunt(args: &[OsString]) -> u8 {
+    let (mut case, mut surface, mut method, mut seed, mut budget) = (None, None, None, 0u64, surfbench::hunt::DEFAULT_BUDGET);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let v = it.next().and_then(|v| v.to_str().map(str::to_string));
+        match (a.to_str(), v) {
+            (Some("--case"), Some(v)) => case = Some(PathBuf::from(v)),
+            (Some("--surface"), Some(v)) => surface = v.parse::<usize>().ok(),
+            (Some("--method"), Some(v)) => method = Some(v),
+            (Some("--seed"), Some(v)) => seed = v.parse().unwrap_or(0),
+            (Some("--budget"), Some(v)) => budget = v.parse().unwrap_or(budget),
+            _ => {
+                eprintln!("__hunt: usage: __hunt --case FILE --surface K --method NAME --seed S --budget N");
+                return 2;
+            }
+        }
+    }
+    let (Some(case), Some(surface), Some(method)) = (case, surface, method) else {
+        eprintln!("__hunt: --case, --surface and --method are required");
+        return 2;
+    };
+    reply(surfbench::hunt::serve(&case, surface, &method, seed, budget))
 }

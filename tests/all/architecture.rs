@@ -10,7 +10,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// The layers, lowest first (the CLI and the facade `src/lib.rs` sit on top).
-const LAYERS: [&str; 16] = [
+const LAYERS: [&str; 17] = [
     "names",
     "numeric",
     "geom",
@@ -24,6 +24,7 @@ const LAYERS: [&str; 16] = [
     "rows",
     "checks",
     "run",
+    "hunt",
     "analysis",
     "history",
     "report",

@@ -12,6 +12,7 @@ mod extremes;
 mod faults;
 mod grade;
 mod history;
+mod hunt;
 mod loader_fuzz;
 mod plugins;
 mod properties;

@@ -11,6 +11,7 @@
 pub mod analysis;
 pub mod checks;
 pub mod history;
+pub mod hunt;
 pub mod inputs;
 pub mod plugin;
 pub mod report;

@@ -298,11 +298,20 @@ pub fn sphere_geometric(center: &Vector3<f64>, r: f64, ray: &Ray) -> Vec<f64> {
         return vec![];
     }
     let c = f.norm_squared() - r * r;
-    let qq = bp + bp.signum() * pow2((a * disc_s).sqrt(), s);
+    let h = pow2((a * disc_s).sqrt(), s);
+    let qq = bp + bp.signum() * h;
     if qq == 0.0 {
         return vec![0.0, 0.0];
     }
-    let mut v = vec![pow2(c / qq, p - q), pow2(qq / a, p - q)];
+    // The near root by Vieta, c/q, is accurate only where c itself is: c = |f|² − r² carries
+    // an absolute error of a few ε(|f|² + r²), which c/q divides by q, small at a
+    // near-tangent ray from (near) the surface. There the root is (bp − sign(bp)·h)/a, the
+    // closest approach less the half chord (a tangent ray's double root bp/a), found by
+    // `surfbench hunt`: a ray from the surface with |v| = 2^-21, where Vieta put the second
+    // hit 3·10^-14 off the sphere, beyond the backward error.
+    let noisy = c.abs() <= 8.0 * f64::EPSILON * (f.norm_squared() + r * r);
+    let near = if noisy { (bp - bp.signum() * h) / a } else { c / qq };
+    let mut v = vec![pow2(near, p - q), pow2(qq / a, p - q)];
     v.sort_by(f64::total_cmp);
     v
 }

@@ -216,3 +216,26 @@ fn aberth_keeps_a_grazing_rays_two_close_hits_on_a_thin_tube() {
         assert!((g - w).abs() <= 1e-6 * w, "{g} vs {w}");
     }
 }
+
+/// Found by `surfbench hunt`: a ray from the unit sphere (rounded), |v| = 2^-21, that misses
+/// it by a hair. The discriminant rounds to 0; Vieta's c/q then put the second hit where c's
+/// rounding noise over a tiny q said, 3·10^-14 off the sphere (beyond the backward error of
+/// 64ε that the ray checks allow). Now both hits are the closest approach, on the surface.
+#[test]
+fn sphere_geometric_keeps_a_grazing_ray_from_the_surface_on_the_surface() {
+    let h = |s: &str| crate::numeric::hexfloat::parse_hex(s).unwrap();
+    let r = Ray {
+        origin: Vector3::new(h("0x1.c8afa078418bcp-1"), h("0x1.3a906c9772a8bp-2"), h("0x1.53abf0e62f988p-2")),
+        dir: Vector3::new(h("0x1.8cca7bc9529f1p-23"), h("-0x1.20d2f586c9d8p-23"), h("-0x1.8fbeb8452a488p-22")),
+        t_min: 0.0,
+        t_max: f64::INFINITY,
+    };
+    let hits = sphere_geometric(&Vector3::zeros(), 1.0, &r);
+    assert!(!hits.is_empty());
+    for t in hits {
+        let p = r.at(t);
+        let off = (p.norm_squared() - 1.0).abs() / 2.0;
+        let allowed = 64.0 * f64::EPSILON * (r.origin.norm() + t.abs() * r.dir.norm() + 1.0);
+        assert!(off <= allowed, "hit t = {t} is {off:e} off the sphere (allowed {allowed:e})");
+    }
+}

@@ -107,6 +107,194 @@ fn family(tag: &Option<SweepTag>) -> RayFamily {
     }
 }
 
+/// What one ray's checks need besides the ray: the surface, the methods and the tolerances.
+pub struct RayJudge<'a> {
+    pub m: &'a Model,
+    pub target: Target<'a>,
+    pub methods: &'a [Method],
+    /// The `intersect-t` and `dense-scan-t` tolerances (the case's values).
+    pub t_int: f64,
+    pub t_ref: f64,
+}
+
+/// One ray judged: its rows, the time of each method's call (method index, ns), whether its
+/// reference has a hit in its range, and what the certified reference did for it.
+pub struct JudgedRay {
+    pub rows: Vec<Measured>,
+    pub times: Vec<(usize, f64)>,
+    pub hit_in_range: bool,
+    pub tally: Tally,
+}
+
+/// The rows of ray number `i` (its sample index) through every method of `j`.
+pub fn judge_ray(j: &RayJudge, i: usize, ray: &Ray, tag: &Option<SweepTag>) -> JudgedRay {
+    let RayJudge { m, target, methods, t_int, t_ref } = *j;
+
+    let mut rows = vec![];
+    let mut times = vec![];
+    let input = Input::Ray { origin: ray.origin, dir: ray.dir, range: Some((ray.t_min, ray.t_max)) };
+    let row = |label: Label, method: MethodId, oracle, metric, error, tolerance, value, reference| Measured {
+        label,
+        method,
+        oracle,
+        sample: i,
+        metric,
+        error,
+        tolerance,
+        value,
+        reference,
+        sweep: *tag,
+        input: input.clone(),
+    };
+    // The certified roots of the whole line: the ones just beyond t_min and t_max decide
+    // whether a hit at an end of the range may go either way.
+    let (reference, tally) = crate::solver::reference::traced(|| reference_in(m, ray, (f64::NEG_INFINITY, f64::INFINITY)));
+    let Some(reference) = reference else {
+        return JudgedRay { rows, times, hit_in_range: false, tally };
+    };
+    // The surface's length scale L in units of t: L/|v| (t is a length only when |v| = 1).
+    let t_scale = m.scale / crate::numeric::norm3(&ray.dir);
+    let reference = match reference {
+        Ok(r) => r,
+        Err(why) => {
+            let l = Label::Formula(crate::geom::formula::Formula::IntersectImplicit);
+            rows.push(row(
+                l,
+                MethodId::None,
+                crate::rows::Oracle::Certified,
+                Metric::Reference,
+                f64::INFINITY,
+                0.0,
+                Value::Text(why),
+                Value::text(""),
+            ));
+            return JudgedRay { rows, times, hit_in_range: false, tally };
+        }
+    };
+    let range = (ray.t_min, ray.t_max);
+    let in_range = |t: &f64| *t >= ray.t_min && *t <= ray.t_max;
+    let hit_in_range = reference.roots.iter().any(in_range);
+    // The tolerance of a root (relative) and its floor (absolute, in t).
+    // `implicit/<solver>` solves the exactly composed polynomial rounded once: its floor
+    // is that polynomial's. Every other method computes from the f64 ray, and has the
+    // ray problem's floor too (the larger of the two).
+    let tol_of = |t: f64, exact: bool| match (&reference.coeffs, &m.implicit) {
+        (Some(c), Some(imp)) => {
+            let k = root_condition(c, t, t_scale);
+            (t_int * f64::EPSILON * if exact { k } else { k.max(ray_condition(imp, ray, t, m.scale)) }).max(4.0 * f64::EPSILON)
+        }
+        _ => t_ref,
+    };
+    // The floor that decides whether a root may go either way, and the backward error
+    // within which a hit with no reference root is no error, are those of the method's
+    // own problem. For `implicit/<solver>` that is the exactly composed polynomial
+    // rounded once: its floor 64·ε·cond(t), and |p(x)| ≤ 64·ε·Σ|cᵢ||x|ⁱ. Every other
+    // method computes from the f64 ray: the ray problem's floor (one rounding of each
+    // input), and a hit whose point lies within that backward error of the surface,
+    // |F(L(x))|/|∇F| ≤ 64·ε·(|P| + |x||v| + L). Not the polynomial's, which is far
+    // larger wherever composing F(L(t)) cancels (a ray from 10¹² radii): a method that
+    // loses such hits is wrong, not ambiguous.
+    let floor_of = |t: f64, exact: bool| match (&reference.coeffs, &m.implicit) {
+        (Some(c), Some(_)) if exact => tol_of(t, true) * t.abs().max(t_scale),
+        (_, Some(imp)) => (t_int * f64::EPSILON * ray_condition(imp, ray, t, m.scale)).max(4.0 * f64::EPSILON) * t.abs().max(t_scale),
+        _ => t_ref * t.abs().max(t_scale),
+    };
+    let backward_ok = |x: f64, exact: bool| match (&reference.coeffs, &m.implicit) {
+        (Some(c), Some(_)) if exact => {
+            crate::numeric::eft::comp_horner(c, x).abs() <= t_int * f64::EPSILON * crate::numeric::poly::abs_horner(c, x)
+        }
+        (_, Some(imp)) => {
+            let q = ray.at(x);
+            let size = crate::numeric::norm3(&ray.origin) + x.abs() * crate::numeric::norm3(&ray.dir) + m.scale;
+            imp.value(&q).abs() / crate::numeric::norm3(&imp.grad_analytic(&q)) <= t_int * f64::EPSILON * size
+        }
+        _ => false,
+    };
+    for (k, method) in methods.iter().enumerate() {
+        let label = Label::Formula(method.formula());
+        let name = MethodId::named(method.name());
+        // User code (a plugin, or an intersector registered from Rust): its contract is judged.
+        let plugin = method.plugin().is_some() || method.external().is_some();
+        if plugin {
+            crate::plugin::take_violations();
+        }
+        let t0 = Instant::now();
+        let got = intersect(target, ray, method);
+        let dt = t0.elapsed().as_nanos() as f64;
+        let mut broken: Vec<String> = if plugin { crate::plugin::take_violations() } else { vec![] };
+        let hits: Vec<Hit> = match got {
+            Ok(h) => h,
+            Err(IntersectError::NotApplicable { .. }) => continue,
+            Err(e) => {
+                rows.push(row(
+                    label,
+                    name.clone(),
+                    reference.oracle,
+                    Metric::TRel,
+                    f64::INFINITY,
+                    0.0,
+                    Value::Text(format!("error: {e}")),
+                    Value::List(reference.roots.clone()),
+                ));
+                if plugin {
+                    rows.push(contract_row(&row, label, name, reference.oracle, &broken));
+                }
+                continue;
+            }
+        };
+        times.push((k, dt));
+        // What the method returned, as it returned it: a plugin's hits are judged, not repaired.
+        let found: Vec<f64> = hits.iter().map(|h| h.t).collect();
+        if method.external().is_some() {
+            broken.extend(contract_violations(&found, ray));
+        }
+        // What this method can see: a parametric patch only its own domain, sphere tracing the nearest hit.
+        let mut want: Vec<f64> = reference.roots.clone();
+        if let (Method::ParametricNewton | Method::ParametricSubdivision, Some(p)) = (method, &m.parametric) {
+            want.retain(|t| locate(p, &ray.at(*t), m.scale).is_some());
+            want.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * t_scale);
+        }
+        if matches!(method, Method::SphereTrace) {
+            want.retain(in_range);
+            want.truncate(1);
+        }
+        let exact = matches!(method, Method::Implicit(_));
+        let floors: Vec<FloorRoot> = want.iter().map(|t| FloorRoot { t: *t, floor: floor_of(*t, exact) }).collect();
+        let cmp = compare_ray(&found, &floors, range, t_scale, &|x| backward_ok(x, exact));
+        let tol = cmp.matched.iter().map(|t| tol_of(*t, exact)).fold(4.0 * f64::EPSILON, f64::max);
+        let shown: Vec<f64> = want.iter().copied().filter(in_range).collect();
+        rows.push(row(
+            label,
+            name.clone(),
+            reference.oracle,
+            Metric::TRel,
+            cmp.max_rel,
+            tol,
+            Value::List(found),
+            Value::List(shown.clone()),
+        ));
+        let miscl = (cmp.missed + cmp.spurious) as f64;
+        rows.push(row(
+            label,
+            name.clone(),
+            reference.oracle,
+            Metric::Misclassified,
+            miscl,
+            0.0,
+            Value::Text(format!("missed {} spurious {}", cmp.missed, cmp.spurious)),
+            Value::Text(if cmp.optional > 0 {
+                format!("{} hits ({} either way)", shown.len(), cmp.optional)
+            } else {
+                format!("{} hits", shown.len())
+            }),
+        ));
+        if plugin {
+            rows.push(contract_row(&row, label, name, reference.oracle, &broken));
+        }
+    }
+    JudgedRay { rows, times, hit_in_range, tally }
+}
+
 /// Every ray of `spec` through every method, on one surface; returns the timings.
 pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Timing> {
     let m = &s.model;
@@ -134,173 +322,14 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
     let (t_int, t_ref) = (ctx.tol(tolerance::INTERSECT_T), ctx.tol(tolerance::DENSE_SCAN_T));
     let select = ctx.select.clone();
     let methods: Vec<Method> = methods.into_iter().filter(|x| select.keeps(x)).collect();
-    // Per ray: its rows, its timings, whether its reference has a hit in its range, and what
-    // the certified reference did for it.
-    type PerRay = (Vec<Measured>, Vec<(usize, f64)>, bool, Tally);
-    let per_ray = |(i, (ray, tag)): (usize, &(Ray, Option<SweepTag>))| -> PerRay {
-        let mut rows = vec![];
-        let mut times = vec![];
-        let input = Input::Ray { origin: ray.origin, dir: ray.dir, range: Some((ray.t_min, ray.t_max)) };
-        let row = |label: Label, method: MethodId, oracle, metric, error, tolerance, value, reference| Measured {
-            label,
-            method,
-            oracle,
-            sample: i,
-            metric,
-            error,
-            tolerance,
-            value,
-            reference,
-            sweep: *tag,
-            input: input.clone(),
-        };
-        // The certified roots of the whole line: the ones just beyond t_min and t_max decide
-        // whether a hit at an end of the range may go either way.
-        let (reference, tally) = crate::solver::reference::traced(|| reference_in(m, ray, (f64::NEG_INFINITY, f64::INFINITY)));
-        let Some(reference) = reference else {
-            return (rows, times, false, tally);
-        };
-        // The surface's length scale L in units of t: L/|v| (t is a length only when |v| = 1).
-        let t_scale = m.scale / crate::numeric::norm3(&ray.dir);
-        let reference = match reference {
-            Ok(r) => r,
-            Err(why) => {
-                let l = Label::Formula(crate::geom::formula::Formula::IntersectImplicit);
-                rows.push(row(
-                    l,
-                    MethodId::None,
-                    crate::rows::Oracle::Certified,
-                    Metric::Reference,
-                    f64::INFINITY,
-                    0.0,
-                    Value::Text(why),
-                    Value::text(""),
-                ));
-                return (rows, times, false, tally);
-            }
-        };
-        let range = (ray.t_min, ray.t_max);
-        let in_range = |t: &f64| *t >= ray.t_min && *t <= ray.t_max;
-        let hit_in_range = reference.roots.iter().any(in_range);
-        // The tolerance of a root (relative) and its floor (absolute, in t).
-        // `implicit/<solver>` solves the exactly composed polynomial rounded once: its floor
-        // is that polynomial's. Every other method computes from the f64 ray, and has the
-        // ray problem's floor too (the larger of the two).
-        let tol_of = |t: f64, exact: bool| match (&reference.coeffs, &m.implicit) {
-            (Some(c), Some(imp)) => {
-                let k = root_condition(c, t, t_scale);
-                (t_int * f64::EPSILON * if exact { k } else { k.max(ray_condition(imp, ray, t, m.scale)) }).max(4.0 * f64::EPSILON)
-            }
-            _ => t_ref,
-        };
-        // The floor that decides whether a root may go either way, and the backward error
-        // within which a hit with no reference root is no error, are those of the method's
-        // own problem. For `implicit/<solver>` that is the exactly composed polynomial
-        // rounded once: its floor 64·ε·cond(t), and |p(x)| ≤ 64·ε·Σ|cᵢ||x|ⁱ. Every other
-        // method computes from the f64 ray: the ray problem's floor (one rounding of each
-        // input), and a hit whose point lies within that backward error of the surface,
-        // |F(L(x))|/|∇F| ≤ 64·ε·(|P| + |x||v| + L). Not the polynomial's, which is far
-        // larger wherever composing F(L(t)) cancels (a ray from 10¹² radii): a method that
-        // loses such hits is wrong, not ambiguous.
-        let floor_of = |t: f64, exact: bool| match (&reference.coeffs, &m.implicit) {
-            (Some(c), Some(_)) if exact => tol_of(t, true) * t.abs().max(t_scale),
-            (_, Some(imp)) => (t_int * f64::EPSILON * ray_condition(imp, ray, t, m.scale)).max(4.0 * f64::EPSILON) * t.abs().max(t_scale),
-            _ => t_ref * t.abs().max(t_scale),
-        };
-        let backward_ok = |x: f64, exact: bool| match (&reference.coeffs, &m.implicit) {
-            (Some(c), Some(_)) if exact => {
-                crate::numeric::eft::comp_horner(c, x).abs() <= t_int * f64::EPSILON * crate::numeric::poly::abs_horner(c, x)
-            }
-            (_, Some(imp)) => {
-                let q = ray.at(x);
-                let size = crate::numeric::norm3(&ray.origin) + x.abs() * crate::numeric::norm3(&ray.dir) + m.scale;
-                imp.value(&q).abs() / crate::numeric::norm3(&imp.grad_analytic(&q)) <= t_int * f64::EPSILON * size
-            }
-            _ => false,
-        };
-        for (k, method) in methods.iter().enumerate() {
-            let label = Label::Formula(method.formula());
-            let name = MethodId::named(method.name());
-            // User code (a plugin, or an intersector registered from Rust): its contract is judged.
-            let plugin = method.plugin().is_some() || method.external().is_some();
-            if plugin {
-                crate::plugin::take_violations();
-            }
-            let t0 = Instant::now();
-            let got = intersect(target, ray, method);
-            let dt = t0.elapsed().as_nanos() as f64;
-            let mut broken: Vec<String> = if plugin { crate::plugin::take_violations() } else { vec![] };
-            let hits: Vec<Hit> = match got {
-                Ok(h) => h,
-                Err(IntersectError::NotApplicable { .. }) => continue,
-                Err(e) => {
-                    rows.push(row(
-                        label,
-                        name.clone(),
-                        reference.oracle,
-                        Metric::TRel,
-                        f64::INFINITY,
-                        0.0,
-                        Value::Text(format!("error: {e}")),
-                        Value::List(reference.roots.clone()),
-                    ));
-                    if plugin {
-                        rows.push(contract_row(&row, label, name, reference.oracle, &broken));
-                    }
-                    continue;
-                }
-            };
-            times.push((k * fams.len() + fam_index(tag), dt));
-            // What the method returned, as it returned it: a plugin's hits are judged, not repaired.
-            let found: Vec<f64> = hits.iter().map(|h| h.t).collect();
-            if method.external().is_some() {
-                broken.extend(contract_violations(&found, ray));
-            }
-            // What this method can see: a parametric patch only its own domain, sphere tracing the nearest hit.
-            let mut want: Vec<f64> = reference.roots.clone();
-            if let (Method::ParametricNewton | Method::ParametricSubdivision, Some(p)) = (method, &m.parametric) {
-                want.retain(|t| locate(p, &ray.at(*t), m.scale).is_some());
-                want.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * t_scale);
-            }
-            if matches!(method, Method::SphereTrace) {
-                want.retain(in_range);
-                want.truncate(1);
-            }
-            let exact = matches!(method, Method::Implicit(_));
-            let floors: Vec<FloorRoot> = want.iter().map(|t| FloorRoot { t: *t, floor: floor_of(*t, exact) }).collect();
-            let cmp = compare_ray(&found, &floors, range, t_scale, &|x| backward_ok(x, exact));
-            let tol = cmp.matched.iter().map(|t| tol_of(*t, exact)).fold(4.0 * f64::EPSILON, f64::max);
-            let shown: Vec<f64> = want.iter().copied().filter(in_range).collect();
-            rows.push(row(
-                label,
-                name.clone(),
-                reference.oracle,
-                Metric::TRel,
-                cmp.max_rel,
-                tol,
-                Value::List(found),
-                Value::List(shown.clone()),
-            ));
-            let miscl = (cmp.missed + cmp.spurious) as f64;
-            rows.push(row(
-                label,
-                name.clone(),
-                reference.oracle,
-                Metric::Misclassified,
-                miscl,
-                0.0,
-                Value::Text(format!("missed {} spurious {}", cmp.missed, cmp.spurious)),
-                Value::Text(if cmp.optional > 0 {
-                    format!("{} hits ({} either way)", shown.len(), cmp.optional)
-                } else {
-                    format!("{} hits", shown.len())
-                }),
-            ));
-            if plugin {
-                rows.push(contract_row(&row, label, name, reference.oracle, &broken));
-            }
+    let judge = RayJudge { m, target, methods: &methods, t_int, t_ref };
+    let nf = fams.len();
+    let per_ray = |(i, (ray, tag)): (usize, &(Ray, Option<SweepTag>))| -> JudgedRay {
+        let mut r = judge_ray(&judge, i, ray, tag);
+        for t in r.times.iter_mut() {
+            t.0 = t.0 * nf + fam_index(tag);
         }
-        (rows, times, hit_in_range, tally)
+        r
     };
     // Rays in parallel, a chunk at a time; results gathered in ray order, so the output is
     // deterministic.
@@ -313,8 +342,8 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
         if chunk.is_empty() {
             break;
         }
-        let results: Vec<PerRay> = chunk.par_iter().enumerate().map(|(i, r)| per_ray((first + i, r))).collect();
-        for ((r, t, hit, tally), (_, tag)) in results.into_iter().zip(&chunk) {
+        let results: Vec<JudgedRay> = chunk.par_iter().enumerate().map(|(i, r)| per_ray((first + i, r))).collect();
+        for (JudgedRay { rows: r, times: t, hit_in_range: hit, tally }, (_, tag)) in results.into_iter().zip(&chunk) {
             used[fam_index(tag)] += tally;
             let f = &mut reach[fam_index(tag)];
             f.0 += 1;

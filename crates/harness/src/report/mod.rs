@@ -5,6 +5,7 @@ pub mod columns;
 pub mod dir;
 pub mod doc;
 pub mod html;
+pub mod hunt;
 pub mod json;
 pub mod machine;
 pub mod manifest;

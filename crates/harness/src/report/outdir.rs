@@ -28,6 +28,8 @@ pub const MARKER: &str = ".surfbench-report";
 pub enum FolderKind {
     Report,
     Grades,
+    /// `surfbench hunt --out`.
+    Hunt,
 }
 
 impl FolderKind {
@@ -36,6 +38,7 @@ impl FolderKind {
         match self {
             FolderKind::Report => MARKER,
             FolderKind::Grades => ".surfbench-grades",
+            FolderKind::Hunt => ".surfbench-hunt",
         }
     }
 
@@ -44,6 +47,7 @@ impl FolderKind {
         match self {
             FolderKind::Report => ".surfbench",
             FolderKind::Grades => ".surfbench-grades",
+            FolderKind::Hunt => ".surfbench-hunt",
         }
     }
 
@@ -51,6 +55,7 @@ impl FolderKind {
         match self {
             FolderKind::Report => "report",
             FolderKind::Grades => "grades folder",
+            FolderKind::Hunt => "hunt folder",
         }
     }
 
@@ -60,6 +65,7 @@ impl FolderKind {
             FolderKind::Grades => {
                 format!("surfbench {} grades folder: `surfbench exercise grade --out` replaces it\n", env!("CARGO_PKG_VERSION"))
             }
+            FolderKind::Hunt => format!("surfbench {} hunt folder: `surfbench hunt --out` replaces it\n", env!("CARGO_PKG_VERSION")),
         }
     }
 }

@@ -1,0 +1,155 @@
+//! `surfbench hunt` (issue #31): planted bugs that the ray classes reach only by luck are
+//! found within the default budget, the shrunk ray reproduces under `surfbench run` and is
+//! the planted bug's (the careful build of the same code passes it), the result is the
+//! same for a seed whatever the thread count, and bad input is refused before any work.
+
+use crate::common::{repo, run, run_bounded, tmpdir, write_case};
+use std::path::{Path, PathBuf};
+
+fn build(dir: &Path, defs: &[&str], name: &str) -> PathBuf {
+    let out = dir.join(format!("lib{name}.so"));
+    let st = std::process::Command::new("cc")
+        .args(["-O2", "-fPIC", "-shared", "-o"])
+        .arg(&out)
+        .arg(repo("plugins/tests/planted.c"))
+        .args(defs)
+        .arg("-lm")
+        .status()
+        .expect("cc runs");
+    assert!(st.success());
+    out
+}
+
+fn plugin_case(lib: &Path) -> String {
+    format!(
+        "name = 'h'\nformulas = ['3.1']\n[rays]\nmethods = ['plugin:p']\n[[plugin]]\nname = 'p'\nlibrary = '{}'\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\ncenter = [0.1, -0.2, 0.3]\n",
+        lib.display()
+    )
+}
+
+/// hunt.csv as (header, rows).
+fn hunt_csv(dir: &Path) -> (csv::StringRecord, Vec<csv::StringRecord>) {
+    let mut r = csv::Reader::from_path(dir.join("hunt.csv")).unwrap();
+    let h = r.headers().unwrap().clone();
+    (h, r.records().map(Result::unwrap).collect())
+}
+
+fn col(h: &csv::StringRecord, name: &str) -> usize {
+    h.iter().position(|x| x == name).unwrap_or_else(|| panic!("no column {name}"))
+}
+
+/// The failing rows of plugin:p in a run's checks.csv.
+fn plugin_failures(out: &Path) -> usize {
+    let mut r = csv::Reader::from_path(out.join("checks.csv")).unwrap();
+    let h = r.headers().unwrap().clone();
+    let (m, p) = (col(&h, "method"), col(&h, "pass"));
+    r.records().map(Result::unwrap).filter(|x| &x[m] == "plugin:p" && &x[p] == "false").count()
+}
+
+#[test]
+fn the_hunt_finds_each_planted_bug_and_its_repro_fails_it_but_not_the_careful_build() {
+    let d = tmpdir("hunt-planted");
+    let careful = build(&d, &[], "careful");
+    for bug in ["NEAR", "BIGDIR", "CONE"] {
+        let lib = build(&d, &[&format!("-DBUG_{bug}")], bug);
+        let case = write_case(&d, &format!("{bug}.toml"), &plugin_case(&lib));
+        let out = d.join(format!("hunt-{bug}"));
+        let (code, stdout, err) = run_bounded(&["hunt", &case, "-o", out.to_str().unwrap(), "-q"], 300);
+        assert_eq!(code, Some(1), "BUG_{bug}: {stdout} {err}");
+        let (h, rows) = hunt_csv(&out);
+        assert_eq!(rows.len(), 1, "one work item");
+        assert_eq!(&rows[0][col(&h, "verdict")], "fail", "BUG_{bug} not found: {:?}", rows[0]);
+        assert_eq!(&rows[0][col(&h, "evals")], "20000", "the default budget");
+        // The shrunk ray fails under `surfbench run` (the repro case) ...
+        let repro = out.join("hunt.toml");
+        let r = d.join(format!("repro-{bug}"));
+        let (code, _, err) = run_bounded(&["run", repro.to_str().unwrap(), "-o", r.to_str().unwrap(), "-q"], 120);
+        assert_eq!(code, Some(1), "BUG_{bug}: the repro does not fail: {err}");
+        assert!(plugin_failures(&r) > 0, "BUG_{bug}: the repro's plugin rows pass");
+        // ... and it is the planted bug's: the careful build of the same code passes it.
+        let text = std::fs::read_to_string(&repro).unwrap().replace(&lib.display().to_string(), &careful.display().to_string());
+        let swapped = write_case(&d, &format!("careful-{bug}.toml"), &text);
+        let r = d.join(format!("careful-{bug}"));
+        let _ = run_bounded(&["run", &swapped, "-o", r.to_str().unwrap(), "-q"], 120);
+        assert_eq!(plugin_failures(&r), 0, "BUG_{bug}: the careful build fails the shrunk ray too: not the planted bug");
+    }
+}
+
+#[test]
+fn a_hunt_is_the_same_for_a_seed_whatever_the_threads_and_its_failures_are_shrunk() {
+    let d = tmpdir("hunt-determinism");
+    let case = write_case(
+        &d,
+        "c.toml",
+        "name = 'c'\nformulas = ['3.1']\n[rays]\nmethods = ['implicit/quadratic-naive', 'sphere-geometric']\n[[surface]]\nname = 's'\nkind = 'sphere'\nradius = 1.0\n",
+    );
+    let mut tables = vec![];
+    for (j, seed) in [("1", "5"), ("2", "5"), ("2", "6")] {
+        let out = d.join(format!("o{j}-{seed}"));
+        let (code, _, err) = run(&["hunt", &case, "-o", out.to_str().unwrap(), "-q", "--budget", "3000", "-j", j, "--seed", seed]);
+        assert!(matches!(code, Some(0 | 1)), "{err}");
+        let (h, rows) = hunt_csv(&out);
+        // Everything but the speed and the repro command (it names the folder).
+        let skip = [col(&h, "evals_per_s"), col(&h, "repro")];
+        let keep: Vec<Vec<String>> =
+            rows.iter().map(|r| r.iter().enumerate().filter(|(i, _)| !skip.contains(i)).map(|(_, x)| x.to_string()).collect()).collect();
+        tables.push(keep);
+    }
+    assert_eq!(tables[0], tables[1], "-j 1 and -j 2 differ");
+    assert_ne!(tables[1], tables[2], "another seed searched the same rays");
+    // quadratic-naive fails (a finding of the naive formula), and its shrunk ray is short:
+    // every number of it has at most 20 significant bits (the ray found has 53 where random).
+    let row = tables[0].iter().find(|r| r[2] == "implicit/quadratic-naive").expect("the naive row");
+    assert_eq!(row[4], "fail", "{row:?}");
+    let bits = |hex: &str| {
+        hex.split(['=', ',', ';'])
+            .filter(|t| t.starts_with("0x") || t.starts_with("-0x"))
+            .map(|t| {
+                let m = t
+                    .trim_start_matches('-')
+                    .trim_start_matches("0x1.")
+                    .trim_start_matches("0x0.")
+                    .split('p')
+                    .next()
+                    .unwrap_or("")
+                    .to_string();
+                4 * m.trim_end_matches('0').len()
+            })
+            .max()
+            .unwrap_or(0)
+    };
+    assert!(bits(&row[8]) <= 20, "the shrunk ray {} keeps {} bits", row[8], bits(&row[8]));
+}
+
+#[test]
+fn shrinking_cuts_bits_while_the_ray_still_fails() {
+    use surfbench::hunt::shrink::cut_bits;
+    let x = f64::from_bits(0x3ff5_5555_5555_5555);
+    for bits in [0, 1, 4, 16, 32] {
+        let y = cut_bits(x, bits);
+        assert_eq!(y.to_bits() & ((1u64 << (52 - bits)) - 1), 0, "{bits} bits kept");
+        assert!((y - x).abs() <= 2f64.powi(-(bits as i32)) * x.abs(), "rounded to nearest");
+    }
+}
+
+#[test]
+fn bad_hunt_input_is_refused_before_any_work() {
+    let d = tmpdir("hunt-bad");
+    let case = write_case(&d, "c.toml", "name = 'c'\n[rays]\n[[surface]]\nname = 's'\nkind = 'sphere'\nradius = 1.0\n");
+    for (args, says) in [
+        (vec!["--budget", "0"], "--budget 0"),
+        (vec!["--filter", "nope/*"], "nothing to hunt"),
+        (vec!["--plugin-timeout", "-1"], "--plugin-timeout"),
+        (vec!["-j", "0"], "--threads 0"),
+    ] {
+        let out = d.join("o");
+        let mut a = vec!["hunt", case.as_str(), "-o", out.to_str().unwrap()];
+        a.extend(args.iter());
+        let (code, _, err) = run(&a);
+        assert_eq!(code, Some(2), "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+        assert!(!out.exists(), "{args:?} wrote {}", out.display());
+    }
+    let (code, _, err) = run(&["hunt", d.join("absent.toml").to_str().unwrap(), "-o", d.join("o").to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+}
