@@ -174,7 +174,8 @@ enum Cmd {
     /// hunt.csv, hunt.md, hunt.toml (the shrunk failures as explicit rays: `surfbench run
     /// hunt.toml` reproduces each) and plots/ (the worst ratio against evaluations). The
     /// result depends on --seed, not on --threads. Exit status: 0 when no item fails, 1 when
-    /// one does, 2 for invalid input (then nothing is written).
+    /// one fails that its case does not declare in expect_fail, 2 for invalid input (then
+    /// nothing is written).
     #[command(
         after_help = "Examples:\n  surfbench hunt cases/lecture/rays.toml -o hunt\n  surfbench hunt my-plugin.toml --budget 5000 --seed 3\n  surfbench run hunt/hunt.toml -o repro          # reproduce what it found\n  surfbench hunt cases --filter 'rays/ray-torus' --format json"
     )]

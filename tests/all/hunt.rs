@@ -75,6 +75,45 @@ fn the_hunt_finds_each_planted_bug_and_its_repro_fails_it_but_not_the_careful_bu
     }
 }
 
+/// No false alarms: the careful built-in methods and the careful plugin come out `pass`
+/// after the default budget (20 000 evaluations each).
+#[test]
+fn careful_methods_and_a_careful_plugin_pass_the_hunt() {
+    let d = tmpdir("hunt-careful");
+    let lib = build(&d, &[], "careful");
+    let case = write_case(
+        &d,
+        "c.toml",
+        &format!(
+            "name = 'c'\nformulas = ['3.1', '3.3']\n[rays]\nmethods = ['sphere-geometric', 'torus-culled/quartic-fast', 'deformed:sphere-geometric', 'plugin:p']\n[[plugin]]\nname = 'p'\nlibrary = '{}'\n[[surface]]\nname = 'ball'\nkind = 'sphere'\nradius = 1.0\ncenter = [0.1, -0.2, 0.3]\n[[surface]]\nname = 'ring'\nkind = 'torus'\nmajor = 1.0\nminor = 0.25\n[[surface]]\nname = 'egg'\nkind = 'ellipsoid'\naxes = [1.5, 1.0, 0.7]\n",
+            lib.display()
+        ),
+    );
+    let out = d.join("o");
+    let (code, stdout, err) = run_bounded(&["hunt", &case, "-o", out.to_str().unwrap(), "-q"], 600);
+    let (h, rows) = hunt_csv(&out);
+    let got: Vec<(String, String, String)> = rows
+        .iter()
+        .map(|r| (r[col(&h, "surface")].to_string(), r[col(&h, "method")].to_string(), r[col(&h, "verdict")].to_string()))
+        .collect();
+    for (s, m) in [
+        ("ball", "sphere-geometric"),
+        ("ring", "torus-culled/quartic-fast"),
+        ("egg", "deformed:sphere-geometric"),
+        ("ball", "plugin:p"),
+        ("egg", "plugin:p"),
+    ] {
+        assert!(got.iter().any(|g| g.0 == s && g.1 == m), "{s}/{m} was not hunted: {got:?}");
+    }
+    // The plugin answers "not supported" on the torus: no ray is judged there.
+    for g in &got {
+        let want = if g.0 == "ring" && g.1 == "plugin:p" { "n/a" } else { "pass" };
+        assert_eq!(g.2, want, "careful code flagged: {got:?}\n{stdout}");
+    }
+    assert_eq!(code, Some(0), "{stdout} {err}");
+    assert!(rows.iter().filter(|r| &r[col(&h, "verdict")] == "pass").all(|r| &r[col(&h, "evals")] == "20000"), "the default budget");
+}
+
 #[test]
 fn a_hunt_is_the_same_for_a_seed_whatever_the_threads_and_its_failures_are_shrunk() {
     let d = tmpdir("hunt-determinism");

@@ -100,23 +100,81 @@ pub fn compare_ray(found: &[f64], reference: &[FloorRoot], range: (f64, f64), sc
     let mut out = RayMatch { optional: need.iter().filter(|n| **n == Need::Optional).count(), ..RayMatch::default() };
     let mut max_rel: f64 = 0.0;
     let mut unmatched = vec![];
-    for pass in [Need::Required, Need::Optional] {
-        for (r, _) in reference.iter().zip(&need).filter(|(_, n)| **n == pass) {
-            let best = (0..f.len()).filter(|k| !used[*k]).min_by(|a, b| rel(f[*a], r.t).total_cmp(&rel(f[*b], r.t)));
-            match best {
-                Some(k) if rel(f[k], r.t) <= MATCH => {
-                    used[k] = true;
-                    max_rel = max_rel.max(rel(f[k], r.t));
-                    out.matched.push(r.t);
+    // The matching: roots (ascending; the excluded ones never match) to hits (ascending),
+    // in order (no two pairs cross), each pair within MATCH; the fewest required roots
+    // missed, then the most pairs, then the smallest largest error (a dynamic programme
+    // over the two sorted lists). Taking the roots one by one, each the nearest hit left,
+    // let an optional root just behind t_min take the hit of the root just before t_max
+    // (found by `surfbench hunt`: a 10⁻¹¹-long window reported a 4·10⁻⁷ error for a hit
+    // 2·10⁻¹⁰ off).
+    let idx: Vec<usize> = (0..reference.len()).filter(|&i| need[i] != Need::Excluded).collect();
+    let (n, m) = (idx.len(), f.len());
+    // cost = (missed required, −pairs, largest error); better is smaller.
+    type Cost = (usize, i64, f64);
+    let better = |a: &Cost, b: &Cost| (a.0, a.1).cmp(&(b.0, b.1)).then(a.2.total_cmp(&b.2)) == std::cmp::Ordering::Less;
+    let mut best: Vec<Vec<Cost>> = vec![vec![(usize::MAX, 0, 0.0); m + 1]; n + 1];
+    // 0: skip the root, 1: skip the hit, 2: pair them.
+    let mut step = vec![vec![0u8; m + 1]; n + 1];
+    best[0][0] = (0, 0, 0.0);
+    for i in 0..=n {
+        for j in 0..=m {
+            if i == 0 && j == 0 {
+                continue;
+            }
+            let mut c: Cost = (usize::MAX, 0, 0.0);
+            let mut s = 0u8;
+            if i > 0 && best[i - 1][j].0 != usize::MAX {
+                let p = best[i - 1][j];
+                let cand = (p.0 + usize::from(need[idx[i - 1]] == Need::Required), p.1, p.2);
+                c = cand;
+                s = 0;
+            }
+            if j > 0 && best[i][j - 1].0 != usize::MAX {
+                let cand = best[i][j - 1];
+                if c.0 == usize::MAX || better(&cand, &c) {
+                    c = cand;
+                    s = 1;
                 }
-                _ if pass == Need::Required => {
-                    out.missed += 1;
-                    unmatched.push(r.t);
+            }
+            if i > 0 && j > 0 && best[i - 1][j - 1].0 != usize::MAX {
+                let e = rel(f[j - 1], reference[idx[i - 1]].t);
+                if e <= MATCH {
+                    let p = best[i - 1][j - 1];
+                    let cand = (p.0, p.1 - 1, p.2.max(e));
+                    if c.0 == usize::MAX || better(&cand, &c) {
+                        c = cand;
+                        s = 2;
+                    }
                 }
-                _ => {}
+            }
+            best[i][j] = c;
+            step[i][j] = s;
+        }
+    }
+    let (mut i, mut j) = (n, m);
+    let mut missed_roots = vec![];
+    while i > 0 || j > 0 {
+        match step[i][j] {
+            2 => {
+                used[j - 1] = true;
+                max_rel = max_rel.max(rel(f[j - 1], reference[idx[i - 1]].t));
+                out.matched.push(reference[idx[i - 1]].t);
+                i -= 1;
+                j -= 1;
+            }
+            1 => j -= 1,
+            _ => {
+                if need[idx[i - 1]] == Need::Required {
+                    missed_roots.push(reference[idx[i - 1]].t);
+                }
+                i -= 1;
             }
         }
     }
+    out.matched.reverse();
+    missed_roots.reverse();
+    out.missed = missed_roots.len();
+    unmatched.extend(missed_roots);
     let left: Vec<f64> = f
         .iter()
         .zip(&used)
@@ -228,6 +286,25 @@ mod tests {
         assert_eq!(compare_ray(&[1.0, 1.0], &[], (0.0, 9.0), 1.0, &|_| true).spurious, 0);
         // A NaN is never a hit.
         assert_eq!(compare_ray(&[f64::NAN], &[], (0.0, 9.0), 1.0, &|_| true).spurious, 1);
+    }
+
+    /// Found by `surfbench hunt`: a window [0, t_max] of 6·10⁻¹¹ with one root just behind
+    /// t_min and one just before t_max, both optional (within their floors of an end). The
+    /// one hit found, 4·10⁻¹⁴ from the second, is that root's; taken in order, the first root
+    /// took it and the row said 4.6·10⁻⁷ (the scale is 1.66·10⁻⁴).
+    #[test]
+    fn a_hit_is_matched_to_its_own_root_not_to_the_first_optional_one() {
+        let no = |_: f64| false;
+        let r = |t: f64| FloorRoot { t, floor: 1.85e-11 };
+        let refs = [r(-1.777e-11), r(5.860_831_899_413_606e-11)];
+        let m = compare_ray(&[5.864_594_447_380_218e-11], &refs, (0.0, 5.89e-11), 1.66e-4, &no);
+        assert_eq!((m.missed, m.spurious, m.optional), (0, 0, 2));
+        assert!(m.max_rel < 3e-10, "{}", m.max_rel);
+        assert_eq!(m.matched, vec![5.860_831_899_413_606e-11]);
+        // In order: two hits of a near-double root pair with the roots in order, not crossed.
+        let pair = [FloorRoot { t: 3.0 - 1.4e-7, floor: 1e-6 }, FloorRoot { t: 3.0 + 1.4e-7, floor: 1e-6 }];
+        let m = compare_ray(&[3.0, 3.0 + 4.8e-7], &pair, (0.0, 9.0), 1.0, &no);
+        assert!((m.max_rel - 3.4e-7 / 3.0).abs() < 1e-9, "{}", m.max_rel);
     }
 
     #[test]

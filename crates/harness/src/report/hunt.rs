@@ -20,11 +20,14 @@ fn num(x: f64) -> String {
 }
 
 /// The verdict of a row: `fail` when its ratio exceeds 1 (or its hunt could not run),
-/// `expected-fail` when that is a failure the case declares (`expect_fail`), else `pass`.
+/// `expected-fail` when that is a failure the case declares (`expect_fail`), `n/a` when no
+/// ray could be judged (a plugin that does not act on the surface: it answers "not
+/// supported"), else `pass`.
 pub fn verdict(r: &HuntRow) -> &'static str {
     match (r.fails(), r.expected) {
         (true, true) => "expected-fail",
         (true, false) => "fail",
+        _ if r.score.is_none() => "n/a",
         _ => "pass",
     }
 }
