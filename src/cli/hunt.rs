@@ -2,7 +2,6 @@
 //! hunt.md, hunt.toml and plots/ into --out.
 
 use super::{outln, usage};
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
 pub struct HuntArgs {
@@ -67,28 +66,11 @@ pub fn hunt(a: HuntArgs) -> u8 {
         }
     }
     let opt = surfbench::hunt::HuntOptions { seed: a.seed, budget: a.budget, filter, plugin_timeout: a.plugin_timeout };
-    let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
-        let b = indicatif::ProgressBar::new(0);
-        b.set_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        b
-    });
-    let progress = |done: usize, total: usize, label: &str| {
-        if let Some(b) = &bar {
-            b.set_length(total as u64);
-            b.set_position(done as u64);
-            b.set_message(label.to_string());
-        } else if !a.quiet {
-            eprintln!("[{done}/{total}] {label}");
-        }
-    };
+    let bar = super::Progress::new(a.quiet);
+    let progress = |done: usize, total: usize, label: &str| bar.report(done, total, label);
     let t0 = std::time::Instant::now();
     let rows = surfbench::hunt::run(&cases, &opt, &progress);
-    if let Some(b) = &bar {
-        b.finish_and_clear();
-    }
+    bar.finish();
     let secs = t0.elapsed().as_secs_f64();
     let write = || -> Result<(), String> {
         let tmp = dir.temp()?;

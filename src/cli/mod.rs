@@ -92,3 +92,42 @@ pub fn out(text: &str) {
 pub fn outln(text: impl std::fmt::Display) {
     out(&format!("{text}\n"));
 }
+
+/// A progress reporter for (done, total, label): a bar on a terminal's stderr, a line per
+/// item on any other stderr, nothing with `quiet`.
+pub struct Progress {
+    bar: Option<indicatif::ProgressBar>,
+    quiet: bool,
+}
+
+impl Progress {
+    pub fn new(quiet: bool) -> Progress {
+        use std::io::IsTerminal;
+        let bar = (!quiet && std::io::stderr().is_terminal()).then(|| {
+            let b = indicatif::ProgressBar::new(0);
+            b.set_style(
+                indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}")
+                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            );
+            b
+        });
+        Progress { bar, quiet }
+    }
+
+    pub fn report(&self, done: usize, total: usize, label: &str) {
+        if let Some(b) = &self.bar {
+            b.set_length(total as u64);
+            b.set_position(done as u64);
+            b.set_message(label.to_string());
+        } else if !self.quiet {
+            eprintln!("[{done}/{total}] {label}");
+        }
+    }
+
+    /// Clear the bar (before the summary is printed).
+    pub fn finish(&self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}

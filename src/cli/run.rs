@@ -1,7 +1,6 @@
 //! `surfbench run` and `surfbench merge`.
 
 use super::{outln, usage};
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use surfbench::analysis::compare::{Baseline, Comparison, Factors};
 use surfbench::rows::Results;
@@ -132,28 +131,10 @@ pub fn run(a: RunArgs) -> u8 {
         Err(e) => return usage(format!("--out {}: {e}", a.out.display())),
     };
     let opt = surfbench::RunOptions { seed: a.seed, shard, filter, plugin_timeout: Some(a.plugin_timeout), spool: Some(spool) };
-    let tty = std::io::stderr().is_terminal();
-    let bar = (!a.quiet && tty).then(|| {
-        let b = indicatif::ProgressBar::new(0);
-        b.set_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        b
-    });
-    let progress = |done: usize, total: usize, label: &str| {
-        if let Some(b) = &bar {
-            b.set_length(total as u64);
-            b.set_position(done as u64);
-            b.set_message(label.to_string());
-        } else if !a.quiet {
-            eprintln!("[{done}/{total}] {label}");
-        }
-    };
+    let bar = super::Progress::new(a.quiet);
+    let progress = |done: usize, total: usize, label: &str| bar.report(done, total, label);
     let result = surfbench::run::run(&cases, &opt, &progress);
-    if let Some(b) = &bar {
-        b.finish_and_clear();
-    }
+    bar.finish();
     finish(&out_dir, &result, base.as_ref(), &a.report)
 }
 

@@ -95,13 +95,7 @@ impl<'a> CheckCtx<'a> {
         }
         let row = crate::rows::env::SourceUse::new(self.case, &self.subject.to_string(), source, family, t);
         match self.reference.iter_mut().find(|r| r.source == row.source && r.family == row.family) {
-            Some(r) => {
-                r.filtered += row.filtered;
-                r.exact += row.exact;
-                r.filtered_ns += row.filtered_ns;
-                r.exact_ns += row.exact_ns;
-                r.undecided = r.undecided.plus(&row.undecided);
-            }
+            Some(r) => r.add(&row),
             None => self.reference.push(row),
         }
     }

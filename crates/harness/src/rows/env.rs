@@ -187,6 +187,15 @@ impl SourceUse {
         }
     }
 
+    /// Add another row's counts to this one (the same source and family).
+    pub fn add(&mut self, o: &SourceUse) {
+        self.filtered += o.filtered;
+        self.exact += o.exact;
+        self.filtered_ns += o.filtered_ns;
+        self.exact_ns += o.exact_ns;
+        self.undecided = self.undecided.plus(&o.undecided);
+    }
+
     /// The filter's share of the calls, 0 to 1 (None without calls).
     pub fn share(&self) -> Option<f64> {
         let n = self.filtered + self.exact;

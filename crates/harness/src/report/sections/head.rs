@@ -157,13 +157,7 @@ fn reference_by_family(u: &crate::rows::env::ReferenceUse) -> Option<Table> {
     let mut sums: Vec<SourceUse> = vec![];
     for r in &u.by_source {
         match sums.iter_mut().find(|x| x.source == r.source && x.family == r.family) {
-            Some(x) => {
-                x.filtered += r.filtered;
-                x.exact += r.exact;
-                x.filtered_ns += r.filtered_ns;
-                x.exact_ns += r.exact_ns;
-                x.undecided = x.undecided.plus(&r.undecided);
-            }
+            Some(x) => x.add(r),
             None => sums.push(r.clone()),
         }
     }
