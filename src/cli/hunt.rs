@@ -44,16 +44,15 @@ pub fn hunt(a: HuntArgs) -> u8 {
         }
         Err(e) => return usage(e),
     };
-    let items = surfbench::hunt::items(&cases, filter.as_ref());
-    if items.is_empty() {
+    let n = surfbench::hunt::items(&cases, filter.as_ref()).len() + surfbench::hunt::poly::items(&cases, filter.as_ref()).len();
+    if n == 0 {
         let why = if filter.is_some() {
-            "--filter matches no surface with [rays] and an implicit form"
+            "--filter matches no surface with [rays] and an implicit form, and no [solvers] family"
         } else {
-            "no case has [rays] on a surface with an implicit form"
+            "no case has [rays] on a surface with an implicit form, or a [solvers] family"
         };
-        return usage(format!("nothing to hunt: {why} (work items are `case/surface`)"));
+        return usage(format!("nothing to hunt: {why} (work items are `case/surface` and `case/family`)"));
     }
-    drop(items);
     let files: Vec<PathBuf> = cases.iter().map(|c| c.file.clone()).collect();
     let dir = match surfbench::report::OutDir::claim_kind(&a.out, &files, surfbench::report::FolderKind::Hunt) {
         Ok(d) => d,
@@ -93,7 +92,7 @@ pub fn hunt(a: HuntArgs) -> u8 {
                     "verdict": surfbench::report::hunt::verdict(r),
                     "ratio": r.score.map(|s| if s.ratio.is_finite() { serde_json::json!(s.ratio) } else { serde_json::json!("inf") }),
                     "metric": r.score.map(|s| surfbench::spec::names::Named::name(s.metric)),
-                    "input": r.input.map(|i| i.hex()),
+                    "input": surfbench::report::hunt::input_text(r),
                     "evals_per_s": r.evals_per_s,
                     "note": r.note,
                 })
@@ -103,7 +102,7 @@ pub fn hunt(a: HuntArgs) -> u8 {
     } else {
         for r in rows.iter().filter(|r| verdict(r) == "fail") {
             let ratio = r.score.map_or("—".to_string(), |s| if s.ratio.is_finite() { format!("{:.3e}", s.ratio) } else { "inf".into() });
-            let what = if r.note.is_empty() { r.input.map(|i| i.hex()).unwrap_or_default() } else { r.note.clone() };
+            let what = if r.note.is_empty() { surfbench::report::hunt::input_text(r) } else { r.note.clone() };
             outln(format!("FAIL {}/{}/{}: ratio {ratio} after {} evaluations: {what}", r.case, r.surface, r.method, r.evals));
         }
         outln(format!(

@@ -192,3 +192,27 @@ fn bad_hunt_input_is_refused_before_any_work() {
     let (code, _, err) = run(&["hunt", d.join("absent.toml").to_str().unwrap(), "-o", d.join("o").to_str().unwrap()]);
     assert_eq!(code, Some(2), "{err}");
 }
+
+/// The `[solvers]` domain: the naive quadratic is found off its floor and its shrunk
+/// polynomial is short; a careful solver (aberth) passes the same budget.
+#[test]
+fn a_solver_family_hunt_finds_the_naive_quadratic_and_passes_a_careful_solver() {
+    let d = tmpdir("hunt-solvers");
+    let case = write_case(&d, "s.toml", "name = 's'\n[solvers]\nfamilies = ['sphere-rays']\ncount = 10\n");
+    let out = d.join("o");
+    let (code, stdout, err) = run_bounded(&["hunt", &case, "-o", out.to_str().unwrap(), "-q", "--budget", "4000"], 300);
+    assert_eq!(code, Some(1), "{stdout} {err}");
+    let (h, rows) = hunt_csv(&out);
+    let row = |m: &str| rows.iter().find(|r| &r[col(&h, "method")] == m).unwrap_or_else(|| panic!("no {m} row"));
+    let naive = row("quadratic-naive");
+    assert_eq!(&naive[col(&h, "verdict")], "fail");
+    assert!(naive[col(&h, "input")].starts_with("coeffs="), "{:?}", naive);
+    assert!(naive[col(&h, "repro")].starts_with("surfbench solve --solver quadratic-naive -- "), "{:?}", naive);
+    assert_eq!(&row("aberth")[col(&h, "verdict")], "pass");
+    assert_eq!(&row("quadratic-stable")[col(&h, "verdict")], "pass");
+    // The repro command runs.
+    let repro = naive[col(&h, "repro")].to_string();
+    let args: Vec<&str> = repro.split(' ').skip(1).collect();
+    let (code, out, err) = run(&args);
+    assert_eq!(code, Some(0), "{repro}: {out} {err}");
+}

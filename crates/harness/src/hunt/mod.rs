@@ -13,6 +13,7 @@
 //! only that item.
 
 pub mod moves;
+pub mod poly;
 pub mod search;
 pub mod shrink;
 
@@ -259,6 +260,12 @@ pub struct HuntRow {
     pub input: Option<RayInput>,
     /// The unshrunk worst ray (the same when it passes or did not shrink).
     pub found: Option<RayInput>,
+    /// A `[solvers]` item's worst polynomial (f64 coefficients, lowest power first), shrunk
+    /// when it fails; and unshrunk.
+    #[serde(default)]
+    pub coeffs: Option<Vec<f64>>,
+    #[serde(default)]
+    pub found_coeffs: Option<Vec<f64>>,
     /// Evaluations the shrinking took.
     pub shrink_evals: usize,
     /// (evaluations so far, best ratio) each time the best improved, and at the end.
@@ -350,6 +357,8 @@ pub fn hunt_item(it: &HuntItem, opt: &HuntOptions) -> HuntRow {
         score,
         input,
         found: found.best,
+        coeffs: None,
+        found_coeffs: None,
         shrink_evals,
         trace: found.trace,
         evals_per_s: if secs > 0.0 { found.evals as f64 / secs } else { 0.0 },
@@ -370,17 +379,33 @@ pub fn declared(it: &HuntItem) -> bool {
 /// that item (its row says what happened, and fails). `progress` gets (done, total, label).
 pub fn run(cases: &[Case], opt: &HuntOptions, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Vec<HuntRow> {
     use rayon::prelude::*;
-    let all = items(cases, opt.filter.as_ref());
-    let total = all.len();
+    let rays = items(cases, opt.filter.as_ref());
+    let polys = poly::items(cases, opt.filter.as_ref());
+    let total = rays.len() + polys.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
-    all.par_iter()
+    let tick = |label: String| {
+        let n = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
+        progress(n, total, &label);
+    };
+    let mut rows: Vec<HuntRow> = rays
+        .par_iter()
         .map(|it| {
             let row = if it.method.plugin().is_some() { in_child(it, opt) } else { hunt_item(it, opt) };
-            let n = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
-            progress(n, total, &it.label());
+            tick(it.label());
             row
         })
-        .collect()
+        .collect();
+    rows.extend(
+        polys
+            .par_iter()
+            .map(|it| {
+                let row = poly::hunt_item(it, opt);
+                tick(it.label());
+                row
+            })
+            .collect::<Vec<_>>(),
+    );
+    rows
 }
 
 /// A plugin item's hunt in a child process (`surfbench __hunt`), its answer on descriptor 3.
@@ -393,6 +418,8 @@ fn in_child(it: &HuntItem, opt: &HuntOptions) -> HuntRow {
         score: None,
         input: None,
         found: None,
+        coeffs: None,
+        found_coeffs: None,
         shrink_evals: 0,
         trace: vec![],
         evals_per_s: 0.0,

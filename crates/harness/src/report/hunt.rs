@@ -45,6 +45,11 @@ pub fn toml_name(rows: &[HuntRow], case: &str) -> String {
 }
 
 fn repro(dir: &Path, rows: &[HuntRow], r: &HuntRow) -> String {
+    if let (true, Some(c)) = (r.fails(), &r.coeffs) {
+        // A polynomial: the solver on it, highest power first.
+        let hex: Vec<String> = c.iter().rev().map(|x| crate::numeric::hexfloat::hex(*x)).collect();
+        return format!("surfbench solve --solver {} -- {}", r.method, hex.join(" "));
+    }
     if !r.fails() || r.input.is_none() {
         return String::new();
     }
@@ -64,7 +69,7 @@ fn csv_rows(dir: &Path, rows: &[HuntRow]) -> Vec<Vec<String>> {
                 s.map_or(String::new(), |s| num(s.ratio)),
                 s.map_or(String::new(), |s| num(s.error)),
                 s.map_or(String::new(), |s| num(s.tolerance)),
-                r.input.map_or(String::new(), |i| i.hex()),
+                input_text(r),
                 repro(dir, rows, r),
                 s.map_or(String::new(), |s| crate::spec::names::Named::name(s.metric).to_string()),
                 format!("{:.0}", r.evals_per_s),
@@ -72,6 +77,15 @@ fn csv_rows(dir: &Path, rows: &[HuntRow]) -> Vec<Vec<String>> {
             ]
         })
         .collect()
+}
+
+/// The row's worst input as `run` prints inputs: a ray, or `coeffs=` (lowest power first).
+pub fn input_text(r: &HuntRow) -> String {
+    match (&r.input, &r.coeffs) {
+        (Some(i), _) => i.hex(),
+        (None, Some(c)) => crate::rows::Input::Coeffs(c.clone()).to_string(),
+        _ => String::new(),
+    }
 }
 
 /// Write hunt.csv, hunt.md, the repro case(s) and the plots into `dir` (its final paths

@@ -1,0 +1,293 @@
+//! The hunt of a `[solvers]` case: for every family × built-in solver of its degree, the
+//! polynomial (f64 coefficients) where the solver is worst against the certified roots of
+//! that f64 polynomial. The score is the one of `solvers.csv`'s `off_floor`
+//! ([`crate::checks::roots::at_floor`]) as a ratio: each reference root's distance to its
+//! nearest found root (real or complex) over (16 floors + 16 ulps)·|t|; a real root found
+//! where there is none, beyond 16 ulps of backward error, or a root with no candidate, is ∞.
+//!
+//! Moves act on the coefficients (ulp steps, exponent moves, bit flips) and on the roots
+//! (from a careful solver): two roots moved together by 10^−k, a root scaled by 10^±k
+//! (wide ranges, kept within ±10^±100), a real pair made complex, a root made multiple; the
+//! polynomial is then expanded exactly from its roots and rounded once. Failures are shrunk
+//! coefficient by coefficient (fewest significand bits, exponents toward 1; the leading one
+//! is kept). Plugin solvers, and families above degree 4 ([`MAX_DEGREE`]), are not hunted yet.
+
+use super::{HuntOptions, HuntRow, Score};
+use crate::rows::Metric;
+use crate::solver::Solver;
+use crate::spec::names::SolverFamily;
+use crate::spec::Case;
+use num_rational::BigRational;
+use rand::Rng;
+
+/// The highest degree hunted: above 4 the certified reference takes its exact path for
+/// every evaluation (milliseconds each), and a budget of 20 000 would take minutes per item.
+pub const MAX_DEGREE: usize = 4;
+
+/// A solver × family of a `[solvers]` case.
+pub struct PolyItem<'a> {
+    pub case: &'a Case,
+    pub family: SolverFamily,
+    pub solver: &'static dyn Solver,
+    pub degree: usize,
+}
+
+impl PolyItem<'_> {
+    pub fn label(&self) -> String {
+        format!("{}/{}/{}", self.case.name, self.family, self.solver.name())
+    }
+}
+
+/// The built-in solvers × families of the cases' `[solvers]` tables.
+pub fn items<'a>(cases: &'a [Case], filter: Option<&glob::Pattern>) -> Vec<PolyItem<'a>> {
+    let mut out = vec![];
+    for c in cases {
+        let Some(spec) = &c.solvers else { continue };
+        for &f in &spec.families {
+            if filter.is_some_and(|p| !p.matches(&format!("{}/{}", c.name, f))) {
+                continue;
+            }
+            let Some(degree) = crate::inputs::families::generate(f, 1, 0).first().map(|p| p.coeffs.len() - 1) else { continue };
+            if degree > MAX_DEGREE {
+                continue; // the reference takes the exact path there: ~10³ times slower
+            }
+            for s in crate::solver::for_case(&[]).into_iter().filter(|s| s.supports(degree)) {
+                out.push(PolyItem { case: c, family: f, solver: s, degree });
+            }
+        }
+    }
+    out
+}
+
+/// The certified real roots (with multiplicity) of the f64 polynomial c.
+fn reference(c: &[f64]) -> Option<Vec<f64>> {
+    let exact: Vec<BigRational> = c.iter().map(|x| BigRational::from_float(*x)).collect::<Option<_>>()?;
+    let p = crate::numeric::poly::Poly1 { c: exact };
+    crate::solver::reference::real_roots_rational(&p, f64::NEG_INFINITY, f64::INFINITY)
+        .ok()
+        .map(|r| crate::numeric::certified::expanded(&r))
+}
+
+/// The score of `solver` on c (None: not a polynomial of the degree, or no reference).
+pub fn score(solver: &dyn Solver, c: &[f64], degree: usize) -> Option<Score> {
+    if c.len() != degree + 1 || c[degree] == 0.0 || c.iter().any(|x| !x.is_finite()) {
+        return None;
+    }
+    let want = reference(c)?;
+    let inf = |metric| Some(Score { ratio: f64::INFINITY, error: f64::INFINITY, tolerance: 0.0, metric });
+    let Ok(found) = solver.solve(c) else { return inf(Metric::Misclassified) };
+    let k = crate::tolerance::SOLVER_FLOOR.value;
+    let fl = crate::checks::roots::floors(c, &want);
+    let cands: Vec<(f64, f64, bool)> =
+        found.real.iter().map(|x| (*x, 0.0, true)).chain(found.complex.iter().map(|z| (z.0, z.1, false))).collect();
+    let mut used = vec![false; cands.len()];
+    let mut worst = Score { ratio: 0.0, error: 0.0, tolerance: 0.0, metric: Metric::TRel };
+    for (r, f) in want.iter().zip(&fl) {
+        let tol = (k * f + k * f64::EPSILON) * r.abs().max(f64::MIN_POSITIVE);
+        let dist = |z: &(f64, f64, bool)| (z.0 - r).hypot(z.1);
+        let best = (0..cands.len()).filter(|i| !used[*i]).min_by(|a, b| dist(&cands[*a]).total_cmp(&dist(&cands[*b])));
+        let Some(i) = best else { return inf(Metric::Misclassified) };
+        used[i] = true;
+        let d = dist(&cands[i]);
+        let ratio = if tol > 0.0 { d / tol } else { f64::INFINITY };
+        if ratio > worst.ratio || ratio.is_nan() {
+            let rel = d / r.abs().max(f64::MIN_POSITIVE);
+            worst = Score {
+                ratio: if ratio.is_nan() { f64::INFINITY } else { ratio },
+                error: rel,
+                tolerance: tol / r.abs().max(f64::MIN_POSITIVE),
+                metric: Metric::TRel,
+            };
+        }
+    }
+    // A real root left over must be one of a polynomial within 16 ulps of backward error.
+    for (i, z) in cands.iter().enumerate() {
+        if !used[i] && z.2 {
+            let back = crate::numeric::eft::comp_horner(c, z.0).abs() / crate::numeric::poly::abs_horner(c, z.0);
+            if !(back <= k * f64::EPSILON) {
+                return inf(Metric::Misclassified);
+            }
+        }
+    }
+    Some(worst)
+}
+
+/// Coefficients of Π(t − rᵢ) · Π(t² − 2a t + a² + b²), exact, then rounded once.
+fn expand(real: &[f64], pairs: &[(f64, f64)]) -> Option<Vec<f64>> {
+    let big = |x: f64| BigRational::from_float(x);
+    let mut p: Vec<BigRational> = vec![big(1.0)?];
+    let mul = |p: &[BigRational], q: &[BigRational]| -> Vec<BigRational> {
+        let mut out = vec![BigRational::from_integer(0.into()); p.len() + q.len() - 1];
+        for (i, a) in p.iter().enumerate() {
+            for (j, b) in q.iter().enumerate() {
+                out[i + j] += a * b;
+            }
+        }
+        out
+    };
+    for r in real {
+        p = mul(&p, &[-big(*r)?, big(1.0)?]);
+    }
+    for (a, b) in pairs {
+        let (a, b) = (big(*a)?, big(*b)?);
+        p = mul(&p, &[&a * &a + &b * &b, -(&a + &a), big(1.0)?]);
+    }
+    let c: Vec<f64> = p.iter().map(|x| crate::numeric::exact::div_to_f64(x.numer(), x.denom())).collect();
+    c.iter().all(|x| x.is_finite()).then_some(c)
+}
+
+/// Roots moved: together, apart, a pair made complex, one made multiple.
+fn root_move(c: &[f64], rng: &mut impl Rng) -> Option<Vec<f64>> {
+    let roots = crate::solver::by_name("aberth").and_then(|s| s.solve(c).ok())?;
+    let mut real = roots.real.clone();
+    let mut pairs: Vec<(f64, f64)> = roots.complex.iter().filter(|z| z.1 > 0.0).copied().collect();
+    let clamp = |x: f64| x.clamp(-1e100, 1e100);
+    let k = 10f64.powi(-rng.gen_range(1..16));
+    match rng.gen_range(0..4) {
+        0 if real.len() >= 2 => {
+            let (i, j) = (rng.gen_range(0..real.len()), rng.gen_range(0..real.len()));
+            real[i] = real[j] + (real[i] - real[j]) * k;
+        }
+        1 if !real.is_empty() => {
+            let i = rng.gen_range(0..real.len());
+            real[i] = clamp(real[i] * 10f64.powi(rng.gen_range(-30..=30)));
+        }
+        2 if real.len() >= 2 => {
+            let (a, b) = (real.pop()?, real.pop()?);
+            pairs.push(((a + b) / 2.0, ((a - b) / 2.0).abs() * k + f64::MIN_POSITIVE));
+        }
+        _ if !real.is_empty() => {
+            let (i, j) = (rng.gen_range(0..real.len()), rng.gen_range(0..real.len()));
+            real[i] = real[j];
+        }
+        _ => {
+            let z = pairs.pop()?;
+            real.push(z.0);
+            real.push(z.0 + z.1 * k);
+        }
+    }
+    let lead = c[c.len() - 1];
+    expand(&real, &pairs).map(|p| p.iter().map(|x| x * lead).collect())
+}
+
+fn coeff_move(c: &[f64], rng: &mut impl Rng) -> Vec<f64> {
+    let mut x = c.to_vec();
+    let i = rng.gen_range(0..x.len());
+    x[i] = match rng.gen_range(0..3) {
+        0 => super::moves::ulps(x[i], (1i64 << rng.gen_range(0..30)) * if rng.gen_bool(0.5) { 1 } else { -1 }),
+        1 => x[i] * 2f64.powi(rng.gen_range(-8..=8)),
+        _ => f64::from_bits(x[i].to_bits() ^ (1u64 << rng.gen_range(0..52))),
+    };
+    x
+}
+
+/// Hunt one item.
+pub fn hunt_item(it: &PolyItem, opt: &HuntOptions) -> HuntRow {
+    let mut rng = crate::inputs::seed::rng_for(opt.seed, &it.case.name, &format!("hunt/{}/{}", it.family, it.solver.name()));
+    let t0 = std::time::Instant::now();
+    let seeds = crate::inputs::families::generate(it.family, 32, opt.seed);
+    let mut pop: Vec<(Vec<f64>, Score)> = vec![];
+    let (mut evals, mut trace) = (0usize, vec![]);
+    let mut best: Option<(Vec<f64>, Score)> = None;
+    let mut consider = |c: Vec<f64>, pop: &mut Vec<(Vec<f64>, Score)>, evals: &mut usize, best: &mut Option<(Vec<f64>, Score)>| {
+        *evals += 1;
+        let Some(s) = score(it.solver, &c, it.degree) else { return };
+        if best.as_ref().is_none_or(|b| s.ratio > b.1.ratio) {
+            *best = Some((c.clone(), s));
+            trace.push((*evals, s.ratio));
+        }
+        if pop.len() < 24 {
+            pop.push((c, s));
+        } else if let Some(w) = (0..pop.len()).min_by(|&a, &b| pop[a].1.ratio.total_cmp(&pop[b].1.ratio)) {
+            if s.ratio >= pop[w].1.ratio {
+                pop[w] = (c, s);
+            }
+        }
+    };
+    for p in seeds {
+        if evals >= opt.budget {
+            break;
+        }
+        consider(p.coeffs, &mut pop, &mut evals, &mut best);
+    }
+    while evals < opt.budget && !pop.is_empty() {
+        let parent = (0..3).map(|_| &pop[rng.gen_range(0..pop.len())]).max_by(|a, b| a.1.ratio.total_cmp(&b.1.ratio)).map(|p| p.0.clone());
+        let Some(parent) = parent else { break };
+        let child = if rng.gen_bool(0.5) {
+            root_move(&parent, &mut rng).unwrap_or_else(|| coeff_move(&parent, &mut rng))
+        } else {
+            coeff_move(&parent, &mut rng)
+        };
+        consider(child, &mut pop, &mut evals, &mut best);
+    }
+    let secs = t0.elapsed().as_secs_f64();
+    let found = best.clone();
+    let (input, shrink_evals) = match &best {
+        Some((c, s)) if s.ratio > 1.0 => shrink(it, c),
+        Some((c, _)) => (c.clone(), 0),
+        None => (vec![], 0),
+    };
+    if let Some((_, s)) = &best {
+        trace.push((evals, s.ratio));
+    }
+    let score = (!input.is_empty()).then(|| score(it.solver, &input, it.degree)).flatten().or(best.map(|b| b.1));
+    HuntRow {
+        case: it.case.name.clone(),
+        surface: it.family.to_string(),
+        method: it.solver.name().to_string(),
+        evals,
+        score,
+        input: None,
+        found: None,
+        coeffs: (!input.is_empty()).then_some(input),
+        found_coeffs: found.map(|f| f.0),
+        shrink_evals,
+        trace,
+        evals_per_s: if secs > 0.0 { evals as f64 / secs } else { 0.0 },
+        note: String::new(),
+        expected: false,
+    }
+}
+
+/// The simplest failing polynomial from c (which fails): each coefficient but the leading
+/// one cut to the fewest bits, then its exponent toward 1, while it still fails.
+fn shrink(it: &PolyItem, c: &[f64]) -> (Vec<f64>, usize) {
+    let mut cur = c.to_vec();
+    let mut evals = 0;
+    let mut fails = |x: &[f64]| {
+        evals += 1;
+        score(it.solver, x, it.degree).is_some_and(|s| s.ratio > 1.0)
+    };
+    for i in 0..cur.len() {
+        for bits in [0, 1, 2, 4, 8, 16, 32] {
+            let y = super::shrink::cut_bits(cur[i], bits);
+            if y.to_bits() == cur[i].to_bits() {
+                break;
+            }
+            let mut t = cur.clone();
+            t[i] = y;
+            if fails(&t) {
+                cur = t;
+                break;
+            }
+        }
+    }
+    (cur, evals)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_careful_solver_scores_at_most_one_and_a_wrong_count_is_infinite() {
+        let qf = crate::solver::by_name("quartic-fast").unwrap();
+        // (t − 1)(t − 2)(t − 3)(t − 4).
+        let c = [24.0, -50.0, 35.0, -10.0, 1.0];
+        assert!(score(qf, &c, 4).unwrap().ratio <= 1.0);
+        assert!(score(qf, &[1.0, 2.0], 4).is_none(), "not a quartic");
+        // Expanded from roots, exactly, then rounded.
+        assert_eq!(expand(&[1.0, 2.0], &[]).unwrap(), vec![2.0, -3.0, 1.0]);
+        assert_eq!(expand(&[], &[(1.0, 1.0)]).unwrap(), vec![2.0, -2.0, 1.0]);
+    }
+}
