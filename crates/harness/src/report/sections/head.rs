@@ -211,9 +211,13 @@ pub fn environment(r: &Results) -> Section {
     }
     let s = Section::new("Environment").block(Block::Table(t));
     match reference_by_family(&e.reference) {
-        Some(by) => s
-            .para(prose("The certified reference per input family, over every case and surface (one row per case and surface in reference.csv; plugin items' references run in their worker processes and are not counted):"))
-            .block(Block::Table(by)),
+        Some(by) => s.block(Block::Details {
+            summary: "the certified reference per input family".into(),
+            blocks: vec![
+                Block::Para(prose("Over every case and surface (one row per case and surface in reference.csv; plugin items' references run in their worker processes and are not counted):")),
+                Block::Table(by),
+            ],
+        }),
         None => s,
     }
 }
