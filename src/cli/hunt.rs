@@ -33,16 +33,9 @@ pub fn hunt(a: HuntArgs) -> u8 {
         Ok(f) => f,
         Err(e) => return usage(format!("--filter: {e}")),
     };
-    let cases = match surfbench::load_cases(&a.paths) {
+    let cases = match super::load_cases(&a.paths, "nothing was hunted and nothing was written") {
         Ok(c) => c,
-        Err(surfbench::Error::Cases(errors)) => {
-            for e in errors {
-                eprintln!("error: {}", super::safe(&e.to_string()));
-            }
-            eprintln!("nothing was hunted and nothing was written: fix the input above");
-            return 2;
-        }
-        Err(e) => return usage(e),
+        Err(code) => return code,
     };
     let n = surfbench::hunt::items(&cases, filter.as_ref()).len() + surfbench::hunt::poly::items(&cases, filter.as_ref()).len();
     if n == 0 {

@@ -131,3 +131,19 @@ impl Progress {
         }
     }
 }
+
+/// The cases of `paths`, or every error printed (each naming its file and field) and exit
+/// status 2; `nothing` says what was not done ("no case was run and no report was written").
+pub fn load_cases(paths: &[std::path::PathBuf], nothing: &str) -> Result<Vec<surfbench::spec::Case>, u8> {
+    match surfbench::load_cases(paths) {
+        Ok(c) => Ok(c),
+        Err(surfbench::Error::Cases(errors)) => {
+            for e in errors {
+                eprintln!("error: {}", safe(&e.to_string()));
+            }
+            eprintln!("{nothing}: fix the input above");
+            Err(2)
+        }
+        Err(e) => Err(usage(e)),
+    }
+}

@@ -97,16 +97,9 @@ pub fn run(a: RunArgs) -> u8 {
         Ok(b) => b,
         Err(e) => return usage(e),
     };
-    let cases = match surfbench::load_cases(&a.paths) {
+    let cases = match super::load_cases(&a.paths, "no case was run and no report was written") {
         Ok(c) => c,
-        Err(surfbench::Error::Cases(errors)) => {
-            for e in errors {
-                eprintln!("error: {}", super::safe(&e.to_string()));
-            }
-            eprintln!("no case was run and no report was written: fix the input above");
-            return 2;
-        }
-        Err(e) => return usage(e),
+        Err(code) => return code,
     };
     if let Some(pattern) = &filter {
         let items = surfbench::run::plan::all(&cases);

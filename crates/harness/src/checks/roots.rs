@@ -227,18 +227,43 @@ pub fn floors(c: &[f64], reference: &[f64]) -> Vec<f64> {
 /// left over has a backward error within as many ulps (a complex pair of the reference
 /// closer to the axis than its floor, found as two real roots).
 pub fn at_floor(found: &crate::solver::Roots, c: &[f64], reference: &[f64]) -> bool {
+    floor_score(found, c, reference).ratio <= 1.0
+}
+
+/// How far `found` is from the floor of [`at_floor`]: the largest ratio of a reference
+/// root's distance to its nearest found root (real or complex, each used once) over its
+/// tolerance (16 floors + 16 ulps)·|t|, ∞ when a root has no candidate left or a real root
+/// is left over beyond 16 ulps of backward error (`count_ok` false then); with the
+/// relative error and tolerance of the worst root. At the floor exactly when ratio ≤ 1.
+pub fn floor_score(found: &crate::solver::Roots, c: &[f64], reference: &[f64]) -> FloorScore {
     let k = crate::tolerance::SOLVER_FLOOR.value;
     let fl = floors(c, reference);
     let cands: Vec<(f64, f64, bool)> =
         found.real.iter().map(|x| (*x, 0.0, true)).chain(found.complex.iter().map(|z| (z.0, z.1, false))).collect();
     let mut used = vec![false; cands.len()];
+    let wrong = FloorScore { ratio: f64::INFINITY, rel_error: f64::INFINITY, rel_tol: 0.0, count_ok: false };
+    let mut worst = FloorScore { ratio: 0.0, rel_error: 0.0, rel_tol: 0.0, count_ok: true };
     for (r, f) in reference.iter().zip(&fl) {
-        let tol = (k * f + k * f64::EPSILON) * r.abs().max(f64::MIN_POSITIVE);
+        let scale = r.abs().max(f64::MIN_POSITIVE);
+        let tol = (k * f + k * f64::EPSILON) * scale;
         let dist = |z: &(f64, f64, bool)| (z.0 - r).hypot(z.1);
         let best = (0..cands.len()).filter(|i| !used[*i]).min_by(|a, b| dist(&cands[*a]).total_cmp(&dist(&cands[*b])));
-        match best {
-            Some(i) if dist(&cands[i]) <= tol => used[i] = true,
-            _ => return false,
+        let Some(i) = best else { return wrong };
+        used[i] = true;
+        let d = dist(&cands[i]);
+        let ratio = if d <= tol {
+            if tol > 0.0 {
+                d / tol
+            } else {
+                0.0
+            }
+        } else if tol > 0.0 && d.is_finite() {
+            (d / tol).max(1.0 + f64::EPSILON)
+        } else {
+            f64::INFINITY
+        };
+        if !(ratio <= worst.ratio) {
+            worst = FloorScore { ratio, rel_error: d / scale, rel_tol: tol / scale, count_ok: true };
         }
     }
     // A real root left over is at the floor only as a root of a polynomial within the
@@ -246,7 +271,21 @@ pub fn at_floor(found: &crate::solver::Roots, c: &[f64], reference: &[f64]) -> b
     // a complex pair of the reference with an imaginary part below its floor, found as real
     // (b² ≈ 4ac one rounding away from a double root).
     let backward_ok = |x: f64| crate::numeric::eft::comp_horner(c, x).abs() <= k * f64::EPSILON * crate::numeric::poly::abs_horner(c, x);
-    cands.iter().zip(&used).all(|(z, u)| *u || !z.2 || backward_ok(z.0))
+    if cands.iter().zip(&used).all(|(z, u)| *u || !z.2 || backward_ok(z.0)) {
+        worst
+    } else {
+        wrong
+    }
+}
+
+/// What [`floor_score`] measured.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FloorScore {
+    pub ratio: f64,
+    pub rel_error: f64,
+    pub rel_tol: f64,
+    /// No root without a candidate, no real root left over.
+    pub count_ok: bool,
 }
 
 #[cfg(test)]

@@ -258,14 +258,10 @@ pub struct HuntRow {
     pub score: Option<Score>,
     /// The worst ray found, shrunk when it fails.
     pub input: Option<RayInput>,
-    /// The unshrunk worst ray (the same when it passes or did not shrink).
-    pub found: Option<RayInput>,
     /// A `[solvers]` item's worst polynomial (f64 coefficients, lowest power first), shrunk
-    /// when it fails; and unshrunk.
+    /// when it fails.
     #[serde(default)]
     pub coeffs: Option<Vec<f64>>,
-    #[serde(default)]
-    pub found_coeffs: Option<Vec<f64>>,
     /// Evaluations the shrinking took.
     pub shrink_evals: usize,
     /// (evaluations so far, best ratio) each time the best improved, and at the end.
@@ -356,9 +352,7 @@ pub fn hunt_item(it: &HuntItem, opt: &HuntOptions) -> HuntRow {
         evals: found.evals,
         score,
         input,
-        found: found.best,
         coeffs: None,
-        found_coeffs: None,
         shrink_evals,
         trace: found.trace,
         evals_per_s: if secs > 0.0 { found.evals as f64 / secs } else { 0.0 },
@@ -417,9 +411,7 @@ fn in_child(it: &HuntItem, opt: &HuntOptions) -> HuntRow {
         evals: 0,
         score: None,
         input: None,
-        found: None,
         coeffs: None,
-        found_coeffs: None,
         shrink_evals: 0,
         trace: vec![],
         evals_per_s: 0.0,

@@ -59,80 +59,37 @@ pub fn items<'a>(cases: &'a [Case], filter: Option<&glob::Pattern>) -> Vec<PolyI
     out
 }
 
-/// The certified real roots (with multiplicity) of the f64 polynomial c.
-fn reference(c: &[f64]) -> Option<Vec<f64>> {
-    let exact: Vec<BigRational> = c.iter().map(|x| BigRational::from_float(*x)).collect::<Option<_>>()?;
-    let p = crate::numeric::poly::Poly1 { c: exact };
-    crate::solver::reference::real_roots_rational(&p, f64::NEG_INFINITY, f64::INFINITY)
-        .ok()
-        .map(|r| crate::numeric::certified::expanded(&r))
-}
-
 /// The score of `solver` on c (None: not a polynomial of the degree, or no reference).
 pub fn score(solver: &dyn Solver, c: &[f64], degree: usize) -> Option<Score> {
     if c.len() != degree + 1 || c[degree] == 0.0 || c.iter().any(|x| !x.is_finite()) {
         return None;
     }
-    let want = reference(c)?;
-    let inf = |metric| Some(Score { ratio: f64::INFINITY, error: f64::INFINITY, tolerance: 0.0, metric });
-    let Ok(found) = solver.solve(c) else { return inf(Metric::Misclassified) };
-    let k = crate::tolerance::SOLVER_FLOOR.value;
-    let fl = crate::checks::roots::floors(c, &want);
-    let cands: Vec<(f64, f64, bool)> =
-        found.real.iter().map(|x| (*x, 0.0, true)).chain(found.complex.iter().map(|z| (z.0, z.1, false))).collect();
-    let mut used = vec![false; cands.len()];
-    let mut worst = Score { ratio: 0.0, error: 0.0, tolerance: 0.0, metric: Metric::TRel };
-    for (r, f) in want.iter().zip(&fl) {
-        let tol = (k * f + k * f64::EPSILON) * r.abs().max(f64::MIN_POSITIVE);
-        let dist = |z: &(f64, f64, bool)| (z.0 - r).hypot(z.1);
-        let best = (0..cands.len()).filter(|i| !used[*i]).min_by(|a, b| dist(&cands[*a]).total_cmp(&dist(&cands[*b])));
-        let Some(i) = best else { return inf(Metric::Misclassified) };
-        used[i] = true;
-        let d = dist(&cands[i]);
-        let ratio = if tol > 0.0 { d / tol } else { f64::INFINITY };
-        if ratio > worst.ratio || ratio.is_nan() {
-            let rel = d / r.abs().max(f64::MIN_POSITIVE);
-            worst = Score {
-                ratio: if ratio.is_nan() { f64::INFINITY } else { ratio },
-                error: rel,
-                tolerance: tol / r.abs().max(f64::MIN_POSITIVE),
-                metric: Metric::TRel,
-            };
-        }
-    }
-    // A real root left over must be one of a polynomial within 16 ulps of backward error.
-    for (i, z) in cands.iter().enumerate() {
-        if !used[i] && z.2 {
-            let back = crate::numeric::eft::comp_horner(c, z.0).abs() / crate::numeric::poly::abs_horner(c, z.0);
-            if !(back <= k * f64::EPSILON) {
-                return inf(Metric::Misclassified);
-            }
-        }
-    }
-    Some(worst)
+    let want = crate::inputs::families::certified_roots(c)?;
+    let Ok(found) = solver.solve(c) else {
+        return Some(Score { ratio: f64::INFINITY, error: f64::INFINITY, tolerance: 0.0, metric: Metric::Misclassified });
+    };
+    let f = crate::checks::roots::floor_score(&found, c, &want);
+    let metric = if f.count_ok { Metric::TRel } else { Metric::Misclassified };
+    Some(Score { ratio: f.ratio, error: f.rel_error, tolerance: f.rel_tol, metric })
 }
 
-/// Coefficients of Π(t − rᵢ) · Π(t² − 2a t + a² + b²), exact, then rounded once.
+/// Coefficients of Π(t − rᵢ) · Π(t² − 2a t + a² + b²), exact, then rounded once (the real
+/// factors by [`crate::numeric::poly::from_roots`]'s rule).
 fn expand(real: &[f64], pairs: &[(f64, f64)]) -> Option<Vec<f64>> {
-    let big = |x: f64| BigRational::from_float(x);
-    let mut p: Vec<BigRational> = vec![big(1.0)?];
-    let mul = |p: &[BigRational], q: &[BigRational]| -> Vec<BigRational> {
-        let mut out = vec![BigRational::from_integer(0.into()); p.len() + q.len() - 1];
-        for (i, a) in p.iter().enumerate() {
-            for (j, b) in q.iter().enumerate() {
-                out[i + j] += a * b;
-            }
-        }
-        out
-    };
+    use crate::numeric::poly::{Coeff, Poly1};
+    let big = |x: f64| <BigRational as Coeff>::from_f64(x);
+    if real.iter().chain(pairs.iter().flat_map(|z| [&z.0, &z.1])).any(|x| !x.is_finite()) {
+        return None;
+    }
+    let mut p = Poly1::new(vec![big(1.0)]);
     for r in real {
-        p = mul(&p, &[-big(*r)?, big(1.0)?]);
+        p = p * Poly1::linear(-big(*r), big(1.0));
     }
     for (a, b) in pairs {
-        let (a, b) = (big(*a)?, big(*b)?);
-        p = mul(&p, &[&a * &a + &b * &b, -(&a + &a), big(1.0)?]);
+        let (a, b) = (big(*a), big(*b));
+        p = p * Poly1::new(vec![&a * &a + &b * &b, -(&a + &a), big(1.0)]);
     }
-    let c: Vec<f64> = p.iter().map(|x| crate::numeric::exact::div_to_f64(x.numer(), x.denom())).collect();
+    let c = p.to_f64().c;
     c.iter().all(|x| x.is_finite()).then_some(c)
 }
 
@@ -221,7 +178,6 @@ pub fn hunt_item(it: &PolyItem, opt: &HuntOptions) -> HuntRow {
         consider(child, &mut pop, &mut evals, &mut best);
     }
     let secs = t0.elapsed().as_secs_f64();
-    let found = best.clone();
     let (input, shrink_evals) = match &best {
         Some((c, s)) if s.ratio > 1.0 => shrink(it, c),
         Some((c, _)) => (c.clone(), 0),
@@ -238,9 +194,7 @@ pub fn hunt_item(it: &PolyItem, opt: &HuntOptions) -> HuntRow {
         evals,
         score,
         input: None,
-        found: None,
         coeffs: (!input.is_empty()).then_some(input),
-        found_coeffs: found.map(|f| f.0),
         shrink_evals,
         trace,
         evals_per_s: if secs > 0.0 { evals as f64 / secs } else { 0.0 },

@@ -25,10 +25,16 @@ pub struct Problem {
 pub use crate::numeric::poly::from_roots;
 
 fn certify(coeffs: Vec<f64>, nominal: Option<Vec<f64>>) -> Option<Problem> {
+    let reference = certified_roots(&coeffs)?;
+    Some(Problem { coeffs, reference, nominal })
+}
+
+/// The certified real roots of the f64 polynomial `coeffs`, with multiplicity, ascending.
+pub fn certified_roots(coeffs: &[f64]) -> Option<Vec<f64>> {
     use crate::numeric::poly::Coeff;
     let exact = Poly1::new(coeffs.iter().map(|c| BigRational::from_f64(*c)).collect());
     let r = real_roots(&exact, f64::NEG_INFINITY, f64::INFINITY).ok()?;
-    Some(Problem { coeffs, reference: expanded(&r), nominal })
+    Some(expanded(&r))
 }
 
 /// `n` problems of `family`, reproducible from `seed`.

@@ -89,8 +89,8 @@ pub fn float_sign_with(t: Terms, c: &[f64], factor: f64) -> Option<i8> {
     Some(if sum > 0.0 { 1 } else { -1 })
 }
 
-/// The exact sign of a quantity of p.
-pub fn exact_sign(t: Terms, p: &IPoly) -> i8 {
+/// The exact value of a quantity of p.
+pub fn exact_value(t: Terms, p: &IPoly) -> BigInt {
     let mut sum = BigInt::zero();
     for (kk, idx) in t {
         let mut v = BigInt::from(*kk as i64);
@@ -99,6 +99,17 @@ pub fn exact_sign(t: Terms, p: &IPoly) -> i8 {
         }
         sum += v;
     }
+    sum
+}
+
+/// The discriminant of a quartic p (lowest power first), exactly.
+pub fn quartic_discriminant(p: &IPoly) -> BigInt {
+    exact_value(QUARTIC, p)
+}
+
+/// The exact sign of a quantity of p.
+pub fn exact_sign(t: Terms, p: &IPoly) -> i8 {
+    let sum = exact_value(t, p);
     if sum.is_zero() {
         0
     } else if sum.is_positive() {

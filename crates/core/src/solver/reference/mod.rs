@@ -296,23 +296,9 @@ pub fn distinct_real_roots(p: &IPoly) -> Option<usize> {
     classify::distinct_real_roots(p, None)
 }
 
-/// The discriminant of a t⁴ + b t³ + c t² + d t + e.
+/// The discriminant of a t⁴ + b t³ + c t² + d t + e, exactly.
 pub fn quartic_discriminant(a: &BigInt, b: &BigInt, c: &BigInt, d: &BigInt, e: &BigInt) -> BigInt {
-    let i = |k: i64| BigInt::from(k);
-    let (a2, b2, c2, d2, e2) = (a * a, b * b, c * c, d * d, e * e);
-    i(256) * &a2 * a * &e2 * e - i(192) * &a2 * b * d * &e2 - i(128) * &a2 * &c2 * &e2 + i(144) * &a2 * c * &d2 * e
-        - i(27) * &a2 * &d2 * &d2
-        + i(144) * a * &b2 * c * &e2
-        - i(6) * a * &b2 * &d2 * e
-        - i(80) * a * b * &c2 * d * e
-        + i(18) * a * b * c * &d2 * d
-        + i(16) * a * &c2 * &c2 * e
-        - i(4) * a * &c2 * c * &d2
-        - i(27) * &b2 * &b2 * &e2
-        + i(18) * &b2 * b * c * d * e
-        - i(4) * &b2 * b * &d2 * d
-        - i(4) * &b2 * &c2 * c * e
-        + &b2 * &c2 * &d2
+    classify::quartic_discriminant(&vec![e.clone(), d.clone(), c.clone(), b.clone(), a.clone()])
 }
 
 /// [`real_roots`] of a rational polynomial (the solver families), as
