@@ -71,7 +71,7 @@ fn table(rows: &[Change]) -> Vec<String> {
         .chain(rows.iter().map(|r| {
             vec![
                 r.kind.name().to_string(),
-                super::safe(&r.key),
+                super::safe(&r.key.to_string()),
                 r.base.clone(),
                 r.new.clone(),
                 if r.ratio.is_nan() { "-".into() } else { surfbench::numeric::factor_text(r.ratio) },

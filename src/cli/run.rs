@@ -188,7 +188,7 @@ fn finish(out: &surfbench::report::OutDir, result: &Results, base: Option<&Compa
         let worst = a
             .summary
             .iter()
-            .filter(|x| x.case == g.case && x.formula == g.formula && g.method.as_ref().is_none_or(|m| *m == x.method))
+            .filter(|x| x.case == g.case && x.label == g.formula && g.method.as_ref().is_none_or(|m| *m == x.method.to_string()))
             .filter(|x| a.expected.fails_unexpectedly(x))
             .max_by(|x, y| x.err_max.total_cmp(&y.err_max));
         match worst {

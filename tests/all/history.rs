@@ -63,9 +63,9 @@ fn two_runs_are_two_runs_and_a_killed_run_adds_none() {
 fn summary(err_max: f64) -> SummaryRow {
     SummaryRow {
         case: "syn".into(),
-        formula: "3.1".into(),
+        label: "3.1".parse().unwrap(),
         method: "implicit/quartic-odm".into(),
-        oracle: "certified".into(),
+        oracle: surfbench::rows::Oracle::Certified,
         metric: surfbench::Metric::TRel,
         n: 100,
         pass: 100,
@@ -345,4 +345,28 @@ fn a_step_where_the_case_files_changed_is_said_so_not_blamed_on_a_commit() {
     synthetic(&db2, |i| if i >= 27 { 3.242e-11 } else { 1e-15 });
     let (_, out, _) = run(&["history", "steps", "--db", db2.to_str().unwrap()]);
     assert!(out.contains("first commit after: c27") && !out.contains("case files changed"), "{out}");
+}
+
+#[test]
+fn a_key_this_version_does_not_know_is_an_error_naming_the_file_and_the_value() {
+    // The keys are read back typed, field by field (never split from joined text): a
+    // formula renamed since a run was recorded is said, not silently dropped or mismatched.
+    let d = tmpdir("history-unknown-key");
+    let db = d.join("h.sqlite");
+    synthetic(&db, |_| 1e-15);
+    {
+        let c = rusqlite::Connection::open(&db).unwrap();
+        c.execute("UPDATE summary SET formula = '9.9' WHERE run = 3", []).unwrap();
+    }
+    for args in [["history", "steps", "--db"], ["history", "trend", "--db"]] {
+        let mut a: Vec<&str> = args.to_vec();
+        a.push(db.to_str().unwrap());
+        let out = d.join("t");
+        if args[1] == "trend" {
+            a.extend(["--out", out.to_str().unwrap()]);
+        }
+        let (code, _, err) = run(&a);
+        assert_eq!(code, Some(2), "{err}");
+        assert!(err.contains("h.sqlite") && err.contains("formula `9.9`") && err.contains("accepted: 1.1, 1.2"), "{err}");
+    }
 }

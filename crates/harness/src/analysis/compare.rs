@@ -7,7 +7,7 @@
 //! rounds (written before they were recorded) is judged by the factor alone.
 
 use crate::rows::summary::SummaryRow;
-use crate::rows::TimingRow;
+use crate::rows::{GroupKey, SeriesKey, TimingKey, TimingRow};
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -57,8 +57,10 @@ impl Kind {
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Change {
     pub kind: Kind,
-    /// `case | formula | method | oracle | metric`, or for timings `case | formula | surface | method | family`.
-    pub key: String,
+    /// A summary row's key, or a timing row's (written `case | formula | method | oracle |
+    /// metric`, or `case | formula | surface | method | family`).
+    #[serde(serialize_with = "as_text")]
+    pub key: SeriesKey,
     /// The baseline's value, with its unit (3 significant digits).
     pub base: String,
     /// The new value, with its unit (3 significant digits).
@@ -69,6 +71,10 @@ pub struct Change {
     /// Timings: the two-sided p-value of the U-test on the rounds (empty: no rounds to test).
     #[serde(serialize_with = "crate::rows::missing::ser")]
     pub p_value: f64,
+}
+
+fn as_text<S: serde::Serializer>(k: &SeriesKey, s: S) -> Result<S::Ok, S::Error> {
+    s.collect_str(k)
 }
 
 pub const COLUMNS: [&str; 6] = ["kind", "key", "base", "new", "ratio", "p_value"];
@@ -162,14 +168,14 @@ impl Baseline {
             }
         }
         // A repeated key would let the last row win and hide a new failure.
-        let mut seen: BTreeMap<String, usize> = BTreeMap::new();
+        let mut seen: BTreeMap<GroupKey, usize> = BTreeMap::new();
         for (i, r) in summary.iter().enumerate() {
-            if let Some(first) = seen.insert(key(r), i + 2) {
+            if let Some(first) = seen.insert(r.key(), i + 2) {
                 return Err(format!(
                     "{}: line {}: the row `{}` repeats line {first}; a baseline holds each key once",
                     path.display(),
                     i + 2,
-                    key(r)
+                    r.key()
                 ));
             }
         }
@@ -186,54 +192,27 @@ impl Baseline {
     }
 }
 
-fn key(r: &SummaryRow) -> String {
-    format!("{} | {} | {} | {} | {}", r.case, r.formula, r.method, r.oracle, r.metric)
-}
-
-fn tkey(t: &TimingRow) -> String {
-    format!("{} | {} | {} | {} | {}", t.case, t.formula, t.surface, t.method, t.family)
-}
-
-/// The keys of timing rows, unique: a method timed beside each of several plugins (in the
-/// same loop as each) has one row per item, in item order; its k-th row (k ≥ 2) is keyed
-/// `… #k`, so base and new are compared occurrence by occurrence and a repeated row in a
-/// baseline can never stand in for another.
-fn tkeys(rows: &[TimingRow]) -> Vec<String> {
-    let mut seen: BTreeMap<String, usize> = BTreeMap::new();
-    rows.iter()
-        .map(|t| {
-            let k = tkey(t);
-            let n = seen.entry(k.clone()).or_default();
-            *n += 1;
-            if *n == 1 {
-                k
-            } else {
-                format!("{k} #{n}")
-            }
-        })
-        .collect()
-}
-
-fn change(kind: Kind, key: &str, base: String, new: String, ratio: f64) -> Change {
-    Change { kind, key: key.to_string(), base, new, ratio, p_value: f64::NAN }
+fn change(kind: Kind, key: SeriesKey, base: String, new: String, ratio: f64) -> Change {
+    Change { kind, key, base, new, ratio, p_value: f64::NAN }
 }
 
 /// The regressions and improvements of (summary, timings) against `base`.
 pub fn compare(base: &Baseline, summary: &[SummaryRow], timings: &[TimingRow], f: Factors) -> Changes {
-    let bmap: BTreeMap<String, &SummaryRow> = base.summary.iter().map(|r| (key(r), r)).collect();
-    let nmap: BTreeMap<String, &SummaryRow> = summary.iter().map(|r| (key(r), r)).collect();
+    let bmap: BTreeMap<GroupKey, &SummaryRow> = base.summary.iter().map(|r| (r.key(), r)).collect();
+    let nmap: BTreeMap<GroupKey, &SummaryRow> = summary.iter().map(|r| (r.key(), r)).collect();
     let mut out = vec![];
     let fails = |r: &SummaryRow| format!("{} of {} fail", r.fail, r.n);
     for r in summary {
-        let k = key(r);
+        let k = r.key();
+        let sk = || SeriesKey::Error(k.clone());
         match bmap.get(&k) {
-            None if r.fail > 0 => out.push(change(Kind::NewFailure, &k, "absent".into(), fails(r), f64::INFINITY)),
+            None if r.fail > 0 => out.push(change(Kind::NewFailure, sk(), "absent".into(), fails(r), f64::INFINITY)),
             None => {}
             Some(b) => {
                 if r.fail > b.fail {
-                    out.push(change(Kind::NewFailure, &k, fails(b), fails(r), r.fail as f64 / b.fail as f64));
+                    out.push(change(Kind::NewFailure, sk(), fails(b), fails(r), r.fail as f64 / b.fail as f64));
                 } else if r.fail < b.fail {
-                    out.push(change(Kind::Fixed, &k, fails(b), fails(r), r.fail as f64 / b.fail as f64));
+                    out.push(change(Kind::Fixed, sk(), fails(b), fails(r), r.fail as f64 / b.fail as f64));
                 }
                 let (x, y) = (b.err_max.max(ERROR_FLOOR), r.err_max.max(ERROR_FLOOR));
                 let grew = y > f.error * x || (r.err_max.is_nan() && !b.err_max.is_nan());
@@ -241,18 +220,18 @@ pub fn compare(base: &Baseline, summary: &[SummaryRow], timings: &[TimingRow], f
                 // "nonzero" rows measure a magnitude that should stay large, not an error.
                 if r.metric.is_error() && (grew || shrank) {
                     let kind = if grew { Kind::ErrorGrowth } else { Kind::ErrorShrink };
-                    out.push(change(kind, &k, sig3(b.err_max), sig3(r.err_max), y / x));
+                    out.push(change(kind, sk(), sig3(b.err_max), sig3(r.err_max), y / x));
                 }
             }
         }
     }
     for (k, b) in &bmap {
         if !nmap.contains_key(k) {
-            out.push(change(Kind::Missing, k, format!("{} checks", b.n), "absent".into(), f64::NAN));
+            out.push(change(Kind::Missing, SeriesKey::Error(k.clone()), format!("{} checks", b.n), "absent".into(), f64::NAN));
         }
     }
-    let tmap: BTreeMap<String, &TimingRow> = tkeys(&base.timings).into_iter().zip(&base.timings).collect();
-    for (k, t) in tkeys(timings).into_iter().zip(timings) {
+    let tmap: BTreeMap<TimingKey, &TimingRow> = TimingKey::of_rows(&base.timings).into_iter().zip(&base.timings).collect();
+    for (k, t) in TimingKey::of_rows(timings).into_iter().zip(timings) {
         let Some(b) = tmap.get(&k) else { continue };
         // A median of a handful of rays (a sweep family has one ray per surface) is
         // one preemption away from a 50× outlier: only rows with enough rays count.
@@ -277,7 +256,7 @@ pub fn compare(base: &Baseline, summary: &[SummaryRow], timings: &[TimingRow], f
         if p >= ALPHA {
             continue;
         }
-        let mut c = change(kind, &k, crate::numeric::ns_text(b.ns_median), crate::numeric::ns_text(t.ns_median), ratio);
+        let mut c = change(kind, SeriesKey::Time(k), crate::numeric::ns_text(b.ns_median), crate::numeric::ns_text(t.ns_median), ratio);
         c.p_value = p;
         out.push(c);
     }
@@ -307,9 +286,9 @@ mod tests {
     fn row(fail: usize, err: f64) -> SummaryRow {
         SummaryRow {
             case: "c".into(),
-            formula: "4.1b".into(),
+            label: "4.1b".parse().unwrap(),
             method: "autodiff".into(),
-            oracle: "closed-form".into(),
+            oracle: crate::rows::Oracle::ClosedForm,
             metric: Metric::Rel,
             n: 10,
             pass: 10 - fail,

@@ -5,37 +5,8 @@
 use crate::geom::formula::Formula;
 use crate::rows::summary::SummaryRow;
 use crate::rows::table::Group;
-use crate::rows::{Label, Metric, Results, Subject};
+use crate::rows::{GroupKey, Label, Results, Subject};
 use std::collections::BTreeSet;
-
-/// The key of a summary row and of the check groups it sums up: case, formula, method,
-/// oracle and metric, each as its name in the CSV files.
-#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
-pub struct GroupKey {
-    pub case: String,
-    pub formula: String,
-    pub method: String,
-    pub oracle: String,
-    pub metric: Metric,
-}
-
-impl GroupKey {
-    /// The key of a group of check rows.
-    pub fn of_group(g: &Group) -> GroupKey {
-        GroupKey {
-            case: g.case.clone(),
-            formula: g.label.to_string(),
-            method: g.method.to_string(),
-            oracle: g.oracle.to_string(),
-            metric: g.metric,
-        }
-    }
-
-    /// The key of a summary row.
-    pub fn of_summary(x: &SummaryRow) -> GroupKey {
-        GroupKey { case: x.case.clone(), formula: x.formula.clone(), method: x.method.clone(), oracle: x.oracle.clone(), metric: x.metric }
-    }
-}
 
 /// The area of the lecture a group of rows belongs to, for the counts.
 pub fn area(c: &Group) -> &'static str {
@@ -106,6 +77,6 @@ impl Expected {
 
     /// Does this summary row fail unexpectedly?
     pub fn fails_unexpectedly(&self, x: &SummaryRow) -> bool {
-        x.fail > 0 && self.unexpected.contains(&GroupKey::of_summary(x))
+        x.fail > 0 && self.unexpected.contains(&x.key())
     }
 }

@@ -27,7 +27,7 @@ pub fn repro(file: &str, case: &str, subject: &str, seed: u64) -> String {
 /// last of the largest errors, as over the rows themselves.
 pub fn summary(checks: &CheckTable, r: &crate::rows::Results) -> Vec<SummaryRow> {
     checks
-        .gathered(|g| (g.case.clone(), g.label.to_string(), g.method.to_string(), g.oracle.to_string(), g.metric))
+        .gathered(crate::rows::GroupKey::of_group)
         .into_iter()
         .map(|(k, g)| {
             let errs: Vec<f64> = g.iter().flat_map(|x| x.errors.iter().copied()).collect();
@@ -36,16 +36,16 @@ pub fn summary(checks: &CheckTable, r: &crate::rows::Results) -> Vec<SummaryRow>
             let n: usize = g.iter().map(|x| x.n).sum();
             let pass: usize = g.iter().map(|x| x.pass).sum();
             let fail: usize = g.iter().map(|x| x.fail).sum();
-            let repro = match r.cases.iter().find(|c| c.name == k.0) {
-                Some(c) if fail > 0 => repro(&c.file, &k.0, &worst.subject.to_string(), r.env.seed),
+            let repro = match r.cases.iter().find(|c| c.name == k.case) {
+                Some(c) if fail > 0 => repro(&c.file, &k.case, &worst.subject.to_string(), r.env.seed),
                 _ => String::new(),
             };
             SummaryRow {
-                case: k.0,
-                formula: k.1,
-                method: k.2,
-                oracle: k.3,
-                metric: k.4,
+                case: k.case,
+                label: k.label,
+                method: k.method,
+                oracle: k.oracle,
+                metric: k.metric,
                 n,
                 pass,
                 fail,

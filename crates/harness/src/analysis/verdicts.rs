@@ -41,7 +41,7 @@ pub fn verdicts(rows: &CheckTable, items: &[WorkItem]) -> (Vec<Verdict>, Vec<Fin
             if f == Formula::SummaryImplicitH {
                 if modelled.implicit {
                     out.push(Verdict {
-                        label: f.label().into(),
+                        label: f,
                         statement: format!("{statement} [{NA_51H}]"),
                         surface: surface.clone(),
                         verdict: VerdictKind::NotApplicable,
@@ -75,7 +75,7 @@ pub fn verdicts(rows: &CheckTable, items: &[WorkItem]) -> (Vec<Verdict>, Vec<Fin
                 _ => statement.to_string(),
             };
             out.push(Verdict {
-                label: f.label().into(),
+                label: f,
                 statement,
                 surface: surface.clone(),
                 verdict: if holds { VerdictKind::Holds } else { VerdictKind::Fails },
@@ -84,15 +84,15 @@ pub fn verdicts(rows: &CheckTable, items: &[WorkItem]) -> (Vec<Verdict>, Vec<Fin
             });
             if !holds && !matches!(f, Formula::TangentRule | Formula::AffineW) {
                 let ratio = match (worst.value.as_num(), worst.reference.as_num()) {
-                    (Some(v), Some(r)) if r != 0.0 => format!("{:.6}", v / r),
-                    _ => String::new(),
+                    (Some(v), Some(r)) if r != 0.0 => Some(v / r),
+                    _ => None,
                 };
                 findings.push(Finding {
-                    label: f.label().into(),
+                    label: f,
                     surface: surface.clone(),
                     point: worst.input_text(),
-                    printed: worst.value.to_string(),
-                    correct: worst.reference.to_string(),
+                    printed: worst.value.clone(),
+                    correct: worst.reference.clone(),
                     ratio,
                     correct_form: f.correct_form().into(),
                 });

@@ -33,7 +33,7 @@ pub enum SeriesKind {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Series {
     pub kind: SeriesKind,
-    pub key: String,
+    pub key: crate::rows::SeriesKey,
     /// (run id, commit, value); for errors also the failing-row count.
     pub points: Vec<(i64, String, f64, usize)>,
 }

@@ -3,7 +3,8 @@
 use super::schema::{APPLICATION_ID, MIGRATIONS, VERSION};
 use super::series::{RunInfo, Series, SeriesKind};
 use crate::analysis::Analysis;
-use crate::rows::Results;
+use crate::geom::formula::Formula;
+use crate::rows::{GroupKey, MethodId, Metric, Oracle, Results, SeriesKey, TimingKey};
 use rusqlite::{params, Connection, OptionalExtension};
 use std::path::Path;
 
@@ -13,6 +14,8 @@ pub struct Store {
     /// The schema version of the file (older ones are read, never written, by
     /// [`Store::open_existing`]).
     version: i64,
+    /// The file, for the errors that name it.
+    path: std::path::PathBuf,
 }
 
 /// How long a writer waits for another's lock (a concurrent run recording).
@@ -89,7 +92,7 @@ impl Store {
         }
         tx.commit().map_err(&err)?;
         conn.execute_batch("PRAGMA foreign_keys = ON").map_err(&err)?;
-        Ok(Store { conn, version: VERSION })
+        Ok(Store { conn, version: VERSION, path: path.to_path_buf() })
     }
 
     /// Open a database for reading only (`history list`, `show`, `trend`, `steps`): it must
@@ -109,7 +112,7 @@ impl Store {
         if version == 0 {
             return Err(format!("{}: an empty database; no runs recorded yet", path.display()));
         }
-        Ok(Store { conn, version })
+        Ok(Store { conn, version, path: path.to_path_buf() })
     }
 
     /// Refuse, before any work, a `--history` file that [`Store::open`] would refuse: another
@@ -200,9 +203,9 @@ impl Store {
                 st.execute(params![
                     id,
                     s.case,
-                    s.formula,
-                    s.method,
-                    s.oracle,
+                    s.label.to_string(),
+                    s.method.to_string(),
+                    s.oracle.name(),
                     s.metric.name(),
                     s.n as i64,
                     s.fail as i64,
@@ -281,17 +284,60 @@ impl Store {
     }
 
     /// The summary rows of a run with failing checks: (key, n, fail, err_max).
-    pub fn failing(&self, id: i64) -> Result<Vec<(String, usize, usize, f64)>, String> {
+    pub fn failing(&self, id: i64) -> Result<Vec<(GroupKey, usize, usize, f64)>, String> {
         let mut st = self
             .conn
-            .prepare("SELECT case_name || ' | ' || formula || ' | ' || method || ' | ' || oracle || ' | ' || metric, n, fail, err_max FROM summary WHERE run = ?1 AND fail > 0 ORDER BY case_name, formula, method")
+            .prepare("SELECT case_name, formula, method, oracle, metric, n, fail, err_max FROM summary WHERE run = ?1 AND fail > 0 ORDER BY case_name, formula, method")
             .map_err(|e| e.to_string())?;
         let rows = st
             .query_map([id], |r| {
-                Ok((r.get(0)?, r.get::<_, i64>(1)? as usize, r.get::<_, i64>(2)? as usize, r.get::<_, Option<f64>>(3)?.unwrap_or(f64::NAN)))
+                Ok((
+                    [r.get::<_, String>(0)?, r.get(1)?, r.get(2)?, r.get(3)?, r.get(4)?],
+                    r.get::<_, i64>(5)? as usize,
+                    r.get::<_, i64>(6)? as usize,
+                    r.get::<_, Option<f64>>(7)?.unwrap_or(f64::NAN),
+                ))
             })
             .map_err(|e| e.to_string())?;
-        rows.collect::<Result<Vec<_>, _>>().map_err(|e| e.to_string())
+        let mut out = vec![];
+        for row in rows {
+            let (k, n, fail, err) = row.map_err(|e| e.to_string())?;
+            out.push((self.group_key(k)?, n, fail, err));
+        }
+        Ok(out)
+    }
+
+    /// A summary key read back from its columns; a name this version does not know (a
+    /// formula renamed since the run was recorded) is an error naming the file and the value.
+    fn group_key(&self, [case, formula, method, oracle, metric]: [String; 5]) -> Result<GroupKey, String> {
+        let bad = |field: &str, v: &str, accepted: String| {
+            format!(
+                "{}: summary row of case `{case}`: {field} `{v}` is not known to this version (accepted: {accepted})",
+                self.path.display()
+            )
+        };
+        Ok(GroupKey {
+            label: formula.parse().map_err(|_| bad("formula", &formula, Formula::accepted()))?,
+            method: MethodId::from(method.as_str()),
+            oracle: Oracle::parse(&oracle).ok_or_else(|| bad("oracle", &oracle, Oracle::accepted()))?,
+            metric: Metric::parse(&metric).ok_or_else(|| bad("metric", &metric, Metric::accepted()))?,
+            case,
+        })
+    }
+
+    /// A timing key read back from its columns (see [`Store::group_key`]).
+    fn timing_key(&self, [case, formula, surface, method, family]: [String; 5]) -> Result<TimingKey, String> {
+        let bad = |field: &str, v: &str, why: String| {
+            format!("{}: timing row of case `{case}`: {field} `{v}` is not known to this version ({why})", self.path.display())
+        };
+        Ok(TimingKey {
+            formula: Formula::parse(&formula).ok_or_else(|| bad("formula", &formula, format!("accepted: {}", Formula::accepted())))?,
+            surface: surface.parse().map_err(|e| bad("surface", &surface, e))?,
+            family: family.parse().map_err(|e| bad("family", &family, e))?,
+            method,
+            case,
+            occurrence: 1,
+        })
     }
 
     /// Each run's case-file hash (runs recorded before it was, and files older than schema
@@ -308,11 +354,12 @@ impl Store {
         rows.collect::<Result<_, _>>().map_err(|e| e.to_string())
     }
 
-    /// Every series of one kind whose key matches `filter` (a glob on the key), oldest run first.
+    /// Every series of one kind whose key matches `filter` (a glob on the key's text),
+    /// oldest run first.
     pub fn series(&self, kind: SeriesKind, filter: Option<&glob::Pattern>) -> Result<Vec<Series>, String> {
         let sql = match kind {
-            SeriesKind::Error => "SELECT s.case_name || ' | ' || s.formula || ' | ' || s.method || ' | ' || s.oracle || ' | ' || s.metric, s.run, r.commit_id, s.err_max, s.fail FROM summary s JOIN runs r ON r.id = s.run ORDER BY 1, s.run",
-            SeriesKind::Time => "SELECT t.case_name || ' | ' || t.formula || ' | ' || t.surface || ' | ' || t.method || ' | ' || t.family, t.run, r.commit_id, t.ns_median, 0 FROM timings t JOIN runs r ON r.id = t.run WHERE t.n >= ?1 ORDER BY 1, t.run",
+            SeriesKind::Error => "SELECT s.case_name, s.formula, s.method, s.oracle, s.metric, s.run, r.commit_id, s.err_max, s.fail FROM summary s JOIN runs r ON r.id = s.run ORDER BY 1, 2, 3, 4, 5, s.run",
+            SeriesKind::Time => "SELECT t.case_name, t.formula, t.surface, t.method, t.family, t.run, r.commit_id, t.ns_median, 0 FROM timings t JOIN runs r ON r.id = t.run WHERE t.n >= ?1 ORDER BY 1, 2, 3, 4, 5, t.run",
         };
         let mut st = self.conn.prepare(sql).map_err(|e| e.to_string())?;
         // Timing rows of fewer rays than compare judges (a sweep point is one ray) are
@@ -321,23 +368,36 @@ impl Store {
         let rows = st
             .query_map(rusqlite::params_from_iter(params), |r| {
                 Ok((
-                    r.get::<_, String>(0)?,
-                    r.get::<_, i64>(1)?,
-                    r.get::<_, String>(2)?,
-                    r.get::<_, Option<f64>>(3)?.unwrap_or(f64::NAN),
-                    r.get::<_, i64>(4)? as usize,
+                    [r.get::<_, String>(0)?, r.get(1)?, r.get(2)?, r.get(3)?, r.get(4)?],
+                    r.get::<_, i64>(5)?,
+                    r.get::<_, String>(6)?,
+                    r.get::<_, Option<f64>>(7)?.unwrap_or(f64::NAN),
+                    r.get::<_, i64>(8)? as usize,
                 ))
             })
             .map_err(|e| e.to_string())?;
         let mut out: Vec<Series> = vec![];
+        // The columns of the series being read, and whether the filter keeps it.
+        let mut last: Option<([String; 5], bool)> = None;
         for row in rows {
-            let (key, run, commit, v, fail) = row.map_err(|e| e.to_string())?;
-            if filter.is_some_and(|p| !p.matches(&key)) {
-                continue;
-            }
-            match out.last_mut() {
-                Some(s) if s.key == key => s.points.push((run, commit, v, fail)),
-                _ => out.push(Series { kind, key, points: vec![(run, commit, v, fail)] }),
+            let (cols, run, commit, v, fail) = row.map_err(|e| e.to_string())?;
+            match &last {
+                Some((c, keep)) if *c == cols => {
+                    if let (true, Some(s)) = (*keep, out.last_mut()) {
+                        s.points.push((run, commit, v, fail));
+                    }
+                }
+                _ => {
+                    let key = match kind {
+                        SeriesKind::Error => SeriesKey::Error(self.group_key(cols.clone())?),
+                        SeriesKind::Time => SeriesKey::Time(self.timing_key(cols.clone())?),
+                    };
+                    let keep = filter.is_none_or(|p| p.matches(&key.to_string()));
+                    if keep {
+                        out.push(Series { kind, key, points: vec![(run, commit, v, fail)] });
+                    }
+                    last = Some((cols, keep));
+                }
             }
         }
         Ok(out)

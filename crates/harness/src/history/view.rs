@@ -7,12 +7,13 @@ use super::steps::{detect, Detector};
 #[cfg(feature = "history")]
 use super::Store;
 use super::{RunInfo, SeriesKind};
+use crate::rows::SeriesKey;
 
 /// A step found in one series.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Found {
     pub kind: SeriesKind,
-    pub key: String,
+    pub key: SeriesKey,
     pub step: Step,
     /// The first run after the step, and its commit.
     pub run: i64,
@@ -49,7 +50,7 @@ pub const SHOWN_STEPS: usize = 30;
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrendSeries {
     pub kind: SeriesKind,
-    pub key: String,
+    pub key: SeriesKey,
     pub points: Vec<TrendPoint>,
 }
 
@@ -65,8 +66,8 @@ pub struct TrendPoint {
 
 impl View {
     /// The file stem of the trend plot of `key` (`trend-<k>`), when the report draws one.
-    pub fn trend_stem(&self, key: &str) -> Option<String> {
-        self.series.iter().position(|s| s.key == key).map(|i| format!("trend-{}", i + 1))
+    pub fn trend_stem(&self, key: &SeriesKey) -> Option<String> {
+        self.series.iter().position(|s| s.key == *key).map(|i| format!("trend-{}", i + 1))
     }
 }
 
@@ -136,7 +137,7 @@ pub fn view(store: &Store, last: usize) -> Result<View, String> {
         }
     }
     // In the order the step table first names them.
-    let order = |k: &str| steps.iter().position(|f| f.key == k).unwrap_or(usize::MAX);
+    let order = |k: &SeriesKey| steps.iter().position(|f| f.key == *k).unwrap_or(usize::MAX);
     series.sort_by_key(|s| order(&s.key));
     Ok(View { total_runs: all.len(), runs: all.into_iter().take(last).collect(), steps, series })
 }

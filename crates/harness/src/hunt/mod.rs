@@ -48,20 +48,8 @@ pub struct Score {
     pub error: f64,
     #[serde(with = "hexf")]
     pub tolerance: f64,
-    #[serde(with = "metric_name")]
+    #[serde(with = "crate::rows::text::by_name")]
     pub metric: Metric,
-}
-
-/// A metric as its name (the child's JSON answer).
-mod metric_name {
-    use crate::rows::Metric;
-    pub fn serialize<S: serde::Serializer>(m: &Metric, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(m.name())
-    }
-    pub fn deserialize<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Metric, D::Error> {
-        let t: String = serde::Deserialize::deserialize(d)?;
-        Metric::parse(&t).ok_or_else(|| serde::de::Error::custom(format!("unknown metric `{t}`")))
-    }
 }
 
 /// A ray as numbers (origin, direction, t range), the unit the moves and the shrinking act on.

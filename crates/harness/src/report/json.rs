@@ -203,7 +203,7 @@ pub struct SummaryEntry {
 }
 
 fn key(g: &crate::run::Group) -> GroupKey {
-    GroupKey { case: g.case.clone(), surface: g.surface.clone(), formula: g.formula.clone(), method: g.method.clone() }
+    GroupKey { case: g.case.clone(), surface: g.surface.clone(), formula: g.formula.to_string(), method: g.method.clone() }
 }
 
 /// Statistics of rows grouped by a key, in first-appearance order (from the group digests).
@@ -229,7 +229,7 @@ fn figures(checks: &CheckTable, key: impl Fn(&Group) -> (String, String)) -> Vec
 fn entry(x: &crate::analysis::compare::Change) -> RegressionEntry {
     RegressionEntry {
         kind: x.kind,
-        key: x.key.clone(),
+        key: x.key.to_string(),
         base: x.base.clone(),
         new: x.new.clone(),
         ratio: Num(x.ratio),
@@ -278,9 +278,9 @@ pub fn summary(r: &Results, a: &Analysis) -> Summary {
         .iter()
         .map(|x| SummaryEntry {
             case: x.case.clone(),
-            formula: x.formula.clone(),
-            method: x.method.clone(),
-            oracle: x.oracle.clone(),
+            formula: x.label.to_string(),
+            method: x.method.to_string(),
+            oracle: x.oracle.to_string(),
             metric: x.metric.name().to_string(),
             n: x.n,
             pass: x.pass,

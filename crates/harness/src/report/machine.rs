@@ -63,7 +63,7 @@ pub fn junit(r: &Results, a: &Analysis) -> String {
         let (mut body, mut t, mut f, mut s) = (String::new(), 0, 0, 0);
         for x in a.summary.iter().filter(|x| x.case == case) {
             t += 1;
-            let name = format!("{} {} [{}, {}]", x.formula, x.method, x.oracle, x.metric);
+            let name = format!("{} {} [{}, {}]", x.label, x.method, x.oracle, x.metric);
             let _ = write!(body, "<testcase classname=\"{}\" name=\"{}\" time=\"0\">", xml_attr(&classname(&x.case)), xml_attr(&name));
             let msg = format!("{} of {} fail; max error {:e}", x.fail, x.n, x.err_max);
             if a.expected.fails_unexpectedly(x) {
@@ -119,7 +119,7 @@ pub fn junit(r: &Results, a: &Analysis) -> String {
     if let Some((base, regs)) = &a.regressions {
         extra(
             "regressions",
-            regs.iter().map(|x| (x.key.clone(), format!("{} against {base}: {} → {}", x.kind.name(), x.base, x.new))).collect(),
+            regs.iter().map(|x| (x.key.to_string(), format!("{} against {base}: {} → {}", x.kind.name(), x.base, x.new))).collect(),
         );
     }
     format!(

@@ -125,6 +125,13 @@ impl std::fmt::Display for MethodId {
     }
 }
 
+impl std::str::FromStr for MethodId {
+    type Err = std::convert::Infallible;
+    fn from_str(s: &str) -> Result<MethodId, std::convert::Infallible> {
+        Ok(MethodId::from(s))
+    }
+}
+
 impl From<&str> for MethodId {
     /// Read a `method` cell (never fails: an unknown name is a registry name).
     fn from(s: &str) -> MethodId {
@@ -206,6 +213,13 @@ impl std::fmt::Display for Value {
             Value::List(l) => f.write_str(&l.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" ")),
             Value::Text(t) => f.write_str(t),
         }
+    }
+}
+
+impl std::str::FromStr for Value {
+    type Err = std::convert::Infallible;
+    fn from_str(s: &str) -> Result<Value, std::convert::Infallible> {
+        Ok(Value::from(s))
     }
 }
 

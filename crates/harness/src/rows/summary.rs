@@ -1,6 +1,8 @@
 //! The rows of `summary.csv`: per (case, formula, method, oracle, metric), the counts and
 //! error statistics. The nightly comparison reads these (and old baselines).
 
+use crate::rows::fields::{Label, MethodId, Oracle};
+use crate::rows::key::GroupKey;
 use crate::rows::metric::Metric;
 use serde::{Deserialize, Serialize};
 
@@ -8,10 +10,14 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SummaryRow {
     pub case: String,
-    pub formula: String,
-    pub method: String,
-    pub oracle: String,
-    #[serde(with = "metric_name")]
+    /// The `formula` column.
+    #[serde(rename = "formula", with = "crate::rows::text::by_text")]
+    pub label: Label,
+    #[serde(with = "crate::rows::text::by_text")]
+    pub method: MethodId,
+    #[serde(with = "crate::rows::text::by_name")]
+    pub oracle: Oracle,
+    #[serde(with = "crate::rows::text::by_name")]
     pub metric: Metric,
     pub n: usize,
     pub pass: usize,
@@ -49,13 +55,9 @@ pub const SUMMARY_COLUMNS: [&str; 15] = [
     "unconditioned",
 ];
 
-mod metric_name {
-    use crate::rows::metric::Metric;
-    pub fn serialize<S: serde::Serializer>(m: &Metric, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(m.name())
-    }
-    pub fn deserialize<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Metric, D::Error> {
-        let s: String = serde::Deserialize::deserialize(d)?;
-        Metric::parse(&s).ok_or_else(|| serde::de::Error::custom(format!("unknown metric `{s}`")))
+impl SummaryRow {
+    /// The row's key (case, formula, method, oracle, metric).
+    pub fn key(&self) -> GroupKey {
+        GroupKey { case: self.case.clone(), label: self.label, method: self.method.clone(), oracle: self.oracle, metric: self.metric }
     }
 }

@@ -1,39 +1,27 @@
 //! The rows of `lecture.csv` (one verdict per lecture label and surface) and `findings.csv`
 //! (each printed formula that fails, at its worst sample).
 
+use crate::geom::formula::Formula;
+use crate::rows::fields::Value;
 use serde::{Deserialize, Serialize};
 
-/// `holds`, `fails` or `not-applicable`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum VerdictKind {
-    Holds,
-    Fails,
-    NotApplicable,
-}
-
-impl VerdictKind {
-    pub fn name(self) -> &'static str {
-        match self {
-            VerdictKind::Holds => "holds",
-            VerdictKind::Fails => "fails",
-            VerdictKind::NotApplicable => "not-applicable",
-        }
-    }
-}
-
-impl std::fmt::Display for VerdictKind {
-    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str(self.name())
+surfbench_core::named! {
+    /// A lecture statement's verdict on one surface.
+    pub enum VerdictKind {
+        Holds => "holds",
+        Fails => "fails",
+        NotApplicable => "not-applicable",
     }
 }
 
 /// One row of `lecture.csv`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Verdict {
-    pub label: String,
+    #[serde(with = "crate::rows::text::by_name")]
+    pub label: Formula,
     pub statement: String,
     pub surface: String,
+    #[serde(with = "crate::rows::text::by_name")]
     pub verdict: VerdictKind,
     /// The worst error of the label's rows on the surface (None: not applicable); the CSV
     /// writes it with 4 significant digits, empty for None.
@@ -62,17 +50,47 @@ mod sci4 {
     }
 }
 
+/// A finding's ratio as text: 6 decimals, or empty.
+pub fn ratio_text(r: Option<f64>) -> String {
+    r.map_or(String::new(), |r| format!("{r:.6}"))
+}
+
+/// An optional ratio as `findings.csv` writes it: `{:.6}`, or empty.
+mod fixed6 {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&super::ratio_text(*v))
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
+        let t = String::deserialize(d)?;
+        if t.is_empty() {
+            return Ok(None);
+        }
+        t.parse().map(Some).map_err(|e| serde::de::Error::custom(format!("ratio `{t}`: {e}")))
+    }
+}
+
 pub const LECTURE_COLUMNS: [&str; 6] = ["label", "statement", "surface", "verdict", "max_err", "worst_input"];
 
 /// A printed formula that failed: formula, surface, point, printed and correct values.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Finding {
-    pub label: String,
+    #[serde(with = "crate::rows::text::by_name")]
+    pub label: Formula,
     pub surface: String,
+    /// The worst sample's input (the `input` column of `checks.csv`).
     pub point: String,
-    pub printed: String,
-    pub correct: String,
-    pub ratio: String,
+    /// The printed formula's value there, and the reference's.
+    #[serde(with = "crate::rows::text::by_text")]
+    pub printed: Value,
+    #[serde(with = "crate::rows::text::by_text")]
+    pub correct: Value,
+    /// printed / correct, for scalars with a non-zero reference (written with 6 decimals,
+    /// empty for None).
+    #[serde(with = "fixed6")]
+    pub ratio: Option<f64>,
     /// The standard correct form, implemented beside the printed one, and the diagnosis.
     pub correct_form: String,
 }
@@ -86,7 +104,7 @@ mod tests {
     #[test]
     fn max_err_is_written_as_before_and_read_back() {
         let row = |e| Verdict {
-            label: "4.1a".into(),
+            label: Formula::parse("4.1a").unwrap(),
             statement: "K".into(),
             surface: "s".into(),
             verdict: VerdictKind::Fails,

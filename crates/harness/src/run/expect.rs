@@ -5,12 +5,14 @@ use crate::rows::{Label, Results};
 use std::collections::BTreeMap;
 
 /// A group of rows the expectations speak of: (case, surface, formula), optionally one method.
-#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Group {
     pub case: String,
     /// The surface; a `vary` sweep (`name@k=…`) is one measurement, named by `name`.
     pub surface: String,
-    pub formula: String,
+    /// The `formula` column.
+    pub formula: Label,
+    /// A method as `expect_fail` names it (the `method` column's text).
     pub method: Option<String>,
 }
 
@@ -90,15 +92,15 @@ pub fn outcome(r: &Results) -> Outcome {
             }
         }
     }
-    for ((case, surface, formula), (label, all_pass)) in &by_formula {
+    for ((case, surface, _), (label, all_pass)) in &by_formula {
         if *all_pass && declared(case, *label, surface) {
-            o.unexpected_passes.push(Group { case: case.clone(), surface: surface.clone(), formula: formula.clone(), method: None });
+            o.unexpected_passes.push(Group { case: case.clone(), surface: surface.clone(), formula: *label, method: None });
         }
     }
-    for ((case, surface, formula, method), (label, all_pass)) in &by_method {
+    for ((case, surface, _, method), (label, all_pass)) in &by_method {
         let whole = declared(case, *label, surface);
         let this = declared_method(case, *label, surface, method);
-        let g = || Group { case: case.clone(), surface: surface.clone(), formula: formula.clone(), method: Some(method.clone()) };
+        let g = || Group { case: case.clone(), surface: surface.clone(), formula: *label, method: Some(method.clone()) };
         match (whole || this, *all_pass) {
             (false, false) => o.unexpected_failures.push(g()),
             (true, true) if this => o.unexpected_passes.push(g()),

@@ -60,13 +60,7 @@ pub fn write(dir: &Path, store: &crate::history::Store, filter: Option<&glob::Pa
         // (formula, method) → its series.
         let mut groups: BTreeMap<(String, String), Vec<&TrendSeries>> = BTreeMap::new();
         for s in &all {
-            let parts: Vec<&str> = s.key.split(" | ").collect();
-            let (formula, method) = match kind {
-                SeriesKind::Error => (parts.get(1), parts.get(2)),
-                SeriesKind::Time => (parts.get(1), parts.get(3)),
-            };
-            let (Some(f), Some(m)) = (formula, method) else { continue };
-            groups.entry((f.to_string(), m.to_string())).or_default().push(s);
+            groups.entry(s.key.formula_method()).or_default().push(s);
         }
         let (w, _) = what(kind);
         for ((formula, method), series) in groups {
@@ -78,14 +72,7 @@ pub fn write(dir: &Path, store: &crate::history::Store, filter: Option<&glob::Pa
                 } else {
                     format!("{tag}-{formula}-{method}-{}", i + 1)
                 });
-                let name = |key: &str| {
-                    let p: Vec<&str> = key.split(" | ").collect();
-                    match kind {
-                        SeriesKind::Error => format!("{} {} {}", p[0], p.get(3).unwrap_or(&""), p.get(4).unwrap_or(&"")),
-                        SeriesKind::Time => format!("{} {} {}", p[0], p.get(2).unwrap_or(&""), p.get(4).unwrap_or(&"")),
-                    }
-                };
-                let named: Vec<(String, &TrendSeries)> = part.iter().map(|s| (name(&s.key), *s)).collect();
+                let named: Vec<(String, &TrendSeries)> = part.iter().map(|s| (s.key.series_name(), *s)).collect();
                 let title = format!(
                     "{w} of {method} ({formula}) against date{}",
                     if parts.len() > 1 { format!(", part {} of {}", i + 1, parts.len()) } else { String::new() }

@@ -16,7 +16,7 @@ pub fn regression_table(regs: &[crate::analysis::compare::Change]) -> Table {
         let p = if r.p_value.is_nan() { "—".into() } else { format!("{:.2e}", r.p_value) };
         t.row_cells(vec![
             vec![Inline::Status(tone, r.kind.name().into())],
-            vec![code(&r.key)],
+            vec![code(r.key.to_string())],
             cell(&r.base),
             cell(&r.new),
             cell(ratio),

@@ -58,7 +58,7 @@ pub fn history(v: &View) -> Section {
             t.row_cells(vec![
                 vec![text(f.run.to_string())],
                 if f.cases_changed { vec![text("the case files changed")] } else { vec![code(short(&f.commit))] },
-                vec![code(&f.key)],
+                vec![code(f.key.to_string())],
                 vec![text(level(f.kind, f.step.before))],
                 vec![text(level(f.kind, f.step.after))],
                 vec![text(format!("{}{}", crate::numeric::factor_text(f.step.factor()), if f.is_regression() { " ↑" } else { " ↓" }))],

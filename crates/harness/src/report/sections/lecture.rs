@@ -13,20 +13,21 @@ pub fn findings(a: &Analysis) -> Section {
         return s.para(vec![text("None.")]);
     }
     s.push(Block::Para(vec![text("Each row is the worst sample of a printed formula on one surface, with the value the independent reference gives there. The standard forms are implemented beside them:")]));
-    let mut labels: Vec<&str> = a.findings.iter().map(|f| f.label.as_str()).collect();
-    labels.sort_unstable();
+    let mut labels: Vec<Formula> = a.findings.iter().map(|f| f.label).collect();
+    labels.sort_unstable_by_key(|f| f.label());
     labels.dedup();
-    let forms = labels
-        .iter()
-        .map(|l| {
-            let form = Formula::parse(l).map(Formula::correct_form).unwrap_or("");
-            vec![bold(format!("({l})")), text(format!(" → {form}"))]
-        })
-        .collect();
+    let forms = labels.iter().map(|l| vec![bold(format!("({l})")), text(format!(" → {}", l.correct_form()))]).collect();
     s.push(Block::List(forms));
     let mut t = Table::new(&["label", "surface", "printed/correct", "printed value", "correct value", "point (hex)"]);
     for f in &a.findings {
-        t.row_cells(vec![cell(&f.label), cell(&f.surface), cell(&f.ratio), cell(&f.printed), cell(&f.correct), vec![code(&f.point)]]);
+        t.row_cells(vec![
+            cell(f.label.label()),
+            cell(&f.surface),
+            cell(crate::rows::verdict::ratio_text(f.ratio)),
+            cell(f.printed.to_string()),
+            cell(f.correct.to_string()),
+            vec![code(&f.point)],
+        ]);
     }
     s.push(Block::Details {
         summary: format!("The {} worst samples (also `findings.csv`)", a.findings.len()),
@@ -51,7 +52,7 @@ pub fn verdicts(a: &Analysis) -> Section {
         }
         let mut row = vec![cell(*s)];
         for f in &labels {
-            row.push(match mine.iter().find(|v| v.label == f.label()) {
+            row.push(match mine.iter().find(|v| v.label == *f) {
                 Some(v) => match v.verdict {
                     VerdictKind::Holds => vec![Inline::Status(Tone::Good, "holds".into())],
                     VerdictKind::Fails => vec![Inline::Status(Tone::Bad, "fails".into())],
@@ -96,8 +97,8 @@ pub fn failing(a: &Analysis, _r: &crate::rows::Results) -> Section {
         for x in rows {
             t.row_cells(vec![
                 cell(&x.case),
-                cell(&x.formula),
-                cell(&x.method),
+                cell(x.label.to_string()),
+                cell(x.method.to_string()),
                 cell(x.metric.to_string()),
                 cell(format!("{} / {}", x.fail, x.n)),
                 cell(sci(x.err_max)),
@@ -131,9 +132,9 @@ pub fn summary(a: &Analysis) -> Section {
     for x in &a.summary {
         t.row(vec![
             x.case.clone(),
-            x.formula.clone(),
-            x.method.clone(),
-            x.oracle.clone(),
+            x.label.to_string(),
+            x.method.to_string(),
+            x.oracle.to_string(),
             x.metric.to_string(),
             x.n.to_string(),
             x.fail.to_string(),
