@@ -1,10 +1,10 @@
 //! `surfbench exercise`.
 
 pub fn exercise(id: &str, answer: Option<&str>, explain: bool, seed: u64) -> u8 {
-    use surfbench::exercise::{check, explain as explain_text, Verdict, EXERCISES};
+    use surfbench::exercise::{check, explain as explain_text, Id, Verdict};
     if id == "list" {
-        for (i, s) in EXERCISES {
-            super::outln(format!("{i}\t{s}"));
+        for i in Id::ALL {
+            super::outln(format!("{i}\t{}", i.summary()));
         }
         return 0;
     }
@@ -15,7 +15,7 @@ pub fn exercise(id: &str, answer: Option<&str>, explain: bool, seed: u64) -> u8 
                 0
             }
             None => {
-                eprintln!("error: unknown exercise `{id}`; accepted: {}", EXERCISES.iter().map(|e| e.0).collect::<Vec<_>>().join(", "));
+                eprintln!("error: unknown exercise `{id}`; accepted: {}", Id::accepted());
                 2
             }
         };

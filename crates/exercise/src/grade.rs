@@ -228,12 +228,7 @@ fn grade_one(exercise: &str, answer: &str, seed: u64) -> (&'static str, String) 
                 "invalid",
                 format!(
                     "unknown exercise `{exercise}`; accepted: {}",
-                    super::EXERCISES
-                        .iter()
-                        .filter(|e| !Id::parse(e.0).is_some_and(Id::is_statement))
-                        .map(|e| e.0)
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    Id::ALL.iter().filter(|e| !e.is_statement()).map(|e| e.name()).collect::<Vec<_>>().join(", ")
                 ),
             )
         }
@@ -502,7 +497,7 @@ pub fn gradescope(rows: &[&Grade], assignment: &[Id], execution_time: u64) -> se
     for id in assignment {
         match rows.iter().find(|g| Id::parse(&g.exercise) == Some(*id)) {
             Some(g) => tests.push(test(format!("exercise {}", g.exercise), g.score, 1, said(g))),
-            None => tests.push(test(format!("exercise {}", id.as_str()), 0, 1, "no submission".into())),
+            None => tests.push(test(format!("exercise {}", id.name()), 0, 1, "no submission".into())),
         }
     }
     for g in rows.iter().filter(|g| !Id::parse(&g.exercise).is_some_and(|i| assignment.contains(&i))) {

@@ -23,33 +23,34 @@ pub const INSTANCES: usize = tolerance::EXERCISE_INSTANCES.value as usize;
 /// Sample points per instance (see `tolerance::EXERCISE_POINTS`).
 pub const POINTS: usize = tolerance::EXERCISE_POINTS.value as usize;
 
-/// An exercise of the lecture, by its id (`1a`, …, `6`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Id {
-    E1a,
-    E1b,
-    E2,
-    E3,
-    E4,
-    E5a,
-    E5b,
-    E6,
+surfbench_core::named! {
+    /// An exercise of the lecture, by its id (`1a`, …, `6`).
+    #[derive(PartialOrd, Ord)]
+    pub enum Id {
+        E1a => "1a",
+        E1b => "1b",
+        E2 => "2",
+        E3 => "3",
+        E4 => "4",
+        E5a => "5a",
+        E5b => "5b",
+        E6 => "6",
+    }
 }
 
 impl Id {
-    pub const ALL: [Id; 8] = [Id::E1a, Id::E1b, Id::E2, Id::E3, Id::E4, Id::E5a, Id::E5b, Id::E6];
-
-    pub fn as_str(self) -> &'static str {
-        EXERCISES[self as usize].0
-    }
-
-    pub fn parse(s: &str) -> Option<Id> {
-        Id::ALL.into_iter().find(|i| i.as_str() == s)
-    }
-
     /// The one-line summary of `exercise list`.
     pub fn summary(self) -> &'static str {
-        EXERCISES[self as usize].1
+        match self {
+            Id::E1a => "an example u, v, M with (u×v)·M ≠ (u·M)×(v·M); answer `u=[..]; v=[..]; M=[[..],[..],[..]]`",
+            Id::E1b => "show that (u×v)·M = (u·M*)×(v·M*): checks the identity as printed on random instances",
+            Id::E2 => "normal N(s,t) of the generalized cylinder C(s,t) = D(s) + t·v; names s, t, D(s), dD(s), v",
+            Id::E3 => "normal N(s,t) of the generalized cone C(s,t) = (1−t)·D(s) + t·Q; names s, t, D(s), dD(s), Q",
+            Id::E4 => "normal N(s,t) of the ruled surface R(s,t) = (1−t)·U1(s) + t·U2(s); names s, t, U1, U2, dU1, dU2",
+            Id::E5a => "the normal to xyz − 1 = 0 at (2, 1, 0.5), as a vector of numbers",
+            Id::E5b => "the implicit equation of xyz − 1 = 0 rotated by π/6 about z, then translated by (1, 3, 2); names x, y, z",
+            Id::E6 => "derive H = 1/R and K = 1/R² for the sphere: checks every curvature formula of §4, implicit and parametric",
+        }
     }
 
     /// A "show that" exercise, tested as printed (no answer).
@@ -57,24 +58,6 @@ impl Id {
         matches!(self, Id::E1b | Id::E6)
     }
 }
-
-impl std::fmt::Display for Id {
-    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-/// (id, one-line summary), in the order of [`Id::ALL`].
-pub const EXERCISES: &[(&str, &str)] = &[
-    ("1a", "an example u, v, M with (u×v)·M ≠ (u·M)×(v·M); answer `u=[..]; v=[..]; M=[[..],[..],[..]]`"),
-    ("1b", "show that (u×v)·M = (u·M*)×(v·M*): checks the identity as printed on random instances"),
-    ("2", "normal N(s,t) of the generalized cylinder C(s,t) = D(s) + t·v; names s, t, D(s), dD(s), v"),
-    ("3", "normal N(s,t) of the generalized cone C(s,t) = (1−t)·D(s) + t·Q; names s, t, D(s), dD(s), Q"),
-    ("4", "normal N(s,t) of the ruled surface R(s,t) = (1−t)·U1(s) + t·U2(s); names s, t, U1, U2, dU1, dU2"),
-    ("5a", "the normal to xyz − 1 = 0 at (2, 1, 0.5), as a vector of numbers"),
-    ("5b", "the implicit equation of xyz − 1 = 0 rotated by π/6 about z, then translated by (1, 3, 2); names x, y, z"),
-    ("6", "derive H = 1/R and K = 1/R² for the sphere: checks every curvature formula of §4, implicit and parametric"),
-];
 
 /// The checker's verdict.
 #[derive(Debug, Clone, PartialEq)]
@@ -204,7 +187,7 @@ pub fn check(id: &str, answer: Option<&str>, seed: u64) -> Result<Verdict, Answe
         Some(id) => check_id(id, answer, seed),
         None => Err(AnswerError {
             msg: format!("unknown exercise `{id}`"),
-            allowed: EXERCISES.iter().map(|e| e.0.to_string()).collect(),
+            allowed: Id::ALL.iter().map(|e| e.name().to_string()).collect(),
             at: None,
         }),
     }
@@ -312,39 +295,15 @@ pub fn explanation(id: Id) -> Explanation {
         ),
     }
 }
-/// A verdict as one word, for case files (`[[answer]] expect`) and the CLI.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum VerdictWord {
-    Correct,
-    Incorrect,
-    /// The answer cannot be checked (exit status 2).
-    Invalid,
-    Holds,
-    Fails,
-}
-
-impl VerdictWord {
-    pub const ALL: [VerdictWord; 5] =
-        [VerdictWord::Correct, VerdictWord::Incorrect, VerdictWord::Invalid, VerdictWord::Holds, VerdictWord::Fails];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            VerdictWord::Correct => "correct",
-            VerdictWord::Incorrect => "incorrect",
-            VerdictWord::Invalid => "invalid",
-            VerdictWord::Holds => "holds",
-            VerdictWord::Fails => "fails",
-        }
-    }
-
-    pub fn parse(s: &str) -> Option<VerdictWord> {
-        VerdictWord::ALL.into_iter().find(|w| w.name() == s)
-    }
-}
-
-impl std::fmt::Display for VerdictWord {
-    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str(self.name())
+surfbench_core::named! {
+    /// A verdict as one word, for case files (`[[answer]] expect`) and the CLI.
+    pub enum VerdictWord {
+        Correct => "correct",
+        Incorrect => "incorrect",
+        /// The answer cannot be checked (exit status 2).
+        Invalid => "invalid",
+        Holds => "holds",
+        Fails => "fails",
     }
 }
 

@@ -93,7 +93,7 @@ async fn api_check(State(app): State<Arc<App>>, req: Result<Json<CheckRequest>, 
         Err(e) => return api_error(e.status(), e.body_text()),
     };
     if Id::parse(&req.exercise).is_none() {
-        let known: Vec<&str> = Id::ALL.iter().map(|i| i.as_str()).collect();
+        let known: Vec<&str> = Id::ALL.iter().map(|i| i.name()).collect();
         return api_error(StatusCode::NOT_FOUND, format!("unknown exercise `{}`; accepted: {}", req.exercise, known.join(", ")));
     }
     let busy = || {
@@ -137,7 +137,7 @@ struct ExerciseInfo {
 }
 
 async fn exercises() -> Json<Vec<ExerciseInfo>> {
-    Json(Id::ALL.iter().map(|i| ExerciseInfo { id: i.as_str(), statement: i.summary(), show_that: i.is_statement() }).collect())
+    Json(Id::ALL.iter().map(|i| ExerciseInfo { id: i.name(), statement: i.summary(), show_that: i.is_statement() }).collect())
 }
 
 async fn page() -> Html<&'static str> {

@@ -22,32 +22,22 @@ pub const MIN_TIMING_RAYS: usize = 16;
 /// Significance level of the U-test on a timing row's rounds.
 pub const ALPHA: f64 = 0.05;
 
-/// The kinds of change: the first four are regressions, the last three improvements.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, schemars::JsonSchema)]
-#[serde(rename_all = "kebab-case")]
-pub enum Kind {
-    NewFailure,
-    ErrorGrowth,
-    Slowdown,
-    Missing,
-    Fixed,
-    ErrorShrink,
-    Speedup,
+surfbench_core::named! {
+    /// The kinds of change: the first four are regressions, the last three improvements.
+    #[derive(serde::Serialize, schemars::JsonSchema)]
+    #[serde(rename_all = "kebab-case")]
+    pub enum Kind {
+        NewFailure => "new-failure",
+        ErrorGrowth => "error-growth",
+        Slowdown => "slowdown",
+        Missing => "missing",
+        Fixed => "fixed",
+        ErrorShrink => "error-shrink",
+        Speedup => "speedup",
+    }
 }
 
 impl Kind {
-    pub fn name(self) -> &'static str {
-        match self {
-            Kind::NewFailure => "new-failure",
-            Kind::ErrorGrowth => "error-growth",
-            Kind::Slowdown => "slowdown",
-            Kind::Missing => "missing",
-            Kind::Fixed => "fixed",
-            Kind::ErrorShrink => "error-shrink",
-            Kind::Speedup => "speedup",
-        }
-    }
-
     pub fn is_regression(self) -> bool {
         matches!(self, Kind::NewFailure | Kind::ErrorGrowth | Kind::Slowdown | Kind::Missing)
     }

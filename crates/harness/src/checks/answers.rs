@@ -2,13 +2,13 @@
 //! metric `verdict`), passing when the checker gives the declared verdict.
 
 use crate::checks::ctx::{CheckCtx, Measured};
-use crate::exercise::{check, verdict_word, Verdict};
+use crate::exercise::{check_id, verdict_word, Verdict};
 use crate::rows::{Input, Label, MethodId, Metric, Oracle, Value};
 use crate::spec::AnswerSpec;
 
 pub fn answer_checks(ctx: &mut CheckCtx, answers: &[AnswerSpec]) {
     for (k, a) in answers.iter().enumerate() {
-        let r = check(a.exercise.as_str(), a.answer.as_deref(), ctx.seed);
+        let r = check_id(a.exercise, a.answer.as_deref(), ctx.seed);
         let got = verdict_word(&r);
         let detail = match &r {
             Ok(Verdict::Incorrect { point, expected, got }) => format!(" at {point}: expected {expected}, got {got}"),

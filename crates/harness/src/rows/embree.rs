@@ -52,31 +52,16 @@ pub const COLUMNS: [&str; 18] = [
     "analytic_err_max",
 ];
 
-/// How the Embree mesh's answer for one ray compares with the certified reference.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Agreement {
-    /// The same hit within the tessellation bound, or both miss.
-    Agree,
-    /// Different, near the silhouette, where the mesh may differ by its sag.
-    Silhouette,
-    /// Different where the bound says they must not be.
-    Genuine,
-}
-
-impl Agreement {
-    /// Its name, as the check rows and the EmbreeRow columns write it.
-    pub fn name(self) -> &'static str {
-        match self {
-            Agreement::Agree => "agree",
-            Agreement::Silhouette => "silhouette",
-            Agreement::Genuine => "genuine",
-        }
-    }
-}
-
-impl std::fmt::Display for Agreement {
-    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str(self.name())
+surfbench_core::named! {
+    /// How the Embree mesh's answer for one ray compares with the certified reference (its
+    /// name is how the check rows and the EmbreeRow columns write it).
+    pub enum Agreement {
+        /// The same hit within the tessellation bound, or both miss.
+        Agree => "agree",
+        /// Different, near the silhouette, where the mesh may differ by its sag.
+        Silhouette => "silhouette",
+        /// Different where the bound says they must not be.
+        Genuine => "genuine",
     }
 }
 

@@ -121,31 +121,21 @@ impl Undecided {
     }
 }
 
-/// What kind of input called the certified reference.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize, serde::Deserialize, schemars::JsonSchema)]
-#[serde(rename_all = "kebab-case")]
-pub enum SourceKind {
-    /// A surface's rays (the family is the ray class or sweep, or `random`).
-    Rays,
-    /// A `[solvers]` family's polynomials.
-    SolverFamily,
-    /// A `[solvers]` cluster sweep.
-    Cluster,
-    /// The error images' pixels.
-    Image,
-    /// The Embree oracle's rays.
-    Embree,
-}
-
-impl SourceKind {
-    pub fn name(self) -> &'static str {
-        match self {
-            SourceKind::Rays => "rays",
-            SourceKind::SolverFamily => "solver-family",
-            SourceKind::Cluster => "cluster",
-            SourceKind::Image => "image",
-            SourceKind::Embree => "embree",
-        }
+surfbench_core::named! {
+    /// What kind of input called the certified reference.
+    #[derive(PartialOrd, Ord, serde::Serialize, serde::Deserialize, schemars::JsonSchema)]
+    #[serde(rename_all = "kebab-case")]
+    pub enum SourceKind {
+        /// A surface's rays (the family is the ray class or sweep, or `random`).
+        Rays => "rays",
+        /// A `[solvers]` family's polynomials.
+        SolverFamily => "solver-family",
+        /// A `[solvers]` cluster sweep.
+        Cluster => "cluster",
+        /// The error images' pixels.
+        Image => "image",
+        /// The Embree oracle's rays.
+        Embree => "embree",
     }
 }
 

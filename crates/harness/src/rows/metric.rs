@@ -62,14 +62,15 @@ impl Metric {
     }
 }
 
-/// A row's judgement: pass, fail, or unconditioned — its tolerance is not finite (the
-/// condition number of a multiple root, or one that overflowed), so it cannot fail and is
-/// not counted as a pass either.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Pass {
-    Yes,
-    No,
-    Unconditioned,
+surfbench_core::named! {
+    /// A row's judgement: pass, fail, or unconditioned — its tolerance is not finite (the
+    /// condition number of a multiple root, or one that overflowed), so it cannot fail and
+    /// is not counted as a pass either. Written `true`, `false` and `n/a`.
+    pub enum Pass {
+        Yes => "true",
+        No => "false",
+        Unconditioned => "n/a",
+    }
 }
 
 impl Pass {
@@ -78,21 +79,6 @@ impl Pass {
     }
     pub fn failed(self) -> bool {
         self == Pass::No
-    }
-    pub fn name(self) -> &'static str {
-        match self {
-            Pass::Yes => "true",
-            Pass::No => "false",
-            Pass::Unconditioned => "n/a",
-        }
-    }
-    pub fn parse(s: &str) -> Option<Pass> {
-        match s {
-            "true" => Some(Pass::Yes),
-            "false" => Some(Pass::No),
-            "n/a" => Some(Pass::Unconditioned),
-            _ => None,
-        }
     }
 }
 

@@ -346,52 +346,21 @@ mod tests {
     }
 }
 
-/// A fixed variant name of the structural checks (§1.3, §2.3, §4.3, `agree`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Tag {
-    /// Through the generic (autodiff) F_new.
-    Generic,
-    /// Through the composed polynomial of F_new.
-    Poly,
-    Exact,
-    Conformal,
-    NonConformal,
-    KImplicitVsParametric,
-    HImplicitVsParametric,
-    FNewK,
-    FNewH,
-    SNewK,
-    SNewH,
-}
-
-impl Tag {
-    pub const ALL: [Tag; 11] = [
-        Tag::Generic,
-        Tag::Poly,
-        Tag::Exact,
-        Tag::Conformal,
-        Tag::NonConformal,
-        Tag::KImplicitVsParametric,
-        Tag::HImplicitVsParametric,
-        Tag::FNewK,
-        Tag::FNewH,
-        Tag::SNewK,
-        Tag::SNewH,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Tag::Generic => "generic",
-            Tag::Poly => "poly",
-            Tag::Exact => "exact",
-            Tag::Conformal => "conformal",
-            Tag::NonConformal => "non-conformal",
-            Tag::KImplicitVsParametric => "K:implicit-vs-parametric",
-            Tag::HImplicitVsParametric => "H:implicit-vs-parametric",
-            Tag::FNewK => "F_new:K",
-            Tag::FNewH => "F_new:H",
-            Tag::SNewK => "S_new:K",
-            Tag::SNewH => "S_new:H",
-        }
+surfbench_core::named! {
+    /// A fixed variant name of the structural checks (§1.3, §2.3, §4.3, `agree`).
+    pub enum Tag {
+        /// Through the generic (autodiff) F_new.
+        Generic => "generic",
+        /// Through the composed polynomial of F_new.
+        Poly => "poly",
+        Exact => "exact",
+        Conformal => "conformal",
+        NonConformal => "non-conformal",
+        KImplicitVsParametric => "K:implicit-vs-parametric",
+        HImplicitVsParametric => "H:implicit-vs-parametric",
+        FNewK => "F_new:K",
+        FNewH => "F_new:H",
+        SNewK => "S_new:K",
+        SNewH => "S_new:H",
     }
 }

@@ -147,7 +147,7 @@ pub fn answers(list: &[AnswerFile]) -> Result<Vec<AnswerSpec>, Located> {
     let mut out = vec![];
     for (i, a) in list.iter().enumerate() {
         let exercise = Id::parse(&a.exercise).ok_or_else(|| {
-            let ids: Vec<&str> = Id::ALL.iter().map(|e| e.as_str()).collect();
+            let ids: Vec<&str> = Id::ALL.iter().map(|e| e.name()).collect();
             at(
                 format!("answer[{i}].exercise"),
                 format!("[[answer]] #{}: unknown exercise `{}`; accepted: {}", i + 1, a.exercise, ids.join(", ")),

@@ -160,39 +160,24 @@ pub fn real_roots(p: &IPoly, t_min: f64, t_max: f64) -> Result<Vec<CertifiedRoot
     r
 }
 
-/// Why the filter left an input to the exact path.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Undecided {
-    /// An empty or single-point range, or no polynomial: the exact path's own cases.
-    Range,
-    /// Degree 0 or above 4.
-    Degree,
-    /// The discriminant is zero: a multiple root (a tangent ray), or the classification is open.
-    Multiple,
-    /// The coefficients scaled and rounded once are not finite, or the leading one vanished.
-    Coefficients,
-    /// The break points did not split the real roots one per piece (a tight cluster).
-    Isolate,
-    /// A root beyond the f64 range, an exact zero at a break point, or a root exactly at a
-    /// midpoint between two f64 (a tie).
-    Certify,
-}
-
-impl Undecided {
-    /// Every reason, in declaration order (its index is `reason as usize`).
-    pub const ALL: [Undecided; 6] =
-        [Undecided::Range, Undecided::Degree, Undecided::Multiple, Undecided::Coefficients, Undecided::Isolate, Undecided::Certify];
-
-    /// Its name in the report (kebab case).
-    pub fn name(self) -> &'static str {
-        match self {
-            Undecided::Range => "range",
-            Undecided::Degree => "degree",
-            Undecided::Multiple => "multiple",
-            Undecided::Coefficients => "coefficients",
-            Undecided::Isolate => "isolate",
-            Undecided::Certify => "certify",
-        }
+crate::named! {
+    /// Why the filter left an input to the exact path (its index in `ALL` is
+    /// `reason as usize`).
+    #[derive(PartialOrd, Ord)]
+    pub enum Undecided {
+        /// An empty or single-point range, or no polynomial: the exact path's own cases.
+        Range => "range",
+        /// Degree 0 or above 4.
+        Degree => "degree",
+        /// The discriminant is zero: a multiple root (a tangent ray), or the classification is open.
+        Multiple => "multiple",
+        /// The coefficients scaled and rounded once are not finite, or the leading one vanished.
+        Coefficients => "coefficients",
+        /// The break points did not split the real roots one per piece (a tight cluster).
+        Isolate => "isolate",
+        /// A root beyond the f64 range, an exact zero at a break point, or a root exactly at a
+        /// midpoint between two f64 (a tie).
+        Certify => "certify",
     }
 }
 
