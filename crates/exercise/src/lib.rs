@@ -1,5 +1,6 @@
 // `!(x > 0.0)` and `!(a && x <= hi)` are used on purpose: they are also true for NaN, which
 // must be rejected; the "simplified" forms are not.
+#![warn(missing_docs)]
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::nonminimal_bool)]
 //! The exercise checker for the lecture's exercises 1–6: a student's answer is evaluated at
 //! seeded random points and instances and compared with the reference under the right

@@ -6,6 +6,7 @@
 
 // `!(x > 0.0)` and `!(a && x <= hi)` are used on purpose: they are also true for NaN, which
 // must be rejected; the "simplified" forms are not.
+#![warn(missing_docs)]
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::nonminimal_bool)]
 
 pub mod analysis;
