@@ -6,8 +6,11 @@
 
 /// A name enum: one list, its case-file spellings, a parser and the "accepted:" text.
 pub trait Named: Copy + PartialEq + 'static {
+    /// Every variant, in the order of the list.
     const ALL: &'static [Self];
+    /// Its name, as the case files and CSV files write it.
     fn name(self) -> &'static str;
+    /// The variant of a name.
     fn parse(s: &str) -> Option<Self> {
         Self::ALL.iter().copied().find(|x| x.name() == s)
     }

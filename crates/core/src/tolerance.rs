@@ -11,8 +11,11 @@ use crate::geom::derivative::Method;
 /// One tolerance with its justification.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tolerance {
+    /// Its name, as the report and the check rows cite it.
     pub name: &'static str,
+    /// The value.
     pub value: f64,
+    /// Why it is this value.
     pub reason: &'static str,
 }
 
@@ -205,6 +208,7 @@ pub const SOLVER_FLOOR: Tolerance = Tolerance {
              iteration that stops early (a fixed x-tolerance of 1e-12) is off by 1e3 or more",
 };
 
+/// Every tolerance, in the order the report lists them.
 pub const TABLE: &[Tolerance] = &[
     SOLVER_FLOOR,
     NORMAL_EXACT,

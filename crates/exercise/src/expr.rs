@@ -11,10 +11,10 @@
 use nalgebra::{Matrix3, Vector3};
 use std::collections::BTreeMap;
 
-pub const MAX_LEN: usize = 2000;
-pub const MAX_DEPTH: usize = 64;
-pub const MAX_NODES: usize = 2000;
-pub const MAX_EXPONENT: f64 = 64.0;
+pub(crate) const MAX_LEN: usize = 2000;
+pub(crate) const MAX_DEPTH: usize = 64;
+pub(crate) const MAX_NODES: usize = 2000;
+pub(crate) const MAX_EXPONENT: f64 = 64.0;
 
 /// Built-in function names (cannot be shadowed).
 pub const FUNCTIONS: &[&str] = &["cross", "dot", "norm", "sqrt", "sin", "cos", "tan", "exp", "ln"];
@@ -24,7 +24,9 @@ pub const CONSTANTS: &[&str] = &["pi"];
 /// A parse or evaluation problem, with its character position.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExprError {
+    /// The character position (from 0).
     pub pos: usize,
+    /// What is wrong.
     pub msg: String,
 }
 
@@ -35,19 +37,30 @@ impl std::fmt::Display for ExprError {
 }
 
 #[derive(Debug, Clone, PartialEq)]
+/// A parsed expression.
 pub enum Node {
+    /// A number.
     Num(f64),
+    /// A name, at its position.
     Var(String, usize),
+    /// A call f(args), at its position.
     Call(String, Vec<Node>, usize),
+    /// A list [a, b, …], at its position.
     List(Vec<Node>, usize),
+    /// −x.
     Neg(Box<Node>),
+    /// x op y, at the operator's position.
     Bin(char, Box<Node>, Box<Node>, usize),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
+/// A value: a scalar, a 3-vector or a 3 × 3 matrix.
 pub enum Value {
+    /// A scalar.
     S(f64),
+    /// A 3-vector.
     V(Vector3<f64>),
+    /// A 3 × 3 matrix.
     M(Matrix3<f64>),
 }
 
@@ -315,9 +328,11 @@ pub fn parse_assignments(text: &str, allowed: &[&str]) -> Result<BTreeMap<String
 
 /// What names mean when evaluating.
 pub struct Env<'a> {
+    /// The values of the variables.
     pub vars: &'a BTreeMap<&'a str, Value>,
     /// Symbolic functions such as `D(s)`: name → curve evaluated at a scalar.
     pub funcs: &'a dyn Fn(&str, f64) -> Option<Vector3<f64>>,
+    /// The names of the symbolic functions (for the error messages).
     pub func_names: &'a [&'a str],
 }
 

@@ -19,8 +19,11 @@ pub const MAX_ROWS: usize = 1_000_000;
 pub struct Submission {
     /// The line of the row in the file (1 = the header).
     pub line: u64,
+    /// The student's name (the `student` column).
     pub student: String,
+    /// The exercise id (the `exercise` column).
     pub exercise: String,
+    /// The answer, or why the row could not be read.
     pub answer: Result<String, String>,
 }
 
@@ -28,16 +31,21 @@ pub struct Submission {
 /// names no student is graded on its own).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Grade {
+    /// The student's name.
     pub student: String,
+    /// The exercise id.
     pub exercise: String,
     /// `correct`, `incorrect` or `invalid`.
     pub verdict: &'static str,
+    /// 1 for correct, 0 otherwise.
     pub score: u8,
+    /// The checker's feedback.
     pub feedback: String,
     /// The line of the submission graded.
     pub line: u64,
 }
 
+/// The columns of the grades CSV.
 pub const GRADE_COLUMNS: [&str; 5] = ["student", "exercise", "verdict", "score", "feedback"];
 
 /// Longest line read whole; a longer one is an invalid row (it is skipped, never held).

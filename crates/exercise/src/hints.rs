@@ -47,11 +47,13 @@ pub fn profile(id: Id, text: &str, seed: u64) -> Option<Profile> {
 /// None: a profile that agrees with nothing (non-finite values).
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub enum Bucket {
+    /// The profile's values, rounded.
     Rounded(Vec<i64>),
+    /// A profile that is not numbers (an error's text).
     Text(String),
 }
 
-pub fn bucket(p: &Profile) -> Option<Bucket> {
+pub(crate) fn bucket(p: &Profile) -> Option<Bucket> {
     let round = |v: f64| (v * 1e4).round() as i64;
     match p {
         Profile::Vectors(vs) => {

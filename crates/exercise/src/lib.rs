@@ -28,13 +28,21 @@ surfbench_core::named! {
     /// An exercise of the lecture, by its id (`1a`, …, `6`).
     #[derive(PartialOrd, Ord)]
     pub enum Id {
+        /// 1a: a counterexample to (u×v)·M = (u·M)×(v·M).
         E1a => "1a",
+        /// 1b: show that (u×v)·M = (u·M*)×(v·M*).
         E1b => "1b",
+        /// 2: the normal of a generalized cylinder.
         E2 => "2",
+        /// 3: the normal of a generalized cone.
         E3 => "3",
+        /// 4: the normal of a ruled surface.
         E4 => "4",
+        /// 5a: the normal to xyz − 1 = 0 at a point.
         E5a => "5a",
+        /// 5b: the implicit equation of xyz − 1 = 0 moved.
         E5b => "5b",
+        /// 6: H = 1/R and K = 1/R² for the sphere.
         E6 => "6",
     }
 }
@@ -63,16 +71,22 @@ impl Id {
 /// The checker's verdict.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Verdict {
+    /// The answer is correct.
     Correct,
     /// With one counterexample.
     Incorrect {
+        /// Where it differs.
         point: String,
+        /// The reference's value there.
         expected: String,
+        /// The answer's value there.
         got: String,
     },
     /// For the "show that" exercises: whether the statement holds as printed, and the report.
     Statement {
+        /// The statement holds as printed.
         holds: bool,
+        /// What was tested, and the worst case.
         report: String,
     },
 }
@@ -80,7 +94,9 @@ pub enum Verdict {
 /// An answer that cannot be checked (exit status 2).
 #[derive(Debug, Clone, PartialEq)]
 pub struct AnswerError {
+    /// What is wrong.
     pub msg: String,
+    /// What is accepted instead (e.g. the exercise ids).
     pub allowed: Vec<String>,
     /// The answer and the byte position of the error in it, when the error has a place.
     pub at: Option<(String, usize)>,
@@ -224,8 +240,11 @@ pub fn check_id(id: Id, answer: Option<&str>, seed: u64) -> Result<Verdict, Answ
 /// (Display) is what `exercise ID --explain` prints.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Explanation {
+    /// The reference answer.
     pub reference: String,
+    /// The equivalence the answer is judged by.
     pub equivalence: Option<String>,
+    /// What the checker evaluates.
     pub evaluates: Option<String>,
 }
 
@@ -299,11 +318,15 @@ pub fn explanation(id: Id) -> Explanation {
 surfbench_core::named! {
     /// A verdict as one word, for case files (`[[answer]] expect`) and the CLI.
     pub enum VerdictWord {
+        /// The answer is correct.
         Correct => "correct",
+        /// The answer is not.
         Incorrect => "incorrect",
         /// The answer cannot be checked (exit status 2).
         Invalid => "invalid",
+        /// A "show that" statement holds as printed.
         Holds => "holds",
+        /// A "show that" statement fails as printed.
         Fails => "fails",
     }
 }

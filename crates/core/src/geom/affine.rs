@@ -23,15 +23,33 @@ pub enum AffineError {
     #[error(
         "M_u⁻¹ has entries beyond the f64 range (the map shrinks by more than 1e-308); accepted are maps whose inverse is representable"
     )]
+    /// M_u⁻¹ is not representable in f64.
     InverseOverflows,
     #[error("matrix has a non-finite entry at row {row}, column {col}; every entry must be a finite number")]
-    NonFinite { row: usize, col: usize },
+    /// An entry is NaN or infinite.
+    NonFinite {
+        /// Its row, from 0.
+        row: usize,
+        /// Its column, from 0.
+        col: usize,
+    },
     #[error("last column must be (0, 0, 0, 1) in the row-vector convention (translation in the bottom row); found {found:?}")]
-    NotAffine { found: [f64; 4] },
+    /// The last column is not (0, 0, 0, 1).
+    NotAffine {
+        /// The last column as given.
+        found: [f64; 4],
+    },
     #[error("upper 3x3 part M_u is singular (its exact determinant is 0); a deformation must be nonsingular")]
+    /// M_u is exactly singular.
     Singular,
     #[error("upper 3x3 part M_u has condition number {}, past the limit {limit:e}", if cond.is_finite() { format!("{cond:e}") } else { "beyond 1.8e308 (its smallest singular value underflows)".into() })]
-    IllConditioned { cond: f64, limit: f64 },
+    /// M_u's condition number passes the limit.
+    IllConditioned {
+        /// The 2-norm condition number of M_u (∞ when σ_min underflows).
+        cond: f64,
+        /// The largest accepted condition number.
+        limit: f64,
+    },
 }
 
 /// A nonsingular affine map `M` with its precomputed inverse, `M_u` and `M_u^{-T}`.
@@ -47,7 +65,9 @@ pub struct Affine {
     /// neither under- nor overflow where the map itself is representable (diag(1e-300, …)
     /// has det 1e-900).
     pub sigma_max: f64,
+    /// σ_min(M_u), computed like `sigma_max`.
     pub sigma_min: f64,
+    /// |det M_u|^(1/3), computed like `sigma_max`.
     pub det_cbrt: f64,
     /// The exact inverse of `m` in rationals (for the exact F(L(t)) of (1.1), §3.1).
     pub exact_inv: std::sync::Arc<[[num_rational::BigRational; 4]; 4]>,

@@ -13,19 +13,45 @@ use nalgebra::Vector3;
 #[derive(Debug, Clone, PartialEq)]
 pub enum ClosedForm {
     /// K = 1/r², H = 1/r for the inward normal.
-    Sphere { center: [f64; 3], r: f64 },
+    Sphere {
+        /// The centre.
+        center: [f64; 3],
+        /// The radius.
+        r: f64,
+    },
     /// With ρ = √(x² + y²) = R + r cos v: K = cos v / (r(R + r cos v)) = (ρ − R)/(r² ρ),
     /// H = (R + 2r cos v)/(2r(R + r cos v)) = (2ρ − R)/(2rρ), for the normal towards the tube's centre line.
-    Torus { major: f64, minor: f64 },
+    Torus {
+        /// R, the distance from the axis to the tube's centre circle.
+        major: f64,
+        /// r, the tube's radius.
+        minor: f64,
+    },
     /// x²/a² + y²/b² + z²/c² = 1, with h² = x²/a⁴ + y²/b⁴ + z²/c⁴:
     /// K = 1/(a²b²c² h⁴), H = (a² + b² + c² − x² − y² − z²)/(2a²b²c² h³), inward normal.
-    Ellipsoid { a: f64, b: f64, c: f64 },
+    Ellipsoid {
+        /// The semi-axis along x.
+        a: f64,
+        /// The semi-axis along y.
+        b: f64,
+        /// The semi-axis along z.
+        c: f64,
+    },
     /// x² + y² = r²: K = 0, H = 1/(2r), inward normal.
-    Cylinder { r: f64 },
+    Cylinder {
+        /// The radius.
+        r: f64,
+    },
     /// x² + y² = k² z²: K = 0, H = 1/(2ρ√(1 + k²)) with ρ = √(x² + y²), normal towards the axis.
-    Cone { k: f64 },
+    Cone {
+        /// The slope k of x² + y² = k²z².
+        k: f64,
+    },
     /// K = H = 0; normal n.
-    Plane { n: [f64; 3] },
+    Plane {
+        /// The unit normal.
+        n: [f64; 3],
+    },
     /// xyz = 1 as the graph z = f(x, y) = 1/(xy) (Monge form):
     /// K = (f_xx f_yy − f_xy²)/W⁴, H = ((1 + f_x²) f_yy − 2 f_x f_y f_xy + (1 + f_y²) f_xx)/(2W³),
     /// W = √(1 + f_x² + f_y²), for the normal (−f_x, −f_y, 1)/W.
@@ -35,7 +61,9 @@ pub enum ClosedForm {
 /// A reference value: K, H for the unit normal `n`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Reference {
+    /// The Gaussian curvature K.
     pub k: f64,
+    /// The mean curvature H.
     pub h: f64,
     /// Unit normal (rounded from double-double); H refers to it.
     pub n: Vector3<f64>,

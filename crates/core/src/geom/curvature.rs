@@ -172,11 +172,14 @@ pub fn sym2_eigen(m: Matrix2<f64>) -> [f64; 2] {
 /// K and H of one evaluation, with H for the formula's stated normal.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KH {
+    /// The Gaussian curvature K = κ₁κ₂.
     pub k: f64,
+    /// The mean curvature H = (κ₁ + κ₂)/2.
     pub h: f64,
 }
 
 impl KH {
+    /// K and H of the principal curvatures κ₁, κ₂.
     pub fn from_principal(kappa: [f64; 2]) -> KH {
         KH { k: kappa[0] * kappa[1], h: 0.5 * (kappa[0] + kappa[1]) }
     }

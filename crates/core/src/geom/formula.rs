@@ -69,25 +69,34 @@ crate::named! {
 /// What a normal or curvature formula computes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Quantity {
+    /// A normal vector (§2).
     Normal,
+    /// The Gaussian curvature K (§4).
     Gaussian,
+    /// The mean curvature H (§4).
     Mean,
 }
 
 /// The value of a formula at a point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum FormulaValue {
+    /// A vector (a normal).
     Vector(Vector3<f64>),
+    /// A scalar (K or H).
     Scalar(f64),
 }
 
 /// Everything an implicit formula may read at a sample point.
 pub struct ImplicitPoint<'a> {
+    /// The implicit surface F = 0.
     pub surface: &'a Implicit,
+    /// The sample point.
     pub p: Vector3<f64>,
     /// ∇F and hess F by `method`.
     pub g: Vector3<f64>,
+    /// hess F by `method`.
     pub h: Matrix3<f64>,
+    /// How the derivatives were taken.
     pub method: Method,
     /// The surface's length scale (FD steps are relative to it).
     pub scale: f64,

@@ -18,24 +18,53 @@ use num_traits::Zero;
 #[derive(Debug, Clone, PartialEq)]
 pub enum Implicit {
     /// F = n·P − d.
-    Plane { n: [f64; 3], d: f64 },
+    Plane {
+        /// The normal n of n·P = d.
+        n: [f64; 3],
+        /// The offset d of n·P = d.
+        d: f64,
+    },
     /// F = |P − c|² − r².
-    Sphere { center: [f64; 3], r: f64 },
+    Sphere {
+        /// The centre.
+        center: [f64; 3],
+        /// The radius.
+        r: f64,
+    },
     /// Infinite cylinder about the z axis: F = x² + y² − r².
-    Cylinder { r: f64 },
+    Cylinder {
+        /// The radius of x² + y² = r².
+        r: f64,
+    },
     /// Double cone about the z axis with slope k = tan(half-angle): F = x² + y² − k² z².
-    Cone { k: f64 },
+    Cone {
+        /// The slope k of x² + y² = k²z².
+        k: f64,
+    },
     /// Torus about the z axis: F = (|P|² + R² − r²)² − 4R²(x² + y²).
-    Torus { major: f64, minor: f64 },
+    Torus {
+        /// R, the distance from the axis to the tube's centre circle.
+        major: f64,
+        /// r, the tube's radius.
+        minor: f64,
+    },
     /// General quadric F = (P,1) Q (P,1)ᵀ with Q symmetric 4×4.
-    Quadric { q: Matrix4<f64> },
+    Quadric {
+        /// The symmetric 4×4 matrix Q of P·Q·Pᵀ = 0 (homogeneous row vector P).
+        q: Matrix4<f64>,
+    },
     /// The cubic of exercise 5: F = xyz − 1.
     CubicXyz,
     /// A degree-6 algebraic surface (Taubin's heart):
     /// F = (x² + 9/4 y² + z² − 1)³ − x² z³ − 9/80 y² z³.
     Heart,
     /// A deformed surface, F_new(P) = F_old(P·M⁻¹) (1.1).
-    Deformed { base: Box<Implicit>, map: Affine },
+    Deformed {
+        /// The original surface F_old.
+        base: Box<Implicit>,
+        /// The map M: F_new(P) = F_old(P·M⁻¹) (1.1).
+        map: Affine,
+    },
     /// A procedural blend (§1.4), not polynomial.
     Blend(Blend),
 }

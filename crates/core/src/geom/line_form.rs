@@ -12,8 +12,11 @@ use num_traits::{One, Zero};
 /// as (P·A + b) / q (row vectors), or is the base point when `map` is None.
 #[derive(Debug, Clone)]
 pub struct ExactLineForm {
+    /// The monomials x^i y^j z^k of F's numerator, with their integer coefficients.
     pub terms: Vec<([u32; 3], BigInt)>,
+    /// The common denominator k0 of the coefficients.
     pub k0: BigInt,
+    /// The exact map to the base surface: (A, b, q) with P_base = (P·A + b) / q.
     pub map: Option<([[BigInt; 3]; 3], [BigInt; 3], BigInt)>,
 }
 

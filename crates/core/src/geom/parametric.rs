@@ -10,11 +10,17 @@ use std::f64::consts::TAU;
 /// P and its partial derivatives: P_s, P_t, P_ss, P_st, P_tt.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Jet2 {
+    /// P(s, t).
     pub p: Vector3<f64>,
+    /// ∂P/∂s.
     pub ps: Vector3<f64>,
+    /// ∂P/∂t.
     pub pt: Vector3<f64>,
+    /// ∂²P/∂s².
     pub pss: Vector3<f64>,
+    /// ∂²P/∂s∂t.
     pub pst: Vector3<f64>,
+    /// ∂²P/∂t².
     pub ptt: Vector3<f64>,
 }
 
@@ -22,14 +28,30 @@ pub struct Jet2 {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Curve {
     /// D(s) = c + a cos s + b sin s, s in [0, 2π]: a planar ellipse (a circle when a ⟂ b, |a| = |b|).
-    Ellipse { center: [f64; 3], a: [f64; 3], b: [f64; 3] },
+    Ellipse {
+        /// The centre.
+        center: [f64; 3],
+        /// The first semi-axis vector (the point at s = 0, from the centre).
+        a: [f64; 3],
+        /// The second semi-axis vector (the point at s = π/2, from the centre).
+        b: [f64; 3],
+    },
     /// D(s) = Σ c_k s^k, s in [−1, 1]. Planar when the c_k (k ≥ 1) span at most a plane.
-    Poly { coeffs: Vec<[f64; 3]> },
+    Poly {
+        /// The coefficients of D(s) = Σ cᵢ sⁱ, lowest power first.
+        coeffs: Vec<[f64; 3]>,
+    },
     /// D(s) = (r cos s, r sin s, pitch·s), s in [0, 2π]: not planar.
-    Helix { r: f64, pitch: f64 },
+    Helix {
+        /// The radius.
+        r: f64,
+        /// The rise per turn along z.
+        pitch: f64,
+    },
 }
 
 impl Curve {
+    /// D(s), generic over the number type (dual numbers give D′ and D″).
     pub fn eval<D: DualNum<Primitive = f64> + Copy>(&self, s: D) -> [D; 3] {
         match self {
             Curve::Ellipse { center, a, b } => {
@@ -92,19 +114,50 @@ impl Curve {
 pub enum Parametric {
     /// The lecture's rational sphere of radius r (§1.2, exercise 6ii):
     /// P = (2rs, 2rt, r(1 − s² − t²)) / (1 + s² + t²). P_s × P_t points outward.
-    RationalSphere { r: f64 },
+    RationalSphere {
+        /// The radius.
+        r: f64,
+    },
     /// P = ((R + r cos t) cos s, (R + r cos t) sin s, r sin t). P_s × P_t points outward.
-    Torus { major: f64, minor: f64 },
+    Torus {
+        /// R, the distance from the axis to the tube's centre circle.
+        major: f64,
+        /// r, the tube's radius.
+        minor: f64,
+    },
     /// Generalized cylinder C(s,t) = D(s) + t v (exercise 2), t in [−1, 1].
-    Cylinder { curve: Curve, v: [f64; 3] },
+    Cylinder {
+        /// The directrix D(s).
+        curve: Curve,
+        /// The direction v of C(s, t) = D(s) + t·v.
+        v: [f64; 3],
+    },
     /// Generalized cone C(s,t) = (1 − t) D(s) + t Q (exercise 3), t in [0, 0.9] (the apex t = 1 is singular).
-    Cone { curve: Curve, apex: [f64; 3] },
+    Cone {
+        /// The directrix D(s).
+        curve: Curve,
+        /// The apex Q of C(s, t) = (1 − t)·D(s) + t·Q.
+        apex: [f64; 3],
+    },
     /// Ruled surface R(s,t) = (1 − t) U₁(s) + t U₂(s) (exercise 4), t in [0, 1].
-    Ruled { u1: Curve, u2: Curve },
+    Ruled {
+        /// The curve U1(s) at t = 0.
+        u1: Curve,
+        /// The curve U2(s) at t = 1.
+        u2: Curve,
+    },
     /// Bicubic Bézier patch Σ Bᵢ(s) Bⱼ(t) P_ij on [0, 1]², control points `ctrl[i][j]`.
-    Bezier { ctrl: [[[f64; 3]; 4]; 4] },
+    Bezier {
+        /// The 4 × 4 control points of the bicubic patch.
+        ctrl: [[[f64; 3]; 4]; 4],
+    },
     /// A deformed surface S_new(s,t) = S_old(s,t)·M (1.2).
-    Deformed { base: Box<Parametric>, map: Affine },
+    Deformed {
+        /// The original surface S_old.
+        base: Box<Parametric>,
+        /// The map M: S_new = S_old·M (1.2).
+        map: Affine,
+    },
 }
 
 fn bernstein<D: DualNum<Primitive = f64> + Copy>(u: D) -> [D; 4] {
@@ -275,6 +328,7 @@ impl Parametric {
         }
     }
 
+    /// Its kind's name, for messages.
     pub fn kind(&self) -> &'static str {
         match self {
             Parametric::RationalSphere { .. } => "rational-sphere",

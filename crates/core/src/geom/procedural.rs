@@ -11,9 +11,13 @@ use num_dual::DualNum;
 /// The smooth union of two spheres (§1.4).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Blend {
+    /// The first sphere's centre.
     pub c1: [f64; 3],
+    /// The first sphere's radius.
     pub r1: f64,
+    /// The second sphere's centre.
     pub c2: [f64; 3],
+    /// The second sphere's radius.
     pub r2: f64,
     /// Blend radius k > 0.
     pub k: f64,
@@ -23,6 +27,7 @@ impl Blend {
     /// |∇F| ≤ 1 everywhere (see module docs).
     pub const LIPSCHITZ: f64 = 1.0;
 
+    /// The smooth union of the spheres (c1, r1) and (c2, r2) with blend radius k.
     pub fn two_spheres(c1: [f64; 3], r1: f64, c2: [f64; 3], r2: f64, k: f64) -> Self {
         Blend { c1, r1, c2, r2, k }
     }

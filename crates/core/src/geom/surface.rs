@@ -12,8 +12,11 @@ use nalgebra::Vector3;
 /// The deformation of a deformed surface, with the original (old) surface's forms.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Deformation {
+    /// The map M.
     pub map: Affine,
+    /// F_old, when the old surface has an implicit form.
     pub old_implicit: Option<Implicit>,
+    /// S_old, when the old surface has a parametric form.
     pub old_parametric: Option<Parametric>,
 }
 
@@ -22,13 +25,16 @@ pub struct Deformation {
 pub struct Model {
     /// The surface kind of the case file.
     pub kind: Kind,
+    /// The implicit form F = 0, when the surface has one.
     pub implicit: Option<Implicit>,
+    /// The parametric form P(s, t), when the surface has one.
     pub parametric: Option<Parametric>,
     /// A closed form valid in the surface's own coordinates (before `closed_map`).
     pub closed: Option<ClosedForm>,
     /// A conformal map (rotation, uniform scale s, translation) applied after the closed
     /// form: K scales by 1/s², H by 1/s, the normal by §2.3.
     pub closed_map: Option<(Affine, f64)>,
+    /// The deformation, for a deformed surface (§1.3).
     pub deformation: Option<Deformation>,
     /// K = 0 identically (developable: generalized cylinders and cones).
     pub developable: bool,
@@ -41,9 +47,13 @@ pub struct Model {
 /// Which representations a model holds, for the report ("model only what a case requires").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Modelled {
+    /// The case checks the implicit form.
     pub implicit: bool,
+    /// The case checks the parametric form.
     pub parametric: bool,
+    /// The case has a closed-form reference.
     pub closed_form: bool,
+    /// The surface is deformed.
     pub deformed: bool,
 }
 

@@ -10,13 +10,33 @@ use crate::intersect::Ray;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Shape {
     /// kind 1: |P − c|² = R².
-    Sphere { center: [f64; 3], r: f64 },
+    Sphere {
+        /// The centre.
+        center: [f64; 3],
+        /// The radius.
+        r: f64,
+    },
     /// kind 2: the torus about z at the origin, (|P|² + R² − r²)² = 4R²(x² + y²).
-    Torus { major: f64, minor: f64 },
+    Torus {
+        /// R, the distance from the axis to the tube's centre circle.
+        major: f64,
+        /// r, the tube's radius.
+        minor: f64,
+    },
     /// kind 3: (x/a)² + (y/b)² + (z/c)² = 1.
-    Ellipsoid { a: f64, b: f64, c: f64 },
+    Ellipsoid {
+        /// The semi-axis along x.
+        a: f64,
+        /// The semi-axis along y.
+        b: f64,
+        /// The semi-axis along z.
+        c: f64,
+    },
     /// kind 4: Ax² + By² + Cz² + Dxy + Eyz + Fxz + Gx + Hy + Iz + J = 0.
-    Quadric { k: [f64; 10] },
+    Quadric {
+        /// The ten coefficients of the quadric (see `Shape::Quadric`).
+        k: [f64; 10],
+    },
 }
 
 impl Shape {
@@ -115,6 +135,7 @@ pub enum ExternalError {
     #[error("kind {0} is not supported")]
     Unsupported(i32),
     #[error("{0}")]
+    /// Any other failure, with its message.
     Failed(String),
 }
 
@@ -123,6 +144,7 @@ pub enum ExternalError {
 pub trait Intersector: Sync {
     /// The method name, as cases list it (plugins: `plugin:NAME`).
     fn name(&self) -> &'static str;
+    /// The ray parameters t of the hits in [t_min, t_max], ascending.
     fn intersect(&self, shape: &Shape, ray: &Ray) -> Result<Vec<f64>, ExternalError>;
     /// The ABI kinds it answers, when known without calling it (a plugin's, from its probe).
     fn kinds(&self) -> Option<Vec<i32>> {

@@ -28,9 +28,13 @@ pub use parametric::{locate, newton_hits, subdivision_hits};
 /// A ray L(t) = P + t v restricted to [t_min, t_max].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ray {
+    /// The origin O of L(t) = O + t·d.
     pub origin: Vector3<f64>,
+    /// The direction d (not necessarily unit).
     pub dir: Vector3<f64>,
+    /// The smallest t accepted.
     pub t_min: f64,
+    /// The largest t accepted.
     pub t_max: f64,
 }
 
@@ -38,14 +42,18 @@ pub struct Ray {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RayError {
     #[error("ray direction is the zero vector; accepted is any non-zero finite vector")]
+    /// d = 0.
     ZeroDirection,
     #[error("ray origin or direction has a non-finite component")]
+    /// An origin or direction component is not finite.
     NonFinite,
     #[error("t_min = {0} > t_max = {1}; accepted is t_min ≤ t_max")]
+    /// The t range is empty or not ordered: (t_min, t_max).
     Range(f64, f64),
 }
 
 impl Ray {
+    /// A ray, or why it is not one.
     pub fn new(origin: Vector3<f64>, dir: Vector3<f64>, t_min: f64, t_max: f64) -> Result<Ray, RayError> {
         if !origin.iter().chain(dir.iter()).all(|x| x.is_finite()) {
             return Err(RayError::NonFinite);
@@ -59,6 +67,7 @@ impl Ray {
         Ok(Ray { origin, dir, t_min, t_max })
     }
 
+    /// L(t) = O + t·d.
     pub fn at(&self, t: f64) -> Vector3<f64> {
         self.origin + self.dir * t
     }
@@ -67,8 +76,11 @@ impl Ray {
 /// One intersection.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hit {
+    /// The ray parameter.
     pub t: f64,
+    /// The point L(t).
     pub point: Vector3<f64>,
+    /// The surface normal there (unnormalized).
     pub normal: Vector3<f64>,
 }
 
@@ -109,6 +121,7 @@ impl std::fmt::Debug for Method {
 }
 
 impl Method {
+    /// Its name as the case files write it.
     pub fn name(&self) -> String {
         match self {
             Method::Implicit(s) => format!("implicit/{}", s.name()),
@@ -200,15 +213,35 @@ impl Method {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum IntersectError {
     #[error("method `{method}` does not apply to this surface ({why})")]
-    NotApplicable { method: String, why: &'static str },
+    /// The method does not apply to this surface.
+    NotApplicable {
+        /// The method's name.
+        method: String,
+        /// Why not.
+        why: &'static str,
+    },
     #[error(transparent)]
+    /// The root solver failed.
     Solve(#[from] SolveError),
     #[error(transparent)]
+    /// The certified reference failed.
     Certify(#[from] CertifyError),
     #[error("F(L(t)) has the coefficient c{index} = {value} in f64: the polynomial itself leaves the f64 range (the ray or the surface is too far from scale 1 for this method)")]
-    Overflow { index: usize, value: f64 },
+    /// A coefficient of the ray polynomial overflowed.
+    Overflow {
+        /// Its power.
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
     #[error("`{method}` failed: {why}")]
-    External { method: String, why: String },
+    /// A user intersector failed.
+    External {
+        /// Its name.
+        method: String,
+        /// Its message.
+        why: String,
+    },
 }
 
 /// The ray's polynomial, refused when a coefficient left the f64 range.
@@ -319,7 +352,9 @@ pub fn sphere_geometric(center: &Vector3<f64>, r: f64, ray: &Ray) -> Vec<f64> {
 /// The surfaces a method may act on: the implicit and/or parametric form of one surface.
 #[derive(Clone, Copy)]
 pub struct Target<'a> {
+    /// The surface's implicit form, when it has one.
     pub implicit: Option<&'a Implicit>,
+    /// The surface's parametric form, when it has one.
     pub parametric: Option<&'a Parametric>,
     /// Length scale (for tolerances of iterative methods).
     pub scale: f64,

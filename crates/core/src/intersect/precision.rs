@@ -17,8 +17,11 @@ use nalgebra::Vector3;
 crate::named! {
     /// One of the three sphere forms.
     pub enum Form {
+        /// The textbook quadratic formula of (3.1).
         Naive => "naive",
+        /// The quadratic formula with the cancellation-free root (Vieta).
         Stable => "stable",
+        /// The geometric form: the closest approach first, then the half chord.
         Geometric => "geometric",
     }
 }
@@ -26,8 +29,11 @@ crate::named! {
 crate::named! {
     /// The number type a form runs in.
     pub enum Precision {
+        /// IEEE single precision.
         F32 => "f32",
+        /// IEEE double precision.
         F64 => "f64",
+        /// Double-double (about 106 bits).
         Dd => "dd",
     }
 }

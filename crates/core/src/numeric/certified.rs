@@ -25,10 +25,13 @@ pub struct CertifiedRoot {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum CertifyError {
     #[error("F(L(t)) is identically zero: the line lies on the surface")]
+    /// F(L(t)) is the zero polynomial.
     IdenticallyZero,
     #[error("t range is empty or not a number: [{0}, {1}]")]
+    /// The t range is empty or NaN: (t_min, t_max).
     BadRange(f64, f64),
     #[error("the root isolation did not finish in {0} bisections")]
+    /// The isolation ran out of steps (the limit).
     TooManySteps(usize),
 }
 
@@ -139,6 +142,7 @@ fn approx(f: &IPoly) -> Vec<f64> {
     f.iter().map(|c| BigRational::new(c.clone(), BigInt::one() << (shift as usize)).to_f64().unwrap_or(0.0)).collect()
 }
 
+/// The next f64 above x (x itself for NaN and +∞).
 pub fn next_up(x: f64) -> f64 {
     if x.is_nan() || x == f64::INFINITY {
         return x;
@@ -150,6 +154,7 @@ pub fn next_up(x: f64) -> f64 {
     f64::from_bits(if x > 0.0 { b + 1 } else { b - 1 })
 }
 
+/// The next f64 below x (x itself for NaN and −∞).
 pub fn next_down(x: f64) -> f64 {
     -next_up(-x)
 }

@@ -15,8 +15,11 @@ use twofloat::TwoFloat;
 pub trait Real:
     Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> + PartialOrd
 {
+    /// x, exactly.
     fn of(x: f64) -> Self;
+    /// The square root.
     fn sqrt(self) -> Self;
+    /// Rounded to the nearest f64.
     fn to_f64(self) -> f64;
     /// self·a + b: fused (one rounding) for f32 and f64; for [`Dd`] the double-double
     /// product and sum (whose error is already far below one f64 rounding).
@@ -59,9 +62,11 @@ impl Real for f32 {
 pub struct Dd(pub TwoFloat);
 
 impl Dd {
+    /// The leading f64.
     pub fn hi(&self) -> f64 {
         self.0.hi()
     }
+    /// The trailing f64 (|lo| ≤ ulp(hi)/2).
     pub fn lo(&self) -> f64 {
         self.0.lo()
     }

@@ -16,7 +16,9 @@ pub type IPoly = Vec<BigInt>;
 /// A dyadic rational m / 2^k.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Dyadic {
+    /// The numerator m.
     pub m: BigInt,
+    /// The exponent k of the denominator 2^k.
     pub k: u64,
 }
 
@@ -61,10 +63,6 @@ impl Dyadic {
     /// The same through `BigRational::to_f64` (the slower path it replaced, kept for the test).
     pub fn to_f64_rational(&self) -> f64 {
         BigRational::new(self.m.clone(), BigInt::one() << (self.k as usize)).to_f64().unwrap_or(f64::NAN)
-    }
-
-    pub fn to_rational(&self) -> BigRational {
-        BigRational::new(self.m.clone(), BigInt::one() << (self.k as usize))
     }
 }
 
@@ -130,10 +128,12 @@ pub fn trim(mut p: IPoly) -> IPoly {
     p
 }
 
+/// The degree (0 for the zero polynomial).
 pub fn degree(p: &IPoly) -> usize {
     p.len().saturating_sub(1)
 }
 
+/// a·b.
 pub fn mul(a: &IPoly, b: &IPoly) -> IPoly {
     if a.is_empty() || b.is_empty() {
         return vec![];
@@ -150,15 +150,18 @@ pub fn mul(a: &IPoly, b: &IPoly) -> IPoly {
     trim(out)
 }
 
+/// a + b.
 pub fn add(a: &IPoly, b: &IPoly) -> IPoly {
     let n = a.len().max(b.len());
     trim((0..n).map(|i| a.get(i).cloned().unwrap_or_default() + b.get(i).cloned().unwrap_or_default()).collect())
 }
 
+/// k·a.
 pub fn scale(a: &IPoly, k: &BigInt) -> IPoly {
     trim(a.iter().map(|x| x * k).collect())
 }
 
+/// a′.
 pub fn derivative(a: &IPoly) -> IPoly {
     trim(a.iter().enumerate().skip(1).map(|(i, c)| c * BigInt::from(i)).collect())
 }

@@ -123,6 +123,7 @@ fn pow2(n: i64) -> f64 {
 pub struct Num(pub f64);
 
 impl Num {
+    /// The number.
     pub fn get(self) -> f64 {
         self.0
     }

@@ -13,36 +13,51 @@ pub use one::F1;
 
 /// A comparison's result, lane by lane.
 pub trait Mask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self> {
+    /// Is any lane set?
     fn any(self) -> bool;
+    /// Is every lane set?
     fn all(self) -> bool;
+    /// Lane i.
     fn lane(self, i: usize) -> bool;
 }
 
 /// f64 in one or more lanes.
 pub trait Lane: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> {
+    /// The comparison result of this lane type.
     type Mask: Mask;
+    /// x in every lane.
     fn splat(x: f64) -> Self;
     /// Lane i is f(i).
     fn from_fn(f: impl FnMut(usize) -> f64) -> Self;
+    /// Lane i.
     fn lane(self, i: usize) -> f64;
+    /// Lane by lane √.
     fn sqrt(self) -> Self;
+    /// Lane by lane |x|.
     fn abs(self) -> Self;
     /// |self| with the sign of `sign` (f64::copysign).
     fn copysign(self, sign: Self) -> Self;
     /// f64::max and f64::min: a NaN operand yields the other.
     fn max(self, o: Self) -> Self;
+    /// Lane by lane f64::min.
     fn min(self, o: Self) -> Self;
+    /// Lane by lane <.
     fn lt(self, o: Self) -> Self::Mask;
+    /// Lane by lane ≤.
     fn le(self, o: Self) -> Self::Mask;
+    /// Lane by lane ==.
     fn eq(self, o: Self) -> Self::Mask;
     /// Lane by lane: `a` where the mask is set, `b` elsewhere.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
+    /// Lane by lane >.
     fn gt(self, o: Self) -> Self::Mask {
         o.lt(self)
     }
+    /// Lane by lane ≥.
     fn ge(self, o: Self) -> Self::Mask {
         o.le(self)
     }
+    /// Lane by lane: finite (not NaN, not ±∞).
     fn is_finite(self) -> Self::Mask {
         self.abs().lt(Self::splat(f64::INFINITY))
     }

@@ -37,10 +37,12 @@ impl Coeff for BigRational {
 /// A univariate polynomial, coefficients lowest power first: `c[0] + c[1] t + ...`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Poly1<T> {
+    /// The coefficients, lowest power first, without trailing zeros.
     pub c: Vec<T>,
 }
 
 impl<T: Coeff> Poly1<T> {
+    /// The polynomial of `c`, trailing zeros dropped.
     pub fn new(mut c: Vec<T>) -> Self {
         while c.len() > 1 && c.last().is_some_and(|x| x.is_zero()) {
             c.pop();
@@ -61,6 +63,7 @@ impl<T: Coeff> Poly1<T> {
         Poly1::new(vec![a, b])
     }
 
+    /// p(t) by Horner's rule.
     pub fn eval(&self, t: &T) -> T {
         let mut acc = T::zero();
         for c in self.c.iter().rev() {
@@ -135,6 +138,7 @@ pub type Monomial = [u32; 3];
 /// A trivariate polynomial `sum c_ijk x^i y^j z^k`, stored sparsely.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Poly3<T> {
+    /// The coefficient of each monomial (exponents of x, y, z); absent ones are 0.
     pub terms: BTreeMap<Monomial, T>,
 }
 
@@ -171,6 +175,7 @@ impl<T: Coeff> Poly3<T> {
         self.terms.keys().map(|e| e[0] + e[1] + e[2]).max().unwrap_or(0)
     }
 
+    /// k·p.
     pub fn scale(&self, k: &T) -> Self {
         let mut out = Poly3::zero();
         for (e, c) in &self.terms {
@@ -182,7 +187,7 @@ impl<T: Coeff> Poly3<T> {
         out
     }
 
-    pub fn pow(&self, n: u32) -> Self {
+    pub(crate) fn pow(&self, n: u32) -> Self {
         let mut acc = Poly3::one();
         for _ in 0..n {
             acc = acc * self.clone();

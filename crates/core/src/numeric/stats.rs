@@ -8,9 +8,13 @@
 /// n, max, p99 and median of a set of errors.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Summary {
+    /// How many errors.
     pub n: usize,
+    /// The largest.
     pub max: f64,
+    /// The 99th percentile.
     pub p99: f64,
+    /// The median.
     pub median: f64,
 }
 

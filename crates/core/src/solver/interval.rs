@@ -28,6 +28,7 @@ const MAX_STEPS: usize = 200;
 
 /// The accurate (`fast` false) or the fast variant.
 pub struct Interval {
+    /// The fast variant: one Newton polish less per root.
     pub fast: bool,
 }
 

@@ -37,6 +37,7 @@ pub type QuarticLanes =
 /// once per conjugate pair member (both members), where the method yields them.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Roots {
+    /// The real roots, ascending.
     pub real: Vec<f64>,
     /// (re, im) with im ≠ 0.
     pub complex: Vec<(f64, f64)>,
@@ -51,6 +52,7 @@ impl Roots {
         }
     }
 
+    /// Real roots only, sorted ascending.
     pub fn from_real(mut r: Vec<f64>) -> Roots {
         r.sort_by(f64::total_cmp);
         Roots { real: r, complex: vec![] }
@@ -75,13 +77,16 @@ impl Roots {
 /// The polynomial degrees a solver accepts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Degrees {
+    /// Exactly this degree.
     Exactly(usize),
     /// From the first to the second, inclusive.
     Range(usize, usize),
+    /// This degree or higher.
     AtLeast(usize),
 }
 
 impl Degrees {
+    /// Does the solver accept degree n?
     pub fn contains(self, n: usize) -> bool {
         match self {
             Degrees::Exactly(d) => n == d,
@@ -105,21 +110,59 @@ impl std::fmt::Display for Degrees {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SolveError {
     #[error("solver `{solver}` does not support degree {degree}; it supports {supported}")]
-    Degree { solver: &'static str, degree: usize, supported: Degrees },
+    /// The degree is not one the solver accepts.
+    Degree {
+        /// The solver's name.
+        solver: &'static str,
+        /// The polynomial's degree.
+        degree: usize,
+        /// The degrees it accepts.
+        supported: Degrees,
+    },
     #[error("the polynomial is identically zero (all coefficients are 0)")]
+    /// Every coefficient is 0.
     Zero,
     #[error("coefficient {index} is not finite ({value})")]
-    NonFinite { index: usize, value: f64 },
+    /// A coefficient is NaN or infinite.
+    NonFinite {
+        /// Its power.
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
     #[error("degree {degree} is past this solver's limit of {max} (the O(n²)-per-sweep solvers aberth and sturm-bisect take up to 1000)")]
-    TooHigh { degree: usize, max: usize },
+    /// The degree is past the solver's limit.
+    TooHigh {
+        /// The polynomial's degree.
+        degree: usize,
+        /// The limit.
+        max: usize,
+    },
     #[error("solver `{solver}` did not converge: {why}")]
-    NoConvergence { solver: String, why: String },
+    /// An iteration did not converge.
+    NoConvergence {
+        /// The solver's name.
+        solver: String,
+        /// What did not converge.
+        why: String,
+    },
     /// The solver failed as a program (a batch peer that could not start, exited, printed
     /// garbage or too much, was killed): a broken contract, never a declined input.
     #[error("solver `{solver}` failed: {why}")]
-    Failed { solver: String, why: String },
+    Failed {
+        /// The solver's name.
+        solver: String,
+        /// How it failed.
+        why: String,
+    },
     #[error("solver `{solver}` gave a root that is not finite ({value}): a root outside the f64 range, or a failure; no root is reported")]
-    NonFiniteRoot { solver: String, value: String },
+    /// A root is not finite.
+    NonFiniteRoot {
+        /// The solver's name.
+        solver: String,
+        /// The root as the solver gave it.
+        value: String,
+    },
 }
 
 impl SolveError {
@@ -456,7 +499,8 @@ pub mod faults {
     pub struct FaultPanic;
     /// Returns NaN roots.
     pub struct FaultNan;
-    pub static PANIC: FaultPanic = FaultPanic;
+    pub(crate) static PANIC: FaultPanic = FaultPanic;
+    /// The planted solver that returns NaN roots.
     pub static NAN: FaultNan = FaultNan;
 
     impl Solver for FaultPanic {

@@ -32,6 +32,7 @@ pub struct RealRoots4 {
 }
 
 impl RealRoots4 {
+    /// The real roots found.
     pub fn as_slice(&self) -> &[f64] {
         &self.t[..self.n]
     }

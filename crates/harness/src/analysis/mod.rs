@@ -48,7 +48,7 @@ impl Analysis {
         Analysis::with_baseline(r, None)
     }
 
-    pub fn with_baseline(r: &Results, base: Option<&compare::Comparison>) -> Analysis {
+    pub(crate) fn with_baseline(r: &Results, base: Option<&compare::Comparison>) -> Analysis {
         // Sweep and finite-difference rows are kept whole (`rows::table::kept`).
         let sweeps = sweeps::points(r.checks.kept());
         let fd = fd_step::points(r.checks.kept());

@@ -33,7 +33,7 @@ fn display<S: serde::Serializer>(x: &Sweep, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_str(&x.to_string())
 }
 
-pub const SWEEP_COLUMNS: [&str; 8] = ["case", "surface", "sweep", "method", "k", "label", "t_rel", "misclassified"];
+pub(crate) const SWEEP_COLUMNS: [&str; 8] = ["case", "surface", "sweep", "method", "k", "label", "t_rel", "misclassified"];
 
 /// Sweep points from the rows of sweep inputs.
 pub fn points(checks: &[Check]) -> Vec<SweepPoint> {

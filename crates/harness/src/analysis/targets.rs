@@ -35,7 +35,7 @@ impl Target {
     }
 }
 
-pub const EMBREE_SPHERE_SPEEDUP: Target = Target {
+pub(crate) const EMBREE_SPHERE_SPEEDUP: Target = Target {
     name: "embree-sphere-speedup",
     quantity: "Embree's ns per ray on one thread over the analytic sphere test's (t only), at about 20 000 triangles",
     bound: Bound::AtLeast(20.0),
@@ -44,7 +44,7 @@ pub const EMBREE_SPHERE_SPEEDUP: Target = Target {
         "the margin an analytic sphere must keep over a mesh fine enough to stand for it (the target set when the Embree oracle was added)",
 };
 
-pub const EMBREE_TORUS_SPEEDUP: Target = Target {
+pub(crate) const EMBREE_TORUS_SPEEDUP: Target = Target {
     name: "embree-torus-speedup",
     quantity: "Embree's ns per ray on one thread over the culled, origin-shifted torus quartic's (t only), at about 20 000 triangles",
     bound: Bound::AtLeast(1.5),
@@ -52,7 +52,7 @@ pub const EMBREE_TORUS_SPEEDUP: Target = Target {
     reason: "an analytic torus slower than a matching mesh would be traded for the mesh by a renderer team (the target of the torus intersection work)",
 };
 
-pub const EMBREE_TORUS_ERROR: Target = Target {
+pub(crate) const EMBREE_TORUS_ERROR: Target = Target {
     name: "embree-torus-error",
     quantity: "max error of the analytic torus hits against the certified reference",
     bound: Bound::AtMost(1e-13),
@@ -60,7 +60,7 @@ pub const EMBREE_TORUS_ERROR: Target = Target {
     reason: "the accuracy the culled, origin-shifted quartic was built to keep while being faster than the mesh",
 };
 
-pub const ODM_SAMPLE_B_ERROR: Target = Target {
+pub(crate) const ODM_SAMPLE_B_ERROR: Target = Target {
     name: "odm-sample-b-error",
     quantity: "quartic-odm's median relative root error on TOMS 1010's sample B",
     bound: Bound::AtMost(1e-15),
@@ -68,7 +68,7 @@ pub const ODM_SAMPLE_B_ERROR: Target = Target {
     reason: "TOMS 1010 (Orellana and De Michele) is the accurate quartic; its own test sample is where it must be at the floor",
 };
 
-pub const ODM_SAMPLE_B_WRONG: Target = Target {
+pub(crate) const ODM_SAMPLE_B_WRONG: Target = Target {
     name: "odm-sample-b-wrong",
     quantity: "quartic-odm's wrong real-root counts on sample B",
     bound: Bound::AtMost(0.0),
@@ -76,7 +76,7 @@ pub const ODM_SAMPLE_B_WRONG: Target = Target {
     reason: "a wrong count is a missed or invented root, whatever the error of the others",
 };
 
-pub const ODM_SAMPLE_B_TIME: Target = Target {
+pub(crate) const ODM_SAMPLE_B_TIME: Target = Target {
     name: "odm-sample-b-time",
     quantity: "quartic-odm's median time over roots-crate's on sample B",
     bound: Bound::AtMost(2.5),
@@ -87,7 +87,7 @@ pub const ODM_SAMPLE_B_TIME: Target = Target {
 /// The accuracy a solver needs on every torus ray to count for [`FAST_ACCURATE`].
 pub const FAST_ACCURATE_ERROR: f64 = 1e-12;
 
-pub const FAST_ACCURATE: Target = Target {
+pub(crate) const FAST_ACCURATE: Target = Target {
     name: "fast-and-accurate",
     quantity:
         "median time of the fastest solver with max relative error ≤ 1e-12 and no wrong root count on the torus rays, over roots-crate's",

@@ -6,7 +6,7 @@ use crate::exercise::{check_id, verdict_word, Verdict};
 use crate::rows::{Input, Label, MethodId, Metric, Oracle, Value};
 use crate::spec::AnswerSpec;
 
-pub fn answer_checks(ctx: &mut CheckCtx, answers: &[AnswerSpec]) {
+pub(crate) fn answer_checks(ctx: &mut CheckCtx, answers: &[AnswerSpec]) {
     for (k, a) in answers.iter().enumerate() {
         let r = check_id(a.exercise, a.answer.as_deref(), ctx.seed);
         let got = verdict_word(&r);

@@ -14,8 +14,8 @@ use rayon::prelude::*;
 
 /// Colours of the error images.
 pub const MISSED: [u8; 3] = [255, 0, 255];
-pub const SPURIOUS: [u8; 3] = [0, 0, 0];
-pub const BACKGROUND: [u8; 3] = [255, 255, 255];
+pub(crate) const SPURIOUS: [u8; 3] = [0, 0, 0];
+pub(crate) const BACKGROUND: [u8; 3] = [255, 255, 255];
 /// The log10 error range of the colour scale.
 pub const LOG_RANGE: (f64, f64) = (-17.0, 0.0);
 

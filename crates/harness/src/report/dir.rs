@@ -37,7 +37,7 @@ pub fn check_rows(dir: &Path) -> anyhow::Result<impl Iterator<Item = (usize, Res
         .map(move |(i, row)| (i + 2, row.map_err(|e| format!("{}: line {}: {e}", path.display(), i + 2)))))
 }
 
-pub fn read_csv<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<Vec<T>> {
+pub(crate) fn read_csv<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<Vec<T>> {
     let mut r = csv::Reader::from_path(path).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let mut out = vec![];
     for (i, row) in r.deserialize().enumerate() {

@@ -111,12 +111,12 @@ impl Section {
         Section { title: title.into(), id: anchor(title), blocks: vec![], subsections: vec![] }
     }
 
-    pub fn para(mut self, p: Vec<Inline>) -> Section {
+    pub(crate) fn para(mut self, p: Vec<Inline>) -> Section {
         self.blocks.push(Block::Para(p));
         self
     }
 
-    pub fn block(mut self, b: Block) -> Section {
+    pub(crate) fn block(mut self, b: Block) -> Section {
         self.blocks.push(b);
         self
     }

@@ -197,7 +197,7 @@ impl Value {
         Value::Text(s.into())
     }
 
-    pub fn as_num(&self) -> Option<f64> {
+    pub(crate) fn as_num(&self) -> Option<f64> {
         match self {
             Value::Num(x) => Some(*x),
             _ => None,

@@ -24,7 +24,7 @@ pub struct ImageRow {
     pub title: String,
 }
 
-pub const IMAGE_COLUMNS: [&str; 5] = ["case", "surface", "camera", "file", "title"];
+pub(crate) const IMAGE_COLUMNS: [&str; 5] = ["case", "surface", "camera", "file", "title"];
 
 impl From<&Image> for ImageRow {
     fn from(i: &Image) -> ImageRow {

@@ -37,7 +37,7 @@ pub struct SummaryRow {
     pub unconditioned: usize,
 }
 
-pub const SUMMARY_COLUMNS: [&str; 15] = [
+pub(crate) const SUMMARY_COLUMNS: [&str; 15] = [
     "case",
     "formula",
     "method",

@@ -7,7 +7,7 @@
 pub mod by_name {
     use surfbench_core::names::Named;
 
-    pub fn serialize<T: Named, S: serde::Serializer>(x: &T, s: S) -> Result<S::Ok, S::Error> {
+    pub(crate) fn serialize<T: Named, S: serde::Serializer>(x: &T, s: S) -> Result<S::Ok, S::Error> {
         s.serialize_str(x.name())
     }
 
@@ -19,7 +19,7 @@ pub mod by_name {
 
 /// A value as its `Display` text, read back by its `FromStr`.
 pub mod by_text {
-    pub fn serialize<T: std::fmt::Display, S: serde::Serializer>(x: &T, s: S) -> Result<S::Ok, S::Error> {
+    pub(crate) fn serialize<T: std::fmt::Display, S: serde::Serializer>(x: &T, s: S) -> Result<S::Ok, S::Error> {
         s.collect_str(x)
     }
 

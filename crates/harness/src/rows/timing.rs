@@ -69,7 +69,7 @@ pub struct TimingRow {
     pub rounds: [f64; ROUNDS],
 }
 
-pub const TIMING_COLUMNS: [&str; 17] = [
+pub(crate) const TIMING_COLUMNS: [&str; 17] = [
     "case",
     "formula",
     "surface",
@@ -90,7 +90,7 @@ pub const TIMING_COLUMNS: [&str; 17] = [
 ];
 
 impl TimingRow {
-    pub fn from_samples(t: &Timing) -> TimingRow {
+    pub(crate) fn from_samples(t: &Timing) -> TimingRow {
         use statrs::statistics::{Data, OrderStatistics};
         let mut d = Data::new(t.ns.clone());
         let mut rounds = [f64::NAN; ROUNDS];

@@ -72,7 +72,7 @@ mod fixed6 {
     }
 }
 
-pub const LECTURE_COLUMNS: [&str; 6] = ["label", "statement", "surface", "verdict", "max_err", "worst_input"];
+pub(crate) const LECTURE_COLUMNS: [&str; 6] = ["label", "statement", "surface", "verdict", "max_err", "worst_input"];
 
 /// A printed formula that failed: formula, surface, point, printed and correct values.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -95,7 +95,7 @@ pub struct Finding {
     pub correct_form: String,
 }
 
-pub const FINDING_COLUMNS: [&str; 7] = ["label", "surface", "point", "printed", "correct", "ratio", "correct_form"];
+pub(crate) const FINDING_COLUMNS: [&str; 7] = ["label", "surface", "point", "printed", "correct", "ratio", "correct_form"];
 
 #[cfg(test)]
 mod tests {

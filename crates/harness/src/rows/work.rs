@@ -41,7 +41,7 @@ impl WorkItem {
     }
 }
 
-pub const WORK_COLUMNS: [&str; 4] = ["index", "case", "surface", "modelled"];
+pub(crate) const WORK_COLUMNS: [&str; 4] = ["index", "case", "surface", "modelled"];
 
 #[derive(Serialize, Deserialize)]
 struct Raw {
@@ -75,4 +75,4 @@ impl<'de> Deserialize<'de> for WorkItem {
     }
 }
 
-pub const EXPECT_COLUMNS: [&str; 4] = ["case", "formula", "surface", "method"];
+pub(crate) const EXPECT_COLUMNS: [&str; 4] = ["case", "formula", "surface", "method"];

@@ -43,7 +43,7 @@ fn csv_rows<T: for<'de> Deserialize<'de>>(text: &str) -> Result<Vec<T>, String> 
 }
 
 impl Wire {
-    pub fn pack(o: &Output) -> Result<Wire, String> {
+    pub(crate) fn pack(o: &Output) -> Result<Wire, String> {
         Ok(Wire {
             checks: csv_text(o.checks.all().ok_or("a worker keeps its rows in memory")?)?,
             timings: csv_text(&o.timings)?,

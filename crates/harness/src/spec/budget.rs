@@ -12,10 +12,10 @@ use crate::spec::names::Tag;
 use crate::spec::surfaces::Located;
 use crate::spec::Case;
 
-pub const MAX_CASE_CHECKS: usize = 10_000_000;
-pub const MAX_CASE_PIXELS: usize = 16_000_000;
-pub const MAX_MESH_CELLS: usize = 300_000_000;
-pub const MAX_SOLVER_POLYNOMIALS: usize = 200_000;
+pub(crate) const MAX_CASE_CHECKS: usize = 10_000_000;
+pub(crate) const MAX_CASE_PIXELS: usize = 16_000_000;
+pub(crate) const MAX_MESH_CELLS: usize = 300_000_000;
+pub(crate) const MAX_SOLVER_POLYNOMIALS: usize = 200_000;
 /// Most mesh resolutions one `[embree]` may list.
 pub const MAX_RESOLUTIONS: usize = 8;
 

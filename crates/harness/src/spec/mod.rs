@@ -227,7 +227,7 @@ fn listed_methods_apply(case: &Case) -> Result<(), (String, String)> {
     Ok(())
 }
 
-pub fn default_ray_methods(
+pub(crate) fn default_ray_methods(
     m: &crate::geom::surface::Model,
     listed: &[crate::intersect::Method],
     plugins: &[String],

@@ -13,6 +13,7 @@ use serde::Deserialize;
 pub struct XyzSpec {}
 
 impl XyzSpec {
+    /// The model of the case's surface (its implicit form).
     pub fn build(&self) -> Result<Model, FieldError> {
         let mut m = Model::new(Kind::Xyz);
         m.implicit = Some(Implicit::CubicXyz);
@@ -28,6 +29,7 @@ impl XyzSpec {
 pub struct HeartSpec {}
 
 impl HeartSpec {
+    /// The model of the case's surface (its implicit form).
     pub fn build(&self) -> Result<Model, FieldError> {
         let mut m = Model::new(Kind::Heart);
         m.implicit = Some(Implicit::Heart);

@@ -10,10 +10,12 @@ use serde::Deserialize;
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BezierSpec {
+    /// The 4 × 4 control points (`ctrl`), row by row.
     pub ctrl: Option<Vec<Vec<[Num; 3]>>>,
 }
 
 impl BezierSpec {
+    /// The model of the case's surface (its parametric form), or the key that is wrong.
     pub fn build(&self) -> Result<Model, FieldError> {
         let c = self.ctrl.as_ref().ok_or_else(|| FieldError::new("ctrl", "kind `bezier` requires `ctrl` (4 rows of 4 control points)"))?;
         if c.len() != 4 || c.iter().any(|r| r.len() != 4) || c.iter().flatten().flatten().any(|x| !x.0.is_finite()) {

@@ -12,14 +12,20 @@ use serde::Deserialize;
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BlendSpec {
+    /// `c1`: the first sphere's centre.
     pub c1: Option<[Num; 3]>,
+    /// `r1`: the first sphere's radius.
     pub r1: Option<Num>,
+    /// `c2`: the second sphere's centre.
     pub c2: Option<[Num; 3]>,
+    /// `r2`: the second sphere's radius.
     pub r2: Option<Num>,
+    /// `k`: the blend radius, > 0.
     pub k: Option<Num>,
 }
 
 impl BlendSpec {
+    /// The model of the case's surface (its implicit form), or the key that is wrong.
     pub fn build(&self) -> Result<Model, FieldError> {
         let kd = Kind::Blend;
         let b = Blend::two_spheres(

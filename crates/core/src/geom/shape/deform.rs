@@ -9,8 +9,11 @@ use serde::Deserialize;
 
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
+/// A case file's `deform` table: a 4 × 4 `matrix`, or `steps` composed in order.
 pub struct DeformSpec {
+    /// `matrix`: the 4 × 4 matrix M, row-vector convention (translation in the bottom row).
     pub matrix: Option<[[Num; 4]; 4]>,
+    /// `steps`: scale, rotate, shear and translate steps, applied in order.
     pub steps: Option<Vec<StepSpec>>,
 }
 
@@ -18,24 +21,35 @@ pub struct DeformSpec {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StepSpec {
+    /// `scale`: per-axis factors.
     pub scale: Option<[Num; 3]>,
+    /// `rotate`: a rotation about an axis.
     pub rotate: Option<RotateSpec>,
+    /// `shear`: one axis sheared along another.
     pub shear: Option<ShearSpec>,
+    /// `translate`: a translation.
     pub translate: Option<[Num; 3]>,
 }
 
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
+/// A `rotate` step: `axis` and `degrees`.
 pub struct RotateSpec {
+    /// The axis (need not be unit).
     pub axis: [Num; 3],
+    /// The angle in degrees, right-handed about the axis.
     pub degrees: Num,
 }
 
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
+/// A `shear` step: `from` axis shears `to` by factor `k`.
 pub struct ShearSpec {
+    /// The axis the shear is proportional to (`x`, `y` or `z`).
     pub from: String,
+    /// The axis that moves (`x`, `y` or `z`).
     pub to: String,
+    /// The factor.
     pub k: Num,
 }
 

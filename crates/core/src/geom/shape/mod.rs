@@ -29,26 +29,42 @@ use serde::Deserialize;
 /// A surface's kind-specific keys (read by [`ShapeSpec::deserialize_as`] once `kind` is known).
 #[derive(Debug, Clone, PartialEq)]
 pub enum ShapeSpec {
+    /// `kind = "plane"`.
     Plane(PlaneSpec),
+    /// `kind = "sphere"`.
     Sphere(SphereSpec),
+    /// `kind = "cylinder"`.
     Cylinder(CylinderSpec),
+    /// `kind = "cone"`.
     Cone(ConeSpec),
+    /// `kind = "torus"`.
     Torus(TorusSpec),
+    /// `kind = "ellipsoid"`.
     Ellipsoid(EllipsoidSpec),
+    /// `kind = "quadric"`.
     Quadric(QuadricSpec),
+    /// `kind = "xyz-1"` (xyz − 1 = 0, exercise 5).
     Xyz(XyzSpec),
+    /// `kind = "heart"`.
     Heart(HeartSpec),
+    /// `kind = "blend"`.
     Blend(BlendSpec),
+    /// `kind = "generalized-cylinder"`.
     GeneralizedCylinder(GenCylinderSpec),
+    /// `kind = "generalized-cone"`.
     GeneralizedCone(GenConeSpec),
+    /// `kind = "ruled"`.
     Ruled(RuledSpec),
+    /// `kind = "bezier"`.
     Bezier(BezierSpec),
 }
 
 /// A refused field value: the field (a dotted path below the surface table) and why.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FieldError {
+    /// The case-file key that is wrong.
     pub field: String,
+    /// What is wrong with it and what is accepted.
     pub msg: String,
 }
 
@@ -59,6 +75,7 @@ impl std::fmt::Display for FieldError {
 }
 
 impl FieldError {
+    /// An error about key `field`.
     pub fn new(field: &str, msg: impl Into<String>) -> FieldError {
         FieldError { field: field.into(), msg: msg.into() }
     }
@@ -85,6 +102,7 @@ impl ShapeSpec {
         })
     }
 
+    /// Its surface kind.
     pub fn kind(&self) -> Kind {
         match self {
             ShapeSpec::Plane(_) => Kind::Plane,

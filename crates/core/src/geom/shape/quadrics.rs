@@ -15,11 +15,14 @@ use serde::Deserialize;
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlaneSpec {
+    /// `normal`: the plane's normal n (need not be unit).
     pub normal: Option<[Num; 3]>,
+    /// `offset`: d in n·P = d.
     pub offset: Option<Num>,
 }
 
 impl PlaneSpec {
+    /// The model of the case's surface, or the key that is wrong.
     pub fn build(&self) -> Result<Model, FieldError> {
         let k = Kind::Plane;
         let n = finite(need(self.normal, "normal", k, "normal vector")?, "normal")?;
@@ -48,11 +51,14 @@ impl PlaneSpec {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SphereSpec {
+    /// `radius`, > 0.
     pub radius: Option<Num>,
+    /// `center` (default the origin).
     pub center: Option<[Num; 3]>,
 }
 
 impl SphereSpec {
+    /// The model of the case's surface, or the key that is wrong.
     pub fn build(&self) -> Result<Model, FieldError> {
         let k = Kind::Sphere;
         let r = positive(need(self.radius, "radius", k, "radius > 0")?, "radius")?;
@@ -79,10 +85,12 @@ impl SphereSpec {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CylinderSpec {
+    /// `radius`, > 0.
     pub radius: Option<Num>,
 }
 
 impl CylinderSpec {
+    /// The model of the case's surface, or the key that is wrong.
     pub fn build(&self) -> Result<Model, FieldError> {
         let k = Kind::Cylinder;
         let r = positive(need(self.radius, "radius", k, "radius > 0")?, "radius")?;
@@ -102,10 +110,12 @@ impl CylinderSpec {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ConeSpec {
+    /// `slope`: k in x² + y² = k²z², > 0.
     pub slope: Option<Num>,
 }
 
 impl ConeSpec {
+    /// The model of the case's surface, or the key that is wrong.
     pub fn build(&self) -> Result<Model, FieldError> {
         let k = Kind::Cone;
         let kk = positive(need(self.slope, "slope", k, "tan of the half-angle, > 0")?, "slope")?;
@@ -126,10 +136,12 @@ impl ConeSpec {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EllipsoidSpec {
+    /// `axes`: the three semi-axes, each > 0.
     pub axes: Option<[Num; 3]>,
 }
 
 impl EllipsoidSpec {
+    /// The model of the case's surface, or the key that is wrong.
     pub fn build(&self) -> Result<Model, FieldError> {
         let k = Kind::Ellipsoid;
         let [a, b, c] = need(self.axes, "axes", k, "semi-axes [a, b, c] > 0")?;
@@ -152,7 +164,9 @@ impl EllipsoidSpec {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct QuadricSpec {
+    /// `matrix`: the symmetric 4 × 4 matrix Q.
     pub matrix: Option<[[Num; 4]; 4]>,
+    /// `coeffs`: the ten coefficients of the quadric polynomial, instead of `matrix`.
     pub coeffs: Option<[Num; 10]>,
 }
 

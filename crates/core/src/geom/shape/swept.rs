@@ -13,12 +13,19 @@ use serde::Deserialize;
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CurveSpec {
+    /// `kind`: `ellipse`, `circle`, `poly` or `helix`.
     pub kind: String,
+    /// `center` of an ellipse or circle.
     pub center: Option<[Num; 3]>,
+    /// `a`: an ellipse's first semi-axis vector.
     pub a: Option<[Num; 3]>,
+    /// `b`: an ellipse's second semi-axis vector.
     pub b: Option<[Num; 3]>,
+    /// `coeffs` of a `poly` curve, lowest power first.
     pub coeffs: Option<Vec<[Num; 3]>>,
+    /// `r`: a circle's or helix's radius.
     pub r: Option<Num>,
+    /// `pitch`: a helix's rise per turn.
     pub pitch: Option<Num>,
 }
 
@@ -74,11 +81,14 @@ impl CurveSpec {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GenCylinderSpec {
+    /// `curve`: the directrix D(s).
     pub curve: Option<CurveSpec>,
+    /// `v`: the direction of the rulings.
     pub v: Option<[Num; 3]>,
 }
 
 impl GenCylinderSpec {
+    /// The model of the case's surface, or the key that is wrong.
     pub fn build(&self) -> Result<Model, FieldError> {
         let k = Kind::GeneralizedCylinder;
         let c =
@@ -101,11 +111,14 @@ impl GenCylinderSpec {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GenConeSpec {
+    /// `curve`: the directrix D(s).
     pub curve: Option<CurveSpec>,
+    /// `apex`: the point Q.
     pub apex: Option<[Num; 3]>,
 }
 
 impl GenConeSpec {
+    /// The model of the case's surface, or the key that is wrong.
     pub fn build(&self) -> Result<Model, FieldError> {
         let k = Kind::GeneralizedCone;
         let c = self.curve.as_ref().ok_or_else(|| FieldError::new("curve", "kind `generalized-cone` requires `curve`"))?.build("curve")?;
@@ -121,11 +134,14 @@ impl GenConeSpec {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RuledSpec {
+    /// `curve`: U1(s).
     pub curve: Option<CurveSpec>,
+    /// `curve2`: U2(s).
     pub curve2: Option<CurveSpec>,
 }
 
 impl RuledSpec {
+    /// The model of the case's surface, or the key that is wrong.
     pub fn build(&self) -> Result<Model, FieldError> {
         let u1 = self
             .curve

@@ -13,11 +13,14 @@ use serde::Deserialize;
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TorusSpec {
+    /// `major`: R, > `minor`.
     pub major: Option<Num>,
+    /// `minor`: r, > 0.
     pub minor: Option<Num>,
 }
 
 impl TorusSpec {
+    /// The model of the case's surface, or the key that is wrong.
     pub fn build(&self) -> Result<Model, FieldError> {
         let k = Kind::Torus;
         let major = positive(need(self.major, "major", k, "major radius R > 0")?, "major")?;

@@ -21,6 +21,7 @@ use num_traits::{Signed, Zero};
 /// A signed quantity of the classification.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Quantity {
+    /// The discriminant Δ.
     Discriminant,
     /// P = 8ac − 3b² of a quartic.
     P,
@@ -122,7 +123,9 @@ pub fn exact_sign(t: Terms, p: &IPoly) -> i8 {
 /// Counts of how the classification's signs were decided (float, exact), this thread.
 #[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
 pub struct ClassifyCounts {
+    /// Signs decided in f64 with an error bound.
     pub float: u64,
+    /// Signs decided exactly.
     pub exact: u64,
 }
 

@@ -22,6 +22,7 @@ use crate::numeric::certified::{next_down, next_up};
 /// A correctly rounded root and where the exact root lies against it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rounded {
+    /// The f64 nearest the root.
     pub t: f64,
     /// −1: the exact root is below t, 0: it is t, 1: above.
     pub side: i8,

@@ -45,15 +45,20 @@ thread_local! {
 /// over calls), and why the filter left each of the others.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Tally {
+    /// Inputs the filter decided.
     pub decided: u64,
+    /// Inputs that went to the exact path.
     pub exact: u64,
+    /// Wall time of the decided ones, ns.
     pub decided_ns: u64,
+    /// Wall time of the exact ones, ns.
     pub exact_ns: u64,
     /// Inputs left to the exact path, by [`Undecided`] reason (index `reason as usize`).
     pub why: [u64; Undecided::ALL.len()],
 }
 
 impl Tally {
+    /// No inputs.
     pub const ZERO: Tally = Tally { decided: 0, exact: 0, decided_ns: 0, exact_ns: 0, why: [0; Undecided::ALL.len()] };
 
     /// Calls in all.
@@ -113,7 +118,9 @@ pub fn total() -> Tally {
 /// The path of the certified reference: `Filtered` (the default) or `Exact` only.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Path {
+    /// The float filter first, the exact path where it cannot decide (the default).
     Filtered,
+    /// The exact path only.
     Exact,
 }
 

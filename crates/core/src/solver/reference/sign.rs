@@ -42,7 +42,9 @@ pub struct Scaled<'a> {
 /// How often each evaluator answered (for the cost measurements and the tests).
 #[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
 pub struct SignCounts {
+    /// Signs decided by the double-double evaluation and its bound.
     pub float: u64,
+    /// Signs decided exactly.
     pub exact: u64,
 }
 
