@@ -12,7 +12,7 @@
 //! let results = surfbench::run(&cases, &surfbench::RunOptions::default());
 //! let analysis = surfbench::Analysis::of(&results);
 //! for row in analysis.summary.iter().filter(|r| r.fail > 0) {
-//!     println!("{} {} {}: {} of {} fail", row.case, row.formula, row.method, row.fail, row.n);
+//!     println!("{} {} {}: {} of {} fail", row.case, row.label, row.method, row.fail, row.n);
 //! }
 //! let written = surfbench::write_report("reports/mine".as_ref(), &results, None)?;
 //! std::process::exit(written.exit_code());

@@ -485,48 +485,7 @@ pub fn registry() -> &'static [&'static dyn Solver] {
 /// The environment variable that adds the [`faults`] solvers to the registry when it is `1`.
 pub const INJECT_FAULTS: &str = "SURFBENCH_INJECT_FAULTS";
 
-/// Test-only solvers that fail on purpose (registered only under [`INJECT_FAULTS`]`=1`).
-pub mod faults {
-    use super::{Degrees, Roots, Solver};
-
-    /// Whether this process runs with the fault solvers ([`super::INJECT_FAULTS`]`=1`).
-    pub fn injected() -> bool {
-        static ON: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-        *ON.get_or_init(|| std::env::var_os(super::INJECT_FAULTS).is_some_and(|v| v == "1"))
-    }
-
-    /// Panics on every polynomial.
-    pub struct FaultPanic;
-    /// Returns NaN roots.
-    pub struct FaultNan;
-    pub(crate) static PANIC: FaultPanic = FaultPanic;
-    /// The planted solver that returns NaN roots.
-    pub static NAN: FaultNan = FaultNan;
-
-    impl Solver for FaultPanic {
-        fn name(&self) -> &'static str {
-            "fault-panic"
-        }
-        fn degrees(&self) -> Degrees {
-            Degrees::AtLeast(1)
-        }
-        fn solve_exact_degree(&self, _: &[f64]) -> Roots {
-            panic!("fault-panic: injected failure")
-        }
-    }
-
-    impl Solver for FaultNan {
-        fn name(&self) -> &'static str {
-            "fault-nan"
-        }
-        fn degrees(&self) -> Degrees {
-            Degrees::AtLeast(1)
-        }
-        fn solve_exact_degree(&self, c: &[f64]) -> Roots {
-            Roots { real: vec![f64::NAN; c.len() - 1], complex: vec![] }
-        }
-    }
-}
+pub mod faults;
 
 /// Solvers registered at run time: a library user's own (`surfbench::solver::register`,
 /// in every case) and the plugins of case files (`plugin:NAME`, in the cases that declare them).

@@ -8,8 +8,11 @@ use crate::spec::names::{RayClass, Sweep};
 /// One row of the report's class table.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ClassRow {
+    /// The case.
     pub case: String,
+    /// The ray class.
     pub class: RayClass,
+    /// The ray method.
     pub method: String,
     /// Rays traced (over the case's surfaces).
     pub rays: usize,

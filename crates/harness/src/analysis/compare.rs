@@ -27,17 +27,25 @@ surfbench_core::named! {
     #[derive(serde::Serialize, schemars::JsonSchema)]
     #[serde(rename_all = "kebab-case")]
     pub enum Kind {
+        /// More failing checks than the baseline.
         NewFailure => "new-failure",
+        /// A max error grew past the error factor.
         ErrorGrowth => "error-growth",
+        /// A median time grew past the time factor, significantly.
         Slowdown => "slowdown",
+        /// A baseline row the run does not have.
         Missing => "missing",
+        /// Fewer failing checks.
         Fixed => "fixed",
+        /// A max error shrank past the error factor.
         ErrorShrink => "error-shrink",
+        /// A median time shrank past the time factor, significantly.
         Speedup => "speedup",
     }
 }
 
 impl Kind {
+    /// Is it a regression (else an improvement)?
     pub fn is_regression(self) -> bool {
         matches!(self, Kind::NewFailure | Kind::ErrorGrowth | Kind::Slowdown | Kind::Missing)
     }
@@ -46,6 +54,7 @@ impl Kind {
 /// One change (a row of `compare.csv`): a regression or an improvement ([`Kind`]).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Change {
+    /// What changed.
     pub kind: Kind,
     /// A summary row's key, or a timing row's (written `case | formula | method | oracle |
     /// metric`, or `case | formula | surface | method | family`).
@@ -67,12 +76,15 @@ fn as_text<S: serde::Serializer>(k: &SeriesKey, s: S) -> Result<S::Ok, S::Error>
     s.collect_str(k)
 }
 
+/// The columns of `compare.csv`.
 pub const COLUMNS: [&str; 6] = ["kind", "key", "base", "new", "ratio", "p_value"];
 
 /// The changes of a comparison.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Changes {
+    /// The regressions, summary rows first, then timings.
     pub regressions: Vec<Change>,
+    /// The improvements, in the same order.
     pub improvements: Vec<Change>,
 }
 
@@ -94,7 +106,9 @@ pub fn sig3(x: f64) -> String {
 /// The factors beyond which a change is a regression.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Factors {
+    /// A max error that grew by more than this factor is a regression.
     pub error: f64,
+    /// A median time that grew by more than this factor (and significantly) is a regression.
     pub time: f64,
 }
 
@@ -119,8 +133,11 @@ impl Default for Factors {
 /// A baseline: the summary and timing rows of a report directory.
 #[derive(Debug, Clone, Default)]
 pub struct Baseline {
+    /// The baseline's folder.
     pub dir: String,
+    /// Its `summary.csv`.
     pub summary: Vec<SummaryRow>,
+    /// Its `timings.csv`.
     pub timings: Vec<TimingRow>,
 }
 
@@ -257,7 +274,9 @@ pub fn compare(base: &Baseline, summary: &[SummaryRow], timings: &[TimingRow], f
 /// A baseline and the factors to judge a run against it.
 #[derive(Debug, Clone)]
 pub struct Comparison {
+    /// The baseline.
     pub baseline: Baseline,
+    /// The regression factors.
     pub factors: Factors,
 }
 

@@ -23,11 +23,17 @@ pub fn area(c: &Group) -> &'static str {
 /// The check rows of one area.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct AreaCounts {
+    /// The area's name.
     pub area: &'static str,
+    /// Check rows.
     pub n: usize,
+    /// Rows that pass.
     pub pass: usize,
+    /// Rows that fail as declared in `expect_fail`.
     pub fail_expected: usize,
+    /// Rows that fail undeclared.
     pub fail_unexpected: usize,
+    /// Rows neither passed nor failed (a tolerance that is not finite).
     pub unconditioned: usize,
 }
 

@@ -12,11 +12,17 @@ use crate::rows::{Check, MethodId};
 /// One point of an FD curve: the worst and median error of one step h.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FdPoint {
+    /// The case.
     pub case: String,
+    /// The surface.
     pub surface: String,
+    /// The formula (its `formula` column).
     pub formula: String,
+    /// The finite-difference step, relative to the surface's length scale.
     pub h: f64,
+    /// The worst error at this step.
     pub err_max: f64,
+    /// The median error at this step.
     pub err_median: f64,
 }
 
@@ -75,14 +81,19 @@ pub fn points(checks: &[Check]) -> Vec<FdPoint> {
 /// The optimum of one curve.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FdOptimum {
+    /// The case.
     pub case: String,
+    /// The surface.
     pub surface: String,
+    /// The formula.
     pub formula: String,
     /// The step with the smallest worst-case error, and that error.
     pub h_best: f64,
+    /// The error at `h_best`.
     pub err_best: f64,
     /// The worst-case errors at the largest and the smallest step (the two arms of the U).
     pub err_largest_h: f64,
+    /// The worst-case error at the smallest step.
     pub err_smallest_h: f64,
 }
 

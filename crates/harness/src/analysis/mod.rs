@@ -19,16 +19,25 @@ use crate::rows::Results;
 
 /// Everything derived from a run's rows, computed once per report.
 pub struct Analysis {
+    /// The rows of `summary.csv`.
     pub summary: Vec<SummaryRow>,
+    /// The lecture verdicts (`lecture.csv`).
     pub verdicts: Vec<Verdict>,
+    /// The printed formulas that fail (`findings.csv`).
     pub findings: Vec<Finding>,
+    /// The sweep points (`sweeps.csv`).
     pub sweeps: Vec<sweeps::SweepPoint>,
+    /// The breakdown points of each sweep.
     pub breakdowns: Vec<sweeps::Breakdown>,
+    /// The ray methods' speed–accuracy table (`pareto.csv`).
     pub pareto: Vec<pareto::ParetoRow>,
     /// Rays and failures per ray class and method.
     pub classes: Vec<classes::ClassRow>,
+    /// The finite-difference step curves.
     pub fd: Vec<fd_step::FdPoint>,
+    /// The optimum step of each curve.
     pub fd_optima: Vec<fd_step::FdOptimum>,
+    /// The rows against the declared expectations.
     pub outcome: crate::run::Outcome,
     /// The failing rows against the declared expectations.
     pub expected: expected::Expected,

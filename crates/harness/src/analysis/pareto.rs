@@ -16,18 +16,28 @@ use serde::{Deserialize, Serialize};
 /// One row of `pareto.csv`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ParetoRow {
+    /// The ray family.
     pub family: String,
+    /// The ray method.
     pub method: String,
+    /// Rays timed.
     pub rays: usize,
     #[serde(serialize_with = "crate::rows::missing::ser", deserialize_with = "crate::rows::missing::de")]
+    /// Median ns per intersect call (no value: not timed).
     pub ns_median: f64,
+    /// Median relative error of t.
     pub err_median: f64,
+    /// 99th-percentile relative error of t.
     pub err_p99: f64,
+    /// Largest relative error of t.
     pub err_max: f64,
+    /// Rays with a missed or spurious hit.
     pub failures: usize,
+    /// On the speed–accuracy front of its family.
     pub front: bool,
 }
 
+/// The columns of `pareto.csv`.
 pub const COLUMNS: [&str; 9] = ["family", "method", "rays", "ns_median", "err_median", "err_p99", "err_max", "failures", "front"];
 
 /// The family key of a row or timing: sweep families span the case's surfaces.
@@ -191,7 +201,9 @@ pub enum Choice {
 /// The recommendation for one family: a choice per need of [`NEEDS`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Recommendation {
+    /// The ray family.
     pub family: String,
+    /// Per accuracy need (its max error), the method chosen.
     pub choices: Vec<(f64, Choice)>,
 }
 

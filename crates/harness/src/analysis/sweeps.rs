@@ -13,19 +13,25 @@ pub const THRESHOLDS: [f64; 2] = [1e-12, 1e-6];
 /// One point of a sweep (a row of `sweeps.csv`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SweepPoint {
+    /// The case.
     pub case: String,
     /// The surface (a `vary` family by its base name).
     pub surface: String,
     #[serde(serialize_with = "display")]
+    /// The sweep family.
     pub sweep: Sweep,
+    /// The ray method.
     pub method: String,
     /// The sweep parameter k (no value, an empty field, for the grazing family's `tangent`
     /// and `outside` rays).
     #[serde(serialize_with = "crate::rows::missing::ser")]
     pub k: f64,
+    /// The point's label (the sweep's own name of k, e.g. `tangent`).
     pub label: String,
+    /// The relative error of t.
     pub t_rel: f64,
     #[serde(serialize_with = "crate::rows::missing::ser")]
+    /// The share of the point's rays with a wrong hit count (no value: not counted).
     pub misclassified: f64,
 }
 
@@ -73,9 +79,13 @@ pub fn points(checks: &[Check]) -> Vec<SweepPoint> {
 /// One breakdown row: per (case, surface, sweep, method).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Breakdown {
+    /// The case.
     pub case: String,
+    /// The surface.
     pub surface: String,
+    /// The sweep family.
     pub sweep: Sweep,
+    /// The ray method.
     pub method: String,
     /// First k with error > THRESHOLDS[i] (None: never within the sweep).
     pub first: [Option<f64>; 2],
@@ -83,6 +93,7 @@ pub struct Breakdown {
     /// (None: it recovers by the last k). Differs from `first` when an isolated point, such
     /// as an origin on the surface, fails early.
     pub sustained: [Option<f64>; 2],
+    /// The share of rays with a missed or spurious hit over the sweep.
     pub missed_or_spurious: f64,
 }
 

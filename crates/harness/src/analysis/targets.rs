@@ -9,19 +9,24 @@ use crate::rows::solver::SolverRow;
 /// Which side of its threshold a target's quantity must be.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Bound {
+    /// At least this value.
     AtLeast(f64),
+    /// At most this value.
     AtMost(f64),
 }
 
 /// One target with its justification.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Target {
+    /// Its name.
     pub name: &'static str,
     /// What is measured.
     pub quantity: &'static str,
+    /// The bound the quantity must meet.
     pub bound: Bound,
     /// The bound as the report writes it.
     pub shown: &'static str,
+    /// Why this bound.
     pub reason: &'static str,
 }
 
@@ -110,9 +115,11 @@ pub const ALL: [Target; 7] = [
 /// The Embree rows the targets speak of, and the measured ratios.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EmbreeTarget {
+    /// The Embree row.
     pub row: EmbreeRow,
     /// Embree's single-thread ns over the analytic method's (t only).
     pub speedup: f64,
+    /// Whether the speedup meets its target.
     pub speedup_met: bool,
     /// For the torus: whether the analytic max error meets [`EMBREE_TORUS_ERROR`].
     pub error_met: bool,
@@ -121,17 +128,24 @@ pub struct EmbreeTarget {
 /// quartic-odm against roots-crate on sample B.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SampleB {
+    /// quartic-odm's row.
     pub odm: SolverRow,
+    /// roots-crate's row.
     pub roots_crate: SolverRow,
+    /// quartic-odm's median time over roots-crate's.
     pub ratio: f64,
+    /// Whether the median error meets its target.
     pub error_met: bool,
+    /// Whether the wrong root counts meet their target.
     pub wrong_met: bool,
+    /// Whether the time ratio meets its target.
     pub time_met: bool,
 }
 
 /// The fastest accurate solver on the torus rays against roots-crate.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FastAccurate {
+    /// roots-crate's row.
     pub roots_crate: SolverRow,
     /// The fastest accurate solver timed in this process, its time ratio, and whether it
     /// meets [`FAST_ACCURATE`]; None when no solver is accurate.
@@ -141,9 +155,13 @@ pub struct FastAccurate {
 /// The targets measured in a run (None: the run has no rows for it).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Measured {
+    /// The sphere's Embree target.
     pub embree_sphere: Option<EmbreeTarget>,
+    /// The torus's Embree target.
     pub embree_torus: Option<EmbreeTarget>,
+    /// quartic-odm on sample B.
     pub sample_b: Option<SampleB>,
+    /// The fastest accurate solver on the torus rays.
     pub fast_accurate: Option<FastAccurate>,
 }
 

@@ -14,17 +14,27 @@ use std::collections::BTreeMap;
 /// One measured value, before it becomes a row.
 #[derive(Debug, Clone)]
 pub struct Measured {
+    /// The `formula` column.
     pub label: Label,
+    /// The `method` column.
     pub method: MethodId,
+    /// The `oracle` column.
     pub oracle: Oracle,
+    /// The sample's index.
     pub sample: usize,
+    /// The metric.
     pub metric: Metric,
+    /// The error in that metric.
     pub error: f64,
     /// The tolerance used (after the case's override, see [`CheckCtx::tol`]).
     pub tolerance: f64,
+    /// The value measured.
     pub value: Value,
+    /// The reference value.
     pub reference: Value,
+    /// The sweep the input belongs to.
     pub sweep: Option<SweepTag>,
+    /// The exact inputs.
     pub input: Input,
 }
 
@@ -33,8 +43,11 @@ pub struct Measured {
 #[derive(Debug, Clone, PartialEq, Default)]
 pub enum Select {
     #[default]
+    /// Every method.
     All,
+    /// The built-in methods only.
     BuiltIn,
+    /// One plugin method alone, by name.
     Only(String),
 }
 
@@ -56,7 +69,9 @@ impl Select {
 
 /// The context of the checks of one work item.
 pub struct CheckCtx<'a> {
+    /// The case's name.
     pub case: &'a str,
+    /// What the rows are about.
     pub subject: Subject,
     /// The run seed mixed with the case's seed.
     pub seed: u64,
@@ -73,6 +88,7 @@ pub struct CheckCtx<'a> {
 }
 
 impl<'a> CheckCtx<'a> {
+    /// The context of one work item of `case`, with its seed from the run's.
     pub fn new(case: &'a Case, subject: Subject, run_seed: u64) -> CheckCtx<'a> {
         CheckCtx {
             case: &case.name,
@@ -220,18 +236,22 @@ impl<'a> CheckCtx<'a> {
         });
     }
 
+    /// Add rows built elsewhere.
     pub fn extend(&mut self, rows: Vec<Check>) {
         rows.into_iter().for_each(|c| self.rows.push(c));
     }
 
+    /// The rows built.
     pub fn rows(self) -> CheckTable {
         self.rows
     }
 
+    /// How many rows.
     pub fn len(&self) -> usize {
         self.rows.len()
     }
 
+    /// No rows yet.
     pub fn is_empty(&self) -> bool {
         self.rows.is_empty()
     }

@@ -11,8 +11,11 @@ use nalgebra::Vector3;
 
 /// What every row of one sample shares.
 pub struct At<'s> {
+    /// The sample's index.
     pub sample: usize,
+    /// Its exact inputs.
     pub input: &'s Input,
+    /// The surface's length scale.
     pub scale: f64,
 }
 

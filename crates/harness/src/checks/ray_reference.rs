@@ -49,9 +49,11 @@ pub fn ray_condition(imp: &crate::geom::implicit::Implicit, ray: &Ray, t: f64, s
 
 /// The reference hits of one ray.
 pub struct RayReference {
+    /// The certified hits in the ray's range, ascending.
     pub roots: Vec<f64>,
     /// f64 coefficients of F(L(t)) when polynomial, for the condition-number tolerance.
     pub coeffs: Option<Vec<f64>>,
+    /// What certified them.
     pub oracle: Oracle,
 }
 

@@ -36,6 +36,7 @@ pub struct SurfaceRays<'a> {
 }
 
 impl<'a> SurfaceRays<'a> {
+    /// The rays of surface `s` for `spec`, drawn from the item's seed.
     pub fn new(ctx: &CheckCtx, s: &'a CaseSurface, spec: &RaySpec) -> SurfaceRays<'a> {
         let m = &s.model;
         let mut rays: Vec<(Ray, Option<SweepTag>)> = spec.explicit.iter().map(|r| (*r, None)).collect();
@@ -109,20 +110,28 @@ fn family(tag: &Option<SweepTag>) -> RayFamily {
 
 /// What one ray's checks need besides the ray: the surface, the methods and the tolerances.
 pub struct RayJudge<'a> {
+    /// The surface's model.
     pub m: &'a Model,
+    /// Its forms, for the intersection methods.
     pub target: Target<'a>,
+    /// The ray methods to judge.
     pub methods: &'a [Method],
     /// The `intersect-t` and `dense-scan-t` tolerances (the case's values).
     pub t_int: f64,
+    /// The `dense-scan-t` tolerance.
     pub t_ref: f64,
 }
 
 /// One ray judged: its rows, the time of each method's call (method index, ns), whether its
 /// reference has a hit in its range, and what the certified reference did for it.
 pub struct JudgedRay {
+    /// The check rows.
     pub rows: Vec<Measured>,
+    /// Each method's call time: (method index, ns).
     pub times: Vec<(usize, f64)>,
+    /// The reference has a hit in the ray's range.
     pub hit_in_range: bool,
+    /// What the certified reference did for this ray.
     pub tally: Tally,
 }
 

@@ -7,6 +7,7 @@ pub struct RootErrors {
     /// Largest relative error |t − t_ref| / max(|t_ref|, scale) over matched roots; +∞ when
     /// the counts differ.
     pub max_rel: f64,
+    /// The real-root counts agree.
     pub count_ok: bool,
     /// Reference roots with no found root within `MATCH` relative.
     pub missed: usize,
@@ -42,7 +43,9 @@ pub fn compare(found: &[f64], reference: &[f64], scale: f64) -> RootErrors {
 /// careful method may lie from it (its conditioning-aware tolerance times max(|t|, L)).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FloorRoot {
+    /// The reference root.
     pub t: f64,
+    /// How far from it (absolute, in t) a careful method's root may be.
     pub floor: f64,
 }
 
@@ -51,7 +54,9 @@ pub struct FloorRoot {
 pub struct RayMatch {
     /// Largest relative error of a hit against its root; +∞ when hits are missing or too many.
     pub max_rel: f64,
+    /// Reference roots with no hit.
     pub missed: usize,
+    /// Hits with no reference root.
     pub spurious: usize,
     /// The reference roots that could be reported or not: within their floor of t_min or
     /// t_max, or in a cluster whose floors overlap (a near-tangent pair, a multiple root).
@@ -281,8 +286,11 @@ pub fn floor_score(found: &crate::solver::Roots, c: &[f64], reference: &[f64]) -
 /// What [`floor_score`] measured.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FloorScore {
+    /// The worst relative error over its tolerance (≤ 1: at the floor).
     pub ratio: f64,
+    /// The relative error of that root.
     pub rel_error: f64,
+    /// Its tolerance.
     pub rel_tol: f64,
     /// No root without a candidate, no real root left over.
     pub count_ok: bool,

@@ -13,8 +13,11 @@ use nalgebra::Vector3;
 /// What one surface produced besides its check rows.
 #[derive(Default)]
 pub struct SurfaceOutput {
+    /// The intersection timings.
     pub timings: Vec<Timing>,
+    /// The Embree oracle's rows.
     pub embree: Vec<EmbreeRow>,
+    /// The error images.
     pub images: Vec<Image>,
 }
 

@@ -11,9 +11,11 @@
 /// One step: the level changes between run `at − 1` and run `at` (indices into the series).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Step {
+    /// The index of the first point after the step.
     pub at: usize,
     /// The fitted levels before and after, in the series' own units.
     pub before: f64,
+    /// The fitted level after it.
     pub after: f64,
 }
 

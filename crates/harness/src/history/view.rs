@@ -12,11 +12,15 @@ use crate::rows::SeriesKey;
 /// A step found in one series.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Found {
+    /// What the series measures.
     pub kind: SeriesKind,
+    /// Which row it follows.
     pub key: SeriesKey,
+    /// The step.
     pub step: Step,
     /// The first run after the step, and its commit.
     pub run: i64,
+    /// That run's commit.
     pub commit: String,
     /// The case files changed between the run before the step and this one: the step is
     /// theirs, not the commit's.
@@ -35,6 +39,7 @@ impl Found {
 pub struct View {
     /// The last runs, newest first.
     pub runs: Vec<RunInfo>,
+    /// Runs recorded in all.
     pub total_runs: usize,
     /// Steps in every series, the newest first.
     pub steps: Vec<Found>,
@@ -49,18 +54,24 @@ pub const SHOWN_STEPS: usize = 30;
 /// One recorded series against date.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrendSeries {
+    /// What the series measures.
     pub kind: SeriesKind,
+    /// Which row it follows.
     pub key: SeriesKey,
+    /// Its values, oldest run first.
     pub points: Vec<TrendPoint>,
 }
 
 /// One run's value of a series.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrendPoint {
+    /// The run's id.
     pub run: i64,
     /// The run's start, seconds since the Unix epoch (UTC).
     pub secs: f64,
+    /// The run's commit.
     pub commit: String,
+    /// The series' value in that run.
     pub value: f64,
 }
 

@@ -26,6 +26,7 @@ use serde::{Deserialize, Serialize};
 /// The options of a hunt.
 #[derive(Debug, Clone)]
 pub struct HuntOptions {
+    /// The seed of the searches (each item's from it).
     pub seed: u64,
     /// Evaluations per work item (the seeds included; the shrinking's are extra).
     pub budget: usize,
@@ -45,10 +46,13 @@ pub struct Score {
     #[serde(with = "hexf")]
     pub ratio: f64,
     #[serde(with = "hexf")]
+    /// The error of the worst row.
     pub error: f64,
     #[serde(with = "hexf")]
+    /// Its tolerance.
     pub tolerance: f64,
     #[serde(with = "crate::rows::text::by_name")]
+    /// Its metric.
     pub metric: Metric,
 }
 
@@ -56,12 +60,16 @@ pub struct Score {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RayInput {
     #[serde(with = "hex3")]
+    /// The origin O.
     pub origin: [f64; 3],
     #[serde(with = "hex3")]
+    /// The direction d.
     pub dir: [f64; 3],
     #[serde(with = "hexf")]
+    /// The smallest t accepted.
     pub t_min: f64,
     #[serde(with = "hexf")]
+    /// The largest t accepted.
     pub t_max: f64,
 }
 
@@ -111,10 +119,12 @@ mod hex_trace {
 }
 
 impl RayInput {
+    /// The numbers of a ray.
     pub fn of(r: &Ray) -> RayInput {
         RayInput { origin: r.origin.into(), dir: r.dir.into(), t_min: r.t_min, t_max: r.t_max }
     }
 
+    /// The ray of these numbers.
     pub fn ray(&self) -> Ray {
         Ray { origin: self.origin.into(), dir: self.dir.into(), t_min: self.t_min, t_max: self.t_max }
     }
@@ -125,6 +135,7 @@ impl RayInput {
         [o[0], o[1], o[2], d[0], d[1], d[2], self.t_min, self.t_max]
     }
 
+    /// The same with number i (in [`RayInput::numbers`] order) set to x.
     pub fn with(&self, i: usize, x: f64) -> RayInput {
         let mut r = *self;
         match i {
@@ -146,16 +157,20 @@ impl RayInput {
 /// The domain of a surface's hunt, relative to its length scale L and bounding centre c.
 #[derive(Debug, Clone, Copy)]
 pub struct Domain {
+    /// The bounding centre c.
     pub center: [f64; 3],
+    /// The length scale L.
     pub scale: f64,
     /// Origins within this distance of c (10¹⁵·L).
     pub max_distance: f64,
     /// |d| in [2^−30, 2^30].
     pub dir_min: f64,
+    /// The largest |d|.
     pub dir_max: f64,
 }
 
 impl Domain {
+    /// The domain of a surface's model.
     pub fn of(m: &crate::geom::surface::Model) -> Domain {
         Domain {
             center: m.bound.0,
@@ -181,7 +196,9 @@ impl Domain {
 
 /// What a work item's evaluation needs: the surface's judge for one method.
 pub struct Evaluator<'a> {
+    /// The surface, method and tolerances a ray is judged with.
     pub judge: RayJudge<'a>,
+    /// Where rays may be drawn.
     pub domain: Domain,
 }
 
@@ -223,13 +240,16 @@ pub fn ratio(metric: Metric, error: f64, tolerance: f64) -> f64 {
 /// One work item of a hunt: a case's surface and one of its ray methods.
 #[derive(Debug, Clone)]
 pub struct HuntItem<'a> {
+    /// The case.
     pub case: &'a Case,
     /// The surface's position in the case.
     pub surface: usize,
+    /// The ray method hunted.
     pub method: Method,
 }
 
 impl HuntItem<'_> {
+    /// `case/surface/method`, as `--filter` matches it.
     pub fn label(&self) -> String {
         format!("{}/{}/{}", self.case.name, self.case.surfaces[self.surface].name, self.method.name())
     }
@@ -238,9 +258,13 @@ impl HuntItem<'_> {
 /// The result of one work item's hunt (a row of `hunt.csv`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct HuntRow {
+    /// The case.
     pub case: String,
+    /// The surface.
     pub surface: String,
+    /// The ray method.
     pub method: String,
+    /// Evaluations made.
     pub evals: usize,
     /// The worst score found (None: no ray of the domain could be judged).
     pub score: Option<Score>,
@@ -265,6 +289,7 @@ pub struct HuntRow {
 }
 
 impl HuntRow {
+    /// Did the worst input found fail (ratio > 1)?
     pub fn fails(&self) -> bool {
         self.score.is_some_and(|s| s.ratio > 1.0) || !self.note.is_empty()
     }

@@ -26,13 +26,18 @@ pub const MAX_DEGREE: usize = 4;
 
 /// A solver × family of a `[solvers]` case.
 pub struct PolyItem<'a> {
+    /// The case.
     pub case: &'a Case,
+    /// The polynomial family searched.
     pub family: SolverFamily,
+    /// The solver hunted.
     pub solver: &'static dyn Solver,
+    /// The polynomials' degree.
     pub degree: usize,
 }
 
 impl PolyItem<'_> {
+    /// `case/[solvers]/family/solver`, as `--filter` matches it.
     pub fn label(&self) -> String {
         format!("{}/{}/{}", self.case.name, self.family, self.solver.name())
     }

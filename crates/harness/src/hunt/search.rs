@@ -18,9 +18,13 @@ const STALL: usize = 2_500;
 
 /// What a search found.
 pub struct Found {
+    /// The worst input found.
     pub best: Option<RayInput>,
+    /// Its score.
     pub score: Option<Score>,
+    /// Evaluations made.
     pub evals: usize,
+    /// (evaluation, best ratio so far) at each improvement.
     pub trace: Vec<(usize, f64)>,
 }
 

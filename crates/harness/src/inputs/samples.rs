@@ -16,7 +16,9 @@ pub const MAX_POINT_CONDITION: f64 = 100.0;
 /// One sample point: P on the surface, with its parameters when it came from P(s, t).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
+    /// The point P.
     pub p: Vector3<f64>,
+    /// Its parameters (s, t), when it came from P(s, t).
     pub st: Option<[f64; 2]>,
 }
 
@@ -24,7 +26,9 @@ pub struct Sample {
 /// `centre ± half`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StartBox {
+    /// The cube's centre.
     pub centre: Vector3<f64>,
+    /// Its half side.
     pub half: f64,
 }
 

@@ -18,8 +18,11 @@ type IntersectFn = unsafe extern "C" fn(i32, *const f64, *const f64, *const f64,
 /// What a library exports, found by the probe.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Exports {
+    /// The ABI version `surfbench_abi_version` returned.
     pub abi: i32,
+    /// It exports `surfbench_solve`.
     pub solve: bool,
+    /// It exports `surfbench_intersect`.
     pub intersect: bool,
     /// Degrees 1–10 its `surfbench_solve` accepts (it returned ≥ 0 on a test polynomial).
     pub degrees: Vec<usize>,
@@ -131,7 +134,9 @@ fn probe_shape(kind: i32) -> Option<Shape> {
 /// (as bits, so that a NaN crosses the JSON of a probe child).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ProbeCall {
+    /// The count the call returned.
     pub count: i32,
+    /// The values it wrote, as bits.
     pub values: Vec<(u64, u64)>,
 }
 
@@ -235,9 +240,13 @@ fn load<'a>(cell: &'a OnceLock<Result<Loaded, String>>, lib: &Path) -> Result<&'
 
 /// A plugin's `surfbench_solve` as a solver.
 pub struct PluginSolver {
+    /// The method's name.
     pub name: &'static str,
+    /// The library.
     pub lib: PathBuf,
+    /// The degrees it accepts.
     pub degrees: Vec<usize>,
+    /// The library once loaded, or why it could not be.
     pub loaded: &'static OnceLock<Result<Loaded, String>>,
 }
 
@@ -281,9 +290,13 @@ impl Solver for PluginSolver {
 
 /// A plugin's `surfbench_intersect` as an intersector.
 pub struct PluginIntersector {
+    /// The method's name.
     pub name: &'static str,
+    /// The library.
     pub lib: PathBuf,
+    /// The shape kinds it accepts (the ABI's codes).
     pub kinds: Vec<i32>,
+    /// The library once loaded, or why it could not be.
     pub loaded: &'static OnceLock<Result<Loaded, String>>,
 }
 

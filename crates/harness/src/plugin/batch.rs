@@ -23,7 +23,9 @@ use std::time::{Duration, Instant};
 
 /// A solver in another program.
 pub struct BatchPeer {
+    /// The solver's name.
     pub name: &'static str,
+    /// The program and its arguments.
     pub argv: Vec<String>,
     /// Where it runs (the case file's folder).
     pub dir: PathBuf,

@@ -20,7 +20,9 @@ pub const KEEP: usize = 4096;
 /// What a stream of the child said: its first [`KEEP`] bytes and its whole length.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Captured {
+    /// The first [`KEEP`] bytes.
     pub head: Vec<u8>,
+    /// How many bytes in all.
     pub bytes: u64,
 }
 
@@ -38,9 +40,13 @@ impl Captured {
 /// A finished child: its answer, its output, how it ended.
 #[derive(Debug)]
 pub struct Finished {
+    /// The answer it wrote on its wire.
     pub wire: Vec<u8>,
+    /// Its stdout.
     pub stdout: Captured,
+    /// Its stderr.
     pub stderr: Captured,
+    /// How it ended.
     pub status: ExitStatus,
 }
 

@@ -28,13 +28,20 @@ pub enum Source {
     /// A shared library (the C ABI), resolved against the case file's folder.
     Library(PathBuf),
     /// A batch peer: argv, run in the case file's folder.
-    Command { argv: Vec<String>, dir: PathBuf },
+    Command {
+        /// The program and its arguments.
+        argv: Vec<String>,
+        /// The folder it runs in.
+        dir: PathBuf,
+    },
 }
 
 /// One `[[plugin]]` of a case.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PluginSpec {
+    /// The plugin's name.
     pub name: String,
+    /// Where it comes from.
     pub source: Source,
 }
 

@@ -7,9 +7,13 @@
 
 /// One column: file, column, unit, meaning.
 pub struct Column {
+    /// The output file.
     pub file: &'static str,
+    /// The column.
     pub column: &'static str,
+    /// Its unit.
     pub unit: &'static str,
+    /// What it holds.
     pub meaning: &'static str,
 }
 
@@ -17,6 +21,7 @@ const fn c(file: &'static str, column: &'static str, unit: &'static str, meaning
     Column { file, column, unit, meaning }
 }
 
+/// Every column of every CSV file the report writes.
 pub const TABLE: &[Column] = &[
     c("checks.csv", "case", "text", "the case file's name"),
     c("checks.csv", "surface", "text", "the surface (or section) checked"),

@@ -16,6 +16,7 @@ use crate::spec::Expectation;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
+/// Write `rows` to `path` as CSV with `header` (the header alone when there are none).
 pub fn write_csv<T: Serialize>(path: &Path, rows: &[T], header: &[&str]) -> anyhow::Result<()> {
     let mut w = csv::WriterBuilder::new().has_headers(!rows.is_empty()).from_path(path)?;
     if rows.is_empty() {
@@ -88,8 +89,11 @@ struct PlotRow {
 /// `run.json`: the environment, the cases and the manifest of a report folder.
 #[derive(Serialize, Deserialize)]
 pub struct RunFile {
+    /// Where and how the run happened.
     pub env: crate::rows::env::Environment,
+    /// The cases run.
     pub cases: Vec<crate::rows::CaseRef>,
+    /// The files written, with their checksums.
     pub manifest: crate::report::manifest::Manifest,
 }
 

@@ -5,20 +5,30 @@
 /// How a piece of text is marked.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Tone {
+    /// Ordinary text.
     Plain,
+    /// Good news (a pass).
     Good,
+    /// Bad news (a failure).
     Bad,
+    /// A warning.
     Warn,
 }
 
 /// Inline text.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Inline {
+    /// Text.
     Text(String),
+    /// Code (monospace).
     Code(String),
+    /// Bold text.
     Bold(String),
+    /// A link.
     Link {
+        /// Its text.
         text: String,
+        /// Its target.
         href: String,
     },
     /// A status word, coloured in HTML and bold in Markdown when not plain.
@@ -28,14 +38,17 @@ pub enum Inline {
 /// A table cell: inline pieces.
 pub type Cell = Vec<Inline>;
 
+/// Text.
 pub fn text(s: impl Into<String>) -> Inline {
     Inline::Text(s.into())
 }
 
+/// Code (monospace).
 pub fn code(s: impl Into<String>) -> Inline {
     Inline::Code(s.into())
 }
 
+/// Bold text.
 pub fn bold(s: impl Into<String>) -> Inline {
     Inline::Bold(s.into())
 }
@@ -51,12 +64,16 @@ pub fn cell(s: impl Into<String>) -> Cell {
 }
 
 #[derive(Debug, Clone, PartialEq)]
+/// A table.
 pub struct Table {
+    /// The header cells.
     pub header: Vec<String>,
+    /// The rows.
     pub rows: Vec<Vec<Cell>>,
 }
 
 impl Table {
+    /// An empty table with this header.
     pub fn new(header: &[&str]) -> Table {
         Table { header: header.iter().map(|s| s.to_string()).collect(), rows: vec![] }
     }
@@ -75,16 +92,22 @@ impl Table {
 /// A picture: a written file relative to the report directory, and its title.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Figure {
+    /// The picture's file.
     pub src: String,
     /// The SVG version, when there is one.
     pub svg: Option<String>,
+    /// Its title.
     pub title: String,
 }
 
 #[derive(Debug, Clone, PartialEq)]
+/// A block of a section.
 pub enum Block {
+    /// A paragraph.
     Para(Vec<Inline>),
+    /// A bulleted list.
     List(Vec<Vec<Inline>>),
+    /// A table.
     Table(Table),
     /// Full-width figures (plots).
     Figures(Vec<Figure>),
@@ -92,7 +115,9 @@ pub enum Block {
     Gallery(Vec<Figure>),
     /// Content folded behind a summary line.
     Details {
+        /// The line shown while folded.
         summary: String,
+        /// The folded blocks.
         blocks: Vec<Block>,
     },
 }
@@ -100,13 +125,18 @@ pub enum Block {
 /// A section: a heading with an anchor, its blocks, and subsections.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Section {
+    /// Its title.
     pub title: String,
+    /// Its anchor.
     pub id: String,
+    /// Its blocks.
     pub blocks: Vec<Block>,
+    /// Its subsections.
     pub subsections: Vec<Section>,
 }
 
 impl Section {
+    /// An empty section (its anchor from the title).
     pub fn new(title: &str) -> Section {
         Section { title: title.into(), id: anchor(title), blocks: vec![], subsections: vec![] }
     }
@@ -127,6 +157,7 @@ impl Section {
         self
     }
 
+    /// Add a block.
     pub fn push(&mut self, b: Block) {
         self.blocks.push(b);
     }
@@ -135,9 +166,11 @@ impl Section {
 /// The whole document.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Doc {
+    /// The page's title.
     pub title: String,
     /// Paragraphs before the first section.
     pub lead: Vec<Block>,
+    /// The sections.
     pub sections: Vec<Section>,
     /// How many sections come before the table of contents.
     pub toc_after: usize,

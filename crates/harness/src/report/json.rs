@@ -76,10 +76,13 @@ pub struct Summary {
     pub schema_version: u32,
     /// surfbench's version.
     pub surfbench: String,
+    /// PASS or FAIL, and why.
     pub status: Status,
     /// The exit status of the run: 0 pass, 1 fail.
     pub exit_code: i32,
+    /// Where and how the run happened.
     pub environment: Environment,
+    /// The check counts.
     pub totals: Totals,
     /// Per area of the lecture (formulas, intersections, solvers, Embree, exercises).
     pub areas: Vec<Area>,
@@ -102,12 +105,17 @@ pub struct Summary {
 /// Counts of checks over the whole run.
 #[derive(Debug, Clone, Serialize, JsonSchema)]
 pub struct Totals {
+    /// Check rows.
     pub checks: usize,
+    /// Rows that pass.
     pub pass: usize,
     /// Checks whose tolerance is not finite: neither pass nor fail.
     pub unconditioned: usize,
+    /// Rows that fail.
     pub fail: usize,
+    /// Failing rows declared in `expect_fail`.
     pub fail_expected: usize,
+    /// Failing rows not declared.
     pub fail_unexpected: usize,
     /// Groups (case, surface, formula, method) failing unexpectedly.
     pub unexpected_failure_groups: usize,
@@ -122,19 +130,28 @@ pub struct Totals {
 /// Counts of checks in one area.
 #[derive(Debug, Clone, Serialize, JsonSchema)]
 pub struct Area {
+    /// The lecture area.
     pub area: String,
+    /// Check rows.
     pub checks: usize,
+    /// Rows that pass.
     pub pass: usize,
+    /// Failing rows declared in `expect_fail`.
     pub fail_expected: usize,
+    /// Failing rows not declared.
     pub fail_unexpected: usize,
+    /// Rows neither passed nor failed (a tolerance that is not finite).
     pub unconditioned: usize,
 }
 
 /// A group of checks, as `expect_fail` names them.
 #[derive(Debug, Clone, Serialize, JsonSchema)]
 pub struct GroupKey {
+    /// The case.
     pub case: String,
+    /// The surface.
     pub surface: String,
+    /// The formula.
     pub formula: String,
     /// Null for a formula checked without a method.
     pub method: Option<String>,
@@ -154,7 +171,9 @@ pub struct Regressions {
 /// One regression (a row of compare.csv).
 #[derive(Debug, Clone, Serialize, JsonSchema)]
 pub struct RegressionEntry {
+    /// The kind of change.
     pub kind: Kind,
+    /// The row's key, as compare.csv writes it.
     pub key: String,
     /// The baseline's value, as text with its unit.
     pub base: String,
@@ -172,31 +191,50 @@ pub struct RegressionEntry {
 pub struct Figure {
     /// The formula (in `formulas`) or the method (in `methods`).
     pub name: String,
+    /// The metric.
     pub metric: String,
+    /// Check rows.
     pub n: usize,
+    /// Failing rows.
     pub fail: usize,
+    /// The largest error.
     pub err_max: Num,
+    /// The 99th-percentile error.
     pub err_p99: Num,
+    /// The median error.
     pub err_median: Num,
 }
 
 /// One row of summary.csv.
 #[derive(Debug, Clone, Serialize, JsonSchema)]
 pub struct SummaryEntry {
+    /// The case.
     pub case: String,
+    /// The formula.
     pub formula: String,
+    /// The method.
     pub method: String,
+    /// The oracle.
     pub oracle: String,
+    /// The metric.
     pub metric: String,
+    /// Check rows.
     pub n: usize,
+    /// Rows that pass.
     pub pass: usize,
+    /// Rows that fail.
     pub fail: usize,
+    /// Rows neither passed nor failed (a tolerance that is not finite).
     pub unconditioned: usize,
+    /// The largest error.
     pub err_max: Num,
+    /// The 99th-percentile error.
     pub err_p99: Num,
+    /// The median error.
     pub err_median: Num,
     /// The worst row's input, hex floats where it has numbers.
     pub worst_input: String,
+    /// The surface of the worst row.
     pub worst_surface: String,
     /// A command that reruns the worst row's work item (failing rows; else empty).
     pub repro: String,

@@ -36,6 +36,7 @@ fn classname(s: &str) -> String {
     s.replace('.', "_")
 }
 
+/// `junit.xml`: one test suite per case, one test case per summary row.
 pub fn junit(r: &Results, a: &Analysis) -> String {
     use std::fmt::Write as _;
     let env = &r.env;

@@ -10,21 +10,26 @@ use std::path::Path;
 /// One file of a report folder.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FileSum {
+    /// The file's name in the folder.
     pub name: String,
     /// CSV records (not counting the header); 0 for other files.
     pub rows: usize,
+    /// Its SHA-256, hex.
     pub sha256: String,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// `run.json`'s list of the files written and what they were written from.
 pub struct Manifest {
     /// SHA-256 of the cases run (their names and file contents, in order).
     pub cases_hash: String,
+    /// The run's seed.
     pub seed: u64,
     /// (K, N) for a shard.
     pub shard: Option<(usize, usize)>,
     /// Work items of the whole (unsharded) run.
     pub items_total: usize,
+    /// The files written.
     pub files: Vec<FileSum>,
 }
 

@@ -26,7 +26,9 @@ pub const MARKER: &str = ".surfbench-report";
 /// replaces or recovers the other's folders.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FolderKind {
+    /// `surfbench run` and `merge`.
     Report,
+    /// `surfbench exercise grade`.
     Grades,
     /// `surfbench hunt --out`.
     Hunt,
@@ -72,6 +74,7 @@ impl FolderKind {
 
 /// A claimed (validated, locked) report folder.
 pub struct OutDir {
+    /// The folder.
     pub path: PathBuf,
     parent: PathBuf,
     stem: String,

@@ -12,23 +12,33 @@ pub const CHECK_COLUMNS: [&str; 13] =
 /// One row of `checks.csv`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Check {
+    /// The case.
     pub case: String,
     /// The `surface` column.
     pub subject: Subject,
     /// The `formula` column.
     pub label: Label,
+    /// The `method` column.
     pub method: MethodId,
+    /// The `oracle` column.
     pub oracle: Oracle,
+    /// The sample's index.
     pub sample: usize,
+    /// The metric.
     pub metric: Metric,
+    /// The error in that metric.
     pub error: f64,
+    /// The tolerance the error is judged against.
     pub tolerance: f64,
     /// By the metric's rule ([`Metric::judge`]).
     pub pass: Pass,
+    /// The value measured.
     pub value: Value,
+    /// The reference value.
     pub reference: Value,
     /// The sweep the input belongs to (written before the input: `sweep=<tag>;…`).
     pub sweep: Option<SweepTag>,
+    /// The exact inputs.
     pub input: Input,
 }
 

@@ -5,24 +5,39 @@ use serde::{Deserialize, Serialize};
 /// One row of `embree.csv`: one surface at one resolution.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EmbreeRow {
+    /// The case.
     pub case: String,
+    /// The surface.
     pub surface: String,
+    /// The mesh resolution n.
     pub resolution: usize,
+    /// Triangles of the mesh.
     pub triangles: usize,
+    /// The longest triangle edge.
     pub max_edge: f64,
+    /// Rays traced.
     pub rays: usize,
+    /// Rays whose Embree hit agrees within its bound.
     pub agree: usize,
+    /// Disagreements explained by the silhouette.
     pub silhouette: usize,
+    /// Genuine disagreements.
     pub genuine: usize,
     /// |t_embree − t_ref| over rays both hit, max and p99.
     #[serde(serialize_with = "crate::rows::missing::ser", deserialize_with = "crate::rows::missing::de")]
     pub t_err_max: f64,
     #[serde(serialize_with = "crate::rows::missing::ser", deserialize_with = "crate::rows::missing::de")]
+    /// 99th-percentile |t_embree − t_ref| over the rays that agree.
     pub t_err_p99: f64,
+    /// Embree ns per ray, single-ray API, one thread.
     pub embree_ns_single: f64,
+    /// Embree ns per ray, stream API, one thread.
     pub embree_ns_stream: f64,
+    /// Embree ns per ray, all threads.
     pub embree_ns_all_threads: f64,
+    /// The analytic method timed beside it.
     pub analytic_method: String,
+    /// Its ns per ray, one thread.
     pub analytic_ns: f64,
     /// The same method returning t only (no hit records, normals or allocation of hits).
     pub analytic_ns_t_only: f64,
@@ -31,6 +46,7 @@ pub struct EmbreeRow {
     pub analytic_err_max: f64,
 }
 
+/// The columns of `embree.csv`.
 pub const COLUMNS: [&str; 18] = [
     "case",
     "surface",

@@ -143,9 +143,11 @@ surfbench_core::named! {
 /// `reference.csv`).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize, schemars::JsonSchema)]
 pub struct SourceUse {
+    /// The case.
     pub case: String,
     /// The surface, or `solvers`.
     pub surface: String,
+    /// The kind of input family.
     pub source: SourceKind,
     /// The family as the other tables name it (`timings.csv`'s family, `solvers.csv`'s).
     pub family: String,
@@ -219,20 +221,35 @@ impl SourceUse {
 /// A row of `reference.csv`.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SourceCsvRow {
+    /// The case.
     pub case: String,
+    /// The surface, or `solvers`.
     pub surface: String,
+    /// The kind of input family.
     pub source: SourceKind,
+    /// The family.
     pub family: String,
+    /// Inputs the filter decided.
     pub filtered: u64,
+    /// Inputs that went to the exact path.
     pub exact: u64,
+    /// The filtered share of the inputs (no value: no inputs).
     pub share: Option<f64>,
+    /// Mean ns per filtered input.
     pub filtered_ns_mean: Option<f64>,
+    /// Mean ns per exact input.
     pub exact_ns_mean: Option<f64>,
+    /// Left to the exact path: an empty range or no polynomial.
     pub range: u64,
+    /// Left to the exact path: degree 0 or above 4.
     pub degree: u64,
+    /// Left to the exact path: a multiple root.
     pub multiple: u64,
+    /// Left to the exact path: coefficients not finite once scaled.
     pub coefficients: u64,
+    /// Left to the exact path: the roots were not isolated.
     pub isolate: u64,
+    /// Left to the exact path: a root not certified (beyond f64, a zero at a break point, a tie).
     pub certify: u64,
 }
 

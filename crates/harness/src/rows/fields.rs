@@ -13,8 +13,11 @@ use nalgebra::Vector3;
 /// What a row is about: a surface of the case, or a case's solver or exercise section.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Subject {
+    /// A surface of the case.
     Surface(SurfaceName),
+    /// The case's `[solvers]` section.
     Solvers,
+    /// The case's `[[answer]]` exercises.
     Exercises,
 }
 
@@ -53,12 +56,16 @@ impl std::str::FromStr for Subject {
 /// reports a work item that could not run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Label {
+    /// A formula.
     Formula(Formula),
+    /// An exercise (`ex-<id>`).
     Exercise(Id),
+    /// A work item that could not run (`run`).
     Run,
 }
 
 impl Label {
+    /// The formula, when it is one.
     pub fn formula(self) -> Option<Formula> {
         match self {
             Label::Formula(f) => Some(f),
@@ -97,6 +104,7 @@ pub enum MethodId {
     Derivative(Derivative),
     /// An intersection method or a root solver, by its registry name.
     Named(String),
+    /// A structural check's variant.
     Tag(Tag),
     /// The Embree oracle at mesh resolution n (`embree-n<n>`).
     Embree(usize),
@@ -107,6 +115,7 @@ pub enum MethodId {
 }
 
 impl MethodId {
+    /// A registry name.
     pub fn named(s: impl Into<String>) -> MethodId {
         MethodId::Named(s.into())
     }
@@ -157,21 +166,35 @@ impl From<&str> for MethodId {
 surfbench_core::named! {
     /// The `oracle` column: what the value is compared with.
     pub enum Oracle {
+        /// The surface's closed form.
         ClosedForm => "closed-form",
+        /// The parametric form, by exact derivatives.
         Parametric => "parametric",
+        /// The shape operator of the implicit form (autodiff).
         ShapeOperator => "shape-operator",
+        /// The implicit form, by exact derivatives.
         Implicit => "implicit",
+        /// K = 0 (developable) and H by the Weingarten map.
         DevelopableWeingarten => "developable+weingarten",
+        /// The Weingarten map of the parametric form.
         Weingarten => "weingarten",
+        /// The deformed point mapped forward through M.
         ForwardMap => "forward-map",
+        /// P_s × P_t of S_new by (1.2).
         Parametric12 => "parametric-1.2",
+        /// ∇F_new of (1.1) by autodiff.
         Autodiff11 => "autodiff-1.1",
+        /// The definition, evaluated directly.
         Definition => "definition",
+        /// The implicit F_new of (1.1).
         Implicit11 => "implicit-1.1",
+        /// The certified root isolation.
         Certified => "certified",
+        /// A dense sign scan along the ray.
         DenseScan => "dense-scan",
         /// The exercise checker's reference answer.
         Reference => "reference",
+        /// No reference (`-`).
         None => "-",
     }
 }
@@ -185,14 +208,18 @@ pub fn num(x: f64) -> String {
 /// vectors and root lists are written as space-separated scalars; the rest is text.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Value {
+    /// A scalar.
     Num(f64),
+    /// A vector.
     Vec3(Vector3<f64>),
     /// Roots or hit parameters, ascending.
     List(Vec<f64>),
+    /// Anything else.
     Text(String),
 }
 
 impl Value {
+    /// Text.
     pub fn text(s: impl Into<String>) -> Value {
         Value::Text(s.into())
     }
@@ -240,16 +267,22 @@ fn hex3(v: &Vector3<f64>) -> String {
 /// The `input` column: the sample's exact inputs in hex floats (so a failure replays).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Input {
+    /// No inputs.
     None,
     /// A surface point, with its parameters when it came from P(s, t): `p=x,y,z[;st=s,t]`.
     Point {
+        /// The point P.
         p: Vector3<f64>,
+        /// Its parameters (s, t), when it came from P(s, t).
         st: Option<[f64; 2]>,
     },
     /// A ray, with its t range when it has one: `o=…;d=…[;t=t_min,t_max]`.
     Ray {
+        /// The origin O.
         origin: Vector3<f64>,
+        /// The direction d.
         dir: Vector3<f64>,
+        /// The (t_min, t_max) range, when it has one.
         range: Option<(f64, f64)>,
     },
     /// Polynomial coefficients, lowest power first: `coeffs=c0,c1,…`.

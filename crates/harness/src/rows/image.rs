@@ -5,22 +5,32 @@ use serde::{Deserialize, Serialize};
 /// One encoded image.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Image {
+    /// The case.
     pub case: String,
+    /// The surface.
     pub surface: String,
+    /// The camera.
     pub camera: String,
     /// File stem under `images/`.
     pub file: String,
+    /// Its title.
     pub title: String,
+    /// The PNG.
     pub png: Vec<u8>,
 }
 
 /// A row of `images.csv` (the PNGs themselves are `images/<file>.png`).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ImageRow {
+    /// The case.
     pub case: String,
+    /// The surface.
     pub surface: String,
+    /// The camera.
     pub camera: String,
+    /// The PNG's file under `images/`.
     pub file: String,
+    /// Its title.
     pub title: String,
 }
 

@@ -15,11 +15,15 @@ use std::cmp::Ordering;
 /// oracle and metric. A baseline and a recorded run hold each key once.
 #[derive(Debug, Clone)]
 pub struct GroupKey {
+    /// The case.
     pub case: String,
     /// The `formula` column.
     pub label: Label,
+    /// The `method` column.
     pub method: MethodId,
+    /// The `oracle` column.
     pub oracle: Oracle,
+    /// The metric.
     pub metric: Metric,
 }
 
@@ -46,11 +50,17 @@ impl std::fmt::Display for GroupKey {
 /// loop as each, has one row per item, in item order; the k-th is `occurrence` k, from 1).
 #[derive(Debug, Clone)]
 pub struct TimingKey {
+    /// The case.
     pub case: String,
+    /// The formula.
     pub formula: Formula,
+    /// The surface.
     pub surface: SurfaceName,
+    /// The ray method.
     pub method: String,
+    /// The ray family.
     pub family: RayFamily,
+    /// Which row of these five it is, from 1.
     pub occurrence: usize,
 }
 
@@ -101,7 +111,9 @@ impl std::fmt::Display for TimingKey {
 /// the history, is about.
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
 pub enum SeriesKey {
+    /// A summary row's.
     Error(GroupKey),
+    /// A timing row's.
     Time(TimingKey),
 }
 

@@ -67,16 +67,21 @@ surfbench_core::named! {
     /// condition number of a multiple root, or one that overflowed), so it cannot fail and
     /// is not counted as a pass either. Written `true`, `false` and `n/a`.
     pub enum Pass {
+        /// It passes.
         Yes => "true",
+        /// It fails.
         No => "false",
+        /// Neither: its tolerance is not finite.
         Unconditioned => "n/a",
     }
 }
 
 impl Pass {
+    /// It passed.
     pub fn passed(self) -> bool {
         self == Pass::Yes
     }
+    /// It failed.
     pub fn failed(self) -> bool {
         self == Pass::No
     }

@@ -32,6 +32,7 @@ use crate::spec::Expectation;
 pub struct Results {
     /// Where and how the run happened.
     pub env: env::Environment,
+    /// The work items run.
     pub items: Vec<WorkItem>,
     /// SHA-256 of the cases run (names and file contents): shards of one run share it.
     pub cases_hash: String,
@@ -45,9 +46,13 @@ pub struct Results {
     pub expectations: Vec<Expectation>,
     /// The check rows: group digests, the rows kept whole, and the rows (memory or spool).
     pub checks: CheckTable,
+    /// The intersection timings.
     pub timings: Vec<TimingRow>,
+    /// The root-solver rows.
     pub solvers: Vec<solver::SolverRow>,
+    /// The Embree oracle's rows.
     pub embree: Vec<embree::EmbreeRow>,
+    /// The error images.
     pub images: Vec<image::Image>,
     /// What plugins printed to stdout and stderr (`plugins.csv`).
     pub plugin_output: Vec<PluginOutput>,
@@ -60,6 +65,7 @@ pub struct Results {
 /// (a row of `plugins.csv`).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PluginOutput {
+    /// The case.
     pub case: String,
     /// The work item (`case/surface`, `case/solvers`).
     pub item: String,
@@ -79,6 +85,8 @@ pub const PLUGIN_OUTPUT_COLUMNS: [&str; 6] = ["case", "item", "method", "stream"
 /// A case of a run, by name and file.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CaseRef {
+    /// The case's name.
     pub name: String,
+    /// Its file.
     pub file: String,
 }

@@ -30,15 +30,25 @@ pub const COLUMNS: [&str; 19] = [
 pub struct SolverRow {
     /// The case whose `[solvers]` section ran it.
     pub case: String,
+    /// The polynomial family.
     pub family: String,
+    /// The solver.
     pub solver: String,
+    /// Polynomials solved.
     pub n: usize,
+    /// Median ns per call.
     pub ns_median: f64,
+    /// Median relative error of the real roots.
     pub err_median: f64,
+    /// 99th-percentile relative error.
     pub err_p99: f64,
+    /// Largest relative error.
     pub err_max: f64,
+    /// Polynomials with a wrong real-root count.
     pub wrong_count: usize,
+    /// Real roots missed.
     pub missed: usize,
+    /// Real roots invented.
     pub spurious: usize,
     /// Polynomials on which the solver is not at the conditioning floor
     /// ([`crate::checks::roots::at_floor`]).
@@ -61,6 +71,7 @@ pub struct SolverRow {
     /// value (an empty field).
     #[serde(serialize_with = "crate::rows::missing::ser", deserialize_with = "crate::rows::missing::de")]
     pub nominal_err_max: f64,
+    /// On the speed–accuracy front of its family.
     pub pareto: bool,
     /// Where the time was taken (the CSV writes "" for this process, else why the time is
     /// not comparable).

@@ -9,22 +9,33 @@ use serde::{Deserialize, Serialize};
 /// One row of `summary.csv`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SummaryRow {
+    /// The case.
     pub case: String,
     /// The `formula` column.
     #[serde(rename = "formula", with = "crate::rows::text::by_text")]
     pub label: Label,
     #[serde(with = "crate::rows::text::by_text")]
+    /// The `method` column.
     pub method: MethodId,
     #[serde(with = "crate::rows::text::by_name")]
+    /// The `oracle` column.
     pub oracle: Oracle,
     #[serde(with = "crate::rows::text::by_name")]
+    /// The metric.
     pub metric: Metric,
+    /// Check rows.
     pub n: usize,
+    /// Rows that pass.
     pub pass: usize,
+    /// Rows that fail.
     pub fail: usize,
+    /// The largest error.
     pub err_max: f64,
+    /// The 99th-percentile error.
     pub err_p99: f64,
+    /// The median error.
     pub err_median: f64,
+    /// The worst row's input, hex floats where it has numbers.
     pub worst_input: String,
     /// The surface (or section) of the worst row (absent in old baselines).
     #[serde(default)]

@@ -24,16 +24,25 @@ use std::path::{Path, PathBuf};
 /// The digest of one group of rows.
 #[derive(Debug, Clone)]
 pub struct Group {
+    /// The case.
     pub case: String,
+    /// What the rows are about.
     pub subject: Subject,
+    /// The `formula` column.
     pub label: Label,
+    /// The `method` column.
     pub method: MethodId,
+    /// The `oracle` column.
     pub oracle: Oracle,
+    /// The metric.
     pub metric: Metric,
     /// The sweep family of the rows (None: random, explicit or sample rows).
     pub sweep: Option<Sweep>,
+    /// Rows.
     pub n: usize,
+    /// Rows that pass.
     pub pass: usize,
+    /// Rows that fail.
     pub fail: usize,
     /// The error of every row, in row order.
     pub errors: Vec<f64>,
@@ -273,6 +282,7 @@ impl CheckTable {
         self.rows as usize
     }
 
+    /// No rows.
     pub fn is_empty(&self) -> bool {
         self.rows == 0
     }

@@ -11,6 +11,7 @@ pub mod by_name {
         s.serialize_str(x.name())
     }
 
+    /// Read a name, or say which names are accepted.
     pub fn deserialize<'de, T: Named, D: serde::Deserializer<'de>>(d: D) -> Result<T, D::Error> {
         let t: String = serde::Deserialize::deserialize(d)?;
         T::parse(&t).ok_or_else(|| serde::de::Error::custom(format!("`{t}` is not known: accepted are {}", T::accepted())))
@@ -23,6 +24,7 @@ pub mod by_text {
         s.collect_str(x)
     }
 
+    /// Read a text, or say why it is not one.
     pub fn deserialize<'de, T, D>(d: D) -> Result<T, D::Error>
     where
         T: std::str::FromStr,

@@ -8,7 +8,9 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 /// The problem family of a ray: a sweep, or the random and explicit rays (`random`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum RayFamily {
+    /// Random and explicit rays.
     Random,
+    /// A sweep family.
     Sweep(Sweep),
 }
 
@@ -35,10 +37,15 @@ impl std::str::FromStr for RayFamily {
 /// Intersection timings of one method on one surface and ray family.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Timing {
+    /// The case.
     pub case: String,
+    /// The surface.
     pub surface: SurfaceName,
+    /// The formula (an intersection formula).
     pub formula: Formula,
+    /// The ray method.
     pub method: String,
+    /// The ray family.
     pub family: RayFamily,
     /// ns per intersect call, one entry per ray.
     pub ns: Vec<f64>,
@@ -53,16 +60,23 @@ pub const ROUNDS: usize = 8;
 /// A summarized timing row of `timings.csv`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimingRow {
+    /// The case.
     pub case: String,
+    /// The formula (an intersection formula).
     pub formula: Formula,
+    /// The surface.
     pub surface: SurfaceName,
+    /// The ray method.
     pub method: String,
     /// Rays timed.
     pub n: usize,
     /// Median ns per intersect call.
     pub ns_median: f64,
+    /// 10th-percentile ns.
     pub ns_p10: f64,
+    /// 90th-percentile ns.
     pub ns_p90: f64,
+    /// The ray family.
     pub family: RayFamily,
     /// The median ns of each round (NaN: a round without rays, or a baseline written before
     /// rounds were recorded).

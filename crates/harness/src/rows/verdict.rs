@@ -8,8 +8,11 @@ use serde::{Deserialize, Serialize};
 surfbench_core::named! {
     /// A lecture statement's verdict on one surface.
     pub enum VerdictKind {
+        /// The statement holds on the surface.
         Holds => "holds",
+        /// It fails there.
         Fails => "fails",
+        /// It does not apply to the surface.
         NotApplicable => "not-applicable",
     }
 }
@@ -18,15 +21,20 @@ surfbench_core::named! {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Verdict {
     #[serde(with = "crate::rows::text::by_name")]
+    /// The lecture label.
     pub label: Formula,
+    /// The statement as printed.
     pub statement: String,
+    /// The surface.
     pub surface: String,
     #[serde(with = "crate::rows::text::by_name")]
+    /// holds, fails or not-applicable.
     pub verdict: VerdictKind,
     /// The worst error of the label's rows on the surface (None: not applicable); the CSV
     /// writes it with 4 significant digits, empty for None.
     #[serde(with = "sci4")]
     pub max_err: Option<f64>,
+    /// The worst row's input.
     pub worst_input: String,
 }
 
@@ -78,7 +86,9 @@ pub(crate) const LECTURE_COLUMNS: [&str; 6] = ["label", "statement", "surface", 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Finding {
     #[serde(with = "crate::rows::text::by_name")]
+    /// The printed formula.
     pub label: Formula,
+    /// The surface.
     pub surface: String,
     /// The worst sample's input (the `input` column of `checks.csv`).
     pub point: String,
@@ -86,6 +96,7 @@ pub struct Finding {
     #[serde(with = "crate::rows::text::by_text")]
     pub printed: Value,
     #[serde(with = "crate::rows::text::by_text")]
+    /// The reference's value there.
     pub correct: Value,
     /// printed / correct, for scalars with a non-zero reference (written with 6 decimals,
     /// empty for None).

@@ -9,7 +9,12 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 #[derive(Debug, Clone, PartialEq)]
 pub enum WorkKind {
     /// One surface of a case, with the representations the case built for it.
-    Surface { subject: Subject, modelled: Modelled },
+    Surface {
+        /// What the item is about.
+        subject: Subject,
+        /// The forms it models.
+        modelled: Modelled,
+    },
     /// A case's `[solvers]` section.
     Solvers,
     /// A case's `[[answer]]` list.
@@ -21,7 +26,9 @@ pub enum WorkKind {
 pub struct WorkItem {
     /// Position in the unsharded order.
     pub index: usize,
+    /// The case.
     pub case: String,
+    /// What kind of item it is.
     pub kind: WorkKind,
 }
 

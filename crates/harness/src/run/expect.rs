@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 /// A group of rows the expectations speak of: (case, surface, formula), optionally one method.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Group {
+    /// The case.
     pub case: String,
     /// The surface; a `vary` sweep (`name@k=…`) is one measurement, named by `name`.
     pub surface: String,

@@ -9,10 +9,15 @@ use serde::{Deserialize, Serialize};
 /// What one work item produced.
 #[derive(Default)]
 pub struct Output {
+    /// The check rows.
     pub checks: CheckTable,
+    /// The intersection timings.
     pub timings: Vec<TimingRow>,
+    /// The root-solver rows.
     pub solvers: Vec<crate::rows::solver::SolverRow>,
+    /// The Embree oracle's rows.
     pub embree: Vec<crate::rows::embree::EmbreeRow>,
+    /// The error images.
     pub images: Vec<crate::rows::image::Image>,
     /// What plugins printed.
     pub plugin_output: Vec<PluginOutput>,
@@ -23,10 +28,15 @@ pub struct Output {
 /// The rows of one item, as they cross the pipe: each table as its CSV text.
 #[derive(Serialize, Deserialize, Default)]
 pub struct Wire {
+    /// `checks.csv`'s rows, as CSV.
     pub checks: String,
+    /// `timings.csv`'s rows, as CSV.
     pub timings: String,
+    /// `solvers.csv`'s rows, as CSV.
     pub solvers: String,
+    /// `embree.csv`'s rows, as CSV.
     pub embree: String,
+    /// The images: their rows and their PNGs in base64.
     pub images: Vec<(ImageRow, String)>,
 }
 

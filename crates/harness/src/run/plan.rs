@@ -6,14 +6,18 @@ use crate::spec::{Case, CaseSurface, SolverSpec};
 
 /// What a work item runs.
 pub enum Job<'a> {
+    /// One surface of a case.
     Surface(&'a Case, &'a CaseSurface),
+    /// A case's `[[answer]]` exercises.
     Exercises(&'a Case),
+    /// A case's `[solvers]` section.
     Solvers(&'a Case, &'a SolverSpec),
 }
 
 /// Options of `surfbench run`.
 #[derive(Debug, Clone, Default)]
 pub struct RunOptions {
+    /// The run's seed (each item's is derived from it).
     pub seed: u64,
     /// (K, N): run items with index % N == K − 1.
     pub shard: Option<(usize, usize)>,

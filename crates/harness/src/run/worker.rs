@@ -13,7 +13,9 @@ use std::time::Duration;
 /// What a worker printed to its stdout and stderr (the plugin's own output).
 #[derive(Debug, Clone, Default)]
 pub struct Said {
+    /// Its stdout.
     pub stdout: crate::plugin::child::Captured,
+    /// Its stderr.
     pub stderr: crate::plugin::child::Captured,
 }
 

@@ -7,9 +7,11 @@ use std::ops::Range;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{}", self.render())]
 pub struct CaseError {
+    /// The case file.
     pub file: String,
     /// 1-based line, where known.
     pub line: Option<usize>,
+    /// What is wrong and what is accepted.
     pub msg: String,
 }
 
@@ -25,7 +27,9 @@ impl CaseError {
 /// One step of a path to a value: a key, or an index into an array (of tables).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Step {
+    /// A table key.
     Key(String),
+    /// An array index.
     Index(usize),
 }
 
@@ -60,6 +64,7 @@ pub struct Locator {
 }
 
 impl Locator {
+    /// A locator over a case file's text.
     pub fn new(text: &str) -> Locator {
         Locator { text: text.to_string(), doc: toml_edit::ImDocument::parse(text.to_string()).ok() }
     }

@@ -6,8 +6,10 @@ use crate::geom::formula::Formula;
 /// One declared expected failure.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Expectation {
+    /// The case.
     pub case: String,
     #[serde(with = "formula_label")]
+    /// The formula expected to fail.
     pub formula: Formula,
     /// The surface (a `vary` family by its base name); None: every surface.
     pub surface: Option<String>,

@@ -32,13 +32,19 @@ use surfaces::Located;
 /// A loaded, validated case.
 #[derive(Debug, Clone)]
 pub struct Case {
+    /// The case file.
     pub file: PathBuf,
     /// SHA-256 of the file's text (shards of one run share their cases).
     pub source_hash: String,
+    /// `name`.
     pub name: String,
+    /// `description`.
     pub description: String,
+    /// `samples`: points per surface and formula.
     pub samples: usize,
+    /// `seed`.
     pub seed: u64,
+    /// `methods`: the derivative methods.
     pub methods: Vec<Method>,
     /// Formulas to check (all applicable when empty).
     pub formulas: Vec<Formula>,
@@ -59,6 +65,7 @@ pub struct Case {
     pub embree: Option<EmbreeSpec>,
     /// Error images, when the case asks for them.
     pub image: Option<ImageSpec>,
+    /// The `[[surface]]` tables.
     pub surfaces: Vec<CaseSurface>,
     /// `[[plugin]]`: the plugins the case declares (registered by `run::load` before it was parsed).
     pub plugins: Vec<PluginSpec>,

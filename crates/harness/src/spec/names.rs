@@ -9,12 +9,19 @@ pub use crate::names::Named;
 surfbench_core::named! {
     /// A polynomial family of the solver comparison (`[solvers] families`).
     pub enum SolverFamily {
+        /// Quartics with 4 real roots uniform in (−0.5, 0.5) (TOMS 1010's sample B).
         SampleB => "sample-b",
+        /// Quartics with coefficients uniform in (−1, 1).
         RandomCoeffs => "random-coeffs",
+        /// F(L(t)) of random rays at a torus (quartics).
         TorusRays => "torus-rays",
+        /// F(L(t)) of random rays at the unit sphere (quadratics).
         SphereRays => "sphere-rays",
+        /// Double, triple and quadruple roots, and pairs 10⁻ᵏ apart.
         Clustered => "clustered",
+        /// Cubics with three real roots.
         CubicRealRoots => "cubic-real-roots",
+        /// F(L(t)) of random rays at xyz − 1 = 0 (cubics).
         CubicRays => "cubic-rays",
         /// Wilkinson's Π(t − k), k = 1..10 (exact integer coefficients), scaled by 2^j.
         Wilkinson10 => "wilkinson-10",
@@ -86,7 +93,9 @@ surfbench_core::named! {
 surfbench_core::named! {
     /// Where a distance sweep aims (`[[rays.sweep]] target`).
     pub enum SweepTarget {
+        /// At the centre.
         Centre => "centre",
+        /// At c + R(1 − 10⁻³)·w, just inside the silhouette.
         Edge => "edge",
     }
 }
@@ -94,10 +103,15 @@ surfbench_core::named! {
 surfbench_core::named! {
     /// A surface-parameter sweep (`vary.kind`).
     pub enum VaryKind {
+        /// Every length × L.
         ScaleUp => "scale-up",
+        /// Every length × 1/L.
         ScaleDown => "scale-down",
+        /// A torus's minor radius = major/L.
         Thin => "thin",
+        /// An ellipsoid's third axis = first/L.
         Aspect => "aspect",
+        /// A deformation of condition number L.
         Condition => "condition",
     }
 }
@@ -116,12 +130,19 @@ impl VaryKind {
 surfbench_core::named! {
     /// One of the fixed rays of a surface sweep.
     pub enum VaryRay {
+        /// From three bounding radii, at the centre.
         Centre => "centre",
+        /// The same, half a radius beside it.
         Offset => "offset",
+        /// From above onto an ellipsoid's flat side.
         Face => "face",
+        /// A torus: along x through the centre (4 hits).
         Hole => "hole",
+        /// A torus: down its axis (no hit).
         Axis => "axis",
+        /// A torus: parallel to z through x = R (hits at ±r).
         Tube => "tube",
+        /// A torus: parallel to z at x = R + r(1 − 10⁻³).
         Graze => "graze",
         /// The `centre` ray with its direction not of unit length but of the scene's size.
         Stretched => "stretched",
@@ -198,6 +219,7 @@ pub enum SweepAt {
 }
 
 impl SweepAt {
+    /// k, for a point of a sweep in k.
     pub fn k(self) -> Option<f64> {
         match self {
             SweepAt::K(k) => Some(k),
@@ -220,7 +242,9 @@ impl std::fmt::Display for SweepAt {
 /// The sweep membership of one input: its family and parameter.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SweepTag {
+    /// The family.
     pub sweep: Sweep,
+    /// The point of it.
     pub at: SweepAt,
 }
 
@@ -285,11 +309,14 @@ pub fn shown_name(s: &str) -> String {
 /// surface is one step of a `vary` sweep (written `name@k=<k>`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SurfaceName {
+    /// The case file's `name`.
     pub base: String,
+    /// The `vary` parameter k, for one step of a sweep.
     pub k: Option<f64>,
 }
 
 impl SurfaceName {
+    /// A name without k.
     pub fn plain(base: &str) -> SurfaceName {
         SurfaceName { base: base.into(), k: None }
     }
@@ -353,14 +380,23 @@ surfbench_core::named! {
         Generic => "generic",
         /// Through the composed polynomial of F_new.
         Poly => "poly",
+        /// Through the exact rational F_new.
         Exact => "exact",
+        /// A conformal map (§2.3).
         Conformal => "conformal",
+        /// A non-conformal map (§2.3).
         NonConformal => "non-conformal",
+        /// K of the implicit form against the parametric one.
         KImplicitVsParametric => "K:implicit-vs-parametric",
+        /// H of the implicit form against the parametric one.
         HImplicitVsParametric => "H:implicit-vs-parametric",
+        /// K of F_new (§4.3).
         FNewK => "F_new:K",
+        /// H of F_new (§4.3).
         FNewH => "F_new:H",
+        /// K of S_new (§4.3).
         SNewK => "S_new:K",
+        /// H of S_new (§4.3).
         SNewH => "S_new:H",
     }
 }

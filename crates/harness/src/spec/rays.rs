@@ -19,6 +19,7 @@ pub struct RaySweepSpec {
     /// parameter b = R(1 − 10^−k), plus the exactly tangent ray b = R and one just outside,
     /// b = R(1 + 10⁻¹²).
     pub kind: RaySweep,
+    /// What the rays aim at.
     pub target: SweepTarget,
     /// The exponents k, from the first to the second, step 1.
     pub exponents: [i32; 2],
@@ -31,12 +32,15 @@ pub struct RaySpec {
     pub random: usize,
     /// The classes of the random rays (every class unless the case lists some).
     pub classes: Vec<RayClass>,
+    /// `explicit` rays.
     pub explicit: Vec<Ray>,
     /// Intersection methods; empty means each surface's defaults.
     pub methods: Vec<Method>,
     /// t range of the random rays.
     pub t_min: f64,
+    /// The end of the t range.
     pub t_max: f64,
+    /// `[[rays.sweep]]`.
     pub sweeps: Vec<RaySweepSpec>,
 }
 

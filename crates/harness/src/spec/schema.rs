@@ -42,8 +42,11 @@ pub(crate) struct CaseFile {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PluginFile {
+    /// `name`.
     pub name: String,
+    /// `library`: a shared library's path.
     pub library: Option<String>,
+    /// `command`: a batch peer's argv.
     pub command: Option<Vec<String>>,
 }
 
@@ -59,16 +62,22 @@ fn default_methods() -> Vec<String> {
 #[serde(deny_unknown_fields)]
 pub struct RaysFile {
     #[serde(default)]
+    /// `random`: how many random rays.
     pub random: usize,
     /// The classes the random rays are drawn from (default: all).
     pub classes: Option<Vec<String>>,
     #[serde(default)]
+    /// `methods`.
     pub methods: Vec<String>,
     #[serde(default)]
+    /// `explicit`.
     pub explicit: Vec<RayFile>,
+    /// `t_min`.
     pub t_min: Option<Num>,
+    /// `t_max`.
     pub t_max: Option<Num>,
     #[serde(default)]
+    /// `sweep`.
     pub sweep: Vec<SweepFile>,
 }
 
@@ -76,9 +85,12 @@ pub struct RaysFile {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SweepFile {
+    /// `kind`.
     pub kind: String,
+    /// `exponents`.
     pub exponents: [i32; 2],
     #[serde(default = "default_target")]
+    /// `target`.
     pub target: String,
 }
 
@@ -90,9 +102,13 @@ fn default_target() -> String {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RayFile {
+    /// `origin`.
     pub origin: [Num; 3],
+    /// `dir`.
     pub dir: [Num; 3],
+    /// `t_min`.
     pub t_min: Option<Num>,
+    /// `t_max`.
     pub t_max: Option<Num>,
 }
 
@@ -101,10 +117,13 @@ pub struct RayFile {
 #[serde(deny_unknown_fields)]
 pub struct SolversFile {
     #[serde(default)]
+    /// `families`.
     pub families: Vec<String>,
     #[serde(default)]
+    /// `sweeps`.
     pub sweeps: Vec<String>,
     #[serde(default = "default_family_count")]
+    /// `count`: polynomials per family.
     pub count: usize,
 }
 
@@ -116,8 +135,10 @@ fn default_family_count() -> usize {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EmbreeFile {
+    /// `resolutions`.
     pub resolutions: Vec<usize>,
     #[serde(default = "default_embree_rays")]
+    /// `rays`.
     pub rays: usize,
 }
 
@@ -130,7 +151,9 @@ fn default_embree_rays() -> usize {
 #[serde(deny_unknown_fields)]
 pub struct ImageFile {
     #[serde(default = "default_size")]
+    /// `size`: pixels per side.
     pub size: usize,
+    /// `cameras`.
     pub cameras: Vec<CameraFile>,
 }
 
@@ -140,12 +163,18 @@ fn default_size() -> usize {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+/// `[[image.cameras]]`.
 pub struct CameraFile {
+    /// `name`.
     pub name: String,
+    /// `eye`.
     pub eye: [Num; 3],
+    /// `look_at`.
     pub look_at: [Num; 3],
     #[serde(default = "up")]
+    /// `up`.
     pub up: [Num; 3],
+    /// `fov`: vertical field of view, degrees.
     pub fov: Num,
 }
 
@@ -157,8 +186,11 @@ fn up() -> [Num; 3] {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AnswerFile {
+    /// `exercise`.
     pub exercise: String,
+    /// `answer`.
     pub answer: Option<String>,
+    /// `expect`.
     pub expect: String,
 }
 
@@ -166,11 +198,17 @@ pub struct AnswerFile {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SurfaceCommon {
+    /// `name`.
     pub name: String,
+    /// `deform`.
     pub deform: Option<DeformSpec>,
+    /// `points`.
     pub points: Option<Vec<[Num; 3]>>,
+    /// `params`.
     pub params: Option<Vec<[Num; 2]>>,
+    /// `param_sweep`.
     pub param_sweep: Option<ParamSweepFile>,
+    /// `vary`.
     pub vary: Option<VaryFile>,
 }
 
@@ -181,8 +219,11 @@ pub const COMMON_KEYS: [&str; 7] = ["name", "kind", "deform", "points", "params"
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ParamSweepFile {
+    /// `from`.
     pub from: [Num; 2],
+    /// `to`.
     pub to: [Num; 2],
+    /// `n`.
     pub n: usize,
 }
 
@@ -190,9 +231,12 @@ pub struct ParamSweepFile {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VaryFile {
+    /// `kind`.
     pub kind: String,
+    /// `exponents`.
     pub exponents: [Num; 2],
     #[serde(default = "one")]
+    /// `step`.
     pub step: Num,
 }
 

@@ -12,6 +12,7 @@ use std::collections::BTreeMap;
 /// The `[solvers]` section: the root-solver comparison on seeded families.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SolverSpec {
+    /// The polynomial families.
     pub families: Vec<SolverFamily>,
     /// Polynomials per family.
     pub count: usize,
@@ -31,17 +32,24 @@ pub struct EmbreeSpec {
 /// A pinhole camera: eye, the point it looks at, the up direction, full field of view (°).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Camera {
+    /// The camera's name.
     pub name: String,
+    /// The eye.
     pub eye: [f64; 3],
+    /// The point looked at.
     pub look_at: [f64; 3],
+    /// The up vector.
     pub up: [f64; 3],
+    /// The vertical field of view, degrees.
     pub fov: f64,
 }
 
 /// The `[image]` section.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ImageSpec {
+    /// Pixels per side.
     pub size: usize,
+    /// The cameras.
     pub cameras: Vec<Camera>,
 }
 
@@ -51,9 +59,11 @@ pub const MAX_IMAGE: usize = 1024;
 /// One sample answer to a lecture exercise, with the verdict the checker must give.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AnswerSpec {
+    /// The exercise.
     pub exercise: Id,
     /// The answer text (none for the show-that exercises 1b and 6).
     pub answer: Option<String>,
+    /// The verdict expected.
     pub expect: VerdictWord,
 }
 
@@ -61,6 +71,7 @@ fn at(path: impl Into<String>, msg: String) -> Located {
     Located { path: path.into(), msg }
 }
 
+/// The `[solvers]` section, checked.
 pub fn solvers(sv: &SolversFile) -> Result<SolverSpec, Located> {
     let mut families = vec![];
     for (i, f) in sv.families.iter().enumerate() {
@@ -86,6 +97,7 @@ pub fn solvers(sv: &SolversFile) -> Result<SolverSpec, Located> {
     Ok(SolverSpec { families, count: sv.count, sweeps })
 }
 
+/// The `[embree]` section, checked.
 pub fn embree(e: &EmbreeFile) -> Result<EmbreeSpec, Located> {
     if e.resolutions.is_empty()
         || e.resolutions.len() > crate::spec::budget::MAX_RESOLUTIONS
@@ -106,6 +118,7 @@ pub fn embree(e: &EmbreeFile) -> Result<EmbreeSpec, Located> {
     Ok(EmbreeSpec { resolutions: e.resolutions.clone(), rays: e.rays })
 }
 
+/// The `[image]` section, checked.
 pub fn image(im: &ImageFile) -> Result<ImageSpec, Located> {
     let err = |p: String, m: String| at(p, format!("[image]: {m}"));
     if im.size < 8 || im.size > MAX_IMAGE {
@@ -143,6 +156,7 @@ pub fn image(im: &ImageFile) -> Result<ImageSpec, Located> {
     Ok(ImageSpec { size: im.size, cameras })
 }
 
+/// The `[[answer]]` entries, checked.
 pub fn answers(list: &[AnswerFile]) -> Result<Vec<AnswerSpec>, Located> {
     let mut out = vec![];
     for (i, a) in list.iter().enumerate() {
@@ -164,6 +178,7 @@ pub fn answers(list: &[AnswerFile]) -> Result<Vec<AnswerSpec>, Located> {
     Ok(out)
 }
 
+/// The `[tolerances]` overrides, checked against the tolerance table.
 pub fn tolerances(t: &BTreeMap<String, Num>) -> Result<BTreeMap<String, f64>, Located> {
     let mut out = BTreeMap::new();
     for (name, v) in t {

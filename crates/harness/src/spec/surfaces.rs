@@ -17,7 +17,9 @@ pub const MAX_SAMPLES: usize = 100_000;
 /// One surface of a case.
 #[derive(Debug, Clone)]
 pub struct CaseSurface {
+    /// Its name.
     pub name: SurfaceName,
+    /// Its model.
     pub model: Model,
     /// Explicit sample points (x, y, z), checked before the random ones.
     pub points: Vec<[f64; 3]>,
@@ -29,7 +31,9 @@ pub struct CaseSurface {
 
 /// An error at a path below the case file's root, e.g. `surface[2].radius`.
 pub struct Located {
+    /// Where the value is in the case file (`surface[2].radius`).
     pub path: String,
+    /// What is wrong and what is accepted.
     pub msg: String,
 }
 

@@ -21,7 +21,9 @@ pub const MAX_STEPS: usize = 400;
 /// The sweep parameter of one generated surface.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Vary {
+    /// The quantity varied.
     pub kind: VaryKind,
+    /// Its value at this step.
     pub k: f64,
 }
 

@@ -12,7 +12,9 @@ use embree::{Device, Geometry, IntersectContext, Ray, RayHit, Scene, TriangleMes
 /// A triangle mesh in f32, the form Embree takes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mesh {
+    /// The vertices.
     pub vertices: Vec<[f32; 3]>,
+    /// The triangles, as vertex indices.
     pub triangles: Vec<[u32; 3]>,
 }
 
@@ -129,9 +131,13 @@ impl Mesh {
 /// First hits and throughput of one mesh: single-ray API on one thread, the stream API on one
 /// thread, and single rays on all threads (rayon).
 pub struct Traced {
+    /// Each ray's first hit t, if any.
     pub hits: Vec<Option<f32>>,
+    /// ns per ray, single-ray API, one thread.
     pub ns_single: f64,
+    /// ns per ray, stream API, one thread.
     pub ns_stream: f64,
+    /// ns per ray, single-ray API, all threads.
     pub ns_all_threads: f64,
 }
 

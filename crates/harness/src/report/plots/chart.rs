@@ -11,6 +11,7 @@
 //! a series hidden exactly under another is drawn dashed on top and its entry says so;
 //! a point label that would overprint another is left out (the legend names the series).
 
+use super::yaxis::YAxis;
 use plotters::coord::ranged1d::{Ranged, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
@@ -54,33 +55,41 @@ const TITLE_LINE: i32 = 24;
 const TITLE_CHARS: usize = 58;
 /// Characters of a legend entry (16 px text).
 const LEGEND_CHARS: usize = 66;
-/// Decades beyond the data within which a threshold line is still drawn.
-const THRESHOLD_DECADES: f64 = 2.0;
 
 /// One named series of (x, y) points; y may be 0 or +∞ (drawn in their bands), NaN is skipped.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Series {
+    /// Its legend name.
     pub name: String,
+    /// Its (x, y) points.
     pub points: Vec<(f64, f64)>,
 }
 
 /// Lines through the points, or points only (fewer than five x values).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mark {
+    /// Lines through the points.
     Lines,
+    /// Points only.
     Points,
 }
 
 /// A chart to draw.
 #[derive(Debug, Clone)]
 pub struct Chart {
+    /// The title.
     pub title: String,
+    /// The x axis label.
     pub x_label: String,
+    /// The y axis label.
     pub y_label: String,
+    /// A logarithmic x axis.
     pub log_x: bool,
     /// x values are Unix seconds, labelled as dates (the history plots).
     pub x_dates: bool,
+    /// The series drawn.
     pub series: Vec<Series>,
+    /// Lines or points.
     pub mark: Mark,
     /// Horizontal threshold lines, with their legend names.
     pub thresholds: Vec<(f64, String)>,
@@ -95,6 +104,7 @@ pub struct Chart {
 }
 
 impl Chart {
+    /// A chart of `series`, log y, linear x, no thresholds.
     pub fn new(title: impl Into<String>, x_label: &str, y_label: &str, series: Vec<Series>) -> Chart {
         Chart {
             title: title.into(),
@@ -110,92 +120,6 @@ impl Chart {
             label_points: false,
             marks: vec![],
         }
-    }
-}
-
-/// The y axis: the finite range, and where the 0 and ∞ bands are (when a point is in one).
-struct YAxis {
-    lo: f64,
-    hi: f64,
-    zero: Option<(f64, f64)>, // (separator, where zeros are drawn)
-    inf: Option<(f64, f64)>,
-    /// Whether any finite positive value is drawn (else the finite ticks are not labelled).
-    finite: bool,
-}
-
-impl YAxis {
-    fn of(c: &Chart) -> YAxis {
-        let ys = c
-            .series
-            .iter()
-            .flat_map(|s| s.points.iter().filter(|p| p.0.is_finite()).map(|p| p.1))
-            .chain(c.reference.iter().flat_map(|s| s.points.iter().map(|p| p.1)))
-            .chain(c.marks.iter().map(|m| m.1));
-        let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
-        let (mut zeros, mut infs) = (false, false);
-        for y in ys {
-            if y == 0.0 {
-                zeros = true;
-            } else if y.is_infinite() {
-                infs = infs || y > 0.0;
-            } else if y > 0.0 {
-                lo = lo.min(y);
-                hi = hi.max(y);
-            }
-        }
-        let finite = lo <= hi;
-        if finite {
-            // Thresholds near the data widen the axis to show them.
-            let reach = 10f64.powf(THRESHOLD_DECADES);
-            for &(t, _) in &c.thresholds {
-                if t > 0.0 && t >= lo / reach && t <= hi * reach {
-                    lo = lo.min(t);
-                    hi = hi.max(t);
-                }
-            }
-        } else {
-            // Nothing finite: one unlabelled decade between the bands.
-            (lo, hi) = (1.0, 10.0);
-        }
-        if lo == hi {
-            (lo, hi) = (lo / 10.0, hi * 10.0);
-        }
-        let (lo, hi) = (lo / 2.0, hi * 2.0);
-        YAxis {
-            lo: if zeros { lo / 30.0 } else { lo },
-            hi: if infs { hi * 30.0 } else { hi },
-            zero: zeros.then_some((lo / 2.0, lo / 8.0)),
-            inf: infs.then_some((hi * 2.0, hi * 8.0)),
-            finite,
-        }
-    }
-
-    /// Where a value is drawn (None: not drawn).
-    fn at(&self, y: f64) -> Option<f64> {
-        if y.is_nan() || y < 0.0 || y == f64::NEG_INFINITY {
-            None
-        } else if y == 0.0 {
-            self.zero.map(|z| z.1)
-        } else if y.is_infinite() {
-            self.inf.map(|i| i.1)
-        } else {
-            Some(y)
-        }
-    }
-
-    /// A tick's label: none inside a band (each band is named once, by its own text) or on
-    /// an axis with no finite value.
-    fn label(&self, v: f64) -> String {
-        let in_band = self.inf.is_some_and(|(s, _)| v > s) || self.zero.is_some_and(|(s, _)| v < s);
-        if in_band || !self.finite {
-            String::new()
-        } else {
-            format!("{v:.0e}")
-        }
-    }
-
-    fn shows(&self, t: f64) -> bool {
-        t >= self.lo && t <= self.hi && self.inf.is_none_or(|(s, _)| t < s) && self.zero.is_none_or(|(s, _)| t > s)
     }
 }
 
@@ -254,7 +178,13 @@ struct Plan {
 }
 
 fn plan(c: &Chart) -> Plan {
-    let y = YAxis::of(c);
+    let ys = c
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().filter(|p| p.0.is_finite()).map(|p| p.1))
+        .chain(c.reference.iter().flat_map(|s| s.points.iter().map(|p| p.1)))
+        .chain(c.marks.iter().map(|m| m.1));
+    let y = YAxis::of(ys, &c.thresholds);
     let x = x_range(c);
     let mut series: Vec<Drawn> = vec![];
     for (i, s) in c.series.iter().enumerate() {

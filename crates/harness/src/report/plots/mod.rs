@@ -4,6 +4,7 @@
 pub mod chart;
 pub mod legend;
 pub mod trend;
+mod yaxis;
 
 use crate::analysis::Analysis;
 use crate::geom::derivative::Method;
@@ -19,18 +20,26 @@ pub const FACET: usize = 8;
 /// The section a plot belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Group {
+    /// Error distributions (CDFs).
     Distributions,
+    /// The extreme sweeps.
     Sweeps,
+    /// The finite-difference step curves.
     FdStep,
+    /// The Embree oracle.
     Embree,
+    /// The root solvers.
     Solvers,
 }
 
 /// A written plot: `plots/<file>.png` and `.svg`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plot {
+    /// Its file stem under `plots/`.
     pub file: String,
+    /// Its title.
     pub title: String,
+    /// The section it belongs to.
     pub group: Group,
     /// The series it draws (for the "every method is drawn" test).
     pub series: Vec<String>,
