@@ -47,7 +47,10 @@ fn implicit_checks(ctx: &mut CheckCtx, methods: &[Method], m: &Model, imp: &Impl
                         standard.push((f, x, rv, power));
                     }
                 }
-                _ => {}
+                // A formula with no quantity is not evaluated at a point (intersections,
+                // `agree`); a value of the wrong shape is a bug in the formula table.
+                (None, _) => {}
+                (Some(q), v) => unreachable!("formula {} of quantity {q:?} gave {v:?}", f.label()),
             }
         }
         // The standard forms in ulps against the double-double closed form, where the
@@ -83,7 +86,10 @@ fn parametric_checks(ctx: &mut CheckCtx, methods: &[Method], m: &Model, at: &At,
                     };
                     ctx.curvature_row(at, f, id.clone(), oracle, x, rv, r.kmax(), power, tolerance::curvature(method));
                 }
-                _ => {}
+                // No value on this surface, or a formula with no quantity at a point; a
+                // value of the wrong shape is a bug in the formula table.
+                (_, None) | (None, _) => {}
+                (Some(q), Some(v)) => unreachable!("formula {} of quantity {q:?} gave {v:?}", f.label()),
             }
         }
     }
