@@ -37,6 +37,15 @@ pub fn ulps(x: f64, k: i64) -> f64 {
     }
 }
 
+/// x with one random mantissa bit flipped (a non-finite x unchanged).
+pub fn flip_bit(x: f64, rng: &mut impl Rng) -> f64 {
+    if x.is_finite() {
+        f64::from_bits(x.to_bits() ^ (1u64 << rng.gen_range(0..52)))
+    } else {
+        x
+    }
+}
+
 fn number_move(r: &RayInput, ev: &Evaluator, rng: &mut impl Rng) -> RayInput {
     let i = rng.gen_range(0..8);
     let x = r.numbers()[i];
@@ -47,13 +56,7 @@ fn number_move(r: &RayInput, ev: &Evaluator, rng: &mut impl Rng) -> RayInput {
             ulps(x, if rng.gen_bool(0.5) { k } else { -k })
         }
         1 => x * 2f64.powi(rng.gen_range(1..12) * if rng.gen_bool(0.5) { 1 } else { -1 }),
-        2 => {
-            if x.is_finite() {
-                f64::from_bits(x.to_bits() ^ (1u64 << rng.gen_range(0..52)))
-            } else {
-                x
-            }
-        }
+        2 => flip_bit(x, rng),
         _ => {
             let edge = if i < 3 {
                 d.center[i] + d.max_distance

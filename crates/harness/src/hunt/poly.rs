@@ -138,7 +138,7 @@ fn coeff_move(c: &[f64], rng: &mut impl Rng) -> Vec<f64> {
     x[i] = match rng.gen_range(0..3) {
         0 => super::moves::ulps(x[i], (1i64 << rng.gen_range(0..30)) * if rng.gen_bool(0.5) { 1 } else { -1 }),
         1 => x[i] * 2f64.powi(rng.gen_range(-8..=8)),
-        _ => f64::from_bits(x[i].to_bits() ^ (1u64 << rng.gen_range(0..52))),
+        _ => super::moves::flip_bit(x[i], rng),
     };
     x
 }
