@@ -34,7 +34,7 @@ pub enum Shape {
     },
     /// kind 4: Ax² + By² + Cz² + Dxy + Eyz + Fxz + Gx + Hy + Iz + J = 0.
     Quadric {
-        /// The ten coefficients of the quadric (see `Shape::Quadric`).
+        /// The ten coefficients A, B, …, J, in that order.
         k: [f64; 10],
     },
 }
