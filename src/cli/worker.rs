@@ -105,5 +105,5 @@ fn hunt(args: &[OsString]) -> u8 {
         eprintln!("__hunt: --case, --surface and --method are required");
         return 2;
     };
-    reply(surfbench::hunt::serve(&case, surface, &method, seed, budget))
+    reply(surfbench::run::in_worker::serve_hunt(&case, surface, &method, seed, budget))
 }

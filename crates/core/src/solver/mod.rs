@@ -362,10 +362,12 @@ pub fn scale_for_solving(k: &[f64]) -> (Option<Vec<f64>>, i32) {
     let (top, bot) = (exps().max().unwrap_or(0), exps().min().unwrap_or(0));
     let mu = if bot - top < -SUBNORMAL_RISK {
         // Normalising the largest to 1 would make the smallest subnormal (roots spread over
-        // 1e±90: the smallest root lost its digits). Centre the exponents instead, while
-        // the largest stays far enough below overflow for evaluations at |u| ≤ 1.
-        if (top - bot) / 2 <= SUBNORMAL_RISK {
-            -(top + bot).div_euclid(2)
+        // 1e±90: the smallest root lost its digits). Put the smallest at 2^−960 instead, so
+        // the largest is as small as it can be, 2^(span − 960): centring them (the largest
+        // at 2^(span/2), 2^511 for x² + 2^−1021·x − 1) made a product of two overflow (b² −
+        // 4ac = −∞: the naive quadratic returned −∞, interval no root).
+        if top - bot <= 2 * SUBNORMAL_RISK {
+            -bot - SUBNORMAL_RISK
         } else {
             -top
         }

@@ -32,6 +32,32 @@ fn every_solver_finds_well_separated_real_roots() {
     }
 }
 
+/// Found by the in-run hunt: a ray from near a sphere's centre with a subnormal-range
+/// origin coordinate gives x² + 2^−1021·x − 1 (coefficients spanning 2^1021). The scaling
+/// centred the exponents (a, c at 2^511), b² − 4ac overflowed, the naive quadratic
+/// returned −∞ and `interval` no root. Now the smallest goes to 2^−960 and the largest
+/// stays at 2^(span − 960): every solver finds ±1 on the quadratic and 1 on the cubic.
+#[test]
+fn coefficients_spanning_more_than_2_960_are_scaled_without_overflow() {
+    let tiny = 2f64.powi(-1021);
+    for (c, roots) in [(vec![-1.0, tiny, 1.0], vec![-1.0, 1.0]), (vec![-1.0, tiny, tiny, 1.0], vec![1.0])] {
+        // roots-crate is a peer (it returns ±0 here: its finding, not ours to repair).
+        for s in registry().iter().filter(|s| !s.name().starts_with("roots-") && s.supports(c.len() - 1)) {
+            let got = s.solve(&c).unwrap_or_else(|e| panic!("{} on {c:?}: {e}", s.name()));
+            assert_eq!(got.real.len(), roots.len(), "{} on {c:?}: {got:?}", s.name());
+            for (g, r) in got.real.iter().zip(&roots) {
+                assert!((g - r).abs() < 1e-12, "{} on {c:?}: {got:?}", s.name());
+            }
+        }
+    }
+    // The scaled quartic: the smallest coefficient normal, the largest ≤ 2^(span − 960 + 1).
+    let (scaled, e) = scale_for_solving(&[-1.0, tiny, 0.0, tiny, 1.0]);
+    let scaled = scaled.expect("spanning 2^1021, it is scaled");
+    let ex: Vec<i32> = scaled.iter().filter(|x| **x != 0.0).map(|x| crate::numeric::exponent(*x)).collect();
+    assert_eq!(e, 0);
+    assert!(ex.iter().min() == Some(&-960) && *ex.iter().max().unwrap() <= 1021 - 960 + 1, "{scaled:?}");
+}
+
 #[test]
 fn complex_roots_are_reported_where_the_method_yields_them() {
     // t² + 1 and (t² + 1)(t − 2)(t + 3)

@@ -48,7 +48,7 @@ pub fn points(checks: &[Check]) -> Vec<SweepPoint> {
     let mut order = vec![];
     for c in checks {
         // Ray classes have no parameter: they are counted per class, not plotted against k.
-        let Some(tag) = c.sweep.filter(|t| !t.sweep.is_class()) else {
+        let Some(tag) = c.sweep.filter(|t| t.sweep.has_parameter()) else {
             continue;
         };
         let surface = c.subject.base();

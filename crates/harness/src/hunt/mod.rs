@@ -12,6 +12,7 @@
 //! on `--threads`. Plugin methods are hunted in a child process (`__hunt`), so a crash costs
 //! only that item.
 
+pub mod in_run;
 pub mod moves;
 pub mod poly;
 pub mod search;
@@ -161,23 +162,23 @@ pub struct Domain {
     pub center: [f64; 3],
     /// The length scale L.
     pub scale: f64,
-    /// Origins within this distance of c (10¹⁵·L).
+    /// Origins within this distance of c (`[hunt] distance`·L, default 10¹⁵·L).
     pub max_distance: f64,
-    /// |d| in [2^−30, 2^30].
+    /// The smallest |d| (`[hunt] dir_exponents`, default 2^−30).
     pub dir_min: f64,
     /// The largest |d|.
     pub dir_max: f64,
 }
 
 impl Domain {
-    /// The domain of a surface's model.
-    pub fn of(m: &crate::geom::surface::Model) -> Domain {
+    /// The domain of a surface's model, as the case's `[hunt]` bounds it.
+    pub fn of(m: &crate::geom::surface::Model, h: &crate::spec::HuntSpec) -> Domain {
         Domain {
             center: m.bound.0,
             scale: m.scale,
-            max_distance: 1e15 * m.scale.max(m.bound.1),
-            dir_min: 2f64.powi(-30),
-            dir_max: 2f64.powi(30),
+            max_distance: h.distance * m.scale.max(m.bound.1),
+            dir_min: 2f64.powi(h.dir_exponents[0]),
+            dir_max: 2f64.powi(h.dir_exponents[1]),
         }
     }
 
@@ -300,38 +301,44 @@ impl HuntRow {
 pub fn items<'a>(cases: &'a [Case], filter: Option<&glob::Pattern>) -> Vec<HuntItem<'a>> {
     let mut out = vec![];
     for c in cases {
-        let Some(spec) = &c.rays else { continue };
         for (k, s) in c.surfaces.iter().enumerate() {
-            if filter.is_some_and(|f| !f.matches(&format!("{}/{}", c.name, s.name))) {
-                continue;
-            }
-            if s.model.implicit.is_none() {
-                continue; // no certified reference to hunt against
-            }
-            for m in crate::checks::rays::methods_for(&s.model, &spec.methods, &c.plugin_names) {
-                // Only methods that act on this surface (asked on a trivial ray; a plugin's
-                // applicability is its child's to find: it is kept).
-                let probe =
-                    Ray { origin: nalgebra::Vector3::new(0.0, 0.0, 1e3), dir: -nalgebra::Vector3::z(), t_min: 0.0, t_max: f64::INFINITY };
-                let na = m.plugin().is_none()
-                    && matches!(
-                        crate::intersect::intersect(Target::of(&s.model), &probe, &m),
-                        Err(crate::intersect::IntersectError::NotApplicable { .. })
-                    );
-                if !na {
-                    out.push(HuntItem { case: c, surface: k, method: m });
-                }
+            if filter.is_none_or(|f| f.matches(&format!("{}/{}", c.name, s.name))) {
+                out.extend(surface_items(c, k));
             }
         }
     }
     out
 }
 
-/// Hunt one item in this process (built-in methods, or a plugin's inside its child).
-pub fn hunt_item(it: &HuntItem, opt: &HuntOptions) -> HuntRow {
+/// The hunt work items of surface `k` of a case: the ray methods of its `[rays]` that act
+/// on it (none without `[rays]` or without an implicit form, the certified reference's).
+pub fn surface_items(c: &Case, k: usize) -> Vec<HuntItem<'_>> {
+    let (Some(spec), s) = (&c.rays, &c.surfaces[k]) else { return vec![] };
+    if s.model.implicit.is_none() {
+        return vec![];
+    }
+    let mut out = vec![];
+    for m in crate::checks::rays::methods_for(&s.model, &spec.methods, &c.plugin_names) {
+        // Only methods that act on this surface (asked on a trivial ray; a plugin's
+        // applicability is its child's to find: it is kept).
+        let probe = Ray { origin: nalgebra::Vector3::new(0.0, 0.0, 1e3), dir: -nalgebra::Vector3::z(), t_min: 0.0, t_max: f64::INFINITY };
+        let na = m.plugin().is_none()
+            && matches!(
+                crate::intersect::intersect(Target::of(&s.model), &probe, &m),
+                Err(crate::intersect::IntersectError::NotApplicable { .. })
+            );
+        if !na {
+            out.push(HuntItem { case: c, surface: k, method: m });
+        }
+    }
+    out
+}
+
+/// `f` with the evaluator of an item: its surface judged for its one method, with the
+/// case's tolerances, over the case's `[hunt]` domain.
+pub fn with_evaluator<R>(it: &HuntItem, f: impl FnOnce(&Evaluator) -> R) -> R {
     let case = it.case;
-    let s = &case.surfaces[it.surface];
-    let m = &s.model;
+    let m = &case.surfaces[it.surface].model;
     let poly = m.implicit.as_ref().and_then(|i| i.poly());
     let methods = [it.method.clone()];
     let t = |x| crate::spec::tol(&case.tolerances, x).value;
@@ -342,16 +349,27 @@ pub fn hunt_item(it: &HuntItem, opt: &HuntOptions) -> HuntRow {
         t_int: t(crate::tolerance::INTERSECT_T),
         t_ref: t(crate::tolerance::DENSE_SCAN_T),
     };
-    let ev = Evaluator { judge, domain: Domain::of(m) };
+    f(&Evaluator { judge, domain: Domain::of(m, &case.hunt) })
+}
+
+/// Hunt one item in this process (built-in methods, or a plugin's inside its child).
+pub fn hunt_item(it: &HuntItem, opt: &HuntOptions) -> HuntRow {
+    with_evaluator(it, |ev| hunt_with(it, ev, opt))
+}
+
+fn hunt_with(it: &HuntItem, ev: &Evaluator, opt: &HuntOptions) -> HuntRow {
+    let case = it.case;
+    let s = &case.surfaces[it.surface];
+    let m = &s.model;
     let range = case.rays.as_ref().map_or((0.0, f64::INFINITY), |r| (r.t_min, r.t_max));
     let explicit: Vec<RayInput> = case.rays.as_ref().map(|r| r.explicit.iter().map(RayInput::of).collect()).unwrap_or_default();
     let mut rng = crate::inputs::seed::rng_for(opt.seed, &case.name, &format!("hunt/{}/{}", s.name, it.method.name()));
     let t0 = std::time::Instant::now();
-    let found = search::search(&ev, m, &explicit, range, opt.budget, &mut rng);
+    let found = search::search(ev, m, &explicit, range, opt.budget, &mut rng);
     let secs = t0.elapsed().as_secs_f64();
     let (input, shrink_evals) = match (&found.best, found.score) {
         (Some(r), Some(sc)) if sc.ratio > 1.0 => {
-            let (x, n) = shrink::shrink(&ev, r);
+            let (x, n) = shrink::shrink(ev, r);
             (Some(x), n)
         }
         (r, _) => (*r, 0),
@@ -456,18 +474,4 @@ fn in_child(it: &HuntItem, opt: &HuntOptions) -> HuntRow {
         return failed(why);
     }
     serde_json::from_slice::<HuntRow>(&f.wire).unwrap_or_else(|e| failed(format!("the plugin's hunt answered garbage: {e}")))
-}
-
-/// The child's side (`surfbench __hunt`): load the case with its plugins, hunt surface K's
-/// method `method`, and answer the row as JSON.
-pub fn serve(case_file: &std::path::Path, surface: usize, method: &str, seed: u64, budget: usize) -> Result<String, String> {
-    crate::plugin::set_in_worker();
-    let case = crate::run::load::load(case_file).map_err(|e| e.to_string())?;
-    let cases = [case];
-    let it = items(&cases, None)
-        .into_iter()
-        .find(|i| i.surface == surface && i.method.name() == method)
-        .ok_or_else(|| format!("{} has no hunt item {surface}/{method}", case_file.display()))?;
-    let opt = HuntOptions { seed, budget, filter: None, plugin_timeout: 0.0 };
-    serde_json::to_string(&hunt_item(&it, &opt)).map_err(|e| e.to_string())
 }

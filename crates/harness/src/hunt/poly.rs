@@ -99,11 +99,13 @@ fn expand(real: &[f64], pairs: &[(f64, f64)]) -> Option<Vec<f64>> {
 }
 
 /// Roots moved: together, apart, a pair made complex, one made multiple.
-fn root_move(c: &[f64], rng: &mut impl Rng) -> Option<Vec<f64>> {
+/// Roots kept within `decades` (`[hunt] root_decades`): |x| in [10^−d, 10^d], or 0.
+fn root_move(c: &[f64], decades: i32, rng: &mut impl Rng) -> Option<Vec<f64>> {
     let roots = crate::solver::by_name("aberth").and_then(|s| s.solve(c).ok())?;
     let mut real = roots.real.clone();
     let mut pairs: Vec<(f64, f64)> = roots.complex.iter().filter(|z| z.1 > 0.0).copied().collect();
-    let clamp = |x: f64| x.clamp(-1e100, 1e100);
+    let (lo, hi) = (10f64.powi(-decades), 10f64.powi(decades));
+    let clamp = |x: f64| if x == 0.0 { x } else { x.signum() * x.abs().clamp(lo, hi) };
     let k = 10f64.powi(-rng.gen_range(1..16));
     match rng.gen_range(0..4) {
         0 if real.len() >= 2 => {
@@ -176,7 +178,7 @@ pub fn hunt_item(it: &PolyItem, opt: &HuntOptions) -> HuntRow {
         let parent = (0..3).map(|_| &pop[rng.gen_range(0..pop.len())]).max_by(|a, b| a.1.ratio.total_cmp(&b.1.ratio)).map(|p| p.0.clone());
         let Some(parent) = parent else { break };
         let child = if rng.gen_bool(0.5) {
-            root_move(&parent, &mut rng).unwrap_or_else(|| coeff_move(&parent, &mut rng))
+            root_move(&parent, it.case.hunt.root_decades, &mut rng).unwrap_or_else(|| coeff_move(&parent, &mut rng))
         } else {
             coeff_move(&parent, &mut rng)
         };

@@ -151,6 +151,7 @@ pub fn one(item: &WorkItem, job: Job, seed: u64, spool: Option<&Path>, select: &
         Job::Solvers(c, _) => (*c, Subject::Solvers),
     };
     debug_assert_eq!(item.case, case.name);
+    let k = local_index(&job);
     let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         let mut ctx = context(case, subject.clone(), seed, spool, item);
         ctx.select = select.clone();
@@ -158,6 +159,7 @@ pub fn one(item: &WorkItem, job: Job, seed: u64, spool: Option<&Path>, select: &
         match job {
             Job::Surface(case, s) => {
                 let o = crate::checks::surface::surface_checks(&mut ctx, case, s);
+                crate::hunt::in_run::hunt_rows(&mut ctx, case, k);
                 out.timings = o.timings.iter().map(TimingRow::from_samples).collect();
                 out.embree = o.embree;
                 out.images = o.images;

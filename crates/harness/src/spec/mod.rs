@@ -18,7 +18,7 @@ pub use crate::plugin::PluginSpec;
 pub use error::CaseError;
 pub use expect::Expectation;
 pub use rays::{RaySpec, RaySweepSpec, MAX_RAYS};
-pub use sections::{AnswerSpec, Camera, EmbreeSpec, ImageSpec, SolverSpec};
+pub use sections::{AnswerSpec, Camera, EmbreeSpec, HuntSpec, ImageSpec, SolverSpec};
 pub use surfaces::{CaseSurface, MAX_SAMPLES};
 
 use crate::geom::derivative::Method;
@@ -65,6 +65,8 @@ pub struct Case {
     pub embree: Option<EmbreeSpec>,
     /// Error images, when the case asks for them.
     pub image: Option<ImageSpec>,
+    /// `[hunt]`: the hunt's domain, and its budget inside `run` (the defaults when absent).
+    pub hunt: HuntSpec,
     /// The `[[surface]]` tables.
     pub surfaces: Vec<CaseSurface>,
     /// `[[plugin]]`: the plugins the case declares (registered by `run::load` before it was parsed).
@@ -171,6 +173,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
     let solvers = raw.solvers.as_ref().map(sections::solvers).transpose().map_err(err)?;
     let embree = raw.embree.as_ref().map(sections::embree).transpose().map_err(err)?;
     let image = raw.image.as_ref().map(sections::image).transpose().map_err(err)?;
+    let hunt = raw.hunt.as_ref().map(sections::hunt).transpose().map_err(err)?.unwrap_or_default();
     let tolerances = sections::tolerances(&raw.tolerances).map_err(err)?;
     let answers = sections::answers(&raw.answer).map_err(err)?;
     if surfaces.is_empty() && solvers.is_none() && answers.is_empty() {
@@ -206,6 +209,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Case, CaseError> {
         tolerances,
         embree,
         image,
+        hunt,
         surfaces,
         plugins,
         plugin_names,

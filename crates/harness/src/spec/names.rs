@@ -160,12 +160,23 @@ pub enum Sweep {
     Cluster(ClusterSweep),
     /// A class of the random rays (not a sweep: no parameter; tagged `class=<name>`).
     Class(RayClass),
+    /// The worst input an in-run hunt found (`[hunt] budget`; no parameter, tagged
+    /// `sweep=hunt:drawn`).
+    Hunt,
 }
 
 impl Sweep {
     /// A ray class rather than a sweep with a parameter.
     pub fn is_class(self) -> bool {
         matches!(self, Sweep::Class(_))
+    }
+
+    /// A sweep with a parameter k (the sweep tables and plots), not a class or the hunt.
+    pub fn has_parameter(self) -> bool {
+        match self {
+            Sweep::Ray(..) | Sweep::Vary(..) | Sweep::Cluster(_) => true,
+            Sweep::Class(_) | Sweep::Hunt => false,
+        }
     }
 }
 
@@ -177,6 +188,7 @@ impl std::fmt::Display for Sweep {
             Sweep::Vary(k, r) => write!(f, "{}-{}", k.name(), r.name()),
             Sweep::Cluster(c) => f.write_str(c.name()),
             Sweep::Class(c) => write!(f, "class-{}", c.name()),
+            Sweep::Hunt => f.write_str("hunt"),
         }
     }
 }
@@ -186,6 +198,9 @@ impl std::str::FromStr for Sweep {
     fn from_str(s: &str) -> Result<Sweep, String> {
         if s == "distance-edge" {
             return Ok(Sweep::Ray(RaySweep::Distance, SweepTarget::Edge));
+        }
+        if s == "hunt" {
+            return Ok(Sweep::Hunt);
         }
         if let Some(k) = RaySweep::parse(s) {
             return Ok(Sweep::Ray(k, SweepTarget::Centre));

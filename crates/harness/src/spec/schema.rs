@@ -32,6 +32,7 @@ pub(crate) struct CaseFile {
     pub tolerances: BTreeMap<String, Num>,
     pub embree: Option<EmbreeFile>,
     pub image: Option<ImageFile>,
+    pub hunt: Option<HuntFile>,
     #[serde(default)]
     pub surface: Vec<toml::Table>,
     #[serde(default)]
@@ -110,6 +111,20 @@ pub struct RayFile {
     pub t_min: Option<Num>,
     /// `t_max`.
     pub t_max: Option<Num>,
+}
+
+/// `[hunt]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HuntFile {
+    /// `budget`: evaluations per work item of a hunt inside `surfbench run`.
+    pub budget: Option<usize>,
+    /// `distance`: how far origins may be, in length scales L.
+    pub distance: Option<Num>,
+    /// `dir_exponents`: |d| from 2^lo to 2^hi.
+    pub dir_exponents: Option<[i32; 2]>,
+    /// `root_decades`: polynomial roots within ±10^±this.
+    pub root_decades: Option<i32>,
 }
 
 /// `[solvers]`.

@@ -4,7 +4,7 @@
 use crate::exercise::{Id, VerdictWord};
 use crate::numeric::hexfloat::Num;
 use crate::spec::names::{ClusterSweep, SolverFamily};
-use crate::spec::schema::{AnswerFile, EmbreeFile, ImageFile, SolversFile};
+use crate::spec::schema::{AnswerFile, EmbreeFile, HuntFile, ImageFile, SolversFile};
 use crate::spec::surfaces::{Located, MAX_SAMPLES};
 use nalgebra::Vector3;
 use std::collections::BTreeMap;
@@ -95,6 +95,69 @@ pub fn solvers(sv: &SolversFile) -> Result<SolverSpec, Located> {
         return Err(at("solvers.count", format!("[solvers]: field `count` = {}: accepted is 1 to {MAX_SAMPLES}", sv.count)));
     }
     Ok(SolverSpec { families, count: sv.count, sweeps })
+}
+
+/// The `[hunt]` section: the domain of the hunt's search, and a budget that runs it inside
+/// `surfbench run` (its worst inputs become check rows tagged `hunt`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HuntSpec {
+    /// `budget`: evaluations per work item of the in-run hunt (None: `run` does not hunt).
+    pub budget: Option<usize>,
+    /// `distance`: origins within this many length scales L of the bounding centre.
+    pub distance: f64,
+    /// `dir_exponents`: direction lengths |d| from 2^lo to 2^hi.
+    pub dir_exponents: [i32; 2],
+    /// `root_decades`: a polynomial's roots kept within ±10^±this (and 0).
+    pub root_decades: i32,
+}
+
+impl Default for HuntSpec {
+    fn default() -> HuntSpec {
+        HuntSpec { budget: None, distance: 1e15, dir_exponents: [-30, 30], root_decades: 100 }
+    }
+}
+
+/// Most evaluations per work item of an in-run hunt.
+pub const MAX_HUNT_BUDGET: usize = 1_000_000;
+
+/// The `[hunt]` section, checked: every value within the range careful f64 code handles
+/// (an origin within 10^100·L, |d| within 2^±100, roots within 10^±100).
+pub fn hunt(h: &HuntFile) -> Result<HuntSpec, Located> {
+    let d = HuntSpec::default();
+    if let Some(b) = h.budget.filter(|b| *b == 0 || *b > MAX_HUNT_BUDGET) {
+        return Err(at(
+            "hunt.budget",
+            format!("[hunt]: field `budget` = {b}: accepted is 1 to {MAX_HUNT_BUDGET} evaluations per work item"),
+        ));
+    }
+    let distance = match h.distance {
+        None => d.distance,
+        Some(x) if x.get().is_finite() && x.get() >= 1.0 && x.get() <= 1e100 => x.get(),
+        Some(x) => {
+            return Err(at(
+                "hunt.distance",
+                format!("[hunt]: field `distance` = {}: accepted is a number from 1 to 1e100 (length scales L)", x.get()),
+            ))
+        }
+    };
+    let dir_exponents = match h.dir_exponents {
+        None => d.dir_exponents,
+        Some([lo, hi]) if -100 <= lo && lo <= hi && hi <= 100 => [lo, hi],
+        Some(e) => {
+            return Err(at(
+                "hunt.dir_exponents",
+                format!("[hunt]: field `dir_exponents` = {e:?}: accepted is [lo, hi], integers with -100 ≤ lo ≤ hi ≤ 100"),
+            ))
+        }
+    };
+    let root_decades = match h.root_decades {
+        None => d.root_decades,
+        Some(k) if (1..=100).contains(&k) => k,
+        Some(k) => {
+            return Err(at("hunt.root_decades", format!("[hunt]: field `root_decades` = {k}: accepted is an integer from 1 to 100")))
+        }
+    };
+    Ok(HuntSpec { budget: h.budget, distance, dir_exponents, root_decades })
 }
 
 /// The `[embree]` section, checked.
