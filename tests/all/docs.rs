@@ -22,6 +22,7 @@ fn cases_readme_names_every_accepted_name() {
     all.extend(SweepTarget::ALL.iter().map(|x| x.name().to_string()));
     all.extend(VaryKind::ALL.iter().map(|x| x.name().to_string()));
     all.extend(surfbench::spec::schema::COMMON_KEYS.iter().map(|s| s.to_string()));
+    all.extend(surfbench::spec::schema::HUNT_KEYS.iter().map(|s| s.to_string()));
     let m = missing(&doc, all);
     assert!(m.is_empty(), "cases/README.md does not mention: {m:?}");
 }

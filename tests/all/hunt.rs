@@ -120,7 +120,7 @@ fn a_hunt_is_the_same_for_a_seed_whatever_the_threads_and_its_failures_are_shrun
     let case = write_case(
         &d,
         "c.toml",
-        "name = 'c'\nformulas = ['3.1']\n[rays]\nmethods = ['implicit/quadratic-naive', 'sphere-geometric']\n[[surface]]\nname = 's'\nkind = 'sphere'\nradius = 1.0\n",
+        "name = 'c'\nformulas = ['3.1']\n[rays]\nmethods = ['implicit-f64/quadratic-stable', 'sphere-geometric']\n[[surface]]\nname = 's'\nkind = 'sphere'\nradius = 1.0\n",
     );
     let mut tables = vec![];
     for (j, seed) in [("1", "5"), ("2", "5"), ("2", "6")] {
@@ -136,28 +136,26 @@ fn a_hunt_is_the_same_for_a_seed_whatever_the_threads_and_its_failures_are_shrun
     }
     assert_eq!(tables[0], tables[1], "-j 1 and -j 2 differ");
     assert_ne!(tables[1], tables[2], "another seed searched the same rays");
-    // quadratic-naive fails (a finding of the naive formula), and its shrunk ray is short:
-    // every number of it has at most 20 significant bits (the ray found has 53 where random).
-    let row = tables[0].iter().find(|r| r[2] == "implicit/quadratic-naive").expect("the naive row");
+    // The f64-composed quadratic fails (a finding: F(L(t)) composed in f64 from far origins
+    // misclassifies hits), and its shrunk ray is short where it can be: every number but one
+    // has at most 20 significant bits (a random ray has 53 in each), and it still fails.
+    // (The naive quadratic used to fail here, on t² + 2⁻¹⁰²¹t − 1: the scaling overflowed,
+    // fixed; see `solver::tests::coefficients_spanning_more_than_2_960_...`.)
+    let row = tables[0].iter().find(|r| r[2] == "implicit-f64/quadratic-stable").expect("the f64-composed row");
     assert_eq!(row[4], "fail", "{row:?}");
-    let bits = |hex: &str| {
-        hex.split(['=', ',', ';'])
-            .filter(|t| t.starts_with("0x") || t.starts_with("-0x"))
-            .map(|t| {
-                let m = t
-                    .trim_start_matches('-')
-                    .trim_start_matches("0x1.")
-                    .trim_start_matches("0x0.")
-                    .split('p')
-                    .next()
-                    .unwrap_or("")
-                    .to_string();
-                4 * m.trim_end_matches('0').len()
-            })
-            .max()
-            .unwrap_or(0)
-    };
-    assert!(bits(&row[8]) <= 20, "the shrunk ray {} keeps {} bits", row[8], bits(&row[8]));
+    let long = row[8]
+        .split(['=', ',', ';'])
+        .filter(|t| t.starts_with("0x") || t.starts_with("-0x"))
+        .filter(|t| {
+            let m = t.trim_start_matches('-').trim_start_matches("0x1.").trim_start_matches("0x0.").split('p').next().unwrap_or("");
+            4 * m.trim_end_matches('0').len() > 20
+        })
+        .count();
+    assert!(long <= 1, "the shrunk ray {} keeps {long} numbers of more than 20 bits", row[8]);
+    let repro = d.join("o1-5").join("hunt.toml");
+    let r = d.join("repro");
+    let (code, _, err) = run(&["run", repro.to_str().unwrap(), "-o", r.to_str().unwrap(), "-q"]);
+    assert_eq!(code, Some(1), "the shrunk ray does not fail under run: {err}");
 }
 
 #[test]
@@ -215,4 +213,63 @@ fn a_solver_family_hunt_finds_the_naive_quadratic_and_passes_a_careful_solver() 
     let args: Vec<&str> = repro.split(' ').skip(1).collect();
     let (code, out, err) = run(&args);
     assert_eq!(code, Some(0), "{repro}: {out} {err}");
+}
+
+/// The hunt inside `run` (`[hunt] budget`): a planted bug the case's own 16 random rays
+/// miss is found there, as a failing row tagged `sweep=hunt:drawn` on the same ray that
+/// `surfbench hunt` finds with the same seed, and listed in the Hunt section; the careful
+/// build passes (its hunt rows exist and pass); a bad `[hunt]` key is refused (exit 2).
+#[test]
+fn the_hunt_inside_run_adds_its_worst_ray_as_check_rows() {
+    let d = tmpdir("hunt-in-run");
+    let case_of = |lib: &Path| plugin_case(lib).replace("[rays]\n", "[hunt]\nbudget = 20000\n[rays]\nrandom = 16\n");
+    let hunt_rows = |out: &Path| -> Vec<(String, String)> {
+        let mut r = csv::Reader::from_path(out.join("checks.csv")).unwrap();
+        let h = r.headers().unwrap().clone();
+        let (m, p, i) = (col(&h, "method"), col(&h, "pass"), col(&h, "input"));
+        r.records()
+            .map(Result::unwrap)
+            .filter(|x| &x[m] == "plugin:p" && x[i].starts_with("sweep=hunt:drawn;"))
+            .map(|x| (x[p].to_string(), x[i].to_string()))
+            .collect()
+    };
+    let lib = build(&d, &["-DBUG_NEAR"], "near");
+    let case = write_case(&d, "near.toml", &case_of(&lib));
+    let out = d.join("run-near");
+    let (code, stdout, err) = run_bounded(&["run", &case, "-o", out.to_str().unwrap(), "-q", "--seed", "5"], 300);
+    assert_eq!(code, Some(1), "{stdout} {err}");
+    let rows = hunt_rows(&out);
+    assert!(rows.iter().any(|(p, _)| p == "false"), "no failing hunt row: {rows:?}");
+    // The same ray as `surfbench hunt --seed 5`.
+    let h = d.join("hunt-near");
+    let (code, _, err) = run_bounded(&["hunt", &case, "-o", h.to_str().unwrap(), "-q", "--seed", "5"], 300);
+    assert_eq!(code, Some(1), "{err}");
+    let (hh, hr) = hunt_csv(&h);
+    let ray = &hr[0][col(&hh, "input")];
+    assert!(rows.iter().all(|(_, i)| i == &format!("sweep=hunt:drawn;{ray}")), "{rows:?} vs {ray}");
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("## Hunt") && md.contains("1 of 1 hunted methods fail"), "no Hunt section");
+    // The careful build: hunt rows, all passing.
+    let careful = build(&d, &[], "careful");
+    let case = write_case(&d, "careful.toml", &case_of(&careful));
+    let out = d.join("run-careful");
+    let (code, stdout, err) = run_bounded(&["run", &case, "-o", out.to_str().unwrap(), "-q", "--seed", "5"], 300);
+    assert_eq!(code, Some(0), "{stdout} {err}");
+    let rows = hunt_rows(&out);
+    assert!(!rows.is_empty() && rows.iter().all(|(p, _)| p == "true"), "{rows:?}");
+    // Bad [hunt] input: exit 2, naming the key, nothing written.
+    for (bad, says) in [
+        ("budget = 0", "`budget` = 0"),
+        ("budjet = 5", "budjet"),
+        ("dir_exponents = [5, -5]", "dir_exponents"),
+        ("distance = 0.5", "distance"),
+    ] {
+        let text = case_of(&careful).replace("budget = 20000", bad);
+        let case = write_case(&d, "bad.toml", &text);
+        let out = d.join("bad");
+        let (code, _, err) = run(&["run", &case, "-o", out.to_str().unwrap(), "-q"]);
+        assert_eq!(code, Some(2), "{bad}: {err}");
+        assert!(err.contains(says) && err.contains("bad.toml"), "{bad}: {err}");
+        assert!(!out.exists(), "{bad}: a report was written");
+    }
 }

@@ -6,6 +6,7 @@ pub mod classes;
 pub mod compare;
 pub mod expected;
 pub mod fd_step;
+pub mod hunted;
 pub mod pareto;
 pub mod solver_floor;
 pub mod summary;
@@ -35,6 +36,8 @@ pub struct Analysis {
     pub classes: Vec<classes::ClassRow>,
     /// The finite-difference step curves.
     pub fd: Vec<fd_step::FdPoint>,
+    /// The worst ray of each in-run hunt (`[hunt] budget`).
+    pub hunted: Vec<hunted::Hunted>,
     /// The optimum step of each curve.
     pub fd_optima: Vec<fd_step::FdOptimum>,
     /// The rows against the declared expectations.
@@ -76,6 +79,7 @@ impl Analysis {
             pareto: pareto::tables(&r.checks, &r.timings),
             classes: classes::rows(&r.checks),
             fd_optima: fd_step::optima(&fd),
+            hunted: hunted::hunted(r.checks.kept()),
             sweeps,
             fd,
             outcome: crate::run::outcome(r),

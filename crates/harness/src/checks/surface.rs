@@ -45,7 +45,11 @@ pub fn surface_checks(ctx: &mut CheckCtx, case: &Case, s: &CaseSurface) -> Surfa
         }
         Err(why) => ctx.failed(format!("image: {why}")),
     }
-    if ctx.is_empty() && out.embree.is_empty() && out.images.is_empty() {
+    // The parent of plugin workers runs the built-in methods only: a surface whose ray
+    // methods are all plugins is checked in the workers, not "nothing checked" here.
+    let in_workers = ctx.select == crate::checks::ctx::Select::BuiltIn
+        && case.rays.as_ref().is_some_and(|r| r.methods.iter().any(|m| m.plugin().is_some()));
+    if ctx.is_empty() && out.embree.is_empty() && out.images.is_empty() && !in_workers {
         let f = s.model.modelled();
         let labels: Vec<&str> = case.formulas.iter().map(|f| f.label()).collect();
         ctx.nothing_checked(format!(

@@ -16,6 +16,9 @@ pub(crate) const MAX_CASE_CHECKS: usize = 10_000_000;
 pub(crate) const MAX_CASE_PIXELS: usize = 16_000_000;
 pub(crate) const MAX_MESH_CELLS: usize = 300_000_000;
 pub(crate) const MAX_SOLVER_POLYNOMIALS: usize = 200_000;
+/// Hunt evaluations of an in-run hunt per case (`[hunt] budget` × surfaces × ray methods):
+/// a few minutes at the hunt's 2 000–50 000 evaluations per second.
+pub(crate) const MAX_HUNT_EVALUATIONS: usize = 5_000_000;
 /// Most mesh resolutions one `[embree]` may list.
 pub const MAX_RESOLUTIONS: usize = 8;
 
@@ -82,6 +85,7 @@ pub fn budget(case: &Case) -> Result<(), Located> {
     let mut checks = 0usize;
     let mut pixels = 0usize;
     let mut cells = 0usize;
+    let mut hunted = 0usize;
     for s in &case.surfaces {
         let samples = case.samples + s.points.len() + s.params.len();
         checks = checks.saturating_add(samples.saturating_mul(case.methods.len()).saturating_mul(16));
@@ -91,6 +95,7 @@ pub fn budget(case: &Case) -> Result<(), Located> {
             let sweeps: usize = r.sweeps.iter().map(|w| (w.exponents[1] - w.exponents[0] + 1) as usize + 2).sum();
             let rays = r.random + r.explicit.len() + sweeps + 4;
             checks = checks.saturating_add(rays.saturating_mul(n_methods.max(1)).saturating_mul(2));
+            hunted = hunted.saturating_add(case.hunt.budget.unwrap_or(0).saturating_mul(n_methods));
         }
         if let Some(e) = &case.embree {
             checks = checks.saturating_add(e.rays.saturating_mul(e.resolutions.len()));
@@ -111,6 +116,9 @@ pub fn budget(case: &Case) -> Result<(), Located> {
     }
     if cells > MAX_MESH_CELLS {
         return Err(over("mesh cells", cells, MAX_MESH_CELLS, "embree.resolutions"));
+    }
+    if hunted > MAX_HUNT_EVALUATIONS {
+        return Err(over("hunt evaluations", hunted, MAX_HUNT_EVALUATIONS, "hunt.budget"));
     }
     if let Some(sv) = &case.solvers {
         let n = sv.count.saturating_mul(sv.families.len());

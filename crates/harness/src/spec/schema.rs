@@ -127,6 +127,9 @@ pub struct HuntFile {
     pub root_decades: Option<i32>,
 }
 
+/// The keys of `[hunt]` (each documented in `cases/README.md`, a test checks).
+pub const HUNT_KEYS: [&str; 4] = ["budget", "distance", "dir_exponents", "root_decades"];
+
 /// `[solvers]`.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -55,6 +55,7 @@ pub fn document(r: &Results, a: &Analysis, plots: &[Plot], hist: Option<&crate::
     sections.push(lecture::failing(a, r));
     sections.extend(rays::pareto(a));
     sections.extend(rays::classes(a));
+    sections.extend(rays::hunt(a));
     sections.extend(rays::sweeps(a, plots));
     sections.extend(measured::fd(a, plots));
     sections.extend(measured::embree(r, a, plots));

@@ -3,7 +3,7 @@
 
 use super::sci;
 use crate::analysis::Analysis;
-use crate::report::doc::{bold, prose, text, Block, Figure, Section, Table};
+use crate::report::doc::{bold, cell, code, prose, text, Block, Figure, Inline, Section, Table, Tone};
 use crate::report::plots::{Group, Plot};
 use crate::rows::Results;
 
@@ -20,6 +20,34 @@ pub fn classes(a: &Analysis) -> Option<Section> {
     let mut s = Section::new("Ray classes");
     s.push(Block::Para(prose(&format!("The random rays of each case, by class (`[rays] classes`, `cases/README.md`): outside, scaled directions (|d| = 2^±k, non-dyadic, axis-aligned with ±0 components), inside, on and near the surface, segments (t_min > 0, finite t_max) and tangent to the surface. A ray fails when its `t-rel`, `misclassified` or (plugins) `contract` row fails. {failing} of {} (case, class, method) rows have a failing ray.", a.classes.len()))));
     s.push(Block::Details { summary: format!("{} rows", a.classes.len()), blocks: vec![Block::Table(t)] });
+    Some(s)
+}
+
+/// The worst ray of each in-run hunt (`[hunt] budget`), judged as ordinary rows.
+pub fn hunt(a: &Analysis) -> Option<Section> {
+    if a.hunted.is_empty() {
+        return None;
+    }
+    let mut t = Table::new(&["case", "surface", "method", "verdict", "error / tolerance", "metric", "worst ray (hex)"]);
+    for h in &a.hunted {
+        let verdict = if h.fails { Inline::Status(Tone::Bad, "fail".into()) } else { Inline::Status(Tone::Good, "pass".into()) };
+        t.row_cells(vec![
+            cell(&h.case),
+            cell(&h.surface),
+            cell(&h.method),
+            vec![verdict],
+            cell(if h.ratio.is_finite() { format!("{:.3}", h.ratio) } else { "∞".into() }),
+            cell(&h.metric),
+            vec![code(&h.input)],
+        ]);
+    }
+    let failing = a.hunted.iter().filter(|h| h.fails).count();
+    let mut s = Section::new("Hunt");
+    s.push(Block::Para(prose(&format!(
+        "Cases with `[hunt] budget = N` search each ray method of each surface for the ray where its error is worst against its conditioning-aware tolerance (the search of `surfbench hunt`, from the run's seed), shrink a failing one, and judge it as ordinary check rows tagged `sweep=hunt:drawn` (the summary, the nightly comparison and the history take them like any other). {failing} of {} hunted methods fail on their worst ray.",
+        a.hunted.len()
+    ))));
+    s.push(Block::Table(t));
     Some(s)
 }
 

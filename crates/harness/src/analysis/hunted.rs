@@ -1,0 +1,50 @@
+//! The rows of an in-run hunt (`[hunt] budget`, tagged `sweep=hunt:drawn`): per case,
+//! surface and method, the worst ray the hunt found and its worst row as error / tolerance,
+//! what the report's Hunt section lists.
+
+use crate::rows::{Check, Subject};
+use crate::spec::names::Sweep;
+
+/// One hunted (case, surface, method): its worst row.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hunted {
+    /// The case.
+    pub case: String,
+    /// The surface.
+    pub surface: String,
+    /// The ray method.
+    pub method: String,
+    /// The worst row's error / tolerance (> 1: it fails; ∞: a wrong count).
+    pub ratio: f64,
+    /// Its metric's name.
+    pub metric: String,
+    /// The row fails.
+    pub fails: bool,
+    /// The ray, in the hex floats `run` prints.
+    pub input: String,
+}
+
+/// The hunted items of the rows kept whole, in row order.
+pub fn hunted(kept: &[Check]) -> Vec<Hunted> {
+    let mut out: Vec<Hunted> = vec![];
+    for c in kept.iter().filter(|c| c.sweep.is_some_and(|t| t.sweep == Sweep::Hunt)) {
+        let Subject::Surface(s) = &c.subject else { continue };
+        let ratio = crate::hunt::ratio(c.metric, c.error, c.tolerance);
+        let (surface, method) = (s.to_string(), c.method.to_string());
+        let row = Hunted {
+            case: c.case.clone(),
+            surface,
+            method,
+            ratio,
+            metric: c.metric.to_string(),
+            fails: c.pass.failed(),
+            input: c.input.to_string(),
+        };
+        match out.iter_mut().find(|h| h.case == row.case && h.surface == row.surface && h.method == row.method) {
+            Some(h) if row.ratio > h.ratio => *h = row,
+            Some(_) => {}
+            None => out.push(row),
+        }
+    }
+    out
+}
