@@ -74,6 +74,15 @@ fn a_careful_sphere_fails_no_more_than_sphere_geometric_and_a_naive_one_is_flagg
         .filter(|r| &r[m] == "plugin:naive" && &r[p] == "false")
         .all(|r| r[i].starts_with("sweep=distance")));
     assert_eq!(code, Some(1), "the naive failures are not declared: exit 1");
+    // Each method's time is its own: a plugin worker times its plugin under the plugin's
+    // name (they were once laid out by the unfiltered method list, so a plugin's times
+    // came out as `sphere-geometric`'s, one row per worker).
+    let th = header(&out, "timings.csv");
+    let (tm, tf) = (th.iter().position(|x| x == "method").unwrap(), th.iter().position(|x| x == "family").unwrap());
+    let random: Vec<String> = rows(&out, "timings.csv").iter().filter(|r| &r[tf] == "class-outside").map(|r| r[tm].to_string()).collect();
+    let mut sorted = random.clone();
+    sorted.sort();
+    assert_eq!(sorted, ["plugin:careful", "plugin:naive", "sphere-geometric"], "timing rows of the outside rays: {random:?}");
 }
 
 #[test]

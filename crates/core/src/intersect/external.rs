@@ -50,24 +50,38 @@ impl Shape {
         }
     }
 
-    /// The ABI's `params`.
-    pub fn params(&self) -> Vec<f64> {
-        match *self {
-            Shape::Sphere { center: c, r } => vec![c[0], c[1], c[2], r],
-            Shape::Torus { major, minor } => vec![major, minor],
-            Shape::Ellipsoid { a, b, c } => vec![a, b, c],
-            Shape::Quadric { k } => k.to_vec(),
-        }
+    /// The ABI's `params`: the first `n` of ten (on the stack: asked on every ray).
+    pub fn params(&self) -> ([f64; 10], usize) {
+        let mut p = [0.0; 10];
+        let n = match *self {
+            Shape::Sphere { center: c, r } => {
+                p[..4].copy_from_slice(&[c[0], c[1], c[2], r]);
+                4
+            }
+            Shape::Torus { major, minor } => {
+                p[..2].copy_from_slice(&[major, minor]);
+                2
+            }
+            Shape::Ellipsoid { a, b, c } => {
+                p[..3].copy_from_slice(&[a, b, c]);
+                3
+            }
+            Shape::Quadric { k } => {
+                p = k;
+                10
+            }
+        };
+        (p, n)
     }
 
     /// Every shape the ABI can describe for this surface, most specific first: an
     /// axis-aligned ellipsoid is also a quadric, so a plugin that knows only quadrics still
     /// sees it.
-    pub fn all_of(s: &Implicit) -> Vec<Shape> {
+    pub fn all_of(s: &Implicit) -> Shapes {
         match s {
             Implicit::Sphere { center, r } => {
                 let (c, r2) = (center, r * r);
-                vec![
+                Shapes::of(&[
                     Shape::Sphere { center: *center, r: *r },
                     Shape::Quadric {
                         k: [
@@ -83,10 +97,10 @@ impl Shape {
                             c[0] * c[0] + c[1] * c[1] + c[2] * c[2] - r2,
                         ],
                     },
-                ]
+                ])
             }
-            Implicit::Torus { major, minor } => vec![Shape::Torus { major: *major, minor: *minor }],
-            Implicit::Quadric { q } => vec![Shape::Quadric {
+            Implicit::Torus { major, minor } => Shapes::of(&[Shape::Torus { major: *major, minor: *minor }]),
+            Implicit::Quadric { q } => Shapes::of(&[Shape::Quadric {
                 k: [
                     q[(0, 0)],
                     q[(1, 1)],
@@ -99,7 +113,7 @@ impl Shape {
                     2.0 * q[(2, 3)],
                     q[(3, 3)],
                 ],
-            }],
+            }]),
             Implicit::Deformed { base, map } => {
                 // The ellipsoid kind: the unit sphere at the origin under diag(a, b, c).
                 let m = &map.m;
@@ -107,13 +121,13 @@ impl Shape {
                 match base.as_ref() {
                     Implicit::Sphere { center, r } if diagonal && *center == [0.0; 3] && *r == 1.0 => {
                         let (a, b, c) = (m[(0, 0)].abs(), m[(1, 1)].abs(), m[(2, 2)].abs());
-                        vec![
+                        Shapes::of(&[
                             Shape::Ellipsoid { a, b, c },
                             Shape::Quadric { k: [1.0 / (a * a), 1.0 / (b * b), 1.0 / (c * c), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0] },
-                        ]
+                        ])
                     }
                     // Any other deformed surface: the ABI has no kind for it.
-                    _ => vec![],
+                    _ => Shapes::of(&[]),
                 }
             }
             // Kinds the ABI cannot describe (plugins/surfbench_plugin.h): listed, so a new
@@ -123,8 +137,41 @@ impl Shape {
             | Implicit::Cone { .. }
             | Implicit::CubicXyz
             | Implicit::Heart
-            | Implicit::Blend { .. } => vec![],
+            | Implicit::Blend { .. } => Shapes::of(&[]),
         }
+    }
+}
+
+/// The shapes of a surface: at most two (a sphere is also a quadric), kept on the stack,
+/// since a plugin's intersection asks for them on every ray.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shapes {
+    items: [Option<Shape>; 2],
+}
+
+impl Shapes {
+    /// The shapes of `list` (at most two).
+    pub fn of(list: &[Shape]) -> Shapes {
+        assert!(list.len() <= 2, "a surface has at most two ABI shapes");
+        Shapes { items: [list.first().copied(), list.get(1).copied()] }
+    }
+
+    /// The shapes, most specific first.
+    pub fn iter(&self) -> impl Iterator<Item = &Shape> {
+        self.items.iter().flatten()
+    }
+
+    /// No shape: the ABI cannot describe the surface.
+    pub fn is_empty(&self) -> bool {
+        self.items[0].is_none()
+    }
+}
+
+impl IntoIterator for Shapes {
+    type Item = Shape;
+    type IntoIter = std::iter::Flatten<std::array::IntoIter<Option<Shape>, 2>>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.items.into_iter().flatten()
     }
 }
 

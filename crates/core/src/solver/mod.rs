@@ -58,11 +58,20 @@ impl Roots {
         Roots { real: r, complex: vec![] }
     }
 
+    /// The roots of the ABI's (re, im) arrays: im = 0 is real, else complex (both of a pair).
+    pub fn from_parts(re: &[f64], im: &[f64]) -> Roots {
+        Roots::split(re.iter().copied().zip(im.iter().copied()))
+    }
+
     /// Split complex values into real (im == 0 exactly) and complex ones.
     pub fn from_complex(z: &[(f64, f64)]) -> Roots {
+        Roots::split(z.iter().copied())
+    }
+
+    fn split(z: impl Iterator<Item = (f64, f64)>) -> Roots {
         let mut real = vec![];
         let mut complex = vec![];
-        for &(re, im) in z {
+        for (re, im) in z {
             if im == 0.0 {
                 real.push(re);
             } else {

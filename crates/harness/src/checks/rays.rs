@@ -308,7 +308,10 @@ pub fn judge_ray(j: &RayJudge, i: usize, ray: &Ray, tag: &Option<SweepTag>) -> J
 pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Timing> {
     let m = &s.model;
     let mut rays = SurfaceRays::new(ctx, s, spec);
-    let methods = methods_for(m, &spec.methods, ctx.plugins);
+    // The methods this item runs (a plugin worker runs its plugin alone): the timings are
+    // laid out by this list, the one `judge_ray` indexes its times by.
+    let select = ctx.select.clone();
+    let methods: Vec<Method> = methods_for(m, &spec.methods, ctx.plugins).into_iter().filter(|x| select.keeps(x)).collect();
     // F's f64 polynomial once per surface, not per ray (implicit-f64 composes it with each ray).
     let poly = m.implicit.as_ref().and_then(|i| i.poly());
     let target = Target::of(m).with_poly(poly.as_ref());
@@ -329,8 +332,6 @@ pub fn ray_checks(ctx: &mut CheckCtx, s: &CaseSurface, spec: &RaySpec) -> Vec<Ti
         })
         .collect();
     let (t_int, t_ref) = (ctx.tol(tolerance::INTERSECT_T), ctx.tol(tolerance::DENSE_SCAN_T));
-    let select = ctx.select.clone();
-    let methods: Vec<Method> = methods.into_iter().filter(|x| select.keeps(x)).collect();
     let judge = RayJudge { m, target, methods: &methods, t_int, t_ref };
     let nf = fams.len();
     let per_ray = |(i, (ray, tag)): (usize, &(Ray, Option<SweepTag>))| -> JudgedRay {

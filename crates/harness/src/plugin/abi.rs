@@ -59,17 +59,20 @@ impl Loaded {
         }
     }
 
-    /// `surfbench_solve` on coefficients highest power first; (re, im) of every root.
-    pub fn solve(&self, high_first: &[f64]) -> Option<Result<Vec<(f64, f64)>, i32>> {
+    /// `surfbench_solve` on coefficients highest power first, writing (re, im) of every root
+    /// into `re` and `im` (each at least the degree long); the number of roots.
+    pub fn solve(&self, high_first: &[f64], re: &mut [f64], im: &mut [f64]) -> Option<Result<usize, i32>> {
         let f = self.solve?;
         let n = high_first.len() - 1;
-        let (mut re, mut im) = (vec![f64::NAN; n.max(1)], vec![f64::NAN; n.max(1)]);
-        // SAFETY: c has n + 1 entries, re and im n each, as the header says.
+        assert!(re.len() >= n.max(1) && im.len() >= n.max(1), "root buffers shorter than the degree");
+        re.fill(f64::NAN);
+        im.fill(f64::NAN);
+        // SAFETY: c has n + 1 entries, re and im at least n each, as the header says.
         let k = super::fpenv::guarded(|| unsafe { f(high_first.as_ptr(), n as i32, re.as_mut_ptr(), im.as_mut_ptr()) });
         if k < 0 || k as usize > n {
             return Some(Err(k));
         }
-        Some(Ok((0..k as usize).map(|i| (re[i], im[i])).collect()))
+        Some(Ok(k as usize))
     }
 
     /// `surfbench_intersect`; Err(count) when it returned −1 or more than `max` hits.
@@ -86,15 +89,22 @@ impl Loaded {
         max: usize,
     ) -> Option<Result<Vec<f64>, i32>> {
         let f = self.intersect?;
-        let mut t = vec![f64::NAN; max];
+        // On the stack up to MAX_HITS (no allocation per ray; a Vec only for the hits found).
+        let mut stack = [f64::NAN; MAX_HITS];
+        let mut heap = vec![];
+        let t: &mut [f64] = if max <= MAX_HITS {
+            &mut stack[..max]
+        } else {
+            heap.resize(max, f64::NAN);
+            &mut heap
+        };
         // SAFETY: params holds the kind's parameters, t has max_hits entries.
         let k =
             super::fpenv::guarded(|| unsafe { f(kind, params.as_ptr(), o.as_ptr(), d.as_ptr(), t_min, t_max, t.as_mut_ptr(), max as i32) });
         if k < 0 || k as usize > max {
             return Some(Err(k));
         }
-        t.truncate(k as usize);
-        Some(Ok(t))
+        Some(Ok(t[..k as usize].to_vec()))
     }
 }
 
@@ -162,7 +172,7 @@ pub fn probe_intersect(l: &Loaded, kind: i32) -> Option<ProbeCall> {
     let (o, d) = ([0.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
     // SAFETY: params holds the kind's parameters, t has max_hits entries.
     let count = super::fpenv::guarded(|| unsafe {
-        f(kind, s.params().as_ptr(), o.as_ptr(), d.as_ptr(), 0.0, f64::INFINITY, t.as_mut_ptr(), PROBE_MAX_HITS as i32)
+        f(kind, s.params().0.as_ptr(), o.as_ptr(), d.as_ptr(), 0.0, f64::INFINITY, t.as_mut_ptr(), PROBE_MAX_HITS as i32)
     });
     let k = (count.max(0) as usize).min(PROBE_MAX_HITS);
     Some(ProbeCall { count, values: t[..k].iter().map(|x| (x.to_bits(), 0)).collect() })
@@ -274,8 +284,23 @@ impl Solver for PluginSolver {
     fn try_solve_exact_degree(&self, c: &[f64]) -> Result<Roots, SolveError> {
         let fail = |why: String| SolveError::NoConvergence { solver: self.name.into(), why };
         let l = load(self.loaded, &self.lib).map_err(fail)?;
-        let high: Vec<f64> = c.iter().rev().copied().collect();
-        match l.solve(&high) {
+        // On the stack up to degree STACK_DEGREE (no allocation per call; the probe's
+        // degrees are 1 to 10), else on the heap.
+        let n = c.len() - 1;
+        let (mut hs, mut rs, mut is) = ([0.0; STACK_DEGREE + 1], [0.0; STACK_DEGREE], [0.0; STACK_DEGREE]);
+        let (mut hh, mut rh, mut ih) = (vec![], vec![], vec![]);
+        let (high, re, im): (&mut [f64], &mut [f64], &mut [f64]) = if n <= STACK_DEGREE {
+            (&mut hs[..=n], &mut rs[..n.max(1)], &mut is[..n.max(1)])
+        } else {
+            hh.resize(n + 1, 0.0);
+            rh.resize(n, 0.0);
+            ih.resize(n, 0.0);
+            (&mut hh, &mut rh, &mut ih)
+        };
+        for (h, x) in high.iter_mut().zip(c.iter().rev()) {
+            *h = *x;
+        }
+        match l.solve(high, re, im) {
             None => Err(fail("it exports no surfbench_solve".into())),
             Some(Err(-1)) => Err(fail("it returned -1 (input not supported)".into())),
             Some(Err(k)) => {
@@ -283,7 +308,7 @@ impl Solver for PluginSolver {
                 super::violation(why.clone());
                 Err(fail(why))
             }
-            Some(Ok(z)) => Ok(Roots::from_complex(&z)),
+            Some(Ok(k)) => Ok(Roots::from_parts(&re[..k], &im[..k])),
         }
     }
 }
@@ -299,6 +324,9 @@ pub struct PluginIntersector {
     /// The library once loaded, or why it could not be.
     pub loaded: &'static OnceLock<Result<Loaded, String>>,
 }
+
+/// Degrees whose coefficients and roots a plugin call keeps on the stack.
+const STACK_DEGREE: usize = 16;
 
 /// Most hits a ray may report (a quartic has 4; the rest is room to see a bad plugin).
 const MAX_HITS: usize = 16;
@@ -316,7 +344,8 @@ impl Intersector for PluginIntersector {
         }
         let l = load(self.loaded, &self.lib).map_err(ExternalError::Failed)?;
         let (o, d) = (ray.origin.into(), ray.dir.into());
-        match l.intersect(shape.kind(), &shape.params(), o, d, ray.t_min, ray.t_max, MAX_HITS) {
+        let (params, n) = shape.params();
+        match l.intersect(shape.kind(), &params[..n], o, d, ray.t_min, ray.t_max, MAX_HITS) {
             None => Err(ExternalError::Failed("it exports no surfbench_intersect".into())),
             // The probe saw this kind answered: −1 now is a broken promise, not "unsupported".
             Some(Err(-1)) => {
