@@ -4,7 +4,9 @@
      BUG_HALF     writes only one member of each complex pair
      BUG_SEGV4    also claims degree 4, and dereferences NULL there (the probe crashes)
      BUG_FPENV    leaves the rounding mode at +inf and FTZ set
-     BUG_SILENT   every degree -1 (a plugin that checks nothing) */
+     BUG_SILENT   every degree -1 (a plugin that checks nothing)
+     BUG_TINY     a quadratic's root below 1e-30 of the other's scale comes out as 0 (the
+                  families draw such roots only by luck; the hunt's root moves reach them) */
 #include "../surfbench_plugin.h"
 #include <math.h>
 #include <stddef.h>
@@ -32,6 +34,9 @@ int32_t surfbench_solve(const double *c, int32_t n, double *re, double *im) {
   if (disc >= 0.0) {
     double q = -0.5 * (b + copysign(sqrt(disc), b));
     double x0 = q / a, x1 = q != 0.0 ? cc / q : 0.0;
+#ifdef BUG_TINY
+    if (fabs(x1) < 1e-30 * fabs(x0)) x1 = 0.0;
+#endif
     re[0] = fmin(x0, x1); re[1] = fmax(x0, x1); im[0] = im[1] = 0.0;
     return 2;
   }

@@ -83,9 +83,11 @@ fn worker(args: &[OsString]) -> u8 {
     reply(surfbench::run::in_worker::serve(&case, item, seed, method))
 }
 
-/// `__hunt --case FILE --surface K --method NAME --seed S --budget N`: hunt one plugin item.
+/// `__hunt --case FILE (--surface K --method NAME | --family F --solver S) --seed S --budget N`:
+/// hunt one plugin item (a ray method on a surface, or a solver on a family).
 fn hunt(args: &[OsString]) -> u8 {
     let (mut case, mut surface, mut method, mut seed, mut budget) = (None, None, None, 0u64, surfbench::hunt::DEFAULT_BUDGET);
+    let (mut family, mut solver) = (None, None);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let v = it.next().and_then(|v| v.to_str().map(str::to_string));
@@ -95,11 +97,16 @@ fn hunt(args: &[OsString]) -> u8 {
             (Some("--method"), Some(v)) => method = Some(v),
             (Some("--seed"), Some(v)) => seed = v.parse().unwrap_or(0),
             (Some("--budget"), Some(v)) => budget = v.parse().unwrap_or(budget),
+            (Some("--family"), Some(v)) => family = Some(v),
+            (Some("--solver"), Some(v)) => solver = Some(v),
             _ => {
-                eprintln!("__hunt: usage: __hunt --case FILE --surface K --method NAME --seed S --budget N");
+                eprintln!("__hunt: usage: __hunt --case FILE (--surface K --method NAME | --family F --solver S) --seed S --budget N");
                 return 2;
             }
         }
+    }
+    if let (Some(case), Some(family), Some(solver)) = (&case, &family, &solver) {
+        return reply(surfbench::run::in_worker::serve_poly_hunt(case, family, solver, seed, budget));
     }
     let (Some(case), Some(surface), Some(method)) = (case, surface, method) else {
         eprintln!("__hunt: --case, --surface and --method are required");

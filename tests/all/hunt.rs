@@ -248,7 +248,7 @@ fn the_hunt_inside_run_adds_its_worst_ray_as_check_rows() {
     let ray = &hr[0][col(&hh, "input")];
     assert!(rows.iter().all(|(_, i)| i == &format!("sweep=hunt:drawn;{ray}")), "{rows:?} vs {ray}");
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
-    assert!(md.contains("## Hunt") && md.contains("1 of 1 hunted methods fail"), "no Hunt section");
+    assert!(md.contains("## Hunt") && md.contains("1 of 1 hunted methods fail on their worst input"), "no Hunt section");
     // The careful build: hunt rows, all passing.
     let careful = build(&d, &[], "careful");
     let case = write_case(&d, "careful.toml", &case_of(&careful));
@@ -271,5 +271,62 @@ fn the_hunt_inside_run_adds_its_worst_ray_as_check_rows() {
         assert_eq!(code, Some(2), "{bad}: {err}");
         assert!(err.contains(says) && err.contains("bad.toml"), "{bad}: {err}");
         assert!(!out.exists(), "{bad}: a report was written");
+    }
+}
+
+/// A C-ABI solver plugin is hunted on its `[solvers]` families too (in a child process):
+/// a quadratic that zeroes a root 10³⁰ times smaller than the other (`BUG_TINY`, which
+/// the `sphere-rays` family never draws) is found, and the careful build passes.
+#[test]
+fn the_polynomial_hunt_finds_a_planted_solver_bug_and_passes_the_careful_build() {
+    let d = tmpdir("hunt-solver-plugin");
+    let lib = |name: &str, defs: &[&str]| {
+        let out = d.join(format!("lib{name}.so"));
+        let st = std::process::Command::new("cc")
+            .args(["-O2", "-fPIC", "-shared", "-o"])
+            .arg(&out)
+            .arg(repo("plugins/tests/planted_solver.c"))
+            .args(defs)
+            .arg("-lm")
+            .status()
+            .expect("cc runs");
+        assert!(st.success());
+        out
+    };
+    for (name, defs, verdict) in [("tiny", &["-DBUG_TINY"][..], "fail"), ("careful", &[][..], "pass")] {
+        let so = lib(name, defs);
+        let case = write_case(
+            &d,
+            &format!("{name}.toml"),
+            &format!(
+                "name = 's'\n[solvers]\nfamilies = ['sphere-rays']\ncount = 50\n[[plugin]]\nname = 'p'\nlibrary = '{}'\n",
+                so.display()
+            ),
+        );
+        let out = d.join(format!("hunt-{name}"));
+        let (code, stdout, err) = run_bounded(&["hunt", &case, "-o", out.to_str().unwrap(), "-q", "--budget", "3000"], 300);
+        assert!(matches!(code, Some(0 | 1)), "{stdout} {err}");
+        let (h, rows) = hunt_csv(&out);
+        let mine = rows.iter().find(|r| &r[col(&h, "method")] == "plugin:p").expect("the plugin solver is hunted");
+        assert_eq!(&mine[col(&h, "verdict")], verdict, "{name}: {mine:?}");
+        // Inside `run` ([hunt] budget): the worst polynomial is a check row tagged hunt, in
+        // the plugin's worker; it fails the run exactly when the hunt's verdict is fail.
+        let text = std::fs::read_to_string(&case).unwrap().replace("[solvers]", "[hunt]\nbudget = 3000\n[solvers]");
+        let case = write_case(&d, &format!("{name}-run.toml"), &text);
+        let out = d.join(format!("run-{name}"));
+        let (code, stdout, err) = run_bounded(&["run", &case, "-o", out.to_str().unwrap(), "-q"], 300);
+        let mut r = csv::Reader::from_path(out.join("checks.csv")).unwrap();
+        let hh = r.headers().unwrap().clone();
+        let hunted: Vec<String> = r
+            .records()
+            .map(Result::unwrap)
+            .filter(|x| &x[col(&hh, "method")] == "plugin:p" && x[col(&hh, "input")].starts_with("sweep=hunt:drawn;coeffs="))
+            .map(|x| x[col(&hh, "pass")].to_string())
+            .collect();
+        assert_eq!(hunted, [if verdict == "fail" { "false" } else { "true" }], "{name}: {stdout} {err}");
+        // (The built-in naive quadratic and the peers fail their hunts too: findings, not
+        // declared here; the plugin is named among the failures exactly when it fails.)
+        assert!(matches!(code, Some(0 | 1)), "{err}");
+        assert_eq!(stdout.contains("[plugin:p]"), verdict == "fail", "{name}: {stdout}");
     }
 }

@@ -2,7 +2,7 @@
 //! surface and method, the worst ray the hunt found and its worst row as error / tolerance,
 //! what the report's Hunt section lists.
 
-use crate::rows::{Check, Subject};
+use crate::rows::Check;
 use crate::spec::names::Sweep;
 
 /// One hunted (case, surface, method): its worst row.
@@ -10,9 +10,9 @@ use crate::spec::names::Sweep;
 pub struct Hunted {
     /// The case.
     pub case: String,
-    /// The surface.
+    /// The surface, or `[solvers]`.
     pub surface: String,
-    /// The ray method.
+    /// The ray method or the solver.
     pub method: String,
     /// The worst row's error / tolerance (> 1: it fails; ∞: a wrong count).
     pub ratio: f64,
@@ -20,7 +20,7 @@ pub struct Hunted {
     pub metric: String,
     /// The row fails.
     pub fails: bool,
-    /// The ray, in the hex floats `run` prints.
+    /// The ray or the polynomial, in the hex floats `run` prints.
     pub input: String,
 }
 
@@ -28,9 +28,8 @@ pub struct Hunted {
 pub fn hunted(kept: &[Check]) -> Vec<Hunted> {
     let mut out: Vec<Hunted> = vec![];
     for c in kept.iter().filter(|c| c.sweep.is_some_and(|t| t.sweep == Sweep::Hunt)) {
-        let Subject::Surface(s) = &c.subject else { continue };
         let ratio = crate::hunt::ratio(c.metric, c.error, c.tolerance);
-        let (surface, method) = (s.to_string(), c.method.to_string());
+        let (surface, method) = (c.subject.to_string(), c.method.to_string());
         let row = Hunted {
             case: c.case.clone(),
             surface,

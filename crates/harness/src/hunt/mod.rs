@@ -424,7 +424,7 @@ pub fn run(cases: &[Case], opt: &HuntOptions, progress: &(dyn Fn(usize, usize, &
         polys
             .par_iter()
             .map(|it| {
-                let row = poly::hunt_item(it, opt);
+                let row = if it.solver.name().starts_with("plugin:") { poly_in_child(it, opt) } else { poly::hunt_item(it, opt) };
                 tick(it.label());
                 row
             })
@@ -435,10 +435,24 @@ pub fn run(cases: &[Case], opt: &HuntOptions, progress: &(dyn Fn(usize, usize, &
 
 /// A plugin item's hunt in a child process (`surfbench __hunt`), its answer on descriptor 3.
 fn in_child(it: &HuntItem, opt: &HuntOptions) -> HuntRow {
+    let k = it.surface.to_string();
+    let what = [("--surface", k.as_str()), ("--method", &it.method.name())].map(|(a, b)| (a, b.to_string()));
+    child_row(it.case, &it.case.surfaces[it.surface].name.to_string(), &it.method.name(), &what, declared(it), opt)
+}
+
+/// A plugin solver's polynomial hunt in a child process (`surfbench __hunt --family`).
+fn poly_in_child(it: &poly::PolyItem, opt: &HuntOptions) -> HuntRow {
+    let what = [("--family", it.family.to_string()), ("--solver", it.solver.name().to_string())];
+    child_row(it.case, &it.family.to_string(), it.solver.name(), &what, false, opt)
+}
+
+/// Run `__hunt --case FILE <what> --seed S --budget N` and read its row; a child that
+/// crashed, hung or answered garbage is a failing row saying so.
+fn child_row(case: &Case, surface: &str, method: &str, what: &[(&str, String)], expected: bool, opt: &HuntOptions) -> HuntRow {
     let failed = |note: String| HuntRow {
-        case: it.case.name.clone(),
-        surface: it.case.surfaces[it.surface].name.to_string(),
-        method: it.method.name(),
+        case: case.name.clone(),
+        surface: surface.to_string(),
+        method: method.to_string(),
         evals: 0,
         score: None,
         input: None,
@@ -447,25 +461,18 @@ fn in_child(it: &HuntItem, opt: &HuntOptions) -> HuntRow {
         trace: vec![],
         evals_per_s: 0.0,
         note,
-        expected: declared(it),
+        expected,
     };
     let Some(exe) = crate::plugin::worker() else {
         return failed("no surfbench executable to run the plugin's hunt in".into());
     };
-    let (k, seed, budget, m) = (it.surface.to_string(), opt.seed.to_string(), opt.budget.to_string(), it.method.name());
-    let args: Vec<&std::ffi::OsStr> = vec![
-        "__hunt".as_ref(),
-        "--case".as_ref(),
-        it.case.file.as_os_str(),
-        "--surface".as_ref(),
-        k.as_ref(),
-        "--method".as_ref(),
-        m.as_ref(),
-        "--seed".as_ref(),
-        seed.as_ref(),
-        "--budget".as_ref(),
-        budget.as_ref(),
-    ];
+    let (seed, budget) = (opt.seed.to_string(), opt.budget.to_string());
+    let mut args: Vec<&std::ffi::OsStr> = vec!["__hunt".as_ref(), "--case".as_ref(), case.file.as_os_str()];
+    for (flag, v) in what {
+        args.push(flag.as_ref());
+        args.push(v.as_ref());
+    }
+    args.extend(["--seed".as_ref(), seed.as_ref(), "--budget".as_ref(), budget.as_ref()] as [&std::ffi::OsStr; 4]);
     let f = match crate::plugin::child::run(exe, &args, std::time::Duration::from_secs_f64(opt.plugin_timeout)) {
         Ok(f) => f,
         Err(e) => return failed(format!("the plugin's hunt {e}")),

@@ -10,7 +10,9 @@
 //! (wide ranges, kept within ±10^±100), a real pair made complex, a root made multiple; the
 //! polynomial is then expanded exactly from its roots and rounded once. Failures are shrunk
 //! coefficient by coefficient (fewest significand bits, exponents toward 1; the leading one
-//! is kept). Plugin solvers, and families above degree 4 ([`MAX_DEGREE`]), are not hunted yet.
+//! is kept). The case's C-ABI plugin solvers are hunted too, each item in a child process
+//! (`__hunt --family`), so a crash costs only that item; batch peers (`[[plugin]] command`,
+//! a process per call) and families above degree 4 ([`MAX_DEGREE`]) are not hunted.
 
 use super::{HuntOptions, HuntRow, Score};
 use crate::rows::Metric;
@@ -43,7 +45,8 @@ impl PolyItem<'_> {
     }
 }
 
-/// The built-in solvers × families of the cases' `[solvers]` tables.
+/// The solvers (built-in, registered and the case's C-ABI plugins; not batch peers) ×
+/// families of the cases' `[solvers]` tables.
 pub fn items<'a>(cases: &'a [Case], filter: Option<&glob::Pattern>) -> Vec<PolyItem<'a>> {
     let mut out = vec![];
     for c in cases {
@@ -56,7 +59,9 @@ pub fn items<'a>(cases: &'a [Case], filter: Option<&glob::Pattern>) -> Vec<PolyI
             if degree > MAX_DEGREE {
                 continue; // the reference takes the exact path there: ~10³ times slower
             }
-            for s in crate::solver::for_case(&[]).into_iter().filter(|s| s.supports(degree)) {
+            // A batch peer runs a process per call: too slow to search with.
+            let solvers = crate::solver::for_case(&c.plugin_names).into_iter().filter(|s| s.timing_note().is_none());
+            for s in solvers.filter(|s| s.supports(degree)) {
                 out.push(PolyItem { case: c, family: f, solver: s, degree });
             }
         }

@@ -179,6 +179,7 @@ pub fn one(item: &WorkItem, job: Job, seed: u64, spool: Option<&Path>, select: &
                     r.case = case.name.clone();
                 }
                 crate::checks::solvers::plugin_rows(&mut ctx, &out.solvers);
+                crate::hunt::in_run::poly_rows(&mut ctx, case);
             }
         }
         out.reference = ctx.take_reference();

@@ -28,7 +28,7 @@ pub fn hunt(a: &Analysis) -> Option<Section> {
     if a.hunted.is_empty() {
         return None;
     }
-    let mut t = Table::new(&["case", "surface", "method", "verdict", "error / tolerance", "metric", "worst ray (hex)"]);
+    let mut t = Table::new(&["case", "surface", "method", "verdict", "error / tolerance", "metric", "worst input (hex)"]);
     for h in &a.hunted {
         let verdict = if h.fails { Inline::Status(Tone::Bad, "fail".into()) } else { Inline::Status(Tone::Good, "pass".into()) };
         t.row_cells(vec![
@@ -44,7 +44,7 @@ pub fn hunt(a: &Analysis) -> Option<Section> {
     let failing = a.hunted.iter().filter(|h| h.fails).count();
     let mut s = Section::new("Hunt");
     s.push(Block::Para(prose(&format!(
-        "Cases with `[hunt] budget = N` search each ray method of each surface for the ray where its error is worst against its conditioning-aware tolerance (the search of `surfbench hunt`, from the run's seed), shrink a failing one, and judge it as ordinary check rows tagged `sweep=hunt:drawn` (the summary, the nightly comparison and the history take them like any other). {failing} of {} hunted methods fail on their worst ray.",
+        "Cases with `[hunt] budget = N` search each ray method of each surface, and each solver of each `[solvers]` family, for the input where its error is worst against its conditioning-aware tolerance (the search of `surfbench hunt`, from the run's seed), shrink a failing one, and judge it as ordinary check rows tagged `sweep=hunt:drawn` (the summary, the nightly comparison and the history take them like any other). {failing} of {} hunted methods fail on their worst input.",
         a.hunted.len()
     ))));
     s.push(Block::Table(t));
