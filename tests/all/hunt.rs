@@ -330,3 +330,22 @@ fn the_polynomial_hunt_finds_a_planted_solver_bug_and_passes_the_careful_build()
         assert_eq!(stdout.contains("[plugin:p]"), verdict == "fail", "{name}: {stdout}");
     }
 }
+
+/// Families above degree 4 are hunted, each evaluation whose certified reference takes the
+/// exact path counting 50 against the budget (`hunt::poly::EXACT_COST`): Wilkinson's degree
+/// 10 with a budget of 200 makes 4 evaluations per solver, and `interval` passes.
+#[test]
+fn high_degree_families_are_hunted_within_a_budget_that_counts_the_exact_path() {
+    let d = tmpdir("hunt-high-degree");
+    let case = write_case(&d, "w.toml", "name = 'w'\n[solvers]\nfamilies = ['wilkinson-10']\ncount = 20\n");
+    let out = d.join("hunt");
+    let (code, stdout, err) = run_bounded(&["hunt", &case, "-o", out.to_str().unwrap(), "-q", "--budget", "200"], 120);
+    assert!(matches!(code, Some(0 | 1)), "{stdout} {err}");
+    let (h, rows) = hunt_csv(&out);
+    assert!(rows.len() >= 3, "{rows:?}");
+    for r in &rows {
+        assert_eq!(&r[col(&h, "evals")], "4", "{r:?}");
+    }
+    let interval = rows.iter().find(|r| &r[col(&h, "method")] == "interval").expect("interval is hunted");
+    assert_eq!(&interval[col(&h, "verdict")], "pass", "{interval:?}");
+}

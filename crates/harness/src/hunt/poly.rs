@@ -12,7 +12,10 @@
 //! coefficient by coefficient (fewest significand bits, exponents toward 1; the leading one
 //! is kept). The case's C-ABI plugin solvers are hunted too, each item in a child process
 //! (`__hunt --family`), so a crash costs only that item; batch peers (`[[plugin]] command`,
-//! a process per call) and families above degree 4 ([`MAX_DEGREE`]) are not hunted.
+//! a process per call) are not. Every degree is hunted; an evaluation whose certified
+//! reference takes the exact path (degree above 4, a tie, a tight cluster: milliseconds, not
+//! microseconds) counts [`EXACT_COST`] times against the budget, so the hard families end
+//! in bounded time, deterministically (a count, not a clock).
 
 use super::{HuntOptions, HuntRow, Score};
 use crate::rows::Metric;
@@ -22,9 +25,11 @@ use crate::spec::Case;
 use num_rational::BigRational;
 use rand::Rng;
 
-/// The highest degree hunted: above 4 the certified reference takes its exact path for
-/// every evaluation (milliseconds each), and a budget of 20 000 would take minutes per item.
-pub const MAX_DEGREE: usize = 4;
+/// What an evaluation whose certified reference took the exact path costs against the
+/// budget, in evaluations: the exact path takes milliseconds where the filter takes
+/// microseconds (above degree 4 every evaluation takes it; the default budget of 20 000 then
+/// allows 400 exact evaluations).
+pub const EXACT_COST: usize = 50;
 
 /// A solver × family of a `[solvers]` case.
 pub struct PolyItem<'a> {
@@ -56,9 +61,6 @@ pub fn items<'a>(cases: &'a [Case], filter: Option<&glob::Pattern>) -> Vec<PolyI
                 continue;
             }
             let Some(degree) = crate::inputs::families::generate(f, 1, 0).first().map(|p| p.coeffs.len() - 1) else { continue };
-            if degree > MAX_DEGREE {
-                continue; // the reference takes the exact path there: ~10³ times slower
-            }
             // A batch peer runs a process per call: too slow to search with.
             let solvers = crate::solver::for_case(&c.plugin_names).into_iter().filter(|s| s.timing_note().is_none());
             for s in solvers.filter(|s| s.supports(degree)) {
@@ -158,28 +160,33 @@ pub fn hunt_item(it: &PolyItem, opt: &HuntOptions) -> HuntRow {
     let mut pop: Vec<(Vec<f64>, Score)> = vec![];
     let (mut evals, mut trace) = (0usize, vec![]);
     let mut best: Option<(Vec<f64>, Score)> = None;
-    let mut consider = |c: Vec<f64>, pop: &mut Vec<(Vec<f64>, Score)>, evals: &mut usize, best: &mut Option<(Vec<f64>, Score)>| {
-        *evals += 1;
-        let Some(s) = score(it.solver, &c, it.degree) else { return };
-        if best.as_ref().is_none_or(|b| s.ratio > b.1.ratio) {
-            *best = Some((c.clone(), s));
-            trace.push((*evals, s.ratio));
-        }
-        if pop.len() < 24 {
-            pop.push((c, s));
-        } else if let Some(w) = (0..pop.len()).min_by(|&a, &b| pop[a].1.ratio.total_cmp(&pop[b].1.ratio)) {
-            if s.ratio >= pop[w].1.ratio {
-                pop[w] = (c, s);
+    // `spent` is the budget used: an evaluation on the exact path costs EXACT_COST.
+    let mut spent = 0usize;
+    let mut consider =
+        |c: Vec<f64>, pop: &mut Vec<(Vec<f64>, Score)>, evals: &mut usize, spent: &mut usize, best: &mut Option<(Vec<f64>, Score)>| {
+            *evals += 1;
+            let (s, tally) = crate::solver::reference::traced(|| score(it.solver, &c, it.degree));
+            *spent += if tally.exact > 0 { EXACT_COST } else { 1 };
+            let Some(s) = s else { return };
+            if best.as_ref().is_none_or(|b| s.ratio > b.1.ratio) {
+                *best = Some((c.clone(), s));
+                trace.push((*evals, s.ratio));
             }
-        }
-    };
+            if pop.len() < 24 {
+                pop.push((c, s));
+            } else if let Some(w) = (0..pop.len()).min_by(|&a, &b| pop[a].1.ratio.total_cmp(&pop[b].1.ratio)) {
+                if s.ratio >= pop[w].1.ratio {
+                    pop[w] = (c, s);
+                }
+            }
+        };
     for p in seeds {
-        if evals >= opt.budget {
+        if spent >= opt.budget {
             break;
         }
-        consider(p.coeffs, &mut pop, &mut evals, &mut best);
+        consider(p.coeffs, &mut pop, &mut evals, &mut spent, &mut best);
     }
-    while evals < opt.budget && !pop.is_empty() {
+    while spent < opt.budget && !pop.is_empty() {
         let parent = (0..3).map(|_| &pop[rng.gen_range(0..pop.len())]).max_by(|a, b| a.1.ratio.total_cmp(&b.1.ratio)).map(|p| p.0.clone());
         let Some(parent) = parent else { break };
         let child = if rng.gen_bool(0.5) {
@@ -187,7 +194,7 @@ pub fn hunt_item(it: &PolyItem, opt: &HuntOptions) -> HuntRow {
         } else {
             coeff_move(&parent, &mut rng)
         };
-        consider(child, &mut pop, &mut evals, &mut best);
+        consider(child, &mut pop, &mut evals, &mut spent, &mut best);
     }
     let secs = t0.elapsed().as_secs_f64();
     let (input, shrink_evals) = match &best {

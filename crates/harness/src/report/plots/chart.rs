@@ -484,6 +484,22 @@ mod tests {
         Chart::new("t", "x", "y", series)
     }
 
+    /// A hunt's ratios from 1e-320 to 1e300 once made plotters' log axis count
+    /// ln(end/start) = ∞ decades, and its key points looped forever: the axis now stays
+    /// within [1e-290, 1e290] and spans at most 1e280, the values beyond drawn at its ends.
+    #[test]
+    fn subnormal_and_huge_values_keep_the_axis_finite() {
+        let c = chart(vec![Series { name: "a".into(), points: vec![(1.0, 1e-320), (2.0, 1e-3), (3.0, 1e300), (4.0, 0.0)] }]);
+        let p = plan(&c);
+        assert!(p.y.lo > 0.0 && (p.y.hi / p.y.lo).is_finite() && p.y.hi / p.y.lo < 1e300, "{} to {}", p.y.lo, p.y.hi);
+        assert!(p.y.at(1e-320).is_some_and(|y| y >= p.y.lo) && p.y.at(1e300).is_some_and(|y| y <= p.y.hi));
+        let dir = std::env::temp_dir().join(format!("surfbench-chart-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        write(&dir, "subnormal", &c).unwrap();
+        assert!(dir.join("subnormal.svg").exists());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
     #[test]
     fn the_axis_spans_the_data_and_bands_appear_only_with_points_in_them() {
         // Every point ∞ (Wilkinson-20): no finite decade is labelled, the thresholds are off

@@ -4,6 +4,12 @@
 /// Decades beyond the data within which a threshold line is still drawn (and widens the axis).
 pub(super) const THRESHOLD_DECADES: f64 = 2.0;
 
+/// The smallest and largest finite value the axis spans, and the most it spans (values
+/// beyond are drawn at its ends): its ends and bands stay normal and their ratio finite.
+const FLOOR: f64 = 1e-290;
+const CEIL: f64 = 1e290;
+const SPAN: f64 = 1e280;
+
 /// The y axis: the finite range, and where the 0 and ∞ bands are (when a point is in one).
 pub(super) struct YAxis {
     pub(super) lo: f64,
@@ -44,6 +50,12 @@ impl YAxis {
             // Nothing finite: one unlabelled decade between the bands.
             (lo, hi) = (1.0, 10.0);
         }
+        // The axis stays within [FLOOR, CEIL] and spans at most SPAN: plotters' log axis
+        // counts its decades as ln(end/start), and a hunt's ratios from 1e-320 to 1e300 made
+        // end/start overflow to ∞, so its key-point loop never ended. Values beyond are drawn
+        // at the axis's ends.
+        (lo, hi) = (lo.clamp(FLOOR, CEIL), hi.clamp(FLOOR, CEIL));
+        lo = lo.max(hi / SPAN);
         if lo == hi {
             (lo, hi) = (lo / 10.0, hi * 10.0);
         }
@@ -66,7 +78,7 @@ impl YAxis {
         } else if y.is_infinite() {
             self.inf.map(|i| i.1)
         } else {
-            Some(y)
+            Some(y.clamp(self.zero.map_or(self.lo, |z| z.0), self.inf.map_or(self.hi, |i| i.0)))
         }
     }
 
