@@ -59,7 +59,9 @@ fn the_hunt_finds_each_planted_bug_and_its_repro_fails_it_but_not_the_careful_bu
         let (h, rows) = hunt_csv(&out);
         assert_eq!(rows.len(), 1, "one work item");
         assert_eq!(&rows[0][col(&h, "verdict")], "fail", "BUG_{bug} not found: {:?}", rows[0]);
-        assert_eq!(&rows[0][col(&h, "evals")], "20000", "the default budget");
+        // The default budget (an evaluation on the reference's exact path counts 50).
+        let evals: usize = rows[0][col(&h, "evals")].parse().unwrap();
+        assert!((19_000..=20_000).contains(&evals), "the default budget: {evals} evaluations");
         // The shrunk ray fails under `surfbench run` (the repro case) ...
         let repro = out.join("hunt.toml");
         let r = d.join(format!("repro-{bug}"));
@@ -111,7 +113,9 @@ fn careful_methods_and_a_careful_plugin_pass_the_hunt() {
         assert_eq!(g.2, want, "careful code flagged: {got:?}\n{stdout}");
     }
     assert_eq!(code, Some(0), "{stdout} {err}");
-    assert!(rows.iter().filter(|r| &r[col(&h, "verdict")] == "pass").all(|r| &r[col(&h, "evals")] == "20000"), "the default budget");
+    // The default budget (an evaluation on the reference's exact path counts 50).
+    let spent = |r: &csv::StringRecord| r[col(&h, "evals")].parse::<usize>().unwrap();
+    assert!(rows.iter().filter(|r| &r[col(&h, "verdict")] == "pass").all(|r| (19_000..=20_000).contains(&spent(r))), "the default budget");
 }
 
 #[test]
@@ -332,7 +336,7 @@ fn the_polynomial_hunt_finds_a_planted_solver_bug_and_passes_the_careful_build()
 }
 
 /// Families above degree 4 are hunted, each evaluation whose certified reference takes the
-/// exact path counting 50 against the budget (`hunt::poly::EXACT_COST`): Wilkinson's degree
+/// exact path counting 50 against the budget (`hunt::EXACT_COST`): Wilkinson's degree
 /// 10 with a budget of 200 makes 4 evaluations per solver, and `interval` passes.
 #[test]
 fn high_degree_families_are_hunted_within_a_budget_that_counts_the_exact_path() {

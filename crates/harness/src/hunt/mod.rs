@@ -37,6 +37,12 @@ pub struct HuntOptions {
     pub plugin_timeout: f64,
 }
 
+/// What an evaluation whose certified reference took the exact path costs against the
+/// budget, in evaluations: the exact path takes milliseconds where the filter takes
+/// microseconds (above degree 4 every evaluation takes it; the default budget of 20 000 then
+/// allows 400 exact evaluations). The ray search and the polynomial search both count so.
+pub const EXACT_COST: usize = 50;
+
 /// The default budget per work item.
 pub const DEFAULT_BUDGET: usize = 20_000;
 

@@ -14,7 +14,7 @@
 //! (`__hunt --family`), so a crash costs only that item; batch peers (`[[plugin]] command`,
 //! a process per call) are not. Every degree is hunted; an evaluation whose certified
 //! reference takes the exact path (degree above 4, a tie, a tight cluster: milliseconds, not
-//! microseconds) counts [`EXACT_COST`] times against the budget, so the hard families end
+//! microseconds) counts [`super::EXACT_COST`] times against the budget, so the hard families end
 //! in bounded time, deterministically (a count, not a clock).
 
 use super::{HuntOptions, HuntRow, Score};
@@ -24,12 +24,6 @@ use crate::spec::names::SolverFamily;
 use crate::spec::Case;
 use num_rational::BigRational;
 use rand::Rng;
-
-/// What an evaluation whose certified reference took the exact path costs against the
-/// budget, in evaluations: the exact path takes milliseconds where the filter takes
-/// microseconds (above degree 4 every evaluation takes it; the default budget of 20 000 then
-/// allows 400 exact evaluations).
-pub const EXACT_COST: usize = 50;
 
 /// A solver × family of a `[solvers]` case.
 pub struct PolyItem<'a> {
@@ -160,13 +154,13 @@ pub fn hunt_item(it: &PolyItem, opt: &HuntOptions) -> HuntRow {
     let mut pop: Vec<(Vec<f64>, Score)> = vec![];
     let (mut evals, mut trace) = (0usize, vec![]);
     let mut best: Option<(Vec<f64>, Score)> = None;
-    // `spent` is the budget used: an evaluation on the exact path costs EXACT_COST.
+    // `spent` is the budget used: an evaluation on the exact path costs super::EXACT_COST.
     let mut spent = 0usize;
     let mut consider =
         |c: Vec<f64>, pop: &mut Vec<(Vec<f64>, Score)>, evals: &mut usize, spent: &mut usize, best: &mut Option<(Vec<f64>, Score)>| {
             *evals += 1;
             let (s, tally) = crate::solver::reference::traced(|| score(it.solver, &c, it.degree));
-            *spent += if tally.exact > 0 { EXACT_COST } else { 1 };
+            *spent += if tally.exact > 0 { super::EXACT_COST } else { 1 };
             let Some(s) = s else { return };
             if best.as_ref().is_none_or(|b| s.ratio > b.1.ratio) {
                 *best = Some((c.clone(), s));

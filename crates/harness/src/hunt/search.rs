@@ -41,16 +41,25 @@ fn class_rays(m: &Model, range: (f64, f64), n: usize, rng: &mut impl Rng) -> Vec
     out
 }
 
-/// Search for the ray of worst score within `budget` evaluations.
+/// Search for the ray of worst score within `budget` (an evaluation on the certified
+/// reference's exact path costing [`super::EXACT_COST`]).
 pub fn search(ev: &Evaluator, m: &Model, explicit: &[RayInput], range: (f64, f64), budget: usize, rng: &mut impl Rng) -> Found {
     let mut pop: Vec<(RayInput, Score)> = vec![];
     let mut evals = 0;
     let mut trace = vec![];
     let mut best: Option<(RayInput, Score)> = None;
     let mut since_best = 0;
-    let mut consider = |r: RayInput, pop: &mut Vec<(RayInput, Score)>, evals: &mut usize, best: &mut Option<(RayInput, Score)>| -> bool {
+    let mut spent = 0;
+    let mut consider = |r: RayInput,
+                        pop: &mut Vec<(RayInput, Score)>,
+                        evals: &mut usize,
+                        spent: &mut usize,
+                        best: &mut Option<(RayInput, Score)>|
+     -> bool {
         *evals += 1;
-        let Some(s) = ev.score(&r) else { return false };
+        let (s, tally) = crate::solver::reference::traced(|| ev.score(&r));
+        *spent += if tally.exact > 0 { super::EXACT_COST } else { 1 };
+        let Some(s) = s else { return false };
         let better = best.as_ref().is_none_or(|(_, b)| s.ratio > b.ratio);
         if better {
             *best = Some((r, s));
@@ -70,17 +79,17 @@ pub fn search(ev: &Evaluator, m: &Model, explicit: &[RayInput], range: (f64, f64
     };
     let seeds: Vec<RayInput> = explicit.iter().copied().chain(class_rays(m, range, SEEDS_PER_CLASS, rng)).collect();
     for r in seeds {
-        if evals >= budget {
+        if spent >= budget {
             break;
         }
-        consider(r, &mut pop, &mut evals, &mut best);
+        consider(r, &mut pop, &mut evals, &mut spent, &mut best);
     }
-    while evals < budget && !pop.is_empty() {
+    while spent < budget && !pop.is_empty() {
         // A tournament of three: the worst-scoring ray of three drawn is the parent.
         let parent = (0..3).map(|_| &pop[rng.gen_range(0..pop.len())]).max_by(|a, b| a.1.ratio.total_cmp(&b.1.ratio)).map(|p| p.0);
         let Some(parent) = parent else { break };
         let child = mutate(&parent, m, ev, rng);
-        if consider(child, &mut pop, &mut evals, &mut best) {
+        if consider(child, &mut pop, &mut evals, &mut spent, &mut best) {
             since_best = 0;
         } else {
             since_best += 1;
@@ -91,10 +100,10 @@ pub fn search(ev: &Evaluator, m: &Model, explicit: &[RayInput], range: (f64, f64
             pop.sort_by(|a, b| b.1.ratio.total_cmp(&a.1.ratio));
             pop.truncate(POPULATION / 2);
             for r in class_rays(m, range, 1, rng) {
-                if evals >= budget {
+                if spent >= budget {
                     break;
                 }
-                consider(r, &mut pop, &mut evals, &mut best);
+                consider(r, &mut pop, &mut evals, &mut spent, &mut best);
             }
         }
     }
