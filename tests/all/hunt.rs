@@ -59,7 +59,7 @@ fn the_hunt_finds_each_planted_bug_and_its_repro_fails_it_but_not_the_careful_bu
         let (h, rows) = hunt_csv(&out);
         assert_eq!(rows.len(), 1, "one work item");
         assert_eq!(&rows[0][col(&h, "verdict")], "fail", "BUG_{bug} not found: {:?}", rows[0]);
-        // The default budget (an evaluation on the reference's exact path counts 50).
+        // The default budget (above degree 4 an evaluation counts 50).
         let evals: usize = rows[0][col(&h, "evals")].parse().unwrap();
         assert!((19_000..=20_000).contains(&evals), "the default budget: {evals} evaluations");
         // The shrunk ray fails under `surfbench run` (the repro case) ...
@@ -113,7 +113,7 @@ fn careful_methods_and_a_careful_plugin_pass_the_hunt() {
         assert_eq!(g.2, want, "careful code flagged: {got:?}\n{stdout}");
     }
     assert_eq!(code, Some(0), "{stdout} {err}");
-    // The default budget (an evaluation on the reference's exact path counts 50).
+    // The default budget (above degree 4 an evaluation counts 50).
     let spent = |r: &csv::StringRecord| r[col(&h, "evals")].parse::<usize>().unwrap();
     assert!(rows.iter().filter(|r| &r[col(&h, "verdict")] == "pass").all(|r| (19_000..=20_000).contains(&spent(r))), "the default budget");
 }
@@ -252,7 +252,10 @@ fn the_hunt_inside_run_adds_its_worst_ray_as_check_rows() {
     let ray = &hr[0][col(&hh, "input")];
     assert!(rows.iter().all(|(_, i)| i == &format!("sweep=hunt:drawn;{ray}")), "{rows:?} vs {ray}");
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
-    assert!(md.contains("## Hunt") && md.contains("1 of 1 hunted methods fail on their worst input"), "no Hunt section");
+    assert!(
+        md.contains("## Hunt") && md.contains("1 of 1 hunted methods fail on their worst input, 0 of them as declared"),
+        "no Hunt section"
+    );
     // The careful build: hunt rows, all passing.
     let careful = build(&d, &[], "careful");
     let case = write_case(&d, "careful.toml", &case_of(&careful));

@@ -20,16 +20,24 @@ pub struct Hunted {
     pub metric: String,
     /// The row fails.
     pub fails: bool,
+    /// The case declares it failing (`expect_fail`, for the formula on the surface, or
+    /// for this method there).
+    pub expected: bool,
     /// The ray or the polynomial, in the hex floats `run` prints.
     pub input: String,
 }
 
 /// The hunted items of the rows kept whole, in row order.
-pub fn hunted(kept: &[Check]) -> Vec<Hunted> {
+pub fn hunted(kept: &[Check], expectations: &[crate::spec::Expectation]) -> Vec<Hunted> {
     let mut out: Vec<Hunted> = vec![];
     for c in kept.iter().filter(|c| c.sweep.is_some_and(|t| t.sweep == Sweep::Hunt)) {
         let ratio = crate::hunt::ratio(c.metric, c.error, c.tolerance);
         let (surface, method) = (c.subject.to_string(), c.method.to_string());
+        let base = c.subject.base();
+        let expected = c
+            .label
+            .formula()
+            .is_some_and(|f| expectations.iter().any(|e| e.case == c.case && (e.covers(f, &base) || e.covers_method(f, &base, &method))));
         let row = Hunted {
             case: c.case.clone(),
             surface,
@@ -37,6 +45,7 @@ pub fn hunted(kept: &[Check]) -> Vec<Hunted> {
             ratio,
             metric: c.metric.to_string(),
             fails: c.pass.failed(),
+            expected,
             input: c.input.to_string(),
         };
         match out.iter_mut().find(|h| h.case == row.case && h.surface == row.surface && h.method == row.method) {

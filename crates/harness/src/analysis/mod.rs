@@ -79,7 +79,7 @@ impl Analysis {
             pareto: pareto::tables(&r.checks, &r.timings),
             classes: classes::rows(&r.checks),
             fd_optima: fd_step::optima(&fd),
-            hunted: hunted::hunted(r.checks.kept()),
+            hunted: hunted::hunted(r.checks.kept(), &r.expectations),
             sweeps,
             fd,
             outcome: crate::run::outcome(r),

@@ -37,11 +37,21 @@ pub struct HuntOptions {
     pub plugin_timeout: f64,
 }
 
-/// What an evaluation whose certified reference took the exact path costs against the
-/// budget, in evaluations: the exact path takes milliseconds where the filter takes
-/// microseconds (above degree 4 every evaluation takes it; the default budget of 20 000 then
-/// allows 400 exact evaluations). The ray search and the polynomial search both count so.
+/// What an evaluation of a polynomial above degree 4 costs against the budget, in
+/// evaluations: the filtered certified reference decides degree ≤ 4, and above it every
+/// evaluation takes the exact path (milliseconds, not microseconds). The default budget of
+/// 20 000 then allows 400 of them. Decided by the degree, not by which path ran, so
+/// `--reference exact` searches the same inputs (its rows stay byte-identical).
 pub const EXACT_COST: usize = 50;
+
+/// The budget one evaluation of a polynomial of this degree costs (None: not a polynomial).
+pub fn evaluation_cost(degree: Option<usize>) -> usize {
+    if degree.is_some_and(|d| d > 4) {
+        EXACT_COST
+    } else {
+        1
+    }
+}
 
 /// The default budget per work item.
 pub const DEFAULT_BUDGET: usize = 20_000;
@@ -371,7 +381,8 @@ fn hunt_with(it: &HuntItem, ev: &Evaluator, opt: &HuntOptions) -> HuntRow {
     let explicit: Vec<RayInput> = case.rays.as_ref().map(|r| r.explicit.iter().map(RayInput::of).collect()).unwrap_or_default();
     let mut rng = crate::inputs::seed::rng_for(opt.seed, &case.name, &format!("hunt/{}/{}", s.name, it.method.name()));
     let t0 = std::time::Instant::now();
-    let found = search::search(ev, m, &explicit, range, opt.budget, &mut rng);
+    let degree = m.implicit.as_ref().and_then(|i| i.poly()).map(|p| p.degree() as usize);
+    let found = search::search(ev, m, &explicit, range, opt.budget, evaluation_cost(degree), &mut rng);
     let secs = t0.elapsed().as_secs_f64();
     let (input, shrink_evals) = match (&found.best, found.score) {
         (Some(r), Some(sc)) if sc.ratio > 1.0 => {

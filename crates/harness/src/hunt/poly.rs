@@ -12,10 +12,10 @@
 //! coefficient by coefficient (fewest significand bits, exponents toward 1; the leading one
 //! is kept). The case's C-ABI plugin solvers are hunted too, each item in a child process
 //! (`__hunt --family`), so a crash costs only that item; batch peers (`[[plugin]] command`,
-//! a process per call) are not. Every degree is hunted; an evaluation whose certified
-//! reference takes the exact path (degree above 4, a tie, a tight cluster: milliseconds, not
-//! microseconds) counts [`super::EXACT_COST`] times against the budget, so the hard families end
-//! in bounded time, deterministically (a count, not a clock).
+//! a process per call) are not. Every degree is hunted; above degree 4, where the certified
+//! reference takes its exact path (milliseconds, not microseconds), an evaluation counts
+//! [`super::EXACT_COST`] times against the budget, so those families end in bounded time,
+//! deterministically (a count, not a clock).
 
 use super::{HuntOptions, HuntRow, Score};
 use crate::rows::Metric;
@@ -154,7 +154,7 @@ pub fn hunt_item(it: &PolyItem, opt: &HuntOptions) -> HuntRow {
     let mut pop: Vec<(Vec<f64>, Score)> = vec![];
     let (mut evals, mut trace) = (0usize, vec![]);
     let mut best: Option<(Vec<f64>, Score)> = None;
-    // `spent` is the budget used: an evaluation on the exact path costs super::EXACT_COST.
+    // `spent` is the budget used: above degree 4 an evaluation costs super::EXACT_COST.
     let mut spent = 0usize;
     let mut consider =
         |c: Vec<f64>, pop: &mut Vec<(Vec<f64>, Score)>, evals: &mut usize, spent: &mut usize, best: &mut Option<(Vec<f64>, Score)>| {

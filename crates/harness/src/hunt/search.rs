@@ -41,9 +41,17 @@ fn class_rays(m: &Model, range: (f64, f64), n: usize, rng: &mut impl Rng) -> Vec
     out
 }
 
-/// Search for the ray of worst score within `budget` (an evaluation on the certified
-/// reference's exact path costing [`super::EXACT_COST`]).
-pub fn search(ev: &Evaluator, m: &Model, explicit: &[RayInput], range: (f64, f64), budget: usize, rng: &mut impl Rng) -> Found {
+/// Search for the ray of worst score within `budget`, each evaluation costing `cost` of it
+/// ([`super::evaluation_cost`] of the surface's degree).
+pub fn search(
+    ev: &Evaluator,
+    m: &Model,
+    explicit: &[RayInput],
+    range: (f64, f64),
+    budget: usize,
+    cost: usize,
+    rng: &mut impl Rng,
+) -> Found {
     let mut pop: Vec<(RayInput, Score)> = vec![];
     let mut evals = 0;
     let mut trace = vec![];
@@ -57,9 +65,8 @@ pub fn search(ev: &Evaluator, m: &Model, explicit: &[RayInput], range: (f64, f64
                         best: &mut Option<(RayInput, Score)>|
      -> bool {
         *evals += 1;
-        let (s, tally) = crate::solver::reference::traced(|| ev.score(&r));
-        *spent += if tally.exact > 0 { super::EXACT_COST } else { 1 };
-        let Some(s) = s else { return false };
+        *spent += cost;
+        let Some(s) = ev.score(&r) else { return false };
         let better = best.as_ref().is_none_or(|(_, b)| s.ratio > b.ratio);
         if better {
             *best = Some((r, s));

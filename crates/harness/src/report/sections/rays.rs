@@ -30,7 +30,11 @@ pub fn hunt(a: &Analysis) -> Option<Section> {
     }
     let mut t = Table::new(&["case", "surface", "method", "verdict", "error / tolerance", "metric", "worst input (hex)"]);
     for h in &a.hunted {
-        let verdict = if h.fails { Inline::Status(Tone::Bad, "fail".into()) } else { Inline::Status(Tone::Good, "pass".into()) };
+        let verdict = match (h.fails, h.expected) {
+            (true, true) => Inline::Status(Tone::Warn, "fail (declared)".into()),
+            (true, false) => Inline::Status(Tone::Bad, "fail".into()),
+            (false, _) => Inline::Status(Tone::Good, "pass".into()),
+        };
         t.row_cells(vec![
             cell(&h.case),
             cell(&h.surface),
@@ -42,9 +46,10 @@ pub fn hunt(a: &Analysis) -> Option<Section> {
         ]);
     }
     let failing = a.hunted.iter().filter(|h| h.fails).count();
+    let declared = a.hunted.iter().filter(|h| h.fails && h.expected).count();
     let mut s = Section::new("Hunt");
     s.push(Block::Para(prose(&format!(
-        "Cases with `[hunt] budget = N` search each ray method of each surface, and each solver of each `[solvers]` family, for the input where its error is worst against its conditioning-aware tolerance (the search of `surfbench hunt`, from the run's seed), shrink a failing one, and judge it as ordinary check rows tagged `sweep=hunt:drawn` (the summary, the nightly comparison and the history take them like any other). {failing} of {} hunted methods fail on their worst input.",
+        "Cases with `[hunt] budget = N` search each ray method of each surface, and each solver of each `[solvers]` family, for the input where its error is worst against its conditioning-aware tolerance (the search of `surfbench hunt`, from the run's seed), shrink a failing one, and judge it as ordinary check rows tagged `sweep=hunt:drawn` (the summary, the nightly comparison and the history take them like any other). {failing} of {} hunted methods fail on their worst input, {declared} of them as declared in `expect_fail`.",
         a.hunted.len()
     ))));
     s.push(Block::Table(t));
