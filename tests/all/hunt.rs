@@ -7,16 +7,21 @@ use crate::common::{repo, run, run_bounded, tmpdir, write_case};
 use std::path::{Path, PathBuf};
 
 fn build(dir: &Path, defs: &[&str], name: &str) -> PathBuf {
+    build_from(dir, "plugins/tests/planted.c", defs, name)
+}
+
+/// `lib<name>.so` in `dir`, built from the repository's C file `src` with `defs`.
+fn build_from(dir: &Path, src: &str, defs: &[&str], name: &str) -> PathBuf {
     let out = dir.join(format!("lib{name}.so"));
     let st = std::process::Command::new("cc")
         .args(["-O2", "-fPIC", "-shared", "-o"])
         .arg(&out)
-        .arg(repo("plugins/tests/planted.c"))
+        .arg(repo(src))
         .args(defs)
         .arg("-lm")
         .status()
         .expect("cc runs");
-    assert!(st.success());
+    assert!(st.success(), "cc {src}");
     out
 }
 
@@ -287,21 +292,8 @@ fn the_hunt_inside_run_adds_its_worst_ray_as_check_rows() {
 #[test]
 fn the_polynomial_hunt_finds_a_planted_solver_bug_and_passes_the_careful_build() {
     let d = tmpdir("hunt-solver-plugin");
-    let lib = |name: &str, defs: &[&str]| {
-        let out = d.join(format!("lib{name}.so"));
-        let st = std::process::Command::new("cc")
-            .args(["-O2", "-fPIC", "-shared", "-o"])
-            .arg(&out)
-            .arg(repo("plugins/tests/planted_solver.c"))
-            .args(defs)
-            .arg("-lm")
-            .status()
-            .expect("cc runs");
-        assert!(st.success());
-        out
-    };
     for (name, defs, verdict) in [("tiny", &["-DBUG_TINY"][..], "fail"), ("careful", &[][..], "pass")] {
-        let so = lib(name, defs);
+        let so = build_from(&d, "plugins/tests/planted_solver.c", defs, name);
         let case = write_case(
             &d,
             &format!("{name}.toml"),
