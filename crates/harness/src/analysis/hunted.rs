@@ -34,10 +34,7 @@ pub fn hunted(kept: &[Check], expectations: &[crate::spec::Expectation]) -> Vec<
         let ratio = crate::hunt::ratio(c.metric, c.error, c.tolerance);
         let (surface, method) = (c.subject.to_string(), c.method.to_string());
         let base = c.subject.base();
-        let expected = c
-            .label
-            .formula()
-            .is_some_and(|f| expectations.iter().any(|e| e.case == c.case && (e.covers(f, &base) || e.covers_method(f, &base, &method))));
+        let expected = c.label.formula().is_some_and(|f| expectations.iter().any(|e| e.case == c.case && e.declares(f, &base, &method)));
         let row = Hunted {
             case: c.case.clone(),
             surface,

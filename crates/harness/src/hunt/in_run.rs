@@ -26,9 +26,13 @@ pub fn hunt_rows(ctx: &mut CheckCtx, case: &Case, k: usize) {
     let mut used = crate::solver::reference::Tally::ZERO;
     let select = ctx.select.clone();
     for (i, it) in surface_items(case, k).into_iter().filter(|it| select.keeps(&it.method)).enumerate() {
-        let row = super::hunt_item(&it, &opt);
-        let Some(ray) = row.input else { continue };
-        let judged = with_evaluator(&it, |ev| judge_ray(&ev.judge, i, &ray.ray(), &Some(TAG)));
+        // One evaluator for the search and the final judging (F's polynomial built once).
+        let Some(judged) = with_evaluator(&it, |ev| {
+            let row = super::hunt_with(&it, ev, &opt);
+            row.input.map(|ray| judge_ray(&ev.judge, i, &ray.ray(), &Some(TAG)))
+        }) else {
+            continue;
+        };
         used += judged.tally;
         for x in judged.rows {
             ctx.push(x);

@@ -373,7 +373,7 @@ pub fn hunt_item(it: &HuntItem, opt: &HuntOptions) -> HuntRow {
     with_evaluator(it, |ev| hunt_with(it, ev, opt))
 }
 
-fn hunt_with(it: &HuntItem, ev: &Evaluator, opt: &HuntOptions) -> HuntRow {
+pub(crate) fn hunt_with(it: &HuntItem, ev: &Evaluator, opt: &HuntOptions) -> HuntRow {
     let case = it.case;
     let s = &case.surfaces[it.surface];
     let m = &s.model;
@@ -412,7 +412,7 @@ fn hunt_with(it: &HuntItem, ev: &Evaluator, opt: &HuntOptions) -> HuntRow {
 /// Whether the item's case declares its surface and method failing.
 pub fn declared(it: &HuntItem) -> bool {
     let (f, base, m) = (it.method.formula(), &it.case.surfaces[it.surface].name.base, it.method.name());
-    it.case.expect_fail.iter().any(|e| e.covers(f, base) || e.covers_method(f, base, &m))
+    it.case.expect_fail.iter().any(|e| e.declares(f, base, &m))
 }
 
 /// Hunt every item: built-in methods in this process, in parallel (each item's search is

@@ -60,7 +60,7 @@ pub fn expected_group(exps: &[crate::spec::Expectation], g: &crate::rows::table:
     };
     let surface = g.subject.base();
     let method = g.method.to_string();
-    exps.iter().any(|e| e.case == g.case && (e.covers(f, &surface) || e.covers_method(f, &surface, &method)))
+    exps.iter().any(|e| e.case == g.case && e.declares(f, &surface, &method))
 }
 
 /// Compare the rows with the expectations.
@@ -86,7 +86,7 @@ pub fn outcome(r: &Results) -> Outcome {
     if r.shard.is_none() && r.items.len() == r.items_total {
         for e in &r.expectations {
             let fires = by_method.iter().any(|((case, surface, _, method), (label, _))| {
-                *case == e.case && label.formula().is_some_and(|f| e.covers(f, surface) || e.covers_method(f, surface, method))
+                *case == e.case && label.formula().is_some_and(|f| e.declares(f, surface, method))
             });
             if !fires {
                 o.stale.push(format!("{} / {e}", e.case));

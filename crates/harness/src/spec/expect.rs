@@ -56,6 +56,12 @@ impl Expectation {
         self.method.is_none() && self.formula == formula && self.surface.as_deref().is_none_or(|s| s == surface)
     }
 
+    /// Does it declare `method`'s rows of `formula` on `surface` failing: for the formula on
+    /// the surface, or for that method there?
+    pub fn declares(&self, formula: Formula, surface: &str, method: &str) -> bool {
+        self.covers(formula, surface) || self.covers_method(formula, surface, method)
+    }
+
     /// Does it declare (formula, surface, method) failing for that method alone?
     pub fn covers_method(&self, formula: Formula, surface: &str, method: &str) -> bool {
         self.formula == formula && self.surface.as_deref() == Some(surface) && self.method.as_deref() == Some(method)
