@@ -21,4 +21,5 @@ mod report;
 mod serve;
 mod solve_cli;
 mod solver_bounds;
+mod solver_certificate;
 mod streaming;

@@ -12,8 +12,10 @@ mod interval;
 mod peers;
 mod quadratic;
 mod quartic;
+mod quartic_certify;
 mod quartic_fast;
 mod quartic_lanes;
+mod quartic_wide;
 pub mod reference;
 mod sturm;
 
@@ -24,7 +26,11 @@ pub use interval::{real_roots_in, Interval, MAX_INTERVAL_DEGREE};
 pub use peers::{RootsCrate, RootsSturm};
 pub use quadratic::{discriminant_fma, QuadraticNaive, QuadraticStable};
 pub use quartic::{QuarticFerrari, QuarticOdm};
-pub use quartic_fast::{certainly_no_real_root as quartic_certainly_complex, real_roots as quartic_real_roots, QuarticFast, RealRoots4};
+pub use quartic_certify::fallbacks_on_this_thread as quartic_fallbacks_on_this_thread;
+pub use quartic_fast::{
+    certainly_no_real_root as quartic_certainly_complex, real_roots as quartic_real_roots,
+    real_roots_unproved as quartic_real_roots_unproved, QuarticFast, RealRoots4,
+};
 pub use quartic_lanes::real_roots_x2 as quartic_real_roots_x2;
 pub use sturm::SturmBisect;
 
@@ -271,11 +277,23 @@ pub trait Solver: Sync {
     fn all_roots(&self) -> bool {
         false
     }
+
+    /// How many inputs it has sent to its robust fallback path on the calling thread so far
+    /// (the harness reads it before and after a batch: `solvers.csv`'s `fallbacks`); `None`
+    /// when it has no such path.
+    fn fallbacks_so_far(&self) -> Option<u64> {
+        None
+    }
 }
 
 /// The checks and scaling of [`Solver::solve`], for the whole real line or a range.
 fn solve_checked<S: Solver + ?Sized>(s: &S, c: &[f64], range: Option<(f64, f64)>) -> Result<Roots, SolveError> {
-    let plain = plain(c);
+    solve_checked_plain(s, c, range, plain(c))
+}
+
+/// [`solve_checked`] where the caller has decided [`plain`] already.
+#[inline]
+fn solve_checked_plain<S: Solver + ?Sized>(s: &S, c: &[f64], range: Option<(f64, f64)>, plain: bool) -> Result<Roots, SolveError> {
     let c = if plain { c } else { trim(c)? };
     let n = c.len() - 1;
     if n == 0 {

@@ -1,10 +1,13 @@
 //! `quartic-fast`: the real roots of a quartic (§3.1 on the torus, degree 4) on the stack —
 //! an early out, with an error bound, when there is no real root; otherwise Ferrari's
-//! factorisation and one Newton step on each real root.
+//! factorisation and one Newton step on each real root, kept only when an a-posteriori test
+//! proves every root at the conditioning floor and none missing; the rest go to a robust
+//! path ([`super::quartic_certify`]).
 //!
 //! Real roots only, as `roots-crate`: the early out decides that all four are complex
 //! without computing them.
 
+use super::quartic_certify::{alternates_sorted, polish_certified};
 use super::{Degrees, Roots, Solver};
 use crate::numeric::lanes::{Lane, Mask, F1, F2};
 
@@ -17,8 +20,11 @@ use crate::numeric::lanes::{Lane, Mask, F1, F2};
 ///    resolvent m³ + pm² + (p²/4 − r)m − q²/8 ([`resolvent_root`]), u, v = p/2 + m ∓ q/(2s),
 ///    each quadratic solved in its cancellation-free form. When q² ≤ ε²(|p|³ + |r|^{3/2})
 ///    (the biquadratic: s → 0 and q/(2s) would be 0/0), y² solves w² + pw + r = 0.
-/// 4. Each real root x: one Newton step on the original coefficients, kept when it lowers
-///    |p(x)| ([`polish`]).
+/// 4. Each real root x: one Newton step on the original coefficients, with its
+///    Newton–Kantorovich certificate ([`super::quartic_certify`]): a real root of its own
+///    within the floor. With the count (four roots, or two and Δ < 0, p′ alternating in sign),
+///    the roots are returned; otherwise the quartic is solved by the robust path
+///    (Aberth–Ehrlich, counted per thread: [`super::quartic_certify::fallbacks_on_this_thread`]).
 ///
 /// Steps 1–4 are written once over [`Lane`]: on `f64` here, and on two quartics at once in
 /// [`super::quartic_lanes`], with the same bits in each lane.
@@ -35,6 +41,16 @@ impl RealRoots4 {
     /// The real roots found.
     pub fn as_slice(&self) -> &[f64] {
         &self.t[..self.n]
+    }
+
+    /// At most four roots, already ascending (the rest dropped).
+    pub(super) fn from_sorted(t: &[f64]) -> RealRoots4 {
+        let mut out = RealRoots4::default();
+        for &x in t.iter().take(4) {
+            out.t[out.n] = x;
+            out.n += 1;
+        }
+        out
     }
 }
 
@@ -82,6 +98,13 @@ impl<T: Lane> Depressed<T> {
     /// All four roots are complex: Δ = 256r³ − 128p²r² + 144pq²r − 27q⁴ + 16p⁴r − 4p³q² > 0
     /// (four distinct roots, all real or all complex) and p > 0 or 64r − 16p² > 0 (not all
     /// real) — each beyond its error bound; in doubt, false.
+    #[inline(always)]
+    pub(super) fn has_no_real_root(&self) -> T::Mask {
+        self.real_count().0
+    }
+
+    /// What the discriminant proves about the real roots: (none — [`Depressed::has_no_real_root`];
+    /// exactly two, both simple — Δ < 0 beyond its bound). Both false in doubt.
     ///
     /// The bound: a, b, c, d carry two roundings each, so to first order p, q, r are off by
     /// at most δp = 4ε·p_mag, δq = 8ε·q_mag, δr = 10ε·r_mag, and Δ by Σ |∂Δ/∂x|·δx (the
@@ -91,29 +114,31 @@ impl<T: Lane> Depressed<T> {
     /// that second order matters, the first-order bound is already of Δ's size, and the
     /// test falls through to Ferrari, which decides the count itself.
     #[inline(always)]
-    pub(super) fn has_no_real_root(&self) -> T::Mask {
+    pub(super) fn real_count(&self) -> (T::Mask, T::Mask) {
         let s = T::splat;
         let (p, q, r) = (self.p, self.q, self.r);
         let (pp, qq, rr) = (p * p, q * q, r * r);
         let disc = s(256.0) * rr * r - s(128.0) * pp * rr + s(144.0) * p * qq * r - s(27.0) * qq * qq + s(16.0) * pp * pp * r
             - s(4.0) * pp * p * qq;
-        let positive = disc.gt(s(0.0));
+        let mags = self.mags();
+        // Most often |Δ| clears a cheaper bound that is never below the margin
+        // ([`Depressed::margin_cap`]); the margin itself is computed only where it does not.
+        let size = disc.abs();
+        let clear = size.gt(Self::margin_cap(mags));
+        let doubt = !clear & size.gt(s(0.0));
+        let beyond = if doubt.any() { clear | (doubt & size.gt(self.margin(mags))) } else { clear };
+        let positive = beyond & disc.gt(s(0.0));
+        let two = beyond & disc.lt(s(0.0));
         if !positive.any() {
-            return positive;
+            return (positive, two);
         }
         let eps = f64::EPSILON;
-        let mags = self.mags();
         let (p_mag, r_mag) = (mags.0, mags.2);
         let (dp, dr) = (s(4.0 * eps) * p_mag, s(10.0 * eps) * r_mag);
-        // Most often Δ clears a cheaper bound that is never below the margin
-        // ([`Depressed::margin_cap`]); the margin itself is computed only where it does not.
-        let clear = positive & disc.gt(Self::margin_cap(mags));
-        let doubt = positive & !clear;
-        let beyond = if doubt.any() { clear | (doubt & disc.gt(self.margin(mags))) } else { clear };
         let ap = p.abs();
         let dd = s(64.0) * r - s(16.0) * pp;
         let dd_margin = s(4.0) * (s(64.0) * dr + s(32.0) * ap * dp) + s(16.0 * eps) * (s(64.0) * r.abs() + s(16.0) * pp);
-        beyond & (p.gt(s(4.0) * dp) | dd.gt(dd_margin))
+        (positive & (p.gt(s(4.0) * dp) | dd.gt(dd_margin)), two)
     }
 
     /// Δ's error bound (see [`Depressed::has_no_real_root`]) from the magnitudes of p, q, r.
@@ -294,36 +319,6 @@ fn quadratic(b: f64, c: f64, out: &mut RealRoots4) {
     }
 }
 
-/// k(x) and k′(x) by Horner.
-#[inline(always)]
-fn horner_d<T: Lane>(k: &[T; 5], x: T) -> (T, T) {
-    let (mut p, mut d) = (T::splat(0.0), T::splat(0.0));
-    for &c in k.iter().rev() {
-        d = d * x + p;
-        p = p * x + c;
-    }
-    (p, d)
-}
-
-/// One Newton step on x, checked when it is large.
-#[inline(always)]
-pub(super) fn polish<T: Lane>(k: &[T; 5], x: T) -> T {
-    let s = T::splat;
-    let (p, d) = horner_d(k, x);
-    let step = p / d;
-    let y = x - step;
-    // A step below 2^-20·|x| moves x by less than the root's error unless the first
-    // digits are right: kept unchecked (a Newton step from six correct digits of a simple
-    // root lands at the floor). A larger one is kept only when it lowers |p|.
-    let flat = p.eq(s(0.0)) | d.eq(s(0.0));
-    let mut take = step.abs().le(x.abs() * s(1.0 / 1048576.0));
-    let check = !take & !flat;
-    if check.any() {
-        take = take | (check & horner_d(k, y).0.abs().lt(p.abs()));
-    }
-    T::select(flat, x, T::select(take, y, x))
-}
-
 /// [`QuarticFast`]'s early out: true when all four roots of k₀ + k₁x + … + k₄x⁴ (k₄ ≠ 0)
 /// are complex beyond the rounding of the test; false when not, or in doubt.
 #[inline]
@@ -336,12 +331,37 @@ pub fn certainly_no_real_root(k: &[f64; 5]) -> bool {
 /// range (as [`super::plain`] does).
 #[inline]
 pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
+    match certified_roots(k) {
+        Some(r) => r,
+        None => super::quartic_certify::fallback(k),
+    }
+}
+
+/// The fast path alone, without its a-posteriori test or the robust path: Ferrari's real
+/// roots, each Newton-stepped, ascending. For the tests and the count of what the test catches
+/// (`quartic-fast` never returns these unproved).
+pub fn real_roots_unproved(k: &[f64; 5]) -> RealRoots4 {
+    fast_path::<false>(k).unwrap_or_default()
+}
+
+/// Ferrari's real roots, each Newton-stepped, when the a-posteriori test proves them all at
+/// the floor and none missing ([`super::quartic_certify`]); None in doubt.
+#[inline]
+fn certified_roots(k: &[f64; 5]) -> Option<RealRoots4> {
+    fast_path::<true>(k)
+}
+
+/// [`certified_roots`], or with `PROVE` false the same roots unproved.
+#[inline(always)]
+fn fast_path<const PROVE: bool>(k: &[f64; 5]) -> Option<RealRoots4> {
     // On [`F1`]: f64's bits, without the vectorizer's shuffles in the chain.
     let dep = Depressed::of(&k.map(F1));
     let mut out = RealRoots4::default();
-    if dep.has_no_real_root() {
-        return out;
+    let (none, two) = dep.real_count();
+    if none {
+        return Some(out);
     }
+    let two = two || !PROVE;
     let (p, q, r) = (dep.p, dep.q, dep.r);
     let m = resolvent_root(p, F1(0.25) * p * p - r, F1(-0.125) * q * q);
     let s = (F1(2.0) * m).sqrt();
@@ -372,19 +392,30 @@ pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
             }
         }
     }
-    // The roots in pairs, one pair per [`F2`] (the same bits as one at a time).
-    let kk = k.map(F2::splat);
-    let shift = F2::splat(dep.shift.0);
-    for pair in out.t[..out.n].chunks_exact_mut(2) {
-        let x = polish(&kk, F2::from_fn(|i| pair[i]) - shift);
-        pair[0] = x.lane(0);
-        pair[1] = x.lane(1);
+    // Four real roots are all there are; two only when Δ < 0 proves the others complex.
+    if PROVE && !(out.n == 4 || (out.n == 2 && two)) {
+        return None;
     }
-    // Ascending: a compare-and-swap network for two or four.
+    // The roots in pairs, one pair per [`F2`] (the same bits as one at a time), each stepped
+    // and proved.
+    let kk = k.map(F2::splat);
+    let ak = k.map(|c| F2::splat(c.abs()));
+    let shift = F2::splat(dep.shift.0);
+    let mut slope = [0.0; 4];
+    for (pair, d) in out.t[..out.n].chunks_exact_mut(2).zip(slope.chunks_exact_mut(2)) {
+        let (x, ok, dx) = polish_certified(&kk, &ak, F2::from_fn(|i| pair[i]) - shift);
+        if PROVE && !ok.all() {
+            return None;
+        }
+        pair.copy_from_slice(&[x.lane(0), x.lane(1)]);
+        d.copy_from_slice(&[dx.lane(0), dx.lane(1)]);
+    }
+    // Ascending, the slopes alike: a compare-and-swap network for two or four.
     let t = &mut out.t;
     let mut cs = |i: usize, j: usize| {
         if t[j] < t[i] {
-            t.swap(i, j)
+            t.swap(i, j);
+            slope.swap(i, j);
         }
     };
     match out.n {
@@ -392,7 +423,7 @@ pub fn real_roots(k: &[f64; 5]) -> RealRoots4 {
         4 => [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)].into_iter().for_each(|(i, j)| cs(i, j)),
         _ => {}
     }
-    out
+    (!PROVE || alternates_sorted(&out.t[..out.n], &slope[..out.n], k[4])).then_some(out)
 }
 
 /// Where Ferrari's factors are unusable: q² ≤ ε²(|p|³ + |r|^{3/2}), q below rounding against
@@ -408,6 +439,20 @@ pub(super) fn biquadratic<T: Lane>(p: T, q: T, r: T, s: T) -> T::Mask {
     negligible | !s.gt(T::splat(0.0)) | !s.is_finite()
 }
 
+/// A finite quartic (after trimming zero leading coefficients), not [`super::plain`], and not
+/// plain even after [`super::scale_for_solving`], or that the scaling makes plain only by pushing a
+/// coefficient into the subnormals or to 0 (its smallest roots lost); None for everything else (plain, other degrees,
+/// refused input: [`Solver::solve`]'s checks answer those).
+fn wide_quartic(c: &[f64]) -> Option<[f64; 5]> {
+    let t = super::trim(c).ok()?;
+    let k: [f64; 5] = t.try_into().ok()?;
+    let (scaled, _) = super::scale_for_solving(&k);
+    let scaled = scaled.as_deref().unwrap_or(&k);
+    // Lossless: no coefficient scaled into the subnormals or to 0.
+    let lossless = k.iter().zip(scaled).all(|(a, b)| *a == 0.0 || b.abs() >= f64::MIN_POSITIVE);
+    (!(lossless && super::plain(scaled))).then_some(k)
+}
+
 impl Solver for QuarticFast {
     fn name(&self) -> &'static str {
         "quartic-fast"
@@ -419,8 +464,32 @@ impl Solver for QuarticFast {
         let k: &[f64; 5] = k.try_into().expect("degree 4");
         Roots { real: real_roots(k).as_slice().to_vec(), complex: vec![] }
     }
+    /// As every solver's, except for a quartic that is not plain even after the exact scaling
+    /// ([`super::scale_for_solving`]: its coefficients span more than 2^960, roots over ~100
+    /// decades): it goes to the robust path as given, which scales once per group of root
+    /// magnitudes, since one scaling would put its smallest roots below the subnormals.
+    fn solve(&self, c: &[f64]) -> Result<Roots, super::SolveError> {
+        let plain = super::plain(c);
+        match (!plain).then(|| wide_quartic(c)).flatten() {
+            Some(k) => Ok(Roots { real: super::quartic_certify::fallback(&k).as_slice().to_vec(), complex: vec![] }),
+            None => super::solve_checked_plain(self, c, None, plain),
+        }
+    }
+    fn solve_in(&self, c: &[f64], lo: f64, hi: f64) -> Result<Roots, super::SolveError> {
+        let plain = super::plain(c);
+        match (!plain).then(|| wide_quartic(c)).flatten() {
+            Some(k) => {
+                let real = super::quartic_certify::fallback(&k).as_slice().iter().copied().filter(|t| (lo..=hi).contains(t)).collect();
+                Ok(Roots { real, complex: vec![] })
+            }
+            None => super::solve_checked_plain(self, c, Some((lo, hi)), plain),
+        }
+    }
     fn quartic_lanes(&self) -> Option<super::QuarticLanes> {
         Some(super::quartic_real_roots_x2)
+    }
+    fn fallbacks_so_far(&self) -> Option<u64> {
+        Some(super::quartic_certify::fallbacks_on_this_thread())
     }
     fn quartic_real_roots(&self, k: &[f64; 5]) -> Option<RealRoots4> {
         // Solved first, tested after: `plain` reads the coefficients in vector loads, which
@@ -523,28 +592,24 @@ mod tests {
     /// come from quartics whose roots pair alike: (x − a)³(x − b), (x − a)⁴.
     #[test]
     fn a_triple_root_of_the_resolvent_is_not_a_biquadratic() {
-        for (k, want) in [
-            ([0.0, 0.0, 0.0, -1.0, 1.0], vec![0.0, 0.0, 0.0, 1.0]),
-            (from_roots(&[2.0, 2.0, 2.0, -1.0]).try_into().unwrap(), vec![-1.0, 2.0, 2.0, 2.0]),
-            (from_roots(&[3.0, 3.0, 3.0, 3.0]).try_into().unwrap(), vec![3.0; 4]),
+        // The tolerance: 16 conditioning floors of the multiple root, (m!·ε·Σ|cᵢ||t|ⁱ /
+        // |p⁽ᵐ⁾(t)|)^(1/m): ε^(1/3)·(9·27/(3·3))^(1/3)·16 ≈ 1.5e-4·16 at the triple 2, and
+        // (ε·6⁴)^(1/4)·16 ≈ 7e-4·16 at the quadruple 3 (its fallback's roots came out 3.2e-4
+        // off, well inside).
+        for (k, want, tol) in [
+            ([0.0, 0.0, 0.0, -1.0, 1.0], vec![0.0, 0.0, 0.0, 1.0], 1e-4),
+            (from_roots(&[2.0, 2.0, 2.0, -1.0]).try_into().unwrap(), vec![-1.0, 2.0, 2.0, 2.0], 16.0 * 1.5e-4),
+            (from_roots(&[3.0, 3.0, 3.0, 3.0]).try_into().unwrap(), vec![3.0; 4], 16.0 * 7.3e-4),
         ] {
             let r = real_roots(&k);
             let got = r.as_slice();
-            // A triple root is found to ε^(1/3) of it, at most (its conditioning floor).
             assert!(!got.is_empty() && got.iter().all(|x| x.is_finite()), "{k:?}: {got:?}");
             for x in got {
-                assert!(want.iter().any(|w| (x - w).abs() <= 1e-4 * w.abs().max(1.0)), "{k:?}: {x} is no root of {want:?} ({got:?})");
+                assert!(want.iter().any(|w| (x - w).abs() <= tol), "{k:?}: {x} is no root of {want:?} ({got:?})");
             }
             for w in &want {
-                assert!(got.iter().any(|x| (x - w).abs() <= 1e-4 * w.abs().max(1.0)), "{k:?}: {w} missed ({got:?})");
+                assert!(got.iter().any(|x| (x - w).abs() <= tol), "{k:?}: {w} missed ({got:?})");
             }
         }
-    }
-
-    #[test]
-    fn polishing_only_keeps_steps_that_lower_the_residual() {
-        let k: [f64; 5] = from_roots(&[1.0, 2.0, 3.0, 4.0]).try_into().unwrap();
-        assert_eq!(polish(&k, 1.0), 1.0);
-        assert!((polish(&k, 1.0 + 1e-9) - 1.0).abs() < 1e-15);
     }
 }

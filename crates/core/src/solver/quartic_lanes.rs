@@ -3,10 +3,12 @@
 //! lane gets the bits the scalar path gives, for a quarter fewer instructions per quartic and
 //! two dependency chains in flight. Branches become masks; work no lane needs is skipped.
 //!
-//! A lane is left to the scalar path (not `answered`) only for the biquadratic (q below
-//! rounding: y² solves a quadratic), which the lanes do not do.
+//! A lane is left to the scalar path (not `answered`) for the biquadratic (q below rounding:
+//! y² solves a quadratic), which the lanes do not do, and wherever the a-posteriori test
+//! ([`super::quartic_certify`]) does not pass: the scalar path then takes the robust one.
 
-use super::quartic_fast::{biquadratic, cardano, newton3, polish, quadratic_disc, quadratic_roots, resolvent_depressed, viete, Depressed};
+use super::quartic_certify::{alternates, polish_certified};
+use super::quartic_fast::{biquadratic, cardano, newton3, quadratic_disc, quadratic_roots, resolvent_depressed, viete, Depressed};
 use crate::numeric::lanes::{Lane, Mask, F2, M2};
 
 /// The real roots of the quartic k₀ + k₁x + … + k₄x⁴ in each lane of `live` (k₄ ≠ 0, as for
@@ -18,7 +20,8 @@ pub fn real_roots_x2(k: &[F2; 5], live: M2) -> ([F2; 4], M2) {
     let s = F2::splat;
     let none = [s(f64::NAN); 4];
     let dep = Depressed::of(k);
-    let mut todo = live & !dep.has_no_real_root();
+    let (no_root, two) = dep.real_count();
+    let mut todo = live & !no_root;
     if !todo.any() {
         return (none, live);
     }
@@ -48,16 +51,37 @@ pub fn real_roots_x2(k: &[F2; 5], live: M2) -> ([F2; 4], M2) {
     let first = [F2::select(r1, x1, x3), F2::select(r1, x2, x4)];
     let second = [F2::select(r1, x3, x1), F2::select(r1, x4, x2)];
     let (v1, v2) = (todo & (r1 | r2), todo & r1 & r2);
+    // The count (as the scalar path): four roots, or two where Δ < 0 proves the rest complex.
+    let mut proved = v2 | (v1 & two);
+    let ak = k.map(F2::abs);
     let mut out = none;
-    for (slot, x) in out[..2].iter_mut().zip(first) {
-        *slot = F2::select(v1, polish(k, x - dep.shift), s(f64::NAN));
+    let mut slope = [s(0.0); 4];
+    for (i, x) in first.into_iter().enumerate() {
+        let (y, ok, d) = polish_certified(k, &ak, x - dep.shift);
+        out[i] = F2::select(v1, y, s(f64::NAN));
+        (slope[i], proved) = (d, proved & ok);
     }
     if v2.any() {
-        for (slot, x) in out[2..].iter_mut().zip(second) {
-            *slot = F2::select(v2, polish(k, x - dep.shift), s(f64::NAN));
+        for (i, x) in second.into_iter().enumerate() {
+            let (y, ok, d) = polish_certified(k, &ak, x - dep.shift);
+            out[2 + i] = F2::select(v2, y, s(f64::NAN));
+            (slope[2 + i], proved) = (d, proved & (ok | !v2));
         }
     }
-    (out, live & !alone)
+    // The signs of p′ in each proved lane (its roots in the scalar path's order is not needed).
+    let alternating = F2::from_fn(|l| {
+        let n = if v2.lane(l) { 4 } else { 2 };
+        let x: [f64; 4] = std::array::from_fn(|i| out[i].lane(l));
+        let d: [f64; 4] = std::array::from_fn(|i| slope[i].lane(l));
+        if proved.lane(l) && alternates(&x[..n], &d[..n], k[4].lane(l)) {
+            0.0
+        } else {
+            1.0
+        }
+    })
+    .eq(s(0.0));
+    let proved = proved & alternating;
+    (out, live & !(todo & !proved) & !alone)
 }
 
 #[cfg(test)]

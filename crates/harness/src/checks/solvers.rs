@@ -16,24 +16,41 @@ const ROUNDS: usize = 6;
 /// Untimed solves before each timed pass of [`time_solvers`].
 const WARM_UP: usize = 64;
 
+/// Times per solve of one solver on its polynomials ([`time_solvers`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Times {
+    /// The median of the chunk means, ns.
+    pub median: f64,
+    /// The 99th percentile over the polynomials, each timed alone ([`ALONE`] solves in a
+    /// row), ns; NaN for a batch peer.
+    pub p99: f64,
+}
+
+/// Solves of one polynomial in a row when it is timed alone (for [`Times::p99`]): enough
+/// that the two clock reads (~25 ns) are a few ns a solve.
+const ALONE: usize = 8;
+
 /// Median time per solve in ns of each solver on the same problems, from chunks of 32
-/// (median of the chunk means). The solvers take turns, a whole pass over the problems
-/// each, in an order that rotates from round to round, so a drift of the machine's speed
-/// (frequency, the other core's load) reaches them alike and their ratios are measured in
-/// the same run. Each pass starts with [`WARM_UP`] untimed solves, so it is timed warm as a
-/// solver timed alone is (the effect of the turns on the times, 0–30 %, could not be told
-/// from this machine's noise). Every solver reads the same copy of the coefficients, side
-/// by side in one buffer. A solver in another process (a batch peer) is timed by one batch
-/// call over every problem.
-pub fn time_solvers(solvers: &[&dyn Solver], problems: &[Problem]) -> Vec<f64> {
-    let mut ns = vec![f64::NAN; solvers.len()];
+/// (median of the chunk means), and the tail over the problems. The solvers take turns, a
+/// whole pass over the problems each, in an order that rotates from round to round, so a
+/// drift of the machine's speed (frequency, the other core's load) reaches them alike and
+/// their ratios are measured in the same run. Each pass starts with [`WARM_UP`] untimed
+/// solves, so it is timed warm as a solver timed alone is (the effect of the turns on the
+/// times, 0–30 %, could not be told from this machine's noise). Every solver reads the same
+/// copy of the coefficients, side by side in one buffer, and solves those of the degrees it
+/// takes (a family may mix degrees). A solver in another process (a batch peer) is timed by
+/// one batch call over every problem. After the rounds, each problem is timed alone for each
+/// solver ([`ALONE`] solves in a row): the 99th percentile of those is the tail that a rare
+/// slow path (a fallback) adds, which the chunk means smooth away.
+pub fn time_solvers(solvers: &[&dyn Solver], problems: &[Problem]) -> Vec<Times> {
+    let mut ns = vec![Times { median: f64::NAN, p99: f64::NAN }; solvers.len()];
     let mut timed = vec![];
     for (i, s) in solvers.iter().enumerate() {
         if s.timing_note().is_some() {
             let polys: Vec<&[f64]> = problems.iter().map(|p| p.coeffs.as_slice()).collect();
             let t0 = Instant::now();
             let _ = black_box(s.solve_batch(&polys));
-            ns[i] = t0.elapsed().as_nanos() as f64 / problems.len().max(1) as f64;
+            ns[i].median = t0.elapsed().as_nanos() as f64 / problems.len().max(1) as f64;
         } else {
             timed.push(i);
         }
@@ -49,16 +66,17 @@ pub fn time_solvers(solvers: &[&dyn Solver], problems: &[Problem]) -> Vec<f64> {
         polys.push(c);
         rest = tail;
     }
+    let mine: Vec<Vec<&[f64]>> = solvers.iter().map(|s| polys.iter().copied().filter(|c| s.supports(c.len() - 1)).collect()).collect();
     let mut per: Vec<Vec<f64>> = vec![vec![]; solvers.len()];
     for round in 0..ROUNDS {
         for j in 0..timed.len() {
             let i = timed[(j + round) % timed.len()];
             // Warm again: the solver before it may have left its own code, branch history
             // and heap state behind.
-            for c in polys.iter().take(WARM_UP) {
+            for c in mine[i].iter().take(WARM_UP) {
                 let _ = black_box(solvers[i].solve(black_box(c)));
             }
-            for chunk in polys.chunks(32) {
+            for chunk in mine[i].chunks(32) {
                 let t0 = Instant::now();
                 for c in chunk {
                     let _ = black_box(solvers[i].solve(black_box(c)));
@@ -68,15 +86,27 @@ pub fn time_solvers(solvers: &[&dyn Solver], problems: &[Problem]) -> Vec<f64> {
         }
     }
     for &i in &timed {
-        ns[i] = summarize(&per[i]).median;
+        let alone: Vec<f64> = mine[i]
+            .iter()
+            .map(|c| {
+                let t0 = Instant::now();
+                for _ in 0..ALONE {
+                    let _ = black_box(solvers[i].solve(black_box(c)));
+                }
+                t0.elapsed().as_nanos() as f64 / ALONE as f64
+            })
+            .collect();
+        ns[i] = Times { median: summarize(&per[i]).median, p99: summarize(&alone).p99 };
     }
     ns
 }
 
 /// Evaluate one solver on one family; `ns_median` is its time ([`time_solvers`]).
-pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_median: f64) -> Option<SolverRow> {
-    let degree = problems.first()?.coeffs.len() - 1;
-    if !s.supports(degree) {
+pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], times: Times) -> Option<SolverRow> {
+    // The polynomials of the degrees it takes (a family may mix degrees: wide-range's cubics
+    // are not a quartic solver's misses).
+    let problems: Vec<&Problem> = problems.iter().filter(|p| s.supports(p.coeffs.len() - 1)).collect();
+    if problems.is_empty() {
         return None;
     }
     let mut errs = vec![];
@@ -84,7 +114,9 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
     let (mut wrong, mut missed, mut spurious) = (0, 0, 0);
     let polys: Vec<&[f64]> = problems.iter().map(|p| p.coeffs.as_slice()).collect();
     crate::plugin::take_violations();
+    let before = s.fallbacks_so_far();
     let solved = s.solve_batch(&polys);
+    let fallbacks = s.fallbacks_so_far().zip(before).map(|(a, b)| (a - b) as usize);
     let mut contract = crate::plugin::take_violations().len();
     let mut failure = String::new();
     for r in &solved {
@@ -123,7 +155,8 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
         family: family.name().into(),
         solver: s.name().into(),
         n: problems.len(),
-        ns_median,
+        ns_median: times.median,
+        ns_p99: times.p99,
         err_median: sm.median,
         err_p99: sm.p99,
         err_max: sm.max,
@@ -131,12 +164,14 @@ pub fn evaluate(family: SolverFamily, s: &dyn Solver, problems: &[Problem], ns_m
         missed,
         spurious,
         off_floor,
+        fallbacks,
         complex_missed,
         complex_spurious,
         contract,
         nominal_err_max: if nominal.is_empty() { f64::NAN } else { summarize(&nominal).max },
         pareto: false,
         timing: SolverTiming::of_note(s.timing_note()),
+        abi_ns: f64::NAN,
         failure,
     })
 }
@@ -226,12 +261,20 @@ pub fn table(
     for &f in families {
         let (problems, tally) = crate::solver::reference::traced(|| generate(f, n, seed));
         used.push((f, tally));
-        let Some(degree) = problems.first().map(|p| p.coeffs.len() - 1) else {
-            continue;
-        };
-        let used: Vec<&dyn Solver> = solvers.iter().map(|s| *s as &dyn Solver).filter(|s| s.supports(degree)).collect();
+        let takes = |s: &dyn Solver| problems.iter().any(|p| s.supports(p.coeffs.len() - 1));
+        let mut used: Vec<&dyn Solver> = solvers.iter().map(|s| *s as &dyn Solver).filter(|s| takes(*s)).collect();
+        // With a plugin, surfbench's own empty solver behind the same ABI path, in the same loop.
+        let plugins = used.iter().any(|s| s.name().starts_with("plugin:"));
+        if plugins {
+            used.push(crate::plugin::empty_solver());
+        }
         let times = time_solvers(&used, &problems);
-        rows.extend(used.iter().zip(times).filter_map(|(s, ns)| evaluate(f, *s, &problems, ns)));
+        let abi_ns = if plugins { times[used.len() - 1].median } else { f64::NAN };
+        let first = rows.len();
+        rows.extend(used.iter().zip(times).take(used.len() - usize::from(plugins)).filter_map(|(s, ns)| evaluate(f, *s, &problems, ns)));
+        for r in rows[first..].iter_mut().filter(|r| r.solver.starts_with("plugin:")) {
+            r.abi_ns = abi_ns;
+        }
     }
     mark_pareto(&mut rows);
     (rows, used)
@@ -296,10 +339,13 @@ mod tests {
         let solvers: Vec<&dyn Solver> = s.iter().map(|c| c as &dyn Solver).collect();
         let ns = super::time_solvers(&solvers, &problems);
         assert_eq!(ns.len(), 4);
-        assert!(ns.iter().all(|t| t.is_finite() && *t > 0.0), "{ns:?}");
+        assert!(ns.iter().all(|t| t.median.is_finite() && t.median > 0.0), "{ns:?}");
+        // The tail is measured in this process only: a batch peer has none.
+        assert!(ns.iter().zip([true, true, false, true]).all(|(t, here)| t.p99.is_finite() == here && !(t.p99 <= 0.0)), "{ns:?}");
         let calls: Vec<usize> = s.iter().map(|c| c.0.load(std::sync::atomic::Ordering::Relaxed)).collect();
         let n = problems.len();
-        let each = super::ROUNDS * (super::WARM_UP.min(n) + n);
+        // Six rounds of warm-up and pass, then each problem alone, ALONE times.
+        let each = super::ROUNDS * (super::WARM_UP.min(n) + n) + super::ALONE * n;
         assert_eq!(calls, vec![each, each, n, each]);
     }
 

@@ -36,7 +36,8 @@ pub struct Exports {
 
 /// A loaded library and its entry points.
 pub struct Loaded {
-    _lib: libloading::Library,
+    /// The library (None for surfbench's own [`empty_solver`], linked in).
+    _lib: Option<libloading::Library>,
     solve: Option<SolveFn>,
     intersect: Option<IntersectFn>,
     abi: AbiFn,
@@ -55,7 +56,7 @@ impl Loaded {
                 .map_err(|_| "the symbol `surfbench_abi_version` is missing; every plugin exports it".to_string())?;
             let solve = lib.get::<SolveFn>(b"surfbench_solve\0").ok().map(|s| *s);
             let intersect = lib.get::<IntersectFn>(b"surfbench_intersect\0").ok().map(|s| *s);
-            Ok(Loaded { _lib: lib, solve, intersect, abi })
+            Ok(Loaded { _lib: Some(lib), solve, intersect, abi })
         }
     }
 
@@ -311,6 +312,33 @@ impl Solver for PluginSolver {
             Some(Ok(k)) => Ok(Roots::from_parts(&re[..k], &im[..k])),
         }
     }
+}
+
+/// `plugins/examples/empty.c`'s `surfbench_solve`, linked in: degree 1 to the limit, no root.
+unsafe extern "C" fn empty_solve(_c: *const f64, n: i32, _re: *mut f64, _im: *mut f64) -> i32 {
+    if n >= 1 && n as usize <= crate::solver::MAX_DEGREE {
+        0
+    } else {
+        -1
+    }
+}
+
+unsafe extern "C" fn empty_abi() -> i32 {
+    super::ABI_VERSION
+}
+
+/// surfbench's own empty solver (the code of `plugins/examples/empty.c`, which answers no
+/// root at once) behind the same ABI path as a plugin's: the buffers, the copy into the
+/// header's order, the floating-point guard and the call through a pointer. Timed in the
+/// same loop as a family's plugins, its time is the harness's share of theirs
+/// (`solvers.csv`'s `abi_ns`).
+pub fn empty_solver() -> &'static dyn Solver {
+    static LOADED: OnceLock<Result<Loaded, String>> = OnceLock::new();
+    static SOLVER: OnceLock<PluginSolver> = OnceLock::new();
+    SOLVER.get_or_init(|| {
+        let _ = LOADED.set(Ok(Loaded { _lib: None, solve: Some(empty_solve), intersect: None, abi: empty_abi }));
+        PluginSolver { name: "abi:empty", lib: PathBuf::new(), degrees: (1..=crate::solver::MAX_DEGREE).collect(), loaded: &LOADED }
+    })
 }
 
 /// A plugin's `surfbench_intersect` as an intersector.

@@ -14,6 +14,11 @@ pub fn ser<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
     }
 }
 
+/// No value: the default of a missing column in a file written before it existed.
+pub fn nan() -> f64 {
+    f64::NAN
+}
+
 /// An empty field (or `NaN`) as NaN; others parsed.
 pub fn de<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     let t = String::deserialize(d)?;

@@ -3,12 +3,13 @@
 use serde::{Deserialize, Serialize};
 
 /// The columns of `solvers.csv`.
-pub const COLUMNS: [&str; 19] = [
+pub const COLUMNS: [&str; 22] = [
     "case",
     "family",
     "solver",
     "n",
     "ns_median",
+    "ns_p99",
     "err_median",
     "err_p99",
     "err_max",
@@ -16,12 +17,14 @@ pub const COLUMNS: [&str; 19] = [
     "missed",
     "spurious",
     "off_floor",
+    "fallbacks",
     "complex_missed",
     "complex_spurious",
     "contract",
     "nominal_err_max",
     "pareto",
     "timing",
+    "abi_ns",
     "failure",
 ];
 
@@ -38,6 +41,15 @@ pub struct SolverRow {
     pub n: usize,
     /// Median ns per call.
     pub ns_median: f64,
+    /// The 99th percentile over the polynomials of the ns per call, each polynomial timed
+    /// alone ([`crate::checks::solvers::time_solvers`]): the tail a fallback path adds. No
+    /// value for a batch peer.
+    #[serde(
+        default = "crate::rows::missing::nan",
+        serialize_with = "crate::rows::missing::ser",
+        deserialize_with = "crate::rows::missing::de"
+    )]
+    pub ns_p99: f64,
     /// Median relative error of the real roots.
     pub err_median: f64,
     /// 99th-percentile relative error.
@@ -54,6 +66,10 @@ pub struct SolverRow {
     /// ([`crate::checks::roots::at_floor`]).
     #[serde(default)]
     pub off_floor: usize,
+    /// Polynomials the solver sent to its robust fallback path (`quartic-fast`'s, when its
+    /// a-posteriori test does not pass); no value for a solver without one.
+    #[serde(default)]
+    pub fallbacks: Option<usize>,
     /// For a solver that returns every root (a plugin, by the ABI; aberth, companion-eigen):
     /// complex roots missing, a conjugate pair's member included (the real-coefficient
     /// polynomial's non-real roots come in pairs, as many as the degree less the certified
@@ -77,6 +93,15 @@ pub struct SolverRow {
     /// not comparable).
     #[serde(default)]
     pub timing: SolverTiming,
+    /// For a plugin row: the median ns per call, in the same loop, of surfbench's own empty
+    /// solver (the code of `plugins/examples/empty.c`) behind the same ABI path, to read the
+    /// plugin's time net of it. No value for the other rows.
+    #[serde(
+        default = "crate::rows::missing::nan",
+        serialize_with = "crate::rows::missing::ser",
+        deserialize_with = "crate::rows::missing::de"
+    )]
+    pub abi_ns: f64,
     /// Why the solver failed as a program on some polynomials (a batch peer that could not
     /// start, exited, printed garbage, was killed; counted in `contract`), else empty.
     #[serde(default)]

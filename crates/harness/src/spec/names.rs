@@ -35,6 +35,13 @@ surfbench_core::named! {
         Repeated => "repeated",
         /// Kahan's quadratics a t² + b t + c with b² ≈ 4ac: two roots 1e-8 apart near 1.
         Kahan => "kahan",
+        /// Quartics with four real roots ±10^k, k spread over ±150 (issue #32).
+        WideQuartic => "wide-quartic",
+        /// Quartics with two real roots 10^−k apart (k = 3..12) beside a complex pair.
+        ClosePair => "close-pair",
+        /// The published test set of Flocke's Algorithm 954 (ACM TOMS 41(4), 2015): 9 cubics
+        /// and 13 quartics with their coefficients as printed.
+        Flocke954 => "flocke-954",
     }
 }
 

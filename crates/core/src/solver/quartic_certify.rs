@@ -1,0 +1,208 @@
+//! `quartic-fast`'s a-posteriori test (issue #32): a root from Ferrari's fast path is kept only
+//! when a few more operations prove it within [`crate::tolerance::SOLVER_FLOOR`] conditioning
+//! floors of a real root of its own, and no real root is missing; otherwise the quartic goes to
+//! the robust path ([`fallback`]). The proof is a Newton–Kantorovich certificate per root, the
+//! signs of p′ at the roots, and the sign of the discriminant for the count (§3.1: the first hit
+//! is the smallest root in range, so a lost or an invented root is a wrong hit).
+//!
+//! Per root x₀ (before its Newton step), with p, p′ from Horner and the magnitudes
+//! m = Σ|kᵢ||x₀|ⁱ, m₁ = Σ i|kᵢ||x₀|ⁱ⁻¹, m₂ = Σ i(i−1)|kᵢ||x₀|ⁱ⁻²:
+//!
+//! - the rounding of p and p′ is at most e₀ = γ₈·m and e₁ = 3γ₈·m₁ (Horner with a separate
+//!   multiply and add per step; the derivative's recurrence, with room), and 16e₁ ≤ |p′|;
+//! - so, when 16e₁ ≤ |p′|, |p′(x₀)| ≥ A = 15/16·|p′| and the true Newton step
+//!   |h| ≤ H = (|p| + e₀)/A (the test is multiplied through by |p′|², without a division on
+//!   its path);
+//! - on the disc |x − x₀| ≤ 2H, with 128H ≤ |x₀|, |p″| ≤ L = (1 + 1/64)²·m₂;
+//! - Kantorovich: with L·H/A ≤ 1/16 (< 1/2), p has exactly one root t in |x − x₀| ≤ 2H, and
+//!   none other within A/L ≥ 16H; one root in a disc centred on the real axis is real (its
+//!   conjugate would be a second);
+//! - the step lands within |t − x₁| ≤ L/(2A)·(2H)² of t, plus the rounding of the step,
+//!   (e₀ + H·e₁)/A + ε(H + |x₁|).
+//!
+//! The harness's tolerance at t is 16ε(m(t)/|p′(t)| + |t|) ([`crate::tolerance::SOLVER_FLOOR`]
+//! floors plus as many ulps); from the bounds above, |p′(t)| ≤ (1 + 1/16 + 1/8)|p′(x₀)|,
+//! m(t) ≥ (1 − 1/64)⁴·m and |t| ≥ (1 − 1/64)|x₀|, so it is at least 0.79 of the same
+//! expression at x₀, and (times A ≥ 15/16·|p′|) the test asks for [`ACCEPT`] = 0.72 of it,
+//! leaving room for the test's own roundings: 2L·H² + e₀ + H·e₁ + ε(H + |x₁|)|p′| ≤
+//! ACCEPT·ε(m + |x₀||p′|). The rounding terms are bounded by multiples of m and |x₀||p′|
+//! (H ≤ |x₀|/128, |x₀|·m₁ ≤ 4m) and moved into the constants ([`ON_M`], [`ON_PX`]), so the
+//! test computes 2L·H² alone.
+//!
+//! The count: roots proved this way in distinct discs are distinct, and consecutive simple real
+//! roots have p′ of alternating signs, the largest the sign of k₄; two found roots in one disc
+//! have the same sign and fail. Four distinct real roots are all of a quartic's; two are all
+//! when the discriminant is negative beyond its rounding bound (exactly two real roots,
+//! [`super::quartic_fast`]'s `Depressed::real_count`); none is all only by the early out.
+
+use super::quartic_fast::RealRoots4;
+use crate::numeric::lanes::Lane;
+use crate::tolerance::SOLVER_FLOOR;
+use std::cell::Cell;
+
+/// γ₈ = 8ε/(1 − 8ε), rounded up: Horner's a-priori rounding bound relative to Σ|kᵢ||x|ⁱ on a
+/// quartic, one multiply and one add per step (Higham, *Accuracy and Stability*, §5.1).
+const GAMMA8: f64 = 8.000_001 * f64::EPSILON;
+
+/// The share of the harness's tolerance the certified bound may use (the module's derivation:
+/// 0.79 · 15/16 = 0.74 of [`SOLVER_FLOOR`], less the test's own roundings).
+const ACCEPT: f64 = 0.718_75 * SOLVER_FLOOR.value;
+
+/// What 2L·H² may use of ACCEPT·ε·m: the rounding of p and of the step, e₀ + H·e₁ ≤
+/// (γ₈ + 3γ₈·4/128)·m = 8.75ε·m (H ≤ |x₀|/128 and |x₀|·m₁ ≤ 4m), taken off.
+const ON_M: f64 = ACCEPT - 8.8;
+
+/// What it may use of ACCEPT·ε·|x₀||p′|: the roundings ε(H + |x₁|)|p′| ≤ ε(1 + 2/128)|x₀||p′|
+/// taken off.
+const ON_PX: f64 = ACCEPT - 1.02;
+
+/// The range of Σ|kᵢ||x|ⁱ and |p′| inside which the test's products of up to three factors
+/// neither overflow nor, where it would matter, underflow (an underflow to 0 on the left of a
+/// test can only make true what is true: its right side is then above 10⁻²⁴¹); roots outside
+/// go to the fallback.
+const TINY: f64 = 1.0e-75;
+
+/// See [`TINY`]: above, a product of three such could overflow.
+const HUGE: f64 = 1.0e75;
+
+/// One Newton step on x (a root of the quartic k, |k| its coefficients' magnitudes) and its
+/// certificate: the stepped root, whether it is proved within [`ACCEPT`] of the tolerance of
+/// a real root of its own (the module's test), and p′(x), whose sign the count uses.
+#[inline(always)]
+pub(super) fn polish_certified<T: Lane>(k: &[T; 5], ak: &[T; 5], x: T) -> (T, T::Mask, T) {
+    let s = T::splat;
+    let eps = f64::EPSILON;
+    let (p, d) = horner_d(k, x);
+    let ax = x.abs();
+    let (m, m1, m2) = magnitudes(ak, ax);
+    // The step's division runs beside the test, which is multiplied through by |p′| and
+    // |p′|² (H = P/|p′| with P = (|p| + γ₈m)·16/15, since A ≥ 15/16·|p′| once 16e₁ ≤ |p′|).
+    let y = x - p / d;
+    let ad = d.abs();
+    let pp = (p.abs() + s(GAMMA8) * m) * s(16.0 / 15.0 * (1.0 + 4.0 * eps));
+    let l = s((1.0 + 1.0 / 64.0) * (1.0 + 1.0 / 64.0)) * m2;
+    let lp = l * pp;
+    let dd = ad * ad;
+    let ok = (s(48.0 * GAMMA8) * m1).le(ad)
+        & (s(16.0) * lp).le(s(15.0 / 16.0) * dd)
+        & (s(128.0) * pp).le(ax * ad)
+        & (s(2.0) * lp * pp).le((s(ON_M * eps) * m + s(ON_PX * eps) * ax * ad) * dd)
+        & m.ge(s(TINY))
+        & m.le(s(HUGE))
+        & ad.ge(s(TINY))
+        & ad.le(s(HUGE));
+    (y, ok, d)
+}
+
+/// k(x) and k′(x) by Horner.
+#[inline(always)]
+fn horner_d<T: Lane>(k: &[T; 5], x: T) -> (T, T) {
+    let (mut p, mut d) = (T::splat(0.0), T::splat(0.0));
+    for &c in k.iter().rev() {
+        d = d * x + p;
+        p = p * x + c;
+    }
+    (p, d)
+}
+
+/// Σ|kᵢ||x|ⁱ and its first two derivatives in |x| (|x| = `ax`, |k| = `ak`), by Horner.
+#[inline(always)]
+fn magnitudes<T: Lane>(ak: &[T; 5], ax: T) -> (T, T, T) {
+    let (mut m, mut m1, mut m2) = (T::splat(0.0), T::splat(0.0), T::splat(0.0));
+    for &c in ak.iter().rev() {
+        m2 = m2 * ax + m1;
+        m1 = m1 * ax + m;
+        m = m * ax + c;
+    }
+    (m, m1, T::splat(2.0) * m2)
+}
+
+/// The count half of the test: the roots `x` (any order, distinct discs proved) with p′ = `d`
+/// at each are consecutive simple real roots, largest first with the sign of k₄, only when
+/// their p′ alternate in sign in their order; a repeated x (two found at one root) fails.
+pub(super) fn alternates(x: &[f64], d: &[f64], lead: f64) -> bool {
+    x.iter().zip(d).all(|(xi, di)| {
+        let above = x.iter().filter(|xj| *xj > xi).count();
+        let ties = x.iter().filter(|xj| *xj == xi).count();
+        let want = if above % 2 == 0 { lead } else { -lead };
+        ties == 1 && (*di > 0.0) == (want > 0.0) && *di != 0.0
+    })
+}
+
+/// [`alternates`] on roots already ascending: strictly, p′ alternating, the last of k₄'s sign.
+#[inline(always)]
+pub(super) fn alternates_sorted(x: &[f64], d: &[f64], lead: f64) -> bool {
+    let n = x.len();
+    let mut ok = n == 0 || (d[n - 1] > 0.0) == (lead > 0.0);
+    for i in 1..n {
+        ok &= x[i - 1] < x[i] && (d[i - 1] > 0.0) != (d[i] > 0.0);
+    }
+    ok & d.iter().all(|v| *v != 0.0)
+}
+
+thread_local! {
+    /// The quartics this thread sent to the robust path ([`fallback`]).
+    static FALLBACKS: Cell<u64> = const { Cell::new(0) };
+}
+
+/// How many quartics this thread has sent to the robust path so far.
+pub fn fallbacks_on_this_thread() -> u64 {
+    FALLBACKS.with(Cell::get)
+}
+
+/// The robust path for a quartic the test did not pass: Aberth–Ehrlich's real roots (a
+/// multiple real root as real roots within its floor), on the quartic scaled exactly once per
+/// group of root magnitudes ([`super::quartic_wide`]). Counted per thread
+/// ([`fallbacks_on_this_thread`]).
+#[cold]
+#[inline(never)]
+pub(super) fn fallback(k: &[f64; 5]) -> RealRoots4 {
+    FALLBACKS.with(|c| c.set(c.get() + 1));
+    RealRoots4::from_sorted(&super::quartic_wide::real_roots_by_magnitude(k))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::numeric::poly::from_roots;
+
+    fn cert(k: [f64; 5], x: f64) -> (f64, bool, f64) {
+        polish_certified(&k, &k.map(f64::abs), x)
+    }
+
+    #[test]
+    fn a_good_root_is_proved_and_a_poor_one_is_not() {
+        let k: [f64; 5] = from_roots(&[-3.0, -1.0, 0.5, 2.0]).try_into().unwrap();
+        let (y, ok, d) = cert(k, 2.0 * (1.0 + 1e-12));
+        assert!(ok && (y - 2.0).abs() <= 4.0 * f64::EPSILON && d > 0.0, "{y} {ok} {d}");
+        // Three correct digits: one Newton step leaves ~1e-6, far above the floor.
+        assert!(!cert(k, 2.0 * (1.0 + 1e-3)).1);
+        // A double root: p′ vanishes, Kantorovich cannot hold.
+        let dbl: [f64; 5] = from_roots(&[1.0, 1.0, 3.0, 4.0]).try_into().unwrap();
+        assert!(!cert(dbl, 1.0 + 1e-9).1);
+        // Not a root at all (a spurious root a fast path may invent).
+        assert!(!cert(k, 1.0).1);
+    }
+
+    #[test]
+    fn the_signs_of_the_slope_count_the_roots() {
+        // (x + 3)(x + 1)(x − 0.5)(x − 2): p′ < 0, > 0, < 0, > 0 from the left.
+        assert!(alternates(&[2.0, -3.0, 0.5, -1.0], &[1.0, -1.0, -1.0, 1.0], 1.0));
+        // Two found at one root: the same sign twice in a row.
+        assert!(!alternates(&[2.0, 2.0 + 1e-15, 0.5, -1.0], &[1.0, 1.0, -1.0, 1.0], 1.0));
+        assert!(!alternates(&[2.0, 2.0], &[1.0, -1.0], 1.0));
+        // A negative leading coefficient flips every sign.
+        assert!(alternates(&[1.0, 2.0], &[1.0, -1.0], -1.0));
+        assert!(!alternates(&[1.0, 2.0], &[1.0, -1.0], 1.0));
+        // The sorted form decides alike.
+        for (x, d, lead) in [
+            (vec![-3.0, -1.0, 0.5, 2.0], vec![-1.0, 1.0, -1.0, 1.0], 1.0),
+            (vec![-3.0, -1.0, 0.5, 2.0], vec![-1.0, 1.0, 1.0, 1.0], 1.0),
+            (vec![2.0, 2.0], vec![-1.0, 1.0], 1.0),
+            (vec![1.0, 2.0], vec![1.0, -1.0], -1.0),
+            (vec![1.0, 2.0], vec![1.0, -1.0], 1.0),
+        ] {
+            assert_eq!(alternates_sorted(&x, &d, lead), alternates(&x, &d, lead), "{x:?} {d:?}");
+        }
+    }
+}

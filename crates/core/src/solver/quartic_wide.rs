@@ -1,0 +1,111 @@
+//! `quartic-fast`'s robust path ([`super::quartic_certify::fallback`]): Aberth–Ehrlich on the
+//! quartic scaled exactly, once per group of root magnitudes.
+//!
+//! A quartic whose roots spread over ±150 decades (10¹⁴¹ beside 10⁻¹³²) cannot be scaled once
+//! so that every root and every term of p stays in range: after one scaling to the largest
+//! root, the smallest is below 2⁻¹⁰⁷⁴ and comes out as 0. The Newton polygon of the
+//! coefficients (the upper hull of (i, log₂|kᵢ|)) tells the root magnitudes: an edge from i to
+//! j holds j − i roots of modulus near (|kᵢ|/|kⱼ|)^{1/(j−i)} (Bini 1996, as the starting points
+//! of [`super::Aberth`]). Edges within [`GROUP_BITS`] of each other are one group; each group
+//! is solved on the polynomial scaled by a power of two to its magnitudes (x = 2^s·u, then
+//! every coefficient by one power of two, the largest term near 1: terms far from the group
+//! underflow, and none overflows, since the hull's terms are the largest at that modulus), and
+//! keeps the roots whose modulus lies between the midpoints to its neighbouring groups. With one
+//! group (roots within 2^±100 of each other: every shipped family but the widest) it is one
+//! Aberth solve of the exactly normalised quartic.
+
+use super::Solver;
+use crate::numeric::pow2;
+
+/// Root magnitudes (in bits) one scaling holds: a quartic's terms over a span of s bits of
+/// modulus differ by up to 4s bits, and must stay within f64's ~2000.
+const GROUP_BITS: f64 = 200.0;
+
+/// The real roots of k₀ + … + k₄x⁴ (k₄ ≠ 0, finite), ascending, by group of magnitudes.
+pub(super) fn real_roots_by_magnitude(k: &[f64; 5]) -> Vec<f64> {
+    // Zero roots first: c₀ = … = c_{z−1} = 0.
+    let z = k.iter().take_while(|c| **c == 0.0).count();
+    let mut out = vec![0.0; z];
+    let hull = upper_hull(k, z);
+    // log₂ of each edge's root modulus, and its number of roots.
+    let edges: Vec<(f64, usize)> = hull.windows(2).map(|w| ((w[0].1 - w[1].1) / (w[1].0 - w[0].0) as f64, w[1].0 - w[0].0)).collect();
+    // Groups of consecutive edges (the hull's order is ascending modulus: its slopes fall).
+    let mut groups: Vec<(f64, f64)> = vec![];
+    for &(r, _) in &edges {
+        match groups.last_mut() {
+            Some(g) if r - g.0 <= GROUP_BITS => g.1 = r,
+            _ => groups.push((r, r)),
+        }
+    }
+    for (gi, &(lo, hi)) in groups.iter().enumerate() {
+        let below = if gi == 0 { f64::NEG_INFINITY } else { 0.5 * (groups[gi - 1].1 + lo) };
+        let above = if gi + 1 == groups.len() { f64::INFINITY } else { 0.5 * (hi + groups[gi + 1].0) };
+        let s = (0.5 * (lo + hi)).round() as i32;
+        let top = (0..5).filter(|&i| k[i] != 0.0).map(|i| crate::numeric::exponent(k[i]) + s * i as i32).max().unwrap_or(0);
+        let scaled: Vec<f64> = (0..5).map(|i| pow2(k[i], s * i as i32 - top)).collect();
+        // The terms of larger roots' groups may underflow to 0 (their roots, huge in u, are
+        // not this group's): the degree drops.
+        let Some(n) = scaled.iter().rposition(|c| *c != 0.0).filter(|n| *n >= 1) else {
+            continue;
+        };
+        if scaled.iter().any(|c| !c.is_finite()) {
+            continue;
+        }
+        let r = super::Aberth.solve_exact_degree(&scaled[..=n]);
+        for u in r.real {
+            let x = pow2(u, s);
+            let m = x.abs().log2();
+            if x != 0.0 && m >= below && m < above {
+                out.push(x);
+            }
+        }
+    }
+    out.sort_by(f64::total_cmp);
+    out
+}
+
+/// The upper convex hull of (i, log₂|kᵢ|) over the nonzero kᵢ, i ≥ `from`, by increasing i.
+fn upper_hull(k: &[f64; 5], from: usize) -> Vec<(usize, f64)> {
+    let mut hull: Vec<(usize, f64)> = vec![];
+    for (i, c) in k.iter().enumerate().skip(from).filter(|(_, c)| **c != 0.0) {
+        let p = (i, c.abs().log2());
+        while hull.len() >= 2 {
+            let (a, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
+            let cross = (b.0 as f64 - a.0 as f64) * (p.1 - a.1) - (b.1 - a.1) * (p.0 as f64 - a.0 as f64);
+            if cross >= 0.0 {
+                hull.pop();
+            } else {
+                break;
+            }
+        }
+        hull.push(p);
+    }
+    hull
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn roots_over_three_hundred_decades_each_keep_their_digits() {
+        // Roots −1e91, −1e−55, −1e−144, 1e−111 (a wide-quartic polynomial): one scaling
+        // loses the two smallest as 0.
+        let k = [-9.999999999999997e-220, -1e-75, 1.0000000000000002e36, 1.0000000000000003e91, 1.0];
+        let want = [-1.0000000000000003e91, -1e-55, -9.999999999999998e-145, 9.999999999999997e-112];
+        let mut got = real_roots_by_magnitude(&k);
+        got.sort_by(f64::total_cmp);
+        assert_eq!(got.len(), 4, "{got:?}");
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() <= 1e-14 * w.abs(), "{got:?} vs {want:?}");
+        }
+    }
+
+    #[test]
+    fn one_group_is_one_solve_and_zero_roots_stay() {
+        let k: [f64; 5] = crate::numeric::poly::from_roots(&[-2.0, 0.5, 1.0, 3.0]).try_into().unwrap();
+        let got = real_roots_by_magnitude(&k);
+        assert_eq!(got.len(), 4);
+        assert_eq!(real_roots_by_magnitude(&[0.0, 0.0, -1.0, 0.0, 1.0]), vec![-1.0, 0.0, 0.0, 1.0]);
+    }
+}
