@@ -72,30 +72,35 @@ pub fn time_solvers(solvers: &[&dyn Solver], problems: &[Problem]) -> Vec<Times>
         for j in 0..timed.len() {
             let i = timed[(j + round) % timed.len()];
             // Warm again: the solver before it may have left its own code, branch history
-            // and heap state behind.
-            for c in mine[i].iter().take(WARM_UP) {
-                let _ = black_box(solvers[i].solve(black_box(c)));
-            }
-            for chunk in mine[i].chunks(32) {
-                let t0 = Instant::now();
-                for c in chunk {
+            // and heap state behind. A plugin's floating-point environment is checked once a
+            // pass (the answers are not kept; `evaluate` judges each call).
+            crate::plugin::fpenv::checked_once(|| {
+                for c in mine[i].iter().take(WARM_UP) {
                     let _ = black_box(solvers[i].solve(black_box(c)));
                 }
-                per[i].push(t0.elapsed().as_nanos() as f64 / chunk.len() as f64);
-            }
+                for chunk in mine[i].chunks(32) {
+                    let t0 = Instant::now();
+                    for c in chunk {
+                        let _ = black_box(solvers[i].solve(black_box(c)));
+                    }
+                    per[i].push(t0.elapsed().as_nanos() as f64 / chunk.len() as f64);
+                }
+            });
         }
     }
     for &i in &timed {
-        let alone: Vec<f64> = mine[i]
-            .iter()
-            .map(|c| {
-                let t0 = Instant::now();
-                for _ in 0..ALONE {
-                    let _ = black_box(solvers[i].solve(black_box(c)));
-                }
-                t0.elapsed().as_nanos() as f64 / ALONE as f64
-            })
-            .collect();
+        let alone: Vec<f64> = crate::plugin::fpenv::checked_once(|| {
+            mine[i]
+                .iter()
+                .map(|c| {
+                    let t0 = Instant::now();
+                    for _ in 0..ALONE {
+                        let _ = black_box(solvers[i].solve(black_box(c)));
+                    }
+                    t0.elapsed().as_nanos() as f64 / ALONE as f64
+                })
+                .collect()
+        });
         ns[i] = Times { median: summarize(&per[i]).median, p99: summarize(&alone).p99 };
     }
     ns
@@ -263,16 +268,20 @@ pub fn table(
         used.push((f, tally));
         let takes = |s: &dyn Solver| problems.iter().any(|p| s.supports(p.coeffs.len() - 1));
         let mut used: Vec<&dyn Solver> = solvers.iter().map(|s| *s as &dyn Solver).filter(|s| takes(*s)).collect();
-        // With a plugin, surfbench's own empty solver behind the same ABI path, in the same loop.
+        // With a plugin, the ABI path's own cost in the same loop: surfbench's empty solver
+        // behind it, less the same answer from a direct call.
         let plugins = used.iter().any(|s| s.name().starts_with("plugin:"));
+        let extra = if plugins { 2 } else { 0 };
         if plugins {
-            used.push(crate::plugin::empty_solver());
+            used.extend(crate::plugin::empty_solvers());
         }
         let times = time_solvers(&used, &problems);
-        let abi_ns = if plugins { times[used.len() - 1].median } else { f64::NAN };
+        let n = used.len();
+        let abi_ns = if plugins { times[n - 2].median - times[n - 1].median } else { f64::NAN };
         let first = rows.len();
-        rows.extend(used.iter().zip(times).take(used.len() - usize::from(plugins)).filter_map(|(s, ns)| evaluate(f, *s, &problems, ns)));
-        for r in rows[first..].iter_mut().filter(|r| r.solver.starts_with("plugin:")) {
+        rows.extend(used.iter().zip(times).take(n - extra).filter_map(|(s, ns)| evaluate(f, *s, &problems, ns)));
+        // A batch peer is timed by its process, not by calls: no share of the ABI path.
+        for r in rows[first..].iter_mut().filter(|r| r.solver.starts_with("plugin:") && r.timing.is_here()) {
             r.abi_ns = abi_ns;
         }
     }

@@ -283,33 +283,52 @@ impl Solver for PluginSolver {
         self.try_solve_exact_degree(c).unwrap_or_default()
     }
     fn try_solve_exact_degree(&self, c: &[f64]) -> Result<Roots, SolveError> {
-        let fail = |why: String| SolveError::NoConvergence { solver: self.name.into(), why };
-        let l = load(self.loaded, &self.lib).map_err(fail)?;
+        let l = load(self.loaded, &self.lib).map_err(|why| self.fail(why))?;
         // On the stack up to degree STACK_DEGREE (no allocation per call; the probe's
         // degrees are 1 to 10), else on the heap.
         let n = c.len() - 1;
-        let (mut hs, mut rs, mut is) = ([0.0; STACK_DEGREE + 1], [0.0; STACK_DEGREE], [0.0; STACK_DEGREE]);
-        let (mut hh, mut rh, mut ih) = (vec![], vec![], vec![]);
-        let (high, re, im): (&mut [f64], &mut [f64], &mut [f64]) = if n <= STACK_DEGREE {
-            (&mut hs[..=n], &mut rs[..n.max(1)], &mut is[..n.max(1)])
-        } else {
-            hh.resize(n + 1, 0.0);
-            rh.resize(n, 0.0);
-            ih.resize(n, 0.0);
-            (&mut hh, &mut rh, &mut ih)
-        };
-        for (h, x) in high.iter_mut().zip(c.iter().rev()) {
-            *h = *x;
-        }
-        match l.solve(high, re, im) {
-            None => Err(fail("it exports no surfbench_solve".into())),
-            Some(Err(-1)) => Err(fail("it returned -1 (input not supported)".into())),
-            Some(Err(k)) => {
-                let why = format!("returned {k} roots for degree {} (accepted: -1 or 0 to the degree)", c.len() - 1);
-                super::violation(why.clone());
-                Err(fail(why))
+        if n <= 4 {
+            // Quartics and below (the rays' polynomials): small buffers, quick to set up
+            // (clearing the larger ones cost about 0.5 ns a call).
+            let mut high = [0.0; 5];
+            let (mut re, mut im) = ([0.0; 4], [0.0; 4]);
+            for (h, x) in high.iter_mut().zip(c.iter().rev()) {
+                *h = *x;
             }
+            self.answer(l.solve(&high[..=n], &mut re[..n.max(1)], &mut im[..n.max(1)]), n, &re, &im)
+        } else if n <= STACK_DEGREE {
+            let mut high = [0.0; STACK_DEGREE + 1];
+            let (mut re, mut im) = ([0.0; STACK_DEGREE], [0.0; STACK_DEGREE]);
+            for (h, x) in high.iter_mut().zip(c.iter().rev()) {
+                *h = *x;
+            }
+            self.answer(l.solve(&high[..=n], &mut re[..n.max(1)], &mut im[..n.max(1)]), n, &re, &im)
+        } else {
+            let high: Vec<f64> = c.iter().rev().copied().collect();
+            let (mut re, mut im) = (vec![0.0; n], vec![0.0; n]);
+            self.answer(l.solve(&high, &mut re, &mut im), n, &re, &im)
+        }
+    }
+}
+
+impl PluginSolver {
+    fn fail(&self, why: String) -> SolveError {
+        SolveError::NoConvergence { solver: self.name.into(), why }
+    }
+
+    /// The roots of a call's answer, or what broke the contract.
+    #[inline]
+    fn answer(&self, got: Option<Result<usize, i32>>, n: usize, re: &[f64], im: &[f64]) -> Result<Roots, SolveError> {
+        match got {
+            Some(Ok(0)) => Ok(Roots::default()),
             Some(Ok(k)) => Ok(Roots::from_parts(&re[..k], &im[..k])),
+            None => Err(self.fail("it exports no surfbench_solve".into())),
+            Some(Err(-1)) => Err(self.fail("it returned -1 (input not supported)".into())),
+            Some(Err(k)) => {
+                let why = format!("returned {k} roots for degree {n} (accepted: -1 or 0 to the degree)");
+                super::violation(why.clone());
+                Err(self.fail(why))
+            }
         }
     }
 }
@@ -327,17 +346,86 @@ unsafe extern "C" fn empty_abi() -> i32 {
     super::ABI_VERSION
 }
 
+/// `plugins/examples/empty.c`'s `surfbench_intersect`, linked in: no hit on a sphere (kind 1).
+unsafe extern "C" fn empty_intersect(
+    kind: i32,
+    _p: *const f64,
+    _o: *const f64,
+    _d: *const f64,
+    _lo: f64,
+    _hi: f64,
+    _t: *mut f64,
+    _max: i32,
+) -> i32 {
+    if kind == 1 {
+        0
+    } else {
+        -1
+    }
+}
+
+/// The linked-in empty plugin's entry points (no library).
+fn empty_loaded() -> &'static OnceLock<Result<Loaded, String>> {
+    static LOADED: OnceLock<Result<Loaded, String>> = OnceLock::new();
+    let _ = LOADED.set(Ok(Loaded { _lib: None, solve: Some(empty_solve), intersect: Some(empty_intersect), abi: empty_abi }));
+    &LOADED
+}
+
+/// An empty intersector called directly, as a built-in is: no hit, at once.
+struct DirectEmptyIntersector;
+
+impl Intersector for DirectEmptyIntersector {
+    fn name(&self) -> &'static str {
+        "direct:empty"
+    }
+    fn intersect(&self, _shape: &Shape, _ray: &Ray) -> Result<Vec<f64>, ExternalError> {
+        Ok(vec![])
+    }
+}
+
+/// The two empty intersectors that measure the ABI path's own cost per ray (benches/abi.rs):
+/// `plugins/examples/empty.c`'s code linked in behind the plugin path (the shape's parameters,
+/// the hit buffer, the floating-point guard, the call through a pointer), and the same answer
+/// from a direct call.
+pub fn empty_intersectors() -> [&'static dyn Intersector; 2] {
+    static ABI: OnceLock<PluginIntersector> = OnceLock::new();
+    let abi = ABI.get_or_init(|| PluginIntersector { name: "abi:empty", lib: PathBuf::new(), kinds: vec![1], loaded: empty_loaded() });
+    [abi, &DirectEmptyIntersector]
+}
+
+/// An empty solver called directly, as a built-in is: no root, at once.
+struct DirectEmpty;
+
+impl Solver for DirectEmpty {
+    fn name(&self) -> &'static str {
+        "direct:empty"
+    }
+    fn degrees(&self) -> Degrees {
+        Degrees::Range(1, crate::solver::MAX_DEGREE)
+    }
+    fn solve_exact_degree(&self, _c: &[f64]) -> Roots {
+        Roots::default()
+    }
+}
+
+/// The two empty solvers that measure the ABI path's own cost: [`empty_solver`], and the
+/// same no-root answer from a built-in called directly. Timed in the same loop as a family's
+/// plugins, the first's time less the second's is the plugin path's share of every plugin's
+/// time (`solvers.csv`'s `abi_ns`); `Solver::solve`'s checks, which every solver pays, cancel.
+pub fn empty_solvers() -> [&'static dyn Solver; 2] {
+    [empty_solver(), &DirectEmpty]
+}
+
 /// surfbench's own empty solver (the code of `plugins/examples/empty.c`, which answers no
 /// root at once) behind the same ABI path as a plugin's: the buffers, the copy into the
-/// header's order, the floating-point guard and the call through a pointer. Timed in the
-/// same loop as a family's plugins, its time is the harness's share of theirs
-/// (`solvers.csv`'s `abi_ns`).
+/// header's order, the floating-point guard and the call through a pointer.
 pub fn empty_solver() -> &'static dyn Solver {
-    static LOADED: OnceLock<Result<Loaded, String>> = OnceLock::new();
     static SOLVER: OnceLock<PluginSolver> = OnceLock::new();
-    SOLVER.get_or_init(|| {
-        let _ = LOADED.set(Ok(Loaded { _lib: None, solve: Some(empty_solve), intersect: None, abi: empty_abi }));
-        PluginSolver { name: "abi:empty", lib: PathBuf::new(), degrees: (1..=crate::solver::MAX_DEGREE).collect(), loaded: &LOADED }
+    SOLVER.get_or_init(|| PluginSolver {
+        name: "abi:empty",
+        lib: PathBuf::new(),
+        degrees: (1..=crate::solver::MAX_DEGREE).collect(),
+        loaded: empty_loaded(),
     })
 }
 

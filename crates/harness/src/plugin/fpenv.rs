@@ -17,6 +17,7 @@ const MXCSR_CONTROL: u32 = 0xffc0;
 
 impl FpEnv {
     /// The current control state.
+    #[inline(always)]
     pub fn save() -> FpEnv {
         #[cfg(target_arch = "x86_64")]
         {
@@ -74,16 +75,64 @@ impl FpEnv {
     }
 }
 
-/// Run `f` (a plugin call) with the environment saved before and restored after; the
-/// change it made, if any, is recorded as a violation of this thread's current call.
-pub fn guarded<T>(f: impl FnOnce() -> T) -> T {
-    let before = FpEnv::save();
-    let out = f();
-    let after = FpEnv::save();
-    if let Some(why) = after.changed_from(before) {
+thread_local! {
+    /// This thread's environment as surfbench keeps it, read once: surfbench's own code never
+    /// changes it, and a plugin's change is undone before the next call.
+    static OURS: std::cell::Cell<Option<FpEnv>> = const { std::cell::Cell::new(None) };
+}
+
+thread_local! {
+    /// Inside [`checked_once`]: the calls' own checks are left to its one check.
+    static DEFERRED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// The environment surfbench keeps on this thread (read at its first plugin call).
+fn ours() -> FpEnv {
+    OURS.with(|c| {
+        c.get().unwrap_or_else(|| {
+            let e = FpEnv::save();
+            c.set(Some(e));
+            e
+        })
+    })
+}
+
+/// Compare the environment with `before`; a change is restored and recorded as a violation of
+/// this thread's current call.
+fn check(before: FpEnv) {
+    if let Some(why) = FpEnv::save().changed_from(before) {
+        // The control state as surfbench keeps it (the sticky flags with it: not part of the
+        // contract, and never read).
         before.restore();
         super::violation(why);
     }
+}
+
+/// Run `f` (a plugin call) and compare the environment after it with the one surfbench keeps
+/// (read once per thread, so one read per call: the read, ~7 ns, is most of the ABI path's
+/// cost); a change is restored and recorded as a violation of this thread's current call.
+#[inline(always)]
+pub fn guarded<T>(f: impl FnOnce() -> T) -> T {
+    if DEFERRED.with(std::cell::Cell::get) {
+        return f();
+    }
+    let before = ours();
+    let out = f();
+    check(before);
+    out
+}
+
+/// Run `f`, many plugin calls whose answers are not kept (the solver table's timing loop),
+/// with the environment checked once after all of them instead of after each: a plugin that
+/// changes it is still caught and the change undone before surfbench computes anything it
+/// keeps, and the calls are timed without the guard's read. Every judged call keeps its own
+/// check ([`guarded`]).
+pub fn checked_once<T>(f: impl FnOnce() -> T) -> T {
+    let before = ours();
+    let was = DEFERRED.with(|d| d.replace(true));
+    let out = f();
+    DEFERRED.with(|d| d.set(was));
+    check(before);
     out
 }
 
@@ -109,5 +158,29 @@ mod tests {
         assert!(v[0].contains("toward +∞") && v[0].contains("flush-to-zero") && v[0].contains("denormals-are-zero"), "{v:?}");
         assert_eq!(FpEnv::save(), before);
         assert!(guarded(|| 0) == 0 && super::super::take_violations().is_empty());
+    }
+
+    /// A timing loop's calls are checked once, after all of them: the change is still seen and
+    /// undone, and the calls inside were not checked one by one.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn a_change_inside_a_timing_loop_is_seen_once_and_restored() {
+        let before = ours();
+        super::super::take_violations();
+        checked_once(|| {
+            for _ in 0..3 {
+                guarded(|| FpEnv { mxcsr: (before.mxcsr & !0x6000) | 0x6000, x87: before.x87 }.restore());
+            }
+            // Not restored call by call: the guard was left to the loop's one check.
+            assert_ne!(FpEnv::save().mxcsr & MXCSR_CONTROL, before.mxcsr & MXCSR_CONTROL);
+            assert!(super::super::take_violations().is_empty());
+        });
+        let v = super::super::take_violations();
+        assert!(v.len() == 1 && v[0].contains("toward zero"), "{v:?}");
+        assert_eq!(FpEnv::save().mxcsr & MXCSR_CONTROL, before.mxcsr & MXCSR_CONTROL);
+        // And after it, each call is checked again.
+        guarded(|| FpEnv { mxcsr: before.mxcsr | 0x8000, x87: before.x87 }.restore());
+        assert_eq!(super::super::take_violations().len(), 1);
+        assert_eq!(FpEnv::save().mxcsr & MXCSR_CONTROL, before.mxcsr & MXCSR_CONTROL);
     }
 }

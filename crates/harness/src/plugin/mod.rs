@@ -14,8 +14,8 @@ pub mod child;
 pub mod fpenv;
 
 pub use abi::{
-    empty_solver, judge_intersect, judge_solve, probe_here as abi_probe, probe_intersect, probe_load, probe_solve, Exports, Loaded,
-    PluginIntersector, PluginSolver, ProbeCall, ABI_VERSION, PROBE_DEGREES, PROBE_KINDS,
+    empty_intersectors, empty_solver, empty_solvers, judge_intersect, judge_solve, probe_here as abi_probe, probe_intersect, probe_load,
+    probe_solve, Exports, Loaded, PluginIntersector, PluginSolver, ProbeCall, ABI_VERSION, PROBE_DEGREES, PROBE_KINDS,
 };
 pub use batch::BatchPeer;
 

@@ -93,9 +93,10 @@ pub struct SolverRow {
     /// not comparable).
     #[serde(default)]
     pub timing: SolverTiming,
-    /// For a plugin row: the median ns per call, in the same loop, of surfbench's own empty
-    /// solver (the code of `plugins/examples/empty.c`) behind the same ABI path, to read the
-    /// plugin's time net of it. No value for the other rows.
+    /// For a plugin row: the plugin path's own share of its time, in the same loop: the median
+    /// ns per call of surfbench's own empty solver (the code of `plugins/examples/empty.c`)
+    /// behind the same ABI path, less that of an empty solver called directly. The plugin's
+    /// time less this is comparable with the built-ins'. No value for the other rows.
     #[serde(
         default = "crate::rows::missing::nan",
         serialize_with = "crate::rows::missing::ser",
