@@ -81,21 +81,20 @@ fn newton_polygon_start(k: &[f64]) -> Vec<C64> {
 }
 
 /// Whether a conjugate pair z, z̄ is as close to the real axis as the polynomial determines:
-/// |im z| within the radius √(2·4ε·Σ|cᵢ||x|ⁱ / |p″(x)|) at x = re z, inside which a real
-/// double root (or two real roots) is a root of a polynomial within the same backward error
-/// as the stop. Such a pair is reported as two real roots at re z (a grazing ray's two close
-/// hits, which a tiny imaginary part would otherwise lose).
+/// a perturbation within the stop's backward error, 4ε·Σ|cᵢ||x|ⁱ at x = re z, makes it a real
+/// double root (or two real roots). With p = ((x − re z)² + (im z)²)·q, merging the pair costs
+/// |q|·(im z)², and |q(z)| = |p′(z)|/(2|im z|) at the root: the test is |p′(z)|·|im z|/2 within
+/// that backward error. Such a pair is reported as two real roots at re z (a grazing ray's two
+/// close hits, which a tiny imaginary part would otherwise lose). Near a double root this is
+/// the radius √(2·4ε·Σ|cᵢ||x|ⁱ/|p″(x)|) it replaced, which is ∞ where p″(re z) = 0 for
+/// another reason: Flocke's cubic (x − 1)((x − 1)² + 10¹⁴) had its pair 1 ± 10⁷i reported real.
 fn within_double_root_floor(k: &[f64], z: &C64) -> bool {
-    let x = z.re;
-    let n = k.len() - 1;
-    if n < 2 {
+    if k.len() < 3 {
         return false;
     }
-    let d2: Vec<f64> = (2..=n).map(|i| k[i] * (i * (i - 1)) as f64).collect();
-    let (p2, _) = crate::numeric::poly::horner_d(&d2, x);
-    let mag = crate::numeric::poly::abs_horner(k, x);
-    let radius = (2.0 * 4.0 * f64::EPSILON * mag / p2.abs()).sqrt();
-    z.im.abs() <= radius
+    let (_, d) = eval(k, *z);
+    let mag = crate::numeric::poly::abs_horner(k, z.re);
+    0.5 * d.norm() * z.im.abs() <= 4.0 * f64::EPSILON * mag
 }
 
 /// Newton on a real root with p and p′ from compensated Horner: up to 4 steps, each kept
@@ -127,6 +126,24 @@ fn polish_real(k: &[f64], x0: f64, reach: f64) -> f64 {
     x
 }
 
+/// The roots of a finite polynomial (degree 2 to [`super::HIGH_DEGREE`], after trimming) that is
+/// not [`super::plain`], that the one exact scaling of [`Solver::solve`] would not hold (a
+/// coefficient pushed into the subnormals or to 0), and whose roots spread over more than one
+/// group of magnitudes, by group; None for everything else (`Solver::solve`'s checks and
+/// scaling answer those).
+fn wide(c: &[f64]) -> Option<Roots> {
+    if super::plain(c) {
+        return None;
+    }
+    let t = super::trim(c).ok()?;
+    if t.len() < 3 || t.len() - 1 > super::HIGH_DEGREE || super::scales_losslessly(t) || !super::quartic_wide::is_wide(t) {
+        return None;
+    }
+    let r = super::quartic_wide::roots_by_magnitude(t);
+    let finite = r.real.iter().all(|x| x.is_finite()) && r.complex.iter().all(|z| z.0.is_finite() && z.1.is_finite());
+    finite.then_some(r)
+}
+
 impl Solver for Aberth {
     /// Every root, a complex pair as both members.
     fn all_roots(&self) -> bool {
@@ -140,6 +157,24 @@ impl Solver for Aberth {
     }
     fn max_degree(&self) -> usize {
         super::HIGH_DEGREE
+    }
+    /// As every solver's, except for a polynomial whose roots spread over more magnitudes than
+    /// one exact scaling holds (its smallest would sink below the subnormals): solved once per
+    /// group of magnitudes ([`super::quartic_wide`]).
+    fn solve(&self, c: &[f64]) -> Result<Roots, super::SolveError> {
+        match wide(c) {
+            Some(r) => Ok(r),
+            None => super::solve_checked(self, c, None),
+        }
+    }
+    fn solve_in(&self, c: &[f64], lo: f64, hi: f64) -> Result<Roots, super::SolveError> {
+        match wide(c) {
+            Some(mut r) => {
+                r.real.retain(|t| (lo..=hi).contains(t));
+                Ok(r)
+            }
+            None => super::solve_checked(self, c, Some((lo, hi))),
+        }
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         // c₀ = … = c_{m−1} = 0: x = 0 is a root of multiplicity m, exactly; iterating on it

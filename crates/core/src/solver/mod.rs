@@ -413,6 +413,14 @@ pub fn scale_for_solving(k: &[f64]) -> (Option<Vec<f64>>, i32) {
     (Some(scaled), e)
 }
 
+/// Whether [`scale_for_solving`] keeps every nonzero coefficient of k normal and nonzero (one
+/// exact scaling holds the polynomial), and leaves it [`plain`].
+pub(crate) fn scales_losslessly(k: &[f64]) -> bool {
+    let (scaled, _) = scale_for_solving(k);
+    let scaled = scaled.as_deref().unwrap_or(k);
+    k.iter().zip(scaled).all(|(a, b)| *a == 0.0 || b.abs() >= f64::MIN_POSITIVE) && plain(scaled)
+}
+
 /// Solve k (lowest first, exact degree n) by `inner` after scaling the roots by a power of
 /// two σ = 2^e ≈ max |kᵢ/kₙ|^(1/(n−i)) (a Fujiwara-type bound of the root magnitudes):
 /// u = t/σ has coefficients kᵢ/σ^(n−i), exact in binary unless they under- or overflow, in

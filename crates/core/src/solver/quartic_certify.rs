@@ -69,28 +69,30 @@ const HUGE: f64 = 1.0e75;
 /// certificate: the stepped root, whether it is proved within [`ACCEPT`] of the tolerance of
 /// a real root of its own (the module's test), and p′(x), whose sign the count uses.
 #[inline(always)]
-pub(super) fn polish_certified<T: Lane>(k: &[T; 5], ak: &[T; 5], x: T) -> (T, T::Mask, T) {
+pub(super) fn polish_certified<T: Lane>(k: &[T; 5], x: T) -> (T, T::Mask, T) {
     let s = T::splat;
     let eps = f64::EPSILON;
     let (p, d) = horner_d(k, x);
     let ax = x.abs();
-    let (m, m1, m2) = magnitudes(ak, ax);
-    // The step's division runs beside the test, which is multiplied through by |p′| and
-    // |p′|² (H = P/|p′| with P = (|p| + γ₈m)·16/15, since A ≥ 15/16·|p′| once 16e₁ ≤ |p′|).
+    // m, and through it m₁ ≤ 4m/|x₀| and m₂ ≤ 12m/x₀² (term by term): the test is multiplied
+    // through by x₀² as well.
+    let m = magnitude(k, ax);
     let y = x - p / d;
     let ad = d.abs();
-    let pp = (p.abs() + s(GAMMA8) * m) * s(16.0 / 15.0 * (1.0 + 4.0 * eps));
-    let l = s((1.0 + 1.0 / 64.0) * (1.0 + 1.0 / 64.0)) * m2;
-    let lp = l * pp;
-    let dd = ad * ad;
-    let ok = (s(48.0 * GAMMA8) * m1).le(ad)
-        & (s(16.0) * lp).le(s(15.0 / 16.0) * dd)
-        & (s(128.0) * pp).le(ax * ad)
-        & (s(2.0) * lp * pp).le((s(ON_M * eps) * m + s(ON_PX * eps) * ax * ad) * dd)
+    // Everything but |p| is ready before Horner's p is: the chain after it is an add, a
+    // square, a multiply and the comparisons (P₀ = |p| + γ₈m, H·|p′| ≤ c·P₀).
+    let c = 16.0 / 15.0 * (1.0 + 4.0 * eps);
+    let l12 = s(12.0 * (1.0 + 1.0 / 64.0) * (1.0 + 1.0 / 64.0)) * m;
+    let (dd, xx, xd) = (ad * ad, ax * ax, ax * ad);
+    let p0 = p.abs() + s(GAMMA8) * m;
+    let ok = (s(4.0 * 48.0 * GAMMA8) * m).le(xd)
+        & (s(16.0 * c) * l12 * p0).le(s(15.0 / 16.0) * dd * xx)
+        & (s(128.0 * c) * p0).le(xd)
+        & (s(2.0 * c * c) * l12 * (p0 * p0)).le((s(ON_M * eps) * m + s(ON_PX * eps) * xd) * dd * xx)
         & m.ge(s(TINY))
         & m.le(s(HUGE))
-        & ad.ge(s(TINY))
-        & ad.le(s(HUGE));
+        & xd.ge(s(TINY))
+        & xd.le(s(HUGE));
     (y, ok, d)
 }
 
@@ -105,16 +107,14 @@ fn horner_d<T: Lane>(k: &[T; 5], x: T) -> (T, T) {
     (p, d)
 }
 
-/// Σ|kᵢ||x|ⁱ and its first two derivatives in |x| (|x| = `ax`, |k| = `ak`), by Horner.
+/// Σ|kᵢ||x|ⁱ (|x| = `ax`) by Estrin's scheme: a short chain beside Horner's p, off the test's
+/// critical path (a sum of nonnegative terms: within a few ulps, which the test's slack
+/// covers). The |kᵢ| are taken here, not kept beside the kᵢ: five more live registers made
+/// the whole quartic spill (22 ns a quartic, measured).
 #[inline(always)]
-fn magnitudes<T: Lane>(ak: &[T; 5], ax: T) -> (T, T, T) {
-    let (mut m, mut m1, mut m2) = (T::splat(0.0), T::splat(0.0), T::splat(0.0));
-    for &c in ak.iter().rev() {
-        m2 = m2 * ax + m1;
-        m1 = m1 * ax + m;
-        m = m * ax + c;
-    }
-    (m, m1, T::splat(2.0) * m2)
+fn magnitude<T: Lane>(k: &[T; 5], ax: T) -> T {
+    let x2 = ax * ax;
+    (k[0].abs() + k[1].abs() * ax) + x2 * (k[2].abs() + k[3].abs() * ax) + x2 * x2 * k[4].abs()
 }
 
 /// The count half of the test: the roots `x` (any order, distinct discs proved) with p′ = `d`
@@ -167,7 +167,7 @@ mod tests {
     use crate::numeric::poly::from_roots;
 
     fn cert(k: [f64; 5], x: f64) -> (f64, bool, f64) {
-        polish_certified(&k, &k.map(f64::abs), x)
+        polish_certified(&k, x)
     }
 
     #[test]

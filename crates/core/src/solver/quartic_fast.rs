@@ -399,11 +399,10 @@ fn fast_path<const PROVE: bool>(k: &[f64; 5]) -> Option<RealRoots4> {
     // The roots in pairs, one pair per [`F2`] (the same bits as one at a time), each stepped
     // and proved.
     let kk = k.map(F2::splat);
-    let ak = k.map(|c| F2::splat(c.abs()));
     let shift = F2::splat(dep.shift.0);
     let mut slope = [0.0; 4];
     for (pair, d) in out.t[..out.n].chunks_exact_mut(2).zip(slope.chunks_exact_mut(2)) {
-        let (x, ok, dx) = polish_certified(&kk, &ak, F2::from_fn(|i| pair[i]) - shift);
+        let (x, ok, dx) = polish_certified(&kk, F2::from_fn(|i| pair[i]) - shift);
         if PROVE && !ok.all() {
             return None;
         }
@@ -446,11 +445,7 @@ pub(super) fn biquadratic<T: Lane>(p: T, q: T, r: T, s: T) -> T::Mask {
 fn wide_quartic(c: &[f64]) -> Option<[f64; 5]> {
     let t = super::trim(c).ok()?;
     let k: [f64; 5] = t.try_into().ok()?;
-    let (scaled, _) = super::scale_for_solving(&k);
-    let scaled = scaled.as_deref().unwrap_or(&k);
-    // Lossless: no coefficient scaled into the subnormals or to 0.
-    let lossless = k.iter().zip(scaled).all(|(a, b)| *a == 0.0 || b.abs() >= f64::MIN_POSITIVE);
-    (!(lossless && super::plain(scaled))).then_some(k)
+    (!super::scales_losslessly(&k)).then_some(k)
 }
 
 impl Solver for QuarticFast {

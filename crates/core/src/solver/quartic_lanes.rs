@@ -53,17 +53,16 @@ pub fn real_roots_x2(k: &[F2; 5], live: M2) -> ([F2; 4], M2) {
     let (v1, v2) = (todo & (r1 | r2), todo & r1 & r2);
     // The count (as the scalar path): four roots, or two where Δ < 0 proves the rest complex.
     let mut proved = v2 | (v1 & two);
-    let ak = k.map(F2::abs);
     let mut out = none;
     let mut slope = [s(0.0); 4];
     for (i, x) in first.into_iter().enumerate() {
-        let (y, ok, d) = polish_certified(k, &ak, x - dep.shift);
+        let (y, ok, d) = polish_certified(k, x - dep.shift);
         out[i] = F2::select(v1, y, s(f64::NAN));
         (slope[i], proved) = (d, proved & ok);
     }
     if v2.any() {
         for (i, x) in second.into_iter().enumerate() {
-            let (y, ok, d) = polish_certified(k, &ak, x - dep.shift);
+            let (y, ok, d) = polish_certified(k, x - dep.shift);
             out[2 + i] = F2::select(v2, y, s(f64::NAN));
             (slope[2 + i], proved) = (d, proved & (ok | !v2));
         }

@@ -1,5 +1,6 @@
-//! `quartic-fast`'s robust path ([`super::quartic_certify::fallback`]): Aberth–Ehrlich on the
-//! quartic scaled exactly, once per group of root magnitudes.
+//! `quartic-fast`'s robust path ([`super::quartic_certify::fallback`]), and `aberth`'s own for
+//! polynomials one scaling cannot hold: Aberth–Ehrlich on the polynomial scaled exactly, once
+//! per group of root magnitudes.
 //!
 //! A quartic whose roots spread over ±150 decades (10¹⁴¹ beside 10⁻¹³²) cannot be scaled once
 //! so that every root and every term of p stays in range: after one scaling to the largest
@@ -23,9 +24,12 @@ const GROUP_BITS: f64 = 200.0;
 
 /// The real roots of k₀ + … + k₄x⁴ (k₄ ≠ 0, finite), ascending, by group of magnitudes.
 pub(super) fn real_roots_by_magnitude(k: &[f64; 5]) -> Vec<f64> {
-    // Zero roots first: c₀ = … = c_{z−1} = 0.
-    let z = k.iter().take_while(|c| **c == 0.0).count();
-    let mut out = vec![0.0; z];
+    roots_by_magnitude(k).real
+}
+
+/// The groups of root magnitudes of k (log₂ of the smallest and largest edge modulus of
+/// each, ascending), after `z` zero roots.
+fn groups(k: &[f64], z: usize) -> Vec<(f64, f64)> {
     let hull = upper_hull(k, z);
     // log₂ of each edge's root modulus, and its number of roots.
     let edges: Vec<(f64, usize)> = hull.windows(2).map(|w| ((w[0].1 - w[1].1) / (w[1].0 - w[0].0) as f64, w[1].0 - w[0].0)).collect();
@@ -37,35 +41,60 @@ pub(super) fn real_roots_by_magnitude(k: &[f64; 5]) -> Vec<f64> {
             _ => groups.push((r, r)),
         }
     }
+    groups
+}
+
+/// Whether k's roots spread over more than one group of magnitudes (more than one scaling
+/// needs), for [`super::Aberth`]'s `solve`.
+pub(super) fn is_wide(k: &[f64]) -> bool {
+    let z = k.iter().take_while(|c| **c == 0.0).count();
+    z + 1 < k.len() && groups(k, z).len() > 1
+}
+
+/// Every root of k₀ + … + kₙxⁿ (kₙ ≠ 0, finite) by group of magnitudes: each group's roots
+/// from Aberth–Ehrlich on k scaled exactly to that group, those whose modulus lies between
+/// the midpoints to the neighbouring groups; real roots ascending, complex pairs as both.
+pub(super) fn roots_by_magnitude(k: &[f64]) -> super::Roots {
+    let n = k.len() - 1;
+    // Zero roots first: c₀ = … = c_{z−1} = 0.
+    let z = k.iter().take_while(|c| **c == 0.0).count();
+    let mut out = super::Roots { real: vec![0.0; z], complex: vec![] };
+    let groups = groups(k, z);
     for (gi, &(lo, hi)) in groups.iter().enumerate() {
         let below = if gi == 0 { f64::NEG_INFINITY } else { 0.5 * (groups[gi - 1].1 + lo) };
         let above = if gi + 1 == groups.len() { f64::INFINITY } else { 0.5 * (hi + groups[gi + 1].0) };
         let s = (0.5 * (lo + hi)).round() as i32;
-        let top = (0..5).filter(|&i| k[i] != 0.0).map(|i| crate::numeric::exponent(k[i]) + s * i as i32).max().unwrap_or(0);
-        let scaled: Vec<f64> = (0..5).map(|i| pow2(k[i], s * i as i32 - top)).collect();
+        let top = (0..=n).filter(|&i| k[i] != 0.0).map(|i| crate::numeric::exponent(k[i]) + s * i as i32).max().unwrap_or(0);
+        let scaled: Vec<f64> = (0..=n).map(|i| pow2(k[i], s * i as i32 - top)).collect();
         // The terms of larger roots' groups may underflow to 0 (their roots, huge in u, are
         // not this group's): the degree drops.
-        let Some(n) = scaled.iter().rposition(|c| *c != 0.0).filter(|n| *n >= 1) else {
+        let Some(top_index) = scaled.iter().rposition(|c| *c != 0.0).filter(|n| *n >= 1) else {
             continue;
         };
         if scaled.iter().any(|c| !c.is_finite()) {
             continue;
         }
-        let r = super::Aberth.solve_exact_degree(&scaled[..=n]);
+        let r = super::Aberth.solve_exact_degree(&scaled[..=top_index]);
+        let mine = |m: f64| m >= below && m < above;
         for u in r.real {
             let x = pow2(u, s);
-            let m = x.abs().log2();
-            if x != 0.0 && m >= below && m < above {
-                out.push(x);
+            if x != 0.0 && mine(x.abs().log2()) {
+                out.real.push(x);
+            }
+        }
+        for (re, im) in r.complex {
+            let (re, im) = (pow2(re, s), pow2(im, s));
+            if mine(re.hypot(im).log2()) {
+                out.complex.push((re, im));
             }
         }
     }
-    out.sort_by(f64::total_cmp);
+    out.real.sort_by(f64::total_cmp);
     out
 }
 
 /// The upper convex hull of (i, log₂|kᵢ|) over the nonzero kᵢ, i ≥ `from`, by increasing i.
-fn upper_hull(k: &[f64; 5], from: usize) -> Vec<(usize, f64)> {
+fn upper_hull(k: &[f64], from: usize) -> Vec<(usize, f64)> {
     let mut hull: Vec<(usize, f64)> = vec![];
     for (i, c) in k.iter().enumerate().skip(from).filter(|(_, c)| **c != 0.0) {
         let p = (i, c.abs().log2());

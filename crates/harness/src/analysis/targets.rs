@@ -101,8 +101,41 @@ pub(crate) const FAST_ACCURATE: Target = Target {
     reason: "accuracy at the speed of the fast peer, so that nobody has to trade one for the other on the rays that matter",
 };
 
+pub(crate) const QUARTIC_FAST_FLOOR: Target = Target {
+    name: "quartic-fast-floor",
+    quantity: "quartic-fast's polynomials off the conditioning floor, over every family it ran on",
+    bound: Bound::AtMost(0.0),
+    shown: "0",
+    reason: "the recommended fast quartic must not buy its speed with lost or wrong roots: its a-posteriori test sends every answer it cannot prove to the robust path (issue #32)",
+};
+
+pub(crate) const QUARTIC_FAST_VS_ROOTS: Target = Target {
+    name: "quartic-fast-vs-roots-crate",
+    quantity: "quartic-fast's median time over roots-crate's on torus-rays and on sample-b, the larger, fallbacks included",
+    bound: Bound::AtMost(1.0),
+    shown: "≤ 1.0×",
+    reason: "the test and the fallback must not cost the speed that put quartic-fast on the front",
+};
+
+pub(crate) const QUARTIC_FAST_VS_ODM: Target = Target {
+    name: "quartic-fast-vs-odm",
+    quantity: "quartic-fast's median time over quartic-odm's on torus-rays and on sample-b, the larger",
+    bound: Bound::AtMost(0.5),
+    shown: "≤ 0.5×",
+    reason: "quartic-odm is at the floor at about 4× the time: the fast one must keep most of that margin",
+};
+
+pub(crate) const ABI_SOLVE: Target = Target {
+    name: "abi-solve",
+    quantity:
+        "the plugin ABI path's own ns per solve (abi_ns: the empty solver through it less a direct one), the largest over the families",
+    bound: Bound::AtMost(15.0),
+    shown: "≤ 15 ns",
+    reason: "a peer's time must be its own: a few ns of call over a direct call, not the 90 ns the path cost when the issue was filed",
+};
+
 /// Every target, in the report's order.
-pub const ALL: [Target; 7] = [
+pub const ALL: [Target; 11] = [
     EMBREE_SPHERE_SPEEDUP,
     EMBREE_TORUS_SPEEDUP,
     EMBREE_TORUS_ERROR,
@@ -110,7 +143,25 @@ pub const ALL: [Target; 7] = [
     ODM_SAMPLE_B_WRONG,
     ODM_SAMPLE_B_TIME,
     FAST_ACCURATE,
+    QUARTIC_FAST_FLOOR,
+    QUARTIC_FAST_VS_ROOTS,
+    QUARTIC_FAST_VS_ODM,
+    ABI_SOLVE,
 ];
+
+/// quartic-fast at the floor and at speed (issue #32).
+#[derive(Debug, Clone, PartialEq)]
+pub struct QuarticFastTarget {
+    /// Per family: (family, polynomials, off the floor, sent to the fallback).
+    pub families: Vec<(String, usize, usize, usize)>,
+    /// Polynomials off the floor, summed, and whether that meets [`QUARTIC_FAST_FLOOR`].
+    pub off_floor: (usize, bool),
+    /// Per speed family (torus-rays, sample-b, where both rows exist): (family, over
+    /// roots-crate, over quartic-odm).
+    pub ratios: Vec<(String, f64, f64)>,
+    /// Whether the larger ratio meets [`QUARTIC_FAST_VS_ROOTS`], and [`QUARTIC_FAST_VS_ODM`].
+    pub speed_met: (bool, bool),
+}
 
 /// The Embree rows the targets speak of, and the measured ratios.
 #[derive(Debug, Clone, PartialEq)]
@@ -163,6 +214,10 @@ pub struct Measured {
     pub sample_b: Option<SampleB>,
     /// The fastest accurate solver on the torus rays.
     pub fast_accurate: Option<FastAccurate>,
+    /// quartic-fast at the floor and at speed.
+    pub quartic_fast: Option<QuarticFastTarget>,
+    /// The largest ABI share of a solve over the families, and whether it meets [`ABI_SOLVE`].
+    pub abi_solve: Option<(f64, bool)>,
 }
 
 /// Triangles of the mesh the Embree targets are measured at.
@@ -212,7 +267,36 @@ pub fn measure(embree: &[EmbreeRow], solvers: &[SolverRow]) -> Measured {
             });
         FastAccurate { roots_crate, fastest }
     });
-    Measured { embree_sphere, embree_torus, sample_b, fast_accurate }
+    Measured { embree_sphere, embree_torus, sample_b, fast_accurate, quartic_fast: quartic_fast(solvers), abi_solve: abi_solve(solvers) }
+}
+
+/// [`QuarticFastTarget`] from the rows of `quartic-fast` (None when it did not run).
+fn quartic_fast(solvers: &[SolverRow]) -> Option<QuarticFastTarget> {
+    let mine: Vec<&SolverRow> = solvers.iter().filter(|r| r.solver == "quartic-fast").collect();
+    if mine.is_empty() {
+        return None;
+    }
+    let families: Vec<(String, usize, usize, usize)> =
+        mine.iter().map(|r| (r.family.clone(), r.n, r.off_floor, r.fallbacks.unwrap_or(0))).collect();
+    let off: usize = families.iter().map(|f| f.2).sum();
+    let find = |f: &str, n: &str| solvers.iter().find(|r| r.family == f && r.solver == n);
+    let ratios: Vec<(String, f64, f64)> = ["torus-rays", "sample-b"]
+        .iter()
+        .filter_map(|f| {
+            let (q, rc, odm) = (find(f, "quartic-fast")?, find(f, "roots-crate")?, find(f, "quartic-odm")?);
+            Some((f.to_string(), q.ns_median / rc.ns_median, q.ns_median / odm.ns_median))
+        })
+        .collect();
+    let worst = |i: usize| ratios.iter().map(|r| if i == 0 { r.1 } else { r.2 }).fold(f64::NAN, f64::max);
+    let speed_met =
+        if ratios.is_empty() { (false, false) } else { (QUARTIC_FAST_VS_ROOTS.met(worst(0)), QUARTIC_FAST_VS_ODM.met(worst(1))) };
+    Some(QuarticFastTarget { families, off_floor: (off, QUARTIC_FAST_FLOOR.met(off as f64)), ratios, speed_met })
+}
+
+/// The largest `abi_ns` of the run's plugin rows, judged (None: no plugin row has one).
+fn abi_solve(solvers: &[SolverRow]) -> Option<(f64, bool)> {
+    let worst = solvers.iter().map(|r| r.abi_ns).filter(|x| !x.is_nan()).fold(f64::NAN, f64::max);
+    (!worst.is_nan()).then(|| (worst, ABI_SOLVE.met(worst)))
 }
 
 #[cfg(test)]

@@ -111,12 +111,13 @@ pub fn solvers(r: &Results, a: &Analysis, plots: &[Plot]) -> Option<Section> {
     if rows.is_empty() {
         return None;
     }
-    let mut s = Section::new("Root solvers").para(vec![text("Every solver on the same seeded polynomials; errors are max relative root errors per polynomial against the certified roots of the f64 polynomial (∞ when the real-root count is wrong); p99 and median are statrs quantiles (Hyndman–Fan 8). ★ marks the Pareto front of median time against max error, a wrong, missed or spurious root counting as ∞ (the plots draw the front). `plugin:NAME` rows are the case's plugins (peers such as GSL, Boost.Math, numpy, or your own); a time marked \"process, not comparable\" includes a batch peer's process and is never on the front.")]);
+    let mut s = Section::new("Root solvers").para(vec![text("Every solver on the same seeded polynomials; errors are max relative root errors per polynomial against the certified roots of the f64 polynomial (∞ when the real-root count is wrong); p99 and median are statrs quantiles (Hyndman–Fan 8). ★ marks the Pareto front of median time against max error, a wrong, missed or spurious root counting as ∞ (the plots draw the front). `plugin:NAME` rows are the case's plugins (peers such as GSL, Boost.Math, numpy, or your own); a time marked \"process, not comparable\" includes a batch peer's process and is never on the front. p99 ns is over the polynomials, each timed alone: the tail a rare slow path adds. `fallbacks` counts the polynomials a solver sent to its robust path (quartic-fast's, when its a-posteriori test does not prove the fast answer at the floor). `ABI ns` is the plugin path's own share of a plugin's time, measured in the same loop (surfbench's empty solver through it, less a direct one): read a peer's time net of it.")]);
     for f in crate::numeric::unique(rows.iter().map(|r| r.family.as_str())) {
         let mut t = Table::new(&[
             "solver",
             "n",
             "median ns",
+            "p99 ns",
             "median err",
             "p99 err",
             "max err",
@@ -124,6 +125,8 @@ pub fn solvers(r: &Results, a: &Analysis, plots: &[Plot]) -> Option<Section> {
             "missed",
             "spurious",
             "off floor",
+            "fallbacks",
+            "ABI ns",
             "max err vs nominal",
             "front",
         ]);
@@ -135,6 +138,7 @@ pub fn solvers(r: &Results, a: &Analysis, plots: &[Plot]) -> Option<Section> {
                     SolverTiming::Here => format!("{:.0}", x.ns_median),
                     SolverTiming::NotComparable(why) => format!("{:.0} ({why})", x.ns_median),
                 },
+                if x.ns_p99.is_nan() { String::new() } else { format!("{:.0}", x.ns_p99) },
                 sci(x.err_median),
                 sci(x.err_p99),
                 sci(x.err_max),
@@ -142,6 +146,8 @@ pub fn solvers(r: &Results, a: &Analysis, plots: &[Plot]) -> Option<Section> {
                 x.missed.to_string(),
                 x.spurious.to_string(),
                 x.off_floor.to_string(),
+                x.fallbacks.map(|f| f.to_string()).unwrap_or_default(),
+                if x.abi_ns.is_nan() { String::new() } else { format!("{:.1}", x.abi_ns) },
                 sci(x.nominal_err_max),
                 if x.pareto { "★".into() } else { String::new() },
             ]);
@@ -168,6 +174,36 @@ pub fn solvers(r: &Results, a: &Analysis, plots: &[Plot]) -> Option<Section> {
             None => " (torus-rays): no solver has max relative error ≤ 1e-12 and no wrong root count (target: one as fast as roots-crate: missed).".into(),
         };
         s.push(Block::Para(vec![bold("Fast and accurate"), text(line)]));
+    }
+    if let Some(t) = &a.targets.quartic_fast {
+        use crate::analysis::targets::{QUARTIC_FAST_FLOOR, QUARTIC_FAST_VS_ODM, QUARTIC_FAST_VS_ROOTS};
+        let fams: Vec<String> = t.families.iter().map(|(f, n, off, fb)| format!("{f} {off} of {n} off, {fb} sent on")).collect();
+        let ratios: Vec<String> = t.ratios.iter().map(|(f, rc, odm)| format!("{f} {rc:.2}× roots-crate, {odm:.2}× quartic-odm")).collect();
+        s.push(Block::Para(vec![
+            bold("quartic-fast at the floor, at its speed"),
+            text(format!(
+                ": off the floor {} (target {}: {}) — {}; the fallback counts are the polynomials its a-posteriori test sent to the robust path. Time: {} (targets {} and {}: {}, {}).",
+                t.off_floor.0,
+                QUARTIC_FAST_FLOOR.shown,
+                met(t.off_floor.1),
+                fams.join("; "),
+                if ratios.is_empty() { "not measured (no torus-rays or sample-b rows)".into() } else { ratios.join("; ") },
+                QUARTIC_FAST_VS_ROOTS.shown,
+                QUARTIC_FAST_VS_ODM.shown,
+                met(t.speed_met.0),
+                met(t.speed_met.1),
+            )),
+        ]));
+    }
+    if let Some((ns, ok)) = a.targets.abi_solve {
+        s.push(Block::Para(vec![
+            bold("The plugin ABI path"),
+            text(format!(
+                ": its own share of a solve is at most {ns:.1} ns over the families (target {}: {}), measured in the same loop as the plugins (the `ABI ns` column).",
+                crate::analysis::targets::ABI_SOLVE.shown,
+                met(ok)
+            )),
+        ]));
     }
     s.push(Block::Para(vec![
         bold("General-degree solvers at the floor"),
