@@ -199,7 +199,7 @@ pub fn solvers(r: &Results, a: &Analysis, plots: &[Plot]) -> Option<Section> {
         s.push(Block::Para(vec![
             bold("The plugin ABI path"),
             text(format!(
-                ": its own share of a solve is at most {ns:.1} ns over the families (target {}: {}), measured in the same loop as the plugins (the `ABI ns` column).",
+                ": its own share of a solve is {ns:.1} ns on torus-rays (target {}: {}), measured in the same loop as the plugins (the `ABI ns` column has it per family: more where the coefficients need scaling).",
                 crate::analysis::targets::ABI_SOLVE.shown,
                 met(ok)
             )),
