@@ -93,7 +93,8 @@ fn solver_families_write_solvers_csv_with_every_solver() {
         assert!(quartic.contains(&n), "{n} missing: {quartic:?}");
     }
     let odm = rows.iter().find(|x| &x[1] == "sample-b" && &x[2] == "quartic-odm").unwrap();
-    assert_eq!(&odm[8], "0", "quartic-odm wrong root counts on sample B");
+    let col = r.headers().unwrap().iter().position(|h| h == "wrong_count").unwrap();
+    assert_eq!(&odm[col], "0", "quartic-odm wrong root counts on sample B");
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(md.contains("## Root solvers") && md.contains("Targets, measured in this run"));
 }

@@ -49,6 +49,12 @@ fn tally(family: SolverFamily, n: usize) -> (usize, usize, usize, usize) {
 }
 
 #[test]
+fn the_test_proves_the_harness_floor() {
+    // The solver layer cannot read the tolerance table, which sits above it: the two agree.
+    assert_eq!(surfbench::solver::QUARTIC_FAST_PROVED_FLOORS, surfbench::tolerance::SOLVER_FLOOR.value);
+}
+
+#[test]
 fn what_the_test_passes_is_at_the_floor_and_what_it_catches_is_every_fast_miss() {
     let mut rows = vec![];
     for f in SolverFamily::ALL.iter().copied() {

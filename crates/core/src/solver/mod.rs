@@ -26,10 +26,10 @@ pub use interval::{real_roots_in, Interval, MAX_INTERVAL_DEGREE};
 pub use peers::{RootsCrate, RootsSturm};
 pub use quadratic::{discriminant_fma, QuadraticNaive, QuadraticStable};
 pub use quartic::{QuarticFerrari, QuarticOdm};
-pub use quartic_certify::fallbacks_on_this_thread as quartic_fallbacks_on_this_thread;
+pub use quartic_certify::PROVED_FLOORS as QUARTIC_FAST_PROVED_FLOORS;
 pub use quartic_fast::{
-    certainly_no_real_root as quartic_certainly_complex, real_roots as quartic_real_roots,
-    real_roots_unproved as quartic_real_roots_unproved, QuarticFast, RealRoots4,
+    certainly_no_real_root as quartic_certainly_complex, fallbacks_on_this_thread as quartic_fallbacks_on_this_thread,
+    real_roots as quartic_real_roots, real_roots_unproved as quartic_real_roots_unproved, QuarticFast, RealRoots4,
 };
 pub use quartic_lanes::real_roots_x2 as quartic_real_roots_x2;
 pub use sturm::SturmBisect;

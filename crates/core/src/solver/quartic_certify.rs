@@ -1,7 +1,7 @@
 //! `quartic-fast`'s a-posteriori test (issue #32): a root from Ferrari's fast path is kept only
-//! when a few more operations prove it within [`crate::tolerance::SOLVER_FLOOR`] conditioning
-//! floors of a real root of its own, and no real root is missing; otherwise the quartic goes to
-//! the robust path ([`fallback`]). The proof is a Newton–Kantorovich certificate per root, the
+//! when a few more operations prove it within [`PROVED_FLOORS`] conditioning floors of a real
+//! root of its own, and no real root is missing; otherwise the quartic goes to the robust path
+//! (`quartic_fast`'s `fallback`). The proof is a Newton–Kantorovich certificate per root, the
 //! signs of p′ at the roots, and the sign of the discriminant for the count (§3.1: the first hit
 //! is the smallest root in range, so a lost or an invented root is a wrong hit).
 //!
@@ -20,7 +20,7 @@
 //! - the step lands within |t − x₁| ≤ L/(2A)·(2H)² of t, plus the rounding of the step,
 //!   (e₀ + H·e₁)/A + ε(H + |x₁|).
 //!
-//! The harness's tolerance at t is 16ε(m(t)/|p′(t)| + |t|) ([`crate::tolerance::SOLVER_FLOOR`]
+//! The harness's tolerance at t is 16ε(m(t)/|p′(t)| + |t|) ([`PROVED_FLOORS`]
 //! floors plus as many ulps); from the bounds above, |p′(t)| ≤ (1 + 1/16 + 1/8)|p′(x₀)|,
 //! m(t) ≥ (1 − 1/64)⁴·m and |t| ≥ (1 − 1/64)|x₀|, so it is at least 0.79 of the same
 //! expression at x₀, and (times A ≥ 15/16·|p′|) the test asks for [`ACCEPT`] = 0.72 of it,
@@ -35,18 +35,20 @@
 //! when the discriminant is negative beyond its rounding bound (exactly two real roots,
 //! [`super::quartic_fast`]'s `Depressed::real_count`); none is all only by the early out.
 
-use super::quartic_fast::RealRoots4;
 use crate::numeric::lanes::Lane;
-use crate::tolerance::SOLVER_FLOOR;
-use std::cell::Cell;
 
 /// γ₈ = 8ε/(1 − 8ε), rounded up: Horner's a-priori rounding bound relative to Σ|kᵢ||x|ⁱ on a
 /// quartic, one multiply and one add per step (Higham, *Accuracy and Stability*, §5.1).
 const GAMMA8: f64 = 8.000_001 * f64::EPSILON;
 
+/// The floors (and ulps) the test proves a root within: the harness's `solver-floor` entry of
+/// the tolerance table, which sits above this layer (`tests/all/solver_certificate.rs` holds
+/// the two equal).
+pub const PROVED_FLOORS: f64 = 16.0;
+
 /// The share of the harness's tolerance the certified bound may use (the module's derivation:
-/// 0.79 · 15/16 = 0.74 of [`SOLVER_FLOOR`], less the test's own roundings).
-const ACCEPT: f64 = 0.718_75 * SOLVER_FLOOR.value;
+/// 0.79 · 15/16 = 0.74 of [`PROVED_FLOORS`], less the test's own roundings).
+const ACCEPT: f64 = 0.718_75 * PROVED_FLOORS;
 
 /// What 2L·H² may use of ACCEPT·ε·m: the rounding of p and of the step, e₀ + H·e₁ ≤
 /// (γ₈ + 3γ₈·4/128)·m = 8.75ε·m (H ≤ |x₀|/128 and |x₀|·m₁ ≤ 4m), taken off.
@@ -138,27 +140,6 @@ pub(super) fn alternates_sorted(x: &[f64], d: &[f64], lead: f64) -> bool {
         ok &= x[i - 1] < x[i] && (d[i - 1] > 0.0) != (d[i] > 0.0);
     }
     ok & d.iter().all(|v| *v != 0.0)
-}
-
-thread_local! {
-    /// The quartics this thread sent to the robust path ([`fallback`]).
-    static FALLBACKS: Cell<u64> = const { Cell::new(0) };
-}
-
-/// How many quartics this thread has sent to the robust path so far.
-pub fn fallbacks_on_this_thread() -> u64 {
-    FALLBACKS.with(Cell::get)
-}
-
-/// The robust path for a quartic the test did not pass: Aberth–Ehrlich's real roots (a
-/// multiple real root as real roots within its floor), on the quartic scaled exactly once per
-/// group of root magnitudes ([`super::quartic_wide`]). Counted per thread
-/// ([`fallbacks_on_this_thread`]).
-#[cold]
-#[inline(never)]
-pub(super) fn fallback(k: &[f64; 5]) -> RealRoots4 {
-    FALLBACKS.with(|c| c.set(c.get() + 1));
-    RealRoots4::from_sorted(&super::quartic_wide::real_roots_by_magnitude(k))
 }
 
 #[cfg(test)]

@@ -93,6 +93,16 @@ pub(super) fn roots_by_magnitude(k: &[f64]) -> super::Roots {
     out
 }
 
+/// A finite quartic (after trimming zero leading coefficients), not [`super::plain`], and not
+/// plain even after [`super::scale_for_solving`], or that the scaling makes plain only by pushing a
+/// coefficient into the subnormals or to 0 (its smallest roots lost); None for everything else (plain, other degrees,
+/// refused input: [`Solver::solve`]'s checks answer those).
+pub(super) fn wide_quartic(c: &[f64]) -> Option<[f64; 5]> {
+    let t = super::trim(c).ok()?;
+    let k: [f64; 5] = t.try_into().ok()?;
+    (!super::scales_losslessly(&k)).then_some(k)
+}
+
 /// The upper convex hull of (i, log₂|kᵢ|) over the nonzero kᵢ, i ≥ `from`, by increasing i.
 fn upper_hull(k: &[f64], from: usize) -> Vec<(usize, f64)> {
     let mut hull: Vec<(usize, f64)> = vec![];
