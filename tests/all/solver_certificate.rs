@@ -90,3 +90,32 @@ fn the_fast_path_without_its_test_is_flagged() {
         assert!(good.fallbacks.unwrap() > 0 && bad.fallbacks.is_none(), "{good:?} {bad:?}");
     }
 }
+
+/// Two inputs `surfbench hunt` found on wide-quartic, where the judge, not the solvers, was
+/// wrong: the floor of a root of 1e-89 beside coefficients of 2^-878 underflowed to 0 (16 ulps
+/// of tolerance for a root whose floor is 9e-14), and at roots of 1e91 the backward-error test
+/// of a real root left over overflowed (inf ≤ inf). Both are now evaluated on the exactly
+/// scaled polynomial; both solvers are at the floor on both.
+#[test]
+fn the_floor_neither_underflows_nor_overflows_at_extreme_roots() {
+    use surfbench::checks::roots::{floor_score, floors};
+    let tiny = [0.0, -1.203125 * 2f64.powi(-878), 1.347198486328125 * 2f64.powi(-584), -1.00518798828125 * 2f64.powi(-291), 1.0];
+    let reference = surfbench::inputs::families::certified_roots(&tiny).unwrap();
+    let f = floors(&tiny, &reference);
+    assert!(f[1] > 1e-14 && f[1] < 1e-12, "{f:?}");
+    let huge = [
+        -2f64.powi(-240),
+        -2f64.powi(235),
+        f64::from_bits(0x65b8_1966_5263_be6a),
+        f64::from_bits(0x52e3_a2e9_e5b9_d709),
+        f64::from_bits(0x3fef_ffff_fc00_0000),
+    ];
+    let huge_ref = surfbench::inputs::families::certified_roots(&huge).unwrap();
+    for (k, r) in [(&tiny[..], &reference), (&huge[..], &huge_ref)] {
+        for s in [&QuarticFast as &dyn Solver, &surfbench::solver::Aberth] {
+            let got = s.solve(k).unwrap();
+            let score = floor_score(&got, k, r);
+            assert!(score.ratio <= 1.0, "{}: {k:?}: {got:?} against {r:?}: {score:?}", s.name());
+        }
+    }
+}

@@ -209,6 +209,13 @@ pub fn compare_ray(found: &[f64], reference: &[FloorRoot], range: (f64, f64), sc
 /// for m = 1 that is ε·cond(t). ∞ where the derivative vanishes in f64.
 pub fn floors(c: &[f64], reference: &[f64]) -> Vec<f64> {
     use crate::numeric::poly::horner_d;
+    // Relative floors are the same for t = 2^e·u and the coefficients scaled by powers of two:
+    // evaluated on the exactly scaled polynomial, so that Σ|cᵢ||t|ⁱ does not underflow at a
+    // root of 1e-89 beside coefficients of 2^-878 (it did: floor 0, 16 ulps of tolerance, and a
+    // hunt found every solver "off the floor" there).
+    let (scaled, e) = crate::solver::scale_for_solving(c);
+    let c = scaled.as_deref().unwrap_or(c);
+    let reference: Vec<f64> = reference.iter().map(|t| crate::numeric::pow2(*t, -e)).collect();
     let mut out = Vec::with_capacity(reference.len());
     let mut i = 0;
     while i < reference.len() {
@@ -275,7 +282,14 @@ pub fn floor_score(found: &crate::solver::Roots, c: &[f64], reference: &[f64]) -
     // same backward error: |p(x)| (compensated Horner, accurate) ≤ k·ε·Σ|cᵢ||x|ⁱ. That is
     // a complex pair of the reference with an imaginary part below its floor, found as real
     // (b² ≈ 4ac one rounding away from a double root).
-    let backward_ok = |x: f64| crate::numeric::eft::comp_horner(c, x).abs() <= k * f64::EPSILON * crate::numeric::poly::abs_horner(c, x);
+    // On the exactly scaled polynomial, as the floors: at a root of 1e91 the terms of the
+    // unscaled one overflow (inf ≤ inf is false: a root within its floor counted as wrong).
+    let (scaled, e) = crate::solver::scale_for_solving(c);
+    let cs = scaled.as_deref().unwrap_or(c);
+    let backward_ok = |x: f64| {
+        let u = crate::numeric::pow2(x, -e);
+        crate::numeric::eft::comp_horner(cs, u).abs() <= k * f64::EPSILON * crate::numeric::poly::abs_horner(cs, u)
+    };
     if cands.iter().zip(&used).all(|(z, u)| *u || !z.2 || backward_ok(z.0)) {
         worst
     } else {
