@@ -380,6 +380,27 @@ pub fn horner_d(c: &[f64], x: f64) -> (f64, f64) {
     (p, d)
 }
 
+/// The Newton polygon of k: the upper convex hull of (i, log₂|kᵢ|) over the nonzero kᵢ,
+/// i ≥ `from`, by increasing i (Andrew's monotone chain). An edge from i to j holds j − i roots
+/// of modulus near (|kᵢ|/|kⱼ|)^{1/(j−i)}.
+pub fn newton_polygon(k: &[f64], from: usize) -> Vec<(usize, f64)> {
+    let mut hull: Vec<(usize, f64)> = vec![];
+    for (i, c) in k.iter().enumerate().skip(from).filter(|(_, c)| **c != 0.0) {
+        let p = (i, c.abs().log2());
+        while hull.len() >= 2 {
+            let (a, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
+            let cross = (b.0 as f64 - a.0 as f64) * (p.1 - a.1) - (b.1 - a.1) * (p.0 as f64 - a.0 as f64);
+            if cross >= 0.0 {
+                hull.pop();
+            } else {
+                break;
+            }
+        }
+        hull.push(p);
+    }
+    hull
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -48,24 +48,10 @@ fn eval(k: &[f64], z: C64) -> (C64, C64) {
 /// and rotated off the real axis. A zero c₀ gives a hull starting at the first nonzero one.
 fn newton_polygon_start(k: &[f64]) -> Vec<C64> {
     let n = k.len() - 1;
-    let pts: Vec<(usize, f64)> = (0..=n).filter(|&i| k[i] != 0.0).map(|i| (i, k[i].abs().log2())).collect();
-    // Upper hull (Andrew's monotone chain on increasing i).
-    let mut hull: Vec<(usize, f64)> = vec![];
-    for &p in &pts {
-        while hull.len() >= 2 {
-            let (a, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
-            let cross = (b.0 as f64 - a.0 as f64) * (p.1 - a.1) - (b.1 - a.1) * (p.0 as f64 - a.0 as f64);
-            if cross >= 0.0 {
-                hull.pop();
-            } else {
-                break;
-            }
-        }
-        hull.push(p);
-    }
+    let hull = crate::numeric::poly::newton_polygon(k, 0);
     let mut z = Vec::with_capacity(n);
     // Roots at 0 (c₀ = … = c_{i0−1} = 0): start them at a tiny radius.
-    let i0 = pts.first().map_or(0, |p| p.0);
+    let i0 = hull.first().map_or(0, |p| p.0);
     for j in 0..i0 {
         z.push(C64::from_polar(f64::MIN_POSITIVE.sqrt(), 0.4 + j as f64));
     }

@@ -30,7 +30,7 @@ pub(super) fn real_roots_by_magnitude(k: &[f64; 5]) -> Vec<f64> {
 /// The groups of root magnitudes of k (log₂ of the smallest and largest edge modulus of
 /// each, ascending), after `z` zero roots.
 fn groups(k: &[f64], z: usize) -> Vec<(f64, f64)> {
-    let hull = upper_hull(k, z);
+    let hull = crate::numeric::poly::newton_polygon(k, z);
     // log₂ of each edge's root modulus, and its number of roots.
     let edges: Vec<(f64, usize)> = hull.windows(2).map(|w| ((w[0].1 - w[1].1) / (w[1].0 - w[0].0) as f64, w[1].0 - w[0].0)).collect();
     // Groups of consecutive edges (the hull's order is ascending modulus: its slopes fall).
@@ -101,25 +101,6 @@ pub(super) fn wide_quartic(c: &[f64]) -> Option<[f64; 5]> {
     let t = super::trim(c).ok()?;
     let k: [f64; 5] = t.try_into().ok()?;
     (!super::scales_losslessly(&k)).then_some(k)
-}
-
-/// The upper convex hull of (i, log₂|kᵢ|) over the nonzero kᵢ, i ≥ `from`, by increasing i.
-fn upper_hull(k: &[f64], from: usize) -> Vec<(usize, f64)> {
-    let mut hull: Vec<(usize, f64)> = vec![];
-    for (i, c) in k.iter().enumerate().skip(from).filter(|(_, c)| **c != 0.0) {
-        let p = (i, c.abs().log2());
-        while hull.len() >= 2 {
-            let (a, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
-            let cross = (b.0 as f64 - a.0 as f64) * (p.1 - a.1) - (b.1 - a.1) * (p.0 as f64 - a.0 as f64);
-            if cross >= 0.0 {
-                hull.pop();
-            } else {
-                break;
-            }
-        }
-        hull.push(p);
-    }
-    hull
 }
 
 #[cfg(test)]
