@@ -396,15 +396,21 @@ fn fast_path<const PROVE: bool>(k: &[f64; 5]) -> Option<RealRoots4> {
     if PROVE && !(out.n == 4 || (out.n == 2 && two)) {
         return None;
     }
-    // The roots in pairs, one pair per [`F2`] (the same bits as one at a time), each stepped
-    // and proved.
+    step_and_prove::<PROVE>(k, &mut out, dep.shift.0).then_some(out)
+}
+
+/// One Newton step on each root of `out` (given as x + shift), in pairs, one pair per [`F2`]
+/// (the same bits as one at a time), then ascending; with `PROVE`, whether the test proves
+/// them all ([`super::quartic_certify`]: each root's certificate, p′ alternating).
+#[inline(always)]
+fn step_and_prove<const PROVE: bool>(k: &[f64; 5], out: &mut RealRoots4, shift: f64) -> bool {
     let kk = k.map(F2::splat);
-    let shift = F2::splat(dep.shift.0);
+    let shift = F2::splat(shift);
     let mut slope = [0.0; 4];
     for (pair, d) in out.t[..out.n].chunks_exact_mut(2).zip(slope.chunks_exact_mut(2)) {
         let (x, ok, dx) = polish_certified(&kk, F2::from_fn(|i| pair[i]) - shift);
         if PROVE && !ok.all() {
-            return None;
+            return false;
         }
         pair.copy_from_slice(&[x.lane(0), x.lane(1)]);
         d.copy_from_slice(&[dx.lane(0), dx.lane(1)]);
@@ -422,7 +428,7 @@ fn fast_path<const PROVE: bool>(k: &[f64; 5]) -> Option<RealRoots4> {
         4 => [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)].into_iter().for_each(|(i, j)| cs(i, j)),
         _ => {}
     }
-    (!PROVE || alternates_sorted(&out.t[..out.n], &slope[..out.n], k[4])).then_some(out)
+    !PROVE || alternates_sorted(&out.t[..out.n], &slope[..out.n], k[4])
 }
 
 thread_local! {
@@ -438,7 +444,9 @@ pub fn fallbacks_on_this_thread() -> u64 {
 /// The robust path for a quartic the test did not pass: Aberth–Ehrlich's real roots (a
 /// multiple real root as real roots within its floor), on the quartic scaled exactly once per
 /// group of root magnitudes ([`super::quartic_wide`]). Counted per thread
-/// ([`fallbacks_on_this_thread`]).
+/// ([`fallbacks_on_this_thread`]). (Tried first: `quartic-odm`'s roots, stepped and proved by
+/// the same test: on close-pair and clustered they prove no more than Ferrari's, and cost
+/// 0.3 µs more each: dropped.)
 #[cold]
 #[inline(never)]
 pub(super) fn fallback(k: &[f64; 5]) -> RealRoots4 {
