@@ -98,14 +98,17 @@ pub(super) fn polish_certified<T: Lane>(k: &[T; 5], x: T) -> (T, T::Mask, T) {
     (y, ok, d)
 }
 
-/// k(x) and k′(x) by Horner.
+/// k(x) and k′(x) by Estrin's scheme, ((k₀ + k₁x) + x²(k₂ + k₃x)) + x⁴k₄ and
+/// (k₁ + 2k₂x) + x²(3k₃ + 4k₄x): half the dependent steps of Horner's (the step and the test
+/// wait on them). Each term takes at most six roundings, so the rounding of p is within
+/// γ₆·Σ|kᵢ||x|ⁱ and that of p′ within γ₇·Σ i|kᵢ||x|ⁱ⁻¹ (the 3k₃ rounds once more): both
+/// inside the bounds the test assumes (γ₈ and 3γ₈).
 #[inline(always)]
 fn horner_d<T: Lane>(k: &[T; 5], x: T) -> (T, T) {
-    let (mut p, mut d) = (T::splat(0.0), T::splat(0.0));
-    for &c in k.iter().rev() {
-        d = d * x + p;
-        p = p * x + c;
-    }
+    let s = T::splat;
+    let x2 = x * x;
+    let p = ((k[0] + k[1] * x) + x2 * (k[2] + k[3] * x)) + x2 * x2 * k[4];
+    let d = (k[1] + s(2.0) * k[2] * x) + x2 * (s(3.0) * k[3] + s(4.0) * k[4] * x);
     (p, d)
 }
 
