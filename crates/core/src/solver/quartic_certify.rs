@@ -5,15 +5,17 @@
 //! signs of p′ at the roots, and the sign of the discriminant for the count (§3.1: the first hit
 //! is the smallest root in range, so a lost or an invented root is a wrong hit).
 //!
-//! Per root x₀ (before its Newton step), with p, p′ from Horner and the magnitudes
+//! Per root x₀ (before its Newton step), with p, p′ by Estrin's scheme and the magnitudes
 //! m = Σ|kᵢ||x₀|ⁱ, m₁ = Σ i|kᵢ||x₀|ⁱ⁻¹, m₂ = Σ i(i−1)|kᵢ||x₀|ⁱ⁻²:
 //!
-//! - the rounding of p and p′ is at most e₀ = γ₈·m and e₁ = 3γ₈·m₁ (Horner with a separate
-//!   multiply and add per step; the derivative's recurrence, with room), and 16e₁ ≤ |p′|;
+//! - the rounding of p and p′ is at most e₀ = γ₈·m and e₁ = 3γ₈·m₁ (Horner's bounds with a
+//!   separate multiply and add per step, with room; Estrin's scheme rounds each term fewer
+//!   times, [`horner_d`]), and 16e₁ ≤ |p′|;
 //! - so, when 16e₁ ≤ |p′|, |p′(x₀)| ≥ A = 15/16·|p′| and the true Newton step
 //!   |h| ≤ H = (|p| + e₀)/A (the test is multiplied through by |p′|², without a division on
 //!   its path);
-//! - on the disc |x − x₀| ≤ 2H, with 128H ≤ |x₀|, |p″| ≤ L = (1 + 1/64)²·m₂;
+//! - on the disc |x − x₀| ≤ 2H, with 128H ≤ |x₀|, |p″| ≤ L = (1 + 1/64)²·m₂, and
+//!   m₂ ≤ 12m/x₀² (and m₁ ≤ 4m/|x₀|), term by term: only m is computed;
 //! - Kantorovich: with L·H/A ≤ 1/16 (< 1/2), p has exactly one root t in |x − x₀| ≤ 2H, and
 //!   none other within A/L ≥ 16H; one root in a disc centred on the real axis is real (its
 //!   conjugate would be a second);
@@ -38,7 +40,8 @@
 use crate::numeric::lanes::Lane;
 
 /// γ₈ = 8ε/(1 − 8ε), rounded up: Horner's a-priori rounding bound relative to Σ|kᵢ||x|ⁱ on a
-/// quartic, one multiply and one add per step (Higham, *Accuracy and Stability*, §5.1).
+/// quartic, one multiply and one add per step (Higham, *Accuracy and Stability*, §5.1), which
+/// bounds Estrin's too.
 const GAMMA8: f64 = 8.000_001 * f64::EPSILON;
 
 /// The floors (and ulps) the test proves a root within: the harness's `solver-floor` entry of
@@ -81,7 +84,7 @@ pub(super) fn polish_certified<T: Lane>(k: &[T; 5], x: T) -> (T, T::Mask, T) {
     let m = magnitude(k, ax);
     let y = x - p / d;
     let ad = d.abs();
-    // Everything but |p| is ready before Horner's p is: the chain after it is an add, a
+    // Everything but |p| is ready before p is: the chain after it is an add, a
     // square, a multiply and the comparisons (P₀ = |p| + γ₈m, H·|p′| ≤ c·P₀).
     let c = 16.0 / 15.0 * (1.0 + 4.0 * eps);
     let l12 = s(12.0 * (1.0 + 1.0 / 64.0) * (1.0 + 1.0 / 64.0)) * m;
@@ -112,7 +115,7 @@ fn horner_d<T: Lane>(k: &[T; 5], x: T) -> (T, T) {
     (p, d)
 }
 
-/// Σ|kᵢ||x|ⁱ (|x| = `ax`) by Estrin's scheme: a short chain beside Horner's p, off the test's
+/// Σ|kᵢ||x|ⁱ (|x| = `ax`) by Estrin's scheme: a short chain beside p, off the test's
 /// critical path (a sum of nonnegative terms: within a few ulps, which the test's slack
 /// covers). The |kᵢ| are taken here, not kept beside the kᵢ: five more live registers made
 /// the whole quartic spill (22 ns a quartic, measured).
