@@ -61,17 +61,16 @@ const ON_M: f64 = ACCEPT - 8.8;
 /// taken off.
 const ON_PX: f64 = ACCEPT - 1.02;
 
-/// The range of Σ|kᵢ||x|ⁱ and |p′| inside which the test's products of up to three factors
-/// neither overflow nor, where it would matter, underflow (an underflow to 0 on the left of a
+/// The range of m = Σ|kᵢ||x|ⁱ and of |x||p′| inside which the test's products (m·(|x||p′|)² at
+/// most) neither overflow nor, where it would matter, underflow (an underflow to 0 on the left of a
 /// test can only make true what is true: its right side is then above 10⁻²⁴¹); roots outside
 /// go to the fallback.
 const TINY: f64 = 1.0e-75;
 
-/// See [`TINY`]: above, a product of three such could overflow.
+/// See [`TINY`]: above, the products could overflow.
 const HUGE: f64 = 1.0e75;
 
-/// One Newton step on x (a root of the quartic k, |k| its coefficients' magnitudes) and its
-/// certificate: the stepped root, whether it is proved within [`ACCEPT`] of the tolerance of
+/// One Newton step on x (a root of the quartic k) and its certificate: the stepped root, whether it is proved within [`ACCEPT`] of the tolerance of
 /// a real root of its own (the module's test), and p′(x), whose sign the count uses.
 #[inline(always)]
 pub(super) fn polish_certified<T: Lane>(k: &[T; 5], x: T) -> (T, T::Mask, T) {
