@@ -144,23 +144,11 @@ impl Solver for Aberth {
     fn max_degree(&self) -> usize {
         super::HIGH_DEGREE
     }
-    /// As every solver's, except for a polynomial whose roots spread over more magnitudes than
-    /// one exact scaling holds (its smallest would sink below the subnormals): solved once per
-    /// group of magnitudes ([`super::quartic_wide`]).
-    fn solve(&self, c: &[f64]) -> Result<Roots, super::SolveError> {
-        match wide(c) {
-            Some(r) => Ok(r),
-            None => super::solve_checked(self, c, None),
-        }
-    }
-    fn solve_in(&self, c: &[f64], lo: f64, hi: f64) -> Result<Roots, super::SolveError> {
-        match wide(c) {
-            Some(mut r) => {
-                r.real.retain(|t| (lo..=hi).contains(t));
-                Ok(r)
-            }
-            None => super::solve_checked(self, c, Some((lo, hi))),
-        }
+    /// A polynomial whose roots spread over more magnitudes than one exact scaling holds (its
+    /// smallest would sink below the subnormals) is solved once per group of magnitudes
+    /// ([`super::quartic_wide`]).
+    fn solve_as_given(&self, c: &[f64]) -> Option<Roots> {
+        wide(c)
     }
     fn solve_exact_degree(&self, k: &[f64]) -> Roots {
         // c₀ = … = c_{m−1} = 0: x = 0 is a root of multiplicity m, exactly; iterating on it

@@ -478,26 +478,14 @@ impl Solver for QuarticFast {
         let k: &[f64; 5] = k.try_into().expect("degree 4");
         Roots { real: real_roots(k).as_slice().to_vec(), complex: vec![] }
     }
-    /// As every solver's, except for a quartic that is not plain even after the exact scaling
-    /// ([`super::scale_for_solving`]: its coefficients span more than 2^960, roots over ~100
-    /// decades): it goes to the robust path as given, which scales once per group of root
-    /// magnitudes, since one scaling would put its smallest roots below the subnormals.
-    fn solve(&self, c: &[f64]) -> Result<Roots, super::SolveError> {
-        let plain = super::plain(c);
-        match (!plain).then(|| super::quartic_wide::wide_quartic(c)).flatten() {
-            Some(k) => Ok(Roots { real: fallback(&k).as_slice().to_vec(), complex: vec![] }),
-            None => super::solve_checked_plain(self, c, None, plain),
-        }
-    }
-    fn solve_in(&self, c: &[f64], lo: f64, hi: f64) -> Result<Roots, super::SolveError> {
-        let plain = super::plain(c);
-        match (!plain).then(|| super::quartic_wide::wide_quartic(c)).flatten() {
-            Some(k) => {
-                let real = fallback(&k).as_slice().iter().copied().filter(|t| (lo..=hi).contains(t)).collect();
-                Ok(Roots { real, complex: vec![] })
-            }
-            None => super::solve_checked_plain(self, c, Some((lo, hi)), plain),
-        }
+    /// A quartic that is not plain even after the exact scaling ([`super::scale_for_solving`]:
+    /// its coefficients span more than 2^960, roots over ~100 decades), or that the scaling
+    /// makes plain only by pushing a coefficient into the subnormals, goes to the robust path
+    /// as given: it scales once per group of root magnitudes, since one scaling would put its
+    /// smallest roots below the subnormals.
+    fn solve_as_given(&self, c: &[f64]) -> Option<Roots> {
+        let k = super::quartic_wide::wide_quartic(c)?;
+        Some(Roots { real: fallback(&k).as_slice().to_vec(), complex: vec![] })
     }
     fn quartic_lanes(&self) -> Option<super::QuarticLanes> {
         Some(super::quartic_real_roots_x2)

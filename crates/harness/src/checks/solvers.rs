@@ -66,7 +66,16 @@ pub fn time_solvers(solvers: &[&dyn Solver], problems: &[Problem]) -> Vec<Times>
         polys.push(c);
         rest = tail;
     }
-    let mine: Vec<Vec<&[f64]>> = solvers.iter().map(|s| polys.iter().copied().filter(|c| s.supports(c.len() - 1)).collect()).collect();
+    // Each solver's polynomials: the one shared list where it takes every degree (the
+    // common case), its own filtered copy only in a family that mixes degrees.
+    let own: Vec<Option<Vec<&[f64]>>> = solvers
+        .iter()
+        .map(|s| {
+            let takes_all = polys.iter().all(|c| s.supports(c.len() - 1));
+            (!takes_all).then(|| polys.iter().copied().filter(|c| s.supports(c.len() - 1)).collect())
+        })
+        .collect();
+    let mine: Vec<&[&[f64]]> = own.iter().map(|o| o.as_deref().unwrap_or(&polys)).collect();
     let mut per: Vec<Vec<f64>> = vec![vec![]; solvers.len()];
     for round in 0..ROUNDS {
         for j in 0..timed.len() {
