@@ -112,17 +112,12 @@ fn polish_real(k: &[f64], x0: f64, reach: f64) -> f64 {
     x
 }
 
-/// The roots of a finite polynomial (degree 2 to [`super::HIGH_DEGREE`], after trimming) that is
-/// not [`super::plain`], that the one exact scaling of [`Solver::solve`] would not hold (a
-/// coefficient pushed into the subnormals or to 0), and whose roots spread over more than one
-/// group of magnitudes, by group; None for everything else (`Solver::solve`'s checks and
-/// scaling answer those).
-fn wide(c: &[f64]) -> Option<Roots> {
-    if super::plain(c) {
-        return None;
-    }
-    let t = super::trim(c).ok()?;
-    if t.len() < 3 || t.len() - 1 > super::HIGH_DEGREE || super::scales_losslessly(t) || !super::quartic_wide::is_wide(t) {
+/// The roots of a polynomial as [`Solver::solve`] hands it to `solve_as_given` (trimmed,
+/// checked, not plain, degree within the limit) that its one exact scaling would not hold (a
+/// coefficient pushed into the subnormals or to 0) and whose roots spread over more than one
+/// group of magnitudes, by group; None for everything else (the scaling answers those).
+fn wide(t: &[f64]) -> Option<Roots> {
+    if t.len() < 3 || super::scales_losslessly(t) || !super::quartic_wide::is_wide(t) {
         return None;
     }
     let r = super::quartic_wide::roots_by_magnitude(t);

@@ -128,12 +128,13 @@ fn magnitude<T: Lane>(k: &[T; 5], ax: T) -> T {
 /// at each are consecutive simple real roots, largest first with the sign of k₄, only when
 /// their p′ alternate in sign in their order; a repeated x (two found at one root) fails.
 pub(super) fn alternates(x: &[f64], d: &[f64], lead: f64) -> bool {
-    x.iter().zip(d).all(|(xi, di)| {
-        let above = x.iter().filter(|xj| *xj > xi).count();
-        let ties = x.iter().filter(|xj| *xj == xi).count();
-        let want = if above % 2 == 0 { lead } else { -lead };
-        ties == 1 && (*di > 0.0) == (want > 0.0) && *di != 0.0
-    })
+    // At most four: sorted with their slopes, then [`alternates_sorted`] (one rule).
+    let n = x.len().min(4);
+    let mut order = [0, 1, 2, 3];
+    order[..n].sort_by(|&i, &j| x[i].total_cmp(&x[j]));
+    let xs: [f64; 4] = std::array::from_fn(|i| if i < n { x[order[i]] } else { 0.0 });
+    let ds: [f64; 4] = std::array::from_fn(|i| if i < n { d[order[i]] } else { 0.0 });
+    alternates_sorted(&xs[..n], &ds[..n], lead)
 }
 
 /// [`alternates`] on roots already ascending: strictly, p′ alternating, the last of k₄'s sign.

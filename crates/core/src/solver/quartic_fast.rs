@@ -361,7 +361,6 @@ fn fast_path<const PROVE: bool>(k: &[f64; 5]) -> Option<RealRoots4> {
     if none {
         return Some(out);
     }
-    let two = two || !PROVE;
     let (p, q, r) = (dep.p, dep.q, dep.r);
     let m = resolvent_root(p, F1(0.25) * p * p - r, F1(-0.125) * q * q);
     let s = (F1(2.0) * m).sqrt();

@@ -93,12 +93,11 @@ pub(super) fn roots_by_magnitude(k: &[f64]) -> super::Roots {
     out
 }
 
-/// A finite quartic (after trimming zero leading coefficients), not [`super::plain`], and not
-/// plain even after [`super::scale_for_solving`], or that the scaling makes plain only by pushing a
-/// coefficient into the subnormals or to 0 (its smallest roots lost); None for everything else (plain, other degrees,
-/// refused input: [`Solver::solve`]'s checks answer those).
-pub(super) fn wide_quartic(c: &[f64]) -> Option<[f64; 5]> {
-    let t = super::trim(c).ok()?;
+/// The quartic as [`super::Solver::solve`] hands it to `solve_as_given` (trimmed, checked, not
+/// plain), when [`super::scale_for_solving`] would not hold it: not plain even after the exact
+/// scaling, or plain only by pushing a coefficient into the subnormals or to 0 (its smallest
+/// roots lost); None for everything else.
+pub(super) fn wide_quartic(t: &[f64]) -> Option<[f64; 5]> {
     let k: [f64; 5] = t.try_into().ok()?;
     (!super::scales_losslessly(&k)).then_some(k)
 }

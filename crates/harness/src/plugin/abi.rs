@@ -290,28 +290,28 @@ impl Solver for PluginSolver {
         if n <= 4 {
             // Quartics and below (the rays' polynomials): small buffers, quick to set up
             // (clearing the larger ones cost about 0.5 ns a call).
-            let mut high = [0.0; 5];
-            let (mut re, mut im) = ([0.0; 4], [0.0; 4]);
-            for (h, x) in high.iter_mut().zip(c.iter().rev()) {
-                *h = *x;
-            }
-            self.answer(l.solve(&high[..=n], &mut re[..n.max(1)], &mut im[..n.max(1)]), n, &re, &im)
+            self.call(l, c, &mut [0.0; 5], &mut [0.0; 4], &mut [0.0; 4])
         } else if n <= STACK_DEGREE {
-            let mut high = [0.0; STACK_DEGREE + 1];
-            let (mut re, mut im) = ([0.0; STACK_DEGREE], [0.0; STACK_DEGREE]);
-            for (h, x) in high.iter_mut().zip(c.iter().rev()) {
-                *h = *x;
-            }
-            self.answer(l.solve(&high[..=n], &mut re[..n.max(1)], &mut im[..n.max(1)]), n, &re, &im)
+            self.call(l, c, &mut [0.0; STACK_DEGREE + 1], &mut [0.0; STACK_DEGREE], &mut [0.0; STACK_DEGREE])
         } else {
-            let high: Vec<f64> = c.iter().rev().copied().collect();
-            let (mut re, mut im) = (vec![0.0; n], vec![0.0; n]);
-            self.answer(l.solve(&high, &mut re, &mut im), n, &re, &im)
+            self.call(l, c, &mut vec![0.0; n + 1], &mut vec![0.0; n], &mut vec![0.0; n])
         }
     }
 }
 
 impl PluginSolver {
+    /// One call with the coefficients, highest first, and the roots in the given buffers (at
+    /// least the degree long, the coefficients one more).
+    #[inline(always)]
+    fn call(&self, l: &Loaded, c: &[f64], high: &mut [f64], re: &mut [f64], im: &mut [f64]) -> Result<Roots, SolveError> {
+        let n = c.len() - 1;
+        for (h, x) in high.iter_mut().zip(c.iter().rev()) {
+            *h = *x;
+        }
+        let got = l.solve(&high[..=n], &mut re[..n.max(1)], &mut im[..n.max(1)]);
+        self.answer(got, n, re, im)
+    }
+
     fn fail(&self, why: String) -> SolveError {
         SolveError::NoConvergence { solver: self.name.into(), why }
     }
